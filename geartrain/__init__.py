@@ -1,0 +1,43 @@
+"""geartrain: vibration analysis of parallel-axis gear trains described as graphs.
+
+>>> import geartrain as gt
+>>> train = gt.models.model_a()
+>>> [round(float(f)) for f in train.modes().frequencies_hz]
+[0, 13, 15, 1359, 1452, 1770, 1844, 7704]
+
+Importing the package loads numpy and networkx only; sympy is imported the first time
+an element's matrices are derived, matplotlib only by plotting functions.
+"""
+
+from __future__ import annotations
+
+from . import models
+from .errors import (
+    GearTrainError,
+    GearTrainWarning,
+    ParameterError,
+    TopologyError,
+    TrainFileError,
+)
+from .modes import Modes, modal_analysis
+from .train import GROUND, GearTrain
+from .trainfile import dumps, load, loads, save
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "GROUND",
+    "GearTrain",
+    "GearTrainError",
+    "GearTrainWarning",
+    "Modes",
+    "ParameterError",
+    "TopologyError",
+    "TrainFileError",
+    "dumps",
+    "load",
+    "loads",
+    "modal_analysis",
+    "models",
+    "save",
+]

@@ -1,0 +1,97 @@
+"""Command-line interface: ``geartrain modes|thesis ...``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import warnings
+from pathlib import Path
+
+from .errors import GearTrainError
+from .models import BUILTIN
+from .train import GearTrain
+
+
+def resolve_train(spec: str) -> GearTrain:
+    """A built-in name (``model-a`` ...) or the path of a ``.toml`` train file."""
+    if spec.lower() in BUILTIN:
+        return BUILTIN[spec.lower()]()
+    path = Path(spec)
+    if path.suffix.lower() == ".toml" or path.exists():
+        from .trainfile import load
+
+        return load(path)
+    raise GearTrainError(
+        f"unknown train {spec!r}: give a .toml file or one of {', '.join(BUILTIN)}"
+    )
+
+
+def _cmd_modes(args) -> int:
+    train = resolve_train(args.train)
+    modes = train.modes()
+    if args.json:
+        out = {"train": train.name, **modes.to_dict()}
+        print(json.dumps(out, indent=2))
+        return 0
+    print(f"{train.name}: {len(modes)} DOF, {modes.n_rigid} rigid-body mode(s)")
+    print(f"{'mode':>4}  {'frequency (Hz)':>14}  dominant DOFs (kinetic-energy share)")
+    for i, f in enumerate(modes.frequencies_hz):
+        dom = ", ".join(f"{d} {p:.0%}" for d, p in modes.dominant_dofs(i))
+        if modes.rigid[i]:
+            dom = f"rigid body ({dom})"
+        print(f"{i + 1:>4}  {f:>14.1f}  {dom}")
+    return 0
+
+
+def _cmd_thesis(args) -> int:
+    from .thesis import reproduce_table_3_2, table_3_2_markdown
+
+    rows = reproduce_table_3_2()
+    text = "## Table 3.2: natural frequencies, printed vs computed\n\n"
+    text += table_3_2_markdown(rows) + "\n"
+    print(text)
+    if args.out:
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "table_3_2.md").write_text(text, encoding="utf-8")
+        with open(out / "table_3_2.csv", "w", encoding="utf-8") as fh:
+            fh.write("model,mode,description,printed_hz,computed_hz,difference_percent\n")
+            for r in rows:
+                d = "" if r.difference_percent is None else f"{r.difference_percent:.4f}"
+                fh.write(
+                    f'{r.model},{r.mode},"{r.description}",{r.printed_hz:g},'
+                    f"{r.computed_hz:.6f},{d}\n"
+                )
+        print(f"wrote {out / 'table_3_2.md'} and {out / 'table_3_2.csv'}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="geartrain", description="Vibration analysis of parallel-axis gear trains."
+    )
+    sub = p.add_subparsers(dest="command", required=True)
+    m = sub.add_parser("modes", help="natural frequencies and dominant DOFs of a train")
+    m.add_argument("train", help=f"a .toml train file or one of {', '.join(BUILTIN)}")
+    m.add_argument("--json", action="store_true", help="print one JSON object")
+    m.set_defaults(func=_cmd_modes)
+    t = sub.add_parser("thesis", help="reproduce the thesis results (Table 3.2 ...)")
+    t.add_argument("--out", metavar="DIR", help="also write the results into DIR")
+    t.set_defaults(func=_cmd_thesis)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    with warnings.catch_warnings():
+        warnings.simplefilter("always")
+        try:
+            return args.func(args)
+        except GearTrainError as err:
+            print(f"geartrain: error: {err}", file=sys.stderr)
+            return 2
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,31 @@
+"""The exception and warning family of geartrain.
+
+Every error raised for bad user input is a :class:`GearTrainError`. It subclasses
+:class:`ValueError` so that generic ``except ValueError`` handlers keep working.
+Messages name the component, the field, the value and what was expected.
+"""
+
+from __future__ import annotations
+
+
+class GearTrainError(ValueError):
+    """Base class of every error geartrain raises for bad input."""
+
+
+class ParameterError(GearTrainError):
+    """A numeric parameter of a component is missing, of the wrong type or out of range."""
+
+
+class TopologyError(GearTrainError):
+    """The train's graph is inconsistent: unknown or duplicate names, impossible edges."""
+
+
+class TrainFileError(GearTrainError):
+    """A train file (TOML) cannot be read: syntax, unknown keys, wrong structure.
+
+    The message gives the file and the table.
+    """
+
+
+class GearTrainWarning(UserWarning):
+    """Accepted input that is probably not what the user meant (e.g. a disconnected train)."""

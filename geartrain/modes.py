@@ -1,0 +1,149 @@
+"""Natural frequencies and mode shapes: the generalised symmetric eigenproblem.
+
+``(K - omega_i^2 M) phi_i = 0`` (thesis Eqs. 2.8-2.9) is solved by
+:func:`numpy.linalg.eigh` on the mass-scaled stiffness ``M^-1/2 K M^-1/2`` (M is
+diagonal for every element type geartrain has; a general symmetric positive-definite
+M is handled by a Cholesky factor), which broadcasts over leading batch axes. Shapes
+are mass-normalised, ``Phi^T M Phi = I``.
+
+Rigid-body modes are those with ``omega^2 <= rigid_tol * max(omega^2)``; they are
+reported as exactly 0 Hz.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from .errors import GearTrainError
+
+if TYPE_CHECKING:
+    from .assembly import System
+    from .train import GearTrain
+
+#: Default relative tolerance on omega^2 below which a mode is rigid-body.
+RIGID_TOL = 1e-10
+
+
+def _mass_factor(M: np.ndarray) -> tuple[np.ndarray, bool]:
+    """Return ``L`` with ``M = L L^T`` (diagonal sqrt if M is diagonal)."""
+    diag = np.diagonal(M, axis1=-2, axis2=-1)
+    off = M - diag[..., :, None] * np.eye(M.shape[-1])
+    if not np.any(off):
+        if np.any(diag <= 0):
+            raise GearTrainError("mass matrix is singular: a DOF has no mass or inertia")
+        return np.sqrt(diag), True
+    try:
+        return np.linalg.cholesky(M), False
+    except np.linalg.LinAlgError:
+        raise GearTrainError("mass matrix is not positive definite") from None
+
+
+def solve_modes(M: np.ndarray, K: np.ndarray, rigid_tol: float = RIGID_TOL):
+    """Eigenvalues ``omega^2`` (ascending, rigid ones exactly 0), mass-normalised shapes
+    and the rigid-body mask, for possibly batched ``M``, ``K`` of shape ``(..., N, N)``."""
+    L, diagonal = _mass_factor(M)
+    if diagonal:
+        s = 1.0 / L
+        A = K * s[..., :, None] * s[..., None, :]
+    else:
+        Linv = np.linalg.inv(L)
+        A = Linv @ K @ np.swapaxes(Linv, -1, -2)
+    A = (A + np.swapaxes(A, -1, -2)) / 2
+    lam, V = np.linalg.eigh(A)
+    shapes = V * s[..., :, None] if diagonal else np.swapaxes(Linv, -1, -2) @ V
+    scale = np.max(np.abs(lam), axis=-1, keepdims=True)
+    rigid = lam <= rigid_tol * scale
+    lam = np.where(rigid, 0.0, lam)
+    return lam, shapes, rigid
+
+
+@dataclass
+class Modes:
+    """Result of a modal analysis.
+
+    Attributes
+    ----------
+    dofs : list of str
+        DOF names (rows of ``shapes``).
+    omega2 : ndarray
+        Eigenvalues ``omega^2`` in (rad/s)^2, ascending; rigid-body modes exactly 0.
+    shapes : ndarray, shape (N, N)
+        Mass-normalised mode shapes, one per column.
+    rigid : ndarray of bool
+        Rigid-body mask.
+    M, K : ndarray
+        The matrices solved.
+    """
+
+    dofs: list[str]
+    omega2: np.ndarray
+    shapes: np.ndarray
+    rigid: np.ndarray
+    M: np.ndarray
+    K: np.ndarray
+
+    @property
+    def omega(self) -> np.ndarray:
+        """Natural angular frequencies, rad/s."""
+        return np.sqrt(self.omega2)
+
+    @property
+    def frequencies_hz(self) -> np.ndarray:
+        """Natural frequencies, Hz, ascending; rigid-body modes exactly 0."""
+        return self.omega / (2 * np.pi)
+
+    @property
+    def n_rigid(self) -> int:
+        return int(np.count_nonzero(self.rigid))
+
+    def __len__(self) -> int:
+        return len(self.omega2)
+
+    @property
+    def participation(self) -> np.ndarray:
+        """Kinetic-energy fraction of each DOF in each mode, shape (N, n_modes).
+
+        ``p[i, r] = phi_ir (M phi_r)_i``; each column sums to 1.
+        """
+        return self.shapes * (self.M @ self.shapes)
+
+    def dominant_dofs(self, mode: int, n: int = 3, threshold: float = 0.05) -> list[tuple[str, float]]:
+        """The ``n`` DOFs with the largest participation in ``mode`` (above ``threshold``)."""
+        p = self.participation[:, mode]
+        order = np.argsort(-p)[:n]
+        return [(self.dofs[i], float(p[i])) for i in order if p[i] >= threshold]
+
+    def to_dict(self) -> dict:
+        """Plain-data summary (JSON-ready)."""
+        return {
+            "dofs": list(self.dofs),
+            "frequencies_hz": [float(f) for f in self.frequencies_hz],
+            "rigid_body": [bool(r) for r in self.rigid],
+            "dominant_dofs": [
+                [[d, round(p, 4)] for d, p in self.dominant_dofs(i)] for i in range(len(self))
+            ],
+        }
+
+
+def modes_of_system(system: "System", rigid_tol: float = RIGID_TOL) -> Modes:
+    """Modal analysis of an assembled (unbatched) system."""
+    lam, shapes, rigid = solve_modes(system.M, system.K, rigid_tol)
+    return Modes(list(system.dofs), lam, shapes, rigid, system.M, system.K)
+
+
+def modal_analysis(train: "GearTrain", rigid_tol: float = RIGID_TOL) -> Modes:
+    """Natural frequencies (Hz, ascending) and mass-normalised mode shapes of ``train``.
+
+    Examples
+    --------
+    >>> import geartrain as gt
+    >>> m = gt.models.model_a().modes()
+    >>> m.n_rigid, round(float(m.frequencies_hz[-1]))
+    (1, 7704)
+    """
+    from .assembly import assemble
+
+    return modes_of_system(assemble(train), rigid_tol)

@@ -1,0 +1,68 @@
+"""Checks applied at the boundary, before any numerics run.
+
+Each check names the component and the field so that a mistake in a large train is
+found from the message alone.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+
+from .errors import ParameterError, TopologyError
+
+#: Characters a component name may not contain: ``.`` separates node and DOF in DOF
+#: names (``p1.theta``), so allowing it would make DOF names ambiguous.
+_FORBIDDEN_IN_NAMES = ".\n\t "
+
+
+def check_name(kind: str, name: object) -> str:
+    """Return ``name`` if it is a usable component name, else raise TopologyError."""
+    if not isinstance(name, str) or not name:
+        raise TopologyError(f"{kind} name must be a non-empty string, got {name!r}")
+    bad = sorted({c for c in name if c in _FORBIDDEN_IN_NAMES})
+    if bad:
+        raise TopologyError(
+            f"{kind} name {name!r} contains {''.join(bad)!r}; names may not contain "
+            "'.' or whitespace ('.' separates node and coordinate in DOF names)"
+        )
+    return name
+
+
+def check_number(
+    component: str,
+    field: str,
+    value: object,
+    *,
+    minimum: float | None = 0.0,
+    strict: bool = True,
+) -> float:
+    """Return ``value`` as a float after checking type, finiteness and lower bound.
+
+    Parameters
+    ----------
+    component : str
+        Human-readable component description, e.g. ``"gear 'p'"``.
+    field : str
+        Field name as the user wrote it, e.g. ``"mass"``.
+    value : object
+        The value to check. ``bool`` is rejected although it is an ``int``.
+    minimum : float or None
+        Lower bound; ``None`` for none.
+    strict : bool
+        If true the bound is exclusive (``value > minimum``).
+    """
+    where = f"{component}: {field}"
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ParameterError(
+            f"{where} must be a real number, got {type(value).__name__} {value!r}"
+        )
+    x = float(value)
+    if not math.isfinite(x):
+        raise ParameterError(f"{where} must be finite, got {x!r}")
+    if minimum is not None:
+        if strict and not x > minimum:
+            raise ParameterError(f"{where} must be > {minimum:g}, got {x!r}")
+        if not strict and not x >= minimum:
+            raise ParameterError(f"{where} must be >= {minimum:g}, got {x!r}")
+    return x
