@@ -19,25 +19,36 @@ from .errors import (
     TopologyError,
     TrainFileError,
 )
+from .damping import ElementDamping, ModalDamping, RayleighDamping, set_damping_ratio
+from .excitation import Excitation
 from .modes import Modes, modal_analysis
+from .response import Response, frequency_grid, frf
 from .train import GROUND, GearTrain
 from .trainfile import dumps, load, loads, save
 
 __version__ = "0.1.0"
 
 __all__ = [
+    "ElementDamping",
+    "Excitation",
     "GROUND",
     "GearTrain",
     "GearTrainError",
     "GearTrainWarning",
+    "ModalDamping",
     "Modes",
+    "RayleighDamping",
+    "Response",
     "ParameterError",
     "TopologyError",
     "TrainFileError",
     "dumps",
+    "frequency_grid",
+    "frf",
     "load",
     "loads",
     "modal_analysis",
     "models",
     "save",
+    "set_damping_ratio",
 ]

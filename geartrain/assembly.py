@@ -168,25 +168,6 @@ class System:
     def n_dof(self) -> int:
         return len(self.dofs)
 
-    def load_matrix(self, etype: str, input_name: str, rate: bool = False) -> np.ndarray:
-        """Global load per unit input of each element instance, shape ``(..., N, n)``.
-
-        ``F = load_matrix("mesh", "ste") @ epsilon`` is the STE load vector (Eq. 2.1).
-        With ``rate=True`` the load per unit input *rate* (from element damping).
-        """
-        grp = self.groups[etype]
-        k = list(numeric(etype).etype.inputs).index(input_name)
-        B = grp.matrix("B_rate" if rate else "B")[..., :, :, k]  # (..., n, n_coords)
-        return np.swapaxes(scatter_rows(grp, B, self.n_dof), -1, -2)
-
-    def output_matrix(self, etype: str, output: str, part: str = "Cq") -> np.ndarray:
-        """Global recovery rows of ``output`` for every instance, shape ``(..., n, N)``.
-
-        ``part`` is ``"Cq"`` (per displacement) or ``"Cv"`` (per velocity).
-        """
-        grp = self.groups[etype]
-        return scatter_rows(grp, grp.output(output, part), self.n_dof)
-
 
 def assemble(train: "GearTrain", groups: dict[str, ElementGroup] | None = None) -> System:
     """Assemble the global M, K and element-damping C of ``train``.

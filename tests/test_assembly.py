@@ -6,6 +6,7 @@ from reference import reference_mk
 
 import geartrain as gt
 from geartrain.assembly import assemble
+from geartrain.channels import build_channels
 from geartrain.models import model_a, model_b, model_c
 
 
@@ -110,7 +111,9 @@ def test_mesh_load_vector_is_derived_from_the_energy():
     """STE load k eps d(delta)/dq (spec Sec. 3) against the reference gradient."""
     t = branch_train()
     s = assemble(t)
-    B = s.load_matrix("mesh", "ste")
+    ch = build_channels(s.groups, s.dofs)
+    cols = [ch.input_index("mesh", m, "ste") for m in t.meshes]
+    B = ch.G[:, cols]
     idx = {d: i for i, d in enumerate(s.dofs)}
     for j, (a, b, d) in enumerate(t.iter_meshes()):
         psi = np.radians(d["angle"])
