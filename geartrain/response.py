@@ -270,7 +270,14 @@ def frf(
         h = 1.0 / (lam - (iw.imag**2)[:, None] + iw[:, None] * c_modal)  # (n_f, n_modes)
         fm = u @ (Phi.T @ ch.G).T + iw[:, None] * (u @ (Phi.T @ ch.G_rate).T)
         eta = h * fm
-        Y = eta @ (Cq @ Phi).T + iw[:, None] * (eta @ (Cv @ Phi).T)
+        CqPhi, CvPhi = Cq @ Phi, Cv @ Phi
+        # A rigid-body mode strains no element (K phi = 0 makes every spring's stretch
+        # vanish), so its element outputs are exactly zero; computed, they would be
+        # rounding noise times the large rigid-body motion, swamping small stretches.
+        strain = np.array([ch.outputs[i][0] != "displacement" for i in sel], dtype=bool)
+        CqPhi[np.ix_(strain, rigid)] = 0.0
+        CvPhi[np.ix_(strain, rigid)] = 0.0
+        Y = eta @ CqPhi.T + iw[:, None] * (eta @ CvPhi.T)
     else:
         F = u @ ch.G.T + iw[:, None] * (u @ ch.G_rate.T)
         Y = np.empty((len(f), len(sel)), dtype=complex)
