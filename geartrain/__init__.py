@@ -22,7 +22,7 @@ from .errors import (
 from .damping import ElementDamping, ModalDamping, RayleighDamping, set_damping_ratio
 from .excitation import Excitation
 from .modes import Modes, modal_analysis
-from .response import Response, frequency_grid, frf
+from .response import HarmonicAnalysis, Response, frequency_grid, frf
 from .train import GROUND, GearTrain
 from .trainfile import dumps, load, loads, save
 
@@ -35,6 +35,7 @@ __all__ = [
     "GearTrain",
     "GearTrainError",
     "GearTrainWarning",
+    "HarmonicAnalysis",
     "ModalDamping",
     "Modes",
     "RayleighDamping",

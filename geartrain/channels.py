@@ -49,8 +49,11 @@ class Channels:
         return self.inputs.index((etype, name, inp))
 
 
-def build_channels(groups: dict[str, ElementGroup], dofs: list[str]) -> Channels:
-    """Channel matrices for every input and every reported output of ``groups``."""
+def build_channels(
+    groups: dict[str, ElementGroup], dofs: list[str], kinds: set[str] | None = None
+) -> Channels:
+    """Channel matrices for every input, and for every reported output of ``groups``
+    whose kind is in ``kinds`` (default all, ``"displacement"`` included)."""
     n = len(dofs)
     inputs, g_parts, gr_parts = [], [], []
     col_of = {}
@@ -72,6 +75,8 @@ def build_channels(groups: dict[str, ElementGroup], dofs: list[str]) -> Channels
         sym_outputs = [o for (t, o) in REPORTED if t == etype]
         for oname in sym_outputs:
             kind, part = REPORTED[(etype, oname)]
+            if kinds is not None and kind not in kinds:
+                continue
             outputs += [(kind, name, part) for name in grp.names]
             for key in ("Cq", "Cv"):
                 rows[key].append(scatter_rows(grp, grp.output(oname, key), n))
@@ -84,24 +89,26 @@ def build_channels(groups: dict[str, ElementGroup], dofs: list[str]) -> Channels
                     full[..., e, start + e] = local[..., k]
                 rows[key].append(full)
 
-    # displacement of every DOF: an identity block
-    outputs += [("displacement", d.rsplit(".", 1)[0], d.rsplit(".", 1)[1]) for d in dofs]
-    rows["Cq"].append(np.eye(n))
-    rows["Cv"].append(np.zeros((n, n)))
-    rows["D"].append(np.zeros((n, n_in)))
-    rows["D_rate"].append(np.zeros((n, n_in)))
+    if kinds is None or "displacement" in kinds:  # every DOF: an identity block
+        outputs += [("displacement", d.rsplit(".", 1)[0], d.rsplit(".", 1)[1]) for d in dofs]
+        rows["Cq"].append(np.eye(n))
+        rows["Cv"].append(np.zeros((n, n)))
+        rows["D"].append(np.zeros((n, n_in)))
+        rows["D_rate"].append(np.zeros((n, n_in)))
 
-    def cat(parts, axis):
+    def cat(parts, axis, empty_shape):
+        if not parts:
+            return np.zeros(empty_shape)
         batch = np.broadcast_shapes(*(p.shape[:-2] for p in parts))
         return np.concatenate([np.broadcast_to(p, batch + p.shape[-2:]) for p in parts], axis=axis)
 
     return Channels(
         inputs=inputs,
         outputs=outputs,
-        G=cat(g_parts, -1) if g_parts else np.zeros((n, 0)),
-        G_rate=cat(gr_parts, -1) if gr_parts else np.zeros((n, 0)),
-        Cq=cat(rows["Cq"], -2),
-        Cv=cat(rows["Cv"], -2),
-        D=cat(rows["D"], -2),
-        D_rate=cat(rows["D_rate"], -2),
+        G=cat(g_parts, -1, (n, 0)),
+        G_rate=cat(gr_parts, -1, (n, 0)),
+        Cq=cat(rows["Cq"], -2, (0, n)),
+        Cv=cat(rows["Cv"], -2, (0, n)),
+        D=cat(rows["D"], -2, (0, n_in)),
+        D_rate=cat(rows["D_rate"], -2, (0, n_in)),
     )

@@ -44,6 +44,40 @@ def _cmd_modes(args) -> int:
     return 0
 
 
+def _cmd_frf(args) -> int:
+    from .response import frf
+
+    train = resolve_train(args.train)
+    r = frf(train, (args.fmin, args.fmax, args.points), damping=args.damping)
+    if args.csv:
+        r.to_csv(args.csv)
+    if args.plot:
+        from .plotting import axis_label, plot_spectra
+
+        curves = {"summed bearing force": (r.frequency_hz, r.bearing_force_sum())}
+        curves.update({f"mesh force {m}": (r.frequency_hz, r.mesh_force(m)) for m in train.meshes})
+        plot_spectra(curves, ylabel=axis_label("force", train.units),
+                     title=f"{train.name}: dynamic forces (zeta = {args.damping:g})", path=args.plot)
+    if args.json:
+        print(json.dumps(r.to_dict()))
+        return 0
+    f = r.frequency_hz
+    print(f"{train.name}: {len(f)} points, {f[0]:g}-{f[-1]:g} Hz, modal damping "
+          f"{args.damping:g}, {r.info['method']} solution")
+    rows = [("summed bearing force", r.bearing_force_sum())]
+    rows += [(f"bearing force {g}", r.bearing_force(g)) for g in r.components("bearing_force")]
+    rows += [(f"mesh force {m}", abs(r.mesh_force(m))) for m in r.components("mesh_force")]
+    rows += [(f"DTE {m}", abs(r.dte(m))) for m in r.components("dte")]
+    print(f"{'output':<28} {'peak':>12} {'at (Hz)':>10}")
+    for name, y in rows:
+        i = int(y.argmax())
+        print(f"{name:<28} {y[i]:>12.5g} {f[i]:>10.1f}")
+    for what, path in (("CSV", args.csv), ("plot", args.plot)):
+        if path:
+            print(f"wrote {what}: {path}")
+    return 0
+
+
 def _cmd_thesis(args) -> int:
     from .thesis import reproduce_table_3_2, table_3_2_markdown
 
@@ -64,6 +98,10 @@ def _cmd_thesis(args) -> int:
                     f"{r.computed_hz:.6f},{d}\n"
                 )
         print(f"wrote {out / 'table_3_2.md'} and {out / 'table_3_2.csv'}")
+        from .thesis_figures import write_all
+
+        for path in write_all(out):
+            print(f"wrote {path}")
     return 0
 
 
@@ -76,6 +114,17 @@ def build_parser() -> argparse.ArgumentParser:
     m.add_argument("train", help=f"a .toml train file or one of {', '.join(BUILTIN)}")
     m.add_argument("--json", action="store_true", help="print one JSON object")
     m.set_defaults(func=_cmd_modes)
+    fr = sub.add_parser("frf", help="forced response to STE and friction excitation")
+    fr.add_argument("train", help=f"a .toml train file or one of {', '.join(BUILTIN)}")
+    fr.add_argument("--fmin", type=float, default=10.0, help="lowest frequency, Hz (10)")
+    fr.add_argument("--fmax", type=float, default=20000.0, help="highest frequency, Hz (20000)")
+    fr.add_argument("--points", type=int, default=1000, help="log-spaced points, ends included (1000)")
+    fr.add_argument("--damping", type=float, default=0.01, help="modal damping ratio (0.01)")
+    out = fr.add_mutually_exclusive_group()
+    out.add_argument("--json", action="store_true", help="print magnitudes as one JSON object")
+    out.add_argument("--csv", metavar="FILE", help="write magnitude and phase of every output")
+    fr.add_argument("--plot", metavar="FILE.png", help="plot summed bearing and mesh forces")
+    fr.set_defaults(func=_cmd_frf)
     t = sub.add_parser("thesis", help="reproduce the thesis results (Table 3.2 ...)")
     t.add_argument("--out", metavar="DIR", help="also write the results into DIR")
     t.set_defaults(func=_cmd_thesis)

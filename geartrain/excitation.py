@@ -96,6 +96,14 @@ class Excitation:
         """Friction from the meshes' own mu and STE, without the STE's own LOA load."""
         return cls(ste=True, friction=True, ste_load=False)
 
+    def is_constant(self) -> bool:
+        """True when no amplitude is a function of frequency."""
+        values = [self.ste, self.normal_load, self.torque]
+        flat = []
+        for v in values:
+            flat += list(v.values()) if isinstance(v, Mapping) else [v]
+        return not any(callable(v) for v in flat)
+
     def amplitudes(self, train, inputs: list[tuple[str, str, str]], f_hz: np.ndarray) -> np.ndarray:
         """Channel amplitudes ``u``, shape ``(n_f, n_inputs)``, for ``train``."""
         if self.friction_load not in ("ste", "normal"):

@@ -162,6 +162,41 @@ class Response:
                 w.writerow(row)
 
 
+def _requested_kinds(request: Iterable[str] | str | None) -> set[str] | None:
+    if request is None:
+        return None
+    request = [request] if isinstance(request, str) else list(request)
+    kinds = {str(item).partition(":")[0] for item in request}
+    unknown = kinds - set(KINDS)
+    if unknown:
+        raise ParameterError(f"unknown output kind {sorted(unknown)[0]!r}; expected one of {KINDS}")
+    return kinds
+
+
+def _cmatmul(x: np.ndarray, A: np.ndarray) -> np.ndarray:
+    """``x @ A.T`` for complex ``x`` and real ``A``, as two real products (half the work
+    of promoting ``A`` to complex)."""
+    return x.real @ A.T + 1j * (x.imag @ A.T)
+
+
+def _apply(u: np.ndarray, *factors: np.ndarray, constant: bool) -> np.ndarray:
+    """``u @ (A1 @ A2 @ ...).T`` for input amplitudes ``u`` (n_f, k). When every
+    frequency has the same amplitudes (the usual constant STE and friction) it is one
+    chain of matrix-vector products, evaluated right to left."""
+    n_f, m = u.shape[0], factors[0].shape[0]
+    if m == 0 or u.shape[1] == 0:
+        return np.zeros((n_f, m), dtype=complex)
+    if constant:
+        v = u[0]
+        for A in reversed(factors):
+            v = A @ v
+        return np.broadcast_to(v, (n_f, m))
+    A = factors[0]
+    for B in factors[1:]:
+        A = A @ B
+    return _cmatmul(u, A)
+
+
 def _select(outputs: list, request: Iterable[str] | None) -> np.ndarray:
     """Indices of the output channels a request names; errors name unknown components."""
     if request is None:
@@ -185,12 +220,192 @@ def _select(outputs: list, request: Iterable[str] | None) -> np.ndarray:
     return np.array(keep, dtype=np.intp)
 
 
+def _modal_sum(lam, c, w, W, feedthrough) -> np.ndarray:
+    """``Y[f] = sum_r h_r(w_f) W[r] + d`` with ``h_r = 1 / (lam_r - w^2 + i w c_r)``.
+
+    ``h`` is formed from real parts (one reciprocal per entry instead of a complex
+    division) and the complex product is one real matrix product laid out so that its
+    result *is* the interleaved complex array: rows ``[Re h | -Im h | 1]`` against
+    ``[[Re W, Im W], [Im W, -Re W], [Re d, Im d]]`` with columns interleaved.
+    """
+    n_f, (m, o) = len(w), W.shape
+    d = np.asarray(feedthrough)[0] if np.ndim(feedthrough) == 2 else np.zeros(o)
+    # modes along rows keeps every elementwise pass contiguous (2x faster than columns)
+    H = np.empty((2 * m + 1, n_f))
+    re, im = H[:m], H[m : 2 * m]
+    np.subtract(lam[:, None], w * w, out=re)
+    np.multiply(c[:, None], w, out=im)
+    den = re * re
+    den += im * im
+    np.reciprocal(den, out=den)
+    re *= den
+    im *= den  # = -Im h: the sign is folded into B below
+    H[-1] = 1.0
+    B = np.empty((2 * m + 1, 2 * o))
+    B[:m, 0::2], B[:m, 1::2] = W.real, W.imag
+    B[m : 2 * m, 0::2], B[m : 2 * m, 1::2] = W.imag, -W.real
+    B[-1, 0::2], B[-1, 1::2] = d.real, d.imag
+    return (H.T @ B).view(complex)
+
+
+def _sparse_rows(A: np.ndarray):
+    """Recovery rows touch a handful of DOFs each: a sparse product with the mode
+    shapes costs O(nnz N) instead of O(rows N^2)."""
+    from scipy import sparse
+
+    return sparse.csr_matrix(A)
+
+
 def _is_proportional(Phi, C, tol=1e-9) -> tuple[bool, np.ndarray]:
     Cm = Phi.T @ C @ Phi
     diag = np.diag(Cm).copy()
     off = Cm - np.diag(diag)
     scale = max(np.abs(diag).max(), np.finfo(float).tiny)
     return bool(np.abs(off).max() <= tol * scale), diag
+
+
+class HarmonicAnalysis:
+    """A train prepared for forced response: assembled, decomposed, channels built.
+
+    Everything that does not depend on the frequencies or the excitation is done once
+    here, so that many responses (other grids, other excitations) cost only the
+    frequency sweep. :func:`frf` is the one-call form.
+
+    Parameters
+    ----------
+    train : GearTrain
+    damping : float, ModalDamping, RayleighDamping, ElementDamping or "element"
+        A bare number is a modal damping ratio for every flexible mode.
+    outputs : list of str, optional
+        Kinds (``"bearing_force"``) or ``"kind:component"`` (``"mesh_force:p1-g1"``,
+        ``"displacement:p1.x"``); default every output.
+    rigid_tol : float
+        Rigid-body threshold on ``omega^2 / max(omega^2)``.
+    """
+
+    def __init__(self, train, *, damping: Any = 0.01, outputs=None, rigid_tol: float = RIGID_TOL):
+        self.train = train
+        self.damping = resolve(damping)
+        train.validate()
+        groups = self.damping.element_params(element_groups(train))
+        self.system = assemble(train, groups)
+        self.channels = ch = build_channels(groups, self.system.dofs, _requested_kinds(outputs))
+        self.selection = sel = _select(ch.outputs, outputs)
+        self.outputs = [ch.outputs[i] for i in sel]
+        self.omega2, self.shapes, self.rigid = solve_modes(self.system.M, self.system.K, rigid_tol)
+        lam, Phi = self.omega2, self.shapes
+        if isinstance(self.damping, ModalDamping):
+            self.modal_damping = 2 * self.damping.ratios(self.rigid) * np.sqrt(lam)
+            self.proportional = True
+        else:
+            self.C = self.system.C + self.damping.mass_coefficient() * self.system.M
+            self.proportional, self.modal_damping = _is_proportional(Phi, self.C)
+        self.Cq, self.Cv = ch.Cq[sel], ch.Cv[sel]
+        # A rigid-body mode strains no element (K phi = 0 makes every spring's stretch
+        # vanish), so its element outputs are exactly zero; computed, they would be
+        # rounding noise times the large rigid-body motion, swamping small stretches.
+        strain = np.array([o[0] != "displacement" for o in self.outputs], dtype=bool)
+        self.CqPhi = _sparse_rows(self.Cq) @ Phi
+        self.CqPhi[np.ix_(strain, self.rigid)] = 0.0
+        self.CvPhi = None
+        if np.any(self.Cv):
+            self.CvPhi = _sparse_rows(self.Cv) @ Phi
+            self.CvPhi[np.ix_(strain, self.rigid)] = 0.0
+
+    def _damping_matrix(self) -> np.ndarray:
+        if not hasattr(self, "C"):  # modal damping, needed only by the direct path
+            M, Phi = self.system.M, self.shapes
+            self.C = M @ (Phi * self.modal_damping) @ Phi.T @ M
+        return self.C
+
+    def response(
+        self,
+        frequencies=None,
+        excitation: Excitation | None = None,
+        *,
+        method: str = "auto",
+        chunk: int = 256,
+    ) -> Response:
+        """The frequency response to ``excitation`` (default: every mesh's own STE and
+        friction) at ``frequencies`` (see :func:`frequency_grid`).
+
+        ``method``: ``"modal"``, ``"direct"`` or ``"auto"`` (modal whenever the damping
+        is proportional)."""
+        if method not in ("auto", "modal", "direct"):
+            raise ParameterError(f"method must be 'auto', 'modal' or 'direct', got {method!r}")
+        if method == "modal" and not self.proportional:
+            raise ParameterError(
+                "method='modal' needs proportional damping; this element damping is not "
+                "(use method='direct' or 'auto')"
+            )
+        f = frequency_grid(frequencies)
+        w_max = np.sqrt(self.omega2.max())
+        if 2 * np.pi * f.max() > 10 * w_max:
+            warnings.warn(
+                f"frequencies up to {f.max():g} Hz reach far beyond the highest natural "
+                f"frequency ({w_max / 2 / np.pi:.4g} Hz)",
+                GearTrainWarning,
+                stacklevel=2,
+            )
+        excitation = Excitation() if excitation is None else excitation
+        ch, sel = self.channels, self.selection
+        constant = excitation.is_constant()
+        u = excitation.amplitudes(self.train, ch.inputs, f[:1] if constant else f)
+        active = np.flatnonzero(np.any(u != 0, axis=0))  # skip channels nothing excites
+        u = np.broadcast_to(u[:, active], (len(f), len(active)))  # (n_f, n_active)
+        G, G_rate = ch.G[:, active], ch.G_rate[:, active]
+        D, D_rate = ch.D[np.ix_(sel, active)], ch.D_rate[np.ix_(sel, active)]
+        use_modal = method == "modal" or (method == "auto" and self.proportional)
+
+        w = 2 * np.pi * f
+        iw = (1j * w)[:, None]
+        rate = bool(np.any(G_rate))
+        feed = _apply(u, D, constant=constant)
+        if use_modal:
+            Y = self._modal(u, G, G_rate if rate else None, constant, w, feed)
+        else:
+            Y = self._direct(u, G, G_rate if rate else None, constant, w, chunk) + feed
+        if np.any(D_rate):
+            Y = Y + iw * _apply(u, D_rate, constant=constant)
+        info = {
+            "train": self.train.name,
+            "damping": repr(self.damping),
+            "method": "modal" if use_modal else "direct",
+        }
+        if isinstance(self.damping, ElementDamping) and not np.any(self.C):
+            info["note"] = "element damping requested but no element carries damping"
+        return Response(f, list(self.outputs), np.ascontiguousarray(Y), info)
+
+    def _modal(self, u, G, G_rate, constant, w, feedthrough):
+        lam, Phi = self.omega2, self.shapes
+        iw = (1j * w)[:, None]
+        if constant and G_rate is None and self.CvPhi is None:
+            # fixed amplitudes, no rate terms: every output is a weighted sum of the
+            # modal receptances, y = sum_r h_r(w) W_r + d, done in one real product
+            fm = Phi.T @ (G @ u[0]) if u.shape[1] else np.zeros(len(lam), dtype=complex)
+            return _modal_sum(lam, self.modal_damping, w, fm[:, None] * self.CqPhi.T, feedthrough)
+        h = 1.0 / (lam - (w**2)[:, None] + iw * self.modal_damping)  # (n_f, n_modes)
+        eta = _apply(u, Phi.T, G, constant=constant) * h
+        if G_rate is not None:
+            eta = eta + iw * _apply(u, Phi.T, G_rate, constant=constant) * h
+        Y = _cmatmul(eta, self.CqPhi)
+        if self.CvPhi is not None:
+            Y = Y + iw * _cmatmul(eta, self.CvPhi)
+        return Y + feedthrough
+
+    def _direct(self, u, G, G_rate, constant, w, chunk):
+        M, K, C = self.system.M, self.system.K, self._damping_matrix()
+        iw = (1j * w)[:, None]
+        F = _apply(u, G, constant=constant)
+        if G_rate is not None:
+            F = F + iw * _apply(u, G_rate, constant=constant)
+        Y = np.empty((len(w), len(self.outputs)), dtype=complex)
+        for s in range(0, len(w), chunk):
+            ws = w[s : s + chunk, None, None]
+            A = K - ws**2 * M + 1j * ws * C
+            q = np.linalg.solve(A, F[s : s + chunk, :, None])[..., 0]
+            Y[s : s + chunk] = q @ self.Cq.T + iw[s : s + chunk] * (q @ self.Cv.T)
+        return Y
 
 
 def frf(
@@ -205,6 +420,8 @@ def frf(
     chunk: int = 256,
 ) -> Response:
     """Frequency response of ``train`` to its harmonic excitation.
+
+    One call of :class:`HarmonicAnalysis` followed by its ``response``.
 
     Parameters
     ----------
@@ -231,67 +448,6 @@ def frf(
     """
     if method not in ("auto", "modal", "direct"):
         raise ParameterError(f"method must be 'auto', 'modal' or 'direct', got {method!r}")
-    f = frequency_grid(frequencies)
-    model = resolve(damping)
-    excitation = Excitation() if excitation is None else excitation
-    train.validate()
-    groups = model.element_params(element_groups(train))
-    system = assemble(train, groups)
-    ch = build_channels(groups, system.dofs)
-    sel = _select(ch.outputs, outputs)
-    u = excitation.amplitudes(train, ch.inputs, f)  # (n_f, n_in)
-
-    lam, Phi, rigid = solve_modes(system.M, system.K, rigid_tol)
-    w_max = np.sqrt(lam.max())
-    if 2 * np.pi * f.max() > 10 * w_max:
-        warnings.warn(
-            f"frequencies up to {f.max():g} Hz reach far beyond the highest natural "
-            f"frequency ({w_max / 2 / np.pi:.4g} Hz)",
-            GearTrainWarning,
-            stacklevel=2,
-        )
-    if isinstance(model, ModalDamping):
-        c_modal = 2 * model.ratios(rigid) * np.sqrt(lam)
-        C = system.M @ (Phi * c_modal) @ Phi.T @ system.M
-        proportional = True
-    else:
-        C = system.C + model.mass_coefficient() * system.M
-        proportional, c_modal = _is_proportional(Phi, C)
-    if method == "modal" and not proportional:
-        raise ParameterError(
-            "method='modal' needs proportional damping; this element damping is not "
-            "(use method='direct' or 'auto')"
-        )
-    use_modal = method == "modal" or (method == "auto" and proportional)
-
-    iw = 1j * 2 * np.pi * f
-    Cq, Cv, D, Dr = ch.Cq[sel], ch.Cv[sel], ch.D[sel], ch.D_rate[sel]
-    if use_modal:
-        h = 1.0 / (lam - (iw.imag**2)[:, None] + iw[:, None] * c_modal)  # (n_f, n_modes)
-        fm = u @ (Phi.T @ ch.G).T + iw[:, None] * (u @ (Phi.T @ ch.G_rate).T)
-        eta = h * fm
-        CqPhi, CvPhi = Cq @ Phi, Cv @ Phi
-        # A rigid-body mode strains no element (K phi = 0 makes every spring's stretch
-        # vanish), so its element outputs are exactly zero; computed, they would be
-        # rounding noise times the large rigid-body motion, swamping small stretches.
-        strain = np.array([ch.outputs[i][0] != "displacement" for i in sel], dtype=bool)
-        CqPhi[np.ix_(strain, rigid)] = 0.0
-        CvPhi[np.ix_(strain, rigid)] = 0.0
-        Y = eta @ CqPhi.T + iw[:, None] * (eta @ CvPhi.T)
-    else:
-        F = u @ ch.G.T + iw[:, None] * (u @ ch.G_rate.T)
-        Y = np.empty((len(f), len(sel)), dtype=complex)
-        for s in range(0, len(f), chunk):
-            w = iw[s : s + chunk]
-            A = system.K - (w.imag**2)[:, None, None] * system.M + w[:, None, None] * C
-            q = np.linalg.solve(A, F[s : s + chunk, :, None])[..., 0]
-            Y[s : s + chunk] = q @ Cq.T + w[:, None] * (q @ Cv.T)
-    Y = Y + u @ D.T + iw[:, None] * (u @ Dr.T)
-    info = {
-        "train": train.name,
-        "damping": repr(model),
-        "method": "modal" if use_modal else "direct",
-    }
-    if isinstance(model, ElementDamping) and not np.any(C):
-        info["note"] = "element damping requested but no element carries damping"
-    return Response(f, [ch.outputs[i] for i in sel], Y, info)
+    frequency_grid(frequencies)  # reject a bad grid before any numerics
+    analysis = HarmonicAnalysis(train, damping=damping, outputs=outputs, rigid_tol=rigid_tol)
+    return analysis.response(frequencies, excitation, method=method, chunk=chunk)

@@ -58,3 +58,51 @@ def test_cli_error_is_one_line(tmp_path, capsys):
     assert main(["modes", str(bad)]) == 2
     err = capsys.readouterr().err
     assert "mass must be > 0" in err and "Traceback" not in err
+
+
+def test_cli_frf_json_schema(capsys):
+    assert main(["frf", "model-c", "--points", "50", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    f = out["frequency_hz"]
+    assert len(f) == 50 and f[0] == 10.0 and abs(f[-1] - 20000) < 1e-9
+    assert set(out["bearing_force"]) == {"p1", "g1", "p2", "g2"}
+    assert set(out["bearing_force"]["p1"]) == {"loa", "oloa", "magnitude"}
+    assert set(out["mesh_force"]) == set(out["dte"]) == {"p1-g1", "p2-g2"}
+    total = [sum(out["bearing_force"][g]["magnitude"][i] for g in out["bearing_force"]) for i in range(50)]
+    assert out["bearing_force_sum"] == pytest.approx(total, rel=1e-12)
+
+
+def test_cli_frf_csv_and_plot(tmp_path, capsys):
+    csv, png = tmp_path / "r.csv", tmp_path / "r.png"
+    assert main(["frf", "model-a", "--points", "20", "--csv", str(csv), "--plot", str(png)]) == 0
+    assert len(csv.read_text().splitlines()) == 21
+    assert png.stat().st_size > 10_000
+    assert "summed bearing force" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("argv", [["--fmin", "0"], ["--fmax", "1", "--fmin", "5"], ["--points", "1"],
+                                  ["--damping", "-1"]])
+def test_cli_frf_bad_input(argv, capsys):
+    assert main(["frf", "model-a", *argv]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("geartrain: error:") and "Traceback" not in err
+
+
+def test_plot_axes_are_labelled(tmp_path):
+    import geartrain as gt
+    from geartrain.plotting import axis_label, plot_spectra
+
+    r = gt.frf(gt.models.model_a(), (10, 20000, 50))
+    ax = plot_spectra({"A": (r.frequency_hz, r.mesh_force("p1-g1"))},
+                      ylabel=axis_label("mesh_force", "in-lbf-s"), title="t")
+    assert ax.get_xscale() == "log" and ax.get_yscale() == "log"
+    assert ax.get_xlabel() == "frequency (Hz)" and ax.get_ylabel() == "dynamic mesh force (lbf)"
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["A"]
+
+
+@pytest.mark.parametrize("script", ["fig_3_4.py", "fig_3_5.py", "fig_3_6.py"])
+def test_example_figure_scripts(script, tmp_path):
+    out = subprocess.run([sys.executable, str(EXAMPLES / script), str(tmp_path)],
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    assert (tmp_path / script.replace(".py", ".png")).stat().st_size > 10_000

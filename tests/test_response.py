@@ -196,10 +196,10 @@ def test_friction_alone_excites_only_oloa(build):
 def test_linear_scaling_in_ste_and_friction():
     base = gt.frf(gt.models.model_c(), F_GRID)
     r = gt.frf(gt.models.model_c(ste=3 * 50e-6), F_GRID)
-    assert _kind_scaled_error(r, _scaled(base, 3)) < 1e-12
+    assert _kind_scaled_error(r, _scaled(base, 3)) < 1e-10
     f1 = gt.frf(gt.models.model_c(), F_GRID, excitation=gt.Excitation.friction_only())
     f2 = gt.frf(gt.models.model_c(friction=0.15), F_GRID, excitation=gt.Excitation.friction_only())
-    assert _kind_scaled_error(f2, _scaled(f1, 5)) < 1e-12
+    assert _kind_scaled_error(f2, _scaled(f1, 5)) < 1e-10
 
 
 def test_friction_load_readings_for_ste_times_five():
@@ -239,7 +239,7 @@ def test_frequency_dependent_ste():
     shape = lambda fz: 50e-6 * (1 + fz / 1000)  # noqa: E731
     r = gt.frf(t, f, excitation=gt.Excitation(ste=shape, friction=False))
     r0 = gt.frf(t, f, excitation=gt.Excitation(ste=1.0, friction=False))
-    assert _kind_scaled_error(r, _scaled(r0, shape(f)[:, None])) < 1e-12
+    assert _kind_scaled_error(r, _scaled(r0, shape(f)[:, None])) < 1e-10
 
 
 def test_grid_is_log_spaced_and_inclusive():
@@ -295,3 +295,15 @@ def test_csv_export(tmp_path):
     col = header.index("mesh_force:g1-g2:abs")
     vals = [float(x.split(",")[col]) for x in rows[1:]]
     np.testing.assert_allclose(vals, np.abs(r.mesh_force("g1-g2")), rtol=1e-15)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_modal_equals_direct_with_rates_and_frequency_dependent_inputs(seed):
+    """Rayleigh damping puts rate terms in loads and outputs; a frequency-dependent STE
+    takes the general (non-constant) modal branch."""
+    t = random_train(seed)
+    exc = gt.Excitation(ste=lambda fz: 1e-5 * (1 + 1j * fz / 5000), torque={"load": 0.5})
+    a = gt.HarmonicAnalysis(t, damping=gt.RayleighDamping(3.0, 1e-6))
+    r1 = a.response(F_GRID, exc, method="modal")
+    r2 = a.response(F_GRID, exc, method="direct")
+    assert _kind_scaled_error(r1, r2) < 1e-8

@@ -1,0 +1,14 @@
+"""Regenerate thesis Fig. 3.6 as fig_3_6.png (Models A, B, C, 10-20,000 Hz).
+
+Run: python examples/fig_3_6.py [OUT_DIR]
+"""
+
+import sys
+from pathlib import Path
+
+from geartrain.thesis_figures import fig_3_6
+
+out = Path(sys.argv[1] if len(sys.argv) > 1 else ".")
+out.mkdir(parents=True, exist_ok=True)
+fig_3_6(out / "fig_3_6.png")
+print(f"wrote {out / 'fig_3_6.png'}")
