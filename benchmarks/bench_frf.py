@@ -16,8 +16,9 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).parent))
-import geartrain as gt  # noqa: E402
 from chains import chain  # noqa: E402
+
+import geartrain as gt  # noqa: E402
 from geartrain.assembly import assemble, element_groups  # noqa: E402
 from geartrain.channels import build_channels  # noqa: E402
 
@@ -71,23 +72,38 @@ def model_c_comparison(points: int, repeat: int):
     err = np.max(np.abs(r.values - y_loop) / np.where(ref > 0, ref, 1))
     print(f"Model C, every output ({len(r.outputs)}), {points} frequencies")
     print(f"  fast path, FRF stage (modal)   : {t_fast * 1e3:9.1f} ms")
-    print(f"  fast path, end to end          : {t_e2e * 1e3:9.1f} ms   (assembly + modes + FRF;"
-          f" loop / end-to-end = {t_loop / t_e2e:.0f}x)")
-    print(f"  (b) stacked direct solve       : {t_stack * 1e3:9.1f} ms   ratio {t_stack / t_fast:7.1f}x")
-    print(f"  (a) loop of numpy.linalg.solve : {t_loop * 1e3:9.1f} ms   ratio {t_loop / t_fast:7.1f}x")
+    print(
+        f"  fast path, end to end          : {t_e2e * 1e3:9.1f} ms   (assembly + modes + FRF;"
+        f" loop / end-to-end = {t_loop / t_e2e:.0f}x)"
+    )
+    print(
+        f"  (b) stacked direct solve       : {t_stack * 1e3:9.1f} ms"
+        f"   ratio {t_stack / t_fast:7.1f}x"
+    )
+    print(
+        f"  (a) loop of numpy.linalg.solve : {t_loop * 1e3:9.1f} ms   ratio {t_loop / t_fast:7.1f}x"
+    )
     print(f"  max difference fast vs loop, relative to each output's peak: {err:.1e}")
     return t_loop / t_fast
 
 
 def scaling(sizes, points: int, repeat: int):
-    print(f"\nChains of N gears: modes + {points}-point FRF of every bearing force (median of {repeat})")
+    print(
+        f"\nChains of N gears: modes + {points}-point FRF of every bearing force"
+        f" (median of {repeat})"
+    )
     times = []
     for n in sizes:
         t = chain(n)
         t_modes, _ = median_time(t.modes, repeat)
-        t_all, _ = median_time(lambda: gt.frf(t, (10, 20000, points), outputs=["bearing_force"]), repeat)
+        t_all, _ = median_time(
+            lambda t=t: gt.frf(t, (10, 20000, points), outputs=["bearing_force"]), repeat
+        )
         times.append(t_all)
-        print(f"  N = {n:5d} ({len(t.dofs):5d} DOF): modes {t_modes:7.3f} s, modes + FRF {t_all:7.3f} s")
+        print(
+            f"  N = {n:5d} ({len(t.dofs):5d} DOF): modes {t_modes:7.3f} s,"
+            f" modes + FRF {t_all:7.3f} s"
+        )
     for (n0, t0), (n1, t1) in zip(zip(sizes, times), zip(sizes[1:], times[1:])):
         print(f"  growth exponent {n0} -> {n1}: {np.log(t1 / t0) / np.log(n1 / n0):.2f}")
     return times[-1]
@@ -101,8 +117,10 @@ def main():
     sizes = (10, 100, 300) if a.quick else (10, 100, 1000)
     ratio = model_c_comparison(points, repeat)
     t_big = scaling(sizes, 2000, 1 if a.quick else 3)
-    print(f"\ntargets: loop ratio >= 100x: {'met' if ratio >= 100 else 'NOT met'} ({ratio:.0f}x); "
-          f"largest chain <= 10 s: {'met' if t_big <= 10 else 'NOT met'} ({t_big:.2f} s)")
+    print(
+        f"\ntargets: loop ratio >= 100x: {'met' if ratio >= 100 else 'NOT met'} ({ratio:.0f}x); "
+        f"largest chain <= 10 s: {'met' if t_big <= 10 else 'NOT met'} ({t_big:.2f} s)"
+    )
 
 
 if __name__ == "__main__":

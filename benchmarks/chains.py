@@ -16,7 +16,13 @@ def chain(n_gears: int) -> gt.GearTrain:
             bearing=(82e4 * (1 + 0.01 * (i % 7)), 73.8e4),
         )
         if i:
-            t.add_mesh(f"g{i - 1}", f"g{i}", stiffness=2.77e6 * (1 - 0.002 * (i % 11)), ste=50e-6, friction=0.03)
+            t.add_mesh(
+                f"g{i - 1}",
+                f"g{i}",
+                stiffness=2.77e6 * (1 - 0.002 * (i % 11)),
+                ste=50e-6,
+                friction=0.03,
+            )
     t.add_inertia("load", inertia=1.2e-3)
     t.add_shaft("motor", "g0", stiffness=7.09)
     t.add_shaft(f"g{n_gears - 1}", "load", stiffness=10.08)

@@ -12,6 +12,7 @@ an element's matrices are derived, matplotlib only by plotting functions.
 from __future__ import annotations
 
 from . import models
+from .damping import ElementDamping, ModalDamping, RayleighDamping, set_damping_ratio
 from .errors import (
     GearTrainError,
     GearTrainWarning,
@@ -19,7 +20,6 @@ from .errors import (
     TopologyError,
     TrainFileError,
 )
-from .damping import ElementDamping, ModalDamping, RayleighDamping, set_damping_ratio
 from .excitation import Excitation
 from .modes import Modes, modal_analysis
 from .response import HarmonicAnalysis, Response, frequency_grid, frf

@@ -56,7 +56,7 @@ class ElementGroup:
         return np.moveaxis(m, (0, 1), (-2, -1))[..., 0, :]
 
 
-def dof_index(train: "GearTrain") -> dict[str, int]:
+def dof_index(train: GearTrain) -> dict[str, int]:
     """Map each DOF name (``"p.theta"``) to its global index."""
     return {d: i for i, d in enumerate(train.dofs)}
 
@@ -65,7 +65,7 @@ def _index(idx: dict[str, int], node: str, coord: str) -> int:
     return idx.get(f"{node}.{coord}", GROUNDED)
 
 
-def element_groups(train: "GearTrain") -> dict[str, ElementGroup]:
+def element_groups(train: GearTrain) -> dict[str, ElementGroup]:
     """Group the train's elements by type, with DOF indices and parameter arrays.
 
     This is the one place that maps graph attributes to element parameters.
@@ -169,7 +169,7 @@ class System:
         return len(self.dofs)
 
 
-def assemble(train: "GearTrain", groups: dict[str, ElementGroup] | None = None) -> System:
+def assemble(train: GearTrain, groups: dict[str, ElementGroup] | None = None) -> System:
     """Assemble the global M, K and element-damping C of ``train``.
 
     The train is validated first. ``groups`` may be passed to assemble modified

@@ -56,14 +56,20 @@ def _cmd_frf(args) -> int:
 
         curves = {"summed bearing force": (r.frequency_hz, r.bearing_force_sum())}
         curves.update({f"mesh force {m}": (r.frequency_hz, r.mesh_force(m)) for m in train.meshes})
-        plot_spectra(curves, ylabel=axis_label("force", train.units),
-                     title=f"{train.name}: dynamic forces (zeta = {args.damping:g})", path=args.plot)
+        plot_spectra(
+            curves,
+            ylabel=axis_label("force", train.units),
+            title=f"{train.name}: dynamic forces (zeta = {args.damping:g})",
+            path=args.plot,
+        )
     if args.json:
         print(json.dumps(r.to_dict()))
         return 0
     f = r.frequency_hz
-    print(f"{train.name}: {len(f)} points, {f[0]:g}-{f[-1]:g} Hz, modal damping "
-          f"{args.damping:g}, {r.info['method']} solution")
+    print(
+        f"{train.name}: {len(f)} points, {f[0]:g}-{f[-1]:g} Hz, modal damping "
+        f"{args.damping:g}, {r.info['method']} solution"
+    )
     rows = [("summed bearing force", r.bearing_force_sum())]
     rows += [(f"bearing force {g}", r.bearing_force(g)) for g in r.components("bearing_force")]
     rows += [(f"mesh force {m}", abs(r.mesh_force(m))) for m in r.components("mesh_force")]
@@ -118,7 +124,9 @@ def build_parser() -> argparse.ArgumentParser:
     fr.add_argument("train", help=f"a .toml train file or one of {', '.join(BUILTIN)}")
     fr.add_argument("--fmin", type=float, default=10.0, help="lowest frequency, Hz (10)")
     fr.add_argument("--fmax", type=float, default=20000.0, help="highest frequency, Hz (20000)")
-    fr.add_argument("--points", type=int, default=1000, help="log-spaced points, ends included (1000)")
+    fr.add_argument(
+        "--points", type=int, default=1000, help="log-spaced points, ends included (1000)"
+    )
     fr.add_argument("--damping", type=float, default=0.01, help="modal damping ratio (0.01)")
     out = fr.add_mutually_exclusive_group()
     out.add_argument("--json", action="store_true", help="print magnitudes as one JSON object")

@@ -19,31 +19,29 @@ element damping) they include ``c`` times the stretch rate.
 from __future__ import annotations
 
 import math
-import warnings
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .errors import GearTrainWarning, ParameterError
+from .errors import ParameterError, warn
 from .validation import check_number
 
 if TYPE_CHECKING:
-    from .assembly import ElementGroup
     from .train import GearTrain
 
 #: The damping parameter of each spring element type, with the stiffness it scales.
-SPRING_DAMPING = {"bearing": (("cx", "kx"), ("cy", "ky")), "mesh": (("c", "k"),), "shaft": (("c", "k"),)}
+SPRING_DAMPING = {
+    "bearing": (("cx", "kx"), ("cy", "ky")),
+    "mesh": (("c", "k"),),
+    "shaft": (("c", "k"),),
+}
 
 
 def _check_ratio(where: str, zeta: float) -> float:
     z = check_number(where, "damping ratio", zeta, strict=False)
     if z >= 1.0:
-        warnings.warn(
-            f"{where}: damping ratio {z:g} >= 1 (critically damped or more)",
-            GearTrainWarning,
-            stacklevel=4,
-        )
+        warn(f"{where}: damping ratio {z:g} >= 1 (critically damped or more)")
     return z
 
 
@@ -102,8 +100,12 @@ class RayleighDamping:
     beta: float = 0.0
 
     def __post_init__(self):
-        object.__setattr__(self, "alpha", check_number("Rayleigh damping", "alpha", self.alpha, strict=False))
-        object.__setattr__(self, "beta", check_number("Rayleigh damping", "beta", self.beta, strict=False))
+        object.__setattr__(
+            self, "alpha", check_number("Rayleigh damping", "alpha", self.alpha, strict=False)
+        )
+        object.__setattr__(
+            self, "beta", check_number("Rayleigh damping", "beta", self.beta, strict=False)
+        )
 
     def element_params(self, groups: dict) -> dict:
         return _with_spring_damping(groups, lambda k, c: self.beta * k)
@@ -153,7 +155,7 @@ def resolve(damping) -> ModalDamping | RayleighDamping | ElementDamping:
     )
 
 
-def set_damping_ratio(train: "GearTrain", component: str, zeta: float) -> None:
+def set_damping_ratio(train: GearTrain, component: str, zeta: float) -> None:
     """Give one bearing, mesh or shaft the damping coefficient of a ratio ``zeta``.
 
     ``c = 2 zeta sqrt(k m_e)`` with the element's own effective mass ``m_e``: the gear
@@ -177,5 +179,9 @@ def set_damping_ratio(train: "GearTrain", component: str, zeta: float) -> None:
         me = ja * jb / (ja * rb**2 + jb * ra**2)
     else:
         ja = g.nodes[a]["inertia"]
-        me = ja if g.nodes[b]["kind"] == "ground" else ja * g.nodes[b]["inertia"] / (ja + g.nodes[b]["inertia"])
+        me = (
+            ja
+            if g.nodes[b]["kind"] == "ground"
+            else ja * g.nodes[b]["inertia"] / (ja + g.nodes[b]["inertia"])
+        )
     train.set(component, "damping", 2 * zeta * math.sqrt(d["stiffness"] * me))

@@ -16,9 +16,10 @@ versions; after the first call, numeric assembly never touches sympy.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cache
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
@@ -72,10 +73,7 @@ def symbolic(name: str) -> SymbolicElement:
     _check_quadratic(etype, "dissipation", R, v + du)
 
     rest = {x: 0 for x in q + v}
-    Q = [
-        (-V.diff(qi) - R.diff(vi) + W.diff(qi)).subs(rest)
-        for qi, vi in zip(q, v)
-    ]
+    Q = [(-V.diff(qi) - R.diff(vi) + W.diff(qi)).subs(rest) for qi, vi in zip(q, v)]
     mats = {
         "M": sp.hessian(T, v) if v else sp.zeros(0, 0),
         "K": sp.hessian(V, q),

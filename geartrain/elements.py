@@ -30,8 +30,9 @@ sympy is paid for on first use of an element's derivation.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import Any
 
 
 @dataclass(frozen=True)
@@ -62,8 +63,8 @@ class ElementType:
     coords: tuple[str, ...]
     params: tuple[str, ...]
     inputs: tuple[str, ...]
-    energies: Callable[["Symbols"], tuple[Any, Any, Any, Any]]
-    outputs: Callable[["Symbols"], dict[str, Any]] = field(default=lambda s: {})
+    energies: Callable[[Symbols], tuple[Any, Any, Any, Any]]
+    outputs: Callable[[Symbols], dict[str, Any]] = field(default=lambda s: {})
     description: str = ""
 
 
@@ -221,8 +222,7 @@ def _shaft(s: Symbols):
 def _shaft_outputs(s: Symbols):
     q, v, p = s.q, s.v, s.p
     return {
-        "torque": p["k"] * (q["theta_a"] - q["theta_b"])
-        + p["c"] * (v["theta_a"] - v["theta_b"])
+        "torque": p["k"] * (q["theta_a"] - q["theta_b"]) + p["c"] * (v["theta_a"] - v["theta_b"])
     }
 
 

@@ -29,3 +29,16 @@ class TrainFileError(GearTrainError):
 
 class GearTrainWarning(UserWarning):
     """Accepted input that is probably not what the user meant (e.g. a disconnected train)."""
+
+
+def warn(message: str) -> None:
+    """Issue a :class:`GearTrainWarning` attributed to the first caller outside geartrain."""
+    import sys
+    import warnings
+    from pathlib import Path
+
+    package = str(Path(__file__).parent)
+    level, frame = 1, sys._getframe(1)
+    while frame is not None and frame.f_code.co_filename.startswith(package):
+        frame, level = frame.f_back, level + 1
+    warnings.warn(message, GearTrainWarning, stacklevel=level)

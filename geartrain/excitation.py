@@ -87,12 +87,12 @@ class Excitation:
     ste_load: bool = True
 
     @classmethod
-    def ste_only(cls) -> "Excitation":
+    def ste_only(cls) -> Excitation:
         """The meshes' own STE, no friction."""
         return cls(ste=True, friction=False)
 
     @classmethod
-    def friction_only(cls) -> "Excitation":
+    def friction_only(cls) -> Excitation:
         """Friction from the meshes' own mu and STE, without the STE's own LOA load."""
         return cls(ste=True, friction=True, ste_load=False)
 
@@ -122,13 +122,15 @@ class Excitation:
 
         eps = {m: self._ste(m, d, f_hz) for m, d in meshes.items()}
         u = np.zeros((len(f_hz), len(inputs)), dtype=complex)
-        for j, (etype, name, inp) in enumerate(inputs):
+        for j, (_, name, inp) in enumerate(inputs):
             if inp == "ste":
                 u[:, j] = eps[name] if self.ste_load else 0.0
             elif inp == "friction":
                 u[:, j] = self._friction_force(name, meshes[name], eps[name], f_hz)
             elif inp == "torque" and name in self.torque:
-                u[:, j] = _amplitude(f"excitation: torque on {name!r}", self.torque[name], f_hz, nonneg=False)
+                u[:, j] = _amplitude(
+                    f"excitation: torque on {name!r}", self.torque[name], f_hz, nonneg=False
+                )
         return u
 
     @staticmethod
@@ -158,7 +160,12 @@ class Excitation:
             return np.zeros_like(eps)
         mu = d["friction"] if mu is True else mu
         where = f"excitation: friction coefficient of mesh {mesh!r}"
-        if isinstance(mu, bool) or not isinstance(mu, numbers.Real) or not math.isfinite(mu) or mu < 0:
+        if (
+            isinstance(mu, bool)
+            or not isinstance(mu, numbers.Real)
+            or not math.isfinite(mu)
+            or mu < 0
+        ):
             raise ParameterError(f"{where} must be a finite number >= 0, got {mu!r}")
         if self.friction_load == "ste":
             return mu * d["stiffness"] * eps

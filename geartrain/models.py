@@ -45,7 +45,9 @@ def _pair(value: float | Sequence[float], n: int, what: str) -> list[float]:
         return [value] * n
     values = list(value)
     if len(values) != n:
-        raise ParameterError(f"thesis model: {what} expected one value or {n} (one per mesh), got {value!r}")
+        raise ParameterError(
+            f"thesis model: {what} expected one value or {n} (one per mesh), got {value!r}"
+        )
     return values
 
 

@@ -7,7 +7,9 @@ M is handled by a Cholesky factor), which broadcasts over leading batch axes. Sh
 are mass-normalised, ``Phi^T M Phi = I``.
 
 Rigid-body modes are those with ``omega^2 <= rigid_tol * max(omega^2)``; they are
-reported as exactly 0 Hz.
+reported as exactly 0 Hz. Low flexible modes are refined by element-energy Rayleigh
+quotients (:mod:`geartrain.energy`), which keeps them accurate to about 1e-12 beside
+very stiff meshes.
 """
 
 from __future__ import annotations
@@ -110,7 +112,9 @@ class Modes:
         """
         return self.shapes * (self.M @ self.shapes)
 
-    def dominant_dofs(self, mode: int, n: int = 3, threshold: float = 0.05) -> list[tuple[str, float]]:
+    def dominant_dofs(
+        self, mode: int, n: int = 3, threshold: float = 0.05
+    ) -> list[tuple[str, float]]:
         """The ``n`` DOFs with the largest participation in ``mode`` (above ``threshold``)."""
         p = self.participation[:, mode]
         order = np.argsort(-p)[:n]
@@ -128,13 +132,17 @@ class Modes:
         }
 
 
-def modes_of_system(system: "System", rigid_tol: float = RIGID_TOL) -> Modes:
-    """Modal analysis of an assembled (unbatched) system."""
+def modes_of_system(system: System, rigid_tol: float = RIGID_TOL) -> Modes:
+    """Modal analysis of an assembled (unbatched) system, low modes refined from
+    element energies (:func:`geartrain.energy.refine`)."""
+    from .energy import refine
+
     lam, shapes, rigid = solve_modes(system.M, system.K, rigid_tol)
+    lam = refine(system.groups, lam, shapes, rigid)
     return Modes(list(system.dofs), lam, shapes, rigid, system.M, system.K)
 
 
-def modal_analysis(train: "GearTrain", rigid_tol: float = RIGID_TOL) -> Modes:
+def modal_analysis(train: GearTrain, rigid_tol: float = RIGID_TOL) -> Modes:
     """Natural frequencies (Hz, ascending) and mass-normalised mode shapes of ``train``.
 
     Examples

@@ -8,7 +8,12 @@ from pathlib import Path
 import numpy as np
 
 #: Length and force unit names of the unit systems trains commonly declare.
-UNIT_NAMES = {"in-lbf-s": ("in", "lbf"), "m-N-s": ("m", "N"), "SI": ("m", "N"), "mm-N-s": ("mm", "N")}
+UNIT_NAMES = {
+    "in-lbf-s": ("in", "lbf"),
+    "m-N-s": ("m", "N"),
+    "SI": ("m", "N"),
+    "mm-N-s": ("mm", "N"),
+}
 
 QUANTITY = {
     "force": ("force", "force"),
@@ -26,9 +31,7 @@ def _pyplot():
         matplotlib.use("Agg", force=False)
         import matplotlib.pyplot as plt
     except ImportError as err:  # pragma: no cover - depends on the environment
-        raise ImportError(
-            "plotting needs matplotlib: pip install 'geartrain[plot]'"
-        ) from err
+        raise ImportError("plotting needs matplotlib: pip install 'geartrain[plot]'") from err
     return plt
 
 

@@ -16,17 +16,18 @@ Two paths give the same numbers:
 from __future__ import annotations
 
 import csv
-import warnings
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any
 
 import numpy as np
 
 from .assembly import assemble, element_groups
 from .channels import build_channels
 from .damping import ElementDamping, ModalDamping, resolve
-from .errors import GearTrainWarning, ParameterError, TopologyError
+from .energy import refine
+from .errors import ParameterError, TopologyError, warn
 from .excitation import Excitation
 from .modes import RIGID_TOL, solve_modes
 from .validation import check_number
@@ -136,13 +137,18 @@ class Response:
         gears = self.components("bearing_force")
         if gears:
             out["bearing_force"] = {
-                g: {p: np.abs(self.bearing_force(g, p)).tolist() for p in ("loa", "oloa", "magnitude")}
+                g: {
+                    p: np.abs(self.bearing_force(g, p)).tolist()
+                    for p in ("loa", "oloa", "magnitude")
+                }
                 for g in gears
             }
             out["bearing_force_sum"] = self.bearing_force_sum().tolist()
         for kind in ("mesh_force", "dte"):
             if self.components(kind):
-                out[kind] = {m: np.abs(self._column(kind, m)).tolist() for m in self.components(kind)}
+                out[kind] = {
+                    m: np.abs(self._column(kind, m)).tolist() for m in self.components(kind)
+                }
         return out
 
     def to_csv(self, path: str | Path) -> None:
@@ -293,6 +299,7 @@ class HarmonicAnalysis:
         self.selection = sel = _select(ch.outputs, outputs)
         self.outputs = [ch.outputs[i] for i in sel]
         self.omega2, self.shapes, self.rigid = solve_modes(self.system.M, self.system.K, rigid_tol)
+        self.omega2 = refine(groups, self.omega2, self.shapes, self.rigid)
         lam, Phi = self.omega2, self.shapes
         if isinstance(self.damping, ModalDamping):
             self.modal_damping = 2 * self.damping.ratios(self.rigid) * np.sqrt(lam)
@@ -341,11 +348,9 @@ class HarmonicAnalysis:
         f = frequency_grid(frequencies)
         w_max = np.sqrt(self.omega2.max())
         if 2 * np.pi * f.max() > 10 * w_max:
-            warnings.warn(
+            warn(
                 f"frequencies up to {f.max():g} Hz reach far beyond the highest natural "
-                f"frequency ({w_max / 2 / np.pi:.4g} Hz)",
-                GearTrainWarning,
-                stacklevel=2,
+                f"frequency ({w_max / 2 / np.pi:.4g} Hz)"
             )
         excitation = Excitation() if excitation is None else excitation
         ch, sel = self.channels, self.selection

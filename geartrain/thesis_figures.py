@@ -15,24 +15,34 @@ UNITS = "in-lbf-s"
 
 def nominal_responses(grid=GRID):
     """Responses of Models A, B, C at the nominal excitation, by model letter."""
-    return {k: frf(build(), grid, damping=0.01) for k, build in
-            {"A": model_a, "B": model_b, "C": model_c}.items()}
+    return {
+        k: frf(build(), grid, damping=0.01)
+        for k, build in {"A": model_a, "B": model_b, "C": model_c}.items()
+    }
 
 
 def fig_3_4(path, responses=None):
     """Summed bearing force (sum of every gear's bearing-force magnitude), A, B, C."""
     r = responses or nominal_responses()
     curves = {f"Model {k}": (v.frequency_hz, v.bearing_force_sum()) for k, v in r.items()}
-    return plot_spectra(curves, ylabel=axis_label("bearing_force_sum", UNITS), path=path,
-                        title="Fig. 3.4: summed dynamic bearing force")
+    return plot_spectra(
+        curves,
+        ylabel=axis_label("bearing_force_sum", UNITS),
+        path=path,
+        title="Fig. 3.4: summed dynamic bearing force",
+    )
 
 
 def fig_3_5(path, responses=None):
     """Dynamic mesh force of the first mesh (p1-g1), A, B, C."""
     r = responses or nominal_responses()
     curves = {f"Model {k}": (v.frequency_hz, v.mesh_force("p1-g1")) for k, v in r.items()}
-    return plot_spectra(curves, ylabel=axis_label("mesh_force", UNITS), path=path,
-                        title="Fig. 3.5: dynamic mesh force, first mesh")
+    return plot_spectra(
+        curves,
+        ylabel=axis_label("mesh_force", UNITS),
+        path=path,
+        title="Fig. 3.5: dynamic mesh force, first mesh",
+    )
 
 
 def fig_3_6(path, responses=None):
@@ -43,8 +53,12 @@ def fig_3_6(path, responses=None):
         "Model B, g1-g2": (r["B"].frequency_hz, r["B"].mesh_force("g1-g2")),
         "Model C, p2-g2": (r["C"].frequency_hz, r["C"].mesh_force("p2-g2")),
     }
-    return plot_spectra(curves, ylabel=axis_label("mesh_force", UNITS), path=path,
-                        title="Fig. 3.6: dynamic mesh force, second mesh (A: its only mesh)")
+    return plot_spectra(
+        curves,
+        ylabel=axis_label("mesh_force", UNITS),
+        path=path,
+        title="Fig. 3.6: dynamic mesh force, second mesh (A: its only mesh)",
+    )
 
 
 FIGURES = {"fig_3_4": fig_3_4, "fig_3_5": fig_3_5, "fig_3_6": fig_3_6}

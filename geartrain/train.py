@@ -28,8 +28,8 @@ tool. Use the ``add_*`` methods to build a train: they validate every field.
 from __future__ import annotations
 
 import copy
-from collections.abc import Mapping
-from typing import Any, Iterator
+from collections.abc import Iterator, Mapping
+from typing import Any
 
 import networkx as nx
 
@@ -170,9 +170,7 @@ class GearTrain:
                 continue
             if not isinstance(end, str) or end not in self.graph:
                 known = ", ".join(repr(n) for n in self.graph if n != GROUND) or "none yet"
-                raise TopologyError(
-                    f"{kind} {name!r}: unknown node {end!r} (known nodes: {known})"
-                )
+                raise TopologyError(f"{kind} {name!r}: unknown node {end!r} (known nodes: {known})")
         if a == b:
             raise TopologyError(f"{kind} {name!r}: joins node {a!r} to itself")
         for u, v, d in self.graph.edges(data=True):
@@ -303,9 +301,7 @@ class GearTrain:
         for u, v, d in self.graph.edges(data=True):
             if d["name"] == name:
                 return u, v, d
-        raise TopologyError(
-            f"no mesh or shaft named {name!r} (known: {self.meshes + self.shafts})"
-        )
+        raise TopologyError(f"no mesh or shaft named {name!r} (known: {self.meshes + self.shafts})")
 
     def iter_meshes(self) -> Iterator[tuple[str, str, dict]]:
         """``(driver, driven, attributes)`` of every mesh."""
@@ -327,7 +323,7 @@ class GearTrain:
         """DOF names in global order: nodes in insertion order, ``x, y, theta`` per gear."""
         return [f"{n}.{c}" for n in self.bodies for c in self.coords(n)]
 
-    def copy(self) -> "GearTrain":
+    def copy(self) -> GearTrain:
         """An independent deep copy."""
         new = GearTrain.__new__(GearTrain)
         new.graph = copy.deepcopy(self.graph)

@@ -45,8 +45,16 @@ TOP_KEYS = ("name", "units", "order", "inertias", "gears", "meshes", "shafts")
 INERTIA_KEYS = ("inertia",)
 GEAR_KEYS = ("mass", "inertia", "base_radius", "bearing")
 MESH_KEYS = (
-    "driver", "driven", "stiffness", "ste", "friction", "angle",
-    "damping", "arm_driver", "arm_driven", "name",
+    "driver",
+    "driven",
+    "stiffness",
+    "ste",
+    "friction",
+    "angle",
+    "damping",
+    "arm_driver",
+    "arm_driven",
+    "name",
 )
 SHAFT_KEYS = ("between", "stiffness", "damping", "name")
 MESH_REQUIRED = ("driver", "driven", "stiffness")

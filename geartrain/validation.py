@@ -54,9 +54,7 @@ def check_number(
     """
     where = f"{component}: {field}"
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise ParameterError(
-            f"{where} must be a real number, got {type(value).__name__} {value!r}"
-        )
+        raise ParameterError(f"{where} must be a real number, got {type(value).__name__} {value!r}")
     x = float(value)
     if not math.isfinite(x):
         raise ParameterError(f"{where} must be finite, got {x!r}")

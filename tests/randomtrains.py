@@ -38,7 +38,8 @@ def random_train(seed: int, n_gears: int | None = None, angles: bool = True, gro
             t.add_shaft(a, b, stiffness=10 ** rng.uniform(3, 5))  # compound shaft
         else:
             t.add_mesh(
-                a, b,
+                a,
+                b,
                 stiffness=10 ** rng.uniform(7.5, 9),
                 angle=float(rng.uniform(-180, 180)) if angles else 0.0,
                 ste=10 ** rng.uniform(-6, -4),

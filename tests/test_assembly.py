@@ -75,8 +75,13 @@ def _renamed(train, mapping, order):
     for n in order:
         d = g.nodes[n]
         if d["kind"] == "gear":
-            new.add_gear(mapping[n], mass=d["mass"], inertia=d["inertia"],
-                         base_radius=d["base_radius"], bearing=d["bearing"])
+            new.add_gear(
+                mapping[n],
+                mass=d["mass"],
+                inertia=d["inertia"],
+                base_radius=d["base_radius"],
+                bearing=d["bearing"],
+            )
         else:
             new.add_inertia(mapping[n], inertia=d["inertia"])
     edges = list(train.iter_meshes()) + list(train.iter_shafts())
@@ -102,7 +107,14 @@ def test_renaming_and_reordering_leave_frequencies_unchanged(name):
 
 def test_dof_names():
     assert model_a().dofs == [
-        "driver.theta", "p1.x", "p1.y", "p1.theta", "g1.x", "g1.y", "g1.theta", "load.theta"
+        "driver.theta",
+        "p1.x",
+        "p1.y",
+        "p1.theta",
+        "g1.x",
+        "g1.y",
+        "g1.theta",
+        "load.theta",
     ]
     assert len(model_b().dofs) == 11 and len(model_c().dofs) == 14
 

@@ -33,8 +33,12 @@ def test_bearing_numbers(value):
 
 @pytest.mark.parametrize(
     "bearing, fragment",
-    [("stiff", "bearing must be"), ({"kx": 1}, "missing"), ({"kx": 1, "ky": 1, "kz": 1}, "unknown"),
-     ((1, 2, 3), "bearing must be")],
+    [
+        ("stiff", "bearing must be"),
+        ({"kx": 1}, "missing"),
+        ({"kx": 1, "ky": 1, "kz": 1}, "unknown"),
+        ((1, 2, 3), "bearing must be"),
+    ],
 )
 def test_bearing_shape(bearing, fragment):
     with pytest.raises(gt.TopologyError, match=fragment):
@@ -48,8 +52,15 @@ def test_inertia_node(value):
 
 
 @pytest.mark.parametrize(
-    "field, value", [("stiffness", 0.0), ("stiffness", math.inf), ("ste", -1e-6),
-                     ("friction", math.nan), ("angle", math.inf), ("damping", -1.0)]
+    "field, value",
+    [
+        ("stiffness", 0.0),
+        ("stiffness", math.inf),
+        ("ste", -1e-6),
+        ("friction", math.nan),
+        ("angle", math.inf),
+        ("damping", -1.0),
+    ],
 )
 def test_mesh_numbers(field, value):
     kwargs = {"stiffness": 1.0, field: value}
@@ -75,10 +86,17 @@ def test_shaft_numbers():
         (lambda t: t.add_inertia("ground", inertia=1), "reserved"),
         (lambda t: t.add_inertia("a.b", inertia=1), "may not contain"),
         (lambda t: t.add_inertia("", inertia=1), "non-empty string"),
-        (lambda t: (t.add_mesh("p", "g", stiffness=1), t.add_mesh("g", "p", stiffness=1)),
-         "already joined"),
-        (lambda t: (t.add_mesh("p", "g", stiffness=1), t.add_shaft("m", "p", stiffness=1, name="p-g")),
-         "duplicate element name 'p-g'"),
+        (
+            lambda t: (t.add_mesh("p", "g", stiffness=1), t.add_mesh("g", "p", stiffness=1)),
+            "already joined",
+        ),
+        (
+            lambda t: (
+                t.add_mesh("p", "g", stiffness=1),
+                t.add_shaft("m", "p", stiffness=1, name="p-g"),
+            ),
+            "duplicate element name 'p-g'",
+        ),
     ],
 )
 def test_topology(action, fragment):
@@ -105,12 +123,22 @@ def test_whole_train_checks_before_numerics():
         ("[gears.p]\nmas = 1\n", ["[gears.p]", "unknown key 'mas'", "did you mean 'mass'"]),
         ("[gears.p]\nmass = 1\ninertia = 1\n", ["[gears.p]", "missing required key 'base_radius'"]),
         ("[gears.p]\nmass = -1\ninertia = 1\nbase_radius = 1\n", ["[gears.p]", "mass must be > 0"]),
-        ("[gears.p]\nmass = '1'\ninertia = 1\nbase_radius = 1\n", ["[gears.p]", "mass must be a real number"]),
-        ("[inertias.m]\ninertia = 1\n[[meshes]]\ndriver = 'm'\ndriven = 'x'\nstiffness = 1\n",
-         ["[[meshes]] #1", "unknown node 'x'"]),
-        ("[inertias.m]\ninertia = 1\n[[shafts]]\nbetween = 'm'\nstiffness = 1\n", ["[[shafts]] #1", "between"]),
-        ("[inertias.m]\ninertia = 1\n[[shafts]]\nbetween = ['m']\nstifness = 1\n",
-         ["[[shafts]] #1", "did you mean 'stiffness'"]),
+        (
+            "[gears.p]\nmass = '1'\ninertia = 1\nbase_radius = 1\n",
+            ["[gears.p]", "mass must be a real number"],
+        ),
+        (
+            "[inertias.m]\ninertia = 1\n[[meshes]]\ndriver = 'm'\ndriven = 'x'\nstiffness = 1\n",
+            ["[[meshes]] #1", "unknown node 'x'"],
+        ),
+        (
+            "[inertias.m]\ninertia = 1\n[[shafts]]\nbetween = 'm'\nstiffness = 1\n",
+            ["[[shafts]] #1", "between"],
+        ),
+        (
+            "[inertias.m]\ninertia = 1\n[[shafts]]\nbetween = ['m']\nstifness = 1\n",
+            ["[[shafts]] #1", "did you mean 'stiffness'"],
+        ),
         ("nmae = 'x'\n", ["unknown key 'nmae'", "did you mean 'name'"]),
         ("gears = 3\n", ["'gears' must be a table"]),
         ("[gears\n", ["not valid TOML"]),

@@ -19,7 +19,8 @@ def test_gear_pair_without_bearings():
     t.add_gear("p", mass=mp, inertia=jp, base_radius=rp)
     t.add_gear("g", mass=mg, inertia=jg, base_radius=rg)
     t.add_mesh("p", "g", stiffness=k)
-    w2, m = _nonzero(t)
+    with pytest.warns(gt.GearTrainWarning, match="have no bearing"):
+        w2, m = _nonzero(t)
     assert len(w2) == 1 and m.n_rigid == 5
     assert w2[0] == pytest.approx(k * (1 / mp + rp**2 / jp + 1 / mg + rg**2 / jg), rel=1e-12)
 

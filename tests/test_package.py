@@ -68,7 +68,10 @@ def test_cli_frf_json_schema(capsys):
     assert set(out["bearing_force"]) == {"p1", "g1", "p2", "g2"}
     assert set(out["bearing_force"]["p1"]) == {"loa", "oloa", "magnitude"}
     assert set(out["mesh_force"]) == set(out["dte"]) == {"p1-g1", "p2-g2"}
-    total = [sum(out["bearing_force"][g]["magnitude"][i] for g in out["bearing_force"]) for i in range(50)]
+    total = [
+        sum(out["bearing_force"][g]["magnitude"][i] for g in out["bearing_force"])
+        for i in range(50)
+    ]
     assert out["bearing_force_sum"] == pytest.approx(total, rel=1e-12)
 
 
@@ -80,8 +83,10 @@ def test_cli_frf_csv_and_plot(tmp_path, capsys):
     assert "summed bearing force" in capsys.readouterr().out
 
 
-@pytest.mark.parametrize("argv", [["--fmin", "0"], ["--fmax", "1", "--fmin", "5"], ["--points", "1"],
-                                  ["--damping", "-1"]])
+@pytest.mark.parametrize(
+    "argv",
+    [["--fmin", "0"], ["--fmax", "1", "--fmin", "5"], ["--points", "1"], ["--damping", "-1"]],
+)
 def test_cli_frf_bad_input(argv, capsys):
     assert main(["frf", "model-a", *argv]) == 2
     err = capsys.readouterr().err
@@ -93,8 +98,11 @@ def test_plot_axes_are_labelled(tmp_path):
     from geartrain.plotting import axis_label, plot_spectra
 
     r = gt.frf(gt.models.model_a(), (10, 20000, 50))
-    ax = plot_spectra({"A": (r.frequency_hz, r.mesh_force("p1-g1"))},
-                      ylabel=axis_label("mesh_force", "in-lbf-s"), title="t")
+    ax = plot_spectra(
+        {"A": (r.frequency_hz, r.mesh_force("p1-g1"))},
+        ylabel=axis_label("mesh_force", "in-lbf-s"),
+        title="t",
+    )
     assert ax.get_xscale() == "log" and ax.get_yscale() == "log"
     assert ax.get_xlabel() == "frequency (Hz)" and ax.get_ylabel() == "dynamic mesh force (lbf)"
     assert [t.get_text() for t in ax.get_legend().get_texts()] == ["A"]
@@ -102,7 +110,11 @@ def test_plot_axes_are_labelled(tmp_path):
 
 @pytest.mark.parametrize("script", ["fig_3_4.py", "fig_3_5.py", "fig_3_6.py"])
 def test_example_figure_scripts(script, tmp_path):
-    out = subprocess.run([sys.executable, str(EXAMPLES / script), str(tmp_path)],
-                         capture_output=True, text=True, timeout=300)
+    out = subprocess.run(
+        [sys.executable, str(EXAMPLES / script), str(tmp_path)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert out.returncode == 0, out.stderr
     assert (tmp_path / script.replace(".py", ".png")).stat().st_size > 10_000

@@ -108,8 +108,12 @@ def test_undamped_single_dof_closed_form():
     with pytest.warns(gt.GearTrainWarning, match="no gears"):
         r = gt.frf(t, f, damping=0.0, excitation=gt.Excitation(torque={"disk": 3.0}))
     w = 2 * np.pi * f
-    np.testing.assert_allclose(r.displacement("disk.theta"), 3.0 / (800.0 - w**2 * 0.02), rtol=1e-12)
-    np.testing.assert_allclose(r.shaft_torque("disk=ground"), 800 * 3.0 / (800.0 - w**2 * 0.02), rtol=1e-12)
+    np.testing.assert_allclose(
+        r.displacement("disk.theta"), 3.0 / (800.0 - w**2 * 0.02), rtol=1e-12
+    )
+    np.testing.assert_allclose(
+        r.shaft_torque("disk=ground"), 800 * 3.0 / (800.0 - w**2 * 0.02), rtol=1e-12
+    )
 
 
 @pytest.mark.parametrize("seed", range(6))
@@ -260,10 +264,26 @@ def test_grid_is_log_spaced_and_inclusive():
         (dict(outputs=["mesh_force:p1-zz"]), gt.TopologyError, "known: ['p1-g1']"),
         (dict(outputs=["forces"]), gt.ParameterError, "unknown output kind"),
         (dict(excitation=gt.Excitation(ste=math.nan)), gt.ParameterError, "must be finite"),
-        (dict(excitation=gt.Excitation(friction={"p1-g1": math.inf})), gt.ParameterError, "friction coefficient"),
-        (dict(excitation=gt.Excitation(ste={"nope": 1.0})), gt.TopologyError, "unknown mesh 'nope'"),
-        (dict(excitation=gt.Excitation(torque={"nope": 1.0})), gt.TopologyError, "unknown node 'nope'"),
-        (dict(excitation=gt.Excitation(friction_load="normal")), gt.ParameterError, "needs normal_load"),
+        (
+            dict(excitation=gt.Excitation(friction={"p1-g1": math.inf})),
+            gt.ParameterError,
+            "friction coefficient",
+        ),
+        (
+            dict(excitation=gt.Excitation(ste={"nope": 1.0})),
+            gt.TopologyError,
+            "unknown mesh 'nope'",
+        ),
+        (
+            dict(excitation=gt.Excitation(torque={"nope": 1.0})),
+            gt.TopologyError,
+            "unknown node 'nope'",
+        ),
+        (
+            dict(excitation=gt.Excitation(friction_load="normal")),
+            gt.ParameterError,
+            "needs normal_load",
+        ),
         (dict(method="fast"), gt.ParameterError, "method must be"),
     ],
 )

@@ -1,0 +1,83 @@
+"""Energies of mode shapes, element by element.
+
+Each element's stiffness is factored into its principal strains,
+``K_e = sum_j mu_j v_j v_j^T``, so that its strain energy in a shape ``phi`` is
+``1/2 sum_j mu_j (v_j . phi_e)^2``: a sum of non-negative terms in which each strain is
+formed once. The global quadratic form ``phi^T K phi`` instead subtracts large,
+nearly equal products (a soft torsional mode of a train with stiff meshes), which costs
+its low eigenvalues several digits. These energies give
+
+* Rayleigh-quotient eigenvalues accurate to about 1e-12 where ``eigh`` alone gives
+  ``1e-16 * max(omega^2) / omega_r^2`` (see :func:`refined_eigenvalues`);
+* the per-element strain-energy fractions used to label modes.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+#: Strains are formed in extended precision where the platform has it (x86: 64-bit
+#: mantissa), which removes the rounding of the one remaining subtraction.
+_WIDE = np.longdouble
+
+
+def _local(shapes: np.ndarray, dofs: np.ndarray) -> np.ndarray:
+    """Shapes restricted to each element's coordinates: (..., n_e, n_coords, n_modes)."""
+    loc = shapes[..., dofs.clip(0), :]
+    return np.where((dofs >= 0)[:, :, None], loc, 0.0)
+
+
+def strain_energies(groups: dict, shapes: np.ndarray) -> dict[str, np.ndarray]:
+    """Strain energy of every element instance in every mode.
+
+    Returns ``{element type: array (..., n_e, n_modes)}`` for the types that store
+    potential energy.
+    """
+    out = {}
+    for etype, grp in groups.items():
+        Ke = grp.matrix("K")
+        if Ke.shape[-1] == 0 or not np.any(Ke):
+            continue
+        mu, V = np.linalg.eigh(Ke)
+        mu = np.clip(mu, 0.0, None)
+        loc = _local(shapes, grp.dofs).astype(_WIDE)
+        strain = np.einsum("...ecj,...ecr->...ejr", V.astype(_WIDE), loc)
+        out[etype] = (0.5 * np.einsum("...ej,...ejr->...er", mu.astype(_WIDE), strain**2)).astype(
+            float
+        )
+    return out
+
+
+def kinetic_energies(groups: dict, shapes: np.ndarray) -> dict[str, np.ndarray]:
+    """``1/2 phi_e^T M_e phi_e`` of every body (gear, inertia) in every mode (unit omega)."""
+    out = {}
+    for etype, grp in groups.items():
+        Me = grp.matrix("M")
+        if Me.shape[-1] == 0 or not np.any(Me):
+            continue
+        loc = _local(shapes, grp.dofs)
+        out[etype] = 0.5 * np.einsum("...eir,...eij,...ejr->...er", loc, Me, loc)
+    return out
+
+
+def refined_eigenvalues(groups: dict, shapes: np.ndarray) -> np.ndarray:
+    """Rayleigh quotients ``2 V(phi_r) / (phi_r^T M phi_r)`` from element energies."""
+    V = sum(e.sum(axis=-2) for e in strain_energies(groups, shapes).values())
+    T = sum(e.sum(axis=-2) for e in kinetic_energies(groups, shapes).values())
+    return V / T
+
+
+#: Modes whose omega^2 is below this fraction of the largest are refined: above it the
+#: eigensolver's own error bound (1e-16 * max / omega_r^2) is already below 1e-12.
+REFINE_BELOW = 1e-4
+
+
+def refine(groups: dict, omega2: np.ndarray, shapes: np.ndarray, rigid: np.ndarray) -> np.ndarray:
+    """``omega2`` with every flexible low mode replaced by its element-energy Rayleigh
+    quotient (unbatched systems)."""
+    low = ~rigid & (omega2 < REFINE_BELOW * omega2.max())
+    if not np.any(low):
+        return omega2
+    out = omega2.copy()
+    out[low] = refined_eigenvalues(groups, shapes[:, low])
+    return out
