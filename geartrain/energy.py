@@ -71,13 +71,24 @@ def refined_eigenvalues(groups: dict, shapes: np.ndarray) -> np.ndarray:
 #: eigensolver's own error bound (1e-16 * max / omega_r^2) is already below 1e-12.
 REFINE_BELOW = 1e-4
 
+#: After refinement a mode is rigid-body when its omega^2 is below this fraction of the
+#: largest. A rigid mode's element strains are rounding noise (Model C: 6e-18 of the
+#: largest), while a flexible one keeps ~1e-12 relative accuracy however soft it is; a
+#: train would need a 3e7 ratio of natural frequencies to reach the threshold.
+RIGID_BELOW = 1e-15
 
-def refine(groups: dict, omega2: np.ndarray, shapes: np.ndarray, rigid: np.ndarray) -> np.ndarray:
-    """``omega2`` with every flexible low mode replaced by its element-energy Rayleigh
-    quotient (unbatched systems)."""
-    low = ~rigid & (omega2 < REFINE_BELOW * omega2.max())
-    if not np.any(low):
-        return omega2
+
+def refine(groups: dict, omega2: np.ndarray, shapes: np.ndarray):
+    """Refine the low modes of an (unbatched) eigensolution by element-energy Rayleigh
+    quotients and decide which are rigid-body modes.
+
+    Returns ``(omega2, rigid)`` with rigid-body modes exactly 0.
+    """
+    top = float(np.max(omega2))
+    low = omega2 < REFINE_BELOW * top
     out = omega2.copy()
-    out[low] = refined_eigenvalues(groups, shapes[:, low])
-    return out
+    if np.any(low):
+        out[low] = refined_eigenvalues(groups, shapes[:, low])
+    rigid = low & (out <= RIGID_BELOW * top)
+    out[rigid] = 0.0
+    return out, rigid

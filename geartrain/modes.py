@@ -6,10 +6,12 @@ diagonal for every element type geartrain has; a general symmetric positive-defi
 M is handled by a Cholesky factor), which broadcasts over leading batch axes. Shapes
 are mass-normalised, ``Phi^T M Phi = I``.
 
-Rigid-body modes are those with ``omega^2 <= rigid_tol * max(omega^2)``; they are
-reported as exactly 0 Hz. Low flexible modes are refined by element-energy Rayleigh
-quotients (:mod:`geartrain.energy`), which keeps them accurate to about 1e-12 beside
-very stiff meshes.
+Low modes are refined by element-energy Rayleigh quotients (:mod:`geartrain.energy`),
+which keeps them accurate to about 1e-12 beside very stiff meshes and tells rigid-body
+modes (strain energy at rounding level, below 1e-15 of the largest ``omega^2``) from
+soft flexible ones; rigid-body modes are reported as exactly 0 Hz. A batched solve
+(parameter studies) uses the plain threshold ``omega^2 <= rigid_tol * max(omega^2)``,
+as does an explicit ``rigid_tol``.
 """
 
 from __future__ import annotations
@@ -43,9 +45,8 @@ def _mass_factor(M: np.ndarray) -> tuple[np.ndarray, bool]:
         raise GearTrainError("mass matrix is not positive definite") from None
 
 
-def solve_modes(M: np.ndarray, K: np.ndarray, rigid_tol: float = RIGID_TOL):
-    """Eigenvalues ``omega^2`` (ascending, rigid ones exactly 0), mass-normalised shapes
-    and the rigid-body mask, for possibly batched ``M``, ``K`` of shape ``(..., N, N)``."""
+def _eigh_block(M: np.ndarray, K: np.ndarray):
+    """Eigenvalues and mass-normalised shapes of one coupled block."""
     L, diagonal = _mass_factor(M)
     if diagonal:
         s = 1.0 / L
@@ -56,6 +57,44 @@ def solve_modes(M: np.ndarray, K: np.ndarray, rigid_tol: float = RIGID_TOL):
     A = (A + np.swapaxes(A, -1, -2)) / 2
     lam, V = np.linalg.eigh(A)
     shapes = V * s[..., :, None] if diagonal else np.swapaxes(Linv, -1, -2) @ V
+    return lam, shapes
+
+
+def coupled_blocks(M: np.ndarray, K: np.ndarray) -> list[np.ndarray]:
+    """DOF index sets that M and K couple (over every batch entry), largest first."""
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    pattern = (K != 0) | (M != 0)
+    pattern = pattern.reshape((-1,) + pattern.shape[-2:]).any(axis=0)
+    n, labels = connected_components(csr_matrix(pattern), directed=False)
+    blocks = [np.flatnonzero(labels == c) for c in range(n)]
+    return sorted(blocks, key=len, reverse=True)
+
+
+def solve_modes(M: np.ndarray, K: np.ndarray, rigid_tol: float = RIGID_TOL):
+    """Eigenvalues ``omega^2`` (ascending, rigid ones exactly 0), mass-normalised shapes
+    and the rigid-body mask, for possibly batched ``M``, ``K`` of shape ``(..., N, N)``.
+
+    Blocks of DOFs that M and K do not couple (e.g. every OLOA motion of a train whose
+    meshes all lie along x) are solved separately: their shapes then have exact zeros
+    outside their block, and the eigensolver's work drops with the cube of block size.
+    """
+    n = M.shape[-1]
+    lam = np.empty(M.shape[:-1])
+    shapes = np.zeros(M.shape)
+    col = 0
+    for idx in coupled_blocks(M, K):
+        sub = np.ix_(idx, idx)
+        lb, sb = _eigh_block(M[(...,) + sub], K[(...,) + sub])
+        cols = slice(col, col + len(idx))
+        lam[..., cols] = lb
+        shapes[..., idx, cols] = sb
+        col += len(idx)
+    assert col == n
+    order = np.argsort(lam, axis=-1, kind="stable")
+    lam = np.take_along_axis(lam, order, axis=-1)
+    shapes = np.take_along_axis(shapes, order[..., None, :], axis=-1)
     scale = np.max(np.abs(lam), axis=-1, keepdims=True)
     rigid = lam <= rigid_tol * scale
     lam = np.where(rigid, 0.0, lam)
@@ -138,7 +177,8 @@ def modes_of_system(system: System, rigid_tol: float = RIGID_TOL) -> Modes:
     from .energy import refine
 
     lam, shapes, rigid = solve_modes(system.M, system.K, rigid_tol)
-    lam = refine(system.groups, lam, shapes, rigid)
+    if rigid_tol == RIGID_TOL:  # the default: decide from refined energies
+        lam, rigid = refine(system.groups, lam, shapes)
     return Modes(list(system.dofs), lam, shapes, rigid, system.M, system.K)
 
 

@@ -299,7 +299,8 @@ class HarmonicAnalysis:
         self.selection = sel = _select(ch.outputs, outputs)
         self.outputs = [ch.outputs[i] for i in sel]
         self.omega2, self.shapes, self.rigid = solve_modes(self.system.M, self.system.K, rigid_tol)
-        self.omega2 = refine(groups, self.omega2, self.shapes, self.rigid)
+        if rigid_tol == RIGID_TOL:
+            self.omega2, self.rigid = refine(groups, self.omega2, self.shapes)
         lam, Phi = self.omega2, self.shapes
         if isinstance(self.damping, ModalDamping):
             self.modal_damping = 2 * self.damping.ratios(self.rigid) * np.sqrt(lam)

@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 import pytest
+from compare import kind_scaled_error
 from randomtrains import random_train
 from test_assembly import branch_train
 
@@ -12,19 +13,6 @@ from geartrain.assembly import assemble
 from geartrain.channels import build_channels
 
 F_GRID = (10, 20000, 400)
-
-
-def _kind_scaled_error(r1, r2):
-    """Max error relative to the peak of the outputs of the same kind and part (a
-    physically zero output, e.g. an OLOA force no excitation reaches, is compared
-    with its siblings' scale, not with its own rounding noise)."""
-    worst = 0.0
-    for key in {(k, p) for k, _, p in r2.outputs}:
-        cols = [i for i, (k, _, p) in enumerate(r2.outputs) if (k, p) == key]
-        scale = np.abs(r2.values[:, cols]).max()
-        if scale > 0:
-            worst = max(worst, np.abs(r1.values[:, cols] - r2.values[:, cols]).max() / scale)
-    return float(worst)
 
 
 def _scaled(r, factor):
@@ -41,7 +29,7 @@ def test_modal_equals_direct_on_thesis_models(build):
     r1 = gt.frf(t, F_GRID, method="modal")
     r2 = gt.frf(t, F_GRID, method="direct")
     assert r1.info["method"] == "modal" and r2.info["method"] == "direct"
-    assert _kind_scaled_error(r1, r2) < 1e-8
+    assert kind_scaled_error(r1, r2) < 1e-8
 
 
 @pytest.mark.parametrize("seed", range(12))
@@ -51,7 +39,7 @@ def test_modal_equals_direct_on_random_trains(seed, damping):
     exc = gt.Excitation(torque={"motor": 1.0})
     r1 = gt.frf(t, F_GRID, damping=damping, excitation=exc, method="modal")
     r2 = gt.frf(t, F_GRID, damping=damping, excitation=exc, method="direct")
-    assert _kind_scaled_error(r1, r2) < 1e-8
+    assert kind_scaled_error(r1, r2) < 1e-8
 
 
 def test_auto_picks_direct_for_non_proportional_element_damping():
@@ -200,10 +188,10 @@ def test_friction_alone_excites_only_oloa(build):
 def test_linear_scaling_in_ste_and_friction():
     base = gt.frf(gt.models.model_c(), F_GRID)
     r = gt.frf(gt.models.model_c(ste=3 * 50e-6), F_GRID)
-    assert _kind_scaled_error(r, _scaled(base, 3)) < 1e-10
+    assert kind_scaled_error(r, _scaled(base, 3)) < 1e-10
     f1 = gt.frf(gt.models.model_c(), F_GRID, excitation=gt.Excitation.friction_only())
     f2 = gt.frf(gt.models.model_c(friction=0.15), F_GRID, excitation=gt.Excitation.friction_only())
-    assert _kind_scaled_error(f2, _scaled(f1, 5)) < 1e-10
+    assert kind_scaled_error(f2, _scaled(f1, 5)) < 1e-10
 
 
 def test_friction_load_readings_for_ste_times_five():
@@ -243,7 +231,7 @@ def test_frequency_dependent_ste():
     shape = lambda fz: 50e-6 * (1 + fz / 1000)  # noqa: E731
     r = gt.frf(t, f, excitation=gt.Excitation(ste=shape, friction=False))
     r0 = gt.frf(t, f, excitation=gt.Excitation(ste=1.0, friction=False))
-    assert _kind_scaled_error(r, _scaled(r0, shape(f)[:, None])) < 1e-10
+    assert kind_scaled_error(r, _scaled(r0, shape(f)[:, None])) < 1e-10
 
 
 def test_grid_is_log_spaced_and_inclusive():
@@ -326,4 +314,4 @@ def test_modal_equals_direct_with_rates_and_frequency_dependent_inputs(seed):
     a = gt.HarmonicAnalysis(t, damping=gt.RayleighDamping(3.0, 1e-6))
     r1 = a.response(F_GRID, exc, method="modal")
     r2 = a.response(F_GRID, exc, method="direct")
-    assert _kind_scaled_error(r1, r2) < 1e-8
+    assert kind_scaled_error(r1, r2) < 1e-8
