@@ -23,6 +23,7 @@ from .errors import (
 from .excitation import Excitation
 from .modes import Modes, modal_analysis
 from .response import HarmonicAnalysis, Response, frequency_grid, frf
+from .study import Study, StudyResult
 from .train import GROUND, GearTrain
 from .trainfile import dumps, load, loads, save
 
@@ -40,6 +41,8 @@ __all__ = [
     "Modes",
     "RayleighDamping",
     "Response",
+    "Study",
+    "StudyResult",
     "ParameterError",
     "TopologyError",
     "TrainFileError",

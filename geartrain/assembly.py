@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .derive import numeric
+from .errors import TopologyError
 
 if TYPE_CHECKING:
     from .train import GearTrain
@@ -114,22 +115,84 @@ def element_groups(train: GearTrain) -> dict[str, ElementGroup]:
     return groups
 
 
+def parameter_slots(train: GearTrain, component: str, field: str) -> list[tuple[str, int, str]]:
+    """Where a train field lives among the element-group parameters.
+
+    The inverse of :func:`element_groups`: ``[(element type, instance index, parameter)]``
+    for ``(component, field)`` (a gear's ``base_radius`` sits in every mesh it belongs
+    to; a mesh ``angle`` is stored as ``psi`` in radians). Mesh ``ste`` and ``friction``
+    are excitation, not element parameters, and return ``[]``. ``test_assembly`` checks
+    every slot against a rebuilt train.
+    """
+    g = train.graph
+    if component in g and component != "ground":
+        kind = g.nodes[component]["kind"]
+        table = {
+            ("gear", "mass"): [("gear_body", component, "m")],
+            ("gear", "inertia"): [("gear_body", component, "J")],
+            ("inertia", "inertia"): [("inertia", component, "J")],
+        }
+        for k in ("kx", "ky", "cx", "cy"):
+            table[("gear", f"bearing.{k}")] = [("bearing", component, k)]
+        slots = table.get((kind, field))
+        if (kind, field) == ("gear", "base_radius"):
+            slots = [
+                ("mesh", d["name"], "r_a" if a == component else "r_b")
+                for a, b, d in train.iter_meshes()
+                if component in (a, b)
+            ]
+    else:
+        _, _, d = train.edge(component)
+        kind = d["kind"]
+        table = {
+            ("mesh", "stiffness"): "k",
+            ("mesh", "damping"): "c",
+            ("mesh", "angle"): "psi",
+            ("mesh", "arm_driver"): "l_a",
+            ("mesh", "arm_driven"): "l_b",
+            ("shaft", "stiffness"): "k",
+            ("shaft", "damping"): "c",
+        }
+        if (kind, field) in (("mesh", "ste"), ("mesh", "friction")):
+            return []
+        slots = [(kind, component, table[(kind, field)])] if (kind, field) in table else None
+    if slots is None:
+        raise TopologyError(f"{kind} {component!r} has no field {field!r} that a study can vary")
+    groups = element_groups(train)
+    for etype, name, _ in slots:
+        if etype not in groups or name not in groups[etype].names:
+            raise TopologyError(f"{kind} {component!r} has no {etype} whose {field} could vary")
+    return [(etype, groups[etype].names.index(name), param) for etype, name, param in slots]
+
+
 def scatter_matrix(groups, name: str, n_dof: int) -> np.ndarray:
-    """Sum element matrices ``name`` of every group into a dense ``(..., N, N)`` array."""
-    parts = []
+    """Sum element matrices ``name`` of every group into a dense ``(..., N, N)`` array.
+
+    The scatter is one sparse product (entries x destinations), so a batch of variants
+    costs one pass however many cases it holds.
+    """
+    from scipy.sparse import csr_matrix
+
+    flats, vals = [], []
     for grp in groups.values():
-        vals = grp.matrix(name)  # (..., n, r, c)
-        if vals.shape[-1] == 0:
+        v = grp.matrix(name)  # (..., n, r, c)
+        if v.shape[-1] == 0:
             continue
-        r = np.broadcast_to(grp.dofs[:, :, None], vals.shape[-3:])
-        c = np.broadcast_to(grp.dofs[:, None, :], vals.shape[-3:])
+        r = np.broadcast_to(grp.dofs[:, :, None], v.shape[-3:])
+        c = np.broadcast_to(grp.dofs[:, None, :], v.shape[-3:])
         keep = (r >= 0) & (c >= 0)
-        parts.append((r[keep] * n_dof + c[keep], vals[..., keep]))
-    batch = np.broadcast_shapes(*(v.shape[:-1] for _, v in parts)) if parts else ()
-    out = np.zeros(batch + (n_dof * n_dof,))
-    for flat, vals in parts:
-        np.add.at(out, (..., flat), np.broadcast_to(vals, batch + vals.shape[-1:]))
-    return out.reshape(batch + (n_dof, n_dof))
+        flats.append(r[keep] * n_dof + c[keep])
+        vals.append(v[..., keep])
+    batch = np.broadcast_shapes(*(v.shape[:-1] for v in vals)) if vals else ()
+    if not vals:
+        return np.zeros(batch + (n_dof, n_dof))
+    flat = np.concatenate(flats)
+    values = np.concatenate([np.broadcast_to(v, batch + v.shape[-1:]) for v in vals], axis=-1)
+    S = csr_matrix(
+        (np.ones(len(flat)), (flat, np.arange(len(flat)))), shape=(n_dof * n_dof, len(flat))
+    )
+    out = S @ values.reshape(-1, len(flat)).T  # (N*N, cases)
+    return np.ascontiguousarray(out.T).reshape(batch + (n_dof, n_dof))
 
 
 def scatter_rows(grp: ElementGroup, rows: np.ndarray, n_dof: int) -> np.ndarray:

@@ -79,16 +79,16 @@ RIGID_BELOW = 1e-15
 
 
 def refine(groups: dict, omega2: np.ndarray, shapes: np.ndarray):
-    """Refine the low modes of an (unbatched) eigensolution by element-energy Rayleigh
-    quotients and decide which are rigid-body modes.
-
-    Returns ``(omega2, rigid)`` with rigid-body modes exactly 0.
-    """
-    top = float(np.max(omega2))
+    """Refine the low modes of an eigensolution (possibly batched: ``omega2`` of shape
+    ``(..., n)``) by element-energy Rayleigh quotients and decide which are rigid-body
+    modes. Returns ``(omega2, rigid)`` with rigid-body modes exactly 0."""
+    top = np.max(omega2, axis=-1, keepdims=True)
     low = omega2 < REFINE_BELOW * top
     out = omega2.copy()
-    if np.any(low):
-        out[low] = refined_eigenvalues(groups, shapes[:, low])
+    if omega2.ndim == 1:
+        if np.any(low):
+            out[low] = refined_eigenvalues(groups, shapes[:, low])
+    else:  # every mode of every case: the low set differs from case to case
+        out = np.where(low, refined_eigenvalues(groups, shapes), omega2)
     rigid = low & (out <= RIGID_BELOW * top)
-    out[rigid] = 0.0
-    return out, rigid
+    return np.where(rigid, 0.0, out), rigid

@@ -104,13 +104,20 @@ class Excitation:
             flat += list(v.values()) if isinstance(v, Mapping) else [v]
         return not any(callable(v) for v in flat)
 
-    def amplitudes(self, train, inputs: list[tuple[str, str, str]], f_hz: np.ndarray) -> np.ndarray:
-        """Channel amplitudes ``u``, shape ``(n_f, n_inputs)``, for ``train``."""
+    def amplitudes(
+        self, train, inputs: list[tuple[str, str, str]], f_hz: np.ndarray, mesh_attrs=None
+    ) -> np.ndarray:
+        """Channel amplitudes ``u``, shape ``(n_f, n_inputs)``, for ``train``.
+
+        ``mesh_attrs`` (``{mesh: attributes}``) replaces the meshes' own attributes
+        (``ste``, ``friction``, ``stiffness``): a study's variant of the train."""
         if self.friction_load not in ("ste", "normal"):
             raise ParameterError(
                 f"excitation: friction_load must be 'ste' or 'normal', got {self.friction_load!r}"
             )
         meshes = {d["name"]: d for _, _, d in train.iter_meshes()}
+        if mesh_attrs is not None:
+            meshes = {m: mesh_attrs.get(m, d) for m, d in meshes.items()}
         self._check_names("ste", self.ste, meshes)
         self._check_names("friction", self.friction, meshes)
         self._check_names("normal_load", self.normal_load, meshes)

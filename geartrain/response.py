@@ -32,6 +32,10 @@ from .excitation import Excitation
 from .modes import RIGID_TOL, solve_modes
 from .validation import check_number
 
+#: Up to this many DOFs recovery rows multiply the shapes densely, as a batch of
+#: variants does, so a study and its cases run one by one share their arithmetic.
+DENSE_RECOVERY_MAX = 500
+
 KINDS = ("bearing_force", "mesh_force", "dte", "shaft_torque", "displacement")
 
 
@@ -65,11 +69,13 @@ class Response:
     Attributes
     ----------
     frequency_hz : ndarray, shape (n_f,)
+        A batch of cases (:mod:`geartrain.study`) adds leading axes to ``values`` and to
+        everything the accessors return.
     outputs : list of (kind, component, part)
         Label of each column of ``values``; ``kind`` is one of ``KINDS``. Bearing
         force parts are ``"loa"`` (global x) and ``"oloa"`` (global y); displacement
         parts are the coordinate (``"x"``, ``"y"``, ``"theta"``); others ``None``.
-    values : ndarray, complex, shape (n_f, n_outputs)
+    values : ndarray, complex, shape (..., n_f, n_outputs)
     info : dict
         How it was computed (train, damping, method).
     """
@@ -81,7 +87,7 @@ class Response:
 
     def _column(self, kind: str, component: str, part: str | None = None) -> np.ndarray:
         try:
-            return self.values[:, self.outputs.index((kind, component, part))]
+            return self.values[..., self.outputs.index((kind, component, part))]
         except ValueError:
             known = sorted({c for k, c, _ in self.outputs if k == kind})
             raise TopologyError(
@@ -113,7 +119,11 @@ class Response:
     def bearing_force_sum(self) -> np.ndarray:
         """Sum of every gear's bearing-force magnitude (thesis Fig. 3.4)."""
         gears = self.components("bearing_force")
-        return np.sum([self.bearing_force(g) for g in gears], axis=0)
+        loa = [self.outputs.index(("bearing_force", g, "loa")) for g in gears]
+        oloa = [self.outputs.index(("bearing_force", g, "oloa")) for g in gears]
+        parts = self.values.view(float).reshape(self.values.shape + (2,))
+        abs2 = np.einsum("...k,...k->...", parts, parts)  # |value|^2 in one pass
+        return np.sqrt(abs2[..., loa] + abs2[..., oloa]).sum(axis=-1)
 
     def mesh_force(self, mesh: str) -> np.ndarray:
         """Complex dynamic mesh force (Eq. 2.16)."""
@@ -130,6 +140,10 @@ class Response:
         """Complex response of the DOF ``dof`` (e.g. ``"p1.x"``)."""
         node, _, coord = dof.rpartition(".")
         return self._column("displacement", node, coord)
+
+    def case(self, index) -> Response:
+        """One case of a batched response."""
+        return Response(self.frequency_hz, self.outputs, self.values[index], dict(self.info))
 
     def to_dict(self) -> dict:
         """Magnitudes, in the CLI's JSON layout."""
@@ -186,17 +200,18 @@ def _cmatmul(x: np.ndarray, A: np.ndarray) -> np.ndarray:
 
 
 def _apply(u: np.ndarray, *factors: np.ndarray, constant: bool) -> np.ndarray:
-    """``u @ (A1 @ A2 @ ...).T`` for input amplitudes ``u`` (n_f, k). When every
+    """``u @ (A1 @ A2 @ ...).T`` for input amplitudes ``u`` (..., n_f, k). When every
     frequency has the same amplitudes (the usual constant STE and friction) it is one
-    chain of matrix-vector products, evaluated right to left."""
-    n_f, m = u.shape[0], factors[0].shape[0]
-    if m == 0 or u.shape[1] == 0:
-        return np.zeros((n_f, m), dtype=complex)
+    chain of matrix-vector products, evaluated right to left (batched over cases)."""
+    n_f, m = u.shape[-2], factors[0].shape[-2]
+    batch = np.broadcast_shapes(u.shape[:-2], *(A.shape[:-2] for A in factors))
+    if m == 0 or u.shape[-1] == 0:
+        return np.zeros(batch + (n_f, m), dtype=complex)
     if constant:
-        v = u[0]
+        v = u[..., 0, :]
         for A in reversed(factors):
-            v = A @ v
-        return np.broadcast_to(v, (n_f, m))
+            v = np.einsum("...ij,...j->...i", A, v)
+        return np.broadcast_to(v[..., None, :], batch + (n_f, m))
     A = factors[0]
     for B in factors[1:]:
         A = A @ B
@@ -234,24 +249,25 @@ def _modal_sum(lam, c, w, W, feedthrough) -> np.ndarray:
     result *is* the interleaved complex array: rows ``[Re h | -Im h | 1]`` against
     ``[[Re W, Im W], [Im W, -Re W], [Re d, Im d]]`` with columns interleaved.
     """
-    n_f, (m, o) = len(w), W.shape
-    d = np.asarray(feedthrough)[0] if np.ndim(feedthrough) == 2 else np.zeros(o)
+    n_f, (m, o) = len(w), W.shape[-2:]
+    batch = W.shape[:-2]
+    d = np.broadcast_to(feedthrough, batch + (o,))
     # modes along rows keeps every elementwise pass contiguous (2x faster than columns)
-    H = np.empty((2 * m + 1, n_f))
-    re, im = H[:m], H[m : 2 * m]
-    np.subtract(lam[:, None], w * w, out=re)
-    np.multiply(c[:, None], w, out=im)
+    H = np.empty(batch + (2 * m + 1, n_f))
+    re, im = H[..., :m, :], H[..., m : 2 * m, :]
+    np.subtract(lam[..., :, None], w * w, out=re)
+    np.multiply(c[..., :, None], w, out=im)
     den = re * re
     den += im * im
     np.reciprocal(den, out=den)
     re *= den
     im *= den  # = -Im h: the sign is folded into B below
-    H[-1] = 1.0
-    B = np.empty((2 * m + 1, 2 * o))
-    B[:m, 0::2], B[:m, 1::2] = W.real, W.imag
-    B[m : 2 * m, 0::2], B[m : 2 * m, 1::2] = W.imag, -W.real
-    B[-1, 0::2], B[-1, 1::2] = d.real, d.imag
-    return (H.T @ B).view(complex)
+    H[..., -1, :] = 1.0
+    B = np.empty(batch + (2 * m + 1, 2 * o))
+    B[..., :m, 0::2], B[..., :m, 1::2] = W.real, W.imag
+    B[..., m : 2 * m, 0::2], B[..., m : 2 * m, 1::2] = W.imag, -W.real
+    B[..., -1, 0::2], B[..., -1, 1::2] = d.real, d.imag
+    return (np.swapaxes(H, -1, -2) @ B).view(complex)
 
 
 def _sparse_rows(A: np.ndarray):
@@ -289,12 +305,24 @@ class HarmonicAnalysis:
         Rigid-body threshold on ``omega^2 / max(omega^2)``.
     """
 
-    def __init__(self, train, *, damping: Any = 0.01, outputs=None, rigid_tol: float = RIGID_TOL):
+    def __init__(
+        self,
+        train,
+        *,
+        damping: Any = 0.01,
+        outputs=None,
+        rigid_tol: float = RIGID_TOL,
+        groups: dict | None = None,
+        case_zeta: np.ndarray | None = None,
+    ):
         self.train = train
         self.damping = resolve(damping)
         train.validate()
-        groups = self.damping.element_params(element_groups(train))
+        # ``groups`` with batched parameters (leading case axes) give a batch of variants
+        # of the train's topology, solved together (geartrain.study)
+        groups = self.damping.element_params(element_groups(train) if groups is None else groups)
         self.system = assemble(train, groups)
+        self.batch_shape = self.system.K.shape[:-2]
         self.channels = ch = build_channels(groups, self.system.dofs, _requested_kinds(outputs))
         self.selection = sel = _select(ch.outputs, outputs)
         self.outputs = [ch.outputs[i] for i in sel]
@@ -303,22 +331,33 @@ class HarmonicAnalysis:
             self.omega2, self.rigid = refine(groups, self.omega2, self.shapes)
         lam, Phi = self.omega2, self.shapes
         if isinstance(self.damping, ModalDamping):
-            self.modal_damping = 2 * self.damping.ratios(self.rigid) * np.sqrt(lam)
+            ratios = self.damping.ratios(self.rigid)
+            if case_zeta is not None:
+                ratios = np.where(self.rigid, 0.0, np.asarray(case_zeta, dtype=float)[..., None])
+            self.modal_damping = 2 * ratios * np.sqrt(lam)
             self.proportional = True
         else:
+            if self.batch_shape:
+                raise ParameterError("batched variants take modal damping only")
             self.C = self.system.C + self.damping.mass_coefficient() * self.system.M
             self.proportional, self.modal_damping = _is_proportional(Phi, self.C)
-        self.Cq, self.Cv = ch.Cq[sel], ch.Cv[sel]
+        self.Cq, self.Cv = ch.Cq[..., sel, :], ch.Cv[..., sel, :]
         # A rigid-body mode strains no element (K phi = 0 makes every spring's stretch
         # vanish), so its element outputs are exactly zero; computed, they would be
         # rounding noise times the large rigid-body motion, swamping small stretches.
         strain = np.array([o[0] != "displacement" for o in self.outputs], dtype=bool)
-        self.CqPhi = _sparse_rows(self.Cq) @ Phi
-        self.CqPhi[np.ix_(strain, self.rigid)] = 0.0
+        no_strain = strain[:, None] & self.rigid[..., None, :]
+        self.CqPhi = np.where(no_strain, 0.0, self._recover(self.Cq))
         self.CvPhi = None
         if np.any(self.Cv):
-            self.CvPhi = _sparse_rows(self.Cv) @ Phi
-            self.CvPhi[np.ix_(strain, self.rigid)] = 0.0
+            self.CvPhi = np.where(no_strain, 0.0, self._recover(self.Cv))
+
+    def _recover(self, rows: np.ndarray) -> np.ndarray:
+        """Recovery rows times mode shapes; sparse for one train (rows touch a handful of
+        DOFs each: O(nnz N) instead of O(rows N^2)), batched matmul for variants."""
+        if self.batch_shape or rows.shape[-1] <= DENSE_RECOVERY_MAX:
+            return rows @ self.shapes
+        return _sparse_rows(rows) @ self.shapes
 
     def _damping_matrix(self) -> np.ndarray:
         if not hasattr(self, "C"):  # modal damping, needed only by the direct path
@@ -333,12 +372,14 @@ class HarmonicAnalysis:
         *,
         method: str = "auto",
         chunk: int = 256,
+        inputs: np.ndarray | None = None,
     ) -> Response:
         """The frequency response to ``excitation`` (default: every mesh's own STE and
         friction) at ``frequencies`` (see :func:`frequency_grid`).
 
         ``method``: ``"modal"``, ``"direct"`` or ``"auto"`` (modal whenever the damping
-        is proportional)."""
+        is proportional). ``inputs`` gives constant channel amplitudes directly, one row
+        per case of a batch (shape ``(..., n_inputs)``), instead of ``excitation``."""
         if method not in ("auto", "modal", "direct"):
             raise ParameterError(f"method must be 'auto', 'modal' or 'direct', got {method!r}")
         if method == "modal" and not self.proportional:
@@ -355,13 +396,22 @@ class HarmonicAnalysis:
             )
         excitation = Excitation() if excitation is None else excitation
         ch, sel = self.channels, self.selection
-        constant = excitation.is_constant()
-        u = excitation.amplitudes(self.train, ch.inputs, f[:1] if constant else f)
-        active = np.flatnonzero(np.any(u != 0, axis=0))  # skip channels nothing excites
-        u = np.broadcast_to(u[:, active], (len(f), len(active)))  # (n_f, n_active)
-        G, G_rate = ch.G[:, active], ch.G_rate[:, active]
-        D, D_rate = ch.D[np.ix_(sel, active)], ch.D_rate[np.ix_(sel, active)]
+        if inputs is not None:
+            u = np.asarray(inputs, dtype=complex)[..., None, :]  # (..., 1, n_in)
+            constant = True
+        else:
+            constant = excitation.is_constant()
+            u = excitation.amplitudes(self.train, ch.inputs, f[:1] if constant else f)
+        if self.batch_shape and not constant:
+            raise ParameterError("batched variants take constant excitation amplitudes")
+        active = np.flatnonzero(np.any(u != 0, axis=tuple(range(u.ndim - 1))))
+        u = np.broadcast_to(u[..., active], u.shape[:-2] + (len(f), len(active)))
+        G, G_rate = ch.G[..., :, active], ch.G_rate[..., :, active]
+        D = ch.D[..., sel, :][..., active]
+        D_rate = ch.D_rate[..., sel, :][..., active]
         use_modal = method == "modal" or (method == "auto" and self.proportional)
+        if self.batch_shape and not use_modal:
+            raise ParameterError("batched variants are solved by modal superposition only")
 
         w = 2 * np.pi * f
         iw = (1j * w)[:, None]
@@ -388,8 +438,9 @@ class HarmonicAnalysis:
         if constant and G_rate is None and self.CvPhi is None:
             # fixed amplitudes, no rate terms: every output is a weighted sum of the
             # modal receptances, y = sum_r h_r(w) W_r + d, done in one real product
-            fm = Phi.T @ (G @ u[0]) if u.shape[1] else np.zeros(len(lam), dtype=complex)
-            return _modal_sum(lam, self.modal_damping, w, fm[:, None] * self.CqPhi.T, feedthrough)
+            fm = _apply(u, np.swapaxes(Phi, -1, -2), G, constant=True)[..., 0, :]
+            W = fm[..., :, None] * np.swapaxes(self.CqPhi, -1, -2)
+            return _modal_sum(lam, self.modal_damping, w, W, feedthrough[..., 0, :])
         h = 1.0 / (lam - (w**2)[:, None] + iw * self.modal_damping)  # (n_f, n_modes)
         eta = _apply(u, Phi.T, G, constant=constant) * h
         if G_rate is not None:

@@ -76,6 +76,19 @@ def _bearing_value(component: str, bearing: Any) -> dict | str | None:
     return out
 
 
+#: Fields that take any finite value, and fields that may be zero; all others must be > 0.
+SIGNED_FIELDS = ("angle", "arm_driver", "arm_driven")
+NONNEGATIVE_FIELDS = ("ste", "friction", "damping", "bearing.cx", "bearing.cy")
+
+
+def check_field(component: str, field: str, value: Any) -> float:
+    """Validate a new value of a node or element field (the rule :meth:`GearTrain.set` uses)."""
+    minimum = None if field in SIGNED_FIELDS else 0.0
+    return check_number(
+        component, field, value, minimum=minimum, strict=field not in NONNEGATIVE_FIELDS
+    )
+
+
 class GearTrain:
     """A parallel-axis gear train: bodies joined by meshes and shafts.
 
@@ -351,11 +364,7 @@ class GearTrain:
             keys = {k for k in d if k not in ("kind", "name")}
         if field not in keys:
             raise TopologyError(f"{comp} has no field {field!r} (fields: {sorted(keys)})")
-        signed = field in ("angle", "arm_driver", "arm_driven")
-        nonneg = field in ("ste", "friction", "damping")
-        d[field] = check_number(
-            comp, field, value, minimum=None if signed else 0.0, strict=not nonneg
-        )
+        d[field] = check_field(comp, field, value)
 
     def scale_bearings(self, factor: float) -> None:
         """Multiply every compliant bearing's stiffness by ``factor`` (> 0)."""

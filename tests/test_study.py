@@ -1,0 +1,104 @@
+"""Parameter studies: batched cases equal the same cases run one by one."""
+
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
+import pytest
+from compare import kind_scaled_error
+
+import geartrain as gt
+
+GRID = (10, 20000, 300)
+CASES = {
+    "I": {},
+    "II": {"friction": 0.15},
+    "III": {"ste": 250e-6},
+    "IV": {"zeta": 0.05},
+    "V": {"bearing_scale": 1.2},
+    "VI": {"friction": {"p1-g1": 0.15}, "ste": {"g1-g2": 1e-5}},
+    "VII": {("p1", "bearing.kx"): 9e5, ("p1-g1", "stiffness"): 3e6, ("g1", "inertia"): 0.02},
+    "VIII": {("g2", "base_radius"): 1.5, ("g1-g2", "angle"): 10.0, ("g2", "mass"): 6e-3},
+}
+
+
+def one_by_one(base, changes):
+    t, zeta = base.copy(), 0.01
+    for key, value in changes.items():
+        if key == "zeta":
+            zeta = value
+        elif key == "bearing_scale":
+            t.scale_bearings(value)
+        elif key in ("ste", "friction"):
+            values = value if isinstance(value, dict) else {m: value for m in t.meshes}
+            for m, v in values.items():
+                t.set(m, key, v)
+        else:
+            t.set(*key, value)
+    return gt.frf(t, GRID, damping=zeta), t.modes().frequencies_hz
+
+
+def test_batched_study_equals_cases_run_one_by_one():
+    base = gt.models.model_b()
+    result = gt.Study(base, CASES).run(GRID)
+    assert result.names == list(CASES)
+    for i, (name, changes) in enumerate(CASES.items()):
+        single, freqs = one_by_one(base, changes)
+        batched = result.case(name)
+        assert batched.outputs == single.outputs
+        # same numbers up to summation order (batched dense vs sparse recovery products)
+        assert kind_scaled_error(batched, single) <= 1e-12, name
+        np.testing.assert_allclose(result.frequencies_hz[i], freqs, rtol=1e-12, atol=1e-9)
+
+
+def test_chunks_and_executors_give_identical_numbers():
+    base = gt.models.model_c()
+    rng = np.random.default_rng(3)
+    cases = {
+        f"v{i}": {
+            ("p1", "bearing.kx"): 82e4 * rng.uniform(0.8, 1.2),
+            "zeta": rng.uniform(0.005, 0.05),
+        }
+        for i in range(12)
+    }
+    study = gt.Study(base, cases)
+    reduce = lambda r: r.bearing_force_sum().max(axis=-1)  # noqa: E731
+    a = study.run(GRID, reduce=reduce, chunk=12)
+    b = study.run(GRID, reduce=reduce, chunk=5)
+    with ProcessPoolExecutor(2) as ex:
+        c = study.run(GRID, outputs=["bearing_force"], reduce=_peak, chunk=4, executor=ex)
+    assert np.array_equal(a.reduced, b.reduced)
+    np.testing.assert_allclose(c.reduced, a.reduced, rtol=1e-13)
+    assert np.array_equal(a.frequencies_hz, c.frequencies_hz)
+
+
+def _peak(r):  # module level: process pools pickle it
+    return r.bearing_force_sum().max(axis=-1)
+
+
+def test_modes_only_and_progress(capsys):
+    r = gt.Study(
+        gt.models.model_a(), {"soft": {"bearing_scale": 0.8}, "stiff": {"bearing_scale": 1.2}}
+    )
+    out = r.run((), progress=True)
+    assert out.response is None and out.frequencies_hz.shape == (2, 8)
+    assert "2 cases" in capsys.readouterr().err
+    # stiffer bearings: every support mode rises
+    assert np.all(out.frequencies_hz[1, 3:7] > out.frequencies_hz[0, 3:7])
+
+
+@pytest.mark.parametrize(
+    "cases, error, fragment",
+    [
+        ({}, gt.ParameterError, "at least one case"),
+        ({"a": {"zeta": -1}}, gt.ParameterError, "zeta must be >= 0"),
+        ({"a": {"bearing_scale": 0}}, gt.ParameterError, "bearing_scale must be > 0"),
+        ({"a": {"friction": {"nope": 0.1}}}, gt.TopologyError, "unknown mesh 'nope'"),
+        ({"a": {("p1", "colour"): 1}}, gt.TopologyError, "no field 'colour'"),
+        ({"a": {("p1", "mass"): -1}}, gt.ParameterError, "mass must be > 0"),
+        ({"a": {"speed": 3}}, gt.ParameterError, "unknown change 'speed'"),
+        ({"a": 3}, gt.ParameterError, "changes must be a mapping"),
+    ],
+)
+def test_bad_study_input(cases, error, fragment):
+    with pytest.raises(error, match=fragment.replace("(", r"\(")):
+        gt.Study(gt.models.model_a(), cases)
