@@ -28,19 +28,20 @@ def resolve_train(spec: str) -> GearTrain:
 
 
 def _cmd_modes(args) -> int:
+    from .labels import label_modes
+
     train = resolve_train(args.train)
     modes = train.modes()
+    labels = label_modes(train, modes)
     if args.json:
-        out = {"train": train.name, **modes.to_dict()}
+        out = {"train": train.name, **modes.to_dict(), "labels": [lb.text for lb in labels]}
         print(json.dumps(out, indent=2))
         return 0
     print(f"{train.name}: {len(modes)} DOF, {modes.n_rigid} rigid-body mode(s)")
-    print(f"{'mode':>4}  {'frequency (Hz)':>14}  dominant DOFs (kinetic-energy share)")
+    print(f"{'mode':>4}  {'frequency (Hz)':>14}  {'label':<52}  dominant DOFs (kinetic energy)")
     for i, f in enumerate(modes.frequencies_hz):
         dom = ", ".join(f"{d} {p:.0%}" for d, p in modes.dominant_dofs(i))
-        if modes.rigid[i]:
-            dom = f"rigid body ({dom})"
-        print(f"{i + 1:>4}  {f:>14.1f}  {dom}")
+        print(f"{i + 1:>4}  {f:>14.1f}  {labels[i].text:<52}  {dom}")
     return 0
 
 

@@ -118,3 +118,18 @@ def test_example_figure_scripts(script, tmp_path):
     )
     assert out.returncode == 0, out.stderr
     assert (tmp_path / script.replace(".py", ".png")).stat().st_size > 10_000
+
+
+def test_drawings_write_images(tmp_path):
+    import geartrain as gt
+    from geartrain.drawing import layout, plot_modes, plot_topology
+
+    t = gt.models.model_c()
+    pos = layout(t)
+    # a meshing gear sits at the sum of the base radii, along the mesh angle (0: right)
+    assert pos["g1"][0] - pos["p1"][0] == pytest.approx(1.39 + 1.92)
+    assert pos["g1"][1] == pos["p1"][1]
+    plot_modes(t, tmp_path / "modes.png")
+    plot_topology(t, path=tmp_path / "topology.png")
+    assert (tmp_path / "modes.png").stat().st_size > 20_000
+    assert (tmp_path / "topology.png").stat().st_size > 5_000
