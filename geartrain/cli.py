@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import csv
 import json
 import sys
 import warnings
@@ -92,23 +93,52 @@ def _cmd_thesis(args) -> int:
     text = "## Table 3.2: natural frequencies, printed vs computed\n\n"
     text += table_3_2_markdown(rows) + "\n"
     print(text)
-    if args.out:
-        out = Path(args.out)
-        out.mkdir(parents=True, exist_ok=True)
-        (out / "table_3_2.md").write_text(text, encoding="utf-8")
-        with open(out / "table_3_2.csv", "w", encoding="utf-8") as fh:
-            fh.write("model,mode,description,printed_hz,computed_hz,difference_percent\n")
-            for r in rows:
-                d = "" if r.difference_percent is None else f"{r.difference_percent:.4f}"
-                fh.write(
-                    f'{r.model},{r.mode},"{r.description}",{r.printed_hz:g},'
-                    f"{r.computed_hz:.6f},{d}\n"
-                )
-        print(f"wrote {out / 'table_3_2.md'} and {out / 'table_3_2.csv'}")
-        from .thesis_figures import write_all
+    if not args.out:
+        return 0
+    from . import thesis_figures, thesis_report, thesis_studies
 
-        for path in write_all(out):
-            print(f"wrote {path}")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "table_3_2.md").write_text(text, encoding="utf-8")
+    with open(out / "table_3_2.csv", "w", encoding="utf-8", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(
+            [
+                "model",
+                "mode",
+                "description",
+                "label",
+                "printed_hz",
+                "computed_hz",
+                "difference_percent",
+            ]
+        )
+        for r in rows:
+            d = "" if r.difference_percent is None else f"{r.difference_percent:.4f}"
+            w.writerow(
+                [
+                    r.model,
+                    r.mode,
+                    r.description,
+                    r.label,
+                    f"{r.printed_hz:g}",
+                    f"{r.computed_hz:.6f}",
+                    d,
+                ]
+            )
+    written = [out / "table_3_2.md", out / "table_3_2.csv"]
+    responses = thesis_figures.nominal_responses()
+    for name, fig in thesis_figures.FIGURES.items():
+        fig(out / f"{name}.png", responses)
+        written.append(out / f"{name}.png")
+    written += list(thesis_studies.write_all(out).values())
+    conclusions = thesis_report.all_conclusions(responses)
+    (out / "report.md").write_text(thesis_report.markdown(conclusions), encoding="utf-8")
+    written.append(out / "report.md")
+    for c in conclusions:
+        print(f"- {c['verdict']:>17}: {c['claim']}")
+    for path in written:
+        print(f"wrote {path}")
     return 0
 
 

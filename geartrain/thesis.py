@@ -46,6 +46,7 @@ class ModeRow:
     description: str
     printed_hz: float
     computed_hz: float
+    label: str = ""
 
     @property
     def difference_percent(self) -> float | None:
@@ -56,15 +57,19 @@ class ModeRow:
 
 def reproduce_table_3_2() -> list[ModeRow]:
     """Compute every model's modes and pair them, in ascending order, with Table 3.2."""
+    from .labels import label_modes
+
     rows = []
     for model, build in MODEL_BUILDERS.items():
-        f = build().modes().frequencies_hz
+        train = build()
+        modes = train.modes()
+        f, labels = modes.frequencies_hz, label_modes(train, modes)
         ref = printed(model)
         if len(ref) != len(f):
             raise AssertionError(f"Model {model}: {len(f)} modes but {len(ref)} printed")
         rows += [
-            ModeRow(model, i + 1, desc, hz, float(fi))
-            for i, ((desc, hz), fi) in enumerate(zip(ref, f))
+            ModeRow(model, i + 1, desc, hz, float(fi), lb.text)
+            for i, ((desc, hz), fi, lb) in enumerate(zip(ref, f, labels))
         ]
     return rows
 
@@ -73,14 +78,15 @@ def table_3_2_markdown(rows: list[ModeRow] | None = None) -> str:
     """Table 3.2, printed beside computed, as a Markdown table."""
     rows = reproduce_table_3_2() if rows is None else rows
     out = [
-        "| model | mode | thesis description | printed (Hz) | computed (Hz) | difference |",
-        "|---|---:|---|---:|---:|---:|",
+        "| model | mode | thesis description | automatic label | printed (Hz) | computed (Hz) "
+        "| difference |",
+        "|---|---:|---|---|---:|---:|---:|",
     ]
     for r in rows:
         d = r.difference_percent
         diff = "-" if d is None else f"{d:+.2f} %"
         out.append(
-            f"| {r.model} | {r.mode} | {r.description} | {r.printed_hz:g} | "
+            f"| {r.model} | {r.mode} | {r.description} | {r.label} | {r.printed_hz:g} | "
             f"{r.computed_hz:.1f} | {diff} |"
         )
     return "\n".join(out)
