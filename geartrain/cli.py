@@ -86,6 +86,29 @@ def _cmd_frf(args) -> int:
     return 0
 
 
+def _cmd_latex(args) -> int:
+    from .latex import to_latex
+    from .symbolic import symbolic_model
+
+    train = resolve_train(args.train)
+    model = symbolic_model(train)
+    text = to_latex(
+        model,
+        "all" if args.matrix == "all" else args.matrix,
+        style=args.style,
+        zeros=args.zeros,
+        split=args.split,
+        standalone=args.standalone,
+        title=train.name,
+    )
+    if args.output:
+        Path(args.output).write_text(text, encoding="utf-8")
+        print(f"wrote {args.output}")
+    else:
+        print(text)
+    return 0
+
+
 def _cmd_thesis(args) -> int:
     from .thesis import reproduce_table_3_2, table_3_2_markdown
 
@@ -164,6 +187,15 @@ def build_parser() -> argparse.ArgumentParser:
     out.add_argument("--csv", metavar="FILE", help="write magnitude and phase of every output")
     fr.add_argument("--plot", metavar="FILE.png", help="plot summed bearing and mesh forces")
     fr.set_defaults(func=_cmd_frf)
+    la = sub.add_parser("latex", help="LaTeX of the symbolic M, K, F (and q, C)")
+    la.add_argument("train", help=f"a .toml train file or one of {', '.join(BUILTIN)}")
+    la.add_argument("--matrix", choices=["M", "K", "C", "F", "q", "eom", "all"], default="all")
+    la.add_argument("--standalone", action="store_true", help="a complete .tex document")
+    la.add_argument("--style", choices=["bmatrix", "small"], default="bmatrix")
+    la.add_argument("--zeros", choices=["0", "blank"], default="0")
+    la.add_argument("--split", type=int, default=None, help="columns per block of a wide matrix")
+    la.add_argument("-o", "--output", metavar="FILE")
+    la.set_defaults(func=_cmd_latex)
     t = sub.add_parser("thesis", help="reproduce the thesis results (Table 3.2 ...)")
     t.add_argument("--out", metavar="DIR", help="also write the results into DIR")
     t.set_defaults(func=_cmd_thesis)
