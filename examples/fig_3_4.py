@@ -1,4 +1,8 @@
-"""Regenerate thesis Fig. 3.4 as fig_3_4.png (Models A, B, C, 10-20,000 Hz).
+"""
+Thesis Fig. 3.4
+================
+
+Regenerate thesis Fig. 3.4 (Models A, B, C, 10-20,000 Hz) as fig_3_4.png.
 
 Run: python examples/fig_3_4.py [OUT_DIR]
 """
@@ -10,5 +14,6 @@ from geartrain.thesis_figures import fig_3_4
 
 out = Path(sys.argv[1] if len(sys.argv) > 1 else ".")
 out.mkdir(parents=True, exist_ok=True)
-fig_3_4(out / "fig_3_4.png")
+ax = fig_3_4(None)
+ax.figure.savefig(out / "fig_3_4.png", dpi=120)
 print(f"wrote {out / 'fig_3_4.png'}")

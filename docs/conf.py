@@ -1,0 +1,67 @@
+"""Sphinx configuration: numpydoc API reference, MyST pages, a sphinx-gallery of
+examples/, and pages generated from the models at build time (so the docs show what
+the code computes, never a pasted copy)."""
+
+import os
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).parent
+ROOT = HERE.parent
+sys.path.insert(0, str(ROOT))
+os.environ.setdefault("MPLBACKEND", "Agg")
+
+project = "geartrain"
+author = "the geartrain developers"
+copyright = "2026, the geartrain developers"
+extensions = [
+    "sphinx.ext.autodoc",
+    "sphinx.ext.mathjax",
+    "numpydoc",
+    "myst_parser",
+    "sphinx_gallery.gen_gallery",
+]
+source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
+myst_enable_extensions = ["dollarmath", "amsmath"]
+exclude_patterns = ["_build", "_generated", "auto_examples/*.ipynb", "auto_examples/*.py", "**.zip"]
+html_theme = "alabaster"
+numpydoc_show_class_members = False
+numpydoc_class_members_toctree = False
+autodoc_default_options = {"members": True}
+suppress_warnings = ["myst.header"]
+sphinx_gallery_conf = {
+    "examples_dirs": str(ROOT / "examples"),
+    "gallery_dirs": "auto_examples",
+    "filename_pattern": r"fig_",
+    "download_all_examples": False,
+    "remove_config_comments": True,
+}
+
+
+def _generate(app):
+    """Write the pages that come from the models: Table 3.2 and the models' LaTeX."""
+    import geartrain as gt
+    from geartrain.latex import to_latex
+    from geartrain.symbolic import symbolic_model
+    from geartrain.thesis import table_3_2_markdown
+
+    out = HERE / "_generated"
+    out.mkdir(exist_ok=True)
+    (out / "table_3_2.md").write_text(table_3_2_markdown() + "\n", encoding="utf-8")
+    parts = []
+    for key, build in (
+        ("A", gt.models.model_a),
+        ("B", gt.models.model_b),
+        ("C", gt.models.model_c),
+    ):
+        m = symbolic_model(build())
+        parts.append(f"## Model {key}\n")
+        for name in ("q", "M", "K", "F"):
+            tex = to_latex(m, name, style="small", split=7, zeros="blank")
+            tex = tex.replace("\\begin{equation*}", "$$").replace("\\end{equation*}", "$$")
+            parts.append(tex + "\n")
+    (out / "models_latex.md").write_text("\n".join(parts), encoding="utf-8")
+
+
+def setup(app):
+    app.connect("builder-inited", _generate)
