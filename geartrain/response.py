@@ -32,6 +32,9 @@ from .excitation import Excitation
 from .modes import RIGID_TOL, solve_modes
 from .validation import check_number
 
+#: Entries of the receptance block formed at once by the modal sum (~2 MB).
+MODAL_BLOCK = 250_000
+
 #: Up to this many DOFs recovery rows multiply the shapes densely, as a batch of
 #: variants does, so a study and its cases run one by one share their arithmetic.
 DENSE_RECOVERY_MAX = 500
@@ -121,8 +124,9 @@ class Response:
         gears = self.components("bearing_force")
         loa = [self.outputs.index(("bearing_force", g, "loa")) for g in gears]
         oloa = [self.outputs.index(("bearing_force", g, "oloa")) for g in gears]
-        parts = self.values.view(float).reshape(self.values.shape + (2,))
-        abs2 = np.einsum("...k,...k->...", parts, parts)  # |value|^2 in one pass
+        parts = self.values.view(float)  # interleaved real, imaginary
+        abs2 = parts[..., 0::2] ** 2
+        abs2 += parts[..., 1::2] ** 2
         return np.sqrt(abs2[..., loa] + abs2[..., oloa]).sum(axis=-1)
 
     def mesh_force(self, mesh: str) -> np.ndarray:
@@ -252,22 +256,29 @@ def _modal_sum(lam, c, w, W, feedthrough) -> np.ndarray:
     n_f, (m, o) = len(w), W.shape[-2:]
     batch = W.shape[:-2]
     d = np.broadcast_to(feedthrough, batch + (o,))
-    # modes along rows keeps every elementwise pass contiguous (2x faster than columns)
-    H = np.empty(batch + (2 * m + 1, n_f))
-    re, im = H[..., :m, :], H[..., m : 2 * m, :]
-    np.subtract(lam[..., :, None], w * w, out=re)
-    np.multiply(c[..., :, None], w, out=im)
-    den = re * re
-    den += im * im
-    np.reciprocal(den, out=den)
-    re *= den
-    im *= den  # = -Im h: the sign is folded into B below
-    H[..., -1, :] = 1.0
     B = np.empty(batch + (2 * m + 1, 2 * o))
     B[..., :m, 0::2], B[..., :m, 1::2] = W.real, W.imag
     B[..., m : 2 * m, 0::2], B[..., m : 2 * m, 1::2] = W.imag, -W.real
     B[..., -1, 0::2], B[..., -1, 1::2] = d.real, d.imag
-    return (np.swapaxes(H, -1, -2) @ B).view(complex)
+    out = np.empty(batch + (n_f, 2 * o))
+    # frequency blocks small enough for the cache: the elementwise passes are memory-bound
+    cases = int(np.prod(batch, dtype=int))
+    step = max(16, MODAL_BLOCK // max(1, cases * (2 * m + 1)))
+    for s in range(0, n_f, step):
+        ws = w[s : s + step]
+        # modes along rows keeps every elementwise pass contiguous
+        H = np.empty(batch + (2 * m + 1, len(ws)))
+        re, im = H[..., :m, :], H[..., m : 2 * m, :]
+        np.subtract(lam[..., :, None], ws * ws, out=re)
+        np.multiply(c[..., :, None], ws, out=im)
+        den = re * re
+        den += im * im
+        np.reciprocal(den, out=den)
+        re *= den
+        im *= den  # = -Im h: the sign is folded into B
+        H[..., -1, :] = 1.0
+        np.matmul(np.swapaxes(H, -1, -2), B, out=out[..., s : s + step, :])
+    return out.view(complex)
 
 
 def _sparse_rows(A: np.ndarray):

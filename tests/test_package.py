@@ -108,8 +108,16 @@ def test_plot_axes_are_labelled(tmp_path):
     assert [t.get_text() for t in ax.get_legend().get_texts()] == ["A"]
 
 
-@pytest.mark.parametrize("script", ["fig_3_4.py", "fig_3_5.py", "fig_3_6.py"])
-def test_example_figure_scripts(script, tmp_path):
+@pytest.mark.parametrize(
+    "script, figures",
+    [
+        ("fig_3_4.py", [4]),
+        ("fig_3_5.py", [5]),
+        ("fig_3_6.py", [6]),
+        ("fig_3_7_to_3_14.py", range(7, 15)),
+    ],
+)
+def test_example_figure_scripts(script, figures, tmp_path):
     out = subprocess.run(
         [sys.executable, str(EXAMPLES / script), str(tmp_path)],
         capture_output=True,
@@ -117,7 +125,8 @@ def test_example_figure_scripts(script, tmp_path):
         timeout=300,
     )
     assert out.returncode == 0, out.stderr
-    assert (tmp_path / script.replace(".py", ".png")).stat().st_size > 10_000
+    for i in figures:
+        assert (tmp_path / f"fig_3_{i}.png").stat().st_size > 10_000
 
 
 def test_drawings_write_images(tmp_path):

@@ -102,3 +102,10 @@ def test_modes_only_and_progress(capsys):
 def test_bad_study_input(cases, error, fragment):
     with pytest.raises(error, match=fragment.replace("(", r"\(")):
         gt.Study(gt.models.model_a(), cases)
+
+
+def test_study_plot_overlays_every_case(tmp_path):
+    r = gt.Study(gt.models.model_b(), {"I": {}, "II": {"friction": 0.15}}).run((10, 20000, 50))
+    ax = r.plot(lambda resp: resp.bearing_force("p1"), ylabel="force (lbf)", title="t")
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["I", "II"]
+    assert len(ax.get_lines()) == 2 and ax.get_xscale() == "log"
