@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from reference import reference_mk
+from reference import reference_mk, renamed
 
 import geartrain as gt
 from geartrain.assembly import assemble
@@ -68,32 +68,6 @@ def test_mass_normalised_shapes():
     np.testing.assert_allclose(m.participation.sum(axis=0), 1.0, atol=1e-12)
 
 
-def _renamed(train, mapping, order):
-    """Rebuild ``train`` with node names mapped and bodies added in ``order``."""
-    g = train.graph
-    new = gt.GearTrain("renamed")
-    for n in order:
-        d = g.nodes[n]
-        if d["kind"] == "gear":
-            new.add_gear(
-                mapping[n],
-                mass=d["mass"],
-                inertia=d["inertia"],
-                base_radius=d["base_radius"],
-                bearing=d["bearing"],
-            )
-        else:
-            new.add_inertia(mapping[n], inertia=d["inertia"])
-    edges = list(train.iter_meshes()) + list(train.iter_shafts())
-    for a, b, d in reversed(edges):
-        ends = (mapping[a], mapping.get(b, b))
-        if d["kind"] == "mesh":
-            new.add_mesh(*ends, stiffness=d["stiffness"], angle=d["angle"])
-        else:
-            new.add_shaft(*ends, stiffness=d["stiffness"])
-    return new
-
-
 @pytest.mark.parametrize("name", TRAINS)
 def test_renaming_and_reordering_leave_frequencies_unchanged(name):
     t = TRAINS[name]()
@@ -101,7 +75,7 @@ def test_renaming_and_reordering_leave_frequencies_unchanged(name):
     order = list(rng.permutation(t.bodies))
     mapping = {n: f"node_{i}_{n[::-1]}" for i, n in enumerate(t.bodies)}
     f0 = t.modes().frequencies_hz
-    f1 = _renamed(t, mapping, order).modes().frequencies_hz
+    f1 = renamed(t, mapping, order).modes().frequencies_hz
     np.testing.assert_allclose(f1, f0, rtol=1e-10, atol=1e-6)
 
 

@@ -3,47 +3,22 @@
 import mpmath as mp
 import numpy as np
 import pytest
+from reference import reference_entries
 
 import geartrain as gt
 
 
 def mp_eigenvalues(train, dps=50):
-    """omega^2 of ``train`` at ``dps`` digits, assembled from the spec's formulas
-    (thesis.md Sec. 3) with every parameter read as its decimal repr."""
+    """omega^2 of ``train`` at ``dps`` digits, from the independent reference assembly
+    with every parameter read as its decimal repr."""
     mp.mp.dps = dps
-    g = train.graph
-    idx = {d: i for i, d in enumerate(train.dofs)}
-    n = len(idx)
-    K = mp.zeros(n, n)
-    m = [mp.mpf(0)] * n
-
-    def val(x):
-        return mp.mpf(repr(float(x)))
-
-    def add(vec, k):
-        for a, va in vec.items():
-            for b, vb in vec.items():
-                K[idx[a], idx[b]] += k * va * vb
-
-    for node in train.bodies:
-        d = g.nodes[node]
-        m[idx[f"{node}.theta"]] = val(d["inertia"])
-        if d["kind"] == "gear":
-            for c, k in (("x", "kx"), ("y", "ky")):
-                m[idx[f"{node}.{c}"]] = val(d["mass"])
-                add({f"{node}.{c}": 1}, val(d["bearing"][k]))
-    for a, b, d in train.iter_meshes():
-        assert d["angle"] == 0.0
-        r = {n_: val(g.nodes[n_]["base_radius"]) for n_ in (a, b)}
-        add(
-            {f"{a}.x": 1, f"{b}.x": -1, f"{a}.theta": r[a], f"{b}.theta": r[b]}, val(d["stiffness"])
-        )
-    for a, b, d in train.iter_shafts():
-        add({f"{a}.theta": 1, f"{b}.theta": -1}, val(d["stiffness"]))
+    m, entries = reference_entries(
+        train, val=lambda x: mp.mpf(repr(float(x))), cos=mp.cos, sin=mp.sin, radians=mp.radians
+    )
+    n = len(m)
     A = mp.matrix(n, n)
-    for i in range(n):
-        for j in range(n):
-            A[i, j] = K[i, j] / mp.sqrt(m[i] * m[j])
+    for (i, j), k in entries.items():
+        A[i, j] = k / mp.sqrt(m[i] * m[j])
     ev, _ = mp.eigsy(A)
     return sorted(ev[i] for i in range(n))
 

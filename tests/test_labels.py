@@ -65,11 +65,11 @@ def test_labels_match_table_3_2(model):
 
 
 def test_labels_stable_under_renaming():
-    from test_assembly import _renamed
+    from reference import renamed
 
     t = gt.models.model_c()
     mapping = {n: f"X{n.upper()}" for n in t.bodies}
-    new = _renamed(t, mapping, list(reversed(t.bodies)))
+    new = renamed(t, mapping, list(reversed(t.bodies)))
     rename_node = lambda n: mapping.get(n, n)  # noqa: E731
 
     def rename(name):

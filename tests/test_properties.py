@@ -9,6 +9,7 @@ import pytest
 from compare import kind_scaled_error
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from reference import renamed
 from strategies import trains
 
 import geartrain as gt
@@ -53,28 +54,9 @@ def test_frequencies_invariant_under_renaming_and_reordering(t, rnd):
     order = t.bodies[:]
     rnd.shuffle(order)
     name = {n: f"n{k}_{rnd.randint(0, 10**6)}" for k, n in enumerate(order)}
-    g = t.graph
-    new = gt.GearTrain("renamed")
-    for n in order:
-        d = g.nodes[n]
-        if d["kind"] == "gear":
-            new.add_gear(
-                name[n],
-                mass=d["mass"],
-                inertia=d["inertia"],
-                base_radius=d["base_radius"],
-                bearing=d["bearing"],
-            )
-        else:
-            new.add_inertia(name[n], inertia=d["inertia"])
     edges = list(t.iter_meshes()) + list(t.iter_shafts())
     rnd.shuffle(edges)
-    for a, b, d in edges:
-        ends = (name[a], name.get(b, b))
-        if d["kind"] == "mesh":
-            new.add_mesh(*ends, stiffness=d["stiffness"], angle=d["angle"])
-        else:
-            new.add_shaft(*ends, stiffness=d["stiffness"])
+    new = renamed(t, name, order, edges)
     _eig_close(new.modes().omega2, t.modes().omega2)
 
 
