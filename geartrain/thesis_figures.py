@@ -21,44 +21,50 @@ def nominal_responses(grid=GRID):
     }
 
 
+#: figure -> (title, quantity for the axis label, {legend: (model, what to plot)})
+SPECS = {
+    "fig_3_4": (
+        "Fig. 3.4: summed dynamic bearing force",
+        "bearing_force_sum",
+        {f"Model {k}": (k, lambda r: r.bearing_force_sum()) for k in "ABC"},
+    ),
+    "fig_3_5": (
+        "Fig. 3.5: dynamic mesh force, first mesh",
+        "mesh_force",
+        {f"Model {k}": (k, lambda r: r.mesh_force("p1-g1")) for k in "ABC"},
+    ),
+    "fig_3_6": (
+        "Fig. 3.6: dynamic mesh force, second mesh (A: its only mesh)",
+        "mesh_force",
+        {
+            f"Model {k}, {mesh}": (k, lambda r, mesh=mesh: r.mesh_force(mesh))
+            for k, mesh in (("A", "p1-g1"), ("B", "g1-g2"), ("C", "p2-g2"))
+        },
+    ),
+}
+
+
+def figure(name: str, path=None, responses=None):
+    """Draw thesis figure ``name`` (``"fig_3_4"`` ...); write it to ``path`` if given."""
+    title, quantity, curves = SPECS[name]
+    r = responses or nominal_responses()
+    data = {label: (r[k].frequency_hz, what(r[k])) for label, (k, what) in curves.items()}
+    return plot_spectra(data, ylabel=axis_label(quantity, UNITS), path=path, title=title)
+
+
 def fig_3_4(path, responses=None):
     """Summed bearing force (sum of every gear's bearing-force magnitude), A, B, C."""
-    r = responses or nominal_responses()
-    curves = {f"Model {k}": (v.frequency_hz, v.bearing_force_sum()) for k, v in r.items()}
-    return plot_spectra(
-        curves,
-        ylabel=axis_label("bearing_force_sum", UNITS),
-        path=path,
-        title="Fig. 3.4: summed dynamic bearing force",
-    )
+    return figure("fig_3_4", path, responses)
 
 
 def fig_3_5(path, responses=None):
     """Dynamic mesh force of the first mesh (p1-g1), A, B, C."""
-    r = responses or nominal_responses()
-    curves = {f"Model {k}": (v.frequency_hz, v.mesh_force("p1-g1")) for k, v in r.items()}
-    return plot_spectra(
-        curves,
-        ylabel=axis_label("mesh_force", UNITS),
-        path=path,
-        title="Fig. 3.5: dynamic mesh force, first mesh",
-    )
+    return figure("fig_3_5", path, responses)
 
 
 def fig_3_6(path, responses=None):
     """Dynamic mesh force of the second mesh (B: g1-g2, C: p2-g2) beside A's mesh."""
-    r = responses or nominal_responses()
-    curves = {
-        "Model A, p1-g1": (r["A"].frequency_hz, r["A"].mesh_force("p1-g1")),
-        "Model B, g1-g2": (r["B"].frequency_hz, r["B"].mesh_force("g1-g2")),
-        "Model C, p2-g2": (r["C"].frequency_hz, r["C"].mesh_force("p2-g2")),
-    }
-    return plot_spectra(
-        curves,
-        ylabel=axis_label("mesh_force", UNITS),
-        path=path,
-        title="Fig. 3.6: dynamic mesh force, second mesh (A: its only mesh)",
-    )
+    return figure("fig_3_6", path, responses)
 
 
 FIGURES = {"fig_3_4": fig_3_4, "fig_3_5": fig_3_5, "fig_3_6": fig_3_6}
