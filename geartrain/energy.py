@@ -88,7 +88,10 @@ def refine(groups: dict, omega2: np.ndarray, shapes: np.ndarray):
     if omega2.ndim == 1:
         if np.any(low):
             out[low] = refined_eigenvalues(groups, shapes[:, low])
-    else:  # every mode of every case: the low set differs from case to case
-        out = np.where(low, refined_eigenvalues(groups, shapes), omega2)
+    else:  # modes low in any case (the low set may differ from case to case)
+        cols = np.flatnonzero(low.reshape(-1, low.shape[-1]).any(axis=0))
+        if len(cols):
+            refined = refined_eigenvalues(groups, shapes[..., cols])
+            out[..., cols] = np.where(low[..., cols], refined, omega2[..., cols])
     rigid = low & (out <= RIGID_BELOW * top)
     return np.where(rigid, 0.0, out), rigid
