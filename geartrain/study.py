@@ -307,8 +307,3 @@ def _progress(show: bool, done: int, total: int, cases: int) -> None:
     if done == total:
         sys.stderr.write("\n")
     sys.stderr.flush()
-
-
-def natural_frequencies(base: GearTrain, cases: Mapping[str, Mapping]) -> np.ndarray:
-    """Natural frequencies (Hz) of every case, ``(n_cases, n_modes)``: modes only."""
-    return Study(base, cases).run(()).frequencies_hz
