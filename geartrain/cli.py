@@ -150,10 +150,8 @@ def _cmd_thesis(args) -> int:
                 ]
             )
     written = [out / "table_3_2.md", out / "table_3_2.csv"]
-    responses = thesis_figures.nominal_responses()
-    for name, fig in thesis_figures.FIGURES.items():
-        fig(out / f"{name}.png", responses)
-        written.append(out / f"{name}.png")
+    responses = thesis_figures.nominal_responses()  # shared by Figs. 3.4-3.6 and the report
+    written += thesis_figures.write_all(out, responses)
     written += list(thesis_studies.write_all(out).values())
     conclusions = thesis_report.all_conclusions(responses)
     (out / "report.md").write_text(thesis_report.markdown(conclusions), encoding="utf-8")

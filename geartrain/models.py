@@ -163,5 +163,6 @@ def model_c(
     )
 
 
-#: Built-in trains by CLI name.
-BUILTIN = {"model-a": model_a, "model-b": model_b, "model-c": model_c}
+#: The thesis models by letter, and the same by CLI name.
+THESIS_MODELS = {"A": model_a, "B": model_b, "C": model_c}
+BUILTIN = {f"model-{k.lower()}": build for k, build in THESIS_MODELS.items()}

@@ -29,8 +29,6 @@ TABLE_3_2: list[tuple[str, float | None, float | None, float | None]] = [
     ("coupled torsional/bending, first mesh", 7700, 7700, 7700),
 ]
 
-MODEL_BUILDERS = {"A": models.model_a, "B": models.model_b, "C": models.model_c}
-
 
 def printed(model: str) -> list[tuple[str, float]]:
     """``(description, Hz)`` of every printed mode of ``model`` ("A", "B" or "C"), ascending."""
@@ -60,7 +58,7 @@ def reproduce_table_3_2() -> list[ModeRow]:
     from .labels import label_modes
 
     rows = []
-    for model, build in MODEL_BUILDERS.items():
+    for model, build in models.THESIS_MODELS.items():
         train = build()
         modes = train.modes()
         f, labels = modes.frequencies_hz, label_modes(train, modes)

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .models import model_a, model_b, model_c
+from .models import THESIS_MODELS
 from .plotting import axis_label, plot_spectra
 from .response import frf
 
@@ -15,10 +15,7 @@ UNITS = "in-lbf-s"
 
 def nominal_responses(grid=GRID):
     """Responses of Models A, B, C at the nominal excitation, by model letter."""
-    return {
-        k: frf(build(), grid, damping=0.01)
-        for k, build in {"A": model_a, "B": model_b, "C": model_c}.items()
-    }
+    return {k: frf(build(), grid, damping=0.01) for k, build in THESIS_MODELS.items()}
 
 
 #: figure -> (title, quantity for the axis label, {legend: (model, what to plot)})
@@ -70,11 +67,13 @@ def fig_3_6(path, responses=None):
 FIGURES = {"fig_3_4": fig_3_4, "fig_3_5": fig_3_5, "fig_3_6": fig_3_6}
 
 
-def write_all(out_dir) -> list[Path]:
-    """Write every figure of this module as PNG into ``out_dir``; return the paths."""
+def write_all(out_dir, responses=None) -> list[Path]:
+    """Write every figure of this module as PNG into ``out_dir``; return the paths.
+
+    ``responses`` (from :func:`nominal_responses`) may be passed to reuse them."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    responses = nominal_responses()
+    responses = responses or nominal_responses()
     paths = []
     for name, fig in FIGURES.items():
         p = out / f"{name}.png"

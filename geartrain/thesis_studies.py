@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .models import model_b, model_c
+from .models import THESIS_MODELS
 from .plotting import _pyplot, axis_label
 from .study import Study
 
@@ -70,7 +70,7 @@ STUDIES = {
     },
 }
 
-MODELS = {"B": model_b, "C": model_c}
+MODELS = {k: THESIS_MODELS[k] for k in "BC"}  # the dual-mesh models
 
 
 def cases_for(train, study: str) -> dict:
