@@ -171,14 +171,21 @@ class Modes:
         }
 
 
-def modes_of_system(system: System, rigid_tol: float = RIGID_TOL) -> Modes:
-    """Modal analysis of an assembled (unbatched) system, low modes refined from
-    element energies (:func:`geartrain.energy.refine`)."""
+def eigensolution(system: System, rigid_tol: float = RIGID_TOL):
+    """``(omega2, shapes, rigid)`` of an assembled system (batched or not): the block
+    eigensolve, then, at the default ``rigid_tol``, low modes refined and rigid-body
+    modes decided from element energies (:func:`geartrain.energy.refine`)."""
     from .energy import refine
 
     lam, shapes, rigid = solve_modes(system.M, system.K, rigid_tol)
-    if rigid_tol == RIGID_TOL:  # the default: decide from refined energies
+    if rigid_tol == RIGID_TOL:
         lam, rigid = refine(system.groups, lam, shapes)
+    return lam, shapes, rigid
+
+
+def modes_of_system(system: System, rigid_tol: float = RIGID_TOL) -> Modes:
+    """Modal analysis of an assembled (unbatched) system."""
+    lam, shapes, rigid = eigensolution(system, rigid_tol)
     return Modes(list(system.dofs), lam, shapes, rigid, system.M, system.K)
 
 

@@ -26,10 +26,9 @@ import numpy as np
 from .assembly import assemble, element_groups
 from .channels import build_channels
 from .damping import ElementDamping, ModalDamping, resolve
-from .energy import refine
 from .errors import ParameterError, TopologyError, warn
 from .excitation import Excitation
-from .modes import RIGID_TOL, solve_modes
+from .modes import RIGID_TOL, eigensolution
 from .validation import check_number
 
 #: Entries of the receptance block formed at once by the modal sum (~2 MB).
@@ -337,9 +336,7 @@ class HarmonicAnalysis:
         self.channels = ch = build_channels(groups, self.system.dofs, _requested_kinds(outputs))
         self.selection = sel = _select(ch.outputs, outputs)
         self.outputs = [ch.outputs[i] for i in sel]
-        self.omega2, self.shapes, self.rigid = solve_modes(self.system.M, self.system.K, rigid_tol)
-        if rigid_tol == RIGID_TOL:
-            self.omega2, self.rigid = refine(groups, self.omega2, self.shapes)
+        self.omega2, self.shapes, self.rigid = eigensolution(self.system, rigid_tol)
         lam, Phi = self.omega2, self.shapes
         if isinstance(self.damping, ModalDamping):
             ratios = self.damping.ratios(self.rigid)
