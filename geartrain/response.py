@@ -110,23 +110,24 @@ class Response:
         """Dynamic bearing force of ``gear``: complex ``"loa"``/``"oloa"`` parts, or the
         real ``"magnitude"`` ``sqrt(|F_loa|^2 + |F_oloa|^2)`` (Eqs. 2.12-2.14)."""
         if part == "magnitude":
-            return np.hypot(
-                np.abs(self._column("bearing_force", gear, "loa")),
-                np.abs(self._column("bearing_force", gear, "oloa")),
-            )
+            self._column("bearing_force", gear, "loa")  # names the gear if it has none
+            return self._bearing_magnitudes([gear])[..., 0]
         if part not in ("loa", "oloa"):
             raise ParameterError(f"bearing force part must be loa, oloa or magnitude, got {part!r}")
         return self._column("bearing_force", gear, part)
 
     def bearing_force_sum(self) -> np.ndarray:
         """Sum of every gear's bearing-force magnitude (thesis Fig. 3.4)."""
-        gears = self.components("bearing_force")
+        return self._bearing_magnitudes(self.components("bearing_force")).sum(axis=-1)
+
+    def _bearing_magnitudes(self, gears: list[str]) -> np.ndarray:
+        """``sqrt(|F_loa|^2 + |F_oloa|^2)`` of ``gears``, shape ``(..., n_f, len(gears))``."""
         loa = [self.outputs.index(("bearing_force", g, "loa")) for g in gears]
         oloa = [self.outputs.index(("bearing_force", g, "oloa")) for g in gears]
         parts = self.values.view(float)  # interleaved real, imaginary
         abs2 = parts[..., 0::2] ** 2
         abs2 += parts[..., 1::2] ** 2
-        return np.sqrt(abs2[..., loa] + abs2[..., oloa]).sum(axis=-1)
+        return np.sqrt(abs2[..., loa] + abs2[..., oloa])
 
     def mesh_force(self, mesh: str) -> np.ndarray:
         """Complex dynamic mesh force (Eq. 2.16)."""
