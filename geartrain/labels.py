@@ -69,18 +69,16 @@ def mode_energies(train, modes: Modes | None = None) -> tuple[Modes, ModeEnergie
     modes = modes_of_system(system) if modes is None else modes
     groups = system.groups
     strain = {}
-    for etype, energy in strain_energies(groups, modes.shapes).items():
-        grp = groups[etype]
-        if etype == "bearing":  # split each bearing into its x and y springs
-            Phi = modes.shapes
-            for i, gear in enumerate(grp.names):
-                for j, axis in enumerate("xy"):
-                    dof = grp.dofs[i, j]
-                    k = grp.params["k" + axis][i]
-                    strain[f"bearing {gear} {axis}"] = 0.5 * k * Phi[dof] ** 2
-        else:
-            for i, name in enumerate(grp.names):
-                strain[f"{etype} {name}"] = energy[i]
+    if "bearing" in groups:  # each bearing split into its x and y springs
+        grp, Phi = groups["bearing"], modes.shapes
+        for i, gear in enumerate(grp.names):
+            for j, axis in enumerate("xy"):
+                k = grp.params["k" + axis][i]
+                strain[f"bearing {gear} {axis}"] = 0.5 * k * Phi[grp.dofs[i, j]] ** 2
+    others = {k: g for k, g in groups.items() if k != "bearing"}
+    for etype, energy in strain_energies(others, modes.shapes).items():
+        for i, name in enumerate(groups[etype].names):
+            strain[f"{etype} {name}"] = energy[i]
     total = sum(strain.values())
     total = np.where(total > 0, total, 1.0)
     strain = {k: v / total for k, v in strain.items()}
