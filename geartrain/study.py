@@ -26,7 +26,7 @@ from typing import Any
 
 import numpy as np
 
-from .assembly import ElementGroup, assemble, element_groups, parameter_slots
+from .assembly import ElementGroup, element_groups, parameter_slots
 from .errors import ParameterError, TopologyError
 from .excitation import Excitation
 from .response import HarmonicAnalysis, Response, frequency_grid
@@ -36,14 +36,24 @@ from .validation import check_number
 SPECIAL = ("zeta", "bearing_scale", "ste", "friction")
 
 
-def _normalise_case(train: GearTrain, name: str, changes: Mapping, slots: dict) -> dict:
+def _normalise_case(
+    train: GearTrain, name: str, changes: Mapping, slots: dict, meshes: list[str]
+) -> dict:
     """Validate a case's changes and return them keyed uniformly; ``slots`` caches
-    :func:`parameter_slots` per (component, field)."""
+    :func:`parameter_slots` per (component, field), ``meshes`` is ``train.meshes``."""
     if not isinstance(changes, Mapping):
         raise ParameterError(f"study case {name!r}: changes must be a mapping, got {changes!r}")
     out: dict[Any, Any] = {}
-    meshes = train.meshes
     for key, value in changes.items():
+        if isinstance(key, tuple) and len(key) == 2:
+            # first and lean: a study may hold many thousands of these
+            if key not in slots:  # raises for unknown ones
+                slots[key] = parameter_slots(train, *key)
+            try:
+                out[key] = check_field(key[0], key[1], value)
+            except ParameterError:  # again, only now spending time on naming the case
+                check_field(f"study case {name!r}, {key[0]!r}", key[1], value)
+            continue
         where = f"study case {name!r}"
         if key == "zeta":
             out[key] = check_number(where, "zeta", value, strict=False)
@@ -55,11 +65,6 @@ def _normalise_case(train: GearTrain, name: str, changes: Mapping, slots: dict) 
                 if m not in meshes:
                     raise TopologyError(f"{where}: {key} for unknown mesh {m!r} (meshes: {meshes})")
             out[key] = {m: check_field(f"{where}, mesh {m!r}", key, v) for m, v in values.items()}
-        elif isinstance(key, tuple) and len(key) == 2:
-            component, fieldname = key
-            if key not in slots:  # raises for unknown ones
-                slots[key] = parameter_slots(train, component, fieldname)
-            out[key] = check_field(f"{where}, {component!r}", fieldname, value)
         else:
             raise ParameterError(
                 f"{where}: unknown change {key!r}; expected one of {SPECIAL} or a "
@@ -151,20 +156,23 @@ def _run_chunk(payload) -> tuple[np.ndarray, np.ndarray | None, np.ndarray | Non
         mesh_attrs[c] = attrs
     # Cases whose changes alter which DOFs couple (a mesh angle leaving 0 couples x and
     # y) are solved apart: each case then gets the block partition it would get alone,
-    # and so the same numbers as when run by itself.
-    K = assemble(base, batched).K
-    _, pattern = np.unique((K != 0).reshape(n, -1), axis=0, return_inverse=True)
-    pieces = [np.flatnonzero(pattern.ravel() == k) for k in range(pattern.max() + 1)]
+    # and so the same numbers as when run by itself. Usually every case couples alike
+    # and the analysis of the whole chunk is the one used.
+    analysis = HarmonicAnalysis(base, damping=0.01, outputs=outputs, groups=batched, case_zeta=zeta)
+    nonzero = np.packbits((analysis.system.K != 0).reshape(n, -1), axis=1)
+    _, pattern = np.unique(nonzero.view(f"V{nonzero.shape[1]}").ravel(), return_inverse=True)
+    pieces = [np.flatnonzero(pattern == k) for k in range(pattern.max() + 1)]
     freq = values = reduced = None
     outs: list = []
     for idx in pieces:
-        sub = {
-            k: ElementGroup(g.etype, g.names, g.dofs, {p: v[idx] for p, v in g.params.items()})
-            for k, g in batched.items()
-        }
-        analysis = HarmonicAnalysis(
-            base, damping=0.01, outputs=outputs, groups=sub, case_zeta=zeta[idx]
-        )
+        if len(pieces) > 1:
+            sub = {
+                k: ElementGroup(g.etype, g.names, g.dofs, {p: v[idx] for p, v in g.params.items()})
+                for k, g in batched.items()
+            }
+            analysis = HarmonicAnalysis(
+                base, damping=0.01, outputs=outputs, groups=sub, case_zeta=zeta[idx]
+            )
         fr = np.sqrt(analysis.omega2) / (2 * np.pi)
         freq = np.empty((n,) + fr.shape[1:]) if freq is None else freq
         freq[idx] = fr
@@ -231,8 +239,9 @@ class Study:
         if not self.excitation.is_constant():
             raise ParameterError("studies take constant excitation amplitudes")
         self.slots: dict = {}
+        meshes = base.meshes
         self.cases = [
-            (str(n), _normalise_case(base, str(n), c, self.slots)) for n, c in cases.items()
+            (str(n), _normalise_case(base, str(n), c, self.slots, meshes)) for n, c in cases.items()
         ]
 
     def run(
