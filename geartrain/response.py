@@ -111,23 +111,27 @@ class Response:
         real ``"magnitude"`` ``sqrt(|F_loa|^2 + |F_oloa|^2)`` (Eqs. 2.12-2.14)."""
         if part == "magnitude":
             self._column("bearing_force", gear, "loa")  # names the gear if it has none
-            return self._bearing_magnitudes([gear])[..., 0]
+            return self._bearing_magnitudes([gear])[0][..., 0]
         if part not in ("loa", "oloa"):
             raise ParameterError(f"bearing force part must be loa, oloa or magnitude, got {part!r}")
         return self._column("bearing_force", gear, part)
 
     def bearing_force_sum(self) -> np.ndarray:
         """Sum of every gear's bearing-force magnitude (thesis Fig. 3.4)."""
-        return self._bearing_magnitudes(self.components("bearing_force")).sum(axis=-1)
+        return self._bearing_magnitudes(self.components("bearing_force"))[1]
 
-    def _bearing_magnitudes(self, gears: list[str]) -> np.ndarray:
-        """``sqrt(|F_loa|^2 + |F_oloa|^2)`` of ``gears``, shape ``(..., n_f, len(gears))``."""
-        loa = [self.outputs.index(("bearing_force", g, "loa")) for g in gears]
-        oloa = [self.outputs.index(("bearing_force", g, "oloa")) for g in gears]
-        parts = self.values.view(float)  # interleaved real, imaginary
-        abs2 = parts[..., 0::2] ** 2
-        abs2 += parts[..., 1::2] ** 2
-        return np.sqrt(abs2[..., loa] + abs2[..., oloa])
+    def _bearing_magnitudes(self, gears: list[str]) -> tuple[np.ndarray, np.ndarray]:
+        """``sqrt(|F_loa|^2 + |F_oloa|^2)`` of ``gears``, shape ``(..., n_f, len(gears))``,
+        and its sum over the gears, shape ``(..., n_f)``."""
+        loa = np.array([self.outputs.index(("bearing_force", g, "loa")) for g in gears], np.intp)
+        oloa = np.array([self.outputs.index(("bearing_force", g, "oloa")) for g in gears], np.intp)
+        values = np.ascontiguousarray(self.values)
+        batch, (n_f, n_out) = values.shape[:-2], values.shape[-2:]
+        parts = values.view(float).reshape(-1, n_f, 2 * n_out)  # interleaved re, im
+        out = np.empty(parts.shape[:2] + (len(gears),))
+        total = np.empty(parts.shape[:2])
+        kernels().pair_magnitudes(parts, loa, oloa, out, total)
+        return out.reshape(batch + out.shape[1:]), total.reshape(batch + (n_f,))
 
     def mesh_force(self, mesh: str) -> np.ndarray:
         """Complex dynamic mesh force (Eq. 2.16)."""
@@ -245,11 +249,19 @@ def _select(outputs: list, request: Iterable[str] | None) -> np.ndarray:
     return np.array(keep, dtype=np.intp)
 
 
+def kernels():
+    """The compiled loops (:mod:`geartrain.kernels`), imported on first use so that
+    ``import geartrain`` does not load numba."""
+    from . import kernels as k
+
+    return k
+
+
 def _modal_sum(lam, c, w, W, feedthrough) -> np.ndarray:
     """``Y[f] = sum_r h_r(w_f) W[r] + d`` with ``h_r = 1 / (lam_r - w^2 + i w c_r)``.
 
-    ``h`` is formed from real parts (one reciprocal per entry instead of a complex
-    division) and the complex product is one real matrix product laid out so that its
+    ``h`` is formed from real parts in one compiled pass (:mod:`geartrain.kernels`) and
+    the complex product is one real matrix product laid out so that its
     result *is* the interleaved complex array: rows ``[Re h | -Im h | 1]`` against
     ``[[Re W, Im W], [Im W, -Re W], [Re d, Im d]]`` with columns interleaved.
     """
@@ -261,23 +273,23 @@ def _modal_sum(lam, c, w, W, feedthrough) -> np.ndarray:
     B[..., m : 2 * m, 0::2], B[..., m : 2 * m, 1::2] = W.imag, -W.real
     B[..., -1, 0::2], B[..., -1, 1::2] = d.real, d.imag
     out = np.empty(batch + (n_f, 2 * o))
-    # frequency blocks small enough for the cache: the elementwise passes are memory-bound
     cases = int(np.prod(batch, dtype=int))
-    step = max(16, MODAL_BLOCK // max(1, cases * (2 * m + 1)))
-    for s in range(0, n_f, step):
-        ws = w[s : s + step]
-        # modes along rows keeps every elementwise pass contiguous
-        H = np.empty(batch + (2 * m + 1, len(ws)))
-        re, im = H[..., :m, :], H[..., m : 2 * m, :]
-        np.subtract(lam[..., :, None], ws * ws, out=re)
-        np.multiply(c[..., :, None], ws, out=im)
-        den = re * re
-        den += im * im
-        np.reciprocal(den, out=den)
-        re *= den
-        im *= den  # = -Im h: the sign is folded into B
-        H[..., -1, :] = 1.0
-        np.matmul(np.swapaxes(H, -1, -2), B, out=out[..., s : s + step, :])
+    lam = np.ascontiguousarray(np.broadcast_to(lam, batch + (m,)), dtype=float).reshape(cases, m)
+    c = np.ascontiguousarray(np.broadcast_to(c, batch + (m,)), dtype=float).reshape(cases, m)
+    # Blocks of whole cases, or of frequencies when one case is too large, small enough
+    # for the cache between building H and the product, yet long along the frequency
+    # axis: BLAS is slow on many short products.
+    rows = 2 * m + 1
+    per_case = max(1, MODAL_BLOCK // (rows * n_f))
+    step = n_f if per_case > 1 else max(16, MODAL_BLOCK // rows)
+    flat_B, flat_out = B.reshape(cases, rows, 2 * o), out.reshape(cases, n_f, 2 * o)
+    for k in range(0, cases, per_case):
+        kk = slice(k, k + per_case)
+        for s in range(0, n_f, step):
+            ws = np.ascontiguousarray(w[s : s + step], dtype=float)
+            H = np.empty((len(lam[kk]), rows, len(ws)))  # modes along rows
+            kernels().receptance_rows(lam[kk], c[kk], ws, H)
+            np.matmul(np.swapaxes(H, -1, -2), flat_B[kk], out=flat_out[kk, s : s + step])
     return out.view(complex)
 
 

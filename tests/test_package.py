@@ -10,10 +10,11 @@ from conftest import EXAMPLES
 from geartrain.cli import main
 
 
-def test_import_does_not_load_sympy_or_matplotlib():
-    code = "import sys, geartrain; print('sympy' in sys.modules, 'matplotlib' in sys.modules)"
+def test_import_does_not_load_sympy_matplotlib_or_numba():
+    lazy = ("sympy", "matplotlib", "numba")
+    code = f"import sys, geartrain; print(*(m in sys.modules for m in {lazy}))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.split() == ["False", "False"]
+    assert out.stdout.split() == ["False", "False", "False"]
 
 
 def test_numeric_assembly_does_not_call_sympy_after_first_derivation(monkeypatch):

@@ -42,6 +42,23 @@ def test_modal_equals_direct_on_random_trains(seed, damping):
     assert kind_scaled_error(r1, r2) < 1e-8
 
 
+@pytest.mark.parametrize("block", [50, 1000, 10**9])
+def test_modal_sum_blocking_does_not_change_the_result(monkeypatch, block):
+    # the sweep is cut into blocks of cases, or of frequencies when one case is large;
+    # every cut must give the unblocked sum, and the direct solve
+    import geartrain.response as response
+
+    t = gt.models.model_c()
+    study = gt.Study(t, {"I": {}, "II": {"bearing_scale": 0.8}, "III": {"zeta": 0.05}})
+    whole = study.run(F_GRID).response
+    monkeypatch.setattr(response, "MODAL_BLOCK", block)
+    cut = study.run(F_GRID).response
+    for i in range(3):
+        assert kind_scaled_error(cut.case(i), whole.case(i)) < 1e-13
+    one = gt.frf(t, F_GRID, method="modal")
+    assert kind_scaled_error(one, gt.frf(t, F_GRID, method="direct")) < 1e-8
+
+
 def test_auto_picks_direct_for_non_proportional_element_damping():
     t = gt.models.model_c()
     gt.set_damping_ratio(t, "p1-g1", 0.05)
@@ -223,6 +240,22 @@ def test_summed_bearing_force_peaks_sit_at_natural_frequencies(build):
     assert len(peaks) >= 4
     for fp in r.frequency_hz[peaks]:
         assert np.min(np.abs(fn - fp) / fn.clip(1)) < 0.005, fp
+
+
+def test_bearing_magnitudes_follow_their_definition():
+    # the compiled magnitude loop against numpy's own |.|, for one train and a batch
+    t = gt.models.model_c()
+    r = gt.frf(t, (10, 20000, 300))
+    batch = gt.Study(t, {"I": {}, "II": {"bearing_scale": 1.3}}).run((10, 20000, 300)).response
+    for resp in (r, batch):
+        total = 0
+        for g in resp.components("bearing_force"):
+            loa, oloa = resp.bearing_force(g, "loa"), resp.bearing_force(g, "oloa")
+            expected = np.sqrt(np.abs(loa) ** 2 + np.abs(oloa) ** 2)
+            np.testing.assert_allclose(resp.bearing_force(g), expected, rtol=1e-14, atol=0)
+            total = total + expected
+        np.testing.assert_allclose(resp.bearing_force_sum(), total, rtol=1e-14, atol=0)
+    np.testing.assert_array_equal(batch.case(0).bearing_force_sum(), batch.bearing_force_sum()[0])
 
 
 def test_frequency_dependent_ste():
