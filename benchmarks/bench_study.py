@@ -3,14 +3,18 @@
 batched against a Python loop over variants (measured in the same run on a subset and
 scaled per variant), and the same study through a local dask.distributed cluster.
 
-Run: python benchmarks/bench_study.py [--variants N] [--no-dask]
+The batched study runs in one process, on two threads and on two worker processes
+(the pool is started and warmed before the clock starts, as the dask cluster is); each
+is timed ``--repeat`` times and the median quoted, since these machines are shared.
+
+Run: python benchmarks/bench_study.py [--variants N] [--repeat R] [--no-dask]
 """
 
 from __future__ import annotations
 
 import argparse
 import time
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 
 import numpy as np
 
@@ -51,25 +55,39 @@ def loop(base, cases):
     return np.array(freqs), np.array(peaks)
 
 
+def timed(run, repeat: int):
+    """Median wall time of ``repeat`` runs, and the last result."""
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        result = run()
+        times.append(time.perf_counter() - t0)
+    return float(np.median(times)), result
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--variants", type=int, default=10_000)
     p.add_argument("--loop-variants", type=int, default=200)
+    p.add_argument("--repeat", type=int, default=3)
+    p.add_argument("--chunk", type=int, default=None, help="cases per chunk (default: auto)")
     p.add_argument("--no-dask", action="store_true")
     a = p.parse_args()
     base, cases = variants(a.variants)
     gt.models.model_c().modes()  # warm the element cache
+    kw = dict(outputs=["bearing_force"], reduce=peak_sum, chunk=a.chunk)
+    gt.Study(base, dict(list(cases.items())[:2])).run(GRID, **kw)  # and the compiled loops
 
-    t0 = time.perf_counter()
-    study = gt.Study(base, cases)
-    kw = dict(outputs=["bearing_force"], reduce=peak_sum, chunk=100)
-    r1 = study.run(GRID, **kw)
-    t_batched = time.perf_counter() - t0
+    def run(executor=None):
+        return gt.Study(base, cases).run(GRID, executor=executor, **kw)
+
+    t_batched, r1 = timed(run, a.repeat)
     with ThreadPoolExecutor(2) as ex:
-        t0 = time.perf_counter()
-        r2 = gt.Study(base, cases).run(GRID, executor=ex, **kw)
-        t_threads = time.perf_counter() - t0
-    assert np.array_equal(r1.reduced, r2.reduced)
+        t_threads, r2 = timed(lambda: run(ex), a.repeat)
+    with ProcessPoolExecutor(2) as ex:
+        list(ex.map(_warm, range(2)))
+        t_procs, r3 = timed(lambda: run(ex), a.repeat)
+    same = all(_identical(r, r1) for r in (r2, r3))
 
     sub = dict(list(cases.items())[: a.loop_variants])
     t0 = time.perf_counter()
@@ -81,16 +99,19 @@ def main():
 
     print(
         f"{a.variants} variants of Model C, bearings +-20 %, modes + peak summed bearing "
-        f"force over {GRID[2]} points"
+        f"force over {GRID[2]} points (median of {a.repeat}, {r1.info['chunks']} chunks)"
     )
-    print(f"  batched study (one process)        : {t_batched:7.2f} s")
-    print(f"  batched study (2 threads)          : {t_threads:7.2f} s")
-    print(
-        f"  Python loop over variants (scaled) : {t_loop:7.2f} s   "
-        f"ratio {t_loop / t_batched:5.1f}x (one process), {t_loop / t_threads:5.1f}x (threads)"
-    )
+    print(f"  Python loop over variants (scaled from {n}) : {t_loop:7.2f} s")
+    best = min(t_threads, t_procs)
+    for label, t in (
+        ("batched study, one process", t_batched),
+        ("batched study, 2 threads", t_threads),
+        ("batched study, 2 worker processes", t_procs),
+    ):
+        print(f"  {label:42s}: {t:7.2f} s   loop / batched = {t_loop / t:5.1f}x")
+    print(f"  numbers identical across the three runs: {same}")
     print(f"  batched vs loop on {n} variants: frequencies {err_f:.1e}, peaks {err_p:.1e}")
-    print(f"  target <= 2 s: {'met' if min(t_batched, t_threads) <= 2 else 'NOT met'}")
+    print(f"  target <= 2 s on this machine's 2 cores: {'met' if best <= 2 else 'NOT met'}")
 
     if a.no_dask:
         return
@@ -103,13 +124,24 @@ def main():
         LocalCluster(n_workers=2, threads_per_worker=1, processes=True) as cluster,
         Client(cluster) as client,
     ):
-        t0 = time.perf_counter()
-        r3 = gt.Study(base, cases).run(GRID, executor=client.get_executor(), **kw)
-        t_dask = time.perf_counter() - t0
-    same = np.array_equal(r3.reduced, r1.reduced) and np.array_equal(
-        r3.frequencies_hz, r1.frequencies_hz
+        ex = client.get_executor()
+        client.run(_warm, 0)
+        t_dask, r4 = timed(lambda: run(ex), a.repeat)
+    same = _identical(r4, r1)
+    print(f"  {'local dask cluster, 2 workers':42s}: {t_dask:7.2f} s   identical numbers: {same}")
+
+
+def _identical(a, b) -> bool:
+    return np.array_equal(a.reduced, b.reduced) and np.array_equal(
+        a.frequencies_hz, b.frequencies_hz
     )
-    print(f"  local dask cluster, 2 workers      : {t_dask:7.2f} s   identical numbers: {same}")
+
+
+def _warm(_):
+    """Build and solve once in a worker, so the clock does not time its imports,
+    the element derivation or loading the compiled loops."""
+    base, cases = variants(2)
+    gt.Study(base, cases).run(GRID, outputs=["bearing_force"], reduce=peak_sum)
 
 
 if __name__ == "__main__":

@@ -201,6 +201,13 @@ def _requested_kinds(request: Iterable[str] | str | None) -> set[str] | None:
     return kinds
 
 
+def output_channels(train, outputs=None) -> list[tuple[str, str, str | None]]:
+    """The ``(kind, component, part)`` outputs that ``outputs`` (as for :func:`frf`) names
+    on ``train``, in response order, without solving anything."""
+    ch = build_channels(element_groups(train), train.dofs, _requested_kinds(outputs))
+    return [ch.outputs[i] for i in _select(ch.outputs, outputs)]
+
+
 def _cmatmul(x: np.ndarray, A: np.ndarray) -> np.ndarray:
     """``x @ A.T`` for complex ``x`` and real ``A``, as two real products (half the work
     of promoting ``A`` to complex)."""
@@ -283,11 +290,14 @@ def _modal_sum(lam, c, w, W, feedthrough) -> np.ndarray:
     per_case = max(1, MODAL_BLOCK // (rows * n_f))
     step = n_f if per_case > 1 else max(16, MODAL_BLOCK // rows)
     flat_B, flat_out = B.reshape(cases, rows, 2 * o), out.reshape(cases, n_f, 2 * o)
+    # one buffer for every block: under a fixed malloc trim threshold (dask workers set
+    # one) each fresh block would be mapped and page-faulted anew
+    buffer = np.empty((min(per_case, cases), rows, min(step, n_f)))  # modes along rows
     for k in range(0, cases, per_case):
         kk = slice(k, k + per_case)
         for s in range(0, n_f, step):
             ws = np.ascontiguousarray(w[s : s + step], dtype=float)
-            H = np.empty((len(lam[kk]), rows, len(ws)))  # modes along rows
+            H = buffer[: len(lam[kk]), :, : len(ws)]
             kernels().receptance_rows(lam[kk], c[kk], ws, H)
             np.matmul(np.swapaxes(H, -1, -2), flat_B[kk], out=flat_out[kk, s : s + step])
     return out.view(complex)

@@ -29,11 +29,16 @@ import numpy as np
 from .assembly import ElementGroup, element_groups, parameter_slots
 from .errors import ParameterError, TopologyError
 from .excitation import Excitation
-from .response import HarmonicAnalysis, Response, frequency_grid
+from .response import HarmonicAnalysis, Response, frequency_grid, output_channels
 from .train import GearTrain, check_field
 from .validation import check_number
 
 SPECIAL = ("zeta", "bearing_scale", "ste", "friction")
+
+#: Default chunk size: about this many bytes of response per chunk, at most CHUNK_MAX cases
+#: (python benchmarks/bench_study.py: 100-200 cases of Model C at 2,000 points ran fastest).
+CHUNK_BYTES = 32 * 2**20
+CHUNK_MAX = 1024
 
 
 def _normalise_case(
@@ -250,7 +255,7 @@ class Study:
         *,
         outputs=None,
         reduce: Callable | None = None,
-        chunk: int = 256,
+        chunk: int | None = None,
         executor=None,
         progress: bool = False,
     ) -> StudyResult:
@@ -264,8 +269,11 @@ class Study:
         reduce : callable, optional
             ``reduce(batched_response) -> array (n_cases_in_chunk, ...)``, applied per
             chunk; only its results are kept (large studies).
-        chunk : int
-            Cases per batched solve.
+        chunk : int, optional
+            Cases per batched solve. By default, as many as keep one chunk's response
+            near ``CHUNK_BYTES`` (32 MB), between 1 and ``CHUNK_MAX`` cases: larger
+            chunks amortise the batched set-up, smaller ones stay in cache and keep the
+            memory of a long sweep bounded.
         executor : concurrent.futures.Executor, optional
             Runs the chunks; default: in this process, one after another.
         progress : bool
@@ -276,6 +284,8 @@ class Study:
             if isinstance(frequencies, tuple) and not frequencies
             else frequency_grid(frequencies)
         )
+        if chunk is None:
+            chunk = self._default_chunk(len(f), outputs)
         if isinstance(chunk, bool) or not isinstance(chunk, int) or chunk < 1:
             raise ParameterError(f"study: chunk must be a positive integer, got {chunk!r}")
         pieces = [self.cases[i : i + chunk] for i in range(0, len(self.cases), chunk)]
@@ -303,6 +313,14 @@ class Study:
             )
         values = np.concatenate([r[1] for r in results])
         return StudyResult(names, freq, Response(f, results[0][3], values, info), info=info)
+
+    def _default_chunk(self, n_f: int, outputs) -> int:
+        """Cases whose batched response (complex, ``n_f`` by the requested outputs) fills
+        about ``CHUNK_BYTES``; ``CHUNK_MAX`` for modes only."""
+        if n_f == 0:  # modes only: no response to hold
+            return CHUNK_MAX
+        per_case = 16 * n_f * max(1, len(output_channels(self.base, outputs)))
+        return int(min(CHUNK_MAX, max(1, CHUNK_BYTES // per_case)))
 
 
 def _progress(show: bool, done: int, total: int, cases: int) -> None:

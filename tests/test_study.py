@@ -71,6 +71,24 @@ def test_chunks_and_executors_give_identical_numbers():
     assert np.array_equal(a.frequencies_hz, c.frequencies_hz)
 
 
+def test_default_chunk_follows_the_response_size(monkeypatch):
+    import geartrain.study as study_module
+
+    base = gt.models.model_c()
+    cases = {f"s{i}": {"bearing_scale": 0.9 + 0.02 * i} for i in range(10)}
+    study = gt.Study(base, cases)
+    whole = study.run(GRID, outputs=["bearing_force"], chunk=10)
+    n_out = len(whole.response.outputs)  # 4 gears, LOA and OLOA
+    # room for three cases' complex responses, and a bit
+    monkeypatch.setattr(study_module, "CHUNK_BYTES", 3 * 16 * 300 * n_out + 100)
+    auto = study.run(GRID, outputs=["bearing_force"])
+    assert n_out == 8 and auto.info["chunks"] == 4  # 3 + 3 + 3 + 1
+    assert np.array_equal(auto.response.values, whole.response.values)
+    monkeypatch.setattr(study_module, "CHUNK_BYTES", 1)
+    assert study.run((), chunk=None).info["chunks"] == 1  # modes only: no response to size
+    assert study.run(GRID, outputs=["bearing_force"]).info["chunks"] == 10  # one case each
+
+
 def _peak(r):  # module level: process pools pickle it
     return r.bearing_force_sum().max(axis=-1)
 
