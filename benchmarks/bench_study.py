@@ -101,14 +101,14 @@ def main():
         f"{a.variants} variants of Model C, bearings +-20 %, modes + peak summed bearing "
         f"force over {GRID[2]} points (median of {a.repeat}, {r1.info['chunks']} chunks)"
     )
-    print(f"  Python loop over variants (scaled from {n}) : {t_loop:7.2f} s")
+    print(f"  {'Python loop over variants (scaled from ' + str(n) + ')':52s}: {t_loop:7.2f} s")
     best = min(t_threads, t_procs)
     for label, t in (
         ("batched study, one process", t_batched),
         ("batched study, 2 threads", t_threads),
         ("batched study, 2 worker processes", t_procs),
     ):
-        print(f"  {label:42s}: {t:7.2f} s   loop / batched = {t_loop / t:5.1f}x")
+        print(f"  {label:52s}: {t:7.2f} s   loop / batched = {t_loop / t:5.1f}x")
     print(f"  numbers identical across the three runs: {same}")
     print(f"  batched vs loop on {n} variants: frequencies {err_f:.1e}, peaks {err_p:.1e}")
     print(f"  target <= 2 s on this machine's 2 cores: {'met' if best <= 2 else 'NOT met'}")
@@ -116,19 +116,28 @@ def main():
     if a.no_dask:
         return
     try:
+        import dask
         from dask.distributed import Client, LocalCluster
     except ImportError:
         print("  dask.distributed not installed: pip install 'dask[distributed]' for that run")
         return
-    with (
-        LocalCluster(n_workers=2, threads_per_worker=1, processes=True) as cluster,
-        Client(cluster) as client,
-    ):
-        ex = client.get_executor()
-        client.run(_warm, 0)
-        t_dask, r4 = timed(lambda: run(ex), a.repeat)
-    same = _identical(r4, r1)
-    print(f"  {'local dask cluster, 2 workers':42s}: {t_dask:7.2f} s   identical numbers: {same}")
+    # dask's nannies fix MALLOC_TRIM_THRESHOLD_ in their workers, which turns off glibc's
+    # adaptive mmap threshold: every large temporary is then mapped and page-faulted
+    # afresh. Timed both ways; the unset run goes first because a nanny also writes
+    # the variable into this process's environment.
+    unset = {"distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None}
+    for label, config in (("MALLOC_TRIM_THRESHOLD_ unset", unset), ("dask's defaults", {})):
+        with (
+            dask.config.set(config),
+            LocalCluster(n_workers=2, threads_per_worker=1, processes=True) as cluster,
+            Client(cluster) as client,
+        ):
+            client.run(_warm, 0)
+            t_dask, r4 = timed(lambda: run(client.get_executor()), a.repeat)
+        print(
+            f"  {'local dask cluster, 2 workers, ' + label:52s}: {t_dask:7.2f} s   "
+            f"identical numbers: {_identical(r4, r1)}"
+        )
 
 
 def _identical(a, b) -> bool:
