@@ -111,7 +111,8 @@ def main():
         print(f"  {label:52s}: {t:7.2f} s   loop / batched = {t_loop / t:5.1f}x")
     print(f"  numbers identical across the three runs: {same}")
     print(f"  batched vs loop on {n} variants: frequencies {err_f:.1e}, peaks {err_p:.1e}")
-    print(f"  target <= 2 s on this machine's 2 cores: {'met' if best <= 2 else 'NOT met'}")
+    if a.variants == 10_000:
+        print(f"  target <= 2 s on this machine's 2 cores: {'met' if best <= 2 else 'NOT met'}")
 
     if a.no_dask:
         return
