@@ -195,10 +195,19 @@ def all_conclusions(responses) -> list[dict]:
     ]
 
 
+def _shown(value) -> str:
+    """Four significant digits: the report is read, the numbers are in ``run()``."""
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(_shown(v) for v in value) + "]"
+    if isinstance(value, float):
+        return f"{value:.4g}"
+    return str(value)
+
+
 def markdown(conclusions: list[dict]) -> str:
     out = ["# The thesis's conclusions, checked", ""]
     for i, c in enumerate(conclusions, 1):
         out += [f"## {i}. {c['claim']}", "", f"**{c['verdict']}.** {c['note']}", ""]
-        out += [f"- {k}: {v}" for k, v in c["numbers"].items()]
+        out += [f"- {k}: {_shown(v)}" for k, v in c["numbers"].items()]
         out.append("")
     return "\n".join(out)
