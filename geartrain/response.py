@@ -26,7 +26,7 @@ import numpy as np
 from .assembly import assemble, element_groups
 from .channels import build_channels
 from .damping import ElementDamping, ModalDamping, resolve
-from .errors import ParameterError, TopologyError, warn
+from .errors import GearTrainError, ParameterError, TopologyError, warn
 from .excitation import Excitation
 from .modes import RIGID_TOL, eigensolution
 from .validation import check_number
@@ -259,8 +259,13 @@ def _select(outputs: list, request: Iterable[str] | None) -> np.ndarray:
 def kernels():
     """The compiled loops (:mod:`geartrain.kernels`), imported on first use so that
     ``import geartrain`` does not load numba."""
-    from . import kernels as k
-
+    try:
+        from . import kernels as k
+    except ImportError as exc:  # a numba that does not match this numpy, say
+        raise GearTrainError(
+            f"the frequency sweep needs numba, which failed to import ({exc}); "
+            "reinstall it with 'pip install --upgrade numba'"
+        ) from exc
     return k
 
 

@@ -143,3 +143,13 @@ def test_drawings_write_images(tmp_path):
     plot_topology(t, path=tmp_path / "topology.png")
     assert (tmp_path / "modes.png").stat().st_size > 20_000
     assert (tmp_path / "topology.png").stat().st_size > 5_000
+
+
+def test_a_broken_numba_is_named_not_a_traceback(monkeypatch):
+    import geartrain as gt
+
+    monkeypatch.setitem(sys.modules, "numba", None)  # import numba raises ImportError
+    monkeypatch.delitem(sys.modules, "geartrain.kernels", raising=False)
+    monkeypatch.delattr(gt, "kernels", raising=False)
+    with pytest.raises(gt.GearTrainError, match="needs numba"):
+        gt.frf(gt.models.model_a(), (10, 100, 5))
