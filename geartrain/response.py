@@ -298,12 +298,13 @@ def _modal_sum(lam, c, w, W, feedthrough) -> np.ndarray:
     # one buffer for every block: under a fixed malloc trim threshold (dask workers set
     # one) each fresh block would be mapped and page-faulted anew
     buffer = np.empty((min(per_case, cases), rows, min(step, n_f)))  # modes along rows
+    receptance_rows = kernels().receptance_rows
     for k in range(0, cases, per_case):
         kk = slice(k, k + per_case)
         for s in range(0, n_f, step):
             ws = np.ascontiguousarray(w[s : s + step], dtype=float)
             H = buffer[: len(lam[kk]), :, : len(ws)]
-            kernels().receptance_rows(lam[kk], c[kk], ws, H)
+            receptance_rows(lam[kk], c[kk], ws, H)
             np.matmul(np.swapaxes(H, -1, -2), flat_B[kk], out=flat_out[kk, s : s + step])
     return out.view(complex)
 
