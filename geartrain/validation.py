@@ -52,20 +52,19 @@ def check_number(
     strict : bool
         If true the bound is exclusive (``value > minimum``).
     """
+    where = f"{component}: {field}"
     # ``type(...) is float`` first: the ABC check costs more than the rest, and a study
     # validates every value of every case
     if type(value) is not float and (
         isinstance(value, bool) or not isinstance(value, numbers.Real)
     ):
-        raise ParameterError(
-            f"{component}: {field} must be a real number, got {type(value).__name__} {value!r}"
-        )
+        raise ParameterError(f"{where} must be a real number, got {type(value).__name__} {value!r}")
     x = float(value)
     if not math.isfinite(x):
-        raise ParameterError(f"{component}: {field} must be finite, got {x!r}")
+        raise ParameterError(f"{where} must be finite, got {x!r}")
     if minimum is not None:
         if strict and not x > minimum:
-            raise ParameterError(f"{component}: {field} must be > {minimum:g}, got {x!r}")
+            raise ParameterError(f"{where} must be > {minimum:g}, got {x!r}")
         if not strict and not x >= minimum:
-            raise ParameterError(f"{component}: {field} must be >= {minimum:g}, got {x!r}")
+            raise ParameterError(f"{where} must be >= {minimum:g}, got {x!r}")
     return x
