@@ -288,6 +288,7 @@ def _modal_sum(lam, c, w, W, feedthrough) -> np.ndarray:
     cases = int(np.prod(batch, dtype=int))
     lam = np.ascontiguousarray(np.broadcast_to(lam, batch + (m,)), dtype=float).reshape(cases, m)
     c = np.ascontiguousarray(np.broadcast_to(c, batch + (m,)), dtype=float).reshape(cases, m)
+    w = np.ascontiguousarray(w, dtype=float)  # so every slice of it is contiguous too
     # Blocks of whole cases, or of frequencies when one case is too large, small enough
     # for the cache between building H and the product, yet long along the frequency
     # axis: BLAS is slow on many short products.
@@ -302,7 +303,7 @@ def _modal_sum(lam, c, w, W, feedthrough) -> np.ndarray:
     for k in range(0, cases, per_case):
         kk = slice(k, k + per_case)
         for s in range(0, n_f, step):
-            ws = np.ascontiguousarray(w[s : s + step], dtype=float)
+            ws = w[s : s + step]
             H = buffer[: len(lam[kk]), :, : len(ws)]
             receptance_rows(lam[kk], c[kk], ws, H)
             np.matmul(np.swapaxes(H, -1, -2), flat_B[kk], out=flat_out[kk, s : s + step])
