@@ -76,7 +76,7 @@ def main():
     base, cases = variants(a.variants)
     gt.models.model_c().modes()  # warm the element cache
     kw = dict(outputs=["bearing_force"], reduce=peak_sum, chunk=a.chunk)
-    gt.Study(base, dict(list(cases.items())[:2])).run(GRID, **kw)  # and the compiled loops
+    _warm(0)  # and the compiled loops
 
     def run(executor=None):
         return gt.Study(base, cases).run(GRID, executor=executor, **kw)
