@@ -21,8 +21,9 @@ from .errors import (
     TrainFileError,
 )
 from .excitation import Excitation
+from .harmonic import HarmonicAnalysis, frf
 from .modes import Modes, modal_analysis
-from .response import HarmonicAnalysis, Response, frequency_grid, frf
+from .response import Response, frequency_grid
 from .study import Study, StudyResult
 from .train import GROUND, GearTrain
 from .trainfile import dumps, load, loads, save

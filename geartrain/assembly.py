@@ -1,23 +1,26 @@
 """From the graph to global, DOF-indexed matrices.
 
-The graph is turned into *element groups*: all instances of one element type, with
-their global DOF indices (``-1`` where a local coordinate is grounded) and their
-parameters as arrays. Each group's matrices come from the lambdified element
+The graph is turned into *element groups*: all instances of one component kind, with
+their global DOF indices (``-1`` where a local coordinate is grounded or fixed), their
+fields as arrays, and their energy parameters from the kind's one forward map
+(:attr:`Kind.params`). Each group's matrices come from the derived kind
 (:func:`geartrain.derive.numeric`) in one vectorised call and are scattered into the
-global arrays. Parameters may carry leading batch axes (variants of one topology), in
-which case every global array carries them too.
+global arrays.
+
+A study varies fields through the same map: ``overrides`` give some fields an array
+over a leading case axis, and every parameter, matrix and global array then carries
+that axis too (variants of one topology).
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .components import KINDS, Kind
 from .derive import numeric
-from .errors import TopologyError
 
 if TYPE_CHECKING:
     from .train import GearTrain
@@ -27,34 +30,55 @@ GROUNDED = -1
 
 @dataclass
 class ElementGroup:
-    """Every instance of one element type in a train.
+    """Every instance of one component kind in a train.
 
     Attributes
     ----------
-    etype : str
-        Element type name (a key of :data:`geartrain.elements.ELEMENT_TYPES`).
+    kind : Kind
     names : list of str
-        Component name of each instance (the gear for a bearing, the mesh name ...).
+        Component name of each instance (the body, the mesh, the bearing ...).
+    ends : list of tuple of str
+        Bodies at each instance's ends (``(name,)`` for a body kind).
     dofs : ndarray of int, shape (n, n_coords)
-        Global DOF index of each local coordinate, ``-1`` where grounded.
+        Global DOF index of each local coordinate, ``-1`` where grounded or fixed.
+    fields : dict of str to ndarray
+        Each field of the kind, shape ``(..., n)`` (leading axes: a batch of variants).
     params : dict of str to ndarray
-        Each parameter, shape ``(..., n)`` (leading axes: batch of variants).
+        Each energy parameter, shape ``(..., n)``.
     """
 
-    etype: str
+    kind: Kind
     names: list[str]
+    ends: list[tuple[str, ...]]
     dofs: np.ndarray
+    fields: dict[str, np.ndarray] = field(default_factory=dict)
     params: dict[str, np.ndarray] = field(default_factory=dict)
+
+    @property
+    def numeric(self):
+        return numeric(self.kind)
 
     def matrix(self, name: str) -> np.ndarray:
         """Element matrices ``name`` ("M", "K", ...), shape ``(..., n, rows, cols)``."""
-        m = numeric(self.etype).matrix(name, self.params)
+        m = self.numeric.matrix(name, self.params)
         return np.moveaxis(m, (0, 1), (-2, -1))
 
-    def output(self, output: str, part: str) -> np.ndarray:
-        """Output row ``part`` ("Cq", "D" ...) of ``output``, shape ``(..., n, cols)``."""
-        m = numeric(self.etype).output(output, part, self.params)
+    def output(self, key: tuple[str, str | None], part: str) -> np.ndarray:
+        """Output row ``part`` ("Cq", "D" ...) of output ``key``, shape ``(..., n, cols)``."""
+        m = self.numeric.output(key, part, self.params)
         return np.moveaxis(m, (0, 1), (-2, -1))[..., 0, :]
+
+    def input_defaults(self) -> np.ndarray:
+        """Default amplitude of each input of each instance, ``(..., n, n_inputs)``:
+        the field the kind names for it (0 where it names none)."""
+        n = len(self.names)
+        cols = []
+        for fname in self.kind.inputs.values():
+            cols.append(self.fields[fname] if fname else np.zeros(n))
+        if not cols:
+            return np.zeros((n, 0))
+        batch = np.broadcast_shapes(*(np.shape(c)[:-1] for c in cols))
+        return np.stack([np.broadcast_to(c, batch + (n,)) for c in cols], axis=-1)
 
 
 def dof_index(train: GearTrain) -> dict[str, int]:
@@ -62,107 +86,79 @@ def dof_index(train: GearTrain) -> dict[str, int]:
     return {d: i for i, d in enumerate(train.dofs)}
 
 
-def _index(idx: dict[str, int], node: str, coord: str) -> int:
-    return idx.get(f"{node}.{coord}", GROUNDED)
+def _instances(train: GearTrain, kind: Kind) -> list[tuple[str, tuple[str, ...], dict]]:
+    if kind.is_body:
+        return [(n, (n,), train.graph.nodes[n]) for n in train.bodies_of(kind.name)]
+    return [(e.name, e.ends, e.attrs) for e in train.elements(kind.name)]
 
 
-def element_groups(train: GearTrain) -> dict[str, ElementGroup]:
-    """Group the train's elements by type, with DOF indices and parameter arrays.
+def _column(values: list[float], names: list[str], fname: str, overrides: dict) -> np.ndarray:
+    """One field over the instances ``names``; overridden entries carry a case axis."""
+    col = np.array(values, dtype=float)
+    hits = [(i, overrides[(n, fname)]) for i, n in enumerate(names) if (n, fname) in overrides]
+    if not hits:
+        return col
+    cases = np.broadcast_shapes(*(np.shape(v) for _, v in hits))
+    out = np.repeat(col[None], int(np.prod(cases, dtype=int)), axis=0).reshape(cases + col.shape)
+    for i, v in hits:
+        out[..., i] = v
+    return out
 
-    This is the one place that maps graph attributes to element parameters.
+
+def element_groups(train: GearTrain, overrides: dict | None = None) -> dict[str, ElementGroup]:
+    """Group the train's components by kind, with DOF indices, fields and parameters.
+
+    Parameters
+    ----------
+    train : GearTrain
+    overrides : dict, optional
+        ``{(name, field): array}`` replacing fields by values along leading case axes;
+        bodies are keyed by body name, elements by element name (see
+        :meth:`GearTrain.resolve`, whose ``("body" | "element", name, field)`` triples
+        the keys are made from, less the first entry).
+
+    Returns
+    -------
+    dict of str to ElementGroup
+        One group per kind present, in registry order.
     """
     idx = dof_index(train)
-    g = train.graph
-    rows: dict[str, list] = {k: [] for k in ("gear_body", "inertia", "bearing", "mesh", "shaft")}
-
-    for n in train.bodies:
-        d = g.nodes[n]
-        if d["kind"] == "gear":
-            xyz = [_index(idx, n, c) for c in ("x", "y", "theta")]
-            rows["gear_body"].append((n, xyz, {"m": d["mass"], "J": d["inertia"]}))
-            b = d["bearing"]
-            if isinstance(b, dict):
-                p = {"kx": b["kx"], "ky": b["ky"], "cx": b.get("cx", 0.0), "cy": b.get("cy", 0.0)}
-                rows["bearing"].append((n, xyz[:2], p))
-        else:
-            rows["inertia"].append((n, [_index(idx, n, "theta")], {"J": d["inertia"]}))
-
-    for a, b, d in train.iter_meshes():
-        dofs = [_index(idx, n, c) for n in (a, b) for c in ("x", "y", "theta")]
-        p = {
-            "k": d["stiffness"],
-            "c": d["damping"],
-            "r_a": g.nodes[a]["base_radius"],
-            "r_b": g.nodes[b]["base_radius"],
-            "psi": math.radians(d["angle"]),
-            "l_a": d["arm_driver"],
-            "l_b": d["arm_driven"],
-        }
-        rows["mesh"].append((d["name"], dofs, p))
-
-    for a, b, d in train.iter_shafts():
-        dofs = [_index(idx, a, "theta"), _index(idx, b, "theta")]
-        rows["shaft"].append((d["name"], dofs, {"k": d["stiffness"], "c": d["damping"]}))
-
+    body_over = {k[1:]: v for k, v in (overrides or {}).items() if k[0] == "body"}
+    elem_over = {k[1:]: v for k, v in (overrides or {}).items() if k[0] == "element"}
     groups = {}
-    for etype, items in rows.items():
+    for kind in KINDS.values():
+        items = _instances(train, kind)
         if not items:
             continue
         names = [it[0] for it in items]
-        dofs = np.array([it[1] for it in items], dtype=np.intp)
-        params = {k: np.array([it[2][k] for it in items], dtype=float) for k in items[0][2]}
-        groups[etype] = ElementGroup(etype, names, dofs, params)
-    return groups
-
-
-def parameter_slots(train: GearTrain, component: str, field: str) -> list[tuple[str, int, str]]:
-    """Where a train field lives among the element-group parameters.
-
-    The inverse of :func:`element_groups`: ``[(element type, instance index, parameter)]``
-    for ``(component, field)`` (a gear's ``base_radius`` sits in every mesh it belongs
-    to; a mesh ``angle`` is stored as ``psi`` in radians). Mesh ``ste`` and ``friction``
-    are excitation, not element parameters, and return ``[]``. ``test_assembly`` checks
-    every slot against a rebuilt train.
-    """
-    g = train.graph
-    if component in g and component != "ground":
-        kind = g.nodes[component]["kind"]
-        table = {
-            ("gear", "mass"): [("gear_body", component, "m")],
-            ("gear", "inertia"): [("gear_body", component, "J")],
-            ("inertia", "inertia"): [("inertia", component, "J")],
-        }
-        for k in ("kx", "ky", "cx", "cy"):
-            table[("gear", f"bearing.{k}")] = [("bearing", component, k)]
-        slots = table.get((kind, field))
-        if (kind, field) == ("gear", "base_radius"):
-            slots = [
-                ("mesh", d["name"], "r_a" if a == component else "r_b")
-                for a, b, d in train.iter_meshes()
-                if component in (a, b)
+        own = body_over if kind.is_body else elem_over
+        fields = {f: _column([it[2][f] for it in items], names, f, own) for f in kind.field_names}
+        if kind.is_body:
+            dofs = [[idx.get(f"{n}.{c}", GROUNDED) for c in kind.coords] for n in names]
+        else:
+            dofs = [
+                [idx.get(f"{b}.{c}", GROUNDED) for b, cs in zip(ends, kind.coords) for c in cs]
+                for _, ends, _ in items
             ]
-    else:
-        _, _, d = train.edge(component)
-        kind = d["kind"]
-        table = {
-            ("mesh", "stiffness"): "k",
-            ("mesh", "damping"): "c",
-            ("mesh", "angle"): "psi",
-            ("mesh", "arm_driver"): "l_a",
-            ("mesh", "arm_driven"): "l_b",
-            ("shaft", "stiffness"): "k",
-            ("shaft", "damping"): "c",
-        }
-        if (kind, field) in (("mesh", "ste"), ("mesh", "friction")):
-            return []
-        slots = [(kind, component, table[(kind, field)])] if (kind, field) in table else None
-    if slots is None:
-        raise TopologyError(f"{kind} {component!r} has no field {field!r} that a study can vary")
-    groups = element_groups(train)
-    for etype, name, _ in slots:
-        if etype not in groups or name not in groups[etype].names:
-            raise TopologyError(f"{kind} {component!r} has no {etype} whose {field} could vary")
-    return [(etype, groups[etype].names.index(name), param) for etype, name, param in slots]
+        params = {}
+        for pname, p in kind.params.items():
+            if p.end is None:
+                col = fields[p.field]
+            else:
+                ends = [it[1][p.end] for it in items]
+                col = _column(
+                    [train.graph.nodes[b][p.field] for b in ends], ends, p.field, body_over
+                )
+            params[pname] = col * p.scale if p.scale != 1.0 else col
+        groups[kind.name] = ElementGroup(
+            kind,
+            names,
+            [it[1] for it in items],
+            np.array(dofs, dtype=np.intp).reshape(len(items), -1),
+            fields,
+            params,
+        )
+    return groups
 
 
 def scatter_matrix(groups, name: str, n_dof: int) -> np.ndarray:
@@ -215,8 +211,8 @@ class System:
     dofs : list of str
         DOF names; index ``i`` of every array is ``dofs[i]``.
     M, K, C : ndarray, shape (..., N, N)
-        Mass, stiffness and element damping matrices (``C`` holds only damping that
-        elements carry; modal and Rayleigh damping are added by the analysis).
+        Mass, stiffness and element damping matrices (``C`` holds only the damping
+        that elements carry; modal and Rayleigh damping are added by the analysis).
     groups : dict of str to ElementGroup
         The element groups, for load vectors and output recovery.
     """

@@ -1,15 +1,17 @@
 """Input and output channels of an assembled system.
 
-An *input channel* is one excitation amplitude of one element instance: the STE or the
-friction force of a mesh, the torque on a body. The system's load is
+An *input channel* is one excitation amplitude of one component: the STE of a mesh,
+the size of its friction force, the torque on a body. The system's load is
 ``F(omega) = (G + i omega G_rate) u(omega)`` with ``u`` the channel amplitudes.
 
 An *output channel* is one reported quantity: a bearing force component, a mesh force,
 a DTE, a shaft torque, a displacement. Each is
 ``y(omega) = (Cq + i omega Cv) q(omega) + (D + i omega D_rate) u(omega)``.
 
-Both come from the element derivations (``derive.py``) through the element groups, so
-forces are recovered from the same energies that gave M and K.
+Both come from the kinds' derivations (``derive.py``) through the element groups, so
+forces are recovered from the same energies that gave M and K. The damping parts are
+kept apart (:meth:`Channels.damped_by`): element damping uses the elements' own
+dissipation, Rayleigh's ``beta K`` the elastic rows rated, modal damping neither.
 """
 
 from __future__ import annotations
@@ -19,34 +21,63 @@ from dataclasses import dataclass
 import numpy as np
 
 from .assembly import ElementGroup, scatter_rows
-from .derive import numeric
 
-#: (element type, element output) -> (reported kind, part). Bearing x/y are reported as
-#: LOA/OLOA: they are the LOA and OLOA exactly when every mesh angle is 0 (the thesis).
-REPORTED = {
-    ("bearing", "force_x"): ("bearing_force", "loa"),
-    ("bearing", "force_y"): ("bearing_force", "oloa"),
-    ("mesh", "force"): ("mesh_force", None),
-    ("mesh", "dte"): ("dte", None),
-    ("shaft", "torque"): ("shaft_torque", None),
-}
+#: Output kind of every DOF's own response.
+DISPLACEMENT = "displacement"
+
+
+def output_kinds() -> tuple[str, ...]:
+    """Every output kind the registered kinds report, then ``"displacement"``."""
+    from .components import KINDS
+
+    seen: list[str] = []
+    for k in KINDS.values():
+        seen += [o for o in k.reports if o not in seen]
+    return tuple(seen) + (DISPLACEMENT,)
 
 
 @dataclass
 class Channels:
-    """Input and output channel matrices of one system (arrays may carry batch axes)."""
+    """Input and output channel matrices of one system (arrays may carry batch axes).
 
-    inputs: list[tuple[str, str, str]]  # (element type, instance name, input)
-    outputs: list[tuple[str, str, str | None]]  # (kind, component, part)
+    ``G`` is the load of the elastic and applied-work terms, ``G_R`` the rate load of
+    the elements' own dissipation and ``G_V`` the elastic part of ``G`` (whose rate
+    Rayleigh damping adds). ``Cq, D`` are the elastic (or deflection) rows of the
+    outputs, ``Cv, D_rate`` their element-damping rows, and ``damped`` marks the force
+    outputs (which Rayleigh damping rates).
+    """
+
+    inputs: list[tuple[str, str, str]]  # (kind, component, input)
+    defaults: np.ndarray  # (..., n_in) default amplitudes from the fields
+    outputs: list[tuple[str, str, str | None]]  # (output kind, component, part)
     G: np.ndarray  # (..., N, n_in)
-    G_rate: np.ndarray
+    G_V: np.ndarray
+    G_R: np.ndarray
     Cq: np.ndarray  # (..., n_out, N)
     Cv: np.ndarray
     D: np.ndarray  # (..., n_out, n_in)
     D_rate: np.ndarray
+    damped: np.ndarray  # (n_out,) bool
 
-    def input_index(self, etype: str, name: str, inp: str) -> int:
-        return self.inputs.index((etype, name, inp))
+    def input_index(self, kind: str, name: str, inp: str) -> int:
+        return self.inputs.index((kind, name, inp))
+
+    def damped_by(self, element: bool, beta: float):
+        """``(G_rate, Cv, D_rate)`` under a damping model: the elements' own
+        dissipation (``element``) and/or Rayleigh's stiffness-proportional ``beta``."""
+        w = 1.0 if element else 0.0
+        rows = self.damped[:, None]
+        G_rate = w * self.G_R + beta * self.G_V
+        Cv = w * self.Cv + beta * np.where(rows, self.Cq, 0.0)
+        D_rate = w * self.D_rate + beta * np.where(rows, self.D, 0.0)
+        return G_rate, Cv, D_rate
+
+
+def _cat(parts, axis, empty_shape):
+    if not parts:
+        return np.zeros(empty_shape)
+    batch = np.broadcast_shapes(*(p.shape[:-2] for p in parts))
+    return np.concatenate([np.broadcast_to(p, batch + p.shape[-2:]) for p in parts], axis=axis)
 
 
 def build_channels(
@@ -55,60 +86,85 @@ def build_channels(
     """Channel matrices for every input, and for every reported output of ``groups``
     whose kind is in ``kinds`` (default all, ``"displacement"`` included)."""
     n = len(dofs)
-    inputs, g_parts, gr_parts = [], [], []
+    inputs, parts = [], {"G": [], "G_V": [], "G_R": []}
+    defaults = []
     col_of = {}
-    for etype, grp in groups.items():
-        names = numeric(etype).etype.inputs
+    for grp in groups.values():
+        names = tuple(grp.kind.inputs)
         if not names:
             continue
-        B, Br = grp.matrix("B"), grp.matrix("B_rate")  # (..., n_e, n_coords, n_inputs)
+        BV, BW, BR = grp.matrix("B_V"), grp.matrix("B_W"), grp.matrix("B_R")
+        dflt = grp.input_defaults()
         for k, inp in enumerate(names):
-            col_of[(etype, inp)] = len(inputs)
-            inputs += [(etype, name, inp) for name in grp.names]
-            g_parts.append(np.swapaxes(scatter_rows(grp, B[..., k], n), -1, -2))
-            gr_parts.append(np.swapaxes(scatter_rows(grp, Br[..., k], n), -1, -2))
+            col_of[(grp.kind.name, inp)] = len(inputs)
+            inputs += [(grp.kind.name, name, inp) for name in grp.names]
+            for key, B in (
+                ("G", BV[..., k] + BW[..., k]),
+                ("G_V", BV[..., k]),
+                ("G_R", BR[..., k]),
+            ):
+                parts[key].append(np.swapaxes(scatter_rows(grp, B, n), -1, -2))
+            defaults.append(dflt[..., k])
 
     outputs, rows = [], {"Cq": [], "Cv": [], "D": [], "D_rate": []}
+    damped = []
     n_in = len(inputs)
-    for etype, grp in groups.items():
-        et = numeric(etype).etype
-        sym_outputs = [o for (t, o) in REPORTED if t == etype]
-        for oname in sym_outputs:
-            kind, part = REPORTED[(etype, oname)]
-            if kinds is not None and kind not in kinds:
+    for grp in groups.values():
+        num = grp.numeric
+        for key in num.outputs:
+            okind, part = key
+            if kinds is not None and okind not in kinds:
                 continue
-            outputs += [(kind, name, part) for name in grp.names]
-            for key in ("Cq", "Cv"):
-                rows[key].append(scatter_rows(grp, grp.output(oname, key), n))
-            for key in ("D", "D_rate"):
-                local = grp.output(oname, key)  # (..., n_e, n_inputs_of_type)
+            outputs += [(okind, name, part) for name in grp.names]
+            damped += [num.damped[key]] * len(grp.names)
+            for r in ("Cq", "Cv"):
+                rows[r].append(scatter_rows(grp, grp.output(key, r), n))
+            for r in ("D", "D_rate"):
+                local = grp.output(key, r)  # (..., n_e, n_inputs_of_kind)
                 full = np.zeros(local.shape[:-1] + (n_in,))
-                for k, inp in enumerate(et.inputs):
-                    start = col_of[(etype, inp)]
-                    e = np.arange(len(grp.names))
-                    full[..., e, start + e] = local[..., k]
-                rows[key].append(full)
+                e = np.arange(len(grp.names))
+                for k, inp in enumerate(grp.kind.inputs):
+                    full[..., e, col_of[(grp.kind.name, inp)] + e] = local[..., k]
+                rows[r].append(full)
 
-    if kinds is None or "displacement" in kinds:  # every DOF: an identity block
-        outputs += [("displacement", d.rsplit(".", 1)[0], d.rsplit(".", 1)[1]) for d in dofs]
+    if kinds is None or DISPLACEMENT in kinds:  # every DOF: an identity block
+        outputs += [(DISPLACEMENT, d.rsplit(".", 1)[0], d.rsplit(".", 1)[1]) for d in dofs]
+        damped += [False] * n
         rows["Cq"].append(np.eye(n))
         rows["Cv"].append(np.zeros((n, n)))
         rows["D"].append(np.zeros((n, n_in)))
         rows["D_rate"].append(np.zeros((n, n_in)))
 
-    def cat(parts, axis, empty_shape):
-        if not parts:
-            return np.zeros(empty_shape)
-        batch = np.broadcast_shapes(*(p.shape[:-2] for p in parts))
-        return np.concatenate([np.broadcast_to(p, batch + p.shape[-2:]) for p in parts], axis=axis)
-
+    if defaults:
+        batch = np.broadcast_shapes(*(np.shape(d)[:-1] for d in defaults))
+        dflt = np.concatenate([np.broadcast_to(d, batch + d.shape[-1:]) for d in defaults], -1)
+    else:
+        dflt = np.zeros(0)
     return Channels(
         inputs=inputs,
+        defaults=dflt,
         outputs=outputs,
-        G=cat(g_parts, -1, (n, 0)),
-        G_rate=cat(gr_parts, -1, (n, 0)),
-        Cq=cat(rows["Cq"], -2, (0, n)),
-        Cv=cat(rows["Cv"], -2, (0, n)),
-        D=cat(rows["D"], -2, (0, n_in)),
-        D_rate=cat(rows["D_rate"], -2, (0, n_in)),
+        G=_cat(parts["G"], -1, (n, 0)),
+        G_V=_cat(parts["G_V"], -1, (n, 0)),
+        G_R=_cat(parts["G_R"], -1, (n, 0)),
+        Cq=_cat(rows["Cq"], -2, (0, n)),
+        Cv=_cat(rows["Cv"], -2, (0, n)),
+        D=_cat(rows["D"], -2, (0, n_in)),
+        D_rate=_cat(rows["D_rate"], -2, (0, n_in)),
+        damped=np.array(damped, dtype=bool),
     )
+
+
+def lines_of_action(groups: dict[str, ElementGroup]) -> dict[str, dict[str, np.ndarray]]:
+    """For every body, the LOA angle (radians) of each element with a line of action
+    that joins it: ``{body: {element: psi}}`` (``psi`` may carry case axes)."""
+    out: dict[str, dict[str, np.ndarray]] = {}
+    for grp in groups.values():
+        fname = grp.kind.line_of_action
+        if fname is None:
+            continue
+        psi = np.radians(grp.fields[fname])
+        for i, (name, ends) in enumerate(zip(grp.names, grp.ends)):
+            for body in ends:
+                out.setdefault(body, {})[name] = psi[..., i]
+    return out

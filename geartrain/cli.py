@@ -47,7 +47,7 @@ def _cmd_modes(args) -> int:
 
 
 def _cmd_frf(args) -> int:
-    from .response import frf
+    from .harmonic import frf
 
     train = resolve_train(args.train)
     r = frf(train, (args.fmin, args.fmax, args.points), damping=args.damping)

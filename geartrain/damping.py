@@ -3,9 +3,9 @@
 * :class:`ModalDamping` (thesis Eq. 2.10): a ratio per flexible mode,
   ``C = M Phi diag(2 zeta_r omega_r) Phi^T M``; rigid-body modes are undamped.
 * :class:`RayleighDamping`: ``C = alpha M + beta K``. Its stiffness-proportional part is
-  carried by the elements, as the damping ``c = beta k`` of every spring (bearing, mesh,
-  shaft) acting on that spring's stretch rate; its mass-proportional part acts on
-  absolute velocities.
+  the dissipation ``beta V`` of every element, written in rates: it damps each
+  element's own stretch rate, so element forces include ``beta`` times the rate of
+  their elastic force; its mass-proportional part acts on absolute velocities.
 * :class:`ElementDamping`: the damping coefficients the train's elements carry
   (``bearing.cx/cy``, mesh ``damping``, shaft ``damping``); see
   :func:`set_damping_ratio` to set one from a ratio.
@@ -13,7 +13,7 @@
 Force-recovery convention (``docs/theory.md``): under modal damping the reported
 element forces are the elastic ones, ``k x`` and ``k_m (delta - epsilon)``, because
 modal damping belongs to no element; where elements carry damping (Rayleigh or
-element damping) they include ``c`` times the stretch rate.
+element damping) they include the damping force of their stretch rate.
 """
 
 from __future__ import annotations
@@ -29,13 +29,6 @@ from .validation import check_number
 
 if TYPE_CHECKING:
     from .train import GearTrain
-
-#: The damping parameter of each spring element type, with the stiffness it scales.
-SPRING_DAMPING = {
-    "bearing": (("cx", "kx"), ("cy", "ky")),
-    "mesh": (("c", "k"),),
-    "shaft": (("c", "k"),),
-}
 
 
 def _check_ratio(where: str, zeta: float) -> float:
@@ -57,6 +50,11 @@ class ModalDamping:
     """
 
     zeta: float | tuple[float, ...] = 0.01
+
+    #: whether the elements' own dissipation acts, and Rayleigh's beta
+    element = False
+    beta = 0.0
+    alpha = 0.0
 
     def __post_init__(self):
         if np.ndim(self.zeta) == 0:
@@ -84,13 +82,6 @@ class ModalDamping:
             f"({int(flexible.sum())} flexible); give one, {n} or {int(flexible.sum())}"
         )
 
-    def element_params(self, groups: dict) -> dict:
-        """Element damping parameters under this model: none."""
-        return _with_spring_damping(groups, lambda k, c: np.zeros_like(k))
-
-    def mass_coefficient(self) -> float:
-        return 0.0
-
 
 @dataclass(frozen=True)
 class RayleighDamping:
@@ -98,6 +89,8 @@ class RayleighDamping:
 
     alpha: float = 0.0
     beta: float = 0.0
+
+    element = False
 
     def __post_init__(self):
         object.__setattr__(
@@ -107,36 +100,14 @@ class RayleighDamping:
             self, "beta", check_number("Rayleigh damping", "beta", self.beta, strict=False)
         )
 
-    def element_params(self, groups: dict) -> dict:
-        return _with_spring_damping(groups, lambda k, c: self.beta * k)
-
-    def mass_coefficient(self) -> float:
-        return self.alpha
-
 
 @dataclass(frozen=True)
 class ElementDamping:
     """The damping coefficients carried by the train's elements."""
 
-    def element_params(self, groups: dict) -> dict:
-        return groups
-
-    def mass_coefficient(self) -> float:
-        return 0.0
-
-
-def _with_spring_damping(groups: dict, rule) -> dict:
-    """Copies of the groups with each spring's damping replaced by ``rule(k, c)``."""
-    from .assembly import ElementGroup
-
-    out = {}
-    for name, grp in groups.items():
-        pairs = SPRING_DAMPING.get(name, ())
-        params = dict(grp.params)
-        for c, k in pairs:
-            params[c] = rule(params[k], params[c])
-        out[name] = ElementGroup(grp.etype, grp.names, grp.dofs, params) if pairs else grp
-    return out
+    element = True
+    beta = 0.0
+    alpha = 0.0
 
 
 def resolve(damping) -> ModalDamping | RayleighDamping | ElementDamping:
@@ -145,7 +116,7 @@ def resolve(damping) -> ModalDamping | RayleighDamping | ElementDamping:
         return ModalDamping()
     if isinstance(damping, (ModalDamping, RayleighDamping, ElementDamping)):
         return damping
-    if damping == "element":
+    if isinstance(damping, str) and damping == "element":
         return ElementDamping()
     if isinstance(damping, (int, float)) and not isinstance(damping, bool):
         return ModalDamping(damping)
@@ -155,33 +126,47 @@ def resolve(damping) -> ModalDamping | RayleighDamping | ElementDamping:
     )
 
 
-def set_damping_ratio(train: GearTrain, component: str, zeta: float) -> None:
-    """Give one bearing, mesh or shaft the damping coefficient of a ratio ``zeta``.
+def effective_masses(train: GearTrain, name: str) -> dict[str, float]:
+    """The mass each deflection of element ``name`` acts on: ``1 / (Cd M^-1 Cd^T)``
+    over the DOFs it moves, from the element and body matrices (a bearing: the body's
+    mass; a shaft: ``J_a J_b / (J_a + J_b)``; a mesh: its translational and rotational
+    share, ``1 / (1/m_a + 1/m_b + r_a^2/J_a + r_b^2/J_b)`` on compliant bearings)."""
+    from .assembly import assemble
 
-    ``c = 2 zeta sqrt(k m_e)`` with the element's own effective mass ``m_e``: the gear
-    mass for a bearing (both directions), ``J_a J_b / (J_a r_b^2 + J_b r_a^2)`` for a
-    mesh, ``J_a J_b / (J_a + J_b)`` for a shaft (``J_a`` if clamped).
+    system = assemble(train)
+    grp = next(g for g in system.groups.values() if name in g.names and not g.kind.is_body)
+    i = grp.names.index(name)
+    Cd = grp.matrix("Cd")[i]  # (n_deflections, n_coords)
+    inv_mass = np.zeros(grp.dofs.shape[1])
+    dofs = grp.dofs[i]
+    diag = np.diagonal(system.M)
+    live = dofs >= 0
+    inv_mass[live] = 1.0 / diag[dofs[live]]
+    out = {}
+    for j, d in enumerate(grp.numeric.springs):
+        s = float(np.sum(Cd[j] ** 2 * inv_mass))
+        out[d] = 1.0 / s if s > 0 else math.inf
+    return out
+
+
+def set_damping_ratio(train: GearTrain, component: str, zeta: float) -> None:
+    """Give an element (a bearing, mesh, shaft ...; a gear's name means its bearing) the
+    damping coefficient of a ratio ``zeta`` on each of its deflections.
+
+    ``c = 2 zeta sqrt(k m_e)`` with the deflection's stiffness ``k`` and effective
+    mass ``m_e`` (:func:`effective_masses`).
     """
+    from .components import kind as kind_of
+
     zeta = _check_ratio(f"{component!r}", zeta)
-    g = train.graph
-    if component in g and g.nodes[component]["kind"] == "gear":
-        d = g.nodes[component]
-        b = d["bearing"]
-        if not isinstance(b, dict):
-            raise ParameterError(f"gear {component!r} has no compliant bearing to damp")
-        for c, k in SPRING_DAMPING["bearing"]:
-            train.set(component, f"bearing.{c}", 2 * zeta * math.sqrt(b[k] * d["mass"]))
-        return
-    a, b, d = train.edge(component)
-    if d["kind"] == "mesh":
-        ja, jb = g.nodes[a]["inertia"], g.nodes[b]["inertia"]
-        ra, rb = g.nodes[a]["base_radius"], g.nodes[b]["base_radius"]
-        me = ja * jb / (ja * rb**2 + jb * ra**2)
-    else:
-        ja = g.nodes[a]["inertia"]
-        me = (
-            ja
-            if g.nodes[b]["kind"] == "ground"
-            else ja * g.nodes[b]["inertia"] / (ja + g.nodes[b]["inertia"])
-        )
-    train.set(component, "damping", 2 * zeta * math.sqrt(d["stiffness"] * me))
+    e = train.element(component)  # raises, naming the known elements
+    k = kind_of(e.kind)
+    from .derive import numeric
+
+    springs = numeric(k).springs
+    masses = effective_masses(train, component)
+    for d, (kp, cp) in springs.items():
+        if kp is None or cp is None:
+            continue
+        kf, cf = k.params[kp].field, k.params[cp].field
+        train.set(component, cf, 2 * zeta * math.sqrt(e.attrs[kf] * masses[d]))

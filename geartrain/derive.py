@@ -1,17 +1,26 @@
-"""Derive an element type's matrices from its energies, and lambdify them once.
+"""Derive a kind's matrices from its energies, and make them numeric once.
 
-For an element with coordinates ``q``, velocities ``v``, inputs ``u`` and input rates
-``du`` (all quadratic/linear forms, which the derivation checks):
+For a kind with coordinates ``q``, velocities ``v``, inputs ``u`` and input rates
+``du`` (quadratic and linear forms, which the derivation checks), and deflections
+``delta(q, u)`` through which ``V`` and ``R`` are written:
 
+* rates ``delta_dot`` come from sympy's own differentiation in time;
 * mass ``M = d2T/dv2``, stiffness ``K = d2V/dq2``, damping ``C = d2R/dv2``;
-* the generalised force at rest ``Q = -dV/dq - dR/dv + dW/dq`` at ``q = v = 0`` gives the
-  load matrices ``B = dQ/du`` and ``B_rate = dQ/d(du)``, so that under harmonic inputs
-  ``F(omega) = (B + i omega B_rate) u``;
-* each reported output ``y`` gives ``Cq = dy/dq``, ``Cv = dy/dv``, ``D = dy/du``,
-  ``D_rate = dy/d(du)``: ``y(omega) = (Cq + i omega Cv) q + (D + i omega D_rate) u``.
+* the generalised force at rest gives load matrices: ``B_V = d(-dV/dq)/du``,
+  ``B_W = d(dW/dq)/du`` and ``B_R = d(-dR/dv)/d(du)`` (a rate input);
+* a reported force of deflection ``delta`` is ``dV/d delta + dR/d delta_dot``: its
+  elastic part gives the rows ``Cq`` (on q) and ``D`` (on u), its damping part ``Cv``
+  and ``D_rate``; a reported deflection is ``delta`` itself;
+* Rayleigh's stiffness-proportional damping needs nothing more: its dissipation is
+  ``beta V`` written in rates, so its damping matrix is ``beta K``, its rate load
+  ``beta B_V`` and its share of a force ``beta`` times the elastic rows, rated;
+* strains: ``V = 1/2 delta^T H delta`` (at zero input) with ``Cd = d delta/dq``, so an
+  element's strain energy in a shape is formed from its deflections, not from a
+  factorisation of ``K`` (:mod:`geartrain.energy`).
 
-Symbolic results are cached per element type, and so are their numeric (lambdified)
-versions; after the first call, numeric assembly never touches sympy.
+Derivations are cached per :class:`~geartrain.components.Kind` object (a redefined kind
+is a new object and is derived afresh); after the first call numeric assembly never
+touches sympy.
 """
 
 from __future__ import annotations
@@ -23,80 +32,157 @@ from typing import Any
 
 import numpy as np
 
-from .elements import ELEMENT_TYPES, ElementType, Symbols
+from .components import Kind, Symbols
 
-MATRICES = ("M", "K", "C", "B", "B_rate")
-OUTPUT_MATRICES = ("Cq", "Cv", "D", "D_rate")
+MATRICES = ("M", "K", "C", "B_V", "B_W", "B_R", "Cd", "Dd", "H")
+OUTPUT_PARTS = ("Cq", "D", "Cv", "D_rate")
 
 
 @dataclass(frozen=True)
 class SymbolicElement:
-    """The derived sympy matrices of one element type."""
+    """The derived sympy matrices of one kind.
 
-    etype: ElementType
+    ``matrices`` holds ``M, K, C`` (coords x coords), ``B_V, B_W`` (coords x inputs),
+    ``B_R`` (coords x input rates), ``Cd`` (deflections x coords), ``Dd`` (deflections
+    x inputs) and ``H`` (deflections x deflections). ``outputs`` maps ``(output kind,
+    part)`` to ``{"Cq", "D", "Cv", "D_rate"}`` rows (1 x ...) and ``damped`` says
+    whether the output is a force (rated by damping) rather than a deflection.
+    """
+
+    kind: Kind
     symbols: Symbols
-    matrices: dict[str, Any]  # name -> sympy Matrix
-    outputs: dict[str, dict[str, Any]]  # output -> {"Cq": Matrix(1, nc), ...}
+    matrices: dict[str, Any]
+    outputs: dict[tuple[str, str | None], dict[str, Any]]
+    damped: dict[tuple[str, str | None], bool]
+    springs: dict[str, tuple[str | None, str | None]]
+
+
+def _springs(s: Symbols, V_d, R_d) -> dict[str, tuple[str | None, str | None]]:
+    """Each deflection's stiffness and damping parameter, where ``d2V/d delta2`` and
+    ``d2R/d delta_dot2`` are single parameters (a spring and its dashpot)."""
+    import sympy as sp
+
+    by_symbol = {sym: name for name, sym in s.p.items()}
+    out = {}
+    for n in s.d:
+        k = sp.expand(V_d.diff(s.d[n], 2))
+        c = sp.expand(R_d.diff(s.dd[n], 2))
+        out[n] = (by_symbol.get(k), by_symbol.get(c))
+    return out
 
 
 def _jacobian(exprs, variables):
     import sympy as sp
 
-    rows = len(exprs)
-    if not variables:
-        return sp.zeros(rows, 0)
+    if not variables or not exprs:
+        return sp.zeros(len(exprs), len(variables))
     return sp.Matrix(exprs).jacobian(list(variables))
 
 
-def _check_quadratic(etype: ElementType, what: str, expr, variables) -> None:
+def _check_degree(kind: Kind, what: str, expr, variables, degree: int) -> None:
     import sympy as sp
 
-    hess = sp.hessian(expr, list(variables)) if variables else sp.zeros(0, 0)
-    for v in variables:
-        for h in hess.diff(v):
-            if sp.simplify(h) != 0:
-                raise TypeError(f"element type {etype.name!r}: {what} is not quadratic")
+    expr = sp.expand(expr)
+    if expr == 0:
+        return
+    poly = sp.Poly(expr, *variables) if variables else None
+    if (
+        poly is None
+        or poly.total_degree() > degree
+        or (degree == 2 and any(sum(m) not in (0, 2) for m in poly.monoms()))
+    ):
+        raise TypeError(
+            f"component kind {kind.name!r}: {what} is not "
+            f"{'quadratic' if degree == 2 else 'linear'} in its coordinates"
+        )
+
+
+def _rates(exprs: dict, s: Symbols) -> dict:
+    """Time derivatives of expressions in coordinates and inputs, by sympy."""
+    import sympy as sp
+
+    t = sp.Symbol("t", real=True)
+    funcs = {x: sp.Function(x.name)(t) for x in list(s.q.values()) + list(s.u.values())}
+    rate_of = {funcs[s.q[c]]: s.v[c] for c in s.q}
+    rate_of.update({funcs[s.u[u]]: s.du[u] for u in s.u})
+    out = {}
+    for name, expr in exprs.items():
+        d = sp.diff(sp.sympify(expr).xreplace(funcs), t)
+        d = d.xreplace({sp.Derivative(f, t): r for f, r in rate_of.items()})
+        out[name] = sp.expand(d.xreplace({f: x for x, f in funcs.items()}))
+    return out
 
 
 @cache
-def symbolic(name: str) -> SymbolicElement:
-    """Derive (once) the symbolic matrices of the element type ``name``."""
+def symbolic(kind: Kind) -> SymbolicElement:
+    """Derive (once per kind object) the symbolic matrices of ``kind``."""
     import sympy as sp
 
-    etype = ELEMENT_TYPES[name]
-    s = Symbols(etype)
+    s = Symbols(kind)
     q, v = list(s.q.values()), list(s.v.values())
     u, du = list(s.u.values()), list(s.du.values())
-    T, V, R, W = (sp.expand(e) for e in etype.energies(s))
-    _check_quadratic(etype, "kinetic energy", T, v)
-    _check_quadratic(etype, "potential energy", V, q + u)
-    _check_quadratic(etype, "dissipation", R, v + du)
+    d_sym = list(s.d.values())
+    defl = {n: sp.expand(e) for n, e in kind.deflections(s).items()}
+    for n, e in defl.items():
+        _check_degree(kind, f"deflection {n!r}", e, q + u, 1)
+    rate = _rates(defl, s)
+    through = {s.d[n]: e for n, e in defl.items()} | {s.dd[n]: r for n, r in rate.items()}
+    T, V_d, R_d, W = (sp.sympify(e) for e in kind.energies(s))
+    stray = V_d.free_symbols & set(q) | R_d.free_symbols & set(v)
+    if stray:
+        raise TypeError(
+            f"component kind {kind.name!r}: write V and R through the deflections "
+            f"(s.d, s.dd), not the coordinates {sorted(map(str, stray))}"
+        )
+    V, R = sp.expand(V_d.xreplace(through)), sp.expand(R_d.xreplace(through))
+    T, W = sp.expand(T), sp.expand(W)
+    _check_degree(kind, "kinetic energy", T, v, 2)
+    _check_degree(kind, "potential energy", V, q + u, 2)
+    _check_degree(kind, "dissipation", R, v + du, 2)
 
-    rest = {x: 0 for x in q + v}
-    Q = [(-V.diff(qi) - R.diff(vi) + W.diff(qi)).subs(rest) for qi, vi in zip(q, v)]
+    rest_q, rest_v = {x: 0 for x in q}, {x: 0 for x in v}
+    QV = [(-V.diff(x)).xreplace(rest_q) for x in q]
+    QW = [W.diff(x).xreplace(rest_q) for x in q]
+    QR = [(-R.diff(x)).xreplace(rest_v) for x in v]
+    Cd = _jacobian(list(defl.values()), q)
+    H = sp.hessian(V_d.xreplace({x: 0 for x in u}), d_sym) if d_sym else sp.zeros(0, 0)
     mats = {
         "M": sp.hessian(T, v) if v else sp.zeros(0, 0),
-        "K": sp.hessian(V, q),
-        "C": sp.hessian(R, v),
-        "B": _jacobian(Q, u),
-        "B_rate": _jacobian(Q, du),
+        "K": sp.hessian(V, q) if q else sp.zeros(0, 0),
+        "C": sp.hessian(R, v) if v else sp.zeros(0, 0),
+        "B_V": _jacobian(QV, u),
+        "B_W": _jacobian(QW, u),
+        "B_R": _jacobian(QR, du),
+        "Cd": Cd,
+        "Dd": _jacobian(list(defl.values()), u),
+        "H": H,
     }
-    outs = {}
-    for oname, expr in etype.outputs(s).items():
-        expr = sp.expand(expr)
-        outs[oname] = {
-            "Cq": _jacobian([expr], q),
-            "Cv": _jacobian([expr], v),
-            "D": _jacobian([expr], u),
-            "D_rate": _jacobian([expr], du),
-        }
-        residual = expr - sum(
-            (outs[oname][k] * sp.Matrix(x))[0] if x else 0
-            for k, x in (("Cq", q), ("Cv", v), ("D", u), ("D_rate", du))
+    if d_sym and sp.simplify(Cd.T * H * Cd - mats["K"]) != sp.zeros(len(q), len(q)):
+        raise TypeError(
+            f"component kind {kind.name!r}: V must be a quadratic form of the deflections"
         )
-        if sp.simplify(residual) != 0:
-            raise TypeError(f"element type {name!r}: output {oname!r} is not linear")
-    return SymbolicElement(etype, s, mats, outs)
+
+    outs, damped = {}, {}
+    for okind, parts in kind.reports.items():
+        for part, rep in parts.items():
+            if rep.deflection not in defl:
+                raise TypeError(
+                    f"component kind {kind.name!r}: output {okind!r} reports the unknown "
+                    f"deflection {rep.deflection!r} (deflections: {list(defl)})"
+                )
+            if rep.quantity == "deflection":
+                elastic, damping = defl[rep.deflection], sp.Integer(0)
+            else:
+                elastic = sp.expand(V_d.diff(s.d[rep.deflection]).xreplace(through))
+                damping = sp.expand(R_d.diff(s.dd[rep.deflection]).xreplace(through))
+            outs[(okind, part)] = {
+                "Cq": _jacobian([elastic], q),
+                "D": _jacobian([elastic], u),
+                "Cv": _jacobian([damping], v),
+                "D_rate": _jacobian([damping], du),
+            }
+            damped[(okind, part)] = rep.quantity != "deflection"
+    return SymbolicElement(kind, s, mats, outs, damped, _springs(s, V_d, R_d))
 
 
 def _lambdify_matrix(matrix, params) -> Callable[..., np.ndarray]:
@@ -125,36 +211,41 @@ def _lambdify_matrix(matrix, params) -> Callable[..., np.ndarray]:
 
 @dataclass(frozen=True)
 class NumericElement:
-    """Lambdified matrices of one element type.
+    """Numeric matrices of one kind.
 
-    ``matrix(name, params)`` and ``output(name, part, params)`` take ``params`` as a
+    ``matrix(name, params)`` and ``output(key, part, params)`` take ``params`` as a
     mapping from parameter name to a scalar or array (broadcast together) and return
     ``shape_of_matrix + broadcast_shape``.
     """
 
-    etype: ElementType
+    kind: Kind
     functions: dict[str, Callable[..., np.ndarray]]
-    output_functions: dict[tuple[str, str], Callable[..., np.ndarray]]
+    output_functions: dict[tuple, Callable[..., np.ndarray]]
+    outputs: tuple[tuple[str, str | None], ...]
+    damped: dict[tuple[str, str | None], bool]
+    springs: dict[str, tuple[str | None, str | None]]
 
     def _args(self, params):
-        return [params[p] for p in self.etype.params]
+        return [params[p] for p in self.kind.params]
 
     def matrix(self, name: str, params) -> np.ndarray:
         return self.functions[name](*self._args(params))
 
-    def output(self, name: str, part: str, params) -> np.ndarray:
-        return self.output_functions[(name, part)](*self._args(params))
+    def output(self, key: tuple[str, str | None], part: str, params) -> np.ndarray:
+        return self.output_functions[(key, part)](*self._args(params))
 
 
 @cache
-def numeric(name: str) -> NumericElement:
-    """Lambdify (once) every matrix of the element type ``name``."""
-    sym = symbolic(name)
-    params = [sym.symbols.p[p] for p in sym.etype.params]
+def numeric(kind: Kind) -> NumericElement:
+    """Make (once per kind object) every matrix of ``kind`` numeric."""
+    sym = symbolic(kind)
+    params = [sym.symbols.p[p] for p in kind.params]
     funcs = {k: _lambdify_matrix(m, params) for k, m in sym.matrices.items()}
     ofuncs = {
         (o, part): _lambdify_matrix(m, params)
         for o, parts in sym.outputs.items()
         for part, m in parts.items()
     }
-    return NumericElement(sym.etype, funcs, ofuncs)
+    return NumericElement(
+        kind, funcs, ofuncs, tuple(sym.outputs), dict(sym.damped), dict(sym.springs)
+    )

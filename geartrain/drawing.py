@@ -15,18 +15,41 @@ import math
 
 import numpy as np
 
+from .components import KINDS
 from .plotting import _pyplot
+from .train import GROUND
+
+
+def radii(train) -> dict[str, float]:
+    """Drawing radius of every body: its kind's ``draw_radius`` field, or a third of the
+    largest such radius for kinds without one (an inertia's square)."""
+    g = train.graph
+    own = {}
+    for n in train.bodies:
+        field = KINDS[g.nodes[n]["kind"]].draw_radius
+        own[n] = g.nodes[n][field] if field else None
+    big = max([r for r in own.values() if r] or [1.0])
+    return {n: (r if r else 0.35 * big) for n, r in own.items()}
+
+
+def _shape(train, n: str) -> str:
+    return KINDS[train.graph.nodes[n]["kind"]].draw_shape
 
 
 def layout(train) -> dict[str, tuple[float, float]]:
     """Drawing positions of every body."""
-    g = train.graph
-    size = {n: g.nodes[n].get("base_radius", 0.0) for n in train.bodies}
-    big = max([r for r in size.values() if r > 0] or [1.0])
-    for n in train.inertias:
-        size[n] = 0.35 * big
+    size = radii(train)
+    big = max(size.values())
     pos: dict[str, tuple[float, float]] = {}
-    undirected = g.to_undirected(as_view=True)
+    neighbours: dict[str, list] = {n: [] for n in train.bodies}
+    for e in train.elements():
+        a, b = e.ends[0], e.ends[1]
+        if GROUND in (a, b):
+            continue
+        loa = KINDS[e.kind].line_of_action
+        psi = math.radians(e.attrs[loa]) if loa else None
+        neighbours[a].append((b, psi, 1.0))
+        neighbours[b].append((a, psi, -1.0))
     for start in train.bodies:
         if start in pos:
             continue
@@ -34,26 +57,23 @@ def layout(train) -> dict[str, tuple[float, float]]:
         stack = [start]
         while stack:
             a = stack.pop()
-            for b in undirected.neighbors(a):
-                if b in pos or b == "ground":
+            for b, psi, sign in neighbours[a]:
+                if b in pos:
                     continue
-                d = g.edges[a, b] if g.has_edge(a, b) else g.edges[b, a]
                 x, y = pos[a]
-                if d["kind"] == "mesh":
-                    sign = 1.0 if g.has_edge(a, b) else -1.0
-                    psi = math.radians(d["angle"])
+                if psi is not None:  # meshing bodies sit one sum of radii apart on the LOA
                     dist = size[a] + size[b]
                     pos[b] = (x + sign * dist * math.cos(psi), y + sign * dist * math.sin(psi))
-                else:
+                else:  # coaxial bodies (a shaft) or a support: one row lower
                     pos[b] = (x, y - 2.6 * big)
                 stack.append(b)
     return pos
 
 
-def _body(ax, centre, radius, kind, angle, style):
+def _body(ax, centre, radius, shape, angle, style):
     plt = _pyplot()
     x, y = centre
-    if kind == "inertia":
+    if shape == "square":
         ax.add_patch(
             plt.Rectangle((x - radius, y - radius), 2 * radius, 2 * radius, fill=False, **style)
         )
@@ -68,23 +88,25 @@ def plot_topology(train, ax=None, path=None):
     if ax is None:
         _, ax = plt.subplots(figsize=(8, 4), layout="constrained")
     pos = layout(train)
-    g = train.graph
-    big = max([g.nodes[n].get("base_radius", 0) for n in train.bodies] or [1.0]) or 1.0
+    radius = radii(train)
+    big = max(radius.values())
     for n in train.bodies:
-        kind = g.nodes[n]["kind"]
-        r = g.nodes[n]["base_radius"] if kind == "gear" else 0.35 * big
-        _body(ax, pos[n], r, kind, math.pi / 2, {"color": "k", "lw": 1.2})
+        _body(ax, pos[n], radius[n], _shape(train, n), math.pi / 2, {"color": "k", "lw": 1.2})
         ax.annotate(n, pos[n], ha="center", va="center", fontsize=9)
-    for a, b, d in train.graph.edges(data=True):
-        if b == "ground":
+    for e in train.elements():
+        a, b = e.ends[0], e.ends[1]
+        k = KINDS[e.kind]
+        if b == GROUND:
+            if k.family == "bending":  # supports are drawn with the bodies' own rings
+                continue
             x, y = pos[a]
             ax.plot([x, x], [y, y - 1.2 * big], "k:", lw=1)
             ax.plot([x - 0.3 * big, x + 0.3 * big], [y - 1.2 * big] * 2, "k-", lw=2)
             continue
-        style = "-" if d["kind"] == "mesh" else "--"
+        style = "-" if k.line_of_action else "--"
         (x0, y0), (x1, y1) = pos[a], pos[b]
         ax.plot([x0, x1], [y0, y1], style, color="tab:blue", lw=1)
-        ax.annotate(d["name"], ((x0 + x1) / 2, (y0 + y1) / 2), fontsize=7, color="tab:blue")
+        ax.annotate(e.name, ((x0 + x1) / 2, (y0 + y1) / 2), fontsize=7, color="tab:blue")
     ax.set_aspect("equal")
     ax.autoscale_view()
     ax.set_axis_off()
@@ -100,23 +122,19 @@ def plot_mode(train, modes, r: int, ax=None, label: str | None = None):
     plt = _pyplot()
     if ax is None:
         _, ax = plt.subplots(figsize=(6, 3.5), layout="constrained")
-    g = train.graph
     pos = layout(train)
-    big = max([g.nodes[n].get("base_radius", 0) for n in train.bodies] or [1.0]) or 1.0
+    radius = radii(train)
+    big = max(radius.values())
     phi = dict(zip(modes.dofs, modes.shapes[:, r]))
-    radius = {
-        n: g.nodes[n]["base_radius"] if g.nodes[n]["kind"] == "gear" else 0.35 * big
-        for n in train.bodies
-    }
     motion = [abs(phi.get(f"{n}.{c}", 0.0)) for n in train.bodies for c in "xy"]
-    motion += [abs(phi[f"{n}.theta"]) * radius[n] for n in train.bodies]
+    motion += [abs(phi.get(f"{n}.theta", 0.0)) * radius[n] for n in train.bodies]
     scale = 1.0 / max(max(motion), 1e-300)
     for n in train.bodies:
-        kind = g.nodes[n]["kind"]
+        kind = _shape(train, n)
         _body(ax, pos[n], radius[n], kind, math.pi / 2, {"color": "0.75", "lw": 1})
         dx = scale * phi.get(f"{n}.x", 0.0) * big / 3
         dy = scale * phi.get(f"{n}.y", 0.0) * big / 3
-        turn = scale * phi[f"{n}.theta"] * radius[n] * math.pi / 4
+        turn = scale * phi.get(f"{n}.theta", 0.0) * radius[n] * math.pi / 4
         x, y = pos[n]
         _body(
             ax,

@@ -1,11 +1,11 @@
 """Energies of mode shapes, element by element.
 
-Each element's stiffness is factored into its principal strains,
-``K_e = sum_j mu_j v_j v_j^T``, so that its strain energy in a shape ``phi`` is
-``1/2 sum_j mu_j (v_j . phi_e)^2``: a sum of non-negative terms in which each strain is
-formed once. The global quadratic form ``phi^T K phi`` instead subtracts large,
-nearly equal products (a soft torsional mode of a train with stiff meshes), which costs
-its low eigenvalues several digits. These energies give
+Each element's strain energy in a shape ``phi`` is formed from its own deflections,
+``1/2 delta^T H delta`` with ``delta = Cd phi_e`` (for every kind geartrain has, ``H``
+is diagonal: a sum of non-negative terms in which each strain is formed once). The
+global quadratic form ``phi^T K phi`` instead subtracts large, nearly equal products
+(a soft torsional mode of a train with stiff meshes), which costs its low eigenvalues
+several digits. These energies give
 
 * Rayleigh-quotient eigenvalues accurate to about 1e-12 where ``eigh`` alone gives
   ``1e-16 * max(omega^2) / omega_r^2`` (see :func:`refined_eigenvalues`);
@@ -27,25 +27,36 @@ def _local(shapes: np.ndarray, dofs: np.ndarray) -> np.ndarray:
     return np.where((dofs >= 0)[:, :, None], loc, 0.0)
 
 
-def strain_energies(groups: dict, shapes: np.ndarray) -> dict[str, np.ndarray]:
-    """Strain energy of every element instance in every mode.
+def deflection_energies(groups: dict, shapes: np.ndarray) -> dict[str, np.ndarray]:
+    """Strain energy of every deflection of every element instance in every mode.
 
-    Returns ``{element type: array (..., n_e, n_modes)}`` for the types that store
-    potential energy.
+    Each element's strain energy is ``1/2 delta^T H delta`` with its deflections
+    ``delta = Cd phi_e`` formed directly from the shape (:mod:`geartrain.derive`), in
+    extended precision; a deflection's share is its row of that sum.
+
+    Returns
+    -------
+    dict
+        ``{kind name: array (..., n_e, n_deflections, n_modes)}`` for the kinds that
+        store potential energy.
     """
     out = {}
-    for etype, grp in groups.items():
-        Ke = grp.matrix("K")
-        if Ke.shape[-1] == 0 or not np.any(Ke):
+    for name, grp in groups.items():
+        H = grp.matrix("H")  # (..., n_e, n_d, n_d)
+        if H.shape[-1] == 0 or not np.any(H):
             continue
-        mu, V = np.linalg.eigh(Ke)
-        mu = np.clip(mu, 0.0, None)
+        Cd = grp.matrix("Cd").astype(_WIDE)  # (..., n_e, n_d, n_coords)
         loc = _local(shapes, grp.dofs).astype(_WIDE)
-        strain = np.einsum("...ecj,...ecr->...ejr", V.astype(_WIDE), loc)
-        out[etype] = (0.5 * np.einsum("...ej,...ejr->...er", mu.astype(_WIDE), strain**2)).astype(
-            float
-        )
+        delta = np.einsum("...edc,...ecr->...edr", Cd, loc)
+        Hd = np.einsum("...edk,...ekr->...edr", H.astype(_WIDE), delta)
+        out[name] = (0.5 * delta * Hd).astype(float)
     return out
+
+
+def strain_energies(groups: dict, shapes: np.ndarray) -> dict[str, np.ndarray]:
+    """Strain energy of every element instance in every mode:
+    ``{kind name: array (..., n_e, n_modes)}``."""
+    return {k: e.sum(axis=-2) for k, e in deflection_energies(groups, shapes).items()}
 
 
 def kinetic_energies(groups: dict, shapes: np.ndarray) -> dict[str, np.ndarray]:

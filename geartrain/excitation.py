@@ -1,7 +1,11 @@
-"""Harmonic excitation at each mesh and body: amplitudes of the input channels.
+"""Harmonic excitation: the amplitudes of the input channels, and nothing else.
 
 Every excitation is a complex amplitude per frequency; excitations superpose, and each
-can be switched on alone:
+can be switched on alone. The laws that turn amplitudes into loads live in the kinds'
+energies (a mesh's friction force ``mu (k epsilon_f + W)``, see
+:mod:`geartrain.components.mesh`); an :class:`Excitation` only says how large each
+input is, from the channel list and the default amplitudes the components' fields give
+(a mesh's own ``ste``). It never reads the train.
 
 * **STE** ``epsilon`` along each mesh's LOA (Eq. 2.1): the mesh's own ``ste`` by
   default, or a constant or a function of frequency (Hz) for every mesh or per mesh;
@@ -11,6 +15,9 @@ can be switched on alone:
   phase with the STE;
 * **torque** on any inertia node or gear (motor or load torque fluctuation), which the
   thesis left out.
+
+Input names: ``ste`` (the STE that loads the LOA), ``friction_ste`` (the STE that
+sizes the friction force), ``normal_load`` (``W``) and ``torque``.
 """
 
 from __future__ import annotations
@@ -98,44 +105,79 @@ class Excitation:
 
     def is_constant(self) -> bool:
         """True when no amplitude is a function of frequency."""
-        values = [self.ste, self.normal_load, self.torque]
         flat = []
-        for v in values:
+        for v in (self.ste, self.normal_load, self.torque):
             flat += list(v.values()) if isinstance(v, Mapping) else [v]
         return not any(callable(v) for v in flat)
 
-    def amplitudes(
-        self, train, inputs: list[tuple[str, str, str]], f_hz: np.ndarray, mesh_attrs=None
-    ) -> np.ndarray:
-        """Channel amplitudes ``u``, shape ``(n_f, n_inputs)``, for ``train``.
+    def field_changes(self, meshes: list[str]) -> dict[tuple[str, str], float]:
+        """Fields this excitation replaces: ``{(mesh, "friction"): mu}``. The friction
+        coefficient is a parameter of the mesh's energy, so a per-mesh ``mu`` is a
+        change of the component, applied through the same forward map as a study's."""
+        self._check_names("friction", self.friction, meshes)
+        if not isinstance(self.friction, Mapping):
+            return {}
+        out = {}
+        for m, mu in self.friction.items():
+            if isinstance(mu, bool):
+                continue
+            where = f"excitation: friction coefficient of mesh {m!r}"
+            if not isinstance(mu, numbers.Real) or not math.isfinite(mu) or mu < 0:
+                raise ParameterError(f"{where} must be a finite number >= 0, got {mu!r}")
+            out[(m, "friction")] = float(mu)
+        return out
 
-        ``mesh_attrs`` (``{mesh: attributes}``) replaces the meshes' own attributes
-        (``ste``, ``friction``, ``stiffness``): a study's variant of the train."""
+    def amplitudes(
+        self, inputs: list[tuple[str, str, str]], defaults: np.ndarray, f_hz: np.ndarray
+    ) -> np.ndarray:
+        """Channel amplitudes ``u``, shape ``(..., n_f, n_inputs)``.
+
+        Parameters
+        ----------
+        inputs : list of (kind, component, input)
+            The input channels (:attr:`Channels.inputs`).
+        defaults : ndarray, shape (..., n_inputs)
+            Their default amplitudes (:attr:`Channels.defaults`), possibly per case.
+        f_hz : ndarray
+            Frequencies, Hz.
+
+        Returns
+        -------
+        ndarray, complex
+        """
         if self.friction_load not in ("ste", "normal"):
             raise ParameterError(
                 f"excitation: friction_load must be 'ste' or 'normal', got {self.friction_load!r}"
             )
-        meshes = {d["name"]: d for _, _, d in train.iter_meshes()}
-        if mesh_attrs is not None:
-            meshes = {m: mesh_attrs.get(m, d) for m, d in meshes.items()}
+        meshes = [name for _, name, inp in inputs if inp == "ste"]
+        bodies = [name for _, name, inp in inputs if inp == "torque"]
         self._check_names("ste", self.ste, meshes)
         self._check_names("friction", self.friction, meshes)
         self._check_names("normal_load", self.normal_load, meshes)
+        if not isinstance(self.torque, Mapping):
+            raise ParameterError(
+                f"excitation: torque must be {{node: amplitude}}, got {self.torque!r}"
+            )
         for node in self.torque:
-            if node not in train.graph or train.graph.nodes[node]["kind"] == "ground":
+            if node not in bodies:
                 raise TopologyError(
-                    f"excitation: torque on unknown node {node!r} (known: {train.bodies})"
+                    f"excitation: torque on unknown node {node!r} (known: {bodies})"
                 )
 
-        eps = {m: self._ste(m, d, f_hz) for m, d in meshes.items()}
-        u = np.zeros((len(f_hz), len(inputs)), dtype=complex)
+        defaults = np.asarray(defaults, dtype=float)
+        batch = defaults.shape[:-1]
+        u = np.zeros(batch + (len(f_hz), len(inputs)), dtype=complex)
+        ones = np.ones(len(f_hz))
         for j, (_, name, inp) in enumerate(inputs):
+            own = defaults[..., j, None] * ones  # (..., n_f)
             if inp == "ste":
-                u[:, j] = eps[name] if self.ste_load else 0.0
-            elif inp == "friction":
-                u[:, j] = self._friction_force(name, meshes[name], eps[name], f_hz)
+                u[..., j] = self._ste(name, own, f_hz) if self.ste_load else 0.0
+            elif inp == "friction_ste" and self._rubs(name) and self.friction_load == "ste":
+                u[..., j] = self._ste(name, own, f_hz)
+            elif inp == "normal_load" and self._rubs(name) and self.friction_load == "normal":
+                u[..., j] = self._normal_load(name, f_hz)
             elif inp == "torque" and name in self.torque:
-                u[:, j] = _amplitude(
+                u[..., j] = _amplitude(
                     f"excitation: torque on {name!r}", self.torque[name], f_hz, nonneg=False
                 )
         return u
@@ -146,36 +188,26 @@ class Excitation:
             for m in value:
                 if m not in meshes:
                     raise TopologyError(
-                        f"excitation: {what} given for unknown mesh {m!r} (meshes: {list(meshes)})"
+                        f"excitation: {what} given for unknown mesh {m!r} (meshes: {meshes})"
                     )
 
-    def _ste(self, mesh: str, d: dict, f_hz) -> np.ndarray:
+    def _rubs(self, mesh: str) -> bool:
+        mu = self.friction
+        if isinstance(mu, Mapping):
+            mu = mu.get(mesh, True)
+        return mu is not False
+
+    def _ste(self, mesh: str, own: np.ndarray, f_hz) -> np.ndarray:
         value = self.ste
         if isinstance(value, Mapping):
             value = value.get(mesh, True)
         if value is True:
-            value = d["ste"]
-        elif value is False:
+            return own.astype(complex)
+        if value is False:
             value = 0.0
         return _amplitude(f"excitation: ste of mesh {mesh!r}", value, f_hz, nonneg=True)
 
-    def _friction_force(self, mesh: str, d: dict, eps: np.ndarray, f_hz) -> np.ndarray:
-        mu = self.friction
-        if isinstance(mu, Mapping):
-            mu = mu.get(mesh, True)
-        if mu is False:
-            return np.zeros_like(eps)
-        mu = d["friction"] if mu is True else mu
-        where = f"excitation: friction coefficient of mesh {mesh!r}"
-        if (
-            isinstance(mu, bool)
-            or not isinstance(mu, numbers.Real)
-            or not math.isfinite(mu)
-            or mu < 0
-        ):
-            raise ParameterError(f"{where} must be a finite number >= 0, got {mu!r}")
-        if self.friction_load == "ste":
-            return mu * d["stiffness"] * eps
+    def _normal_load(self, mesh: str, f_hz) -> np.ndarray:
         w = self.normal_load
         if isinstance(w, Mapping):
             if mesh not in w:
@@ -185,4 +217,4 @@ class Excitation:
             raise ParameterError(
                 "excitation: friction_load='normal' needs normal_load (W per mesh)"
             )
-        return mu * _amplitude(f"excitation: normal_load of mesh {mesh!r}", w, f_hz, nonneg=True)
+        return _amplitude(f"excitation: normal_load of mesh {mesh!r}", w, f_hz, nonneg=True)

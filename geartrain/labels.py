@@ -1,18 +1,22 @@
 """Mode labels in an engineer's words, from each mode's energy distribution.
 
-For every mode the strain energy is split by element (each bearing direction, mesh
-and shaft) and the kinetic energy by DOF; the label follows from where it sits:
+For every mode the strain energy is split by element deflection (each bearing
+direction, each mesh, each shaft) and the kinetic energy by DOF; each kind's share goes
+to its label family (:attr:`Kind.family`), and the label follows from where it sits:
 
 * **rigid body**: no strain energy;
-* **coupled torsional/bending, mesh M**: the meshes hold the largest share, M the most;
-* **torsional**: the shafts hold the largest share; named by the inertia node that
-  carries most kinetic energy (``torsional, driver``), or else by the shaft with most
-  strain (``torsional, shaft g1=p2``);
-* **bending**: the bearings hold the largest share. The gear and direction whose
-  bearing stores most give ``LOA`` (global x) or ``OLOA`` (global y); if a mesh partner
-  of that gear also bends in the same direction with at least ``PARTNER_SHARE`` of the
-  bearing energy, the pair moves *in phase* (same sign of displacement) or *out of
-  phase* across that mesh.
+* **coupled torsional/bending, mesh M**: the ``mesh`` family holds the largest share,
+  M the most;
+* **torsional**: the ``torsional`` family holds the largest share; named by the purely
+  rotational body (an inertia) that carries most kinetic energy (``torsional,
+  driver``), or else by the element with most strain (``torsional, shaft g1=p2``);
+* **bending**: the ``bending`` family (bearings) holds the largest share. The body whose
+  support deflection stores most names the mode, with its direction: ``LOA`` or ``OLOA``
+  when the body's meshes share a line of action (the direction of the dominant
+  deflection is read against it: along within 45 degrees is LOA), else the global
+  ``x`` or ``y``. If a mesh partner of that body also bends along the same deflection
+  with at least ``PARTNER_SHARE`` of the support energy, the pair moves *in phase*
+  (same sign of displacement) or *out of phase* across that mesh.
 
 :func:`mode_energies` exposes the fractions so each label can be checked.
 """
@@ -24,12 +28,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from .assembly import assemble
-from .energy import strain_energies
+from .channels import lines_of_action
+from .energy import deflection_energies
 from .modes import Modes, modes_of_system
+from .response import _same_direction
 
 #: A mesh partner bends "with" the dominant gear when it holds this share of the
-#: bearing strain energy.
+#: support strain energy.
 PARTNER_SHARE = 0.05
+
+FAMILIES = ("bending", "mesh", "torsional")
 
 
 @dataclass(frozen=True)
@@ -43,7 +51,7 @@ class ModeLabel:
     text: str
     gear: str | None = None
     partner: str | None = None
-    direction: str | None = None  # "LOA" (x) or "OLOA" (y)
+    direction: str | None = None  # "LOA"/"OLOA", or "x"/"y" without a common LOA
     phase: str | None = None  # "in-phase" or "out-of-phase"
     mesh: str | None = None
     body: str | None = None
@@ -52,82 +60,105 @@ class ModeLabel:
 
 @dataclass
 class ModeEnergies:
-    """Energy fractions of every mode (columns), by element and by DOF.
+    """Energy fractions of every mode (columns), by element deflection and by DOF.
 
-    ``strain`` maps element labels (``"bearing p1 x"``, ``"mesh p1-g1"``,
-    ``"shaft driver=p1"``) to arrays of strain-energy fractions per mode; ``kinetic``
-    maps DOF names to kinetic-energy fractions.
+    ``strain`` maps element labels to arrays of strain-energy fractions per mode:
+    ``"<kind> <name>"`` for an element with one deflection (``"mesh p1-g1"``,
+    ``"shaft driver=p1"``), ``"<kind> <name> <deflection>"`` for one with several
+    (``"bearing p1 x"``); ``kinetic`` maps DOF names to kinetic-energy fractions.
+    ``family`` maps each strain label to its kind's label family and ``where`` to
+    ``(kind, element name, deflection, ends)``.
     """
 
     strain: dict[str, np.ndarray]
     kinetic: dict[str, np.ndarray]
+    family: dict[str, str | None]
+    where: dict[str, tuple]
+    meshes_at: dict[str, list] = None  # body -> [(mesh-family element, ends)]
 
 
 def mode_energies(train, modes: Modes | None = None) -> tuple[Modes, ModeEnergies]:
     """Modes of ``train`` and their strain/kinetic energy fractions."""
     system = assemble(train)
     modes = modes_of_system(system) if modes is None else modes
-    groups = system.groups
-    strain = {}
-    if "bearing" in groups:  # each bearing split into its x and y springs
-        grp, Phi = groups["bearing"], modes.shapes
-        for i, gear in enumerate(grp.names):
-            for j, axis in enumerate("xy"):
-                k = grp.params["k" + axis][i]
-                strain[f"bearing {gear} {axis}"] = 0.5 * k * Phi[grp.dofs[i, j]] ** 2
-    others = {k: g for k, g in groups.items() if k != "bearing"}
-    for etype, energy in strain_energies(others, modes.shapes).items():
-        for i, name in enumerate(groups[etype].names):
-            strain[f"{etype} {name}"] = energy[i]
+    strain, family, where = {}, {}, {}
+    for kname, energy in deflection_energies(system.groups, modes.shapes).items():
+        grp = system.groups[kname]
+        springs = list(grp.numeric.springs)
+        for i, name in enumerate(grp.names):
+            for j, d in enumerate(springs):
+                key = f"{kname} {name}" + (f" {d}" if len(springs) > 1 else "")
+                strain[key] = energy[i, j]
+                family[key] = grp.kind.family
+                where[key] = (kname, name, d, grp.ends[i])
     total = sum(strain.values())
     total = np.where(total > 0, total, 1.0)
     strain = {k: v / total for k, v in strain.items()}
     kinetic = {d: modes.participation[i] for i, d in enumerate(modes.dofs)}
-    return modes, ModeEnergies(strain, kinetic)
+    meshes_at: dict[str, list] = {}
+    for grp in system.groups.values():
+        if grp.kind.family == "mesh":
+            for name, ends in zip(grp.names, grp.ends):
+                for b in ends:
+                    meshes_at.setdefault(b, []).append((name, ends))
+    return modes, ModeEnergies(strain, kinetic, family, where, meshes_at)
 
 
-def _label(train, modes: Modes, e: ModeEnergies, r: int) -> ModeLabel:
+def _direction(train, modes: Modes, body: str, deflection: str, r: int, lines) -> str:
+    """LOA/OLOA of the body's dominant support deflection against its meshes' common
+    line of action; the global coordinate name when there is none."""
+    psi = list(lines.get(body, {}).values())
+    if not psi or not all(_same_direction(p, psi[0]) for p in psi):
+        return deflection
+    n = (np.cos(psi[0]), np.sin(psi[0]))
+    axis = (1.0, 0.0) if deflection == "x" else (0.0, 1.0)
+    return "LOA" if abs(n[0] * axis[0] + n[1] * axis[1]) >= np.sqrt(0.5) else "OLOA"
+
+
+def _label(train, modes: Modes, e: ModeEnergies, r: int, lines, supports) -> ModeLabel:
     if modes.rigid[r]:
         return ModeLabel("rigid", "rigid body")
-    by_kind = {"bearing": 0.0, "mesh": 0.0, "shaft": 0.0}
+    by_family = dict.fromkeys(FAMILIES, 0.0)
     for key, frac in e.strain.items():
-        by_kind[key.split()[0]] += frac[r]
-    family = max(by_kind, key=by_kind.get)
+        fam = e.family[key]
+        if fam in by_family:
+            by_family[fam] += frac[r]
+    family = max(by_family, key=by_family.get)
 
-    def top(prefix):
-        keys = [k for k in e.strain if k.startswith(prefix)]
+    def top(fam):
+        keys = [k for k in e.strain if e.family[k] == fam]
         return max(keys, key=lambda k: e.strain[k][r])
 
     if family == "mesh":
-        mesh = top("mesh ").split(" ", 1)[1]
+        mesh = e.where[top("mesh")][1]
         return ModeLabel("mesh", f"coupled torsional/bending, mesh {mesh}", mesh=mesh)
-    if family == "shaft":
-        inertias = [f"{n}.theta" for n in train.inertias]
-        kin = {d: e.kinetic[d][r] for d in inertias}
+    if family == "torsional":
+        rotors = [n for n in train.bodies if train.coords(n) == ("theta",)]
+        kin = {n: e.kinetic[f"{n}.theta"][r] for n in rotors}
         if kin and max(kin.values()) >= 0.5:
-            body = max(kin, key=kin.get).split(".")[0]
+            body = max(kin, key=kin.get)
             return ModeLabel("torsional", f"torsional, {body}", body=body)
-        shaft = top("shaft ").split(" ", 1)[1]
-        return ModeLabel("torsional", f"torsional, shaft {shaft}", shaft=shaft)
+        kname, shaft, _, _ = e.where[top("torsional")]
+        return ModeLabel("torsional", f"torsional, {kname} {shaft}", shaft=shaft)
 
-    key = top("bearing ")
-    _, gear, axis = key.split()
-    direction = "LOA" if axis == "x" else "OLOA"
-    share = sum(v[r] for k, v in e.strain.items() if k.startswith("bearing "))
+    key = top("bending")
+    kname, support, deflection, ends = e.where[key]
+    gear = ends[0]
+    direction = _direction(train, modes, gear, deflection, r, lines)
+    share = sum(v[r] for k, v in e.strain.items() if e.family[k] == "bending")
     best = None
-    for a, b, d in train.iter_meshes():
-        if gear not in (a, b):
-            continue
-        other = b if gear == a else a
-        frac = e.strain.get(f"bearing {other} {axis}", np.zeros(len(modes)))[r]
-        if frac >= PARTNER_SHARE * share and (best is None or frac > best[1]):
-            best = (other, frac, d["name"])
+    for mesh, ends_m in e.meshes_at.get(gear, ()):
+        other = ends_m[1] if ends_m[0] == gear else ends_m[0]
+        for k2 in supports.get((other, deflection), ()):
+            frac = e.strain[k2][r]
+            if frac >= PARTNER_SHARE * share and (best is None or frac > best[1]):
+                best = (other, frac, mesh)
     if best is None:
         return ModeLabel(
             "bending", f"bending of {gear}, {direction}", gear=gear, direction=direction
         )
     other, _, mesh = best
-    i, j = modes.dofs.index(f"{gear}.{axis}"), modes.dofs.index(f"{other}.{axis}")
+    i, j = modes.dofs.index(f"{gear}.{deflection}"), modes.dofs.index(f"{other}.{deflection}")
     phase = "in-phase" if modes.shapes[i, r] * modes.shapes[j, r] > 0 else "out-of-phase"
     text = f"{phase} bending, {gear} and {other} (mesh {mesh}), {direction}"
     return ModeLabel(
@@ -138,4 +169,11 @@ def _label(train, modes: Modes, e: ModeEnergies, r: int) -> ModeLabel:
 def label_modes(train, modes: Modes | None = None) -> list[ModeLabel]:
     """A :class:`ModeLabel` for every mode of ``train``, in ascending order."""
     modes, e = mode_energies(train, modes)
-    return [_label(train, modes, e, r) for r in range(len(modes))]
+    from .assembly import element_groups
+
+    lines = lines_of_action(element_groups(train))
+    supports: dict[tuple[str, str], list[str]] = {}
+    for key, (_, _, d, ends) in e.where.items():
+        if e.family[key] == "bending":
+            supports.setdefault((ends[0], d), []).append(key)
+    return [_label(train, modes, e, r, lines, supports) for r in range(len(modes))]

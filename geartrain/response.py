@@ -1,53 +1,55 @@
-"""The forced-response (FRF) engine, shared by every train.
+"""The result of a forced response: complex spectra labelled by component.
 
-``q(omega) = (K - omega^2 M + i omega C)^-1 F(omega)`` (thesis Eq. 2.11), with
-``F = (G + i omega G_rate) u`` from the excitation and every reported quantity
-``y = (Cq + i omega Cv) q + (D + i omega D_rate) u`` (see :mod:`geartrain.channels`).
-
-Two paths give the same numbers:
-
-* **modal** (fast): for proportional damping, ``q = Phi diag(h_r) Phi^T F`` with
-  ``h_r = 1 / (omega_r^2 - omega^2 + i omega c_r)``, vectorised over frequency as a few
-  matrix products, straight into the requested outputs;
-* **direct** (reference): a batched solve of the full system at every frequency,
-  needed for non-proportional (element) damping.
+A :class:`Response` holds the frequencies, one complex column per output channel
+``(kind, component, part)`` and what it needs to present them: units, and the lines
+of action of the bodies whose vector outputs (bearing forces, in global ``x`` and
+``y``) may be read along the LOA and OLOA. A batch of cases (a study) adds leading
+axes to ``values`` and to everything the accessors return.
 """
 
 from __future__ import annotations
 
 import csv
-from collections.abc import Iterable
+import os
+import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from .assembly import assemble, element_groups
-from .channels import build_channels
-from .damping import ElementDamping, ModalDamping, resolve
-from .errors import GearTrainError, ParameterError, TopologyError, warn
-from .excitation import Excitation
-from .modes import RIGID_TOL, eigensolution
-from .validation import check_number
+from .errors import GearTrainError, ParameterError, TopologyError
 
-#: Entries of the receptance block formed at once by the modal sum (~2 MB).
-MODAL_BLOCK = 250_000
+#: Output kinds and the physical quantity each one is (units, plot labels).
+QUANTITY = {
+    "bearing_force": "force",
+    "mesh_force": "force",
+    "dte": "length",
+    "shaft_torque": "torque",
+}
 
-#: Up to this many DOFs recovery rows multiply the shapes densely, as a batch of
-#: variants does, so a study and its cases run one by one share their arithmetic.
-DENSE_RECOVERY_MAX = 500
-
-KINDS = ("bearing_force", "mesh_force", "dte", "shaft_torque", "displacement")
+#: Parts of a vector output in the global frame.
+VECTOR = ("x", "y")
 
 
 def frequency_grid(frequencies=None, *, fmin=10.0, fmax=20000.0, points=1000) -> np.ndarray:
     """Frequencies in Hz: an explicit array, a ``(fmin, fmax, n)`` tuple, or the keywords.
 
     Tuples and keywords give ``n`` log-spaced points, ``fmin`` and ``fmax`` included.
+
+    Returns
+    -------
+    ndarray of float
     """
+    from .validation import check_number
+
     if frequencies is not None and not (isinstance(frequencies, tuple) and len(frequencies) == 3):
-        f = np.asarray(frequencies, dtype=float).ravel()
+        try:
+            f = np.asarray(frequencies, dtype=float).ravel()
+        except (TypeError, ValueError):
+            raise ParameterError(
+                f"frequencies must be an array of numbers or (fmin, fmax, n), got {frequencies!r}"
+            ) from None
         if f.size == 0:
             raise ParameterError("frequencies: empty array")
         if not np.all(np.isfinite(f)) or np.any(f <= 0):
@@ -64,6 +66,26 @@ def frequency_grid(frequencies=None, *, fmin=10.0, fmax=20000.0, points=1000) ->
     return np.geomspace(fmin, fmax, int(points))
 
 
+def _same_direction(a, b, tol: float = 1e-12) -> np.ndarray:
+    """Whether angles ``a`` and ``b`` (radians) point the same way, modulo a turn."""
+    return np.abs(np.angle(np.exp(1j * (np.asarray(a) - np.asarray(b))))) <= tol
+
+
+def _atomic_write(path: Path, write, overwrite: bool) -> None:
+    """Write through ``write(fh)`` into a temporary file beside ``path``, then rename."""
+    path = Path(path)
+    if path.exists() and not overwrite:
+        raise GearTrainError(f"{path} exists: pass overwrite=True to replace it")
+    fd, tmp = tempfile.mkstemp(dir=path.parent or ".", prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", newline="", encoding="utf-8") as fh:
+            write(fh)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
 @dataclass
 class Response:
     """Complex frequency responses, labelled by component.
@@ -71,32 +93,56 @@ class Response:
     Attributes
     ----------
     frequency_hz : ndarray, shape (n_f,)
-        A batch of cases (:mod:`geartrain.study`) adds leading axes to ``values`` and to
-        everything the accessors return.
     outputs : list of (kind, component, part)
-        Label of each column of ``values``; ``kind`` is one of ``KINDS``. Bearing
-        force parts are ``"loa"`` (global x) and ``"oloa"`` (global y); displacement
-        parts are the coordinate (``"x"``, ``"y"``, ``"theta"``); others ``None``.
+        Label of each column of ``values``. Bearing-force parts are ``"x"`` and ``"y"``
+        (global frame); displacement parts are the coordinate (``"x"``, ``"theta"``);
+        others ``None``.
     values : ndarray, complex, shape (..., n_f, n_outputs)
     info : dict
         How it was computed (train, damping, method).
+    lines : dict
+        ``{component: {element: psi}}``: the LOA angles (radians) of the elements with a
+        line of action at the body of each vector output (a bearing's gear and its
+        meshes), for the ``"loa"``/``"oloa"`` parts.
+    units : str
+        The train's unit system (informative).
     """
 
     frequency_hz: np.ndarray
     outputs: list[tuple[str, str, str | None]]
     values: np.ndarray
     info: dict = field(default_factory=dict)
+    lines: dict = field(default_factory=dict)
+    units: str = ""
 
+    def __post_init__(self):
+        self._index = {o: i for i, o in enumerate(self.outputs)}
+
+    def __repr__(self) -> str:
+        batch = self.values.shape[:-2]
+        kinds = {}
+        for k, _, _ in self.outputs:
+            kinds[k] = kinds.get(k, 0) + 1
+        f = self.frequency_hz
+        span = f"{f[0]:g}-{f[-1]:g} Hz" if len(f) else "no frequencies"
+        cases = f", {int(np.prod(batch))} cases" if batch else ""
+        shown = ", ".join(f"{n} {k}" for k, n in kinds.items())
+        return (
+            f"<Response {self.info.get('train', '')!r}: {len(f)} points, {span}{cases}; "
+            f"{shown}; {self.info.get('method', '')}>"
+        )
+
+    # ------------------------------------------------------------------ access
     def _column(self, kind: str, component: str, part: str | None = None) -> np.ndarray:
-        try:
-            return self.values[..., self.outputs.index((kind, component, part))]
-        except ValueError:
+        i = self._index.get((kind, component, part))
+        if i is None:
             known = sorted({c for k, c, _ in self.outputs if k == kind})
             raise TopologyError(
                 f"response has no {kind} for {component!r}"
                 + (f" part {part!r}" if part else "")
                 + f" (available: {known})"
-            ) from None
+            )
+        return self.values[..., i]
 
     def components(self, kind: str) -> list[str]:
         """Components that have an output of ``kind``, in order."""
@@ -106,31 +152,93 @@ class Response:
                 seen.append(c)
         return seen
 
-    def bearing_force(self, gear: str, part: str = "magnitude") -> np.ndarray:
-        """Dynamic bearing force of ``gear``: complex ``"loa"``/``"oloa"`` parts, or the
-        real ``"magnitude"`` ``sqrt(|F_loa|^2 + |F_oloa|^2)`` (Eqs. 2.12-2.14)."""
+    def line_of_action(self, component: str, element: str | None = None):
+        """The LOA angle (radians) along which ``component``'s vector output is read:
+        that of ``element``, or the one LOA all elements at its body share.
+
+        Raises
+        ------
+        TopologyError
+            If the body's elements have different LOAs (name them and the per-element
+            form ``loa:ELEMENT``), or none.
+        """
+        lines = self.lines.get(component, {})
+        if element is not None:
+            if element not in lines:
+                raise TopologyError(
+                    f"{component!r}: no line of action of {element!r} at its body "
+                    f"(elements with one: {sorted(lines)})"
+                )
+            return lines[element]
+        if not lines:
+            raise TopologyError(
+                f"{component!r}: its body has no mesh, so no line of action: use the "
+                "global parts 'x' and 'y'"
+            )
+        values = list(lines.values())
+        first = np.asarray(values[0])
+        if all(np.all(_same_direction(first, v)) for v in values):
+            return first
+        shown = ", ".join(f"{m} at {np.degrees(v).round(6).tolist()} deg" for m, v in lines.items())
+        raise TopologyError(
+            f"{component!r}: the meshes at its body have different lines of action "
+            f"({shown}); "
+            f"give one with 'loa:MESH' or 'oloa:MESH', e.g. 'loa:{next(iter(lines))}', "
+            "or use the global parts 'x' and 'y'"
+        )
+
+    def has_line_of_action(self, component: str) -> bool:
+        try:
+            self.line_of_action(component)
+        except TopologyError:
+            return False
+        return True
+
+    def vector(self, kind: str, component: str, part: str = "magnitude") -> np.ndarray:
+        """A vector output's part: complex ``"x"``, ``"y"`` (global), ``"loa"``,
+        ``"oloa"`` (along and across the line of action; ``"loa:MESH"`` for one mesh's),
+        or the real ``"magnitude"`` ``sqrt(|F_x|^2 + |F_y|^2)``."""
         if part == "magnitude":
-            self._column("bearing_force", gear, "loa")  # names the gear if it has none
-            return self._bearing_magnitudes([gear])[0][..., 0]
-        if part not in ("loa", "oloa"):
-            raise ParameterError(f"bearing force part must be loa, oloa or magnitude, got {part!r}")
-        return self._column("bearing_force", gear, part)
+            self._column(kind, component, "x")  # names the component if it has none
+            return self._magnitudes(kind, [component])[0][..., 0]
+        if part in VECTOR:
+            return self._column(kind, component, part)
+        head, _, element = part.partition(":")
+        if head not in ("loa", "oloa"):
+            raise ParameterError(
+                f"{kind} part must be x, y, loa, oloa, loa:MESH, oloa:MESH or magnitude, "
+                f"got {part!r}"
+            )
+        x, y = self._column(kind, component, "x"), self._column(kind, component, "y")
+        psi = np.asarray(self.line_of_action(component, element or None))[..., None]
+        c, s = np.cos(psi), np.sin(psi)
+        if c.ndim == 1 and c[0] == 1.0 and s[0] == 0.0:  # the thesis's LOA along x
+            return x if head == "loa" else y
+        return c * x + s * y if head == "loa" else c * y - s * x
+
+    def bearing_force(self, gear: str, part: str = "magnitude") -> np.ndarray:
+        """Dynamic bearing force of ``gear`` (its bearing's name): complex parts ``"x"``,
+        ``"y"``, ``"loa"``, ``"oloa"`` (``"loa:MESH"``), or the real ``"magnitude"``
+        ``sqrt(|F_loa|^2 + |F_oloa|^2)`` (Eqs. 2.12-2.14)."""
+        return self.vector("bearing_force", gear, part)
 
     def bearing_force_sum(self) -> np.ndarray:
-        """Sum of every gear's bearing-force magnitude (thesis Fig. 3.4)."""
-        return self._bearing_magnitudes(self.components("bearing_force"))[1]
+        """Sum of every bearing-force magnitude (thesis Fig. 3.4)."""
+        return self._magnitudes("bearing_force", self.components("bearing_force"))[1]
 
-    def _bearing_magnitudes(self, gears: list[str]) -> tuple[np.ndarray, np.ndarray]:
-        """``sqrt(|F_loa|^2 + |F_oloa|^2)`` of ``gears``, shape ``(..., n_f, len(gears))``,
-        and its sum over the gears, shape ``(..., n_f)``."""
-        loa = np.array([self.outputs.index(("bearing_force", g, "loa")) for g in gears], np.intp)
-        oloa = np.array([self.outputs.index(("bearing_force", g, "oloa")) for g in gears], np.intp)
+    def _magnitudes(self, kind: str, names: list[str]) -> tuple[np.ndarray, np.ndarray]:
+        """``sqrt(|F_x|^2 + |F_y|^2)`` of ``names``, shape ``(..., n_f, len(names))``,
+        and its sum over them, shape ``(..., n_f)``."""
+        from . import kernels
+
+        xs = np.array([self._index[(kind, g, "x")] for g in names], np.intp)
+        ys = np.array([self._index[(kind, g, "y")] for g in names], np.intp)
         values = np.ascontiguousarray(self.values)
         batch, (n_f, n_out) = values.shape[:-2], values.shape[-2:]
         parts = values.view(float).reshape(-1, n_f, 2 * n_out)  # interleaved re, im
-        out = np.empty(parts.shape[:2] + (len(gears),))
+        out = np.empty(parts.shape[:2] + (len(names),))
         total = np.empty(parts.shape[:2])
-        kernels().pair_magnitudes(parts, loa, oloa, out, total)
+        kernels.pair_magnitudes(parts, xs, ys, out, total)
         return out.reshape(batch + out.shape[1:]), total.reshape(batch + (n_f,))
 
     def mesh_force(self, mesh: str) -> np.ndarray:
@@ -142,6 +250,7 @@ class Response:
         return self._column("dte", mesh)
 
     def shaft_torque(self, shaft: str) -> np.ndarray:
+        """Complex dynamic shaft torque."""
         return self._column("shaft_torque", shaft)
 
     def displacement(self, dof: str) -> np.ndarray:
@@ -149,400 +258,107 @@ class Response:
         node, _, coord = dof.rpartition(".")
         return self._column("displacement", node, coord)
 
+    def output(self, kind: str, component: str, part: str | None = None) -> np.ndarray:
+        """Any output: ``output("mesh_force", "p1-g1")``, ``output("bearing_force",
+        "p1", "loa")``; vector outputs take the parts of :meth:`vector`."""
+        if (kind, component, "x") in self._index and part not in (None, "x", "y"):
+            return self.vector(kind, component, part)
+        return self._column(kind, component, part)
+
     def case(self, index) -> Response:
         """One case of a batched response."""
-        return Response(self.frequency_hz, self.outputs, self.values[index], dict(self.info))
+        lines = {
+            c: {m: np.asarray(v)[index] if np.ndim(v) else v for m, v in ls.items()}
+            for c, ls in self.lines.items()
+        }
+        return Response(
+            self.frequency_hz, self.outputs, self.values[index], dict(self.info), lines, self.units
+        )
+
+    # ------------------------------------------------------------------ export
+    def unit(self, kind: str, part: str | None = None) -> str:
+        """The unit of an output kind, in words (``"force [in-lbf-s]"``)."""
+        if kind == "displacement":
+            q = "angle" if part == "theta" else "length"
+        else:
+            q = QUANTITY.get(kind, kind)
+        return f"{q} [{self.units}]" if self.units else q
 
     def to_dict(self) -> dict:
-        """Magnitudes, in the CLI's JSON layout."""
+        """Magnitudes, in the CLI's JSON layout; a batch gives one list per case.
+
+        Bearing forces give ``loa``, ``oloa`` and ``magnitude`` where the gear's meshes
+        share a line of action (the thesis models), else ``x``, ``y`` and ``magnitude``.
+        """
         out: dict[str, Any] = {"frequency_hz": self.frequency_hz.tolist()}
         gears = self.components("bearing_force")
         if gears:
-            out["bearing_force"] = {
-                g: {
-                    p: np.abs(self.bearing_force(g, p)).tolist()
-                    for p in ("loa", "oloa", "magnitude")
+            out["bearing_force"] = {}
+            for g in gears:
+                parts = ("loa", "oloa") if self.has_line_of_action(g) else VECTOR
+                out["bearing_force"][g] = {
+                    p: np.abs(self.bearing_force(g, p)).tolist() for p in parts + ("magnitude",)
                 }
-                for g in gears
-            }
             out["bearing_force_sum"] = self.bearing_force_sum().tolist()
-        for kind in ("mesh_force", "dte"):
+        for kind in ("mesh_force", "dte", "shaft_torque"):
             if self.components(kind):
                 out[kind] = {
                     m: np.abs(self._column(kind, m)).tolist() for m in self.components(kind)
                 }
         return out
 
-    def to_csv(self, path: str | Path) -> None:
-        """One row per frequency; magnitude and phase (degrees) of every output."""
-        header = ["frequency_hz"]
+    def to_csv(self, path: str | Path, *, overwrite: bool = False) -> None:
+        """One row per frequency (and case, for a batch); magnitude and phase (degrees)
+        of every output. Written atomically; an existing file is kept unless
+        ``overwrite``."""
+        batch = self.values.shape[:-2]
+        header = (["case"] if batch else []) + ["frequency_hz"]
         for kind, comp, part in self.outputs:
             label = f"{kind}:{comp}" + (f":{part}" if part else "")
             header += [f"{label}:abs", f"{label}:phase_deg"]
-        with open(path, "w", newline="", encoding="utf-8") as fh:
+        values = self.values.reshape((-1,) + self.values.shape[-2:])
+        cases = list(np.ndindex(*batch)) if batch else [None]
+
+        def write(fh):
             w = csv.writer(fh)
             w.writerow(header)
-            mag, ph = np.abs(self.values), np.degrees(np.angle(self.values))
-            for i, f in enumerate(self.frequency_hz):
-                row = [repr(float(f))]
-                for j in range(len(self.outputs)):
-                    row += [repr(float(mag[i, j])), repr(float(ph[i, j]))]
-                w.writerow(row)
+            for c, block in zip(cases, values):
+                mag, ph = np.abs(block), np.degrees(np.angle(block))
+                for i, f in enumerate(self.frequency_hz):
+                    row = ([",".join(map(str, c))] if c is not None else []) + [repr(float(f))]
+                    for j in range(len(self.outputs)):
+                        row += [repr(float(mag[i, j])), repr(float(ph[i, j]))]
+                    w.writerow(row)
 
+        _atomic_write(Path(path), write, overwrite)
 
-def _requested_kinds(request: Iterable[str] | str | None) -> set[str] | None:
-    if request is None:
-        return None
-    request = [request] if isinstance(request, str) else list(request)
-    kinds = {str(item).partition(":")[0] for item in request}
-    unknown = kinds - set(KINDS)
-    if unknown:
-        raise ParameterError(f"unknown output kind {sorted(unknown)[0]!r}; expected one of {KINDS}")
-    return kinds
+    def plot(self, *outputs: str, ax=None, path=None, title: str = ""):
+        """Magnitudes on log axes: ``plot("bearing_force:p1", "mesh_force:p1-g1")``;
+        with no argument, the summed bearing force and every mesh force.
 
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        from .plotting import plot_spectra
 
-def output_channels(train, outputs=None) -> list[tuple[str, str, str | None]]:
-    """The ``(kind, component, part)`` outputs that ``outputs`` (as for :func:`frf`) names
-    on ``train``, in response order, without solving anything."""
-    ch = build_channels(element_groups(train), train.dofs, _requested_kinds(outputs))
-    return [ch.outputs[i] for i in _select(ch.outputs, outputs)]
-
-
-def _cmatmul(x: np.ndarray, A: np.ndarray) -> np.ndarray:
-    """``x @ A.T`` for complex ``x`` and real ``A``, as two real products (half the work
-    of promoting ``A`` to complex)."""
-    return x.real @ A.T + 1j * (x.imag @ A.T)
-
-
-def _apply(u: np.ndarray, *factors: np.ndarray, constant: bool) -> np.ndarray:
-    """``u @ (A1 @ A2 @ ...).T`` for input amplitudes ``u`` (..., n_f, k). When every
-    frequency has the same amplitudes (the usual constant STE and friction) it is one
-    chain of matrix-vector products, evaluated right to left (batched over cases)."""
-    n_f, m = u.shape[-2], factors[0].shape[-2]
-    batch = np.broadcast_shapes(u.shape[:-2], *(A.shape[:-2] for A in factors))
-    if m == 0 or u.shape[-1] == 0:
-        return np.zeros(batch + (n_f, m), dtype=complex)
-    if constant:
-        v = u[..., 0, :]
-        for A in reversed(factors):
-            v = np.einsum("...ij,...j->...i", A, v)
-        return np.broadcast_to(v[..., None, :], batch + (n_f, m))
-    A = factors[0]
-    for B in factors[1:]:
-        A = A @ B
-    return _cmatmul(u, A)
-
-
-def _select(outputs: list, request: Iterable[str] | None) -> np.ndarray:
-    """Indices of the output channels a request names; errors name unknown components."""
-    if request is None:
-        return np.arange(len(outputs))
-    if isinstance(request, str):
-        request = [request]
-    keep = []
-    for item in request:
-        kind, _, comp = str(item).partition(":")
-        if kind not in KINDS:
-            raise ParameterError(f"unknown output kind {kind!r}; expected one of {KINDS}")
-        if kind == "displacement" and comp:
-            node, _, coord = comp.rpartition(".")
-            hits = [i for i, o in enumerate(outputs) if o == (kind, node, coord)]
-        else:
-            hits = [i for i, o in enumerate(outputs) if o[0] == kind and (not comp or o[1] == comp)]
-        if comp and not hits:
-            known = sorted({c for k, c, _ in outputs if k == kind})
-            raise TopologyError(f"output {item!r}: no {kind} for {comp!r} (known: {known})")
-        keep += [i for i in hits if i not in keep]
-    return np.array(keep, dtype=np.intp)
-
-
-def kernels():
-    """The compiled loops (:mod:`geartrain.kernels`), imported on first use so that
-    ``import geartrain`` does not load numba."""
-    try:
-        from . import kernels as k
-    except ImportError as exc:  # a numba that does not match this numpy, say
-        raise GearTrainError(
-            f"the frequency sweep needs numba, which failed to import ({exc}); "
-            "reinstall it with 'pip install --upgrade numba'"
-        ) from exc
-    return k
-
-
-def _modal_sum(lam, c, w, W, feedthrough) -> np.ndarray:
-    """``Y[f] = sum_r h_r(w_f) W[r] + d`` with ``h_r = 1 / (lam_r - w^2 + i w c_r)``.
-
-    ``h`` is formed from real parts in one compiled pass (:mod:`geartrain.kernels`) and
-    the complex product is one real matrix product laid out so that its
-    result *is* the interleaved complex array: rows ``[Re h | -Im h | 1]`` against
-    ``[[Re W, Im W], [Im W, -Re W], [Re d, Im d]]`` with columns interleaved.
-    """
-    n_f, (m, o) = len(w), W.shape[-2:]
-    batch = W.shape[:-2]
-    d = np.broadcast_to(feedthrough, batch + (o,))
-    B = np.empty(batch + (2 * m + 1, 2 * o))
-    B[..., :m, 0::2], B[..., :m, 1::2] = W.real, W.imag
-    B[..., m : 2 * m, 0::2], B[..., m : 2 * m, 1::2] = W.imag, -W.real
-    B[..., -1, 0::2], B[..., -1, 1::2] = d.real, d.imag
-    out = np.empty(batch + (n_f, 2 * o))
-    cases = int(np.prod(batch, dtype=int))
-    lam = np.ascontiguousarray(np.broadcast_to(lam, batch + (m,)), dtype=float).reshape(cases, m)
-    c = np.ascontiguousarray(np.broadcast_to(c, batch + (m,)), dtype=float).reshape(cases, m)
-    w = np.ascontiguousarray(w, dtype=float)  # so every slice of it is contiguous too
-    # Blocks of whole cases, or of frequencies when one case is too large, small enough
-    # for the cache between building H and the product, yet long along the frequency
-    # axis: BLAS is slow on many short products.
-    rows = 2 * m + 1
-    per_case = max(1, MODAL_BLOCK // (rows * n_f))
-    step = n_f if per_case > 1 else max(16, MODAL_BLOCK // rows)
-    flat_B, flat_out = B.reshape(cases, rows, 2 * o), out.reshape(cases, n_f, 2 * o)
-    # one buffer for every block: under a fixed malloc trim threshold (dask workers set
-    # one) each fresh block would be mapped and page-faulted anew
-    buffer = np.empty((min(per_case, cases), rows, min(step, n_f)))  # modes along rows
-    receptance_rows = kernels().receptance_rows
-    for k in range(0, cases, per_case):
-        kk = slice(k, k + per_case)
-        for s in range(0, n_f, step):
-            ws = w[s : s + step]
-            H = buffer[: len(lam[kk]), :, : len(ws)]
-            receptance_rows(lam[kk], c[kk], ws, H)
-            np.matmul(np.swapaxes(H, -1, -2), flat_B[kk], out=flat_out[kk, s : s + step])
-    return out.view(complex)
-
-
-def _sparse_rows(A: np.ndarray):
-    """Recovery rows touch a handful of DOFs each: a sparse product with the mode
-    shapes costs O(nnz N) instead of O(rows N^2)."""
-    from scipy import sparse
-
-    return sparse.csr_matrix(A)
-
-
-def _is_proportional(Phi, C, tol=1e-9) -> tuple[bool, np.ndarray]:
-    Cm = Phi.T @ C @ Phi
-    diag = np.diag(Cm).copy()
-    off = Cm - np.diag(diag)
-    scale = max(np.abs(diag).max(), np.finfo(float).tiny)
-    return bool(np.abs(off).max() <= tol * scale), diag
-
-
-class HarmonicAnalysis:
-    """A train prepared for forced response: assembled, decomposed, channels built.
-
-    Everything that does not depend on the frequencies or the excitation is done once
-    here, so that many responses (other grids, other excitations) cost only the
-    frequency sweep. :func:`frf` is the one-call form.
-
-    Parameters
-    ----------
-    train : GearTrain
-    damping : float, ModalDamping, RayleighDamping, ElementDamping or "element"
-        A bare number is a modal damping ratio for every flexible mode.
-    outputs : list of str, optional
-        Kinds (``"bearing_force"``) or ``"kind:component"`` (``"mesh_force:p1-g1"``,
-        ``"displacement:p1.x"``); default every output.
-    rigid_tol : float
-        Rigid-body threshold on ``omega^2 / max(omega^2)``.
-    """
-
-    def __init__(
-        self,
-        train,
-        *,
-        damping: Any = 0.01,
-        outputs=None,
-        rigid_tol: float = RIGID_TOL,
-        groups: dict | None = None,
-        case_zeta: np.ndarray | None = None,
-    ):
-        self.train = train
-        self.damping = resolve(damping)
-        train.validate()
-        # ``groups`` with batched parameters (leading case axes) give a batch of variants
-        # of the train's topology, solved together (geartrain.study)
-        groups = self.damping.element_params(element_groups(train) if groups is None else groups)
-        self.system = assemble(train, groups)
-        self.batch_shape = self.system.K.shape[:-2]
-        self.channels = ch = build_channels(groups, self.system.dofs, _requested_kinds(outputs))
-        self.selection = sel = _select(ch.outputs, outputs)
-        self.outputs = [ch.outputs[i] for i in sel]
-        self.omega2, self.shapes, self.rigid = eigensolution(self.system, rigid_tol)
-        lam, Phi = self.omega2, self.shapes
-        if isinstance(self.damping, ModalDamping):
-            ratios = self.damping.ratios(self.rigid)
-            if case_zeta is not None:
-                ratios = np.where(self.rigid, 0.0, np.asarray(case_zeta, dtype=float)[..., None])
-            self.modal_damping = 2 * ratios * np.sqrt(lam)
-            self.proportional = True
-        else:
-            if self.batch_shape:
-                raise ParameterError("batched variants take modal damping only")
-            self.C = self.system.C + self.damping.mass_coefficient() * self.system.M
-            self.proportional, self.modal_damping = _is_proportional(Phi, self.C)
-        self.Cq, self.Cv = ch.Cq[..., sel, :], ch.Cv[..., sel, :]
-        # A rigid-body mode strains no element (K phi = 0 makes every spring's stretch
-        # vanish), so its element outputs are exactly zero; computed, they would be
-        # rounding noise times the large rigid-body motion, swamping small stretches.
-        strain = np.array([o[0] != "displacement" for o in self.outputs], dtype=bool)
-        no_strain = strain[:, None] & self.rigid[..., None, :]
-        self.CqPhi = np.where(no_strain, 0.0, self._recover(self.Cq))
-        self.CvPhi = None
-        if np.any(self.Cv):
-            self.CvPhi = np.where(no_strain, 0.0, self._recover(self.Cv))
-
-    def _recover(self, rows: np.ndarray) -> np.ndarray:
-        """Recovery rows times mode shapes; sparse for one train (rows touch a handful of
-        DOFs each: O(nnz N) instead of O(rows N^2)), batched matmul for variants."""
-        if self.batch_shape or rows.shape[-1] <= DENSE_RECOVERY_MAX:
-            return rows @ self.shapes
-        return _sparse_rows(rows) @ self.shapes
-
-    def _damping_matrix(self) -> np.ndarray:
-        if not hasattr(self, "C"):  # modal damping, needed only by the direct path
-            M, Phi = self.system.M, self.shapes
-            self.C = M @ (Phi * self.modal_damping) @ Phi.T @ M
-        return self.C
-
-    def response(
-        self,
-        frequencies=None,
-        excitation: Excitation | None = None,
-        *,
-        method: str = "auto",
-        chunk: int = 256,
-        inputs: np.ndarray | None = None,
-    ) -> Response:
-        """The frequency response to ``excitation`` (default: every mesh's own STE and
-        friction) at ``frequencies`` (see :func:`frequency_grid`).
-
-        ``method``: ``"modal"``, ``"direct"`` or ``"auto"`` (modal whenever the damping
-        is proportional). ``inputs`` gives constant channel amplitudes directly, one row
-        per case of a batch (shape ``(..., n_inputs)``), instead of ``excitation``."""
-        if method not in ("auto", "modal", "direct"):
-            raise ParameterError(f"method must be 'auto', 'modal' or 'direct', got {method!r}")
-        if method == "modal" and not self.proportional:
-            raise ParameterError(
-                "method='modal' needs proportional damping; this element damping is not "
-                "(use method='direct' or 'auto')"
-            )
-        f = frequency_grid(frequencies)
-        w_max = np.sqrt(self.omega2.max())
-        if 2 * np.pi * f.max() > 10 * w_max:
-            warn(
-                f"frequencies up to {f.max():g} Hz reach far beyond the highest natural "
-                f"frequency ({w_max / 2 / np.pi:.4g} Hz)"
-            )
-        excitation = Excitation() if excitation is None else excitation
-        ch, sel = self.channels, self.selection
-        if inputs is not None:
-            u = np.asarray(inputs, dtype=complex)[..., None, :]  # (..., 1, n_in)
-            constant = True
-        else:
-            constant = excitation.is_constant()
-            u = excitation.amplitudes(self.train, ch.inputs, f[:1] if constant else f)
-        if self.batch_shape and not constant:
-            raise ParameterError("batched variants take constant excitation amplitudes")
-        active = np.flatnonzero(np.any(u != 0, axis=tuple(range(u.ndim - 1))))
-        u = np.broadcast_to(u[..., active], u.shape[:-2] + (len(f), len(active)))
-        G, G_rate = ch.G[..., :, active], ch.G_rate[..., :, active]
-        D = ch.D[..., sel, :][..., active]
-        D_rate = ch.D_rate[..., sel, :][..., active]
-        use_modal = method == "modal" or (method == "auto" and self.proportional)
-        if self.batch_shape and not use_modal:
-            raise ParameterError("batched variants are solved by modal superposition only")
-
-        w = 2 * np.pi * f
-        iw = (1j * w)[:, None]
-        rate = bool(np.any(G_rate))
-        feed = _apply(u, D, constant=constant)
-        if use_modal:
-            Y = self._modal(u, G, G_rate if rate else None, constant, w, feed)
-        else:
-            Y = self._direct(u, G, G_rate if rate else None, constant, w, chunk) + feed
-        if np.any(D_rate):
-            Y = Y + iw * _apply(u, D_rate, constant=constant)
-        info = {
-            "train": self.train.name,
-            "damping": repr(self.damping),
-            "method": "modal" if use_modal else "direct",
-        }
-        if isinstance(self.damping, ElementDamping) and not np.any(self.C):
-            info["note"] = "element damping requested but no element carries damping"
-        return Response(f, list(self.outputs), np.ascontiguousarray(Y), info)
-
-    def _modal(self, u, G, G_rate, constant, w, feedthrough):
-        lam, Phi = self.omega2, self.shapes
-        iw = (1j * w)[:, None]
-        if constant and G_rate is None and self.CvPhi is None:
-            # fixed amplitudes, no rate terms: every output is a weighted sum of the
-            # modal receptances, y = sum_r h_r(w) W_r + d, done in one real product
-            fm = _apply(u, np.swapaxes(Phi, -1, -2), G, constant=True)[..., 0, :]
-            W = fm[..., :, None] * np.swapaxes(self.CqPhi, -1, -2)
-            return _modal_sum(lam, self.modal_damping, w, W, feedthrough[..., 0, :])
-        h = 1.0 / (lam - (w**2)[:, None] + iw * self.modal_damping)  # (n_f, n_modes)
-        eta = _apply(u, Phi.T, G, constant=constant) * h
-        if G_rate is not None:
-            eta = eta + iw * _apply(u, Phi.T, G_rate, constant=constant) * h
-        Y = _cmatmul(eta, self.CqPhi)
-        if self.CvPhi is not None:
-            Y = Y + iw * _cmatmul(eta, self.CvPhi)
-        return Y + feedthrough
-
-    def _direct(self, u, G, G_rate, constant, w, chunk):
-        M, K, C = self.system.M, self.system.K, self._damping_matrix()
-        iw = (1j * w)[:, None]
-        F = _apply(u, G, constant=constant)
-        if G_rate is not None:
-            F = F + iw * _apply(u, G_rate, constant=constant)
-        Y = np.empty((len(w), len(self.outputs)), dtype=complex)
-        for s in range(0, len(w), chunk):
-            ws = w[s : s + chunk, None, None]
-            A = K - ws**2 * M + 1j * ws * C
-            q = np.linalg.solve(A, F[s : s + chunk, :, None])[..., 0]
-            Y[s : s + chunk] = q @ self.Cq.T + iw[s : s + chunk] * (q @ self.Cv.T)
-        return Y
-
-
-def frf(
-    train,
-    frequencies=None,
-    *,
-    damping: Any = 0.01,
-    excitation: Excitation | None = None,
-    outputs: Iterable[str] | None = None,
-    method: str = "auto",
-    rigid_tol: float = RIGID_TOL,
-    chunk: int = 256,
-) -> Response:
-    """Frequency response of ``train`` to its harmonic excitation.
-
-    One call of :class:`HarmonicAnalysis` followed by its ``response``.
-
-    Parameters
-    ----------
-    train : GearTrain
-    frequencies : array, (fmin, fmax, n) or None
-        Hz; a tuple or None gives log-spaced points, ends included (None: 10-20,000 Hz,
-        1,000 points).
-    damping : float, ModalDamping, RayleighDamping, ElementDamping or "element"
-        A bare number is a modal damping ratio for every flexible mode.
-    excitation : Excitation, optional
-        Defaults to every mesh's own STE and friction (``F_f = mu k_m epsilon``).
-    outputs : list of str, optional
-        Kinds (``"bearing_force"``) or ``"kind:component"`` (``"mesh_force:p1-g1"``,
-        ``"displacement:p1.x"``); default every output.
-    method : {"auto", "modal", "direct"}
-        ``"auto"`` takes the modal path whenever the damping is proportional.
-
-    Examples
-    --------
-    >>> import geartrain as gt
-    >>> r = gt.frf(gt.models.model_a(), (10, 20000, 200))
-    >>> r.mesh_force("p1-g1").shape
-    (200,)
-    """
-    if method not in ("auto", "modal", "direct"):
-        raise ParameterError(f"method must be 'auto', 'modal' or 'direct', got {method!r}")
-    frequency_grid(frequencies)  # reject a bad grid before any numerics
-    analysis = HarmonicAnalysis(train, damping=damping, outputs=outputs, rigid_tol=rigid_tol)
-    return analysis.response(frequencies, excitation, method=method, chunk=chunk)
+        if self.values.ndim > 2:
+            raise ParameterError("plot one case at a time: response.case(i).plot(...)")
+        f = self.frequency_hz
+        curves = {}
+        if not outputs:
+            if self.components("bearing_force"):
+                curves["summed bearing force"] = (f, self.bearing_force_sum())
+            outputs = tuple(f"mesh_force:{m}" for m in self.components("mesh_force"))
+        kinds = set()
+        for item in outputs:
+            kind, _, rest = str(item).partition(":")
+            comp, _, part = rest.partition(":")
+            y = self.output(kind, comp, part or ("magnitude" if kind == "bearing_force" else None))
+            curves[f"{kind.replace('_', ' ')} {comp}" + (f" {part}" if part else "")] = (f, y)
+            kinds.add(kind)
+        kinds = kinds or {"bearing_force"}
+        ylabel = " / ".join(sorted({self.unit(k) for k in kinds}))
+        return plot_spectra(
+            curves, ylabel=ylabel, title=title or self.info.get("train", ""), ax=ax, path=path
+        )

@@ -3,22 +3,25 @@
 A :class:`Study` is a base train plus named cases, each a mapping of changes:
 
 * ``"zeta"``: the modal damping ratio of that case;
-* ``"bearing_scale"``: a factor on every bearing stiffness;
-* ``"ste"``, ``"friction"``: one value for every mesh, or ``{mesh: value}``;
-* ``(component, field)``: any validated field of a node or element, e.g.
+* ``"<tag>_scale"``: a factor on every field a kind tags so (``"bearing_scale"``: every
+  bearing stiffness);
+* a field name (``"ste"``, ``"friction"``): one value for every element that has the
+  field, or ``{element: value}``;
+* ``(component, field)``: any validated field of a body or element, e.g.
   ``("p1", "bearing.kx")``, ``("p1-g1", "stiffness")``, ``("g1", "inertia")``.
 
-Variants share the topology, so their element parameters are stacked along a leading
-case axis and assembled, decomposed and swept in batched array operations (numpy's
-``eigh`` and matmul broadcast over it); there is no Python loop over cases in the
-linear algebra. Cases are cut into chunks that any :class:`concurrent.futures.Executor`
-may run (a ``dask.distributed`` client's ``get_executor()`` spreads them over a
-cluster); every chunk computes the same numbers wherever it runs.
+Variants share the topology, so the changed fields are stacked along a leading case
+axis and go through the same forward map as a single train's
+(:func:`geartrain.assembly.element_groups`); they are assembled, decomposed and swept
+in batched array operations (numpy's ``eigh`` and matmul broadcast over it): there is
+no Python loop over cases in the linear algebra. Cases are cut into chunks that any
+:class:`concurrent.futures.Executor` may run (a ``dask.distributed`` client's
+``get_executor()`` spreads them over a cluster); every chunk computes the same numbers
+wherever it runs.
 """
 
 from __future__ import annotations
 
-import math
 import sys
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -26,14 +29,14 @@ from typing import Any
 
 import numpy as np
 
-from .assembly import ElementGroup, element_groups, parameter_slots
+from .assembly import element_groups
+from .components import KINDS
 from .errors import ParameterError, TopologyError
 from .excitation import Excitation
-from .response import HarmonicAnalysis, Response, frequency_grid, output_channels
-from .train import GearTrain, check_field
+from .harmonic import HarmonicAnalysis, _vector_lines, output_channels
+from .response import Response, frequency_grid
+from .train import GearTrain
 from .validation import check_number
-
-SPECIAL = ("zeta", "bearing_scale", "ste", "friction")
 
 #: Default chunk size: about this many bytes of response per chunk, at most CHUNK_MAX cases
 #: (python benchmarks/bench_study.py: 100-200 cases of Model C at 2,000 points ran fastest).
@@ -41,40 +44,64 @@ CHUNK_BYTES = 32 * 2**20
 CHUNK_MAX = 1024
 
 
-def _normalise_case(
-    train: GearTrain, name: str, changes: Mapping, slots: dict, meshes: list[str]
-) -> dict:
-    """Validate a case's changes and return them keyed uniformly; ``slots`` caches
-    :func:`parameter_slots` per (component, field), ``meshes`` is ``train.meshes``."""
+def _scale_keys() -> dict[str, list[tuple[str, str]]]:
+    """``{"<tag>_scale": [(kind, field), ...]}`` from the kinds' scale tags."""
+    out: dict[str, list[tuple[str, str]]] = {}
+    for k in KINDS.values():
+        for tag, fields in k.scale_tags.items():
+            out.setdefault(f"{tag}_scale", []).extend((k.name, f) for f in fields)
+    return out
+
+
+def _holders(train: GearTrain, fieldname: str) -> dict[str, str]:
+    """Every element whose kind has ``fieldname``: ``{name: kind}``."""
+    return {e.name: e.kind for e in train.elements() if fieldname in KINDS[e.kind].field_names}
+
+
+def _normalise_case(train: GearTrain, name: str, changes: Mapping, cache: dict) -> dict:
+    """A case's changes as ``{"zeta": value, (role, component, field): value}``, each
+    value validated; ``cache`` keeps :meth:`GearTrain.resolve` per key."""
     if not isinstance(changes, Mapping):
         raise ParameterError(f"study case {name!r}: changes must be a mapping, got {changes!r}")
     out: dict[Any, Any] = {}
+    where = f"study case {name!r}"
     for key, value in changes.items():
         if isinstance(key, tuple) and len(key) == 2:
             # first and lean: a study may hold many thousands of these
-            if key not in slots:  # raises for unknown ones
-                slots[key] = parameter_slots(train, *key)
+            slot = cache.get(key)
+            if slot is None:
+                slot = cache[key] = train.resolve(*key)
             try:
-                out[key] = check_field(key[0], key[1], value)
-            except ParameterError:  # again, only now spending time on naming the case
-                check_field(f"study case {name!r}, {key[0]!r}", key[1], value)
+                out[slot] = train.check(*key, value)
+            except ParameterError as err:  # only now spending time on naming the case
+                raise ParameterError(f"{where}: {err}") from None
             continue
-        where = f"study case {name!r}"
         if key == "zeta":
             out[key] = check_number(where, "zeta", value, strict=False)
-        elif key == "bearing_scale":
-            out[key] = check_number(where, "bearing_scale", value)
-        elif key in ("ste", "friction"):
-            values = value if isinstance(value, Mapping) else {m: value for m in meshes}
-            for m in values:
-                if m not in meshes:
-                    raise TopologyError(f"{where}: {key} for unknown mesh {m!r} (meshes: {meshes})")
-            out[key] = {m: check_field(f"{where}, mesh {m!r}", key, v) for m, v in values.items()}
-        else:
+            continue
+        scales = _scale_keys()
+        if key in scales:
+            factor = check_number(where, key, value)
+            for e in train.elements():
+                for kname, f in scales[key]:
+                    if e.kind == kname:
+                        slot = ("element", e.name, f)
+                        out[slot] = out.get(slot, e.attrs[f]) * factor
+            continue
+        holders = _holders(train, key) if isinstance(key, str) else {}
+        if not holders:
             raise ParameterError(
-                f"{where}: unknown change {key!r}; expected one of {SPECIAL} or a "
-                "(component, field) pair"
+                f"{where}: unknown change {key!r}; expected 'zeta', one of "
+                f"{tuple(_scale_keys())}, a field name or a (component, field) pair"
             )
+        values = value if isinstance(value, Mapping) else {m: value for m in holders}
+        for m, v in values.items():
+            if m not in holders:
+                label = "/".join(sorted(set(holders.values())))
+                raise TopologyError(
+                    f"{where}: {key} for unknown {label} {m!r} ({label}: {list(holders)})"
+                )
+            out[("element", m, key)] = train.check(m, key, v)
     return out
 
 
@@ -124,75 +151,58 @@ class StudyResult:
         return plot_spectra(curves, ylabel=ylabel, title=title, ax=ax, path=path)
 
 
+def _overrides(base: GearTrain, cases: list, excitation: Excitation) -> dict:
+    """The changed fields of ``cases`` as ``{(role, name, field): array over cases}``;
+    the excitation's own field changes (a per-mesh friction coefficient) apply to all."""
+    n = len(cases)
+    keys = sorted({k for _, ch in cases for k in ch if k != "zeta"})
+    overrides = {}
+    for key in keys:
+        column = np.full(n, base.attrs_of(key[0], key[1])[key[2]])
+        for c, (_, changes) in enumerate(cases):
+            if key in changes:
+                column[c] = changes[key]
+        overrides[key] = column
+    meshes = [e.name for e in base.elements() if "ste" in KINDS[e.kind].inputs]
+    for (m, fieldname), v in excitation.field_changes(meshes).items():
+        overrides[("element", m, fieldname)] = np.full(n, v)
+    return overrides
+
+
 def _run_chunk(payload) -> tuple[np.ndarray, np.ndarray | None, np.ndarray | None, list]:
     """Solve one chunk of cases (a module-level function, so process pools and dask can
-    ship it)."""
-    base, cases, slots, damping, excitation, outputs, f, reduce = payload
-    groups = element_groups(base)
+    ship it): the changed fields are batched along a case axis and go through the same
+    forward map (:func:`element_groups`) as a single train."""
+    base, cases, damping, excitation, outputs, f, reduce = payload
     n = len(cases)
-    batched = {
-        k: ElementGroup(
-            g.etype, g.names, g.dofs, {p: np.repeat(v[None], n, 0) for p, v in g.params.items()}
-        )
-        for k, g in groups.items()
-    }
-    zeta = np.full(n, float(damping))
-    base_attrs = {d["name"]: d for _, _, d in base.iter_meshes()}
-    mesh_attrs = [None] * n  # None: the base train's own excitation
-    for c, (_, changes) in enumerate(cases):
-        attrs = None
-        for key, value in changes.items():
-            if key == "zeta":
-                zeta[c] = value
-            elif key == "bearing_scale" and "bearing" in batched:
-                for p in ("kx", "ky"):
-                    batched["bearing"].params[p][c] *= value
-            elif key in ("ste", "friction"):
-                attrs = attrs or {m: dict(d) for m, d in base_attrs.items()}
-                for m, v in value.items():
-                    attrs[m][key] = v
-            else:
-                component, fieldname = key
-                for etype, i, p in slots[key]:
-                    batched[etype].params[p][c, i] = math.radians(value) if p == "psi" else value
-                if fieldname == "stiffness" and component in base_attrs:
-                    attrs = attrs or {m: dict(d) for m, d in base_attrs.items()}
-                    attrs[component]["stiffness"] = value  # friction force mu k eps
-        mesh_attrs[c] = attrs
+    zeta = np.array([changes.get("zeta", float(damping)) for _, changes in cases])
+    overrides = _overrides(base, cases, excitation)
+    groups = element_groups(base, overrides)
     # Cases whose changes alter which DOFs couple (a mesh angle leaving 0 couples x and
     # y) are solved apart: each case then gets the block partition it would get alone,
     # and so the same numbers as when run by itself. Usually every case couples alike
     # and the analysis of the whole chunk is the one used.
-    analysis = HarmonicAnalysis(base, damping=0.01, outputs=outputs, groups=batched, case_zeta=zeta)
-    nonzero = np.packbits((analysis.system.K != 0).reshape(n, -1), axis=1)
+    analysis = HarmonicAnalysis.from_groups(base, groups, zeta=zeta, outputs=outputs)
+    K = np.broadcast_to(analysis.system.K, (n,) + analysis.system.K.shape[-2:])
+    nonzero = np.packbits((K != 0).reshape(n, -1), axis=1)
     _, pattern = np.unique(nonzero.view(f"V{nonzero.shape[1]}").ravel(), return_inverse=True)
     pieces = [np.flatnonzero(pattern == k) for k in range(pattern.max() + 1)]
     freq = values = reduced = None
     outs: list = []
     for idx in pieces:
         if len(pieces) > 1:
-            sub = {
-                k: ElementGroup(g.etype, g.names, g.dofs, {p: v[idx] for p, v in g.params.items()})
-                for k, g in batched.items()
-            }
-            analysis = HarmonicAnalysis(
-                base, damping=0.01, outputs=outputs, groups=sub, case_zeta=zeta[idx]
+            sub = {k: v[idx] for k, v in overrides.items()}
+            analysis = HarmonicAnalysis.from_groups(
+                base, element_groups(base, sub), zeta=zeta[idx], outputs=outputs
             )
         fr = np.sqrt(analysis.omega2) / (2 * np.pi)
+        fr = np.broadcast_to(fr, (len(idx),) + fr.shape[-1:])
         freq = np.empty((n,) + fr.shape[1:]) if freq is None else freq
         freq[idx] = fr
         if f.size == 0:
             continue
-        inputs = analysis.channels.inputs
-        u0 = excitation.amplitudes(base, inputs, f[:1])[0]
-        u = np.stack(
-            [
-                u0
-                if mesh_attrs[c] is None
-                else excitation.amplitudes(base, inputs, f[:1], mesh_attrs[c])[0]
-                for c in idx
-            ]
-        )
+        u = analysis.amplitudes(excitation, f[:1])[..., 0, :]
+        u = np.broadcast_to(u, (len(idx),) + u.shape[-1:])
         r = analysis.response(f, inputs=u)
         outs = r.outputs
         if reduce is not None:
@@ -201,7 +211,7 @@ def _run_chunk(payload) -> tuple[np.ndarray, np.ndarray | None, np.ndarray | Non
             reduced[idx] = part
         else:
             values = np.empty((n,) + r.values.shape[1:], complex) if values is None else values
-            values[idx] = r.values
+            values[idx] = np.broadcast_to(r.values, (len(idx),) + r.values.shape[-2:])
     return freq, values, reduced, outs
 
 
@@ -243,10 +253,9 @@ class Study:
         self.excitation = Excitation() if excitation is None else excitation
         if not self.excitation.is_constant():
             raise ParameterError("studies take constant excitation amplitudes")
-        self.slots: dict = {}
-        meshes = base.meshes
+        resolved: dict = {}
         self.cases = [
-            (str(n), _normalise_case(base, str(n), c, self.slots, meshes)) for n, c in cases.items()
+            (str(n), _normalise_case(base, str(n), c, resolved)) for n, c in cases.items()
         ]
 
     def run(
@@ -290,7 +299,7 @@ class Study:
             raise ParameterError(f"study: chunk must be a positive integer, got {chunk!r}")
         pieces = [self.cases[i : i + chunk] for i in range(0, len(self.cases), chunk)]
         common = (self.damping, self.excitation, outputs, f, reduce)
-        payloads = [(self.base, p, self.slots, *common) for p in pieces]
+        payloads = [(self.base, p, *common) for p in pieces]
         if executor is None:
             results = []
             for k, p in enumerate(payloads):
@@ -312,7 +321,11 @@ class Study:
                 names, freq, reduced=np.concatenate([r[2] for r in results]), info=info
             )
         values = np.concatenate([r[1] for r in results])
-        return StudyResult(names, freq, Response(f, results[0][3], values, info), info=info)
+        lines = _vector_lines(
+            element_groups(self.base, _overrides(self.base, self.cases, self.excitation))
+        )
+        response = Response(f, results[0][3], values, info, lines, self.base.units)
+        return StudyResult(names, freq, response, info=info)
 
     def _default_chunk(self, n_f: int, outputs) -> int:
         """Cases whose batched response (complex, ``n_f`` by the requested outputs) fills

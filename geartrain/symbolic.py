@@ -1,7 +1,9 @@
 """The symbolic global model of any train, from the same element energies and DOF map
 as the numeric path, so the two cannot disagree.
 
-Every parameter of every component becomes one sympy symbol, named from the train:
+Every parameter of every component becomes one sympy symbol, named from the train and
+the field's own symbol stem (:attr:`Field.symbol` in its kind's file); for the built-in
+kinds:
 
 ============================  ================  ======================
 parameter                     symbol name       LaTeX
@@ -19,39 +21,22 @@ STE, friction coefficient     ``eps[p1-g1]``,   ``\\varepsilon_{p1-g1}``,
 DOF                           ``p1.x`` ...      ``x_{p1}``, ``\\theta_{p1}``
 ============================  ================  ======================
 
-Names are unique because component names are, and each kind has its own prefix;
+Names are unique because component names are, and each field has its own prefix;
 :attr:`SymbolicModel.parameters` maps every symbol back to ``(component, field)``.
-The friction load uses the default reading of Eq. 2.2, ``F_f = mu k_m eps``.
+Zero values of fields marked ``hide_zero`` (absent damping, friction arms, and mesh
+angles of 0) are written as 0. The load is that of the default excitation: every input
+with a default field (a mesh's STE, and the STE that sizes its friction force, Eq. 2.2:
+``F_f = mu k_m eps``), with that field's symbol as amplitude.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from typing import Any
 
 from .assembly import element_groups
+from .components import KINDS
 from .derive import symbolic as element_symbolic
-
-#: element parameter -> (symbol prefix, LaTeX stem, train field) for every element type
-_PARAMS = {
-    "gear_body": {"m": ("m", "m", "mass"), "J": ("J", "J", "inertia")},
-    "inertia": {"J": ("J", "J", "inertia")},
-    "bearing": {
-        "kx": ("k_x", "k_{x,%s}", "bearing.kx"),
-        "ky": ("k_y", "k_{y,%s}", "bearing.ky"),
-        "cx": ("c_x", "c_{x,%s}", "bearing.cx"),
-        "cy": ("c_y", "c_{y,%s}", "bearing.cy"),
-    },
-    "mesh": {
-        "k": ("k_m", "k_{m,%s}", "stiffness"),
-        "c": ("c_m", "c_{m,%s}", "damping"),
-        "psi": ("psi", "\\psi_{%s}", "angle"),
-        "l_a": ("l_a", "l_{a,%s}", "arm_driver"),
-        "l_b": ("l_b", "l_{b,%s}", "arm_driven"),
-    },
-    "shaft": {"k": ("k_t", "k_{t,%s}", "stiffness"), "c": ("c_t", "c_{t,%s}", "damping")},
-}
 
 
 @dataclass
@@ -79,21 +64,43 @@ class SymbolicModel:
     M: Any
     C: Any
     K: Any
-    F_ste: Any
-    F_friction: Any
+    F_parts: dict = field(default_factory=dict)
     parameters: dict = field(default_factory=dict)
     values: dict = field(default_factory=dict)
     latex_names: dict = field(default_factory=dict)
+    train: Any = None
+
+    @property
+    def F_ste(self):
+        """The STE load along the LOA."""
+        return self._part("ste")
+
+    @property
+    def F_friction(self):
+        """The friction load sized by the STE."""
+        return self._part("friction_ste")
+
+    def _part(self, name):
+        import sympy as sp
+
+        return self.F_parts.get(name, sp.zeros(len(self.dofs), 1))
 
     @property
     def F(self):
-        return self.F_ste + self.F_friction
+        import sympy as sp
+
+        return sum(self.F_parts.values(), sp.zeros(len(self.dofs), 1))
 
     def symbol(self, component: str, fieldname: str):
         """The symbol of a train field, e.g. ``symbol("p1-g1", "stiffness")``."""
         for s, key in self.parameters.items():
             if key == (component, fieldname):
                 return s
+        if self.train is not None:
+            where = self.train.resolve(component, fieldname)
+            for s, key in self.parameters.items():
+                if self.train.resolve(*key) == where:
+                    return s
         raise KeyError(f"no symbol for {component!r} {fieldname!r}")
 
     def substitute(self, keep=(), matrices=("M", "C", "K", "F")) -> dict:
@@ -137,14 +144,31 @@ def _tex(name: str) -> str:
     return "\\mathrm{" + name + "}"
 
 
+def _address(train, kind, name: str, fieldname: str) -> tuple[str, str]:
+    """How a user names a field: an inline support through its body (``p1``,
+    ``bearing.kx``), anything else as ``(component, field)``."""
+    from .train import GROUND
+
+    if not kind.is_body and kind.file is not None and kind.file.inline:
+        e = train.element(name)
+        if e.ends == (name, GROUND):
+            return name, f"{kind.file.inline}.{fieldname}"
+    return name, fieldname
+
+
 def symbolic_model(train, symbolic_angles: bool = False) -> SymbolicModel:
     """Assemble the symbolic global model of ``train``.
 
     Parameters
     ----------
     symbolic_angles : bool
-        Keep mesh angles as symbols ``psi``; by default their values are substituted
-        (``cos 0 = 1`` for the thesis trains), which keeps the matrices readable.
+        Keep every mesh angle as a symbol ``psi``, zero ones included; by default an
+        angle of 0 is written as 0 (``cos 0 = 1`` for the thesis trains), which keeps
+        the matrices readable, and any other angle is a symbol.
+
+    Returns
+    -------
+    SymbolicModel
     """
     import sympy as sp
 
@@ -154,41 +178,49 @@ def symbolic_model(train, symbolic_angles: bool = False) -> SymbolicModel:
     q = sp.Matrix([sp.Symbol(d, real=True) for d in dofs])
     latex = {q[i]: _dof_latex(d) for i, d in enumerate(dofs)}
     M, C, K = sp.zeros(n, n), sp.zeros(n, n), sp.zeros(n, n)
-    F_ste, F_fric = sp.zeros(n, 1), sp.zeros(n, 1)
-    params, values = {}, {}
+    F_parts: dict[str, Any] = {}
+    params, values, made = {}, {}, {}
 
-    def param_symbol(prefix, stem, component, fieldname, value):
-        s = sp.Symbol(f"{prefix}[{component}]", real=True)
-        params[s] = (component, fieldname)
-        values[s] = value
-        latex[s] = (stem % _tex(component)) if "%s" in stem else f"{stem}_{{{_tex(component)}}}"
-        return s
+    def field_symbol(component, kind, fname, value, angle=False):
+        """The symbol of ``kind``'s field ``fname`` on ``component`` (made once)."""
+        f = kind.field(fname)
+        if f.hide_zero and value == 0.0 and not (angle and symbolic_angles):
+            return sp.Integer(0)
+        key = (component, fname, kind.is_body)
+        if key not in made:
+            prefix, stem = f.symbol or (fname, fname)
+            s = sp.Symbol(f"{prefix}[{component}]", real=True)
+            params[s] = _address(train, kind, component, fname)
+            values[s] = value
+            latex[s] = (stem % _tex(component)) if "%s" in stem else f"{stem}_{{{_tex(component)}}}"
+            made[key] = s
+        return made[key]
 
-    for etype, grp in element_groups(train).items():
-        sym = element_symbolic(etype)
+    for grp in element_groups(train).values():
+        kind = grp.kind
+        sym = element_symbolic(kind)
+        inputs = list(kind.inputs)
         for i, name in enumerate(grp.names):
-            a, b, d = train.edge(name) if etype in ("mesh", "shaft") else (name, None, {})
             subs = {}
-            for p, local in sym.symbols.p.items():
-                value = float(grp.params[p][i])
-                if etype == "mesh" and p in ("r_a", "r_b"):
-                    gear = a if p == "r_a" else b
-                    subs[local] = param_symbol("r", "r", gear, "base_radius", value)
-                elif etype == "mesh" and p == "psi" and not symbolic_angles:
-                    deg = d["angle"]
-                    subs[local] = sp.nsimplify(deg) * sp.pi / 180 if deg else sp.Integer(0)
-                elif value == 0.0 and p in ("c", "cx", "cy", "l_a", "l_b"):
-                    subs[local] = sp.Integer(0)  # absent damping and arms stay out of sight
-                else:
-                    prefix, stem, fieldname = _PARAMS[etype][p]
-                    v = math.radians(d["angle"]) if p == "psi" else value
-                    subs[local] = param_symbol(prefix, stem, name, fieldname, v)
-            if etype == "mesh":
-                eps = param_symbol("eps", "\\varepsilon", name, "ste", d["ste"])
-                mu = param_symbol("mu", "\\mu", name, "friction", d["friction"])
-                inputs = {"ste": eps, "friction": mu * subs[sym.symbols.p["k"]] * eps}
+            for pname, local in sym.symbols.p.items():
+                p = kind.params[pname]
+                owner = name if p.end is None else grp.ends[i][p.end]
+                okind = kind if p.end is None else KINDS[train.body(owner)["kind"]]
+                raw = (
+                    float(grp.fields[p.field][i])
+                    if p.end is None
+                    else float(train.body(owner)[p.field])
+                )
+                angle = p.scale != 1.0
+                s = field_symbol(owner, okind, p.field, raw * p.scale, angle=angle)
+                subs[local] = s
+            mats = {k: sym.matrices[k].xreplace(subs) for k in ("M", "K", "C", "B_V", "B_W")}
+            B = mats["B_V"] + mats["B_W"]
+            amps = {}
+            for inp, fname in kind.inputs.items():
+                if fname:
+                    amps[inp] = field_symbol(name, kind, fname, float(grp.fields[fname][i]))
             dof_idx = grp.dofs[i]
-            mats = {k: sym.matrices[k].xreplace(subs) for k in ("M", "K", "C", "B")}
             for a, ga in enumerate(dof_idx):
                 if ga < 0:
                     continue
@@ -198,10 +230,9 @@ def symbolic_model(train, symbolic_angles: bool = False) -> SymbolicModel:
                     M[ga, gb] += mats["M"][a, b]
                     K[ga, gb] += mats["K"][a, b]
                     C[ga, gb] += mats["C"][a, b]
-                if etype == "mesh":
-                    names = list(sym.etype.inputs)
-                    F_ste[ga] += mats["B"][a, names.index("ste")] * inputs["ste"]
-                    F_fric[ga] += mats["B"][a, names.index("friction")] * inputs["friction"]
+                for inp, amp in amps.items():
+                    F_parts.setdefault(inp, sp.zeros(n, 1))
+                    F_parts[inp][ga] += B[a, inputs.index(inp)] * amp
     simplify = lambda X: X.applyfunc(sp.expand)  # noqa: E731
     return SymbolicModel(
         dofs,
@@ -209,9 +240,9 @@ def symbolic_model(train, symbolic_angles: bool = False) -> SymbolicModel:
         simplify(M),
         simplify(C),
         simplify(K),
-        simplify(F_ste),
-        simplify(F_fric),
+        {k: simplify(v) for k, v in F_parts.items()},
         params,
         values,
         latex,
+        train,
     )

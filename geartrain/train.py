@@ -1,96 +1,57 @@
 """The gear train as a graph: the single source of truth for topology and parameters.
 
-A :class:`GearTrain` wraps a :class:`networkx.DiGraph`:
+A :class:`GearTrain` wraps a :class:`networkx.MultiDiGraph`:
 
-* nodes are bodies, with attribute ``kind``:
-
-  - ``"gear"``: ``mass``, ``inertia``, ``base_radius`` and ``bearing`` (a dict
-    ``{"kx", "ky"}`` with optional damping ``{"cx", "cy"}``, the string ``"rigid"`` for a
-    gear whose centre does not move, or ``None`` for a free-floating centre); DOFs
-    ``x``, ``y``, ``theta`` (``theta`` only for a rigid bearing);
-  - ``"inertia"``: ``inertia``; DOF ``theta``;
-  - ``"ground"``: the reserved node :data:`GROUND`, present once a shaft is clamped to it;
-    no DOFs.
-
-* edges are elements, with attribute ``kind``:
-
-  - ``"mesh"``, directed driver -> driven: ``stiffness``, ``ste`` (epsilon), ``friction``
-    (mu), ``angle`` (psi, degrees), optional ``damping``, ``arm_driver``, ``arm_driven``;
-  - ``"shaft"``: ``stiffness`` and optional ``damping``, between two coaxial bodies or a
-    body and :data:`GROUND`.
-
-  Every edge has a unique ``name``; a mesh defaults to ``"driver-driven"``.
+* nodes are bodies, with attribute ``kind`` (a body kind of the registry,
+  :mod:`geartrain.components`: ``"gear"``, ``"inertia"`` ...) and that kind's fields;
+  an optional ``fixed`` tuple lists coordinates held at zero (a gear on a rigid
+  bearing has ``fixed=("x", "y")``). The reserved node :data:`GROUND` (kind
+  ``"ground"``) has no DOFs and exists once an element ends on it.
+* edges are elements, keyed by their unique name, with attributes ``kind`` (an element
+  kind: ``"mesh"``, ``"shaft"``, ``"bearing"`` ...), ``name`` and that kind's fields. An
+  edge runs from the element's first end to its second (driver to driven, a bearing's
+  body to what supports it). Several elements may join the same pair of bodies.
 
 Attribute dicts are plain data, so ``train.graph`` can be inspected with any networkx
-tool. Use the ``add_*`` methods to build a train: they validate every field.
+tool. Build a train with the ``add_*`` methods (or the generic :meth:`GearTrain.add_body`
+and :meth:`GearTrain.add_element`): they validate every field. Element lookups by name
+are O(1), so building a train of E elements costs O(E).
 """
 
 from __future__ import annotations
 
 import copy
 from collections.abc import Iterator, Mapping
-from typing import Any
+from typing import Any, NamedTuple
 
 import networkx as nx
 
-from .errors import TopologyError
+from .components import KINDS, Kind
+from .components import kind as kind_of
+from .errors import ParameterError, TopologyError
 from .validation import check_name, check_number
 
-#: Name of the reserved ground node (a clamped shaft end).
+#: Name of the reserved ground node.
 GROUND = "ground"
 
-#: Coordinates of each kind of body, in DOF order.
-_BODY_COORDS = {"gear": ("x", "y", "theta"), "inertia": ("theta",), "ground": ()}
+
+class Element(NamedTuple):
+    """One element: its name, kind, the bodies at its ends (in the kind's role order)
+    and its attribute dict (live: edits change the train)."""
+
+    name: str
+    kind: str
+    ends: tuple[str, ...]
+    attrs: dict
 
 
-def _bearing_value(component: str, bearing: Any) -> dict | str | None:
-    if bearing is None or bearing == "rigid":
-        return bearing
-    if isinstance(bearing, str):
-        raise TopologyError(
-            f"{component}: bearing must be {{'kx': ..., 'ky': ...}}, (kx, ky), 'rigid' "
-            f"or None, got {bearing!r}"
-        )
-    if isinstance(bearing, Mapping):
-        unknown = set(bearing) - {"kx", "ky", "cx", "cy"}
-        if unknown:
-            raise TopologyError(
-                f"{component}: bearing has unknown field(s) {sorted(unknown)}; "
-                "expected kx, ky and optional damping cx, cy"
-            )
-        missing = {"kx", "ky"} - set(bearing)
-        if missing:
-            raise TopologyError(f"{component}: bearing is missing {sorted(missing)}")
-        values = dict(bearing)
-    elif isinstance(bearing, (tuple, list)) and len(bearing) == 2:
-        values = {"kx": bearing[0], "ky": bearing[1]}
-    else:
-        raise TopologyError(
-            f"{component}: bearing must be {{'kx': ..., 'ky': ...}}, (kx, ky), 'rigid' "
-            f"or None, got {bearing!r}"
-        )
-    out = {k: check_number(component, f"bearing.{k}", values[k]) for k in ("kx", "ky")}
-    for k in ("cx", "cy"):
-        if k in values:
-            out[k] = check_number(component, f"bearing.{k}", values[k], strict=False)
-    return out
-
-
-#: Fields that take any finite value, and fields that may be zero; all others must be > 0.
-SIGNED_FIELDS = ("angle", "arm_driver", "arm_driven")
-NONNEGATIVE_FIELDS = ("ste", "friction", "damping", "bearing.cx", "bearing.cy")
-
-
-def check_field(component: str, field: str, value: Any) -> float:
-    """Validate a new value of a node or element field (the rule :meth:`GearTrain.set` uses)."""
-    minimum = None if field in SIGNED_FIELDS else 0.0
-    return check_number(
-        component, field, value, minimum=minimum, strict=field not in NONNEGATIVE_FIELDS
-    )
+def describe(kind: str, name: str) -> str:
+    """How messages name a component: ``mesh 'p1-g1'``."""
+    return f"{kind} {name!r}"
 
 
 class GearTrain:
-    """A parallel-axis gear train: bodies joined by meshes and shafts.
+    """A parallel-axis gear train: bodies joined by elements (meshes, shafts, bearings).
 
     Parameters
     ----------
@@ -113,7 +74,8 @@ class GearTrain:
     """
 
     def __init__(self, name: str = "gear train", units: str = ""):
-        self.graph = nx.DiGraph(name=str(name), units=str(units))
+        self.graph = nx.MultiDiGraph(name=str(name), units=str(units))
+        self._elements: dict[str, tuple[str, str]] = {}
 
     # ------------------------------------------------------------------ properties
     @property
@@ -125,20 +87,180 @@ class GearTrain:
         return self.graph.graph["units"]
 
     def __repr__(self) -> str:
-        return (
-            f"GearTrain({self.name!r}: {len(self.gears)} gears, {len(self.inertias)} "
-            f"inertias, {len(self.meshes)} meshes, {len(self.shafts)} shafts)"
-        )
+        counts = []
+        for k in KINDS.values():
+            n = len(self.bodies_of(k.name) if k.is_body else self.names_of(k.name))
+            if n:
+                counts.append(f"{n} {k.plural or k.name}")
+        return f"GearTrain({self.name!r}: {', '.join(counts) or 'empty'})"
 
     # ------------------------------------------------------------------ building
-    def _new_node(self, kind: str, name: str, attrs: dict) -> None:
+    def add_body(self, kind: str, name: str, *, fixed=(), inline=None, **fields) -> None:
+        """Add a body of a registered body kind.
+
+        Parameters
+        ----------
+        kind : str
+            A body kind (``"gear"``, ``"inertia"`` ...).
+        name : str
+            Unique body name; its DOFs are ``name.<coord>``.
+        fixed : tuple of str
+            Coordinates held at zero (not DOFs).
+        inline : dict, optional
+            ``{key: value}`` for elements written inline (:attr:`FileForm.inline`):
+            ``{"bearing": {"kx": ..., "ky": ...}}`` adds a bearing named ``name`` to
+            ground, ``{"bearing": "rigid"}`` fixes the coordinates a bearing would
+            support, ``None`` values add nothing.
+        **fields
+            The kind's fields.
+        """
+        self._kind(kind, body=True)
         check_name(kind, name)
+        comp = describe(kind, name)
+        supports = []
+        for key, value in (inline or {}).items():
+            sk = inline_kind(key)
+            if sk is None:
+                raise TopologyError(f"{comp}: unknown field {key!r}")
+            if isinstance(value, str) and value == "rigid":
+                fixed = tuple(fixed) + tuple(c for c in sk.coords[0] if c not in fixed)
+            elif value is not None:
+                supports.append((sk, _support_fields(sk, comp, value)))
+        self._new_body(kind, name, fixed, fields)
+        try:
+            for sk, values in supports:
+                self.add_element(sk.name, name, name=name, **values)
+        except Exception:
+            self.graph.remove_node(name)
+            raise
+
+    def _new_body(self, kind: str, name: str, fixed, fields: dict) -> None:
+        k = self._kind(kind, body=True)
+        check_name(kind, name)
+        comp = describe(kind, name)
         if name == GROUND:
             raise TopologyError(f"{kind} name {GROUND!r} is reserved for the ground node")
         if name in self.graph:
             other = self.graph.nodes[name]["kind"]
             raise TopologyError(f"duplicate node name {name!r}: already used by a {other}")
+        self._check_unknown(k, comp, fields)
+        attrs = k.checked_fields(comp, fields)
+        fixed = tuple(fixed) if isinstance(fixed, (tuple, list)) else (fixed,)
+        bad = [c for c in fixed if c not in k.coords]
+        if bad:
+            raise TopologyError(f"{comp}: cannot fix {bad}: its coordinates are {k.coords}")
+        if fixed:
+            attrs["fixed"] = fixed
         self.graph.add_node(name, kind=kind, **attrs)
+
+    def add_element(self, kind: str, *ends: str, name: str | None = None, **fields) -> str:
+        """Add an element of a registered element kind between bodies.
+
+        Parameters
+        ----------
+        kind : str
+            An element kind (``"mesh"``, ``"shaft"``, ``"bearing"`` ...).
+        *ends : str
+            The bodies joined, in the kind's role order (``driver, driven``); the end
+            that may be ground (:attr:`Kind.ground_end`) defaults to :data:`GROUND`.
+        name : str, optional
+            Unique element name; default from the kind (``"driver-driven"``).
+        **fields
+            The kind's fields.
+
+        Returns
+        -------
+        str
+            The element's name.
+        """
+        k = self._kind(kind, body=False)
+        ends = tuple(ends)
+        if len(ends) == len(k.ends) - 1 and k.ground_end == len(k.ends) - 1:
+            ends = ends + (GROUND,)
+        if len(ends) != len(k.ends):
+            raise TopologyError(
+                f"{kind}: takes {len(k.ends)} ends ({', '.join(k.ends)}), got {list(ends)}"
+            )
+        for end in ends:
+            if not isinstance(end, str):
+                raise TopologyError(f"{kind}: body names must be strings, got {end!r}")
+        if name is None:
+            name = k.default_name.format(*ends)
+        check_name(kind, name)
+        comp = describe(kind, name)
+        if name in self._elements:
+            a, b = self._elements[name]
+            other = self.graph.edges[a, b, name]["kind"]
+            raise TopologyError(f"duplicate element name {name!r} ({other} {a}-{b})")
+        self._check_ends(k, comp, ends)
+        self._check_unknown(k, comp, fields)
+        attrs = k.checked_fields(comp, fields)
+        if GROUND in ends and GROUND not in self.graph:
+            self.graph.add_node(GROUND, kind="ground")
+        self.graph.add_edge(ends[0], ends[1], key=name, kind=kind, name=name, **attrs)
+        self._elements[name] = (ends[0], ends[1])
+        return name
+
+    @staticmethod
+    def _kind(kind: str, body: bool) -> Kind:
+        k = kind_of(kind)
+        if k.is_body != body:
+            what = "body" if body else "element"
+            raise TopologyError(f"{kind!r} is not a {what} kind")
+        return k
+
+    @staticmethod
+    def _check_unknown(k: Kind, comp: str, fields: Mapping) -> None:
+        unknown = sorted(set(fields) - set(k.field_names))
+        if unknown:
+            raise TopologyError(
+                f"{comp}: unknown field(s) {unknown}; {k.name} fields: {list(k.field_names)}"
+            )
+
+    def _check_ends(self, k: Kind, comp: str, ends: tuple[str, ...]) -> None:
+        for i, end in enumerate(ends):
+            if end == GROUND:
+                if k.ground_end != i:
+                    where = (
+                        f"its {k.ends[k.ground_end]} end" if k.ground_end is not None else "none"
+                    )
+                    raise TopologyError(
+                        f"{comp}: its {k.ends[i]} cannot be {GROUND!r} (ground may be {where})"
+                    )
+                continue
+            if end not in self.graph:
+                known = ", ".join(repr(n) for n in self.bodies) or "none yet"
+                raise TopologyError(f"{comp}: unknown node {end!r} (known nodes: {known})")
+        for i, end in enumerate(ends):
+            if end == GROUND:
+                continue
+            body = kind_of(self.graph.nodes[end]["kind"])
+            if not _fits(k, i, body):
+                fits = [b.name for b in KINDS.values() if b.is_body and _fits(k, i, b)]
+                every = [
+                    [b.name for b in KINDS.values() if b.is_body and _fits(k, j, b)]
+                    for j in range(len(k.ends))
+                ]
+                if len(fits) == 1 and all(f == fits for f in every):
+                    rule = f"{k.plural or k.name} join {len(k.ends)} {fits[0]}s".replace(
+                        "join 2 ", "join two "
+                    )
+                else:
+                    rule = f"the {k.ends[i]} of a {k.name} is a {' or '.join(fits) or 'body'}"
+                raise TopologyError(f"{comp}: {end!r} is a {body.name} node; {rule}")
+        if len(set(ends)) < len(ends):
+            raise TopologyError(f"{comp}: joins node {ends[0]!r} to itself")
+        if k.unique_pair:
+            a, b = ends[0], ends[1]
+            for u, v in ((a, b), (b, a)):
+                for other, d in (self.graph.get_edge_data(u, v) or {}).items():
+                    if KINDS[d["kind"]].unique_pair:
+                        rivals = " or ".join(x.name for x in KINDS.values() if x.unique_pair)
+                        raise TopologyError(
+                            f"{comp}: {a!r} and {b!r} are already joined by {d['kind']} "
+                            f"{other!r}; a pair of bodies takes one {rivals} (a shaft joins "
+                            "coaxial bodies, a mesh gears on parallel axes)"
+                        )
 
     def add_gear(
         self,
@@ -149,7 +271,7 @@ class GearTrain:
         base_radius: float,
         bearing: Any = None,
     ) -> None:
-        """Add a gear (a rigid disk on its own bearing).
+        """Add a gear (a rigid disk), optionally on its own bearing to ground.
 
         Parameters
         ----------
@@ -158,43 +280,23 @@ class GearTrain:
         mass, inertia, base_radius : float
             Positive and finite. ``inertia`` is the polar mass moment of inertia.
         bearing : dict, (kx, ky), "rigid" or None
-            Lumped support stiffness in x and y (``{"kx", "ky"}``, optional damping
-            ``{"cx", "cy"}``); ``"rigid"`` removes ``x`` and ``y`` from the DOFs; ``None``
-            leaves the centre free.
+            Support stiffness in x and y (``{"kx", "ky"}``, optional damping
+            ``{"cx", "cy"}``): a bearing element named ``name`` to ground. ``"rigid"``
+            fixes ``x`` and ``y`` (not DOFs); ``None`` leaves the centre free (or for
+            :meth:`add_bearing` to support).
         """
-        comp = f"gear {name!r}"
-        attrs = {
-            "mass": check_number(comp, "mass", mass),
-            "inertia": check_number(comp, "inertia", inertia),
-            "base_radius": check_number(comp, "base_radius", base_radius),
-            "bearing": _bearing_value(comp, bearing),
-        }
-        self._new_node("gear", name, attrs)
+        self.add_body(
+            "gear",
+            name,
+            inline={"bearing": bearing},
+            mass=mass,
+            inertia=inertia,
+            base_radius=base_radius,
+        )
 
     def add_inertia(self, name: str, *, inertia: float) -> None:
         """Add a rotational inertia (motor, load, flywheel) with the single DOF ``name.theta``."""
-        attrs = {"inertia": check_number(f"inertia {name!r}", "inertia", inertia)}
-        self._new_node("inertia", name, attrs)
-
-    def _check_edge(self, kind: str, a: str, b: str, name: str) -> None:
-        check_name(kind, name)
-        for end in (a, b):
-            if end == GROUND and kind == "shaft":
-                continue
-            if not isinstance(end, str) or end not in self.graph:
-                known = ", ".join(repr(n) for n in self.graph if n != GROUND) or "none yet"
-                raise TopologyError(f"{kind} {name!r}: unknown node {end!r} (known nodes: {known})")
-        if a == b:
-            raise TopologyError(f"{kind} {name!r}: joins node {a!r} to itself")
-        for u, v, d in self.graph.edges(data=True):
-            if d["name"] == name:
-                raise TopologyError(f"duplicate element name {name!r} ({d['kind']} {u}-{v})")
-            if {u, v} == {a, b}:
-                raise TopologyError(
-                    f"{kind} {name!r}: {a!r} and {b!r} are already joined by "
-                    f"{d['kind']} {d['name']!r}; a pair of bodies takes one element "
-                    "(a shaft joins coaxial bodies, a mesh gears on parallel axes)"
-                )
+        self.add_body("inertia", name, inertia=inertia)
 
     def add_mesh(
         self,
@@ -233,25 +335,19 @@ class GearTrain:
         name : str, optional
             Element name; defaults to ``"driver-driven"``.
         """
-        name = f"{driver}-{driven}" if name is None else name
-        self._check_edge("mesh", driver, driven, name)
-        comp = f"mesh {name!r}"
-        for end in (driver, driven):
-            if self.graph.nodes[end]["kind"] != "gear":
-                raise TopologyError(
-                    f"{comp}: {end!r} is a {self.graph.nodes[end]['kind']} node; "
-                    "meshes join two gears"
-                )
-        attrs = {
-            "stiffness": check_number(comp, "stiffness", stiffness),
-            "ste": check_number(comp, "ste", ste, strict=False),
-            "friction": check_number(comp, "friction", friction, strict=False),
-            "angle": check_number(comp, "angle", angle, minimum=None),
-            "damping": check_number(comp, "damping", damping, strict=False),
-            "arm_driver": check_number(comp, "arm_driver", arm_driver, minimum=None),
-            "arm_driven": check_number(comp, "arm_driven", arm_driven, minimum=None),
-        }
-        self.graph.add_edge(driver, driven, kind="mesh", name=name, **attrs)
+        self.add_element(
+            "mesh",
+            driver,
+            driven,
+            name=name,
+            stiffness=stiffness,
+            ste=ste,
+            friction=friction,
+            angle=angle,
+            damping=damping,
+            arm_driver=arm_driver,
+            arm_driven=arm_driven,
+        )
 
     def add_shaft(
         self,
@@ -266,114 +362,227 @@ class GearTrain:
 
         ``b`` defaults to :data:`GROUND`: a shaft clamped at one end.
         """
-        name = f"{a}={b}" if name is None else name
-        self._check_edge("shaft", a, b, name)
-        comp = f"shaft {name!r}"
-        attrs = {
-            "stiffness": check_number(comp, "stiffness", stiffness),
-            "damping": check_number(comp, "damping", damping, strict=False),
-        }
-        if b == GROUND and GROUND not in self.graph:
-            self.graph.add_node(GROUND, kind="ground")
-        self.graph.add_edge(a, b, kind="shaft", name=name, **attrs)
+        self.add_element("shaft", a, b, name=name, stiffness=stiffness, damping=damping)
+
+    def add_bearing(
+        self,
+        body: str,
+        to: str = GROUND,
+        *,
+        kx: float,
+        ky: float,
+        cx: float = 0.0,
+        cy: float = 0.0,
+        name: str | None = None,
+    ) -> None:
+        """Add a bearing supporting ``body`` in x and y, on ground or on body ``to``.
+
+        ``name`` defaults to the body's name (one bearing to ground per body).
+        """
+        self.add_element("bearing", body, to, name=name, kx=kx, ky=ky, cx=cx, cy=cy)
 
     # ------------------------------------------------------------------ queries
-    def _nodes_of(self, kind: str) -> list[str]:
+    def bodies_of(self, kind: str) -> list[str]:
+        """Body names of ``kind``, in insertion order."""
         return [n for n, d in self.graph.nodes(data=True) if d["kind"] == kind]
 
     @property
     def gears(self) -> list[str]:
         """Gear node names, in insertion order."""
-        return self._nodes_of("gear")
+        return self.bodies_of("gear")
 
     @property
     def inertias(self) -> list[str]:
         """Inertia node names, in insertion order."""
-        return self._nodes_of("inertia")
+        return self.bodies_of("inertia")
 
     @property
     def bodies(self) -> list[str]:
         """Every node that carries DOFs, in insertion order."""
         return [n for n, d in self.graph.nodes(data=True) if d["kind"] != "ground"]
 
-    def _edges_of(self, kind: str) -> list[tuple[str, str, dict]]:
-        return [(u, v, d) for u, v, d in self.graph.edges(data=True) if d["kind"] == kind]
+    def body(self, name: str) -> dict:
+        """The attribute dict of body ``name``."""
+        if name == GROUND or name not in self.graph:
+            raise TopologyError(f"no body named {name!r} (known: {self.bodies})")
+        return self.graph.nodes[name]
+
+    def elements(self, kind: str | None = None) -> list[Element]:
+        """Every element (of ``kind``), in graph order (by first end, then insertion)."""
+        out = []
+        for a, b, name, d in self.graph.edges(keys=True, data=True):
+            if kind is None or d["kind"] == kind:
+                out.append(Element(name, d["kind"], (a, b), d))
+        return out
+
+    def names_of(self, kind: str) -> list[str]:
+        """Element names of ``kind``, in graph order."""
+        return [e.name for e in self.elements(kind)]
+
+    def element(self, name: str) -> Element:
+        """The element called ``name`` (O(1))."""
+        try:
+            a, b = self._elements[name]
+        except (KeyError, TypeError):
+            raise TopologyError(
+                f"no element named {name!r} (known: {list(self._elements)})"
+            ) from None
+        d = self.graph.edges[a, b, name]
+        return Element(name, d["kind"], (a, b), d)
+
+    def has_element(self, name: str) -> bool:
+        return isinstance(name, str) and name in self._elements
 
     @property
     def meshes(self) -> list[str]:
-        """Mesh names, in insertion order."""
-        return [d["name"] for _, _, d in self._edges_of("mesh")]
+        """Mesh names."""
+        return self.names_of("mesh")
 
     @property
     def shafts(self) -> list[str]:
-        """Shaft names, in insertion order."""
-        return [d["name"] for _, _, d in self._edges_of("shaft")]
+        """Shaft names."""
+        return self.names_of("shaft")
+
+    @property
+    def bearings(self) -> list[str]:
+        """Bearing names."""
+        return self.names_of("bearing")
 
     def edge(self, name: str) -> tuple[str, str, dict]:
         """``(a, b, attributes)`` of the element called ``name``."""
-        for u, v, d in self.graph.edges(data=True):
-            if d["name"] == name:
-                return u, v, d
-        raise TopologyError(f"no mesh or shaft named {name!r} (known: {self.meshes + self.shafts})")
+        e = self.element(name)
+        return e.ends[0], e.ends[1], e.attrs
 
     def iter_meshes(self) -> Iterator[tuple[str, str, dict]]:
         """``(driver, driven, attributes)`` of every mesh."""
-        return iter(self._edges_of("mesh"))
+        return iter([(*e.ends, e.attrs) for e in self.elements("mesh")])
 
     def iter_shafts(self) -> Iterator[tuple[str, str, dict]]:
         """``(a, b, attributes)`` of every shaft."""
-        return iter(self._edges_of("shaft"))
+        return iter([(*e.ends, e.attrs) for e in self.elements("shaft")])
+
+    def support(self, body: str):
+        """A body's inline support as the train file writes it: the field dict of its
+        bearing to ground named after it, ``"rigid"`` if its centre is fixed, else None."""
+        sk = inline_kind("bearing")
+        d = self.body(body)
+        if d.get("fixed") == tuple(sk.coords[0]):
+            return "rigid"
+        e = self._elements.get(body)
+        if e == (body, GROUND):
+            attrs = self.graph.edges[body, GROUND, body]
+            if attrs["kind"] == sk.name:
+                return {f: attrs[f] for f in sk.field_names}
+        return None
 
     def coords(self, node: str) -> tuple[str, ...]:
         """The DOF coordinates a node carries (``()`` for ground)."""
         d = self.graph.nodes[node]
-        if d["kind"] == "gear" and d["bearing"] == "rigid":
-            return ("theta",)
-        return _BODY_COORDS[d["kind"]]
+        if d["kind"] == "ground":
+            return ()
+        fixed = d.get("fixed", ())
+        return tuple(c for c in kind_of(d["kind"]).coords if c not in fixed)
 
     @property
     def dofs(self) -> list[str]:
-        """DOF names in global order: nodes in insertion order, ``x, y, theta`` per gear."""
+        """DOF names in global order: bodies in insertion order, each kind's coordinates
+        in its own order (``x, y, theta`` for a gear)."""
         return [f"{n}.{c}" for n in self.bodies for c in self.coords(n)]
 
     def copy(self) -> GearTrain:
         """An independent deep copy."""
         new = GearTrain.__new__(GearTrain)
         new.graph = copy.deepcopy(self.graph)
+        new._elements = dict(self._elements)
         return new
 
     # ------------------------------------------------------------------ modifying
-    def set(self, component: str, field: str, value: Any) -> None:
-        """Change one validated field of a node or element, e.g. ``set("p-g", "friction", 0.15)``.
+    def resolve(self, component: str, field: str) -> tuple[str, str, str]:
+        """Where ``(component, field)`` lives: ``("body" or "element", name, field)``.
 
-        Bearing fields are addressed as ``"bearing.kx"``.
+        A body's inline support is addressed through the body, ``("p1", "bearing.kx")``.
+        A name used by both a body and an element resolves to the one with the field.
+
+        Raises
+        ------
+        TopologyError
+            Naming the component and its fields if there is no such field.
         """
+        if not isinstance(component, str) or not isinstance(field, str):
+            raise TopologyError(
+                f"a field is addressed as (component, field) strings, got {(component, field)!r}"
+            )
         if component in self.graph and component != GROUND:
             d = self.graph.nodes[component]
-            comp = f"{d['kind']} {component!r}"
-            if field.startswith("bearing.") and d["kind"] == "gear":
-                if not isinstance(d["bearing"], dict):
-                    raise TopologyError(f"{comp} has no compliant bearing to set {field} on")
-                b = dict(d["bearing"], **{field.split(".", 1)[1]: value})
-                d["bearing"] = _bearing_value(comp, b)
-                return
-            keys = {k for k in d if k not in ("kind", "bearing")}
-        else:
-            _, _, d = self.edge(component)
-            comp = f"{d['kind']} {component!r}"
-            keys = {k for k in d if k not in ("kind", "name")}
-        if field not in keys:
-            raise TopologyError(f"{comp} has no field {field!r} (fields: {sorted(keys)})")
-        d[field] = check_field(comp, field, value)
+            k = kind_of(d["kind"])
+            head, _, rest = field.partition(".")
+            sk = inline_kind(head) if rest else None
+            if sk is not None:
+                e = self._elements.get(component)
+                if (
+                    e != (component, GROUND)
+                    or self.graph.edges[e[0], e[1], component]["kind"] != sk.name
+                ):
+                    raise TopologyError(
+                        f"{describe(k.name, component)} has no compliant {head} to set {field} on"
+                    )
+                if rest not in sk.field_names:
+                    raise TopologyError(
+                        f"{describe(k.name, component)}: {head} has no field {rest!r} "
+                        f"(fields: {list(sk.field_names)})"
+                    )
+                return ("element", component, rest)
+            if field in k.field_names:
+                return ("body", component, field)
+            other = (
+                self.graph.edges[self._elements[component] + (component,)]
+                if (self.has_element(component))
+                else None
+            )
+            if other is None or field not in kind_of(other["kind"]).field_names:
+                raise TopologyError(
+                    f"{describe(k.name, component)} has no field {field!r} "
+                    f"(fields: {sorted(k.field_names)})"
+                )
+        e = self.element(component)
+        k = kind_of(e.kind)
+        if field not in k.field_names:
+            raise TopologyError(
+                f"{describe(k.name, component)} has no field {field!r} "
+                f"(fields: {sorted(k.field_names)})"
+            )
+        return ("element", component, field)
+
+    def attrs_of(self, role: str, name: str) -> dict:
+        """The attribute dict of a body or element, as :meth:`resolve` names it."""
+        if role == "body":
+            return self.graph.nodes[name]
+        a, b = self._elements[name]
+        return self.graph.edges[a, b, name]
+
+    def check(self, component: str, field: str, value: Any) -> float:
+        """Validate a new value of ``(component, field)`` without setting it."""
+        role, name, fname = self.resolve(component, field)
+        d = self.attrs_of(role, name)
+        return kind_of(d["kind"]).field(fname).check(describe(d["kind"], name), value)
+
+    def set(self, component: str, field: str, value: Any) -> None:
+        """Change one validated field of a body or element, e.g.
+        ``set("p-g", "friction", 0.15)``; a body's inline bearing is ``("p", "bearing.kx")``."""
+        role, name, fname = self.resolve(component, field)
+        d = self.attrs_of(role, name)
+        d[fname] = kind_of(d["kind"]).field(fname).check(describe(d["kind"], name), value)
+
+    def scale(self, tag: str, factor: float) -> None:
+        """Multiply every field tagged ``tag`` (:attr:`Kind.scale_tags`) by ``factor`` > 0."""
+        factor = check_number("train", f"{tag} scale factor", factor)
+        for e in self.elements():
+            for f in kind_of(e.kind).scale_tags.get(tag, ()):
+                e.attrs[f] *= factor
 
     def scale_bearings(self, factor: float) -> None:
-        """Multiply every compliant bearing's stiffness by ``factor`` (> 0)."""
-        factor = check_number("train", "bearing scale factor", factor)
-        for g in self.gears:
-            b = self.graph.nodes[g]["bearing"]
-            if isinstance(b, dict):
-                b["kx"] *= factor
-                b["ky"] *= factor
+        """Multiply every bearing stiffness by ``factor`` (> 0)."""
+        self.scale("bearing", factor)
 
     # ------------------------------------------------------------------ analysis
     def validate(self) -> None:
@@ -396,3 +605,49 @@ class GearTrain:
         from .modes import modal_analysis
 
         return modal_analysis(self, **kwargs)
+
+
+def _fits(k: Kind, i: int, body: Kind) -> bool:
+    """Whether a body of kind ``body`` can be end ``i`` of an element of kind ``k``: it
+    has the coordinates the element uses there and the fields it reads."""
+    return all(c in body.coords for c in k.coords[i]) and all(
+        p.field in body.field_names for p in k.params.values() if p.end == i
+    )
+
+
+def inline_kind(key: str) -> Kind | None:
+    """The element kind written inline in body tables under ``key`` (``"bearing"``)."""
+    for k in KINDS.values():
+        if k.file is not None and k.file.inline == key:
+            return k
+    return None
+
+
+def _support_fields(sk: Kind, comp: str, support: Any) -> dict:
+    """An inline support value as the support kind's fields."""
+    names = [f.name for f in sk.fields if f.required]
+    table = "{" + ", ".join(f"{n!r}: ..." for n in names) + "}"
+    shape = f"{table}, ({', '.join(names)}), 'rigid' or None"
+    if isinstance(support, Mapping):
+        unknown = sorted(set(support) - set(sk.field_names))
+        if unknown:
+            raise TopologyError(
+                f"{comp}: {sk.file.inline} has unknown field(s) {unknown}; expected "
+                f"{', '.join(names)} and optional "
+                f"{', '.join(f.name for f in sk.fields if not f.required)}"
+            )
+        missing = sorted(set(names) - set(support))
+        if missing:
+            raise TopologyError(f"{comp}: {sk.file.inline} is missing {missing}")
+        values = dict(support)
+    elif isinstance(support, (tuple, list)) and len(support) == len(names):
+        values = dict(zip(names, support))
+    else:
+        raise TopologyError(f"{comp}: {sk.file.inline} must be {shape}, got {support!r}")
+    try:
+        return sk.checked_fields(comp, values)
+    except ParameterError as err:
+        # name the field as the user wrote it: bearing.kx
+        raise ParameterError(
+            str(err).replace(f"{comp}: ", f"{comp}: {sk.file.inline}.", 1)
+        ) from None

@@ -22,10 +22,21 @@ Schema (a contract: extend it, do not change it)::
     [[shafts]]
     between = ["driver", "p"]       # second entry "ground" for a clamped end
     stiffness = 7.09
+    [[bearings]]                    # optional: bearings as elements
+    name = "p-on-g"
+    body = "p"
+    to = "g"                        # a body, or "ground" (the default)
+    kx = 1e8
+    ky = 1e8                        # optional cx, cy
 
 Optional extensions: ``bearing.cx``/``cy`` and mesh/shaft ``damping`` (element damping),
-mesh ``arm_driver``/``arm_driven`` (friction moment arms), ``name`` on meshes and
-shafts. Without ``order``, inertias come first, then gears, each in file order.
+mesh ``arm_driver``/``arm_driven`` (friction moment arms), ``name`` on every element.
+Without ``order``, bodies come in registry order of their sections (inertias, then
+gears), each in file order.
+
+Every section and its keys come from the registry of component kinds
+(:mod:`geartrain.components`): a kind's :class:`FileForm` names its section, its end
+keys and the body-table key under which it is written inline; its fields are the keys.
 """
 
 from __future__ import annotations
@@ -33,31 +44,38 @@ from __future__ import annotations
 import difflib
 import json
 import math
+import os
 import re
+import tempfile
 import tomllib
 from pathlib import Path
 from typing import Any
 
+from .components import KINDS, Kind
 from .errors import GearTrainError, TrainFileError
 from .train import GROUND, GearTrain
 
-TOP_KEYS = ("name", "units", "order", "inertias", "gears", "meshes", "shafts")
-INERTIA_KEYS = ("inertia",)
-GEAR_KEYS = ("mass", "inertia", "base_radius", "bearing")
-MESH_KEYS = (
-    "driver",
-    "driven",
-    "stiffness",
-    "ste",
-    "friction",
-    "angle",
-    "damping",
-    "arm_driver",
-    "arm_driven",
-    "name",
-)
-SHAFT_KEYS = ("between", "stiffness", "damping", "name")
-MESH_REQUIRED = ("driver", "driven", "stiffness")
+#: Top-level keys besides the kinds' sections.
+HEAD_KEYS = ("name", "units", "order")
+#: Body-table key listing coordinates held at zero (beyond an inline "rigid").
+FIXED_KEY = "fixed"
+
+
+def _inline_kinds() -> dict[str, Kind]:
+    return {k.file.inline: k for k in KINDS.values() if k.file is not None and k.file.inline}
+
+
+def top_keys() -> tuple[str, ...]:
+    return HEAD_KEYS + tuple(k.file.section for k in KINDS.values() if k.file is not None)
+
+
+def body_keys(kind: Kind) -> tuple[str, ...]:
+    return kind.field_names + tuple(_inline_kinds()) + (FIXED_KEY,)
+
+
+def element_keys(kind: Kind) -> tuple[str, ...]:
+    ends = kind.file.ends
+    return ((ends,) if isinstance(ends, str) else tuple(ends)) + kind.field_names + ("name",)
 
 
 def _check_keys(where: str, table: Any, allowed, required=()) -> dict:
@@ -65,7 +83,7 @@ def _check_keys(where: str, table: Any, allowed, required=()) -> dict:
         raise TrainFileError(f"{where}: expected a table, got {type(table).__name__} {table!r}")
     for key in table:
         if key not in allowed:
-            close = difflib.get_close_matches(key, allowed, n=1)
+            close = difflib.get_close_matches(str(key), allowed, n=1)
             hint = f" (did you mean {close[0]!r}?)" if close else ""
             raise TrainFileError(
                 f"{where}: unknown key {key!r}{hint}; allowed keys: {', '.join(allowed)}"
@@ -88,68 +106,82 @@ def _relabel(where: str, err: GearTrainError) -> GearTrainError:
     return type(err)(f"{where}: {err}")
 
 
+def _ends(where: str, kind: Kind, table: dict) -> tuple:
+    """The element's ends from its end keys; a missing last end is ground."""
+    form = kind.file
+    if isinstance(form.ends, str):
+        ends = table.pop(form.ends)
+        n = len(kind.ends)
+        if not (isinstance(ends, list) and form.required_ends <= len(ends) <= n):
+            raise TrainFileError(
+                f"{where}: {form.ends!r} must be [a, b] or [a] (clamped to ground), got {ends!r}"
+            )
+        return tuple(ends)
+    return tuple(table.pop(k) for k in form.ends if k in table)
+
+
 def from_dict(doc: dict, source: str = "<train>") -> GearTrain:
     """Build a train from a parsed TOML document; errors name ``source`` and the table."""
-    _check_keys(source, doc, TOP_KEYS)
+    _check_keys(source, doc, top_keys())
     name = doc.get("name", Path(source).stem if source != "<train>" else "gear train")
     train = GearTrain(str(name), units=str(doc.get("units", "")))
-    inertias = _table_of(source, doc, "inertias", dict)
-    gears = _table_of(source, doc, "gears", dict)
-    meshes = _table_of(source, doc, "meshes", list)
-    shafts = _table_of(source, doc, "shafts", list)
+    inline = _inline_kinds()
 
-    bodies: dict[str, tuple[str, dict]] = {}
-    for kind, tables, keys, required in (
-        ("inertias", inertias, INERTIA_KEYS, INERTIA_KEYS),
-        ("gears", gears, GEAR_KEYS, ("mass", "inertia", "base_radius")),
-    ):
+    bodies: dict[str, tuple[Kind, dict]] = {}
+    for k in KINDS.values():
+        if not k.is_body or k.file is None:
+            continue
+        tables = _table_of(source, doc, k.file.section, dict)
         for nname, table in tables.items():
-            where = f"{source}: [{kind}.{nname}]"
-            _check_keys(where, table, keys, required)
+            where = f"{source}: [{k.file.section}.{nname}]"
+            required = tuple(f.name for f in k.fields if f.required)
+            _check_keys(where, table, body_keys(k), required)
             if nname in bodies:
                 raise TrainFileError(f"{where}: duplicate node name {nname!r}")
-            bodies[nname] = (kind, table)
+            bodies[nname] = (k, table)
 
-    order = doc.get("order", list(inertias) + list(gears))
-    if not isinstance(order, list) or sorted(map(str, order)) != sorted(bodies):
+    order = doc.get("order", list(bodies))
+    if (
+        not isinstance(order, list)
+        or sorted(map(str, order)) != sorted(bodies)
+        or len(order) != len(bodies)
+    ):
+        kinds = " and ".join(k.name for k in KINDS.values() if k.is_body and k.file)
         raise TrainFileError(
-            f"{source}: 'order' must list every inertia and gear exactly once, "
+            f"{source}: 'order' must list every {kinds} exactly once, "
             f"got {order!r} for bodies {sorted(bodies)}"
         )
     for nname in order:
-        kind, table = bodies[nname]
-        where = f"{source}: [{kind}.{nname}]"
+        k, table = bodies[str(nname)]
+        where = f"{source}: [{k.file.section}.{nname}]"
+        fields = {key: v for key, v in table.items() if key in k.field_names}
+        supports = {key: v for key, v in table.items() if key in inline}
         try:
-            if kind == "inertias":
-                train.add_inertia(nname, **table)
-            else:
-                train.add_gear(nname, **table)
-        except GearTrainError as err:
-            raise _relabel(where, err) from None
-
-    for i, table in enumerate(meshes):
-        where = f"{source}: [[meshes]] #{i + 1}"
-        _check_keys(where, table, MESH_KEYS, MESH_REQUIRED)
-        args = dict(table)
-        driver, driven = args.pop("driver"), args.pop("driven")
-        try:
-            train.add_mesh(driver, driven, **args)
-        except GearTrainError as err:
-            raise _relabel(where, err) from None
-
-    for i, table in enumerate(shafts):
-        where = f"{source}: [[shafts]] #{i + 1}"
-        _check_keys(where, table, SHAFT_KEYS, ("between", "stiffness"))
-        args = dict(table)
-        between = args.pop("between")
-        if not (isinstance(between, list) and len(between) in (1, 2)):
-            raise TrainFileError(
-                f"{where}: 'between' must be [a, b] or [a] (clamped to ground), got {between!r}"
+            train.add_body(
+                k.name, str(nname), fixed=table.get(FIXED_KEY, ()), inline=supports, **fields
             )
-        try:
-            train.add_shaft(*between, **args)
         except GearTrainError as err:
             raise _relabel(where, err) from None
+
+    for k in KINDS.values():
+        if k.is_body or k.file is None:
+            continue
+        section = k.file.section
+        for i, table in enumerate(_table_of(source, doc, section, list)):
+            where = f"{source}: [[{section}]] #{i + 1}"
+            form = k.file
+            required = tuple(f.name for f in k.fields if f.required)
+            if isinstance(form.ends, str):
+                required = (form.ends,) + required
+            else:
+                required = tuple(form.ends[: form.required_ends]) + required
+            _check_keys(where, table, element_keys(k), required)
+            args = dict(table)
+            ends = _ends(where, k, args)
+            try:
+                train.add_element(k.name, *ends, **args)
+            except GearTrainError as err:
+                raise _relabel(where, err) from None
     return train
 
 
@@ -169,6 +201,8 @@ def load(path: str | Path) -> GearTrain:
         text = path.read_text(encoding="utf-8")
     except OSError as err:
         raise TrainFileError(f"{path}: cannot read train file: {err.strerror}") from None
+    except UnicodeDecodeError as err:
+        raise TrainFileError(f"{path}: not a UTF-8 text file ({err.reason})") from None
     return loads(text, str(path))
 
 
@@ -197,34 +231,86 @@ def _value(v: Any) -> str:
     raise TrainFileError(f"cannot write value of type {type(v).__name__}")
 
 
+def _written_fields(k: Kind, d: dict) -> dict:
+    """The fields worth writing: every one, except a zero that the kind hides."""
+    return {
+        f.name: d[f.name]
+        for f in k.fields
+        if f.required or not (f.hide_zero and d[f.name] == f.default)
+    }
+
+
+def _is_inline(train: GearTrain, k: Kind, name: str, ends: tuple) -> bool:
+    return bool(k.file and k.file.inline) and ends == (name, GROUND)
+
+
 def dumps(train: GearTrain) -> str:
     """The train as TOML text; ``loads(dumps(t))`` rebuilds ``t`` exactly."""
     g = train.graph
     lines = [f"name = {_value(train.name)}", f"units = {_value(train.units)}"]
     lines.append(f"order = {_value(train.bodies)}")
-    for n in train.inertias:
-        lines += ["", f"[inertias.{_key(n)}]", f"inertia = {_value(g.nodes[n]['inertia'])}"]
-    for n in train.gears:
-        d = g.nodes[n]
-        lines += ["", f"[gears.{_key(n)}]"]
-        lines += [f"{k} = {_value(d[k])}" for k in ("mass", "inertia", "base_radius")]
-        if d["bearing"] is not None:
-            lines.append(f"bearing = {_value(d['bearing'])}")
-    for a, b, d in train.iter_meshes():
-        lines += ["", "[[meshes]]", f"name = {_value(d['name'])}"]
-        lines += [f"driver = {_value(a)}", f"driven = {_value(b)}"]
-        for k in ("stiffness", "ste", "friction", "angle", "damping", "arm_driver", "arm_driven"):
-            if k in ("stiffness", "ste", "friction", "angle") or d[k] != 0.0:
-                lines.append(f"{k} = {_value(d[k])}")
-    for a, b, d in train.iter_shafts():
-        between = [a] if b == GROUND else [a, b]
-        lines += ["", "[[shafts]]", f"name = {_value(d['name'])}"]
-        lines += [f"between = {_value(between)}", f"stiffness = {_value(d['stiffness'])}"]
-        if d["damping"] != 0.0:
-            lines.append(f"damping = {_value(d['damping'])}")
+    inline_of: dict[str, list] = {}
+    for e in train.elements():
+        k = KINDS[e.kind]
+        if _is_inline(train, k, e.name, e.ends):
+            inline_of.setdefault(e.name, []).append((k, e.attrs))
+    for k in KINDS.values():
+        if not k.is_body or k.file is None:
+            continue
+        for n in train.bodies_of(k.name):
+            d = g.nodes[n]
+            lines += ["", f"[{k.file.section}.{_key(n)}]"]
+            lines += [f"{f} = {_value(v)}" for f, v in _written_fields(k, d).items()]
+            fixed = tuple(d.get("fixed", ()))
+            for sk, attrs in inline_of.get(n, []):
+                lines.append(f"{sk.file.inline} = {_value(_written_fields(sk, attrs))}")
+            for key, sk in _inline_kinds().items():
+                if fixed and set(sk.coords[0]) <= set(fixed):
+                    lines.append(f'{key} = "rigid"')
+                    fixed = tuple(c for c in fixed if c not in sk.coords[0])
+            if fixed:
+                lines.append(f"{FIXED_KEY} = {_value(list(fixed))}")
+    for k in KINDS.values():
+        if k.is_body or k.file is None:
+            continue
+        form = k.file
+        for e in train.elements(k.name):
+            if _is_inline(train, k, e.name, e.ends):
+                continue
+            lines += ["", f"[[{form.section}]]", f"name = {_value(e.name)}"]
+            ends = list(e.ends)
+            if k.ground_end is not None and ends[k.ground_end] == GROUND:
+                del ends[k.ground_end]
+            if isinstance(form.ends, str):
+                lines.append(f"{form.ends} = {_value(ends)}")
+            else:
+                full = dict(zip(k.ends, e.ends))
+                for key, role in zip(form.ends, k.ends):
+                    if full[role] != GROUND:
+                        lines.append(f"{key} = {_value(full[role])}")
+            lines += [f"{f} = {_value(v)}" for f, v in _written_fields(k, e.attrs).items()]
     return "\n".join(lines) + "\n"
 
 
-def save(train: GearTrain, path: str | Path) -> None:
-    """Write ``train`` to a TOML file."""
-    Path(path).write_text(dumps(train), encoding="utf-8")
+def save(train: GearTrain, path: str | Path, *, overwrite: bool = False) -> None:
+    """Write ``train`` to a TOML file, atomically (a temporary file, then a rename).
+
+    Raises
+    ------
+    TrainFileError
+        If ``path`` exists and ``overwrite`` is false, or cannot be written.
+    """
+    path = Path(path)
+    if path.exists() and not overwrite:
+        raise TrainFileError(f"{path}: exists; pass overwrite=True to replace it")
+    text = dumps(train)
+    tmp = None
+    try:
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    except OSError as err:
+        if tmp is not None:
+            Path(tmp).unlink(missing_ok=True)
+        raise TrainFileError(f"{path}: cannot write train file: {err.strerror}") from None

@@ -26,12 +26,12 @@ def reference_entries(train, val=float, cos=math.cos, sin=math.sin, radians=math
     for node in train.bodies:
         d = g.nodes[node]
         m[idx[f"{node}.theta"]] = val(d["inertia"])
-        if d["kind"] == "inertia" or d["bearing"] == "rigid":
+        if d["kind"] == "inertia" or train.support(node) == "rigid":
             continue
         for c in "xy":
             m[idx[f"{node}.{c}"]] = val(d["mass"])
-            if isinstance(d["bearing"], dict):
-                add({f"{node}.{c}": 1}, val(d["bearing"][f"k{c}"]))
+            if isinstance(train.support(node), dict):
+                add({f"{node}.{c}": 1}, val(train.support(node)[f"k{c}"]))
 
     for a, b, d in train.iter_meshes():
         psi = radians(val(d["angle"]))
@@ -75,7 +75,7 @@ def renamed(train, mapping, order, edges=None):
                 mass=d["mass"],
                 inertia=d["inertia"],
                 base_radius=d["base_radius"],
-                bearing=d["bearing"],
+                bearing=train.support(n),
             )
         else:
             new.add_inertia(mapping[n], inertia=d["inertia"])

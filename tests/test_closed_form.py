@@ -63,7 +63,7 @@ def test_uncoupled_bearing_modes_of_model_a():
     m = t.modes()
     for gear in ("p1", "g1"):
         d = t.graph.nodes[gear]
-        f = math.sqrt(d["bearing"]["ky"] / d["mass"]) / (2 * math.pi)
+        f = math.sqrt(t.support(gear)["ky"] / d["mass"]) / (2 * math.pi)
         assert np.min(np.abs(m.frequencies_hz - f)) / f < 1e-12
         mode = int(np.argmin(np.abs(m.frequencies_hz - f)))
         assert m.participation[m.dofs.index(f"{gear}.y"), mode] == pytest.approx(1.0, abs=1e-10)

@@ -36,10 +36,14 @@ def test_matrices_symmetric_and_definite(t):
 
 
 def _free_rotation_groups(t):
-    g = nx.Graph(t.graph)
-    bodies = g.subgraph(t.bodies)
-    grounded = set(g.neighbors(gt.GROUND)) if gt.GROUND in g else set()
-    return sum(1 for c in nx.connected_components(bodies) if not (c & grounded))
+    """Groups of bodies turning together (joined by meshes and shafts) that no shaft
+    ties to ground: each is one rigid-body rotation (bearings hold translations only)."""
+    g = nx.Graph()
+    g.add_nodes_from(t.bodies)
+    torsional = t.elements("mesh") + t.elements("shaft")
+    g.add_edges_from(e.ends for e in torsional if gt.GROUND not in e.ends)
+    grounded = {e.ends[0] for e in t.elements("shaft") if e.ends[1] == gt.GROUND}
+    return sum(1 for c in nx.connected_components(g) if not (c & grounded))
 
 
 @PROPERTY
@@ -74,10 +78,10 @@ def test_frequencies_invariant_under_a_common_rotation(t, alpha):
 def test_scaling_every_stiffness_scales_omega_squared(t, s):
     w0 = t.modes().omega2
     for g in t.gears:
-        b = t.graph.nodes[g]["bearing"]
+        b = t.support(g)
         if isinstance(b, dict):
-            b["kx"] *= s
-            b["ky"] *= s
+            t.set(g, "bearing.kx", b["kx"] * s)
+            t.set(g, "bearing.ky", b["ky"] * s)
     for _, _, d in list(t.iter_meshes()) + list(t.iter_shafts()):
         d["stiffness"] *= s
     _eig_close(t.modes().omega2, s * w0)

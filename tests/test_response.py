@@ -46,7 +46,7 @@ def test_modal_equals_direct_on_random_trains(seed, damping):
 def test_modal_sum_blocking_does_not_change_the_result(monkeypatch, block):
     # the sweep is cut into blocks of cases, or of frequencies when one case is large;
     # every cut must give the unblocked sum, and the direct solve
-    import geartrain.response as response
+    import geartrain.harmonic as response
 
     t = gt.models.model_c()
     study = gt.Study(t, {"I": {}, "II": {"bearing_scale": 0.8}, "III": {"zeta": 0.05}})
@@ -131,7 +131,7 @@ def test_dynamic_equilibrium_of_every_gear_under_element_damping(seed):
         t.set(m, "arm_driver", 0.01)
         t.set(m, "arm_driven", -0.02)
     for g in t.gears:
-        if isinstance(t.graph.nodes[g]["bearing"], dict):
+        if isinstance(t.support(g), dict):
             gt.set_damping_ratio(t, g, 0.02)
     for s_ in t.shafts:
         t.set(s_, "damping", 0.3)
@@ -148,8 +148,8 @@ def test_dynamic_equilibrium_of_every_gear_under_element_damping(seed):
             applied = np.zeros_like(f, dtype=complex)
             if coord == "theta" and node == "motor":
                 applied += 2.0
-            if coord in "xy" and isinstance(d["bearing"], dict):
-                terms.append(r.bearing_force(node, "loa" if coord == "x" else "oloa"))
+            if coord in "xy" and isinstance(t.support(node), dict):
+                terms.append(r.bearing_force(node, coord))
             for a, b, e in t.iter_meshes():
                 if node not in (a, b):
                     continue

@@ -26,7 +26,7 @@ def test_substituted_symbolic_matrices_equal_numeric(build):
     num = symbolic_model(t, symbolic_angles=True).numeric()
     s = assemble(t)
     ch = build_channels(s.groups, s.dofs)
-    u = gt.Excitation().amplitudes(t, ch.inputs, np.array([1.0]))[0].real
+    u = gt.Excitation().amplitudes(ch.inputs, ch.defaults, np.array([1.0]))[0].real
     F = ch.G @ u
     for name, ref in (("M", s.M), ("K", s.K), ("C", s.C), ("F", F[:, None])):
         scale = max(np.abs(ref).max(), 1e-300)

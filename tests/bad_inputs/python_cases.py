@@ -150,7 +150,7 @@ CASES = [
         "set on unknown element",
         lambda t: t.set("p1-g9", "stiffness", 1.0),
         "TopologyError",
-        "no mesh or shaft named 'p1-g9'",
+        "no element named 'p1-g9'",
     ),
     (
         "bearing scale zero",
@@ -168,7 +168,7 @@ CASES = [
         "damping ratio on inertia",
         lambda t: gt.set_damping_ratio(t, "driver", 0.1),
         "TopologyError",
-        "no mesh or shaft named 'driver'",
+        "no element named 'driver'",
     ),
     (
         "unknown train name in CLI resolver",

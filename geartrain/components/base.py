@@ -1,0 +1,268 @@
+"""What a component kind is: its fields, topology, energies and file form, as data.
+
+A :class:`Kind` declares everything geartrain knows about one kind of component, so
+that assembly, train files, the symbolic model, labels, damping, studies and checks
+iterate the registry (:mod:`geartrain.components`) and never name a kind:
+
+* **fields**: name, default, validation rule, physical dimension and LaTeX symbol;
+* **topology**: a *body* kind (gear, inertia) is a graph node with coordinates; an
+  *element* kind (mesh, shaft, bearing) is a graph edge joining ``ends`` (body roles),
+  one of which may be ``ground``, and uses some coordinates of each end;
+* **physics**: the energies ``T, V, R, W`` in sympy on local coordinates, written
+  through the element's named *deflections* (a mesh's transmission error, a shaft's
+  twist, a bearing's displacement); forces are derived from them, never typed in;
+* **parameters**: how each energy parameter follows from the fields (a single
+  vectorised forward map, so a study batches fields and a single train uses the same
+  code);
+* **outputs**: the quantities it reports, each a derived force or a deflection;
+* **file form**: the train-file table it lives in and its keys.
+
+The module does not import sympy: ``import geartrain`` stays cheap.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+from ..errors import ParameterError
+from ..validation import check_number
+
+#: Marks a field without default: the user must give it.
+REQUIRED = object()
+
+#: Validation rules: the bound a value must respect.
+RULES = {
+    "positive": (0.0, True),
+    "nonnegative": (0.0, False),
+    "any": (None, False),
+}
+
+
+@dataclass(frozen=True)
+class Field:
+    """One field of a component kind.
+
+    Parameters
+    ----------
+    name : str
+        Key in ``train.graph`` attributes and in train files.
+    default : float or REQUIRED
+    rule : {"positive", "nonnegative", "any"}
+        Every value must be a finite real number; ``positive`` means ``> 0``.
+    dim : str
+        Physical dimension (documentation, units at the boundary), e.g. ``"mass"``.
+    symbol : tuple of (str, str), optional
+        ``(prefix, LaTeX stem)`` of the symbol in the symbolic model, e.g.
+        ``("k_m", "k_{m,%s}")`` gives ``k_m[p1-g1]`` printed ``k_{m,p1-g1}``; ``%s``
+        is replaced by the component name (without it, ``_{name}`` is appended).
+    hide_zero : bool
+        In the symbolic model a zero value is written as 0, not as a symbol (absent
+        damping and moment arms stay out of sight).
+    doc : str
+        One line for documentation and messages.
+    """
+
+    name: str
+    default: Any = REQUIRED
+    rule: str = "positive"
+    dim: str = ""
+    symbol: tuple[str, str] | None = None
+    hide_zero: bool = False
+    doc: str = ""
+
+    @property
+    def required(self) -> bool:
+        return self.default is REQUIRED
+
+    def check(self, component: str, value: Any) -> float:
+        """``value`` as a float after checking type, finiteness and bound."""
+        minimum, strict = RULES[self.rule]
+        return check_number(component, self.name, value, minimum=minimum, strict=strict)
+
+
+@dataclass(frozen=True)
+class Param:
+    """Where an energy parameter comes from: ``scale * field`` of the component itself
+    (``end=None``) or of the body at end ``end``."""
+
+    field: str
+    end: int | None = None
+    scale: float = 1.0
+
+
+@dataclass(frozen=True)
+class Report:
+    """A quantity an element reports: the force of a deflection (``dV/d delta +
+    dR/d delta_dot``) or the deflection itself."""
+
+    deflection: str
+    quantity: str = "force"  # or "deflection"
+
+
+@dataclass(frozen=True)
+class FileForm:
+    """How a kind appears in a train file.
+
+    ``section`` is the top-level key: a table of tables keyed by name for bodies
+    (``[gears.p1]``), an array of tables for elements (``[[meshes]]``). ``ends`` gives
+    the keys of the element's ends: a tuple of keys (``("driver", "driven")``), or one
+    key holding a list (``"between"``, whose missing second entry is ground). ``inline``
+    is a body-table key under which an element of this kind attached to that body and
+    to ground may be written as a table of its fields (``bearing = {kx, ky}``), or as
+    ``"rigid"``: the body's coordinates used by the element are fixed instead.
+    """
+
+    section: str
+    ends: tuple[str, ...] | str = ()
+    required_ends: int = 0
+    inline: str | None = None
+
+
+@dataclass(frozen=True, eq=False)
+class Kind:
+    """One kind of component; see the module docstring.
+
+    Attributes
+    ----------
+    name : str
+        Registry key and the ``kind`` attribute in the graph, e.g. ``"mesh"``.
+    fields : tuple of Field
+    coords : tuple of str
+        Body kinds: their coordinates, in DOF order. Element kinds: for each end, the
+        coordinates of that end's body the element uses (a tuple per end).
+    ends : tuple of str
+        Element kinds: the roles of the bodies joined (``("driver", "driven")``).
+        Empty for a body kind.
+    end_kinds : tuple
+        Per end, the body kinds accepted there (``None``: any).
+    ground_end : int or None
+        The end that may be ``ground`` (and is, by default).
+    default_name : str
+        Format of an element's default name from its ends, e.g. ``"{0}-{1}"``.
+    params : dict of str to Param
+        Energy parameters and the fields they come from.
+    inputs : dict of str to (str or None)
+        Excitation amplitudes and the field giving each one's default amplitude.
+    deflections : callable
+        ``deflections(s) -> {name: expr}``, linear in coordinates and inputs.
+    energies : callable
+        ``energies(s) -> (T, V, R, W)``; ``V`` and ``R`` may use the deflection
+        symbols ``s.d[name]`` and their rates ``s.dd[name]``.
+    reports : dict
+        ``{output kind: {part: Report}}``; ``part`` is ``None`` for a scalar.
+    family : str or None
+        Share in mode labels: ``"bending"``, ``"mesh"`` or ``"torsional"``.
+    unique_pair : bool
+        At most one element of all the kinds so marked may join a pair of bodies (two
+        gears mesh once; a shaft joins coaxial bodies, which do not mesh).
+    line_of_action : str or None
+        The field that is this element's LOA angle (degrees), if it has one.
+    scale_tags : dict
+        ``{tag: fields}``: fields scaled together by a study's ``<tag>_scale``.
+    file : FileForm
+    draw_shape : {"circle", "square"}
+        How drawings show a body of this kind.
+    draw_radius : str or None
+        The field giving its drawn radius (None: a fixed fraction of the largest).
+    plural : str
+        For summaries: ``"meshes"``.
+    description : str
+    """
+
+    name: str
+    fields: tuple[Field, ...]
+    coords: tuple = ()
+    ends: tuple[str, ...] = ()
+    end_kinds: tuple = ()
+    ground_end: int | None = None
+    default_name: str = "{0}-{1}"
+    params: Mapping[str, Param] = field(default_factory=dict)
+    inputs: Mapping[str, str | None] = field(default_factory=dict)
+    deflections: Callable[[Any], dict] = field(default=lambda s: {})
+    energies: Callable[[Any], tuple] | None = None
+    reports: Mapping[str, Mapping[str | None, Report]] = field(default_factory=dict)
+    family: str | None = None
+    unique_pair: bool = False
+    line_of_action: str | None = None
+    scale_tags: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    file: FileForm | None = None
+    draw_shape: str = "circle"
+    draw_radius: str | None = None
+    plural: str = ""
+    description: str = ""
+
+    @property
+    def is_body(self) -> bool:
+        return not self.ends
+
+    def field(self, name: str) -> Field:
+        for f in self.fields:
+            if f.name == name:
+                return f
+        raise KeyError(name)
+
+    @property
+    def field_names(self) -> tuple[str, ...]:
+        return tuple(f.name for f in self.fields)
+
+    def local_coords(self) -> tuple[str, ...]:
+        """Names of the element's local coordinates, in its matrices' order: a body's
+        own coordinates, or ``<coord>_<end role>`` per end (``x_driver`` ...)."""
+        if self.is_body:
+            return tuple(self.coords)
+        return tuple(f"{c}_{role}" for role, cs in zip(self.ends, self.coords) for c in cs)
+
+    def checked_fields(self, component: str, values: Mapping) -> dict:
+        """Validate a complete set of field values (defaults filled in).
+
+        Raises
+        ------
+        ParameterError
+            Naming the component and field of a missing or bad value.
+        """
+        out = {}
+        for f in self.fields:
+            if f.name in values and values[f.name] is not None:
+                out[f.name] = f.check(component, values[f.name])
+            elif f.required:
+                raise ParameterError(f"{component}: missing required field {f.name!r}")
+            else:
+                out[f.name] = float(f.default)
+        return out
+
+    def __repr__(self) -> str:
+        return f"Kind({self.name!r})"
+
+
+class Symbols:
+    """Namespace of the sympy symbols of one kind.
+
+    ``s.q[c]`` local coordinate, ``s.v[c]`` its velocity, ``s.p[name]`` parameter,
+    ``s.u[name]`` excitation amplitude, ``s.du[name]`` its rate, ``s.d[name]``
+    deflection and ``s.dd[name]`` its rate. ``s.end(i)[coord]`` is the coordinate
+    ``coord`` of end ``i`` (``s.end(0)["x"]`` is ``x_driver`` of a mesh).
+    """
+
+    def __init__(self, kind: Kind):
+        import sympy as sp
+
+        real = {"real": True}
+        self.kind = kind
+        self.q = {c: sp.Symbol(c, **real) for c in kind.local_coords()}
+        self.v = {c: sp.Symbol(f"d{c}", **real) for c in kind.local_coords()}
+        self.p = {p: sp.Symbol(p, **real) for p in kind.params}
+        self.u = {u: sp.Symbol(u, **real) for u in kind.inputs}
+        self.du = {u: sp.Symbol(f"d{u}", **real) for u in kind.inputs}
+        names = list(kind.deflections(self))
+        self.d = {n: sp.Symbol(f"delta_{n}", **real) for n in names}
+        self.dd = {n: sp.Symbol(f"ddelta_{n}", **real) for n in names}
+
+    def end(self, i: int) -> dict:
+        role = self.kind.ends[i]
+        return {c: self.q[f"{c}_{role}"] for c in self.kind.coords[i]}
+
+    def end_rate(self, i: int) -> dict:
+        role = self.kind.ends[i]
+        return {c: self.v[f"{c}_{role}"] for c in self.kind.coords[i]}

@@ -1,0 +1,25 @@
+"""Rotational inertia (motor, load, flywheel): one coordinate, theta."""
+
+from __future__ import annotations
+
+from .base import Field, FileForm, Kind, Param
+
+
+def _energies(s):
+    return s.p["J"] * s.v["theta"] ** 2 / 2, 0, 0, s.u["torque"] * s.q["theta"]
+
+
+INERTIA = Kind(
+    name="inertia",
+    fields=(
+        Field("inertia", dim="inertia", symbol=("J", "J"), doc="polar mass moment of inertia"),
+    ),
+    coords=("theta",),
+    params={"J": Param("inertia")},
+    inputs={"torque": None},
+    energies=_energies,
+    file=FileForm("inertias"),
+    draw_shape="square",
+    plural="inertias",
+    description="rotational inertia (motor, load, flywheel)",
+)

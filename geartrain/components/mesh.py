@@ -1,0 +1,98 @@
+"""External spur mesh, driver to driven, with time-averaged stiffness along its line of
+action (LOA) and sliding friction along the off-line of action (OLOA).
+
+Sign conventions (``docs/theory.md``): each ``theta`` is measured in its own body's
+sense of rotation under load, so that positive rotations of driver and driven both
+*close* the mesh. The deflection (dynamic transmission error) is
+``delta = n . (u_driver - u_driven) + r_driver theta_driver + r_driven theta_driven``
+with ``n = (cos psi, sin psi)`` the LOA from driver to driven; the static transmission
+error ``ste`` (epsilon) is the unloaded deflection, so the mesh stores
+``1/2 k (delta - epsilon)^2``.
+
+Friction: the sliding force ``F_f = mu (k epsilon_f + W)`` acts along the OLOA
+``t = (-sin psi, cos psi)``, ``+t`` on the driver and ``-t`` on the driven gear, with
+optional signed moment arms ``l`` giving the torque ``F_f l`` in each gear's positive
+sense. Its size comes from the input ``friction_ste`` (``epsilon_f``: Eq. 2.2,
+``F_f = mu k epsilon``) or the input ``normal_load`` (``W``: ``F_f = mu W``); both
+default to the mesh's own ``ste`` and zero.
+"""
+
+from __future__ import annotations
+
+import math
+
+from .base import Field, FileForm, Kind, Param, Report
+
+
+def _deflections(s):
+    import sympy as sp
+
+    a, b, p = s.end(0), s.end(1), s.p
+    psi = p["psi"]
+    return {
+        "dte": (a["x"] - b["x"]) * sp.cos(psi)
+        + (a["y"] - b["y"]) * sp.sin(psi)
+        + p["r_a"] * a["theta"]
+        + p["r_b"] * b["theta"]
+    }
+
+
+def _energies(s):
+    import sympy as sp
+
+    a, b, p, u, du = s.end(0), s.end(1), s.p, s.u, s.du
+    V = p["k"] * (s.d["dte"] - u["ste"]) ** 2 / 2
+    R = p["c"] * (s.dd["dte"] - du["ste"]) ** 2 / 2
+    psi = p["psi"]
+    slide = -(a["x"] - b["x"]) * sp.sin(psi) + (a["y"] - b["y"]) * sp.cos(psi)
+    sliding_force = p["mu"] * (p["k"] * u["friction_ste"] + u["normal_load"])
+    W = sliding_force * (slide + p["l_a"] * a["theta"] + p["l_b"] * b["theta"])
+    return 0, V, R, W
+
+
+MESH = Kind(
+    name="mesh",
+    fields=(
+        Field("stiffness", dim="force/length", symbol=("k_m", "k_{m,%s}"), doc="mesh stiffness"),
+        Field("ste", 0.0, "nonnegative", "length", ("eps", "\\varepsilon"), doc="STE amplitude"),
+        Field("friction", 0.0, "nonnegative", "", ("mu", "\\mu"), doc="friction coefficient"),
+        Field("angle", 0.0, "any", "angle (degrees)", ("psi", "\\psi_{%s}"), True, "LOA angle"),
+        Field(
+            "damping",
+            0.0,
+            "nonnegative",
+            "force*time/length",
+            ("c_m", "c_{m,%s}"),
+            True,
+            "mesh damping",
+        ),
+        Field("arm_driver", 0.0, "any", "length", ("l_a", "l_{a,%s}"), True, "friction arm"),
+        Field("arm_driven", 0.0, "any", "length", ("l_b", "l_{b,%s}"), True, "friction arm"),
+    ),
+    ends=("driver", "driven"),
+    coords=(("x", "y", "theta"), ("x", "y", "theta")),
+    default_name="{0}-{1}",
+    params={
+        "k": Param("stiffness"),
+        "c": Param("damping"),
+        "r_a": Param("base_radius", end=0),
+        "r_b": Param("base_radius", end=1),
+        "psi": Param("angle", scale=math.pi / 180),
+        "mu": Param("friction"),
+        "l_a": Param("arm_driver"),
+        "l_b": Param("arm_driven"),
+    },
+    inputs={"ste": "ste", "friction_ste": "ste", "normal_load": None},
+    deflections=_deflections,
+    energies=_energies,
+    reports={
+        "mesh_force": {None: Report("dte")},
+        "dte": {None: Report("dte", "deflection")},
+    },
+    family="mesh",
+    unique_pair=True,
+    line_of_action="angle",
+    file=FileForm("meshes", ends=("driver", "driven"), required_ends=2),
+    plural="meshes",
+    description="spur mesh, driver to driven, time-averaged stiffness along the LOA",
+)

@@ -1,0 +1,463 @@
+"""The forced-response (FRF) engine, shared by every train.
+
+``q(omega) = (K - omega^2 M + i omega C)^-1 F(omega)`` (thesis Eq. 2.11), with
+``F = (G + i omega G_rate) u`` from the excitation and every reported quantity
+``y = (Cq + i omega Cv) q + (D + i omega D_rate) u`` (see :mod:`geartrain.channels`).
+
+Two paths give the same numbers:
+
+* **modal** (fast): for proportional damping, ``q = Phi diag(h_r) Phi^T F`` with
+  ``h_r = 1 / (omega_r^2 - omega^2 + i omega c_r)``, vectorised over frequency as a few
+  matrix products, straight into the requested outputs;
+* **direct** (reference): a batched solve of the full system at every frequency,
+  needed for non-proportional (element) damping.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import Any
+
+import numpy as np
+
+from . import kernels
+from .assembly import assemble, element_groups
+from .channels import build_channels, lines_of_action, output_kinds
+from .damping import ElementDamping, ModalDamping, resolve
+from .errors import ParameterError, TopologyError, warn
+from .excitation import Excitation
+from .modes import RIGID_TOL, eigensolution
+from .response import VECTOR, Response, frequency_grid
+
+#: Entries of the receptance block formed at once by the modal sum (~2 MB).
+MODAL_BLOCK = 250_000
+
+#: Up to this many DOFs recovery rows multiply the shapes densely, as a batch of
+#: variants does, so a study and its cases run one by one share their arithmetic.
+DENSE_RECOVERY_MAX = 500
+
+METHODS = ("auto", "modal", "direct")
+
+
+def _requested_kinds(request: Iterable[str] | str | None) -> set[str] | None:
+    if request is None:
+        return None
+    request = [request] if isinstance(request, str) else list(request)
+    kinds = {str(item).partition(":")[0] for item in request}
+    known = output_kinds()
+    unknown = kinds - set(known)
+    if unknown:
+        raise ParameterError(f"unknown output kind {sorted(unknown)[0]!r}; expected one of {known}")
+    return kinds
+
+
+def output_channels(train, outputs=None) -> list[tuple[str, str, str | None]]:
+    """The ``(kind, component, part)`` outputs that ``outputs`` (as for :func:`frf`) names
+    on ``train``, in response order, without solving anything."""
+    ch = build_channels(element_groups(train), train.dofs, _requested_kinds(outputs))
+    return [ch.outputs[i] for i in _select(ch.outputs, outputs)]
+
+
+def _cmatmul(x: np.ndarray, A: np.ndarray) -> np.ndarray:
+    """``x @ A.T`` for complex ``x`` and real ``A``, as two real products (half the work
+    of promoting ``A`` to complex)."""
+    return x.real @ A.T + 1j * (x.imag @ A.T)
+
+
+def _apply(u: np.ndarray, *factors: np.ndarray, constant: bool) -> np.ndarray:
+    """``u @ (A1 @ A2 @ ...).T`` for input amplitudes ``u`` (..., n_f, k). When every
+    frequency has the same amplitudes (the usual constant STE and friction) it is one
+    chain of matrix-vector products, evaluated right to left (batched over cases)."""
+    n_f, m = u.shape[-2], factors[0].shape[-2]
+    batch = np.broadcast_shapes(u.shape[:-2], *(A.shape[:-2] for A in factors))
+    if m == 0 or u.shape[-1] == 0:
+        return np.zeros(batch + (n_f, m), dtype=complex)
+    if constant:
+        v = u[..., 0, :]
+        for A in reversed(factors):
+            v = np.einsum("...ij,...j->...i", A, v)
+        return np.broadcast_to(v[..., None, :], batch + (n_f, m))
+    A = factors[0]
+    for B in factors[1:]:
+        A = A @ B
+    return _cmatmul(u, A)
+
+
+def _select(outputs: list, request: Iterable[str] | None) -> np.ndarray:
+    """Indices of the output channels a request names; errors name unknown components."""
+    if request is None:
+        return np.arange(len(outputs))
+    if isinstance(request, str):
+        request = [request]
+    known_kinds = output_kinds()
+    keep = []
+    for item in request:
+        if not isinstance(item, str):
+            raise ParameterError(f"outputs: each entry must be a string, got {item!r}")
+        kind, _, comp = item.partition(":")
+        if kind not in known_kinds:
+            raise ParameterError(f"unknown output kind {kind!r}; expected one of {known_kinds}")
+        if kind == "displacement" and comp:
+            node, _, coord = comp.rpartition(".")
+            hits = [i for i, o in enumerate(outputs) if o == (kind, node, coord)]
+        else:
+            hits = [i for i, o in enumerate(outputs) if o[0] == kind and (not comp or o[1] == comp)]
+        if comp and not hits:
+            known = sorted({c for k, c, _ in outputs if k == kind})
+            raise TopologyError(f"output {item!r}: no {kind} for {comp!r} (known: {known})")
+        keep += [i for i in hits if i not in keep]
+    return np.array(keep, dtype=np.intp)
+
+
+def _modal_sum(lam, c, w, W, feedthrough) -> np.ndarray:
+    """``Y[f] = sum_r h_r(w_f) W[r] + d`` with ``h_r = 1 / (lam_r - w^2 + i w c_r)``.
+
+    ``h`` is formed from real parts in one pass (:mod:`geartrain.kernels`) and the
+    complex product is one real matrix product laid out so that its result *is* the
+    interleaved complex array: rows ``[Re h | -Im h | 1]`` against
+    ``[[Re W, Im W], [Im W, -Re W], [Re d, Im d]]`` with columns interleaved.
+    """
+    n_f, (m, o) = len(w), W.shape[-2:]
+    batch = W.shape[:-2]
+    d = np.broadcast_to(feedthrough, batch + (o,))
+    B = np.empty(batch + (2 * m + 1, 2 * o))
+    B[..., :m, 0::2], B[..., :m, 1::2] = W.real, W.imag
+    B[..., m : 2 * m, 0::2], B[..., m : 2 * m, 1::2] = W.imag, -W.real
+    B[..., -1, 0::2], B[..., -1, 1::2] = d.real, d.imag
+    out = np.empty(batch + (n_f, 2 * o))
+    cases = int(np.prod(batch, dtype=int))
+    lam = np.ascontiguousarray(np.broadcast_to(lam, batch + (m,)), dtype=float).reshape(cases, m)
+    c = np.ascontiguousarray(np.broadcast_to(c, batch + (m,)), dtype=float).reshape(cases, m)
+    w = np.ascontiguousarray(w, dtype=float)  # so every slice of it is contiguous too
+    # Blocks of whole cases, or of frequencies when one case is too large, small enough
+    # for the cache between building H and the product, yet long along the frequency
+    # axis: BLAS is slow on many short products.
+    rows = 2 * m + 1
+    per_case = max(1, MODAL_BLOCK // (rows * n_f))
+    step = n_f if per_case > 1 else max(16, MODAL_BLOCK // rows)
+    flat_B, flat_out = B.reshape(cases, rows, 2 * o), out.reshape(cases, n_f, 2 * o)
+    # one buffer for every block: under a fixed malloc trim threshold (dask workers set
+    # one) each fresh block would be mapped and page-faulted anew
+    buffer = np.empty((min(per_case, cases), rows, min(step, n_f)))  # modes along rows
+    for k in range(0, cases, per_case):
+        kk = slice(k, k + per_case)
+        for s in range(0, n_f, step):
+            ws = w[s : s + step]
+            H = buffer[: len(lam[kk]), :, : len(ws)]
+            kernels.receptance_rows(lam[kk], c[kk], ws, H)
+            np.matmul(np.swapaxes(H, -1, -2), flat_B[kk], out=flat_out[kk, s : s + step])
+    return out.view(complex)
+
+
+def _sparse_rows(A: np.ndarray):
+    """Recovery rows touch a handful of DOFs each: a sparse product with the mode
+    shapes costs O(nnz N) instead of O(rows N^2)."""
+    from scipy import sparse
+
+    return sparse.csr_matrix(A)
+
+
+def _is_proportional(Phi, C, tol=1e-9) -> tuple[bool, np.ndarray]:
+    Cm = Phi.T @ C @ Phi
+    diag = np.diag(Cm).copy()
+    off = Cm - np.diag(diag)
+    scale = max(np.abs(diag).max(), np.finfo(float).tiny)
+    return bool(np.abs(off).max() <= tol * scale), diag
+
+
+def _vector_lines(groups) -> dict:
+    """LOA angles at the body of every vector output's component (:attr:`Response.lines`)."""
+    at_body = lines_of_action(groups)
+    out = {}
+    for grp in groups.values():
+        if any(set(parts) == set(VECTOR) for parts in grp.kind.reports.values()):
+            for name, ends in zip(grp.names, grp.ends):
+                out[name] = at_body.get(ends[0], {})
+    return out
+
+
+class HarmonicAnalysis:
+    """A train prepared for forced response: assembled, decomposed, channels built.
+
+    Everything that does not depend on the frequencies or the excitation is done once
+    here, so that many responses (other grids, other excitations) cost only the
+    frequency sweep. :func:`frf` is the one-call form; :meth:`from_groups` prepares a
+    batch of variants (a study).
+
+    Parameters
+    ----------
+    train : GearTrain
+    damping : float, ModalDamping, RayleighDamping, ElementDamping or "element"
+        A bare number is a modal damping ratio for every flexible mode.
+    outputs : list of str, optional
+        Kinds (``"bearing_force"``) or ``"kind:component"`` (``"mesh_force:p1-g1"``,
+        ``"displacement:p1.x"``); default every output.
+    rigid_tol : float
+        Rigid-body threshold on ``omega^2 / max(omega^2)``.
+    """
+
+    def __init__(self, train, *, damping: Any = 0.01, outputs=None, rigid_tol: float = RIGID_TOL):
+        train.validate()
+        self._prepare(train, resolve(damping), element_groups(train), outputs, rigid_tol)
+
+    @classmethod
+    def from_groups(
+        cls, train, groups: dict, *, zeta: np.ndarray, outputs=None, rigid_tol: float = RIGID_TOL
+    ) -> HarmonicAnalysis:
+        """A batch of variants of ``train``'s topology under modal damping: ``groups``
+        with parameters along leading case axes (:func:`element_groups` with
+        ``overrides``), ``zeta`` the damping ratio of each case."""
+        self = cls.__new__(cls)
+        self._prepare(train, ModalDamping(), groups, outputs, rigid_tol, np.asarray(zeta, float))
+        return self
+
+    def _prepare(self, train, damping, groups, outputs, rigid_tol, case_zeta=None):
+        self.train = train
+        self.damping = damping
+        self.outputs_request = outputs
+        self.system = assemble(train, groups)
+        self.batch_shape = self.system.K.shape[:-2]
+        self.channels = ch = build_channels(groups, self.system.dofs, _requested_kinds(outputs))
+        self.selection = sel = _select(ch.outputs, outputs)
+        self.outputs = [ch.outputs[i] for i in sel]
+        self.lines = _vector_lines(groups)
+        self.omega2, self.shapes, self.rigid = eigensolution(self.system, rigid_tol)
+        lam, Phi = self.omega2, self.shapes
+        if isinstance(damping, ModalDamping):
+            if case_zeta is not None:
+                ratios = np.where(self.rigid, 0.0, case_zeta[..., None])
+            else:
+                ratios = damping.ratios(self.rigid)
+            self.modal_damping = 2 * ratios * np.sqrt(lam)
+            self.proportional = True
+            self.C = None  # built only if the direct path needs it
+        else:
+            if self.batch_shape:
+                raise ParameterError("batched variants take modal damping only")
+            C = damping.alpha * self.system.M + damping.beta * self.system.K
+            if damping.element:
+                C = C + self.system.C
+            self.C = C
+            self.proportional, self.modal_damping = _is_proportional(Phi, C)
+        self.G_rate, Cv, self.D_rate = ch.damped_by(damping.element, damping.beta)
+        self.Cq, self.Cv = ch.Cq[..., sel, :], Cv[..., sel, :]
+        # A rigid-body mode strains no element (K phi = 0 makes every spring's stretch
+        # vanish), so its element outputs are exactly zero; computed, they would be
+        # rounding noise times the large rigid-body motion, swamping small stretches.
+        strain = np.array([o[0] != "displacement" for o in self.outputs], dtype=bool)
+        no_strain = strain[:, None] & self.rigid[..., None, :]
+        self.CqPhi = np.where(no_strain, 0.0, self._recover(self.Cq))
+        self.CvPhi = None
+        if np.any(self.Cv):
+            self.CvPhi = np.where(no_strain, 0.0, self._recover(self.Cv))
+
+    def __repr__(self) -> str:
+        return (
+            f"<HarmonicAnalysis {self.train.name!r}: {len(self.system.dofs)} DOF, "
+            f"{len(self.outputs)} outputs, {self.damping!r}"
+            + (f", {int(np.prod(self.batch_shape))} cases" if self.batch_shape else "")
+            + ">"
+        )
+
+    def _recover(self, rows: np.ndarray) -> np.ndarray:
+        """Recovery rows times mode shapes; sparse for one train (rows touch a handful of
+        DOFs each: O(nnz N) instead of O(rows N^2)), batched matmul for variants."""
+        if self.batch_shape or rows.shape[-1] <= DENSE_RECOVERY_MAX:
+            return rows @ self.shapes
+        return _sparse_rows(rows) @ self.shapes
+
+    def _damping_matrix(self) -> np.ndarray:
+        if self.C is None:  # modal damping, needed only by the direct path
+            M, Phi = self.system.M, self.shapes
+            self.C = M @ (Phi * self.modal_damping) @ Phi.T @ M
+        return self.C
+
+    def amplitudes(self, excitation: Excitation, f_hz: np.ndarray) -> np.ndarray:
+        """The channel amplitudes of ``excitation``, ``(..., n_f, n_inputs)``."""
+        ch = self.channels
+        return excitation.amplitudes(ch.inputs, ch.defaults, f_hz)
+
+    def _load(self, excitation: Excitation):
+        """``(G, G_rate)`` under the excitation's field changes (a per-mesh friction
+        coefficient), through the same forward map as any other field."""
+        changes = excitation.field_changes(
+            [n for _, n, inp in self.channels.inputs if inp == "ste"]
+        )
+        if not changes:
+            return self.channels.G, self.G_rate
+        if self.batch_shape:
+            raise ParameterError("a study varies friction coefficients through its cases")
+        overrides = {("element", m, f): np.float64(v) for (m, f), v in changes.items()}
+        ch = build_channels(
+            element_groups(self.train, overrides), self.system.dofs, {"displacement"}
+        )
+        G_rate, _, _ = ch.damped_by(self.damping.element, self.damping.beta)
+        return ch.G, G_rate
+
+    def response(
+        self,
+        frequencies=None,
+        excitation: Excitation | None = None,
+        *,
+        method: str = "auto",
+        chunk: int = 256,
+        inputs: np.ndarray | None = None,
+    ) -> Response:
+        """The frequency response to ``excitation`` (default: every mesh's own STE and
+        friction) at ``frequencies`` (see :func:`frequency_grid`).
+
+        Parameters
+        ----------
+        frequencies : array, (fmin, fmax, n) or None
+        excitation : Excitation, optional
+        method : {"auto", "modal", "direct"}
+            ``"auto"``: modal whenever the damping is proportional.
+        chunk : int
+            Frequencies per batched solve on the direct path.
+        inputs : ndarray, optional
+            Constant channel amplitudes, one row per case of a batch (shape
+            ``(..., n_inputs)``), instead of ``excitation``.
+
+        Returns
+        -------
+        Response
+        """
+        if method not in METHODS:
+            raise ParameterError(f"method must be 'auto', 'modal' or 'direct', got {method!r}")
+        if method == "modal" and not self.proportional:
+            raise ParameterError(
+                "method='modal' needs proportional damping; this element damping is not "
+                "(use method='direct' or 'auto')"
+            )
+        if isinstance(chunk, bool) or not isinstance(chunk, (int, np.integer)) or chunk < 1:
+            raise ParameterError(f"chunk must be a positive integer, got {chunk!r}")
+        f = frequency_grid(frequencies)
+        w_max = np.sqrt(self.omega2.max())
+        if 2 * np.pi * f.max() > 10 * w_max:
+            warn(
+                f"frequencies up to {f.max():g} Hz reach far beyond the highest natural "
+                f"frequency ({w_max / 2 / np.pi:.4g} Hz)"
+            )
+        excitation = Excitation() if excitation is None else excitation
+        if not isinstance(excitation, Excitation):
+            raise ParameterError(f"excitation must be an Excitation, got {excitation!r}")
+        ch, sel = self.channels, self.selection
+        G, G_rate = self._load(excitation)
+        if inputs is not None:
+            u = np.asarray(inputs, dtype=complex)[..., None, :]  # (..., 1, n_in)
+            constant = True
+        else:
+            constant = excitation.is_constant()
+            u = self.amplitudes(excitation, f[:1] if constant else f)
+        if self.batch_shape and not constant:
+            raise ParameterError("batched variants take constant excitation amplitudes")
+        active = np.flatnonzero(np.any(u != 0, axis=tuple(range(u.ndim - 1))))
+        u = np.broadcast_to(u[..., active], u.shape[:-2] + (len(f), len(active)))
+        G, G_rate = G[..., :, active], G_rate[..., :, active]
+        D = ch.D[..., sel, :][..., active]
+        D_rate = self.D_rate[..., sel, :][..., active]
+        use_modal = method == "modal" or (method == "auto" and self.proportional)
+        if self.batch_shape and not use_modal:
+            raise ParameterError("batched variants are solved by modal superposition only")
+
+        w = 2 * np.pi * f
+        iw = (1j * w)[:, None]
+        rate = bool(np.any(G_rate))
+        feed = _apply(u, D, constant=constant)
+        if use_modal:
+            Y = self._modal(u, G, G_rate if rate else None, constant, w, feed)
+        else:
+            Y = self._direct(u, G, G_rate if rate else None, constant, w, chunk) + feed
+        if np.any(D_rate):
+            Y = Y + iw * _apply(u, D_rate, constant=constant)
+        info = {
+            "train": self.train.name,
+            "damping": repr(self.damping),
+            "method": "modal" if use_modal else "direct",
+        }
+        if isinstance(self.damping, ElementDamping) and not np.any(self.system.C):
+            info["note"] = "element damping requested but no element carries damping"
+        return Response(
+            f, list(self.outputs), np.ascontiguousarray(Y), info, self.lines, self.train.units
+        )
+
+    def _modal(self, u, G, G_rate, constant, w, feedthrough):
+        lam, Phi = self.omega2, self.shapes
+        iw = (1j * w)[:, None]
+        if constant and G_rate is None and self.CvPhi is None:
+            # fixed amplitudes, no rate terms: every output is a weighted sum of the
+            # modal receptances, y = sum_r h_r(w) W_r + d, done in one real product
+            fm = _apply(u, np.swapaxes(Phi, -1, -2), G, constant=True)[..., 0, :]
+            W = fm[..., :, None] * np.swapaxes(self.CqPhi, -1, -2)
+            return _modal_sum(lam, self.modal_damping, w, W, feedthrough[..., 0, :])
+        h = 1.0 / (lam - (w**2)[:, None] + iw * self.modal_damping)  # (n_f, n_modes)
+        eta = _apply(u, Phi.T, G, constant=constant) * h
+        if G_rate is not None:
+            eta = eta + iw * _apply(u, Phi.T, G_rate, constant=constant) * h
+        Y = _cmatmul(eta, self.CqPhi)
+        if self.CvPhi is not None:
+            Y = Y + iw * _cmatmul(eta, self.CvPhi)
+        return Y + feedthrough
+
+    def _direct(self, u, G, G_rate, constant, w, chunk):
+        M, K, C = self.system.M, self.system.K, self._damping_matrix()
+        iw = (1j * w)[:, None]
+        F = _apply(u, G, constant=constant)
+        if G_rate is not None:
+            F = F + iw * _apply(u, G_rate, constant=constant)
+        Y = np.empty((len(w), len(self.outputs)), dtype=complex)
+        for s in range(0, len(w), chunk):
+            ws = w[s : s + chunk, None, None]
+            A = K - ws**2 * M + 1j * ws * C
+            q = np.linalg.solve(A, F[s : s + chunk, :, None])[..., 0]
+            Y[s : s + chunk] = q @ self.Cq.T + iw[s : s + chunk] * (q @ self.Cv.T)
+        return Y
+
+
+def frf(
+    train,
+    frequencies=None,
+    *,
+    damping: Any = 0.01,
+    excitation: Excitation | None = None,
+    outputs: Iterable[str] | None = None,
+    method: str = "auto",
+    rigid_tol: float = RIGID_TOL,
+    chunk: int = 256,
+) -> Response:
+    """Frequency response of ``train`` to its harmonic excitation.
+
+    One call of :class:`HarmonicAnalysis` followed by its ``response``.
+
+    Parameters
+    ----------
+    train : GearTrain
+    frequencies : array, (fmin, fmax, n) or None
+        Hz; a tuple or None gives log-spaced points, ends included (None: 10-20,000 Hz,
+        1,000 points).
+    damping : float, ModalDamping, RayleighDamping, ElementDamping or "element"
+        A bare number is a modal damping ratio for every flexible mode.
+    excitation : Excitation, optional
+        Defaults to every mesh's own STE and friction (``F_f = mu k_m epsilon``).
+    outputs : list of str, optional
+        Kinds (``"bearing_force"``) or ``"kind:component"`` (``"mesh_force:p1-g1"``,
+        ``"displacement:p1.x"``); default every output.
+    method : {"auto", "modal", "direct"}
+        ``"auto"`` takes the modal path whenever the damping is proportional.
+
+    Returns
+    -------
+    Response
+
+    Examples
+    --------
+    >>> import geartrain as gt
+    >>> r = gt.frf(gt.models.model_a(), (10, 20000, 200))
+    >>> r.mesh_force("p1-g1").shape
+    (200,)
+    """
+    if method not in METHODS:
+        raise ParameterError(f"method must be 'auto', 'modal' or 'direct', got {method!r}")
+    frequency_grid(frequencies)  # reject a bad grid before any numerics
+    analysis = HarmonicAnalysis(train, damping=damping, outputs=outputs, rigid_tol=rigid_tol)
+    return analysis.response(frequencies, excitation, method=method, chunk=chunk)
