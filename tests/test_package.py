@@ -145,11 +145,26 @@ def test_drawings_write_images(tmp_path):
     assert (tmp_path / "topology.png").stat().st_size > 5_000
 
 
-def test_a_broken_numba_is_named_not_a_traceback(monkeypatch):
-    import geartrain as gt
+def test_a_broken_numba_falls_back_to_numpy_with_the_same_numbers(monkeypatch):
+    import numpy as np
 
+    import geartrain as gt
+    from geartrain import kernels
+
+    def sweep():
+        r = gt.frf(gt.models.model_a(), (10, 100, 5))
+        return r.values, r.bearing_force_sum()
+
+    monkeypatch.setattr(kernels, "NUMBA_THRESHOLD", 0)  # every call wants numba
+    kernels._load_numba()
+    expected = sweep()  # compiled loops, if this numba imports at all
+    # as a new process whose numba fails to import
     monkeypatch.setitem(sys.modules, "numba", None)  # import numba raises ImportError
-    monkeypatch.delitem(sys.modules, "geartrain.kernels", raising=False)
-    monkeypatch.delattr(gt, "kernels", raising=False)
-    with pytest.raises(gt.GearTrainError, match="needs numba"):
-        gt.frf(gt.models.model_a(), (10, 100, 5))
+    monkeypatch.setattr(kernels, "_compiled", None)
+    monkeypatch.setattr(kernels, "numba_error", None)
+    monkeypatch.setattr(kernels, "calls", {"numpy": 0, "numba": 0})
+    values, total = sweep()
+    assert kernels.calls["numba"] == 0 and kernels.calls["numpy"] >= 2
+    assert "numba" in kernels.numba_error
+    np.testing.assert_array_equal(values, expected[0])
+    np.testing.assert_array_equal(total, expected[1])

@@ -1,0 +1,144 @@
+"""The frequency-sweep kernels: numpy and numba paths agree, and the dispatcher
+chooses between them by the work done so far (geartrain.kernels)."""
+
+import subprocess
+import sys
+import warnings
+
+import numpy as np
+import pytest
+
+from geartrain import kernels
+
+numba = pytest.importorskip("numba")
+
+
+@pytest.fixture
+def fresh(monkeypatch):
+    """The dispatcher as a new process finds it: nothing counted, numba not loaded."""
+    monkeypatch.setattr(kernels, "_compiled", None)
+    monkeypatch.setattr(kernels, "_numpy_work", 0)
+    monkeypatch.setattr(kernels, "calls", {"numpy": 0, "numba": 0})
+    monkeypatch.setattr(kernels, "numba_error", None)
+    return kernels
+
+
+def compiled():
+    kernels._load_numba()
+    assert kernels._compiled, kernels.numba_error
+    return kernels._compiled
+
+
+def receptance_inputs(cases, m, n_f, seed=0):
+    rng = np.random.default_rng(seed)
+    lam = rng.uniform(0.0, 4e9, (cases, m))
+    c = rng.uniform(0.0, 2e3, (cases, m))
+    w = np.linspace(0.0, 2 * np.pi * 20000, n_f)
+    lam[:, 0] = 0.0  # a rigid-body mode: 0/0 at w = 0
+    if m > 1 and n_f > 3:
+        c[:, 1] = 0.0  # an undamped mode, exactly at its resonance: 1/0
+        w[3] = np.sqrt(lam[0, 1])
+        lam[0, 1] = w[3] * w[3]
+    return lam, c, w
+
+
+def pair_inputs(cases, n_f, n_out, n, seed=0):
+    rng = np.random.default_rng(seed)
+    parts = rng.standard_normal((cases, n_f, 2 * n_out)) * 10.0 ** rng.uniform(-3, 3)
+    first = rng.integers(0, n_out, n).astype(np.intp)
+    second = rng.integers(0, n_out, n).astype(np.intp)
+    return parts, first, second
+
+
+@pytest.mark.parametrize("cases, m, n_f", [(1, 34, 2000), (4, 7, 301), (1, 1, 1)])
+def test_receptance_rows_numpy_equals_numba_bitwise(cases, m, n_f):
+    lam, c, w = receptance_inputs(cases, m, n_f)
+    want = np.full((cases, 2 * m + 1, n_f), np.nan)
+    got = want.copy()
+    compiled()[0](lam, c, w, want)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # the loop is silent about 1/0; so must numpy be
+        kernels._receptance_rows_numpy(lam, c, w, got)
+    np.testing.assert_array_equal(got, want)
+    assert np.isfinite(got).sum() < got.size  # the zero denominator was exercised
+
+
+def test_receptance_rows_numpy_writes_into_a_strided_block():
+    # _modal_sum hands over a slice of a reused buffer, shorter along frequency
+    lam, c, w = receptance_inputs(2, 5, 40)
+    buffer = np.zeros((2, 11, 64))
+    kernels._receptance_rows_numpy(lam, c, w, buffer[:, :, :40])
+    want = np.empty((2, 11, 40))
+    kernels._receptance_rows_numpy(lam, c, w, want)
+    np.testing.assert_array_equal(buffer[:, :, :40], want)
+    assert not buffer[:, :, 40:].any()
+
+
+@pytest.mark.parametrize("cases, n_f, n_out, n", [(1, 2000, 20, 4), (3, 17, 9, 12), (2, 5, 3, 0)])
+def test_pair_magnitudes_numpy_equals_numba_bitwise(cases, n_f, n_out, n):
+    parts, first, second = pair_inputs(cases, n_f, n_out, n)
+    want, want_total = np.full((cases, n_f, n), np.nan), np.full((cases, n_f), np.nan)
+    got, got_total = want.copy(), want_total.copy()
+    compiled()[1](parts, first, second, want, want_total)
+    kernels._pair_magnitudes_numpy(parts, first, second, got, got_total)
+    np.testing.assert_array_equal(got, want)
+    np.testing.assert_array_equal(got_total, want_total)
+
+
+def test_dispatcher_uses_numpy_below_the_threshold(fresh, monkeypatch):
+    monkeypatch.setattr(fresh, "NUMBA_THRESHOLD", 10**9)
+    lam, c, w = receptance_inputs(1, 3, 50)
+    out = np.empty((1, 7, 50))
+    fresh.receptance_rows(lam, c, w, out)
+    parts, first, second = pair_inputs(1, 50, 4, 2)
+    fresh.pair_magnitudes(parts, first, second, np.empty((1, 50, 2)), np.empty((1, 50)))
+    assert fresh.calls == {"numpy": 2, "numba": 0}
+    assert fresh._compiled is None and fresh._numpy_work == 3 * 50 + 50 * 2
+
+
+def test_dispatcher_switches_to_numba_once_the_work_adds_up(fresh, monkeypatch):
+    lam, c, w = receptance_inputs(1, 3, 50)  # 150 entries a call
+    monkeypatch.setattr(fresh, "NUMBA_THRESHOLD", 200)
+    results = []
+    for _ in range(3):
+        out = np.empty((1, 7, 50))
+        fresh.receptance_rows(lam, c, w, out)
+        results.append(out)
+    assert fresh.calls == {"numpy": 1, "numba": 2}  # 150 <= 200 < 300
+    np.testing.assert_array_equal(results[0], results[1])
+    parts, first, second = pair_inputs(1, 4, 2, 1)
+    fresh.pair_magnitudes(parts, first, second, np.empty((1, 4, 1)), np.empty((1, 4)))
+    assert fresh.calls["numba"] == 3  # and stays there
+
+
+def test_dispatcher_uses_numba_at_once_for_one_large_call(fresh, monkeypatch):
+    monkeypatch.setattr(fresh, "NUMBA_THRESHOLD", 100)
+    lam, c, w = receptance_inputs(1, 3, 50)
+    fresh.receptance_rows(lam, c, w, np.empty((1, 7, 50)))
+    assert fresh.calls == {"numpy": 0, "numba": 1}
+
+
+def test_without_numba_numpy_serves_every_call(fresh, monkeypatch):
+    lam, c, w = receptance_inputs(2, 4, 30)
+    want = np.empty((2, 9, 30))
+    compiled()[0](lam, c, w, want)
+    monkeypatch.setattr(fresh, "_compiled", None)
+    monkeypatch.setitem(sys.modules, "numba", None)  # import numba raises ImportError
+    monkeypatch.setattr(fresh, "NUMBA_THRESHOLD", 0)
+    out = np.empty_like(want)
+    fresh.receptance_rows(lam, c, w, out)
+    fresh.receptance_rows(lam, c, w, out)
+    assert fresh.calls == {"numpy": 2, "numba": 0}
+    assert fresh._compiled is False and "numba" in fresh.numba_error
+    np.testing.assert_array_equal(out, want)
+
+
+def test_importing_the_kernels_does_not_import_numba():
+    code = "import sys, geartrain.kernels; print('numba' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["False"]
+
+
+def test_a_single_model_c_frf_stays_below_the_threshold():
+    # 34 modes at 20,000 frequencies, its bearing forces too: far from the switch
+    assert 34 * 20_000 + 20_000 * 8 < kernels.NUMBA_THRESHOLD / 10
