@@ -52,7 +52,7 @@ def _cmd_frf(args) -> int:
     train = resolve_train(args.train)
     r = frf(train, (args.fmin, args.fmax, args.points), damping=args.damping)
     if args.csv:
-        r.to_csv(args.csv)
+        r.to_csv(args.csv, overwrite=args.force)
     if args.plot:
         from .plotting import axis_label, plot_spectra
 
@@ -102,7 +102,9 @@ def _cmd_latex(args) -> int:
         title=train.name,
     )
     if args.output:
-        Path(args.output).write_text(text, encoding="utf-8")
+        from .files import write_text
+
+        write_text(Path(args.output), text, overwrite=args.force)
         print(f"wrote {args.output}")
     else:
         print(text)
@@ -184,6 +186,7 @@ def build_parser() -> argparse.ArgumentParser:
     out.add_argument("--json", action="store_true", help="print magnitudes as one JSON object")
     out.add_argument("--csv", metavar="FILE", help="write magnitude and phase of every output")
     fr.add_argument("--plot", metavar="FILE.png", help="plot summed bearing and mesh forces")
+    fr.add_argument("--force", action="store_true", help="overwrite an existing --csv file")
     fr.set_defaults(func=_cmd_frf)
     la = sub.add_parser("latex", help="LaTeX of the symbolic M, K, F (and q, C)")
     la.add_argument("train", help=f"a .toml train file or one of {', '.join(BUILTIN)}")
@@ -193,6 +196,7 @@ def build_parser() -> argparse.ArgumentParser:
     la.add_argument("--zeros", choices=["0", "blank"], default="0")
     la.add_argument("--split", type=int, default=None, help="columns per block of a wide matrix")
     la.add_argument("-o", "--output", metavar="FILE")
+    la.add_argument("--force", action="store_true", help="overwrite an existing output file")
     la.set_defaults(func=_cmd_latex)
     t = sub.add_parser("thesis", help="reproduce the thesis results (Table 3.2 ...)")
     t.add_argument("--out", metavar="DIR", help="also write the results into DIR")

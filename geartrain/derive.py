@@ -19,12 +19,15 @@ For a kind with coordinates ``q``, velocities ``v``, inputs ``u`` and input rate
   factorisation of ``K`` (:mod:`geartrain.energy`).
 
 Derivations are cached per :class:`~geartrain.components.Kind` object (a redefined kind
-is a new object and is derived afresh); after the first call numeric assembly never
-touches sympy.
+is a new object and is derived afresh), and their generated numeric code on disk
+(:mod:`geartrain.codecache`), keyed by this module, the kind's declarations and the code
+of its energy functions: a changed energy never meets stale code, and a new process
+loads the code of an unchanged kind without importing sympy.
 """
 
 from __future__ import annotations
 
+import types
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cache
@@ -157,7 +160,7 @@ def symbolic(kind: Kind) -> SymbolicElement:
         "Dd": _jacobian(list(defl.values()), u),
         "H": H,
     }
-    if d_sym and sp.simplify(Cd.T * H * Cd - mats["K"]) != sp.zeros(len(q), len(q)):
+    if d_sym and any(sp.expand(e) != 0 for e in Cd.T * H * Cd - mats["K"]):
         raise TypeError(
             f"component kind {kind.name!r}: V must be a quadratic form of the deflections"
         )
@@ -185,24 +188,18 @@ def symbolic(kind: Kind) -> SymbolicElement:
     return SymbolicElement(kind, s, mats, outs, damped, _springs(s, V_d, R_d))
 
 
-def _lambdify_matrix(matrix, params) -> Callable[..., np.ndarray]:
-    """Numeric version of a sympy matrix, broadcasting over parameter arrays.
-
-    Returns ``f(*param_arrays) -> ndarray`` of shape ``matrix.shape + broadcast_shape``.
-    """
-    import sympy as sp
-
-    shape = tuple(matrix.shape)
-    entries = list(matrix)
-    f = sp.lambdify(params, entries, modules="numpy", cse=True)
+def _evaluator(function, shape: tuple[int, int]) -> Callable[..., np.ndarray]:
+    """A generated entry function as ``f(*param_arrays) -> ndarray`` of shape
+    ``shape + broadcast_shape``, broadcasting over the parameter arrays."""
+    n = shape[0] * shape[1]
 
     def evaluate(*values):
         bshape = np.broadcast_shapes(*(np.shape(x) for x in values)) if values else ()
         out = np.empty(shape + bshape)
-        if not entries:
+        if not n:
             return out
-        flat = out.reshape((len(entries),) + bshape)
-        for i, e in enumerate(f(*values)):
+        flat = out.reshape((n,) + bshape)
+        for i, e in enumerate(function(*values)):
             flat[i] = e
         return out
 
@@ -235,17 +232,80 @@ class NumericElement:
         return self.output_functions[(key, part)](*self._args(params))
 
 
-@cache
-def numeric(kind: Kind) -> NumericElement:
-    """Make (once per kind object) every matrix of ``kind`` numeric."""
+def _source(kind: Kind) -> str:
+    """The generated module of ``kind``: one function per matrix and output row, and
+    the metadata (shapes, outputs, springs) a process needs without sympy."""
+    from .codecache import python_source
+
     sym = symbolic(kind)
     params = [sym.symbols.p[p] for p in kind.params]
-    funcs = {k: _lambdify_matrix(m, params) for k, m in sym.matrices.items()}
-    ofuncs = {
-        (o, part): _lambdify_matrix(m, params)
-        for o, parts in sym.outputs.items()
-        for part, m in parts.items()
+    funcs, shapes = {}, {}
+    for name, m in sym.matrices.items():
+        funcs[f"m_{name}"] = (params, list(m))
+        shapes[f"m_{name}"] = tuple(m.shape)
+    outputs = list(sym.outputs)
+    for i, key in enumerate(outputs):
+        for part, m in sym.outputs[key].items():
+            funcs[f"o{i}_{part}"] = (params, list(m))
+            shapes[f"o{i}_{part}"] = tuple(m.shape)
+    meta = {
+        "SHAPES": shapes,
+        "OUTPUTS": outputs,
+        "DAMPED": [sym.damped[k] for k in outputs],
+        "SPRINGS": dict(sym.springs),
     }
-    return NumericElement(
-        kind, funcs, ofuncs, tuple(sym.outputs), dict(sym.damped), dict(sym.springs)
+    return python_source(funcs) + "".join(f"\n{k} = {v!r}\n" for k, v in meta.items())
+
+
+def cache_key(kind: Kind) -> str | None:
+    """The disk-cache key of ``kind``'s generated code: everything it depends on (this
+    derivation, the kind's declarations and the code of its energy functions); None
+    when a function cannot be fingerprinted (then the code is made in memory)."""
+    from importlib.metadata import version
+    from pathlib import Path
+
+    from .codecache import callable_fingerprint, source_key
+
+    prints = [callable_fingerprint(f) for f in (kind.deflections, kind.energies)]
+    if any(p is None for p in prints):
+        return None
+    here = Path(__file__).parent
+    declared = repr(
+        (kind.name, kind.coords, kind.ends, dict(kind.params), dict(kind.inputs), kind.reports)
     )
+    return source_key(
+        "geartrain.derive",
+        version("sympy"),
+        (here / "derive.py").read_bytes(),
+        (here / "components" / "base.py").read_bytes(),
+        declared,
+        *prints,
+    )
+
+
+@cache
+def numeric(kind: Kind) -> NumericElement:
+    """Make (once per kind object) every matrix of ``kind`` numeric: from the disk cache
+    when its code was generated before (no sympy), else derived and generated now."""
+    from . import codecache
+
+    key = cache_key(kind)
+    if key is None:
+        module = types.ModuleType(f"geartrain_{kind.name}")
+        exec(compile(_source(kind), module.__name__, "exec"), module.__dict__)
+    else:
+        module = codecache.load(key, lambda: _source(kind))
+    shapes = module.SHAPES
+    funcs = {
+        name[2:]: _evaluator(getattr(module, name), shape)
+        for name, shape in shapes.items()
+        if name.startswith("m_")
+    }
+    outputs = tuple(tuple(k) for k in module.OUTPUTS)
+    ofuncs = {}
+    for name, shape in shapes.items():
+        if name.startswith("o"):
+            i, part = name[1:].split("_", 1)
+            ofuncs[(outputs[int(i)], part)] = _evaluator(getattr(module, name), shape)
+    damped = dict(zip(outputs, module.DAMPED))
+    return NumericElement(kind, funcs, ofuncs, outputs, damped, dict(module.SPRINGS))

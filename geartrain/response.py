@@ -10,23 +10,14 @@ axes to ``values`` and to everything the accessors return.
 from __future__ import annotations
 
 import csv
-import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from .errors import GearTrainError, ParameterError, TopologyError
-
-#: Output kinds and the physical quantity each one is (units, plot labels).
-QUANTITY = {
-    "bearing_force": "force",
-    "mesh_force": "force",
-    "dte": "length",
-    "shaft_torque": "torque",
-}
+from .errors import ParameterError, TopologyError
+from .files import write_atomic
 
 #: Parts of a vector output in the global frame.
 VECTOR = ("x", "y")
@@ -69,21 +60,6 @@ def frequency_grid(frequencies=None, *, fmin=10.0, fmax=20000.0, points=1000) ->
 def _same_direction(a, b, tol: float = 1e-12) -> np.ndarray:
     """Whether angles ``a`` and ``b`` (radians) point the same way, modulo a turn."""
     return np.abs(np.angle(np.exp(1j * (np.asarray(a) - np.asarray(b))))) <= tol
-
-
-def _atomic_write(path: Path, write, overwrite: bool) -> None:
-    """Write through ``write(fh)`` into a temporary file beside ``path``, then rename."""
-    path = Path(path)
-    if path.exists() and not overwrite:
-        raise GearTrainError(f"{path} exists: pass overwrite=True to replace it")
-    fd, tmp = tempfile.mkstemp(dir=path.parent or ".", prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", newline="", encoding="utf-8") as fh:
-            write(fh)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 @dataclass
@@ -278,10 +254,9 @@ class Response:
     # ------------------------------------------------------------------ export
     def unit(self, kind: str, part: str | None = None) -> str:
         """The unit of an output kind, in words (``"force [in-lbf-s]"``)."""
-        if kind == "displacement":
-            q = "angle" if part == "theta" else "length"
-        else:
-            q = QUANTITY.get(kind, kind)
+        from .components import output_dimension
+
+        q = output_dimension(kind, part)
         return f"{q} [{self.units}]" if self.units else q
 
     def to_dict(self) -> dict:
@@ -330,7 +305,7 @@ class Response:
                         row += [repr(float(mag[i, j])), repr(float(ph[i, j]))]
                     w.writerow(row)
 
-        _atomic_write(Path(path), write, overwrite)
+        write_atomic(path, write, overwrite=overwrite)
 
     def plot(self, *outputs: str, ax=None, path=None, title: str = ""):
         """Magnitudes on log axes: ``plot("bearing_force:p1", "mesh_force:p1-g1")``;

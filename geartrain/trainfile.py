@@ -44,15 +44,14 @@ from __future__ import annotations
 import difflib
 import json
 import math
-import os
 import re
-import tempfile
 import tomllib
 from pathlib import Path
 from typing import Any
 
 from .components import KINDS, Kind
 from .errors import GearTrainError, TrainFileError
+from .files import write_text
 from .train import GROUND, GearTrain
 
 #: Top-level keys besides the kinds' sections.
@@ -300,17 +299,4 @@ def save(train: GearTrain, path: str | Path, *, overwrite: bool = False) -> None
     TrainFileError
         If ``path`` exists and ``overwrite`` is false, or cannot be written.
     """
-    path = Path(path)
-    if path.exists() and not overwrite:
-        raise TrainFileError(f"{path}: exists; pass overwrite=True to replace it")
-    text = dumps(train)
-    tmp = None
-    try:
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except OSError as err:
-        if tmp is not None:
-            Path(tmp).unlink(missing_ok=True)
-        raise TrainFileError(f"{path}: cannot write train file: {err.strerror}") from None
+    write_text(path, dumps(train), overwrite=overwrite, error=TrainFileError)

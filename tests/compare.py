@@ -2,19 +2,7 @@
 
 import numpy as np
 
-#: Outputs that share a physical dimension, and so a meaningful common scale.
-DIMENSION = {
-    "bearing_force": "force",
-    "mesh_force": "force",
-    "shaft_torque": "torque",
-    "dte": "length",
-}
-
-
-def _dimension(kind, part):
-    if kind == "displacement":
-        return "angle" if part == "theta" else "length"
-    return DIMENSION[kind]
+from geartrain.components import output_dimension as _dimension
 
 
 def kind_scaled_error(r1, r2):

@@ -55,6 +55,18 @@ def kind(name: str) -> Kind:
         raise TopologyError(f"unknown component kind {name!r} (known: {list(KINDS)})") from None
 
 
+def output_dimension(output_kind: str, part: str | None = None) -> str:
+    """The physical dimension of an output kind (``"force"``, ``"torque"`` ...); a
+    displacement is an ``"angle"`` for ``theta`` and a ``"length"`` otherwise."""
+    if output_kind == "displacement":
+        return "angle" if part == "theta" else "length"
+    for k in KINDS.values():
+        for parts in (k.reports.get(output_kind),):
+            if parts:
+                return next(iter(parts.values())).dim
+    raise TopologyError(f"no registered kind reports {output_kind!r}")
+
+
 def body_kinds() -> list[Kind]:
     return [k for k in KINDS.values() if k.is_body]
 
@@ -78,6 +90,7 @@ __all__ = [
     "body_kinds",
     "element_kinds",
     "kind",
+    "output_dimension",
     "register",
     "unregister",
 ]

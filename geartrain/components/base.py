@@ -95,10 +95,12 @@ class Param:
 @dataclass(frozen=True)
 class Report:
     """A quantity an element reports: the force of a deflection (``dV/d delta +
-    dR/d delta_dot``) or the deflection itself."""
+    dR/d delta_dot``) or the deflection itself; ``dim`` is its physical dimension
+    (``"force"``, ``"torque"``, ``"length"``: units and plot labels)."""
 
     deflection: str
     quantity: str = "force"  # or "deflection"
+    dim: str = "force"
 
 
 @dataclass(frozen=True)

@@ -87,7 +87,7 @@ MESH = Kind(
     energies=_energies,
     reports={
         "mesh_force": {None: Report("dte")},
-        "dte": {None: Report("dte", "deflection")},
+        "dte": {None: Report("dte", "deflection", "length")},
     },
     family="mesh",
     unique_pair=True,

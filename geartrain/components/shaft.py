@@ -37,7 +37,7 @@ SHAFT = Kind(
     params={"k": Param("stiffness"), "c": Param("damping")},
     deflections=_deflections,
     energies=_energies,
-    reports={"shaft_torque": {None: Report("twist")}},
+    reports={"shaft_torque": {None: Report("twist", dim="torque")}},
     family="torsional",
     unique_pair=True,
     file=FileForm("shafts", ends="between", required_ends=1),
