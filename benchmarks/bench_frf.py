@@ -37,12 +37,12 @@ def model_c_comparison(points: int, repeat: int):
     f = gt.frequency_grid((10, 20000, points))
     w = 2 * np.pi * f
     # the baselines get the assembled matrices for free: only their solves are timed
-    system = assemble(train, gt.ModalDamping(0.01).element_params(element_groups(train)))
+    system = assemble(train, element_groups(train))
     modes = train.modes()
     c = 2 * 0.01 * modes.omega * ~modes.rigid
     C = system.M @ (modes.shapes * c) @ modes.shapes.T @ system.M
     ch = build_channels(system.groups, system.dofs)
-    u = gt.Excitation().amplitudes(train, ch.inputs, f[:1])[0]
+    u = gt.Excitation().amplitudes(ch.inputs, ch.defaults, f[:1])[0]
     F = ch.G @ u
     Cq, feed = ch.Cq, ch.D @ u
 
@@ -64,6 +64,7 @@ def model_c_comparison(points: int, repeat: int):
     # like the baselines, the FRF stage alone starts from the assembled, decomposed model
     prepared = gt.HarmonicAnalysis(train, damping=0.01)
     t_fast, r = median_time(lambda: prepared.response(f), repeat)
+    t_prep, _ = median_time(lambda: gt.HarmonicAnalysis(train, damping=0.01), repeat)
     t_stack, y_stack = median_time(stacked, repeat)
     t_loop, y_loop = median_time(loop, max(1, repeat // 2))
     assert np.allclose(y_stack, y_loop, rtol=1e-9, atol=1e-12 * np.abs(y_loop).max())
@@ -74,8 +75,9 @@ def model_c_comparison(points: int, repeat: int):
     print(f"  fast path, FRF stage (modal)   : {t_fast * 1e3:9.1f} ms")
     print(
         f"  fast path, end to end          : {t_e2e * 1e3:9.1f} ms   (assembly + modes + FRF;"
-        f" loop / end-to-end = {t_loop / t_e2e:.0f}x)"
+        f" loop / end-to-end = {t_loop / t_e2e:.0f}x; end-to-end / stage = {t_e2e / t_fast:.2f}x)"
     )
+    print(f"  preparation alone              : {t_prep * 1e3:9.1f} ms")
     print(
         f"  (b) stacked direct solve       : {t_stack * 1e3:9.1f} ms"
         f"   ratio {t_stack / t_fast:7.1f}x"
@@ -84,7 +86,7 @@ def model_c_comparison(points: int, repeat: int):
         f"  (a) loop of numpy.linalg.solve : {t_loop * 1e3:9.1f} ms   ratio {t_loop / t_fast:7.1f}x"
     )
     print(f"  max difference fast vs loop, relative to each output's peak: {err:.1e}")
-    return t_loop / t_fast
+    return t_loop / t_fast, t_e2e / t_fast
 
 
 def scaling(sizes, points: int, repeat: int):
@@ -115,11 +117,12 @@ def main():
     a = p.parse_args()
     points, repeat = (2000, 3) if a.quick else (20000, 5)
     sizes = (10, 100, 300) if a.quick else (10, 100, 1000)
-    ratio = model_c_comparison(points, repeat)
+    ratio, e2e = model_c_comparison(points, repeat)
     t_big = scaling(sizes, 2000, 1 if a.quick else 3)
     print(
         f"\ntargets: loop ratio >= 100x: {'met' if ratio >= 100 else 'NOT met'} ({ratio:.0f}x); "
-        f"largest chain <= 10 s: {'met' if t_big <= 10 else 'NOT met'} ({t_big:.2f} s)"
+        f"largest chain <= 10 s: {'met' if t_big <= 10 else 'NOT met'} ({t_big:.2f} s); "
+        f"end to end <= 2x the FRF stage: {'met' if e2e <= 2 else 'NOT met'} ({e2e:.2f}x)"
     )
 
 

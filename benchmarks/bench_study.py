@@ -26,10 +26,9 @@ GRID = (10, 20000, 2000)
 def variants(n: int, seed: int = 1):
     base = gt.models.model_c()
     rng = np.random.default_rng(seed)
-    g = base.graph
     cases = {
         f"v{i}": {
-            (gear, f"bearing.{k}"): g.nodes[gear]["bearing"][k] * rng.uniform(0.8, 1.2)
+            (gear, f"bearing.{k}"): base.support(gear)[k] * rng.uniform(0.8, 1.2)
             for gear in base.gears
             for k in ("kx", "ky")
         }

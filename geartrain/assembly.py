@@ -53,20 +53,39 @@ class ElementGroup:
     dofs: np.ndarray
     fields: dict[str, np.ndarray] = field(default_factory=dict)
     params: dict[str, np.ndarray] = field(default_factory=dict)
+    # evaluated matrices, by name: a group's parameters do not change once built
+    _evaluated: dict = field(default_factory=dict, repr=False, compare=False)
 
     @property
     def numeric(self):
         return numeric(self.kind)
 
+    def _all(self) -> dict[str, np.ndarray]:
+        if not self._evaluated:
+            for name, m in self.numeric.evaluate(self.params).items():
+                # (rows, cols, ..., n) -> (..., n, rows, cols)
+                self._evaluated[name] = m.transpose(tuple(range(2, m.ndim)) + (0, 1))
+        return self._evaluated
+
+    def pairs(self) -> tuple[np.ndarray, np.ndarray]:
+        """Flat (local, global) positions of the element matrices' live entries: the
+        ``(instance, row, col)`` index into ``(n, r, c)`` and the global ``row * N + col``
+        (``N`` recovered by the caller), for entries whose DOFs are both live."""
+        if "_pairs" not in self._evaluated:
+            d = self.dofs
+            keep = (d[:, :, None] >= 0) & (d[:, None, :] >= 0)
+            e, i, j = np.nonzero(keep)
+            self._evaluated["_pairs"] = ((e, i, j), (d[e, i], d[e, j]))
+        return self._evaluated["_pairs"]
+
     def matrix(self, name: str) -> np.ndarray:
         """Element matrices ``name`` ("M", "K", ...), shape ``(..., n, rows, cols)``."""
-        m = self.numeric.matrix(name, self.params)
-        return np.moveaxis(m, (0, 1), (-2, -1))
+        return self._all()[name]
 
-    def output(self, key: tuple[str, str | None], part: str) -> np.ndarray:
-        """Output row ``part`` ("Cq", "D" ...) of output ``key``, shape ``(..., n, cols)``."""
-        m = self.numeric.output(key, part, self.params)
-        return np.moveaxis(m, (0, 1), (-2, -1))[..., 0, :]
+    def outputs(self, part: str) -> np.ndarray:
+        """Rows ``part`` ("Cq", "D" ...) of every output of the kind, stacked in
+        ``numeric.outputs`` order: shape ``(..., n, n_outputs, cols)``."""
+        return self._all()[f"o_{part}"]
 
     def input_defaults(self) -> np.ndarray:
         """Default amplitude of each input of each instance, ``(..., n, n_inputs)``:
@@ -165,7 +184,7 @@ def scatter_matrix(groups, name: str, n_dof: int) -> np.ndarray:
     """Sum element matrices ``name`` of every group into a dense ``(..., N, N)`` array.
 
     The scatter is one sparse product (entries x destinations), so a batch of variants
-    costs one pass however many cases it holds.
+    costs one pass however many cases it holds; a single train's is one weighted count.
     """
     from scipy.sparse import csr_matrix
 
@@ -174,16 +193,19 @@ def scatter_matrix(groups, name: str, n_dof: int) -> np.ndarray:
         v = grp.matrix(name)  # (..., n, r, c)
         if v.shape[-1] == 0:
             continue
-        r = np.broadcast_to(grp.dofs[:, :, None], v.shape[-3:])
-        c = np.broadcast_to(grp.dofs[:, None, :], v.shape[-3:])
-        keep = (r >= 0) & (c >= 0)
-        flats.append(r[keep] * n_dof + c[keep])
-        vals.append(v[..., keep])
+        local, (rows, cols) = grp.pairs()
+        flats.append(rows * n_dof + cols)
+        vals.append(v[(...,) + local])
     batch = np.broadcast_shapes(*(v.shape[:-1] for v in vals)) if vals else ()
     if not vals:
         return np.zeros(batch + (n_dof, n_dof))
     flat = np.concatenate(flats)
-    values = np.concatenate([np.broadcast_to(v, batch + v.shape[-1:]) for v in vals], axis=-1)
+    values = np.concatenate(
+        [v if v.shape[:-1] == batch else np.broadcast_to(v, batch + v.shape[-1:]) for v in vals],
+        axis=-1,
+    )
+    if not batch:  # one train: a weighted count is the whole scatter
+        return np.bincount(flat, weights=values, minlength=n_dof * n_dof).reshape(n_dof, n_dof)
     S = csr_matrix(
         (np.ones(len(flat)), (flat, np.arange(len(flat)))), shape=(n_dof * n_dof, len(flat))
     )
@@ -191,15 +213,19 @@ def scatter_matrix(groups, name: str, n_dof: int) -> np.ndarray:
     return np.ascontiguousarray(out.T).reshape(batch + (n_dof, n_dof))
 
 
-def scatter_rows(grp: ElementGroup, rows: np.ndarray, n_dof: int) -> np.ndarray:
-    """Per-instance rows ``(..., n, n_coords)`` to global rows ``(..., n, N)``."""
-    out = np.zeros(rows.shape[:-1] + (n_dof,))
-    n = grp.dofs.shape[0]
-    for j in range(grp.dofs.shape[1]):
-        col = grp.dofs[:, j]
-        keep = col >= 0
-        out[..., np.arange(n)[keep], col[keep]] += rows[..., keep, j]
-    return out
+def scatter_columns(grp: ElementGroup, cols: np.ndarray, n_dof: int) -> np.ndarray:
+    """Per-instance columns ``(..., n, n_coords, k)`` (one per input) to global load
+    columns ``(..., N, k * n)``, input-major: column ``i * n + e`` is input ``i`` of
+    instance ``e``."""
+    n, k = grp.dofs.shape[0], cols.shape[-1]
+    batch = cols.shape[:-3]
+    inst, local = np.nonzero(grp.dofs >= 0)
+    # each (instance, DOF) pair is reached by one local coordinate: plain assignment
+    flat = inst * n_dof + grp.dofs[inst, local]
+    out = np.zeros(batch + (k, n * n_dof))
+    out[..., flat] = np.swapaxes(cols[..., inst, local, :], -1, -2)
+    out = out.reshape(batch + (k, n, n_dof))
+    return np.swapaxes(out.reshape(batch + (k * n, n_dof)), -1, -2)
 
 
 @dataclass
@@ -228,14 +254,18 @@ class System:
         return len(self.dofs)
 
 
-def assemble(train: GearTrain, groups: dict[str, ElementGroup] | None = None) -> System:
+def assemble(
+    train: GearTrain, groups: dict[str, ElementGroup] | None = None, *, validate: bool = True
+) -> System:
     """Assemble the global M, K and element-damping C of ``train``.
 
-    The train is validated first. ``groups`` may be passed to assemble modified
-    (e.g. batched) parameters of the same topology.
+    The train is validated first, unless the caller has (``validate=False``).
+    ``groups`` may be passed to assemble modified (e.g. batched) parameters of the same
+    topology.
     """
-    train.validate()
     groups = element_groups(train) if groups is None else groups
+    if validate:
+        train.validate(groups)
     n = len(train.dofs)
     return System(
         dofs=train.dofs,

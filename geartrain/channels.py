@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .assembly import ElementGroup, scatter_rows
+from .assembly import ElementGroup, scatter_columns
 
 #: Output kind of every DOF's own response.
 DISPLACEMENT = "displacement"
@@ -64,7 +64,10 @@ class Channels:
 
     def damped_by(self, element: bool, beta: float):
         """``(G_rate, Cv, D_rate)`` under a damping model: the elements' own
-        dissipation (``element``) and/or Rayleigh's stiffness-proportional ``beta``."""
+        dissipation (``element``) and/or Rayleigh's stiffness-proportional ``beta``.
+        ``Cv`` is None when no output has a velocity part (modal damping)."""
+        if not element and beta == 0:
+            return np.zeros_like(self.G_R), None, np.zeros_like(self.D_rate)
         w = 1.0 if element else 0.0
         rows = self.damped[:, None]
         G_rate = w * self.G_R + beta * self.G_V
@@ -77,7 +80,12 @@ def _cat(parts, axis, empty_shape):
     if not parts:
         return np.zeros(empty_shape)
     batch = np.broadcast_shapes(*(p.shape[:-2] for p in parts))
-    return np.concatenate([np.broadcast_to(p, batch + p.shape[-2:]) for p in parts], axis=axis)
+    return np.concatenate([_to(p, batch + p.shape[-2:]) for p in parts], axis=axis)
+
+
+def _to(a: np.ndarray, shape: tuple) -> np.ndarray:
+    """``a`` broadcast to ``shape``, without a view when it has that shape already."""
+    return a if a.shape == shape else np.broadcast_to(a, shape)
 
 
 def build_channels(
@@ -86,46 +94,44 @@ def build_channels(
     """Channel matrices for every input, and for every reported output of ``groups``
     whose kind is in ``kinds`` (default all, ``"displacement"`` included)."""
     n = len(dofs)
-    inputs, parts = [], {"G": [], "G_V": [], "G_R": []}
+    inputs, parts = [], {"G_V": [], "G_W": [], "G_R": []}
     defaults = []
     col_of = {}
     for grp in groups.values():
         names = tuple(grp.kind.inputs)
         if not names:
             continue
-        BV, BW, BR = grp.matrix("B_V"), grp.matrix("B_W"), grp.matrix("B_R")
-        dflt = grp.input_defaults()
-        for k, inp in enumerate(names):
+        for inp in names:
             col_of[(grp.kind.name, inp)] = len(inputs)
             inputs += [(grp.kind.name, name, inp) for name in grp.names]
-            for key, B in (
-                ("G", BV[..., k] + BW[..., k]),
-                ("G_V", BV[..., k]),
-                ("G_R", BR[..., k]),
-            ):
-                parts[key].append(np.swapaxes(scatter_rows(grp, B, n), -1, -2))
-            defaults.append(dflt[..., k])
+        for key, B in (("G_V", "B_V"), ("G_W", "B_W"), ("G_R", "B_R")):
+            parts[key].append(scatter_columns(grp, grp.matrix(B), n))
+        dflt = grp.input_defaults()  # (..., n_e, n_inputs) -> input-major
+        defaults.append(np.swapaxes(dflt, -1, -2).reshape(dflt.shape[:-2] + (-1,)))
 
     outputs, rows = [], {"Cq": [], "Cv": [], "D": [], "D_rate": []}
     damped = []
     n_in = len(inputs)
+    e_of = {}
     for grp in groups.values():
         num = grp.numeric
-        for key in num.outputs:
-            okind, part = key
-            if kinds is not None and okind not in kinds:
-                continue
-            outputs += [(okind, name, part) for name in grp.names]
-            damped += [num.damped[key]] * len(grp.names)
-            for r in ("Cq", "Cv"):
-                rows[r].append(scatter_rows(grp, grp.output(key, r), n))
-            for r in ("D", "D_rate"):
-                local = grp.output(key, r)  # (..., n_e, n_inputs_of_kind)
-                full = np.zeros(local.shape[:-1] + (n_in,))
-                e = np.arange(len(grp.names))
-                for k, inp in enumerate(grp.kind.inputs):
-                    full[..., e, col_of[(grp.kind.name, inp)] + e] = local[..., k]
-                rows[r].append(full)
+        chosen = [i for i, (okind, _) in enumerate(num.outputs) if kinds is None or okind in kinds]
+        if not chosen:
+            continue
+        n_e = len(grp.names)
+        for i in chosen:
+            outputs += [(num.outputs[i][0], name, num.outputs[i][1]) for name in grp.names]
+            damped += [num.damped[num.outputs[i]]] * n_e
+        for r in ("Cq", "Cv"):  # (..., n_e, n_outputs, n_coords) -> rows (..., k n_e, N)
+            local = np.swapaxes(grp.outputs(r)[..., chosen, :], -1, -2)
+            rows[r].append(np.swapaxes(scatter_columns(grp, local, n), -1, -2))
+        e = e_of.setdefault(n_e, np.arange(n_e))
+        for r in ("D", "D_rate"):
+            local = grp.outputs(r)[..., chosen, :]  # (..., n_e, k, n_inputs_of_kind)
+            full = np.zeros(local.shape[:-3] + (len(chosen), n_e, n_in))
+            for k, inp in enumerate(grp.kind.inputs):
+                full[..., e, col_of[(grp.kind.name, inp)] + e] = np.swapaxes(local[..., k], -1, -2)
+            rows[r].append(full.reshape(local.shape[:-3] + (len(chosen) * n_e, n_in)))
 
     if kinds is None or DISPLACEMENT in kinds:  # every DOF: an identity block
         outputs += [(DISPLACEMENT, d.rsplit(".", 1)[0], d.rsplit(".", 1)[1]) for d in dofs]
@@ -137,15 +143,16 @@ def build_channels(
 
     if defaults:
         batch = np.broadcast_shapes(*(np.shape(d)[:-1] for d in defaults))
-        dflt = np.concatenate([np.broadcast_to(d, batch + d.shape[-1:]) for d in defaults], -1)
+        dflt = np.concatenate([_to(d, batch + d.shape[-1:]) for d in defaults], -1)
     else:
         dflt = np.zeros(0)
+    G_V = _cat(parts["G_V"], -1, (n, 0))
     return Channels(
         inputs=inputs,
         defaults=dflt,
         outputs=outputs,
-        G=_cat(parts["G"], -1, (n, 0)),
-        G_V=_cat(parts["G_V"], -1, (n, 0)),
+        G=G_V + _cat(parts["G_W"], -1, (n, 0)),
+        G_V=G_V,
         G_R=_cat(parts["G_R"], -1, (n, 0)),
         Cq=_cat(rows["Cq"], -2, (0, n)),
         Cv=_cat(rows["Cv"], -2, (0, n)),

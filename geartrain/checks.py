@@ -17,8 +17,10 @@ if TYPE_CHECKING:
 _TRANSLATIONS = ("x", "y")
 
 
-def check_train(train: GearTrain) -> None:
-    """Raise :class:`TopologyError` for an unusable train; warn for a suspicious one."""
+def check_train(train: GearTrain, groups=None) -> None:
+    """Raise :class:`TopologyError` for an unusable train; warn for a suspicious one.
+
+    ``groups`` are the train's element groups, if the caller has them."""
     from .train import GROUND
 
     bodies = train.bodies
@@ -50,7 +52,7 @@ def check_train(train: GearTrain) -> None:
             "(rigid-body translation modes); give bearing=(kx, ky) or 'rigid' if that is "
             "not meant"
         )
-    _check_conditioning(train)
+    _check_conditioning(train, groups)
     g = train.graph
     parts = [sorted(c) for c in nx.weakly_connected_components(g.subgraph(bodies))]
     if len(parts) > 1:
@@ -64,61 +66,76 @@ def check_train(train: GearTrain) -> None:
 CONDITIONING_LIMIT = 1e12
 
 
-def log_scales(train: GearTrain) -> dict[str, float]:
-    """``log(k / m_e)`` of every deflection of every element: its stiffness over the
-    effective mass it acts on, ``k Cd M^-1 Cd^T``, from the element matrices; in logs
-    so that no value overflows or underflows."""
+def _log_scale_arrays(train: GearTrain, groups=None):
+    """Per element group, ``log(k / m_e)`` of every deflection of every instance,
+    ``(group, array (n, deflections))``; ``nan`` where a deflection has no stiffness
+    or moves no mass."""
     from .assembly import element_groups
 
-    groups = element_groups(train)
-    mass = {}
+    groups = element_groups(train) if groups is None else groups
+    log_m = np.full(len(train.dofs), np.inf)  # log of each DOF's mass (inf: none)
     for grp in groups.values():
         if grp.kind.is_body:
-            M = grp.matrix("M")
-            for i, n in enumerate(grp.names):
-                for j, c in enumerate(grp.kind.coords):
-                    mass[f"{n}.{c}"] = M[i, j, j]
-    idx = {d: i for i, d in enumerate(train.dofs)}
-    log_m = np.full(len(idx), np.inf)
-    for d, i in idx.items():
-        if mass.get(d, 0.0) > 0:
-            log_m[i] = np.log(mass[d])
-    out = {}
-    with np.errstate(divide="ignore"):
-        for grp in groups.values():
-            H = grp.matrix("H")
-            if grp.kind.is_body or H.shape[-1] == 0:
-                continue
-            Cd = grp.matrix("Cd")
-            for i, name in enumerate(grp.names):
-                live = grp.dofs[i] >= 0
-                for j, d in enumerate(grp.numeric.springs):
-                    k = H[i, j, j]
-                    terms = 2 * np.log(np.abs(Cd[i, j, live])) - log_m[grp.dofs[i, live]]
-                    terms = terms[np.isfinite(terms)]
-                    if k <= 0 or not terms.size:
-                        continue
-                    top = terms.max()
-                    lse = top + np.log(np.exp(terms - top).sum())
-                    label = f"{grp.kind.name} {name!r}" + (
-                        f" {d}" if len(grp.numeric.springs) > 1 else ""
-                    )
-                    out[label] = float(np.log(k) + lse)
+            m = np.diagonal(grp.matrix("M"), axis1=-2, axis2=-1)  # (n, coords)
+            live = grp.dofs >= 0
+            with np.errstate(divide="ignore"):
+                log_m[grp.dofs[live]] = np.log(m[live])
+    out = []
+    for grp in groups.values():
+        H = grp.matrix("H")
+        if grp.kind.is_body or H.shape[-1] == 0:
+            continue
+        k = np.diagonal(H, axis1=-2, axis2=-1)  # (n, deflections)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            # log(Cd^2 / m) per deflection and coordinate; -inf where Cd = 0 or no DOF
+            terms = (
+                2 * np.log(np.abs(grp.matrix("Cd")))
+                - np.where(grp.dofs >= 0, log_m[grp.dofs.clip(0)], np.inf)[:, None, :]
+            )
+            top = terms.max(axis=-1)
+            shift = np.where(np.isfinite(top), top, 0.0)
+            lse = top + np.log(np.exp(terms - shift[..., None]).sum(-1))
+            scale = np.log(k) + lse
+        out.append((grp, np.where(np.isfinite(scale), scale, np.nan)))
     return out
 
 
-def _check_conditioning(train: GearTrain) -> None:
+def _label(grp, i: int, j: int) -> str:
+    springs = list(grp.numeric.springs)
+    extra = f" {springs[j]}" if len(springs) > 1 else ""
+    return f"{grp.kind.name} {grp.names[i]!r}{extra}"
+
+
+def log_scales(train: GearTrain, groups=None) -> dict[str, float]:
+    """``log(k / m_e)`` of every deflection of every element: its stiffness over the
+    effective mass it acts on, ``k Cd M^-1 Cd^T``, from the element matrices; in logs
+    so that no value overflows or underflows."""
+    out = {}
+    for grp, scale in _log_scale_arrays(train, groups):
+        for i, j in zip(*np.nonzero(~np.isnan(scale))):
+            out[_label(grp, i, j)] = float(scale[i, j])
+    return out
+
+
+def _check_conditioning(train: GearTrain, groups=None) -> None:
     """Warn when the stiffest and softest elements are so far apart, relative to the
     inertia they act on, that double precision cannot resolve the soft modes."""
-    scales = log_scales(train)
-    if len(scales) < 2:
+    arrays = [(g, a) for g, a in _log_scale_arrays(train, groups) if not np.all(np.isnan(a))]
+    if sum(int(np.count_nonzero(~np.isnan(a))) for _, a in arrays) < 2:
         return
-    hi, lo = max(scales, key=scales.get), min(scales, key=scales.get)
-    log_ratio = scales[hi] - scales[lo]
+    hi = max(
+        ((g, np.unravel_index(np.nanargmax(a), a.shape), np.nanmax(a)) for g, a in arrays),
+        key=lambda x: x[2],
+    )
+    lo = min(
+        ((g, np.unravel_index(np.nanargmin(a), a.shape), np.nanmin(a)) for g, a in arrays),
+        key=lambda x: x[2],
+    )
+    log_ratio = hi[2] - lo[2]
     if log_ratio > np.log(CONDITIONING_LIMIT):
         ratio = np.exp(min(log_ratio, 700.0))
         warn(
-            f"train {train.name!r}: stiffness-to-inertia ratio of {hi} over {lo} is "
-            f"{ratio:.1e} (> {CONDITIONING_LIMIT:.0e}): the softest modes lose accuracy "
-            "in double precision"
+            f"train {train.name!r}: stiffness-to-inertia ratio of {_label(hi[0], *hi[1])} "
+            f"over {_label(lo[0], *lo[1])} is {ratio:.1e} (> {CONDITIONING_LIMIT:.0e}): the "
+            "softest modes lose accuracy in double precision"
         )

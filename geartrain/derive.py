@@ -188,73 +188,74 @@ def symbolic(kind: Kind) -> SymbolicElement:
     return SymbolicElement(kind, s, mats, outs, damped, _springs(s, V_d, R_d))
 
 
-def _evaluator(function, shape: tuple[int, int]) -> Callable[..., np.ndarray]:
-    """A generated entry function as ``f(*param_arrays) -> ndarray`` of shape
-    ``shape + broadcast_shape``, broadcasting over the parameter arrays."""
-    n = shape[0] * shape[1]
-
-    def evaluate(*values):
-        bshape = np.broadcast_shapes(*(np.shape(x) for x in values)) if values else ()
-        out = np.empty(shape + bshape)
-        if not n:
-            return out
-        flat = out.reshape((n,) + bshape)
-        for i, e in enumerate(function(*values)):
-            flat[i] = e
-        return out
-
-    return evaluate
-
-
 @dataclass(frozen=True)
 class NumericElement:
-    """Numeric matrices of one kind.
+    """Numeric matrices of one kind, from one generated function that evaluates every
+    matrix at once (shared subexpressions computed once, structural zeros skipped).
 
-    ``matrix(name, params)`` and ``output(key, part, params)`` take ``params`` as a
-    mapping from parameter name to a scalar or array (broadcast together) and return
-    ``shape_of_matrix + broadcast_shape``.
+    :meth:`evaluate` takes ``params`` as a mapping from parameter name to a scalar or
+    array (broadcast together) and returns ``{name: array}`` of shape
+    ``shape_of_matrix + broadcast_shape``; matrices are named ``"M"``, ``"K"`` ... and
+    the stacked output rows ``"o_Cq"``, ``"o_D"`` ... (:attr:`outputs` order).
     """
 
     kind: Kind
-    functions: dict[str, Callable[..., np.ndarray]]
-    output_functions: dict[tuple, Callable[..., np.ndarray]]
+    function: Callable[..., list]
+    layout: tuple[tuple[str, tuple[int, int]], ...]  # (name, shape), in entry order
+    nonzero: np.ndarray  # flat entry index of each value the function returns
     outputs: tuple[tuple[str, str | None], ...]
     damped: dict[tuple[str, str | None], bool]
     springs: dict[str, tuple[str | None, str | None]]
 
-    def _args(self, params):
-        return [params[p] for p in self.kind.params]
+    def evaluate(self, params) -> dict[str, np.ndarray]:
+        values = [params[p] for p in self.kind.params]
+        bshape = np.broadcast_shapes(*(np.shape(x) for x in values)) if values else ()
+        total = sum(r * c for _, (r, c) in self.layout)
+        flat = np.zeros((total,) + bshape)
+        for i, e in zip(self.nonzero, self.function(*values)):
+            flat[i] = e
+        out, start = {}, 0
+        for name, (r, c) in self.layout:
+            out[name] = flat[start : start + r * c].reshape((r, c) + bshape)
+            start += r * c
+        return out
 
     def matrix(self, name: str, params) -> np.ndarray:
-        return self.functions[name](*self._args(params))
+        return self.evaluate(params)[name]
 
-    def output(self, key: tuple[str, str | None], part: str, params) -> np.ndarray:
-        return self.output_functions[(key, part)](*self._args(params))
+    def outputs_matrix(self, part: str, params) -> np.ndarray:
+        """Rows ``part`` (``"Cq"``, ``"D"`` ...) of every output, stacked in
+        :attr:`outputs` order: ``(n_outputs, cols) + broadcast_shape``."""
+        return self.evaluate(params)[f"o_{part}"]
 
 
 def _source(kind: Kind) -> str:
-    """The generated module of ``kind``: one function per matrix and output row, and
-    the metadata (shapes, outputs, springs) a process needs without sympy."""
+    """The generated module of ``kind``: one function ``evaluate`` returning the
+    non-zero entries of every matrix and stacked output row, and the metadata (layout,
+    outputs, springs) a process needs without sympy."""
     from .codecache import python_source
 
     sym = symbolic(kind)
     params = [sym.symbols.p[p] for p in kind.params]
-    funcs, shapes = {}, {}
+    layout, entries = [], []
     for name, m in sym.matrices.items():
-        funcs[f"m_{name}"] = (params, list(m))
-        shapes[f"m_{name}"] = tuple(m.shape)
+        layout.append((name, tuple(m.shape)))
+        entries += list(m)
     outputs = list(sym.outputs)
-    for i, key in enumerate(outputs):
-        for part, m in sym.outputs[key].items():
-            funcs[f"o{i}_{part}"] = (params, list(m))
-            shapes[f"o{i}_{part}"] = tuple(m.shape)
+    for part in OUTPUT_PARTS:  # every output's rows of one part, stacked: (n_outputs, cols)
+        cols = sym.outputs[outputs[0]][part].shape[1] if outputs else 0
+        layout.append((f"o_{part}", (len(outputs), cols)))
+        entries += [e for key in outputs for e in sym.outputs[key][part]]
+    nonzero = [i for i, e in enumerate(entries) if e != 0]
     meta = {
-        "SHAPES": shapes,
+        "LAYOUT": layout,
+        "NONZERO": nonzero,
         "OUTPUTS": outputs,
         "DAMPED": [sym.damped[k] for k in outputs],
         "SPRINGS": dict(sym.springs),
     }
-    return python_source(funcs) + "".join(f"\n{k} = {v!r}\n" for k, v in meta.items())
+    body = python_source({"evaluate": (params, [entries[i] for i in nonzero])})
+    return body + "".join(f"\n{k} = {v!r}\n" for k, v in meta.items())
 
 
 def cache_key(kind: Kind) -> str | None:
@@ -295,17 +296,14 @@ def numeric(kind: Kind) -> NumericElement:
         exec(compile(_source(kind), module.__name__, "exec"), module.__dict__)
     else:
         module = codecache.load(key, lambda: _source(kind))
-    shapes = module.SHAPES
-    funcs = {
-        name[2:]: _evaluator(getattr(module, name), shape)
-        for name, shape in shapes.items()
-        if name.startswith("m_")
-    }
     outputs = tuple(tuple(k) for k in module.OUTPUTS)
-    ofuncs = {}
-    for name, shape in shapes.items():
-        if name.startswith("o"):
-            i, part = name[1:].split("_", 1)
-            ofuncs[(outputs[int(i)], part)] = _evaluator(getattr(module, name), shape)
     damped = dict(zip(outputs, module.DAMPED))
-    return NumericElement(kind, funcs, ofuncs, outputs, damped, dict(module.SPRINGS))
+    return NumericElement(
+        kind,
+        module.evaluate,
+        tuple((name, tuple(shape)) for name, shape in module.LAYOUT),
+        np.array(module.NONZERO, dtype=np.intp),
+        outputs,
+        damped,
+        dict(module.SPRINGS),
+    )

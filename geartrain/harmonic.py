@@ -197,8 +197,10 @@ class HarmonicAnalysis:
     """
 
     def __init__(self, train, *, damping: Any = 0.01, outputs=None, rigid_tol: float = RIGID_TOL):
-        train.validate()
-        self._prepare(train, resolve(damping), element_groups(train), outputs, rigid_tol)
+        damping = resolve(damping)
+        groups = element_groups(train)
+        train.validate(groups)
+        self._prepare(train, damping, groups, outputs, rigid_tol)
 
     @classmethod
     def from_groups(
@@ -215,7 +217,7 @@ class HarmonicAnalysis:
         self.train = train
         self.damping = damping
         self.outputs_request = outputs
-        self.system = assemble(train, groups)
+        self.system = assemble(train, groups, validate=False)
         self.batch_shape = self.system.K.shape[:-2]
         self.channels = ch = build_channels(groups, self.system.dofs, _requested_kinds(outputs))
         self.selection = sel = _select(ch.outputs, outputs)
@@ -240,7 +242,8 @@ class HarmonicAnalysis:
             self.C = C
             self.proportional, self.modal_damping = _is_proportional(Phi, C)
         self.G_rate, Cv, self.D_rate = ch.damped_by(damping.element, damping.beta)
-        self.Cq, self.Cv = ch.Cq[..., sel, :], Cv[..., sel, :]
+        self.Cq = ch.Cq[..., sel, :]
+        self.Cv = None if Cv is None else Cv[..., sel, :]
         # A rigid-body mode strains no element (K phi = 0 makes every spring's stretch
         # vanish), so its element outputs are exactly zero; computed, they would be
         # rounding noise times the large rigid-body motion, swamping small stretches.
@@ -248,7 +251,7 @@ class HarmonicAnalysis:
         no_strain = strain[:, None] & self.rigid[..., None, :]
         self.CqPhi = np.where(no_strain, 0.0, self._recover(self.Cq))
         self.CvPhi = None
-        if np.any(self.Cv):
+        if self.Cv is not None and np.any(self.Cv):
             self.CvPhi = np.where(no_strain, 0.0, self._recover(self.Cv))
 
     def __repr__(self) -> str:
@@ -410,7 +413,9 @@ class HarmonicAnalysis:
             ws = w[s : s + chunk, None, None]
             A = K - ws**2 * M + 1j * ws * C
             q = np.linalg.solve(A, F[s : s + chunk, :, None])[..., 0]
-            Y[s : s + chunk] = q @ self.Cq.T + iw[s : s + chunk] * (q @ self.Cv.T)
+            Y[s : s + chunk] = q @ self.Cq.T
+            if self.Cv is not None:
+                Y[s : s + chunk] += iw[s : s + chunk] * (q @ self.Cv.T)
         return Y
 
 

@@ -585,14 +585,15 @@ class GearTrain:
         self.scale("bearing", factor)
 
     # ------------------------------------------------------------------ analysis
-    def validate(self) -> None:
+    def validate(self, groups=None) -> None:
         """Check the whole train; raise :class:`~geartrain.errors.TopologyError` on errors.
 
-        Called by every analysis before any numerics.
+        Called by every analysis before any numerics; ``groups`` (the train's element
+        groups, :func:`~geartrain.assembly.element_groups`) saves building them twice.
         """
         from .checks import check_train
 
-        check_train(self)
+        check_train(self, groups)
 
     def assemble(self):
         """Numeric global matrices; see :func:`geartrain.assembly.assemble`."""
