@@ -41,9 +41,9 @@ sphinx_gallery_conf = {
 def _generate(app):
     """Write the pages that come from the models: Table 3.2 and the models' LaTeX."""
     import geartrain as gt
-    from geartrain.latex import to_latex
-    from geartrain.symbolic import symbolic_model
-    from geartrain.thesis import table_3_2_markdown
+    from geartrain.core.symbolic import symbolic_model
+    from geartrain.thesis.table import table_3_2_markdown
+    from geartrain.views.latex import to_latex
 
     out = HERE / "_generated"
     out.mkdir(exist_ok=True)

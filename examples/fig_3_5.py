@@ -10,7 +10,7 @@ Run: python examples/fig_3_5.py [OUT_DIR]
 import sys
 from pathlib import Path
 
-from geartrain.thesis_figures import fig_3_5
+from geartrain.thesis.figures import fig_3_5
 
 out = Path(sys.argv[1] if len(sys.argv) > 1 else ".")
 out.mkdir(parents=True, exist_ok=True)

@@ -12,7 +12,7 @@ Run: python examples/fig_3_7_to_3_14.py [OUT_DIR]
 import sys
 from pathlib import Path
 
-from geartrain import thesis_studies as ts
+from geartrain.thesis import studies as ts
 
 out = Path(sys.argv[1] if len(sys.argv) > 1 else ".")
 out.mkdir(parents=True, exist_ok=True)

@@ -11,8 +11,14 @@ an element's matrices are derived, matplotlib only by plotting functions.
 
 from __future__ import annotations
 
-from . import models
-from .damping import ElementDamping, ModalDamping, RayleighDamping, set_damping_ratio
+from .core.damping import ElementDamping, ModalDamping, RayleighDamping, set_damping_ratio
+from .core.excitation import Excitation
+from .core.harmonic import HarmonicAnalysis, frf
+from .core.modes import Modes, modal_analysis
+from .core.response import Response, frequency_grid
+from .core.study import Study, StudyResult
+from .core.train import GROUND, GearTrain
+from .core.trainfile import dumps, load, loads, save
 from .errors import (
     GearTrainError,
     GearTrainWarning,
@@ -20,13 +26,7 @@ from .errors import (
     TopologyError,
     TrainFileError,
 )
-from .excitation import Excitation
-from .harmonic import HarmonicAnalysis, frf
-from .modes import Modes, modal_analysis
-from .response import Response, frequency_grid
-from .study import Study, StudyResult
-from .train import GROUND, GearTrain
-from .trainfile import dumps, load, loads, save
+from .thesis import models
 
 __version__ = "0.1.0"
 

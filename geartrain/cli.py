@@ -9,9 +9,9 @@ import sys
 import warnings
 from pathlib import Path
 
+from .core.train import GearTrain
 from .errors import GearTrainError
-from .models import BUILTIN
-from .train import GearTrain
+from .thesis.models import BUILTIN
 
 
 def resolve_train(spec: str) -> GearTrain:
@@ -20,7 +20,7 @@ def resolve_train(spec: str) -> GearTrain:
         return BUILTIN[spec.lower()]()
     path = Path(spec)
     if path.suffix.lower() == ".toml" or path.exists():
-        from .trainfile import load
+        from .core.trainfile import load
 
         return load(path)
     raise GearTrainError(
@@ -29,7 +29,7 @@ def resolve_train(spec: str) -> GearTrain:
 
 
 def _cmd_modes(args) -> int:
-    from .labels import label_modes
+    from .views.labels import label_modes
 
     train = resolve_train(args.train)
     modes = train.modes()
@@ -47,14 +47,14 @@ def _cmd_modes(args) -> int:
 
 
 def _cmd_frf(args) -> int:
-    from .harmonic import frf
+    from .core.harmonic import frf
 
     train = resolve_train(args.train)
     r = frf(train, (args.fmin, args.fmax, args.points), damping=args.damping)
     if args.csv:
         r.to_csv(args.csv, overwrite=args.force)
     if args.plot:
-        from .plotting import axis_label, plot_spectra
+        from .views.plotting import axis_label, plot_spectra
 
         curves = {"summed bearing force": (r.frequency_hz, r.bearing_force_sum())}
         curves.update({f"mesh force {m}": (r.frequency_hz, r.mesh_force(m)) for m in train.meshes})
@@ -87,8 +87,8 @@ def _cmd_frf(args) -> int:
 
 
 def _cmd_latex(args) -> int:
-    from .latex import to_latex
-    from .symbolic import symbolic_model
+    from .core.symbolic import symbolic_model
+    from .views.latex import to_latex
 
     train = resolve_train(args.train)
     model = symbolic_model(train)
@@ -102,7 +102,7 @@ def _cmd_latex(args) -> int:
         title=train.name,
     )
     if args.output:
-        from .files import write_text
+        from .core.files import write_text
 
         write_text(Path(args.output), text, overwrite=args.force)
         print(f"wrote {args.output}")
@@ -112,7 +112,7 @@ def _cmd_latex(args) -> int:
 
 
 def _cmd_thesis(args) -> int:
-    from .thesis import reproduce_table_3_2, table_3_2_markdown
+    from .thesis.table import reproduce_table_3_2, table_3_2_markdown
 
     rows = reproduce_table_3_2()
     text = "## Table 3.2: natural frequencies, printed vs computed\n\n"
@@ -120,7 +120,9 @@ def _cmd_thesis(args) -> int:
     print(text)
     if not args.out:
         return 0
-    from . import thesis_figures, thesis_report, thesis_studies
+    from .thesis import figures as thesis_figures
+    from .thesis import report as thesis_report
+    from .thesis import studies as thesis_studies
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

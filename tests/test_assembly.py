@@ -5,9 +5,9 @@ import pytest
 from reference import reference_mk, renamed
 
 import geartrain as gt
-from geartrain.assembly import assemble
-from geartrain.channels import build_channels
-from geartrain.models import model_a, model_b, model_c
+from geartrain.core.assembly import assemble
+from geartrain.core.channels import build_channels
+from geartrain.thesis.models import model_a, model_b, model_c
 
 
 def branch_train():

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import geartrain as gt
-from geartrain.labels import label_modes
+from geartrain.views.labels import label_modes
 
 
 def stacked_pair(k1=2e8, k2=5e7, m1=1.5, m2=0.4):

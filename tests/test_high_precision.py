@@ -35,8 +35,8 @@ def test_model_c_eigenvalues_to_1e_10():
 
 def test_high_precision_reference_sees_the_unrefined_error():
     """The check is sharp: eigh alone misses the 3.7 Hz mode by more than 1e-10."""
-    from geartrain.assembly import assemble
-    from geartrain.modes import solve_modes
+    from geartrain.core.assembly import assemble
+    from geartrain.core.modes import solve_modes
 
     t = gt.models.model_c()
     s = assemble(t)

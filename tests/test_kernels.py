@@ -1,5 +1,5 @@
 """The frequency-sweep kernels: numpy and numba paths agree, and the dispatcher
-chooses between them by the work done so far (geartrain.kernels)."""
+chooses between them by the work done so far (geartrain.core.kernels)."""
 
 import subprocess
 import sys
@@ -8,7 +8,7 @@ import warnings
 import numpy as np
 import pytest
 
-from geartrain import kernels
+from geartrain.core import kernels
 
 numba = pytest.importorskip("numba")
 
@@ -134,7 +134,7 @@ def test_without_numba_numpy_serves_every_call(fresh, monkeypatch):
 
 
 def test_importing_the_kernels_does_not_import_numba():
-    code = "import sys, geartrain.kernels; print('numba' in sys.modules)"
+    code = "import sys, geartrain.core.kernels; print('numba' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.split() == ["False"]
 

@@ -7,7 +7,7 @@ The thesis's "first pinion/gear" are p1/g1; in Model C its "second gear" is p2 (
 import pytest
 
 import geartrain as gt
-from geartrain.labels import label_modes, mode_energies
+from geartrain.views.labels import label_modes, mode_energies
 
 R = ("rigid",)
 TA = ("torsional", "body")

@@ -9,9 +9,10 @@ import torsion_support
 from compare import kind_scaled_error
 
 import geartrain as gt
-from geartrain.labels import label_modes, mode_energies
-from geartrain.latex import to_latex
-from geartrain.symbolic import symbolic_model
+from geartrain.core.channels import output_kinds
+from geartrain.core.symbolic import symbolic_model
+from geartrain.views.labels import label_modes, mode_energies
+from geartrain.views.latex import to_latex
 
 K_SUPPORT = 3.5  # lbf in / rad, soft against Model A's shafts (7.09, 10.08)
 C_SUPPORT = 2e-3
@@ -56,7 +57,7 @@ def test_frf_modal_under_rayleigh_damping_and_its_output():
     np.testing.assert_allclose(
         e.output("support_torque", "load-ground"), e_ref.shaft_torque("load=ground"), rtol=1e-9
     )
-    assert "support_torque" in gt.harmonic.output_kinds()
+    assert "support_torque" in output_kinds()
     assert r.components("support_torque") == ["load-ground"]
 
 

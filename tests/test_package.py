@@ -96,7 +96,7 @@ def test_cli_frf_bad_input(argv, capsys):
 
 def test_plot_axes_are_labelled(tmp_path):
     import geartrain as gt
-    from geartrain.plotting import axis_label, plot_spectra
+    from geartrain.views.plotting import axis_label, plot_spectra
 
     r = gt.frf(gt.models.model_a(), (10, 20000, 50))
     ax = plot_spectra(
@@ -132,7 +132,7 @@ def test_example_figure_scripts(script, figures, tmp_path):
 
 def test_drawings_write_images(tmp_path):
     import geartrain as gt
-    from geartrain.drawing import layout, plot_modes, plot_topology
+    from geartrain.views.drawing import layout, plot_modes, plot_topology
 
     t = gt.models.model_c()
     pos = layout(t)
@@ -149,7 +149,7 @@ def test_a_broken_numba_falls_back_to_numpy_with_the_same_numbers(monkeypatch):
     import numpy as np
 
     import geartrain as gt
-    from geartrain import kernels
+    from geartrain.core import kernels
 
     def sweep():
         r = gt.frf(gt.models.model_a(), (10, 100, 5))

@@ -10,10 +10,10 @@ import sympy as sp
 from randomtrains import random_train
 
 import geartrain as gt
-from geartrain.assembly import assemble
-from geartrain.channels import build_channels
-from geartrain.latex import to_latex
-from geartrain.symbolic import symbolic_model
+from geartrain.core.assembly import assemble
+from geartrain.core.channels import build_channels
+from geartrain.core.symbolic import symbolic_model
+from geartrain.views.latex import to_latex
 
 TRAINS = [gt.models.model_a, gt.models.model_b, gt.models.model_c] + [
     (lambda s=s: random_train(s)) for s in range(8)

@@ -8,9 +8,9 @@ a mode shifts), not stored results.
 import numpy as np
 import pytest
 
-from geartrain import thesis_report as tr
-from geartrain import thesis_studies as ts
-from geartrain.thesis_figures import nominal_responses
+from geartrain.thesis import report as tr
+from geartrain.thesis import studies as ts
+from geartrain.thesis.figures import nominal_responses
 
 
 @pytest.fixture(scope="module")

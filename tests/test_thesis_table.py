@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from geartrain import thesis
-from geartrain.models import model_a, model_b, model_c
+from geartrain.thesis import table as thesis
+from geartrain.thesis.models import model_a, model_b, model_c
 
 BUILD = {"A": model_a, "B": model_b, "C": model_c}
 

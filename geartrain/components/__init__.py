@@ -8,7 +8,7 @@ inputs and outputs, and of the sections of a written train file.
 from __future__ import annotations
 
 from ..errors import TopologyError
-from .base import REQUIRED, Field, FileForm, Kind, Param, Report, Symbols
+from .base import GROUND, REQUIRED, Field, FileForm, Kind, Param, Report, Symbols
 from .bearing import BEARING
 from .gear import GEAR
 from .inertia import INERTIA
@@ -36,8 +36,8 @@ def register(kind: Kind, *, replace: bool = False) -> Kind:
         raise TypeError(f"register() takes a Kind, got {type(kind).__name__}")
     if kind.name in KINDS and not replace:
         raise TopologyError(f"a component kind {kind.name!r} is already registered")
-    if kind.name == "ground":
-        raise TopologyError("'ground' is reserved for the ground node")
+    if kind.name == GROUND:
+        raise TopologyError(f"{GROUND!r} is reserved for the ground node")
     KINDS[kind.name] = kind
     return kind
 
@@ -79,6 +79,7 @@ for _k in (INERTIA, GEAR, BEARING, MESH, SHAFT):
     register(_k)
 
 __all__ = [
+    "GROUND",
     "KINDS",
     "REQUIRED",
     "Field",

@@ -26,8 +26,11 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+from ..core.validation import check_number
 from ..errors import ParameterError
-from ..validation import check_number
+
+#: Name of the reserved ground node: what an element end fixed in space is joined to.
+GROUND = "ground"
 
 #: Marks a field without default: the user must give it.
 REQUIRED = object()

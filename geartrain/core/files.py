@@ -10,7 +10,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import IO
 
-from .errors import GearTrainError
+from ..errors import GearTrainError
 
 
 def write_atomic(

@@ -4,7 +4,7 @@ The graph is turned into *element groups*: all instances of one component kind, 
 their global DOF indices (``-1`` where a local coordinate is grounded or fixed), their
 fields as arrays, and their energy parameters from the kind's one forward map
 (:attr:`Kind.params`). Each group's matrices come from the derived kind
-(:func:`geartrain.derive.numeric`) in one vectorised call and are scattered into the
+(:func:`geartrain.core.derive.numeric`) in one vectorised call and are scattered into the
 global arrays.
 
 A study varies fields through the same map: ``overrides`` give some fields an array
@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .components import KINDS, Kind
+from ..components import KINDS, Kind
 from .derive import numeric
 
 if TYPE_CHECKING:

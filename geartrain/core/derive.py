@@ -16,11 +16,11 @@ For a kind with coordinates ``q``, velocities ``v``, inputs ``u`` and input rate
   ``beta B_V`` and its share of a force ``beta`` times the elastic rows, rated;
 * strains: ``V = 1/2 delta^T H delta`` (at zero input) with ``Cd = d delta/dq``, so an
   element's strain energy in a shape is formed from its deflections, not from a
-  factorisation of ``K`` (:mod:`geartrain.energy`).
+  factorisation of ``K`` (:mod:`geartrain.core.energy`).
 
 Derivations are cached per :class:`~geartrain.components.Kind` object (a redefined kind
 is a new object and is derived afresh), and their generated numeric code on disk
-(:mod:`geartrain.codecache`), keyed by this module, the kind's declarations and the code
+(:mod:`geartrain.core.codecache`), keyed by this module, the kind's declarations and the code
 of its energy functions: a changed energy never meets stale code, and a new process
 loads the code of an unchanged kind without importing sympy.
 """
@@ -35,7 +35,7 @@ from typing import Any
 
 import numpy as np
 
-from .components import Kind, Symbols
+from ..components import Kind, Symbols
 
 MATRICES = ("M", "K", "C", "B_V", "B_W", "B_R", "Cd", "Dd", "H")
 OUTPUT_PARTS = ("Cq", "D", "Cv", "D_rate")
@@ -270,14 +270,14 @@ def cache_key(kind: Kind) -> str | None:
     prints = [callable_fingerprint(f) for f in (kind.deflections, kind.energies)]
     if any(p is None for p in prints):
         return None
-    here = Path(__file__).parent
+    here = Path(__file__).parents[1]
     declared = repr(
         (kind.name, kind.coords, kind.ends, dict(kind.params), dict(kind.inputs), kind.reports)
     )
     return source_key(
         "geartrain.derive",
         version("sympy"),
-        (here / "derive.py").read_bytes(),
+        (here / "core" / "derive.py").read_bytes(),
         (here / "components" / "base.py").read_bytes(),
         declared,
         *prints,

@@ -10,9 +10,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import thesis_studies as ts
-from .excitation import Excitation
-from .labels import label_modes
+from ..core.excitation import Excitation
+from ..views.labels import label_modes
+from . import studies as ts
 from .models import FIRST_MESH, NOMINAL_STE
 
 MESH_BAND = (5000.0, 10000.0)

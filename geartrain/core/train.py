@@ -26,13 +26,15 @@ from typing import Any, NamedTuple
 
 import networkx as nx
 
-from .components import KINDS, Kind
-from .components import kind as kind_of
-from .errors import ParameterError, TopologyError
+from ..components import GROUND, KINDS, Kind
+from ..components import kind as kind_of
+from ..errors import ParameterError, TopologyError
+from .assembly import assemble as _assemble
+from .checks import check_train
+from .modes import modal_analysis
 from .validation import check_name, check_number
 
-#: Name of the reserved ground node.
-GROUND = "ground"
+__all__ = ["GROUND", "Element", "GearTrain", "describe", "inline_kind"]
 
 
 class Element(NamedTuple):
@@ -589,22 +591,16 @@ class GearTrain:
         """Check the whole train; raise :class:`~geartrain.errors.TopologyError` on errors.
 
         Called by every analysis before any numerics; ``groups`` (the train's element
-        groups, :func:`~geartrain.assembly.element_groups`) saves building them twice.
+        groups, :func:`~geartrain.core.assembly.element_groups`) saves building them twice.
         """
-        from .checks import check_train
-
         check_train(self, groups)
 
     def assemble(self):
-        """Numeric global matrices; see :func:`geartrain.assembly.assemble`."""
-        from .assembly import assemble
-
-        return assemble(self)
+        """Numeric global matrices; see :func:`geartrain.core.assembly.assemble`."""
+        return _assemble(self)
 
     def modes(self, **kwargs):
-        """Natural frequencies and mode shapes; see :func:`geartrain.modes.modal_analysis`."""
-        from .modes import modal_analysis
-
+        """Natural frequencies and mode shapes; see :func:`geartrain.core.modes.modal_analysis`."""
         return modal_analysis(self, **kwargs)
 
 

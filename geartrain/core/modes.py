@@ -6,7 +6,7 @@ diagonal for every element type geartrain has; a general symmetric positive-defi
 M is handled by a Cholesky factor), which broadcasts over leading batch axes. Shapes
 are mass-normalised, ``Phi^T M Phi = I``.
 
-Low modes are refined by element-energy Rayleigh quotients (:mod:`geartrain.energy`),
+Low modes are refined by element-energy Rayleigh quotients (:mod:`geartrain.core.energy`),
 which keeps them accurate to about 1e-12 beside very stiff meshes and tells rigid-body
 modes (strain energy at rounding level, below 1e-15 of the largest ``omega^2``) from
 soft flexible ones; rigid-body modes are reported as exactly 0 Hz. A batched solve
@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .errors import GearTrainError
+from ..errors import GearTrainError
 
 if TYPE_CHECKING:
     from .assembly import System
@@ -174,7 +174,7 @@ class Modes:
 def eigensolution(system: System, rigid_tol: float = RIGID_TOL):
     """``(omega2, shapes, rigid)`` of an assembled system (batched or not): the block
     eigensolve, then, at the default ``rigid_tol``, low modes refined and rigid-body
-    modes decided from element energies (:func:`geartrain.energy.refine`)."""
+    modes decided from element energies (:func:`geartrain.core.energy.refine`)."""
     from .energy import refine
 
     lam, shapes, rigid = solve_modes(system.M, system.K, rigid_tol)

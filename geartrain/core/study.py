@@ -12,7 +12,7 @@ A :class:`Study` is a base train plus named cases, each a mapping of changes:
 
 Variants share the topology, so the changed fields are stacked along a leading case
 axis and go through the same forward map as a single train's
-(:func:`geartrain.assembly.element_groups`); they are assembled, decomposed and swept
+(:func:`geartrain.core.assembly.element_groups`); they are assembled, decomposed and swept
 in batched array operations (numpy's ``eigh`` and matmul broadcast over it): there is
 no Python loop over cases in the linear algebra. Cases are cut into chunks that any
 :class:`concurrent.futures.Executor` may run (a ``dask.distributed`` client's
@@ -29,9 +29,9 @@ from typing import Any
 
 import numpy as np
 
+from ..components import KINDS
+from ..errors import ParameterError, TopologyError
 from .assembly import element_groups
-from .components import KINDS
-from .errors import ParameterError, TopologyError
 from .excitation import Excitation
 from .harmonic import HarmonicAnalysis, _vector_lines, output_channels
 from .response import Response, frequency_grid
@@ -144,7 +144,7 @@ class StudyResult:
     ):
         """Overlay ``quantity(response)`` (e.g. ``lambda r: r.bearing_force("p1")``) of every
         case on log axes, labelled by case name."""
-        from .plotting import plot_spectra
+        from ..views.plotting import plot_spectra
 
         f = self.response.frequency_hz
         curves = {n: (f, quantity(self.case(n))) for n in self.names}

@@ -27,11 +27,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .assembly import assemble
-from .channels import lines_of_action
-from .energy import deflection_energies
-from .modes import Modes, modes_of_system
-from .response import _same_direction
+from ..core.assembly import assemble
+from ..core.channels import lines_of_action
+from ..core.energy import deflection_energies
+from ..core.modes import Modes, modes_of_system
+from ..core.response import _same_direction
 
 #: A mesh partner bends "with" the dominant gear when it holds this share of the
 #: support strain energy.
@@ -169,7 +169,7 @@ def _label(train, modes: Modes, e: ModeEnergies, r: int, lines, supports) -> Mod
 def label_modes(train, modes: Modes | None = None) -> list[ModeLabel]:
     """A :class:`ModeLabel` for every mode of ``train``, in ascending order."""
     modes, e = mode_energies(train, modes)
-    from .assembly import element_groups
+    from ..core.assembly import element_groups
 
     lines = lines_of_action(element_groups(train))
     supports: dict[tuple[str, str], list[str]] = {}

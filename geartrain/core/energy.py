@@ -31,7 +31,7 @@ def deflection_energies(groups: dict, shapes: np.ndarray) -> dict[str, np.ndarra
     """Strain energy of every deflection of every element instance in every mode.
 
     Each element's strain energy is ``1/2 delta^T H delta`` with its deflections
-    ``delta = Cd phi_e`` formed directly from the shape (:mod:`geartrain.derive`), in
+    ``delta = Cd phi_e`` formed directly from the shape (:mod:`geartrain.core.derive`), in
     extended precision; a deflection's share is its row of that sum.
 
     Returns

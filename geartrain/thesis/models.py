@@ -15,8 +15,8 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from .errors import ParameterError
-from .train import GearTrain
+from ..core.train import GearTrain
+from ..errors import ParameterError
 
 #: Nominal excitation of the thesis (Sec. 3.1).
 NOMINAL_STE = 50e-6  # in

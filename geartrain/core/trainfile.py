@@ -49,10 +49,10 @@ import tomllib
 from pathlib import Path
 from typing import Any
 
-from .components import KINDS, Kind
-from .errors import GearTrainError, TrainFileError
+from ..components import GROUND, KINDS, Kind
+from ..errors import GearTrainError, TrainFileError
 from .files import write_text
-from .train import GROUND, GearTrain
+from .train import GearTrain
 
 #: Top-level keys besides the kinds' sections.
 HEAD_KEYS = ("name", "units", "order")

@@ -28,7 +28,7 @@ DISPLACEMENT = "displacement"
 
 def output_kinds() -> tuple[str, ...]:
     """Every output kind the registered kinds report, then ``"displacement"``."""
-    from .components import KINDS
+    from ..components import KINDS
 
     seen: list[str] = []
     for k in KINDS.values():

@@ -7,8 +7,9 @@ from typing import TYPE_CHECKING
 import networkx as nx
 import numpy as np
 
-from .components import kind as kind_of
-from .errors import TopologyError, warn
+from ..components import GROUND
+from ..components import kind as kind_of
+from ..errors import TopologyError, warn
 
 if TYPE_CHECKING:
     from .train import GearTrain
@@ -21,8 +22,6 @@ def check_train(train: GearTrain, groups=None) -> None:
     """Raise :class:`TopologyError` for an unusable train; warn for a suspicious one.
 
     ``groups`` are the train's element groups, if the caller has them."""
-    from .train import GROUND
-
     bodies = train.bodies
     if not bodies:
         raise TopologyError(f"train {train.name!r} is empty: add gears or inertias first")

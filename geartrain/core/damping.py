@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .errors import ParameterError, warn
+from ..errors import ParameterError, warn
 from .validation import check_number
 
 if TYPE_CHECKING:
@@ -156,7 +156,7 @@ def set_damping_ratio(train: GearTrain, component: str, zeta: float) -> None:
     ``c = 2 zeta sqrt(k m_e)`` with the deflection's stiffness ``k`` and effective
     mass ``m_e`` (:func:`effective_masses`).
     """
-    from .components import kind as kind_of
+    from ..components import kind as kind_of
 
     zeta = _check_ratio(f"{component!r}", zeta)
     e = train.element(component)  # raises, naming the known elements

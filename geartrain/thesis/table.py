@@ -55,7 +55,7 @@ class ModeRow:
 
 def reproduce_table_3_2() -> list[ModeRow]:
     """Compute every model's modes and pair them, in ascending order, with Table 3.2."""
-    from .labels import label_modes
+    from ..views.labels import label_modes
 
     rows = []
     for model, build in models.THESIS_MODELS.items():

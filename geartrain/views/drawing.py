@@ -15,9 +15,8 @@ import math
 
 import numpy as np
 
-from .components import KINDS
+from ..components import GROUND, KINDS
 from .plotting import _pyplot
-from .train import GROUND
 
 
 def radii(train) -> dict[str, float]:

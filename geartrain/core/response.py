@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from .errors import ParameterError, TopologyError
+from ..errors import ParameterError, TopologyError
 from .files import write_atomic
 
 #: Parts of a vector output in the global frame.
@@ -254,7 +254,7 @@ class Response:
     # ------------------------------------------------------------------ export
     def unit(self, kind: str, part: str | None = None) -> str:
         """The unit of an output kind, in words (``"force [in-lbf-s]"``)."""
-        from .components import output_dimension
+        from ..components import output_dimension
 
         q = output_dimension(kind, part)
         return f"{q} [{self.units}]" if self.units else q
@@ -315,7 +315,7 @@ class Response:
         -------
         matplotlib.axes.Axes
         """
-        from .plotting import plot_spectra
+        from ..views.plotting import plot_spectra
 
         if self.values.ndim > 2:
             raise ParameterError("plot one case at a time: response.case(i).plot(...)")

@@ -30,7 +30,7 @@ from typing import Any
 
 import numpy as np
 
-from .errors import ParameterError, TopologyError
+from ..errors import ParameterError, TopologyError
 
 Amplitude = float | complex | Callable[[np.ndarray], Any]
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 import numbers
 
-from .errors import ParameterError, TopologyError
+from ..errors import ParameterError, TopologyError
 
 #: Characters a component name may not contain: ``.`` separates node and DOF in DOF
 #: names (``p1.theta``), so allowing it would make DOF names ambiguous.

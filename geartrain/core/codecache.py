@@ -89,7 +89,7 @@ def cache_dir() -> Path:
 
 def _version() -> str:
     try:
-        from . import __version__  # at call time the package has finished importing
+        from .. import __version__  # at call time the package has finished importing
     except ImportError:
         return "unknown"
     return __version__

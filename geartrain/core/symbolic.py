@@ -34,8 +34,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from ..components import GROUND, KINDS
 from .assembly import element_groups
-from .components import KINDS
 from .derive import symbolic as element_symbolic
 
 
@@ -147,8 +147,6 @@ def _tex(name: str) -> str:
 def _address(train, kind, name: str, fieldname: str) -> tuple[str, str]:
     """How a user names a field: an inline support through its body (``p1``,
     ``bearing.kx``), anything else as ``(component, field)``."""
-    from .train import GROUND
-
     if not kind.is_body and kind.file is not None and kind.file.inline:
         e = train.element(name)
         if e.ends == (name, GROUND):

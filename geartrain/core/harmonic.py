@@ -2,7 +2,7 @@
 
 ``q(omega) = (K - omega^2 M + i omega C)^-1 F(omega)`` (thesis Eq. 2.11), with
 ``F = (G + i omega G_rate) u`` from the excitation and every reported quantity
-``y = (Cq + i omega Cv) q + (D + i omega D_rate) u`` (see :mod:`geartrain.channels`).
+``y = (Cq + i omega Cv) q + (D + i omega D_rate) u`` (see :mod:`geartrain.core.channels`).
 
 Two paths give the same numbers:
 
@@ -20,11 +20,11 @@ from typing import Any
 
 import numpy as np
 
+from ..errors import ParameterError, TopologyError, warn
 from . import kernels
 from .assembly import assemble, element_groups
 from .channels import build_channels, lines_of_action, output_kinds
 from .damping import ElementDamping, ModalDamping, resolve
-from .errors import ParameterError, TopologyError, warn
 from .excitation import Excitation
 from .modes import RIGID_TOL, eigensolution
 from .response import VECTOR, Response, frequency_grid
@@ -112,7 +112,7 @@ def _select(outputs: list, request: Iterable[str] | None) -> np.ndarray:
 def _modal_sum(lam, c, w, W, feedthrough) -> np.ndarray:
     """``Y[f] = sum_r h_r(w_f) W[r] + d`` with ``h_r = 1 / (lam_r - w^2 + i w c_r)``.
 
-    ``h`` is formed from real parts in one pass (:mod:`geartrain.kernels`) and the
+    ``h`` is formed from real parts in one pass (:mod:`geartrain.core.kernels`) and the
     complex product is one real matrix product laid out so that its result *is* the
     interleaved complex array: rows ``[Re h | -Im h | 1]`` against
     ``[[Re W, Im W], [Im W, -Re W], [Re d, Im d]]`` with columns interleaved.
