@@ -75,3 +75,12 @@ def test_every_thesis_figure_is_written(tmp_path):
     paths = ts.write_all(tmp_path)
     assert sorted(paths) == sorted(f"fig_3_{i}" for i in range(7, 15))
     assert all(p.stat().st_size > 20_000 for p in paths.values())
+
+
+def test_4_verdict_is_computed_from_the_numbers(monkeypatch):
+    """The claim holds only for the fixed-normal-load reading: 'partly reproduced'. Were
+    the OLOA tolerance loose enough to accept x5 as unchanged, the same computation
+    would call it reproduced."""
+    assert tr.conclusion_4()["verdict"] == "partly reproduced"
+    monkeypatch.setattr(tr, "OLOA_TOL", 5.0)
+    assert tr.conclusion_4()["verdict"] == "reproduced"

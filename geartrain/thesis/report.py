@@ -106,30 +106,50 @@ def conclusion_3() -> dict:
     }
 
 
+#: The claim of conclusion 4 holds under a reading of Eq. 2.2 when STE x5 scales the LOA
+#: peak by 5 within this tolerance and leaves the OLOA peak unchanged within OLOA_TOL.
+LOA_TOL, OLOA_TOL = 0.05, 1e-6
+
+
 def conclusion_4() -> dict:
     nums = {}
     fixed = Excitation(friction_load="normal", normal_load=FIRST_MESH * NOMINAL_STE)
+    readings = {"F_f = mu k eps": None, "F_f = mu W, W fixed": fixed}
+    ratios: dict[str, dict[str, list[float]]] = {r: {"loa": [], "oloa": []} for r in readings}
     for model in ("B", "C"):
-        for reading, exc in (("F_f = mu k eps", None), ("F_f = mu W, W fixed", fixed)):
+        for reading, exc in readings.items():
             r = ts.run("3.4", model, excitation=exc)
             i, iii = r.names[0], r.names[2]
             for part in ("loa", "oloa"):
                 ratio = _peak(r, iii, part) / _peak(r, i, part)
+                ratios[reading][part].append(ratio)
                 nums[f"{model}, {reading}: {part.upper()} peak, eps x5 / nominal"] = round(ratio, 3)
-    oloa_ste = [v for k, v in nums.items() if "mu k eps" in k and "OLOA" in k]
-    oloa_w = [v for k, v in nums.items() if "W fixed" in k and "OLOA" in k]
-    loa = [v for k, v in nums.items() if "LOA peak" in k and "OLOA" not in k]
+    holds = {
+        reading: all(abs(v / 5 - 1) <= LOA_TOL for v in rs["loa"])
+        and all(abs(v - 1) <= OLOA_TOL for v in rs["oloa"])
+        for reading, rs in ratios.items()
+    }
+    default, alternative = readings
+    if holds[default]:
+        verdict = "reproduced"
+    elif holds[alternative]:
+        verdict = "partly reproduced"
+    else:
+        verdict = "not reproduced"
+    loa = ratios[default]["loa"] + ratios[alternative]["loa"]
+    oloa_ste, oloa_w = ratios[default]["oloa"], ratios[alternative]["oloa"]
     return {
         "claim": "STE affects the LOA bearing force; only friction affects the OLOA one.",
-        "verdict": "partly reproduced",
+        "verdict": verdict,
         "numbers": nums,
         "note": (
             f"STE x5 scales the LOA force by {min(loa):.2f}-{max(loa):.2f} under both "
             f"readings. With Eq. 2.2 read as F_f = mu k_m eps (the default) the OLOA force "
-            f"grows {min(oloa_ste):.2f}x as well, so 'only friction affects the OLOA' does "
-            f"not hold; with a fixed normal load W (= k_m x 50 micro-inch, the nominal "
-            f"friction force) it changes by {max(abs(v - 1) for v in oloa_w):.1e}: the "
-            "claim holds only for that reading."
+            f"grows {min(oloa_ste):.2f}x as well, so 'only friction affects the OLOA' "
+            f"{'holds' if holds[default] else 'does not hold'}; with a fixed normal load W "
+            f"(= k_m x 50 micro-inch, the nominal friction force) it changes by "
+            f"{max(abs(v - 1) for v in oloa_w):.1e}: the claim "
+            f"{'holds' if holds[alternative] else 'does not hold'} for that reading."
         ),
     }
 
