@@ -348,3 +348,23 @@ def test_modal_equals_direct_with_rates_and_frequency_dependent_inputs(seed):
     r1 = a.response(F_GRID, exc, method="modal")
     r2 = a.response(F_GRID, exc, method="direct")
     assert kind_scaled_error(r1, r2) < 1e-8
+
+
+def test_source_contributions_superpose_to_the_response():
+    """Each input's share (by transfer matrix) sums to the response, and the STE's and
+    friction's shares equal the responses to each excitation alone (superposition)."""
+    t = gt.models.model_c()
+    a = gt.HarmonicAnalysis(t, damping=gt.RayleighDamping(alpha=5.0, beta=1e-6))
+    f = (10, 20000, 300)
+    r = a.response(f, contributions=True)
+    whole = a.response(f)
+    scale = np.abs(whole.values).max(axis=0)
+    np.testing.assert_allclose(r.values, whole.values, rtol=0, atol=1e-9 * scale.max())
+    np.testing.assert_allclose(r.contributions.sum(-1), r.values, rtol=1e-12, atol=0)
+    ste = a.response(f, gt.Excitation(ste=True, friction=False))
+    fric = a.response(f, gt.Excitation.friction_only())
+    i = r.outputs.index(("bearing_force", "p1", "y"))
+    by_ste = sum(r.contribution("mesh", m, "ste")[:, i] for m in t.meshes)
+    by_friction = sum(r.contribution("mesh", m, "friction_ste")[:, i] for m in t.meshes)
+    np.testing.assert_allclose(by_ste, ste.values[:, i], rtol=1e-9, atol=1e-12 * scale[i])
+    np.testing.assert_allclose(by_friction, fric.values[:, i], rtol=1e-9, atol=1e-12 * scale[i])

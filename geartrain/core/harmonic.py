@@ -305,6 +305,7 @@ class HarmonicAnalysis:
         method: str = "auto",
         chunk: int = 256,
         inputs: np.ndarray | None = None,
+        contributions: bool = False,
     ) -> Response:
         """The frequency response to ``excitation`` (default: every mesh's own STE and
         friction) at ``frequencies`` (see :func:`frequency_grid`).
@@ -320,6 +321,10 @@ class HarmonicAnalysis:
         inputs : ndarray, optional
             Constant channel amplitudes, one row per case of a batch (shape
             ``(..., n_inputs)``), instead of ``excitation``.
+        contributions : bool
+            Also keep each input's share of every output (source contributions,
+            :attr:`Response.contributions`, whose sum over inputs is ``values``); one
+            train only, modal path.
 
         Returns
         -------
@@ -366,6 +371,15 @@ class HarmonicAnalysis:
         w = 2 * np.pi * f
         iw = (1j * w)[:, None]
         rate = bool(np.any(G_rate))
+        if contributions:
+            if self.batch_shape or not use_modal:
+                raise ParameterError("contributions are computed for one train on the modal path")
+            H = self._transfer(G, G_rate if rate else None, D, D_rate, w)
+            parts = H * u[..., None, :]  # (n_f, n_out, n_active)
+            labels = [ch.inputs[i] for i in active]
+            r = self._result(f, parts.sum(axis=-1), use_modal)
+            r.contributions, r.inputs = parts, labels
+            return r
         feed = _apply(u, D, constant=constant)
         if use_modal:
             Y = self._modal(u, G, G_rate if rate else None, constant, w, feed)
@@ -373,6 +387,9 @@ class HarmonicAnalysis:
             Y = self._direct(u, G, G_rate if rate else None, constant, w, chunk) + feed
         if np.any(D_rate):
             Y = Y + iw * _apply(u, D_rate, constant=constant)
+        return self._result(f, Y, use_modal)
+
+    def _result(self, f, Y, use_modal: bool) -> Response:
         info = {
             "train": self.train.name,
             "damping": repr(self.damping),
@@ -383,6 +400,23 @@ class HarmonicAnalysis:
         return Response(
             f, list(self.outputs), np.ascontiguousarray(Y), info, self.lines, self.train.units
         )
+
+    def _transfer(self, G, G_rate, D, D_rate, w) -> np.ndarray:
+        """``H[f, output, input]``: each output per unit amplitude of each input, by
+        modal superposition (``y = H u``)."""
+        lam, Phi = self.omega2, self.shapes
+        iw = (1j * w)[:, None, None]
+        h = 1.0 / (lam - (w**2)[:, None] + 1j * w[:, None] * self.modal_damping)  # (n_f, m)
+        load = Phi.T @ G  # (m, k)
+        H = np.einsum("or,fr,rk->fok", self.CqPhi, h, load)
+        if G_rate is not None:
+            H = H + iw * np.einsum("or,fr,rk->fok", self.CqPhi, h, Phi.T @ G_rate)
+        if self.CvPhi is not None:
+            eta = h[:, :, None] * load[None]
+            if G_rate is not None:
+                eta = eta + iw * h[:, :, None] * (Phi.T @ G_rate)[None]
+            H = H + iw * np.einsum("or,frk->fok", self.CvPhi, eta)
+        return H + D[None] + iw * D_rate[None]
 
     def _modal(self, u, G, G_rate, constant, w, feedthrough):
         lam, Phi = self.omega2, self.shapes

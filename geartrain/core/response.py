@@ -82,6 +82,11 @@ class Response:
         meshes), for the ``"loa"``/``"oloa"`` parts.
     units : str
         The train's unit system (informative).
+    contributions : ndarray or None
+        With ``response(..., contributions=True)``: each input's share of each output,
+        ``(n_f, n_outputs, n_inputs)``, summing to ``values`` over the last axis.
+    inputs : list of (kind, component, input)
+        Labels of the last axis of ``contributions`` (the inputs that act).
     """
 
     frequency_hz: np.ndarray
@@ -90,6 +95,8 @@ class Response:
     info: dict = field(default_factory=dict)
     lines: dict = field(default_factory=dict)
     units: str = ""
+    contributions: np.ndarray | None = None
+    inputs: list = field(default_factory=list)
 
     def __post_init__(self):
         self._index = {o: i for i, o in enumerate(self.outputs)}
@@ -240,6 +247,20 @@ class Response:
         if (kind, component, "x") in self._index and part not in (None, "x", "y"):
             return self.vector(kind, component, part)
         return self._column(kind, component, part)
+
+    def contribution(self, kind: str, component: str, input: str, part: str | None = None):
+        """The share of one output that one input causes: ``contribution("mesh",
+        "p1-g1", "friction_ste", ...)`` of the output named as in :meth:`output`
+        (vector parts ``"x"``, ``"y"`` only)."""
+        if self.contributions is None:
+            raise ParameterError("computed without contributions=True")
+        try:
+            j = self.inputs.index((kind, component, input))
+        except ValueError:
+            raise TopologyError(
+                f"no acting input {input!r} of {kind} {component!r} (inputs: {self.inputs})"
+            ) from None
+        return self.contributions[..., j]
 
     def case(self, index) -> Response:
         """One case of a batched response."""
