@@ -111,3 +111,22 @@ def test_mesh_load_vector_is_derived_from_the_energy():
         grad[idx[f"{a}.theta"]] += t.graph.nodes[a]["base_radius"]
         grad[idx[f"{b}.theta"]] += t.graph.nodes[b]["base_radius"]
         np.testing.assert_allclose(B[:, j], d["stiffness"] * grad, rtol=1e-13, atol=1e-6)
+
+
+def test_small_block_search_agrees_with_the_sparse_graph(monkeypatch):
+    """Up to SMALL_BLOCKS DOFs the coupled blocks are grown row by row; above, found by
+    scipy's connected components. Both give the same partition."""
+    from randomtrains import random_train
+
+    from geartrain.core import modes
+
+    for t in [model_a(), model_b(), model_c(), branch_train()] + [
+        random_train(s) for s in range(20)
+    ]:
+        s = assemble(t)
+        small = modes.coupled_blocks(s.M, s.K)
+        monkeypatch.setattr(modes, "SMALL_BLOCKS", 0)
+        sparse = modes.coupled_blocks(s.M, s.K)
+        monkeypatch.setattr(modes, "SMALL_BLOCKS", 64)
+        assert sorted(map(tuple, small)) == sorted(map(tuple, sparse))
+        assert sorted(np.concatenate(small)) == list(range(len(t.dofs)))

@@ -133,3 +133,21 @@ def test_cli_latex(tmp_path, capsys):
     out = tmp_path / "a.tex"
     assert main(["latex", "model-a", "--standalone", "-o", str(out)]) == 0
     _structure_ok(out.read_text(), 8)
+
+
+def test_mesh_angles_are_symbols_in_the_latex():
+    """An angled mesh prints cos(psi), not cos(7 pi / 18); an angle of 0 stays out of
+    sight (cos 0 = 1), as in the thesis models."""
+    t = gt.GearTrain()
+    t.add_gear("p", mass=1, inertia=1e-3, base_radius=0.03, bearing=(1e8, 1e8))
+    t.add_gear("g", mass=2, inertia=4e-3, base_radius=0.05, bearing=(1e8, 1e8))
+    t.add_mesh("p", "g", stiffness=3e8, angle=70.0)
+    m = symbolic_model(t)
+    psi = m.symbol("p-g", "angle")
+    assert m.parameters[psi] == ("p-g", "angle") and m.values[psi] == pytest.approx(
+        np.radians(70.0), rel=1e-15
+    )
+    tex = to_latex(m, "K")
+    assert "\\psi_{\\mathrm{p-g}}" in tex and "\\pi" not in tex
+    np.testing.assert_allclose(m.numeric()["K"], assemble(t).K, rtol=1e-13, atol=1e-3)
+    assert "psi" not in str(symbolic_model(gt.models.model_a()).K.free_symbols)

@@ -27,6 +27,9 @@ if TYPE_CHECKING:
     from .assembly import System
     from .train import GearTrain
 
+#: Up to this many DOFs the coupled blocks are found without a sparse graph.
+SMALL_BLOCKS = 64
+
 #: Default relative tolerance on omega^2 below which a mode is rigid-body.
 RIGID_TOL = 1e-10
 
@@ -62,13 +65,28 @@ def _eigh_block(M: np.ndarray, K: np.ndarray):
 
 def coupled_blocks(M: np.ndarray, K: np.ndarray) -> list[np.ndarray]:
     """DOF index sets that M and K couple (over every batch entry), largest first."""
-    from scipy.sparse import csr_matrix
-    from scipy.sparse.csgraph import connected_components
-
     pattern = (K != 0) | (M != 0)
     pattern = pattern.reshape((-1,) + pattern.shape[-2:]).any(axis=0)
-    n, labels = connected_components(csr_matrix(pattern), directed=False)
-    blocks = [np.flatnonzero(labels == c) for c in range(n)]
+    pattern = pattern | pattern.T
+    if len(pattern) > SMALL_BLOCKS:
+        from scipy.sparse import csr_matrix
+        from scipy.sparse.csgraph import connected_components
+
+        n, labels = connected_components(csr_matrix(pattern), directed=False)
+        blocks = [np.flatnonzero(labels == c) for c in range(n)]
+    else:  # a few DOFs: growing each block by its rows costs less than a sparse graph
+        free = np.ones(len(pattern), dtype=bool)
+        blocks = []
+        while free.any():
+            block = np.zeros(len(pattern), dtype=bool)
+            block[np.argmax(free)] = True
+            while True:
+                grown = pattern[block].any(axis=0) | block
+                if (grown == block).all():
+                    break
+                block = grown
+            free &= ~block
+            blocks.append(np.flatnonzero(block))
     return sorted(blocks, key=len, reverse=True)
 
 
