@@ -181,7 +181,7 @@ class HarmonicAnalysis:
 
     Everything that does not depend on the frequencies or the excitation is done once
     here, so that many responses (other grids, other excitations) cost only the
-    frequency sweep. :func:`frf` is the one-call form; :meth:`from_groups` prepares a
+    frequency sweep. :func:`frf` is the one-call form; :meth:`from_system` prepares a
     batch of variants (a study).
 
     Parameters
@@ -200,24 +200,37 @@ class HarmonicAnalysis:
         damping = resolve(damping)
         groups = element_groups(train)
         train.validate(groups)
-        self._prepare(train, damping, groups, outputs, rigid_tol)
+        self._prepare(train, damping, assemble(train, groups, validate=False), outputs, rigid_tol)
 
     @classmethod
-    def from_groups(
-        cls, train, groups: dict, *, zeta: np.ndarray, outputs=None, rigid_tol: float = RIGID_TOL
+    def from_system(
+        cls, train, system, *, zeta: np.ndarray, outputs=None, rigid_tol: float = RIGID_TOL
     ) -> HarmonicAnalysis:
-        """A batch of variants of ``train``'s topology under modal damping: ``groups``
-        with parameters along leading case axes (:func:`element_groups` with
-        ``overrides``), ``zeta`` the damping ratio of each case."""
+        """A batch of variants of ``train``'s topology under modal damping.
+
+        Parameters
+        ----------
+        train : GearTrain
+            The base train (names, units, topology).
+        system : System
+            Its assembly with parameters along leading case axes:
+            ``assemble(train, element_groups(train, overrides))``.
+        zeta : ndarray
+            The modal damping ratio of each case.
+
+        Returns
+        -------
+        HarmonicAnalysis
+        """
         self = cls.__new__(cls)
-        self._prepare(train, ModalDamping(), groups, outputs, rigid_tol, np.asarray(zeta, float))
+        self._prepare(train, ModalDamping(), system, outputs, rigid_tol, np.asarray(zeta, float))
         return self
 
-    def _prepare(self, train, damping, groups, outputs, rigid_tol, case_zeta=None):
+    def _prepare(self, train, damping, system, outputs, rigid_tol, case_zeta=None):
         self.train = train
         self.damping = damping
-        self.outputs_request = outputs
-        self.system = assemble(train, groups, validate=False)
+        self.system = system
+        groups = system.groups
         self.batch_shape = self.system.K.shape[:-2]
         self.channels = ch = build_channels(groups, self.system.dofs, _requested_kinds(outputs))
         self.selection = sel = _select(ch.outputs, outputs)

@@ -31,7 +31,7 @@ import numpy as np
 
 from ..components import KINDS
 from ..errors import ParameterError, TopologyError
-from .assembly import element_groups
+from .assembly import assemble, element_groups
 from .excitation import Excitation
 from .harmonic import HarmonicAnalysis, _vector_lines, output_channels
 from .response import Response, frequency_grid
@@ -182,7 +182,9 @@ def _run_chunk(payload) -> tuple[np.ndarray, np.ndarray | None, np.ndarray | Non
     # y) are solved apart: each case then gets the block partition it would get alone,
     # and so the same numbers as when run by itself. Usually every case couples alike
     # and the analysis of the whole chunk is the one used.
-    analysis = HarmonicAnalysis.from_groups(base, groups, zeta=zeta, outputs=outputs)
+    analysis = HarmonicAnalysis.from_system(
+        base, assemble(base, groups, validate=False), zeta=zeta, outputs=outputs
+    )
     K = np.broadcast_to(analysis.system.K, (n,) + analysis.system.K.shape[-2:])
     nonzero = np.packbits((K != 0).reshape(n, -1), axis=1)
     _, pattern = np.unique(nonzero.view(f"V{nonzero.shape[1]}").ravel(), return_inverse=True)
@@ -192,9 +194,8 @@ def _run_chunk(payload) -> tuple[np.ndarray, np.ndarray | None, np.ndarray | Non
     for idx in pieces:
         if len(pieces) > 1:
             sub = {k: v[idx] for k, v in overrides.items()}
-            analysis = HarmonicAnalysis.from_groups(
-                base, element_groups(base, sub), zeta=zeta[idx], outputs=outputs
-            )
+            system = assemble(base, element_groups(base, sub), validate=False)
+            analysis = HarmonicAnalysis.from_system(base, system, zeta=zeta[idx], outputs=outputs)
         fr = np.sqrt(analysis.omega2) / (2 * np.pi)
         fr = np.broadcast_to(fr, (len(idx),) + fr.shape[-1:])
         freq = np.empty((n,) + fr.shape[1:]) if freq is None else freq
