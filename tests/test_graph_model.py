@@ -177,3 +177,14 @@ def test_building_is_linear_in_elements():
             t.add_mesh(f"g{i - 1}", f"g{i}", stiffness=1e8)
     assert len(t.elements()) == 300 + 299
     assert all(t.element(e.name).ends == e.ends for e in t.elements())
+
+
+def test_output_reads_displacements_and_vector_parts():
+    r = gt.frf(gt.models.model_a(), (10, 20000, 30))
+    np.testing.assert_array_equal(
+        r.output("displacement", "p1", "theta"), r.displacement("p1.theta")
+    )
+    np.testing.assert_array_equal(
+        r.output("bearing_force", "p1", "loa"), r.bearing_force("p1", "loa")
+    )
+    np.testing.assert_array_equal(r.output("mesh_force", "p1-g1"), r.mesh_force("p1-g1"))

@@ -1,8 +1,9 @@
 """The registry of component kinds: one file per kind, every stage iterates this.
 
-Register a new kind with :func:`register`; see ``docs/theory.md`` ("Adding a
-component kind") for a worked example. Registry order is the order of element groups,
-inputs and outputs, and of the sections of a written train file.
+Register a new kind with :func:`register`; see ``docs/theory.md`` ("Component kinds:
+the registry, and how to add a kind") for a worked example. Registry order is the
+order of element groups, inputs and outputs, and of the sections of a written train
+file.
 """
 
 from __future__ import annotations

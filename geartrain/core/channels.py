@@ -21,9 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .assembly import ElementGroup, scatter_columns
-
-#: Output kind of every DOF's own response.
-DISPLACEMENT = "displacement"
+from .response import DISPLACEMENT
 
 
 def output_kinds() -> tuple[str, ...]:

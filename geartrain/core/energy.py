@@ -83,9 +83,10 @@ def refined_eigenvalues(groups: dict, shapes: np.ndarray) -> np.ndarray:
 REFINE_BELOW = 1e-4
 
 #: After refinement a mode is rigid-body when its omega^2 is below this fraction of the
-#: largest. A rigid mode's element strains are rounding noise (Model C: 6e-18 of the
-#: largest), while a flexible one keeps ~1e-12 relative accuracy however soft it is; a
-#: train would need a 3e7 ratio of natural frequencies to reach the threshold.
+#: largest. A rigid mode's element strains are rounding noise (Model C: 1.3e-26 of the
+#: largest, formed from deflections), while a flexible one keeps ~1e-12 relative
+#: accuracy however soft it is; a train would need a 3e7 ratio of natural frequencies
+#: to reach the threshold.
 RIGID_BELOW = 1e-15
 
 

@@ -19,6 +19,9 @@ import numpy as np
 from ..errors import ParameterError, TopologyError
 from .files import write_atomic
 
+#: The output kind of every DOF's own response (a coordinate, not a vector part).
+DISPLACEMENT = "displacement"
+
 #: Parts of a vector output in the global frame.
 VECTOR = ("x", "y")
 
@@ -244,8 +247,9 @@ class Response:
     def output(self, kind: str, component: str, part: str | None = None) -> np.ndarray:
         """Any output: ``output("mesh_force", "p1-g1")``, ``output("bearing_force",
         "p1", "loa")``; vector outputs take the parts of :meth:`vector`."""
-        if (kind, component, "x") in self._index and part not in (None, "x", "y"):
-            return self.vector(kind, component, part)
+        if kind != DISPLACEMENT and (kind, component, "x") in self._index:
+            if part not in (None, "x", "y"):
+                return self.vector(kind, component, part)
         return self._column(kind, component, part)
 
     def contribution(self, kind: str, component: str, input: str, part: str | None = None):
