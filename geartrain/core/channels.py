@@ -102,8 +102,13 @@ def build_channels(
         for inp in names:
             col_of[(grp.kind.name, inp)] = len(inputs)
             inputs += [(grp.kind.name, name, inp) for name in grp.names]
-        for key, B in (("G_V", "B_V"), ("G_W", "B_W"), ("G_R", "B_R")):
-            parts[key].append(scatter_columns(grp, grp.matrix(B), n))
+        # the three load matrices side by side: one scatter, then split
+        k = len(names) * len(grp.names)
+        both = scatter_columns(
+            grp, np.concatenate([grp.matrix(b) for b in ("B_V", "B_W", "B_R")], -1), n
+        )
+        for j, key in enumerate(("G_V", "G_W", "G_R")):
+            parts[key].append(both[..., j * k : (j + 1) * k])
         dflt = grp.input_defaults()  # (..., n_e, n_inputs) -> input-major
         defaults.append(np.swapaxes(dflt, -1, -2).reshape(dflt.shape[:-2] + (-1,)))
 
@@ -120,9 +125,12 @@ def build_channels(
         for i in chosen:
             outputs += [(num.outputs[i][0], name, num.outputs[i][1]) for name in grp.names]
             damped += [num.damped[num.outputs[i]]] * n_e
-        for r in ("Cq", "Cv"):  # (..., n_e, n_outputs, n_coords) -> rows (..., k n_e, N)
-            local = np.swapaxes(grp.outputs(r)[..., chosen, :], -1, -2)
-            rows[r].append(np.swapaxes(scatter_columns(grp, local, n), -1, -2))
+        # Cq and Cv side by side, (..., n_e, n_coords, 2 k) -> rows (..., 2 k n_e, N)
+        local = np.concatenate([grp.outputs(r)[..., chosen, :] for r in ("Cq", "Cv")], -2)
+        both = np.swapaxes(scatter_columns(grp, np.swapaxes(local, -1, -2), n), -1, -2)
+        half = len(chosen) * n_e
+        rows["Cq"].append(both[..., :half, :])
+        rows["Cv"].append(both[..., half:, :])
         e = e_of.setdefault(n_e, np.arange(n_e))
         for r in ("D", "D_rate"):
             local = grp.outputs(r)[..., chosen, :]  # (..., n_e, k, n_inputs_of_kind)

@@ -119,22 +119,25 @@ def log_scales(train: GearTrain, groups=None) -> dict[str, float]:
 def _check_conditioning(train: GearTrain, groups=None) -> None:
     """Warn when the stiffest and softest elements are so far apart, relative to the
     inertia they act on, that double precision cannot resolve the soft modes."""
-    arrays = [(g, a) for g, a in _log_scale_arrays(train, groups) if not np.all(np.isnan(a))]
-    if sum(int(np.count_nonzero(~np.isnan(a))) for _, a in arrays) < 2:
+    arrays = _log_scale_arrays(train, groups)
+    if not arrays:
         return
-    hi = max(
-        ((g, np.unravel_index(np.nanargmax(a), a.shape), np.nanmax(a)) for g, a in arrays),
-        key=lambda x: x[2],
-    )
-    lo = min(
-        ((g, np.unravel_index(np.nanargmin(a), a.shape), np.nanmin(a)) for g, a in arrays),
-        key=lambda x: x[2],
-    )
-    log_ratio = hi[2] - lo[2]
+    flat = np.concatenate([a.ravel() for _, a in arrays])
+    if np.count_nonzero(~np.isnan(flat)) < 2:
+        return
+    hi, lo = int(np.nanargmax(flat)), int(np.nanargmin(flat))
+    log_ratio = flat[hi] - flat[lo]
     if log_ratio > np.log(CONDITIONING_LIMIT):
+        starts = np.cumsum([0] + [a.size for _, a in arrays])
+
+        def label(k: int) -> str:
+            g = int(np.searchsorted(starts, k, side="right")) - 1
+            grp, a = arrays[g]
+            return _label(grp, *np.unravel_index(k - starts[g], a.shape))
+
         ratio = np.exp(min(log_ratio, 700.0))
         warn(
-            f"train {train.name!r}: stiffness-to-inertia ratio of {_label(hi[0], *hi[1])} "
-            f"over {_label(lo[0], *lo[1])} is {ratio:.1e} (> {CONDITIONING_LIMIT:.0e}): the "
-            "softest modes lose accuracy in double precision"
+            f"train {train.name!r}: stiffness-to-inertia ratio of {label(hi)} over "
+            f"{label(lo)} is {ratio:.1e} (> {CONDITIONING_LIMIT:.0e}): the softest modes "
+            "lose accuracy in double precision"
         )

@@ -102,13 +102,24 @@ def solve_modes(M: np.ndarray, K: np.ndarray, rigid_tol: float = RIGID_TOL):
     lam = np.empty(M.shape[:-1])
     shapes = np.zeros(M.shape)
     col = 0
-    for idx in coupled_blocks(M, K):
+    blocks = coupled_blocks(M, K)
+    for idx in (b for b in blocks if len(b) > 1):
         sub = np.ix_(idx, idx)
         lb, sb = _eigh_block(M[(...,) + sub], K[(...,) + sub])
         cols = slice(col, col + len(idx))
         lam[..., cols] = lb
         shapes[..., idx, cols] = sb
         col += len(idx)
+    single = np.array([b[0] for b in blocks if len(b) == 1], dtype=np.intp)
+    if len(single):  # one-DOF blocks (an OLOA motion on its bearing): k / m, 1 / sqrt(m)
+        m, k = M[..., single, single], K[..., single, single]
+        if np.any(m <= 0):
+            raise GearTrainError("mass matrix is singular: a DOF has no mass or inertia")
+        s = 1.0 / np.sqrt(m)
+        cols = np.arange(col, col + len(single))
+        lam[..., cols] = k * s * s
+        shapes[..., single, cols] = s
+        col += len(single)
     assert col == n
     order = np.argsort(lam, axis=-1, kind="stable")
     lam = np.take_along_axis(lam, order, axis=-1)
