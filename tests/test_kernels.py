@@ -142,3 +142,31 @@ def test_importing_the_kernels_does_not_import_numba():
 def test_a_single_model_c_frf_stays_below_the_threshold():
     # 34 modes at 20,000 frequencies, its bearing forces too: far from the switch
     assert 34 * 20_000 + 20_000 * 8 < kernels.NUMBA_THRESHOLD / 10
+
+
+def test_numba_caches_beside_geartrains_code_not_in_the_package(tmp_path):
+    """An installed package's own folder is site-packages: numba's cache files there
+    outlive an uninstall and shadow a later editable install. They go to geartrain's
+    code cache instead."""
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    probe = (
+        "import numpy as np; from geartrain.core import kernels; kernels.NUMBA_THRESHOLD = 0; "
+        "a = np.ones((1, 2)); kernels.receptance_rows(a, a, np.ones(3), np.empty((1, 5, 3))); "
+        "print(kernels.calls['numba'], kernels.numba_error)"
+    )
+    env = dict(os.environ, GEARTRAIN_CACHE_DIR=str(tmp_path))
+    env.pop("NUMBA_CACHE_DIR", None)
+    package = Path(kernels.__file__).parent
+    before = set(package.rglob("*.nb[ic]"))
+    out = subprocess.run(
+        [sys.executable, "-c", probe], env=env, capture_output=True, text=True, check=True
+    ).stdout.split()
+    if out[1] != "None":
+        pytest.skip(f"numba unavailable: {' '.join(out[1:])}")
+    assert out[0] == "1"
+    assert list(tmp_path.rglob("*.nbi")), "numba's index should be in the code cache"
+    assert set(package.rglob("*.nb[ic]")) == before

@@ -32,6 +32,9 @@ Both paths do the same IEEE operations in the same order (numba compiles without
 fast-math, so nothing is fused or reassociated) and agree bitwise, including the
 inf/nan of a zero denominator, which numpy produces silently too; the tests check it.
 
+numba's cache lives in geartrain's code cache (:func:`geartrain.core.codecache.cache_dir`,
+``numba/``), unless ``NUMBA_CACHE_DIR`` is set.
+
 If numba fails to import (a numba built for another numpy, say) or to compile the
 loops, the numpy implementations serve every call and no error is raised;
 :data:`numba_error` then says why. :data:`calls` counts the calls each path served.
@@ -135,12 +138,25 @@ def _choose(work: int):
     return None
 
 
+def _numba_cache_dir() -> None:
+    """Keep numba's machine code beside geartrain's own generated code, not in
+    ``__pycache__`` next to this file: in an installed package that is site-packages,
+    where the files outlive an uninstall and leave a ``geartrain`` directory that
+    shadows a later editable install. A ``NUMBA_CACHE_DIR`` the user set is kept."""
+    import os
+
+    from .codecache import cache_dir
+
+    os.environ.setdefault("NUMBA_CACHE_DIR", str(cache_dir() / "numba"))
+
+
 def _load_numba() -> None:
     global _compiled, numba_error
     with _lock:  # one thread imports and wraps, the others wait and reuse
         if _compiled is not None:
             return
         try:
+            _numba_cache_dir()
             import numba
 
             opts = dict(cache=True, nogil=True, error_model="numpy")
