@@ -78,7 +78,7 @@ def test_shaft_numbers():
     [
         (lambda t: t.add_mesh("p", "zz", stiffness=1), "mesh 'p-zz': unknown node 'zz'"),
         (lambda t: t.add_mesh("p", "p", stiffness=1), "joins node 'p' to itself"),
-        (lambda t: t.add_mesh("p", "m", stiffness=1), "'m' is a inertia node"),
+        (lambda t: t.add_mesh("p", "m", stiffness=1), "'m' is an inertia node"),
         (lambda t: t.add_shaft("m", "m", stiffness=1), "joins node 'm' to itself"),
         (lambda t: t.add_shaft("q", "m", stiffness=1), "unknown node 'q'"),
         (lambda t: t.add_gear("p", **GEAR_OK), "duplicate node name 'p'"),

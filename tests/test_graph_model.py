@@ -188,3 +188,45 @@ def test_output_reads_displacements_and_vector_parts():
         r.output("bearing_force", "p1", "loa"), r.bearing_force("p1", "loa")
     )
     np.testing.assert_array_equal(r.output("mesh_force", "p1-g1"), r.mesh_force("p1-g1"))
+
+
+def test_small_contracts_of_the_new_api(tmp_path):
+    import os
+    import stat
+
+    t = gt.models.model_a()
+    r = gt.frf(t, (10, 20000, 20))
+    with pytest.raises(gt.ParameterError, match="part must be"):
+        r.bearing_force("p1", "loa:")
+    with pytest.raises(gt.ParameterError, match="not a batch"):
+        r.case(0)
+    assert repr(r).count("2 bearing_force") == 1  # components, not columns
+    with pytest.raises(gt.TopologyError, match="reserved for the ground node"):
+        t.add_shaft("load", name="ground", stiffness=1.0)
+    # written files get the umask's permissions, not mkstemp's private 0600
+    path = tmp_path / "r.csv"
+    r.to_csv(path)
+    umask = os.umask(0)
+    os.umask(umask)
+    assert stat.S_IMODE(path.stat().st_mode) == 0o666 & ~umask
+    # a bearing on a gear whose centre is fixed moves nothing: said, not ignored
+    rigid = gt.GearTrain()
+    rigid.add_gear("p", mass=1, inertia=1e-3, base_radius=0.03, bearing="rigid")
+    rigid.add_gear("g", mass=1, inertia=1e-3, base_radius=0.03, bearing="rigid")
+    rigid.add_mesh("p", "g", stiffness=1e8)
+    rigid.add_bearing("p", kx=1e8, ky=1e8)
+    with pytest.warns(gt.GearTrainWarning, match=r"\['p'\] move no DOF"):
+        rigid.validate()
+
+
+def test_latex_names_stay_distinct():
+    from geartrain.core.symbolic import symbolic_model
+
+    t = gt.GearTrain()
+    for name in ("ab", "a~b", "a^b"):
+        t.add_gear(name, mass=1, inertia=1e-3, base_radius=0.03, bearing=(1e8, 1e8))
+    t.add_mesh("ab", "a~b", stiffness=1e8)
+    t.add_mesh("a~b", "a^b", stiffness=1e8)
+    names = symbolic_model(t).latex_names
+    masses = [v for v in names.values() if v.startswith("m_")]
+    assert len(set(masses)) == 3, masses

@@ -39,8 +39,108 @@ def register(kind: Kind, *, replace: bool = False) -> Kind:
         raise TopologyError(f"a component kind {kind.name!r} is already registered")
     if kind.name == GROUND:
         raise TopologyError(f"{GROUND!r} is reserved for the ground node")
+    check_kind(kind, [k for k in KINDS.values() if k.name != kind.name])
     KINDS[kind.name] = kind
     return kind
+
+
+#: Attribute names the graph itself uses: no field may take them.
+RESERVED_FIELDS = ("kind", "name", "fixed")
+FAMILIES = (None, "bending", "mesh", "torsional")
+QUANTITIES = ("force", "deflection")
+
+
+def check_kind(kind: Kind, others: list[Kind]) -> None:
+    """Check a kind's declaration before it joins the registry.
+
+    Parameters
+    ----------
+    kind : Kind
+    others : list of Kind
+        The kinds it joins (for clashes of file sections and output kinds).
+
+    Raises
+    ------
+    TypeError
+        Naming the kind and the declaration that is malformed.
+    """
+    import math
+    import numbers
+
+    from .base import RULES
+
+    def bad(what: str):
+        raise TypeError(f"component kind {kind.name!r}: {what}")
+
+    if not isinstance(kind.name, str) or not kind.name or "." in kind.name:
+        bad("name must be a non-empty string without '.'")
+    names = [f.name for f in kind.fields]
+    if len(set(names)) != len(names):
+        bad(f"duplicate field names in {names}")
+    for f in kind.fields:
+        if not isinstance(f, Field):
+            bad(f"fields must be Field objects, got {f!r}")
+        if f.name in RESERVED_FIELDS:
+            bad(f"field name {f.name!r} is reserved ({', '.join(RESERVED_FIELDS)})")
+        if f.rule not in RULES:
+            bad(f"field {f.name!r}: rule {f.rule!r} is not one of {list(RULES)}")
+        if not f.required:
+            ok = isinstance(f.default, numbers.Real) and not isinstance(f.default, bool)
+            if not ok or not math.isfinite(f.default):
+                bad(f"field {f.name!r}: default must be a finite number, got {f.default!r}")
+            f.check(f"component kind {kind.name!r} default", f.default)
+    if kind.is_body:
+        if not kind.coords or not all(isinstance(c, str) for c in kind.coords):
+            bad("a body kind needs its coordinates, e.g. coords=('x', 'y', 'theta')")
+    else:
+        if len(kind.coords) != len(kind.ends):
+            bad(f"coords gives {len(kind.coords)} tuples for {len(kind.ends)} ends {kind.ends}")
+        if kind.ground_end is not None and not 0 <= kind.ground_end < len(kind.ends):
+            bad(f"ground_end {kind.ground_end!r} is not an end (0 ... {len(kind.ends) - 1})")
+        try:
+            kind.default_name.format(*kind.ends)
+        except (IndexError, KeyError, ValueError):
+            bad(f"default_name {kind.default_name!r} does not format with {len(kind.ends)} ends")
+    for pname, p in kind.params.items():
+        if not isinstance(p, Param):
+            bad(f"parameter {pname!r} must be a Param, got {p!r}")
+        if p.end is None:
+            if p.field not in names:
+                bad(f"parameter {pname!r} reads the unknown field {p.field!r} (fields: {names})")
+        elif kind.is_body or not 0 <= p.end < len(kind.ends):
+            bad(f"parameter {pname!r}: end {p.end!r} is not one of its ends {kind.ends}")
+        elif not any(p.field in b.field_names for b in others + [kind] if b.is_body):
+            bad(f"parameter {pname!r} reads {p.field!r} of end {p.end}, which no body kind has")
+    for inp, fname in kind.inputs.items():
+        if fname is not None and fname not in names:
+            bad(f"input {inp!r} defaults to the unknown field {fname!r}")
+    theirs = {o: k.name for k in others for o in k.reports}
+    for okind, parts in kind.reports.items():
+        if okind == "displacement":
+            bad("'displacement' is the DOFs' own output kind")
+        if okind in theirs:
+            bad(f"output kind {okind!r} is already reported by kind {theirs[okind]!r}")
+        for part, rep in parts.items():
+            if not isinstance(rep, Report) or rep.quantity not in QUANTITIES:
+                bad(f"output {okind!r} part {part!r}: a Report with quantity in {QUANTITIES}")
+    if kind.family not in FAMILIES:
+        bad(f"family {kind.family!r} is not one of {FAMILIES}")
+    if kind.line_of_action is not None and kind.line_of_action not in names:
+        bad(f"line_of_action names the unknown field {kind.line_of_action!r}")
+    for tag, fields in kind.scale_tags.items():
+        unknown = [f for f in fields if f not in names]
+        if unknown:
+            bad(f"scale tag {tag!r} names unknown fields {unknown}")
+    if kind.energies is None or not callable(kind.energies) or not callable(kind.deflections):
+        bad("energies and deflections must be functions of the symbols")
+    form = kind.file
+    if form is not None:
+        used = {k.file.section: k.name for k in others if k.file is not None}
+        if form.section in used or form.section in ("name", "units", "order"):
+            owner = used.get(form.section, "a top-level key")
+            bad(f"train-file section {form.section!r} is taken ({owner})")
+        if not kind.is_body and not isinstance(form.ends, str) and len(form.ends) != len(kind.ends):
+            bad(f"train-file end keys {form.ends} do not match its ends {kind.ends}")
 
 
 def unregister(name: str) -> None:
@@ -91,6 +191,7 @@ __all__ = [
     "Symbols",
     "body_kinds",
     "element_kinds",
+    "check_kind",
     "kind",
     "output_dimension",
     "register",

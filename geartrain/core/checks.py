@@ -36,6 +36,21 @@ def check_train(train: GearTrain, groups=None) -> None:
                 partners[end].update(x for x in e.ends if x not in (end, GROUND))
         if k.family == "bending":
             supported.add(e.ends[0])
+    idle = [
+        e.name
+        for e in train.elements()
+        if not any(
+            c in train.coords(end)
+            for end, cs in zip(e.ends, kind_of(e.kind).coords)
+            if end != GROUND
+            for c in cs
+        )
+    ]
+    if idle:
+        warn(
+            f"train {train.name!r}: element(s) {idle} move no DOF (the coordinates they "
+            "join are fixed or ground): they have no effect"
+        )
     isolated = [n for n in bodies if not partners[n] and set(train.coords(n)) - touched[n]]
     if isolated:
         raise TopologyError(
@@ -84,6 +99,7 @@ def _log_scale_arrays(train: GearTrain, groups=None):
         H = grp.matrix("H")
         if grp.kind.is_body or H.shape[-1] == 0:
             continue
+        _check_definite(grp, H)
         k = np.diagonal(H, axis1=-2, axis2=-1)  # (n, deflections)
         with np.errstate(divide="ignore", invalid="ignore"):
             # log(Cd^2 / m) per deflection and coordinate; -inf where Cd = 0 or no DOF
@@ -97,6 +113,21 @@ def _log_scale_arrays(train: GearTrain, groups=None):
             scale = np.log(k) + lse
         out.append((grp, np.where(np.isfinite(scale), scale, np.nan)))
     return out
+
+
+def _check_definite(grp, H: np.ndarray) -> None:
+    """An element's potential energy ``1/2 delta^T H delta`` must never be negative: a
+    negative stiffness would pass for a rigid-body mode."""
+    lam = np.linalg.eigvalsh(H) if H.shape[-1] > 1 else H[..., 0]
+    scale = np.abs(H).max(axis=(-2, -1)) if H.size else 0.0
+    bad = np.flatnonzero(lam.min(axis=-1) < -1e-12 * scale)
+    if len(bad):
+        i = int(bad[0])
+        raise TopologyError(
+            f"{grp.kind.name} {grp.names[i]!r}: its stiffness d2V/d(delta)2 is not positive "
+            f"semidefinite (eigenvalues {lam[i].tolist()}): a component kind's potential "
+            "energy must not be negative"
+        )
 
 
 def _label(grp, i: int, j: int) -> str:

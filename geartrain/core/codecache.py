@@ -317,13 +317,12 @@ class _Unsafe(Exception):
 def callable_fingerprint(fn) -> str | None:
     """A digest that changes when the code of ``fn`` could behave differently.
 
-    For a function defined in a source file: the bytes of that file and the
-    function's qualified name. Otherwise (defined in a REPL or by ``exec``): its code
-    object, recursively (bytecode, constants including nested code, names). Either
-    way also the contents of its closure cells, its default arguments, and the
-    functions, constants and containers its global names refer to, recursively, unless
-    they come from the same file. Modules and classes are identified by name only:
-    the caller keys the versions of libraries it relies on.
+    Its qualified name and code object, recursively (bytecode, constants including
+    nested code, names); for a function defined in a source file also the bytes of that
+    file and the line it starts on. Also the contents of its closure cells, its default
+    arguments, and the functions, constants and containers its global names refer to,
+    recursively, unless they come from the same file. Modules and classes are
+    identified by name only: the caller keys the versions of libraries it relies on.
 
     Parameters
     ----------
@@ -349,11 +348,11 @@ def _fingerprint(fn, seen: set[int]) -> str:
         return f"cycle {fn.__module__}.{fn.__qualname__}"
     seen = seen | {id(fn)}
     path = _source_file(fn)
-    parts: list[str | bytes] = [fn.__qualname__]
+    # the code object always: two functions of one name in one file (a kind redefined
+    # in a script, two lambdas) share the file's bytes but not their code
+    parts: list[str | bytes] = [fn.__qualname__, "code", _code(fn.__code__)]
     if path is not None:
-        parts += ["file", _read(path)]
-    else:
-        parts += ["code", _code(fn.__code__)]
+        parts += ["file", _read(path), "line", str(fn.__code__.co_firstlineno)]
     cells = [c.cell_contents for c in fn.__closure__ or () if _filled(c)]
     parts += ["state", _value((cells, fn.__defaults__, fn.__kwdefaults__), seen)]
     for name in sorted(_global_names(fn.__code__)):

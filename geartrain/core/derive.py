@@ -88,7 +88,10 @@ def _check_degree(kind: Kind, what: str, expr, variables, degree: int) -> None:
     expr = sp.expand(expr)
     if expr == 0:
         return
-    poly = sp.Poly(expr, *variables) if variables else None
+    try:
+        poly = sp.Poly(expr, *variables) if variables else None
+    except sp.PolynomialError:  # sin(q), 1/q ...: not a polynomial at all
+        poly = None
     if (
         poly is None
         or poly.total_degree() > degree
@@ -118,7 +121,31 @@ def _rates(exprs: dict, s: Symbols) -> dict:
 
 @cache
 def symbolic(kind: Kind) -> SymbolicElement:
-    """Derive (once per kind object) the symbolic matrices of ``kind``."""
+    """Derive (once per kind object) the symbolic matrices of ``kind``.
+
+    Raises
+    ------
+    TypeError
+        Naming the kind, when its energies or deflections are not of the form the
+        derivation needs (or fail when evaluated on the symbols).
+    """
+    import sympy as sp
+
+    try:
+        return _derive(kind)
+    except TypeError as err:
+        if str(err).startswith(f"component kind {kind.name!r}"):
+            raise
+        raise TypeError(f"component kind {kind.name!r}: {err}") from err
+    except (KeyError, IndexError, ValueError, AttributeError, sp.PolynomialError) as err:
+        raise TypeError(
+            f"component kind {kind.name!r}: its energies or deflections failed on the "
+            f"kind's symbols ({type(err).__name__}: {err}); use s.q, s.v, s.p, s.u, s.d, "
+            "s.dd and s.end(i) with the names the kind declares"
+        ) from err
+
+
+def _derive(kind: Kind) -> SymbolicElement:
     import sympy as sp
 
     s = Symbols(kind)
@@ -130,7 +157,10 @@ def symbolic(kind: Kind) -> SymbolicElement:
         _check_degree(kind, f"deflection {n!r}", e, q + u, 1)
     rate = _rates(defl, s)
     through = {s.d[n]: e for n, e in defl.items()} | {s.dd[n]: r for n, r in rate.items()}
-    T, V_d, R_d, W = (sp.sympify(e) for e in kind.energies(s))
+    energies = kind.energies(s)
+    if not isinstance(energies, (tuple, list)) or len(energies) != 4:
+        raise TypeError(f"component kind {kind.name!r}: energies(s) must return (T, V, R, W)")
+    T, V_d, R_d, W = (sp.sympify(e) for e in energies)
     stray = V_d.free_symbols & set(q) | R_d.free_symbols & set(v)
     if stray:
         raise TypeError(

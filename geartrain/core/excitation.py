@@ -34,6 +34,9 @@ from ..errors import ParameterError, TopologyError
 
 Amplitude = float | complex | Callable[[np.ndarray], Any]
 
+#: The input roles this excitation model names; any other input acts with its default.
+ROLES = ("ste", "friction_ste", "normal_load", "torque")
+
 
 def _amplitude(where: str, value: Any, f_hz: np.ndarray, *, nonneg: bool) -> np.ndarray:
     """Evaluate a constant or a function of frequency; check it is finite."""
@@ -84,6 +87,11 @@ class Excitation:
     ste_load : bool
         Whether the STE loads its mesh along the LOA. ``False`` keeps the STE only as
         the size of the friction force ``mu k_m epsilon``: friction alone.
+    inputs : mapping
+        ``{(component, input): amplitude}`` for any input channel, overriding all of the
+        above for that channel: a constant or a function of frequency. An input of a
+        kind the roles above do not name (a user's kind with its own input, say) acts
+        with its default amplitude (the field the kind names for it) unless given here.
     """
 
     ste: Any = True
@@ -92,6 +100,7 @@ class Excitation:
     normal_load: Any = None
     torque: Mapping[str, Amplitude] = field(default_factory=dict)
     ste_load: bool = True
+    inputs: Mapping[tuple[str, str], Amplitude] = field(default_factory=dict)
 
     @classmethod
     def ste_only(cls) -> Excitation:
@@ -106,7 +115,7 @@ class Excitation:
     def is_constant(self) -> bool:
         """True when no amplitude is a function of frequency."""
         flat = []
-        for v in (self.ste, self.normal_load, self.torque):
+        for v in (self.ste, self.normal_load, self.torque, self.inputs):
             flat += list(v.values()) if isinstance(v, Mapping) else [v]
         return not any(callable(v) for v in flat)
 
@@ -163,6 +172,16 @@ class Excitation:
                 raise TopologyError(
                     f"excitation: torque on unknown node {node!r} (known: {bodies})"
                 )
+        if not isinstance(self.inputs, Mapping):
+            raise ParameterError(
+                f"excitation: inputs must be {{(component, input): amplitude}}, got {self.inputs!r}"
+            )
+        channels = {(name, inp) for _, name, inp in inputs}
+        for key in self.inputs:
+            if key not in channels:
+                raise TopologyError(
+                    f"excitation: no input channel {key!r} (channels: {sorted(channels)})"
+                )
 
         defaults = np.asarray(defaults, dtype=float)
         batch = defaults.shape[:-1]
@@ -170,7 +189,13 @@ class Excitation:
         ones = np.ones(len(f_hz))
         for j, (_, name, inp) in enumerate(inputs):
             own = defaults[..., j, None] * ones  # (..., n_f)
-            if inp == "ste":
+            if (name, inp) in self.inputs:
+                u[..., j] = _amplitude(
+                    f"excitation: {inp} of {name!r}", self.inputs[(name, inp)], f_hz, nonneg=False
+                )
+            elif inp not in ROLES:  # a kind's own input: its default amplitude
+                u[..., j] = own
+            elif inp == "ste":
                 u[..., j] = self._ste(name, own, f_hz) if self.ste_load else 0.0
             elif inp == "friction_ste" and self._rubs(name) and self.friction_load == "ste":
                 u[..., j] = self._ste(name, own, f_hz)

@@ -45,6 +45,11 @@ def write_atomic(
     except OSError as err:
         raise error(f"{path}: cannot write: {err.strerror}") from None
     try:
+        # mkstemp makes the file private (0600); a written result gets the usual
+        # permissions of a new file under the user's umask
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
         with os.fdopen(fd, "w", newline="", encoding="utf-8") as fh:
             write(fh)
         os.replace(tmp, path)

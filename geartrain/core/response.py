@@ -106,13 +106,13 @@ class Response:
 
     def __repr__(self) -> str:
         batch = self.values.shape[:-2]
-        kinds = {}
-        for k, _, _ in self.outputs:
-            kinds[k] = kinds.get(k, 0) + 1
+        kinds: dict[str, set] = {}
+        for k, c, _ in self.outputs:
+            kinds.setdefault(k, set()).add(c)
         f = self.frequency_hz
         span = f"{f[0]:g}-{f[-1]:g} Hz" if len(f) else "no frequencies"
         cases = f", {int(np.prod(batch))} cases" if batch else ""
-        shown = ", ".join(f"{n} {k}" for k, n in kinds.items())
+        shown = ", ".join(f"{len(n)} {k}" for k, n in kinds.items())
         return (
             f"<Response {self.info.get('train', '')!r}: {len(f)} points, {span}{cases}; "
             f"{shown}; {self.info.get('method', '')}>"
@@ -189,8 +189,8 @@ class Response:
             return self._magnitudes(kind, [component])[0][..., 0]
         if part in VECTOR:
             return self._column(kind, component, part)
-        head, _, element = part.partition(":")
-        if head not in ("loa", "oloa"):
+        head, colon, element = part.partition(":")
+        if head not in ("loa", "oloa") or (colon and not element):
             raise ParameterError(
                 f"{kind} part must be x, y, loa, oloa, loa:MESH, oloa:MESH or magnitude, "
                 f"got {part!r}"
@@ -268,6 +268,8 @@ class Response:
 
     def case(self, index) -> Response:
         """One case of a batched response."""
+        if self.values.ndim < 3:
+            raise ParameterError("case(): this response is one train's, not a batch of cases")
         lines = {
             c: {m: np.asarray(v)[index] if np.ndim(v) else v for m, v in ls.items()}
             for c, ls in self.lines.items()

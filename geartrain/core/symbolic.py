@@ -139,9 +139,11 @@ def _dof_latex(dof: str) -> str:
 
 def _tex(name: str) -> str:
     """A component name as upright text, safe inside a LaTeX subscript."""
-    for ch in "\\_#&%$^{}~":
-        name = name.replace(ch, "\\" + ch if ch not in "\\^~" else "")
-    return "\\mathrm{" + name + "}"
+    # characters with a meaning in LaTeX: escaped, or spelled by a math symbol, so that
+    # no two names print alike
+    spelled = {"\\": "\\backslash{}", "^": "\\wedge{}", "~": "\\sim{}"}
+    out = "".join(spelled.get(ch, "\\" + ch if ch in "_#&%${}" else ch) for ch in name)
+    return "\\mathrm{" + out + "}"
 
 
 def _address(train, kind, name: str, fieldname: str) -> tuple[str, str]:

@@ -189,6 +189,8 @@ class GearTrain:
         if name is None:
             name = k.default_name.format(*ends)
         check_name(kind, name)
+        if name == GROUND:
+            raise TopologyError(f"{kind} name {GROUND!r} is reserved for the ground node")
         comp = describe(kind, name)
         if name in self._elements:
             a, b = self._elements[name]
@@ -249,7 +251,8 @@ class GearTrain:
                     )
                 else:
                     rule = f"the {k.ends[i]} of a {k.name} is a {' or '.join(fits) or 'body'}"
-                raise TopologyError(f"{comp}: {end!r} is a {body.name} node; {rule}")
+                article = "an" if body.name[:1] in "aeiou" else "a"
+                raise TopologyError(f"{comp}: {end!r} is {article} {body.name} node; {rule}")
         if len(set(ends)) < len(ends):
             raise TopologyError(f"{comp}: joins node {ends[0]!r} to itself")
         if k.unique_pair:

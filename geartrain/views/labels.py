@@ -67,7 +67,9 @@ class ModeEnergies:
     ``"shaft driver=p1"``), ``"<kind> <name> <deflection>"`` for one with several
     (``"bearing p1 x"``); ``kinetic`` maps DOF names to kinetic-energy fractions.
     ``family`` maps each strain label to its kind's label family and ``where`` to
-    ``(kind, element name, deflection, ends)``.
+    ``(kind, element name, deflection, ends, axis)``, ``axis`` the unit direction
+    ``(x, y)`` in which the deflection moves its first body (``None`` if it moves it
+    in neither).
     """
 
     strain: dict[str, np.ndarray]
@@ -85,12 +87,13 @@ def mode_energies(train, modes: Modes | None = None) -> tuple[Modes, ModeEnergie
     for kname, energy in deflection_energies(system.groups, modes.shapes).items():
         grp = system.groups[kname]
         springs = list(grp.numeric.springs)
+        Cd = grp.matrix("Cd")
         for i, name in enumerate(grp.names):
             for j, d in enumerate(springs):
                 key = f"{kname} {name}" + (f" {d}" if len(springs) > 1 else "")
                 strain[key] = energy[i, j]
                 family[key] = grp.kind.family
-                where[key] = (kname, name, d, grp.ends[i])
+                where[key] = (kname, name, d, grp.ends[i], _axis(grp.kind, Cd[i, j]))
     total = sum(strain.values())
     total = np.where(total > 0, total, 1.0)
     strain = {k: v / total for k, v in strain.items()}
@@ -104,15 +107,40 @@ def mode_energies(train, modes: Modes | None = None) -> tuple[Modes, ModeEnergie
     return modes, ModeEnergies(strain, kinetic, family, where, meshes_at)
 
 
-def _direction(train, modes: Modes, body: str, deflection: str, r: int, lines) -> str:
+def _axis(kind, row) -> tuple[float, float] | None:
+    """The unit direction in the plane in which a deflection (its row of ``Cd``) moves
+    the element's first body, from the kind's coordinates; None if it moves it in
+    neither x nor y."""
+    if kind.is_body:
+        return None
+    local = kind.local_coords()
+    role = kind.ends[0]
+    u = [row[local.index(f"{c}_{role}")] if f"{c}_{role}" in local else 0.0 for c in "xy"]
+    norm = float(np.hypot(*u))
+    return None if norm == 0 else (round(u[0] / norm, 12), round(u[1] / norm, 12))
+
+
+def _direction(body: str, deflection: str, axis, lines) -> str:
     """LOA/OLOA of the body's dominant support deflection against its meshes' common
-    line of action; the global coordinate name when there is none."""
+    line of action (along within 45 degrees is LOA); without one, the global axis
+    nearer the deflection's direction."""
+    if axis is None:
+        return deflection
     psi = list(lines.get(body, {}).values())
     if not psi or not all(_same_direction(p, psi[0]) for p in psi):
-        return deflection
+        return "x" if abs(axis[0]) >= abs(axis[1]) else "y"
     n = (np.cos(psi[0]), np.sin(psi[0]))
-    axis = (1.0, 0.0) if deflection == "x" else (0.0, 1.0)
     return "LOA" if abs(n[0] * axis[0] + n[1] * axis[1]) >= np.sqrt(0.5) else "OLOA"
+
+
+def _along(modes: Modes, body: str, axis, r: int) -> float:
+    """The body's motion in mode ``r`` along ``axis``."""
+    out = 0.0
+    for c, a in zip("xy", axis or (0.0, 0.0)):
+        dof = f"{body}.{c}"
+        if a and dof in modes.dofs:
+            out += a * modes.shapes[modes.dofs.index(dof), r]
+    return out
 
 
 def _label(train, modes: Modes, e: ModeEnergies, r: int, lines, supports) -> ModeLabel:
@@ -138,18 +166,18 @@ def _label(train, modes: Modes, e: ModeEnergies, r: int, lines, supports) -> Mod
         if kin and max(kin.values()) >= 0.5:
             body = max(kin, key=kin.get)
             return ModeLabel("torsional", f"torsional, {body}", body=body)
-        kname, shaft, _, _ = e.where[top("torsional")]
+        kname, shaft = e.where[top("torsional")][:2]
         return ModeLabel("torsional", f"torsional, {kname} {shaft}", shaft=shaft)
 
     key = top("bending")
-    kname, support, deflection, ends = e.where[key]
+    kname, support, deflection, ends, axis = e.where[key]
     gear = ends[0]
-    direction = _direction(train, modes, gear, deflection, r, lines)
+    direction = _direction(gear, deflection, axis, lines)
     share = sum(v[r] for k, v in e.strain.items() if e.family[k] == "bending")
     best = None
     for mesh, ends_m in e.meshes_at.get(gear, ()):
         other = ends_m[1] if ends_m[0] == gear else ends_m[0]
-        for k2 in supports.get((other, deflection), ()):
+        for k2 in supports.get((other, axis), ()):
             frac = e.strain[k2][r]
             if frac >= PARTNER_SHARE * share and (best is None or frac > best[1]):
                 best = (other, frac, mesh)
@@ -158,8 +186,8 @@ def _label(train, modes: Modes, e: ModeEnergies, r: int, lines, supports) -> Mod
             "bending", f"bending of {gear}, {direction}", gear=gear, direction=direction
         )
     other, _, mesh = best
-    i, j = modes.dofs.index(f"{gear}.{deflection}"), modes.dofs.index(f"{other}.{deflection}")
-    phase = "in-phase" if modes.shapes[i, r] * modes.shapes[j, r] > 0 else "out-of-phase"
+    same = _along(modes, gear, axis, r) * _along(modes, other, axis, r) > 0
+    phase = "in-phase" if same else "out-of-phase"
     text = f"{phase} bending, {gear} and {other} (mesh {mesh}), {direction}"
     return ModeLabel(
         "bending", text, gear=gear, partner=other, direction=direction, phase=phase, mesh=mesh
@@ -173,7 +201,7 @@ def label_modes(train, modes: Modes | None = None) -> list[ModeLabel]:
 
     lines = lines_of_action(element_groups(train))
     supports: dict[tuple[str, str], list[str]] = {}
-    for key, (_, _, d, ends) in e.where.items():
+    for key, (_, _, _, ends, axis) in e.where.items():
         if e.family[key] == "bending":
-            supports.setdefault((ends[0], d), []).append(key)
+            supports.setdefault((ends[0], axis), []).append(key)
     return [_label(train, modes, e, r, lines, supports) for r in range(len(modes))]
