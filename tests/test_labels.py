@@ -4,6 +4,7 @@ The thesis's "first pinion/gear" are p1/g1; in Model C its "second gear" is p2 (
 31-tooth copy of g1) and its "second pinion" g2.
 """
 
+import numpy as np
 import pytest
 
 import geartrain as gt
@@ -92,3 +93,11 @@ def test_energy_fractions_are_exposed_and_sum_to_one():
         assert sum(v[r] for v in e.kinetic.values()) == pytest.approx(1.0, abs=1e-12)
     # the mesh mode keeps most of its strain in the mesh
     assert e.strain["mesh p1-g1"][-1] > 0.5
+
+
+def test_participation_is_computed_once_and_matches_the_product():
+    """Cached, and for a diagonal M computed without the N^3 product; the same numbers."""
+    m = gt.models.model_c().modes()
+    p = m.participation
+    assert m.participation is p
+    np.testing.assert_allclose(p, m.shapes * (m.M @ m.shapes), rtol=1e-14, atol=1e-16)

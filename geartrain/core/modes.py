@@ -17,6 +17,7 @@ as does an explicit ``rigid_tol``.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -172,12 +173,16 @@ class Modes:
     def __len__(self) -> int:
         return len(self.omega2)
 
-    @property
+    @cached_property
     def participation(self) -> np.ndarray:
         """Kinetic-energy fraction of each DOF in each mode, shape (N, n_modes).
 
-        ``p[i, r] = phi_ir (M phi_r)_i``; each column sums to 1.
+        ``p[i, r] = phi_ir (M phi_r)_i``; each column sums to 1. Computed once (a
+        diagonal M, as every kind geartrain has gives, costs O(N^2), not a product).
         """
+        diag = np.diagonal(self.M)
+        if np.array_equal(self.M, np.diag(diag)):
+            return self.shapes * (diag[:, None] * self.shapes)
         return self.shapes * (self.M @ self.shapes)
 
     def dominant_dofs(

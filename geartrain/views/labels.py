@@ -143,29 +143,49 @@ def _along(modes: Modes, body: str, axis, r: int) -> float:
     return out
 
 
-def _label(train, modes: Modes, e: ModeEnergies, r: int, lines, supports) -> ModeLabel:
+class _Shares:
+    """The strain fractions of every mode as arrays, so that each mode's family and
+    its top element are looked up, not searched (labels cost O(N) a mode)."""
+
+    def __init__(self, train, modes: Modes, e: ModeEnergies):
+        self.keys = list(e.strain)
+        n = len(modes)
+        S = np.array([e.strain[k] for k in self.keys]).reshape(len(self.keys), n)
+        self.family_sum = np.zeros((len(FAMILIES), n))
+        self.top: dict[str, np.ndarray] = {}
+        for f, fam in enumerate(FAMILIES):
+            idx = np.array([i for i, k in enumerate(self.keys) if e.family[k] == fam], np.intp)
+            if len(idx):
+                for i in idx:  # in key order, as the fractions were formed
+                    self.family_sum[f] += S[i]
+                self.top[fam] = idx[np.argmax(S[idx], axis=0)]
+        self.rotors = [b for b in train.bodies if train.coords(b) == ("theta",)]
+        self.rotor_kinetic = np.array([e.kinetic[f"{b}.theta"] for b in self.rotors])
+
+    def family(self, r: int) -> str:
+        return FAMILIES[int(np.argmax(self.family_sum[:, r]))]
+
+    def top_key(self, fam: str, r: int) -> str:
+        return self.keys[int(self.top[fam][r])]
+
+
+def _label(train, modes: Modes, e: ModeEnergies, r: int, lines, supports, shares) -> ModeLabel:
     if modes.rigid[r]:
         return ModeLabel("rigid", "rigid body")
-    by_family = dict.fromkeys(FAMILIES, 0.0)
-    for key, frac in e.strain.items():
-        fam = e.family[key]
-        if fam in by_family:
-            by_family[fam] += frac[r]
-    family = max(by_family, key=by_family.get)
+    family = shares.family(r)
 
     def top(fam):
-        keys = [k for k in e.strain if e.family[k] == fam]
-        return max(keys, key=lambda k: e.strain[k][r])
+        return shares.top_key(fam, r)
 
     if family == "mesh":
         mesh = e.where[top("mesh")][1]
         return ModeLabel("mesh", f"coupled torsional/bending, mesh {mesh}", mesh=mesh)
     if family == "torsional":
-        rotors = [n for n in train.bodies if train.coords(n) == ("theta",)]
-        kin = {n: e.kinetic[f"{n}.theta"][r] for n in rotors}
-        if kin and max(kin.values()) >= 0.5:
-            body = max(kin, key=kin.get)
-            return ModeLabel("torsional", f"torsional, {body}", body=body)
+        if shares.rotors:
+            k = int(np.argmax(shares.rotor_kinetic[:, r]))
+            if shares.rotor_kinetic[k, r] >= 0.5:
+                body = shares.rotors[k]
+                return ModeLabel("torsional", f"torsional, {body}", body=body)
         kname, shaft = e.where[top("torsional")][:2]
         return ModeLabel("torsional", f"torsional, {kname} {shaft}", shaft=shaft)
 
@@ -173,7 +193,7 @@ def _label(train, modes: Modes, e: ModeEnergies, r: int, lines, supports) -> Mod
     kname, support, deflection, ends, axis = e.where[key]
     gear = ends[0]
     direction = _direction(gear, deflection, axis, lines)
-    share = sum(v[r] for k, v in e.strain.items() if e.family[k] == "bending")
+    share = shares.family_sum[FAMILIES.index("bending"), r]
     best = None
     for mesh, ends_m in e.meshes_at.get(gear, ()):
         other = ends_m[1] if ends_m[0] == gear else ends_m[0]
@@ -204,4 +224,5 @@ def label_modes(train, modes: Modes | None = None) -> list[ModeLabel]:
     for key, (_, _, _, ends, axis) in e.where.items():
         if e.family[key] == "bending":
             supports.setdefault((ends[0], axis), []).append(key)
-    return [_label(train, modes, e, r, lines, supports) for r in range(len(modes))]
+    shares = _Shares(train, modes, e)
+    return [_label(train, modes, e, r, lines, supports, shares) for r in range(len(modes))]
