@@ -14,6 +14,18 @@ from .errors import GearTrainError
 from .thesis.models import BUILTIN
 
 
+def _strict_json(data, **kw) -> str:
+    """JSON without NaN or Infinity (which strict parsers reject): a non-finite result
+    is an error, named."""
+    try:
+        return json.dumps(data, allow_nan=False, **kw)
+    except ValueError:
+        raise GearTrainError(
+            "the result has non-finite values (NaN or infinity), which JSON cannot hold; "
+            "check the train's parameters (see the warnings above)"
+        ) from None
+
+
 def resolve_train(spec: str) -> GearTrain:
     """A built-in name (``model-a`` ...) or the path of a ``.toml`` train file."""
     if spec.lower() in BUILTIN:
@@ -36,7 +48,7 @@ def _cmd_modes(args) -> int:
     labels = label_modes(train, modes)
     if args.json:
         out = {"train": train.name, **modes.to_dict(), "labels": [lb.text for lb in labels]}
-        print(json.dumps(out, indent=2))
+        print(_strict_json(out, indent=2))
         return 0
     print(f"{train.name}: {len(modes)} DOF, {modes.n_rigid} rigid-body mode(s)")
     print(f"{'mode':>4}  {'frequency (Hz)':>14}  {'label':<52}  dominant DOFs (kinetic energy)")
@@ -65,7 +77,7 @@ def _cmd_frf(args) -> int:
             path=args.plot,
         )
     if args.json:
-        print(json.dumps(r.to_dict()))
+        print(_strict_json(r.to_dict()))
         return 0
     f = r.frequency_hz
     print(

@@ -56,6 +56,8 @@ def _amplitude(where: str, value: Any, f_hz: np.ndarray, *, nonneg: bool) -> np.
             raise ParameterError(
                 f"{where} must be a number or a function of frequency, got {value!r}"
             )
+        if nonneg and isinstance(value, numbers.Real) and value < 0:
+            raise ParameterError(f"{where} must be >= 0, got {value!r}")
         out = np.full(f_hz.shape, value, dtype=complex)
     if not np.all(np.isfinite(out)):
         raise ParameterError(f"{where} must be finite, got non-finite values")

@@ -373,6 +373,11 @@ class HarmonicAnalysis:
         if self.batch_shape and not constant:
             raise ParameterError("batched variants take constant excitation amplitudes")
         active = np.flatnonzero(np.any(u != 0, axis=tuple(range(u.ndim - 1))))
+        if not len(active):
+            warn(
+                f"train {self.train.name!r}: no excitation acts (every STE, friction and "
+                "torque amplitude is zero): the response is zero"
+            )
         u = np.broadcast_to(u[..., active], u.shape[:-2] + (len(f), len(active)))
         G, G_rate = G[..., :, active], G_rate[..., :, active]
         D = ch.D[..., sel, :][..., active]

@@ -142,8 +142,8 @@ def from_dict(doc: dict, source: str = "<train>") -> GearTrain:
     order = doc.get("order", list(bodies))
     if (
         not isinstance(order, list)
-        or sorted(map(str, order)) != sorted(bodies)
-        or len(order) != len(bodies)
+        or not all(isinstance(n, str) for n in order)
+        or sorted(order) != sorted(bodies)
     ):
         kinds = " and ".join(k.name for k in KINDS.values() if k.is_body and k.file)
         raise TrainFileError(
@@ -190,6 +190,8 @@ def loads(text: str, source: str = "<string>") -> GearTrain:
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
         raise TrainFileError(f"{source}: not valid TOML: {err}") from None
+    except ValueError as err:  # e.g. an integer beyond Python's 4,300-digit limit
+        raise TrainFileError(f"{source}: cannot read a value: {err}") from None
     return from_dict(doc, source)
 
 

@@ -59,7 +59,13 @@ def check_number(
         isinstance(value, bool) or not isinstance(value, numbers.Real)
     ):
         raise ParameterError(f"{where} must be a real number, got {type(value).__name__} {value!r}")
-    x = float(value)
+    try:
+        x = float(value)
+    except OverflowError:  # a Python int beyond the float range
+        bits = int(value).bit_length()
+        raise ParameterError(
+            f"{where} must be finite, got an integer of about {int(bits * 0.30103)} digits"
+        ) from None
     if not math.isfinite(x):
         raise ParameterError(f"{where} must be finite, got {x!r}")
     if minimum is not None:
