@@ -77,3 +77,30 @@ def test_cli_json_is_strict():
     assert _strict_json({"a": [1.0]}) == '{"a": [1.0]}'
     with pytest.raises(gt.GearTrainError, match="non-finite"):
         _strict_json({"a": [math.nan]})
+
+
+@pytest.mark.parametrize("tol", [-1.0, 0.0, 1.5, math.nan, "small", True])
+def test_rigid_tol_is_checked(tol):
+    with pytest.raises(gt.ParameterError, match="rigid_tol"):
+        gt.models.model_a().modes(rigid_tol=tol)
+    with pytest.raises(gt.ParameterError, match="rigid_tol"):
+        gt.frf(gt.models.model_a(), (10, 100, 3), rigid_tol=tol)
+
+
+@pytest.mark.parametrize("outputs", [3, [3], ["mesh_force", None], object()])
+def test_outputs_are_checked(outputs):
+    with pytest.raises(gt.ParameterError, match="outputs"):
+        gt.frf(gt.models.model_a(), (10, 100, 3), outputs=outputs)
+
+
+def test_executor_is_checked():
+    s = gt.Study(gt.models.model_a(), {"a": {}})
+    with pytest.raises(gt.ParameterError, match="executor"):
+        s.run((10, 100, 3), executor="pool")
+
+
+def test_stiffness_that_overflows_the_matrices():
+    t = gt.models.model_a()
+    t.set("p1-g1", "stiffness", 1e308)
+    with pytest.warns(gt.GearTrainWarning), pytest.raises(gt.ParameterError, match="overflows"):
+        t.modes()

@@ -242,8 +242,11 @@ class NumericElement:
         bshape = np.broadcast_shapes(*(np.shape(x) for x in values)) if values else ()
         total = sum(r * c for _, (r, c) in self.layout)
         flat = np.zeros((total,) + bshape)
-        for i, e in zip(self.nonzero, self.function(*values)):
-            flat[i] = e
+        # an overflow (a stiffness near 1e308) is reported by name where the matrices
+        # are solved (modes.eigensolution), not as numpy's anonymous RuntimeWarning
+        with np.errstate(over="ignore", invalid="ignore"):
+            for i, e in zip(self.nonzero, self.function(*values)):
+                flat[i] = e
         out, start = {}, 0
         for name, (r, c) in self.layout:
             out[name] = flat[start : start + r * c].reshape((r, c) + bshape)

@@ -26,7 +26,7 @@ from .assembly import assemble, element_groups
 from .channels import build_channels, lines_of_action, output_kinds
 from .damping import ElementDamping, ModalDamping, resolve
 from .excitation import Excitation
-from .modes import RIGID_TOL, eigensolution
+from .modes import RIGID_TOL, check_rigid_tol, eigensolution
 from .response import VECTOR, Response, frequency_grid
 
 #: Entries of the receptance block formed at once by the modal sum (~2 MB).
@@ -42,7 +42,17 @@ METHODS = ("auto", "modal", "direct")
 def _requested_kinds(request: Iterable[str] | str | None) -> set[str] | None:
     if request is None:
         return None
-    request = [request] if isinstance(request, str) else list(request)
+    if not isinstance(request, str):
+        try:
+            request = list(request)
+        except TypeError:
+            raise ParameterError(
+                f"outputs must be a string or a list of strings, got {request!r}"
+            ) from None
+        bad = [r for r in request if not isinstance(r, str)]
+        if bad:
+            raise ParameterError(f"outputs: each entry must be a string, got {bad[0]!r}")
+    request = [request] if isinstance(request, str) else request
     kinds = {str(item).partition(":")[0] for item in request}
     known = output_kinds()
     unknown = kinds - set(known)
@@ -198,6 +208,8 @@ class HarmonicAnalysis:
 
     def __init__(self, train, *, damping: Any = 0.01, outputs=None, rigid_tol: float = RIGID_TOL):
         damping = resolve(damping)
+        check_rigid_tol(rigid_tol)
+        _requested_kinds(outputs)  # a bad request is refused before any numerics
         groups = element_groups(train)
         train.validate(groups)
         self._prepare(train, damping, assemble(train, groups, validate=False), outputs, rigid_tol)

@@ -22,7 +22,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..errors import GearTrainError
+from ..errors import GearTrainError, ParameterError
 
 if TYPE_CHECKING:
     from .assembly import System
@@ -205,12 +205,28 @@ class Modes:
         }
 
 
+def check_rigid_tol(rigid_tol) -> float:
+    """``rigid_tol`` as a float in (0, 1), or a ParameterError."""
+    from .validation import check_number
+
+    tol = check_number("modal analysis", "rigid_tol", rigid_tol)
+    if not tol < 1:
+        raise ParameterError(f"modal analysis: rigid_tol must be < 1, got {tol!r}")
+    return tol
+
+
 def eigensolution(system: System, rigid_tol: float = RIGID_TOL):
     """``(omega2, shapes, rigid)`` of an assembled system (batched or not): the block
     eigensolve, then, at the default ``rigid_tol``, low modes refined and rigid-body
     modes decided from element energies (:func:`geartrain.core.energy.refine`)."""
     from .energy import refine
 
+    rigid_tol = check_rigid_tol(rigid_tol)
+    if not (np.all(np.isfinite(system.M)) and np.all(np.isfinite(system.K))):
+        raise ParameterError(
+            "the assembled mass or stiffness matrix overflows (a value near 1e308, or "
+            "products of such values): rescale the train's units"
+        )
     lam, shapes, rigid = solve_modes(system.M, system.K, rigid_tol)
     if rigid_tol == RIGID_TOL:
         lam, rigid = refine(system.groups, lam, shapes)

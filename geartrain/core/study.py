@@ -301,6 +301,11 @@ class Study:
         pieces = [self.cases[i : i + chunk] for i in range(0, len(self.cases), chunk)]
         common = (self.damping, self.excitation, outputs, f, reduce)
         payloads = [(self.base, p, *common) for p in pieces]
+        if executor is not None and not callable(getattr(executor, "submit", None)):
+            raise ParameterError(
+                f"study: executor must be a concurrent.futures.Executor (with submit), "
+                f"got {executor!r}"
+            )
         if executor is None:
             results = []
             for k, p in enumerate(payloads):
