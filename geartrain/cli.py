@@ -5,7 +5,10 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import os
+import shutil
 import sys
+import tempfile
 import warnings
 from pathlib import Path
 
@@ -59,9 +62,13 @@ def _cmd_modes(args) -> int:
 
 
 def _cmd_frf(args) -> int:
+    from .core.files import check_target
     from .core.harmonic import frf
 
     train = resolve_train(args.train)
+    for target in (args.csv, args.plot):  # refused before any numerics
+        if target:
+            check_target(target, overwrite=args.force)
     r = frf(train, (args.fmin, args.fmax, args.points), damping=args.damping)
     if args.csv:
         r.to_csv(args.csv, overwrite=args.force)
@@ -136,8 +143,60 @@ def _cmd_thesis(args) -> int:
     from .thesis import report as thesis_report
     from .thesis import studies as thesis_studies
 
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    final = Path(args.out)
+    _check_out_dir(final, args.force)
+    out = Path(tempfile.mkdtemp(dir=final.parent, prefix=f".{final.name}."))
+    try:
+        names = _write_thesis(out, text, rows, thesis_figures, thesis_report, thesis_studies)
+        (out / MANIFEST).write_text("\n".join(names) + "\n", encoding="utf-8")
+        _swap_in(out, final)
+    except BaseException:
+        shutil.rmtree(out, ignore_errors=True)
+        raise
+    for name in names:
+        print(f"wrote {final / name}")
+    return 0
+
+
+#: The file listing what `geartrain thesis --out` wrote, so a rerun may replace them.
+MANIFEST = ".geartrain-thesis"
+
+
+def _check_out_dir(final: Path, force: bool) -> None:
+    """Before any numerics: the results folder may be new, or hold only what an
+    earlier run wrote (its manifest), unless ``--force``."""
+    if not final.parent.is_dir():
+        raise GearTrainError(f"{final}: its folder {final.parent} does not exist")
+    if final.exists() and not final.is_dir():
+        raise GearTrainError(f"{final}: exists and is not a directory")
+    if final.is_dir() and not force:
+        listed = set()
+        if (final / MANIFEST).is_file():
+            listed = set((final / MANIFEST).read_text(encoding="utf-8").split()) | {MANIFEST}
+        foreign = sorted(p.name for p in final.iterdir() if p.name not in listed)
+        if foreign:
+            raise GearTrainError(
+                f"{final}: holds files an earlier 'geartrain thesis' run did not write "
+                f"({', '.join(foreign[:5])}{' ...' if len(foreign) > 5 else ''}); "
+                "pass --force to replace the folder, or choose another --out"
+            )
+
+
+def _swap_in(new: Path, final: Path) -> None:
+    """Put the finished folder in place of ``final`` by renames: a failed or killed
+    run leaves either the old results or the new ones, never half of each."""
+    if not final.exists():
+        os.replace(new, final)
+        return
+    old = Path(tempfile.mkdtemp(dir=final.parent, prefix=f".{final.name}.old."))
+    os.rmdir(old)
+    os.replace(final, old)
+    os.replace(new, final)
+    shutil.rmtree(old, ignore_errors=True)
+
+
+def _write_thesis(out: Path, text, rows, thesis_figures, thesis_report, thesis_studies):
+    """Every result file into ``out``; their names."""
     (out / "table_3_2.md").write_text(text, encoding="utf-8")
     with open(out / "table_3_2.csv", "w", encoding="utf-8", newline="") as fh:
         w = csv.writer(fh)
@@ -174,9 +233,7 @@ def _cmd_thesis(args) -> int:
     written.append(out / "report.md")
     for c in conclusions:
         print(f"- {c['verdict']:>17}: {c['claim']}")
-    for path in written:
-        print(f"wrote {path}")
-    return 0
+    return [Path(p).name for p in written]
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -200,7 +257,9 @@ def build_parser() -> argparse.ArgumentParser:
     out.add_argument("--json", action="store_true", help="print magnitudes as one JSON object")
     out.add_argument("--csv", metavar="FILE", help="write magnitude and phase of every output")
     fr.add_argument("--plot", metavar="FILE.png", help="plot summed bearing and mesh forces")
-    fr.add_argument("--force", action="store_true", help="overwrite an existing --csv file")
+    fr.add_argument(
+        "--force", action="store_true", help="overwrite an existing --csv or --plot file"
+    )
     fr.set_defaults(func=_cmd_frf)
     la = sub.add_parser("latex", help="LaTeX of the symbolic M, K, F (and q, C)")
     la.add_argument("train", help=f"a .toml train file or one of {', '.join(BUILTIN)}")
@@ -214,6 +273,11 @@ def build_parser() -> argparse.ArgumentParser:
     la.set_defaults(func=_cmd_latex)
     t = sub.add_parser("thesis", help="reproduce the thesis results (Table 3.2 ...)")
     t.add_argument("--out", metavar="DIR", help="also write the results into DIR")
+    t.add_argument(
+        "--force",
+        action="store_true",
+        help="replace DIR even if it holds files an earlier run did not write",
+    )
     t.set_defaults(func=_cmd_thesis)
     return p
 

@@ -104,3 +104,54 @@ def test_stiffness_that_overflows_the_matrices():
     t.set("p1-g1", "stiffness", 1e308)
     with pytest.warns(gt.GearTrainWarning), pytest.raises(gt.ParameterError, match="overflows"):
         t.modes()
+
+
+def test_figures_are_written_safely(tmp_path):
+    r = gt.frf(gt.models.model_a(), (10, 20000, 20))
+    path = tmp_path / "a.png"
+    r.plot(path=path)
+    assert path.stat().st_size > 1000
+    with pytest.raises(gt.GearTrainError, match="exists"):
+        r.plot(path=path)
+    r.plot(path=path, overwrite=True)
+    with pytest.raises(gt.GearTrainError, match="does not exist"):
+        r.plot(path=tmp_path / "nope" / "a.png")
+    with pytest.raises(gt.GearTrainError, match="no figure format 'xyz'"):
+        r.plot(path=tmp_path / "a.xyz")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.png"]  # no temporary left
+
+
+def test_cli_refuses_output_problems_before_any_numerics(tmp_path, capsys, monkeypatch):
+    from geartrain import cli
+
+    calls = []
+    monkeypatch.setattr("geartrain.core.harmonic.frf", lambda *a, **k: calls.append(1))
+    (tmp_path / "f.png").write_bytes(b"keep")
+    for argv in (
+        ["frf", "model-a", "--plot", str(tmp_path / "f.png")],
+        ["frf", "model-a", "--csv", str(tmp_path / "missing" / "a.csv")],
+    ):
+        assert cli.main(argv) == 2
+    assert not calls and (tmp_path / "f.png").read_bytes() == b"keep"
+    assert capsys.readouterr().err.count("geartrain: error:") == 2
+
+
+def test_thesis_out_replaces_only_its_own_files(tmp_path, monkeypatch, capsys):
+    """A rerun into its own results replaces them; a folder holding other files is
+    refused unless --force; the folder is swapped in whole (no temporary left)."""
+    from geartrain import cli
+
+    def fake_write(out, *args):
+        (out / "report.md").write_text("r", encoding="utf-8")
+        return ["report.md"]
+
+    monkeypatch.setattr(cli, "_write_thesis", fake_write)
+    out = tmp_path / "results"
+    assert cli.main(["thesis", "--out", str(out)]) == 0
+    assert cli.main(["thesis", "--out", str(out)]) == 0  # its own files: replaced
+    (out / "mine.txt").write_text("keep", encoding="utf-8")
+    assert cli.main(["thesis", "--out", str(out)]) == 2
+    assert "mine.txt" in capsys.readouterr().err and (out / "mine.txt").exists()
+    assert cli.main(["thesis", "--out", str(out), "--force"]) == 0
+    assert sorted(p.name for p in out.iterdir()) == [".geartrain-thesis", "report.md"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["results"]

@@ -37,19 +37,13 @@ def write_atomic(
     GearTrainError
         If ``path`` exists and ``overwrite`` is false, or it cannot be written.
     """
-    path = Path(path)
-    if path.exists() and not overwrite:
-        raise error(f"{path}: exists; pass overwrite=True (--force) to replace it")
+    path = check_target(path, overwrite=overwrite, error=error)
     try:
         fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     except OSError as err:
         raise error(f"{path}: cannot write: {err.strerror}") from None
     try:
-        # mkstemp makes the file private (0600); a written result gets the usual
-        # permissions of a new file under the user's umask
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
+        _umask_permissions(tmp)
         with os.fdopen(fd, "w", newline="", encoding="utf-8") as fh:
             write(fh)
         os.replace(tmp, path)
@@ -59,6 +53,59 @@ def write_atomic(
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def replace_atomic(
+    path: str | Path,
+    produce: Callable[[Path], object],
+    *,
+    overwrite: bool = False,
+    error: type[GearTrainError] = GearTrainError,
+) -> None:
+    """Make ``path`` by ``produce(temporary_path)`` (a binary writer, e.g. a figure's
+    ``savefig``), then rename it into place; the same rules as :func:`write_atomic`.
+
+    The temporary file keeps ``path``'s suffix, so writers that choose a format by
+    suffix choose the right one.
+    """
+    path = Path(path)
+    check_target(path, overwrite=overwrite, error=error)
+    try:
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=path.suffix)
+        os.close(fd)
+    except OSError as err:
+        raise error(f"{path}: cannot write: {err.strerror}") from None
+    try:
+        _umask_permissions(tmp)
+        produce(Path(tmp))
+        os.replace(tmp, path)
+    except OSError as err:
+        Path(tmp).unlink(missing_ok=True)
+        raise error(f"{path}: cannot write: {err.strerror}") from None
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def check_target(path: str | Path, *, overwrite: bool = False, error=GearTrainError) -> Path:
+    """Refuse, before any work, a target that exists (unless ``overwrite``), whose
+    folder does not exist, or that is a folder."""
+    path = Path(path)
+    if path.is_dir():
+        raise error(f"{path}: is a directory, not a file")
+    if path.exists() and not overwrite:
+        raise error(f"{path}: exists; pass overwrite=True (--force) to replace it")
+    if not path.parent.is_dir():
+        raise error(f"{path}: its folder {path.parent} does not exist")
+    return path
+
+
+def _umask_permissions(tmp) -> None:
+    # mkstemp makes the file private (0600); a written result gets the usual
+    # permissions of a new file under the user's umask
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o666 & ~umask)
 
 
 def write_text(path: str | Path, text: str, *, overwrite: bool = False, error=GearTrainError):

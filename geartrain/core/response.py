@@ -334,7 +334,7 @@ class Response:
 
         write_atomic(path, write, overwrite=overwrite)
 
-    def plot(self, *outputs: str, ax=None, path=None, title: str = ""):
+    def plot(self, *outputs: str, ax=None, path=None, title: str = "", overwrite: bool = False):
         """Magnitudes on log axes: ``plot("bearing_force:p1", "mesh_force:p1-g1")``;
         with no argument, the summed bearing force and every mesh force.
 
@@ -361,6 +361,7 @@ class Response:
             kinds.add(kind)
         kinds = kinds or {"bearing_force"}
         ylabel = " / ".join(sorted({self.unit(k) for k in kinds}))
+        title = title or self.info.get("train", "")
         return plot_spectra(
-            curves, ylabel=ylabel, title=title or self.info.get("train", ""), ax=ax, path=path
+            curves, ylabel=ylabel, title=title, ax=ax, path=path, overwrite=overwrite
         )

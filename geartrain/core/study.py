@@ -141,6 +141,7 @@ class StudyResult:
         title: str = "",
         ax=None,
         path=None,
+        overwrite: bool = False,
     ):
         """Overlay ``quantity(response)`` (e.g. ``lambda r: r.bearing_force("p1")``) of every
         case on log axes, labelled by case name."""
@@ -148,7 +149,9 @@ class StudyResult:
 
         f = self.response.frequency_hz
         curves = {n: (f, quantity(self.case(n))) for n in self.names}
-        return plot_spectra(curves, ylabel=ylabel, title=title, ax=ax, path=path)
+        return plot_spectra(
+            curves, ylabel=ylabel, title=title, ax=ax, path=path, overwrite=overwrite
+        )
 
 
 def _overrides(base: GearTrain, cases: list, excitation: Excitation) -> dict:

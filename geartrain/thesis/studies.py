@@ -11,7 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..core.study import Study
-from ..views.plotting import _pyplot, axis_label
+from ..views.plotting import _pyplot, axis_label, save_figure
 from .models import THESIS_MODELS
 
 GRID = (10.0, 20000.0, 3000)
@@ -120,8 +120,7 @@ def figure(study: str, model: str, path=None, result=None):
         fontsize=10,
     )
     if path is not None:
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
+        save_figure(fig, path, dpi=110)
     return fig
 
 

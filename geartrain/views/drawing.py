@@ -16,7 +16,7 @@ import math
 import numpy as np
 
 from ..components import GROUND, KINDS
-from .plotting import _pyplot
+from .plotting import _pyplot, save_figure
 
 
 def radii(train) -> dict[str, float]:
@@ -81,7 +81,7 @@ def _body(ax, centre, radius, shape, angle, style):
     ax.plot([x, x + radius * math.cos(angle)], [y, y + radius * math.sin(angle)], **style)
 
 
-def plot_topology(train, ax=None, path=None):
+def plot_topology(train, ax=None, path=None, overwrite: bool = False):
     """Gears (circles), inertias (squares), meshes (solid) and shafts (dashed)."""
     plt = _pyplot()
     if ax is None:
@@ -111,8 +111,7 @@ def plot_topology(train, ax=None, path=None):
     ax.set_axis_off()
     ax.set_title(f"{train.name}: topology (meshes solid, shafts dashed)")
     if path is not None:
-        ax.figure.savefig(path, dpi=120)
-        plt.close(ax.figure)
+        save_figure(ax.figure, path, dpi=120, overwrite=overwrite)
     return ax
 
 
@@ -151,7 +150,7 @@ def plot_mode(train, modes, r: int, ax=None, label: str | None = None):
     return ax
 
 
-def plot_modes(train, path=None, modes=None, columns: int = 3):
+def plot_modes(train, path=None, modes=None, columns: int = 3, overwrite: bool = False):
     """Every mode of ``train`` in a grid, each titled with its frequency and label."""
     from .labels import label_modes
 
@@ -170,6 +169,5 @@ def plot_modes(train, path=None, modes=None, columns: int = 3):
             ax.set_axis_off()
     fig.suptitle(f"{train.name}: mode shapes (grey: at rest)")
     if path is not None:
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
+        save_figure(fig, path, dpi=110, overwrite=overwrite)
     return fig

@@ -50,6 +50,7 @@ def plot_spectra(
     ax=None,
     path: str | Path | None = None,
     markers: Mapping[str, np.ndarray] | None = None,
+    overwrite: bool = False,
 ):
     """Overlay magnitude spectra on log-log axes, one legend entry per curve.
 
@@ -60,7 +61,9 @@ def plot_spectra(
     markers : mapping, optional
         ``{label: frequencies}`` drawn as thin vertical lines (e.g. natural frequencies).
     path : path, optional
-        Write the figure there (PNG by suffix) and close it.
+        Write the figure there (PNG by suffix) and close it (see :func:`save_figure`).
+    overwrite : bool
+        Replace an existing file at ``path``.
 
     Returns
     -------
@@ -81,6 +84,39 @@ def plot_spectra(
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
     if path is not None:
-        ax.figure.savefig(path, dpi=120)
-        plt.close(ax.figure)
+        save_figure(ax.figure, path, dpi=120, overwrite=overwrite)
     return ax
+
+
+def save_figure(fig, path, *, dpi: int = 120, overwrite: bool = False) -> None:
+    """Write ``fig`` to ``path`` atomically and close it: refused, before drawing, if
+    the file exists (unless ``overwrite``), its folder does not, or matplotlib has no
+    writer for its suffix.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+    path : str or Path
+    dpi : int
+    overwrite : bool
+
+    Returns
+    -------
+    None
+    """
+    from pathlib import Path
+
+    from ..core.files import check_target, replace_atomic
+    from ..errors import GearTrainError
+
+    plt = _pyplot()
+    path = Path(path)
+    try:
+        check_target(path, overwrite=overwrite)
+        fmt = path.suffix.lstrip(".").lower()
+        if fmt not in fig.canvas.get_supported_filetypes():
+            known = ", ".join(sorted(fig.canvas.get_supported_filetypes()))
+            raise GearTrainError(f"{path}: no figure format {fmt!r} (known: {known})")
+        replace_atomic(path, lambda tmp: fig.savefig(tmp, dpi=dpi, format=fmt), overwrite=overwrite)
+    finally:
+        plt.close(fig)
