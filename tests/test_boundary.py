@@ -5,6 +5,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import geartrain as gt
 
@@ -155,3 +157,23 @@ def test_thesis_out_replaces_only_its_own_files(tmp_path, monkeypatch, capsys):
     assert cli.main(["thesis", "--out", str(out), "--force"]) == 0
     assert sorted(p.name for p in out.iterdir()) == [".geartrain-thesis", "report.md"]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["results"]
+
+
+@given(st.lists(st.text(min_size=1, max_size=8), min_size=2, max_size=4, unique=True))
+@settings(max_examples=150, deadline=None)
+def test_every_accepted_name_survives_save_and_load(names):
+    """Whatever add_gear accepts (emoji, quotes, backslashes ...) is written so that it
+    loads back; what cannot be written (control characters, lone surrogates) is
+    refused when added, never when saved."""
+    t = gt.GearTrain("names")
+    kept = []
+    for n in names:
+        try:
+            t.add_gear(n, mass=1.0, inertia=1e-3, base_radius=0.03, bearing=(1e8, 1e8))
+            kept.append(n)
+        except gt.TopologyError:
+            continue
+    for a, b in zip(kept, kept[1:]):
+        t.add_mesh(a, b, stiffness=1e8)
+    back = gt.loads(gt.dumps(t))
+    assert back.bodies == t.bodies and back.meshes == t.meshes

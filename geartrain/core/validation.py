@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 import numbers
+import unicodedata
 
 from ..errors import ParameterError, TopologyError
 
@@ -20,11 +21,18 @@ def check_name(kind: str, name: object) -> str:
     """Return ``name`` if it is a usable component name, else raise TopologyError."""
     if not isinstance(name, str) or not name:
         raise TopologyError(f"{kind} name must be a non-empty string, got {name!r}")
-    bad = sorted({c for c in name if c in _FORBIDDEN_IN_NAMES})
+    bad = sorted({c for c in name if c in _FORBIDDEN_IN_NAMES or c.isspace()})
     if bad:
         raise TopologyError(
             f"{kind} name {name!r} contains {''.join(bad)!r}; names may not contain "
             "'.' or whitespace ('.' separates node and coordinate in DOF names)"
+        )
+    control = sorted({c for c in name if unicodedata.category(c) in ("Cc", "Cs", "Cn")})
+    if control:
+        raise TopologyError(
+            f"{kind} name {name!r} contains {[hex(ord(c)) for c in control]}: control "
+            "characters, lone surrogates and unassigned code points cannot be written to "
+            "a train file (UTF-8 TOML)"
         )
     return name
 
