@@ -177,3 +177,15 @@ def test_every_accepted_name_survives_save_and_load(names):
         t.add_mesh(a, b, stiffness=1e8)
     back = gt.loads(gt.dumps(t))
     assert back.bodies == t.bodies and back.meshes == t.meshes
+
+
+def test_plotting_leaves_the_users_backend_alone(monkeypatch):
+    import matplotlib
+
+    from geartrain.views.plotting import _pyplot
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("geartrain switched the matplotlib backend")
+
+    monkeypatch.setattr(matplotlib, "use", refuse)
+    assert _pyplot() is __import__("matplotlib.pyplot").pyplot

@@ -26,9 +26,8 @@ QUANTITY = {
 
 def _pyplot():
     try:
-        import matplotlib
-
-        matplotlib.use("Agg", force=False)
+        # the backend is the user's choice (a notebook's, a GUI's); matplotlib itself
+        # falls back to Agg without a display, and the CLI asks for Agg explicitly
         import matplotlib.pyplot as plt
     except ImportError as err:  # pragma: no cover - depends on the environment
         raise ImportError("plotting needs matplotlib: pip install 'geartrain[plot]'") from err
