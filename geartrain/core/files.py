@@ -37,22 +37,12 @@ def write_atomic(
     GearTrainError
         If ``path`` exists and ``overwrite`` is false, or it cannot be written.
     """
-    path = check_target(path, overwrite=overwrite, error=error)
-    try:
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    except OSError as err:
-        raise error(f"{path}: cannot write: {err.strerror}") from None
-    try:
-        _umask_permissions(tmp)
-        with os.fdopen(fd, "w", newline="", encoding="utf-8") as fh:
+
+    def produce(tmp: Path) -> None:
+        with open(tmp, "w", newline="", encoding="utf-8") as fh:
             write(fh)
-        os.replace(tmp, path)
-    except OSError as err:
-        Path(tmp).unlink(missing_ok=True)
-        raise error(f"{path}: cannot write: {err.strerror}") from None
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+
+    replace_atomic(path, produce, overwrite=overwrite, error=error)
 
 
 def replace_atomic(

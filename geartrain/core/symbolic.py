@@ -34,9 +34,10 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from ..components import GROUND, KINDS
+from ..components import KINDS
 from .assembly import element_groups
 from .derive import symbolic as element_symbolic
+from .train import is_inline
 
 
 @dataclass
@@ -149,10 +150,8 @@ def _tex(name: str) -> str:
 def _address(train, kind, name: str, fieldname: str) -> tuple[str, str]:
     """How a user names a field: an inline support through its body (``p1``,
     ``bearing.kx``), anything else as ``(component, field)``."""
-    if not kind.is_body and kind.file is not None and kind.file.inline:
-        e = train.element(name)
-        if e.ends == (name, GROUND):
-            return name, f"{kind.file.inline}.{fieldname}"
+    if not kind.is_body and is_inline(kind, name, train.element(name).ends):
+        return name, f"{kind.file.inline}.{fieldname}"
     return name, fieldname
 
 

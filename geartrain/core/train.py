@@ -34,7 +34,7 @@ from .checks import check_train
 from .modes import modal_analysis
 from .validation import check_name, check_number
 
-__all__ = ["GROUND", "Element", "GearTrain", "describe", "inline_kind"]
+__all__ = ["GROUND", "Element", "GearTrain", "describe", "inline_kind", "is_inline"]
 
 
 class Element(NamedTuple):
@@ -470,15 +470,18 @@ class GearTrain:
         """A body's inline support as the train file writes it: the field dict of its
         bearing to ground named after it, ``"rigid"`` if its centre is fixed, else None."""
         sk = inline_kind("bearing")
-        d = self.body(body)
-        if d.get("fixed") == tuple(sk.coords[0]):
+        if self.body(body).get("fixed") == tuple(sk.coords[0]):
             return "rigid"
-        e = self._elements.get(body)
-        if e == (body, GROUND):
-            attrs = self.graph.edges[body, GROUND, body]
-            if attrs["kind"] == sk.name:
-                return {f: attrs[f] for f in sk.field_names}
-        return None
+        e = self.inline_element(body, sk)
+        return None if e is None else {f: e.attrs[f] for f in sk.field_names}
+
+    def inline_element(self, body: str, kind: Kind) -> Element | None:
+        """The element of ``kind`` that is ``body``'s inline support (named after it,
+        to ground: what ``bearing = {...}`` in its table makes), or None."""
+        if not self.has_element(body):
+            return None
+        e = self.element(body)
+        return e if e.kind == kind.name and is_inline(kind, e.name, e.ends) else None
 
     def coords(self, node: str) -> tuple[str, ...]:
         """The DOF coordinates a node carries (``()`` for ground)."""
@@ -523,11 +526,7 @@ class GearTrain:
             head, _, rest = field.partition(".")
             sk = inline_kind(head) if rest else None
             if sk is not None:
-                e = self._elements.get(component)
-                if (
-                    e != (component, GROUND)
-                    or self.graph.edges[e[0], e[1], component]["kind"] != sk.name
-                ):
+                if self.inline_element(component, sk) is None:
                     raise TopologyError(
                         f"{describe(k.name, component)} has no compliant {head} to set {field} on"
                     )
@@ -613,6 +612,12 @@ def _fits(k: Kind, i: int, body: Kind) -> bool:
     return all(c in body.coords for c in k.coords[i]) and all(
         p.field in body.field_names for p in k.params.values() if p.end == i
     )
+
+
+def is_inline(kind: Kind, name: str, ends: tuple) -> bool:
+    """Whether an element is written inline in its body's table: its kind is written
+    so, it is named after its first end, and its other end is ground."""
+    return bool(kind.file and kind.file.inline) and tuple(ends) == (name, GROUND)
 
 
 def inline_kind(key: str) -> Kind | None:

@@ -51,7 +51,7 @@ from typing import Any
 from ..components import GROUND, KINDS, Kind
 from ..errors import GearTrainError, TrainFileError
 from .files import write_text
-from .train import GearTrain
+from .train import GearTrain, is_inline
 
 #: Top-level keys besides the kinds' sections.
 HEAD_KEYS = ("name", "units", "order")
@@ -254,10 +254,6 @@ def _written_fields(k: Kind, d: dict) -> dict:
     }
 
 
-def _is_inline(train: GearTrain, k: Kind, name: str, ends: tuple) -> bool:
-    return bool(k.file and k.file.inline) and ends == (name, GROUND)
-
-
 def dumps(train: GearTrain) -> str:
     """The train as TOML text; ``loads(dumps(t))`` rebuilds ``t`` exactly."""
     g = train.graph
@@ -266,7 +262,7 @@ def dumps(train: GearTrain) -> str:
     inline_of: dict[str, list] = {}
     for e in train.elements():
         k = KINDS[e.kind]
-        if _is_inline(train, k, e.name, e.ends):
+        if is_inline(k, e.name, e.ends):
             inline_of.setdefault(e.name, []).append((k, e.attrs))
     for k in KINDS.values():
         if not k.is_body or k.file is None:
@@ -289,7 +285,7 @@ def dumps(train: GearTrain) -> str:
             continue
         form = k.file
         for e in train.elements(k.name):
-            if _is_inline(train, k, e.name, e.ends):
+            if is_inline(k, e.name, e.ends):
                 continue
             lines += ["", f"[[{form.section}]]", f"name = {_value(e.name)}"]
             ends = list(e.ends)
