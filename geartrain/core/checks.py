@@ -136,17 +136,6 @@ def _label(grp, i: int, j: int) -> str:
     return f"{grp.kind.name} {grp.names[i]!r}{extra}"
 
 
-def log_scales(train: GearTrain, groups=None) -> dict[str, float]:
-    """``log(k / m_e)`` of every deflection of every element: its stiffness over the
-    effective mass it acts on, ``k Cd M^-1 Cd^T``, from the element matrices; in logs
-    so that no value overflows or underflows."""
-    out = {}
-    for grp, scale in _log_scale_arrays(train, groups):
-        for i, j in zip(*np.nonzero(~np.isnan(scale))):
-            out[_label(grp, i, j)] = float(scale[i, j])
-    return out
-
-
 def _check_conditioning(train: GearTrain, groups=None) -> None:
     """Warn when the stiffest and softest elements are so far apart, relative to the
     inertia they act on, that double precision cannot resolve the soft modes."""

@@ -60,7 +60,8 @@ def _holders(train: GearTrain, fieldname: str) -> dict[str, str]:
 
 def _normalise_case(train: GearTrain, name: str, changes: Mapping, cache: dict) -> dict:
     """A case's changes as ``{"zeta": value, (role, component, field): value}``, each
-    value validated; ``cache`` keeps :meth:`GearTrain.resolve` per key."""
+    value validated; ``cache`` keeps :meth:`GearTrain.resolve` per key, and the scale
+    tags and field holders, across the cases of one study."""
     if not isinstance(changes, Mapping):
         raise ParameterError(f"study case {name!r}: changes must be a mapping, got {changes!r}")
     out: dict[Any, Any] = {}
@@ -79,7 +80,9 @@ def _normalise_case(train: GearTrain, name: str, changes: Mapping, cache: dict) 
         if key == "zeta":
             out[key] = check_number(where, "zeta", value, strict=False)
             continue
-        scales = _scale_keys()
+        scales = cache.get("_scales")
+        if scales is None:  # once per study, not once per case
+            scales = cache["_scales"] = _scale_keys()
         if key in scales:
             factor = check_number(where, key, value)
             for e in train.elements():
@@ -88,7 +91,11 @@ def _normalise_case(train: GearTrain, name: str, changes: Mapping, cache: dict) 
                         slot = ("element", e.name, f)
                         out[slot] = out.get(slot, e.attrs[f]) * factor
             continue
-        holders = _holders(train, key) if isinstance(key, str) else {}
+        holders = {}
+        if isinstance(key, str):
+            holders = cache.get(("_holders", key))
+            if holders is None:
+                holders = cache[("_holders", key)] = _holders(train, key)
         if not holders:
             raise ParameterError(
                 f"{where}: unknown change {key!r}; expected 'zeta', one of "

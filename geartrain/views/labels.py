@@ -77,6 +77,7 @@ class ModeEnergies:
     family: dict[str, str | None]
     where: dict[str, tuple]
     meshes_at: dict[str, list] = None  # body -> [(mesh-family element, ends)]
+    lines: dict = None  # body -> {element: LOA angle}, from the same element groups
 
 
 def mode_energies(train, modes: Modes | None = None) -> tuple[Modes, ModeEnergies]:
@@ -104,7 +105,8 @@ def mode_energies(train, modes: Modes | None = None) -> tuple[Modes, ModeEnergie
             for name, ends in zip(grp.names, grp.ends):
                 for b in ends:
                     meshes_at.setdefault(b, []).append((name, ends))
-    return modes, ModeEnergies(strain, kinetic, family, where, meshes_at)
+    lines = lines_of_action(system.groups)
+    return modes, ModeEnergies(strain, kinetic, family, where, meshes_at, lines)
 
 
 def _axis(kind, row) -> tuple[float, float] | None:
@@ -217,9 +219,7 @@ def _label(train, modes: Modes, e: ModeEnergies, r: int, lines, supports, shares
 def label_modes(train, modes: Modes | None = None) -> list[ModeLabel]:
     """A :class:`ModeLabel` for every mode of ``train``, in ascending order."""
     modes, e = mode_energies(train, modes)
-    from ..core.assembly import element_groups
-
-    lines = lines_of_action(element_groups(train))
+    lines = e.lines
     supports: dict[tuple[str, str], list[str]] = {}
     for key, (_, _, _, ends, axis) in e.where.items():
         if e.family[key] == "bending":
