@@ -76,8 +76,11 @@ def check_train(train: GearTrain, groups=None) -> None:
         )
 
 
-#: Beyond this ratio of element frequency scales, low modes lose digits in double precision.
-CONDITIONING_LIMIT = 1e12
+#: Beyond this ratio of element frequency scales, low modes lose digits in double
+#: precision even after refinement, whose error grows as ~1e-33 times the ratio of the
+#: largest omega^2 to the mode's (against 80-digit references, Model A with its mesh
+#: 1e17 times stiffer, a ratio of 3e22 here, keeps 4e-11; 1e20 times, 3e25, keeps 2e-7).
+CONDITIONING_LIMIT = 1e22
 
 
 def _log_scale_arrays(train: GearTrain, groups=None):
@@ -159,5 +162,5 @@ def _check_conditioning(train: GearTrain, groups=None) -> None:
         warn(
             f"train {train.name!r}: stiffness-to-inertia ratio of {label(hi)} over "
             f"{label(lo)} is {ratio:.1e} (> {CONDITIONING_LIMIT:.0e}): the softest modes "
-            "lose accuracy in double precision"
+            "lose digits in double precision even after refinement"
         )

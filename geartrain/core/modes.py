@@ -6,12 +6,11 @@ diagonal for every element type geartrain has; a general symmetric positive-defi
 M is handled by a Cholesky factor), which broadcasts over leading batch axes. Shapes
 are mass-normalised, ``Phi^T M Phi = I``.
 
-Low modes are refined by element-energy Rayleigh quotients (:mod:`geartrain.core.energy`),
-which keeps them accurate to about 1e-12 beside very stiff meshes and tells rigid-body
-modes (strain energy at rounding level, below 1e-15 of the largest ``omega^2``) from
-soft flexible ones; rigid-body modes are reported as exactly 0 Hz. A batched solve
-(parameter studies) uses the plain threshold ``omega^2 <= rigid_tol * max(omega^2)``,
-as does an explicit ``rigid_tol``.
+Low modes are refined scale by scale by Rayleigh-Ritz steps whose stiffness is formed
+from element energies (:func:`geartrain.core.energy.refine`), which keeps them accurate
+to about 1e-12 beside very stiff meshes or nearly massless bodies; the number of
+rigid-body modes is counted from the elements' deflections
+(:mod:`geartrain.core.rigid`), and those modes are reported as exactly 0 Hz.
 """
 
 from __future__ import annotations
@@ -22,7 +21,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..errors import GearTrainError, ParameterError
+from ..errors import GearTrainError, ParameterError, warn
 
 if TYPE_CHECKING:
     from .assembly import System
@@ -31,8 +30,9 @@ if TYPE_CHECKING:
 #: Up to this many DOFs the coupled blocks are found without a sparse graph.
 SMALL_BLOCKS = 64
 
-#: Default relative tolerance on omega^2 below which a mode is rigid-body.
-RIGID_TOL = 1e-10
+#: A flexible mode below this fraction of the largest omega^2 is at the limit of what
+#: the refinement resolves (its error is about 1e-32 of the largest): warn.
+RIGID_TOL = 1e-24
 
 
 def _mass_factor(M: np.ndarray) -> tuple[np.ndarray, bool]:
@@ -91,44 +91,51 @@ def coupled_blocks(M: np.ndarray, K: np.ndarray) -> list[np.ndarray]:
     return sorted(blocks, key=len, reverse=True)
 
 
-def solve_modes(M: np.ndarray, K: np.ndarray, rigid_tol: float = RIGID_TOL):
-    """Eigenvalues ``omega^2`` (ascending, rigid ones exactly 0), mass-normalised shapes
-    and the rigid-body mask, for possibly batched ``M``, ``K`` of shape ``(..., N, N)``.
+def _block_solutions(M: np.ndarray, K: np.ndarray, blocks: list[np.ndarray]):
+    """Eigenvalues and mass-normalised shapes (on the block's own DOFs) of each block."""
+    for idx in blocks:
+        if len(idx) > 1:
+            sub = np.ix_(idx, idx)
+            yield idx, *_eigh_block(M[(...,) + sub], K[(...,) + sub])
+            continue
+        # one DOF (an OLOA motion on its bearing): k / m, 1 / sqrt(m)
+        m, k = M[..., idx, idx], K[..., idx, idx]
+        if np.any(m <= 0):
+            raise GearTrainError("mass matrix is singular: a DOF has no mass or inertia")
+        s = 1.0 / np.sqrt(m)
+        yield idx, k * s * s, s[..., None, :]
+
+
+def _sorted(lam: np.ndarray, shapes: np.ndarray, *more: np.ndarray):
+    order = np.argsort(lam, axis=-1, kind="stable")
+    return (
+        np.take_along_axis(lam, order, axis=-1),
+        np.take_along_axis(shapes, order[..., None, :], axis=-1),
+        *(np.take_along_axis(x, order, axis=-1) for x in more),
+    )
+
+
+def solve_modes(M: np.ndarray, K: np.ndarray, rigid_tol: float = 1e-10):
+    """The plain eigensolution: eigenvalues ``omega^2`` (ascending), mass-normalised
+    shapes and a rigid-body mask by the threshold ``omega^2 <= rigid_tol * max``, for
+    possibly batched ``M``, ``K`` of shape ``(..., N, N)``, without refinement.
 
     Blocks of DOFs that M and K do not couple (e.g. every OLOA motion of a train whose
     meshes all lie along x) are solved separately: their shapes then have exact zeros
     outside their block, and the eigensolver's work drops with the cube of block size.
     """
-    n = M.shape[-1]
     lam = np.empty(M.shape[:-1])
     shapes = np.zeros(M.shape)
     col = 0
-    blocks = coupled_blocks(M, K)
-    for idx in (b for b in blocks if len(b) > 1):
-        sub = np.ix_(idx, idx)
-        lb, sb = _eigh_block(M[(...,) + sub], K[(...,) + sub])
+    for idx, lb, sb in _block_solutions(M, K, coupled_blocks(M, K)):
         cols = slice(col, col + len(idx))
         lam[..., cols] = lb
         shapes[..., idx, cols] = sb
         col += len(idx)
-    single = np.array([b[0] for b in blocks if len(b) == 1], dtype=np.intp)
-    if len(single):  # one-DOF blocks (an OLOA motion on its bearing): k / m, 1 / sqrt(m)
-        m, k = M[..., single, single], K[..., single, single]
-        if np.any(m <= 0):
-            raise GearTrainError("mass matrix is singular: a DOF has no mass or inertia")
-        s = 1.0 / np.sqrt(m)
-        cols = np.arange(col, col + len(single))
-        lam[..., cols] = k * s * s
-        shapes[..., single, cols] = s
-        col += len(single)
-    assert col == n
-    order = np.argsort(lam, axis=-1, kind="stable")
-    lam = np.take_along_axis(lam, order, axis=-1)
-    shapes = np.take_along_axis(shapes, order[..., None, :], axis=-1)
+    lam, shapes = _sorted(lam, shapes)
     scale = np.max(np.abs(lam), axis=-1, keepdims=True)
     rigid = lam <= rigid_tol * scale
-    lam = np.where(rigid, 0.0, lam)
-    return lam, shapes, rigid
+    return np.where(rigid, 0.0, lam), shapes, rigid
 
 
 @dataclass
@@ -216,21 +223,54 @@ def check_rigid_tol(rigid_tol) -> float:
 
 
 def eigensolution(system: System, rigid_tol: float = RIGID_TOL):
-    """``(omega2, shapes, rigid)`` of an assembled system (batched or not): the block
-    eigensolve, then, at the default ``rigid_tol``, low modes refined and rigid-body
-    modes decided from element energies (:func:`geartrain.core.energy.refine`)."""
+    """``(omega2, shapes, rigid)`` of an assembled system (batched or not).
+
+    Each block of coupled DOFs is solved by the eigensolver, then refined scale by
+    scale from element energies (:func:`geartrain.core.energy.refine`); its rigid-body
+    modes are counted from the elements' deflections
+    (:func:`geartrain.core.rigid.rigid_counts`), never guessed from a threshold. A
+    flexible mode whose ``omega^2`` is below ``rigid_tol`` times the largest is reported
+    with a warning: that far below, even the refined value may be off by more than 1e-8.
+    """
     from .energy import refine
+    from .rigid import rigid_counts
 
     rigid_tol = check_rigid_tol(rigid_tol)
-    if not (np.all(np.isfinite(system.M)) and np.all(np.isfinite(system.K))):
+    M, K = system.M, system.K
+    if not (np.all(np.isfinite(M)) and np.all(np.isfinite(K))):
         raise ParameterError(
             "the assembled mass or stiffness matrix overflows (a value near 1e308, or "
             "products of such values): rescale the train's units"
         )
-    lam, shapes, rigid = solve_modes(system.M, system.K, rigid_tol)
-    if rigid_tol == RIGID_TOL:
-        lam, rigid = refine(system.groups, lam, shapes)
+    blocks = coupled_blocks(M, K)
+    counts = rigid_counts(system.groups, M.shape[-1], blocks)
+    lam = np.empty(M.shape[:-1])
+    shapes = np.zeros(M.shape)
+    rigid = np.zeros(M.shape[:-1], dtype=bool)
+    col = 0
+    for b, (idx, lb, sb) in enumerate(_block_solutions(M, K, blocks)):
+        cols = slice(col, col + len(idx))
+        full = np.zeros(M.shape[:-1] + (len(idx),))
+        full[..., idx, :] = sb
+        lam[..., cols], shapes[..., cols], rigid[..., cols] = refine(
+            system.groups, M, lb, full, counts[..., b]
+        )
+        col += len(idx)
+    lam, shapes, rigid = _sorted(lam, shapes, rigid)
+    _warn_unresolved(lam, rigid, rigid_tol)
     return lam, shapes, rigid
+
+
+def _warn_unresolved(lam: np.ndarray, rigid: np.ndarray, rigid_tol: float) -> None:
+    top = np.max(lam, axis=-1, keepdims=True)
+    soft = ~rigid & (lam <= rigid_tol * top)
+    if np.any(soft):
+        ratio = float(np.min(np.where(soft, lam / np.where(top > 0, top, 1), np.inf)))
+        warn(
+            f"a flexible mode's omega^2 is {ratio:.1e} of the largest (below rigid_tol = "
+            f"{rigid_tol:.0e}): it is not a rigid-body mode (the elements' deflections "
+            "allow none there), but double precision may not resolve its frequency"
+        )
 
 
 def modes_of_system(system: System, rigid_tol: float = RIGID_TOL) -> Modes:
