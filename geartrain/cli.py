@@ -237,42 +237,121 @@ def _write_thesis(out: Path, text, rows, thesis_figures, thesis_report, thesis_s
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The ``geartrain`` argument parser: one subcommand per task.
+
+    Every option has a help text giving its unit and default, where it has them.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+    """
+    from . import __version__
+
     p = argparse.ArgumentParser(
         prog="geartrain", description="Vibration analysis of parallel-axis gear trains."
     )
+    p.add_argument(
+        "--version",
+        action="version",
+        version=f"geartrain {__version__}",
+        help="print the version and exit",
+    )
     sub = p.add_subparsers(dest="command", required=True)
+    train_help = f"a .toml train file or one of {', '.join(BUILTIN)}"
     m = sub.add_parser("modes", help="natural frequencies and dominant DOFs of a train")
-    m.add_argument("train", help=f"a .toml train file or one of {', '.join(BUILTIN)}")
-    m.add_argument("--json", action="store_true", help="print one JSON object")
+    m.add_argument("train", help=train_help)
+    m.add_argument(
+        "--json",
+        action="store_true",
+        help="print one JSON object (frequencies in Hz; its 'units' field names them)",
+    )
     m.set_defaults(func=_cmd_modes)
     fr = sub.add_parser("frf", help="forced response to STE and friction excitation")
-    fr.add_argument("train", help=f"a .toml train file or one of {', '.join(BUILTIN)}")
-    fr.add_argument("--fmin", type=float, default=10.0, help="lowest frequency, Hz (10)")
-    fr.add_argument("--fmax", type=float, default=20000.0, help="highest frequency, Hz (20000)")
+    fr.add_argument("train", help=train_help)
     fr.add_argument(
-        "--points", type=int, default=1000, help="log-spaced points, ends included (1000)"
+        "--fmin", type=float, default=10.0, help="lowest frequency, Hz (default %(default)g)"
     )
-    fr.add_argument("--damping", type=float, default=0.01, help="modal damping ratio (0.01)")
+    fr.add_argument(
+        "--fmax", type=float, default=20000.0, help="highest frequency, Hz (default %(default)g)"
+    )
+    fr.add_argument(
+        "--points",
+        type=int,
+        default=1000,
+        help="number of log-spaced frequencies, ends included (default %(default)d)",
+    )
+    fr.add_argument(
+        "--damping",
+        type=float,
+        default=0.01,
+        help="modal damping ratio of every flexible mode, dimensionless (default %(default)g)",
+    )
     out = fr.add_mutually_exclusive_group()
-    out.add_argument("--json", action="store_true", help="print magnitudes as one JSON object")
-    out.add_argument("--csv", metavar="FILE", help="write magnitude and phase of every output")
-    fr.add_argument("--plot", metavar="FILE.png", help="plot summed bearing and mesh forces")
+    out.add_argument(
+        "--json",
+        action="store_true",
+        help="print magnitudes as one JSON object (in the train's units; its 'units' "
+        "field names them)",
+    )
+    out.add_argument(
+        "--csv",
+        metavar="FILE",
+        help="write magnitude (train's units) and phase (degrees) of every output, "
+        "one row per frequency (Hz)",
+    )
+    fr.add_argument(
+        "--plot",
+        metavar="FILE.png",
+        help="plot summed bearing and mesh forces (format by suffix: .png, .pdf, .svg ...)",
+    )
     fr.add_argument(
         "--force", action="store_true", help="overwrite an existing --csv or --plot file"
     )
     fr.set_defaults(func=_cmd_frf)
     la = sub.add_parser("latex", help="LaTeX of the symbolic M, K, F (and q, C)")
-    la.add_argument("train", help=f"a .toml train file or one of {', '.join(BUILTIN)}")
-    la.add_argument("--matrix", choices=["M", "K", "C", "F", "q", "eom", "all"], default="all")
-    la.add_argument("--standalone", action="store_true", help="a complete .tex document")
-    la.add_argument("--style", choices=["bmatrix", "small"], default="bmatrix")
-    la.add_argument("--zeros", choices=["0", "blank"], default="0")
-    la.add_argument("--split", type=int, default=None, help="columns per block of a wide matrix")
-    la.add_argument("-o", "--output", metavar="FILE")
+    la.add_argument("train", help=train_help)
+    la.add_argument(
+        "--matrix",
+        choices=["M", "K", "C", "F", "q", "eom", "all"],
+        default="all",
+        help="what to write: one matrix or vector, the equation of motion (eom), or all "
+        "of them (C only if damped) (default %(default)s)",
+    )
+    la.add_argument("--standalone", action="store_true", help="a complete .tex document (pdflatex)")
+    la.add_argument(
+        "--style",
+        choices=["bmatrix", "small"],
+        default="bmatrix",
+        help="matrix environment: bmatrix, or small (smallmatrix) for wide trains "
+        "(default %(default)s)",
+    )
+    la.add_argument(
+        "--zeros",
+        choices=["0", "blank"],
+        default="0",
+        help="how zero entries are written (default %(default)s)",
+    )
+    la.add_argument(
+        "--split",
+        type=int,
+        default=None,
+        help="columns per block of a wide matrix (default: one block)",
+    )
+    la.add_argument(
+        "-o",
+        "--output",
+        metavar="FILE",
+        help="write the LaTeX to FILE instead of printing it (default: print)",
+    )
     la.add_argument("--force", action="store_true", help="overwrite an existing output file")
     la.set_defaults(func=_cmd_latex)
     t = sub.add_parser("thesis", help="reproduce the thesis results (Table 3.2 ...)")
-    t.add_argument("--out", metavar="DIR", help="also write the results into DIR")
+    t.add_argument(
+        "--out",
+        metavar="DIR",
+        help="also write the results (Table 3.2, Figs. 3.4-3.14, report.md) into DIR "
+        "(default: print Table 3.2 only)",
+    )
     t.add_argument(
         "--force",
         action="store_true",

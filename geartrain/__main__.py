@@ -1,0 +1,7 @@
+"""``python -m geartrain ...``: the same command line as the ``geartrain`` script."""
+
+import sys
+
+from .cli import main
+
+sys.exit(main())
