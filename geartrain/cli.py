@@ -361,12 +361,46 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _warning_printer():
+    """A :func:`warnings.showwarning` that prints each distinct warning once, as
+    ``geartrain: warning: <message>`` on stderr: no Python source line (it would name
+    geartrain's internals, or the CLI's own call), and no repeat when a check runs more
+    than once in a command (modes, then their labels, each check the train)."""
+    from .errors import GearTrainWarning
+
+    seen: set[tuple[type, str]] = set()
+
+    def show(message, category, filename, lineno, file=None, line=None):
+        key = (category, str(message))
+        if key in seen:
+            return
+        seen.add(key)
+        kind = "" if issubclass(category, GearTrainWarning) else f"{category.__name__}: "
+        print(f"geartrain: warning: {kind}{message}", file=sys.stderr if file is None else file)
+
+    return show
+
+
 def main(argv: list[str] | None = None) -> int:
+    """Run the ``geartrain`` command line.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments after the program name; ``sys.argv[1:]`` if not given.
+
+    Returns
+    -------
+    int
+        The exit status: 0 on success, 2 for a :class:`~geartrain.errors.GearTrainError`
+        (printed as ``geartrain: error: ...``).
+    """
     # the command line draws into files only: no window, whatever the machine has
     os.environ.setdefault("MPLBACKEND", "Agg")
     args = build_parser().parse_args(argv)
     with warnings.catch_warnings():
-        warnings.simplefilter("always")
+        warnings.simplefilter("always")  # every distinct warning, each printed once:
+        warnings.showwarning = _warning_printer()  # restored on leaving the block
         try:
             return args.func(args)
         except GearTrainError as err:

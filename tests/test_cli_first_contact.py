@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 import geartrain as gt
-from geartrain.cli import build_parser
+from geartrain.cli import build_parser, main
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 SCRIPT = Path(sys.executable).with_name("geartrain")
@@ -56,6 +56,60 @@ def test_python_m_error_exit_status(tmp_path):
     p = run("modes", str(tmp_path / "missing.toml"))
     assert p.returncode == 2
     assert p.stderr.startswith("geartrain: error:") and "Traceback" not in p.stderr
+
+
+# ---------------------------------------------------------------- warnings
+NO_BEARING_MESSAGE = "gear(s) ['p1'] have no bearing"
+
+
+@pytest.fixture
+def no_bearing_train(tmp_path) -> Path:
+    """Model A with pinion p1's bearing left out: accepted, with a GearTrainWarning."""
+    text = (EXAMPLES / "model_a.toml").read_text(encoding="utf-8")
+    bearing = "bearing = { kx = 820000.0, ky = 738000.0 }\n"
+    assert text.count(bearing) == 1
+    path = tmp_path / "no_bearing.toml"
+    path.write_text(text.replace(bearing, ""), encoding="utf-8")
+    return path
+
+
+@pytest.mark.parametrize("argv", [["modes"], ["modes", "--json"], ["frf", "--points", "30"]])
+def test_cli_prints_each_warning_once(no_bearing_train, argv):
+    p = run(argv[0], str(no_bearing_train), *argv[1:])
+    assert p.returncode == 0, p.stderr
+    assert p.stderr.count(NO_BEARING_MESSAGE) == 1, p.stderr
+    lines = p.stderr.splitlines()
+    assert lines and all(line.startswith("geartrain: warning: ") for line in lines), p.stderr
+    assert "GearTrainWarning" not in p.stderr  # no Python warning header ...
+    assert ".py:" not in p.stderr and "args.func" not in p.stderr  # ... nor source line
+    assert NO_BEARING_MESSAGE not in p.stdout
+
+
+def test_cli_warning_in_process(no_bearing_train, capsys):
+    """Called as a function too: once, on stderr, and the caller's filters are restored."""
+    import warnings
+
+    before = list(warnings.filters)
+    assert main(["modes", str(no_bearing_train)]) == 0
+    err = capsys.readouterr().err
+    assert err.count(NO_BEARING_MESSAGE) == 1
+    assert err.startswith("geartrain: warning: ")
+    assert warnings.filters == before
+
+
+def test_cli_distinct_warnings_each_shown(capsys):
+    """Only repeats are dropped: two different warnings are both printed."""
+    from geartrain.cli import _warning_printer
+
+    show = _warning_printer()
+    for message in ("one", "two", "one"):
+        show(message, gt.GearTrainWarning, "x.py", 1)
+    show("three", RuntimeWarning, "x.py", 1)
+    assert capsys.readouterr().err.splitlines() == [
+        "geartrain: warning: one",
+        "geartrain: warning: two",
+        "geartrain: warning: RuntimeWarning: three",
+    ]
 
 
 # ---------------------------------------------------------------- --help
