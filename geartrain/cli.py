@@ -51,6 +51,11 @@ def _cmd_modes(args) -> int:
     labels = label_modes(train, modes)
     if args.json:
         out = {"train": train.name, **modes.to_dict(), "labels": [lb.text for lb in labels]}
+        out["units"] = {
+            "system": train.units,
+            "frequencies_hz": "Hz",
+            "dominant_dofs": "fraction of the mode's kinetic energy",
+        }
         print(_strict_json(out, indent=2))
         return 0
     print(f"{train.name}: {len(modes)} DOF, {modes.n_rigid} rigid-body mode(s)")
@@ -84,25 +89,52 @@ def _cmd_frf(args) -> int:
             path=args.plot,
         )
     if args.json:
-        print(_strict_json(r.to_dict()))
+        out = r.to_dict()
+        out["units"] = _frf_units(r, out)
+        print(_strict_json(out))
         return 0
     f = r.frequency_hz
     print(
         f"{train.name}: {len(f)} points, {f[0]:g}-{f[-1]:g} Hz, modal damping "
         f"{args.damping:g}, {r.info['method']} solution"
     )
-    rows = [("summed bearing force", r.bearing_force_sum())]
-    rows += [(f"bearing force {g}", r.bearing_force(g)) for g in r.components("bearing_force")]
-    rows += [(f"mesh force {m}", abs(r.mesh_force(m))) for m in r.components("mesh_force")]
-    rows += [(f"DTE {m}", abs(r.dte(m))) for m in r.components("dte")]
-    print(f"{'output':<28} {'peak':>12} {'at (Hz)':>10}")
-    for name, y in rows:
+    force = r.unit("bearing_force")
+    rows = [("summed bearing force", r.bearing_force_sum(), force)]
+    rows += [
+        (f"bearing force {g}", r.bearing_force(g), force) for g in r.components("bearing_force")
+    ]
+    rows += [
+        (f"mesh force {m}", abs(r.mesh_force(m)), r.unit("mesh_force"))
+        for m in r.components("mesh_force")
+    ]
+    rows += [(f"DTE {m}", abs(r.dte(m)), r.unit("dte")) for m in r.components("dte")]
+    print(f"{'output':<28} {'peak':>12} {'at (Hz)':>10}  unit")
+    for name, y, unit in rows:
         i = int(y.argmax())
-        print(f"{name:<28} {y[i]:>12.5g} {f[i]:>10.1f}")
-    for what, path in (("CSV", args.csv), ("plot", args.plot)):
-        if path:
-            print(f"wrote {what}: {path}")
+        print(f"{name:<28} {y[i]:>12.5g} {f[i]:>10.1f}  {unit}")
+    if args.csv:
+        print(
+            f"wrote CSV: {args.csv} (frequency_hz in Hz, *:abs in the units above, "
+            "*:phase_deg in degrees)"
+        )
+    if args.plot:
+        print(f"wrote plot: {args.plot}")
     return 0
+
+
+def _frf_units(r, out: dict) -> dict:
+    """The unit of each quantity key of ``out`` (a :meth:`Response.to_dict`), from
+    :meth:`Response.unit`, and the train's unit system."""
+    from .errors import TopologyError
+
+    units = {"system": r.units, "frequency_hz": "Hz"}
+    for key in out:
+        if key != "frequency_hz":
+            try:
+                units[key] = r.unit("bearing_force" if key == "bearing_force_sum" else key)
+            except TopologyError:  # a key that is no output kind: no unit to name
+                pass
+    return units
 
 
 def _cmd_latex(args) -> int:

@@ -145,3 +145,39 @@ def test_help_renders_for_every_subcommand():
         assert p.returncode == 0 and "usage: geartrain" in p.stdout, p.stderr
         assert "%(" not in p.stdout  # every placeholder filled in
     assert "Hz (default 10)" in run("frf", "--help").stdout
+
+
+# ---------------------------------------------------------------- units
+def test_modes_json_carries_units(capsys):
+    assert main(["modes", "model-a", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    # the existing keys stay as they were
+    assert {"train", "dofs", "frequencies_hz", "rigid_body", "dominant_dofs", "labels"} <= set(out)
+    assert out["units"]["frequencies_hz"] == "Hz"
+    assert out["units"]["system"] == gt.models.model_a().units
+
+
+def test_frf_json_carries_units(capsys):
+    assert main(["frf", "model-c", "--points", "20", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    r = gt.frf(gt.models.model_c(), (10.0, 20000.0, 20), damping=0.01)
+    quantities = set(r.to_dict())
+    assert quantities | {"units"} == set(out)  # keys only added, none renamed
+    units = out["units"]
+    assert quantities <= set(units), "every quantity key names its unit"
+    assert units["frequency_hz"] == "Hz" and units["system"] == r.units
+    assert units["bearing_force"] == units["bearing_force_sum"] == r.unit("bearing_force")
+    assert units["mesh_force"] == r.unit("mesh_force") and units["dte"] == r.unit("dte")
+
+
+def test_frf_table_has_units(tmp_path, capsys):
+    csv = tmp_path / "r.csv"
+    assert main(["frf", "model-a", "--points", "20", "--csv", str(csv)]) == 0
+    out = capsys.readouterr().out.splitlines()
+    r = gt.frf(gt.models.model_a(), (10.0, 20000.0, 20), damping=0.01)
+    header = next(i for i, line in enumerate(out) if line.startswith("output"))
+    assert out[header].split()[-1] == "unit" and "at (Hz)" in out[header]
+    rows = {line.split()[0] + " " + line.split()[1]: line for line in out[header + 1 :]}
+    assert rows["mesh force"].endswith(r.unit("mesh_force"))
+    assert rows["DTE p1-g1"].endswith(r.unit("dte"))
+    assert any(line.startswith("wrote CSV:") and "Hz" in line for line in out)
