@@ -11,7 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..core.study import Study
-from ..views.plotting import _pyplot, axis_label, save_figure
+from ..views.plotting import _pyplot, axis_label, save_figure, series_style
 from .models import THESIS_MODELS
 
 GRID = (10.0, 20000.0, 3000)
@@ -105,9 +105,9 @@ def figure(study: str, model: str, path=None, result=None):
     )
     f = result.response.frequency_hz
     for ax, part in zip(axes[:, 0], parts):
-        for name in result.names:
+        for i, name in enumerate(result.names):
             y = abs(result.case(name).bearing_force(INPUT_PINION, part))
-            ax.loglog(f, y, label=name, lw=1.1)
+            ax.loglog(f, y, label=name, lw=1.1, **series_style(i, len(result.names), len(f)))
         what = {"magnitude": "", "loa": " (LOA)", "oloa": " (OLOA)"}[part]
         ax.set_ylabel(axis_label("bearing_force", UNITS).replace("force", f"force{what}", 1))
         ax.set_xlabel("frequency (Hz)")

@@ -24,6 +24,50 @@ QUANTITY = {
 }
 
 
+#: Line styles and markers of overlaid series, so that curves which coincide (a study
+#: case that changes nothing at some output) still show every legend entry.
+LINESTYLES = ("-", "--", "-.", ":")
+MARKERS = ("", "o", "s", "^", "v", "D", "x", "+")
+
+#: About this many markers along each series.
+MARKS_PER_SERIES = 12
+
+
+def series_style(index: int, count: int = 1, points: int = 0) -> dict:
+    """Matplotlib line properties of series ``index`` of ``count`` overlaid on one axes.
+
+    Each series gets its own (line style, marker) pair, distinct for the first
+    ``len(LINESTYLES) * len(MARKERS)`` series whatever their colours: where two curves
+    coincide, the dashes of the upper one and the markers of both stay visible. The
+    markers are hollow and staggered along the curve from one series to the next, so
+    coinciding curves do not put their markers on the same points. Colours are left
+    to the axes' colour cycle.
+
+    Parameters
+    ----------
+    index : int
+        The series' position, from 0.
+    count : int
+        How many series share the axes (spreads the marker offsets).
+    points : int
+        Number of points of the series; 0 if unknown (markers on every point).
+
+    Returns
+    -------
+    dict
+        Keyword arguments for :meth:`matplotlib.axes.Axes.plot` and ``loglog``.
+    """
+    n_ls, n_mk = len(LINESTYLES), len(MARKERS)
+    # (index % 4, (index + index // 8) % 8) runs through all 32 pairs before repeating
+    marker = MARKERS[(index + index // n_mk) % n_mk]
+    style = {"linestyle": LINESTYLES[index % n_ls], "marker": marker}
+    if marker:
+        step = max(1, points // MARKS_PER_SERIES) if points else 1
+        offset = (index * step) // max(count, 1) % step
+        style.update(markevery=(offset, step), markersize=5, markerfacecolor="none")
+    return style
+
+
 def _pyplot():
     try:
         # the backend is the user's choice (a notebook's, a GUI's); matplotlib itself
@@ -53,6 +97,9 @@ def plot_spectra(
 ):
     """Overlay magnitude spectra on log-log axes, one legend entry per curve.
 
+    Each curve has its own line style and marker (:func:`series_style`), so a curve
+    that coincides with another stays visible, and so does its legend entry.
+
     Parameters
     ----------
     curves : mapping
@@ -71,8 +118,9 @@ def plot_spectra(
     plt = _pyplot()
     if ax is None:
         _, ax = plt.subplots(figsize=(8, 4.5), layout="constrained")
-    for label, (f, y) in curves.items():
-        ax.loglog(f, np.abs(y), label=label, lw=1.2)
+    for i, (label, (f, y)) in enumerate(curves.items()):
+        style = series_style(i, len(curves), len(np.atleast_1d(f)))
+        ax.loglog(f, np.abs(y), label=label, lw=1.2, **style)
     for label, freqs in (markers or {}).items():
         for i, fr in enumerate(np.asarray(freqs)):
             ax.axvline(fr, color="0.6", lw=0.5, ls=":", label=label if i == 0 else None)
