@@ -51,6 +51,11 @@ def _cmd_modes(args) -> int:
     labels = label_modes(train, modes)
     if args.json:
         out = {"train": train.name, **modes.to_dict(), "labels": [lb.text for lb in labels]}
+        out["units"] = {
+            "system": train.units,
+            "frequencies_hz": "Hz",
+            "dominant_dofs": "fraction of the mode's kinetic energy",
+        }
         print(_strict_json(out, indent=2))
         return 0
     print(f"{train.name}: {len(modes)} DOF, {modes.n_rigid} rigid-body mode(s)")
@@ -84,25 +89,52 @@ def _cmd_frf(args) -> int:
             path=args.plot,
         )
     if args.json:
-        print(_strict_json(r.to_dict()))
+        out = r.to_dict()
+        out["units"] = _frf_units(r, out)
+        print(_strict_json(out))
         return 0
     f = r.frequency_hz
     print(
         f"{train.name}: {len(f)} points, {f[0]:g}-{f[-1]:g} Hz, modal damping "
         f"{args.damping:g}, {r.info['method']} solution"
     )
-    rows = [("summed bearing force", r.bearing_force_sum())]
-    rows += [(f"bearing force {g}", r.bearing_force(g)) for g in r.components("bearing_force")]
-    rows += [(f"mesh force {m}", abs(r.mesh_force(m))) for m in r.components("mesh_force")]
-    rows += [(f"DTE {m}", abs(r.dte(m))) for m in r.components("dte")]
-    print(f"{'output':<28} {'peak':>12} {'at (Hz)':>10}")
-    for name, y in rows:
+    force = r.unit("bearing_force")
+    rows = [("summed bearing force", r.bearing_force_sum(), force)]
+    rows += [
+        (f"bearing force {g}", r.bearing_force(g), force) for g in r.components("bearing_force")
+    ]
+    rows += [
+        (f"mesh force {m}", abs(r.mesh_force(m)), r.unit("mesh_force"))
+        for m in r.components("mesh_force")
+    ]
+    rows += [(f"DTE {m}", abs(r.dte(m)), r.unit("dte")) for m in r.components("dte")]
+    print(f"{'output':<28} {'peak':>12} {'at (Hz)':>10}  unit")
+    for name, y, unit in rows:
         i = int(y.argmax())
-        print(f"{name:<28} {y[i]:>12.5g} {f[i]:>10.1f}")
-    for what, path in (("CSV", args.csv), ("plot", args.plot)):
-        if path:
-            print(f"wrote {what}: {path}")
+        print(f"{name:<28} {y[i]:>12.5g} {f[i]:>10.1f}  {unit}")
+    if args.csv:
+        print(
+            f"wrote CSV: {args.csv} (frequency_hz in Hz, *:abs in the units above, "
+            "*:phase_deg in degrees)"
+        )
+    if args.plot:
+        print(f"wrote plot: {args.plot}")
     return 0
+
+
+def _frf_units(r, out: dict) -> dict:
+    """The unit of each quantity key of ``out`` (a :meth:`Response.to_dict`), from
+    :meth:`Response.unit`, and the train's unit system."""
+    from .errors import TopologyError
+
+    units = {"system": r.units, "frequency_hz": "Hz"}
+    for key in out:
+        if key != "frequency_hz":
+            try:
+                units[key] = r.unit("bearing_force" if key == "bearing_force_sum" else key)
+            except TopologyError:  # a key that is no output kind: no unit to name
+                pass
+    return units
 
 
 def _cmd_latex(args) -> int:
@@ -237,42 +269,121 @@ def _write_thesis(out: Path, text, rows, thesis_figures, thesis_report, thesis_s
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The ``geartrain`` argument parser: one subcommand per task.
+
+    Every option has a help text giving its unit and default, where it has them.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+    """
+    from . import __version__
+
     p = argparse.ArgumentParser(
         prog="geartrain", description="Vibration analysis of parallel-axis gear trains."
     )
+    p.add_argument(
+        "--version",
+        action="version",
+        version=f"geartrain {__version__}",
+        help="print the version and exit",
+    )
     sub = p.add_subparsers(dest="command", required=True)
+    train_help = f"a .toml train file or one of {', '.join(BUILTIN)}"
     m = sub.add_parser("modes", help="natural frequencies and dominant DOFs of a train")
-    m.add_argument("train", help=f"a .toml train file or one of {', '.join(BUILTIN)}")
-    m.add_argument("--json", action="store_true", help="print one JSON object")
+    m.add_argument("train", help=train_help)
+    m.add_argument(
+        "--json",
+        action="store_true",
+        help="print one JSON object (frequencies in Hz; its 'units' field names them)",
+    )
     m.set_defaults(func=_cmd_modes)
     fr = sub.add_parser("frf", help="forced response to STE and friction excitation")
-    fr.add_argument("train", help=f"a .toml train file or one of {', '.join(BUILTIN)}")
-    fr.add_argument("--fmin", type=float, default=10.0, help="lowest frequency, Hz (10)")
-    fr.add_argument("--fmax", type=float, default=20000.0, help="highest frequency, Hz (20000)")
+    fr.add_argument("train", help=train_help)
     fr.add_argument(
-        "--points", type=int, default=1000, help="log-spaced points, ends included (1000)"
+        "--fmin", type=float, default=10.0, help="lowest frequency, Hz (default %(default)g)"
     )
-    fr.add_argument("--damping", type=float, default=0.01, help="modal damping ratio (0.01)")
+    fr.add_argument(
+        "--fmax", type=float, default=20000.0, help="highest frequency, Hz (default %(default)g)"
+    )
+    fr.add_argument(
+        "--points",
+        type=int,
+        default=1000,
+        help="number of log-spaced frequencies, ends included (default %(default)d)",
+    )
+    fr.add_argument(
+        "--damping",
+        type=float,
+        default=0.01,
+        help="modal damping ratio of every flexible mode, dimensionless (default %(default)g)",
+    )
     out = fr.add_mutually_exclusive_group()
-    out.add_argument("--json", action="store_true", help="print magnitudes as one JSON object")
-    out.add_argument("--csv", metavar="FILE", help="write magnitude and phase of every output")
-    fr.add_argument("--plot", metavar="FILE.png", help="plot summed bearing and mesh forces")
+    out.add_argument(
+        "--json",
+        action="store_true",
+        help="print magnitudes as one JSON object (in the train's units; its 'units' "
+        "field names them)",
+    )
+    out.add_argument(
+        "--csv",
+        metavar="FILE",
+        help="write magnitude (train's units) and phase (degrees) of every output, "
+        "one row per frequency (Hz)",
+    )
+    fr.add_argument(
+        "--plot",
+        metavar="FILE.png",
+        help="plot summed bearing and mesh forces (format by suffix: .png, .pdf, .svg ...)",
+    )
     fr.add_argument(
         "--force", action="store_true", help="overwrite an existing --csv or --plot file"
     )
     fr.set_defaults(func=_cmd_frf)
     la = sub.add_parser("latex", help="LaTeX of the symbolic M, K, F (and q, C)")
-    la.add_argument("train", help=f"a .toml train file or one of {', '.join(BUILTIN)}")
-    la.add_argument("--matrix", choices=["M", "K", "C", "F", "q", "eom", "all"], default="all")
-    la.add_argument("--standalone", action="store_true", help="a complete .tex document")
-    la.add_argument("--style", choices=["bmatrix", "small"], default="bmatrix")
-    la.add_argument("--zeros", choices=["0", "blank"], default="0")
-    la.add_argument("--split", type=int, default=None, help="columns per block of a wide matrix")
-    la.add_argument("-o", "--output", metavar="FILE")
+    la.add_argument("train", help=train_help)
+    la.add_argument(
+        "--matrix",
+        choices=["M", "K", "C", "F", "q", "eom", "all"],
+        default="all",
+        help="what to write: one matrix or vector, the equation of motion (eom), or all "
+        "of them (C only if damped) (default %(default)s)",
+    )
+    la.add_argument("--standalone", action="store_true", help="a complete .tex document (pdflatex)")
+    la.add_argument(
+        "--style",
+        choices=["bmatrix", "small"],
+        default="bmatrix",
+        help="matrix environment: bmatrix, or small (smallmatrix) for wide trains "
+        "(default %(default)s)",
+    )
+    la.add_argument(
+        "--zeros",
+        choices=["0", "blank"],
+        default="0",
+        help="how zero entries are written (default %(default)s)",
+    )
+    la.add_argument(
+        "--split",
+        type=int,
+        default=None,
+        help="columns per block of a wide matrix (default: one block)",
+    )
+    la.add_argument(
+        "-o",
+        "--output",
+        metavar="FILE",
+        help="write the LaTeX to FILE instead of printing it (default: print)",
+    )
     la.add_argument("--force", action="store_true", help="overwrite an existing output file")
     la.set_defaults(func=_cmd_latex)
     t = sub.add_parser("thesis", help="reproduce the thesis results (Table 3.2 ...)")
-    t.add_argument("--out", metavar="DIR", help="also write the results into DIR")
+    t.add_argument(
+        "--out",
+        metavar="DIR",
+        help="also write the results (Table 3.2, Figs. 3.4-3.14, report.md) into DIR "
+        "(default: print Table 3.2 only)",
+    )
     t.add_argument(
         "--force",
         action="store_true",
@@ -282,12 +393,46 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _warning_printer():
+    """A :func:`warnings.showwarning` that prints each distinct warning once, as
+    ``geartrain: warning: <message>`` on stderr: no Python source line (it would name
+    geartrain's internals, or the CLI's own call), and no repeat when a check runs more
+    than once in a command (modes, then their labels, each check the train)."""
+    from .errors import GearTrainWarning
+
+    seen: set[tuple[type, str]] = set()
+
+    def show(message, category, filename, lineno, file=None, line=None):
+        key = (category, str(message))
+        if key in seen:
+            return
+        seen.add(key)
+        kind = "" if issubclass(category, GearTrainWarning) else f"{category.__name__}: "
+        print(f"geartrain: warning: {kind}{message}", file=sys.stderr if file is None else file)
+
+    return show
+
+
 def main(argv: list[str] | None = None) -> int:
+    """Run the ``geartrain`` command line.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments after the program name; ``sys.argv[1:]`` if not given.
+
+    Returns
+    -------
+    int
+        The exit status: 0 on success, 2 for a :class:`~geartrain.errors.GearTrainError`
+        (printed as ``geartrain: error: ...``).
+    """
     # the command line draws into files only: no window, whatever the machine has
     os.environ.setdefault("MPLBACKEND", "Agg")
     args = build_parser().parse_args(argv)
     with warnings.catch_warnings():
-        warnings.simplefilter("always")
+        warnings.simplefilter("always")  # every distinct warning, each printed once:
+        warnings.showwarning = _warning_printer()  # restored on leaving the block
         try:
             return args.func(args)
         except GearTrainError as err:
