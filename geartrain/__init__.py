@@ -23,6 +23,7 @@ from .errors import (
     GearTrainError,
     GearTrainWarning,
     ParameterError,
+    ResourceError,
     TopologyError,
     TrainFileError,
 )
@@ -45,6 +46,7 @@ __all__ = [
     "Study",
     "StudyResult",
     "ParameterError",
+    "ResourceError",
     "TopologyError",
     "TrainFileError",
     "dumps",

@@ -27,6 +27,13 @@ class TrainFileError(GearTrainError):
     """
 
 
+class ResourceError(GearTrainError):
+    """A request would need more memory than this machine has: refused before solving.
+
+    The message gives the estimate, the limit and the ways to ask for less.
+    """
+
+
 class GearTrainWarning(UserWarning):
     """Accepted input that is probably not what the user meant (e.g. a disconnected train)."""
 

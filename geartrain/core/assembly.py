@@ -21,6 +21,7 @@ import numpy as np
 
 from ..components import KINDS, Kind
 from .derive import numeric
+from .memory import require
 
 if TYPE_CHECKING:
     from .train import GearTrain
@@ -254,6 +255,17 @@ class System:
         return len(self.dofs)
 
 
+#: Bytes per entry of an N x N matrix that assembly plus modal analysis hold at their
+#: peak: M, K, C, the scaled matrix, the eigenvectors and the refined shapes, with
+#: LAPACK's work space (measured: a 3,002-DOF chain's modes peak at 0.59 GB, 65 N^2).
+DENSE_BYTES_PER_ENTRY = 72
+
+
+def _batch(groups: dict) -> tuple[int, ...]:
+    shapes = [np.shape(v)[:-1] for g in groups.values() for v in g.params.values()]
+    return np.broadcast_shapes(*shapes) if shapes else ()
+
+
 def assemble(
     train: GearTrain, groups: dict[str, ElementGroup] | None = None, *, validate: bool = True
 ) -> System:
@@ -267,6 +279,13 @@ def assemble(
     if validate:
         train.validate(groups)
     n = len(train.dofs)
+    cases = int(np.prod(_batch(groups), dtype=np.int64))
+    require(
+        DENSE_BYTES_PER_ENTRY * float(n) ** 2 * cases,
+        f"the dense matrices of {n} DOFs" + (f" for {cases} cases" if cases > 1 else ""),
+        "model fewer DOFs (bearing='rigid' removes a gear's x and y), or run a study in "
+        "smaller chunks (chunk=)",
+    )
     return System(
         dofs=train.dofs,
         M=scatter_matrix(groups, "M", n),

@@ -66,7 +66,7 @@ def check_train(train: GearTrain, groups=None) -> None:
             "(rigid-body translation modes); give bearing=(kx, ky) or 'rigid' if that is "
             "not meant"
         )
-    _check_conditioning(train, groups)
+    check_conditioning(train, groups)
     g = train.graph
     parts = [sorted(c) for c in nx.weakly_connected_components(g.subgraph(bodies))]
     if len(parts) > 1:
@@ -85,36 +85,44 @@ CONDITIONING_LIMIT = 1e22
 
 def _log_scale_arrays(train: GearTrain, groups=None):
     """Per element group, ``log(k / m_e)`` of every deflection of every instance,
-    ``(group, array (n, deflections))``; ``nan`` where a deflection has no stiffness
-    or moves no mass."""
+    ``(group, array (..., n, deflections))`` (leading axes: the cases of a study);
+    ``nan`` where a deflection has no stiffness or moves no mass."""
     from .assembly import element_groups
 
     groups = element_groups(train) if groups is None else groups
-    log_m = np.full(len(train.dofs), np.inf)  # log of each DOF's mass (inf: none)
+    batch = np.broadcast_shapes(*(g.matrix(m).shape[:-3] for g in groups.values() for m in "MH"))
+    log_m = np.full(batch + (len(train.dofs),), np.inf)  # log of each DOF's mass (inf: none)
     for grp in groups.values():
         if grp.kind.is_body:
-            m = np.diagonal(grp.matrix("M"), axis1=-2, axis2=-1)  # (n, coords)
+            m = np.broadcast_to(
+                np.diagonal(grp.matrix("M"), axis1=-2, axis2=-1), batch + grp.dofs.shape
+            )
             live = grp.dofs >= 0
             with np.errstate(divide="ignore"):
-                log_m[grp.dofs[live]] = np.log(m[live])
+                log_m[..., grp.dofs[live]] = np.log(m[..., live])
     out = []
     for grp in groups.values():
         H = grp.matrix("H")
         if grp.kind.is_body or H.shape[-1] == 0:
             continue
         _check_definite(grp, H)
-        k = np.diagonal(H, axis1=-2, axis2=-1)  # (n, deflections)
+        k = np.diagonal(H, axis1=-2, axis2=-1)  # (..., n, deflections)
         with np.errstate(divide="ignore", invalid="ignore"):
             # log(Cd^2 / m) per deflection and coordinate; -inf where Cd = 0 or no DOF
-            terms = (
-                2 * np.log(np.abs(grp.matrix("Cd")))
-                - np.where(grp.dofs >= 0, log_m[grp.dofs.clip(0)], np.inf)[:, None, :]
-            )
+            held = np.where(grp.dofs >= 0, log_m[..., grp.dofs.clip(0)], np.inf)
+            terms = 2 * np.log(np.abs(grp.matrix("Cd"))) - held[..., :, None, :]
             top = terms.max(axis=-1)
             shift = np.where(np.isfinite(top), top, 0.0)
             lse = top + np.log(np.exp(terms - shift[..., None]).sum(-1))
             scale = np.log(k) + lse
-        out.append((grp, np.where(np.isfinite(scale), scale, np.nan)))
+        out.append(
+            (
+                grp,
+                np.broadcast_to(
+                    np.where(np.isfinite(scale), scale, np.nan), batch + scale.shape[-2:]
+                ),
+            )
+        )
     return out
 
 
@@ -123,12 +131,14 @@ def _check_definite(grp, H: np.ndarray) -> None:
     negative stiffness would pass for a rigid-body mode."""
     lam = np.linalg.eigvalsh(H) if H.shape[-1] > 1 else H[..., 0]
     scale = np.abs(H).max(axis=(-2, -1)) if H.size else 0.0
-    bad = np.flatnonzero(lam.min(axis=-1) < -1e-12 * scale)
+    low = (lam.min(axis=-1) < -1e-12 * scale).reshape(-1, lam.shape[-2])
+    bad = np.flatnonzero(low.any(axis=0))
     if len(bad):
         i = int(bad[0])
+        values = lam.reshape(-1, *lam.shape[-2:])[int(np.argmax(low[:, i])), i]
         raise TopologyError(
             f"{grp.kind.name} {grp.names[i]!r}: its stiffness d2V/d(delta)2 is not positive "
-            f"semidefinite (eigenvalues {lam[i].tolist()}): a component kind's potential "
+            f"semidefinite (eigenvalues {values.tolist()}): a component kind's potential "
             "energy must not be negative"
         )
 
@@ -139,28 +149,40 @@ def _label(grp, i: int, j: int) -> str:
     return f"{grp.kind.name} {grp.names[i]!r}{extra}"
 
 
-def _check_conditioning(train: GearTrain, groups=None) -> None:
+def check_conditioning(train: GearTrain, groups=None, cases: list[str] | None = None) -> None:
     """Warn when the stiffest and softest elements are so far apart, relative to the
-    inertia they act on, that double precision cannot resolve the soft modes."""
+    inertia they act on, that double precision cannot resolve the soft modes. With a
+    study's batched ``groups``, the worst of its ``cases`` is named."""
     arrays = _log_scale_arrays(train, groups)
     if not arrays:
         return
-    flat = np.concatenate([a.ravel() for _, a in arrays])
-    if np.count_nonzero(~np.isnan(flat)) < 2:
+    batch = arrays[0][1].shape[:-2]
+    flat = np.concatenate([a.reshape(batch + (-1,)) for _, a in arrays], axis=-1)
+    flat = flat.reshape(-1, flat.shape[-1])
+    counted = np.count_nonzero(~np.isnan(flat), axis=-1)
+    if counted.max() < 2:
         return
-    hi, lo = int(np.nanargmax(flat)), int(np.nanargmin(flat))
-    log_ratio = flat[hi] - flat[lo]
+    with np.errstate(invalid="ignore"):
+        spread = np.where(counted >= 2, np.nanmax(flat, -1) - np.nanmin(flat, -1), -np.inf)
+    case = int(np.argmax(spread))
+    row = flat[case]
+    hi, lo = int(np.nanargmax(row)), int(np.nanargmin(row))
+    log_ratio = row[hi] - row[lo]
     if log_ratio > np.log(CONDITIONING_LIMIT):
-        starts = np.cumsum([0] + [a.size for _, a in arrays])
+        starts = np.cumsum([0] + [int(np.prod(a.shape[-2:])) for _, a in arrays])
 
         def label(k: int) -> str:
             g = int(np.searchsorted(starts, k, side="right")) - 1
             grp, a = arrays[g]
-            return _label(grp, *np.unravel_index(k - starts[g], a.shape))
+            return _label(grp, *np.unravel_index(k - starts[g], a.shape[-2:]))
 
         ratio = np.exp(min(log_ratio, 700.0))
+        where = f"train {train.name!r}"
+        if cases is not None and len(cases) == len(flat):
+            bad = int(np.count_nonzero(spread > np.log(CONDITIONING_LIMIT)))
+            where = f"study of {where}, case {cases[case]!r} ({bad} of {len(cases)} cases)"
         warn(
-            f"train {train.name!r}: stiffness-to-inertia ratio of {label(hi)} over "
+            f"{where}: stiffness-to-inertia ratio of {label(hi)} over "
             f"{label(lo)} is {ratio:.1e} (> {CONDITIONING_LIMIT:.0e}): the softest modes "
             "lose digits in double precision even after refinement"
         )

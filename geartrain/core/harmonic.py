@@ -20,17 +20,24 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import ParameterError, TopologyError, warn
+from ..errors import GearTrainError, ParameterError, TopologyError, warn
 from . import kernels
 from .assembly import assemble, element_groups
 from .channels import build_channels, lines_of_action, output_kinds
 from .damping import ElementDamping, ModalDamping, resolve
 from .excitation import Excitation
+from .memory import require
 from .modes import RIGID_TOL, check_rigid_tol, eigensolution
 from .response import VECTOR, Response, frequency_grid
 
 #: Entries of the receptance block formed at once by the modal sum (~2 MB).
 MODAL_BLOCK = 250_000
+
+#: Bytes of modal weights the modal sum forms at once (outputs are taken in slices).
+MODAL_OUT_BYTES = 128 * 2**20
+
+#: Bytes of dynamic-stiffness matrices the direct path solves at once.
+DIRECT_BYTES = 256 * 2**20
 
 #: Up to this many DOFs recovery rows multiply the shapes densely, as a batch of
 #: variants does, so a study and its cases run one by one share their arithmetic.
@@ -272,6 +279,12 @@ class HarmonicAnalysis:
         # A rigid-body mode strains no element (K phi = 0 makes every spring's stretch
         # vanish), so its element outputs are exactly zero; computed, they would be
         # rounding noise times the large rigid-body motion, swamping small stretches.
+        cases = int(np.prod(self.batch_shape, dtype=np.int64))
+        require(
+            8.0 * len(self.outputs) * lam.shape[-1] * cases * (1 if Cv is None else 2),
+            f"the recovery of {len(self.outputs)} outputs from {lam.shape[-1]} modes",
+            "ask for fewer outputs (outputs=[...])",
+        )
         strain = np.array([o[0] != "displacement" for o in self.outputs], dtype=bool)
         no_strain = strain[:, None] & self.rigid[..., None, :]
         self.CqPhi = np.where(no_strain, 0.0, self._recover(self.Cq))
@@ -398,7 +411,16 @@ class HarmonicAnalysis:
         if self.batch_shape and not use_modal:
             raise ParameterError("batched variants are solved by modal superposition only")
 
+        cases = int(np.prod(self.batch_shape, dtype=np.int64))
+        require(
+            16.0 * len(f) * len(self.outputs) * cases * (1 + contributions * len(active)),
+            f"a response of {len(f)} frequencies by {len(self.outputs)} outputs"
+            + (f" for {cases} cases" if cases > 1 else ""),
+            "ask for fewer outputs (outputs=[...]) or fewer frequencies",
+        )
         w = 2 * np.pi * f
+        if use_modal:
+            self._check_bounded(f, w)
         iw = (1j * w)[:, None]
         rate = bool(np.any(G_rate))
         if contributions:
@@ -419,7 +441,45 @@ class HarmonicAnalysis:
             Y = Y + iw * _apply(u, D_rate, constant=constant)
         return self._result(f, Y, use_modal)
 
+    def _check_bounded(self, f: np.ndarray, w: np.ndarray) -> None:
+        """An undamped mode's receptance ``1 / (omega_r^2 - omega^2)`` is unbounded on its
+        natural frequency, and a rigid-body mode's ``-1 / omega^2`` overflows at a
+        vanishing one: refuse such a grid, naming the frequency, before solving."""
+        tol = 4 * np.finfo(float).eps
+        lam = np.broadcast_to(
+            self.omega2, np.broadcast_shapes(np.shape(self.omega2), np.shape(self.modal_damping))
+        )
+        c = np.broadcast_to(self.modal_damping, lam.shape)
+        free = np.abs(c) * w.max() <= tol * lam + 1e-150  # damping below rounding
+        if not np.any(free):
+            return
+        lam, c = lam[free], c[free]
+        a = np.abs(lam[None, :] - (w**2)[:, None])  # (n_f, undamped modes)
+        b = np.abs(c[None, :]) * w[:, None]
+        bad = ((a <= tol * lam) | (a < 1e-150)) & ((b <= tol * lam) | (b < 1e-150))
+        if not np.any(bad):
+            return
+        k, r = np.unravel_index(int(np.argmax(bad)), bad.shape)
+        if lam[r] == 0:
+            raise ParameterError(
+                f"frequency {f[k]:.6g} Hz: a rigid-body mode's response 1/omega^2 overflows "
+                "there; use frequencies above 1e-70 Hz"
+            )
+        raise ParameterError(
+            f"frequency {f[k]:.6g} Hz falls on the natural frequency of an undamped mode "
+            f"({np.sqrt(lam[r]) / (2 * np.pi):.6g} Hz): the response is unbounded; give "
+            "that mode damping or move the grid off it"
+        )
+
     def _result(self, f, Y, use_modal: bool) -> Response:
+        finite = np.isfinite(Y)
+        if not finite.all():  # a last guard: no result carries NaN or inf unannounced
+            idx = np.unravel_index(int(np.argmin(finite)), Y.shape)
+            raise GearTrainError(
+                f"train {self.train.name!r}: the response at {f[idx[-2]]:.6g} Hz "
+                f"({' '.join(str(p) for p in self.outputs[idx[-1]] if p)}) is not finite: "
+                "the train's values overflow double precision there; rescale its units"
+            )
         info = {
             "train": self.train.name,
             "damping": repr(self.damping),
@@ -455,8 +515,20 @@ class HarmonicAnalysis:
             # fixed amplitudes, no rate terms: every output is a weighted sum of the
             # modal receptances, y = sum_r h_r(w) W_r + d, done in one real product
             fm = _apply(u, np.swapaxes(Phi, -1, -2), G, constant=True)[..., 0, :]
-            W = fm[..., :, None] * np.swapaxes(self.CqPhi, -1, -2)
-            return _modal_sum(lam, self.modal_damping, w, W, feedthrough[..., 0, :])
+            # outputs in slices whose weights (and their real layout, 3x as large) stay
+            # near MODAL_OUT_BYTES: a large train's response is then all it holds
+            m, o = self.CqPhi.shape[-1], self.CqPhi.shape[-2]
+            cases = int(np.prod(self.batch_shape, dtype=np.int64))
+            step = max(1, int(MODAL_OUT_BYTES // (48 * (m + 1) * cases)))
+            if step >= o:
+                W = fm[..., :, None] * np.swapaxes(self.CqPhi, -1, -2)
+                return _modal_sum(lam, self.modal_damping, w, W, feedthrough[..., 0, :])
+            Y = np.empty(self.batch_shape + (len(w), o), dtype=complex)
+            for s in range(0, o, step):
+                W = fm[..., :, None] * np.swapaxes(self.CqPhi[..., s : s + step, :], -1, -2)
+                d = feedthrough[..., 0, s : s + step]
+                Y[..., s : s + step] = _modal_sum(lam, self.modal_damping, w, W, d)
+            return Y
         h = 1.0 / (lam - (w**2)[:, None] + iw * self.modal_damping)  # (n_f, n_modes)
         eta = _apply(u, Phi.T, G, constant=constant) * h
         if G_rate is not None:
@@ -473,10 +545,21 @@ class HarmonicAnalysis:
         if G_rate is not None:
             F = F + iw * _apply(u, G_rate, constant=constant)
         Y = np.empty((len(w), len(self.outputs)), dtype=complex)
+        # frequencies per solve bounded by memory too: each holds a complex N x N
+        # matrix and its LU factors
+        chunk = max(1, min(chunk, int(DIRECT_BYTES // (48 * float(K.shape[-1]) ** 2))))
         for s in range(0, len(w), chunk):
             ws = w[s : s + chunk, None, None]
             A = K - ws**2 * M + 1j * ws * C
-            q = np.linalg.solve(A, F[s : s + chunk, :, None])[..., 0]
+            try:
+                q = np.linalg.solve(A, F[s : s + chunk, :, None])[..., 0]
+            except np.linalg.LinAlgError:
+                raise ParameterError(
+                    f"the dynamic stiffness K - omega^2 M + i omega C is singular between "
+                    f"{w[s] / 2 / np.pi:.6g} and {w[s : s + chunk][-1] / 2 / np.pi:.6g} Hz "
+                    "(an undamped resonance, or a rigid-body mode at a vanishing "
+                    "frequency): add damping or move the grid"
+                ) from None
             Y[s : s + chunk] = q @ self.Cq.T
             if self.Cv is not None:
                 Y[s : s + chunk] += iw[s : s + chunk] * (q @ self.Cv.T)

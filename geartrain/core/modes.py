@@ -242,6 +242,7 @@ def eigensolution(system: System, rigid_tol: float = RIGID_TOL):
             "the assembled mass or stiffness matrix overflows (a value near 1e308, or "
             "products of such values): rescale the train's units"
         )
+    _check_scaled(system)
     blocks = coupled_blocks(M, K)
     counts = rigid_counts(system.groups, M.shape[-1], blocks)
     lam = np.empty(M.shape[:-1])
@@ -259,6 +260,25 @@ def eigensolution(system: System, rigid_tol: float = RIGID_TOL):
     lam, shapes, rigid = _sorted(lam, shapes, rigid)
     _warn_unresolved(lam, rigid, rigid_tol)
     return lam, shapes, rigid
+
+
+def _check_scaled(system: System) -> None:
+    """The mass-scaled stiffness ``K_ii / M_ii`` of every DOF must be a finite double
+    (for positive semidefinite K it bounds every entry of ``M^-1/2 K M^-1/2``), or the
+    eigensolver would meet infinities: name the DOF instead."""
+    k = np.abs(np.diagonal(system.K, axis1=-2, axis2=-1))
+    m = np.diagonal(system.M, axis1=-2, axis2=-1)
+    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+        ratio = k / m
+    bad = ~np.isfinite(ratio) | (ratio > 1e300)
+    bad = bad.reshape(-1, bad.shape[-1]).any(axis=0) & (m.reshape(-1, m.shape[-1]) > 0).all(0)
+    if np.any(bad):
+        i = int(np.argmax(bad))
+        raise ParameterError(
+            f"DOF {system.dofs[i]!r}: its stiffness over its mass or inertia overflows a "
+            "double (a mass near 1e-300, or a stiffness near 1e300): rescale the train's "
+            "units"
+        )
 
 
 def _warn_unresolved(lam: np.ndarray, rigid: np.ndarray, rigid_tol: float) -> None:

@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import ParameterError, TopologyError
+from ..errors import GearTrainError, ParameterError, TopologyError
 from .files import write_atomic
 
 #: The output kind of every DOF's own response (a coordinate, not a vector part).
@@ -224,7 +224,18 @@ class Response:
         parts = values.view(float).reshape(-1, n_f, 2 * n_out)  # interleaved re, im
         out = np.empty(parts.shape[:2] + (len(names),))
         total = np.empty(parts.shape[:2])
-        kernels.pair_magnitudes(parts, xs, ys, out, total)
+        with np.errstate(over="ignore"):  # an overflow is caught just below
+            kernels.pair_magnitudes(parts, xs, ys, out, total)
+        if not np.isfinite(total).all():  # |F|^2 overflowed: hypot, which scales first
+            out = np.hypot(np.abs(values[..., xs]), np.abs(values[..., ys])).reshape(out.shape)
+            total = np.zeros(out.shape[:2])
+            for j in range(out.shape[2]):  # in the kernel's order
+                total += out[:, :, j]
+            if not np.isfinite(total).all():
+                raise GearTrainError(
+                    f"{kind} magnitudes overflow double precision (beyond 1.8e308): "
+                    "rescale the train's units"
+                )
         return out.reshape(batch + out.shape[1:]), total.reshape(batch + (n_f,))
 
     def mesh_force(self, mesh: str) -> np.ndarray:

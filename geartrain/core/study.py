@@ -30,10 +30,11 @@ from typing import Any
 import numpy as np
 
 from ..components import KINDS
-from ..errors import ParameterError, TopologyError
+from ..errors import ParameterError, TopologyError, warn
 from .assembly import assemble, element_groups
 from .excitation import Excitation
 from .harmonic import HarmonicAnalysis, _vector_lines, output_channels
+from .memory import require
 from .response import Response, frequency_grid
 from .train import GearTrain
 from .validation import check_number
@@ -268,6 +269,23 @@ class Study:
         self.cases = [
             (str(n), _normalise_case(base, str(n), c, resolved)) for n, c in cases.items()
         ]
+        self._check_cases()
+
+    def _check_cases(self) -> None:
+        """The warnings a single train gets, for every case at once: damping ratios of
+        1 or more, and stiffness ratios double precision cannot resolve."""
+        from .checks import check_conditioning
+
+        over = [n for n, c in self.cases if c.get("zeta", self.damping) >= 1.0]
+        if over:
+            warn(
+                f"study of {self.base.name!r}: damping ratio >= 1 (critically damped or "
+                f"more) in {len(over)} case(s): {over[:5]}{' ...' if len(over) > 5 else ''}"
+            )
+        overrides = _overrides(self.base, self.cases, self.excitation)
+        if overrides:
+            groups = element_groups(self.base, overrides)
+            check_conditioning(self.base, groups, [n for n, _ in self.cases])
 
     def run(
         self,
@@ -304,6 +322,14 @@ class Study:
             if isinstance(frequencies, tuple) and not frequencies
             else frequency_grid(frequencies)
         )
+        if reduce is None and f.size:
+            per_case = 16 * len(f) * max(1, len(output_channels(self.base, outputs)))
+            require(
+                per_case * len(self.cases),
+                f"keeping the response of {len(self.cases)} cases at {len(f)} frequencies",
+                "pass reduce= to keep a summary of each case, ask for fewer outputs "
+                "(outputs=), or fewer frequencies",
+            )
         if chunk is None:
             chunk = self._default_chunk(len(f), outputs)
         if isinstance(chunk, bool) or not isinstance(chunk, int) or chunk < 1:

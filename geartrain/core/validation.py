@@ -16,6 +16,8 @@ from ..errors import ParameterError, TopologyError
 #: names (``p1.theta``), so allowing it would make DOF names ambiguous.
 _FORBIDDEN_IN_NAMES = ".\n\t "
 
+_SMALLEST_NORMAL = 2.2250738585072014e-308
+
 
 def check_name(kind: str, name: object) -> str:
     """Return ``name`` if it is a usable component name, else raise TopologyError."""
@@ -76,6 +78,13 @@ def check_number(
         ) from None
     if not math.isfinite(x):
         raise ParameterError(f"{where} must be finite, got {x!r}")
+    if strict and minimum == 0.0 and 0 < x < _SMALLEST_NORMAL:
+        # a positive field may divide (a mass, a radius): the square root or the
+        # reciprocal of a subnormal loses every digit or overflows
+        raise ParameterError(
+            f"{where} is {x!r}, below the smallest normal double ({_SMALLEST_NORMAL:.3g}): "
+            "rescale the train's units"
+        )
     if minimum is not None:
         if strict and not x > minimum:
             raise ParameterError(f"{where} must be > {minimum:g}, got {x!r}")
