@@ -207,6 +207,10 @@ class HarmonicAnalysis:
     """
 
     def __init__(self, train, *, damping: Any = 0.01, outputs=None, rigid_tol: float = RIGID_TOL):
+        from .train import GearTrain
+
+        if not isinstance(train, GearTrain):
+            raise ParameterError(f"train must be a GearTrain, got {type(train).__name__} {train!r}")
         damping = resolve(damping)
         check_rigid_tol(rigid_tol)
         _requested_kinds(outputs)  # a bad request is refused before any numerics

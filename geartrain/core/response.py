@@ -26,28 +26,77 @@ DISPLACEMENT = "displacement"
 VECTOR = ("x", "y")
 
 
+#: The most points a ``(fmin, fmax, n)`` grid may have (8 MB of frequencies; the
+#: responses are as many rows again for every output).
+MAX_POINTS = 1_000_000
+
+#: The frequency range (Hz) whose angular frequency squared is a normal, finite float:
+#: outside it ``omega^2`` underflows to zero or overflows, and the response is 0/0.
+F_LIMITS = (np.sqrt(np.finfo(float).tiny) / (2 * np.pi), np.sqrt(np.finfo(float).max) / (2 * np.pi))
+
+
+def _check_range(f: np.ndarray, what: str) -> None:
+    lo, hi = F_LIMITS
+    if np.any(f < lo) or np.any(f > hi):
+        bad = f[(f < lo) | (f > hi)][0]
+        raise ParameterError(
+            f"{what}: {bad:g} Hz is outside {lo:.3g}-{hi:.3g} Hz, where (2 pi f)^2 is a "
+            "normal, finite floating-point number"
+        )
+
+
 def frequency_grid(frequencies=None, *, fmin=10.0, fmax=20000.0, points=1000) -> np.ndarray:
     """Frequencies in Hz: an explicit array, a ``(fmin, fmax, n)`` tuple, or the keywords.
 
     Tuples and keywords give ``n`` log-spaced points, ``fmin`` and ``fmax`` included.
 
+    Parameters
+    ----------
+    frequencies : array_like, tuple or None
+        A 1-D array of real frequencies > 0 Hz (numbers, not strings or booleans), or
+        ``(fmin, fmax, n)`` with an integer ``2 <= n <=`` :data:`MAX_POINTS`.
+    fmin, fmax, points
+        The grid when ``frequencies`` is None.
+
     Returns
     -------
     ndarray of float
+
+    Raises
+    ------
+    ParameterError
+        Naming the argument, for any other value; every frequency must lie within
+        :data:`F_LIMITS`.
     """
     from .validation import check_number
 
     if frequencies is not None and not (isinstance(frequencies, tuple) and len(frequencies) == 3):
+        shape = "a 1-D array of numbers or (fmin, fmax, n)"
+        if isinstance(frequencies, (str, bytes, dict, set, frozenset)) or (
+            isinstance(frequencies, (list, tuple))
+            and any(isinstance(x, (bool, np.bool_, str, bytes)) for x in frequencies)
+        ):
+            raise ParameterError(f"frequencies must be {shape}, got {frequencies!r}")
         try:
-            f = np.asarray(frequencies, dtype=float).ravel()
-        except (TypeError, ValueError):
+            f = np.asarray(frequencies)
+        except (TypeError, ValueError):  # ragged nesting, say
+            raise ParameterError(f"frequencies must be {shape}, got {frequencies!r}") from None
+        if f.dtype.kind not in "iuf":
             raise ParameterError(
-                f"frequencies must be an array of numbers or (fmin, fmax, n), got {frequencies!r}"
-            ) from None
+                f"frequencies must be {shape} (real numbers in Hz), got an array of "
+                f"{f.dtype} {frequencies!r}"
+            )
+        if f.ndim != 1:
+            raise ParameterError(
+                f"frequencies must be {shape}, got an array of shape {f.shape}"
+                + (" (give [f] for one frequency)" if f.ndim == 0 else "")
+            )
+        f = f.astype(float)
         if f.size == 0:
             raise ParameterError("frequencies: empty array")
         if not np.all(np.isfinite(f)) or np.any(f <= 0):
             raise ParameterError("frequencies must be finite and > 0 Hz")
+        _check_range(f, "frequencies")
         return f
     if frequencies is not None:
         fmin, fmax, points = frequencies
@@ -55,8 +104,20 @@ def frequency_grid(frequencies=None, *, fmin=10.0, fmax=20000.0, points=1000) ->
     fmax = check_number("frequency grid", "fmax", fmax)
     if fmax < fmin:
         raise ParameterError(f"frequency grid: fmax ({fmax:g}) < fmin ({fmin:g})")
-    if isinstance(points, bool) or not isinstance(points, (int, np.integer)) or points < 2:
+    _check_range(np.array([fmin, fmax]), "frequency grid")
+    if (
+        isinstance(points, (bool, np.bool_))
+        or not isinstance(points, (int, np.integer))
+        or points < 2
+    ):
         raise ParameterError(f"frequency grid: points must be an integer >= 2, got {points!r}")
+    if points > MAX_POINTS:
+        raise ParameterError(
+            f"frequency grid: points must be at most {MAX_POINTS:,}, got {points:,}"
+            if points < 10**30
+            else f"frequency grid: points must be at most {MAX_POINTS:,}, got an integer "
+            f"of {len(str(int(points)))} digits"
+        )
     return np.geomspace(fmin, fmax, int(points))
 
 
@@ -184,6 +245,11 @@ class Response:
         """A vector output's part: complex ``"x"``, ``"y"`` (global), ``"loa"``,
         ``"oloa"`` (along and across the line of action; ``"loa:MESH"`` for one mesh's),
         or the real ``"magnitude"`` ``sqrt(|F_x|^2 + |F_y|^2)``."""
+        if not isinstance(part, str):
+            raise ParameterError(
+                f"{kind} {component!r}: part must be a string (x, y, loa, oloa, loa:MESH, "
+                f"oloa:MESH or magnitude), got {part!r}"
+            )
         if part == "magnitude":
             self._column(kind, component, "x")  # names the component if it has none
             return self._magnitudes(kind, [component])[0][..., 0]
@@ -241,6 +307,8 @@ class Response:
 
     def displacement(self, dof: str) -> np.ndarray:
         """Complex response of the DOF ``dof`` (e.g. ``"p1.x"``)."""
+        if not isinstance(dof, str):
+            raise TopologyError(f"displacement: a DOF is named 'node.coord', got {dof!r}")
         node, _, coord = dof.rpartition(".")
         return self._column("displacement", node, coord)
 
@@ -270,6 +338,13 @@ class Response:
         """One case of a batched response."""
         if self.values.ndim < 3:
             raise ParameterError("case(): this response is one train's, not a batch of cases")
+        n = self.values.shape[0]
+        if (
+            isinstance(index, (bool, np.bool_))
+            or not isinstance(index, (int, np.integer))
+            or not -n <= index < n
+        ):
+            raise ParameterError(f"case(): index must be an integer in [0, {n}), got {index!r}")
         lines = {
             c: {m: np.asarray(v)[index] if np.ndim(v) else v for m, v in ls.items()}
             for c, ls in self.lines.items()

@@ -70,12 +70,12 @@ def _normalise_case(train: GearTrain, name: str, changes: Mapping, cache: dict) 
         if isinstance(key, tuple) and len(key) == 2:
             # first and lean: a study may hold many thousands of these
             slot = cache.get(key)
-            if slot is None:
-                slot = cache[key] = train.resolve(*key)
             try:
+                if slot is None:
+                    slot = cache[key] = train.resolve(*key)
                 out[slot] = train.check(*key, value)
-            except ParameterError as err:  # only now spending time on naming the case
-                raise ParameterError(f"{where}: {err}") from None
+            except (ParameterError, TopologyError) as err:  # only now naming the case
+                raise type(err)(f"{where}: {err}") from None
             continue
         if key == "zeta":
             out[key] = check_number(where, "zeta", value, strict=False)
@@ -108,7 +108,10 @@ def _normalise_case(train: GearTrain, name: str, changes: Mapping, cache: dict) 
                 raise TopologyError(
                     f"{where}: {key} for unknown {label} {m!r} ({label}: {list(holders)})"
                 )
-            out[("element", m, key)] = train.check(m, key, v)
+            try:
+                out[("element", m, key)] = train.check(m, key, v)
+            except ParameterError as err:
+                raise ParameterError(f"{where}: {key}: {err}") from None
     return out
 
 
@@ -138,6 +141,10 @@ class StudyResult:
         """The response of one case."""
         if self.response is None:
             raise ParameterError("this study was run with reduce=...: no responses kept")
+        if name not in self.names:
+            shown = ", ".join(repr(n) for n in self.names[:10])
+            more = " ..." if len(self.names) > 10 else ""
+            raise TopologyError(f"study: no case named {name!r} (cases: {shown}{more})")
         return self.response.case(self.names.index(name))
 
     def plot(
@@ -256,12 +263,21 @@ class Study:
         damping: float = 0.01,
         excitation: Excitation | None = None,
     ):
+        if not isinstance(base, GearTrain):
+            raise ParameterError(f"study: base must be a GearTrain, got {type(base).__name__}")
+        if not isinstance(cases, Mapping):
+            raise ParameterError(
+                f"study: cases must be a mapping {{case name: {{change: value}}}}, got "
+                f"{type(cases).__name__} {cases!r:.80}"
+            )
         base.validate()
         if not cases:
             raise ParameterError("a study needs at least one case")
         self.base = base
         self.damping = check_number("study", "damping ratio", damping, strict=False)
         self.excitation = Excitation() if excitation is None else excitation
+        if not isinstance(self.excitation, Excitation):
+            raise ParameterError(f"study: excitation must be an Excitation, got {excitation!r}")
         if not self.excitation.is_constant():
             raise ParameterError("studies take constant excitation amplitudes")
         resolved: dict = {}
@@ -306,8 +322,9 @@ class Study:
         )
         if chunk is None:
             chunk = self._default_chunk(len(f), outputs)
-        if isinstance(chunk, bool) or not isinstance(chunk, int) or chunk < 1:
+        if isinstance(chunk, bool) or not isinstance(chunk, (int, np.integer)) or chunk < 1:
             raise ParameterError(f"study: chunk must be a positive integer, got {chunk!r}")
+        chunk = int(chunk)
         pieces = [self.cases[i : i + chunk] for i in range(0, len(self.cases), chunk)]
         common = (self.damping, self.excitation, outputs, f, reduce)
         payloads = [(self.base, p, *common) for p in pieces]
