@@ -10,6 +10,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import IO
 
+import numpy as np
+
 from ..errors import GearTrainError
 
 
@@ -58,8 +60,7 @@ def replace_atomic(
     The temporary file keeps ``path``'s suffix, so writers that choose a format by
     suffix choose the right one.
     """
-    path = Path(path)
-    check_target(path, overwrite=overwrite, error=error)
+    path = check_target(path, overwrite=overwrite, error=error)
     try:
         fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=path.suffix)
         os.close(fd)
@@ -79,7 +80,12 @@ def replace_atomic(
 
 def check_target(path: str | Path, *, overwrite: bool = False, error=GearTrainError) -> Path:
     """Refuse, before any work, a target that exists (unless ``overwrite``), whose
-    folder does not exist, or that is a folder."""
+    folder does not exist, or that is a folder; a path that is not a string or
+    :class:`os.PathLike`, or an ``overwrite`` that is not a bool."""
+    if not isinstance(path, (str, os.PathLike)) or (isinstance(path, str) and not path):
+        raise error(f"the path to write must be a file name (str or Path), got {path!r}")
+    if not isinstance(overwrite, (bool, np.bool_)):
+        raise error(f"{path}: overwrite must be True or False, got {overwrite!r}")
     path = Path(path)
     if path.is_dir():
         raise error(f"{path}: is a directory, not a file")

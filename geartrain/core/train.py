@@ -119,6 +119,7 @@ class GearTrain:
         self._kind(kind, body=True)
         check_name(kind, name)
         comp = describe(kind, name)
+        fixed = _fixed_coords(comp, fixed)
         supports = []
         for key, value in (inline or {}).items():
             sk = inline_kind(key)
@@ -147,7 +148,7 @@ class GearTrain:
             raise TopologyError(f"duplicate node name {name!r}: already used by a {other}")
         self._check_unknown(k, comp, fields)
         attrs = k.checked_fields(comp, fields)
-        fixed = tuple(fixed) if isinstance(fixed, (tuple, list)) else (fixed,)
+        fixed = _fixed_coords(comp, fixed)
         bad = [c for c in fixed if c not in k.coords]
         if bad:
             raise TopologyError(f"{comp}: cannot fix {bad}: its coordinates are {k.coords}")
@@ -611,6 +612,18 @@ def _fits(k: Kind, i: int, body: Kind) -> bool:
     has the coordinates the element uses there and the fields it reads."""
     return all(c in body.coords for c in k.coords[i]) and all(
         p.field in body.field_names for p in k.params.values() if p.end == i
+    )
+
+
+def _fixed_coords(comp: str, fixed: Any) -> tuple[str, ...]:
+    """``fixed`` as a tuple of coordinate names: one name, or a list or tuple of them."""
+    if isinstance(fixed, str):
+        return (fixed,)
+    if isinstance(fixed, (tuple, list)) and all(isinstance(c, str) for c in fixed):
+        return tuple(fixed)
+    raise TopologyError(
+        f"{comp}: fixed must be a coordinate name or a list of them, got "
+        f"{type(fixed).__name__} {fixed!r}"
     )
 
 

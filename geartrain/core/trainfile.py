@@ -45,6 +45,7 @@ import difflib
 import math
 import re
 import tomllib
+from os import PathLike
 from pathlib import Path
 from typing import Any
 
@@ -122,7 +123,13 @@ def from_dict(doc: dict, source: str = "<train>") -> GearTrain:
     """Build a train from a parsed TOML document; errors name ``source`` and the table."""
     _check_keys(source, doc, top_keys())
     name = doc.get("name", Path(source).stem if source != "<train>" else "gear train")
-    train = GearTrain(str(name), units=str(doc.get("units", "")))
+    units = doc.get("units", "")
+    for key, value in (("name", name), ("units", units)):
+        if not isinstance(value, str):
+            raise TrainFileError(
+                f"{source}: {key!r} must be a string, got {type(value).__name__} {value!r}"
+            )
+    train = GearTrain(name, units=units)
     inline = _inline_kinds()
 
     bodies: dict[str, tuple[Kind, dict]] = {}
@@ -184,7 +191,16 @@ def from_dict(doc: dict, source: str = "<train>") -> GearTrain:
 
 
 def loads(text: str, source: str = "<string>") -> GearTrain:
-    """Parse a train from TOML text."""
+    """Parse a train from TOML text; errors name ``source``."""
+    if not isinstance(text, str):
+        raise TrainFileError(
+            f"{source}: a train file's text must be a str, got {type(text).__name__}"
+            + (
+                " (decode bytes first, or give the path to load())"
+                if isinstance(text, bytes)
+                else ""
+            )
+        )
     try:
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
@@ -195,12 +211,14 @@ def loads(text: str, source: str = "<string>") -> GearTrain:
 
 
 def load(path: str | Path) -> GearTrain:
-    """Read a train file."""
+    """Read a train file (UTF-8 TOML); errors name the file and the table."""
+    if not isinstance(path, (str, PathLike)) or (isinstance(path, str) and not path):
+        raise TrainFileError(f"the train file to load must be a path (str or Path), got {path!r}")
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as err:
-        raise TrainFileError(f"{path}: cannot read train file: {err.strerror}") from None
+        raise TrainFileError(f"{path}: cannot read train file: {err.strerror or err}") from None
     except UnicodeDecodeError as err:
         raise TrainFileError(f"{path}: not a UTF-8 text file ({err.reason})") from None
     return loads(text, str(path))
@@ -256,6 +274,8 @@ def _written_fields(k: Kind, d: dict) -> dict:
 
 def dumps(train: GearTrain) -> str:
     """The train as TOML text; ``loads(dumps(t))`` rebuilds ``t`` exactly."""
+    if not isinstance(train, GearTrain):
+        raise TrainFileError(f"can only write a GearTrain, got {type(train).__name__} {train!r}")
     g = train.graph
     lines = [f"name = {_value(train.name)}", f"units = {_value(train.units)}"]
     lines.append(f"order = {_value(train.bodies)}")
