@@ -61,8 +61,13 @@ def test_shaft_whose_first_end_is_ground():
 
 def test_negative_constant_ste_is_refused_like_a_negative_function():
     t = gt.loads(PAIR.format(mass=1.0))
-    for ste in (-1e-6, lambda f: -1e-6 * np.ones_like(f)):
-        with pytest.raises(gt.ParameterError, match="ste of mesh 'p-g' must be >= 0"):
+    # a constant is refused when the excitation is made, a function when it is solved
+    for ste, match in (
+        (-1e-6, "excitation: ste must be >= 0"),
+        ({"p-g": -1e-6}, "excitation: ste of mesh 'p-g' must be >= 0"),
+        (lambda f: -1e-6 * np.ones_like(f), "ste of mesh 'p-g' must be >= 0"),
+    ):
+        with pytest.raises(gt.ParameterError, match=match):
             gt.frf(t, (10, 1000, 5), excitation=gt.Excitation(ste=ste))
 
 

@@ -284,24 +284,24 @@ def test_grid_is_log_spaced_and_inclusive():
         (dict(outputs=["bearing_force:zz"]), gt.TopologyError, "no bearing_force for 'zz'"),
         (dict(outputs=["mesh_force:p1-zz"]), gt.TopologyError, "known: ['p1-g1']"),
         (dict(outputs=["forces"]), gt.ParameterError, "unknown output kind"),
-        (dict(excitation=gt.Excitation(ste=math.nan)), gt.ParameterError, "must be finite"),
+        (dict(excitation=dict(ste=math.nan)), gt.ParameterError, "must be finite"),
         (
-            dict(excitation=gt.Excitation(friction={"p1-g1": math.inf})),
+            dict(excitation=dict(friction={"p1-g1": math.inf})),
             gt.ParameterError,
             "friction coefficient",
         ),
         (
-            dict(excitation=gt.Excitation(ste={"nope": 1.0})),
+            dict(excitation=dict(ste={"nope": 1.0})),
             gt.TopologyError,
             "unknown mesh 'nope'",
         ),
         (
-            dict(excitation=gt.Excitation(torque={"nope": 1.0})),
+            dict(excitation=dict(torque={"nope": 1.0})),
             gt.TopologyError,
             "unknown node 'nope'",
         ),
         (
-            dict(excitation=gt.Excitation(friction_load="normal")),
+            dict(excitation=dict(friction_load="normal")),
             gt.ParameterError,
             "needs normal_load",
         ),
@@ -309,8 +309,10 @@ def test_grid_is_log_spaced_and_inclusive():
     ],
 )
 def test_bad_frf_input(kwargs, error, fragment):
-    kwargs.setdefault("frequencies", (10, 100, 5))
+    kwargs = {"frequencies": (10, 100, 5), **kwargs}
     with pytest.raises(error) as info:
+        if "excitation" in kwargs:  # refused when made or when solved, either is fine
+            kwargs["excitation"] = gt.Excitation(**kwargs["excitation"])
         gt.frf(gt.models.model_a(), **kwargs)
     assert fragment in str(info.value)
 

@@ -22,6 +22,7 @@ sizes the friction force), ``normal_load`` (``W``) and ``torque``.
 
 from __future__ import annotations
 
+import cmath
 import math
 import numbers
 from collections.abc import Callable, Mapping
@@ -38,6 +39,37 @@ Amplitude = float | complex | Callable[[np.ndarray], Any]
 ROLES = ("ste", "friction_ste", "normal_load", "torque")
 
 
+def _constant(where: str, value: Any, *, nonneg: bool) -> complex:
+    """A constant amplitude as a complex number, after checking type, finiteness and
+    (for a real value, where ``nonneg``) sign."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Number):
+        raise ParameterError(
+            f"{where} must be a number or a function of frequency, got "
+            f"{type(value).__name__} {value!r}"
+        )
+    try:
+        z = complex(value)
+    except (OverflowError, TypeError, ValueError):  # an int beyond the float range
+        raise ParameterError(f"{where} must be finite, got {value!r:.40}") from None
+    if not cmath.isfinite(z):
+        raise ParameterError(f"{where} must be finite, got {value!r}")
+    if nonneg and isinstance(value, numbers.Real) and z.real < 0:
+        raise ParameterError(f"{where} must be >= 0, got {value!r}")
+    return z
+
+
+def _check_amplitude(where: str, value: Any, *, nonneg: bool) -> None:
+    """A constant or a function of frequency; constants are checked now."""
+    if not callable(value):
+        _constant(where, value, nonneg=nonneg)
+
+
+def _check_mapping(where: str, value: Any, key_shape: str) -> Mapping:
+    if not isinstance(value, Mapping):
+        raise ParameterError(f"{where} must be {key_shape}, got {type(value).__name__} {value!r}")
+    return value
+
+
 def _amplitude(where: str, value: Any, f_hz: np.ndarray, *, nonneg: bool) -> np.ndarray:
     """Evaluate a constant or a function of frequency; check it is finite."""
     if callable(value):
@@ -52,18 +84,25 @@ def _amplitude(where: str, value: Any, f_hz: np.ndarray, *, nonneg: bool) -> np.
                 f"expected {f_hz.shape} (one value per frequency)"
             )
     else:
-        if isinstance(value, bool) or not isinstance(value, numbers.Number):
-            raise ParameterError(
-                f"{where} must be a number or a function of frequency, got {value!r}"
-            )
-        if nonneg and isinstance(value, numbers.Real) and value < 0:
-            raise ParameterError(f"{where} must be >= 0, got {value!r}")
-        out = np.full(f_hz.shape, value, dtype=complex)
+        out = np.full(f_hz.shape, _constant(where, value, nonneg=nonneg), dtype=complex)
     if not np.all(np.isfinite(out)):
         raise ParameterError(f"{where} must be finite, got non-finite values")
     if nonneg and np.isrealobj(out) and np.any(out < 0):
         raise ParameterError(f"{where} must be >= 0")
     return out.astype(complex)
+
+
+def _friction_coefficient(mesh, mu) -> float:
+    """A per-mesh friction coefficient: a finite real number >= 0."""
+    where = f"excitation: friction coefficient of mesh {mesh!r}"
+    ok = isinstance(mu, numbers.Real) and not isinstance(mu, (bool, np.bool_))
+    try:
+        x = float(mu) if ok else math.nan
+    except OverflowError:  # an int beyond the float range
+        x = math.nan
+    if not (math.isfinite(x) and x >= 0):
+        raise ParameterError(f"{where} must be a finite number >= 0, got {mu!r:.40}")
+    return x
 
 
 @dataclass
@@ -104,6 +143,51 @@ class Excitation:
     ste_load: bool = True
     inputs: Mapping[tuple[str, str], Amplitude] = field(default_factory=dict)
 
+    def __post_init__(self):
+        """Check every field's type, sign and finiteness now, naming the field (the
+        names of meshes and nodes are checked against the train when it is solved)."""
+        where = "excitation"
+        if isinstance(self.ste, Mapping):
+            for m, v in self.ste.items():
+                if not isinstance(v, bool):
+                    _check_amplitude(f"{where}: ste of mesh {m!r}", v, nonneg=True)
+        elif not isinstance(self.ste, bool):
+            _check_amplitude(f"{where}: ste", self.ste, nonneg=True)
+        if isinstance(self.friction, Mapping):
+            for m, mu in self.friction.items():
+                if not isinstance(mu, bool):  # True/False: the mesh's own mu, or none
+                    _friction_coefficient(m, mu)
+        elif not isinstance(self.friction, bool):
+            raise ParameterError(
+                f"{where}: friction must be True, False or {{mesh: mu}}, got "
+                f"{type(self.friction).__name__} {self.friction!r} (a coefficient for every "
+                "mesh is a change of the train: train.set(mesh, 'friction', mu), or a Study)"
+            )
+        if not isinstance(self.friction_load, str) or self.friction_load not in ("ste", "normal"):
+            raise ParameterError(
+                f"{where}: friction_load must be 'ste' or 'normal', got {self.friction_load!r}"
+            )
+        if isinstance(self.normal_load, Mapping):
+            for m, v in self.normal_load.items():
+                _check_amplitude(f"{where}: normal_load of mesh {m!r}", v, nonneg=True)
+        elif self.normal_load is not None:
+            _check_amplitude(f"{where}: normal_load", self.normal_load, nonneg=True)
+        for n, v in _check_mapping(f"{where}: torque", self.torque, "{node: amplitude}").items():
+            if not isinstance(n, str):
+                raise ParameterError(f"{where}: torque: node names are strings, got {n!r}")
+            _check_amplitude(f"{where}: torque on {n!r}", v, nonneg=False)
+        if not isinstance(self.ste_load, (bool, np.bool_)):
+            raise ParameterError(f"{where}: ste_load must be True or False, got {self.ste_load!r}")
+        shape = "{(component, input): amplitude}"
+        for key, v in _check_mapping(f"{where}: inputs", self.inputs, shape).items():
+            if not (
+                isinstance(key, tuple) and len(key) == 2 and all(isinstance(k, str) for k in key)
+            ):
+                raise ParameterError(
+                    f"{where}: inputs: keys are (component, input) strings, got {key!r}"
+                )
+            _check_amplitude(f"{where}: input {key[1]} of {key[0]!r}", v, nonneg=False)
+
     @classmethod
     def ste_only(cls) -> Excitation:
         """The meshes' own STE, no friction."""
@@ -132,10 +216,7 @@ class Excitation:
         for m, mu in self.friction.items():
             if isinstance(mu, bool):
                 continue
-            where = f"excitation: friction coefficient of mesh {m!r}"
-            if not isinstance(mu, numbers.Real) or not math.isfinite(mu) or mu < 0:
-                raise ParameterError(f"{where} must be a finite number >= 0, got {mu!r}")
-            out[(m, "friction")] = float(mu)
+            out[(m, "friction")] = _friction_coefficient(m, mu)
         return out
 
     def amplitudes(

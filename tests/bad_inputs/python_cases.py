@@ -4,6 +4,10 @@ Each action gets a fresh Model A (``t``) and must raise before any numerics run.
 """
 
 import math
+import tempfile
+from pathlib import Path
+
+import numpy as np
 
 import geartrain as gt
 
@@ -87,7 +91,7 @@ CASES = [
         "non-finite ste",
         lambda t: gt.frf(t, excitation=gt.Excitation(ste=math.inf), **FRF),
         "ParameterError",
-        "excitation: ste of mesh 'p1-g1' must be finite",
+        "excitation: ste must be finite, got inf",
     ),
     (
         "ste function of wrong shape",
@@ -175,5 +179,223 @@ CASES = [
         lambda t: __import__("geartrain.cli").cli.resolve_train("model-d"),
         "GearTrainError",
         "unknown train 'model-d'",
+    ),
+    # ------------------------------------------------------------------ the fuzz
+    # harness's classes (tests/fuzz.py, benchmarks/bench_fuzz.py): all but the two
+    # chunk entries and the numpy-array bearing (already refused, kept as regressions)
+    # escaped as tracebacks, gave NaN, or were taken silently before
+    (
+        "negative chunk on the direct path",
+        lambda t: gt.frf(t, method="direct", chunk=-1, **FRF),
+        "ParameterError",
+        "chunk must be a positive integer, got -1",
+    ),
+    (
+        "float chunk on the direct path",
+        lambda t: gt.frf(t, method="direct", chunk=2.0, **FRF),
+        "ParameterError",
+        "chunk must be a positive integer, got 2.0",
+    ),
+    (
+        "2-D frequency array",
+        lambda t: gt.frf(t, [[10.0, 20.0], [30.0, 40.0]]),
+        "ParameterError",
+        "or (fmin, fmax, n), got an array of shape (2, 2)",
+    ),
+    (
+        "scalar frequency",
+        lambda t: gt.frf(t, 100.0),
+        "ParameterError",
+        "got an array of shape () (give [f] for one frequency)",
+    ),
+    (
+        "frequencies as strings",
+        lambda t: gt.frf(t, ["10", "20"]),
+        "ParameterError",
+        "frequencies must be a 1-D array of numbers or (fmin, fmax, n), got ['10', '20']",
+    ),
+    (
+        "boolean among frequencies",
+        lambda t: gt.frf(t, [True, 10.0]),
+        "ParameterError",
+        "frequencies must be a 1-D array of numbers",
+    ),
+    (
+        "complex frequencies",
+        lambda t: gt.frf(t, [10.0 + 1j, 20.0]),
+        "ParameterError",
+        "(real numbers in Hz), got an array of complex128",
+    ),
+    (
+        "denormal frequency",
+        lambda t: gt.HarmonicAnalysis(t).response([5e-324]),
+        "ParameterError",
+        "frequencies: 4.94066e-324 Hz is outside",
+    ),
+    (
+        "frequency grid beyond omega^2 overflow",
+        lambda t: gt.frf(t, (1e-308, 1e308, 5)),
+        "ParameterError",
+        "frequency grid: 1e-308 Hz is outside",
+    ),
+    (
+        "grid of 2**63 points",
+        lambda t: gt.frf(t, (10.0, 100.0, 2**63)),
+        "ParameterError",
+        "points must be at most 1,000,000, got 9,223,372,036,854,775,808",
+    ),
+    (
+        "grid of more points than floats can count",
+        lambda t: gt.frf(t, (10.0, 100.0, 10**400)),
+        "ParameterError",
+        "got an integer of 401 digits",
+    ),
+    (
+        "numpy array as a bearing",
+        lambda t: t.add_gear(
+            "g9", mass=1.0, inertia=1e-3, base_radius=0.05, bearing=np.array([1e8, 1e8])
+        ),
+        "TopologyError",
+        "gear 'g9': bearing must be",
+    ),
+    (
+        "numpy array as a bearing stiffness",
+        lambda t: t.add_gear(
+            "g9", mass=1.0, inertia=1e-3, base_radius=0.05, bearing=(np.array([1e8, 2e8]), 1e8)
+        ),
+        "ParameterError",
+        "gear 'g9': bearing.kx must be a real number, got ndarray",
+    ),
+    (
+        "friction coefficient for every mesh as a number",
+        lambda t: gt.Excitation(friction=0.1),
+        "ParameterError",
+        "excitation: friction must be True, False or {mesh: mu}, got float 0.1",
+    ),
+    (
+        "friction given as 0 (read as on)",
+        lambda t: gt.Excitation(friction=0),
+        "ParameterError",
+        "excitation: friction must be True, False or {mesh: mu}, got int 0",
+    ),
+    (
+        "ste_load as a word",
+        lambda t: gt.Excitation(ste_load="no"),
+        "ParameterError",
+        "excitation: ste_load must be True or False, got 'no'",
+    ),
+    (
+        "negative normal load",
+        lambda t: gt.Excitation(friction_load="normal", normal_load=-1.0),
+        "ParameterError",
+        "excitation: normal_load must be >= 0, got -1.0",
+    ),
+    (
+        "torque as a list",
+        lambda t: gt.Excitation(torque=[1.0]),
+        "ParameterError",
+        "excitation: torque must be {node: amplitude}, got list [1.0]",
+    ),
+    (
+        "input channel key not a pair",
+        lambda t: gt.Excitation(inputs={"p1-g1": 1.0}),
+        "ParameterError",
+        "excitation: inputs: keys are (component, input) strings, got 'p1-g1'",
+    ),
+    (
+        "STE beyond the float range",
+        lambda t: gt.Excitation(ste=10**400),
+        "ParameterError",
+        "excitation: ste must be finite",
+    ),
+    (
+        "friction coefficient beyond the float range",
+        lambda t: gt.frf(t, excitation=gt.Excitation(friction={"p1-g1": 10**400}), **FRF),
+        "ParameterError",
+        "friction coefficient of mesh 'p1-g1' must be a finite number >= 0",
+    ),
+    (
+        "displacement of a non-string DOF",
+        lambda t: gt.frf(t, **FRF).displacement(3),
+        "TopologyError",
+        "displacement: a DOF is named 'node.coord', got 3",
+    ),
+    (
+        "bearing-force part None",
+        lambda t: gt.frf(t, **FRF).bearing_force("p1", None),
+        "ParameterError",
+        "bearing_force 'p1': part must be a string",
+    ),
+    (
+        "unknown study case",
+        lambda t: gt.Study(t, {"I": {}}).run((10, 100, 5)).case("II"),
+        "TopologyError",
+        "study: no case named 'II' (cases: 'I')",
+    ),
+    (
+        "study case index out of range",
+        lambda t: gt.Study(t, {"I": {}}).run((10, 100, 5)).response.case(3),
+        "ParameterError",
+        "case(): index must be an integer in [0, 1), got 3",
+    ),
+    (
+        "study cases as a list",
+        lambda t: gt.Study(t, [{"friction": 0.1}]),
+        "ParameterError",
+        "study: cases must be a mapping",
+    ),
+    (
+        "study field change out of range names the case",
+        lambda t: gt.Study(t, {"I": {"friction": -0.1}}),
+        "ParameterError",
+        "study case 'I': friction: mesh 'p1-g1': friction must be >= 0",
+    ),
+    (
+        "study key of non-strings names the case",
+        lambda t: gt.Study(t, {"I": {(3, 4): 1.0}}),
+        "TopologyError",
+        "study case 'I': a field is addressed as (component, field) strings",
+    ),
+    (
+        "frf of something not a train",
+        lambda t: gt.frf("model_a", **FRF),
+        "ParameterError",
+        "train must be a GearTrain, got str",
+    ),
+    (
+        "load a number",
+        lambda t: gt.load(3),
+        "TrainFileError",
+        "the train file to load must be a path (str or Path), got 3",
+    ),
+    (
+        "loads of bytes",
+        lambda t: gt.loads(b"name = 'x'"),
+        "TrainFileError",
+        "<string>: a train file's text must be a str, got bytes",
+    ),
+    (
+        "save something not a train",
+        lambda t: gt.save(None, "unused.toml"),
+        "TrainFileError",
+        "can only write a GearTrain, got NoneType",
+    ),
+    (
+        "save to a number",
+        lambda t: gt.save(t, 3),
+        "TrainFileError",
+        "the path to write must be a file name (str or Path), got 3",
+    ),
+    (
+        "CSV to a number",
+        lambda t: gt.frf(t, **FRF).to_csv(3),
+        "GearTrainError",
+        "the path to write must be a file name (str or Path), got 3",
+    ),
+    (
+        "overwrite as a word",
+        lambda t: gt.frf(t, **FRF).to_csv(Path(tempfile.gettempdir()) / "gt.csv", overwrite="no"),
+        "GearTrainError",
+        "overwrite must be True or False, got 'no'",
     ),
 ]
