@@ -1,0 +1,1498 @@
+"""Seeded fuzzing of geartrain's boundary: mutated train files and bad API calls.
+
+Two harnesses share one way of running a case and one set of outcome classes:
+
+* :func:`train_case` builds the ``i``-th mutated train file of a seed from a source (an
+  ``examples/*.toml`` file, a built-in model or a random train, saved to TOML) and one
+  named mutation class (:data:`MUTATIONS`), then runs it as the command line does:
+  load, ``modes()``, a 50-point FRF, and for some cases ``geartrain.cli.main``.
+* :func:`api_case` makes the ``i``-th bad call to the public Python API: wrong-typed,
+  wrong-signed or non-finite arguments to train building, analyses, excitations,
+  studies, responses and train files (:data:`API_CLASSES`).
+
+Each case gives an :class:`Outcome`, one of :data:`OUTCOMES`:
+
+``ok``
+    finite results (warnings allowed);
+``clean_error``
+    a :class:`~geartrain.GearTrainError` whose message names the file (train files)
+    or the argument/component/field (API calls); on the command line, exit status 2
+    with a ``geartrain: error:`` message, or an argparse usage error;
+``vague_error``
+    a :class:`~geartrain.GearTrainError` that does not name what was wrong;
+``warning_then_nonfinite``
+    NaN or infinity in a result after a :class:`~geartrain.GearTrainWarning`;
+``nonfinite``
+    NaN or infinity in a result, unannounced;
+``escape``
+    any other exception (a traceback for the user);
+``slow``
+    longer than :data:`TIMEOUT` seconds;
+``known_numeric``
+    a nonfinite result or escape whose signature is in :data:`KNOWN_NUMERIC`: caused
+    inside the numerics, which are being reworked elsewhere.
+
+Everything is a function of ``(seed, index)``, so any case can be rerun alone
+(``python benchmarks/bench_fuzz.py --show-train 42``).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import copy
+import io
+import json
+import math
+import re
+import signal
+import sys
+import tempfile
+import threading
+import time
+import tomllib
+import traceback
+import warnings
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+import geartrain as gt
+from geartrain.core import kernels, trainfile
+
+ROOT = Path(__file__).resolve().parent.parent
+PACKAGE = Path(gt.__file__).resolve().parent
+
+#: Seconds a case may take before it counts as ``slow``.
+TIMEOUT = 10.0
+#: The FRF every train-file case runs (the CLI's default range, 50 points).
+FRF_GRID = (10.0, 20000.0, 50)
+
+OUTCOMES = (
+    "ok",
+    "clean_error",
+    "vague_error",
+    "warning_then_nonfinite",
+    "nonfinite",
+    "escape",
+    "slow",
+    "known_numeric",
+)
+#: Outcomes no case may have: besides escapes, unannounced NaN and slowness, an error
+#: that does not say what was wrong, and NaN printed after a warning (the command
+#: line's text output would show it).
+BAD = ("escape", "nonfinite", "slow", "vague_error", "warning_then_nonfinite")
+
+#: Signatures (:attr:`Outcome.signature`) of non-finite results and escapes whose
+#: cause lies inside the numerics (modes.py, kernels.py, the numerical bodies of
+#: harmonic.py and study.py), which another change is reworking. Each is reported as
+#: ``known_numeric``, not as a failure. Remove an entry once its cause is fixed: the
+#: harness then fails on it again if it is not.
+KNOWN_NUMERIC: set[str] = {
+    # eigh does not converge on a stiffness near 1.8e308 (random_0: shafts.0.stiffness)
+    "escape:LinAlgError@geartrain/core/modes.py:_eigh_block",
+    # the overflow check of the assembled M and K names no component or field
+    # (random_2: gears.g5.base_radius = 1e200; add_gear(base_radius=1e308))
+    "vague:ParameterError@geartrain/core/modes.py:eigensolution",
+    # tiny or denormal masses and inertias overflow the eigensolver's scaling
+    # (model_c: inertias.load.inertia = 1e-308; add_inertia(inertia=5e-324))
+    "nonfinite:modes.frequencies_hz:overflow@geartrain/core/modes.py:_eigh_block",
+    # omega^2 near 1e308 from a bearing stiffness near 1e308, with a small mass
+    "nonfinite:frf.values:overflow@geartrain/core/modes.py:solve_modes",
+    "nonfinite:frf.values:overflow@geartrain/core/harmonic.py:_modal",
+    # |F_x|^2 + |F_y|^2 overflows for forces beyond 1e154 (friction 1e200, model_b)
+    "nonfinite:frf.bearing_force_sum:overflow@geartrain/core/kernels.py:_pair_magnitudes_numpy",
+    # the load overflows: mu k_m epsilon in the load matrix G (friction 1.8e308), or
+    # G times an STE of 1e308; nothing between the fields and the solve looks at it
+    "nonfinite:frf.values(load not finite)",
+}
+
+
+@dataclass
+class Outcome:
+    """What one case did.
+
+    Attributes
+    ----------
+    kind : str
+        One of :data:`OUTCOMES`.
+    signature : str
+        Where it happened: for an exception, its type and the innermost geartrain
+        frame; for a non-finite result, the stage and the first floating-point event.
+    detail : str
+        The message, or what was not finite.
+    warned : bool
+        Whether a :class:`~geartrain.GearTrainWarning` was issued.
+    seconds : float
+    fpe : str
+        The first floating-point event (overflow, invalid, divide) and where.
+    """
+
+    kind: str
+    signature: str = ""
+    detail: str = ""
+    warned: bool = False
+    seconds: float = 0.0
+    fpe: str = ""
+
+
+@dataclass
+class Case:
+    """One generated case: its harness, class, description and outcome."""
+
+    harness: str
+    index: int
+    mutation: str
+    description: str
+    outcome: Outcome
+    cli: Outcome | None = None
+    reproducer: str = ""
+    extra: dict = field(default_factory=dict)
+
+
+# ---------------------------------------------------------------------- running
+
+
+class _Slow(Exception):
+    pass
+
+
+def _frame_of(tb_or_stack) -> str:
+    """``relative/path.py:function`` of the innermost geartrain frame, else the last."""
+    frames = list(tb_or_stack)
+    inside = [f for f in frames if str(f.filename).startswith(str(PACKAGE))]
+    f = (inside or frames or [None])[-1]
+    if f is None:
+        return "?"
+    try:
+        name = str(Path(f.filename).resolve().relative_to(PACKAGE.parent))
+    except ValueError:
+        name = Path(f.filename).name
+    return f"{name}:{f.name}"
+
+
+def _nonfinite(stage: str, value) -> str | None:
+    """A description of the first non-finite entry of ``value``, or None."""
+    try:
+        a = np.asarray(value)
+    except Exception:  # noqa: BLE001 - a ragged value is not ours to judge here
+        return None
+    if a.dtype.kind in "fc" and a.size and not np.all(np.isfinite(a)):
+        bad = np.count_nonzero(~np.isfinite(a))
+        return f"{stage}: {bad} of {a.size} values not finite"
+    return None
+
+
+def run_guarded(
+    action: Callable[[], list],
+    *,
+    names: tuple[str, ...] = (),
+    timeout: float = TIMEOUT,
+) -> Outcome:
+    """Run ``action`` and classify what happens.
+
+    Parameters
+    ----------
+    action : callable
+        Returns a list of ``(stage, array)`` results to check for finiteness.
+    names : tuple of str
+        Fragments of which a :class:`~geartrain.GearTrainError`'s message must contain
+        one to count as ``clean_error`` (empty: any message does).
+    timeout : float
+        Seconds before the case is ``slow`` (interrupted by ``SIGALRM`` in the main
+        thread, else judged when it ends).
+
+    Returns
+    -------
+    Outcome
+    """
+    events: list[str] = []
+
+    def on_fpe(kind, flag):
+        if len(events) < 3:
+            events.append(f"{kind}@{_frame_of(traceback.extract_stack()[:-1])}")
+
+    use_alarm = threading.current_thread() is threading.main_thread() and hasattr(
+        signal, "setitimer"
+    )
+    if use_alarm:
+
+        def on_alarm(signum, frame):
+            raise _Slow()
+
+        old_handler = signal.signal(signal.SIGALRM, on_alarm)
+        signal.setitimer(signal.ITIMER_REAL, timeout)
+    start = time.perf_counter()
+    old_call = np.seterrcall(on_fpe)
+    # the compiled loops raise no floating-point events: run numpy's (bitwise the same)
+    compiled = getattr(kernels, "_compiled", None)
+    if hasattr(kernels, "_compiled"):
+        kernels._compiled = False
+    try:
+        with (
+            warnings.catch_warnings(record=True) as caught,
+            np.errstate(over="call", invalid="call", divide="call", under="ignore"),
+        ):
+            warnings.simplefilter("always")
+            try:
+                results = action()
+                error = None
+            except _Slow:
+                return Outcome("slow", "slow", f"> {timeout:g} s", seconds=timeout)
+            except Exception as err:  # noqa: BLE001 - classifying every exception is the point
+                results, error = [], err
+    finally:
+        if use_alarm:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+            signal.signal(signal.SIGALRM, old_handler)
+        np.seterrcall(old_call)
+        if hasattr(kernels, "_compiled"):
+            kernels._compiled = compiled
+    seconds = time.perf_counter() - start
+    warned = any(issubclass(w.category, gt.GearTrainWarning) for w in caught)
+    if seconds > timeout:
+        return Outcome("slow", "slow", f"{seconds:.1f} s", warned, seconds)
+    if error is not None:
+        where = _frame_of(traceback.extract_tb(error.__traceback__))
+        signature = f"{type(error).__name__}@{where}"
+        message = f"{type(error).__name__}: {error}"
+        if isinstance(error, gt.GearTrainError):
+            text = str(error)
+            named = not names or any(n in text for n in names)
+            kind = "clean_error" if named else "vague_error"
+            if kind == "vague_error" and f"vague:{signature}" in KNOWN_NUMERIC:
+                kind = "known_numeric"
+            return Outcome(kind, signature, message, warned, seconds)
+        kind = "known_numeric" if f"escape:{signature}" in KNOWN_NUMERIC else "escape"
+        return Outcome(kind, f"escape:{signature}", message, warned, seconds)
+    for stage, value in results:
+        bad = _nonfinite(stage, value)
+        if bad:
+            if "(" in stage:  # the stage's own diagnosis names the cause
+                signature = f"nonfinite:{stage}"
+            else:
+                signature = f"nonfinite:{stage}:{events[0] if events else 'no-fpe'}"
+            if signature in KNOWN_NUMERIC:
+                kind = "known_numeric"
+            else:
+                kind = "warning_then_nonfinite" if warned else "nonfinite"
+            return Outcome(kind, signature, bad, warned, seconds)
+    return Outcome("ok", "", "", warned, seconds, events[0] if events else "")
+
+
+_NAN_TEXT = re.compile(r"(?<![A-Za-z_])(nan|-?inf)(?![A-Za-z_])", re.IGNORECASE)
+
+
+def run_cli(argv: list[str], *, names: tuple[str, ...] = (), timeout: float = TIMEOUT) -> Outcome:
+    """Run ``geartrain.cli.main(argv)`` in this process and classify it.
+
+    Exit status 2 with ``geartrain: error:`` naming one of ``names`` (or an argparse
+    usage error) is ``clean_error``; ``nan``/``inf`` in what it prints is non-finite.
+    """
+    from geartrain import cli
+
+    out, err = io.StringIO(), io.StringIO()
+    status: list = []
+
+    def action():
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            try:
+                status.append(cli.main(list(argv)))
+            except SystemExit as exc:  # argparse: usage error, exit status 2
+                status.append(("argparse", exc.code))
+        return []
+
+    o = run_guarded(action, names=names, timeout=timeout)
+    if o.kind != "ok":
+        return o
+    text, errors = out.getvalue(), err.getvalue()
+    o.warned = o.warned or "GearTrainWarning" in errors
+    code = status[0]
+    if isinstance(code, tuple):
+        return Outcome("clean_error", "argparse", errors.strip()[-200:], o.warned, o.seconds)
+    if code == 2:
+        named = "geartrain: error:" in errors and (not names or any(n in errors for n in names))
+        message = errors.strip().splitlines()[-1] if errors.strip() else ""
+        signature = "cli-error:" + message.partition(":")[2].partition(":")[2][:60].strip()
+        kind = "clean_error" if named else "vague_error"
+        if kind == "vague_error" and f"vague:{signature}" in KNOWN_NUMERIC:
+            kind = "known_numeric"
+        return Outcome(kind, signature, errors.strip()[-300:], o.warned, o.seconds)
+    if code != 0:
+        return Outcome("escape", f"escape:cli-status-{code}", errors[-300:], o.warned, o.seconds)
+    if "--json" in argv:
+        json.loads(text)  # strict output: never NaN (it would be an error above)
+    hit = _NAN_TEXT.search(text)
+    if hit:
+        signature = f"nonfinite:cli-text:{o.fpe or 'no-fpe'}"
+        if signature in KNOWN_NUMERIC:
+            kind = "known_numeric"
+        else:
+            kind = "warning_then_nonfinite" if o.warned else "nonfinite"
+        return Outcome(kind, signature, f"printed {hit.group(0)!r}", o.warned, o.seconds)
+    return o
+
+
+# ---------------------------------------------------------------------- train files
+
+
+def _toml_key(k) -> str:
+    k = str(k)
+    return k if re.fullmatch(r"[A-Za-z0-9_-]+", k) else json.dumps(k, ensure_ascii=False)
+
+
+def _toml_value(v) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, int):
+        return str(v)
+    if isinstance(v, float):
+        if math.isnan(v):
+            return "nan"
+        if math.isinf(v):
+            return "inf" if v > 0 else "-inf"
+        return repr(v)
+    if isinstance(v, str):
+        return json.dumps(v, ensure_ascii=False)
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+    if isinstance(v, dict):
+        return "{ " + ", ".join(f"{_toml_key(a)} = {_toml_value(b)}" for a, b in v.items()) + " }"
+    return json.dumps(str(v))
+
+
+def to_toml(doc: dict) -> str:
+    """TOML text of a (possibly mutated) document: any values of the types TOML has,
+    ``nan`` and ``inf`` included, tables of tables as ``[a.b]``, arrays of tables as
+    ``[[a]]``, everything else inline."""
+    head, tables = [], []
+    for k, v in doc.items():
+        if isinstance(v, dict) and v and all(isinstance(x, dict) for x in v.values()):
+            for name, t in v.items():
+                tables += ["", f"[{_toml_key(k)}.{_toml_key(name)}]"]
+                tables += [f"{_toml_key(a)} = {_toml_value(b)}" for a, b in t.items()]
+        elif isinstance(v, list) and v and all(isinstance(x, dict) for x in v):
+            for t in v:
+                tables += ["", f"[[{_toml_key(k)}]]"]
+                tables += [f"{_toml_key(a)} = {_toml_value(b)}" for a, b in t.items()]
+        else:
+            head.append(f"{_toml_key(k)} = {_toml_value(v)}")
+    return "\n".join(head + tables) + "\n"
+
+
+_SOURCES: list[tuple[str, str]] | None = None
+#: How many random trains (tests/randomtrains.py, seeds 0...) join the sources.
+RANDOM_SOURCES = 12
+
+
+def sources() -> list[tuple[str, str]]:
+    """``(name, TOML text)`` of every source: ``examples/*.toml``, the built-in models
+    and random trains, each written by :func:`geartrain.save`."""
+    global _SOURCES
+    if _SOURCES is None:
+        sys.path.insert(0, str(Path(__file__).parent))
+        from randomtrains import random_train
+
+        out = [
+            (p.name, p.read_text(encoding="utf-8")) for p in sorted(ROOT.glob("examples/*.toml"))
+        ]
+        trains = [(f"model_{c}", getattr(gt.models, f"model_{c}")()) for c in "abc"]
+        trains += [(f"random_{s}", random_train(s)) for s in range(RANDOM_SOURCES)]
+        with tempfile.TemporaryDirectory() as d:
+            for name, t in trains:
+                path = Path(d) / f"{name}.toml"
+                trainfile.save(t, path)
+                out.append((name, path.read_text(encoding="utf-8")))
+        _SOURCES = out
+    return _SOURCES
+
+
+def _paths(doc, prefix=()):
+    """Every path to a value in a parsed document (tables and arrays included)."""
+    out = []
+    items = doc.items() if isinstance(doc, dict) else enumerate(doc)
+    for k, v in items:
+        p = prefix + (k,)
+        out.append(p)
+        if isinstance(v, (dict, list)):
+            out += _paths(v, p)
+    return out
+
+
+def _get(doc, path):
+    for k in path:
+        doc = doc[k]
+    return doc
+
+
+def _set(doc, path, value):
+    _get(doc, path[:-1])[path[-1]] = value
+
+
+def _pick(rng, seq):
+    return seq[int(rng.integers(len(seq)))]
+
+
+def _numeric_paths(doc):
+    return [
+        p
+        for p in _paths(doc)
+        if isinstance(_get(doc, p), (int, float)) and not isinstance(_get(doc, p), bool)
+    ]
+
+
+def _body_names(doc) -> list[str]:
+    return [n for sec in ("gears", "inertias") if isinstance(doc.get(sec), dict) for n in doc[sec]]
+
+
+def _reference_paths(doc):
+    """Paths of strings that name bodies: element ends and ``order`` entries."""
+    keys = {"driver", "driven", "body", "to", "between", "order"}
+    return [p for p in _paths(doc) if isinstance(_get(doc, p), str) and (set(map(str, p)) & keys)]
+
+
+EXTREMES = (
+    1e308,
+    -1e308,
+    1.7976931348623157e308,
+    1e-308,
+    5e-324,
+    -5e-324,
+    -0.0,
+    0.0,
+    0,
+    -1,
+    -1e-3,
+    10**30,
+    -(10**30),
+    10**400,
+    2**63,
+    1e200,
+    1e-170,
+    1e150,
+    1e-150,
+)
+SWAPS = ("1.0", "", True, False, [1.0], [], {"kx": 1.0}, {}, 7, 1.5, "rigid", ["a", "b"])
+
+
+def _mutate_deleted_key(rng, doc, text):
+    p = _pick(rng, _paths(doc))
+    del _get(doc, p[:-1])[p[-1]]
+    return f"delete {'.'.join(map(str, p))}"
+
+
+def _mutate_swapped_type(rng, doc, text):
+    p = _pick(rng, _paths(doc))
+    old = _get(doc, p)
+    choices = [v for v in SWAPS if type(v) is not type(old)]
+    if isinstance(old, float):
+        choices.append(int(old) if abs(old) < 1e18 else 1)
+    new = _pick(rng, choices)
+    _set(doc, p, copy.deepcopy(new))
+    return f"{'.'.join(map(str, p))} = {new!r} (was {type(old).__name__})"
+
+
+def _mutate_extreme_number(rng, doc, text):
+    radii = [p for p in _numeric_paths(doc) if p[-1] == "base_radius"]
+    if radii and rng.random() < 0.3:
+        p, new = _pick(rng, radii), _pick(rng, (1e200, 1e-170, 1e300, 1e-300))
+    else:
+        nums = _numeric_paths(doc)
+        if not nums:
+            return _mutate_deleted_key(rng, doc, text)
+        p, new = _pick(rng, nums), _pick(rng, EXTREMES)
+    _set(doc, p, new)
+    shown = (
+        repr(new) if not isinstance(new, int) or abs(new) < 10**40 else f"10**{len(str(new)) - 1}"
+    )
+    return f"{'.'.join(map(str, p))} = {shown}"
+
+
+def _mutate_non_finite(rng, doc, text):
+    nums = _numeric_paths(doc) or _paths(doc)
+    p = _pick(rng, nums)
+    new = _pick(rng, (math.nan, math.inf, -math.inf))
+    _set(doc, p, new)
+    return f"{'.'.join(map(str, p))} = {new!r}"
+
+
+def _mutate_unknown_key(rng, doc, text):
+    tables = [()] + [p for p in _paths(doc) if isinstance(_get(doc, p), dict)]
+    p = _pick(rng, tables)
+    key = _pick(
+        rng,
+        ("stifness", "foo", "Mass", "kx ", "", "ünïcode", "bearings", "1", "fixed", "bearing"),
+    )
+    value = _pick(rng, (1.0, "x", True, ["x"], ["theta"], "rigid", [], {"kx": 1e8, "ky": 1e8}))
+    _get(doc, p)[key] = value
+    return f"add key {key!r} = {value!r} to [{'.'.join(map(str, p))}]"
+
+
+def _mutate_unknown_name(rng, doc, text):
+    refs = _reference_paths(doc)
+    if not refs:
+        return _mutate_deleted_key(rng, doc, text)
+    p = _pick(rng, refs)
+    old = _get(doc, p)
+    new = _pick(rng, (old + "x", old.upper(), "nobody", "", "ground", "Ground", old + " "))
+    _set(doc, p, new)
+    return f"{'.'.join(map(str, p))} = {new!r} (was {old!r})"
+
+
+def _mutate_duplicate_name(rng, doc, text):
+    bodies = _body_names(doc)
+    elements = [
+        (sec, i)
+        for sec in ("meshes", "shafts", "bearings")
+        if isinstance(doc.get(sec), list)
+        for i in range(len(doc[sec]))
+    ]
+    choice = rng.integers(3)
+    if choice == 0 and len(bodies) >= 2:
+        # a gear renamed to another body's name (same or other section)
+        sec = "gears" if isinstance(doc.get("gears"), dict) and doc["gears"] else "inertias"
+        old = _pick(rng, list(doc[sec]))
+        new = _pick(rng, [b for b in bodies if b != old])
+        other = "inertias" if sec == "gears" else "gears"
+        target = other if isinstance(doc.get(other), dict) and new in doc[other] else sec
+        if target == sec:
+            return _duplicate_text(rng, doc, text)
+        doc[other][new] = doc[sec].pop(old)
+        return f"[{sec}.{old}] moved to [{other}.{new}]: {new!r} twice"
+    if choice == 1 and len(elements) >= 2:
+        (s1, i1), (s2, i2) = elements[0], _pick(rng, elements[1:])
+        if not isinstance(doc[s1][i1], dict) or not isinstance(doc[s2][i2], dict):
+            return _duplicate_text(rng, doc, text)
+        name = doc[s1][i1].get("name", "dup")
+        doc[s1][i1]["name"] = name
+        doc[s2][i2]["name"] = name
+        return f"[[{s2}]] #{i2 + 1} named {name!r} like [[{s1}]] #{i1 + 1}"
+    return _duplicate_text(rng, doc, text)
+
+
+def _duplicate_text(rng, doc, text):
+    """A table header repeated in the text (TOML forbids it)."""
+    headers = re.findall(r"^\[[^\[\]]+\]$", text, flags=re.M)
+    if not headers:
+        return _mutate_deleted_key(rng, doc, text)
+    h = _pick(rng, headers)
+    return ("text", text + f"\n{h}\nmass = 1.0\n", f"repeat table {h}")
+
+
+def _mutate_missing_body(rng, doc, text):
+    bodies = [
+        (sec, n)
+        for sec in ("gears", "inertias")
+        if isinstance(doc.get(sec), dict)
+        for n in doc[sec]
+    ]
+    if not bodies:
+        return _mutate_deleted_key(rng, doc, text)
+    sec, n = _pick(rng, bodies)
+    del doc[sec][n]
+    if "order" in doc and rng.random() < 0.5 and isinstance(doc["order"], list):
+        doc["order"] = [b for b in doc["order"] if b != n]
+    return f"delete [{sec}.{n}] (still referenced)"
+
+
+def _mutate_byte_flip(rng, data: bytes):
+    b = bytearray(data)
+    for _ in range(int(rng.integers(1, 6))):
+        i = int(rng.integers(len(b)))
+        b[i] ^= 1 << int(rng.integers(7))  # stays ASCII: the non-UTF-8 class is apart
+    return bytes(b), "flip bytes"
+
+
+def _mutate_truncation(rng, data: bytes):
+    i = int(rng.integers(len(data)))
+    return data[:i], f"truncate at byte {i} of {len(data)}"
+
+
+def _mutate_non_utf8(rng, data: bytes):
+    i = int(rng.integers(len(data) + 1))
+    junk = _pick(rng, (b"\xff", b"\xc3\x28", b"\xed\xa0\x80", b"\x80", b"\xfe\xff", b"\xe2\x82"))
+    return data[:i] + junk + data[i:], f"insert {junk!r} at byte {i}"
+
+
+#: Mutation classes of the parsed document: ``f(rng, doc, text) -> description``
+#: (mutating ``doc``), or ``("text", new_text, description)``.
+DOC_MUTATIONS = {
+    "deleted_key": _mutate_deleted_key,
+    "swapped_type": _mutate_swapped_type,
+    "extreme_number": _mutate_extreme_number,
+    "non_finite": _mutate_non_finite,
+    "unknown_key": _mutate_unknown_key,
+    "unknown_name": _mutate_unknown_name,
+    "duplicate_name": _mutate_duplicate_name,
+    "missing_body": _mutate_missing_body,
+}
+#: Mutation classes of the bytes: ``f(rng, data) -> (new_data, description)``.
+BYTE_MUTATIONS = {
+    "byte_flip": _mutate_byte_flip,
+    "truncation": _mutate_truncation,
+    "non_utf8": _mutate_non_utf8,
+}
+MUTATIONS = tuple(DOC_MUTATIONS) + tuple(BYTE_MUTATIONS)
+
+
+def mutated_train(seed: int, index: int) -> tuple[str, str, str, bytes]:
+    """The ``index``-th mutated train file of ``seed``.
+
+    Returns
+    -------
+    (source, mutation class, description, file bytes)
+    """
+    rng = np.random.default_rng([seed, index])
+    srcs = sources()
+    name, text = srcs[int(rng.integers(len(srcs)))]
+    mutation = MUTATIONS[int(rng.integers(len(MUTATIONS)))]
+    if mutation in BYTE_MUTATIONS:
+        data, desc = BYTE_MUTATIONS[mutation](rng, text.encode("utf-8"))
+        return name, mutation, desc, data
+    doc = tomllib.loads(text)
+    for _ in range(1 if rng.random() < 0.8 else 2):  # sometimes two of a kind
+        got = DOC_MUTATIONS[mutation](rng, doc, text)
+        if isinstance(got, tuple):
+            return name, mutation, got[2], got[1].encode("utf-8")
+        desc = got
+    return name, mutation, desc, to_toml(doc).encode("utf-8")
+
+
+def analyse_file(path: Path) -> list:
+    """What the command line does with a train file, as results to check: load it,
+    its modes, and a short FRF."""
+    t = gt.load(path)
+    m = t.modes()
+    out = [("modes.frequencies_hz", m.frequencies_hz), ("modes.shapes", m.shapes)]
+    r = gt.frf(t, FRF_GRID)
+    stage = "frf.values"
+    if not np.all(np.isfinite(r.values)):  # say whether the load was already not finite
+        a = gt.HarmonicAnalysis(t)
+        u = a.amplitudes(gt.Excitation(), r.frequency_hz[:1])[0]
+        G = a.channels.G
+        if not (np.all(np.isfinite(G)) and np.all(np.isfinite(G @ u))):
+            stage += "(load not finite)"
+    out.append((stage, r.values))
+    if r.components("bearing_force"):
+        out.append(("frf.bearing_force_sum", r.bearing_force_sum()))
+    return out
+
+
+def train_case(seed: int, index: int, workdir: Path, *, cli_every: int = 5) -> Case:
+    """Generate and run the ``index``-th mutated train file of ``seed`` in ``workdir``.
+
+    Every ``cli_every``-th case also runs ``geartrain modes`` and ``geartrain frf``
+    (``--json`` for half of them) on the file.
+    """
+    source, mutation, desc, data = mutated_train(seed, index)
+    path = Path(workdir) / f"case_{seed}_{index}.toml"
+    path.write_bytes(data)
+    names = (str(path), "train ")
+    outcome = run_guarded(lambda: analyse_file(path), names=names)
+    cli = None
+    if cli_every and index % cli_every == 0:
+        js = ["--json"] if index % (2 * cli_every) == 0 else []
+        cli = run_cli(["modes", str(path), *js], names=names)
+        if cli.kind in ("ok", "known_numeric"):
+            cli = run_cli(["frf", str(path), "--points", "50", *js], names=names)
+    if (
+        cli is not None
+        and outcome.kind == "known_numeric"
+        and cli.kind in ("nonfinite", "warning_then_nonfinite", "vague_error")
+    ):  # the command line shows the library's known numeric class (NaN, or refuses it)
+        cli.kind, cli.signature = "known_numeric", f"{cli.signature} (as {outcome.signature})"
+    repro = (
+        f"# {source}, {mutation}: {desc}\n"
+        f"# python benchmarks/bench_fuzz.py --seed {seed} --show-train {index}"
+    )
+    path.unlink(missing_ok=True)
+    return Case("train", index, mutation, f"{source}: {desc}", outcome, cli, repro)
+
+
+# ---------------------------------------------------------------------- the Python API
+
+
+class _Unconvertible:
+    """An object no conversion accepts."""
+
+    def __repr__(self):
+        return "<object>"
+
+
+BAD_NUMBERS = (
+    -1.0,
+    0.0,
+    -0.0,
+    math.nan,
+    math.inf,
+    -math.inf,
+    1e308,
+    -1e308,
+    5e-324,
+    1e-308,
+    10**400,
+    10**30,
+    True,
+    None,
+    "1e8",
+    "",
+    [1e8],
+    (1e8,),
+    {"a": 1.0},
+    np.array([1e8, 2e8]),
+    np.array(1e8),
+    np.float64(math.nan),
+    np.float32(math.inf),
+    np.int64(-3),
+    np.float64(2e8),
+    complex(1, 1),
+    _Unconvertible(),
+)
+BAD_NAMES = (3, None, "", "a.b", "a b", "ground", "p1", "g1", "driver", "nope", ("p1",), b"p1")
+BAD_FREQUENCIES = (
+    100.0,
+    0.0,
+    -5.0,
+    math.nan,
+    [],
+    [10.0, -1.0],
+    [10.0, math.nan],
+    [10.0, math.inf],
+    [[10.0, 20.0], [30.0, 40.0]],
+    np.array([[10.0, 20.0]]),
+    np.array(100.0),
+    "100",
+    ["10", "20"],
+    [True, 10.0],
+    [10.0 + 1j, 20.0],
+    {10.0, 20.0},
+    {"a": 1},
+    (10.0, 100.0),
+    (10.0, 100.0, 5, 6),
+    (math.nan, 100.0, 5),
+    (10.0, math.inf, 5),
+    (-10.0, 100.0, 5),
+    (10.0, 100.0, -5),
+    (10.0, 100.0, 5.0),
+    (10.0, 100.0, "5"),
+    (10.0, 100.0, np.int64(5)),
+    (10.0, 100.0, 10**12),
+    (10.0, 100.0, 2**63),
+    (10.0, 100.0, 10**400),
+    ("10", 100.0, 5),
+    (True, 100.0, 5),
+    (1e-308, 1e308, 5),
+    (5e-324, 10.0, 5),
+    np.array([1e308, 1e308]),
+    np.array([5e-324]),
+    _Unconvertible(),
+)
+BAD_DAMPING = (
+    -0.1,
+    math.nan,
+    math.inf,
+    0.0,
+    1.5,
+    10**400,
+    "modal",
+    "element",
+    "ELEMENT",
+    True,
+    None,
+    [0.01],
+    np.float64(0.02),
+    np.float32(0.02),
+    np.int64(0),
+    complex(0.01, 0),
+)
+BAD_CHUNKS = (-1, 0, 1, 1.5, 2.0, "2", None, True, np.int64(-1), np.int64(3), 10**20, [2])
+
+
+def _base():
+    return gt.models.model_a()
+
+
+def _analyse(t, frequencies=(10.0, 20000.0, 20)) -> list:
+    m = t.modes()
+    r = gt.frf(t, frequencies)
+    return [("modes.frequencies_hz", m.frequencies_hz), ("frf.values", r.values)]
+
+
+def _results_of(value) -> list:
+    if isinstance(value, gt.Response):
+        return [("response.values", value.values)]
+    if isinstance(value, gt.Modes):
+        return [("modes.frequencies_hz", value.frequencies_hz), ("modes.shapes", value.shapes)]
+    if isinstance(value, gt.StudyResult):
+        out = [("study.frequencies_hz", value.frequencies_hz)]
+        if value.response is not None:
+            out.append(("study.values", value.response.values))
+        return out
+    if isinstance(value, np.ndarray):
+        return [("array", value)]
+    return []
+
+
+def _api_add_gear(rng):
+    field_ = _pick(rng, ("mass", "inertia", "base_radius", "bearing", "name"))
+    args = dict(mass=1.0e-2, inertia=1e-2, base_radius=1.5, bearing=(1e6, 1e6))
+    name = "g9"
+    if field_ == "name":
+        name = _pick(rng, BAD_NAMES)
+    elif field_ == "bearing":
+        args["bearing"] = _pick(
+            rng,
+            BAD_NUMBERS
+            + (
+                (1e6,),
+                (1e6, 1e6, 1e6),
+                np.array([1e6, 1e6]),
+                {"kx": _pick(rng, BAD_NUMBERS), "ky": 1e6},
+                {"kx": 1e6},
+                {"kx": 1e6, "ky": 1e6, "cx": _pick(rng, BAD_NUMBERS)},
+                {"kx": 1e6, "ky": 1e6, "kz": 1.0},
+                "rigid",
+                "Rigid",
+                "rigid ",
+                [np.float64(1e6), np.int64(2)],
+            ),
+        )
+    else:
+        args[field_] = _pick(rng, BAD_NUMBERS)
+
+    def action():
+        t = _base()
+        t.add_gear(name, **args)
+        t.add_mesh("g1", name, stiffness=2.77e6, ste=5e-5)
+        return _analyse(t)
+
+    return f"add_gear({name!r}, {field_}={args.get(field_, name)!r})", action, (field_, repr(name))
+
+
+def _api_add_mesh(rng):
+    field_ = _pick(
+        rng,
+        ("stiffness", "ste", "friction", "angle", "damping", "arm_driver", "arm_driven", "ends"),
+    )
+    kw = dict(stiffness=2.77e6, ste=5e-5)
+    ends = ("g1", "g9")
+    if field_ == "ends":
+        ends = (_pick(rng, BAD_NAMES), _pick(rng, ("g9", "g1", 3, None)))
+        shown = ends
+    else:
+        kw[field_] = shown = _pick(rng, BAD_NUMBERS)
+
+    def action():
+        t = _base()
+        t.add_gear("g9", mass=1e-2, inertia=1e-2, base_radius=1.5, bearing=(1e6, 1e6))
+        t.add_mesh(*ends, **kw)
+        return _analyse(t)
+
+    names = (field_,) if field_ != "ends" else tuple(repr(e) for e in ends) + ("mesh",)
+    return f"add_mesh({field_}={shown!r})", action, names
+
+
+def _api_add_shaft(rng):
+    field_ = _pick(rng, ("stiffness", "damping", "ends", "name"))
+    kw = dict(stiffness=5.0)
+    ends, name = ("load", "x9"), None
+    if field_ == "ends":
+        ends = (_pick(rng, BAD_NAMES + ("x9",)), _pick(rng, BAD_NAMES + ("x9",)))
+    elif field_ == "name":
+        name = _pick(rng, BAD_NAMES)
+    else:
+        kw[field_] = _pick(rng, BAD_NUMBERS)
+
+    def action():
+        t = _base()
+        t.add_inertia("x9", inertia=1e-3)
+        t.add_shaft(*ends, name=name, **kw)
+        return _analyse(t)
+
+    shown = ends if field_ == "ends" else name if field_ == "name" else kw[field_]
+    names = {
+        "ends": tuple(repr(e) for e in ends) + ("shaft",),
+        "name": (repr(name), "shaft"),
+    }.get(field_, (field_,))
+    return f"add_shaft({field_}={shown!r})", action, names
+
+
+def _api_add_bearing(rng):
+    field_ = _pick(rng, ("kx", "ky", "cx", "cy", "to", "body"))
+    kw = dict(kx=1e6, ky=1e6)
+    body, to = "p1", "g1"
+    if field_ == "to":
+        to = _pick(rng, BAD_NAMES)
+    elif field_ == "body":
+        body = _pick(rng, BAD_NAMES)
+    else:
+        kw[field_] = _pick(rng, BAD_NUMBERS)
+
+    def action():
+        t = _base()
+        t.add_bearing(body, to, name="extra", **kw)
+        return _analyse(t)
+
+    shown = {"to": to, "body": body}.get(field_, kw.get(field_))
+    names = (field_,) if field_ in kw else (repr(shown), "bearing")
+    return f"add_bearing({field_}={shown!r})", action, names
+
+
+def _api_add_inertia(rng):
+    value = _pick(rng, BAD_NUMBERS)
+
+    def action():
+        t = _base()
+        t.add_inertia("x9", inertia=value)
+        t.add_shaft("load", "x9", stiffness=5.0)
+        return _analyse(t)
+
+    return f"add_inertia(inertia={value!r})", action, ("inertia",)
+
+
+SET_TARGETS = (
+    ("p1", "mass"),
+    ("p1", "inertia"),
+    ("g1", "base_radius"),
+    ("p1", "bearing.kx"),
+    ("g1", "bearing.cy"),
+    ("p1-g1", "stiffness"),
+    ("p1-g1", "ste"),
+    ("p1-g1", "friction"),
+    ("p1-g1", "angle"),
+    ("driver=p1", "stiffness"),
+    ("driver", "inertia"),
+    ("p1", "bearing"),
+    ("p1", "nope"),
+    ("nope", "mass"),
+    (3, "mass"),
+    ("p1", None),
+    ("ground", "mass"),
+    ("p1", "bearing.kz"),
+)
+
+
+def _api_set(rng):
+    comp, fieldname = _pick(rng, SET_TARGETS)
+    value = _pick(rng, BAD_NUMBERS)
+
+    def action():
+        t = _base()
+        t.set(comp, fieldname, value)
+        return _analyse(t)
+
+    return f"set({comp!r}, {fieldname!r}, {value!r})", action, (str(fieldname), str(comp))
+
+
+def _api_scale(rng):
+    tag = _pick(rng, ("bearing", "mesh", "shaft", "nope", 3, None))
+    factor = _pick(rng, BAD_NUMBERS + (2.0, 1e-300, 1e300))
+
+    def action():
+        t = _base()
+        t.scale(tag, factor)
+        return _analyse(t)
+
+    return f"scale({tag!r}, {factor!r})", action, ("scale", str(tag))
+
+
+def _api_modes(rng):
+    tol = _pick(rng, BAD_NUMBERS + (1.0, 0.5, 1e-300))
+
+    def action():
+        return _results_of(_base().modes(rigid_tol=tol))
+
+    return f"modes(rigid_tol={tol!r})", action, ("rigid_tol",)
+
+
+def _api_frf_frequencies(rng):
+    freq = _pick(rng, BAD_FREQUENCIES)
+    how = _pick(rng, ("frf", "response"))
+
+    def action():
+        t = _base()
+        if how == "frf":
+            return _results_of(gt.frf(t, freq))
+        return _results_of(gt.HarmonicAnalysis(t).response(freq))
+
+    return f"{how}(frequencies={freq!r})", action, ("frequenc", "fmin", "fmax", "points")
+
+
+def _api_frf_damping(rng):
+    damping = _pick(rng, BAD_DAMPING)
+    wrapper = _pick(rng, ("bare", "modal", "rayleigh"))
+
+    def action():
+        d = damping
+        if wrapper == "modal":
+            d = gt.ModalDamping(damping)
+        elif wrapper == "rayleigh":
+            d = gt.RayleighDamping(damping, 1e-6)
+        return _results_of(gt.frf(_base(), (10.0, 20000.0, 20), damping=d))
+
+    return f"frf(damping={wrapper}({damping!r}))", action, ("damping", "alpha")
+
+
+def _api_frf_chunk(rng):
+    chunk = _pick(rng, BAD_CHUNKS)
+    method = _pick(rng, ("direct", "auto", "modal"))
+
+    def action():
+        return _results_of(gt.frf(_base(), (10.0, 20000.0, 20), method=method, chunk=chunk))
+
+    return f"frf(method={method!r}, chunk={chunk!r})", action, ("chunk",)
+
+
+BAD_OUTPUTS = (
+    "bearing_force",
+    "nope",
+    3,
+    [3],
+    ["bearing_force:zz"],
+    [],
+    "",
+    "displacement:p1",
+    "displacement:p1.q",
+    "displacement:p1.x",
+    None,
+    ("mesh_force",),
+    {"mesh_force": 1},
+    b"dte",
+    ["dte:p1-g1", "dte:p1-g1"],
+    "mesh_force:",
+    ":p1",
+)
+
+
+def _api_frf_outputs(rng):
+    outputs = _pick(rng, BAD_OUTPUTS)
+
+    def action():
+        return _results_of(gt.frf(_base(), (10.0, 20000.0, 20), outputs=outputs))
+
+    return f"frf(outputs={outputs!r})", action, ("output",)
+
+
+def _bad_excitation_field(rng):
+    fieldname = _pick(
+        rng, ("ste", "friction", "friction_load", "normal_load", "torque", "ste_load", "inputs")
+    )
+    pools = {
+        "ste": (
+            -1e-5,
+            math.nan,
+            "x",
+            None,
+            {"p1-g1": -1.0},
+            {"zz": 1e-5},
+            {"p1-g1": "a"},
+            lambda f: f * math.nan,
+            lambda f: [1.0, 2.0],
+            lambda f: 1 / 0,
+            complex(1e-5, 1e-5),
+            np.array([1e-5]),
+            0,
+            10**400,
+        ),
+        "friction": (
+            -0.1,
+            math.nan,
+            0.1,
+            0,
+            "x",
+            None,
+            {"p1-g1": -0.1},
+            {"p1-g1": math.nan},
+            {"p1-g1": "a"},
+            {"zz": 0.1},
+            {"p1-g1": False},
+            {"p1-g1": 10**400},
+        ),
+        "friction_load": ("x", 3, None, "STE", "normal"),
+        "normal_load": (None, -1.0, math.nan, {"p1-g1": 100.0}, {"zz": 1.0}, "a", 100.0, [1.0]),
+        "torque": (
+            {"driver": 1.0},
+            {"driver": math.nan},
+            {"nope": 1.0},
+            [1.0],
+            "a",
+            {"driver": "a"},
+            {3: 1.0},
+            {"driver": lambda f: f},
+            None,
+        ),
+        "ste_load": (0, 1, "no", None, 0.5),
+        "inputs": (
+            {("p1-g1", "ste"): math.nan},
+            {("zz", "ste"): 1.0},
+            [1.0],
+            {"a": 1.0},
+            {("p1-g1", "ste"): "a"},
+            None,
+        ),
+    }
+    value = _pick(rng, pools[fieldname])
+    kw = {fieldname: value}
+    if fieldname == "normal_load":
+        kw["friction_load"] = "normal"
+    return fieldname, value, kw
+
+
+def _api_excitation(rng):
+    fieldname, value, kw = _bad_excitation_field(rng)
+
+    def action():
+        e = gt.Excitation(**kw)
+        return _results_of(gt.frf(_base(), (10.0, 20000.0, 20), excitation=e))
+
+    return f"Excitation({fieldname}={value!r})", action, (fieldname, "excitation")
+
+
+BAD_CASES = (
+    {"I": {}},
+    {},
+    [],
+    {"I": 3},
+    {"I": {"zeta": -1.0}},
+    {"I": {"zeta": True}},
+    {"I": {"zeta": math.nan}},
+    {"I": {"nope": 1.0}},
+    {"I": {("p1", "nope"): 1.0}},
+    {"I": {("zz", "mass"): 1.0}},
+    {"I": {("p1", "mass"): math.nan}},
+    {"I": {("p1", "mass"): "a"}},
+    {"I": {("p1", "bearing.kx"): -1.0}},
+    {"I": {"bearing_scale": 0.0}},
+    {"I": {"bearing_scale": "a"}},
+    {"I": {"bearing_scale": 1e300}},
+    {"I": {"friction": {"zz": 0.1}}},
+    {"I": {"friction": "a"}},
+    {"I": {"friction": -0.1}},
+    {"I": {"ste": {"p1-g1": -1.0}}},
+    {"I": {3: 1.0}},
+    {"I": {("p1",): 1.0}},
+    {"I": {("p1", "mass", "x"): 1.0}},
+    {"I": {(3, 4): 1.0}},
+    {1: {}},
+    {"I": {}, "II": {"zeta": 0.05}},
+    {"I": {"angle": 10.0}},
+)
+
+
+class _InlineExecutor:
+    """An executor that runs each task at once, in this thread."""
+
+    def submit(self, fn, *args):
+        from concurrent.futures import Future
+
+        fut = Future()
+        fut.set_result(fn(*args))
+        return fut
+
+
+def _api_study(rng):
+    cases = _pick(rng, BAD_CASES)
+    part = _pick(
+        rng, ("cases", "damping", "excitation", "frequencies", "chunk", "executor", "outputs")
+    )
+    kw, run_kw = {}, {}
+    shown = cases
+    if part == "damping":
+        kw["damping"] = shown = _pick(rng, BAD_DAMPING)
+    elif part == "excitation":
+        _, shown, ekw = _bad_excitation_field(rng)
+        kw["excitation"] = ekw
+    elif part == "frequencies":
+        run_kw["frequencies"] = shown = _pick(rng, BAD_FREQUENCIES + ((),))
+    elif part == "chunk":
+        run_kw["chunk"] = shown = _pick(rng, BAD_CHUNKS)
+    elif part == "executor":
+        run_kw["executor"] = shown = _pick(rng, (3, "thread", _Unconvertible(), _InlineExecutor()))
+    elif part == "outputs":
+        run_kw["outputs"] = shown = _pick(rng, BAD_OUTPUTS)
+    if part != "cases":
+        cases = {"I": {}, "II": {"friction": 0.15}}
+    run_kw.setdefault("frequencies", (10.0, 20000.0, 20))
+
+    def action():
+        args = dict(kw)
+        if "excitation" in args:
+            args["excitation"] = gt.Excitation(**args["excitation"])
+        s = gt.Study(_base(), cases, **args)
+        return _results_of(s.run(**run_kw))
+
+    names = {
+        "cases": ("study", "case"),
+        "damping": ("damping",),
+        "excitation": ("excitation",),
+        "frequencies": ("frequenc", "fmin", "fmax", "points"),
+        "chunk": ("chunk",),
+        "executor": ("executor",),
+        "outputs": ("output",),
+    }[part]
+    return f"Study({part}={shown!r})", action, names
+
+
+_RESPONSE = None
+
+
+def _response():
+    global _RESPONSE
+    if _RESPONSE is None:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            _RESPONSE = gt.frf(_base(), (10.0, 20000.0, 20))
+    return _RESPONSE
+
+
+def _api_response(rng):
+    what = _pick(
+        rng, ("output", "bearing_force", "displacement", "to_csv", "plot", "case", "study_case")
+    )
+    r = _response()
+    if what == "output":
+        args = (
+            _pick(rng, ("bearing_force", "mesh_force", "dte", "displacement", "nope", 3, None)),
+            _pick(rng, ("p1", "g1", "p1-g1", "zz", 3, None, "p1.x")),
+            _pick(rng, (None, "x", "loa", "oloa", "loa:p1-g1", "loa:zz", "magnitude", "q", 3)),
+        )
+
+        def action():
+            return _results_of(r.output(*args))
+
+        return f"Response.output{args!r}", action, tuple(map(str, args)) + ("part",)
+    if what == "bearing_force":
+        args = (_pick(rng, ("p1", "zz", 3, None)), _pick(rng, ("x", "loa", "q", 3, None, "loa:")))
+
+        def action():
+            return _results_of(r.bearing_force(*args))
+
+        return f"Response.bearing_force{args!r}", action, tuple(map(str, args)) + ("part",)
+    if what == "displacement":
+        dof = _pick(rng, ("p1.x", "p1.q", "p1", 3, None, "", "zz.x"))
+
+        def action():
+            return _results_of(r.displacement(dof))
+
+        return f"Response.displacement({dof!r})", action, (str(dof), "dof", "displacement")
+    if what == "to_csv":
+        target = _pick(rng, ("ok", 3, None, "dir", "missing_dir", "exists", b"bytes"))
+        overwrite = _pick(rng, (False, True, "yes", None))
+
+        def action():
+            with tempfile.TemporaryDirectory() as d:
+                path = {
+                    "ok": Path(d) / "r.csv",
+                    "dir": Path(d),
+                    "missing_dir": Path(d) / "no" / "r.csv",
+                    "exists": Path(d) / "e.csv",
+                }.get(target, target)
+                (Path(d) / "e.csv").write_text("x")
+                r.to_csv(path, overwrite=overwrite)
+            return []
+
+        return (
+            f"Response.to_csv({target!r}, overwrite={overwrite!r})",
+            action,
+            ("path", "overwrite", str(target), "exists", "directory", "folder"),
+        )
+    if what == "plot":
+        outputs = _pick(
+            rng,
+            (
+                ("bearing_force:p1",),
+                ("bearing_force:zz",),
+                (3,),
+                ("nope",),
+                ("mesh_force:p1-g1:x",),
+                ("bearing_force:p1:q",),
+                (None,),
+                (),
+            ),
+        )
+        ax = _pick(rng, (None, None, "a", 3))
+
+        def action():
+            import matplotlib
+
+            matplotlib.use("Agg")
+            import matplotlib.pyplot as plt
+
+            try:
+                r.plot(*outputs, ax=ax)
+            finally:
+                plt.close("all")
+            return []
+
+        return (
+            f"Response.plot(*{outputs!r}, ax={ax!r})",
+            action,
+            tuple(map(str, outputs)) + ("ax", "output", "part"),
+        )
+    if what == "case":
+        index = _pick(rng, (0, 1, "a", None, 10**10))
+
+        def action():
+            return _results_of(r.case(index))
+
+        return f"Response.case({index!r})", action, ("case",)
+    name = _pick(rng, ("I", "zz", 3, None, 0))
+
+    def action():
+        s = gt.Study(_base(), {"I": {}})
+        res = s.run((10.0, 100.0, 5))
+        return _results_of(res.case(name))
+
+    return f"StudyResult.case({name!r})", action, (str(name), "case")
+
+
+def _api_files(rng):
+    what = _pick(rng, ("save", "load", "loads", "dumps"))
+    if what == "save":
+        target = _pick(rng, ("ok", 3, None, "dir", "missing_dir", "exists", b"x.toml"))
+        train = _pick(rng, ("train", "train", "str", None, 3))
+        overwrite = _pick(rng, (False, True, "yes"))
+
+        def action():
+            with tempfile.TemporaryDirectory() as d:
+                path = {
+                    "ok": Path(d) / "t.toml",
+                    "dir": Path(d),
+                    "missing_dir": Path(d) / "no" / "t.toml",
+                    "exists": Path(d) / "e.toml",
+                }.get(target, target)
+                (Path(d) / "e.toml").write_text("x")
+                t = {"train": _base(), "str": "model_a"}.get(train, train)
+                gt.save(t, path, overwrite=overwrite)
+            return []
+
+        return (
+            f"save({train!r}, {target!r}, overwrite={overwrite!r})",
+            action,
+            ("path", "train", "exists", "directory", "folder", "GearTrain", "overwrite"),
+        )
+    if what == "load":
+        target = _pick(rng, (3, None, "dir", "missing", b"x.toml", "empty", "binary"))
+
+        def action():
+            with tempfile.TemporaryDirectory() as d:
+                path = {
+                    "dir": Path(d),
+                    "missing": Path(d) / "missing.toml",
+                    "empty": Path(d) / "empty.toml",
+                    "binary": Path(d) / "b.toml",
+                }.get(target, target)
+                (Path(d) / "empty.toml").write_text("")
+                (Path(d) / "b.toml").write_bytes(bytes(range(256)))
+                t = gt.load(path)
+                return _analyse(t)
+
+        return f"load({target!r})", action, ("path", "train", "file", ".toml", str(target))
+    if what == "loads":
+        text = _pick(
+            rng, (3, None, b"name = 'x'", "", "name = 3", "gears = 3", "\x00", "[gears.p]")
+        )
+
+        def action():
+            return _analyse(gt.loads(text))
+
+        return f"loads({text!r})", action, ("text", "string", "train", "<string>")
+    obj = _pick(rng, ("str", None, 3, "train"))
+
+    def action():
+        gt.dumps({"str": "model_a", "train": _base()}.get(obj, obj))
+        return []
+
+    return f"dumps({obj!r})", action, ("GearTrain", "train")
+
+
+def _api_cli(rng):
+    argv = _pick(
+        rng,
+        (
+            ["frf", "model-a", "--points", "-3"],
+            ["frf", "model-a", "--points", "0"],
+            ["frf", "model-a", "--points", "1"],
+            ["frf", "model-a", "--fmin", "nan"],
+            ["frf", "model-a", "--fmax", "inf"],
+            ["frf", "model-a", "--fmin", "-10"],
+            ["frf", "model-a", "--fmin", "100", "--fmax", "10"],
+            ["frf", "model-a", "--damping", "-1"],
+            ["frf", "model-a", "--damping", "nan"],
+            ["frf", "model-a", "--damping", "inf"],
+            ["frf", "model-a", "--damping", "0", "--points", "20"],
+            ["frf", "model-a", "--points", "x"],
+            ["frf", "model-a", "--points", "20", "--json"],
+            ["frf", "model-a", "--fmin", "1e-308", "--points", "20"],
+            ["frf", "model-a", "--fmax", "1e308", "--points", "20", "--json"],
+            ["modes", "nope"],
+            ["modes", "missing.toml"],
+            ["modes", ""],
+            ["frf", "/"],
+            ["modes", "model-z"],
+            ["latex", "model-a", "--split", "0"],
+            ["latex", "model-a", "--split", "-2"],
+        ),
+    )
+    return f"cli {' '.join(argv)}", lambda: argv, ()
+
+
+#: API call classes: ``f(rng) -> (description, action, names)``.
+API_CLASSES = {
+    "add_gear": _api_add_gear,
+    "add_mesh": _api_add_mesh,
+    "add_shaft": _api_add_shaft,
+    "add_bearing": _api_add_bearing,
+    "add_inertia": _api_add_inertia,
+    "set": _api_set,
+    "scale": _api_scale,
+    "modes": _api_modes,
+    "frequencies": _api_frf_frequencies,
+    "damping": _api_frf_damping,
+    "chunk": _api_frf_chunk,
+    "outputs": _api_frf_outputs,
+    "excitation": _api_excitation,
+    "study": _api_study,
+    "response": _api_response,
+    "files": _api_files,
+    "cli": _api_cli,
+}
+
+
+def api_call(seed: int, index: int):
+    """The ``index``-th bad API call of ``seed``: ``(class, description, action, names)``."""
+    rng = np.random.default_rng([seed, index, 1])
+    cls = tuple(API_CLASSES)[int(rng.integers(len(API_CLASSES)))]
+    desc, action, names = API_CLASSES[cls](rng)
+    return cls, desc, action, names
+
+
+def api_case(seed: int, index: int) -> Case:
+    """Make and run the ``index``-th bad API call of ``seed``."""
+    cls, desc, action, names = api_call(seed, index)
+    if cls == "cli":
+        argv = action()
+        outcome = run_cli(argv, names=names)
+    else:
+        outcome = run_guarded(action, names=names)
+    repro = f"# python benchmarks/bench_fuzz.py --seed {seed} --show-api {index}\n# {desc}"
+    return Case("api", index, cls, desc, outcome, None, repro)
+
+
+def bad_cases(cases: list[Case]) -> list[Case]:
+    """The cases with an outcome in :data:`BAD` (train files: CLI runs included)."""
+    return [c for c in cases if c.outcome.kind in BAD or (c.cli is not None and c.cli.kind in BAD)]
+
+
+def summary(cases: list[Case]) -> dict:
+    """Counts per outcome, and per class and outcome."""
+    total = dict.fromkeys(OUTCOMES, 0)
+    cli = dict.fromkeys(OUTCOMES, 0)
+    per: dict[str, dict[str, int]] = {}
+    for c in cases:
+        total[c.outcome.kind] += 1
+        per.setdefault(c.mutation, dict.fromkeys(OUTCOMES, 0))[c.outcome.kind] += 1
+        if c.cli is not None:
+            cli[c.cli.kind] += 1
+    return {"total": total, "cli": cli, "per_class": per}
