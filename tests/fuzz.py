@@ -651,12 +651,13 @@ def mutated_train(seed: int, index: int) -> tuple[str, str, str, bytes]:
         data, desc = BYTE_MUTATIONS[mutation](rng, text.encode("utf-8"))
         return name, mutation, desc, data
     doc = tomllib.loads(text)
+    done = []
     for _ in range(1 if rng.random() < 0.8 else 2):  # sometimes two of a kind
         got = DOC_MUTATIONS[mutation](rng, doc, text)
         if isinstance(got, tuple):
-            return name, mutation, got[2], got[1].encode("utf-8")
-        desc = got
-    return name, mutation, desc, to_toml(doc).encode("utf-8")
+            return name, mutation, "; ".join(done + [got[2]]), got[1].encode("utf-8")
+        done.append(got)
+    return name, mutation, "; ".join(done), to_toml(doc).encode("utf-8")
 
 
 def analyse_file(path: Path) -> list:
