@@ -89,24 +89,7 @@ BAD = ("escape", "nonfinite", "slow", "vague_error", "warning_then_nonfinite")
 #: harmonic.py and study.py), which another change is reworking. Each is reported as
 #: ``known_numeric``, not as a failure. Remove an entry once its cause is fixed: the
 #: harness then fails on it again if it is not.
-KNOWN_NUMERIC: set[str] = {
-    # eigh does not converge on a stiffness near 1.8e308 (random_0: shafts.0.stiffness)
-    "escape:LinAlgError@geartrain/core/modes.py:_eigh_block",
-    # the overflow check of the assembled M and K names no component or field
-    # (random_2: gears.g5.base_radius = 1e200; add_gear(base_radius=1e308))
-    "vague:ParameterError@geartrain/core/modes.py:eigensolution",
-    # tiny or denormal masses and inertias overflow the eigensolver's scaling
-    # (model_c: inertias.load.inertia = 1e-308; add_inertia(inertia=5e-324))
-    "nonfinite:modes.frequencies_hz:overflow@geartrain/core/modes.py:_eigh_block",
-    # omega^2 near 1e308 from a bearing stiffness near 1e308, with a small mass
-    "nonfinite:frf.values:overflow@geartrain/core/modes.py:solve_modes",
-    "nonfinite:frf.values:overflow@geartrain/core/harmonic.py:_modal",
-    # |F_x|^2 + |F_y|^2 overflows for forces beyond 1e154 (friction 1e200, model_b)
-    "nonfinite:frf.bearing_force_sum:overflow@geartrain/core/kernels.py:_pair_magnitudes_numpy",
-    # the load overflows: mu k_m epsilon in the load matrix G (friction 1.8e308), or
-    # G times an STE of 1e308; nothing between the fields and the solve looks at it
-    "nonfinite:frf.values(load not finite)",
-}
+KNOWN_NUMERIC: set[str] = set()
 
 
 @dataclass

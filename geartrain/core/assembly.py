@@ -242,6 +242,8 @@ class System:
         that elements carry; modal and Rayleigh damping are added by the analysis).
     groups : dict of str to ElementGroup
         The element groups, for load vectors and output recovery.
+    name : str
+        The train's name, for messages.
     """
 
     dofs: list[str]
@@ -249,6 +251,7 @@ class System:
     K: np.ndarray
     C: np.ndarray
     groups: dict[str, ElementGroup]
+    name: str = ""
 
     @property
     def n_dof(self) -> int:
@@ -292,4 +295,5 @@ def assemble(
         K=scatter_matrix(groups, "K", n),
         C=scatter_matrix(groups, "C", n),
         groups=groups,
+        name=train.name,
     )

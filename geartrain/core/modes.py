@@ -239,8 +239,9 @@ def eigensolution(system: System, rigid_tol: float = RIGID_TOL):
     M, K = system.M, system.K
     if not (np.all(np.isfinite(M)) and np.all(np.isfinite(K))):
         raise ParameterError(
-            "the assembled mass or stiffness matrix overflows (a value near 1e308, or "
-            "products of such values): rescale the train's units"
+            f"train {system.name!r}: {_overflowing(system)}: its mass or stiffness matrix "
+            "overflows (a value near 1e308, or products of such values, e.g. k r^2): "
+            "rescale the train's units"
         )
     _check_scaled(system)
     blocks = coupled_blocks(M, K)
@@ -262,6 +263,42 @@ def eigensolution(system: System, rigid_tol: float = RIGID_TOL):
     return lam, shapes, rigid
 
 
+def _overflowing(system: System) -> str:
+    """The first component whose own matrices overflow, else the first DOF whose
+    assembled entries do."""
+    for grp in system.groups.values():
+        for name in ("M", "K"):
+            bad = ~np.isfinite(grp.matrix(name)).reshape(
+                -1, len(grp.names), *grp.matrix(name).shape[-2:]
+            )
+            hit = np.flatnonzero(bad.any(axis=(0, 2, 3)))
+            if len(hit):
+                return f"{grp.kind.name} {grp.names[int(hit[0])]!r}"
+    bad = ~(np.isfinite(system.M) & np.isfinite(system.K))
+    i = int(np.argmax(bad.reshape(-1, *bad.shape[-2:]).any(axis=(0, 1))))
+    return f"DOF {system.dofs[i]!r}"
+
+
+def _acting_on(system: System, i: int) -> str:
+    """The components whose matrices reach DOF ``i``, with any field beyond 1e+-100
+    (the likely culprit of an overflow)."""
+    names = []
+    for grp in system.groups.values():
+        for e in np.flatnonzero((grp.dofs == i).any(axis=1)):
+            extreme = [
+                f"{f} = {float(np.ravel(v[..., e])[0]):g}"
+                for f, v in grp.fields.items()
+                if np.any(
+                    (np.abs(v[..., e]) > 1e100) | ((v[..., e] != 0) & (np.abs(v[..., e]) < 1e-100))
+                )
+            ]
+            names.append(
+                f"{grp.kind.name} {grp.names[e]!r}"
+                + (f" ({', '.join(extreme)})" if extreme else "")
+            )
+    return ", ".join(names)
+
+
 def _check_scaled(system: System) -> None:
     """The mass-scaled stiffness ``K_ii / M_ii`` of every DOF must be a finite double
     (for positive semidefinite K it bounds every entry of ``M^-1/2 K M^-1/2``), or the
@@ -275,9 +312,9 @@ def _check_scaled(system: System) -> None:
     if np.any(bad):
         i = int(np.argmax(bad))
         raise ParameterError(
-            f"DOF {system.dofs[i]!r}: its stiffness over its mass or inertia overflows a "
-            "double (a mass near 1e-300, or a stiffness near 1e300): rescale the train's "
-            "units"
+            f"train {system.name!r}: DOF {system.dofs[i]!r} ({_acting_on(system, i)}): its "
+            "stiffness over its mass or inertia overflows a double (a mass near 1e-300, or "
+            "a stiffness near 1e300): rescale the train's units"
         )
 
 

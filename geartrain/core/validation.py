@@ -82,8 +82,8 @@ def check_number(
         # a positive field may divide (a mass, a radius): the square root or the
         # reciprocal of a subnormal loses every digit or overflows
         raise ParameterError(
-            f"{where} is {x!r}, below the smallest normal double ({_SMALLEST_NORMAL:.3g}): "
-            "rescale the train's units"
+            f"{where} is {x!r}, below the smallest normal double ({_SMALLEST_NORMAL:.3g}), "
+            "too small to compute with: rescale the units"
         )
     if minimum is not None:
         if strict and not x > minimum:

@@ -236,7 +236,7 @@ CASES = [
         "frequency grid beyond omega^2 overflow",
         lambda t: gt.frf(t, (1e-308, 1e308, 5)),
         "ParameterError",
-        "frequency grid: 1e-308 Hz is outside",
+        "frequency grid: fmin is 1e-308, below the smallest normal double",
     ),
     (
         "grid of 2**63 points",
