@@ -7,6 +7,12 @@ import pytest
 
 import geartrain as gt
 
+# closed forms on abstract trains (unit masses, inertias no real disk has): the
+# plausibility warning is beside the point here
+pytestmark = pytest.mark.filterwarnings(
+    "ignore:.*unlikely values:geartrain.errors.GearTrainWarning"
+)
+
 
 def _nonzero(train):
     m = train.modes()

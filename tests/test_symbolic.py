@@ -52,6 +52,7 @@ def test_gear_pair_without_bearings_has_rank_one_stiffness():
     assert m.K.rank() == 1
 
 
+@pytest.mark.filterwarnings("ignore:.*unlikely values:geartrain.errors.GearTrainWarning")
 def test_closed_form_eigenvalue_of_torsional_pair():
     t = gt.GearTrain()
     t.add_gear("p", mass=1, inertia=2e-3, base_radius=0.03, bearing="rigid")

@@ -174,6 +174,10 @@ class Kind:
     plural : str
         For summaries: ``"meshes"``.
     description : str
+    plausible : callable or None
+        ``plausible(fields) -> list of str``: what is valid but unlikely in one
+        instance's field values (an inertia no disk of that mass and radius has), each
+        a short phrase; the train's checks warn with the component named.
     """
 
     name: str
@@ -197,6 +201,7 @@ class Kind:
     draw_radius: str | None = None
     plural: str = ""
     description: str = ""
+    plausible: Callable[[Mapping[str, float]], list[str]] | None = None
 
     @property
     def is_body(self) -> bool:

@@ -6,6 +6,8 @@ part in read it (see :mod:`geartrain.components.mesh`).
 
 from __future__ import annotations
 
+import math
+
 from .base import Field, FileForm, Kind, Param
 
 
@@ -14,6 +16,25 @@ def _energies(s):
     v = s.v
     T = m * (v["x"] ** 2 + v["y"] ** 2) / 2 + J * v["theta"] ** 2 / 2
     return T, 0, 0, s.u["torque"] * s.q["theta"]
+
+
+#: A gear lies inside its tip circle, at most ~1.5 r_b (a 6-tooth pinion): no gear has
+#: more inertia than a thin ring there. And a disk of that mass and radius has m r_b^2 / 2:
+#: one with a thousandth of that is a unit slip (mm for m, g for kg), not a gear.
+RING_FACTOR = 1.5**2
+DISK_FLOOR = 1e-3
+
+
+def _plausible(f) -> list[str]:
+    m, J, r = f["mass"], f["inertia"], f["base_radius"]
+    # in logs: m r^2 of extreme values underflows or overflows
+    ratio = math.exp(min(700.0, max(-700.0, math.log(J) - math.log(m) - 2 * math.log(r))))
+    what = f"inertia {J:g} is {ratio:.3g} m r_b^2 (mass {m:g}, base radius {r:g})"
+    if ratio > RING_FACTOR:
+        return [f"{what}: more than a thin ring at 1.5 r_b has; check the units"]
+    if ratio < DISK_FLOOR:
+        return [f"{what}: a disk of that mass and radius has 0.5 m r_b^2; check the units"]
+    return []
 
 
 GEAR = Kind(
@@ -31,4 +52,5 @@ GEAR = Kind(
     draw_radius="base_radius",
     plural="gears",
     description="rigid disk: translation in x, y and rotation theta",
+    plausible=_plausible,
 )

@@ -50,6 +50,22 @@ def _energies(s):
     return 0, V, R, W
 
 
+#: Sliding friction of gear teeth: about 0.02-0.1 lubricated, up to ~0.3 dry steel.
+FRICTION_PLAUSIBLE = 0.3
+
+
+def _plausible(f) -> list[str]:
+    out = []
+    if f["friction"] > FRICTION_PLAUSIBLE:
+        out.append(
+            f"friction coefficient {f['friction']:g} is above {FRICTION_PLAUSIBLE:g} (gear "
+            "teeth slide at 0.02-0.1 lubricated)"
+        )
+    if abs(f["angle"]) > 360:
+        out.append(f"LOA angle {f['angle']:g} is outside +-360 degrees (angles are degrees)")
+    return out
+
+
 MESH = Kind(
     name="mesh",
     fields=(
@@ -95,4 +111,5 @@ MESH = Kind(
     file=FileForm("meshes", ends=("driver", "driven"), required_ends=2),
     plural="meshes",
     description="spur mesh, driver to driven, time-averaged stiffness along the LOA",
+    plausible=_plausible,
 )

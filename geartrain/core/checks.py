@@ -67,6 +67,7 @@ def check_train(train: GearTrain, groups=None) -> None:
             "not meant"
         )
     check_conditioning(train, groups)
+    _check_plausible(train)
     g = train.graph
     parts = [sorted(c) for c in nx.weakly_connected_components(g.subgraph(bodies))]
     if len(parts) > 1:
@@ -74,6 +75,21 @@ def check_train(train: GearTrain, groups=None) -> None:
             f"train {train.name!r} is disconnected into {len(parts)} parts: {parts}; "
             "they are analysed together but do not interact"
         )
+
+
+def _check_plausible(train: GearTrain) -> None:
+    """One warning listing what each kind finds valid but unlikely (:attr:`Kind.plausible`)."""
+    found = []
+    for name in train.bodies:
+        attrs = train.body(name)
+        test = kind_of(attrs["kind"]).plausible
+        found += [f"{attrs['kind']} {name!r}: {m}" for m in (test(attrs) if test else [])]
+    for e in train.elements():
+        test = kind_of(e.kind).plausible
+        found += [f"{e.kind} {e.name!r}: {m}" for m in (test(e.attrs) if test else [])]
+    if found:
+        more = f" (and {len(found) - 5} more)" if len(found) > 5 else ""
+        warn(f"train {train.name!r}, unlikely values: " + "; ".join(found[:5]) + more)
 
 
 #: Beyond this ratio of element frequency scales, low modes lose digits in double

@@ -32,6 +32,7 @@ from ..errors import ParameterError, TopologyError
 from .assembly import assemble as _assemble
 from .checks import check_train
 from .modes import modal_analysis
+from .units import check_units
 from .validation import check_name, check_number
 
 __all__ = ["GROUND", "Element", "GearTrain", "describe", "inline_kind", "is_inline"]
@@ -60,7 +61,9 @@ class GearTrain:
     name : str, optional
         A label for reports.
     units : str, optional
-        Informative only: every number must be in one consistent system.
+        The unit system every number is in (``"m-N-s"``, ``"in-lbf-s"`` ...;
+        :data:`geartrain.core.units.UNIT_SYSTEMS`): nothing is converted, the name labels
+        plots; an unknown name is warned about.
 
     Examples
     --------
@@ -78,6 +81,7 @@ class GearTrain:
     def __init__(self, name: str = "gear train", units: str = ""):
         self.graph = nx.MultiDiGraph(name=str(name), units=str(units))
         self._elements: dict[str, tuple[str, str]] = {}
+        check_units(self.name, self.units)
 
     # ------------------------------------------------------------------ properties
     @property

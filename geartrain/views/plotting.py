@@ -7,13 +7,10 @@ from pathlib import Path
 
 import numpy as np
 
-#: Length and force unit names of the unit systems trains commonly declare.
-UNIT_NAMES = {
-    "in-lbf-s": ("in", "lbf"),
-    "m-N-s": ("m", "N"),
-    "SI": ("m", "N"),
-    "mm-N-s": ("mm", "N"),
-}
+from ..core.units import UNIT_SYSTEMS
+
+#: Length and force unit names of the unit systems trains declare.
+UNIT_NAMES = {name: (length, force) for name, (length, force, _) in UNIT_SYSTEMS.items()}
 
 QUANTITY = {
     "force": ("force", "force"),
