@@ -425,7 +425,7 @@ def main(argv: list[str] | None = None) -> int:
     -------
     int
         The exit status: 0 on success, 2 for a :class:`~geartrain.errors.GearTrainError`
-        (printed as ``geartrain: error: ...``).
+        (printed as ``geartrain: error: ...``), 141 when the output pipe closed early.
     """
     # the command line draws into files only: no window, whatever the machine has
     os.environ.setdefault("MPLBACKEND", "Agg")
@@ -438,6 +438,12 @@ def main(argv: list[str] | None = None) -> int:
         except GearTrainError as err:
             print(f"geartrain: error: {err}", file=sys.stderr)
             return 2
+        except BrokenPipeError:
+            # the reader went away (geartrain modes ... | head): stop quietly, and keep
+            # Python's own flush at exit from raising the same error again
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, sys.stdout.fileno())
+            return 141
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -181,3 +181,16 @@ def test_frf_table_has_units(tmp_path, capsys):
     assert rows["mesh force"].endswith(r.unit("mesh_force"))
     assert rows["DTE p1-g1"].endswith(r.unit("dte"))
     assert any(line.startswith("wrote CSV:") and "Hz" in line for line in out)
+
+
+def test_closed_pipe_ends_quietly():
+    """``geartrain frf ... --json | head -1`` (870 kB, more than a pipe holds): no
+    BrokenPipeError traceback."""
+    p = subprocess.run(
+        f"{sys.executable} -m geartrain frf model-c --points 2000 --json | head -1",
+        shell=True,
+        capture_output=True,
+        text=True,
+    )
+    assert len(p.stdout.splitlines()) == 1
+    assert "Traceback" not in p.stderr and "BrokenPipe" not in p.stderr, p.stderr
