@@ -1,0 +1,76 @@
+"""Scale honesty (issue 11): the largest gear chains, modes plus an FRF of every
+bearing force, each size in a fresh process so that its peak memory is its own.
+
+Targets: a 3,000-gear chain, modes + a 2,000-point FRF, in <= 30 s and <= 4 GB; and
+the largest chain that modes + a 500-point FRF handle within 8 GB (the memory check
+refuses larger ones up front, before assembling).
+
+Run: python benchmarks/bench_scale.py [--sizes 1000 2000 3000] [--points 500 2000]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+CHILD = r"""
+import json, resource, sys, time, warnings
+sys.path.insert(0, sys.argv[1])
+from chains import chain
+import geartrain as gt
+warnings.simplefilter("ignore")
+n, points = int(sys.argv[2]), int(sys.argv[3])
+t = chain(n)
+t0 = time.perf_counter()
+try:
+    m = t.modes()
+    t1 = time.perf_counter()
+    r = gt.frf(t, (10, 20000, points), outputs=["bearing_force"])
+    t2 = time.perf_counter()
+    out = {"dofs": len(t.dofs), "modes_s": t1 - t0, "total_s": t2 - t0, "outputs": len(r.outputs)}
+except gt.GearTrainError as err:
+    out = {"dofs": len(t.dofs), "refused": str(err)[:160], "after_s": time.perf_counter() - t0}
+out["peak_gb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e6
+print(json.dumps(out))
+"""
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sizes", type=int, nargs="+", default=[1000, 2000, 3000])
+    ap.add_argument("--points", type=int, nargs="+", default=[500, 2000])
+    ap.add_argument("--limit", default="8G", help="GEARTRAIN_MEMORY_LIMIT of the runs")
+    args = ap.parse_args()
+    env = {**os.environ, "GEARTRAIN_MEMORY_LIMIT": args.limit}
+    here = str(Path(__file__).parent)
+    print(f"chains, modes + FRF of every bearing force (memory limit {args.limit})")
+    for points in args.points:
+        for n in args.sizes:
+            p = subprocess.run(
+                [sys.executable, "-c", CHILD, here, str(n), str(points)],
+                capture_output=True,
+                text=True,
+                env=env,
+            )
+            if p.returncode:
+                print(f"  N = {n:5d}, {points} points: failed: {p.stderr.strip()[-300:]}")
+                continue
+            r = json.loads(p.stdout.strip().splitlines()[-1])
+            if "refused" in r:
+                print(
+                    f"  N = {n:5d} ({r['dofs']} DOF), {points} points: refused after "
+                    f"{r['after_s']:.2f} s, peak {r['peak_gb']:.2f} GB: {r['refused']}"
+                )
+            else:
+                print(
+                    f"  N = {n:5d} ({r['dofs']} DOF), {points} points: modes {r['modes_s']:.1f} s,"
+                    f" modes + FRF {r['total_s']:.1f} s, peak {r['peak_gb']:.2f} GB"
+                )
+
+
+if __name__ == "__main__":
+    main()
