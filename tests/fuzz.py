@@ -413,6 +413,22 @@ def _set(doc, path, value):
     _get(doc, path[:-1])[path[-1]] = value
 
 
+def _target(d: str, target, suffix: str):
+    """A writer's target in the folder ``d``: named cases are paths (``"exists"`` is a
+    file already there), anything else is passed as it is (a wrong type)."""
+    (Path(d) / f"e{suffix}").write_text("x")
+    return (
+        {
+            "ok": Path(d) / f"out{suffix}",
+            "dir": Path(d),
+            "missing_dir": Path(d) / "no" / f"out{suffix}",
+            "exists": Path(d) / f"e{suffix}",
+        }.get(target, target)
+        if isinstance(target, str)
+        else target
+    )
+
+
 def _pick(rng, seq):
     return seq[int(rng.integers(len(seq)))]
 
@@ -1266,14 +1282,7 @@ def _api_response(rng):
 
         def action():
             with tempfile.TemporaryDirectory() as d:
-                path = {
-                    "ok": Path(d) / "r.csv",
-                    "dir": Path(d),
-                    "missing_dir": Path(d) / "no" / "r.csv",
-                    "exists": Path(d) / "e.csv",
-                }.get(target, target)
-                (Path(d) / "e.csv").write_text("x")
-                r.to_csv(path, overwrite=overwrite)
+                r.to_csv(_target(d, target, ".csv"), overwrite=overwrite)
             return []
 
         return (
@@ -1340,15 +1349,8 @@ def _api_files(rng):
 
         def action():
             with tempfile.TemporaryDirectory() as d:
-                path = {
-                    "ok": Path(d) / "t.toml",
-                    "dir": Path(d),
-                    "missing_dir": Path(d) / "no" / "t.toml",
-                    "exists": Path(d) / "e.toml",
-                }.get(target, target)
-                (Path(d) / "e.toml").write_text("x")
                 t = {"train": _base(), "str": "model_a"}.get(train, train)
-                gt.save(t, path, overwrite=overwrite)
+                gt.save(t, _target(d, target, ".toml"), overwrite=overwrite)
             return []
 
         return (
