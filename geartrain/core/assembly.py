@@ -198,8 +198,10 @@ def scatter_matrix(groups, name: str, n_dof: int) -> np.ndarray:
         flats.append(rows * n_dof + cols)
         vals.append(v[(...,) + local])
     batch = np.broadcast_shapes(*(v.shape[:-1] for v in vals)) if vals else ()
-    if not vals:
-        return np.zeros(batch + (n_dof, n_dof))
+    if not vals or not any(np.any(v) for v in vals):
+        # nothing to scatter (no element carries damping): a read-only zero view, no
+        # N x N memory
+        return np.broadcast_to(np.zeros((1, 1)), batch + (n_dof, n_dof))
     flat = np.concatenate(flats)
     values = np.concatenate(
         [v if v.shape[:-1] == batch else np.broadcast_to(v, batch + v.shape[-1:]) for v in vals],
@@ -259,9 +261,39 @@ class System:
 
 
 #: Bytes per entry of an N x N matrix that assembly plus modal analysis hold at their
-#: peak: M, K, C, the scaled matrix, the eigenvectors and the refined shapes, with
-#: LAPACK's work space (measured: a 3,002-DOF chain's modes peak at 0.59 GB, 65 N^2).
-DENSE_BYTES_PER_ENTRY = 72
+#: peak: M, K, the scaled matrix, the eigenvectors and the refined shapes, with
+#: LAPACK's work space (python benchmarks/bench_scale.py: chains of 3,002 and 6,002 DOF
+#: peak at 78 and 52 bytes per N^2 entry, interpreter included).
+DENSE_BYTES_PER_ENTRY = 80
+
+#: The same for a forced response, which adds the dense channel matrices (every input
+#: of every element by every DOF) and the recovered outputs (measured 165 and 146).
+RESPONSE_BYTES_PER_ENTRY = 170
+
+
+def require_dense(n: int, cases: int = 1, per_entry: float = DENSE_BYTES_PER_ENTRY) -> None:
+    """Refuse, before allocating, dense work of ``per_entry`` bytes per entry of ``cases``
+    N x N matrices that would not fit (:func:`geartrain.core.memory.require`).
+
+    Parameters
+    ----------
+    n : int
+        DOFs.
+    cases : int
+        Variants solved together.
+    per_entry : float
+        Peak bytes per matrix entry of the analysis asked for.
+
+    Returns
+    -------
+    None
+    """
+    require(
+        per_entry * float(n) ** 2 * cases,
+        f"the dense matrices of {n} DOFs" + (f" for {cases} cases" if cases > 1 else ""),
+        "model fewer DOFs (bearing='rigid' removes a gear's x and y), or run a study in "
+        "smaller chunks (chunk=)",
+    )
 
 
 def _batch(groups: dict) -> tuple[int, ...]:
@@ -282,13 +314,7 @@ def assemble(
     if validate:
         train.validate(groups)
     n = len(train.dofs)
-    cases = int(np.prod(_batch(groups), dtype=np.int64))
-    require(
-        DENSE_BYTES_PER_ENTRY * float(n) ** 2 * cases,
-        f"the dense matrices of {n} DOFs" + (f" for {cases} cases" if cases > 1 else ""),
-        "model fewer DOFs (bearing='rigid' removes a gear's x and y), or run a study in "
-        "smaller chunks (chunk=)",
-    )
+    require_dense(n, int(np.prod(_batch(groups), dtype=np.int64)))
     return System(
         dofs=train.dofs,
         M=scatter_matrix(groups, "M", n),

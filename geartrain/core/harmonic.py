@@ -22,7 +22,7 @@ import numpy as np
 
 from ..errors import GearTrainError, ParameterError, TopologyError, warn
 from . import kernels
-from .assembly import assemble, element_groups
+from .assembly import RESPONSE_BYTES_PER_ENTRY, assemble, element_groups, require_dense
 from .channels import build_channels, lines_of_action, output_kinds
 from .damping import ElementDamping, ModalDamping, resolve
 from .excitation import Excitation
@@ -35,6 +35,12 @@ MODAL_BLOCK = 250_000
 
 #: Bytes of modal weights the modal sum forms at once (outputs are taken in slices).
 MODAL_OUT_BYTES = 128 * 2**20
+
+#: A single train's modal sum is split between few-output modes and the rest when it
+#: has this many (output, mode) weights and the split halves the work: a chain's OLOA
+#: modes each reach one bearing force.
+SPLIT_MIN = 4_000_000
+SPARSE_MODE_OUTPUTS = 8
 
 #: Bytes of dynamic-stiffness matrices the direct path solves at once.
 DIRECT_BYTES = 256 * 2**20
@@ -166,6 +172,25 @@ def _modal_sum(lam, c, w, W, feedthrough) -> np.ndarray:
     return out.view(complex)
 
 
+def _sliced_modal_sum(lam, c, w, fm, CqPhi, feedthrough) -> np.ndarray:
+    """:func:`_modal_sum` with weights ``W = fm * CqPhi^T``, taking outputs in slices
+    whose weights (and their real layout, 3x as large) stay near ``MODAL_OUT_BYTES``:
+    a large train's response is then all it holds."""
+    m, o = CqPhi.shape[-1], CqPhi.shape[-2]
+    batch = np.broadcast_shapes(np.shape(fm)[:-1], CqPhi.shape[:-2])
+    cases = int(np.prod(batch, dtype=np.int64))
+    feed = np.broadcast_to(feedthrough, batch + (o,))
+    step = max(1, int(MODAL_OUT_BYTES // (48 * (m + 1) * cases)))
+    if step >= o:
+        W = fm[..., :, None] * np.swapaxes(CqPhi, -1, -2)
+        return _modal_sum(lam, c, w, W, feed)
+    Y = np.empty(batch + (len(w), o), dtype=complex)
+    for s in range(0, o, step):
+        W = fm[..., :, None] * np.swapaxes(CqPhi[..., s : s + step, :], -1, -2)
+        Y[..., s : s + step] = _modal_sum(lam, c, w, W, feed[..., s : s + step])
+    return Y
+
+
 def _sparse_rows(A: np.ndarray):
     """Recovery rows touch a handful of DOFs each: a sparse product with the mode
     shapes costs O(nnz N) instead of O(rows N^2)."""
@@ -221,6 +246,7 @@ class HarmonicAnalysis:
         damping = resolve(damping)
         check_rigid_tol(rigid_tol)
         _requested_kinds(outputs)  # a bad request is refused before any numerics
+        require_dense(len(train.dofs), per_entry=RESPONSE_BYTES_PER_ENTRY)
         groups = element_groups(train)
         train.validate(groups)
         self._prepare(train, damping, assemble(train, groups, validate=False), outputs, rigid_tol)
@@ -512,6 +538,28 @@ class HarmonicAnalysis:
             H = H + iw * np.einsum("or,frk->fok", self.CvPhi, eta)
         return H + D[None] + iw * D_rate[None]
 
+    def _sparse_split(self):
+        """``(dense modes, their output rows, sparse weights)`` when splitting the
+        modal sum between few-output modes and the rest saves at least half its
+        work, else None (small trains keep the one dense product)."""
+        o, m = self.CqPhi.shape
+        if o * m < SPLIT_MIN:
+            return None
+        nz = self.CqPhi != 0
+        few = np.count_nonzero(nz, axis=0) <= SPARSE_MODE_OUTPUTS
+        dense = np.flatnonzero(~few)
+        rows = np.flatnonzero(nz[:, dense].any(axis=1))
+        if 2 * len(dense) * len(rows) > o * m:
+            return None
+        from scipy import sparse
+
+        S = (
+            sparse.csr_matrix(np.where(few[None, :], self.CqPhi, 0.0)[:, few])
+            if few.any()
+            else None
+        )
+        return dense, rows, S
+
     def _modal(self, u, G, G_rate, constant, w, feedthrough):
         lam, Phi = self.omega2, self.shapes
         iw = (1j * w)[:, None]
@@ -519,19 +567,25 @@ class HarmonicAnalysis:
             # fixed amplitudes, no rate terms: every output is a weighted sum of the
             # modal receptances, y = sum_r h_r(w) W_r + d, done in one real product
             fm = _apply(u, np.swapaxes(Phi, -1, -2), G, constant=True)[..., 0, :]
-            # outputs in slices whose weights (and their real layout, 3x as large) stay
-            # near MODAL_OUT_BYTES: a large train's response is then all it holds
-            m, o = self.CqPhi.shape[-1], self.CqPhi.shape[-2]
-            cases = int(np.prod(self.batch_shape, dtype=np.int64))
-            step = max(1, int(MODAL_OUT_BYTES // (48 * (m + 1) * cases)))
-            if step >= o:
-                W = fm[..., :, None] * np.swapaxes(self.CqPhi, -1, -2)
-                return _modal_sum(lam, self.modal_damping, w, W, feedthrough[..., 0, :])
-            Y = np.empty(self.batch_shape + (len(w), o), dtype=complex)
-            for s in range(0, o, step):
-                W = fm[..., :, None] * np.swapaxes(self.CqPhi[..., s : s + step, :], -1, -2)
-                d = feedthrough[..., 0, s : s + step]
-                Y[..., s : s + step] = _modal_sum(lam, self.modal_damping, w, W, d)
+            split = None if self.batch_shape else self._sparse_split()
+            if split is None:
+                return _sliced_modal_sum(
+                    lam, self.modal_damping, w, fm, self.CqPhi, feedthrough[..., 0, :]
+                )
+            # modes of many small blocks (each gear's OLOA motion on its bearing) touch
+            # a few outputs each: summed sparsely; the large blocks' modes densely, over
+            # the outputs they reach
+            dense, rows, S = split
+            Y = np.array(np.broadcast_to(feedthrough[0], (len(w), len(self.outputs))))
+            if len(dense):
+                sub = self.CqPhi[np.ix_(rows, dense)]
+                Y[:, rows] += _sliced_modal_sum(
+                    lam[dense], self.modal_damping[dense], w, fm[dense], sub, 0.0
+                )
+            if S is not None:
+                idx = np.flatnonzero(~np.isin(np.arange(len(lam)), dense))
+                h = 1.0 / (lam[idx] - (w**2)[:, None] + 1j * w[:, None] * self.modal_damping[idx])
+                Y += (S @ (h * fm[idx]).T).T
             return Y
         h = 1.0 / (lam - (w**2)[:, None] + iw * self.modal_damping)  # (n_f, n_modes)
         eta = _apply(u, Phi.T, G, constant=constant) * h

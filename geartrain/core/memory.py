@@ -49,8 +49,9 @@ def limit() -> int | None:
 
 
 def gib(nbytes: float) -> str:
-    """``nbytes`` for a message: ``"3.2 GB"``."""
-    return f"{nbytes / 1e9:.3g} GB" if nbytes >= 1e8 else f"{nbytes / 1e6:.3g} MB"
+    """``nbytes`` for a message, in the binary units the limit is written in:
+    ``"3.2 GiB"``."""
+    return f"{nbytes / 2**30:.3g} GiB" if nbytes >= 2**27 else f"{nbytes / 2**20:.3g} MiB"
 
 
 def require(nbytes: float, what: str, remedy: str) -> None:
