@@ -502,8 +502,9 @@ class HarmonicAnalysis:
         )
 
     def _result(self, f, Y, use_modal: bool) -> Response:
-        finite = np.isfinite(Y)
-        if not finite.all():  # a last guard: no result carries NaN or inf unannounced
+        # a last guard: no result carries NaN or inf unannounced (a sum is finite only
+        # if every term is, and costs a tenth of an element-wise test)
+        if not np.isfinite(np.sum(Y)) and not (finite := np.isfinite(Y)).all():
             idx = np.unravel_index(int(np.argmin(finite)), Y.shape)
             raise GearTrainError(
                 f"train {self.train.name!r}: the response at {f[idx[-2]]:.6g} Hz "
