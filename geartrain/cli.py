@@ -165,6 +165,8 @@ def _cmd_latex(args) -> int:
 def _cmd_thesis(args) -> int:
     from .thesis.table import reproduce_table_3_2, table_3_2_markdown
 
+    if args.out:  # the folder is checked before any numerics
+        _check_out_dir(Path(args.out), args.force)
     rows = reproduce_table_3_2()
     text = "## Table 3.2: natural frequencies, printed vs computed\n\n"
     text += table_3_2_markdown(rows) + "\n"
@@ -430,6 +432,9 @@ def main(argv: list[str] | None = None) -> int:
     # the command line draws into files only: no window, whatever the machine has
     os.environ.setdefault("MPLBACKEND", "Agg")
     args = build_parser().parse_args(argv)
+    if sys.stdout is None:  # started with its output closed (geartrain ... >&-)
+        print("geartrain: error: standard output is closed", file=sys.stderr)
+        return 2
     with warnings.catch_warnings():
         warnings.simplefilter("always")  # every distinct warning, each printed once:
         warnings.showwarning = _warning_printer()  # restored on leaving the block
@@ -444,6 +449,9 @@ def main(argv: list[str] | None = None) -> int:
             devnull = os.open(os.devnull, os.O_WRONLY)
             os.dup2(devnull, sys.stdout.fileno())
             return 141
+        except OSError as err:  # the output cannot be written (a full disk, /dev/full)
+            print(f"geartrain: error: cannot write the output: {err}", file=sys.stderr)
+            return 2
 
 
 if __name__ == "__main__":  # pragma: no cover

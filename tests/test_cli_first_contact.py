@@ -194,3 +194,26 @@ def test_closed_pipe_ends_quietly():
     )
     assert len(p.stdout.splitlines()) == 1
     assert "Traceback" not in p.stderr and "BrokenPipe" not in p.stderr, p.stderr
+
+
+def test_unwritable_output_is_a_clean_error():
+    """``geartrain modes ... > /dev/full``: the write fails; no traceback, status 2."""
+    if not Path("/dev/full").exists():
+        pytest.skip("no /dev/full here")
+    p = subprocess.run(
+        f"{sys.executable} -m geartrain modes model-c --json > /dev/full",
+        shell=True,
+        capture_output=True,
+        text=True,
+    )
+    assert p.returncode == 2, p.stderr
+    assert "geartrain: error: cannot write the output" in p.stderr
+    assert "Traceback" not in p.stderr
+
+
+def test_thesis_out_refuses_a_foreign_folder_before_computing(tmp_path, capsys):
+    (tmp_path / "mine.txt").write_text("keep")
+    assert main(["thesis", "--out", str(tmp_path)]) == 2
+    out, err = capsys.readouterr()
+    assert "Table 3.2" not in out and "geartrain: error:" in err
+    assert (tmp_path / "mine.txt").read_text() == "keep"

@@ -35,7 +35,7 @@ def test_modes_refused_before_assembly(monkeypatch):
     for i in range(200):
         t.add_inertia(f"i{i}", inertia=1e-3)
         t.add_shaft("load" if i == 0 else f"i{i - 1}", f"i{i}", stiffness=10.0)
-    with pytest.raises(gt.ResourceError, match=r"208 DOFs needs about .* MiB.*bearing='rigid'"):
+    with pytest.raises(gt.ResourceError, match=r"208 DOFs would take about .* MiB.*rigid bearing"):
         t.modes()
 
 

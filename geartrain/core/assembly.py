@@ -291,8 +291,8 @@ def require_dense(n: int, cases: int = 1, per_entry: float = DENSE_BYTES_PER_ENT
     require(
         per_entry * float(n) ** 2 * cases,
         f"the dense matrices of {n} DOFs" + (f" for {cases} cases" if cases > 1 else ""),
-        "model fewer DOFs (bearing='rigid' removes a gear's x and y), or run a study in "
-        "smaller chunks (chunk=)",
+        "model fewer DOFs (a rigid bearing removes a gear's x and y), or run a study in "
+        "smaller chunks (Study.run(chunk=...))",
     )
 
 

@@ -446,7 +446,7 @@ class HarmonicAnalysis:
             16.0 * len(f) * len(self.outputs) * cases * (1 + contributions * len(active)),
             f"a response of {len(f)} frequencies by {len(self.outputs)} outputs"
             + (f" for {cases} cases" if cases > 1 else ""),
-            "ask for fewer outputs (outputs=[...]) or fewer frequencies",
+            "ask for fewer outputs (outputs=[...] in Python) or fewer frequencies (--points)",
         )
         w = 2 * np.pi * f
         if use_modal:

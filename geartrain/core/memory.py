@@ -73,6 +73,7 @@ def require(nbytes: float, what: str, remedy: str) -> None:
     available = limit()
     if available is not None and nbytes > available:
         raise ResourceError(
-            f"{what} needs about {gib(nbytes)} of memory, more than the {gib(available)} "
-            f"available (set GEARTRAIN_MEMORY_LIMIT to change the limit): {remedy}"
+            f"{what} would take about {gib(nbytes)} of memory, more than the "
+            f"{gib(available)} available (set GEARTRAIN_MEMORY_LIMIT to change the limit): "
+            f"{remedy}"
         )
