@@ -51,10 +51,17 @@ def deflection_rows(groups: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         H = grp.matrix("H")
         if grp.kind.is_body or H.shape[-1] == 0:
             continue
-        w, U = np.linalg.eigh(H)  # (..., n_e, n_d), (..., n_e, n_d, n_d)
-        local = np.sqrt(np.clip(w, 0.0, None))[..., :, None] * (
-            np.swapaxes(U, -1, -2) @ grp.matrix("Cd")
-        )  # (..., n_e, n_d, n_c)
+        diag = np.diagonal(H, axis1=-2, axis2=-1)
+        if np.array_equal(H, diag[..., :, None] * np.eye(H.shape[-1])):
+            # every built-in kind: the rows are the deflections, in the same order in
+            # every case (an eigen-decomposition would sort them by stiffness, case by
+            # case, and so blur the pattern that settles most of the count)
+            local = np.sqrt(np.clip(diag, 0.0, None))[..., :, None] * grp.matrix("Cd")
+        else:
+            w, U = np.linalg.eigh(H)  # (..., n_e, n_d), (..., n_e, n_d, n_d)
+            local = np.sqrt(np.clip(w, 0.0, None))[..., :, None] * (
+                np.swapaxes(U, -1, -2) @ grp.matrix("Cd")
+            )  # (..., n_e, n_d, n_c)
         n_e, n_d, n_c = local.shape[-3:]
         scale = np.abs(local).max(axis=-1, keepdims=True)
         keep = np.abs(local) > ENTRY_TOL * scale
