@@ -70,7 +70,13 @@ def frequency_grid(frequencies=None, *, fmin=10.0, fmax=20000.0, points=1000) ->
     """
     from .validation import check_number
 
-    if frequencies is not None and not (isinstance(frequencies, tuple) and len(frequencies) == 3):
+    if isinstance(frequencies, tuple) and len(frequencies) != 3:
+        # a tuple is a grid; (10, 5) read as two frequencies would pass silently
+        raise ParameterError(
+            f"frequencies: a tuple is the grid (fmin, fmax, n), got {frequencies!r}; give "
+            "a list or an array for explicit frequencies"
+        )
+    if frequencies is not None and not isinstance(frequencies, tuple):
         shape = "a 1-D array of numbers or (fmin, fmax, n)"
         if isinstance(frequencies, (str, bytes, dict, set, frozenset)) or (
             isinstance(frequencies, (list, tuple))

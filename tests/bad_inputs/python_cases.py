@@ -233,6 +233,12 @@ CASES = [
         "frequencies: 4.94066e-324 Hz is outside",
     ),
     (
+        "a two-tuple of frequencies (read as a grid or as two points?)",
+        lambda t: gt.frf(t, (10.0, 5.0)),
+        "ParameterError",
+        "a tuple is the grid (fmin, fmax, n), got (10.0, 5.0)",
+    ),
+    (
         "frequency grid beyond omega^2 overflow",
         lambda t: gt.frf(t, (1e-308, 1e308, 5)),
         "ParameterError",
