@@ -3,6 +3,7 @@
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 from conftest import EXAMPLES
@@ -168,3 +169,18 @@ def test_a_broken_numba_falls_back_to_numpy_with_the_same_numbers(monkeypatch):
     assert "numba" in kernels.numba_error
     np.testing.assert_array_equal(values, expected[0])
     np.testing.assert_array_equal(total, expected[1])
+
+
+def test_every_module_is_in_the_api_reference():
+    """A new module cannot be left out of docs/api (it would have no reference page)."""
+    root = Path(__file__).resolve().parents[1]
+    listed = (root / "docs" / "api" / "index.rst").read_text(encoding="utf-8")
+    missing = []
+    for path in sorted((root / "geartrain").rglob("*.py")):
+        rel = path.relative_to(root).with_suffix("")
+        if rel.name in ("__init__", "__main__", "cli") or "thesis" in rel.parts:
+            continue
+        name = ".".join(rel.parts)
+        if f"automodule:: {name}\n" not in listed:
+            missing.append(name)
+    assert not missing, missing
