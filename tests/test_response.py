@@ -370,3 +370,15 @@ def test_source_contributions_superpose_to_the_response():
     by_friction = sum(r.contribution("mesh", m, "friction_ste")[:, i] for m in t.meshes)
     np.testing.assert_allclose(by_ste, ste.values[:, i], rtol=1e-9, atol=1e-12 * scale[i])
     np.testing.assert_allclose(by_friction, fric.values[:, i], rtol=1e-9, atol=1e-12 * scale[i])
+
+
+def test_unknown_output_messages_say_what_is_unknown():
+    """(Found by the newcomer run.) An unknown kind names the kinds there are; an
+    unknown component is not blamed on a part the user did not give."""
+    r = gt.frf(gt.models.model_b(), (10, 20000, 20))
+    with pytest.raises(gt.TopologyError, match=r"no output kind 'nonsense' \(it has: \['bearing"):
+        r.output("nonsense", "p1")
+    with pytest.raises(gt.TopologyError) as err:
+        r.bearing_force("zz")
+    assert "'zz'" in str(err.value) and "part" not in str(err.value)
+    assert repr(r).endswith("modal>")

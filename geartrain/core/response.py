@@ -180,9 +180,10 @@ class Response:
         span = f"{f[0]:g}-{f[-1]:g} Hz" if len(f) else "no frequencies"
         cases = f", {int(np.prod(batch))} cases" if batch else ""
         shown = ", ".join(f"{len(n)} {k}" for k, n in kinds.items())
+        method = self.info.get("method")
         return (
             f"<Response {self.info.get('train', '')!r}: {len(f)} points, {span}{cases}; "
-            f"{shown}; {self.info.get('method', '')}>"
+            f"{shown}{f'; {method}' if method else ''}>"
         )
 
     # ------------------------------------------------------------------ access
@@ -190,10 +191,13 @@ class Response:
         i = self._index.get((kind, component, part))
         if i is None:
             known = sorted({c for k, c, _ in self.outputs if k == kind})
+            if not known:
+                kinds = sorted({k for k, _, _ in self.outputs})
+                raise TopologyError(f"response has no output kind {kind!r} (it has: {kinds})")
+            # the part only when the component exists: 'zz' is unknown, not its 'x'
+            shown = f" part {part!r}" if part and component in known else ""
             raise TopologyError(
-                f"response has no {kind} for {component!r}"
-                + (f" part {part!r}" if part else "")
-                + f" (available: {known})"
+                f"response has no {kind} output for {component!r}{shown} (available: {known})"
             )
         return self.values[..., i]
 
