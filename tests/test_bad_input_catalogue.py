@@ -43,6 +43,7 @@ def test_toml_case(path):
 
 
 @pytest.mark.parametrize("case", CASES, ids=[c[0] for c in CASES])
+@pytest.mark.filterwarnings("ignore::geartrain.errors.GearTrainWarning")  # may come first
 def test_python_case(case):
     _, action, name, fragment = case
     with pytest.raises(gt.GearTrainError) as info:

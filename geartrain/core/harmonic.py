@@ -435,6 +435,7 @@ class HarmonicAnalysis:
             )
         u = np.broadcast_to(u[..., active], u.shape[:-2] + (len(f), len(active)))
         G, G_rate = G[..., :, active], G_rate[..., :, active]
+        self._check_load(G, u, [ch.inputs[i] for i in active])
         D = ch.D[..., sel, :][..., active]
         D_rate = self.D_rate[..., sel, :][..., active]
         use_modal = method == "modal" or (method == "auto" and self.proportional)
@@ -470,6 +471,22 @@ class HarmonicAnalysis:
         if np.any(D_rate):
             Y = Y + iw * _apply(u, D_rate, constant=constant)
         return self._result(f, Y, use_modal)
+
+    def _check_load(self, G: np.ndarray, u: np.ndarray, inputs: list) -> None:
+        """Each input's load ``G u`` must be a finite double (an STE of 1e308 times a
+        mesh stiffness is not): name the input before solving."""
+        if not inputs or G.shape[-2] == 0 or u.shape[-2] == 0:
+            return
+        with np.errstate(over="ignore", invalid="ignore"):
+            load = np.abs(G).max(axis=-2) * np.abs(u).max(axis=-2)
+        bad = ~np.isfinite(load).reshape(-1, load.shape[-1]).all(axis=0)
+        if np.any(bad):
+            kind, comp, inp = inputs[int(np.argmax(bad))]
+            raise ParameterError(
+                f"train {self.train.name!r}: {kind} {comp!r}: its {inp} load overflows a "
+                "double (an amplitude or a coefficient near 1e308, times a stiffness): "
+                "rescale the train's units"
+            )
 
     def _check_bounded(self, f: np.ndarray, w: np.ndarray) -> None:
         """An undamped mode's receptance ``1 / (omega_r^2 - omega^2)`` is unbounded on its

@@ -278,6 +278,24 @@ def eigensolution(system: System, rigid_tol: float = RIGID_TOL):
     return lam, shapes, rigid
 
 
+def _extremes(system: System, grp, e: int) -> str:
+    """Fields beyond 1e+-100 of instance ``e`` of ``grp`` and of the bodies at its ends
+    (an element reads their fields too: a mesh its gears' base radii)."""
+    bodies = {
+        n: (g, g.names.index(n)) for g in system.groups.values() if g.kind.is_body for n in g.names
+    }
+    found = []
+    for g, i, who in [(grp, e, "")] + [
+        (*bodies[b], f"{b}.") for b in grp.ends[e] if b in bodies and not grp.kind.is_body
+    ]:
+        for f, v in g.fields.items():
+            x = np.ravel(v[..., i])
+            big = (np.abs(x) > 1e100) | ((x != 0) & (np.abs(x) < 1e-100))
+            if big.any():
+                found.append(f"{who}{f} = {float(x[np.argmax(big)]):g}")
+    return f" ({', '.join(found)})" if found else ""
+
+
 def _overflowing(system: System) -> str:
     """The first component whose own matrices overflow, else the first DOF whose
     assembled entries do."""
@@ -288,7 +306,8 @@ def _overflowing(system: System) -> str:
             )
             hit = np.flatnonzero(bad.any(axis=(0, 2, 3)))
             if len(hit):
-                return f"{grp.kind.name} {grp.names[int(hit[0])]!r}"
+                e = int(hit[0])
+                return f"{grp.kind.name} {grp.names[e]!r}{_extremes(system, grp, e)}"
     bad = ~(np.isfinite(system.M) & np.isfinite(system.K))
     i = int(np.argmax(bad.reshape(-1, *bad.shape[-2:]).any(axis=(0, 1))))
     return f"DOF {system.dofs[i]!r}"
@@ -300,17 +319,7 @@ def _acting_on(system: System, i: int) -> str:
     names = []
     for grp in system.groups.values():
         for e in np.flatnonzero((grp.dofs == i).any(axis=1)):
-            extreme = [
-                f"{f} = {float(np.ravel(v[..., e])[0]):g}"
-                for f, v in grp.fields.items()
-                if np.any(
-                    (np.abs(v[..., e]) > 1e100) | ((v[..., e] != 0) & (np.abs(v[..., e]) < 1e-100))
-                )
-            ]
-            names.append(
-                f"{grp.kind.name} {grp.names[e]!r}"
-                + (f" ({', '.join(extreme)})" if extreme else "")
-            )
+            names.append(f"{grp.kind.name} {grp.names[e]!r}{_extremes(system, grp, int(e))}")
     return ", ".join(names)
 
 

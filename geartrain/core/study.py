@@ -30,7 +30,7 @@ from typing import Any
 import numpy as np
 
 from ..components import KINDS
-from ..errors import ParameterError, TopologyError, warn
+from ..errors import GearTrainError, ParameterError, TopologyError, warn
 from .assembly import assemble, element_groups
 from .excitation import Excitation
 from .harmonic import HarmonicAnalysis, _vector_lines, output_channels
@@ -359,17 +359,16 @@ class Study:
                 f"study: executor must be a concurrent.futures.Executor (with submit), "
                 f"got {executor!r}"
             )
-        if executor is None:
-            results = []
-            for k, p in enumerate(payloads):
-                results.append(_run_chunk(p))
-                _progress(progress, k + 1, len(payloads), len(self.cases))
-        else:
-            futures = [executor.submit(_run_chunk, p) for p in payloads]
-            results = []
-            for k, fut in enumerate(futures):
-                results.append(fut.result())
-                _progress(progress, k + 1, len(payloads), len(self.cases))
+        results = []
+        futures = [] if executor is None else [executor.submit(_run_chunk, p) for p in payloads]
+        for k, p in enumerate(payloads):
+            try:
+                results.append(_run_chunk(p) if executor is None else futures[k].result())
+            except GearTrainError as err:  # name the cases: the chunk's numerics cannot
+                names = [n for n, _ in p[1]]
+                which = repr(names[0]) if len(names) == 1 else f"{names[0]!r} ... {names[-1]!r}"
+                raise type(err)(f"study case(s) {which} ({len(names)}): {err}") from None
+            _progress(progress, k + 1, len(payloads), len(self.cases))
         freq = np.concatenate([r[0] for r in results])
         names = [n for n, _ in self.cases]
         info = {"train": self.base.name, "cases": len(names), "chunks": len(pieces)}

@@ -112,6 +112,10 @@ def plot_spectra(
     -------
     matplotlib.axes.Axes
     """
+    if ax is not None and not callable(getattr(ax, "loglog", None)):
+        from ..errors import ParameterError
+
+        raise ParameterError(f"plot: ax must be a matplotlib Axes, got {ax!r}")
     plt = _pyplot()
     if ax is None:
         _, ax = plt.subplots(figsize=(8, 4.5), layout="constrained")

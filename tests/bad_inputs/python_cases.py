@@ -404,4 +404,34 @@ CASES = [
         "GearTrainError",
         "overwrite must be True or False, got 'no'",
     ),
+    # found by bench_fuzz.py with seeds 1-3 (not the default seed): each was an escape
+    # or an error that named neither the field nor the case
+    (
+        "plot into something that is not an Axes",
+        lambda t: gt.frf(t, **FRF).plot(ax="a"),
+        "ParameterError",
+        "plot: ax must be a matplotlib Axes, got 'a'",
+    ),
+    (
+        "a friction coefficient whose load overflows",
+        lambda t: (t.set("p1-g1", "friction", 1e308), gt.frf(t, **FRF)),
+        "ParameterError",
+        "mesh 'p1-g1': its friction_ste load overflows a double",
+    ),
+    (
+        "a base radius whose mesh stiffness overflows",
+        lambda t: (
+            t.add_gear("g9", mass=1e-2, inertia=1e-2, base_radius=1e308, bearing=(1e6, 1e6)),
+            t.add_mesh("g1", "g9", stiffness=2.77e6),
+            t.modes(),
+        ),
+        "ParameterError",
+        "mesh 'g1-g9' (g9.base_radius = 1e+308)",
+    ),
+    (
+        "a study case whose scaled bearings overflow",
+        lambda t: gt.Study(t, {"I": {"bearing_scale": 1e300}}).run(FRF["frequencies"]),
+        "ParameterError",
+        "study case(s) 'I' (1): train 'Model A': DOF 'p1.x'",
+    ),
 ]
