@@ -97,3 +97,69 @@ def test_split_modal_sum_equals_the_single_product(monkeypatch):
     split = gt.frf(t, (10, 20000, 300))
     peak = np.abs(whole.values).max()
     np.testing.assert_allclose(split.values, whole.values, rtol=0, atol=1e-14 * peak)
+
+
+def test_sparse_channels_hold_the_dense_entries():
+    from geartrain.core.assembly import element_groups
+    from geartrain.core.channels import build_channels
+
+    for t in (gt.models.model_a(), gt.models.model_c(), chain(5)):
+        g = element_groups(t)
+        dense, sparse = build_channels(g, t.dofs), build_channels(g, t.dofs, sparse=True)
+        assert dense.inputs == sparse.inputs and dense.outputs == sparse.outputs
+        for k in ("G", "G_V", "G_R", "Cq", "Cv", "D", "D_rate"):
+            np.testing.assert_array_equal(getattr(sparse, k).toarray(), getattr(dense, k))
+        np.testing.assert_array_equal(sparse.defaults, dense.defaults)
+        for element, beta in ((False, 0.0), (True, 0.0), (False, 1e-6), (True, 1e-6)):
+            for a, b in zip(dense.damped_by(element, beta), sparse.damped_by(element, beta)):
+                if a is None:
+                    assert b is None
+                else:
+                    np.testing.assert_allclose(b.toarray(), a, rtol=1e-15, atol=0)
+
+
+@pytest.mark.parametrize(
+    "options",
+    [
+        {},
+        {"method": "direct"},
+        {"damping": gt.RayleighDamping(1e-3, 1e-6)},
+        {"damping": "element"},
+        {"excitation": gt.Excitation(friction={"p1-g1": 0.1})},
+        {"excitation": gt.Excitation(torque={"driver": 1.0})},
+        {"excitation": gt.Excitation(ste=lambda f: 1e-5 * (1 + f / 1e4))},
+        {"outputs": ["displacement:p1.x", "mesh_force"]},
+    ],
+    ids=["modal", "direct", "rayleigh", "element", "friction", "torque", "ste(f)", "outputs"],
+)
+def test_sparse_channels_give_the_dense_response(options, monkeypatch):
+    """Every path through the engine with the large-train channels forced on Model C."""
+    t = gt.models.model_c()
+    dense = gt.frf(t, (10, 20000, 80), **options)
+    monkeypatch.setattr(harmonic, "SPARSE_CHANNELS", 0)
+    sparse = gt.frf(t, (10, 20000, 80), **options)
+    peak = np.abs(dense.values).max()
+    np.testing.assert_allclose(sparse.values, dense.values, rtol=0, atol=1e-13 * peak)
+    if not options:
+        a = gt.HarmonicAnalysis(t).response((10, 20000, 40), contributions=True)
+        monkeypatch.setattr(harmonic, "SPARSE_CHANNELS", 10**9)
+        b = gt.HarmonicAnalysis(t).response((10, 20000, 40), contributions=True)
+        np.testing.assert_allclose(
+            a.contributions, b.contributions, rtol=0, atol=1e-13 * np.abs(b.contributions).max()
+        )
+
+
+def test_real_weights_modal_sum_against_the_closed_form():
+    """The real-weight layout of the modal sum against h @ W + d written out."""
+    rng = np.random.default_rng(0)
+    lam, c = np.sort(rng.uniform(1, 1e8, (3, 12)), axis=-1), rng.uniform(0, 10, (3, 12))
+    w = np.geomspace(1, 1e5, 300)
+    W, d = rng.standard_normal((3, 12, 5)), rng.standard_normal((3, 5)) + 1j
+    h = 1 / (lam[:, None, :] - (w**2)[None, :, None] + 1j * w[None, :, None] * c[:, None, :])
+    ref = h @ W + d[:, None, :]
+    for weights in (W, W.astype(complex)):  # real, and complex with zero imaginary part
+        Y = harmonic._modal_sum(lam, c, w, weights, d)
+        np.testing.assert_allclose(Y, ref, rtol=0, atol=1e-15 * np.abs(ref).max())
+    Y = harmonic._modal_sum(lam, c, w, W + 1e-3j * W, d)  # the complex layout
+    ref = h @ (W + 1e-3j * W) + d[:, None, :]
+    np.testing.assert_allclose(Y, ref, rtol=0, atol=1e-15 * np.abs(ref).max())

@@ -81,7 +81,8 @@ def test_sliced_outputs_and_direct_chunks_give_the_same_numbers(monkeypatch):
     direct = gt.frf(t, grid, method="direct")
     monkeypatch.setattr(harmonic, "MODAL_OUT_BYTES", 1)  # one output per slice
     monkeypatch.setattr(harmonic, "DIRECT_BYTES", 1)  # one frequency per solve
-    np.testing.assert_array_equal(gt.frf(t, grid).values, whole.values)
+    peak = np.abs(whole.values).max()  # BLAS may block a narrower product otherwise
+    np.testing.assert_allclose(gt.frf(t, grid).values, whole.values, rtol=0, atol=1e-14 * peak)
     np.testing.assert_allclose(
         gt.frf(t, grid, method="direct").values,
         direct.values,

@@ -64,6 +64,16 @@ class Channels:
         """``(G_rate, Cv, D_rate)`` under a damping model: the elements' own
         dissipation (``element``) and/or Rayleigh's stiffness-proportional ``beta``.
         ``Cv`` is None when no output has a velocity part (modal damping)."""
+        if hasattr(self.G_R, "tocsr"):  # the sparse channels of one large train
+            from scipy import sparse as sp
+
+            if not element and beta == 0:
+                return sp.csr_matrix(self.G_R.shape), None, sp.csr_matrix(self.D_rate.shape)
+            w = 1.0 if element else 0.0
+            rows = sp.diags(self.damped.astype(float))
+            G_rate = (w * self.G_R + beta * self.G_V).tocsr()
+            Cv = (w * self.Cv + beta * (rows @ self.Cq)).tocsr()
+            return G_rate, Cv, (w * self.D_rate + beta * (rows @ self.D)).tocsr()
         if not element and beta == 0:
             return np.zeros_like(self.G_R), None, np.zeros_like(self.D_rate)
         w = 1.0 if element else 0.0
@@ -87,10 +97,20 @@ def _to(a: np.ndarray, shape: tuple) -> np.ndarray:
 
 
 def build_channels(
-    groups: dict[str, ElementGroup], dofs: list[str], kinds: set[str] | None = None
+    groups: dict[str, ElementGroup],
+    dofs: list[str],
+    kinds: set[str] | None = None,
+    *,
+    sparse: bool = False,
 ) -> Channels:
     """Channel matrices for every input, and for every reported output of ``groups``
-    whose kind is in ``kinds`` (default all, ``"displacement"`` included)."""
+    whose kind is in ``kinds`` (default all, ``"displacement"`` included).
+
+    With ``sparse`` (one train, no case axis) every matrix is a ``scipy.sparse`` CSR
+    matrix: each input loads and each output reads a handful of DOFs, so a large
+    train's dense channels (every input by every DOF) would cost O(N^2) memory."""
+    if sparse:
+        return _sparse_channels(groups, dofs, kinds)
     n = len(dofs)
     inputs, parts = [], {"G_V": [], "G_W": [], "G_R": []}
     defaults = []
@@ -164,6 +184,98 @@ def build_channels(
         Cv=_cat(rows["Cv"], -2, (0, n)),
         D=_cat(rows["D"], -2, (0, n_in)),
         D_rate=_cat(rows["D_rate"], -2, (0, n_in)),
+        damped=np.array(damped, dtype=bool),
+    )
+
+
+def _sparse_channels(groups, dofs, kinds) -> Channels:
+    """:func:`build_channels` for one train, as CSR matrices built from their entries."""
+    from scipy import sparse as sp
+
+    n = len(dofs)
+    inputs, defaults, col_of = [], [], {}
+    entries = {k: ([], [], []) for k in ("G_V", "G_W", "G_R")}
+    for grp in groups.values():
+        names = tuple(grp.kind.inputs)
+        if not names:
+            continue
+        for inp in names:
+            col_of[(grp.kind.name, inp)] = len(inputs)
+            inputs += [(grp.kind.name, name, inp) for name in grp.names]
+        inst, local = np.nonzero(grp.dofs >= 0)
+        rows = grp.dofs[inst, local]
+        for key, part in (("G_V", "B_V"), ("G_W", "B_W"), ("G_R", "B_R")):
+            B = grp.matrix(part)  # (n_e, n_coords, n_inputs)
+            for k, inp in enumerate(names):
+                r, c, v = entries[key]
+                r.append(rows)
+                c.append(col_of[(grp.kind.name, inp)] + inst)
+                v.append(B[inst, local, k])
+        dflt = grp.input_defaults()
+        defaults.append(np.swapaxes(dflt, -1, -2).reshape(-1))
+    n_in = len(inputs)
+
+    def build(parts, shape):
+        r, c, v = parts
+        if not r:
+            return sp.csr_matrix(shape)
+        m = sp.csr_matrix((np.concatenate(v), (np.concatenate(r), np.concatenate(c))), shape=shape)
+        m.eliminate_zeros()
+        return m
+
+    G = {k: build(entries[k], (n, n_in)) for k in entries}
+    outputs, damped = [], []
+    out_entries = {k: ([], [], []) for k in ("Cq", "Cv", "D", "D_rate")}
+    for grp in groups.values():
+        num = grp.numeric
+        chosen = [i for i, (okind, _) in enumerate(num.outputs) if kinds is None or okind in kinds]
+        if not chosen:
+            continue
+        n_e = len(grp.names)
+        start = len(outputs)
+        for i in chosen:
+            outputs += [(num.outputs[i][0], name, num.outputs[i][1]) for name in grp.names]
+            damped += [num.damped[num.outputs[i]]] * n_e
+        inst, local = np.nonzero(grp.dofs >= 0)
+        for key in ("Cq", "Cv"):
+            rows_of = grp.outputs(key)  # (n_e, n_outputs, n_coords)
+            r, c, v = out_entries[key]
+            for j, i in enumerate(chosen):
+                r.append(start + j * n_e + inst)
+                c.append(grp.dofs[inst, local])
+                v.append(rows_of[inst, i, local])
+        e = np.arange(n_e)
+        for key in ("D", "D_rate"):
+            loc = grp.outputs(key)  # (n_e, n_outputs, n_inputs_of_kind)
+            r, c, v = out_entries[key]
+            for j, i in enumerate(chosen):
+                for k, inp in enumerate(grp.kind.inputs):
+                    r.append(start + j * n_e + e)
+                    c.append(col_of[(grp.kind.name, inp)] + e)
+                    v.append(loc[:, i, k])
+    if kinds is None or DISPLACEMENT in kinds:
+        start = len(outputs)
+        outputs += [(DISPLACEMENT, d.rsplit(".", 1)[0], d.rsplit(".", 1)[1]) for d in dofs]
+        damped += [False] * n
+        r, c, v = out_entries["Cq"]
+        r.append(start + np.arange(n))
+        c.append(np.arange(n))
+        v.append(np.ones(n))
+    n_out = len(outputs)
+    rows = {
+        k: build(out_entries[k], (n_out, n if k in ("Cq", "Cv") else n_in)) for k in out_entries
+    }
+    return Channels(
+        inputs=inputs,
+        defaults=np.concatenate(defaults) if defaults else np.zeros(0),
+        outputs=outputs,
+        G=(G["G_V"] + G["G_W"]).tocsr(),
+        G_V=G["G_V"],
+        G_R=G["G_R"],
+        Cq=rows["Cq"],
+        Cv=rows["Cv"],
+        D=rows["D"],
+        D_rate=rows["D_rate"],
         damped=np.array(damped, dtype=bool),
     )
 

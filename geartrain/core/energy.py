@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .matrices import is_diagonal
+
 #: Strains are formed in extended precision where the platform has it (x86: 64-bit
 #: mantissa), which removes the rounding of the one remaining subtraction.
 _WIDE = np.longdouble
@@ -83,7 +85,7 @@ def _ritz(groups: dict, M: np.ndarray, basis: np.ndarray):
     energies; shapes stay mass-normalised."""
     Kb = stiffness_in(groups, basis)
     diag = np.diagonal(M, axis1=-2, axis2=-1)
-    if np.array_equal(M, diag[..., :, None] * np.eye(M.shape[-1])):
+    if is_diagonal(M):
         Mb = np.swapaxes(basis, -1, -2) @ (diag[..., :, None] * basis)
     else:
         Mb = np.swapaxes(basis, -1, -2) @ M @ basis
@@ -138,7 +140,8 @@ def refine(groups: dict, M: np.ndarray, omega2: np.ndarray, shapes: np.ndarray, 
         omega2[..., :n_low], shapes[..., :n_low] = lam, basis
         hi = n_low
     order = np.argsort(omega2, axis=-1, kind="stable")
-    omega2 = np.take_along_axis(omega2, order, axis=-1)
-    shapes = np.take_along_axis(shapes, order[..., None, :], axis=-1)
+    if np.any(order != np.arange(order.shape[-1])):  # usually still in order: no copy
+        omega2 = np.take_along_axis(omega2, order, axis=-1)
+        shapes = np.take_along_axis(shapes, order[..., None, :], axis=-1)
     rigid = np.arange(omega2.shape[-1]) < n_rigid[..., None]
     return np.where(rigid, 0.0, omega2), shapes, rigid

@@ -42,6 +42,9 @@ MODAL_OUT_BYTES = 128 * 2**20
 SPLIT_MIN = 4_000_000
 SPARSE_MODE_OUTPUTS = 8
 
+#: A single train of this many DOFs or more keeps its channel matrices sparse.
+SPARSE_CHANNELS = 2000
+
 #: Bytes of dynamic-stiffness matrices the direct path solves at once.
 DIRECT_BYTES = 256 * 2**20
 
@@ -77,14 +80,38 @@ def _requested_kinds(request: Iterable[str] | str | None) -> set[str] | None:
 def output_channels(train, outputs=None) -> list[tuple[str, str, str | None]]:
     """The ``(kind, component, part)`` outputs that ``outputs`` (as for :func:`frf`) names
     on ``train``, in response order, without solving anything."""
-    ch = build_channels(element_groups(train), train.dofs, _requested_kinds(outputs))
+    ch = build_channels(element_groups(train), train.dofs, _requested_kinds(outputs), sparse=True)
     return [ch.outputs[i] for i in _select(ch.outputs, outputs)]
 
 
-def _cmatmul(x: np.ndarray, A: np.ndarray) -> np.ndarray:
-    """``x @ A.T`` for complex ``x`` and real ``A``, as two real products (half the work
-    of promoting ``A`` to complex)."""
+def _cmatmul(x: np.ndarray, A) -> np.ndarray:
+    """``x @ A.T`` for complex ``x`` and real ``A`` (dense, or sparse for one train), as
+    two real products (half the work of promoting ``A`` to complex)."""
+    if _is_sparse(A):
+        return (A @ x.real.T).T + 1j * (A @ x.imag.T).T
     return x.real @ A.T + 1j * (x.imag @ A.T)
+
+
+def _is_sparse(a) -> bool:
+    return hasattr(a, "tocsr")
+
+
+def _rows(a, index):
+    """Rows ``index`` of a channel matrix (dense with case axes, or sparse)."""
+    return a[index] if _is_sparse(a) else a[..., index, :]
+
+
+def _cols(a, index):
+    """Columns ``index`` of a channel matrix."""
+    return a[:, index] if _is_sparse(a) else a[..., :, index]
+
+
+def _nonzero(a) -> bool:
+    return bool(a.nnz and np.any(a.data)) if _is_sparse(a) else bool(np.any(a))
+
+
+def _dense(a):
+    return a.toarray() if _is_sparse(a) else a
 
 
 def _apply(u: np.ndarray, *factors: np.ndarray, constant: bool) -> np.ndarray:
@@ -98,11 +125,11 @@ def _apply(u: np.ndarray, *factors: np.ndarray, constant: bool) -> np.ndarray:
     if constant:
         v = u[..., 0, :]
         for A in reversed(factors):
-            v = np.einsum("...ij,...j->...i", A, v)
+            v = A @ v if _is_sparse(A) else np.einsum("...ij,...j->...i", A, v)
         return np.broadcast_to(v[..., None, :], batch + (n_f, m))
     A = factors[0]
     for B in factors[1:]:
-        A = A @ B
+        A = (B.T @ A.T).T if _is_sparse(B) else A @ B
     return _cmatmul(u, A)
 
 
@@ -143,6 +170,8 @@ def _modal_sum(lam, c, w, W, feedthrough) -> np.ndarray:
     n_f, (m, o) = len(w), W.shape[-2:]
     batch = W.shape[:-2]
     d = np.broadcast_to(feedthrough, batch + (o,))
+    if not np.iscomplexobj(W) or not np.any(W.imag):
+        return _real_modal_sum(lam, c, w, np.real(W), d)
     B = np.empty(batch + (2 * m + 1, 2 * o))
     B[..., :m, 0::2], B[..., :m, 1::2] = W.real, W.imag
     B[..., m : 2 * m, 0::2], B[..., m : 2 * m, 1::2] = W.imag, -W.real
@@ -170,6 +199,42 @@ def _modal_sum(lam, c, w, W, feedthrough) -> np.ndarray:
             kernels.receptance_rows(lam[kk], c[kk], ws, H)
             np.matmul(np.swapaxes(H, -1, -2), flat_B[kk], out=flat_out[kk, s : s + step])
     return out.view(complex)
+
+
+def _real_modal_sum(lam, c, w, W, d) -> np.ndarray:
+    """:func:`_modal_sum` for real weights (real input amplitudes, the usual STE and
+    friction): ``Re Y = Re h W + Re d`` and ``Im Y = Im h W + Im d``, written straight
+    into the interleaved complex result, half the work of the complex layout (whose
+    blocks of ``Im W`` would be zeros)."""
+    n_f, (m, o) = len(w), W.shape[-2:]
+    batch = W.shape[:-2]
+    cases = int(np.prod(batch, dtype=int))
+    out = np.empty(batch + (n_f, o), dtype=complex)
+    parts = out.reshape(cases, n_f, o).view(float).reshape(cases, n_f, o, 2)
+    re, im = parts[..., 0], parts[..., 1]
+    flat_W = np.ascontiguousarray(W, dtype=float).reshape(cases, m, o)
+    flat_d = np.ascontiguousarray(d).reshape(cases, o)
+    lam = np.ascontiguousarray(np.broadcast_to(lam, batch + (m,)), dtype=float).reshape(cases, m)
+    c = np.ascontiguousarray(np.broadcast_to(c, batch + (m,)), dtype=float).reshape(cases, m)
+    w = np.ascontiguousarray(w, dtype=float)
+    rows = 2 * m + 1
+    per_case = max(1, MODAL_BLOCK // (rows * n_f))
+    step = n_f if per_case > 1 else max(16, MODAL_BLOCK // rows)
+    buffer = np.empty((min(per_case, cases), rows, min(step, n_f)))
+    for k in range(0, cases, per_case):
+        kk = slice(k, k + per_case)
+        for s in range(0, n_f, step):
+            ws = w[s : s + step]
+            H = buffer[: len(lam[kk]), :, : len(ws)]
+            kernels.receptance_rows(lam[kk], c[kk], ws, H)  # rows Re h, -Im h, 1
+            Ht = np.swapaxes(H, -1, -2)
+            r, i = re[kk, s : s + step], im[kk, s : s + step]
+            np.matmul(Ht[..., :m], flat_W[kk], out=r)
+            np.matmul(Ht[..., m : 2 * m], flat_W[kk], out=i)
+            r += flat_d[kk, None, :].real
+            np.negative(i, out=i)
+            i += flat_d[kk, None, :].imag
+    return out
 
 
 def _sliced_modal_sum(lam, c, w, fm, CqPhi, feedthrough) -> np.ndarray:
@@ -281,7 +346,11 @@ class HarmonicAnalysis:
         self.system = system
         groups = system.groups
         self.batch_shape = self.system.K.shape[:-2]
-        self.channels = ch = build_channels(groups, self.system.dofs, _requested_kinds(outputs))
+        # one large train: sparse channels (a dense one is every input by every DOF)
+        self.sparse = not self.batch_shape and len(self.system.dofs) >= SPARSE_CHANNELS
+        self.channels = ch = build_channels(
+            groups, self.system.dofs, _requested_kinds(outputs), sparse=self.sparse
+        )
         self.selection = sel = _select(ch.outputs, outputs)
         self.outputs = [ch.outputs[i] for i in sel]
         self.lines = _vector_lines(groups)
@@ -304,8 +373,8 @@ class HarmonicAnalysis:
             self.C = C
             self.proportional, self.modal_damping = _is_proportional(Phi, C)
         self.G_rate, Cv, self.D_rate = ch.damped_by(damping.element, damping.beta)
-        self.Cq = ch.Cq[..., sel, :]
-        self.Cv = None if Cv is None else Cv[..., sel, :]
+        self.Cq = _rows(ch.Cq, sel)
+        self.Cv = None if Cv is None else _rows(Cv, sel)
         # A rigid-body mode strains no element (K phi = 0 makes every spring's stretch
         # vanish), so its element outputs are exactly zero; computed, they would be
         # rounding noise times the large rigid-body motion, swamping small stretches.
@@ -319,7 +388,7 @@ class HarmonicAnalysis:
         no_strain = strain[:, None] & self.rigid[..., None, :]
         self.CqPhi = np.where(no_strain, 0.0, self._recover(self.Cq))
         self.CvPhi = None
-        if self.Cv is not None and np.any(self.Cv):
+        if self.Cv is not None and _nonzero(self.Cv):
             self.CvPhi = np.where(no_strain, 0.0, self._recover(self.Cv))
 
     def __repr__(self) -> str:
@@ -360,7 +429,10 @@ class HarmonicAnalysis:
             raise ParameterError("a study varies friction coefficients through its cases")
         overrides = {("element", m, f): np.float64(v) for (m, f), v in changes.items()}
         ch = build_channels(
-            element_groups(self.train, overrides), self.system.dofs, {"displacement"}
+            element_groups(self.train, overrides),
+            self.system.dofs,
+            {"displacement"},
+            sparse=self.sparse,
         )
         G_rate, _, _ = ch.damped_by(self.damping.element, self.damping.beta)
         return ch.G, G_rate
@@ -434,10 +506,10 @@ class HarmonicAnalysis:
                 "torque amplitude is zero): the response is zero"
             )
         u = np.broadcast_to(u[..., active], u.shape[:-2] + (len(f), len(active)))
-        G, G_rate = G[..., :, active], G_rate[..., :, active]
+        G, G_rate = _cols(G, active), _cols(G_rate, active)
         self._check_load(G, u, [ch.inputs[i] for i in active])
-        D = ch.D[..., sel, :][..., active]
-        D_rate = self.D_rate[..., sel, :][..., active]
+        D = _cols(_rows(ch.D, sel), active)
+        D_rate = _cols(_rows(self.D_rate, sel), active)
         use_modal = method == "modal" or (method == "auto" and self.proportional)
         if self.batch_shape and not use_modal:
             raise ParameterError("batched variants are solved by modal superposition only")
@@ -453,7 +525,7 @@ class HarmonicAnalysis:
         if use_modal:
             self._check_bounded(f, w)
         iw = (1j * w)[:, None]
-        rate = bool(np.any(G_rate))
+        rate = _nonzero(G_rate)
         if contributions:
             if self.batch_shape or not use_modal:
                 raise ParameterError("contributions are computed for one train on the modal path")
@@ -468,7 +540,7 @@ class HarmonicAnalysis:
             Y = self._modal(u, G, G_rate if rate else None, constant, w, feed)
         else:
             Y = self._direct(u, G, G_rate if rate else None, constant, w, chunk) + feed
-        if np.any(D_rate):
+        if _nonzero(D_rate):
             Y = Y + iw * _apply(u, D_rate, constant=constant)
         return self._result(f, Y, use_modal)
 
@@ -478,7 +550,8 @@ class HarmonicAnalysis:
         if not inputs or G.shape[-2] == 0 or u.shape[-2] == 0:
             return
         with np.errstate(over="ignore", invalid="ignore"):
-            load = np.abs(G).max(axis=-2) * np.abs(u).max(axis=-2)
+            top = abs(G).max(axis=0).toarray().ravel() if _is_sparse(G) else np.abs(G).max(axis=-2)
+            load = top * np.abs(u).max(axis=-2)
         bad = ~np.isfinite(load).reshape(-1, load.shape[-1]).all(axis=0)
         if np.any(bad):
             kind, comp, inp = inputs[int(np.argmax(bad))]
@@ -543,6 +616,8 @@ class HarmonicAnalysis:
         """``H[f, output, input]``: each output per unit amplitude of each input, by
         modal superposition (``y = H u``)."""
         lam, Phi = self.omega2, self.shapes
+        G, D, D_rate = _dense(G), _dense(D), _dense(D_rate)
+        G_rate = None if G_rate is None else _dense(G_rate)
         iw = (1j * w)[:, None, None]
         h = 1.0 / (lam - (w**2)[:, None] + 1j * w[:, None] * self.modal_damping)  # (n_f, m)
         load = Phi.T @ G  # (m, k)
@@ -563,19 +638,14 @@ class HarmonicAnalysis:
         o, m = self.CqPhi.shape
         if o * m < SPLIT_MIN:
             return None
-        nz = self.CqPhi != 0
-        few = np.count_nonzero(nz, axis=0) <= SPARSE_MODE_OUTPUTS
+        few = np.count_nonzero(self.CqPhi, axis=0) <= SPARSE_MODE_OUTPUTS
         dense = np.flatnonzero(~few)
-        rows = np.flatnonzero(nz[:, dense].any(axis=1))
+        rows = np.flatnonzero(np.count_nonzero(self.CqPhi[:, dense], axis=1))
         if 2 * len(dense) * len(rows) > o * m:
             return None
         from scipy import sparse
 
-        S = (
-            sparse.csr_matrix(np.where(few[None, :], self.CqPhi, 0.0)[:, few])
-            if few.any()
-            else None
-        )
+        S = sparse.csr_matrix(self.CqPhi[:, few]) if few.any() else None
         return dense, rows, S
 
     def _modal(self, u, G, G_rate, constant, w, feedthrough):
@@ -636,9 +706,9 @@ class HarmonicAnalysis:
                     "(an undamped resonance, or a rigid-body mode at a vanishing "
                     "frequency): add damping or move the grid"
                 ) from None
-            Y[s : s + chunk] = q @ self.Cq.T
+            Y[s : s + chunk] = _cmatmul(q, self.Cq)
             if self.Cv is not None:
-                Y[s : s + chunk] += iw[s : s + chunk] * (q @ self.Cv.T)
+                Y[s : s + chunk] += iw[s : s + chunk] * _cmatmul(q, self.Cv)
         return Y
 
 

@@ -22,6 +22,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..errors import GearTrainError, ParameterError, warn
+from .matrices import is_diagonal
 
 if TYPE_CHECKING:
     from .assembly import System
@@ -38,8 +39,7 @@ RIGID_TOL = 1e-24
 def _mass_factor(M: np.ndarray) -> tuple[np.ndarray, bool]:
     """Return ``L`` with ``M = L L^T`` (diagonal sqrt if M is diagonal)."""
     diag = np.diagonal(M, axis1=-2, axis2=-1)
-    off = M - diag[..., :, None] * np.eye(M.shape[-1])
-    if not np.any(off):
+    if is_diagonal(M):
         if np.any(diag <= 0):
             raise GearTrainError("mass matrix is singular: a DOF has no mass or inertia")
         return np.sqrt(diag), True
@@ -203,7 +203,7 @@ class Modes:
         diagonal M, as every kind geartrain has gives, costs O(N^2), not a product).
         """
         diag = np.diagonal(self.M)
-        if np.array_equal(self.M, np.diag(diag)):
+        if is_diagonal(self.M):
             return self.shapes * (diag[:, None] * self.shapes)
         return self.shapes * (self.M @ self.shapes)
 
@@ -265,7 +265,8 @@ def eigensolution(system: System, rigid_tol: float = RIGID_TOL):
     shapes = np.zeros(M.shape)
     rigid = np.zeros(M.shape[:-1], dtype=bool)
     col = 0
-    for b, (idx, lb, sb) in enumerate(_block_solutions(M, K, blocks)):
+    multi = [b for b, idx in enumerate(blocks) if len(idx) > 1]
+    for b, (idx, lb, sb) in zip(multi, _block_solutions(M, K, [blocks[b] for b in multi])):
         cols = slice(col, col + len(idx))
         full = np.zeros(M.shape[:-1] + (len(idx),))
         full[..., idx, :] = sb
@@ -273,6 +274,18 @@ def eigensolution(system: System, rigid_tol: float = RIGID_TOL):
             system.groups, M, lb, full, counts[..., b]
         )
         col += len(idx)
+    single = [b for b, idx in enumerate(blocks) if len(idx) == 1]
+    if single:  # every one-DOF block at once (a chain's OLOA motions, one per gear)
+        d = np.concatenate([blocks[b] for b in single])
+        m, k = M[..., d, d], K[..., d, d]
+        if np.any(m <= 0):
+            raise GearTrainError("mass matrix is singular: a DOF has no mass or inertia")
+        cols = np.arange(col, col + len(d))
+        free = counts[..., single] > 0  # no element acts on it: a rigid-body mode
+        s = 1.0 / np.sqrt(m)
+        lam[..., cols] = np.where(free, 0.0, k * s * s)
+        shapes[..., d, cols] = s
+        rigid[..., cols] = free
     lam, shapes, rigid = _sorted(lam, shapes, rigid)
     _warn_unresolved(lam, rigid, rigid_tol)
     return lam, shapes, rigid
