@@ -260,15 +260,12 @@ class System:
         return len(self.dofs)
 
 
-#: Bytes per entry of an N x N matrix that assembly plus modal analysis hold at their
-#: peak: M, K, the scaled matrix, the eigenvectors and the refined shapes, with
-#: LAPACK's work space (python benchmarks/bench_scale.py: chains of 3,002 and 6,002 DOF
-#: peak at 78 and 52 bytes per N^2 entry, interpreter included).
-DENSE_BYTES_PER_ENTRY = 80
-
-#: The same for a forced response, which adds the dense channel matrices (every input
-#: of every element by every DOF) and the recovered outputs (measured 165 and 146).
-RESPONSE_BYTES_PER_ENTRY = 170
+#: Bytes per entry of an N x N matrix that assembly plus modal analysis, or a forced
+#: response, hold at their peak: M, K, the block being solved, the mode shapes, with
+#: LAPACK's work space (python benchmarks/bench_scale.py: chains of 3,002, 6,002 and
+#: 9,002 DOF peak at 57, 42 and 42 bytes per entry beyond the interpreter's 0.15 GB,
+#: modes and FRF alike: a forced response keeps its channels sparse).
+DENSE_BYTES_PER_ENTRY = 56
 
 
 def require_dense(n: int, cases: int = 1, per_entry: float = DENSE_BYTES_PER_ENTRY) -> None:

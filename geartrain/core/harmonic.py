@@ -22,7 +22,7 @@ import numpy as np
 
 from ..errors import GearTrainError, ParameterError, TopologyError, warn
 from . import kernels
-from .assembly import RESPONSE_BYTES_PER_ENTRY, assemble, element_groups, require_dense
+from .assembly import assemble, element_groups, require_dense
 from .channels import build_channels, lines_of_action, output_kinds
 from .damping import ElementDamping, ModalDamping, resolve
 from .excitation import Excitation
@@ -311,7 +311,7 @@ class HarmonicAnalysis:
         damping = resolve(damping)
         check_rigid_tol(rigid_tol)
         _requested_kinds(outputs)  # a bad request is refused before any numerics
-        require_dense(len(train.dofs), per_entry=RESPONSE_BYTES_PER_ENTRY)
+        require_dense(len(train.dofs))
         groups = element_groups(train)
         train.validate(groups)
         self._prepare(train, damping, assemble(train, groups, validate=False), outputs, rigid_tol)
