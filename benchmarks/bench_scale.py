@@ -1,6 +1,10 @@
 """Scale honesty (issue 11): the largest gear chains, modes plus an FRF of every
 bearing force, each size in a fresh process so that its peak memory is its own.
 
+One :class:`geartrain.HarmonicAnalysis` gives both: "modes" is its preparation
+(assembly, the eigensolution with its refinement, the output channels), "modes + FRF"
+adds the response.
+
 Targets: a 3,000-gear chain, modes + a 2,000-point FRF, in <= 30 s and <= 4 GB; and
 the largest chain that modes + a 500-point FRF handle within 8 GB (the memory check
 refuses larger ones up front, before assembling).
@@ -27,9 +31,11 @@ n, points = int(sys.argv[2]), int(sys.argv[3])
 t = chain(n)
 t0 = time.perf_counter()
 try:
-    m = t.modes()
+    # one analysis gives both: its natural frequencies (and shapes), then the response
+    a = gt.HarmonicAnalysis(t, outputs=["bearing_force"])
+    hz = (a.omega2 ** 0.5) / (2 * 3.141592653589793)
     t1 = time.perf_counter()
-    r = gt.frf(t, (10, 20000, points), outputs=["bearing_force"])
+    r = a.response((10, 20000, points))
     t2 = time.perf_counter()
     out = {"dofs": len(t.dofs), "modes_s": t1 - t0, "total_s": t2 - t0, "outputs": len(r.outputs)}
 except gt.GearTrainError as err:

@@ -149,7 +149,7 @@ def test_sparse_channels_give_the_dense_response(options, monkeypatch):
         )
 
 
-def test_real_weights_modal_sum_against_the_closed_form():
+def test_real_weights_modal_sum_against_the_closed_form(monkeypatch):
     """The real-weight layout of the modal sum against h @ W + d written out."""
     rng = np.random.default_rng(0)
     lam, c = np.sort(rng.uniform(1, 1e8, (3, 12)), axis=-1), rng.uniform(0, 10, (3, 12))
@@ -157,6 +157,7 @@ def test_real_weights_modal_sum_against_the_closed_form():
     W, d = rng.standard_normal((3, 12, 5)), rng.standard_normal((3, 5)) + 1j
     h = 1 / (lam[:, None, :] - (w**2)[None, :, None] + 1j * w[None, :, None] * c[:, None, :])
     ref = h @ W + d[:, None, :]
+    monkeypatch.setattr(harmonic, "REAL_SUM_MIN", 0)  # the real layout at this size
     for weights in (W, W.astype(complex)):  # real, and complex with zero imaginary part
         Y = harmonic._modal_sum(lam, c, w, weights, d)
         np.testing.assert_allclose(Y, ref, rtol=0, atol=1e-15 * np.abs(ref).max())

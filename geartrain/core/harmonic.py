@@ -42,6 +42,11 @@ MODAL_OUT_BYTES = 128 * 2**20
 SPLIT_MIN = 4_000_000
 SPARSE_MODE_OUTPUTS = 8
 
+#: Real modal weights of at least this many (mode, output) pairs are summed as two
+#: real products (half the arithmetic); below it the one interleaved product of the
+#: complex layout costs less than writing real and imaginary parts apart.
+REAL_SUM_MIN = 200_000
+
 #: A single train of this many DOFs or more keeps its channel matrices sparse.
 SPARSE_CHANNELS = 2000
 
@@ -170,7 +175,7 @@ def _modal_sum(lam, c, w, W, feedthrough) -> np.ndarray:
     n_f, (m, o) = len(w), W.shape[-2:]
     batch = W.shape[:-2]
     d = np.broadcast_to(feedthrough, batch + (o,))
-    if not np.iscomplexobj(W) or not np.any(W.imag):
+    if m * o >= REAL_SUM_MIN and (not np.iscomplexobj(W) or not np.any(W.imag)):
         return _real_modal_sum(lam, c, w, np.real(W), d)
     B = np.empty(batch + (2 * m + 1, 2 * o))
     B[..., :m, 0::2], B[..., :m, 1::2] = W.real, W.imag
