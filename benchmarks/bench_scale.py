@@ -17,6 +17,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import statistics
 import subprocess
 import sys
 from pathlib import Path
@@ -50,22 +51,31 @@ def main() -> None:
     ap.add_argument("--sizes", type=int, nargs="+", default=[1000, 2000, 3000])
     ap.add_argument("--points", type=int, nargs="+", default=[500, 2000])
     ap.add_argument("--limit", default="8G", help="GEARTRAIN_MEMORY_LIMIT of the runs")
+    ap.add_argument("--repeat", type=int, default=1, help="fresh runs per size (median)")
     args = ap.parse_args()
     env = {**os.environ, "GEARTRAIN_MEMORY_LIMIT": args.limit}
     here = str(Path(__file__).parent)
     print(f"chains, modes + FRF of every bearing force (memory limit {args.limit})")
     for points in args.points:
         for n in args.sizes:
-            p = subprocess.run(
-                [sys.executable, "-c", CHILD, here, str(n), str(points)],
-                capture_output=True,
-                text=True,
-                env=env,
-            )
-            if p.returncode:
+            runs = []
+            for _ in range(args.repeat):
+                p = subprocess.run(
+                    [sys.executable, "-c", CHILD, here, str(n), str(points)],
+                    capture_output=True,
+                    text=True,
+                    env=env,
+                )
+                if p.returncode:
+                    break
+                runs.append(json.loads(p.stdout.strip().splitlines()[-1]))
+            if not runs:
                 print(f"  N = {n:5d}, {points} points: failed: {p.stderr.strip()[-300:]}")
                 continue
-            r = json.loads(p.stdout.strip().splitlines()[-1])
+            r = runs[0]
+            if "refused" not in r:  # medians over the runs
+                for key in ("modes_s", "total_s", "peak_gb"):
+                    r[key] = statistics.median(x[key] for x in runs)
             if "refused" in r:
                 print(
                     f"  N = {n:5d} ({r['dofs']} DOF), {points} points: refused after "

@@ -261,11 +261,12 @@ class System:
 
 
 #: Bytes per entry of an N x N matrix that assembly plus modal analysis, or a forced
-#: response, hold at their peak: M, K, the block being solved, the mode shapes, with
-#: LAPACK's work space (python benchmarks/bench_scale.py: chains of 3,002, 6,002 and
-#: 9,002 DOF peak at 57, 42 and 42 bytes per entry beyond the interpreter's 0.15 GB,
-#: modes and FRF alike: a forced response keeps its channels sparse).
-DENSE_BYTES_PER_ENTRY = 56
+#: response, hold at their peak (M, K, the block being solved, the mode shapes, with
+#: LAPACK's work space), and a fixed part beside them (python benchmarks/bench_scale.py:
+#: chains of 3,002, 6,002 and 9,002 DOF peak at 0.49, 1.52 and 3.31 GB beyond the
+#: interpreter, modes and FRF alike: a forced response keeps its channels sparse).
+DENSE_BYTES_PER_ENTRY = 48
+DENSE_BYTES_FIXED = 64 * 2**20
 
 
 def require_dense(n: int, cases: int = 1, per_entry: float = DENSE_BYTES_PER_ENTRY) -> None:
@@ -286,7 +287,7 @@ def require_dense(n: int, cases: int = 1, per_entry: float = DENSE_BYTES_PER_ENT
     None
     """
     require(
-        per_entry * float(n) ** 2 * cases,
+        per_entry * float(n) ** 2 * cases + DENSE_BYTES_FIXED,
         f"the dense matrices of {n} DOFs" + (f" for {cases} cases" if cases > 1 else ""),
         "model fewer DOFs (a rigid bearing removes a gear's x and y), or run a study in "
         "smaller chunks (Study.run(chunk=...))",
