@@ -112,16 +112,13 @@ def build_channels(
     if sparse:
         return _sparse_channels(groups, dofs, kinds)
     n = len(dofs)
-    inputs, parts = [], {"G_V": [], "G_W": [], "G_R": []}
+    inputs, col_of = _input_channels(groups)
+    parts = {"G_V": [], "G_W": [], "G_R": []}
     defaults = []
-    col_of = {}
     for grp in groups.values():
         names = tuple(grp.kind.inputs)
         if not names:
             continue
-        for inp in names:
-            col_of[(grp.kind.name, inp)] = len(inputs)
-            inputs += [(grp.kind.name, name, inp) for name in grp.names]
         # the three load matrices side by side: one scatter, then split
         k = len(names) * len(grp.names)
         both = scatter_columns(
@@ -136,15 +133,9 @@ def build_channels(
     damped = []
     n_in = len(inputs)
     e_of = {}
-    for grp in groups.values():
-        num = grp.numeric
-        chosen = [i for i, (okind, _) in enumerate(num.outputs) if kinds is None or okind in kinds]
-        if not chosen:
-            continue
+    for grp, chosen in _reported(groups, kinds):
         n_e = len(grp.names)
-        for i in chosen:
-            outputs += [(num.outputs[i][0], name, num.outputs[i][1]) for name in grp.names]
-            damped += [num.damped[num.outputs[i]]] * n_e
+        _label(outputs, damped, grp, chosen)
         # Cq and Cv side by side, (..., n_e, n_coords, 2 k) -> rows (..., 2 k n_e, N)
         local = np.concatenate([grp.outputs(r)[..., chosen, :] for r in ("Cq", "Cv")], -2)
         both = np.swapaxes(scatter_columns(grp, np.swapaxes(local, -1, -2), n), -1, -2)
@@ -188,20 +179,47 @@ def build_channels(
     )
 
 
+def _reported(groups, kinds):
+    """``(group, indices of its outputs)`` of every group reporting a requested kind."""
+    for grp in groups.values():
+        out = grp.numeric.outputs
+        chosen = [i for i, (okind, _) in enumerate(out) if kinds is None or okind in kinds]
+        if chosen:
+            yield grp, chosen
+
+
+def _label(outputs: list, damped: list, grp, chosen: list[int]) -> None:
+    """Append the labels ``(kind, component, part)`` of a group's chosen outputs, output
+    by output, and whether each is a force that Rayleigh damping rates."""
+    num = grp.numeric
+    for i in chosen:
+        outputs += [(num.outputs[i][0], name, num.outputs[i][1]) for name in grp.names]
+        damped += [num.damped[num.outputs[i]]] * len(grp.names)
+
+
+def _input_channels(groups) -> tuple[list, dict]:
+    """Every input of every instance, ``(kind, component, input)``, and the column where
+    each (kind, input) pair's instances start: the order both builders share."""
+    inputs, col_of = [], {}
+    for grp in groups.values():
+        for inp in grp.kind.inputs:
+            col_of[(grp.kind.name, inp)] = len(inputs)
+            inputs += [(grp.kind.name, name, inp) for name in grp.names]
+    return inputs, col_of
+
+
 def _sparse_channels(groups, dofs, kinds) -> Channels:
     """:func:`build_channels` for one train, as CSR matrices built from their entries."""
     from scipy import sparse as sp
 
     n = len(dofs)
-    inputs, defaults, col_of = [], [], {}
+    inputs, col_of = _input_channels(groups)
+    defaults = []
     entries = {k: ([], [], []) for k in ("G_V", "G_W", "G_R")}
     for grp in groups.values():
         names = tuple(grp.kind.inputs)
         if not names:
             continue
-        for inp in names:
-            col_of[(grp.kind.name, inp)] = len(inputs)
-            inputs += [(grp.kind.name, name, inp) for name in grp.names]
         inst, local = np.nonzero(grp.dofs >= 0)
         rows = grp.dofs[inst, local]
         for key, part in (("G_V", "B_V"), ("G_W", "B_W"), ("G_R", "B_R")):
@@ -226,16 +244,10 @@ def _sparse_channels(groups, dofs, kinds) -> Channels:
     G = {k: build(entries[k], (n, n_in)) for k in entries}
     outputs, damped = [], []
     out_entries = {k: ([], [], []) for k in ("Cq", "Cv", "D", "D_rate")}
-    for grp in groups.values():
-        num = grp.numeric
-        chosen = [i for i, (okind, _) in enumerate(num.outputs) if kinds is None or okind in kinds]
-        if not chosen:
-            continue
+    for grp, chosen in _reported(groups, kinds):
         n_e = len(grp.names)
         start = len(outputs)
-        for i in chosen:
-            outputs += [(num.outputs[i][0], name, num.outputs[i][1]) for name in grp.names]
-            damped += [num.damped[num.outputs[i]]] * n_e
+        _label(outputs, damped, grp, chosen)
         inst, local = np.nonzero(grp.dofs >= 0)
         for key in ("Cq", "Cv"):
             rows_of = grp.outputs(key)  # (n_e, n_outputs, n_coords)
