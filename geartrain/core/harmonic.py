@@ -164,6 +164,35 @@ def _select(outputs: list, request: Iterable[str] | None) -> np.ndarray:
     return np.array(keep, dtype=np.intp)
 
 
+def _receptance_blocks(lam, c, w, batch: tuple, m: int):
+    """The receptance rows ``[Re h | -Im h | 1]`` (:mod:`geartrain.core.kernels`) block by
+    block: yields ``(cases slice, frequency slice, H^T)`` with ``H^T`` of shape
+    ``(cases in block, frequencies in block, 2 m + 1)``.
+
+    Blocks hold whole cases, or frequencies when one case is too large, small enough for
+    the cache between building ``H`` and the product, yet long along the frequency axis:
+    BLAS is slow on many short products. One buffer serves every block: under a fixed
+    malloc trim threshold (dask workers set one) each fresh block would be mapped and
+    page-faulted anew.
+    """
+    n_f = len(w)
+    cases = int(np.prod(batch, dtype=int))
+    lam = np.ascontiguousarray(np.broadcast_to(lam, batch + (m,)), dtype=float).reshape(cases, m)
+    c = np.ascontiguousarray(np.broadcast_to(c, batch + (m,)), dtype=float).reshape(cases, m)
+    w = np.ascontiguousarray(w, dtype=float)  # so every slice of it is contiguous too
+    rows = 2 * m + 1
+    per_case = max(1, MODAL_BLOCK // (rows * n_f))
+    step = n_f if per_case > 1 else max(16, MODAL_BLOCK // rows)
+    buffer = np.empty((min(per_case, cases), rows, min(step, n_f)))  # modes along rows
+    for k in range(0, cases, per_case):
+        kk = slice(k, k + per_case)
+        for s in range(0, n_f, step):
+            ws = w[s : s + step]
+            H = buffer[: len(lam[kk]), :, : len(ws)]
+            kernels.receptance_rows(lam[kk], c[kk], ws, H)
+            yield kk, slice(s, s + step), np.swapaxes(H, -1, -2)
+
+
 def _modal_sum(lam, c, w, W, feedthrough) -> np.ndarray:
     """``Y[f] = sum_r h_r(w_f) W[r] + d`` with ``h_r = 1 / (lam_r - w^2 + i w c_r)``.
 
@@ -183,26 +212,9 @@ def _modal_sum(lam, c, w, W, feedthrough) -> np.ndarray:
     B[..., -1, 0::2], B[..., -1, 1::2] = d.real, d.imag
     out = np.empty(batch + (n_f, 2 * o))
     cases = int(np.prod(batch, dtype=int))
-    lam = np.ascontiguousarray(np.broadcast_to(lam, batch + (m,)), dtype=float).reshape(cases, m)
-    c = np.ascontiguousarray(np.broadcast_to(c, batch + (m,)), dtype=float).reshape(cases, m)
-    w = np.ascontiguousarray(w, dtype=float)  # so every slice of it is contiguous too
-    # Blocks of whole cases, or of frequencies when one case is too large, small enough
-    # for the cache between building H and the product, yet long along the frequency
-    # axis: BLAS is slow on many short products.
-    rows = 2 * m + 1
-    per_case = max(1, MODAL_BLOCK // (rows * n_f))
-    step = n_f if per_case > 1 else max(16, MODAL_BLOCK // rows)
-    flat_B, flat_out = B.reshape(cases, rows, 2 * o), out.reshape(cases, n_f, 2 * o)
-    # one buffer for every block: under a fixed malloc trim threshold (dask workers set
-    # one) each fresh block would be mapped and page-faulted anew
-    buffer = np.empty((min(per_case, cases), rows, min(step, n_f)))  # modes along rows
-    for k in range(0, cases, per_case):
-        kk = slice(k, k + per_case)
-        for s in range(0, n_f, step):
-            ws = w[s : s + step]
-            H = buffer[: len(lam[kk]), :, : len(ws)]
-            kernels.receptance_rows(lam[kk], c[kk], ws, H)
-            np.matmul(np.swapaxes(H, -1, -2), flat_B[kk], out=flat_out[kk, s : s + step])
+    flat_B, flat_out = B.reshape(cases, 2 * m + 1, 2 * o), out.reshape(cases, n_f, 2 * o)
+    for kk, ss, Ht in _receptance_blocks(lam, c, w, batch, m):
+        np.matmul(Ht, flat_B[kk], out=flat_out[kk, ss])
     return out.view(complex)
 
 
@@ -219,26 +231,13 @@ def _real_modal_sum(lam, c, w, W, d) -> np.ndarray:
     re, im = parts[..., 0], parts[..., 1]
     flat_W = np.ascontiguousarray(W, dtype=float).reshape(cases, m, o)
     flat_d = np.ascontiguousarray(d).reshape(cases, o)
-    lam = np.ascontiguousarray(np.broadcast_to(lam, batch + (m,)), dtype=float).reshape(cases, m)
-    c = np.ascontiguousarray(np.broadcast_to(c, batch + (m,)), dtype=float).reshape(cases, m)
-    w = np.ascontiguousarray(w, dtype=float)
-    rows = 2 * m + 1
-    per_case = max(1, MODAL_BLOCK // (rows * n_f))
-    step = n_f if per_case > 1 else max(16, MODAL_BLOCK // rows)
-    buffer = np.empty((min(per_case, cases), rows, min(step, n_f)))
-    for k in range(0, cases, per_case):
-        kk = slice(k, k + per_case)
-        for s in range(0, n_f, step):
-            ws = w[s : s + step]
-            H = buffer[: len(lam[kk]), :, : len(ws)]
-            kernels.receptance_rows(lam[kk], c[kk], ws, H)  # rows Re h, -Im h, 1
-            Ht = np.swapaxes(H, -1, -2)
-            r, i = re[kk, s : s + step], im[kk, s : s + step]
-            np.matmul(Ht[..., :m], flat_W[kk], out=r)
-            np.matmul(Ht[..., m : 2 * m], flat_W[kk], out=i)
-            r += flat_d[kk, None, :].real
-            np.negative(i, out=i)
-            i += flat_d[kk, None, :].imag
+    for kk, ss, Ht in _receptance_blocks(lam, c, w, batch, m):
+        r, i = re[kk, ss], im[kk, ss]
+        np.matmul(Ht[..., :m], flat_W[kk], out=r)
+        np.matmul(Ht[..., m : 2 * m], flat_W[kk], out=i)  # rows -Im h
+        r += flat_d[kk, None, :].real
+        np.negative(i, out=i)
+        i += flat_d[kk, None, :].imag
     return out
 
 
@@ -637,9 +636,9 @@ class HarmonicAnalysis:
         return H + D[None] + iw * D_rate[None]
 
     def _sparse_split(self):
-        """``(dense modes, their output rows, sparse weights)`` when splitting the
-        modal sum between few-output modes and the rest saves at least half its
-        work, else None (small trains keep the one dense product)."""
+        """``(dense modes, their output rows, few-output modes, their sparse weights)``
+        when splitting the modal sum between few-output modes and the rest saves at
+        least half its work, else None (small trains keep the one dense product)."""
         o, m = self.CqPhi.shape
         if o * m < SPLIT_MIN:
             return None
@@ -651,7 +650,7 @@ class HarmonicAnalysis:
         from scipy import sparse
 
         S = sparse.csr_matrix(self.CqPhi[:, few]) if few.any() else None
-        return dense, rows, S
+        return dense, rows, np.flatnonzero(few), S
 
     def _modal(self, u, G, G_rate, constant, w, feedthrough):
         lam, Phi = self.omega2, self.shapes
@@ -668,7 +667,7 @@ class HarmonicAnalysis:
             # modes of many small blocks (each gear's OLOA motion on its bearing) touch
             # a few outputs each: summed sparsely; the large blocks' modes densely, over
             # the outputs they reach
-            dense, rows, S = split
+            dense, rows, few, S = split
             Y = np.array(np.broadcast_to(feedthrough[0], (len(w), len(self.outputs))))
             if len(dense):
                 sub = self.CqPhi[np.ix_(rows, dense)]
@@ -676,9 +675,8 @@ class HarmonicAnalysis:
                     lam[dense], self.modal_damping[dense], w, fm[dense], sub, 0.0
                 )
             if S is not None:
-                idx = np.flatnonzero(~np.isin(np.arange(len(lam)), dense))
-                h = 1.0 / (lam[idx] - (w**2)[:, None] + 1j * w[:, None] * self.modal_damping[idx])
-                Y += (S @ (h * fm[idx]).T).T
+                h = 1.0 / (lam[few] - (w**2)[:, None] + 1j * w[:, None] * self.modal_damping[few])
+                Y += (S @ (h * fm[few]).T).T
             return Y
         h = 1.0 / (lam - (w**2)[:, None] + iw * self.modal_damping)  # (n_f, n_modes)
         eta = _apply(u, Phi.T, G, constant=constant) * h

@@ -107,18 +107,21 @@ def coupled_blocks(M: np.ndarray, K: np.ndarray) -> list[np.ndarray]:
 
 
 def _block_solutions(M: np.ndarray, K: np.ndarray, blocks: list[np.ndarray]):
-    """Eigenvalues and mass-normalised shapes (on the block's own DOFs) of each block."""
+    """Eigenvalues and mass-normalised shapes (on the block's own DOFs) of each block
+    of two DOFs or more."""
     for idx in blocks:
-        if len(idx) > 1:
-            sub = np.ix_(idx, idx)
-            yield idx, *_eigh_block(M[(...,) + sub], K[(...,) + sub])
-            continue
-        # one DOF (an OLOA motion on its bearing): k / m, 1 / sqrt(m)
-        m, k = M[..., idx, idx], K[..., idx, idx]
-        if np.any(m <= 0):
-            raise GearTrainError("mass matrix is singular: a DOF has no mass or inertia")
-        s = 1.0 / np.sqrt(m)
-        yield idx, k * s * s, s[..., None, :]
+        sub = np.ix_(idx, idx)
+        yield idx, *_eigh_block(M[(...,) + sub], K[(...,) + sub])
+
+
+def _one_dof_blocks(M: np.ndarray, K: np.ndarray, d: np.ndarray):
+    """Every one-DOF block ``d`` at once (an OLOA motion on its bearing, one per gear of
+    a chain): eigenvalues ``k / m`` and shape entries ``1 / sqrt(m)``."""
+    m, k = M[..., d, d], K[..., d, d]
+    if np.any(m <= 0):
+        raise GearTrainError("mass matrix is singular: a DOF has no mass or inertia")
+    s = 1.0 / np.sqrt(m)
+    return k * s * s, s
 
 
 def _sorted(lam: np.ndarray, shapes: np.ndarray, *more: np.ndarray):
@@ -142,11 +145,16 @@ def solve_modes(M: np.ndarray, K: np.ndarray, rigid_tol: float = 1e-10):
     lam = np.empty(M.shape[:-1])
     shapes = np.zeros(M.shape)
     col = 0
-    for idx, lb, sb in _block_solutions(M, K, coupled_blocks(M, K)):
+    blocks = coupled_blocks(M, K)
+    for idx, lb, sb in _block_solutions(M, K, [b for b in blocks if len(b) > 1]):
         cols = slice(col, col + len(idx))
         lam[..., cols] = lb
         shapes[..., idx, cols] = sb
         col += len(idx)
+    d = np.array([b[0] for b in blocks if len(b) == 1], dtype=np.intp)
+    if len(d):
+        cols = np.arange(col, col + len(d))
+        lam[..., cols], shapes[..., d, cols] = _one_dof_blocks(M, K, d)
     lam, shapes = _sorted(lam, shapes)
     scale = np.max(np.abs(lam), axis=-1, keepdims=True)
     rigid = lam <= rigid_tol * scale
@@ -275,16 +283,12 @@ def eigensolution(system: System, rigid_tol: float = RIGID_TOL):
         )
         col += len(idx)
     single = [b for b, idx in enumerate(blocks) if len(idx) == 1]
-    if single:  # every one-DOF block at once (a chain's OLOA motions, one per gear)
-        d = np.concatenate([blocks[b] for b in single])
-        m, k = M[..., d, d], K[..., d, d]
-        if np.any(m <= 0):
-            raise GearTrainError("mass matrix is singular: a DOF has no mass or inertia")
+    if single:
+        d = np.array([blocks[b][0] for b in single], dtype=np.intp)
         cols = np.arange(col, col + len(d))
         free = counts[..., single] > 0  # no element acts on it: a rigid-body mode
-        s = 1.0 / np.sqrt(m)
-        lam[..., cols] = np.where(free, 0.0, k * s * s)
-        shapes[..., d, cols] = s
+        lb, shapes[..., d, cols] = _one_dof_blocks(M, K, d)
+        lam[..., cols] = np.where(free, 0.0, lb)
         rigid[..., cols] = free
     lam, shapes, rigid = _sorted(lam, shapes, rigid)
     _warn_unresolved(lam, rigid, rigid_tol)
