@@ -9,7 +9,7 @@ file.
 from __future__ import annotations
 
 from ..errors import TopologyError
-from .base import GROUND, REQUIRED, RIGID, Field, FileForm, Kind, Param, Report, Symbols
+from .base import GROUND, REQUIRED, RIGID, Field, FileForm, Kind, Param, Report, Symbols, Table
 from .bearing import BEARING
 from .carrier import CARRIER
 from .gear import GEAR
@@ -108,6 +108,14 @@ def check_kind(kind: Kind, others: list[Kind]) -> None:
         for f in tuple(d.derives) + tuple(d.tokens):
             if f not in names:
                 bad(f"design derives the unknown field {f!r} (fields: {names})")
+    for t in kind.tables:
+        if not isinstance(t, Table) or not callable(t.parse):
+            bad(f"tables must be Table objects with a parse function, got {t!r}")
+        design_keys = kind.design.keys if kind.design is not None else ()
+        if t.name in names or t.name in RESERVED_FIELDS or t.name in design_keys:
+            bad(f"table {t.name!r} clashes with a field, design key or reserved name")
+    if len(set(kind.table_names)) != len(kind.table_names):
+        bad(f"duplicate table names in {list(kind.table_names)}")
     if kind.is_body:
         if not kind.coords or not all(isinstance(c, str) for c in kind.coords):
             bad("a body kind needs its coordinates, e.g. coords=('x', 'y', 'theta')")
@@ -247,6 +255,7 @@ __all__ = [
     "Param",
     "Report",
     "Symbols",
+    "Table",
     "body_kinds",
     "element_kinds",
     "check_kind",

@@ -237,6 +237,32 @@ class Design:
         return fields, data
 
 
+@dataclass(frozen=True)
+class Table:
+    """A structured value a component may carry beside its fields: a TOML table, such
+    as a mesh's stiffness ``variation``, kept as given (normalised) and written back.
+
+    A table is not a field: it is not one number and no energy reads it; the analyses
+    that need it (the time-varying ones, :mod:`geartrain.core.parametric`) interpret it.
+
+    Attributes
+    ----------
+    name : str
+        The ``add_*`` keyword and train-file key.
+    parse : callable
+        ``parse(component, value, attrs) -> dict``: the value checked and normalised to
+        plain TOML data, given the component's checked attributes (its fields and
+        derived geometry); raises :class:`~geartrain.errors.ParameterError` naming the
+        component and the key.
+    doc : str
+        One line for documentation and messages.
+    """
+
+    name: str
+    parse: Callable[[str, Any, Mapping], dict]
+    doc: str = ""
+
+
 @dataclass(frozen=True, eq=False)
 class Kind:
     """One kind of component; see the module docstring.
@@ -310,6 +336,9 @@ class Kind:
         (:mod:`geartrain.core.kinematics`).
     design : Design or None
         How the kind derives fields from design data (:class:`Design`), if it can.
+    tables : tuple of Table
+        Structured values an instance may carry (:class:`Table`), e.g. a mesh's
+        stiffness ``variation``.
     """
 
     name: str
@@ -338,6 +367,7 @@ class Kind:
     phases: Mapping[str, str] = field(default_factory=dict)
     teeth: tuple[str, str] | None = None
     design: Design | None = None
+    tables: tuple[Table, ...] = ()
 
     @property
     def is_body(self) -> bool:
@@ -352,6 +382,25 @@ class Kind:
     @property
     def field_names(self) -> tuple[str, ...]:
         return tuple(f.name for f in self.fields)
+
+    @property
+    def table_names(self) -> tuple[str, ...]:
+        return tuple(t.name for t in self.tables)
+
+    def table(self, name: str) -> Table:
+        for t in self.tables:
+            if t.name == name:
+                return t
+        raise KeyError(name)
+
+    def checked_tables(self, component: str, values: Mapping, attrs: Mapping) -> dict:
+        """``{name: normalised value}`` of the tables given in ``values`` (``None``
+        values dropped), each parsed against the instance's checked ``attrs``."""
+        return {
+            t.name: t.parse(component, values[t.name], attrs)
+            for t in self.tables
+            if values.get(t.name) is not None
+        }
 
     def local_coords(self) -> tuple[str, ...]:
         """Names of the element's local coordinates, in its matrices' order: a body's

@@ -22,8 +22,9 @@ from __future__ import annotations
 import math
 
 from ..core.validation import check_number
+from ..core.variation import parse_variation
 from ..errors import ParameterError
-from .base import Design, Field, FileForm, Kind, Param, Report
+from .base import Design, Field, FileForm, Kind, Param, Report, Table
 
 #: The ``stiffness`` value that asks for ISO 6336-1 (method B) from the gears' design data.
 ISO6336 = "iso6336"
@@ -336,7 +337,19 @@ def mesh_kind(
         description=description,
         plausible=_plausible,
         design=mesh_design(internal),
+        tables=(VARIATION,),
     )
+
+
+#: The mesh stiffness over a mesh cycle (:mod:`geartrain.core.variation`); the
+#: ``stiffness`` field stays its mean, which every time-invariant analysis uses.
+VARIATION = Table(
+    "variation",
+    parse_variation,
+    "stiffness over a mesh cycle relative to the mean: "
+    '{ model = "rectangular", contact_ratio, ratio, phase } | '
+    '{ model = "fourier", cos, sin, phase } | { model = "table", values, phase }',
+)
 
 
 FIELDS = (

@@ -101,6 +101,13 @@ def _check_rigid(train: GearTrain) -> None:
                     "act on nothing (a rigid connection carries no energy); remove it, or "
                     "give the element a stiffness"
                 )
+        for t in k.table_names:
+            if e.attrs.get(t) is not None:
+                raise TopologyError(
+                    f"train {train.name!r}: {e.kind} {e.name!r} is rigid: its {t} would act "
+                    "on nothing (a rigid connection carries no energy); remove it, or give "
+                    "the element a stiffness"
+                )
 
 
 def _check_plausible(train: GearTrain) -> None:

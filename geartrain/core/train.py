@@ -154,9 +154,11 @@ class GearTrain:
             other = self.graph.nodes[name]["kind"]
             raise TopologyError(f"duplicate node name {name!r}: already used by a {other}")
         self._check_unknown(k, comp, fields)
+        fields, tables = _split_tables(k, fields)
         fields, data, derived, geometry = _designed(k, comp, fields, ())
         attrs = k.checked_fields(comp, fields)
         _keep_design(attrs, data, derived, geometry)
+        attrs.update(k.checked_tables(comp, tables, attrs))
         fixed = _fixed_coords(comp, fixed)
         bad = [c for c in fixed if c not in k.coords]
         if bad:
@@ -209,9 +211,11 @@ class GearTrain:
         self._check_ends(k, comp, ends)
         ends_attrs = tuple((e, self.graph.nodes[e]) for e in ends if e != GROUND)
         self._check_unknown(k, comp, fields)
+        fields, tables = _split_tables(k, fields)
         fields, data, derived, geometry = _designed(k, comp, fields, ends_attrs)
         attrs = k.checked_fields(comp, fields)
         _keep_design(attrs, data, derived, geometry)
+        attrs.update(k.checked_tables(comp, tables, attrs))
         if GROUND in ends and GROUND not in self.graph:
             self.graph.add_node(GROUND, kind="ground")
         self.graph.add_edge(ends[0], ends[1], key=name, kind=kind, name=name, **attrs)
@@ -229,11 +233,14 @@ class GearTrain:
     @staticmethod
     def _check_unknown(k: Kind, comp: str, fields: Mapping) -> None:
         known = set(k.field_names) | set(k.design.keys if k.design is not None else ())
-        unknown = sorted(set(fields) - known)
+        unknown = sorted(set(fields) - known - set(k.table_names))
         if unknown:
             data = f"; design data: {list(k.design.keys)}" if k.design is not None else ""
+            tables = f"; tables: {list(k.table_names)}" if k.tables else ""
             raise TopologyError(
-                f"{comp}: unknown field(s) {unknown}; {k.name} fields: {list(k.field_names)}" + data
+                f"{comp}: unknown field(s) {unknown}; {k.name} fields: {list(k.field_names)}"
+                + data
+                + tables
             )
 
     def _check_ends(self, k: Kind, comp: str, ends: tuple[str, ...]) -> None:
@@ -463,6 +470,7 @@ class GearTrain:
         name: str | None = None,
         center_distance: float | None = None,
         driver_sense: int | None = None,
+        variation: dict | None = None,
     ) -> None:
         """Add a mesh from ``driver`` to ``driven``.
 
@@ -503,6 +511,10 @@ class GearTrain:
             (planetary sets; see :class:`~geartrain.core.excitation.Excitation`).
         name : str, optional
             Element name; defaults to ``"driver-driven"``.
+        variation : dict, optional
+            The stiffness over a mesh cycle, relative to the mean ``stiffness``
+            (:mod:`geartrain.core.variation`), e.g. ``{"model": "rectangular",
+            "contact_ratio": 1.6, "ratio": 1.5}``; only time-varying analyses read it.
         """
         self.add_element(
             "mesh",
@@ -519,6 +531,7 @@ class GearTrain:
             phase=phase,
             center_distance=center_distance,
             driver_sense=driver_sense,
+            variation=variation,
         )
 
     def add_shaft(
@@ -753,13 +766,47 @@ class GearTrain:
 
     def set(self, component: str, field: str, value: Any) -> None:
         """Change one validated field of a body or element, e.g.
-        ``set("p-g", "friction", 0.15)``; a body's inline bearing is ``("p", "bearing.kx")``."""
+        ``set("p-g", "friction", 0.15)``; a body's inline bearing is ``("p", "bearing.kx")``.
+        A table (:attr:`Kind.tables`, a mesh's ``variation``) is set the same way, or
+        removed with ``None``."""
+        d = self._table_owner(component, field)
+        if d is not None:
+            k = kind_of(d["kind"])
+            if value is None:
+                d.pop(field, None)
+            else:
+                d[field] = k.table(field).parse(describe(k.name, component), value, d)
+            return
         role, name, fname = self.resolve(component, field)
         d = self.attrs_of(role, name)
         d[fname] = kind_of(d["kind"]).field(fname).check(describe(d["kind"], name), value)
         if fname in d.get("derived", {}):  # now given: no longer derived (nor its token)
             del d["derived"][fname]
             d.get("design", {}).pop(fname, None)
+
+    def _table_owner(self, component: str, field: str) -> dict | None:
+        """The attributes of the body or element ``component`` if ``field`` is one of
+        its kind's tables, else None."""
+        if not isinstance(component, str) or not isinstance(field, str):
+            return None
+        owners = []
+        if component in self.graph and component != GROUND:
+            owners.append(self.graph.nodes[component])
+        if self.has_element(component):
+            owners.append(self.attrs_of("element", component))
+        for d in owners:
+            if field in kind_of(d["kind"]).table_names:
+                return d
+        return None
+
+    def table(self, component: str, name: str) -> dict | None:
+        """The table ``name`` (a mesh's ``variation``) of a body or element, as
+        normalised, or None if it has none."""
+        d = self._table_owner(component, name)
+        if d is None:
+            raise TopologyError(f"{component!r} has no table {name!r}")
+        value = d.get(name)
+        return copy.deepcopy(value) if value is not None else None
 
     def derived(self, name: str) -> dict:
         """What a body or element derived from its design data: the derived fields and
@@ -843,6 +890,15 @@ def _designed(k: Kind, comp: str, fields: dict, ends: tuple):
         raise TopologyError(f"{comp}: unknown design data {unknown}")
     derived, geometry = k.design.derive(comp, data, fields, ends)
     return {**fields, **derived}, data, derived, geometry
+
+
+def _split_tables(k: Kind, values: dict) -> tuple[dict, dict]:
+    """``(fields and design data, tables)`` of the keywords ``values``."""
+    names = set(k.table_names)
+    return (
+        {n: v for n, v in values.items() if n not in names},
+        {n: v for n, v in values.items() if n in names},
+    )
 
 
 def _keep_design(attrs: dict, data: dict, derived: dict, geometry: dict) -> None:

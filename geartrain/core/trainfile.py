@@ -101,7 +101,9 @@ def top_keys() -> tuple[str, ...]:
 
 
 def _design_keys(kind: Kind) -> tuple[str, ...]:
-    return kind.design.keys if kind.design is not None else ()
+    """The keys a table of ``kind`` may hold beside its fields: design data and
+    structured tables (a mesh's ``variation``)."""
+    return (kind.design.keys if kind.design is not None else ()) + kind.table_names
 
 
 def body_keys(kind: Kind) -> tuple[str, ...]:
@@ -331,6 +333,7 @@ def _written_fields(k: Kind, d: dict) -> dict:
         if f.name not in derived and (f.required or not (f.hide_zero and d[f.name] == f.default))
     }
     out.update(d.get("design", {}))
+    out.update({t: d[t] for t in k.table_names if d.get(t) is not None})
     return out
 
 
