@@ -125,6 +125,8 @@ def _cmd_frf(args) -> int:
 
     excitation = Excitation(harmonic=args.harmonic)
     r = frf(train, (args.fmin, args.fmax, args.points), excitation=excitation, damping=args.damping)
+    if args.units:
+        r = r.to_units(args.units)
     if args.csv:
         r.to_csv(args.csv, overwrite=args.force)
     if args.plot:
@@ -139,7 +141,7 @@ def _cmd_frf(args) -> int:
         )
         plot_spectra(
             curves,
-            ylabel=axis_label("force", train.units),
+            ylabel=axis_label("force", r.units),
             title=f"{train.name}: dynamic forces (zeta = {args.damping:g})",
             path=args.plot,
         )
@@ -246,6 +248,20 @@ def _sweep_arguments(p, train_help: str, rpm_default: str) -> None:
     )
 
 
+def _units_argument(p) -> None:
+    """``--units SYSTEM``: print (and write) a command's dimensional results in another
+    unit system than the train's (frequencies stay Hz, speeds rpm)."""
+    from .core.units import UNIT_SYSTEMS
+
+    p.add_argument(
+        "--units",
+        choices=list(UNIT_SYSTEMS),
+        metavar="SYSTEM",
+        help="unit system of the printed and written results: "
+        f"{', '.join(UNIT_SYSTEMS)} (default: the train's own)",
+    )
+
+
 def _parse_rpm(text: str):
     """``START:STOP:POINTS`` of ``--rpm``."""
     parts = text.split(":")
@@ -301,6 +317,7 @@ def _parse_load(text: str):
 
 
 def _cmd_runup(args) -> int:
+    from .core.units import unit_of
     from .views.runup import runup
 
     train = resolve_train(args.train)
@@ -312,6 +329,8 @@ def _cmd_runup(args) -> int:
 
         check_target(args.plot, overwrite=args.force)
     r = runup(train, input=args.input, rpm=rpm, orders=orders, damping=args.damping, load=load)
+    if args.units:
+        r = r.to_units(args.units)
     if args.plot:
         from .views.runup import plot_runup
 
@@ -322,7 +341,8 @@ def _cmd_runup(args) -> int:
     n = r.speeds_rpm
     print(
         f"{train.name}: {args.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), orders "
-        f"{', '.join(map(str, r.orders))}, damping {args.damping:g}; forces in {train.units}"
+        f"{', '.join(map(str, r.orders))}, damping {args.damping:g}; "
+        f"forces in {unit_of('force', r.units)} ({r.units})"
     )
     width = max(len(m) for m in r.mesh_force)
     print(f"{'mesh':<{width}}  {'max F_dyn':>11}  {'at rpm':>8}" + ("  max K_v" if r.k_v else ""))
@@ -586,13 +606,13 @@ def build_parser() -> argparse.ArgumentParser:
     out.add_argument(
         "--json",
         action="store_true",
-        help="print magnitudes as one JSON object (in the train's units; its 'units' "
-        "field names them)",
+        help="print magnitudes as one JSON object (in the train's units or --units; its "
+        "'units' field names them)",
     )
     out.add_argument(
         "--csv",
         metavar="FILE",
-        help="write magnitude (train's units) and phase (degrees) of every output, "
+        help="write magnitude (train's units or --units) and phase (degrees) of every output, "
         "one row per frequency (Hz)",
     )
     fr.add_argument(
@@ -603,6 +623,7 @@ def build_parser() -> argparse.ArgumentParser:
     fr.add_argument(
         "--force", action="store_true", help="overwrite an existing --csv or --plot file"
     )
+    _units_argument(fr)
     fr.set_defaults(func=_cmd_frf)
     sp = sub.add_parser(
         "speeds", help="the speed of every body and each mesh's frequency at one input speed"
@@ -679,8 +700,8 @@ def build_parser() -> argparse.ArgumentParser:
     )
     ru.add_argument(
         "--load",
-        help="static mesh force for K_v = 1 + F_dyn/F_static: one number for every mesh "
-        "with teeth, or MESH=N,MESH=N (default: no K_v)",
+        help="static mesh force for K_v = 1 + F_dyn/F_static, in the train's force unit: "
+        "one number for every mesh with teeth, or MESH=N,MESH=N (default: no K_v)",
     )
     ru.add_argument(
         "--json",
@@ -693,6 +714,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="write the colour map of mesh force against speed and frequency",
     )
     ru.add_argument("--force", action="store_true", help="overwrite an existing --plot file")
+    _units_argument(ru)
     ru.set_defaults(func=_cmd_runup)
     la = sub.add_parser("latex", help="LaTeX of the symbolic M, K, F (and q, C)")
     la.add_argument("train", help=train_help)

@@ -160,8 +160,9 @@ def test_response_object(tmp_path):
     assert rows[0].startswith("case,frequency_hz,") and len(rows) == 1 + 2 * 40
     with pytest.raises(gt.GearTrainError, match="overwrite=True"):
         r.to_csv(path)
-    assert r.unit("bearing_force") == "force [in-lbf-s]" and r.unit("displacement", "theta") == (
-        "angle [in-lbf-s]"
+    # the unit of each dimension in the train's system (docs/units.md)
+    assert r.unit("bearing_force") == "force [lbf]" and r.unit("displacement", "theta") == (
+        "angle [rad]"
     )
     ax = r.case(0).plot("bearing_force:p1", "mesh_force:p1-g1")
     assert len(ax.get_lines()) == 2 and ax.get_xscale() == "log"

@@ -63,10 +63,9 @@ def test_mesh_values_at_the_limits_are_silent(change):
 
 
 def test_unknown_units_are_named():
-    text = _messages(lambda: _pair(units="furlong-stone-fortnight"))
-    assert any("unknown units 'furlong-stone-fortnight'" in m for m in text), text
-    src = gt.dumps(_pair()).replace('units = "m-N-s"', 'units = "parsec"')
-    assert any("unknown units 'parsec'" in m for m in _messages(lambda: gt.loads(src)))
+    # an unknown system is an error (tests/test_units.py); the known ones are silent
+    with pytest.raises(gt.ParameterError, match="units = 'furlong-stone-fortnight'"):
+        _pair(units="furlong-stone-fortnight")
     for units in ("", "SI", "in-lbf-s", "mm-N-s"):
         assert _messages(lambda u=units: _pair(units=u)) == []
 

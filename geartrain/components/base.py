@@ -26,6 +26,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+from ..core.quantities import convert, is_quantity
 from ..core.validation import check_number
 from ..errors import ParameterError
 
@@ -62,7 +63,10 @@ class Field:
         ``massless`` is ``>= 0`` for a mass or an inertia (0: massless; a positive value
         divides, so it must be a normal double).
     dim : str
-        Physical dimension (documentation, units at the boundary), e.g. ``"mass"``.
+        Physical dimension, a key of :data:`geartrain.core.units.DIMENSIONS` (e.g.
+        ``"mass"``, ``"force/length"``, ``"angle (degrees)"``, ``""`` dimensionless):
+        a value with a unit (``"3 kg"``) is converted into the train's system by it, and
+        outputs and plots name the field's unit by it.
     symbol : tuple of (str, str), optional
         ``(prefix, LaTeX stem)`` of the symbol in the symbolic model, e.g.
         ``("k_m", "k_{m,%s}")`` gives ``k_m[p1-g1]`` printed ``k_{m,p1-g1}``; ``%s``
@@ -99,11 +103,18 @@ class Field:
     def required(self) -> bool:
         return self.default is REQUIRED
 
-    def check(self, component: str, value: Any) -> float | int | str:
+    def check(self, component: str, value: Any, units: str | None = None) -> float | int | str:
         """``value`` as a float (an int for an :attr:`integer` field) after checking
-        type, finiteness and bounds (or ``"rigid"``, where the field allows it)."""
+        type, finiteness and bounds (or ``"rigid"``, where the field allows it).
+
+        A value with a unit (``"3 mm"``, a pint Quantity) is first converted into the
+        train's system ``units`` (:func:`geartrain.core.quantities.convert`); a bare
+        number is in that system already. ``units=None``: no system known, so only a
+        dimensionless field takes a value with a unit."""
         if self.rigid and isinstance(value, str) and value == RIGID:
             return RIGID
+        if type(value) is not float and is_quantity(value):
+            value = convert(component, self.name, value, self.dim, units)
         minimum, strict = RULES[self.rule]
         normal = strict or self.rule == "massless"
         if not (self.integer or self.given_min is not None):
@@ -205,6 +216,16 @@ class Design:
         Element kinds: design-data keys of the *end bodies* that call for ``derive``
         even when the element has no design data of its own (a mesh between two
         gears with a ``position`` derives its LOA angle from their centres).
+    dims : dict
+        ``{key: dimension}`` of the design data that are quantities (a dimension of
+        :data:`geartrain.core.units.DIMENSIONS`; a dict for a table of data, such as a
+        material's ``{E, nu, density}``; a 1-tuple ``("length",)`` for a list of data of
+        that dimension, such as a position ``[x, y]``). Design data are stored, and
+        ``derive`` reads them, in SI: bare numbers are read in the train's system and
+        values with a unit converted
+        (:func:`geartrain.core.quantities.design_to_si`); the fields derived are
+        converted back into the train's system. Keys not listed (names, flags) are kept
+        as given.
     """
 
     keys: tuple[str, ...] = ()
@@ -212,6 +233,7 @@ class Design:
     tokens: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
     derive: Callable[..., tuple[dict, dict]] | None = None
     from_ends: tuple[str, ...] = ()
+    dims: Mapping[str, Any] = field(default_factory=dict)
 
     def wanted_by(self, ends) -> bool:
         """Whether an end body ``(name, attrs)`` of ``ends`` holds one of the
@@ -360,8 +382,9 @@ class Kind:
             return tuple(self.coords)
         return tuple(f"{c}_{role}" for role, cs in zip(self.ends, self.coords) for c in cs)
 
-    def checked_fields(self, component: str, values: Mapping) -> dict:
-        """Validate a complete set of field values (defaults filled in).
+    def checked_fields(self, component: str, values: Mapping, units: str | None = None) -> dict:
+        """Validate a complete set of field values (defaults filled in); values with a
+        unit are converted into system ``units`` (:meth:`Field.check`).
 
         Raises
         ------
@@ -371,7 +394,7 @@ class Kind:
         out = {}
         for f in self.fields:
             if f.name in values and values[f.name] is not None:
-                out[f.name] = f.check(component, values[f.name])
+                out[f.name] = f.check(component, values[f.name], units)
             elif f.required:
                 raise ParameterError(f"{component}: missing required field {f.name!r}")
             else:

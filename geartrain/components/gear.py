@@ -31,7 +31,7 @@ MASS_FIELD = Field(
 INERTIA_FIELD = Field(
     "inertia",
     rule="massless",
-    dim="inertia",
+    dim="moment of inertia",
     symbol=("J", "J"),
     doc="polar mass moment of inertia (0: massless, where rigid connections or its "
     "stiffnesses carry its rotation)",
@@ -92,6 +92,18 @@ DESIGN_KEYS = (
     "material",
     "position",
 )
+#: The dimensions of the design data that are quantities (units at the boundary: a
+#: train in mm-N-s reads ``module = 3`` as 3 mm; ``"3 mm"`` reads so in any system).
+DESIGN_DIMS = {
+    "module": "length",
+    "pressure_angle": "angle (degrees)",
+    "helix_angle": "angle (degrees)",
+    "face_width": "length",
+    "shift": "",
+    "bore": "length",
+    "position": ("length",),  # [x, y]
+    "material": {"E": "pressure", "nu": "", "density": "density"},
+}
 #: Defaults of the optional design data.
 DESIGN_DEFAULTS = {
     "pressure_angle": 20.0,
@@ -234,6 +246,7 @@ GEAR_DESIGN = Design(
     keys=DESIGN_KEYS,
     derives=("mass", "inertia", "base_radius"),
     derive=_derive(ring=False),
+    dims=DESIGN_DIMS,
 )
 
 GEAR = Kind(

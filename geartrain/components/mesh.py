@@ -224,6 +224,7 @@ def mesh_design(internal: bool) -> Design:
         tokens={"stiffness": (ISO6336,)},
         derive=_derive(internal),
         from_ends=("position",),
+        dims={"center_distance": "length"},
     )
 
 

@@ -5,7 +5,7 @@ base radius is the one they read."""
 from __future__ import annotations
 
 from .base import Design, FileForm, Kind
-from .gear import DESIGN_KEYS, GEAR, _derive
+from .gear import DESIGN_DIMS, DESIGN_KEYS, GEAR, _derive
 
 #: A ring's design data: a gear's, with its rim's ``outer_diameter`` (the blank is an
 #: annulus from the mean diameter of the teeth out to it; without it mass and inertia
@@ -14,6 +14,7 @@ RING_DESIGN = Design(
     keys=DESIGN_KEYS + ("outer_diameter", "internal"),
     derives=("mass", "inertia", "base_radius"),
     derive=_derive(ring=True),
+    dims={**DESIGN_DIMS, "outer_diameter": "length"},
 )
 
 RING = Kind(

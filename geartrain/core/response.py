@@ -151,7 +151,7 @@ class Response:
         line of action at the body of each vector output (a bearing's gear and its
         meshes), for the ``"loa"``/``"oloa"`` parts.
     units : str
-        The train's unit system (informative).
+        The unit system of the values (the train's; :meth:`to_units` converts).
     contributions : ndarray or None
         With ``response(..., contributions=True)``: each input's share of each output,
         ``(n_f, n_outputs, n_inputs)``, summing to ``values`` over the last axis.
@@ -376,11 +376,46 @@ class Response:
 
     # ------------------------------------------------------------------ export
     def unit(self, kind: str, part: str | None = None) -> str:
-        """The unit of an output kind, in words (``"force [in-lbf-s]"``)."""
+        """The unit of an output kind: its dimension and the unit of that in the
+        response's system (``"force [lbf]"``, ``"length [m]"``, ``"angle [rad]"``)."""
         from ..components import output_dimension
+        from .units import unit_of
 
         q = output_dimension(kind, part)
-        return f"{q} [{self.units}]" if self.units else q
+        return f"{q} [{unit_of(q, self.units)}]"
+
+    def to_units(self, units: str) -> Response:
+        """The same response in unit system ``units`` (``"SI"``, ``"in-lbf-s"`` ...):
+        each output column scaled by the factor of its dimension (frequencies stay Hz,
+        phases unchanged).
+
+        Raises
+        ------
+        ParameterError
+            If ``units`` is not a known system.
+        """
+        from ..components import output_dimension
+        from .quantities import check_system, rescale
+
+        units = check_system("units", units)
+        scale = np.array(
+            [rescale(output_dimension(k, p), self.units, units) for k, _, p in self.outputs]
+        )
+        same = bool(np.all(scale == 1.0))
+        values = self.values if same else self.values * scale
+        contributions = self.contributions
+        if contributions is not None and not same:
+            contributions = contributions * scale[:, None]
+        return Response(
+            self.frequency_hz,
+            self.outputs,
+            values,
+            dict(self.info),
+            self.lines,
+            units,
+            contributions,
+            list(self.inputs),
+        )
 
     def to_dict(self) -> dict:
         """Magnitudes, in the CLI's JSON layout; a batch gives one list per case.

@@ -29,6 +29,7 @@ import networkx as nx
 from ..components import GROUND, KINDS, Kind
 from ..components import kind as kind_of
 from ..errors import ParameterError, TopologyError
+from . import quantities
 from .assembly import assemble as _assemble
 from .checks import check_train
 from .modes import modal_analysis
@@ -61,9 +62,10 @@ class GearTrain:
     name : str, optional
         A label for reports.
     units : str, optional
-        The unit system every number is in (``"m-N-s"``, ``"in-lbf-s"`` ...;
-        :data:`geartrain.core.units.UNIT_SYSTEMS`): nothing is converted, the name labels
-        plots; an unknown name is warned about.
+        The unit system the train runs in (``"SI"``, ``"m-N-s"``, ``"mm-N-s"``,
+        ``"in-lbf-s"``; :mod:`geartrain.core.units`); default (or ``""``) ``"SI"``. Bare
+        numbers are in it; a value with a unit (``add_gear(mass="3 kg")``, a pint
+        Quantity) is converted into it. An unknown name is a ParameterError.
 
     Examples
     --------
@@ -79,9 +81,9 @@ class GearTrain:
     """
 
     def __init__(self, name: str = "gear train", units: str = ""):
-        self.graph = nx.MultiDiGraph(name=str(name), units=str(units))
+        system = check_units(str(name), units)
+        self.graph = nx.MultiDiGraph(name=str(name), units=system)
         self._elements: dict[str, tuple[str, str]] = {}
-        check_units(self.name, self.units)
 
     # ------------------------------------------------------------------ properties
     @property
@@ -135,7 +137,7 @@ class GearTrain:
             elif _is_zero(value):  # a bare 0: no support (``torsion = 0``: free)
                 continue
             elif value is not None:
-                supports.append((sk, _support_fields(sk, comp, value)))
+                supports.append((sk, _support_fields(sk, comp, value, self.units)))
         self._new_body(kind, name, fixed, fields)
         try:
             for sk, values in supports:
@@ -154,8 +156,8 @@ class GearTrain:
             other = self.graph.nodes[name]["kind"]
             raise TopologyError(f"duplicate node name {name!r}: already used by a {other}")
         self._check_unknown(k, comp, fields)
-        fields, data, derived, geometry = _designed(k, comp, fields, ())
-        attrs = k.checked_fields(comp, fields)
+        fields, data, derived, geometry = _designed(k, comp, fields, (), self.units)
+        attrs = k.checked_fields(comp, fields, self.units)
         _keep_design(attrs, data, derived, geometry)
         fixed = _fixed_coords(comp, fixed)
         bad = [c for c in fixed if c not in k.coords]
@@ -209,8 +211,8 @@ class GearTrain:
         self._check_ends(k, comp, ends)
         ends_attrs = tuple((e, self.graph.nodes[e]) for e in ends if e != GROUND)
         self._check_unknown(k, comp, fields)
-        fields, data, derived, geometry = _designed(k, comp, fields, ends_attrs)
-        attrs = k.checked_fields(comp, fields)
+        fields, data, derived, geometry = _designed(k, comp, fields, ends_attrs, self.units)
+        attrs = k.checked_fields(comp, fields, self.units)
         _keep_design(attrs, data, derived, geometry)
         if GROUND in ends and GROUND not in self.graph:
             self.graph.add_node(GROUND, kind="ground")
@@ -749,14 +751,16 @@ class GearTrain:
         """Validate a new value of ``(component, field)`` without setting it."""
         role, name, fname = self.resolve(component, field)
         d = self.attrs_of(role, name)
-        return kind_of(d["kind"]).field(fname).check(describe(d["kind"], name), value)
+        return kind_of(d["kind"]).field(fname).check(describe(d["kind"], name), value, self.units)
 
     def set(self, component: str, field: str, value: Any) -> None:
         """Change one validated field of a body or element, e.g.
         ``set("p-g", "friction", 0.15)``; a body's inline bearing is ``("p", "bearing.kx")``."""
         role, name, fname = self.resolve(component, field)
         d = self.attrs_of(role, name)
-        d[fname] = kind_of(d["kind"]).field(fname).check(describe(d["kind"], name), value)
+        d[fname] = (
+            kind_of(d["kind"]).field(fname).check(describe(d["kind"], name), value, self.units)
+        )
         if fname in d.get("derived", {}):  # now given: no longer derived (nor its token)
             del d["derived"][fname]
             d.get("design", {}).pop(fname, None)
@@ -830,9 +834,13 @@ class GearTrain:
 DESIGN_ATTRS = ("design", "derived", "geometry")
 
 
-def _designed(k: Kind, comp: str, fields: dict, ends: tuple):
+def _designed(k: Kind, comp: str, fields: dict, ends: tuple, units: str):
     """``(fields, design data, derived fields, geometry)``: the design data split from
-    the fields, and the fields the kind derives from them filled in where not given."""
+    the fields, and the fields the kind derives from them filled in where not given.
+
+    The kind derives in SI (:attr:`Design.dims`): its design data are stored in SI, the
+    fields it reads (its own given ones, its end bodies') are handed to it in SI, and
+    the fields it derives come back into the train's system ``units``."""
     if k.design is None:
         return fields, {}, {}, {}
     fields, data = k.design.split(fields)
@@ -841,8 +849,38 @@ def _designed(k: Kind, comp: str, fields: dict, ends: tuple):
     unknown = sorted(set(data) - set(k.design.keys) - set(k.design.tokens))
     if unknown:  # pragma: no cover - split only returns known keys
         raise TopologyError(f"{comp}: unknown design data {unknown}")
-    derived, geometry = k.design.derive(comp, data, fields, ends)
+    data = quantities.design_to_si(comp, data, k.design.dims, units)
+    fields = {f: _in_system(k, comp, f, v, units) for f, v in fields.items()}
+    derived, geometry = k.design.derive(
+        comp, data, _fields_si(k, fields, units), tuple((n, _attrs_si(a, units)) for n, a in ends)
+    )
+    derived = {f: quantities.from_si(v, k.field(f).dim, units) for f, v in derived.items()}
     return {**fields, **derived}, data, derived, geometry
+
+
+def _in_system(k: Kind, comp: str, fname: str, value: Any, units: str) -> Any:
+    """A given field's value in the train's system (a value with a unit converted)."""
+    if fname not in k.field_names:
+        return value
+    f = k.field(fname)
+    if f.rigid and isinstance(value, str) and value == "rigid":
+        return value
+    return quantities.convert(comp, fname, value, f.dim, units)
+
+
+def _fields_si(k: Kind, fields: Mapping, units: str) -> dict:
+    """Field values of kind ``k`` in the train's system, as SI numbers (others kept)."""
+    out = dict(fields)
+    for f in k.fields:
+        x = out.get(f.name)
+        if isinstance(x, (int, float)) and not isinstance(x, bool) and not f.integer:
+            out[f.name] = quantities.to_si(x, f.dim, units)
+    return out
+
+
+def _attrs_si(attrs: Mapping, units: str) -> dict:
+    """A body's attribute dict with its fields in SI (its design data are already)."""
+    return _fields_si(kind_of(attrs["kind"]), attrs, units)
 
 
 def _keep_design(attrs: dict, data: dict, derived: dict, geometry: dict) -> None:
@@ -900,14 +938,18 @@ def inline_kind(key: str) -> Kind | None:
     return None
 
 
-def _support_fields(sk: Kind, comp: str, support: Any) -> dict:
-    """An inline support value as the support kind's fields."""
+def _support_fields(sk: Kind, comp: str, support: Any, units: str) -> dict:
+    """An inline support value as the support kind's fields (values with a unit
+    converted into the train's system ``units``)."""
     names = [f.name for f in sk.fields if f.required]
     table = "{" + ", ".join(f"{n!r}: ..." for n in names) + "}"
     shape = f"{table}, ({', '.join(names)}), 'rigid' or None"
     if len(names) == 1:
         shape = f"a number ({names[0]}; 0: none), {shape}"
-    if len(names) == 1 and isinstance(support, (int, float)) and not isinstance(support, bool):
+    if len(names) == 1 and (
+        (isinstance(support, (int, float)) and not isinstance(support, bool))
+        or quantities.is_quantity(support)
+    ):  # a bare number or a value with a unit: the one required field
         values = {names[0]: support}
     elif isinstance(support, Mapping):
         unknown = sorted(set(support) - set(sk.field_names))
@@ -926,7 +968,7 @@ def _support_fields(sk: Kind, comp: str, support: Any) -> dict:
     else:
         raise TopologyError(f"{comp}: {sk.file.inline} must be {shape}, got {support!r}")
     try:
-        return sk.checked_fields(comp, values)
+        return sk.checked_fields(comp, values, units)
     except ParameterError as err:
         # name the field as the user wrote it: bearing.kx
         raise ParameterError(

@@ -3,7 +3,7 @@
 Schema (a contract: extend it, do not change it)::
 
     name = "Model A"
-    units = "in-lbf-s"              # informative
+    units = "in-lbf-s"              # the system bare numbers are in (default "SI")
     order = ["driver", "p", "g"]    # optional: body order in the DOF vector
     [inertias.driver]
     inertia = 1.2e-3
@@ -81,6 +81,7 @@ from ..builders.planetary import SET_KEYS
 from ..components import GROUND, KINDS, Kind
 from ..errors import GearTrainError, TrainFileError
 from .files import write_text
+from .quantities import design_from_si
 from .train import GearTrain, is_inline
 
 #: Top-level keys besides the kinds' sections.
@@ -173,7 +174,10 @@ def from_dict(doc: dict, source: str = "<train>") -> GearTrain:
             raise TrainFileError(
                 f"{source}: {key!r} must be a string, got {type(value).__name__} {value!r}"
             )
-    train = GearTrain(name, units=units)
+    try:
+        train = GearTrain(name, units=units)
+    except GearTrainError as err:
+        raise _relabel(source, err) from None
     inline = _inline_kinds()
 
     bodies: dict[str, tuple[Kind, dict]] = {}
@@ -321,16 +325,19 @@ def _value(v: Any) -> str:
     raise TrainFileError(f"cannot write value of type {type(v).__name__}")
 
 
-def _written_fields(k: Kind, d: dict) -> dict:
+def _written_fields(k: Kind, d: dict, units: str) -> dict:
     """The fields worth writing: every one, except a zero that the kind hides; of a
-    component with design data, the data as given instead of what they derive."""
+    component with design data, the data as given instead of what they derive (stored
+    in SI, written as numbers of the train's system ``units`` that read back exactly)."""
     derived = d.get("derived", {})
     out = {
         f.name: d[f.name]
         for f in k.fields
         if f.name not in derived and (f.required or not (f.hide_zero and d[f.name] == f.default))
     }
-    out.update(d.get("design", {}))
+    design = d.get("design", {})
+    if design:
+        out.update(design_from_si(design, k.design.dims if k.design else {}, units))
     return out
 
 
@@ -352,10 +359,11 @@ def dumps(train: GearTrain) -> str:
         for n in train.bodies_of(k.name):
             d = g.nodes[n]
             lines += ["", f"[{k.file.section}.{_key(n)}]"]
-            lines += [f"{f} = {_value(v)}" for f, v in _written_fields(k, d).items()]
+            lines += [f"{f} = {_value(v)}" for f, v in _written_fields(k, d, train.units).items()]
             fixed = tuple(d.get("fixed", ()))
             for sk, attrs in inline_of.get(n, []):
-                lines.append(f"{sk.file.inline} = {_value(_written_fields(sk, attrs))}")
+                written = _written_fields(sk, attrs, train.units)
+                lines.append(f"{sk.file.inline} = {_value(written)}")
             for key, sk in _inline_kinds().items():
                 if fixed and set(sk.coords[0]) <= set(fixed):
                     lines.append(f'{key} = "rigid"')
@@ -380,7 +388,8 @@ def dumps(train: GearTrain) -> str:
                 for key, role in zip(form.ends, k.ends):
                     if full[role] != GROUND:
                         lines.append(f"{key} = {_value(full[role])}")
-            lines += [f"{f} = {_value(v)}" for f, v in _written_fields(k, e.attrs).items()]
+            written = _written_fields(k, e.attrs, train.units)
+            lines += [f"{f} = {_value(v)}" for f, v in written.items()]
     return "\n".join(lines) + "\n"
 
 

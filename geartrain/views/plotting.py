@@ -7,11 +7,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core.units import UNIT_SYSTEMS
+from ..core.units import unit_of
 
 #: Length and force unit names of the unit systems trains declare.
-UNIT_NAMES = {name: (length, force) for name, (length, force, _) in UNIT_SYSTEMS.items()}
-
 QUANTITY = {
     "force": ("force", "force"),
     "bearing_force": ("dynamic bearing force", "force"),
@@ -102,10 +100,10 @@ def figure_axes(ax, path, overwrite: bool, figsize=(8, 6)):
 
 
 def axis_label(quantity: str, units: str = "") -> str:
-    """``"dynamic mesh force (lbf)"`` from a quantity key and a train's ``units``."""
+    """``"dynamic mesh force (lbf)"`` from a quantity key and a unit system (a train's
+    ``units``; ``""`` is SI)."""
     name, dim = QUANTITY[quantity]
-    length, force = UNIT_NAMES.get(units, ("length unit", "force unit"))
-    return f"{name} ({force if dim == 'force' else length})"
+    return f"{name} ({unit_of(dim, units)})"
 
 
 def plot_spectra(

@@ -93,7 +93,7 @@ class RunupResult:
         The static mesh forces ``{mesh: F_static}``.
     damping : Any
     units : str
-        The train's unit system (forces in its force unit).
+        The unit system of the forces (the train's; :meth:`to_units` converts).
     untoothed : list of str
         Meshes without teeth: no mesh frequency, not excited.
     """
@@ -117,6 +117,10 @@ class RunupResult:
         (``{mesh: [...]}``, only with a load), ``load``, ``components`` (``name``,
         ``order``, ``meshes``, ``frequency_hz``), ``units``, and ``train``, ``input``,
         ``untoothed``."""
+
+        from ..core.units import unit_of
+
+        force = unit_of("force", self.units)
 
         def table(d):
             return {
@@ -144,8 +148,9 @@ class RunupResult:
                 "system": self.units,
                 "speeds_rpm": "rpm of the input body",
                 "frequency_hz": "Hz",
-                "mesh_force": f"force [{self.units}], amplitude; totals add orders in power",
-                "bearing_force": f"force [{self.units}], amplitude; totals add orders in power",
+                "mesh_force": f"force [{force}], amplitude; totals add orders in power",
+                "bearing_force": f"force [{force}], amplitude; totals add orders in power",
+                "load": f"force [{force}], static mesh force",
                 "k_v": "1 (1 + F_dyn / F_static)",
             },
         }
@@ -153,6 +158,40 @@ class RunupResult:
             out["k_v"] = {m: v.tolist() for m, v in self.k_v.items()}
             out["load"] = dict(self.load)
         return out
+
+    def to_units(self, units: str) -> RunupResult:
+        """The same run-up with its forces (and static loads) in unit system ``units``;
+        speeds, frequencies and ``k_v`` are unchanged.
+
+        Raises
+        ------
+        ParameterError
+            If ``units`` is not a known system.
+        """
+        from dataclasses import replace
+
+        from ..core.quantities import check_system, rescale
+
+        units = check_system("units", units)
+        f = rescale("force", self.units, units)
+
+        def table(d):
+            return {c: {k: np.asarray(v) * f for k, v in per.items()} for c, per in d.items()}
+
+        def forces(d):
+            return {c: np.asarray(v) * f for c, v in d.items()}
+
+        return replace(
+            self,
+            components=[
+                replace(c, mesh_force=forces(c.mesh_force), bearing_force=forces(c.bearing_force))
+                for c in self.components
+            ],
+            mesh_force=table(self.mesh_force),
+            bearing_force=table(self.bearing_force),
+            load=None if self.load is None else {m: v * f for m, v in self.load.items()},
+            units=units,
+        )
 
     def plot(self, **kwargs):
         """The figure: :func:`plot_runup` (``path``, ``overwrite``, ``ax``)."""
@@ -353,6 +392,7 @@ def plot_runup(result: RunupResult, *, ax=None, path=None, overwrite: bool = Fal
     -------
     matplotlib Axes
     """
+    from ..core.units import unit_of
     from .plotting import figure_axes, save_figure
 
     plt, ax = figure_axes(ax, path, overwrite)
@@ -375,7 +415,8 @@ def plot_runup(result: RunupResult, *, ax=None, path=None, overwrite: bool = Fal
             n[keep], c.frequency_hz[keep], c=level[keep], s=10, cmap="viridis", norm=norm
         )
     if sc is not None and norm is not None:
-        ax.figure.colorbar(sc, ax=ax, label=f"dynamic mesh force, force unit of [{result.units}]")
+        force = unit_of("force", result.units)
+        ax.figure.colorbar(sc, ax=ax, label=f"dynamic mesh force ({force})")
     ax.set_xlim(n[0], n[-1])
     ax.set_xlabel(f"speed of {result.input} (rpm)")
     ax.set_ylabel("excitation frequency (Hz)")
