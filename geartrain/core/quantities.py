@@ -29,7 +29,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from ..errors import ParameterError
-from .units import DEFAULT_SYSTEM, DIMENSIONS, UNIT_SYSTEMS, system_of, unit_of
+from .units import DEFAULT_SYSTEM, DIMENSIONS, SI_VALUES, UNIT_SYSTEMS, system_of, unit_of
 
 #: A leading number (what ``float`` reads) and the rest, the unit.
 _NUMBER = re.compile(r"^\s*([+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?)\s*(.*?)\s*$")
@@ -82,22 +82,27 @@ def to_unit(component: str, key: str, value: Any, target: str) -> float:
             unit = ureg.parse_units(text)
         except Exception as err:  # pint raises several types (undefined, syntax)
             raise ParameterError(f"{where}: cannot read the unit {text!r} ({err})") from None
-    else:
+    else:  # a pint Quantity, of any registry: converted by its own
         if getattr(value, "unitless", False):
             return float(value.magnitude)
-        ureg = registry()
-        magnitude, unit = value.magnitude, value.units
         try:
-            magnitude = float(magnitude)
+            out = value.to(target or "dimensionless").magnitude
+        except Exception:  # pint's DimensionalityError
+            raise ParameterError(
+                f"{where}: a quantity of {_dims_text(value)}, but {key} is in "
+                f"{target or 'no unit (dimensionless)'}"
+            ) from None
+        try:
+            return float(out)
         except (TypeError, ValueError):
             raise ParameterError(f"{where}: expected a scalar quantity") from None
     want = ureg.parse_units(target) if target else ureg.dimensionless
     try:
         scale = ureg.Quantity(1.0, unit).to(want).magnitude
-    except Exception:  # pint's DimensionalityError, or another registry's unit
+    except Exception:  # pint's DimensionalityError
         raise ParameterError(
-            f"{where}: a unit of {_dims_text(unit)}, but {key} is a "
-            f"{_dims_text(want)} (in {target or 'no unit'})"
+            f"{where}: a unit of {_dims_text(unit)}, but {key} is in "
+            f"{target or 'no unit (dimensionless)'} ({_dims_text(want)})"
         ) from None
     return magnitude if scale == 1 else magnitude * scale
 
@@ -135,12 +140,22 @@ def convert(component: str, key: str, value: Any, dim: str, units: str | None) -
 @functools.cache
 def factor(dim: str, units: str) -> float:
     """How many SI units one unit of ``dim`` in system ``units`` is (``factor("length",
-    "in-lbf-s") == 0.0254``); exactly 1.0 where the two units are the same."""
+    "in-lbf-s") == 0.0254``); exactly 1.0 where the two units are the same.
+
+    A dimension of ``[length]^x [mass]^y [time]^z`` is ``F^y L^(x - y)`` in a preset's
+    force and length units (``m = F s^2 / L``; the presets share the second), so its
+    factor is built from their exact SI values (:data:`SI_VALUES`); pint gives the
+    exponents."""
     here, si = unit_of(dim, units), unit_of(dim, DEFAULT_SYSTEM)
     if here == si:
         return 1.0
-    ureg = registry()
-    return float(ureg.Quantity(1.0, ureg.parse_units(here)).to(ureg.parse_units(si)).magnitude)
+    d = registry().parse_units(si).dimensionality
+    x, y = d.get("[length]", 0), d.get("[mass]", 0)
+    length, force, _ = UNIT_SYSTEMS[system_of(units)]
+    out = 1.0
+    for value, power in ((SI_VALUES[force], y), (SI_VALUES[length], x - y)):
+        out = out * value**power if power > 0 else out / value ** (-power) if power else out
+    return out
 
 
 def to_si(x: float, dim: str, units: str) -> float:

@@ -28,6 +28,11 @@ UNIT_SYSTEMS = {
     "in-lbf-s": ("in", "lbf", "s"),
 }
 
+#: The SI value of each preset's length and force unit, exact by definition (the inch
+#: of 1959; the pound-force, 0.45359237 kg x 9.80665 m/s^2). Conversions between
+#: presets use these, not a float product pint would round once more.
+SI_VALUES = {"m": 1.0, "mm": 1e-3, "in": 0.0254, "N": 1.0, "lbf": 4.4482216152605}
+
 #: The system of a train that declares none (a new file, ``GearTrain()``).
 DEFAULT_SYSTEM = "SI"
 
