@@ -532,3 +532,20 @@ def test_import_geartrain_does_not_load_pint():
     )
     two_stage = str(Path(__file__).parents[1] / "examples" / "two_stage_design.toml")
     subprocess.run([sys.executable, "-c", code, two_stage], check=True)
+
+
+def test_planetary_part_tables_take_units():
+    """A planetary set's part tables are bodies' fields: values with units convert."""
+    path = Path(__file__).parents[1] / "examples" / "planetary_3.toml"
+    text = path.read_text()
+    edits = {
+        "mass = 1.2\n": 'mass = "1200 g"\n',
+        "radius = 0.062\n": 'radius = "62 mm"\n',
+        "base_radius = 0.04\n": 'base_radius = "40 mm"\n',
+        "kr = 2e8": 'kr = "2e5 N/mm"',
+        "torsion = 1e7 ": 'torsion = "1e4 kN m/rad" ',
+    }
+    for a, b in edits.items():
+        assert text.count(a) == 1, a
+        text = text.replace(a, b)
+    np.testing.assert_allclose(_flexible(gt.loads(text)), _flexible(gt.load(path)), rtol=1e-12)

@@ -35,8 +35,8 @@ Gears and rings from design data (``docs/design_data.md``): instead of ``mass``,
 
     [gears.p]
     teeth = 20                      # required with design data
-    module = 3e-3                   # normal module, m
-    face_width = 0.04               # m
+    module = 3e-3                   # normal module (m in SI; or "3 mm")
+    face_width = 0.04               # m in SI
     pressure_angle = 20.0           # optional, degrees (default 20)
     helix_angle = 0.0               # optional, degrees (default 0), |beta| < 45
     shift = 0.0                     # optional, profile shift coefficient (default 0)
@@ -55,6 +55,11 @@ Gears and rings from design data (``docs/design_data.md``): instead of ``mass``,
 ``base_radius = d_b / 2``; mass and inertia are a disk of the mean diameter
 ``(d_a + d_f) / 2`` with the bore (a ring: an annulus from it to ``outer_diameter``).
 The design data are written back as given, and loading derives the rest again.
+
+Units (``docs/units.md``): bare numbers are in the ``units`` preset (``"SI"`` when the
+key is absent); any number may instead be a string with a unit, ``mass = "3 kg"``,
+``stiffness = "4e8 N/m"``, ``angle = "0.3 rad"``, converted into the preset on loading.
+Design data are stored in SI and written back in the preset.
 
 Optional extensions: ``bearing.cx``/``cy`` and mesh/shaft ``damping`` (element damping),
 mesh ``arm_driver``/``arm_driven`` (friction moment arms), ``name`` on every element,
