@@ -147,6 +147,10 @@ def test_strings_convert_against_closed_forms():
     assert m["ste"] == pytest.approx(25e-6 / INCH, rel=1e-15)
     t.set("p-g", "angle", "20 deg")
     assert m["angle"] == 20.0
+    t.add_gear("b", mass=1, inertia=1, base_radius=1, bearing={"kx": "1 lbf/in", "ky": 2.0})
+    t.set("b", "bearing.ky", "175.1268352464764 N/m")  # 1 lbf/in is 175.12683... N/m
+    assert t.element("b").attrs["kx"] == 1.0
+    assert t.element("b").attrs["ky"] == pytest.approx(1.0, rel=1e-14)
 
 
 def test_pint_quantities_are_read_in_the_python_api():
@@ -508,9 +512,17 @@ def test_output_conversion_agrees_with_the_train_converted_at_input():
     assert r.unit("dte") == "length [m]" and r_si.unit("mesh_force") == "force [N]"
 
 
-def test_runup_converts_forces():
-    train = gt.load(Path(__file__).parents[1] / "examples" / "model_c_teeth.toml")
-    r = gt.runup(train, input="driver", rpm=(500, 3000, 12), orders=(1,), load=100.0)
+def test_runup_converts_forces(capsys):
+    path = Path(__file__).parents[1] / "examples" / "model_c_teeth.toml"
+    r = gt.runup(gt.load(path), input="driver", rpm=(500, 3000, 12), orders=(1,), load=100.0)
+    args = ["runup", str(path), "--input", "driver", "--rpm", "500:3000:12", "--orders", "1"]
+    assert main([*args, "--load", "100", "--json", "--units", "SI"]) == 0
+    printed = json.loads(capsys.readouterr().out)
+    for m, per in r.mesh_force.items():
+        got = printed["mesh_force"][m]["total"]
+        np.testing.assert_allclose(got, per["total"] * LBF, rtol=1e-14)
+    assert main(args + ["--units", "SI"]) == 0
+    assert "forces in N (SI)" in capsys.readouterr().out
     s = r.to_units("SI")
     for m, per in r.mesh_force.items():
         np.testing.assert_allclose(s.mesh_force[m]["total"], per["total"] * LBF, rtol=1e-14)
