@@ -154,7 +154,10 @@ def factor(dim: str, units: str) -> float:
     length, force, _ = UNIT_SYSTEMS[system_of(units)]
     out = 1.0
     for value, power in ((SI_VALUES[force], y), (SI_VALUES[length], x - y)):
-        out = out * value**power if power > 0 else out / value ** (-power) if power else out
+        if power > 0:
+            out *= value**power
+        elif power < 0:  # a division rounds once, a negative power twice
+            out /= value**-power
     return out
 
 
