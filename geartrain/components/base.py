@@ -256,11 +256,18 @@ class Table:
         component and the key.
     doc : str
         One line for documentation and messages.
+    series_of : str or None
+        A harmonic series of this field: ``parse`` returns ``{"amplitude": [a_h],
+        "phase": [phi_h]}`` (degrees), and order ``h``'s complex amplitude ``a_h
+        exp(-i phi_h)`` is the default, at mesh harmonic ``h``, of every input whose
+        default amplitude the field is (a mesh's ``ste_orders``,
+        :mod:`geartrain.core.orders`).
     """
 
     name: str
     parse: Callable[[str, Any, Mapping], dict]
     doc: str = ""
+    series_of: str | None = None
 
 
 @dataclass(frozen=True, eq=False)

@@ -12,9 +12,12 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 
+from ..core.orders import RUNOUT as RUNOUT_KEY
+from ..core.orders import TORQUE_ORDERS as TORQUE_ORDERS_KEY
+from ..core.orders import parse_runout, parse_torque_orders
 from ..core.validation import check_number
 from ..errors import ParameterError
-from .base import Design, Field, FileForm, Kind, Param
+from .base import Design, Field, FileForm, Kind, Param, Table
 
 #: A body's mass; 0 is a massless translation (a pinion on a rigid bearing, whose mass
 #: nothing uses, or one that follows its bearings statically).
@@ -236,6 +239,24 @@ GEAR_DESIGN = Design(
     derive=_derive(ring=False),
 )
 
+#: A gear's once-per-revolution runout (:mod:`geartrain.core.orders`): its geometric
+#: centre ``eccentricity`` from its axis, towards ``angle`` (degrees) at t = 0, turning
+#: with it: a transmission error at its shaft speed on each of its meshes.
+RUNOUT = Table(
+    RUNOUT_KEY,
+    parse_runout,
+    "once-per-revolution runout: { eccentricity = length, angle = degrees }",
+)
+
+#: Torque ripple of a body at orders of its own shaft speed (a motor's, an engine's):
+#: ``T(t) = sum_k amplitude_k cos(2 pi k f_shaft t - phase_k)`` in its positive sense.
+TORQUE_ORDERS = Table(
+    TORQUE_ORDERS_KEY,
+    parse_torque_orders,
+    "torque ripple at shaft orders: { order = [k, ...], amplitude = [torque, ...], "
+    "phase = [degrees, ...] }",
+)
+
 GEAR = Kind(
     name="gear",
     fields=(
@@ -255,4 +276,5 @@ GEAR = Kind(
     plausible=_plausible,
     teeth=("teeth", "base_radius"),
     design=GEAR_DESIGN,
+    tables=(RUNOUT, TORQUE_ORDERS),
 )

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from .base import FileForm, Kind, Param
-from .gear import INERTIA_FIELD
+from .gear import INERTIA_FIELD, TORQUE_ORDERS
 
 
 def _energies(s):
@@ -21,4 +21,5 @@ INERTIA = Kind(
     draw_shape="square",
     plural="inertias",
     description="rotational inertia (motor, load, flywheel)",
+    tables=(TORQUE_ORDERS,),
 )

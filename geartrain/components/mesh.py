@@ -21,6 +21,8 @@ from __future__ import annotations
 
 import math
 
+from ..core.orders import STE_ORDERS as STE_ORDERS_KEY
+from ..core.orders import parse_ste_orders
 from ..core.validation import check_number
 from ..core.variation import parse_variation
 from ..errors import ParameterError
@@ -337,7 +339,7 @@ def mesh_kind(
         description=description,
         plausible=_plausible,
         design=mesh_design(internal),
-        tables=(VARIATION,),
+        tables=(VARIATION, STE_ORDERS),
     )
 
 
@@ -349,6 +351,16 @@ VARIATION = Table(
     "stiffness over a mesh cycle relative to the mean: "
     '{ model = "rectangular", contact_ratio, ratio, phase } | '
     '{ model = "fourier", cos, sin, phase } | { model = "table", values, phase }',
+)
+
+#: The STE as a harmonic series in mesh orders (:mod:`geartrain.core.orders`): order
+#: ``h`` has amplitude ``amplitude[h-1]`` and lags by ``phase[h-1]`` degrees of its own
+#: cycle; it replaces ``ste`` (which must then be 0) at every harmonic.
+STE_ORDERS = Table(
+    STE_ORDERS_KEY,
+    parse_ste_orders,
+    "STE per mesh order 1, 2, ...: { amplitude = [length, ...], phase = [degrees, ...] }",
+    series_of="ste",
 )
 
 

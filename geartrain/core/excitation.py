@@ -115,6 +115,9 @@ class Excitation:
         ``True``: each mesh's own ``ste``. ``False``: no STE. A number or a function
         ``f(f_hz) -> array``: that amplitude at every mesh. A mapping
         ``{mesh: amplitude}``: per-mesh values; meshes not named keep their own ``ste``.
+        A mesh's own STE at harmonic ``h`` is its ``ste`` field (the same at every
+        harmonic), or order ``h`` of its ``ste_orders`` series where it has one
+        (:mod:`geartrain.core.orders`).
     friction : bool or mapping
         ``True``: each mesh's own ``friction`` coefficient. ``False``: no friction.
         ``{mesh: mu}``: per-mesh coefficients; the others keep their own.
@@ -240,6 +243,7 @@ class Excitation:
         defaults: np.ndarray,
         f_hz: np.ndarray,
         phases: np.ndarray | None = None,
+        series: Mapping[int, np.ndarray] | None = None,
     ) -> np.ndarray:
         """Channel amplitudes ``u``, shape ``(..., n_f, n_inputs)``.
 
@@ -253,6 +257,11 @@ class Excitation:
             Frequencies, Hz.
         phases : ndarray, shape (..., n_inputs), optional
             Each input's phase in cycles (:attr:`Channels.phases`); see ``harmonic``.
+        series : mapping, optional
+            ``{column: complex terms c_1 ... c_n}``
+            (:func:`geartrain.core.orders.input_series`): those inputs' own amplitude
+            at harmonic ``h`` is ``c_h`` (0 beyond ``n``), in place of their default (a
+            mesh's ``ste_orders`` in place of its ``ste``).
 
         Returns
         -------
@@ -288,6 +297,12 @@ class Excitation:
                 )
 
         defaults = np.asarray(defaults, dtype=float)
+        if series:  # an input's series: its own amplitude at this harmonic
+            from .orders import term
+
+            defaults = defaults.astype(complex)
+            for j, terms in series.items():
+                defaults[..., j] = term(terms, self.harmonic)
         batch = defaults.shape[:-1]
         u = np.zeros(batch + (len(f_hz), len(inputs)), dtype=complex)
         ones = np.ones(len(f_hz))

@@ -28,6 +28,7 @@ from .damping import ElementDamping, ModalDamping, resolve
 from .excitation import Excitation
 from .memory import require
 from .modes import RIGID_TOL, check_rigid_tol, eigensolution
+from .orders import input_series
 from .response import VECTOR, Response, frequency_grid
 
 #: Entries of the receptance block formed at once by the modal sum (~2 MB).
@@ -361,6 +362,8 @@ class HarmonicAnalysis:
         self.channels = ch = build_channels(
             groups, self.system.dofs, _requested_kinds(outputs), sparse=self.sparse
         )
+        # inputs given per order (a mesh's ste_orders): their amplitude at each harmonic
+        self.series = input_series(train, ch.inputs)
         self.selection = sel = _select(ch.outputs, outputs)
         self.outputs = [ch.outputs[i] for i in sel]
         self.lines = _vector_lines(groups)
@@ -434,7 +437,7 @@ class HarmonicAnalysis:
     def amplitudes(self, excitation: Excitation, f_hz: np.ndarray) -> np.ndarray:
         """The channel amplitudes of ``excitation``, ``(..., n_f, n_inputs)``."""
         ch = self.channels
-        return excitation.amplitudes(ch.inputs, ch.defaults, f_hz, ch.phases)
+        return excitation.amplitudes(ch.inputs, ch.defaults, f_hz, ch.phases, self.series)
 
     def _load(self, excitation: Excitation):
         """``(G, G_rate)`` under the excitation's field changes (a per-mesh friction

@@ -450,9 +450,14 @@ class GearTrain:
         """A body with its inline bearing and torsional support (the add_* shorthands)."""
         self.add_body(kind, name, inline={"bearing": bearing, "torsion": torsion}, **fields)
 
-    def add_inertia(self, name: str, *, inertia: float) -> None:
-        """Add a rotational inertia (motor, load, flywheel) with the single DOF ``name.theta``."""
-        self.add_body("inertia", name, inertia=inertia)
+    def add_inertia(self, name: str, *, inertia: float, torque_orders: dict | None = None) -> None:
+        """Add a rotational inertia (motor, load, flywheel) with the single DOF ``name.theta``.
+
+        ``torque_orders``: its torque ripple at orders of its own shaft speed,
+        ``{"order": [k, ...], "amplitude": [...], "phase": [degrees, ...]}``
+        (:mod:`geartrain.core.orders`); the run-up excites it.
+        """
+        self.add_body("inertia", name, inertia=inertia, torque_orders=torque_orders)
 
     def add_mesh(
         self,
@@ -471,6 +476,7 @@ class GearTrain:
         center_distance: float | None = None,
         driver_sense: int | None = None,
         variation: dict | None = None,
+        ste_orders: dict | None = None,
     ) -> None:
         """Add a mesh from ``driver`` to ``driven``.
 
@@ -515,6 +521,10 @@ class GearTrain:
             The stiffness over a mesh cycle, relative to the mean ``stiffness``
             (:mod:`geartrain.core.variation`), e.g. ``{"model": "rectangular",
             "contact_ratio": 1.6, "ratio": 1.5}``; only time-varying analyses read it.
+        ste_orders : dict, optional
+            The STE as a series in mesh orders, ``{"amplitude": [a_1, a_2, ...],
+            "phase": [degrees, ...]}`` (:mod:`geartrain.core.orders`), in place of
+            ``ste`` (which must then be 0).
         """
         self.add_element(
             "mesh",
@@ -532,6 +542,7 @@ class GearTrain:
             center_distance=center_distance,
             driver_sense=driver_sense,
             variation=variation,
+            ste_orders=ste_orders,
         )
 
     def add_shaft(

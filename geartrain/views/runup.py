@@ -51,7 +51,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ..errors import ParameterError, TopologyError
-from .campbell import check_orders, mesh_line_groups, mesh_name, speed_range
+from .campbell import SAME_SPEED, check_orders, mesh_line_groups, mesh_name, speed_range
 
 if TYPE_CHECKING:
     from ..core.train import GearTrain
@@ -60,8 +60,11 @@ if TYPE_CHECKING:
 @dataclass
 class RunupComponent:
     """One excitation of the run-up: mesh order ``order`` of the mesh line group
-    ``meshes``, at ``frequency_hz`` (per speed), with the force amplitudes it gives
-    (``{mesh: |F|}``, ``{bearing: |F|}``, arrays over the speeds)."""
+    ``meshes`` (``kind`` ``"mesh"``), or the shaft-order sources at one frequency
+    (``kind`` ``"shaft"``: runouts and torque ripple orders, ``order`` the first
+    source's shaft order, ``meshes`` the meshes a runout loads), at ``frequency_hz``
+    (per speed), with the force amplitudes it gives (``{mesh: |F|}``, ``{bearing:
+    |F|}``, arrays over the speeds)."""
 
     name: str
     order: int
@@ -69,6 +72,7 @@ class RunupComponent:
     frequency_hz: np.ndarray
     mesh_force: dict[str, np.ndarray]
     bearing_force: dict[str, np.ndarray]
+    kind: str = "mesh"
 
 
 @dataclass
@@ -133,6 +137,7 @@ class RunupResult:
             "components": [
                 {
                     "name": c.name,
+                    "kind": c.kind,
                     "order": c.order,
                     "meshes": list(c.meshes),
                     "frequency_hz": c.frequency_hz.tolist(),
@@ -205,11 +210,86 @@ def _check_ste(ste, orders, meshes: list[str]) -> dict[int, Any]:
     return out
 
 
+def _zero(own, terms, k: int) -> bool:
+    """Whether a mesh's order-``k`` amplitude is 0: given as 0, or its own (``True``)
+    and its series has no order ``k``."""
+    if own is True:
+        return terms is not None and (k > len(terms) or terms[k - 1] == 0)
+    return own is not True and own == 0
+
+
+def shaft_sources(train: GearTrain, unit, meshes: list[str]) -> list[tuple]:
+    """The shaft-order excitations of ``train``: gears' runouts and bodies' torque
+    ripple orders (:mod:`geartrain.core.orders`), those at the same frequency joined
+    into one excitation (their amplitudes add with their phases).
+
+    Parameters
+    ----------
+    train : GearTrain
+    unit : Speeds
+        The kinematics at 1 rpm of the input.
+    meshes : list of str
+        Every mesh (the ``ste`` inputs), each given an amplitude (0 where no runout
+        loads it).
+
+    Returns
+    -------
+    list of (name, order, slope, Excitation, meshes)
+        ``slope``: the frequency per input rpm (Hz/rpm); ``meshes``: those a runout
+        loads. A source whose body does not turn (relative to its meshes' frame) is
+        left out.
+    """
+    from ..core.assembly import element_groups
+    from ..core.excitation import Excitation
+    from ..core.orders import RUNOUT, TORQUE_ORDERS, complex_terms, runout_ste
+
+    found = []  # (slope, name, order, {mesh: ste}, {body: torque})
+    groups = None
+    for b in train.bodies:
+        d = train.body(b)
+        table = d.get(RUNOUT)
+        if table is not None and table["eccentricity"] > 0:
+            groups = element_groups(train) if groups is None else groups
+            by_speed: dict = {}
+            for sense in (1, -1):
+                for m, te in runout_ste(train, b, table, sense, groups).items():
+                    rel = unit.ratios.get(b, 0.0) - unit.frame_rpm.get(m, 0.0)
+                    if abs(rel) > SAME_SPEED and (1 if rel > 0 else -1) == sense:
+                        by_speed.setdefault(round(abs(rel), 12), {})[m] = te
+            for rel, ste in by_speed.items():
+                found.append((rel / 60.0, f"1x runout {b}", 1, ste, {}))
+        table = d.get(TORQUE_ORDERS)
+        r = abs(unit.ratios.get(b, 0.0))
+        if table is not None and r > SAME_SPEED:
+            for k, c in zip(table["order"], complex_terms(table)):
+                if c != 0:
+                    found.append((k * r / 60.0, f"{k}x torque {b}", k, {}, {b: complex(c)}))
+    joined: list[list] = []
+    for slope, name, order, ste, torque in found:
+        for j in joined:
+            if abs(j[0] - slope) <= SAME_SPEED * max(j[0], slope):
+                j[1].append(name)
+                for m, v in ste.items():
+                    j[3][m] = j[3].get(m, 0.0) + v
+                for body, v in torque.items():
+                    j[4][body] = j[4].get(body, 0.0) + v
+                break
+        else:
+            joined.append([slope, [name], order, dict(ste), dict(torque)])
+    out = []
+    for slope, names, order, ste, torque in joined:
+        exc = Excitation(
+            ste={m: ste.get(m, 0.0) for m in meshes}, torque=torque, harmonic=1, phased=False
+        )
+        out.append((" + ".join(names), order, slope, exc, tuple(ste)))
+    return out
+
+
 def runup(
     train: GearTrain,
     input: str,
     rpm=(100.0, 6000.0, 300),
-    orders=(1, 2, 3),
+    orders=None,
     ste=None,
     damping: Any = 0.02,
     load=None,
@@ -223,11 +303,13 @@ def runup(
         The body driven.
     rpm : (start, stop, points)
         Input speeds, rpm: ``points`` (>= 2) evenly spaced, ``0 <= start < stop``.
-    orders : sequence of int
-        Mesh orders ``k`` (> 0), each excited at ``k f_mesh``.
+    orders : sequence of int, optional
+        Mesh orders ``k`` (> 0), each excited at ``k f_mesh``. Default ``1 ... N``, ``N``
+        the longest ``ste_orders`` series of the train's meshes, or ``(1, 2, 3)`` when
+        none has one.
     ste : mapping, optional
         ``{order: amplitude}`` or ``{order: {mesh: amplitude}}``; default each mesh's
-        own ``ste`` at every order.
+        own STE at every order: its ``ste_orders`` series' term, or its ``ste``.
     damping : float or damping model
         As for :func:`geartrain.frf` (a bare number: modal damping ratio).
     load : float or mapping, optional
@@ -263,7 +345,8 @@ def runup(
     from ..core.harmonic import HarmonicAnalysis
 
     speeds = speed_range(rpm)
-    orders = check_orders(orders)
+    if orders is not None:
+        orders = check_orders(orders)
     unit, toothed, untoothed, groups = mesh_line_groups(train, input, who="runup")
     if not toothed:
         raise TopologyError(
@@ -271,7 +354,11 @@ def runup(
             "excite (give the gears teeth = N)"
         )
     analysis = HarmonicAnalysis(train, damping=damping, outputs=["mesh_force", "bearing_force"])
-    meshes = [name for _, name, inp in analysis.channels.inputs if inp == "ste"]
+    inputs = analysis.channels.inputs
+    meshes = [name for _, name, inp in inputs if inp == "ste"]
+    series = {inputs[j][1]: c for j, c in analysis.series.items() if inputs[j][2] == "ste"}
+    if orders is None:
+        orders = tuple(range(1, max((len(c) for c in series.values()), default=3) + 1))
     amplitudes = _check_ste(ste, orders, meshes)
     load = _check_load(load, list(toothed), meshes)
 
@@ -295,7 +382,7 @@ def runup(
             exc = Excitation(ste=own, harmonic=k)
             mf = {m: np.zeros(n) for m in mesh_names}
             bf = {b: np.zeros(n) for b in bearings}
-            silent = all(own[m] is not True and own[m] == 0 for m in ms)  # nothing to solve
+            silent = all(_zero(own[m], series.get(m), k) for m in ms)  # nothing to solve
             if np.any(on) and not silent:
                 r = analysis.response(f[on], exc)
                 for m in mesh_names:
@@ -303,13 +390,26 @@ def runup(
                 for b in bearings:
                     bf[b][on] = r.bearing_force(b)
             components.append(RunupComponent(f"{k}x {mesh_name(ms)}", k, tuple(ms), f, mf, bf))
+    for name, order, slope, exc, loaded in shaft_sources(train, unit, meshes):
+        f = slope * speeds
+        on = f > 0
+        mf = {m: np.zeros(n) for m in mesh_names}
+        bf = {b: np.zeros(n) for b in bearings}
+        if np.any(on):
+            r = analysis.response(f[on], exc)
+            for m in mesh_names:
+                mf[m][on] = np.abs(r.mesh_force(m))
+            for b in bearings:
+                bf[b][on] = r.bearing_force(b)
+        components.append(RunupComponent(name, order, loaded, f, mf, bf, kind="shaft"))
 
     def superpose(attr, names):
         out = {}
         for c in names:
             per = {k: np.zeros(n) for k in orders}
             for comp in components:
-                per[comp.order] += getattr(comp, attr)[c] ** 2
+                key = comp.order if comp.kind == "mesh" else comp.name
+                per[key] = per.get(key, 0.0) + getattr(comp, attr)[c] ** 2
             total = np.sqrt(sum(per.values()))
             out[c] = {**{k: np.sqrt(v) for k, v in per.items()}, "total": total}
         return out
