@@ -305,7 +305,7 @@ def _cmd_runup(args) -> int:
 
     train = resolve_train(args.train)
     rpm = _parse_rpm(args.rpm)
-    orders = _parse_orders(args.orders)
+    orders = None if args.orders is None else _parse_orders(args.orders)
     load = None if args.load is None else _parse_load(args.load)
     if args.plot:  # refused before any numerics
         from .core.files import check_target
@@ -668,8 +668,10 @@ def build_parser() -> argparse.ArgumentParser:
     _sweep_arguments(ru, train_help, "100:6000:300")
     ru.add_argument(
         "--orders",
-        default="1,2,3",
-        help="mesh orders k, each excited at k x f_mesh, comma-separated (default %(default)s)",
+        default=None,
+        help="mesh orders k, each excited at k x f_mesh, comma-separated (default 1,2,3, "
+        "or 1..N for the longest ste_orders series N); runouts and torque_orders are "
+        "excited at their shaft orders as well",
     )
     ru.add_argument(
         "--damping",

@@ -20,7 +20,9 @@ the carrier turns against its modes.
 
 * ``shaft``: ``f = |n_b| / 60`` for each distinct speed ``|n_b|`` of the bodies that
   turn (bodies at one speed, such as the gears of a compound shaft, give one line), named
-  ``1x <body>`` after the first of them in the train's order; order 1.
+  ``1x <body>`` after the first of them in the train's order; order 1. A body with
+  torque ripple orders (``torque_orders``, :mod:`geartrain.core.orders`) adds the line
+  ``f = k |n_b| / 60`` of each order ``k > 1``, named ``kx <body>``, order ``k``.
 * ``mesh``: ``f = k f_mesh`` for every order ``k`` of ``orders``, ``f_mesh = z |n -
   n_frame| / 60`` (wave2 spec §4). Meshes with teeth on at least one end only. Meshes
   that share a body and have the same tooth-pass frequency (an idler's two meshes, the
@@ -286,6 +288,31 @@ def _strain_shares(system, modes):
     return out
 
 
+def torque_order_lines(train, unit, groups) -> list[Line]:
+    """The ``shaft`` lines ``k x`` of the torque ripple orders ``k > 1`` of every body
+    with a ``torque_orders`` table (:mod:`geartrain.core.orders`): ``f = k |n_b| / 60``,
+    named ``kx <first body at that speed>`` (order 1 is the body's ``1x`` line
+    already), one line per order and shaft speed."""
+    from ..core.orders import TORQUE_ORDERS
+
+    out: list[Line] = []
+    seen = set()
+    for b in train.bodies:
+        table = train.body(b).get(TORQUE_ORDERS)
+        r = abs(unit.ratios.get(b, 0.0))
+        if table is None or r <= SAME_SPEED:
+            continue
+        members = next(
+            (m for speed, m in groups if abs(speed - r) <= SAME_SPEED * max(speed, r)), [b]
+        )
+        for k in table["order"]:
+            if k == 1 or (members[0], k) in seen:
+                continue
+            seen.add((members[0], k))
+            out.append(Line(f"{k}x {members[0]}", "shaft", k, k * r / 60.0, bodies=tuple(members)))
+    return out
+
+
 def mesh_name(ms) -> str:
     """The name of a mesh line group: ``mesh <first>`` or ``meshes <first> +N``."""
     return f"mesh {ms[0]}" if len(ms) == 1 else f"meshes {ms[0]} +{len(ms) - 1}"
@@ -394,6 +421,7 @@ def campbell(
             groups.append((r, [b]))
     for r, members in groups:
         lines.append(Line(f"1x {members[0]}", "shaft", 1, r / 60.0, bodies=tuple(members)))
+    lines += torque_order_lines(train, unit, groups)
     # mesh lines
     for ms in mesh_groups:
         f1 = toothed[ms[0]]

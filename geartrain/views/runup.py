@@ -1,5 +1,6 @@
-"""Run-up response: the forced response to every mesh order at its own frequency, over
-a sweep of input speeds, superposed.
+"""Run-up response: the forced response to every mesh order and every shaft-order
+source (runout, torque ripple) at its own frequency, over a sweep of input speeds,
+superposed.
 
 At every input speed ``n`` (rpm) of the sweep and for every mesh order ``k`` of
 ``orders``, each **mesh line group** (the meshes that share a body and a tooth-pass
@@ -15,17 +16,33 @@ phases cancel, the modes they would excite stay quiet), and friction acts as in
 groups run at other tooth-pass frequencies and are separate excitations at their own
 frequencies.
 
-**STE amplitudes** (``ste``): by default every mesh's own ``ste`` field is its
-amplitude at every order (a flat spectrum). ``ste={order: amplitude}`` gives one
-amplitude to every mesh at that order, ``ste={order: {mesh: amplitude}}`` per mesh;
-orders not named, and meshes not named in an order's mapping, keep their own ``ste``.
+**STE amplitudes** (``ste``): by default every mesh's own STE: order ``k`` of its
+``ste_orders`` series where it has one (:mod:`geartrain.core.orders`; 0 beyond the
+series), else its ``ste`` field at every order (a flat spectrum).
+``ste={order: amplitude}`` gives one amplitude to every mesh at that order,
+``ste={order: {mesh: amplitude}}`` per mesh; orders not named, and meshes not named in
+an order's mapping, keep their own STE.
+
+**Shaft orders.** Every gear with a ``runout`` and every body with ``torque_orders``
+is excited too (:func:`shaft_sources`): a runout at the gear's speed relative to its
+meshes' frame, ``|n_g - n_frame| / 60``, as the STE it makes on each of its meshes (its
+projection on their lines of action, :func:`geartrain.core.orders.runout_ste`, not
+phased by the planet mesh phases: it turns once per revolution, not per tooth); a
+torque ripple order ``k`` at ``k |n_b| / 60`` as a torque on the body. Sources at the
+same frequency (per input rpm, a compound shaft's runouts, a motor's 1x ripple and its
+pinion's runout) are one excitation, their complex amplitudes added with their phases;
+each such excitation is a component of kind ``"shaft"``, named after its sources
+(``"1x runout p1"``, ``"2x torque motor"``, joined by ``" + "``), and its forces are
+listed under that name beside the mesh orders.
 
 **Superposition.** The responses at different frequencies are not coherent, so they add
 in power: the force of one order is ``sqrt(sum_g |F_{k,g}|^2)`` over the mesh groups
 ``g``, and the total at a speed ``F_dyn = sqrt(sum_k sum_g |F_{k,g}|^2)`` over orders
-and groups (an RMS-like amplitude, not a peak). Mesh forces are the complex dynamic mesh
-force's modulus; bearing forces the magnitude ``sqrt(|F_x|^2 + |F_y|^2)``, added in
-power the same way.
+and groups, and over the shaft-order components (an RMS-like amplitude, not a peak).
+Mesh-order and shaft-order sources are always added in power, even where their
+frequencies meet: the data give no common time origin for an STE series and a runout.
+Mesh forces are the complex dynamic mesh force's modulus; bearing forces the magnitude
+``sqrt(|F_x|^2 + |F_y|^2)``, added in power the same way.
 
 **Dynamic factor** ``K_v = 1 + F_dyn / F_static`` per mesh, with ``F_dyn`` the total
 above and ``F_static`` the static mesh force given by ``load`` (N, or the train's force
@@ -87,8 +104,9 @@ class RunupResult:
     components : list of RunupComponent
         Every (order, mesh line group) excitation, its frequency and its forces.
     mesh_force, bearing_force : dict
-        ``{component: {order: array, "total": array}}``: the force amplitude per order
-        (power sum over the mesh line groups) and in total (power sum over orders too),
+        ``{component: {order: array, ..., shaft component name: array, "total":
+        array}}``: the force amplitude per mesh order (power sum over the mesh line
+        groups), per shaft-order component, and in total (power sum over all),
         against speed.
     k_v : dict or None
         ``{mesh: array}``: ``1 + F_dyn / F_static`` per mesh of ``load``; None without
@@ -210,12 +228,14 @@ def _check_ste(ste, orders, meshes: list[str]) -> dict[int, Any]:
     return out
 
 
-def _zero(own, terms, k: int) -> bool:
+def _zero(own, field: float, terms, k: int) -> bool:
     """Whether a mesh's order-``k`` amplitude is 0: given as 0, or its own (``True``)
-    and its series has no order ``k``."""
+    and its series has no order ``k`` (without a series: its ``ste`` field is 0)."""
     if own is True:
-        return terms is not None and (k > len(terms) or terms[k - 1] == 0)
-    return own is not True and own == 0
+        if terms is None:
+            return field == 0
+        return k > len(terms) or terms[k - 1] == 0
+    return not callable(own) and own == 0
 
 
 def shaft_sources(train: GearTrain, unit, meshes: list[str]) -> list[tuple]:
@@ -250,13 +270,19 @@ def shaft_sources(train: GearTrain, unit, meshes: list[str]) -> list[tuple]:
         table = d.get(RUNOUT)
         if table is not None and table["eccentricity"] > 0:
             groups = element_groups(train) if groups is None else groups
-            by_speed: dict = {}
+            by_speed: list = []  # [|relative speed per rpm|, {mesh: ste}]
             for sense in (1, -1):
                 for m, te in runout_ste(train, b, table, sense, groups).items():
                     rel = unit.ratios.get(b, 0.0) - unit.frame_rpm.get(m, 0.0)
-                    if abs(rel) > SAME_SPEED and (1 if rel > 0 else -1) == sense:
-                        by_speed.setdefault(round(abs(rel), 12), {})[m] = te
-            for rel, ste in by_speed.items():
+                    if abs(rel) <= SAME_SPEED or (1 if rel > 0 else -1) != sense:
+                        continue
+                    for entry in by_speed:
+                        if abs(entry[0] - abs(rel)) <= SAME_SPEED * abs(rel):
+                            entry[1][m] = te
+                            break
+                    else:
+                        by_speed.append([abs(rel), {m: te}])
+            for rel, ste in by_speed:
                 found.append((rel / 60.0, f"1x runout {b}", 1, ste, {}))
         table = d.get(TORQUE_ORDERS)
         r = abs(unit.ratios.get(b, 0.0))
@@ -357,6 +383,8 @@ def runup(
     inputs = analysis.channels.inputs
     meshes = [name for _, name, inp in inputs if inp == "ste"]
     series = {inputs[j][1]: c for j, c in analysis.series.items() if inputs[j][2] == "ste"}
+    flat = {name: analysis.channels.defaults[j] for j, (_, name, inp) in enumerate(inputs)
+            if inp == "ste"}  # fmt: skip
     if orders is None:
         orders = tuple(range(1, max((len(c) for c in series.values()), default=3) + 1))
     amplitudes = _check_ste(ste, orders, meshes)
@@ -382,7 +410,8 @@ def runup(
             exc = Excitation(ste=own, harmonic=k)
             mf = {m: np.zeros(n) for m in mesh_names}
             bf = {b: np.zeros(n) for b in bearings}
-            silent = all(_zero(own[m], series.get(m), k) for m in ms)  # nothing to solve
+            # nothing to solve: no STE on the group's meshes at this order
+            silent = all(_zero(own[m], flat[m], series.get(m), k) for m in ms)
             if np.any(on) and not silent:
                 r = analysis.response(f[on], exc)
                 for m in mesh_names:
