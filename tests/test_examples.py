@@ -73,3 +73,29 @@ def test_five_planet_phases_are_sequential():
     ring = [train.element(f"s5.ring-p{n}").attrs["phase"] for n in range(1, 6)]
     assert np.allclose(sun, [0, 0.2, 0.4, 0.6, 0.8])
     assert np.allclose(ring, [0, 0.2, 0.4, 0.6, 0.8])
+
+
+def test_two_stage_speed_script_writes_its_figures(tmp_path, monkeypatch, capsys):
+    """The gallery script of the two-stage reduction's interference diagram and run-up
+    (issue 14): it runs, writes only into the directory it is given, and its run-up
+    has the sources it sets (STE series, two runouts, the motor's ripple orders)."""
+    import runpy
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    monkeypatch.setattr("sys.argv", ["plot_two_stage_speed.py", str(tmp_path)])
+    ns = runpy.run_path(str(EXAMPLES / "plot_two_stage_speed.py"), run_name="__main__")
+    plt.close("all")
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "two_stage_campbell.png",
+        "two_stage_runup.png",
+    ]
+    r = ns["r"]
+    assert r.orders == (1, 2, 3)
+    shaft = {c.name for c in r.components if c.kind == "shaft"}
+    assert shaft == {"1x runout p1", "1x runout g1", "6x torque motor", "12x torque motor"}
+    out = capsys.readouterr().out
+    assert "12x motor" in out and "max K_v" in out

@@ -13,6 +13,7 @@ import math
 
 import numpy as np
 import pytest
+from test_planetary_phasing import planetary
 
 import geartrain as gt
 from geartrain.core.orders import runout_ste
@@ -100,31 +101,13 @@ def test_runup_of_a_series_is_the_sum_of_its_orders():
     np.testing.assert_allclose(rigid.mesh_force["p-g"][2], ref, rtol=1e-10)
 
 
-def planetary(n=3, z_sun=20, z_ring=70):
-    t = gt.GearTrain("phased")
-    t.add_planetary(
-        "s",
-        planets=n,
-        sun=dict(mass=1.2, inertia=2e-4, base_radius=0.018, bearing={"kx": 3e8, "ky": 3e8},
-                 teeth=z_sun),
-        ring=dict(mass=5.0, inertia=0.1, base_radius=0.14, bearing={"kx": 3e8, "ky": 3e8},
-                  teeth=z_ring),
-        carrier=dict(mass=7.5, inertia=4.4e-2, radius=0.062, bearing={"kx": 6e8, "ky": 6e8},
-                     torsion=1e5),
-        planet=dict(mass=0.9, inertia=6e-4, base_radius=0.035, pin={"kr": 2e8, "kt": 2e8}),
-        sun_mesh=dict(stiffness=4.2e8, pressure_angle=22.5),
-        ring_mesh=dict(stiffness=5.1e8, pressure_angle=22.5),
-    )  # fmt: skip
-    return t
-
-
 @pytest.mark.parametrize("n, z_sun, z_ring", [(3, 20, 70), (4, 21, 63)])
 def test_planet_phasing_cancels_orders_in_the_runup(n, z_sun, z_ring):
     """Parker & Lin (2004), as tests/test_planetary_phasing.py states it: mesh order h
     moves the sun's centre only if (h Z_s +- 1) / N is whole, and turns it only if
     h Z_s / N is; with a series on every mesh, the run-up's sun bearing force (its
     centre's motion) vanishes at every other order, and the sun's torque path too."""
-    t = planetary(n, z_sun, z_ring)
+    t = planetary(n, z_sun, z_ring, ring_torsion=None, ste=0.0)  # a star set: the ring turns
     orders = 2 * n
     series = {"amplitude": [1e-6 / h for h in range(1, orders + 1)],
               "phase": [10.0 * h for h in range(1, orders + 1)]}  # fmt: skip

@@ -9,7 +9,9 @@ import pytest
 import geartrain as gt
 
 
-def planetary(n=3, z_sun=20, z_ring=70):
+def planetary(n=3, z_sun=20, z_ring=70, ring_torsion=1e7, ste=1e-6):
+    """An N-planet set; ``ring_torsion=None`` leaves the ring free to turn (a star set,
+    its carrier held), ``ste=0`` gives its meshes no STE."""
     t = gt.GearTrain("phased")
     t.add_planetary(
         "s",
@@ -17,12 +19,12 @@ def planetary(n=3, z_sun=20, z_ring=70):
         sun=dict(mass=1.2, inertia=2e-4, base_radius=0.018, bearing={"kx": 3e8, "ky": 3e8},
                  teeth=z_sun),
         ring=dict(mass=5.0, inertia=0.1, base_radius=0.14, bearing={"kx": 3e8, "ky": 3e8},
-                  torsion=1e7, teeth=z_ring),
+                  torsion=ring_torsion, teeth=z_ring),
         carrier=dict(mass=7.5, inertia=4.4e-2, radius=0.062, bearing={"kx": 6e8, "ky": 6e8},
                      torsion=1e5),
         planet=dict(mass=0.9, inertia=6e-4, base_radius=0.035, pin={"kr": 2e8, "kt": 2e8}),
-        sun_mesh=dict(stiffness=4.2e8, pressure_angle=22.5, ste=1e-6),
-        ring_mesh=dict(stiffness=5.1e8, pressure_angle=22.5, ste=1e-6),
+        sun_mesh=dict(stiffness=4.2e8, pressure_angle=22.5, ste=ste),
+        ring_mesh=dict(stiffness=5.1e8, pressure_angle=22.5, ste=ste),
     )  # fmt: skip
     return t
 

@@ -251,10 +251,17 @@ def input_series(train, inputs) -> dict[int, np.ndarray]:
     from .train import describe
 
     out = {}
+    found: dict = {}  # (kind, input) -> (kind, field, its series tables), looked up once
     for j, (kname, name, inp) in enumerate(inputs):
-        k = kind_of(kname)
-        fname = k.inputs.get(inp)
-        tables = [t for t in k.tables if fname is not None and t.series_of == fname]
+        if (kname, inp) not in found:
+            k = kind_of(kname)
+            fname = k.inputs.get(inp)
+            found[(kname, inp)] = (
+                k,
+                fname,
+                [t for t in k.tables if fname is not None and t.series_of == fname],
+            )
+        k, fname, tables = found[(kname, inp)]
         if not tables:
             continue
         attrs = train.graph.nodes[name] if k.is_body else train.element(name).attrs
