@@ -508,7 +508,9 @@ def plot_runup(result: RunupResult, *, ax=None, path=None, overwrite: bool = Fal
     ax.set_xlim(n[0], n[-1])
     ax.set_xlabel(f"speed of {result.input} (rpm)")
     ax.set_ylabel("excitation frequency (Hz)")
-    ax.set_title(f"{result.train}: run-up, mesh orders {', '.join(map(str, result.orders))}")
+    shaft = sum(c.kind == "shaft" for c in result.components)
+    more = f" + {shaft} shaft-order excitation{'s' if shaft > 1 else ''}" if shaft else ""
+    ax.set_title(f"{result.train}: run-up, mesh orders {', '.join(map(str, result.orders))}{more}")
     if path is not None:
         save_figure(ax.figure, path, overwrite=overwrite)
     return ax
