@@ -106,12 +106,14 @@ def test_planet_phasing_cancels_orders_in_the_runup(n, z_sun, z_ring):
     """Parker & Lin (2004), as tests/test_planetary_phasing.py states it: mesh order h
     moves the sun's centre only if (h Z_s +- 1) / N is whole, and turns it only if
     h Z_s / N is; with a series on every mesh, the run-up's sun bearing force (its
-    centre's motion) vanishes at every other order, and the sun's torque path too."""
+    centre's motion) vanishes at every other order."""
     t = planetary(n, z_sun, z_ring, ring_torsion=None, ste=0.0)  # a star set: the ring turns
     orders = 2 * n
     series = {"amplitude": [1e-6 / h for h in range(1, orders + 1)],
               "phase": [10.0 * h for h in range(1, orders + 1)]}  # fmt: skip
-    for m in t.meshes:
+    meshes = [e.name for e in t.elements() if e.kind in ("mesh", "internal_mesh")]
+    assert len(meshes) == 2 * n  # the sun's and the ring's meshes of every planet
+    for m in meshes:
         t.set(m, "ste_orders", series)
     r = gt.runup(t, input="s.sun", rpm=(100, 3000, 6), damping=ZETA)
     assert r.orders == tuple(range(1, orders + 1))
