@@ -101,6 +101,38 @@ def test_runup_of_a_series_is_the_sum_of_its_orders():
     np.testing.assert_allclose(rigid.mesh_force["p-g"][2], ref, rtol=1e-10)
 
 
+def test_phases_of_one_mesh_group_add_coherently():
+    """An idler's two meshes are one excitation per order: the run-up's force of order
+    h is the modulus of the sum of the two meshes' responses to their own complex terms
+    a_h exp(-i phi_h) (each computed alone), not their power sum."""
+    t = gt.GearTrain("idler")
+    for g, r, z in (("p", 0.02, 20), ("i", 0.03, 30), ("g", 0.05, 50)):
+        t.add_gear(g, mass=1, inertia=r**2 / 2, base_radius=r, teeth=z,
+                   bearing={"kx": 1e8, "ky": 1e8})  # fmt: skip
+    a = {"p-i": [1e-6, 4e-7], "i-g": [8e-7, 5e-7]}
+    phi = {"p-i": [0.0, 20.0], "i-g": [110.0, 250.0]}
+    t.add_mesh("p", "i", stiffness=2e8, angle=20.0,
+               ste_orders={"amplitude": a["p-i"], "phase": phi["p-i"]})  # fmt: skip
+    t.add_mesh("i", "g", stiffness=2e8, angle=160.0,
+               ste_orders={"amplitude": a["i-g"], "phase": phi["i-g"]})  # fmt: skip
+    r = gt.runup(t, input="p", rpm=(500, 5000, 4), damping=ZETA)
+    for h in (1, 2):
+        (comp,) = [c for c in r.components if c.kind == "mesh" and c.order == h]
+        assert set(comp.meshes) == {"p-i", "i-g"}
+        f = comp.frequency_hz
+        alone = {}
+        for m in ("p-i", "i-g"):
+            c = a[m][h - 1] * np.exp(-1j * math.radians(phi[m][h - 1]))
+            ste = {"p-i": 0.0, "i-g": 0.0} | {m: c}
+            ex = gt.Excitation(ste=ste, harmonic=h)
+            alone[m] = gt.frf(t, f, damping=ZETA, excitation=ex)
+        for m in ("p-i", "i-g"):
+            both = alone["p-i"].mesh_force(m) + alone["i-g"].mesh_force(m)
+            np.testing.assert_allclose(comp.mesh_force[m], np.abs(both), rtol=1e-10)
+            power = np.hypot(np.abs(alone["p-i"].mesh_force(m)), np.abs(alone["i-g"].mesh_force(m)))
+            assert np.max(np.abs(comp.mesh_force[m] - power) / power) > 1e-3
+
+
 @pytest.mark.parametrize("n, z_sun, z_ring", [(3, 20, 70), (4, 21, 63)])
 def test_planet_phasing_cancels_orders_in_the_runup(n, z_sun, z_ring):
     """Parker & Lin (2004), as tests/test_planetary_phasing.py states it: mesh order h
@@ -154,7 +186,7 @@ def test_runout_of_an_idler_on_its_two_meshes():
     difference 2 e |cos((psi1 - psi2) / 2)|)."""
     t = gt.GearTrain("idler")
     for g, r in (("p", 0.02), ("i", 0.03), ("g", 0.05)):
-        t.add_gear(g, mass=1, inertia=1e-3, base_radius=r, teeth=int(r * 1000),
+        t.add_gear(g, mass=1, inertia=r**2 / 2, base_radius=r, teeth=int(r * 1000),
                    bearing={"kx": 1e8, "ky": 1e8})  # fmt: skip
     psi1, psi2, e, beta = 20.0, 130.0, 1e-5, 60.0
     t.add_mesh("p", "i", stiffness=2e8, angle=psi1)
