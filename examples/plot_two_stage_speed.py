@@ -62,7 +62,8 @@ load = {
     "p1-g1": torque / train.body("p1")["base_radius"],
     "p2-g2": torque * ratio_1 / train.body("p2")["base_radius"],
 }
-r = gt.runup(train, input="motor", rpm=(100, 3000, 300), damping=0.02, load=load)
+# the motor turns p1 clockwise (the file's driver_sense = -1): the runouts turn so
+r = gt.runup(train, input="motor", rpm=(100, 3000, 300), damping=0.02, load=load, sense=-1)
 for m, per in r.mesh_force.items():
     i = int(per["total"].argmax())
     print(

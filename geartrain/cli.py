@@ -311,7 +311,15 @@ def _cmd_runup(args) -> int:
         from .core.files import check_target
 
         check_target(args.plot, overwrite=args.force)
-    r = runup(train, input=args.input, rpm=rpm, orders=orders, damping=args.damping, load=load)
+    r = runup(
+        train,
+        input=args.input,
+        rpm=rpm,
+        orders=orders,
+        damping=args.damping,
+        load=load,
+        sense=args.sense,
+    )
     if args.plot:
         from .views.runup import plot_runup
 
@@ -683,6 +691,14 @@ def build_parser() -> argparse.ArgumentParser:
         "--load",
         help="static mesh force for K_v = 1 + F_dyn/F_static: one number for every mesh "
         "with teeth, or MESH=N,MESH=N (default: no K_v)",
+    )
+    ru.add_argument(
+        "--sense",
+        type=int,
+        choices=(1, -1),
+        default=1,
+        help="the input's sense of rotation, +1 counter-clockwise or -1 clockwise: the "
+        "sense in which runouts turn (default %(default)s)",
     )
     ru.add_argument(
         "--json",

@@ -263,6 +263,15 @@ def test_sources_at_one_frequency_add_with_their_phases():
     np.testing.assert_allclose(comp.mesh_force["p-g"], np.abs(ref), rtol=1e-10)
     apart = np.hypot(np.abs(ste_force(f, te)), np.abs(torque_force(f, T)))
     assert np.max(np.abs(comp.mesh_force["p-g"] - apart) / apart) > 1e-3
+    # driven clockwise, the eccentricity turns the other way: its STE is the one of s = -1
+    r = gt.runup(t, input="p", rpm=(600, 6000, 5), orders=(1,), damping=ZETA, sense=-1)
+    (comp,) = [c for c in r.components if c.kind == "shaft"]
+    (te,) = runout_ste(t, "p", t.body("p")["runout"], -1).values()
+    ref_cw = ste_force(f, te) + torque_force(f, T * np.exp(-1j * math.radians(phi)))
+    np.testing.assert_allclose(comp.mesh_force["p-g"], np.abs(ref_cw), rtol=1e-10)
+    assert np.max(np.abs(np.abs(ref_cw) - np.abs(ref)) / np.abs(ref)) > 1e-3
+    with pytest.raises(ParameterError, match="sense must be"):
+        gt.runup(t, input="p", rpm=(600, 6000, 5), sense=0)
 
 
 def test_campbell_lines_of_torque_orders_cross_at_the_closed_form_speed():

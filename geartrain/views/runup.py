@@ -25,9 +25,11 @@ an order's mapping, keep their own STE.
 
 **Shaft orders.** Every gear with a ``runout`` and every body with ``torque_orders``
 is excited too (:func:`shaft_sources`): a runout at the gear's speed relative to its
-meshes' frame, ``|n_g - n_frame| / 60``, as the STE it makes on each of its meshes (its
-projection on their lines of action, :func:`geartrain.core.orders.runout_ste`, not
-phased by the planet mesh phases: it turns once per revolution, not per tooth); a
+meshes' frame, ``|n_g - n_frame| / 60``, its eccentricity turning in the gear's
+physical sense (``sense``, the input's, times the sign of its speed in the
+kinematics), as the STE it makes on each of its meshes (its projection on their lines
+of action, :func:`geartrain.core.orders.runout_ste`, not phased by the planet mesh
+phases: it turns once per revolution, not per tooth); a
 torque ripple order ``k`` at ``k |n_b| / 60`` as a torque on the body. Sources at the
 same frequency (per input rpm, a compound shaft's runouts, a motor's 1x ripple and its
 pinion's runout) are one excitation, their complex amplitudes added with their phases;
@@ -238,7 +240,7 @@ def _zero(own, field: float, terms, k: int) -> bool:
     return not callable(own) and own == 0
 
 
-def shaft_sources(train: GearTrain, unit, meshes: list[str]) -> list[tuple]:
+def shaft_sources(train: GearTrain, unit, meshes: list[str], sense: int = 1) -> list[tuple]:
     """The shaft-order excitations of ``train``: gears' runouts and bodies' torque
     ripple orders (:mod:`geartrain.core.orders`), those at the same frequency joined
     into one excitation (their amplitudes add with their phases).
@@ -251,6 +253,10 @@ def shaft_sources(train: GearTrain, unit, meshes: list[str]) -> list[tuple]:
     meshes : list of str
         Every mesh (the ``ste`` inputs), each given an amplitude (0 where no runout
         loads it).
+    sense : {+1, -1}
+        The input's physical sense of rotation (+1 counter-clockwise seen from +z):
+        a body turns in ``sense`` times the sign of its speed in the kinematics, and
+        its eccentricity with it.
 
     Returns
     -------
@@ -271,10 +277,10 @@ def shaft_sources(train: GearTrain, unit, meshes: list[str]) -> list[tuple]:
         if table is not None and table["eccentricity"] > 0:
             groups = element_groups(train) if groups is None else groups
             by_speed: list = []  # [|relative speed per rpm|, {mesh: ste}]
-            for sense in (1, -1):
-                for m, te in runout_ste(train, b, table, sense, groups).items():
+            for s in (1, -1):
+                for m, te in runout_ste(train, b, table, s, groups).items():
                     rel = unit.ratios.get(b, 0.0) - unit.frame_rpm.get(m, 0.0)
-                    if abs(rel) <= SAME_SPEED or (1 if rel > 0 else -1) != sense:
+                    if abs(rel) <= SAME_SPEED or sense * (1 if rel > 0 else -1) != s:
                         continue
                     for entry in by_speed:
                         if abs(entry[0] - abs(rel)) <= SAME_SPEED * abs(rel):
@@ -319,6 +325,7 @@ def runup(
     ste=None,
     damping: Any = 0.02,
     load=None,
+    sense: int = 1,
 ) -> RunupResult:
     """The run-up response of ``train`` driven at ``input`` (module docstring).
 
@@ -341,6 +348,10 @@ def runup(
     load : float or mapping, optional
         Static mesh force ``F_static`` (one for every mesh with teeth, or ``{mesh:
         force}``), for ``K_v = 1 + F_dyn / F_static``; no ``K_v`` without it.
+    sense : {+1, -1}
+        The input's physical sense of rotation: +1 counter-clockwise seen from +z,
+        -1 clockwise (a train drawn with ``driver_sense = -1`` at its input). Only the
+        phases of runouts depend on it (their eccentricities turn with their gears).
 
     Returns
     -------
@@ -371,6 +382,8 @@ def runup(
     from ..core.harmonic import HarmonicAnalysis
 
     speeds = speed_range(rpm)
+    if isinstance(sense, bool) or sense not in (1, -1):
+        raise ParameterError(f"runup: sense must be +1 or -1 (the input's rotation), got {sense!r}")
     if orders is not None:
         orders = check_orders(orders)
     unit, toothed, untoothed, groups = mesh_line_groups(train, input, who="runup")
@@ -419,7 +432,7 @@ def runup(
                 for b in bearings:
                     bf[b][on] = r.bearing_force(b)
             components.append(RunupComponent(f"{k}x {mesh_name(ms)}", k, tuple(ms), f, mf, bf))
-    for name, order, slope, exc, loaded in shaft_sources(train, unit, meshes):
+    for name, order, slope, exc, loaded in shaft_sources(train, unit, meshes, sense):
         f = slope * speeds
         on = f > 0
         mf = {m: np.zeros(n) for m in mesh_names}
