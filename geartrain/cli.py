@@ -322,13 +322,21 @@ def _cmd_runup(args) -> int:
 
     train = resolve_train(args.train)
     rpm = _parse_rpm(args.rpm)
-    orders = _parse_orders(args.orders)
+    orders = None if args.orders is None else _parse_orders(args.orders)
     load = None if args.load is None else _parse_load(args.load)
     if args.plot:  # refused before any numerics
         from .core.files import check_target
 
         check_target(args.plot, overwrite=args.force)
-    r = runup(train, input=args.input, rpm=rpm, orders=orders, damping=args.damping, load=load)
+    r = runup(
+        train,
+        input=args.input,
+        rpm=rpm,
+        orders=orders,
+        damping=args.damping,
+        load=load,
+        sense=args.sense,
+    )
     if args.units:
         r = r.to_units(args.units)
     if args.plot:
@@ -689,8 +697,10 @@ def build_parser() -> argparse.ArgumentParser:
     _sweep_arguments(ru, train_help, "100:6000:300")
     ru.add_argument(
         "--orders",
-        default="1,2,3",
-        help="mesh orders k, each excited at k x f_mesh, comma-separated (default %(default)s)",
+        default=None,
+        help="mesh orders k, each excited at k x f_mesh, comma-separated (default 1,2,3, "
+        "or 1..N for the longest ste_orders series N); runouts and torque_orders are "
+        "excited at their shaft orders as well",
     )
     ru.add_argument(
         "--damping",
@@ -702,6 +712,14 @@ def build_parser() -> argparse.ArgumentParser:
         "--load",
         help="static mesh force for K_v = 1 + F_dyn/F_static, in the train's force unit: "
         "one number for every mesh with teeth, or MESH=N,MESH=N (default: no K_v)",
+    )
+    ru.add_argument(
+        "--sense",
+        type=int,
+        choices=(1, -1),
+        default=1,
+        help="the input's sense of rotation, +1 counter-clockwise or -1 clockwise: the "
+        "sense in which runouts turn (default %(default)s)",
     )
     ru.add_argument(
         "--json",

@@ -1,5 +1,6 @@
-"""Run-up response: the forced response to every mesh order at its own frequency, over
-a sweep of input speeds, superposed.
+"""Run-up response: the forced response to every mesh order and every shaft-order
+source (runout, torque ripple) at its own frequency, over a sweep of input speeds,
+superposed.
 
 At every input speed ``n`` (rpm) of the sweep and for every mesh order ``k`` of
 ``orders``, each **mesh line group** (the meshes that share a body and a tooth-pass
@@ -15,17 +16,35 @@ phases cancel, the modes they would excite stay quiet), and friction acts as in
 groups run at other tooth-pass frequencies and are separate excitations at their own
 frequencies.
 
-**STE amplitudes** (``ste``): by default every mesh's own ``ste`` field is its
-amplitude at every order (a flat spectrum). ``ste={order: amplitude}`` gives one
-amplitude to every mesh at that order, ``ste={order: {mesh: amplitude}}`` per mesh;
-orders not named, and meshes not named in an order's mapping, keep their own ``ste``.
+**STE amplitudes** (``ste``): by default every mesh's own STE: order ``k`` of its
+``ste_orders`` series where it has one (:mod:`geartrain.core.orders`; 0 beyond the
+series), else its ``ste`` field at every order (a flat spectrum).
+``ste={order: amplitude}`` gives one amplitude to every mesh at that order,
+``ste={order: {mesh: amplitude}}`` per mesh; orders not named, and meshes not named in
+an order's mapping, keep their own STE.
+
+**Shaft orders.** Every gear with a ``runout`` and every body with ``torque_orders``
+is excited too (:func:`shaft_sources`): a runout at the gear's speed relative to its
+meshes' frame, ``|n_g - n_frame| / 60``, its eccentricity turning in the gear's
+physical sense (``sense``, the input's, times the sign of its speed in the
+kinematics), as the STE it makes on each of its meshes (its projection on their lines
+of action, :func:`geartrain.core.orders.runout_ste`, not phased by the planet mesh
+phases: it turns once per revolution, not per tooth); a
+torque ripple order ``k`` at ``k |n_b| / 60`` as a torque on the body. Sources at the
+same frequency (per input rpm, a compound shaft's runouts, a motor's 1x ripple and its
+pinion's runout) are one excitation, their complex amplitudes added with their phases;
+each such excitation is a component of kind ``"shaft"``, named after its sources
+(``"1x runout p1"``, ``"2x torque motor"``, joined by ``" + "``), and its forces are
+listed under that name beside the mesh orders.
 
 **Superposition.** The responses at different frequencies are not coherent, so they add
 in power: the force of one order is ``sqrt(sum_g |F_{k,g}|^2)`` over the mesh groups
 ``g``, and the total at a speed ``F_dyn = sqrt(sum_k sum_g |F_{k,g}|^2)`` over orders
-and groups (an RMS-like amplitude, not a peak). Mesh forces are the complex dynamic mesh
-force's modulus; bearing forces the magnitude ``sqrt(|F_x|^2 + |F_y|^2)``, added in
-power the same way.
+and groups, and over the shaft-order components (an RMS-like amplitude, not a peak).
+Mesh-order and shaft-order sources are always added in power, even where their
+frequencies meet: the data give no common time origin for an STE series and a runout.
+Mesh forces are the complex dynamic mesh force's modulus; bearing forces the magnitude
+``sqrt(|F_x|^2 + |F_y|^2)``, added in power the same way.
 
 **Dynamic factor** ``K_v = 1 + F_dyn / F_static`` per mesh, with ``F_dyn`` the total
 above and ``F_static`` the static mesh force given by ``load`` (N, or the train's force
@@ -51,7 +70,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ..errors import ParameterError, TopologyError
-from .campbell import check_orders, mesh_line_groups, mesh_name, speed_range
+from .campbell import SAME_SPEED, check_orders, mesh_line_groups, mesh_name, speed_range
 
 if TYPE_CHECKING:
     from ..core.train import GearTrain
@@ -60,8 +79,11 @@ if TYPE_CHECKING:
 @dataclass
 class RunupComponent:
     """One excitation of the run-up: mesh order ``order`` of the mesh line group
-    ``meshes``, at ``frequency_hz`` (per speed), with the force amplitudes it gives
-    (``{mesh: |F|}``, ``{bearing: |F|}``, arrays over the speeds)."""
+    ``meshes`` (``kind`` ``"mesh"``), or the shaft-order sources at one frequency
+    (``kind`` ``"shaft"``: runouts and torque ripple orders, ``order`` the first
+    source's shaft order, ``meshes`` the meshes a runout loads), at ``frequency_hz``
+    (per speed), with the force amplitudes it gives (``{mesh: |F|}``, ``{bearing:
+    |F|}``, arrays over the speeds)."""
 
     name: str
     order: int
@@ -69,6 +91,7 @@ class RunupComponent:
     frequency_hz: np.ndarray
     mesh_force: dict[str, np.ndarray]
     bearing_force: dict[str, np.ndarray]
+    kind: str = "mesh"
 
 
 @dataclass
@@ -83,8 +106,9 @@ class RunupResult:
     components : list of RunupComponent
         Every (order, mesh line group) excitation, its frequency and its forces.
     mesh_force, bearing_force : dict
-        ``{component: {order: array, "total": array}}``: the force amplitude per order
-        (power sum over the mesh line groups) and in total (power sum over orders too),
+        ``{component: {order: array, ..., shaft component name: array, "total":
+        array}}``: the force amplitude per mesh order (power sum over the mesh line
+        groups), per shaft-order component, and in total (power sum over all),
         against speed.
     k_v : dict or None
         ``{mesh: array}``: ``1 + F_dyn / F_static`` per mesh of ``load``; None without
@@ -137,6 +161,7 @@ class RunupResult:
             "components": [
                 {
                     "name": c.name,
+                    "kind": c.kind,
                     "order": c.order,
                     "meshes": list(c.meshes),
                     "frequency_hz": c.frequency_hz.tolist(),
@@ -244,14 +269,102 @@ def _check_ste(ste, orders, meshes: list[str]) -> dict[int, Any]:
     return out
 
 
+def _zero(own, field: float, terms, k: int) -> bool:
+    """Whether a mesh's order-``k`` amplitude is 0: given as 0, or its own (``True``)
+    and its series has no order ``k`` (without a series: its ``ste`` field is 0)."""
+    if own is True:
+        if terms is None:
+            return field == 0
+        return k > len(terms) or terms[k - 1] == 0
+    return not callable(own) and own == 0
+
+
+def shaft_sources(train: GearTrain, unit, meshes: list[str], sense: int = 1) -> list[tuple]:
+    """The shaft-order excitations of ``train``: gears' runouts and bodies' torque
+    ripple orders (:mod:`geartrain.core.orders`), those at the same frequency joined
+    into one excitation (their amplitudes add with their phases).
+
+    Parameters
+    ----------
+    train : GearTrain
+    unit : Speeds
+        The kinematics at 1 rpm of the input.
+    meshes : list of str
+        Every mesh (the ``ste`` inputs), each given an amplitude (0 where no runout
+        loads it).
+    sense : {+1, -1}
+        The input's physical sense of rotation (+1 counter-clockwise seen from +z):
+        a body turns in ``sense`` times the sign of its speed in the kinematics, and
+        its eccentricity with it.
+
+    Returns
+    -------
+    list of (name, order, slope, Excitation, meshes)
+        ``slope``: the frequency per input rpm (Hz/rpm); ``meshes``: those a runout
+        loads. A source whose body does not turn (relative to its meshes' frame) is
+        left out.
+    """
+    from ..core.assembly import element_groups
+    from ..core.excitation import Excitation
+    from ..core.orders import RUNOUT, TORQUE_ORDERS, complex_terms, runout_ste
+
+    found = []  # (slope, name, order, {mesh: ste}, {body: torque})
+    groups = None
+    for b in train.bodies:
+        d = train.body(b)
+        table = d.get(RUNOUT)
+        if table is not None and table["eccentricity"] > 0:
+            groups = element_groups(train) if groups is None else groups
+            by_speed: list = []  # [|relative speed per rpm|, {mesh: ste}]
+            for s in (1, -1):
+                for m, te in runout_ste(train, b, table, s, groups).items():
+                    rel = unit.ratios.get(b, 0.0) - unit.frame_rpm.get(m, 0.0)
+                    if abs(rel) <= SAME_SPEED or sense * (1 if rel > 0 else -1) != s:
+                        continue
+                    for entry in by_speed:
+                        if abs(entry[0] - abs(rel)) <= SAME_SPEED * abs(rel):
+                            entry[1][m] = te
+                            break
+                    else:
+                        by_speed.append([abs(rel), {m: te}])
+            for rel, ste in by_speed:
+                found.append((rel / 60.0, f"1x runout {b}", 1, ste, {}))
+        table = d.get(TORQUE_ORDERS)
+        r = abs(unit.ratios.get(b, 0.0))
+        if table is not None and r > SAME_SPEED:
+            for k, c in zip(table["order"], complex_terms(table)):
+                if c != 0:
+                    found.append((k * r / 60.0, f"{k}x torque {b}", k, {}, {b: complex(c)}))
+    joined: list[list] = []
+    for slope, name, order, ste, torque in found:
+        for j in joined:
+            if abs(j[0] - slope) <= SAME_SPEED * max(j[0], slope):
+                j[1].append(name)
+                for m, v in ste.items():
+                    j[3][m] = j[3].get(m, 0.0) + v
+                for body, v in torque.items():
+                    j[4][body] = j[4].get(body, 0.0) + v
+                break
+        else:
+            joined.append([slope, [name], order, dict(ste), dict(torque)])
+    out = []
+    for slope, names, order, ste, torque in joined:
+        exc = Excitation(
+            ste={m: ste.get(m, 0.0) for m in meshes}, torque=torque, harmonic=1, phased=False
+        )
+        out.append((" + ".join(names), order, slope, exc, tuple(ste)))
+    return out
+
+
 def runup(
     train: GearTrain,
     input: str,
     rpm=(100.0, 6000.0, 300),
-    orders=(1, 2, 3),
+    orders=None,
     ste=None,
     damping: Any = 0.02,
     load=None,
+    sense: int = 1,
 ) -> RunupResult:
     """The run-up response of ``train`` driven at ``input`` (module docstring).
 
@@ -262,16 +375,22 @@ def runup(
         The body driven.
     rpm : (start, stop, points)
         Input speeds, rpm: ``points`` (>= 2) evenly spaced, ``0 <= start < stop``.
-    orders : sequence of int
-        Mesh orders ``k`` (> 0), each excited at ``k f_mesh``.
+    orders : sequence of int, optional
+        Mesh orders ``k`` (> 0), each excited at ``k f_mesh``. Default ``1 ... N``, ``N``
+        the longest ``ste_orders`` series of the train's meshes, or ``(1, 2, 3)`` when
+        none has one.
     ste : mapping, optional
         ``{order: amplitude}`` or ``{order: {mesh: amplitude}}``; default each mesh's
-        own ``ste`` at every order.
+        own STE at every order: its ``ste_orders`` series' term, or its ``ste``.
     damping : float or damping model
         As for :func:`geartrain.frf` (a bare number: modal damping ratio).
     load : float or mapping, optional
         Static mesh force ``F_static`` (one for every mesh with teeth, or ``{mesh:
         force}``), for ``K_v = 1 + F_dyn / F_static``; no ``K_v`` without it.
+    sense : {+1, -1}
+        The input's physical sense of rotation: +1 counter-clockwise seen from +z,
+        -1 clockwise (a train drawn with ``driver_sense = -1`` at its input). Only the
+        phases of runouts depend on it (their eccentricities turn with their gears).
 
     Returns
     -------
@@ -302,7 +421,10 @@ def runup(
     from ..core.harmonic import HarmonicAnalysis
 
     speeds = speed_range(rpm)
-    orders = check_orders(orders)
+    if isinstance(sense, bool) or sense not in (1, -1):
+        raise ParameterError(f"runup: sense must be +1 or -1 (the input's rotation), got {sense!r}")
+    if orders is not None:
+        orders = check_orders(orders)
     unit, toothed, untoothed, groups = mesh_line_groups(train, input, who="runup")
     if not toothed:
         raise TopologyError(
@@ -310,7 +432,13 @@ def runup(
             "excite (give the gears teeth = N)"
         )
     analysis = HarmonicAnalysis(train, damping=damping, outputs=["mesh_force", "bearing_force"])
-    meshes = [name for _, name, inp in analysis.channels.inputs if inp == "ste"]
+    inputs = analysis.channels.inputs
+    meshes = [name for _, name, inp in inputs if inp == "ste"]
+    series = {inputs[j][1]: c for j, c in analysis.series.items() if inputs[j][2] == "ste"}
+    flat = {name: analysis.channels.defaults[j] for j, (_, name, inp) in enumerate(inputs)
+            if inp == "ste"}  # fmt: skip
+    if orders is None:
+        orders = tuple(range(1, max((len(c) for c in series.values()), default=3) + 1))
     amplitudes = _check_ste(ste, orders, meshes)
     load = _check_load(load, list(toothed), meshes)
 
@@ -334,7 +462,8 @@ def runup(
             exc = Excitation(ste=own, harmonic=k)
             mf = {m: np.zeros(n) for m in mesh_names}
             bf = {b: np.zeros(n) for b in bearings}
-            silent = all(own[m] is not True and own[m] == 0 for m in ms)  # nothing to solve
+            # nothing to solve: no STE on the group's meshes at this order
+            silent = all(_zero(own[m], flat[m], series.get(m), k) for m in ms)
             if np.any(on) and not silent:
                 r = analysis.response(f[on], exc)
                 for m in mesh_names:
@@ -342,13 +471,26 @@ def runup(
                 for b in bearings:
                     bf[b][on] = r.bearing_force(b)
             components.append(RunupComponent(f"{k}x {mesh_name(ms)}", k, tuple(ms), f, mf, bf))
+    for name, order, slope, exc, loaded in shaft_sources(train, unit, meshes, sense):
+        f = slope * speeds
+        on = f > 0
+        mf = {m: np.zeros(n) for m in mesh_names}
+        bf = {b: np.zeros(n) for b in bearings}
+        if np.any(on):
+            r = analysis.response(f[on], exc)
+            for m in mesh_names:
+                mf[m][on] = np.abs(r.mesh_force(m))
+            for b in bearings:
+                bf[b][on] = r.bearing_force(b)
+        components.append(RunupComponent(name, order, loaded, f, mf, bf, kind="shaft"))
 
     def superpose(attr, names):
         out = {}
         for c in names:
             per = {k: np.zeros(n) for k in orders}
             for comp in components:
-                per[comp.order] += getattr(comp, attr)[c] ** 2
+                key = comp.order if comp.kind == "mesh" else comp.name
+                per[key] = per.get(key, 0.0) + getattr(comp, attr)[c] ** 2
             total = np.sqrt(sum(per.values()))
             out[c] = {**{k: np.sqrt(v) for k, v in per.items()}, "total": total}
         return out
@@ -420,7 +562,9 @@ def plot_runup(result: RunupResult, *, ax=None, path=None, overwrite: bool = Fal
     ax.set_xlim(n[0], n[-1])
     ax.set_xlabel(f"speed of {result.input} (rpm)")
     ax.set_ylabel("excitation frequency (Hz)")
-    ax.set_title(f"{result.train}: run-up, mesh orders {', '.join(map(str, result.orders))}")
+    shaft = sum(c.kind == "shaft" for c in result.components)
+    more = f" + {shaft} shaft-order excitation{'s' if shaft > 1 else ''}" if shaft else ""
+    ax.set_title(f"{result.train}: run-up, mesh orders {', '.join(map(str, result.orders))}{more}")
     if path is not None:
         save_figure(ax.figure, path, overwrite=overwrite)
     return ax
