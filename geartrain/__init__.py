@@ -19,6 +19,7 @@ from .core.excitation import Excitation
 from .core.harmonic import HarmonicAnalysis, frf
 from .core.modes import Modes, modal_analysis
 from .core.response import Response, frequency_grid
+from .core.speed_modes import SpeedModes, modes_at_speed
 from .core.study import Study, StudyResult
 from .core.train import GROUND, GearTrain
 from .core.trainfile import dumps, load, loads, save
@@ -66,6 +67,8 @@ __all__ = [
     "load",
     "loads",
     "modal_analysis",
+    "modes_at_speed",
+    "SpeedModes",
     "models",
     "runup",
     "save",

@@ -307,9 +307,28 @@ class HarmonicAnalysis:
         ``"displacement:p1.x"``); default every output.
     rigid_tol : float
         Rigid-body threshold on ``omega^2 / max(omega^2)``.
+    input : str, optional
+        With ``rpm``: the body driven at that speed. Where a planetary carrier then
+        turns, its set is solved in the carrier's turning frame (:mod:`geartrain.core.
+        gyroscopic`): ``(K - Omega^2 K_Omega - omega^2 M + i omega (C + Omega G)) X = F``,
+        by the direct path (``G`` couples the modes at rest), with ``C`` the damping
+        asked for (modal damping: the damping matrix of the modes at rest). At ``rpm =
+        0``, or when no carrier turns, the response is the one without ``input`` and
+        ``rpm``, exactly.
+    rpm : float, optional
+        The input speed, rpm (signed: counter-clockwise seen from +z positive).
     """
 
-    def __init__(self, train, *, damping: Any = 0.01, outputs=None, rigid_tol: float = RIGID_TOL):
+    def __init__(
+        self,
+        train,
+        *,
+        damping: Any = 0.01,
+        outputs=None,
+        rigid_tol: float = RIGID_TOL,
+        input: str | None = None,
+        rpm: float | None = None,
+    ):
         from .train import GearTrain
 
         if not isinstance(train, GearTrain):
@@ -320,7 +339,10 @@ class HarmonicAnalysis:
         require_dense(len(train.dofs))
         groups = element_groups(train)
         train.validate(groups)
+        speed = _check_speed(train, input, rpm)
         self._prepare(train, damping, assemble(train, groups, validate=False), outputs, rigid_tol)
+        if speed is not None:
+            self._at_speed(*speed)
 
     @classmethod
     def from_system(
@@ -367,6 +389,7 @@ class HarmonicAnalysis:
         self.residual = None if red is None else red.residual
         self.massless_damped = False
         self._constrained = None  # T1^T (M, K, C) T1 of the direct path
+        self.speed = None  # (input, rpm, K - Omega^2 K_Omega, Omega G) at speed
         self.omega2, self.shapes, self.rigid = eigensolution(self.system, rigid_tol)
         lam, Phi = self.omega2, self.shapes
         if isinstance(damping, ModalDamping):
@@ -409,6 +432,18 @@ class HarmonicAnalysis:
         self.CvPhi = None
         if self.Cv is not None and _nonzero(self.Cv):
             self.CvPhi = np.where(no_strain, 0.0, self._recover(self.Cv))
+
+    def _at_speed(self, input: str, rpm: float) -> None:
+        """Carry the turning-frame terms of the carriers that turn at ``rpm`` of
+        ``input`` (none at rest: the analysis stays exactly as it is)."""
+        from .gyroscopic import RAD_PER_RPM, carrier_frame
+
+        frame = carrier_frame(self.train, self.system, input)
+        if rpm == 0 or not frame.turning:
+            return
+        w = rpm * RAD_PER_RPM
+        self.speed = (input, rpm, self.system.K - w**2 * frame.K_Omega, w * frame.G)
+        self.proportional = False  # the modes at rest no longer decouple
 
     def __repr__(self) -> str:
         return (
@@ -496,6 +531,11 @@ class HarmonicAnalysis:
                 "method='modal' cannot carry this damping: it acts on massless DOFs, "
                 "which then move with their dashpots, not statically (use method='direct' "
                 "or 'auto')"
+            )
+        if method == "modal" and self.speed is not None:
+            raise ParameterError(
+                "method='modal' cannot carry a turning carrier's gyroscopic terms (they "
+                "couple the modes at rest): use method='direct' or 'auto' at speed"
             )
         if method == "modal" and not self.proportional:
             raise ParameterError(
@@ -636,6 +676,8 @@ class HarmonicAnalysis:
             "damping": repr(self.damping),
             "method": "modal" if use_modal else "direct",
         }
+        if self.speed is not None:
+            info["input"], info["rpm"] = self.speed[0], self.speed[1]
         if isinstance(self.damping, ElementDamping) and not np.any(self.system.C):
             info["note"] = "element damping requested but no element carries damping"
         return Response(
@@ -715,6 +757,8 @@ class HarmonicAnalysis:
 
     def _direct(self, u, G, G_rate, constant, w, chunk):
         M, K, C = self.system.M, self.system.K, self._damping_matrix()
+        if self.speed is not None:  # in the carriers' turning frame
+            K, C = self.speed[2], C + self.speed[3]
         iw = (1j * w)[:, None]
         F = _apply(u, G, constant=constant)
         if G_rate is not None:
@@ -759,6 +803,8 @@ def frf(
     method: str = "auto",
     rigid_tol: float = RIGID_TOL,
     chunk: int = 256,
+    input: str | None = None,
+    rpm: float | None = None,
 ) -> Response:
     """Frequency response of ``train`` to its harmonic excitation.
 
@@ -779,6 +825,10 @@ def frf(
         ``"displacement:p1.x"``); default every output.
     method : {"auto", "modal", "direct"}
         ``"auto"`` takes the modal path whenever the damping is proportional.
+    input, rpm : str and float, optional
+        The response at that input speed, with the gyroscopic and centripetal terms of
+        every planetary carrier that turns (:class:`HarmonicAnalysis`); at ``rpm = 0``
+        exactly the response at rest.
 
     Returns
     -------
@@ -794,5 +844,25 @@ def frf(
     if method not in METHODS:
         raise ParameterError(f"method must be 'auto', 'modal' or 'direct', got {method!r}")
     frequency_grid(frequencies)  # reject a bad grid before any numerics
-    analysis = HarmonicAnalysis(train, damping=damping, outputs=outputs, rigid_tol=rigid_tol)
+    analysis = HarmonicAnalysis(
+        train, damping=damping, outputs=outputs, rigid_tol=rigid_tol, input=input, rpm=rpm
+    )
     return analysis.response(frequencies, excitation, method=method, chunk=chunk)
+
+
+def _check_speed(train, input, rpm):
+    """``(input, rpm)`` checked, or None when neither is given."""
+    if input is None and rpm is None:
+        return None
+    if input is None or rpm is None:
+        raise ParameterError(
+            "forced response at speed: give both input (the body driven) and rpm, got "
+            f"input={input!r}, rpm={rpm!r}"
+        )
+    from .validation import check_number
+
+    if not isinstance(input, str) or input not in train.bodies:
+        raise TopologyError(
+            f"forced response at speed: train {train.name!r}: unknown input body {input!r}"
+        )
+    return input, check_number("forced response at speed", "rpm", rpm, minimum=None)

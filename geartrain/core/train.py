@@ -801,9 +801,19 @@ class GearTrain:
         """Numeric global matrices; see :func:`geartrain.core.assembly.assemble`."""
         return _assemble(self)
 
-    def modes(self, **kwargs):
-        """Natural frequencies and mode shapes; see :func:`geartrain.core.modes.modal_analysis`."""
-        return modal_analysis(self, **kwargs)
+    def modes(self, input: str | None = None, rpm: float | None = None, **kwargs):
+        """Natural frequencies and mode shapes; see :func:`geartrain.core.modes.modal_analysis`.
+
+        With ``input`` and ``rpm`` (the body driven and its speed): the modes at that
+        speed, gyroscopic where planetary carriers turn, a
+        :class:`~geartrain.core.speed_modes.SpeedModes`; see
+        :func:`geartrain.core.speed_modes.modes_at_speed`.
+        """
+        if input is None and rpm is None:
+            return modal_analysis(self, **kwargs)
+        from .speed_modes import modes_at_speed
+
+        return modes_at_speed(self, input, rpm, **kwargs)
 
     def speeds(self, input: str, rpm: float):
         """The steady speed of every body (rpm, signed in the common sense) and each
