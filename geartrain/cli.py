@@ -371,7 +371,11 @@ def _cmd_campbell(args) -> int:
     if c.turning_carriers:
         print(
             f"note: carrier(s) {', '.join(c.turning_carriers)} turn; the natural frequencies "
-            "are those at rest (no gyroscopic terms)"
+            + (
+                "are those at speed, in the carrier frame (gyroscopic terms)"
+                if c.gyroscopic
+                else "are those at rest (no gyroscopic terms)"
+            )
         )
     if c.untoothed:
         print(f"note: no teeth on mesh(es) {', '.join(c.untoothed)}: no mesh lines for them")

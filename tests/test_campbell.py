@@ -202,7 +202,8 @@ def test_energy_fractions_are_shares(path, body):
 def test_wind_turbine_crossings(capsys):
     t = gt.load(WIND)
     c = gt.campbell(t, input="rotor", rpm=(0, 25, 251))
-    assert c.gyroscopic is False and c.turning_carriers == ["lss.carrier"]
+    # the carrier turns: natural frequencies at speed (tests/test_rotating_carrier.py)
+    assert c.gyroscopic is True and c.turning_carriers == ["lss.carrier"]
     names = [ln.name for ln in c.lines]
     # the six planet meshes share the tooth-pass frequency 99 n_c / 60: one line per order
     assert "1x meshes lss.sun-p1 +5" in names
@@ -216,7 +217,7 @@ def test_wind_turbine_crossings(capsys):
     assert main(["campbell", str(WIND), "--input", "rotor", "--rpm", "0:25:251"]) == 0
     out = capsys.readouterr().out
     assert "strongest crossings by energy fraction" in out
-    assert "no gyroscopic terms" in out
+    assert "in the carrier frame (gyroscopic terms)" in out
 
 
 # ---------------------------------------------------------------- JSON contract

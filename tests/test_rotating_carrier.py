@@ -298,3 +298,41 @@ def test_bad_speed_arguments():
         gt.frf(t, (100, 1000, 5), rpm=100)
     with pytest.raises(ParameterError, match="method='modal'"):
         gt.frf(t, (100, 1000, 5), input="s1.carrier", rpm=100, method="modal")
+
+
+# ------------------------------------------------------------------ Campbell, run-up
+def test_campbell_with_a_turning_carrier_is_speed_dependent():
+    """The batched diagram's rows are the single-speed solves' (to rounding), its first
+    row (0 rpm) today's modes exactly; each crossing lies on its mode's curve: the
+    mode solved at the crossing speed has the line's frequency there (to the linear
+    interpolation between samples, second order in the step)."""
+    t = gt.load("examples/planetary_5.toml")
+    c = gt.campbell(t, input="s5.carrier", rpm=(0, 6000, 121), orders=(1, 2))
+    assert c.gyroscopic and c.turning_carriers == ["s5.carrier"]
+    assert np.array_equal(c.natural_frequencies_hz[0], t.modes().frequencies_hz)
+    for i in (1, 60, 120):
+        single = gt.modes_at_speed(t, "s5.carrier", c.speeds_rpm[i]).frequencies_hz
+        np.testing.assert_allclose(c.natural_frequencies_hz[i], single, rtol=1e-12, atol=1e-9)
+    assert np.ptp(c.natural_frequencies_hz[:, 1]) > 1.0  # the lowest pair splits
+    assert c.crossings
+    for x in c.crossings[:20]:
+        f = gt.modes_at_speed(t, "s5.carrier", x.rpm).frequencies_hz[x.mode - 1]
+        assert abs(f - x.frequency_hz) <= 1e-3 * f
+    assert any(x.label.endswith("(forward)") for x in c.crossings)
+    assert any(x.label.endswith("(backward)") for x in c.crossings)
+    d = c.to_dict()
+    assert np.shape(d["natural_frequencies_hz"]) == (121, len(t.dofs))
+    assert d["gyroscopic"] is True
+
+
+def test_campbell_without_a_turning_carrier_is_unchanged():
+    """A held carrier (a star set) turns nothing: one eigen-solution, exact crossings."""
+    t = gt.load("examples/planetary_5.toml")
+    c = gt.campbell(t, input="s5.sun", rpm=(0, 6000, 31), orders=(1,))
+    assert c.gyroscopic  # the ring is held, the carrier turns
+    p = turning(random_parameters(np.random.default_rng(7), 3, equally_spaced=True))
+    p["carrier"]["kth"], p["ring"]["kth"] = "rigid", 0.0  # the carrier held: a star set
+    t, _ = build(p)
+    c = gt.campbell(t, input="s1.sun", rpm=(0, 6000, 31), orders=(1,))
+    assert not c.gyroscopic and c.turning_carriers == []
+    assert np.all(c.natural_frequencies_hz == c.natural_frequencies_hz[0])

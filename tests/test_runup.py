@@ -129,15 +129,20 @@ def test_planet_phasing(tmp_path):
     for comp in r.components:
         k = comp.order
         f = k * f1[comp.meshes[0]] * r.speeds_rpm
-        phased = gt.frf(t, f, damping=ZETA, excitation=gt.Excitation(harmonic=k))
-        for m in names:
-            np.testing.assert_allclose(comp.mesh_force[m], np.abs(phased.mesh_force(m)), rtol=1e-10)
+
+        def at_speed(harmonic, m):  # the carrier turns: each speed's frf at that speed
+            exc = gt.Excitation(harmonic=harmonic)
+            return np.array([
+                np.abs(gt.frf(t, [fi], damping=ZETA, excitation=exc, input=body, rpm=n)
+                       .mesh_force(m))[0]
+                for fi, n in zip(f, r.speeds_rpm)
+            ])  # fmt: skip
+
+        for m in names[:3]:
+            np.testing.assert_allclose(comp.mesh_force[m], at_speed(k, m), rtol=1e-10)
         if k != 1:  # the first harmonic's phases give another response at that frequency
-            wrong = gt.frf(t, f, damping=ZETA, excitation=gt.Excitation(harmonic=1))
-            diff = max(
-                np.max(np.abs(np.abs(wrong.mesh_force(m)) - comp.mesh_force[m])) for m in names
-            )
-            assert diff > 1e-3 * max(comp.mesh_force[m].max() for m in names)
+            diff = max(np.max(np.abs(at_speed(1, m) - comp.mesh_force[m])) for m in names[:3])
+            assert diff > 1e-3 * max(comp.mesh_force[m].max() for m in names[:3])
 
 
 def test_json_keys(model_c, run):

@@ -316,7 +316,9 @@ class HarmonicAnalysis:
         0``, or when no carrier turns, the response is the one without ``input`` and
         ``rpm``, exactly.
     rpm : float, optional
-        The input speed, rpm (signed: counter-clockwise seen from +z positive).
+        The input speed, rpm (signed: counter-clockwise seen from +z positive). With
+        ``input`` alone, each :meth:`response` may give its own speed per frequency
+        (``response(f, exc, rpm=...)``, a run-up).
     """
 
     def __init__(
@@ -342,6 +344,7 @@ class HarmonicAnalysis:
         speed = _check_speed(train, input, rpm)
         self._prepare(train, damping, assemble(train, groups, validate=False), outputs, rigid_tol)
         if speed is not None:
+            self._per_response = speed[1] is None
             self._at_speed(*speed)
 
     @classmethod
@@ -390,6 +393,8 @@ class HarmonicAnalysis:
         self.massless_damped = False
         self._constrained = None  # T1^T (M, K, C) T1 of the direct path
         self.speed = None  # (input, rpm, K - Omega^2 K_Omega, Omega G) at speed
+        self.frame = None  # the turning-frame terms, for speeds given per response
+        self._per_response = False  # made with input= and no rpm
         self.omega2, self.shapes, self.rigid = eigensolution(self.system, rigid_tol)
         lam, Phi = self.omega2, self.shapes
         if isinstance(damping, ModalDamping):
@@ -438,8 +443,13 @@ class HarmonicAnalysis:
         ``input`` (none at rest: the analysis stays exactly as it is)."""
         from .gyroscopic import RAD_PER_RPM, carrier_frame
 
+        if rpm == 0:
+            return
         frame = carrier_frame(self.train, self.system, input)
-        if rpm == 0 or not frame.turning:
+        if not frame.turning:
+            return
+        if rpm is None:  # speeds given per response (a run-up)
+            self.frame = frame
             return
         w = rpm * RAD_PER_RPM
         self.speed = (input, rpm, self.system.K - w**2 * frame.K_Omega, w * frame.G)
@@ -500,6 +510,7 @@ class HarmonicAnalysis:
         chunk: int = 256,
         inputs: np.ndarray | None = None,
         contributions: bool = False,
+        rpm=None,
     ) -> Response:
         """The frequency response to ``excitation`` (default: every mesh's own STE and
         friction) at ``frequencies`` (see :func:`frequency_grid`).
@@ -519,6 +530,11 @@ class HarmonicAnalysis:
             Also keep each input's share of every output (source contributions,
             :attr:`Response.contributions`, whose sum over inputs is ``values``); one
             train only, modal path.
+        rpm : float or array, optional
+            For an analysis made with ``input`` and no ``rpm``: the input speed at each
+            frequency (a run-up: each order at its own speed), rpm. Where carriers
+            turn, each frequency is solved with its own speed's turning-frame terms by
+            the direct path; elsewhere (and at 0 rpm) as without it.
 
         Returns
         -------
@@ -545,6 +561,17 @@ class HarmonicAnalysis:
         if isinstance(chunk, bool) or not isinstance(chunk, (int, np.integer)) or chunk < 1:
             raise ParameterError(f"chunk must be a positive integer, got {chunk!r}")
         f = frequency_grid(frequencies)
+        speeds = None
+        if rpm is not None:
+            if self.speed is not None or (self.frame is None and not self._per_response):
+                raise ParameterError(
+                    "response(rpm=...) takes an analysis made with input= and no rpm"
+                )
+            speeds = np.broadcast_to(np.asarray(rpm, dtype=float), f.shape)
+            if not np.all(np.isfinite(speeds)):
+                raise ParameterError(f"rpm must be finite, got {rpm!r}")
+            if self.frame is None or not np.any(speeds):
+                speeds = None  # nothing turns: the response at rest, exactly
         w_max = np.sqrt(self.omega2.max())
         if 2 * np.pi * f.max() > 10 * w_max:
             warn(
@@ -576,6 +603,13 @@ class HarmonicAnalysis:
         D = _cols(_rows(ch.D, sel), active)
         D_rate = _cols(_rows(self.D_rate, sel), active)
         use_modal = method == "modal" or (method == "auto" and self.proportional)
+        if speeds is not None:
+            if method == "modal":
+                raise ParameterError(
+                    "method='modal' cannot carry a turning carrier's gyroscopic terms: "
+                    "use method='direct' or 'auto' at speed"
+                )
+            use_modal = False
         if use_modal and self.residual is not None:
             # massless DOFs follow their loads statically: R G u beside the modal sum
             D = _dense(D) + _dense(self.Cq) @ (self.residual @ _dense(G))
@@ -609,7 +643,7 @@ class HarmonicAnalysis:
         if use_modal:
             Y = self._modal(u, G, G_rate if rate else None, constant, w, feed)
         else:
-            Y = self._direct(u, G, G_rate if rate else None, constant, w, chunk) + feed
+            Y = self._direct(u, G, G_rate if rate else None, constant, w, chunk, speeds) + feed
         if _nonzero(D_rate):
             Y = Y + iw * _apply(u, D_rate, constant=constant)
         return self._result(f, Y, use_modal)
@@ -755,10 +789,15 @@ class HarmonicAnalysis:
             Y = Y + iw * _cmatmul(eta, self.CvPhi)
         return Y + feedthrough
 
-    def _direct(self, u, G, G_rate, constant, w, chunk):
+    def _direct(self, u, G, G_rate, constant, w, chunk, speeds=None):
+        from .gyroscopic import RAD_PER_RPM
+
         M, K, C = self.system.M, self.system.K, self._damping_matrix()
         if self.speed is not None:  # in the carriers' turning frame
             K, C = self.speed[2], C + self.speed[3]
+        turning = None  # per-frequency speeds: their G and K_Omega
+        if speeds is not None:
+            turning = (speeds * RAD_PER_RPM, self.frame.G, self.frame.K_Omega)
         iw = (1j * w)[:, None]
         F = _apply(u, G, constant=constant)
         if G_rate is not None:
@@ -769,6 +808,8 @@ class HarmonicAnalysis:
                 self._constrained = tuple(T1.T @ X @ T1 for X in (M, K, C))
             M, K, C = self._constrained
             F = F @ T1
+            if turning is not None:
+                turning = (turning[0], T1.T @ turning[1] @ T1, T1.T @ turning[2] @ T1)
         Y = np.empty((len(w), len(self.outputs)), dtype=complex)
         # frequencies per solve bounded by memory too: each holds a complex N x N
         # matrix and its LU factors
@@ -776,6 +817,9 @@ class HarmonicAnalysis:
         for s in range(0, len(w), chunk):
             ws = w[s : s + chunk, None, None]
             A = K - ws**2 * M + 1j * ws * C
+            if turning is not None:
+                wc = turning[0][s : s + chunk, None, None]
+                A = A - wc**2 * turning[2] + 1j * ws * wc * turning[1]
             try:
                 q = np.linalg.solve(A, F[s : s + chunk, :, None])[..., 0]
             except np.linalg.LinAlgError:
@@ -851,10 +895,11 @@ def frf(
 
 
 def _check_speed(train, input, rpm):
-    """``(input, rpm)`` checked, or None when neither is given."""
+    """``(input, rpm)`` checked (``rpm`` None: speeds per response), or None when
+    neither is given."""
     if input is None and rpm is None:
         return None
-    if input is None or rpm is None:
+    if input is None:
         raise ParameterError(
             "forced response at speed: give both input (the body driven) and rpm, got "
             f"input={input!r}, rpm={rpm!r}"
@@ -865,4 +910,6 @@ def _check_speed(train, input, rpm):
         raise TopologyError(
             f"forced response at speed: train {train.name!r}: unknown input body {input!r}"
         )
+    if rpm is None:
+        return input, None
     return input, check_number("forced response at speed", "rpm", rpm, minimum=None)

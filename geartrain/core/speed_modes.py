@@ -167,7 +167,12 @@ class SpeedProblem:
 
 
 def prepare(
-    train: GearTrain, input: str, rigid_tol: float = RIGID_TOL, *, check: bool = True
+    train: GearTrain,
+    input: str,
+    rigid_tol: float = RIGID_TOL,
+    *,
+    check: bool = True,
+    system: System | None = None,
 ) -> SpeedProblem:
     """Assemble ``train``, its turning-frame terms and its modes at rest, once.
 
@@ -179,6 +184,8 @@ def prepare(
     rigid_tol : float
     check : bool
         Refuse couplings the turning frame cannot carry (:func:`carrier_frame`).
+    system : System, optional
+        The train's assembly, if the caller has it.
 
     Returns
     -------
@@ -186,11 +193,18 @@ def prepare(
     """
     from .assembly import assemble
 
-    system = assemble(train)
+    system = assemble(train) if system is None else system
     frame = carrier_frame(train, system, input, check=check)
     static = modes_of_system(system, rigid_tol)
     M, K = system.M, system.K
     G, KO = frame.G, frame.K_Omega
+    if not frame.turning:  # nothing turns: the modes at rest are the answer
+        none = np.zeros((0, 0))
+        empty = np.zeros(0, dtype=np.intp)
+        return SpeedProblem(
+            train.name, input, system, frame, static, None, none, none, none, none,
+            np.zeros(len(system.dofs)), (empty, empty), 1.0,
+        )  # fmt: skip
     red = system.reduction
     T = None if red is None else red.T
     if T is not None:

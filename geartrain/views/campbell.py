@@ -8,13 +8,19 @@ base radii) and ``b = 0`` except for a combination line. So a crossing of a line
 mode of constant frequency ``f_r`` is solved exactly, ``n* = (f_r - b) / a``, and kept
 when ``n*`` lies inside the speed range (ends included).
 
-**Natural frequencies do not depend on speed here.** Without the gyroscopic and
-centripetal terms of a turning carrier (a later item of issue 14) the modes of a train
-are those at rest, whatever its speed: one eigen-solution, broadcast over the speeds.
-A train with a planetary carrier that turns is still analysed with its static modes;
-the result says so (``gyroscopic`` is False, ``turning_carriers`` names the carriers),
-and its crossings near the carrier-frame modes are then approximate, more so the faster
-the carrier turns against its modes.
+**Natural frequencies at speed.** Where a planetary carrier turns (its set's members
+analysed in the carrier's turning frame, :mod:`geartrain.core.gyroscopic`), every mode's
+frequency depends on the speed: the gyroscopic eigenproblem is solved at every speed of
+the sweep at once (:func:`geartrain.core.speed_modes.speed_frequencies`: the state
+matrices stacked over speed, one batched Hermitian ``eigh``), the modes sorted by
+frequency at each speed (so the curves of two modes that cross exchange indices), and
+the result says so (``gyroscopic`` True; the frequencies of the set's members are those
+of the carrier frame). A crossing is then found on the sampled curve: where the mode's
+frequency minus the line's changes sign between two speeds, at the speed interpolated
+linearly between them; its ``energy_fraction`` and the whirl of its label (``forward``
+or ``backward`` for a translational pair that speed splits) come from the modes solved
+at that speed. A train without a turning carrier keeps one eigen-solution, broadcast
+over the speeds, and its crossings are solved exactly (below).
 
 **Lines** (``kind``, ``order``, frequency in Hz at input speed ``n``):
 
@@ -94,6 +100,9 @@ class Line:
     bodies: tuple[str, ...] = ()
     meshes: tuple[str, ...] = ()
     mode: int | None = None
+    #: the line's frequency at every speed where it is not linear (a combination line
+    #: of a speed-dependent mode); None: ``slope * rpm + offset``
+    values: np.ndarray | None = None
 
 
 @dataclass
@@ -120,18 +129,18 @@ class CampbellResult:
         The input speeds, rpm.
     natural_frequencies_hz : ndarray (n_speeds, n_modes)
         Every mode's frequency at every speed (rigid-body modes included, at 0): the
-        same row at every speed (no gyroscopic terms, module docstring).
+        same row at every speed unless a carrier turns (module docstring).
     labels : list of str
         Every mode's label.
     lines : list of Line
     crossings : list of Crossing
         Sorted by line, then speed.
     gyroscopic : bool
-        Whether the natural frequencies include a turning carrier's gyroscopic terms:
-        always False today.
+        Whether the natural frequencies include a turning carrier's gyroscopic and
+        centripetal terms (True where a planetary set's carrier turns).
     turning_carriers : list of str
         Bodies that carry meshes round (planet carriers) and turn at a nonzero input
-        speed; their trains' frequencies are those at rest.
+        speed.
     untoothed : list of str
         Meshes without teeth on either end: no mesh frequency, no line.
     """
@@ -149,6 +158,8 @@ class CampbellResult:
 
     def line_frequency_hz(self, line: Line) -> np.ndarray:
         """The line's frequency at every speed, Hz."""
+        if line.values is not None:
+            return line.values
         return line.slope * self.speeds_rpm + line.offset
 
     def plot(self, **kwargs):
@@ -271,7 +282,11 @@ def _strain_shares(system, modes):
     and the element's ends and whether it is a mesh."""
     from ..core.energy import deflection_energies
 
-    energies = deflection_energies(system.groups, modes.shapes)
+    shapes = modes.shapes
+    energies = deflection_energies(system.groups, shapes.real)
+    if np.iscomplexobj(shapes):  # a complex mode's (cycle-averaged) energy: both parts
+        imag = deflection_energies(system.groups, shapes.imag)
+        energies = {k: e + imag[k] for k, e in energies.items()}
     total = sum(e.sum(axis=(0, 1)) for e in energies.values())
     total = np.where(total > 0, total, 1.0)
     out = {}
@@ -370,7 +385,6 @@ def campbell(
     ['1x mesh p-g']
     """
     from ..core.assembly import assemble
-    from ..core.modes import modes_of_system
 
     speeds_rpm = speed_range(rpm)
     orders = check_orders(orders)
@@ -422,19 +436,22 @@ def campbell(
     )
 
     # modes at rest, their labels and energy shares
+    from ..core.speed_modes import prepare, speed_frequencies
     from .labels import label_modes
 
     system = assemble(train)
-    modes = modes_of_system(system)
+    problem = prepare(train, input, system=system)
+    gyroscopic = problem.frame.turning
+    modes = problem.static
     labels = [lb.text for lb in label_modes(train, modes)]
     shares = _strain_shares(system, modes)
     n_modes = len(modes)
     zero = np.zeros(n_modes)
 
-    def mesh_share(ms):
+    def mesh_share(ms, shares=shares):
         return sum((s for (k, n), (s, _, mesh) in shares.items() if mesh and n in ms), zero)
 
-    def body_share(bodies):
+    def body_share(bodies, shares=shares):
         b = set(bodies)
         return sum(
             (s for (k, n), (s, ends, mesh) in shares.items() if not mesh and b & set(ends)),
@@ -442,6 +459,10 @@ def campbell(
         )
 
     freqs = np.asarray(modes.frequencies_hz, dtype=float)
+    if gyroscopic:
+        nat = speed_frequencies(problem, speeds_rpm)
+    else:
+        nat = np.broadcast_to(freqs, (len(speeds_rpm), n_modes)).copy()
     flexible = [r for r in range(n_modes) if not modes.rigid[r] and freqs[r] > 0]
     if combination:
         for ms in mesh_groups:
@@ -457,9 +478,34 @@ def campbell(
                             -freqs[m],
                             meshes=tuple(ms),
                             mode=m,
+                            values=ell * f1 * speeds_rpm - nat[:, m] if gyroscopic else None,
                         )
                     )
 
+    if gyroscopic:
+        crossings = _curve_crossings(
+            problem, lines, flexible, labels, speeds_rpm, nat, mesh_share, body_share
+        )
+    else:
+        crossings = _exact_crossings(lines, flexible, labels, speeds_rpm, freqs, mesh_share,
+                                     body_share)  # fmt: skip
+    return CampbellResult(
+        train.name,
+        input,
+        speeds_rpm,
+        nat,
+        labels,
+        lines,
+        crossings,
+        gyroscopic=gyroscopic,
+        turning_carriers=turning,
+        untoothed=untoothed,
+    )
+
+
+def _exact_crossings(lines, flexible, labels, speeds_rpm, freqs, mesh_share, body_share):
+    """Crossings of the (linear) lines with constant-frequency modes, solved exactly:
+    ``n* = (f_r - b) / a`` inside the speed range (module docstring)."""
     lo, hi = speeds_rpm[0], speeds_rpm[-1]
     crossings: list[Crossing] = []
     for ln in lines:
@@ -487,19 +533,58 @@ def campbell(
                     float(min(max(frac, 0.0), 1.0)),
                 )
             )
-    nat = np.broadcast_to(freqs, (len(speeds_rpm), n_modes)).copy()
-    return CampbellResult(
-        train.name,
-        input,
-        speeds_rpm,
-        nat,
-        labels,
-        lines,
-        crossings,
-        gyroscopic=False,
-        turning_carriers=turning,
-        untoothed=untoothed,
-    )
+    return crossings
+
+
+def _curve_crossings(problem, lines, flexible, labels, n, nat, mesh_share, body_share):
+    """Crossings of the lines with speed-dependent natural frequencies (module
+    docstring): bracketed on the sampled curves, interpolated linearly, and weighted by
+    the energy shares of the modes solved at each crossing speed."""
+    from ..core.speed_modes import solve_at
+
+    found = []  # (line, mode, rpm)
+    for li, ln in enumerate(lines):
+        lf = ln.values if ln.values is not None else ln.slope * n + ln.offset
+        for r in flexible:
+            if ln.kind == "combination" and r <= ln.mode:
+                continue
+            d = nat[:, r] - lf
+            hit = np.flatnonzero((d[:-1] == 0) | (d[:-1] * d[1:] < 0))
+            for k in hit:
+                t = 0.0 if d[k] == 0 else d[k] / (d[k] - d[k + 1])
+                found.append((li, r, float(n[k] + t * (n[k + 1] - n[k]))))
+            if d[-1] == 0:
+                found.append((li, r, float(n[-1])))
+    at: dict[float, tuple] = {}
+    for rpm in sorted({c[2] for c in found}):
+        m = solve_at(problem, rpm)
+        shares = _strain_shares(problem.system, m)
+        at[rpm] = (m, shares)
+    crossings = []
+    for li, r, rpm in found:
+        ln = lines[li]
+        m, shares = at[rpm]
+        zero = np.zeros(len(m))
+        if ln.kind == "shaft":
+            share = body_share(ln.bodies, shares)
+        else:
+            share = mesh_share(ln.meshes, shares)
+        share = share if np.ndim(share) else zero
+        if ln.kind == "combination":
+            frac = math.sqrt(max(share[ln.mode], 0.0) * max(share[r], 0.0))
+        else:
+            frac = float(share[r])
+        direction = m.direction[r]
+        label = f"{labels[r]} ({direction})" if direction else labels[r]
+        if ln.values is not None:
+            f = float(np.interp(rpm, n, ln.values))
+        else:
+            f = ln.slope * rpm + ln.offset
+        crossings.append(
+            Crossing(ln.name, r + 1, label, rpm, float(f), float(min(max(frac, 0.0), 1.0)))
+        )
+    crossings.sort(key=lambda c: ([ln.name for ln in lines].index(c.line), c.rpm))
+    return crossings
 
 
 #: Marker area (points^2) of a crossing with all of its mode's energy in the line.
@@ -572,7 +657,7 @@ def plot_campbell(result, *, ax=None, path=None, overwrite: bool = False, fmax=N
     ax.set_ylim(0, fmax)
     ax.set_xlabel(f"speed of {result.input} (rpm)")
     ax.set_ylabel("frequency (Hz)")
-    note = "" if result.gyroscopic else " (modes at rest)"
+    note = " (carrier frame, at speed)" if result.gyroscopic else " (modes at rest)"
     ax.set_title(f"{result.train}: interference diagram{note}")
     ax.legend(fontsize=6, ncol=2, loc="upper left")
     if path is not None:

@@ -33,8 +33,10 @@ unit; one number for every mesh with teeth, or ``{mesh: force}``). Without ``loa
 there is no ``K_v``: no static load is invented.
 
 At an input speed of 0 nothing turns and nothing is excited: the response there is 0.
-The frequencies are those of the train at rest (no gyroscopic terms of a turning
-carrier), as in the Campbell diagram.
+Where a planetary carrier turns, each speed's response is solved in the carrier's
+turning frame with that speed's gyroscopic and centripetal terms
+(:mod:`geartrain.core.gyroscopic`; ``HarmonicAnalysis.response(..., rpm=...)``), as the
+Campbell diagram's natural frequencies are; trains without one are solved as at rest.
 
 This module is a view of the forced response and the kinematics, beside
 :mod:`geartrain.views.campbell`.
@@ -270,7 +272,9 @@ def runup(
             f"runup: train {train.name!r} has no mesh with teeth: no mesh frequency to "
             "excite (give the gears teeth = N)"
         )
-    analysis = HarmonicAnalysis(train, damping=damping, outputs=["mesh_force", "bearing_force"])
+    analysis = HarmonicAnalysis(
+        train, damping=damping, outputs=["mesh_force", "bearing_force"], input=input
+    )
     meshes = [name for _, name, inp in analysis.channels.inputs if inp == "ste"]
     amplitudes = _check_ste(ste, orders, meshes)
     load = _check_load(load, list(toothed), meshes)
@@ -297,7 +301,7 @@ def runup(
             bf = {b: np.zeros(n) for b in bearings}
             silent = all(own[m] is not True and own[m] == 0 for m in ms)  # nothing to solve
             if np.any(on) and not silent:
-                r = analysis.response(f[on], exc)
+                r = analysis.response(f[on], exc, rpm=speeds[on])  # at its own speed
                 for m in mesh_names:
                     mf[m][on] = np.abs(r.mesh_force(m))
                 for b in bearings:
