@@ -336,3 +336,36 @@ def test_campbell_without_a_turning_carrier_is_unchanged():
     c = gt.campbell(t, input="s1.sun", rpm=(0, 6000, 31), orders=(1,))
     assert not c.gyroscopic and c.turning_carriers == []
     assert np.all(c.natural_frequencies_hz == c.natural_frequencies_hz[0])
+
+
+# ------------------------------------------------------------------ solvers
+def test_mode_shapes_solve_the_quadratic_eigenproblem():
+    """Each complex mode satisfies (K - W^2 K_Omega - w^2 M + i w W G) phi = 0 and is
+    mass-normalised, phi^H M phi = 1."""
+    t = gt.load("examples/planetary_5.toml")
+    rpm = 5000.0
+    m = t.modes(input="s5.carrier", rpm=rpm)
+    W = rpm * RAD_PER_RPM
+    scale = np.abs(m.K).max()
+    for r in np.flatnonzero(~m.rigid):
+        w, phi = m.omega[r], m.shapes[:, r]
+        res = (m.K - W**2 * m.K_Omega - w**2 * m.M + 1j * w * W * m.G) @ phi
+        assert np.abs(res).max() <= 1e-9 * scale * np.abs(phi).max()
+        assert (phi.conj() @ m.M @ phi).real == pytest.approx(1.0, rel=1e-12)
+
+
+def test_hermitian_and_general_state_space_solvers_agree():
+    """The Hermitian form (eigh of -i A) and the general eig of the first-order form give
+    the same frequencies for a positive definite stiffness (a shifted one here)."""
+    from geartrain.core.speed_modes import _general, _state, prepare
+
+    problem = prepare(gt.load("examples/planetary_5.toml"), "s5.carrier")
+    Kt, Gw = problem.mass_scaled(np.array([2000.0, 9000.0]) * RAD_PER_RPM)
+    shift = 2 * abs(np.linalg.eigvalsh(Kt).min()) + 1.0  # positive definite now
+    Kt = Kt + shift * np.eye(len(Kt[0]))
+    H, indefinite = _state(Kt, Gw)
+    assert not indefinite.any()
+    w = np.linalg.eigvalsh(H)[..., Kt.shape[-1] :]
+    lam, _ = _general(Kt, Gw)
+    np.testing.assert_allclose(w, np.sort(np.abs(lam.imag), axis=-1), rtol=1e-10)
+    assert np.abs(lam.real).max() <= 1e-9 * np.abs(lam).max()
