@@ -248,6 +248,9 @@ def test_frf_at_zero_speed_is_todays_frf_exactly():
     a = gt.frf(t, f)
     b = gt.frf(t, f, input="s1.carrier", rpm=0)
     assert np.array_equal(a.values, b.values)
+    # a train without a planetary set turns no frame at any speed
+    c = gt.load("examples/model_c.toml")
+    assert np.array_equal(gt.frf(c, f).values, gt.frf(c, f, input="driver", rpm=3000).values)
 
 
 def test_gyroscopic_reciprocity():
