@@ -43,10 +43,42 @@ def resolve_train(spec: str) -> GearTrain:
     )
 
 
+def _cmd_modes_at_speed(args, train) -> int:
+    """``modes --input BODY --rpm N``: the modes at that speed (carrier frame where a
+    planetary carrier turns), beside those at rest and their labels."""
+    from .views.labels import label_modes
+
+    if args.input is None or args.rpm is None:
+        raise GearTrainError("modes at speed: give both --input BODY and --rpm N")
+    at = train.modes(input=args.input, rpm=args.rpm)
+    rest = train.modes()
+    labels = [lb.text for lb in label_modes(train, rest)]
+    if args.json:
+        out = {"train": train.name, **at.to_dict(), "labels_at_rest": labels}
+        out["frequencies_at_rest_hz"] = [float(f) for f in rest.frequencies_hz]
+        out["units"] = {"system": train.units, "frequencies_hz": "Hz", "rpm": "rpm"}
+        print(_strict_json(out, indent=2))
+        return 0
+    turning = ", ".join(f"{c} at {n:g} rpm" for c, n in at.carriers.items())
+    print(
+        f"{train.name}: {args.input!r} at {args.rpm:g} rpm; "
+        + (f"carrier frame: {turning}" if turning else "no carrier turns: the modes at rest")
+    )
+    print(f"{'mode':>4}  {'at rest (Hz)':>12}  {'at speed (Hz)':>13}  {'whirl':<8}  label at rest")
+    for i, f in enumerate(at.frequencies_hz):
+        print(
+            f"{i + 1:>4}  {rest.frequencies_hz[i]:>12.1f}  {f:>13.1f}  "
+            f"{at.direction[i]:<8}  {labels[i]}"
+        )
+    return 0
+
+
 def _cmd_modes(args) -> int:
     from .views.labels import label_modes
 
     train = resolve_train(args.train)
+    if args.input is not None or args.rpm is not None:
+        return _cmd_modes_at_speed(args, train)
     modes = train.modes()
     labels = label_modes(train, modes)
     sets = _planetary_sets(train, modes)
@@ -558,6 +590,13 @@ def build_parser() -> argparse.ArgumentParser:
         action="store_true",
         help="print one JSON object (frequencies in Hz; its 'units' field names them)",
     )
+    m.add_argument(
+        "--input",
+        metavar="BODY",
+        help="with --rpm: the body driven; the modes at that speed (a turning planetary "
+        "carrier's set in its turning frame, gyroscopic)",
+    )
+    m.add_argument("--rpm", type=float, help="with --input: its speed, rpm")
     m.set_defaults(func=_cmd_modes)
     fr = sub.add_parser("frf", help="forced response to STE and friction excitation")
     fr.add_argument("train", help=train_help)

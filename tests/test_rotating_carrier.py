@@ -12,6 +12,7 @@ eigensolver of the first-order form, a second method beside geartrain's Hermitia
 
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
@@ -372,3 +373,16 @@ def test_hermitian_and_general_state_space_solvers_agree():
     lam, _ = _general(Kt, Gw)
     np.testing.assert_allclose(w, np.sort(np.abs(lam.imag), axis=-1), rtol=1e-10)
     assert np.abs(lam.real).max() <= 1e-9 * np.abs(lam).max()
+
+
+def test_cli_modes_at_speed(capsys):
+    from geartrain.cli import main
+
+    path = "examples/planetary_5.toml"
+    assert main(["modes", path, "--input", "s5.carrier", "--rpm", "3000", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    want = gt.modes_at_speed(gt.load(path), "s5.carrier", 3000.0)
+    assert out["frequencies_hz"] == [float(f) for f in want.frequencies_hz]
+    assert out["direction"] == want.direction and out["carriers_rpm"] == {"s5.carrier": 3000.0}
+    assert main(["modes", path, "--rpm", "3000"]) == 2
+    assert "give both --input BODY and --rpm N" in capsys.readouterr().err
