@@ -361,15 +361,14 @@ def test_mode_shapes_solve_the_quadratic_eigenproblem():
 def test_hermitian_and_general_state_space_solvers_agree():
     """The Hermitian form (eigh of -i A) and the general eig of the first-order form give
     the same frequencies for a positive definite stiffness (a shifted one here)."""
-    from geartrain.core.speed_modes import _general, _state, prepare
+    from geartrain.core.speed_modes import _general, _indefinite, _state, prepare
 
     problem = prepare(gt.load("examples/planetary_5.toml"), "s5.carrier")
     Kt, Gw = problem.mass_scaled(np.array([2000.0, 9000.0]) * RAD_PER_RPM)
     shift = 2 * abs(np.linalg.eigvalsh(Kt).min()) + 1.0  # positive definite now
     Kt = Kt + shift * np.eye(len(Kt[0]))
-    H, indefinite = _state(Kt, Gw)
-    assert not indefinite.any()
-    w = np.linalg.eigvalsh(H)[..., Kt.shape[-1] :]
+    assert not _indefinite(Kt).any()
+    w = np.linalg.eigvalsh(_state(Kt, Gw))[..., Kt.shape[-1] :]
     lam, _ = _general(Kt, Gw)
     np.testing.assert_allclose(w, np.sort(np.abs(lam.imag), axis=-1), rtol=1e-10)
     assert np.abs(lam.real).max() <= 1e-9 * np.abs(lam).max()

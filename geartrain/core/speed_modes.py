@@ -17,8 +17,13 @@ omega`` are purely imaginary, as they are for an undamped gyroscopic system belo
 first divergence speed. The ``n`` largest of the ``2n`` values (they come in pairs
 ``+-omega``) are the natural frequencies, and ``p = z_lower / (i omega)``. Where ``Kt``
 is not positive semidefinite (centripetal softening beyond a divergence speed) the
-state matrix is solved by the general ``eig`` instead, and a frequency is ``|Im
-lambda|`` (a growing mode is reported by :attr:`SpeedModes.growth`).
+state matrix is solved by the general ``eig`` instead (stacked over speed too), and a
+frequency is ``|Im lambda|`` (a growing mode is reported by :attr:`SpeedModes.growth`).
+A set free to turn (the free rotation of the whole train at rest) is such a case at
+every speed: ``K_Omega`` softens its planets' path round the pin circle, which in this
+model (the spec's, Lin & Parker's) no centrifugal preload of the pins stiffens again, so
+that one mode diverges slowly (a small real eigenvalue, reported at 0 Hz with its
+growth) and every speed takes the general path; the other modes are unaffected.
 
 **Frames.** Frequencies are those of the turning frame for the members of a turning set
 (their ``x, y`` turn with the carrier) and of the fixed frame for every other body: a
@@ -246,19 +251,24 @@ def prepare(
     )
 
 
-def _state(Kt: np.ndarray, Gw: np.ndarray):
-    """The Hermitian state matrices ``H`` (..., 2n, 2n) and the mask of speeds whose
-    ``Kt`` is indefinite (those are solved by :func:`_general`)."""
-    lam, V = np.linalg.eigh(Kt)
+def _indefinite(Kt: np.ndarray) -> np.ndarray:
+    """The speeds whose ``Kt`` is indefinite (a divergence: solved by :func:`_general`)."""
+    lam = np.linalg.eigvalsh(Kt)
     top = np.max(np.abs(lam), axis=-1, keepdims=True)
-    indefinite = np.any(lam < -NEGATIVE_TOL * top, axis=-1)
+    return np.any(lam < -NEGATIVE_TOL * top, axis=-1)
+
+
+def _state(Kt: np.ndarray, Gw: np.ndarray):
+    """The Hermitian state matrices ``H`` (..., 2n, 2n) of positive semidefinite ``Kt``
+    (negative rounding clipped)."""
+    lam, V = np.linalg.eigh(Kt)
     S = (V * np.sqrt(np.clip(lam, 0.0, None))[..., None, :]) @ np.swapaxes(V, -1, -2)
     n = Kt.shape[-1]
     H = np.zeros(Kt.shape[:-2] + (2 * n, 2 * n), dtype=complex)
     H[..., :n, n:] = -1j * S
     H[..., n:, :n] = 1j * S
     H[..., n:, n:] = 1j * Gw
-    return H, indefinite
+    return H
 
 
 def _general(Kt: np.ndarray, Gw: np.ndarray, vectors: bool = False):
@@ -306,11 +316,11 @@ def speed_frequencies(problem: SpeedProblem, speeds_rpm) -> np.ndarray:
     for s in range(0, len(moving), chunk):
         idx = moving[s : s + chunk]
         Kt, Gw = problem.mass_scaled(n_rpm[idx] * RAD_PER_RPM)
-        H, indefinite = _state(Kt, Gw)
-        w = np.empty(H.shape[:-1])[..., n:]
+        indefinite = _indefinite(Kt)
+        w = np.empty(Kt.shape[:-1])
         ok = ~indefinite
         if ok.any():
-            w[ok] = np.linalg.eigvalsh(H[ok])[..., n:]
+            w[ok] = np.linalg.eigvalsh(_state(Kt[ok], Gw[ok]))[..., n:]
         if indefinite.any():
             lam, _ = _general(Kt[indefinite], Gw[indefinite])
             w[indefinite] = np.sort(np.abs(lam.imag), axis=-1)
@@ -352,12 +362,12 @@ def solve_at(problem: SpeedProblem, rpm: float) -> SpeedModes:
         )
     n = problem.Kt.shape[-1]
     Kt, Gw = problem.mass_scaled(rpm * RAD_PER_RPM)
-    H, indefinite = _state(Kt, Gw)
+    indefinite = bool(_indefinite(Kt))
     if indefinite:
         lam, p = _general(Kt, Gw, vectors=True)
         omega, growth = np.abs(lam.imag), lam.real
     else:
-        w, Z = np.linalg.eigh(H)
+        w, Z = np.linalg.eigh(_state(Kt, Gw))
         omega, Z = w[n:], Z[:, n:]
         growth = np.zeros(n)
         # p = z_lower / (i omega); a rigid-body mode (omega = 0) is its upper part's
