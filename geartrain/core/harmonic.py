@@ -309,12 +309,12 @@ class HarmonicAnalysis:
         Rigid-body threshold on ``omega^2 / max(omega^2)``.
     input : str, optional
         With ``rpm``: the body driven at that speed. Where a planetary carrier then
-        turns, its set is solved in the carrier's turning frame (:mod:`geartrain.core.
-        gyroscopic`): ``(K - Omega^2 K_Omega - omega^2 M + i omega (C + Omega G)) X = F``,
-        by the direct path (``G`` couples the modes at rest), with ``C`` the damping
-        asked for (modal damping: the damping matrix of the modes at rest). At ``rpm =
-        0``, or when no carrier turns, the response is the one without ``input`` and
-        ``rpm``, exactly.
+        turns, its set is solved in the carrier's turning frame
+        (:mod:`geartrain.core.gyroscopic`): ``(K - Omega^2 K_Omega - omega^2 M + i omega
+        (C + Omega G)) X = F``, by the direct path (``G`` couples the modes at rest),
+        with ``C`` the damping asked for (modal damping: the damping matrix of the modes
+        at rest). At ``rpm = 0``, or when no carrier turns, the response is the one
+        without ``input`` and ``rpm``, exactly.
     rpm : float, optional
         The input speed, rpm (signed: counter-clockwise seen from +z positive). With
         ``input`` alone, each :meth:`response` may give its own speed per frequency
