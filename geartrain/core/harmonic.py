@@ -308,9 +308,30 @@ class HarmonicAnalysis:
         ``"displacement:p1.x"``); default every output.
     rigid_tol : float
         Rigid-body threshold on ``omega^2 / max(omega^2)``.
+    input : str, optional
+        With ``rpm``: the body driven at that speed. Where a planetary carrier then
+        turns, its set is solved in the carrier's turning frame
+        (:mod:`geartrain.core.gyroscopic`): ``(K - Omega^2 K_Omega - omega^2 M + i omega
+        (C + Omega G)) X = F``, by the direct path (``G`` couples the modes at rest),
+        with ``C`` the damping asked for (modal damping: the damping matrix of the modes
+        at rest). At ``rpm = 0``, or when no carrier turns, the response is the one
+        without ``input`` and ``rpm``, exactly.
+    rpm : float, optional
+        The input speed, rpm (signed: counter-clockwise seen from +z positive). With
+        ``input`` alone, each :meth:`response` may give its own speed per frequency
+        (``response(f, exc, rpm=...)``, a run-up).
     """
 
-    def __init__(self, train, *, damping: Any = 0.01, outputs=None, rigid_tol: float = RIGID_TOL):
+    def __init__(
+        self,
+        train,
+        *,
+        damping: Any = 0.01,
+        outputs=None,
+        rigid_tol: float = RIGID_TOL,
+        input: str | None = None,
+        rpm: float | None = None,
+    ):
         from .train import GearTrain
 
         if not isinstance(train, GearTrain):
@@ -321,7 +342,11 @@ class HarmonicAnalysis:
         require_dense(len(train.dofs))
         groups = element_groups(train)
         train.validate(groups)
+        speed = _check_speed(train, input, rpm)
         self._prepare(train, damping, assemble(train, groups, validate=False), outputs, rigid_tol)
+        if speed is not None:
+            self._per_response = speed[1] is None
+            self._at_speed(*speed)
 
     @classmethod
     def from_system(
@@ -370,6 +395,9 @@ class HarmonicAnalysis:
         self.residual = None if red is None else red.residual
         self.massless_damped = False
         self._constrained = None  # T1^T (M, K, C) T1 of the direct path
+        self.speed = None  # (input, rpm, K - Omega^2 K_Omega, Omega G) at speed
+        self.frame = None  # the turning-frame terms, for speeds given per response
+        self._per_response = False  # made with input= and no rpm
         self.omega2, self.shapes, self.rigid = eigensolution(self.system, rigid_tol)
         lam, Phi = self.omega2, self.shapes
         if isinstance(damping, ModalDamping):
@@ -412,6 +440,23 @@ class HarmonicAnalysis:
         self.CvPhi = None
         if self.Cv is not None and _nonzero(self.Cv):
             self.CvPhi = np.where(no_strain, 0.0, self._recover(self.Cv))
+
+    def _at_speed(self, input: str, rpm: float) -> None:
+        """Carry the turning-frame terms of the carriers that turn at ``rpm`` of
+        ``input`` (none at rest: the analysis stays exactly as it is)."""
+        from .gyroscopic import RAD_PER_RPM, carrier_frame
+
+        if rpm == 0:
+            return
+        frame = carrier_frame(self.train, self.system, input)
+        if not frame.turning:
+            return
+        if rpm is None:  # speeds given per response (a run-up)
+            self.frame = frame
+            return
+        w = rpm * RAD_PER_RPM
+        self.speed = (input, rpm, self.system.K - w**2 * frame.K_Omega, w * frame.G)
+        self.proportional = False  # the modes at rest no longer decouple
 
     def __repr__(self) -> str:
         return (
@@ -468,6 +513,7 @@ class HarmonicAnalysis:
         chunk: int = 256,
         inputs: np.ndarray | None = None,
         contributions: bool = False,
+        rpm=None,
     ) -> Response:
         """The frequency response to ``excitation`` (default: every mesh's own STE and
         friction) at ``frequencies`` (see :func:`frequency_grid`).
@@ -487,6 +533,11 @@ class HarmonicAnalysis:
             Also keep each input's share of every output (source contributions,
             :attr:`Response.contributions`, whose sum over inputs is ``values``); one
             train only, modal path.
+        rpm : float or array, optional
+            For an analysis made with ``input`` and no ``rpm``: the input speed at each
+            frequency (a run-up: each order at its own speed), rpm. Where carriers
+            turn, each frequency is solved with its own speed's turning-frame terms by
+            the direct path; elsewhere (and at 0 rpm) as without it.
 
         Returns
         -------
@@ -500,6 +551,11 @@ class HarmonicAnalysis:
                 "which then move with their dashpots, not statically (use method='direct' "
                 "or 'auto')"
             )
+        if method == "modal" and self.speed is not None:
+            raise ParameterError(
+                "method='modal' cannot carry a turning carrier's gyroscopic terms (they "
+                "couple the modes at rest): use method='direct' or 'auto' at speed"
+            )
         if method == "modal" and not self.proportional:
             raise ParameterError(
                 "method='modal' needs proportional damping; this element damping is not "
@@ -508,6 +564,17 @@ class HarmonicAnalysis:
         if isinstance(chunk, bool) or not isinstance(chunk, (int, np.integer)) or chunk < 1:
             raise ParameterError(f"chunk must be a positive integer, got {chunk!r}")
         f = frequency_grid(frequencies)
+        speeds = None
+        if rpm is not None:
+            if self.speed is not None or (self.frame is None and not self._per_response):
+                raise ParameterError(
+                    "response(rpm=...) takes an analysis made with input= and no rpm"
+                )
+            speeds = np.broadcast_to(np.asarray(rpm, dtype=float), f.shape)
+            if not np.all(np.isfinite(speeds)):
+                raise ParameterError(f"rpm must be finite, got {rpm!r}")
+            if self.frame is None or not np.any(speeds):
+                speeds = None  # nothing turns: the response at rest, exactly
         w_max = np.sqrt(self.omega2.max())
         if 2 * np.pi * f.max() > 10 * w_max:
             warn(
@@ -539,6 +606,13 @@ class HarmonicAnalysis:
         D = _cols(_rows(ch.D, sel), active)
         D_rate = _cols(_rows(self.D_rate, sel), active)
         use_modal = method == "modal" or (method == "auto" and self.proportional)
+        if speeds is not None:
+            if method == "modal":
+                raise ParameterError(
+                    "method='modal' cannot carry a turning carrier's gyroscopic terms: "
+                    "use method='direct' or 'auto' at speed"
+                )
+            use_modal = False
         if use_modal and self.residual is not None:
             # massless DOFs follow their loads statically: R G u beside the modal sum
             D = _dense(D) + _dense(self.Cq) @ (self.residual @ _dense(G))
@@ -572,7 +646,7 @@ class HarmonicAnalysis:
         if use_modal:
             Y = self._modal(u, G, G_rate if rate else None, constant, w, feed)
         else:
-            Y = self._direct(u, G, G_rate if rate else None, constant, w, chunk) + feed
+            Y = self._direct(u, G, G_rate if rate else None, constant, w, chunk, speeds) + feed
         if _nonzero(D_rate):
             Y = Y + iw * _apply(u, D_rate, constant=constant)
         return self._result(f, Y, use_modal)
@@ -639,6 +713,8 @@ class HarmonicAnalysis:
             "damping": repr(self.damping),
             "method": "modal" if use_modal else "direct",
         }
+        if self.speed is not None:
+            info["input"], info["rpm"] = self.speed[0], self.speed[1]
         if isinstance(self.damping, ElementDamping) and not np.any(self.system.C):
             info["note"] = "element damping requested but no element carries damping"
         return Response(
@@ -716,8 +792,15 @@ class HarmonicAnalysis:
             Y = Y + iw * _cmatmul(eta, self.CvPhi)
         return Y + feedthrough
 
-    def _direct(self, u, G, G_rate, constant, w, chunk):
+    def _direct(self, u, G, G_rate, constant, w, chunk, speeds=None):
+        from .gyroscopic import RAD_PER_RPM
+
         M, K, C = self.system.M, self.system.K, self._damping_matrix()
+        if self.speed is not None:  # in the carriers' turning frame
+            K, C = self.speed[2], C + self.speed[3]
+        turning = None  # per-frequency speeds: their G and K_Omega
+        if speeds is not None:
+            turning = (speeds * RAD_PER_RPM, self.frame.G, self.frame.K_Omega)
         iw = (1j * w)[:, None]
         F = _apply(u, G, constant=constant)
         if G_rate is not None:
@@ -728,6 +811,8 @@ class HarmonicAnalysis:
                 self._constrained = tuple(T1.T @ X @ T1 for X in (M, K, C))
             M, K, C = self._constrained
             F = F @ T1
+            if turning is not None:
+                turning = (turning[0], T1.T @ turning[1] @ T1, T1.T @ turning[2] @ T1)
         Y = np.empty((len(w), len(self.outputs)), dtype=complex)
         # frequencies per solve bounded by memory too: each holds a complex N x N
         # matrix and its LU factors
@@ -735,6 +820,9 @@ class HarmonicAnalysis:
         for s in range(0, len(w), chunk):
             ws = w[s : s + chunk, None, None]
             A = K - ws**2 * M + 1j * ws * C
+            if turning is not None:
+                wc = turning[0][s : s + chunk, None, None]
+                A = A - wc**2 * turning[2] + 1j * ws * wc * turning[1]
             try:
                 q = np.linalg.solve(A, F[s : s + chunk, :, None])[..., 0]
             except np.linalg.LinAlgError:
@@ -762,6 +850,8 @@ def frf(
     method: str = "auto",
     rigid_tol: float = RIGID_TOL,
     chunk: int = 256,
+    input: str | None = None,
+    rpm: float | None = None,
 ) -> Response:
     """Frequency response of ``train`` to its harmonic excitation.
 
@@ -782,6 +872,10 @@ def frf(
         ``"displacement:p1.x"``); default every output.
     method : {"auto", "modal", "direct"}
         ``"auto"`` takes the modal path whenever the damping is proportional.
+    input, rpm : str and float, optional
+        The response at that input speed, with the gyroscopic and centripetal terms of
+        every planetary carrier that turns (:class:`HarmonicAnalysis`); at ``rpm = 0``
+        exactly the response at rest.
 
     Returns
     -------
@@ -797,5 +891,28 @@ def frf(
     if method not in METHODS:
         raise ParameterError(f"method must be 'auto', 'modal' or 'direct', got {method!r}")
     frequency_grid(frequencies)  # reject a bad grid before any numerics
-    analysis = HarmonicAnalysis(train, damping=damping, outputs=outputs, rigid_tol=rigid_tol)
+    analysis = HarmonicAnalysis(
+        train, damping=damping, outputs=outputs, rigid_tol=rigid_tol, input=input, rpm=rpm
+    )
     return analysis.response(frequencies, excitation, method=method, chunk=chunk)
+
+
+def _check_speed(train, input, rpm):
+    """``(input, rpm)`` checked (``rpm`` None: speeds per response), or None when
+    neither is given."""
+    if input is None and rpm is None:
+        return None
+    if input is None:
+        raise ParameterError(
+            "forced response at speed: give both input (the body driven) and rpm, got "
+            f"input={input!r}, rpm={rpm!r}"
+        )
+    from .validation import check_number
+
+    if not isinstance(input, str) or input not in train.bodies:
+        raise TopologyError(
+            f"forced response at speed: train {train.name!r}: unknown input body {input!r}"
+        )
+    if rpm is None:
+        return input, None
+    return input, check_number("forced response at speed", "rpm", rpm, minimum=None)
