@@ -33,6 +33,7 @@ from .errors import (
 from .thesis import models
 from .views.campbell import CampbellResult, campbell
 from .views.runup import RunupResult, runup
+from .views.stability import Stability, StabilityChart, stability, stability_chart
 
 __version__ = "0.1.0"
 
@@ -70,4 +71,8 @@ __all__ = [
     "runup",
     "save",
     "set_damping_ratio",
+    "Stability",
+    "StabilityChart",
+    "stability",
+    "stability_chart",
 ]

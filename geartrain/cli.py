@@ -1,4 +1,4 @@
-"""Command-line interface: ``geartrain modes|frf|speeds|campbell|runup|latex|thesis ...``."""
+"""Command-line interface: ``geartrain modes|frf|speeds|campbell|runup|stability|latex ...``."""
 
 from __future__ import annotations
 
@@ -331,6 +331,39 @@ def _cmd_runup(args) -> int:
         i = int(total.argmax())
         kv = f"  {r.k_v[m].max():.4g}" if r.k_v and m in r.k_v else ""
         print(f"{m:<{width}}  {total[i]:>11.4g}  {n[i]:>8.5g}{kv}")
+    return 0
+
+
+def _cmd_stability(args) -> int:
+    from .views.stability import stability
+
+    train = resolve_train(args.train)
+    rpm = _parse_rpm(args.rpm)
+    if args.plot:  # refused before any numerics
+        from .core.files import check_target
+
+        check_target(args.plot, overwrite=args.force)
+    r = stability(train, input=args.input, rpm=rpm, damping=args.damping)
+    if args.plot:
+        from .views.stability import plot_stability
+
+        plot_stability(r, path=args.plot, overwrite=args.force)
+    if args.json:
+        print(_strict_json(r.to_dict(), indent=2))
+        return 0
+    n = r.speeds_rpm
+    damp = "element damping" if r.damping is None else f"modal damping {r.damping:g}"
+    print(
+        f"{train.name}: {args.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), {damp}; "
+        f"{r.method}; largest multiplier {r.max_multiplier.max():.6g}"
+    )
+    if not r.regions:
+        print("stable at every speed (no multiplier outside the unit circle)")
+    for g in r.regions:
+        print(
+            f"unstable {g.rpm_from:10.6g} - {g.rpm_to:<10.6g} rpm  {g.text()}, "
+            f"|mu| up to {g.peak_multiplier:.5g} at {g.peak_rpm:.6g} rpm"
+        )
     return 0
 
 
@@ -694,6 +727,32 @@ def build_parser() -> argparse.ArgumentParser:
     )
     ru.add_argument("--force", action="store_true", help="overwrite an existing --plot file")
     ru.set_defaults(func=_cmd_runup)
+    st = sub.add_parser(
+        "stability",
+        help="parametric stability of time-varying mesh stiffness: Floquet multipliers "
+        "against speed",
+    )
+    _sweep_arguments(st, train_help, "100:6000:300")
+    st.add_argument(
+        "--damping",
+        type=float,
+        default=None,
+        help="modal damping ratio Z of the mean system's flexible modes, held over the "
+        "period (default: the train's element damping)",
+    )
+    st.add_argument(
+        "--json",
+        action="store_true",
+        help="print one JSON object (speeds_rpm, mesh_frequency_hz, max_multiplier, "
+        "unstable, regions ...)",
+    )
+    st.add_argument(
+        "--plot",
+        metavar="FILE.png",
+        help="write the largest multiplier against speed, unstable regions shaded",
+    )
+    st.add_argument("--force", action="store_true", help="overwrite an existing --plot file")
+    st.set_defaults(func=_cmd_stability)
     la = sub.add_parser("latex", help="LaTeX of the symbolic M, K, F (and q, C)")
     la.add_argument("train", help=train_help)
     la.add_argument(

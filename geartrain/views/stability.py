@@ -1,0 +1,651 @@
+"""Parametric stability of a train with time-varying mesh stiffness: Floquet multipliers
+against input speed (:func:`stability`), a stability chart over speed and a second
+parameter (:func:`stability_chart`), and their figures.
+
+At each input speed the varying elements' stiffness repeats with the common period
+``T`` (:func:`geartrain.core.floquet.common_period`); the train is **unstable** where the
+largest Floquet multiplier modulus (eigenvalue of the monodromy matrix, the state
+transition over ``T``) exceeds ``1 + 1e-6``. The multipliers are exact for a
+piecewise-constant (rectangular) stiffness and integrated to a checked accuracy for a
+smooth one (:mod:`geartrain.core.floquet`). Rigid-body modes are left out of the state
+(their multiplier is 1, a drift). Beside the exact result, the first-order closed-form
+screen (:mod:`geartrain.core.resonances`) gives the regions each primary and
+combination resonance would make unstable, as a fast estimate and a guide to the
+labels. See ``docs/time_varying.md``.
+
+**Damping.** ``damping=Z``: a modal damping ratio of the mean system's flexible modes,
+held constant over the period, ``C = M Phi diag(2 Z omega_r) Phi^T M``; ``None``: the
+train's element damping (undamped if it has none).
+
+**Speeds** must be > 0: at rest nothing varies in time (the period is infinite).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from ..errors import ParameterError
+from .campbell import speed_range
+
+if TYPE_CHECKING:
+    from ..core.train import GearTrain
+
+#: The table of an element whose stiffness varies.
+VARIATION = "variation"
+
+
+@dataclass
+class Region:
+    """An unstable range of input speed.
+
+    Attributes
+    ----------
+    rpm_from, rpm_to : float
+        Its ends, rpm of the input (exact result: where the largest multiplier modulus
+        crosses 1, interpolated linearly between the speeds; the sweep's ends where the
+        region reaches them).
+    modes : tuple of int
+        Mode numbers (1-based, as ``geartrain modes`` prints them).
+    type : {"primary", "combination"}
+    harmonic : int
+        The harmonic of the common period's frequency that drives it.
+    peak_rpm, peak_multiplier : float or None
+        Exact result: the speed of the largest multiplier in the region, and its modulus.
+    """
+
+    rpm_from: float
+    rpm_to: float
+    modes: tuple[int, ...]
+    type: str
+    harmonic: int
+    peak_rpm: float | None = None
+    peak_multiplier: float | None = None
+
+    def to_dict(self) -> dict:
+        out = {
+            "rpm_from": float(self.rpm_from),
+            "rpm_to": float(self.rpm_to),
+            "modes": list(self.modes),
+            "type": self.type,
+            "harmonic": int(self.harmonic),
+        }
+        if self.peak_rpm is not None:
+            out["peak_rpm"] = float(self.peak_rpm)
+            out["peak_multiplier"] = float(self.peak_multiplier)
+        return out
+
+    def text(self) -> str:
+        """``"mode 3, primary (j = 2)"``: a label for figures."""
+        modes = " + ".join(map(str, self.modes))
+        return (
+            f"mode{'s' if len(self.modes) > 1 else ''} {modes}, {self.type} (j = {self.harmonic})"
+        )
+
+
+@dataclass
+class Stability:
+    """Floquet stability against input speed (:func:`stability`).
+
+    Attributes
+    ----------
+    train, input : str
+    speeds_rpm : ndarray (S,)
+    mesh_frequency_hz : dict of str to ndarray (S,)
+        Each varying element's mesh frequency.
+    multipliers : ndarray of complex (S, n_state)
+        Floquet multipliers, largest modulus first (rigid-body modes left out).
+    max_multiplier : ndarray (S,)
+        The largest multiplier modulus.
+    unstable : ndarray of bool (S,)
+    regions : list of Region
+        The unstable ranges of the exact result, labelled.
+    screen : list of Region
+        The first-order screen's unstable ranges within the sweep.
+    natural_frequencies_hz : ndarray
+        The mean system's modes (rigid-body modes 0), numbered from 1.
+    period_cycles : dict of str to int
+        Each varying element's cycles in one common period.
+    damping : float or None
+        The modal damping ratio, or None for the element damping.
+    method : str
+    accuracy : float
+        0 (exact product) or the smooth integration's last change of ``max_multiplier``.
+    """
+
+    train: str
+    input: str
+    speeds_rpm: np.ndarray
+    mesh_frequency_hz: dict[str, np.ndarray]
+    multipliers: np.ndarray
+    max_multiplier: np.ndarray
+    unstable: np.ndarray
+    regions: list[Region]
+    screen: list[Region]
+    natural_frequencies_hz: np.ndarray
+    period_cycles: dict[str, int] = field(default_factory=dict)
+    damping: float | None = None
+    method: str = ""
+    accuracy: float = 0.0
+
+    def to_dict(self) -> dict:
+        """Plain data (JSON), the contract: ``speeds_rpm``, ``mesh_frequency_hz`` (``{mesh:
+        [...]}`` per speed), ``max_multiplier``, ``unstable``, ``regions`` (each
+        ``rpm_from``, ``rpm_to``, ``modes``, ``type``, and ``harmonic``, ``peak_rpm``,
+        ``peak_multiplier``); also ``screen`` (regions of the first-order screen),
+        ``natural_frequencies_hz``, ``period_cycles``, ``damping``, ``method``,
+        ``accuracy``, ``train``, ``input``, ``units``."""
+        return {
+            "train": self.train,
+            "input": self.input,
+            "speeds_rpm": self.speeds_rpm.tolist(),
+            "mesh_frequency_hz": {m: v.tolist() for m, v in self.mesh_frequency_hz.items()},
+            "max_multiplier": self.max_multiplier.tolist(),
+            "unstable": [bool(u) for u in self.unstable],
+            "regions": [r.to_dict() for r in self.regions],
+            "screen": [r.to_dict() for r in self.screen],
+            "natural_frequencies_hz": self.natural_frequencies_hz.tolist(),
+            "period_cycles": dict(self.period_cycles),
+            "damping": self.damping,
+            "method": self.method,
+            "accuracy": self.accuracy,
+            "units": {
+                "speeds_rpm": "rpm of the input body",
+                "mesh_frequency_hz": "Hz",
+                "max_multiplier": "1 (modulus of the Floquet multiplier over one period)",
+                "modes": "mode numbers, 1-based, as geartrain modes prints them",
+                "harmonic": "multiple of the common period's frequency",
+            },
+        }
+
+    def plot(self, **kwargs):
+        """The figure: :func:`plot_stability` (``path``, ``overwrite``, ``ax``)."""
+        return plot_stability(self, **kwargs)
+
+
+@dataclass
+class StabilityChart:
+    """A stability chart over input speed and one more parameter (:func:`stability_chart`).
+
+    Attributes
+    ----------
+    train, input : str
+    parameter : str
+        ``"damping"`` or ``"component.field"`` (``"p-g.variation.contact_ratio"``).
+    values : ndarray (V,)
+    speeds_rpm : ndarray (S,)
+    max_multiplier : ndarray (V, S)
+    unstable : ndarray of bool (V, S)
+    regions : list of dict
+        Each connected unstable region of the chart: ``value_from``, ``value_to``,
+        ``rpm_from``, ``rpm_to`` (its extent on the grid), ``modes``, ``type``,
+        ``harmonic`` (labelled at its largest multiplier), ``peak_value``,
+        ``peak_rpm``, ``peak_multiplier``.
+    natural_frequencies_hz : ndarray (V, n)
+    method : str
+    """
+
+    train: str
+    input: str
+    parameter: str
+    values: np.ndarray
+    speeds_rpm: np.ndarray
+    max_multiplier: np.ndarray
+    unstable: np.ndarray
+    regions: list[dict]
+    natural_frequencies_hz: np.ndarray
+    method: str = ""
+
+    def to_dict(self) -> dict:
+        """Plain data (JSON): every attribute, arrays as lists."""
+        return {
+            "train": self.train,
+            "input": self.input,
+            "parameter": self.parameter,
+            "values": self.values.tolist(),
+            "speeds_rpm": self.speeds_rpm.tolist(),
+            "max_multiplier": self.max_multiplier.tolist(),
+            "unstable": self.unstable.tolist(),
+            "regions": list(self.regions),
+            "natural_frequencies_hz": self.natural_frequencies_hz.tolist(),
+            "method": self.method,
+        }
+
+    def plot(self, **kwargs):
+        """The figure: :func:`plot_stability_chart` (``path``, ``overwrite``, ``ax``)."""
+        return plot_stability_chart(self, **kwargs)
+
+
+# --------------------------------------------------------------------- checks
+def _speeds(rpm) -> np.ndarray:
+    n = speed_range(rpm)
+    if not n[0] > 0:
+        raise ParameterError(
+            f"stability: rpm start must be > 0, got {rpm[0]!r} (at rest nothing varies in "
+            "time: the period is infinite)"
+        )
+    return n
+
+
+def _damping(damping) -> float | None:
+    if damping is None:
+        return None
+    from ..core.validation import check_number
+
+    return check_number("stability", "damping", damping, minimum=0.0, strict=False)
+
+
+def _whole(name: str, value, minimum: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
+        raise ParameterError(
+            f"stability: {name} must be a whole number >= {minimum}, got {value!r}"
+        )
+    return int(value)
+
+
+def _varying(train):
+    from ..core.parametric import parametric
+
+    P = parametric(train)
+    if not P.elements:
+        raise ParameterError(
+            f"train {train.name!r}: stability needs a stiffness that varies in time, but no "
+            f"element has a {VARIATION!r} table (give a mesh "
+            '`variation = { model = "rectangular", contact_ratio = 1.6, ratio = 1.5 }`)'
+        )
+    return P
+
+
+def _period(train, P, input: str, max_cycles: int):
+    from ..core.floquet import common_period
+    from ..core.parametric import cycles_per_revolution
+
+    cpr = cycles_per_revolution(train, P.elements, input)
+    return cpr, common_period(cpr, [e.name for e in P.elements], max_cycles)
+
+
+# --------------------------------------------------------------------- analyses
+def stability(
+    train: GearTrain,
+    input: str,
+    rpm,
+    damping: float | None = None,
+    *,
+    harmonics: int = 6,
+    max_cycles: int = 200,
+    tol: float = 1e-7,
+) -> Stability:
+    """Floquet stability of ``train`` at every input speed of ``rpm``.
+
+    Parameters
+    ----------
+    train : GearTrain
+        With at least one mesh ``variation`` and teeth on its gears (for the mesh
+        frequencies).
+    input : str
+        The body whose speed ``rpm`` gives.
+    rpm : (start, stop, points)
+        Input speeds, rpm, ``0 < start < stop``, ``points >= 2``.
+    damping : float, optional
+        Modal damping ratio ``Z >= 0`` of the mean system's flexible modes; None: the
+        train's element damping.
+    harmonics : int
+        Harmonics of each element's stiffness in the first-order screen.
+    max_cycles : int
+        The most cycles of one element in the common period (more: incommensurate).
+    tol : float
+        Smooth stiffness: the accuracy asked of the largest multiplier modulus.
+
+    Returns
+    -------
+    Stability
+
+    Raises
+    ------
+    ParameterError
+        Bad speeds or damping, no varying element, incommensurate mesh periods.
+    TopologyError
+        A varying mesh without teeth (its frequency is unknown), an unknown input.
+
+    Examples
+    --------
+    >>> import geartrain as gt
+    >>> t = gt.GearTrain("pair", units="SI")
+    >>> t.add_gear("p", mass=1.0, inertia=1e-3, base_radius=0.03, bearing="rigid", teeth=20)
+    >>> t.add_gear("g", mass=2.0, inertia=4e-3, base_radius=0.06, bearing="rigid", teeth=40)
+    >>> t.add_mesh("p", "g", stiffness=1e8, variation={"model": "fourier", "cos": [0.2]})
+    >>> s = gt.stability(t, input="p", rpm=(1000, 60000, 400), damping=0.01)
+    >>> [(r.modes, r.type) for r in s.regions][:1]
+    [((2,), 'primary')]
+    """
+    from ..core.floquet import floquet, is_unstable, modal_system
+    from ..core.resonances import screen
+
+    n = _speeds(rpm)
+    Z = _damping(damping)
+    harmonics = _whole("harmonics", harmonics, 1)
+    max_cycles = _whole("max_cycles", max_cycles, 1)
+    P = _varying(train)
+    cpr, period = _period(train, P, input, max_cycles)
+    ms = modal_system(P, Z)
+    F = floquet([ms], [P], period, n, tol=tol)
+    top = F.max_modulus[0]
+    unstable = is_unstable(top)
+    regions = _regions(n, top, unstable, F.vectors[0], ms, period)
+    lo, hi = n[0], n[-1]
+    scr = []
+    for r in screen(ms, P, period, harmonics):
+        a, b = r.rpm(period.per_revolution)
+        if b > lo and a < hi:
+            scr.append(Region(max(a, lo), min(b, hi), r.modes, r.type, r.harmonic))
+    names = [e.name for e in P.elements]
+    return Stability(
+        train=train.name,
+        input=input,
+        speeds_rpm=n,
+        mesh_frequency_hz={m: p * n / 60.0 for m, p in zip(names, cpr)},
+        multipliers=F.multipliers[0],
+        max_multiplier=top,
+        unstable=unstable,
+        regions=regions,
+        screen=scr,
+        natural_frequencies_hz=np.sqrt(ms.omega2) / (2 * np.pi),
+        period_cycles={m: int(c) for m, c in zip(names, period.cycles)},
+        damping=Z,
+        method=F.method,
+        accuracy=F.accuracy,
+    )
+
+
+def _crossing(n, top, i_out, i_in) -> float:
+    """The speed between ``n[i_out]`` (stable) and ``n[i_in]`` (unstable) where ``top``
+    crosses the threshold, linearly."""
+    from ..core.floquet import UNSTABLE_TOL
+
+    a, b = top[i_out] - 1.0 - UNSTABLE_TOL, top[i_in] - 1.0 - UNSTABLE_TOL
+    f = a / (a - b) if a != b else 0.5
+    return float(n[i_out] + f * (n[i_in] - n[i_out]))
+
+
+def _regions(n, top, unstable, vectors, ms, period) -> list[Region]:
+    from ..core.resonances import label
+
+    out = []
+    idx = np.flatnonzero(unstable)
+    if not len(idx):
+        return out
+    runs = np.split(idx, np.flatnonzero(np.diff(idx) > 1) + 1)
+    for run in runs:
+        i0, i1 = int(run[0]), int(run[-1])
+        a = n[0] if i0 == 0 else _crossing(n, top, i0 - 1, i0)
+        b = n[-1] if i1 == len(n) - 1 else _crossing(n, top, i1 + 1, i1)
+        k = int(run[np.argmax(top[run])])
+        omega0 = 2 * np.pi * period.per_revolution * n[k] / 60.0
+        modes, kind, j = label(ms, vectors[k], omega0)
+        out.append(Region(a, b, modes, kind, j, float(n[k]), float(top[k])))
+    return out
+
+
+def _parse_vary(train, vary):
+    """``(parameter name, values, setter(train, value) or None for damping)``."""
+    if not isinstance(vary, Sequence) or isinstance(vary, str) or len(vary) not in (2, 3):
+        raise ParameterError(
+            "stability_chart: vary must be ('damping', values) or (component, field, values), "
+            f"e.g. ('p-g', 'variation.contact_ratio', [1.2, 1.4]), got {vary!r}"
+        )
+    *where, values = vary
+    values = np.asarray(values, dtype=float).ravel()
+    if len(values) < 2 or not np.all(np.isfinite(values)):
+        raise ParameterError(
+            f"stability_chart: vary needs at least 2 finite values, got {len(values)}"
+        )
+    if len(where) == 1:
+        if where[0] != "damping":
+            raise ParameterError(
+                f"stability_chart: vary ({where[0]!r}, values) is only for 'damping'; give "
+                "(component, field, values) for a field"
+            )
+        for v in values:
+            _damping(float(v))
+        return "damping", values, None
+    component, fname = where
+    head, _, key = str(fname).partition(".")
+    if head == VARIATION and key:
+        table = train.table(component, VARIATION)
+        if table is None:
+            raise ParameterError(
+                f"stability_chart: {component!r} has no {VARIATION} table to vary {fname!r} in"
+            )
+
+        def setter(t, v):
+            t.set(component, VARIATION, {**table, key: float(v)})
+
+    else:
+
+        def setter(t, v):
+            t.set(component, fname, float(v))
+
+    return f"{component}.{fname}", values, setter
+
+
+def stability_chart(
+    train: GearTrain,
+    input: str,
+    rpm,
+    vary,
+    damping: float | None = None,
+    *,
+    max_cycles: int = 200,
+    tol: float = 1e-7,
+) -> StabilityChart:
+    """A stability chart: the largest Floquet multiplier over input speed and one more
+    parameter, every grid point in one batch.
+
+    Parameters
+    ----------
+    train : GearTrain
+    input : str
+    rpm : (start, stop, points)
+        Input speeds, rpm, ``0 < start < stop``.
+    vary : tuple
+        The second parameter and its values: ``("damping", values)`` (the modal damping
+        ratio ``Z``), or ``(component, field, values)``: a field (``("p-g", "stiffness",
+        ...)``) or a key of an element's variation table (``("p-g",
+        "variation.contact_ratio", ...)``, ``"variation.ratio"``). Each value is checked as
+        the train file would check it. It must not change the mesh periods.
+    damping : float, optional
+        The modal damping ratio where ``vary`` is not the damping; None: element damping.
+    max_cycles, tol
+        As :func:`stability`.
+
+    Returns
+    -------
+    StabilityChart
+    """
+    from ..core.floquet import floquet, is_unstable, modal_system
+    from ..core.resonances import label
+
+    n = _speeds(rpm)
+    Z = _damping(damping)
+    max_cycles = _whole("max_cycles", max_cycles, 1)
+    parameter, values, setter = _parse_vary(train, vary)
+    P0 = _varying(train)
+    _, period = _period(train, P0, input, max_cycles)
+    if setter is None:
+        P_list = [P0] * len(values)
+        systems = [modal_system(P0, float(v)) for v in values]
+    else:
+        P_list, systems = [], []
+        for v in values:
+            t = train.copy()
+            setter(t, v)
+            P = _varying(t)
+            _, p = _period(t, P, input, max_cycles)
+            if not np.array_equal(p.cycles, period.cycles) or not math.isclose(
+                p.per_revolution, period.per_revolution, rel_tol=1e-12
+            ):
+                raise ParameterError(
+                    f"stability_chart: varying {parameter} changes the mesh periods (the "
+                    "chart holds them fixed); vary another field"
+                )
+            P_list.append(P)
+            systems.append(modal_system(P, Z))
+    if len({ms.size for ms in systems}) > 1:
+        raise ParameterError(
+            f"stability_chart: varying {parameter} changes the train's rigid-body modes; "
+            "vary another field"
+        )
+    F = floquet(systems, P_list, period, n, tol=tol)
+    top = F.max_modulus
+    unstable = is_unstable(top)
+    regions = []
+    if unstable.any():
+        from scipy.ndimage import label as connected
+
+        lab, count = connected(unstable)
+        for r in range(1, count + 1):
+            vi, si = np.nonzero(lab == r)
+            k = int(np.argmax(top[vi, si]))
+            v, s = int(vi[k]), int(si[k])
+            omega0 = 2 * np.pi * period.per_revolution * n[s] / 60.0
+            modes, kind, j = label(systems[v], F.vectors[v, s], omega0)
+            regions.append(
+                {
+                    "value_from": float(values[vi.min()]),
+                    "value_to": float(values[vi.max()]),
+                    "rpm_from": float(n[si.min()]),
+                    "rpm_to": float(n[si.max()]),
+                    "modes": list(modes),
+                    "type": kind,
+                    "harmonic": j,
+                    "peak_value": float(values[v]),
+                    "peak_rpm": float(n[s]),
+                    "peak_multiplier": float(top[v, s]),
+                }
+            )
+    return StabilityChart(
+        train=train.name,
+        input=input,
+        parameter=parameter,
+        values=values,
+        speeds_rpm=n,
+        max_multiplier=top,
+        unstable=unstable,
+        regions=regions,
+        natural_frequencies_hz=np.array([np.sqrt(ms.omega2) / (2 * np.pi) for ms in systems]),
+        method=F.method,
+    )
+
+
+# --------------------------------------------------------------------- figures
+def plot_stability(result: Stability, *, ax=None, path=None, overwrite: bool = False):
+    """The largest Floquet multiplier modulus against input speed (log scale), the
+    unstable regions shaded and labelled by mode(s) and type, the first-order screen's
+    regions hatched beneath.
+
+    Parameters
+    ----------
+    result : Stability
+    ax : matplotlib Axes, optional
+    path : str or Path, optional
+        Write the figure there (atomically; refused if it exists unless
+        ``overwrite``), then close it.
+    overwrite : bool
+
+    Returns
+    -------
+    matplotlib Axes
+    """
+    from .plotting import figure_axes, save_figure
+
+    plt, ax = figure_axes(ax, path, overwrite)
+    n = result.speeds_rpm
+    ax.semilogy(n, np.maximum(result.max_multiplier, 1e-300), color="k", lw=1.2)
+    ax.axhline(1.0, color="0.4", lw=0.8, ls="--")
+    for r in result.screen:
+        ax.axvspan(r.rpm_from, r.rpm_to, ymax=0.04, color="tab:blue", alpha=0.5, lw=0)
+    for r in result.regions:
+        ax.axvspan(r.rpm_from, r.rpm_to, color="tab:red", alpha=0.2, lw=0)
+        ax.annotate(
+            r.text(),
+            (r.peak_rpm, r.peak_multiplier),
+            xytext=(0, 6),
+            textcoords="offset points",
+            ha="center",
+            fontsize=8,
+            rotation=90,
+            va="bottom",
+        )
+    ax.set_xlim(n[0], n[-1])
+    ax.set_xlabel(f"speed of {result.input} (rpm)")
+    ax.set_ylabel("largest Floquet multiplier |mu|")
+    damp = "element damping" if result.damping is None else f"zeta = {result.damping:g}"
+    ax.set_title(
+        f"{result.train}: parametric stability ({damp}); red: unstable, blue: first-order screen"
+    )
+    if path is not None:
+        save_figure(ax.figure, path, overwrite=overwrite)
+    return ax
+
+
+def plot_stability_chart(result: StabilityChart, *, ax=None, path=None, overwrite: bool = False):
+    """The chart as a colour map of the largest multiplier modulus over speed and the
+    parameter (diverging about 1: red unstable), the boundary ``|mu| = 1`` drawn, and
+    each unstable region labelled at its peak by mode(s) and type.
+
+    Parameters
+    ----------
+    result : StabilityChart
+    ax : matplotlib Axes, optional
+    path : str or Path, optional
+        Write the figure there (atomically; refused if it exists unless ``overwrite``).
+    overwrite : bool
+
+    Returns
+    -------
+    matplotlib Axes
+    """
+    from .plotting import figure_axes, save_figure
+
+    plt, ax = figure_axes(ax, path, overwrite)
+    from matplotlib.colors import TwoSlopeNorm
+
+    top = np.log10(np.maximum(result.max_multiplier, 1e-300))
+    lo, hi = float(top.min()), float(top.max())
+    norm = TwoSlopeNorm(vcenter=0.0, vmin=min(lo, -1e-3), vmax=max(hi, 1e-3))
+    mesh = ax.pcolormesh(
+        result.speeds_rpm, result.values, top, cmap="RdBu_r", norm=norm, shading="nearest"
+    )
+    ax.figure.colorbar(mesh, ax=ax, label="log10 of the largest Floquet multiplier |mu|")
+    if result.unstable.any() and not result.unstable.all():
+        ax.contour(result.speeds_rpm, result.values, result.unstable.astype(float), [0.5],
+                   colors="k", linewidths=0.8)  # fmt: skip
+    for r in result.regions:
+        modes = " + ".join(map(str, r["modes"]))
+        ax.annotate(
+            f"{modes} {r['type'][:4]}. j={r['harmonic']}",
+            (r["peak_rpm"], r["peak_value"]),
+            fontsize=7,
+            ha="center",
+        )
+    ax.set_xlabel(f"speed of {result.input} (rpm)")
+    ax.set_ylabel(result.parameter)
+    ax.set_title(f"{result.train}: stability chart (labels: modes, type, harmonic j)")
+    if path is not None:
+        save_figure(ax.figure, path, overwrite=overwrite)
+    return ax
+
+
+__all__: list[Any] = [
+    "Region",
+    "Stability",
+    "StabilityChart",
+    "plot_stability",
+    "plot_stability_chart",
+    "stability",
+    "stability_chart",
+]
