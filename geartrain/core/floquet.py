@@ -331,10 +331,10 @@ class Floquet:
 
     Attributes
     ----------
+    monodromy : ndarray (V, S, size, size)
+        The state transition over one period, in the state ``[eta, v, eta']``.
     multipliers : ndarray of complex (V, S, size)
-        Sorted by modulus, largest first.
-    vectors : ndarray of complex (V, S, size)
-        The eigenvector of the largest multiplier, in the state ``[eta, v, eta']``.
+        Its eigenvalues, sorted by modulus, largest first.
     method : str
         ``"exact product"`` or ``"commutator-free Magnus 4"``.
     steps : int
@@ -344,8 +344,8 @@ class Floquet:
         multiplier modulus on doubling the steps.
     """
 
+    monodromy: np.ndarray
     multipliers: np.ndarray
-    vectors: np.ndarray
     method: str
     steps: int
     accuracy: float
@@ -354,13 +354,16 @@ class Floquet:
     def max_modulus(self) -> np.ndarray:
         return np.abs(self.multipliers[..., 0])
 
+    def vector(self, index) -> np.ndarray:
+        """The eigenvector of the largest multiplier of monodromy ``index`` (a (variant,
+        speed) pair)."""
+        w, v = np.linalg.eig(self.monodromy[index])
+        return v[:, int(np.argmax(np.abs(w)))]
 
-def _eig_sorted(Phi: np.ndarray):
-    w, v = np.linalg.eig(Phi)
-    order = np.argsort(-np.abs(w), axis=-1)
-    w = np.take_along_axis(w, order, -1)
-    v0 = np.take_along_axis(v, order[..., None, :1], -1)[..., 0]
-    return w, v0
+
+def _sorted_multipliers(Phi: np.ndarray) -> np.ndarray:
+    w = np.linalg.eigvals(Phi)
+    return np.take_along_axis(w, np.argsort(-np.abs(w), axis=-1), -1)
 
 
 def floquet(
@@ -407,19 +410,20 @@ def floquet(
             c[i, : len(ci)] = ci
             B[i, : len(ci)] = ms.generator(rho)
             B[i, len(ci) :] = 0.0
-        w, v = _eig_sorted(monodromy(B, c, T))
-        return Floquet(w, v, "exact product", K, 0.0)
+        Phi = monodromy(B, c, T)
+        return Floquet(Phi, _sorted_multipliers(Phi), "exact product", K, 0.0)
     m_max = int(period.cycles.max())
     harmonics = max(_resolution(P) for P in P_list)
     n = max(16, 8 * harmonics * m_max)
     prev = None
     while True:
-        w, v = _eig_sorted(_magnus(systems, P_list, period, T, n))
+        Phi = _magnus(systems, P_list, period, T, n)
+        w = _sorted_multipliers(Phi)
         top = np.abs(w[..., 0])
         if prev is not None:
             change = float(np.max(np.abs(top - prev)))
             if change < tol:
-                return Floquet(w, v, "commutator-free Magnus 4", n, change)
+                return Floquet(Phi, w, "commutator-free Magnus 4", n, change)
             if 2 * n > max_steps:
                 raise ResourceError(
                     f"stability: the multipliers of the smooth stiffness did not settle to "

@@ -335,7 +335,7 @@ def stability(
     F = floquet([ms], [P], period, n, tol=tol)
     top = F.max_modulus[0]
     unstable = is_unstable(top)
-    regions = _regions(n, top, unstable, F.vectors[0], ms, period)
+    regions = _regions(n, top, unstable, F, ms, period)
     lo, hi = n[0], n[-1]
     scr = []
     for r in screen(ms, P, period, harmonics):
@@ -371,7 +371,7 @@ def _crossing(n, top, i_out, i_in) -> float:
     return float(n[i_out] + f * (n[i_in] - n[i_out]))
 
 
-def _regions(n, top, unstable, vectors, ms, period) -> list[Region]:
+def _regions(n, top, unstable, F, ms, period) -> list[Region]:
     from ..core.resonances import label
 
     out = []
@@ -385,13 +385,16 @@ def _regions(n, top, unstable, vectors, ms, period) -> list[Region]:
         b = n[-1] if i1 == len(n) - 1 else _crossing(n, top, i1 + 1, i1)
         k = int(run[np.argmax(top[run])])
         omega0 = 2 * np.pi * period.per_revolution * n[k] / 60.0
-        modes, kind, j = label(ms, vectors[k], omega0)
+        modes, kind, j = label(ms, F.vector((0, k)), omega0)
         out.append(Region(a, b, modes, kind, j, float(n[k]), float(top[k])))
     return out
 
 
 def _parse_vary(train, vary):
-    """``(parameter name, values, setter(train, value) or None for damping)``."""
+    """``(parameter name, values, variants)``: ``variants(P0, Z, period, input,
+    max_cycles)`` gives the lists of Parametric and of ModalSystem, one per value."""
+    from ..core.floquet import modal_system
+
     if not isinstance(vary, Sequence) or isinstance(vary, str) or len(vary) not in (2, 3):
         raise ParameterError(
             "stability_chart: vary must be ('damping', values) or (component, field, values), "
@@ -411,7 +414,11 @@ def _parse_vary(train, vary):
             )
         for v in values:
             _damping(float(v))
-        return "damping", values, None
+
+        def damped(P0, Z, period, input, max_cycles):
+            return [P0] * len(values), [modal_system(P0, float(v)) for v in values]
+
+        return "damping", values, damped
     component, fname = where
     head, _, key = str(fname).partition(".")
     if head == VARIATION and key:
@@ -420,16 +427,56 @@ def _parse_vary(train, vary):
             raise ParameterError(
                 f"stability_chart: {component!r} has no {VARIATION} table to vary {fname!r} in"
             )
+        from ..core.variation import parse_variation, variation_of
 
-        def setter(t, v):
-            t.set(component, VARIATION, {**table, key: float(v)})
+        e = train.element(component)
+        here = f"{e.kind} {component!r}"
+        # each value checked as the train file checks it; only this element's shape
+        # changes: the mean system, its modes and the mesh periods stay
+        shapes = [
+            variation_of(here, parse_variation(here, {**table, key: float(v)}, e.attrs), e.attrs)
+            for v in values
+        ]
 
-    else:
+        def reshaped(P0, Z, period, input, max_cycles):
+            import dataclasses
 
-        def setter(t, v):
+            ms = modal_system(P0, Z)
+            P_list = [
+                dataclasses.replace(
+                    P0,
+                    elements=[
+                        dataclasses.replace(x, variation=shape) if x.name == component else x
+                        for x in P0.elements
+                    ],
+                )
+                for shape in shapes
+            ]
+            return P_list, [ms] * len(values)
+
+        return f"{component}.{fname}", values, reshaped
+
+    parameter = f"{component}.{fname}"
+
+    def rebuilt(P0, Z, period, input, max_cycles):
+        P_list, systems = [], []
+        for v in values:
+            t = train.copy()
             t.set(component, fname, float(v))
+            P = _varying(t)
+            _, p = _period(t, P, input, max_cycles)
+            if not np.array_equal(p.cycles, period.cycles) or not math.isclose(
+                p.per_revolution, period.per_revolution, rel_tol=1e-12
+            ):
+                raise ParameterError(
+                    f"stability_chart: varying {parameter} changes the mesh periods (the "
+                    "chart holds them fixed); vary another field"
+                )
+            P_list.append(P)
+            systems.append(modal_system(P, Z))
+        return P_list, systems
 
-    return f"{component}.{fname}", values, setter
+    return parameter, values, rebuilt
 
 
 def stability_chart(
@@ -466,34 +513,16 @@ def stability_chart(
     -------
     StabilityChart
     """
-    from ..core.floquet import floquet, is_unstable, modal_system
+    from ..core.floquet import floquet, is_unstable
     from ..core.resonances import label
 
     n = _speeds(rpm)
     Z = _damping(damping)
     max_cycles = _whole("max_cycles", max_cycles, 1)
-    parameter, values, setter = _parse_vary(train, vary)
+    parameter, values, variants = _parse_vary(train, vary)
     P0 = _varying(train)
     _, period = _period(train, P0, input, max_cycles)
-    if setter is None:
-        P_list = [P0] * len(values)
-        systems = [modal_system(P0, float(v)) for v in values]
-    else:
-        P_list, systems = [], []
-        for v in values:
-            t = train.copy()
-            setter(t, v)
-            P = _varying(t)
-            _, p = _period(t, P, input, max_cycles)
-            if not np.array_equal(p.cycles, period.cycles) or not math.isclose(
-                p.per_revolution, period.per_revolution, rel_tol=1e-12
-            ):
-                raise ParameterError(
-                    f"stability_chart: varying {parameter} changes the mesh periods (the "
-                    "chart holds them fixed); vary another field"
-                )
-            P_list.append(P)
-            systems.append(modal_system(P, Z))
+    P_list, systems = variants(P0, Z, period, input, max_cycles)
     if len({ms.size for ms in systems}) > 1:
         raise ParameterError(
             f"stability_chart: varying {parameter} changes the train's rigid-body modes; "
@@ -512,7 +541,7 @@ def stability_chart(
             k = int(np.argmax(top[vi, si]))
             v, s = int(vi[k]), int(si[k])
             omega0 = 2 * np.pi * period.per_revolution * n[s] / 60.0
-            modes, kind, j = label(systems[v], F.vectors[v, s], omega0)
+            modes, kind, j = label(systems[v], F.vector((v, s)), omega0)
             regions.append(
                 {
                     "value_from": float(values[vi.min()]),
