@@ -1,11 +1,11 @@
 """Stability-chart benchmark: a 200 x 50 chart (input speed x contact ratio) of a spur
 pair with lateral DOFs, batched exact monodromy against a loop of ``solve_ivp``.
 
-The train (8 DOF): a motor inertia (theta) -> shaft -> pinion (x, y, theta; 23 teeth)
-meshing with a gear (x, y, theta; 61 teeth) -> shaft -> load inertia (theta), both gears
-on x/y bearings; one rigid-body mode (the free drive). The mesh stiffness is
-rectangular (``ratio = 1.5``), its contact ratio one axis of the chart (1.1 ... 1.95),
-the pinion speed the other (500 ... 12,000 rpm); modal damping ``Z = 0.01``.
+The train (8 DOF, examples/spur_pair_varying.toml): a motor inertia (theta) -> shaft ->
+pinion (x, y, theta; 23 teeth) meshing with a gear (x, y, theta; 61 teeth) -> shaft ->
+load inertia (theta), both gears on x/y bearings; one rigid-body mode (the free drive).
+The mesh stiffness is rectangular (``ratio = 1.5``), its contact ratio one axis of the
+chart (1.1 ... 1.95), the pinion speed the other (500 ... 12,000 rpm); modal damping ``Z = 0.01``.
 
 * ``gt.stability_chart``: every grid point's Floquet multipliers, from the exact
   product of matrix exponentials over the mesh period's two constant pieces, batched
@@ -33,6 +33,7 @@ import argparse
 import os
 import statistics
 import time
+from pathlib import Path
 
 for _key in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS"):
     os.environ.setdefault(_key, "1")
@@ -45,33 +46,12 @@ from geartrain.core.floquet import modal_system  # noqa: E402
 from geartrain.core.parametric import parametric  # noqa: E402
 
 ZETA = 0.01
+EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
 
 def spur_pair() -> gt.GearTrain:
     """Motor - pinion / gear - load, gears on x/y bearings: 8 DOF."""
-    t = gt.GearTrain("spur pair, 8 DOF", units="m-N-s")
-    t.add_inertia("motor", inertia=0.02)
-    t.add_inertia("load", inertia=0.5)
-    for name, z in (("p", 23), ("g", 61)):
-        r = 0.003 * z / 2
-        mass = float(7850 * np.pi * r**2 * 0.03)
-        t.add_gear(
-            name,
-            mass=mass,
-            inertia=float(mass * r**2 / 2),
-            base_radius=float(r * np.cos(np.radians(20))),
-            teeth=z,
-            bearing={"kx": 5e8, "ky": 5e8},
-        )
-    t.add_shaft("motor", "p", stiffness=2e5)
-    t.add_shaft("g", "load", stiffness=8e5)
-    t.add_mesh(
-        "p",
-        "g",
-        stiffness=4e8,
-        variation={"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.5},
-    )
-    return t
+    return gt.load(EXAMPLES / "spur_pair_varying.toml")
 
 
 def loop_point(train, eps: float, rpm: float) -> float:

@@ -20,6 +20,7 @@ def test_the_examples_are_found():
         "star.toml",
         "wind_turbine.toml",
         "marine_double_reduction.toml",
+        "spur_pair_varying.toml",
     } <= names
 
 

@@ -340,3 +340,34 @@ def test_cli_plot_refuses_to_overwrite_and_bad_input_exits_2(tmp_path, capsys):
     for bad in (["--rpm", "0:100:5"], ["--rpm", "1:2"], ["--damping", "-1"]):
         assert main(["stability", str(path), "--input", "p", *bad]) == 2
         assert capsys.readouterr().err.startswith("geartrain: error: ")
+
+
+# ------------------------------------------------------------------ planet phasing
+def test_sequential_planet_phasing_suppresses_an_instability():
+    """Five planets phased 0, 1/5, ... 4/5 (planetary_5.toml): the mesh harmonic l
+    reaches a mode through phase sums over the planets, sum_n exp(-2 pi i l n / 5)
+    weighted by the planets' share of the mode. For a rotational mode the weights are
+    equal and the sum vanishes unless l is a multiple of 5 (Parker & Lin 2004): the
+    screen's strength of mode 24 (rotational) at harmonic 4 is zero phased, not in
+    phase. The exact multipliers: the planet pair 15 + 16 is unstable where
+    2 f_mesh ~ 2 f_15 with the meshes in phase, and stable there phased."""
+    from pathlib import Path
+
+    phased = gt.load(Path(__file__).parents[1] / "examples" / "planetary_5.toml")
+    meshes = phased.names_of("mesh") + phased.names_of("internal_mesh")
+    for m in meshes:
+        phased.set(m, "variation", {"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.5})
+    in_phase = phased.copy()
+    for m in meshes:
+        in_phase.set(m, "phase", 0.0)
+    rpm = (19950, 20600, 9)
+    a = gt.stability(phased, input="s5.sun", rpm=rpm, damping=0.01)
+    b = gt.stability(in_phase, input="s5.sun", rpm=rpm, damping=0.01)
+    assert not a.unstable.any() and b.unstable.all()
+    assert [(r.modes, r.type, r.harmonic) for r in b.regions] == [((15, 16), "primary", 2)]
+    f15 = b.natural_frequencies_hz[14]
+    assert b.mesh_frequency_hz["s5.sun-p1"][4] == pytest.approx(f15, rel=0.02)
+    wide = (18000, 26000, 3)
+    a, b = (gt.stability(t, input="s5.sun", rpm=wide, damping=0.0) for t in (phased, in_phase))
+    assert any(r.modes == (24,) and r.harmonic == 4 for r in b.screen)
+    assert not any(r.modes == (24,) and r.harmonic == 4 for r in a.screen)

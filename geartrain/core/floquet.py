@@ -294,6 +294,11 @@ def _exponentials(B: np.ndarray):
 def monodromy(B: np.ndarray, c: np.ndarray, T: np.ndarray) -> np.ndarray:
     """``prod_k exp(c_k T B_k)`` (``k = 0`` applied first) for every period ``T``.
 
+    With ``B_k = V_k diag(lambda_k) V_k^-1`` the product is
+    ``V_K E_K W_K ... E_2 W_2 E_1 V_1^-1``, ``E_k = diag(exp(c_k T lambda_k))`` and
+    ``W_k = V_k^-1 V_{k-1}``: the ``W_k`` do not depend on the speed, so each step is
+    one matrix product over all speeds at once and a diagonal scaling.
+
     Parameters
     ----------
     B : ndarray (V, K, d, d)
@@ -308,21 +313,33 @@ def monodromy(B: np.ndarray, c: np.ndarray, T: np.ndarray) -> np.ndarray:
     ndarray (V, S, d, d), real
     """
     nv, K, d, _ = B.shape
+    S = len(T)
     c = np.broadcast_to(c, (nv, K))
     V, lam, Vi, ok = _exponentials(B)
-    out = np.broadcast_to(np.eye(d, dtype=complex), (nv, len(T), d, d)).copy()
-    for k in range(K):
-        t = c[:, k, None] * T[None, :]  # (V, S)
-        step = np.empty((nv, len(T), d, d), dtype=complex)
-        good = ok[:, k]
-        if good.any():
-            e = np.exp(lam[good, k, None, :] * t[good, :, None])  # (v, S, d)
-            step[good] = V[good, k, None] @ (e[..., :, None] * Vi[good, k, None])
-        if not good.all():
-            bad = ~good
-            step[bad] = scipy.linalg.expm(B[bad, k, None] * t[bad, :, None, None])
-        out = step @ out
-    return out.real
+    out = np.empty((nv, S, d, d))
+    good = ok.all(axis=1)
+    if good.any():
+        g = np.flatnonzero(good)
+        E = np.exp(lam[g][:, :, None, :] * (c[g][:, :, None] * T)[..., None])  # (v, K, S, d)
+        X = E[:, 0, :, :, None] * Vi[g, 0][:, None]  # (v, S, d, d)
+        for k in range(1, K):
+            W = Vi[g, k] @ V[g, k - 1]  # (v, d, d)
+            X = np.einsum("vij,vsjl->vsil", W, X, optimize=True)
+            X *= E[:, k, :, :, None]
+        out[g] = np.einsum("vij,vsjl->vsil", V[g, K - 1], X, optimize=True).real
+    for v in np.flatnonzero(~good):
+        # a near-defective generator: exponentials one by one (expm where needed)
+        Phi = np.broadcast_to(np.eye(d), (S, d, d)).astype(complex)
+        for k in range(K):
+            t = c[v, k] * T
+            if ok[v, k]:
+                e = np.exp(lam[v, k][None, :] * t[:, None])
+                step = V[v, k] @ (e[:, :, None] * Vi[v, k])
+            else:
+                step = scipy.linalg.expm(B[v, k] * t[:, None, None])
+            Phi = step @ Phi
+        out[v] = Phi.real
+    return out
 
 
 @dataclass

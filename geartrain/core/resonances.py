@@ -16,14 +16,22 @@ cancel). With ``mu_m = zeta_m omega_m`` (``(Phi^T C Phi)_mm / 2``), a sum-type r
   of the two modes has no damping the undamped width is used (the first-order damped
   width grows without bound as one damping tends to 0).
 
+**Repeated frequencies** (the planet and translational modes of a planetary set come
+in pairs): the modes of one frequency (to a relative :data:`DEGENERATE_RTOL`) form one
+group and are screened together. For groups ``gm`` and ``gn`` the first-order growth
+rate is set by the largest singular value of the block ``Lambda_IJ`` in place of
+``|Lambda_mn|`` (the amplitude equations of the whole group), and the resonance names
+every mode of the groups.
+
 Difference-type combinations (``omega_m - omega_n``) are stable to first order in a
 system with symmetric mass, damping and stiffness and are not screened.
 
 **Labels of the exact regions.** An unstable region of the exact Floquet result (a run
 of unstable speeds) is labelled at its largest multiplier by that multiplier's
 eigenvector: its energy in each flexible mode, ``omega_r^2 |eta_r|^2 + |eta_r'|^2``.
-One mode holding more than four times the energy of any other: ``primary``, that mode;
-else ``combination`` of the two most energetic. Its ``harmonic`` is the whole number
+Modes of one frequency are taken together (their energies summed). One group holding
+more than four times the energy of any other: ``primary``, its mode(s); else
+``combination`` of the two most energetic groups. Its ``harmonic`` is the whole number
 ``j`` nearest to ``(omega_m + omega_n) / Omega_0`` there.
 """
 
@@ -38,6 +46,20 @@ SCREEN_HARMONICS = 6
 
 #: Second mode's energy share below which an unstable eigenvector is one mode's.
 PRIMARY_SHARE = 0.25
+
+#: Natural frequencies this close (relative) are one repeated frequency.
+DEGENERATE_RTOL = 1e-6
+
+
+def frequency_groups(omega: np.ndarray) -> list[np.ndarray]:
+    """Indices of ``omega`` (ascending) grouped by repeated frequency."""
+    groups: list[list[int]] = []
+    for i, w in enumerate(omega):
+        if groups and w - omega[groups[-1][0]] <= DEGENERATE_RTOL * max(w, 1e-300):
+            groups[-1].append(i)
+        else:
+            groups.append([i])
+    return [np.array(g) for g in groups]
 
 
 @dataclass(frozen=True)
@@ -97,17 +119,20 @@ def screen(ms, P, period, harmonics: int = SCREEN_HARMONICS) -> list[Resonance]:
     w = ms.omega
     mu = ms.mu
     nums = ms.flexible + 1
+    groups = frequency_groups(w)
     out = []
     scale = float(np.max(w) ** 2) if len(w) else 1.0
     for j, L in sorted(coeff.items()):
-        absL = np.abs(L)
-        for m in range(len(w)):
-            for n in range(m, len(w)):
-                if absL[m, n] <= 1e-12 * scale:
+        for gi, gm in enumerate(groups):
+            for gn in groups[gi:]:
+                block = L[np.ix_(gm, gn)]
+                strength = float(np.linalg.norm(block, 2))
+                if strength <= 1e-12 * scale:
                     continue
-                gamma = absL[m, n] / (4 * np.sqrt(w[m] * w[n]))
-                a, b = mu[m], mu[n]
-                if m == n:
+                wm, wn = w[gm[0]], w[gn[0]]
+                gamma = strength / (4 * np.sqrt(wm * wn))
+                a, b = float(np.mean(mu[gm])), float(np.mean(mu[gn]))
+                if gm is gn:
                     hw2 = 4 * (gamma**2 - a**2)
                 elif a > 0 and b > 0:
                     hw2 = (a + b) ** 2 / (a * b) * (gamma**2 - a * b)
@@ -115,11 +140,10 @@ def screen(ms, P, period, harmonics: int = SCREEN_HARMONICS) -> list[Resonance]:
                     hw2 = 4 * gamma**2
                 if hw2 <= 0:
                     continue
-                modes = (int(nums[m]),) if m == n else (int(nums[m]), int(nums[n]))
-                kind = "primary" if m == n else "combination"
-                out.append(
-                    Resonance(modes, kind, j, float(w[m] + w[n]), float(np.sqrt(hw2)), absL[m, n])
-                )
+                members = gm if gm is gn else np.concatenate([gm, gn])
+                modes = tuple(int(nums[k]) for k in members)
+                kind = "primary" if gm is gn else "combination"
+                out.append(Resonance(modes, kind, j, float(wm + wn), float(np.sqrt(hw2)), strength))
     return sorted(out, key=lambda r: (r.centre / r.harmonic, r.modes))
 
 
@@ -135,14 +159,16 @@ def label(ms, z: np.ndarray, omega0: float) -> tuple[tuple[int, ...], str, int]:
     """``(modes, type, harmonic)`` of an unstable Floquet eigenvector ``z`` at the
     common frequency ``omega0`` (rad/s); see the module docstring."""
     share = modal_energy(ms, z)
-    order = np.argsort(-share)
-    nums = ms.flexible + 1
-    if len(order) == 1 or share[order[1]] < PRIMARY_SHARE * share[order[0]]:
-        m = n = order[0]
-        modes, kind = (int(nums[m]),), "primary"
-    else:
-        m, n = sorted(order[:2])
-        modes, kind = (int(nums[m]), int(nums[n])), "combination"
     w = ms.omega
-    j = max(1, int(round((w[m] + w[n]) / omega0)))
-    return modes, kind, j
+    groups = frequency_groups(w)
+    gshare = np.array([share[g].sum() for g in groups])
+    order = np.argsort(-gshare)
+    nums = ms.flexible + 1
+    if len(order) == 1 or gshare[order[1]] < PRIMARY_SHARE * gshare[order[0]]:
+        gm = gn = groups[order[0]]
+        members, kind = gm, "primary"
+    else:
+        gm, gn = sorted((groups[order[0]], groups[order[1]]), key=lambda g: g[0])
+        members, kind = np.concatenate([gm, gn]), "combination"
+    j = max(1, int(round((w[gm[0]] + w[gn[0]]) / omega0)))
+    return tuple(int(nums[k]) for k in members), kind, j

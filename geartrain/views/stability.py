@@ -572,9 +572,9 @@ def stability_chart(
 
 # --------------------------------------------------------------------- figures
 def plot_stability(result: Stability, *, ax=None, path=None, overwrite: bool = False):
-    """The largest Floquet multiplier modulus against input speed (log scale), the
-    unstable regions shaded and labelled by mode(s) and type, the first-order screen's
-    regions hatched beneath.
+    """The largest Floquet multiplier modulus against input speed, the unstable regions
+    shaded and labelled by mode(s), type and harmonic, the first-order screen's regions
+    as bars along the bottom.
 
     Parameters
     ----------
@@ -593,29 +593,27 @@ def plot_stability(result: Stability, *, ax=None, path=None, overwrite: bool = F
 
     plt, ax = figure_axes(ax, path, overwrite)
     n = result.speeds_rpm
-    ax.semilogy(n, np.maximum(result.max_multiplier, 1e-300), color="k", lw=1.2)
+    ax.plot(n, result.max_multiplier, color="k", lw=1.2)
     ax.axhline(1.0, color="0.4", lw=0.8, ls="--")
     for r in result.screen:
         ax.axvspan(r.rpm_from, r.rpm_to, ymax=0.04, color="tab:blue", alpha=0.5, lw=0)
     for r in result.regions:
         ax.axvspan(r.rpm_from, r.rpm_to, color="tab:red", alpha=0.2, lw=0)
-        ax.annotate(
+        ax.text(
+            (r.rpm_from + r.rpm_to) / 2,
+            0.06,
             r.text(),
-            (r.peak_rpm, r.peak_multiplier),
-            xytext=(0, 6),
-            textcoords="offset points",
-            ha="center",
-            fontsize=8,
+            transform=ax.get_xaxis_transform(),  # x in rpm, y in axes fraction
             rotation=90,
+            ha="center",
             va="bottom",
+            fontsize=7,
         )
     ax.set_xlim(n[0], n[-1])
     ax.set_xlabel(f"speed of {result.input} (rpm)")
     ax.set_ylabel("largest Floquet multiplier |mu|")
     damp = "element damping" if result.damping is None else f"zeta = {result.damping:g}"
-    ax.set_title(
-        f"{result.train}: parametric stability ({damp}); red: unstable, blue: first-order screen"
-    )
+    ax.set_title(f"{result.train}: parametric stability ({damp})")
     if path is not None:
         save_figure(ax.figure, path, overwrite=overwrite)
     return ax
