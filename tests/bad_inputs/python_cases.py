@@ -434,4 +434,32 @@ CASES = [
         "ParameterError",
         "study case(s) 'I' (1): train 'Model A': DOF 'p1.x'",
     ),
+    # parametric stability (issue 15): refused at the boundary, before any numerics
+    (
+        "stability of a train whose stiffness does not vary",
+        lambda t: gt.stability(t, input="driver", rpm=(100, 2000, 5)),
+        "ParameterError",
+        "no element has a 'variation' table",
+    ),
+    (
+        "stability with a negative damping ratio",
+        lambda t: gt.stability(t, input="driver", rpm=(100, 2000, 5), damping=-0.1),
+        "ParameterError",
+        "stability: damping",
+    ),
+    (
+        "stability from rest",
+        lambda t: gt.stability(t, input="driver", rpm=(0, 2000, 5)),
+        "ParameterError",
+        "stability: rpm start must be > 0",
+    ),
+    (
+        "stability of a varying mesh without teeth",
+        lambda t: (
+            t.set("p1-g1", "variation", {"model": "fourier", "cos": [0.1]}),
+            gt.stability(t, input="driver", rpm=(100, 2000, 5)),
+        ),
+        "TopologyError",
+        "mesh 'p1-g1' varies over its mesh cycle, but its mesh frequency is unknown",
+    ),
 ]
