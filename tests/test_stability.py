@@ -371,3 +371,20 @@ def test_sequential_planet_phasing_suppresses_an_instability():
     a, b = (gt.stability(t, input="s5.sun", rpm=wide, damping=0.0) for t in (phased, in_phase))
     assert any(r.modes == (24,) and r.harmonic == 4 for r in b.screen)
     assert not any(r.modes == (24,) and r.harmonic == 4 for r in a.screen)
+
+
+def test_chart_over_a_plain_field_rebuilds_the_train():
+    t = _lateral_pair()
+    kx = [5e7, 2e8]
+    chart = gt.stability_chart(
+        t, input="p", rpm=(2000, 12000, 30), vary=("p", "bearing.kx", kx), damping=0.01
+    )
+    for i, k in enumerate(kx):
+        u = t.copy()
+        u.set("p", "bearing.kx", k)
+        one = gt.stability(u, input="p", rpm=(2000, 12000, 30), damping=0.01)
+        np.testing.assert_allclose(chart.max_multiplier[i], one.max_multiplier, rtol=1e-9)
+        np.testing.assert_allclose(chart.natural_frequencies_hz[i], one.natural_frequencies_hz)
+    assert chart.natural_frequencies_hz[0][1] != chart.natural_frequencies_hz[1][1]
+    with pytest.raises(ParameterError, match="changes the mesh periods"):
+        gt.stability_chart(t, input="p", rpm=(2000, 12000, 5), vary=("p", "teeth", [20, 21]))

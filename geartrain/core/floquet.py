@@ -173,11 +173,12 @@ def modal_system(P, damping: float | None = None) -> ModalSystem:
         Rc = R[:, :0]
     else:
         C = P.C
-        scale = max(float(np.abs(C).max(initial=0.0)), 1e-300)
         if R.shape[1]:
-            # the rigid velocities the damping acts on: C r = 0 <=> r^T C r = 0 (C >= 0)
+            # the rigid velocities the damping acts on: C r = 0 <=> r^T C r = 0 (C >= 0),
+            # to round-off relative to the modal damping
             d, U = np.linalg.eigh(R.T @ C @ R)
-            Rc = R @ U[:, d > 1e-12 * scale * max(1.0, float(np.abs(P.M).max()))]
+            ref = max(float(np.abs(Phi.T @ C @ Phi).max(initial=0.0)), float(d.max(initial=0.0)))
+            Rc = R @ U[:, d > 1e-10 * ref] if ref > 0 else R[:, :0]
         else:
             Rc = R
         Psi = np.hstack([Rc, Phi])

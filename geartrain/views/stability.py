@@ -239,6 +239,12 @@ def _damping(damping) -> float | None:
     return check_number("stability", "damping", damping, minimum=0.0, strict=False)
 
 
+def _tol(tol) -> float:
+    from ..core.validation import check_number
+
+    return check_number("stability", "tol", tol, minimum=0.0)
+
+
 def _whole(name: str, value, minimum: int) -> int:
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
         raise ParameterError(
@@ -329,6 +335,7 @@ def stability(
     Z = _damping(damping)
     harmonics = _whole("harmonics", harmonics, 1)
     max_cycles = _whole("max_cycles", max_cycles, 1)
+    tol = _tol(tol)
     P = _varying(train)
     cpr, period = _period(train, P, input, max_cycles)
     ms = modal_system(P, Z)
@@ -519,6 +526,7 @@ def stability_chart(
     n = _speeds(rpm)
     Z = _damping(damping)
     max_cycles = _whole("max_cycles", max_cycles, 1)
+    tol = _tol(tol)
     parameter, values, variants = _parse_vary(train, vary)
     P0 = _varying(train)
     _, period = _period(train, P0, input, max_cycles)
