@@ -4,6 +4,7 @@ fundamental matrix, written here) and against the damped Mathieu equation's clos
 instability tongues."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -283,39 +284,19 @@ def test_incommensurate_mesh_periods_are_refused():
 
 
 # ------------------------------------------------------------------ CLI
-TRAIN = """
-name = "pair"
-units = "SI"
-[gears.p]
-mass = 1.0
-inertia = 2e-4
-base_radius = 0.02
-teeth = 20
-bearing = [1e8, 1e8]
-[gears.g]
-mass = 2.0
-inertia = 4e-3
-base_radius = 0.06
-teeth = 60
-bearing = [1e8, 1e8]
-[[meshes]]
-driver = "p"
-driven = "g"
-stiffness = 2e8
-variation = { model = "rectangular", contact_ratio = 1.6, ratio = 1.6 }
-"""
+#: a spur pair with lateral DOFs and a rectangular mesh stiffness (8 DOF)
+TRAIN = Path(__file__).parents[1] / "examples" / "spur_pair_varying.toml"
 
 
 def test_cli_json_contract(tmp_path, capsys):
-    path = tmp_path / "pair.toml"
-    path.write_text(TRAIN)
+    path = TRAIN
     assert main(["stability", str(path), "--input", "p", "--rpm", "1000:15000:200",
                  "--damping", "0.005", "--json"]) == 0  # fmt: skip
     out = json.loads(capsys.readouterr().out)
     assert {"speeds_rpm", "mesh_frequency_hz", "max_multiplier", "unstable", "regions"} <= set(out)
     assert len(out["speeds_rpm"]) == len(out["max_multiplier"]) == len(out["unstable"]) == 200
     np.testing.assert_allclose(
-        out["mesh_frequency_hz"]["p-g"], 20 * np.array(out["speeds_rpm"]) / 60
+        out["mesh_frequency_hz"]["p-g"], 23 * np.array(out["speeds_rpm"]) / 60
     )
     assert out["regions"]
     for r in out["regions"]:
@@ -329,8 +310,7 @@ def test_cli_json_contract(tmp_path, capsys):
 
 def test_cli_plot_refuses_to_overwrite_and_bad_input_exits_2(tmp_path, capsys):
     pytest.importorskip("matplotlib")
-    path = tmp_path / "pair.toml"
-    path.write_text(TRAIN)
+    path = TRAIN
     fig = tmp_path / "s.png"
     args = ["stability", str(path), "--input", "p", "--rpm", "1000:15000:30", "--plot", str(fig)]
     assert main(args) == 0 and fig.stat().st_size > 0
@@ -351,8 +331,6 @@ def test_sequential_planet_phasing_suppresses_an_instability():
     screen's strength of mode 24 (rotational) at harmonic 4 is zero phased, not in
     phase. The exact multipliers: the planet pair 15 + 16 is unstable where
     2 f_mesh ~ 2 f_15 with the meshes in phase, and stable there phased."""
-    from pathlib import Path
-
     phased = gt.load(Path(__file__).parents[1] / "examples" / "planetary_5.toml")
     meshes = phased.names_of("mesh") + phased.names_of("internal_mesh")
     for m in meshes:

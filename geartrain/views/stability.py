@@ -29,14 +29,12 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ..core.parametric import VARIATION
 from ..errors import ParameterError
 from .campbell import speed_range
 
 if TYPE_CHECKING:
     from ..core.train import GearTrain
-
-#: The table of an element whose stiffness varies.
-VARIATION = "variation"
 
 
 @dataclass
