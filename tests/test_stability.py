@@ -366,3 +366,40 @@ def test_chart_over_a_plain_field_rebuilds_the_train():
     assert chart.natural_frequencies_hz[0][1] != chart.natural_frequencies_hz[1][1]
     with pytest.raises(ParameterError, match="changes the mesh periods"):
         gt.stability_chart(t, input="p", rpm=(2000, 12000, 5), vary=("p", "teeth", [20, 21]))
+
+
+def test_damped_rigid_body_velocity_is_kept():
+    """Mass-proportional damping C = c M damps the free drive's rotation (C r != 0): its
+    velocity stays in the state, its multiplier exp(-c T); only the position's
+    multiplier 1 is left out of the full system's."""
+    import dataclasses
+
+    from geartrain.core.floquet import common_period, floquet, modal_system
+    from geartrain.core.parametric import cycles_per_revolution
+
+    t = _lateral_pair()
+    c = 40.0
+    P = parametric(t)
+    P = dataclasses.replace(P, C=P.C + c * P.M)
+    ms = modal_system(P)
+    assert ms.n_rigid_velocities == 1
+    period = common_period(cycles_per_revolution(t, P.elements, "p"), ["p-g"])
+    rpm = 5200.0
+    F = floquet([ms], [P], period, np.array([rpm]))
+    T = 60.0 / (period.per_revolution * rpm)
+    n = P.n
+    Minv = np.linalg.inv(P.M)
+    v = P.elements[0].variation
+    cuts = sorted({0.0, T, v.phase % 1 * T, (v.phase + v.fraction) % 1 * T})
+    Y = np.eye(2 * n)
+    for a, b in zip(cuts[:-1], cuts[1:]):
+        K = P.stiffness(np.array([(a + b) / 2 / T]))
+        A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ K, -Minv @ P.C]])
+        sol = solve_ivp(lambda _, y: (A @ y.reshape(2 * n, -1)).ravel(), (a, b), Y.ravel(),
+                        method="DOP853", rtol=1e-11, atol=1e-12)  # fmt: skip
+        Y = sol.y[:, -1].reshape(2 * n, 2 * n)
+    ref = np.linalg.eigvals(Y)
+    ref = ref[np.argsort(np.abs(ref - 1.0))][1:]  # the position's multiplier 1
+    ours = F.multipliers[0, 0]
+    np.testing.assert_allclose(np.sort(np.abs(ours)), np.sort(np.abs(ref)), atol=1e-8)
+    assert np.min(np.abs(np.abs(ours) - np.exp(-c * T))) < 1e-9
