@@ -446,6 +446,7 @@ def _cmd_campbell(args) -> int:
         orders=orders,
         parametric=not args.no_parametric,
         combination=args.combination,
+        at_speed=not args.at_rest,
     )
     if args.plot:
         from .views.campbell import plot_campbell
@@ -763,6 +764,12 @@ def build_parser() -> argparse.ArgumentParser:
         "--plot",
         metavar="FILE.png",
         help="write the diagram (format by suffix: .png, .pdf, .svg ...)",
+    )
+    cb.add_argument(
+        "--at-rest",
+        action="store_true",
+        help="keep the modes at rest where a carrier turns (neglect its gyroscopic and "
+        "centripetal terms)",
     )
     cb.add_argument("--force", action="store_true", help="overwrite an existing --plot file")
     cb.set_defaults(func=_cmd_campbell)

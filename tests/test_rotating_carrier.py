@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -290,6 +291,26 @@ def test_anisotropic_ground_bearing_on_a_member_is_refused():
     t.set("s1.carrier", "ky", 2e8)
     with pytest.raises(ParameterError, match=r"bearing 's1.carrier'.*differs between x and y"):
         gt.frf(t, (100, 1000, 5), input="s1.carrier", rpm=100)
+
+
+def test_campbell_at_rest_draws_what_the_turning_frame_refuses(capsys):
+    from geartrain.cli import main
+
+    t = lin_parker_1999(3)
+    t.set("s1.carrier", "ky", 2e8)  # anisotropic: refused in the turning frame
+    with pytest.raises(ParameterError, match="differs between x and y"):
+        gt.campbell(t, input="s1.carrier", rpm=(0, 1000, 5))
+    c = gt.campbell(t, input="s1.carrier", rpm=(0, 1000, 5), at_speed=False)
+    assert c.gyroscopic is False
+    # the modes at rest at every speed
+    rest = t.modes().frequencies_hz
+    assert np.array_equal(c.natural_frequencies_hz, np.broadcast_to(rest, (5, len(rest))))
+    path = Path(gt.__file__).parent.parent / "examples" / "wind_turbine.toml"
+    if path.exists():
+        assert (
+            main(["campbell", str(path), "--input", "rotor", "--rpm", "0:25:6", "--at-rest"]) == 0
+        )
+        assert "are those at rest (no gyroscopic terms)" in capsys.readouterr().out
 
 
 def test_bad_speed_arguments():

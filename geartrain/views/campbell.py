@@ -368,6 +368,7 @@ def campbell(
     orders=(1, 2, 3),
     parametric: bool = True,
     combination: bool = False,
+    at_speed: bool = True,
 ) -> CampbellResult:
     """The interference (Campbell) diagram of ``train`` driven at ``input``.
 
@@ -385,6 +386,11 @@ def campbell(
     combination : bool
         Add the combination lines ``l f_mesh - f_m`` (crossing ``f_n``: ``l f_mesh =
         f_m + f_n``).
+    at_speed : bool
+        Where a carrier turns, solve the modes at every speed with its turning-frame
+        terms (default). False keeps the modes at rest (the turning-frame terms
+        neglected): the diagram of a train the analysis at speed refuses (a set member
+        joined in x, y to a body outside the set, an anisotropic bearing on a member).
 
     Returns
     -------
@@ -468,8 +474,8 @@ def campbell(
     from .labels import label_modes
 
     system = assemble(train)
-    problem = prepare(train, input, system=system)
-    gyroscopic = problem.frame.turning
+    problem = prepare(train, input, system=system, check=at_speed)
+    gyroscopic = problem.frame.turning and at_speed
     modes = problem.static
     labels = [lb.text for lb in label_modes(train, modes)]
     shares = _strain_shares(system, modes)
