@@ -17,6 +17,7 @@ from .builders.planetary import PlanetarySet, add_planetary
 from .core.damping import ElementDamping, ModalDamping, RayleighDamping, set_damping_ratio
 from .core.excitation import Excitation
 from .core.harmonic import HarmonicAnalysis, frf
+from .core.hill import PeriodicResponse, periodic
 from .core.modes import Modes, modal_analysis
 from .core.response import Response, frequency_grid
 from .core.study import Study, StudyResult
@@ -49,6 +50,7 @@ __all__ = [
     "HarmonicAnalysis",
     "ModalDamping",
     "Modes",
+    "PeriodicResponse",
     "RayleighDamping",
     "Response",
     "RunupResult",
@@ -67,6 +69,7 @@ __all__ = [
     "loads",
     "modal_analysis",
     "models",
+    "periodic",
     "runup",
     "save",
     "set_damping_ratio",

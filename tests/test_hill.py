@@ -1,0 +1,366 @@
+"""Periodic steady state by harmonic balance (geartrain.core.hill, issue 15 item 3).
+
+Independent sources: today's frequency response (constant stiffness), time
+integration of the same linear time-varying equations with scipy's solve_ivp
+(tests/hill_reference.py: long runs from rest for small trains, shooting for Model C),
+and the physical law that an input at f_x not on a mesh harmonic responds only at
+|f_x + k f_mesh|.
+"""
+
+import dataclasses
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hill_reference import TimeModel
+
+import geartrain as gt
+from geartrain.core.hill import HillSystem, periodic, steady_state
+from geartrain.errors import ParameterError, TopologyError
+
+EXAMPLES = Path(__file__).parents[1] / "examples"
+RECT = {"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.5, "phase": 0.1}
+
+
+def _pair(variation=None, bearing="rigid", driver=False, **mesh):
+    """A spur pair; ``driver`` adds a driving inertia on a shaft (3 torsional DOFs)."""
+    t = gt.GearTrain("pair", units="SI")
+    if driver:
+        t.add_inertia("m", inertia=1e-3)
+    t.add_gear("p", mass=1.0, inertia=2e-4, base_radius=0.02, teeth=20, bearing=bearing)
+    t.add_gear("g", mass=2.0, inertia=4e-3, base_radius=0.06, teeth=60, bearing=bearing)
+    if driver:
+        t.add_shaft("m", "p", stiffness=2e5)
+    mesh = {"stiffness": 2e8, "ste": 1e-6, "friction": 0.0, **mesh}
+    t.add_mesh("p", "g", variation=variation, **mesh)
+    return t
+
+
+def _model_c(varying=True):
+    t = gt.load(EXAMPLES / "model_c_teeth.toml")
+    for m in ("p1-g1", "p2-g2"):
+        t.set(m, "friction", 0.0)
+    if varying:
+        t.set("p1-g1", "variation", {"model": "rectangular", "contact_ratio": 1.55, "ratio": 1.6})
+        t.set(
+            "p2-g2",
+            "variation",
+            {"model": "rectangular", "contact_ratio": 1.7, "ratio": 1.4, "phase": 0.3},
+        )
+    return t
+
+
+def _settling_periods(t, zeta, fm, decay=17.0):
+    """Mesh periods for the slowest flexible mode's transient to fall by e^-decay."""
+    f = t.modes().frequencies_hz
+    w = 2 * np.pi * f[f > 0].min()
+    return int(np.ceil(decay / (zeta * w) * fm)) + 1
+
+
+def _line_values(r, freqs, names):
+    cols = [r.outputs.index(o) for o in names]
+    return np.array([r.spectrum.values[r.line(f)][cols] for f in freqs])
+
+
+def _close(a, b, rtol, names=None):
+    """Per output column, ``|a - b| <= rtol * max |b|``; a column below 1e-6 of its
+    kind's largest (a force the inputs do not reach, zero but for the integrator's
+    rounding) is held to ``rtol`` of that kind's largest."""
+    scale = np.abs(b).max(axis=0)
+    if names is not None:
+        kinds = {}
+        for j, o in enumerate(names):
+            kinds[o[0]] = max(kinds.get(o[0], 0.0), scale[j])
+        top = np.array([kinds[o[0]] for o in names])
+        scale = np.where(scale < 1e-6 * top, top, scale)
+    err = np.abs(a - b).max(axis=0) / scale
+    assert err.max() <= rtol, (err.max(), err)
+
+
+# --- constant stiffness: today's FRF ---------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "damping", [0.03, gt.RayleighDamping(alpha=20.0, beta=2e-6), "element"], ids=str
+)
+def test_constant_stiffness_equals_the_frf_at_every_mesh_order(damping):
+    t = gt.load(EXAMPLES / "model_c_teeth.toml")  # friction on: STE and friction inputs
+    if damping == "element":
+        for c in ("p1-g1", "p2-g2", "p1", "g1", "p2", "g2"):
+            gt.set_damping_ratio(t, c, 0.04)
+    exc = gt.Excitation()
+    r = periodic(t, "driver", 2600, damping=damping, excitation={1: exc, 2: exc})
+    assert r.harmonics <= 64 and r.truncation_error == 0.0  # nothing couples harmonics
+    f_mesh = r.fundamental_hz
+    assert f_mesh == pytest.approx(21 * 2600 / 60)
+    for h in (1, 2):
+        ref = gt.frf(
+            t, [h * f_mesh], damping=damping, excitation=dataclasses.replace(exc, harmonic=h)
+        )
+        hb = r.spectrum.values[r.line(h * f_mesh)]
+        assert r.frequency_hz[r.line(h * f_mesh)] == pytest.approx(h * f_mesh, rel=1e-14)
+        np.testing.assert_allclose(hb, ref.values[0], rtol=0, atol=1e-10 * np.abs(ref.values).max())
+    others = [
+        i
+        for i, f in enumerate(r.frequency_hz)
+        if not np.isclose(f / f_mesh % 1, 0) or f / f_mesh > 2.5
+    ]
+    assert np.abs(r.spectrum.values[others]).max() <= 1e-12 * np.abs(r.spectrum.values).max()
+
+
+def test_constant_stiffness_torque_ripple_equals_the_frf():
+    t = gt.load(EXAMPLES / "model_c_teeth.toml")
+    r = periodic(
+        t,
+        "driver",
+        1800,
+        damping=0.02,
+        excitation=gt.Excitation(ste=False, friction=False),
+        torque={"driver": {3.0: 2.0 - 1.0j}},
+    )
+    f = 3 * 1800 / 60
+    ref = gt.frf(
+        t,
+        [f],
+        damping=0.02,
+        excitation=gt.Excitation(ste=False, friction=False, torque={"driver": 2.0 - 1.0j}),
+    )
+    i = r.line(f)
+    assert r.frequency_hz[i] == pytest.approx(f, rel=1e-12)
+    np.testing.assert_allclose(
+        r.spectrum.values[i], ref.values[0], rtol=0, atol=1e-10 * np.abs(ref.values).max()
+    )
+
+
+# --- time integration -----------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "variation, driver, rpm",
+    [
+        (RECT, False, 2000.0),
+        ({"model": "fourier", "cos": [0.2, 0.05], "sin": [0.1, 0.0, 0.02]}, False, 9000.0),
+        (RECT, True, 2600.0),
+    ],
+    ids=["rectangular-2dof", "fourier-2dof", "rectangular-3dof"],
+)
+def test_harmonic_balance_equals_long_time_integration(variation, driver, rpm):
+    t = _pair(variation, driver=driver)
+    zeta = 0.08
+    r = periodic(t, "p", rpm, damping=zeta, tol=1e-9)
+    fm = r.fundamental_hz
+    assert fm == pytest.approx(20 * rpm / 60)
+    tm = TimeModel(t, zeta, r.mesh_hz, [(fm, {("p-g", "ste"): 1e-6})])
+    names = [o for o in tm.ch.outputs if o[0] in ("mesh_force", "dte")]
+    rows = [tm.ch.outputs.index(o) for o in names]
+    periods = _settling_periods(t, zeta, fm)
+    Y, _ = tm.fourier(1 / fm, periods, rows, list(range(7)), fm)
+    _close(_line_values(r, np.arange(7) * fm, names), Y, 1e-6)
+
+
+def test_model_c_harmonic_balance_equals_the_integrated_periodic_state():
+    t = _model_c()
+    zeta = 0.05
+    r = periodic(t, "driver", 2600, damping=zeta, tol=1e-8)
+    fm = r.fundamental_hz
+    lines = [(fm, {(m, "ste"): 5e-5 for m in ("p1-g1", "p2-g2")})]
+    tm = TimeModel(t, zeta, r.mesh_hz, lines)
+    names = [o for o in tm.ch.outputs if o[0] in ("mesh_force", "dte", "bearing_force")]
+    rows = [tm.ch.outputs.index(o) for o in names]
+    # the periodic orbit of the integration by shooting (its slow torsional modes
+    # would take ~1000 mesh periods to settle from rest), then one more period
+    x0 = tm.periodic_start(1 / fm)
+    Y, x1 = tm.fourier(1 / fm, 1, rows, list(range(6)), fm, x0=x0)
+    assert np.abs(x1 - x0).max() <= 1e-8 * np.abs(x0).max()  # it is periodic
+    _close(_line_values(r, np.arange(6) * fm, names), Y, 1e-6, names)
+
+
+def test_time_series_is_the_integrated_dte():
+    t = _pair(RECT)
+    r = periodic(t, "p", 2000, damping=0.06, tol=1e-9, orders=400)
+    fm = r.fundamental_hz
+    tm = TimeModel(t, 0.06, r.mesh_hz, [(fm, {("p-g", "ste"): 1e-6})])
+    row = tm.ch.outputs.index(("dte", "p-g", None))
+    x = tm.integrate(np.zeros(2 * tm.n), 0.0, 11 / fm)[0]
+    _, pieces = tm.integrate(x, 11 / fm, 12 / fm, nodes=8)
+    tn = np.concatenate([p[0] for p in pieces])
+    ode = np.concatenate([tm.outputs(p[0], p[2], p[3], [row], {})[:, 0] for p in pieces])
+    hb = r.time_series(tn)[:, r.outputs.index(("dte", "p-g", None))]
+    assert np.abs(hb - ode).max() <= 1e-6 * np.abs(ode).max()
+
+
+# --- truncation -----------------------------------------------------------------------
+
+
+def test_truncation_error_falls_with_h_and_bounds_the_true_error():
+    t = _pair(RECT, bearing=(1e8, 1e8))
+    S = HillSystem(t, damping=0.04)
+    ref = steady_state(S, "p", 2500, harmonics=4096, orders=6)
+    errs = []
+    for H in (32, 64, 128, 256):
+        r = steady_state(S, "p", 2500, harmonics=H, orders=6)
+        true = np.abs(r.spectrum.values - ref.spectrum.values).max(0) / np.abs(
+            ref.spectrum.values
+        ).max(0).clip(1e-300)
+        big = np.abs(ref.spectrum.values).max(0) > 1e-9 * np.abs(ref.spectrum.values).max()
+        errs.append(true[big].max())
+        # the estimate (change from H/2 to H) is above the error that remains at H
+        assert r.truncation_error >= errs[-1]
+    # a jump in stiffness: algebraic convergence, about H^-3 (a factor ~8 a doubling)
+    assert all(b < a / 4 for a, b in zip(errs, errs[1:])), errs
+    auto = steady_state(S, "p", 2500, tol=1e-7, orders=6)
+    assert auto.truncation_error <= 1e-7 and auto.tol == 1e-7
+    assert (
+        np.abs(auto.spectrum.values - ref.spectrum.values).max()
+        <= 1e-7 * np.abs(ref.spectrum.values).max()
+    )
+
+
+# --- sidebands: a physical law --------------------------------------------------------
+
+
+def test_a_torque_ripple_off_the_mesh_harmonics_responds_only_at_its_sidebands():
+    """Torque at 3x the pinion speed, meshes at 20x: the periodic state (period one pinion
+    revolution) has lines only at |3 + 20 k| shaft orders; the integrated response shows
+    the same lines and nothing else."""
+    t = _pair(RECT, ste=0.0)
+    rpm, zeta = 2000.0, 0.06
+    r = periodic(
+        t,
+        "p",
+        rpm,
+        damping=zeta,
+        excitation=gt.Excitation(ste=False),
+        torque={"p": {3.0: 0.4}},
+        tol=1e-9,
+        orders=2,
+    )
+    fs = rpm / 60
+    order = r.frequency_hz / fs
+    assert np.allclose(order, np.round(order))
+    assert {int(round(o)) % 20 for o in order} == {3, 17}  # |3 + 20 k|
+    tm = TimeModel(t, zeta, r.mesh_hz, [(3 * fs, {("p", "torque"): 0.4})])
+    names = [("mesh_force", "p-g", None), ("dte", "p-g", None)]
+    rows = [tm.ch.outputs.index(o) for o in names]
+    Y, _ = tm.fourier(1 / fs, 3, rows, list(range(44)), fs)
+    on = np.array([h % 20 in (3, 17) for h in range(44)])
+    scale = np.abs(Y).max(0)
+    assert np.abs(Y[~on]).max(0).max() <= 1e-9 * scale.max()  # nothing between sidebands
+    assert np.all(np.abs(Y[on]).max(0) > 1e-3 * scale)
+    _close(_line_values(r, np.arange(44)[on] * fs, names), Y[on], 1e-6)
+
+
+def test_rectangular_stiffness_spreads_one_ste_harmonic_over_every_mesh_harmonic():
+    """The rho(t) epsilon(t) product and the rho-scaled force: with constant stiffness
+    only the mesh frequency responds; with a rectangle whose harmonic 2 vanishes
+    (l eps = 3 integer, eps = 1.5), the mean-free pair's lines follow the convolution."""
+    const = periodic(_pair(), "p", 2000, damping=0.05)
+    vary = periodic(
+        _pair({"model": "rectangular", "contact_ratio": 1.5, "ratio": 1.8}), "p", 2000, damping=0.05
+    )
+    fm = const.fundamental_hz
+    F0 = np.abs(const.mesh_force("p-g"))
+    F1 = np.abs(vary.mesh_force("p-g"))
+    k = np.round(vary.frequency_hz / fm).astype(int)
+    assert F0[k != 1].max() <= 1e-12 * F0.max()
+    assert F1[(k >= 2) & (k <= 6)].min() > 1e-3 * F1.max()
+    assert F1[k == 0].max() <= 1e-9 * F1.max()  # a free pair carries no mean force
+
+
+# --- a seeded fuzz --------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_fuzz_harmonic_balance_against_time_integration(seed):
+    rng = np.random.default_rng(1500 + seed)
+    if rng.random() < 0.5:
+        var = {
+            "model": "rectangular",
+            "contact_ratio": float(rng.uniform(1.1, 1.9)),
+            "ratio": float(rng.uniform(1.1, 2.0)),
+            "phase": float(rng.uniform(0, 1)),
+        }
+    else:
+        var = {
+            "model": "fourier",
+            "cos": list(rng.uniform(-0.15, 0.15, 3)),
+            "sin": list(rng.uniform(-0.15, 0.15, 2)),
+        }
+    t = gt.GearTrain("fuzz", units="SI")
+    zp, zg = int(rng.integers(15, 30)), int(rng.integers(30, 80))
+    for name, z in (("p", zp), ("g", zg)):
+        rb = 0.001 * z
+        t.add_gear(
+            name,
+            mass=1.0,
+            inertia=float(rng.uniform(0.3, 1.0)) * rb**2,
+            base_radius=rb,
+            teeth=z,
+            bearing="rigid",
+        )
+    t.add_mesh(
+        "p", "g", stiffness=float(rng.uniform(1e8, 5e8)), ste=1e-6, friction=0.0, variation=var
+    )
+    fn = t.modes().frequencies_hz[-1]
+    fm = fn * rng.uniform(0.25, 1.4)
+    rpm = fm * 60 / zp
+    zeta = float(rng.uniform(0.05, 0.1))
+    r = periodic(t, "p", rpm, damping=zeta, tol=1e-9)
+    tm = TimeModel(t, zeta, r.mesh_hz, [(fm, {("p-g", "ste"): 1e-6})])
+    names = [("mesh_force", "p-g", None), ("dte", "p-g", None)]
+    rows = [tm.ch.outputs.index(o) for o in names]
+    periods = _settling_periods(t, zeta, fm)
+    Y, _ = tm.fourier(1 / fm, periods, rows, list(range(5)), fm)
+    _close(_line_values(r, np.arange(5) * fm, names), Y, 1e-6)
+
+
+# --- results and bad input ------------------------------------------------------------
+
+
+def test_to_dict_is_json_and_time_series_reconstructs_the_lines():
+    r = periodic(_pair(RECT), "p", 2000, damping=0.05, orders=4)
+    d = json.loads(json.dumps(r.to_dict()))
+    assert d["fundamental_hz"] == pytest.approx(2000 / 3)
+    assert d["orders"] == pytest.approx(list(range(len(d["frequency_hz"]))))
+    out = next(o for o in d["outputs"] if o["kind"] == "mesh_force")
+    tt = np.linspace(0, 3 / r.fundamental_hz, 7)
+    manual = sum(
+        a * np.cos(2 * np.pi * f * tt + np.radians(ph))
+        for f, a, ph in zip(d["frequency_hz"], out["amplitude"], out["phase_deg"])
+    )
+    np.testing.assert_allclose(
+        r.time_series(tt)[:, r.outputs.index(("mesh_force", "p-g", None))],
+        manual,
+        rtol=1e-12,
+        atol=1e-12 * max(out["amplitude"]),
+    )
+    assert "amplitude" in d["units"] and d["harmonics"] == r.harmonics
+
+
+def test_bad_input_is_refused_naming_the_field():
+    t = _pair(RECT)
+    with pytest.raises(ParameterError, match="rpm must be"):
+        periodic(t, "p", 0.0)
+    with pytest.raises(ParameterError, match="harmonics must be"):
+        periodic(t, "p", 1000.0, harmonics=0)
+    with pytest.raises(ParameterError, match="tol must be"):
+        periodic(t, "p", 1000.0, tol=2.0)
+    with pytest.raises(TopologyError, match="unknown node 'x'"):
+        periodic(t, "p", 1000.0, torque={"x": {1.0: 1.0}})
+    with pytest.raises(ParameterError, match="shaft order"):
+        periodic(t, "p", 1000.0, torque={"p": {-1.0: 1.0}})
+    with pytest.raises(ParameterError, match="torque=\\{node"):
+        periodic(t, "p", 1000.0, excitation=gt.Excitation(torque={"p": 1.0}))
+    with pytest.raises(TopologyError, match="unknown input body"):
+        periodic(t, "q", 1000.0)
+    c = _model_c()
+    c.set("g1", "teeth", 97)  # mesh frequencies 29/97 apart: no practical fundamental
+    with pytest.raises(ParameterError, match="no common fundamental"):
+        periodic(c, "driver", 1000.0)
+    u = gt.GearTrain("untoothed", units="SI")
+    u.add_gear("p", mass=1.0, inertia=2e-4, base_radius=0.02, bearing="rigid")
+    u.add_gear("g", mass=2.0, inertia=4e-3, base_radius=0.06, bearing="rigid")
+    u.add_mesh("p", "g", stiffness=2e8, ste=1e-6, variation=RECT)
+    with pytest.raises(TopologyError, match="give its gears `teeth`"):
+        periodic(u, "p", 1000.0)
