@@ -364,3 +364,36 @@ def test_bad_input_is_refused_naming_the_field():
     u.add_mesh("p", "g", stiffness=2e8, ste=1e-6, variation=RECT)
     with pytest.raises(TopologyError, match="give its gears `teeth`"):
         periodic(u, "p", 1000.0)
+
+
+# --- the run-up with the time-varying stiffness ----------------------------------------
+
+
+def test_time_varying_runup_with_constant_stiffness_is_todays_runup():
+    t = _pair(bearing=(1e8, 1e8), friction=0.03)
+    kw = dict(input="p", rpm=(500, 12000, 6), orders=(1, 2, 3), damping=0.03, load=400.0)
+    lti = gt.runup(t, **kw)
+    tv = gt.runup(t, **kw, time_varying=True)
+    assert [c.name for c in tv.components] == [c.name for c in lti.components]
+    for k in (1, 2, 3, "total"):
+        a, b = tv.mesh_force["p-g"][k], lti.mesh_force["p-g"][k]
+        np.testing.assert_allclose(a, b, rtol=1e-10)
+        np.testing.assert_allclose(tv.bearing_force["p"][k], lti.bearing_force["p"][k], rtol=1e-10)
+    np.testing.assert_allclose(tv.k_v["p-g"], lti.k_v["p-g"], rtol=1e-12)
+
+
+def test_time_varying_runup_takes_the_periodic_lines_at_each_speed():
+    t = _pair(RECT, bearing=(1e8, 1e8))
+    r = gt.runup(t, "p", rpm=(1000, 9000, 3), orders=(1, 2), damping=0.03, time_varying=True)
+    lti = gt.runup(t, "p", rpm=(1000, 9000, 3), orders=(1, 2), damping=0.03)
+    for i, n in enumerate(r.speeds_rpm):
+        p = periodic(
+            t, "p", n, damping=0.03, excitation={1: gt.Excitation(), 2: gt.Excitation()}, orders=2
+        )
+        for k in (1, 2):
+            F = abs(p.mesh_force("p-g")[p.line(k * p.fundamental_hz)])
+            assert r.mesh_force["p-g"][k][i] == pytest.approx(F, rel=1e-12)
+    # the stiffness variation moves the forces (sidebands feed every order)
+    assert not np.allclose(r.mesh_force["p-g"][1], lti.mesh_force["p-g"][1], rtol=1e-3)
+    with pytest.raises(ParameterError, match="time_varying"):
+        gt.runup(t, "p", rpm=(1000, 9000, 3), time_varying="yes")

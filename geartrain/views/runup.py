@@ -213,6 +213,7 @@ def runup(
     ste=None,
     damping: Any = 0.02,
     load=None,
+    time_varying: bool = False,
 ) -> RunupResult:
     """The run-up response of ``train`` driven at ``input`` (module docstring).
 
@@ -233,6 +234,10 @@ def runup(
     load : float or mapping, optional
         Static mesh force ``F_static`` (one for every mesh with teeth, or ``{mesh:
         force}``), for ``K_v = 1 + F_dyn / F_static``; no ``K_v`` without it.
+    time_varying : bool
+        Include the meshes' time-varying stiffness (their ``variation``): the periodic
+        steady state at every speed (:mod:`geartrain.views.periodic_runup`) instead of
+        the constant-stiffness frequency response.
 
     Returns
     -------
@@ -279,7 +284,15 @@ def runup(
     components: list[RunupComponent] = []
     mesh_names = list(dict.fromkeys(c for k, c, _ in analysis.outputs if k == "mesh_force"))
     bearings = list(dict.fromkeys(c for k, c, _ in analysis.outputs if k == "bearing_force"))
-    for k in orders:
+    if not isinstance(time_varying, (bool, np.bool_)):
+        raise ParameterError(f"runup: time_varying must be True or False, got {time_varying!r}")
+    if time_varying:  # the periodic state of the time-varying train at every speed
+        from .periodic_runup import periodic_components
+
+        components = periodic_components(
+            train, input, speeds, orders, groups, toothed, amplitudes, damping, mesh_names, bearings
+        )
+    for k in () if time_varying else orders:
         given = amplitudes.get(k, True)
         for ms in groups:
             f = k * toothed[ms[0]] * speeds
