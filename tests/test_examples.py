@@ -73,3 +73,24 @@ def test_five_planet_phases_are_sequential():
     ring = [train.element(f"s5.ring-p{n}").attrs["phase"] for n in range(1, 6)]
     assert np.allclose(sun, [0, 0.2, 0.4, 0.6, 0.8])
     assert np.allclose(ring, [0, 0.2, 0.4, 0.6, 0.8])
+
+
+def test_model_c_whine_example_runs_and_writes_its_figure(tmp_path):
+    """The gallery script of the whine spectrum (issue 15): it runs, prints its lines
+    and writes only to the directory it is given."""
+    import os
+    import subprocess
+    import sys
+
+    env = {**os.environ, "MPLBACKEND": "Agg"}
+    script = EXAMPLES / "plot_model_c_whine.py"
+    out = subprocess.run(
+        [sys.executable, str(script), str(tmp_path)],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=300,
+        check=True,
+    ).stdout
+    assert "mesh frequency 1050.0 Hz" in out
+    assert [p.name for p in tmp_path.iterdir()] == ["model_c_whine.png"]
