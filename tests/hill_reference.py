@@ -72,6 +72,14 @@ class TimeModel:
         q = load / np.abs(np.diag(P.K)).max()
         self.scale = np.concatenate([np.full(self.n, q), np.full(self.n, q * np.sqrt(lam.max()))])
 
+    def settling_periods(self, f_hz: float, decay: float = 17.0) -> int:
+        """Periods of ``f_hz`` for the slowest decaying transient of the mean system to
+        fall by ``exp(-decay)`` (rigid-body modes, which do not decay, left out)."""
+        A, _, _ = self.piece(np.ones(len(self.P.elements)))
+        ev = np.linalg.eigvals(A)
+        rate = -ev.real[np.abs(ev) > 1e-6 * np.abs(ev).max()].max()
+        return int(np.ceil(decay / rate * f_hz)) + 1
+
     def u(self, t):
         """Input amplitudes and rates at times ``t``: ``(n_t, n_in)`` each."""
         t = np.atleast_1d(t)

@@ -51,13 +51,6 @@ def _model_c(varying=True):
     return t
 
 
-def _settling_periods(t, zeta, fm, decay=17.0):
-    """Mesh periods for the slowest flexible mode's transient to fall by e^-decay."""
-    f = t.modes().frequencies_hz
-    w = 2 * np.pi * f[f > 0].min()
-    return int(np.ceil(decay / (zeta * w) * fm)) + 1
-
-
 def _line_values(r, freqs, names):
     cols = [r.outputs.index(o) for o in names]
     return np.array([r.spectrum.values[r.line(f)][cols] for f in freqs])
@@ -154,9 +147,24 @@ def test_harmonic_balance_equals_long_time_integration(variation, driver, rpm):
     tm = TimeModel(t, zeta, r.mesh_hz, [(fm, {("p-g", "ste"): 1e-6})])
     names = [o for o in tm.ch.outputs if o[0] in ("mesh_force", "dte")]
     rows = [tm.ch.outputs.index(o) for o in names]
-    periods = _settling_periods(t, zeta, fm)
+    periods = tm.settling_periods(fm)
     Y, _ = tm.fourier(1 / fm, periods, rows, list(range(7)), fm)
     _close(_line_values(r, np.arange(7) * fm, names), Y, 1e-6)
+
+
+def test_element_damping_harmonic_balance_equals_long_time_integration():
+    """Element damping: the direct (non-modal) path, and the mesh force's damping part
+    c (delta' - epsilon') beside the rho-scaled elastic part."""
+    t = _pair(RECT, driver=True)
+    for c in ("p-g", "m=p"):
+        gt.set_damping_ratio(t, c, 0.15)
+    r = periodic(t, "p", 2600, damping="element", tol=1e-9)
+    fm = r.fundamental_hz
+    tm = TimeModel(t, 0.0, r.mesh_hz, [(fm, {("p-g", "ste"): 1e-6})], element_damping=True)
+    names = [o for o in tm.ch.outputs if o[0] in ("mesh_force", "dte", "shaft_torque")]
+    rows = [tm.ch.outputs.index(o) for o in names]
+    Y, _ = tm.fourier(1 / fm, tm.settling_periods(fm), rows, list(range(6)), fm)
+    _close(_line_values(r, np.arange(6) * fm, names), Y, 1e-6, names)
 
 
 def test_model_c_harmonic_balance_equals_the_integrated_periodic_state():
@@ -310,7 +318,7 @@ def test_fuzz_harmonic_balance_against_time_integration(seed):
     tm = TimeModel(t, zeta, r.mesh_hz, [(fm, {("p-g", "ste"): 1e-6})])
     names = [("mesh_force", "p-g", None), ("dte", "p-g", None)]
     rows = [tm.ch.outputs.index(o) for o in names]
-    periods = _settling_periods(t, zeta, fm)
+    periods = tm.settling_periods(fm)
     Y, _ = tm.fourier(1 / fm, periods, rows, list(range(5)), fm)
     _close(_line_values(r, np.arange(5) * fm, names), Y, 1e-6)
 
