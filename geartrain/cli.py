@@ -311,7 +311,15 @@ def _cmd_runup(args) -> int:
         from .core.files import check_target
 
         check_target(args.plot, overwrite=args.force)
-    r = runup(train, input=args.input, rpm=rpm, orders=orders, damping=args.damping, load=load)
+    r = runup(
+        train,
+        input=args.input,
+        rpm=rpm,
+        orders=orders,
+        damping=args.damping,
+        load=load,
+        time_varying=args.time_varying,
+    )
     if args.plot:
         from .views.runup import plot_runup
 
@@ -693,6 +701,11 @@ def build_parser() -> argparse.ArgumentParser:
         help="write the colour map of mesh force against speed and frequency",
     )
     ru.add_argument("--force", action="store_true", help="overwrite an existing --plot file")
+    ru.add_argument(
+        "--time-varying",
+        action="store_true",
+        help="include the meshes' stiffness variation (periodic state by harmonic balance)",
+    )
     ru.set_defaults(func=_cmd_runup)
     la = sub.add_parser("latex", help="LaTeX of the symbolic M, K, F (and q, C)")
     la.add_argument("train", help=train_help)

@@ -405,3 +405,32 @@ def test_time_varying_runup_takes_the_periodic_lines_at_each_speed():
     assert not np.allclose(r.mesh_force["p-g"][1], lti.mesh_force["p-g"][1], rtol=1e-3)
     with pytest.raises(ParameterError, match="time_varying"):
         gt.runup(t, "p", rpm=(1000, 9000, 3), time_varying="yes")
+
+
+def test_an_ste_given_as_a_function_of_frequency_is_evaluated_at_the_mesh_frequency():
+    t = _pair(RECT)
+    seen = []
+
+    def ste(f_hz):
+        seen.append(np.array(f_hz))
+        return 2e-6 * np.ones_like(f_hz)
+
+    a = periodic(t, "p", 1800, damping=0.05, excitation=gt.Excitation(ste=ste))
+    b = periodic(t, "p", 1800, damping=0.05, excitation=gt.Excitation(ste=2e-6))
+    assert any(np.allclose(f, [600.0]) for f in seen)  # 20 teeth at 1800 rpm
+    np.testing.assert_allclose(a.spectrum.values, b.spectrum.values, rtol=0, atol=0)
+
+
+def test_cli_runup_time_varying(tmp_path, capsys):
+    from geartrain.cli import main
+
+    path = tmp_path / "pair.toml"
+    gt.save(_pair(RECT, bearing=(1e8, 1e8)), path)
+    args = ["runup", str(path), "--input", "p", "--rpm", "1000:9000:3", "--json"]
+    assert main(args) == 0
+    lti = json.loads(capsys.readouterr().out)
+    assert main([*args, "--time-varying"]) == 0
+    tv = json.loads(capsys.readouterr().out)
+    direct = gt.runup(_pair(RECT, bearing=(1e8, 1e8)), "p", rpm=(1000, 9000, 3), time_varying=True)
+    np.testing.assert_allclose(tv["mesh_force"]["p-g"]["total"], direct.mesh_force["p-g"]["total"])
+    assert tv["mesh_force"]["p-g"]["total"] != lti["mesh_force"]["p-g"]["total"]

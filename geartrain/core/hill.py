@@ -80,8 +80,11 @@ ORDERS = 10
 MAX_DENOMINATOR = 64
 RATIO_TOL = 1e-9
 
-#: Harmonics each side solved exactly as the preconditioner of the Hill system's GMRES.
+#: Harmonics each side solved exactly as the preconditioner of the Hill system's GMRES:
+#: those up to 1.5 times the highest natural frequency, at least CENTRAL, at most
+#: CENTRAL_MAX.
 CENTRAL = 24
+CENTRAL_MAX = 1024
 
 #: Relative residual the GMRES solve of the Hill system reaches, in at most so many steps.
 GMRES_TOL = 1e-13
@@ -436,7 +439,7 @@ class HillSystem:
         for h, exc in orders.items():
             mult = {m: h * p[m] for m in p}
             fs = sorted({mult[m] for m in mult})
-            f_hz = np.array(fs, dtype=float) * f0
+            f_hz = np.array(fs, dtype=float) * f0 * rpm
             u_all = exc.amplitudes(self.inputs, self.defaults, f_hz, self.phases)
             for j in range(n_in):
                 col = u_all[:, j]
@@ -553,7 +556,7 @@ class HillSystem:
         if len(self.lam):
             PB = self.PB
             Rz = np.einsum("ma,km,mb->kab", PB, h, PB)
-            dz = self._coupling(Rz, eta @ PB, conv, rpm)
+            dz = self._coupling(Rz, eta @ PB, conv, rpm, w)
             eta = eta - h * (dz @ PB.T)
         return eta
 
@@ -582,15 +585,16 @@ class HillSystem:
         if r:
             Rb = X[..., 1:]
             Rz = np.einsum("na,knb->kab", self.B, Rb)
-            dz = self._coupling(Rz, Q @ self.B, conv, rpm)
+            dz = self._coupling(Rz, Q @ self.B, conv, rpm, w)
             Q = Q - np.einsum("knb,kb->kn", Rb, dz)
         return Q
 
-    def _coupling(self, Rz, g, conv, rpm) -> np.ndarray:
+    def _coupling(self, Rz, g, conv, rpm, w) -> np.ndarray:
         """Solve ``(I + R Lambda (C - I)) z = g`` for the element coordinates and return
         ``Lambda (C - I) z``. ``C`` is Toeplitz (applied by FFT) and ``R_k`` decays like
         ``1 / k^2``: GMRES, preconditioned by the exact solve of the central harmonics,
-        where the coupling is strong, converges in a few steps at any truncation."""
+        where the coupling is strong (every harmonic up to 1.5 times the highest natural
+        frequency, at least :data:`CENTRAL` each side), in a few steps at any truncation."""
         from scipy.linalg import lu_factor, lu_solve
 
         N, r = g.shape
@@ -607,7 +611,9 @@ class HillSystem:
             return (z + np.einsum("kab,kb->ka", Rz, delta(z))).reshape(-1)
 
         H = (N - 1) // 2
-        hc = min(H, CENTRAL)
+        step = abs(w[1] - w[0]) if N > 1 else 1.0
+        below = int(np.ceil(1.5 * np.sqrt(self.lam_max) / step))
+        hc = min(H, max(CENTRAL, min(below, CENTRAL_MAX)))
         mid = slice(H - hc, H + hc + 1)
         Nc = 2 * hc + 1
         kk = np.arange(Nc)
@@ -630,8 +636,10 @@ class HillSystem:
             if z is None:
                 raise ParameterError(
                     f"periodic: train {self.train.name!r} at {rpm:g} rpm: the Hill system did "
-                    "not converge (near a parametric instability, where no periodic steady "
-                    "state exists): check gt.stability, add damping"
+                    f"not converge in {GMRES_STEPS} GMRES steps (a speed near a parametric "
+                    "instability, where no periodic steady state exists, or one so low that "
+                    "thousands of harmonics lie below the highest natural frequency): check "
+                    "the stability chart, add damping"
                 )
         return delta(z.reshape(N, r))
 
@@ -762,10 +770,11 @@ def steady_state(
     by_order = _check_orders_of(excitation)
     bodies = [c for _, c, inp in system.inputs if inp == "torque"]
     torque = _check_torque(torque, bodies)
-    excited = []
+    excited = []  # the meshes whose inputs act (a function of frequency: every mesh)
     for exc in by_order.values():
         u = exc.amplitudes(system.inputs, system.defaults, np.ones(1), system.phases)[0]
-        excited += [c for (kind, c, inp), x in zip(system.inputs, u) if x != 0 and inp != "torque"]
+        live = np.ones(len(u), bool) if not exc.is_constant() else u != 0
+        excited += [c for (_, c, inp), x in zip(system.inputs, live) if x and inp != "torque"]
     excited = list(dict.fromkeys(excited))
     f0, p, per_rpm = system.frequencies(input, excited)
     groups = system.input_lines(rpm, f0, p, per_rpm, by_order, torque)
