@@ -794,7 +794,14 @@ def steady_state(
         used_tol = None
     else:
         H = max(START_HARMONICS, 2 * K_rep)
+        if 2 * H > MAX_HARMONICS:
+            raise ParameterError(
+                f"periodic: train {system.train.name!r}: {K_rep} reported harmonics of the "
+                f"fundamental ({f0 * rpm:.6g} Hz) need more than {MAX_HARMONICS} in the "
+                "balance; ask for fewer orders"
+            )
         freq, Y_lo = system.lines(rpm, f0, p, groups, H, K_rep)
+        err = math.inf
         while True:
             if 2 * H > MAX_HARMONICS:
                 raise ParameterError(

@@ -31,8 +31,8 @@ def periodic_components(
     mesh_names: list[str],
     bearings: list[str],
 ) -> list:
-    """The run-up components (:class:`geartrain.views.runup.RunupComponent`) from the
-    periodic state at every speed.
+    """The run-up components from the periodic state at every speed, as the fields of
+    :class:`geartrain.views.runup.RunupComponent`.
 
     Parameters
     ----------
@@ -53,12 +53,12 @@ def periodic_components(
 
     Returns
     -------
-    list of RunupComponent
+    list of tuple
+        ``(name, order, meshes, frequency_hz, mesh_force, bearing_force)`` each.
     """
     from ..core.excitation import Excitation
     from ..core.hill import HillSystem, steady_state
     from .campbell import mesh_name
-    from .runup import RunupComponent
 
     system = HillSystem(train, damping=damping, outputs=["mesh_force", "bearing_force"])
     meshes = [c for _, c, inp in system.inputs if inp == "ste"]
@@ -92,6 +92,6 @@ def periodic_components(
             for b in bearings:
                 bf[b][i] = r.bearing_force(b)[j]
     return [
-        RunupComponent(f"{k}x {mesh_name(merged[f])}", k, tuple(merged[f]), k * f * speeds, mf, bf)
+        (f"{k}x {mesh_name(merged[f])}", k, tuple(merged[f]), k * f * speeds, mf, bf)
         for (k, f), (mf, bf) in out.items()
     ]

@@ -289,9 +289,10 @@ def runup(
     if time_varying:  # the periodic state of the time-varying train at every speed
         from .periodic_runup import periodic_components
 
-        components = periodic_components(
+        fields = periodic_components(
             train, input, speeds, orders, groups, toothed, amplitudes, damping, mesh_names, bearings
         )
+        components = [RunupComponent(*f) for f in fields]
     for k in () if time_varying else orders:
         given = amplitudes.get(k, True)
         for ms in groups:
