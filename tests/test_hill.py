@@ -260,9 +260,9 @@ def test_a_torque_ripple_off_the_mesh_harmonics_responds_only_at_its_sidebands()
 
 
 def test_rectangular_stiffness_spreads_one_ste_harmonic_over_every_mesh_harmonic():
-    """The rho(t) epsilon(t) product and the rho-scaled force: with constant stiffness
-    only the mesh frequency responds; with a rectangle whose harmonic 2 vanishes
-    (l eps = 3 integer, eps = 1.5), the mean-free pair's lines follow the convolution."""
+    """With constant stiffness only the STE's own mesh harmonic responds; the rectangle's
+    rho(t) epsilon(t) and rho-scaled force feed every harmonic; a free pair (nothing
+    reacts a torque) carries no mean dynamic force."""
     const = periodic(_pair(), "p", 2000, damping=0.05)
     vary = periodic(
         _pair({"model": "rectangular", "contact_ratio": 1.5, "ratio": 1.8}), "p", 2000, damping=0.05
@@ -434,3 +434,19 @@ def test_cli_runup_time_varying(tmp_path, capsys):
     direct = gt.runup(_pair(RECT, bearing=(1e8, 1e8)), "p", rpm=(1000, 9000, 3), time_varying=True)
     np.testing.assert_allclose(tv["mesh_force"]["p-g"]["total"], direct.mesh_force["p-g"]["total"])
     assert tv["mesh_force"]["p-g"]["total"] != lti["mesh_force"]["p-g"]["total"]
+
+
+def test_a_mesh_phase_delays_the_whole_periodic_state():
+    """The mesh's own ``phase`` gamma lags its STE and its stiffness alike: the periodic
+    state is the same one delayed by gamma mesh periods, each line k turned by
+    exp(-2 pi i k gamma) (time invariance)."""
+    var = {"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.5}
+    a = periodic(_pair(var), "p", 2400, damping=0.05, tol=1e-9)
+    b = periodic(_pair(var, phase=0.3), "p", 2400, damping=0.05, tol=1e-9)
+    turn = np.exp(-2j * np.pi * a.orders * 0.3)[:, None]
+    np.testing.assert_allclose(
+        b.spectrum.values,
+        a.spectrum.values * turn,
+        rtol=0,
+        atol=1e-9 * np.abs(a.spectrum.values).max(),
+    )
