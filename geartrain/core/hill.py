@@ -763,8 +763,10 @@ def steady_state(
     harmonics: int | None = None,
     tol: float = TOL,
     orders: int = ORDERS,
+    start: int | None = None,
 ) -> PeriodicResponse:
-    """:func:`periodic` on a prepared :class:`HillSystem` (one speed)."""
+    """:func:`periodic` on a prepared :class:`HillSystem` (one speed). ``start``: the
+    first truncation the doubling tries (a sweep passes one below its last speed's)."""
     rpm = _check_rpm(rpm)
     _check_harmonics(harmonics, tol, orders)
     by_order = _check_orders_of(excitation)
@@ -793,7 +795,7 @@ def steady_state(
         err = _change(out_lo[1], Y, system.outputs)
         used_tol = None
     else:
-        H = max(START_HARMONICS, 2 * K_rep)
+        H = max(START_HARMONICS, 2 * K_rep, int(start or 0))
         if 2 * H > MAX_HARMONICS:
             raise ParameterError(
                 f"periodic: train {system.train.name!r}: {K_rep} reported harmonics of the "

@@ -81,10 +81,14 @@ def periodic_components(
         for k in orders
         for f in merged
     }
+    start = None  # each speed's doubling starts from the last one's converged H / 2
     for i, rpm in enumerate(speeds):
         if rpm <= 0:
             continue  # nothing turns: nothing is excited
-        r = steady_state(system, input, float(rpm), excitation=by_order, orders=max(orders))
+        r = steady_state(
+            system, input, float(rpm), excitation=by_order, orders=max(orders), start=start
+        )
+        start = r.harmonics // 4  # the doubling compares H / 2 with H: start one below
         for (k, f), (mf, bf) in out.items():
             j = r.line(k * f * rpm)
             for m in mesh_names:
