@@ -8,6 +8,9 @@ pair and of Model C with rectangular mesh stiffness.
 * ``hill``: Model C at a fixed truncation ``H``: the structured solve (modes of the mean
   system, the coupling on the meshes' own coordinates by FFT-GMRES) against the dense
   block Hill matrix of all ``n (2 H + 1)`` unknowns solved by LU, the textbook method.
+* ``long`` (with ``--long``): Model C's periodic state by ``solve_ivp`` from rest, its
+  three slow torsional modes damped at 0.9 so that the run to steady state is ~750 mesh
+  periods, against ``gt.periodic`` with the same per-mode damping.
 * ``runup``: ``gt.runup`` of Model C over ``--speeds`` speeds with ``time_varying=True``
   against the constant-stiffness run-up.
 
@@ -15,7 +18,7 @@ Times are medians of ``--repeat`` runs in this process; ratios compare times mea
 the same run. BLAS runs on one thread unless ``OPENBLAS_NUM_THREADS`` /
 ``OMP_NUM_THREADS`` are set.
 
-Run: python benchmarks/bench_hill.py [--repeat R] [--speeds N] [--harmonics H]
+Run: python benchmarks/bench_hill.py [--repeat R] [--speeds N] [--harmonics H] [--long]
 """
 
 from __future__ import annotations
@@ -100,6 +103,7 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--speeds", type=int, default=40)
     ap.add_argument("--harmonics", type=int, default=96)
+    ap.add_argument("--long", action="store_true", help="also Model C's long time integration")
     args = ap.parse_args()
 
     from hill_reference import TimeModel
@@ -140,6 +144,30 @@ def main() -> None:
     print(f"  structured (H and H/2) {t_s * 1e3:9.1f} ms")
     print(f"  dense block LU         {t_d * 1e3:9.1f} ms  (DTE difference {err:.1e})")
     print(f"  ratio                  {t_d / t_s:9.1f} x")
+
+    if args.long:
+        zeta = (0.0, 0.9, 0.9, 0.9) + (0.05,) * (S.P.n - 4)
+        exc = gt.Excitation(friction=False)
+        t_hb, r = median(
+            lambda: gt.periodic(
+                c, "driver", 2600, damping=gt.ModalDamping(zeta), excitation=exc, tol=1e-8
+            ),
+            1,
+        )
+        fm = r.fundamental_hz
+        lines = [(fm, {(m, "ste"): 5e-5 for m in ("p1-g1", "p2-g2")})]
+        tm = TimeModel(c, zeta, r.mesh_hz, lines)
+        names = [o for o in tm.ch.outputs if o[0] in ("mesh_force", "dte")]
+        rows = [tm.ch.outputs.index(o) for o in names]
+        periods = tm.settling_periods(fm)
+        t_ode, (Y, _) = median(lambda: tm.fourier(1 / fm, periods, rows, list(range(6)), fm), 1)
+        cols = [r.outputs.index(o) for o in names]
+        Yh = np.array([r.spectrum.values[r.line(h * fm)][cols] for h in range(6)])
+        err = (np.abs(Yh - Y).max(0) / np.abs(Y).max(0)).max()
+        print(f"Model C, 2600 rpm, from rest: {periods} mesh periods of solve_ivp")
+        print(f"  gt.periodic tol 1e-8   {t_hb * 1e3:9.1f} ms  (H = {r.harmonics})")
+        print(f"  solve_ivp              {t_ode * 1e3:9.1f} ms  (largest difference {err:.1e})")
+        print(f"  ratio                  {t_ode / t_hb:9.1f} x")
 
     # -- run-up ---------------------------------------------------------------------
     rpm_range = (300.0, 6000.0, args.speeds)
