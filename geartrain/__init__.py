@@ -17,6 +17,7 @@ from .builders.planetary import PlanetarySet, add_planetary
 from .core.damping import ElementDamping, ModalDamping, RayleighDamping, set_damping_ratio
 from .core.excitation import Excitation
 from .core.harmonic import HarmonicAnalysis, frf
+from .core.hill import PeriodicResponse, periodic
 from .core.modes import Modes, modal_analysis
 from .core.response import Response, frequency_grid
 from .core.speed_modes import SpeedModes, modes_at_speed
@@ -51,6 +52,7 @@ __all__ = [
     "HarmonicAnalysis",
     "ModalDamping",
     "Modes",
+    "PeriodicResponse",
     "RayleighDamping",
     "Response",
     "RunupResult",
@@ -71,6 +73,7 @@ __all__ = [
     "modes_at_speed",
     "SpeedModes",
     "models",
+    "periodic",
     "runup",
     "save",
     "set_damping_ratio",

@@ -368,6 +368,7 @@ def _cmd_runup(args) -> int:
         damping=args.damping,
         load=load,
         sense=args.sense,
+        time_varying=args.time_varying,
     )
     if args.units:
         r = r.to_units(args.units)
@@ -816,6 +817,11 @@ def build_parser() -> argparse.ArgumentParser:
     )
     ru.add_argument("--force", action="store_true", help="overwrite an existing --plot file")
     _units_argument(ru)
+    ru.add_argument(
+        "--time-varying",
+        action="store_true",
+        help="include the meshes' stiffness variation (periodic state by harmonic balance)",
+    )
     ru.set_defaults(func=_cmd_runup)
     st = sub.add_parser(
         "stability",

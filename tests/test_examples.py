@@ -100,3 +100,24 @@ def test_two_stage_speed_script_writes_its_figures(tmp_path, monkeypatch, capsys
     assert shaft == {"1x runout p1", "1x runout g1", "6x torque motor", "12x torque motor"}
     out = capsys.readouterr().out
     assert "12x motor" in out and "max K_v" in out
+
+
+def test_model_c_whine_example_runs_and_writes_its_figure(tmp_path):
+    """The gallery script of the whine spectrum (issue 15): it runs, prints its lines
+    and writes only to the directory it is given."""
+    import os
+    import subprocess
+    import sys
+
+    env = {**os.environ, "MPLBACKEND": "Agg"}
+    script = EXAMPLES / "plot_model_c_whine.py"
+    out = subprocess.run(
+        [sys.executable, str(script), str(tmp_path)],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=300,
+        check=True,
+    ).stdout
+    assert "mesh frequency 1050.0 Hz" in out
+    assert [p.name for p in tmp_path.iterdir()] == ["model_c_whine.png"]

@@ -367,6 +367,7 @@ def runup(
     damping: Any = 0.02,
     load=None,
     sense: int = 1,
+    time_varying: bool = False,
 ) -> RunupResult:
     """The run-up response of ``train`` driven at ``input`` (module docstring).
 
@@ -393,6 +394,10 @@ def runup(
         The input's physical sense of rotation: +1 counter-clockwise seen from +z,
         -1 clockwise (a train drawn with ``driver_sense = -1`` at its input). Only the
         phases of runouts depend on it (their eccentricities turn with their gears).
+    time_varying : bool
+        Include the meshes' time-varying stiffness (their ``variation``): the periodic
+        steady state at every speed (:mod:`geartrain.views.periodic_runup`) instead of
+        the constant-stiffness frequency response.
 
     Returns
     -------
@@ -450,7 +455,27 @@ def runup(
     components: list[RunupComponent] = []
     mesh_names = list(dict.fromkeys(c for k, c, _ in analysis.outputs if k == "mesh_force"))
     bearings = list(dict.fromkeys(c for k, c, _ in analysis.outputs if k == "bearing_force"))
-    for k in orders:
+    if not isinstance(time_varying, (bool, np.bool_)):
+        raise ParameterError(f"runup: time_varying must be True or False, got {time_varying!r}")
+    if time_varying:  # the periodic state of the time-varying train at every speed
+        from .periodic_runup import periodic_components
+
+        if series:  # the periodic state reads each mesh's `ste` (all orders alike)
+            raise ParameterError(
+                f"runup: time_varying=True does not carry STE series yet: mesh(es) "
+                f"{', '.join(sorted(series))} have ste_orders (give them `ste` instead)"
+            )
+        if analysis.frame is not None and analysis.frame.turning:
+            raise ParameterError(
+                "runup: time_varying=True does not model a turning carrier's gyroscopic "
+                "terms: use the constant-stiffness run-up at speed"
+            )
+
+        fields = periodic_components(
+            train, input, speeds, orders, groups, toothed, amplitudes, damping, mesh_names, bearings
+        )
+        components = [RunupComponent(*f) for f in fields]
+    for k in () if time_varying else orders:
         given = amplitudes.get(k, True)
         for ms in groups:
             f = k * toothed[ms[0]] * speeds
