@@ -51,7 +51,7 @@ def register(kind: Kind, *, replace: bool = False) -> Kind:
 
 #: Attribute names the graph itself uses (and the design data a kind keeps beside its
 #: fields): no field may take them.
-RESERVED_FIELDS = ("kind", "name", "fixed", "design", "derived", "geometry")
+RESERVED_FIELDS = ("kind", "name", "fixed", "design", "derived", "geometry", "given")
 FAMILIES = (None, "bending", "mesh", "torsional")
 PLANETARY_PARTS = (None, "pin", "sun_mesh", "ring_mesh")
 QUANTITIES = ("force", "deflection")

@@ -205,6 +205,12 @@ class Design:
         Element kinds: design-data keys of the *end bodies* that call for ``derive``
         even when the element has no design data of its own (a mesh between two
         gears with a ``position`` derives its LOA angle from their centres).
+    drive : callable or None
+        Element kinds whose derivation depends on which end drives (a mesh's loaded
+        flank): ``drive(end, sense) -> dict`` of design data for the end ``end`` (0 or
+        1) driving in ``sense`` (+1, -1); a train with a declared drive
+        (:meth:`~geartrain.core.train.GearTrain.set_drive`) derives with them where
+        the component's own data do not give those keys.
     """
 
     keys: tuple[str, ...] = ()
@@ -212,6 +218,7 @@ class Design:
     tokens: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
     derive: Callable[..., tuple[dict, dict]] | None = None
     from_ends: tuple[str, ...] = ()
+    drive: Callable[[int, int], dict] | None = None
 
     def wanted_by(self, ends) -> bool:
         """Whether an end body ``(name, attrs)`` of ``ends`` holds one of the

@@ -91,14 +91,25 @@ DESIGN_KEYS = (
     "bore",
     "material",
     "position",
+    "addendum",
+    "dedendum",
 )
-#: Defaults of the optional design data.
+#: Design data of a gear's blank other than a (bored) disk: a web-and-rim wheel, its
+#: ``web`` (b_s/b, the web's width over the face width) and ``rim`` (s_R, the rim
+#: thickness under the tooth roots, m), with an optional ``hub`` (the hub's outer
+#: diameter, m; without it the web reaches the bore). They set the mass and inertia
+#: and, on a ``stiffness = "iso6336"`` mesh, ISO 6336-1's C_R.
+BLANK_KEYS = ("web", "rim", "hub")
+#: Defaults of the optional design data (``addendum``, ``dedendum``: the basic rack's
+#: h_aP/m_n and h_fP/m_n).
 DESIGN_DEFAULTS = {
     "pressure_angle": 20.0,
     "helix_angle": 0.0,
     "shift": 0.0,
     "bore": 0.0,
     "material": "steel",
+    "addendum": 1.0,
+    "dedendum": 1.25,
 }
 
 
@@ -143,6 +154,20 @@ def design_data(comp: str, data: Mapping, *, ring: bool = False) -> dict:
     for key in ("pressure_angle", "helix_angle", "shift", "bore", "outer_diameter"):
         if key in out:
             out[key] = check_number(comp, key, out[key], minimum=None)
+    for key in ("addendum", "dedendum"):  # h_aP/m_n, h_fP/m_n: 1 and 1.25 for ISO 53 A
+        out[key] = check_number(comp, key, out[key])
+    for key in BLANK_KEYS:
+        if key in out:
+            out[key] = check_number(comp, key, out[key])
+    if ("web" in out) != ("rim" in out):
+        have, need = ("web", "rim") if "web" in out else ("rim", "web")
+        raise ParameterError(
+            f"{comp}: {have} is given without {need}: a web-and-rim blank needs both web "
+            "(b_s/b, the web's width over the face width) and rim (s_R, the rim thickness "
+            "under the tooth roots, m)"
+        )
+    if "hub" in out and "web" not in out:
+        raise ParameterError(f"{comp}: hub is read only with web and rim (a web-and-rim blank)")
     if not 0 < out["pressure_angle"] < 45:
         alpha = out["pressure_angle"]
         raise ParameterError(f"{comp}: pressure_angle must be in (0, 45) degrees, got {alpha!r}")
@@ -156,6 +181,39 @@ def design_data(comp: str, data: Mapping, *, ring: bool = False) -> dict:
         raise ParameterError(f"{comp}: internal must be true for a ring (its teeth are internal)")
     out["material"] = _material(comp, out["material"])
     return out
+
+
+def _blank(comp: str, d: Mapping, dm: float, df: float, b: float, rho: float):
+    """A gear's blank: a disk of the mean diameter with its bore, or a web-and-rim
+    wheel (rim from the mean diameter down to ``d_f - 2 s_R`` over the face width, web
+    of width ``web b`` down to the hub or the bore, hub of the face width)."""
+    from ..geometry import blanks
+
+    bore = d["bore"]
+    if d["bore"] >= df:
+        raise ParameterError(
+            f"{comp}: bore = {bore:g} m must be smaller than the root diameter {df:.6g} m"
+        )
+    if "web" not in d:
+        return blanks.disk(dm, b, rho, bore)
+    inner = df - 2 * d["rim"]
+    hub = d.get("hub")
+    below = max(bore, hub or 0.0)
+    if inner <= below:
+        what = (
+            f"the hub ({hub:g} m)" if hub is not None and hub >= bore else f"the bore ({bore:g} m)"
+        )
+        raise ParameterError(
+            f"{comp}: rim = {d['rim']:g} m leaves no web: the rim's inner diameter "
+            f"d_f - 2 s_R = {inner:.6g} m must exceed {what}"
+        )
+    if hub is not None and hub <= bore:
+        raise ParameterError(f"{comp}: hub = {hub:g} m must exceed the bore {bore:g} m")
+    if hub is None:
+        return blanks.annulus(dm, inner, b, rho) + blanks.annulus(inner, bore, d["web"] * b, rho)
+    return blanks.web_and_rim(
+        dm, b, rho, rim_diameter=inner, web_width=d["web"] * b, hub_diameter=hub, bore=bore
+    )
 
 
 def _derive(ring: bool):
@@ -179,8 +237,9 @@ def _derive(ring: bool):
         m, b, x = d["module"], d["face_width"], d["shift"]
         alpha, beta = d["pressure_angle"], d["helix_angle"]
         zs = -z if ring else z  # the geometry's signed convention: internal teeth < 0
+        h_a, h_f = d["addendum"], d["dedendum"]
         if not ring:
-            x_min = float(involute.undercut_shift(z, alpha, beta))
+            x_min = float(involute.undercut_shift(z, alpha, beta, h_a))
             if x < x_min - 1e-12:
                 raise ParameterError(
                     f"{comp}: shift = {x:g}: {z} teeth at {alpha:g} degrees are undercut; "
@@ -188,8 +247,8 @@ def _derive(ring: bool):
                 )
         ref = abs(float(involute.reference_diameter(zs, m, beta)))
         db = abs(float(involute.base_diameter(zs, m, alpha, beta)))
-        da = abs(float(involute.tip_diameter(zs, m, x, beta)))
-        df = abs(float(involute.root_diameter(zs, m, x, beta)))
+        da = abs(float(involute.tip_diameter(zs, m, x, beta, h_a)))
+        df = abs(float(involute.root_diameter(zs, m, x, beta, h_f)))
         dm = (da + df) / 2
         geometry = {
             "reference_diameter": ref,
@@ -218,12 +277,7 @@ def _derive(ring: bool):
                         "mass and inertia from design data only with its rim's outer_diameter"
                     )
         else:
-            if d["bore"] >= df:
-                raise ParameterError(
-                    f"{comp}: bore = {d['bore']:g} m must be smaller than the root diameter "
-                    f"{df:.6g} m"
-                )
-            blank = blanks.disk(dm, b, rho, d["bore"])
+            blank = _blank(comp, d, dm, df, b, rho)
             derived.update(mass=blank.mass, inertia=blank.inertia)
         return {k: v for k, v in derived.items() if fields.get(k) is None}, geometry
 
@@ -231,7 +285,7 @@ def _derive(ring: bool):
 
 
 GEAR_DESIGN = Design(
-    keys=DESIGN_KEYS,
+    keys=DESIGN_KEYS + BLANK_KEYS,
     derives=("mass", "inertia", "base_radius"),
     derive=_derive(ring=False),
 )

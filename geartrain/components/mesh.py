@@ -145,6 +145,20 @@ def _check_pitch(comp: str, e1, e2, a: float, internal: bool) -> None:
         )
 
 
+def _governing_blank(g) -> tuple:
+    """``(web, rim)`` for ISO 6336-1's C_R from the two gears' blanks: ``(None, None)``
+    if both are solid; else the web-and-rim gear's, and of two web-and-rim gears the
+    one with the smaller C_R (ISO gives C_R for a pair with one such wheel; the more
+    compliant blank governs, the conservative choice for the stiffness)."""
+    from ..geometry.stiffness import blank_factor
+
+    webbed = [d for d in g if "web" in d]
+    if not webbed:
+        return None, None
+    best = min(webbed, key=lambda d: float(blank_factor(d["web"], d["rim"], d["module"])))
+    return best["web"], best["rim"]
+
+
 def _derive(internal: bool):
     def derive(comp: str, data, fields, ends) -> tuple[dict, dict]:
         """The LOA angle from positioned gears, and the ISO 6336-1 stiffness
@@ -155,10 +169,9 @@ def _derive(internal: bool):
         derived, geometry = _layout(comp, data, fields, ends, internal)
         a = data.get("center_distance")
         if data.get("stiffness") != ISO6336:
-            if a is not None:
-                raise ParameterError(
-                    f"{comp}: center_distance is read by stiffness = {ISO6336!r} only"
-                )
+            for key in ("center_distance", "load"):
+                if data.get(key) is not None:
+                    raise ParameterError(f"{comp}: {key} is read by stiffness = {ISO6336!r} only")
             return derived, geometry
         if a is not None:
             a = check_number(comp, "center_distance", a)
@@ -186,6 +199,10 @@ def _derive(internal: bool):
             )
         mats = (g[0]["material"], g[1]["material"])
         steel = all(isinstance(x, str) and x == "steel" for x in mats)
+        web, rim = _governing_blank(g)
+        load = data.get("load")
+        if load is not None:
+            load = check_number(comp, "load", load)
         try:
             s = iso6336(
                 z=(g[0]["teeth"], -g[1]["teeth"] if internal else g[1]["teeth"]),
@@ -197,6 +214,11 @@ def _derive(internal: bool):
                 center_distance=a,
                 internal=internal,
                 material=None if steel else mats,
+                dedendum=(g[0]["dedendum"], g[1]["dedendum"]),
+                addendum=(g[0]["addendum"], g[1]["addendum"]),
+                web=web,
+                rim=rim,
+                load=load,
             )
         except ParameterError as err:
             raise ParameterError(f"{comp}: {err}") from None
@@ -209,6 +231,9 @@ def _derive(internal: bool):
             "alpha_wt": s.alpha_wt,
             "c_gamma_alpha": s.c_gamma_alpha,
             "c_prime": s.c_prime,
+            "C_R": s.C_R,
+            "C_B": s.C_B,
+            "light_load": s.light_load,
         }
         return derived, geometry
 
@@ -219,12 +244,26 @@ def _derive(internal: bool):
 #: ``driver_sense`` (+1 or -1) between positioned gears, whose centres give the angle.
 def mesh_design(internal: bool) -> Design:
     return Design(
-        keys=("center_distance", "driver_sense"),
+        keys=("center_distance", "driver_sense", "load"),
         derives=("stiffness", "angle"),
         tokens={"stiffness": (ISO6336,)},
         derive=_derive(internal),
         from_ends=("position",),
+        drive=_drive(internal),
     )
+
+
+def _drive(internal: bool):
+    """The ``driver_sense`` of a mesh whose end ``end`` drives, turning in ``sense``
+    (relative to the line of centres): the loaded flank depends only on the sign of
+    the torque each gear receives, so an external mesh's driver_sense is the driving
+    end's sense, whichever end it is; inside a ring, whose teeth turn with the planet's,
+    a driving planet loads the flank a ring driving the other way would."""
+
+    def drive(end: int, sense: int) -> dict:
+        return {"driver_sense": -sense if internal and end == 1 else sense}
+
+    return drive
 
 
 def _deflections(planet_sign: int):

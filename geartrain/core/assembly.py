@@ -158,6 +158,7 @@ def element_groups(train: GearTrain, overrides: dict | None = None) -> Groups:
         One group per kind present, in registry order; rigid elements in
         ``groups.rigid``.
     """
+    train.refresh()  # a declared drive places meshes added since (GearTrain.set_drive)
     idx = dof_index(train)
     body_over = {k[1:]: v for k, v in (overrides or {}).items() if k[0] == "body"}
     elem_over = {k[1:]: v for k, v in (overrides or {}).items() if k[0] == "element"}

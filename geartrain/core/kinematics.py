@@ -44,6 +44,7 @@ carrier's speed, exactly). Its frequency is ``f = z |n - Omega| / 60`` for an en
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -517,7 +518,7 @@ def _all_rows(groups: list[_Group], which: str) -> _Rows:
     return _Rows(cat(rr, np.intp), cat(cc, np.intp), cat(vv, float), owner, ends)
 
 
-def speeds(train: GearTrain, input: str, rpm: float) -> Speeds:
+def speeds(train: GearTrain, input: str, rpm: float, *, check: bool = True) -> Speeds:
     """The speed of every body and each mesh's frequency, from one input speed.
 
     Parameters
@@ -527,6 +528,8 @@ def speeds(train: GearTrain, input: str, rpm: float) -> Speeds:
         The body driven (a gear, an inertia, a carrier ...).
     rpm : float
         Its speed in rpm, signed: positive counter-clockwise seen from +z.
+    check : bool
+        Validate the train first (``False``: the caller has, or will).
 
     Returns
     -------
@@ -548,7 +551,8 @@ def speeds(train: GearTrain, input: str, rpm: float) -> Speeds:
         )
     rpm = check_number(f"train {train.name!r}", "input speed (rpm)", rpm, minimum=None)
     groups = element_groups(train)
-    train.validate(groups)
+    if check:
+        train.validate(groups)
     d = train.body(input)
     if THETA not in KINDS[d["kind"]].coords:
         raise TopologyError(f"train {train.name!r}: {d['kind']} {input!r} has no rotation")
@@ -680,4 +684,47 @@ def speeds(train: GearTrain, input: str, rpm: float) -> Speeds:
             out.frame_rpm[name] = frame
             out.ratio_from[name] = "teeth" if g.exact[e] else "radii"
             out.teeth[name] = z
+    return out
+
+
+def drive_senses(train: GearTrain, input: str, sense: int, *, check: bool = True) -> dict:
+    """Which end of each mesh drives, and its sense, when ``input`` turns in ``sense``.
+
+    The driving end of a mesh is the one nearer the input (fewer elements away in the
+    train's graph: power flows outward from the input); its sense is that of its
+    speed relative to the mesh's line of centres (:attr:`Speeds.frame_rpm`: a
+    carrier's, 0 on fixed axes), from :func:`speeds`.
+
+    Parameters
+    ----------
+    train : GearTrain
+    input : str
+        The body that drives the train.
+    sense : {+1, -1}
+        Its sense of rotation, +1 counter-clockwise seen from +z.
+    check : bool
+        As for :func:`speeds`.
+
+    Returns
+    -------
+    dict
+        ``{mesh name: (end, sense)}``: the index (0 or 1) of the driving end and its
+        sense (+1, -1); ``end`` is ``None`` when both ends are equally near the input
+        (a loop), ``sense`` 0 when the driving end does not turn against the frame.
+    """
+    import networkx as nx
+
+    s = speeds(train, input, float(sense), check=check)
+    graph, _ = _body_graph(train)
+    dist = nx.single_source_shortest_path_length(graph, input)
+    out = {}
+    for name, frame in s.frame_rpm.items():
+        ends = train.element(name).ends[:2]
+        near = [dist.get(b, math.inf) for b in ends]
+        if near[0] == near[1]:
+            out[name] = (None, 0)
+            continue
+        up = 0 if near[0] < near[1] else 1
+        rel = s.rpm.get(ends[up], 0.0) - frame
+        out[name] = (up, 0 if abs(rel) < 1e-9 else int(math.copysign(1, rel)))
     return out

@@ -154,9 +154,10 @@ class GearTrain:
             other = self.graph.nodes[name]["kind"]
             raise TopologyError(f"duplicate node name {name!r}: already used by a {other}")
         self._check_unknown(k, comp, fields)
+        given = dict(fields)
         fields, data, derived, geometry = _designed(k, comp, fields, ())
         attrs = k.checked_fields(comp, fields)
-        _keep_design(attrs, data, derived, geometry)
+        _keep_design(k, attrs, data, derived, geometry, given)
         fixed = _fixed_coords(comp, fixed)
         bad = [c for c in fixed if c not in k.coords]
         if bad:
@@ -209,13 +210,16 @@ class GearTrain:
         self._check_ends(k, comp, ends)
         ends_attrs = tuple((e, self.graph.nodes[e]) for e in ends if e != GROUND)
         self._check_unknown(k, comp, fields)
+        given = dict(fields)
         fields, data, derived, geometry = _designed(k, comp, fields, ends_attrs)
         attrs = k.checked_fields(comp, fields)
-        _keep_design(attrs, data, derived, geometry)
+        _keep_design(k, attrs, data, derived, geometry, given)
         if GROUND in ends and GROUND not in self.graph:
             self.graph.add_node(GROUND, kind="ground")
         self.graph.add_edge(ends[0], ends[1], key=name, kind=kind, name=name, **attrs)
         self._elements[name] = (ends[0], ends[1])
+        if self.drive is not None:  # the kinematics changed: place the meshes again
+            self.graph.graph["stale"] = True
         return name
 
     @staticmethod
@@ -332,9 +336,12 @@ class GearTrain:
             ``helix_angle`` (degrees, default 0), ``shift`` (profile shift coefficient,
             default 0), ``bore`` (m, default 0), ``material`` (a name of
             :data:`geartrain.geometry.MATERIALS` or ``{"E", "nu", "density"}``,
-            default ``"steel"``). With them (and ``teeth``) ``base_radius`` is
-            ``d_b / 2`` and ``mass``, ``inertia`` those of a disk of the mean diameter
-            ``(d_a + d_f) / 2`` with the bore; an explicit value overrides.
+            default ``"steel"``), ``addendum``, ``dedendum`` (the basic rack's
+            h_aP/m_n and h_fP/m_n, default 1 and 1.25), ``web``, ``rim`` (a
+            web-and-rim blank: b_s/b and s_R in m) and ``hub`` (its hub diameter, m).
+            With them (and ``teeth``) ``base_radius`` is ``d_b / 2`` and ``mass``,
+            ``inertia`` those of a disk of the mean diameter ``(d_a + d_f) / 2`` with
+            the bore (or of the web-and-rim wheel); an explicit value overrides.
             ``position=(x, y)``: the gear's centre (m, global frame); a mesh between
             two positioned gears derives its LOA ``angle`` from the centres
             (:meth:`add_mesh`).
@@ -463,6 +470,7 @@ class GearTrain:
         name: str | None = None,
         center_distance: float | None = None,
         driver_sense: int | None = None,
+        load: float | None = None,
     ) -> None:
         """Add a mesh from ``driver`` to ``driven``.
 
@@ -493,7 +501,11 @@ class GearTrain:
             With positioned gears: the driver's sense of rotation, +1 (default)
             counter-clockwise seen from +z (geartrain's positive theta), -1
             clockwise; it selects the loaded flank, the one a rotation of the driver
-            in that sense closes.
+            in that sense closes. Without it, a train with a declared drive
+            (:meth:`set_drive`) takes it from the kinematics.
+        load : float, optional
+            With ``stiffness="iso6336"``: ``F_t K_A / b`` in N/mm; below 100, ISO's
+            light-load factor ``(F_t K_A / b / 100)^0.25`` reduces the stiffness.
         damping : float
             Mesh damping coefficient c_m, >= 0 (element damping; see docs).
         arm_driver, arm_driven : float
@@ -519,6 +531,7 @@ class GearTrain:
             phase=phase,
             center_distance=center_distance,
             driver_sense=driver_sense,
+            load=load,
         )
 
     def add_shaft(
@@ -753,13 +766,233 @@ class GearTrain:
 
     def set(self, component: str, field: str, value: Any) -> None:
         """Change one validated field of a body or element, e.g.
-        ``set("p-g", "friction", 0.15)``; a body's inline bearing is ``("p", "bearing.kx")``."""
+        ``set("p-g", "friction", 0.15)``; a body's inline bearing is ``("p", "bearing.kx")``.
+
+        Design data may be changed too (``set("p", "position", (0.0, 0.13))``,
+        ``set("g", "face_width", 0.05)``, ``set("p-g", "driver_sense", -1)``): what
+        they derive follows, on the component and on every element that reads its
+        body (a mesh's angle, stiffness and contact ratio). Setting a derived field
+        makes it given (it is written to a train file from then on); the other derived
+        fields follow it (a given ``base_radius`` moves the mesh's LOA angle). On an
+        error nothing changes.
+        """
+        target = self._design_target(component, field)
+        if target is not None:
+            role, name = target
+            d = self.attrs_of(role, name)
+            before = self._snapshot([(role, name)] + self._readers(role, name))
+            try:
+                data = d.setdefault("design", {})
+                if value is None:
+                    data.pop(field, None)
+                else:
+                    data[field] = copy.deepcopy(value)
+                self._rederive(role, name)
+            except Exception:
+                self._restore(before)
+                raise
+            return
         role, name, fname = self.resolve(component, field)
         d = self.attrs_of(role, name)
-        d[fname] = kind_of(d["kind"]).field(fname).check(describe(d["kind"], name), value)
-        if fname in d.get("derived", {}):  # now given: no longer derived (nor its token)
-            del d["derived"][fname]
-            d.get("design", {}).pop(fname, None)
+        k = kind_of(d["kind"])
+        checked = k.field(fname).check(describe(d["kind"], name), value)
+        before = self._snapshot([(role, name)] + self._readers(role, name))
+        try:
+            d[fname] = checked
+            if fname in d.get("derived", {}):  # now given: no longer derived (nor its token)
+                del d["derived"][fname]
+                d.get("design", {}).pop(fname, None)
+            if "given" in d and fname in k.design.derives and fname not in d["given"]:
+                d["given"] = sorted([*d["given"], fname])
+            self._rederive(role, name)
+        except Exception:
+            self._restore(before)
+            raise
+
+    # ------------------------------------------------------------------ derivation
+    def _design_target(self, component: str, field: str) -> tuple[str, str] | None:
+        """``(role, name)`` if ``field`` is a design-data key of ``component``'s kind."""
+        if not isinstance(component, str) or not isinstance(field, str):
+            return None
+        if component in self.graph and component != GROUND:
+            k = kind_of(self.graph.nodes[component]["kind"])
+            if k.design is not None and field in k.design.keys:
+                return ("body", component)
+        if self.has_element(component):
+            k = kind_of(self.element(component).kind)
+            if k.design is not None and field in k.design.keys:
+                return ("element", component)
+        return None
+
+    def _readers(self, role: str, name: str) -> list[tuple[str, str]]:
+        """The elements whose derivation reads the body ``name`` (none for an element)."""
+        if role != "body":
+            return []
+        return [
+            ("element", e.name)
+            for e in self.elements()
+            if name in e.ends and kind_of(e.kind).design is not None
+        ]
+
+    def _snapshot(self, items) -> list:
+        return [(self.attrs_of(r, n), copy.deepcopy(dict(self.attrs_of(r, n)))) for r, n in items]
+
+    @staticmethod
+    def _restore(snapshot) -> None:
+        for d, saved in snapshot:
+            d.clear()
+            d.update(saved)
+
+    def _rederive(self, role: str, name: str) -> None:
+        """Derive ``(role, name)`` again from its design data, and then every element
+        that reads it (a body's meshes), with the declared drive's senses."""
+        drive = self._drive_data(check=False) if self.drive is not None else {}
+        self._rederive_one(role, name, drive.get(name))
+        for r, n in self._readers(role, name):
+            self._rederive_one(r, n, drive.get(n))
+
+    def _rederive_one(self, role: str, name: str, extra: dict | None = None) -> None:
+        d = self.attrs_of(role, name)
+        k = kind_of(d["kind"])
+        if k.design is None:
+            return
+        comp = describe(k.name, name)
+        ends = ()
+        if role == "element":
+            ends = tuple((b, self.graph.nodes[b]) for b in self._elements[name] if b != GROUND)
+        data = copy.deepcopy(d.get("design", {}))
+        if not data and not k.design.wanted_by(ends) and "derived" not in d:
+            return
+        given = d.get("given")
+        if given is None:  # never designed: those off their defaults were given
+            given = [
+                f for f in k.design.derives if k.field(f).required or d[f] != k.field(f).default
+            ]
+        previous = d.get("derived", {})
+        fields = {f: d[f] for f in k.field_names if f not in k.design.derives or f in given}
+        work = {**data, **(extra or {})}
+        derived, geometry = k.design.derive(comp, work, fields, ends)
+        for key in data:  # derive normalises some (a position as floats)
+            data[key] = work[key]
+        for f in previous:  # derived before, not now (a position removed): its default
+            if f not in derived and not k.field(f).required:
+                d[f] = k.field(f).default_value
+        for f, x in derived.items():
+            d[f] = k.field(f).check(comp, x)
+        if data or derived or geometry:
+            d["design"] = data
+            d["derived"] = {f: d[f] for f in derived}
+            d["geometry"] = dict(geometry)
+            d["given"] = sorted(given)
+        else:
+            for key in DESIGN_ATTRS:
+                d.pop(key, None)
+
+    # ------------------------------------------------------------------ drive
+    @property
+    def drive(self) -> tuple[str, int] | None:
+        """The declared drive ``(input body, sense)`` (:meth:`set_drive`), or ``None``."""
+        d = self.graph.graph.get("drive")
+        return None if d is None else (d[0], d[1])
+
+    def set_drive(self, input: str | None, sense: int = 1) -> None:
+        """Declare the body that drives the train and its sense of rotation (+1
+        counter-clockwise seen from +z, -1 clockwise): every mesh between positioned
+        gears that gives no ``driver_sense`` of its own then takes its loaded flank
+        from the kinematics (``docs/design_data.md``, *The drive*): the end nearer the
+        input drives, in the sense :meth:`speeds` gives it (relative to a carrier for
+        planets). ``None`` removes the drive (each mesh's own ``driver_sense``, default
+        +1, again). Elements added later are placed at the next analysis.
+
+        Raises
+        ------
+        TopologyError
+            An unknown input body, or kinematics that cannot drive the train from it.
+        ParameterError
+            A sense other than +1 or -1, or a mesh whose driving end the kinematics
+            cannot tell (a loop; one that does not turn): it needs its own
+            ``driver_sense``.
+        """
+        where = f"train {self.name!r}"
+        if input is not None:
+            if not isinstance(input, str) or input == GROUND or input not in self.graph:
+                raise TopologyError(
+                    f"{where}: drive: unknown input body {input!r} (bodies: "
+                    f"{', '.join(repr(b) for b in self.bodies)})"
+                )
+            if isinstance(sense, bool) or sense not in (1, -1):
+                raise ParameterError(f"{where}: drive sense must be +1 or -1, got {sense!r}")
+        old = self.graph.graph.get("drive")
+        items = [("element", e.name) for e in self.elements() if _drive_hook(e.kind)]
+        before = self._snapshot(items)
+        try:
+            if input is None:
+                self.graph.graph.pop("drive", None)
+            else:
+                self.graph.graph["drive"] = (input, int(sense))
+            self._refresh(check=True)
+        except Exception:
+            self._restore(before)
+            if old is None:
+                self.graph.graph.pop("drive", None)
+            else:
+                self.graph.graph["drive"] = old
+            raise
+
+    def refresh(self) -> None:
+        """Place what a declared drive places (:meth:`set_drive`) if elements were
+        added since; analyses call it before reading the fields."""
+        if self.graph.graph.get("stale"):
+            self._refresh(check=False)
+
+    def _refresh(self, check: bool) -> None:
+        self.graph.graph.pop("stale", None)  # first: kinematics reads the groups
+        try:
+            senses = self._drive_data(check)
+            for e in self.elements():
+                if _drive_hook(e.kind):
+                    self._rederive_one("element", e.name, senses.get(e.name))
+        except Exception:
+            self.graph.graph["stale"] = True
+            raise
+
+    def _drive_data(self, check: bool) -> dict:
+        """``{element: design data}`` that the declared drive gives (:attr:`Design.drive`)."""
+        if self.drive is None:
+            return {}
+        from .kinematics import drive_senses
+
+        source, sense = self.drive
+        try:
+            found = drive_senses(self, source, sense, check=check)
+        except TopologyError as err:
+            raise TopologyError(f"drive from {source!r} ({sense:+d}): {err}") from None
+        out = {}
+        for e in self.elements():
+            k = kind_of(e.kind)
+            if not _drive_hook(e.kind) or e.name not in found:
+                continue
+            ends = [self.graph.nodes[b] for b in e.ends if b != GROUND]
+            placed = len(ends) == len(k.ends) and all(
+                all(key in (a.get("design") or {}) for key in k.design.from_ends) for a in ends
+            )
+            own = e.attrs.get("design") or {}
+            keys = k.design.drive(0, 1)
+            if not placed or any(key in own for key in keys):
+                continue
+            end, s = found[e.name]
+            if end is None or s == 0:
+                why = (
+                    "both its ends are equally near the input (a loop)"
+                    if end is None
+                    else f"its driving end {e.ends[end]!r} does not turn"
+                )
+                raise ParameterError(
+                    f"{describe(k.name, e.name)}: the drive from {source!r} cannot tell its "
+                    f"loaded flank: {why}; give it {', '.join(keys)}"
+                )
+            out[e.name] = k.design.drive(end, s)
+        return out
 
     def derived(self, name: str) -> dict:
         """What a body or element derived from its design data: the derived fields and
@@ -768,6 +1001,7 @@ class GearTrain:
         ``eps_alpha`` (transverse contact ratio), ``eps_beta``, ``center_distance``,
         ``alpha_wt`` (degrees), ``c_gamma_alpha`` (N/(mm um)). Empty without design data.
         """
+        self.refresh()
         d = self.body(name) if name in self.graph and name != GROUND else self.element(name).attrs
         return {**d.get("derived", {}), **d.get("geometry", {})}
 
@@ -826,8 +1060,15 @@ class GearTrain:
         return speeds(self, input, rpm)
 
 
-#: Attribute keys of a designed component (:class:`~geartrain.components.base.Design`).
-DESIGN_ATTRS = ("design", "derived", "geometry")
+#: Attribute keys of a designed component (:class:`~geartrain.components.base.Design`):
+#: its design data, the fields derived, further geometry and the fields given.
+DESIGN_ATTRS = ("design", "derived", "geometry", "given")
+
+
+def _drive_hook(kind: str) -> bool:
+    """Whether elements of ``kind`` derive with a declared drive (:attr:`Design.drive`)."""
+    k = kind_of(kind)
+    return k.design is not None and k.design.drive is not None
 
 
 def _designed(k: Kind, comp: str, fields: dict, ends: tuple):
@@ -845,11 +1086,15 @@ def _designed(k: Kind, comp: str, fields: dict, ends: tuple):
     return {**fields, **derived}, data, derived, geometry
 
 
-def _keep_design(attrs: dict, data: dict, derived: dict, geometry: dict) -> None:
+def _keep_design(k: Kind, attrs: dict, data: dict, derived: dict, geometry: dict, given) -> None:
     if data or derived or geometry:
         attrs["design"] = copy.deepcopy(data)
         attrs["derived"] = {f: attrs[f] for f in derived}
         attrs["geometry"] = dict(geometry)
+        # of the fields it can derive, those given (the others are derived or default)
+        attrs["given"] = sorted(
+            f for f in k.design.derives if given.get(f) is not None and f not in derived
+        )
 
 
 def _fits(k: Kind, i: int, body: Kind) -> bool:

@@ -84,7 +84,9 @@ from .files import write_text
 from .train import GearTrain, is_inline
 
 #: Top-level keys besides the kinds' sections.
-HEAD_KEYS = ("name", "units", "order")
+HEAD_KEYS = ("name", "units", "order", "drive")
+#: The keys of the top-level ``drive = { input = "motor", sense = -1 }`` (GearTrain.set_drive).
+DRIVE_KEYS = ("input", "sense")
 #: Builder sections: a table of sets, each built by a function of the train.
 PLANETARY = "planetary"
 #: Body-table key listing coordinates held at zero (beyond an inline "rigid").
@@ -245,6 +247,16 @@ def from_dict(doc: dict, source: str = "<train>") -> GearTrain:
                 train.add_element(k.name, *ends, **args)
             except GearTrainError as err:
                 raise _relabel(where, err) from None
+    if "drive" in doc:  # last: the meshes' loaded flanks follow the whole train's kinematics
+        drive = doc["drive"]
+        where = f"{source}: drive"
+        if not isinstance(drive, dict):
+            raise TrainFileError(f"{where} must be a table {{ input = body, sense = 1 or -1 }}")
+        _check_keys(where, drive, DRIVE_KEYS, ("input",))
+        try:
+            train.set_drive(drive["input"], drive.get("sense", 1))
+        except GearTrainError as err:
+            raise _relabel(where, err) from None
     return train
 
 
@@ -341,6 +353,8 @@ def dumps(train: GearTrain) -> str:
     g = train.graph
     lines = [f"name = {_value(train.name)}", f"units = {_value(train.units)}"]
     lines.append(f"order = {_value(train.bodies)}")
+    if train.drive is not None:
+        lines.append(f"drive = {_value(dict(zip(DRIVE_KEYS, train.drive)))}")
     inline_of: dict[str, list] = {}
     for e in train.elements():
         k = KINDS[e.kind]

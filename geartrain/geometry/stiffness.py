@@ -40,7 +40,15 @@ from . import validate as v
 from .materials import E_STEEL
 from .materials import material as _material
 
-__all__ = ["C", "MeshStiffness", "iso6336", "reduced_mass", "resonance_speed", "single_stiffness"]
+__all__ = [
+    "C",
+    "MeshStiffness",
+    "blank_factor",
+    "iso6336",
+    "reduced_mass",
+    "resonance_speed",
+    "single_stiffness",
+]
 
 #: ISO 6336-1 method B coefficients C1..C9 of q' (Table 8 of ISO 6336-1:2006).
 C = (0.04723, 0.15551, 0.25791, -0.00635, -0.11654, -0.00193, -0.24188, 0.00529, 0.00182)
@@ -274,7 +282,24 @@ def _plausible_angles(pressure_angle, helix_angle):
         )
 
 
-def _blank_factor(web, rim, module):
+def blank_factor(web, rim, module):
+    """ISO 6336-1's gear blank factor ``C_R = 1 + ln(b_s/b) / (5 exp(s_R / (5 m_n)))``
+    of a web-and-rim blank (1 for a solid one: both ``None``).
+
+    Parameters
+    ----------
+    web : float or None
+        b_s/b, the web's width over the face width (held to [0.2, 1.2]).
+    rim : float or None
+        s_R, the rim thickness under the tooth roots, m (s_R/m_n held to >= 1).
+    module : float
+        Normal module m_n, m.
+
+    Returns
+    -------
+    numpy.ndarray
+        C_R (0-d for scalars).
+    """
     if web is None and rim is None:
         return np.asarray(1.0)
     if web is None or rim is None:
@@ -480,7 +505,7 @@ def iso6336(
     wheel = 1 - pinion
     zn_wheel = np.inf if internal else zn[wheel]
     c_th = np.asarray(single_stiffness(zn[pinion], zn_wheel, xs[pinion], xs[wheel]))
-    C_R = _blank_factor(web, rim, m)
+    C_R = blank_factor(web, rim, m)
     C_B = 0.5 * sum((1 + 0.5 * (1.2 - h)) * (1 - 0.02 * (20.0 - alpha_n)) for h in h_f)
     E_ratio = _material_factor(material)
     light = _load_factor(load)
