@@ -139,3 +139,21 @@ def test_load_without_iso6336_is_an_error():
     t.add_gear("g", teeth=61, module=M, face_width=B)
     with pytest.raises(ParameterError, match="mesh 'p-g': load is read by stiffness = 'iso6336'"):
         t.add_mesh("p", "g", stiffness=3e8, load=50.0)
+
+
+def test_a_train_reproduces_kisssofts_stage_3_single_stiffness_from_its_keys():
+    """KISSsoft's ISO 6336:2006 method B report of the NREL 5 MW gearbox's helical
+    stage (tests/test_geometry_iso6336.py cites it): z 24/95, m_n 14 mm, beta 10
+    degrees, b 360 mm, x 0.48/0.6691, a 861 mm, a web-and-rim wheel with b_s/b 0.25 and
+    s_R/m_n 5. Its c' (13.832), C_R (0.898), C_B (0.975) and eps_beta (1.421) do not
+    depend on the tips (KISSsoft's tip alteration has no train key), so the train's
+    keys reproduce them to the printed digits."""
+    t = gt.GearTrain("nrel stage 3", units="m-N-s")
+    kw = dict(module=14e-3, face_width=0.36, bearing="rigid")
+    t.add_gear("pinion", teeth=24, helix_angle=10.0, shift=0.48, **kw)
+    t.add_gear("wheel", teeth=95, helix_angle=-10.0, shift=0.6691, web=0.25, rim=0.07, **kw)
+    t.add_mesh("pinion", "wheel", stiffness="iso6336", center_distance=0.861)
+    d = t.derived("pinion-wheel")
+    for field, text in (("c_prime", "13.832"), ("C_R", "0.898"), ("C_B", "0.975"),
+                        ("eps_beta", "1.421"), ("alpha_wt", "22.856")):  # fmt: skip
+        assert abs(d[field] - float(text)) <= 0.5e-3, (field, d[field], text)

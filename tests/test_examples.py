@@ -1,5 +1,6 @@
 """Every example train file loads and gives its modes (the gallery scripts use them)."""
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -73,3 +74,84 @@ def test_five_planet_phases_are_sequential():
     ring = [train.element(f"s5.ring-p{n}").attrs["phase"] for n in range(1, 6)]
     assert np.allclose(sun, [0, 0.2, 0.4, 0.6, 0.8])
     assert np.allclose(ring, [0, 0.2, 0.4, 0.6, 0.8])
+
+
+# ------------------------------------------------- examples from design data (issue 13)
+DESIGN_SCRIPTS = ("plot_two_stage_design_py", "plot_helical_pair", "plot_internal_pair")
+
+
+def _run(name, out, monkeypatch):
+    """Run a gallery script as ``python examples/NAME.py OUT``; its globals."""
+    import runpy
+    import sys
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    monkeypatch.setattr(sys, "argv", [str(EXAMPLES / f"{name}.py"), str(out)])
+    return runpy.run_path(str(EXAMPLES / f"{name}.py"), run_name="__main__")
+
+
+@pytest.mark.parametrize("name", DESIGN_SCRIPTS)
+def test_design_scripts_write_only_their_figure_into_the_folder_given(name, tmp_path, monkeypatch):
+    before = sorted(p.name for p in EXAMPLES.iterdir())
+    _run(name, tmp_path, monkeypatch)
+    assert [p.name for p in tmp_path.iterdir()] == [name.removeprefix("plot_") + ".png"]
+    assert sorted(p.name for p in EXAMPLES.iterdir()) == before
+
+
+def test_the_python_two_stage_example_is_the_toml_train(tmp_path, monkeypatch):
+    """Built in Python from design data with a drive instead of the per-mesh senses:
+    the same DOFs, M and K as examples/two_stage_design.toml."""
+    py = _run("plot_two_stage_design_py", tmp_path, monkeypatch)["train"]
+    toml = gt.load(EXAMPLES / "two_stage_design.toml")
+    a, b = assemble(py), assemble(toml)
+    assert py.dofs == toml.dofs
+    assert np.array_equal(a.M, b.M)
+    assert np.allclose(a.K, b.K, rtol=0, atol=1e-12 * np.abs(b.K).max())
+    assert all(py.derived(m)["driver_sense"] == toml.derived(m)["driver_sense"] for m in py.meshes)
+
+
+def test_helical_pair_example_has_overlap_and_its_iso_stiffness():
+    t = gt.load(EXAMPLES / "helical_pair.toml")
+    d = t.derived("pinion-wheel")
+    b, m_n, beta = 0.045, 4e-3, math.radians(12.0)
+    assert d["eps_beta"] == pytest.approx(b * math.sin(beta) / (math.pi * m_n), rel=1e-13)
+    assert d["eps_beta"] > 0
+    # the same data through gt.geometry.iso6336 directly (the docs' worked call)
+    s = gt.geometry.iso6336(z=(23, 61), module=m_n, helix_angle=12.0, face_width=b,
+                            shift=(0.2, -0.1), center_distance=0.172)  # fmt: skip
+    assert t.element("pinion-wheel").attrs["stiffness"] == s.stiffness
+    # c' = c'_th C_M C_R C_B cos beta (solid steel blanks, ISO 53 racks: C_R 1, C_B 0.975)
+    assert d["c_prime"] == pytest.approx(s.c_th * 0.8 * 0.975 * math.cos(beta), rel=1e-13)
+    assert d["c_gamma_alpha"] == pytest.approx(d["c_prime"] * (0.75 * d["eps_alpha"] + 0.25))
+    # d_b = d cos alpha_t, d = z m_n / cos beta, on both hands
+    alpha_t = math.atan(math.tan(math.radians(20.0)) / math.cos(beta))
+    for n, z in (("pinion", 23), ("wheel", 61)):
+        r_b = z * m_n / math.cos(beta) * math.cos(alpha_t) / 2
+        assert t.body(n)["base_radius"] == pytest.approx(r_b, rel=1e-14)
+
+
+def test_internal_pair_example_contact_ratio_kinematics_and_flank():
+    t = gt.load(EXAMPLES / "internal_pair.toml")
+    d = t.derived("ring-pinion")
+    m, alpha = 3e-3, math.radians(20.0)
+    a = m * (80 - 23) / 2
+    r_b1, r_b2 = 23 * m * math.cos(alpha) / 2, 80 * m * math.cos(alpha) / 2
+    r_a1, r_a2 = (23 * m + 2 * m) / 2, (80 * m - 2 * m) / 2  # an internal tip is inside
+    # spec §3, internal: [sqrt(r_a1^2 - r_b1^2) - sqrt(r_a2^2 - r_b2^2) + a sin a_wt] / p_bt
+    eps = (math.sqrt(r_a1**2 - r_b1**2) - math.sqrt(r_a2**2 - r_b2**2) + a * math.sin(alpha)) / (
+        math.pi * m * math.cos(alpha)
+    )
+    assert d["alpha_wt"] == pytest.approx(20.0, abs=1e-9)
+    assert d["eps_alpha"] == pytest.approx(eps, rel=1e-12)
+    s = t.speeds("motor", 3000.0)
+    assert s["ring"] == pytest.approx(3000.0 * 23 / 80, rel=1e-12)  # the same sense
+    assert s.mesh_hz["ring-pinion"] == pytest.approx(23 * 3000.0 / 60, rel=1e-12)
+    # the pinion drives: the contact force on the ring (-n, n the ring's push on the
+    # pinion) turns the ring the way it turns (power in), and resists the pinion
+    n = np.array([math.cos(math.radians(d["loa_angle"])), math.sin(math.radians(d["loa_angle"]))])
+    P = np.array(d["pitch_point"])
+    for body, force, sign in (("ring", -n, 1), ("pinion", n, -1)):
+        r = P - np.array(t.design_data(body)["position"])
+        assert sign * (r[0] * force[1] - r[1] * force[0]) * s[body] > 0

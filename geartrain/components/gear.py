@@ -66,18 +66,41 @@ RING_FACTOR = 1.5**2
 DISK_FLOOR = 1e-3
 
 
-def _plausible(f) -> list[str]:
-    m, J, r = f["mass"], f["inertia"], f["base_radius"]
-    if J == 0 or m == 0:  # a massless pinion: deliberate
+def _plausible_of(ring: bool):
+    def plausible(f) -> list[str]:
+        """Inertia impossible for the mass and radius: ``J = int r^2 dm <= m r_max^2``
+        for a body whose mass lies within ``r_max`` of its axis (equality: all of it
+        at ``r_max``). ``r_max`` is a gear's tip radius when design data give it, a
+        ring's rim radius (``outer_diameter``) when given, else 1.5 r_b; an inertia
+        below a thousandth of a disk's is a unit slip."""
+        m, J, r = f["mass"], f["inertia"], f["base_radius"]
+        if J == 0 or m == 0:  # a massless pinion: deliberate
+            return []
+        # in logs: m r^2 of extreme values underflows or overflows
+        ratio = math.exp(min(700.0, max(-700.0, math.log(J) - math.log(m) - 2 * math.log(r))))
+        what = f"inertia {J:g} is {ratio:.3g} m r_b^2 (mass {m:g}, base radius {r:g})"
+        if ring:
+            outer = (f.get("design") or {}).get("outer_diameter")
+            edge, where = (outer / 2, "its rim's outer radius") if outer else (None, "")
+        else:
+            tip = (f.get("geometry") or {}).get("tip_diameter")
+            edge, where = (tip / 2, "its tip radius") if tip else (None, "")
+        if edge is not None and ratio > (edge / r) ** 2 * (1 + 1e-12):
+            return [
+                f"{what}: more than m r_max^2 = {m * edge**2:.4g} with r_max = "
+                f"{edge:.6g}, {where}: no body of that mass inside it has that inertia "
+                "(J <= m r_max^2); check the values and units"
+            ]
+        if edge is None and ratio > RING_FACTOR:
+            return [f"{what}: more than a thin ring at 1.5 r_b has; check the units"]
+        if ratio < DISK_FLOOR:
+            return [f"{what}: a disk of that mass and radius has 0.5 m r_b^2; check the units"]
         return []
-    # in logs: m r^2 of extreme values underflows or overflows
-    ratio = math.exp(min(700.0, max(-700.0, math.log(J) - math.log(m) - 2 * math.log(r))))
-    what = f"inertia {J:g} is {ratio:.3g} m r_b^2 (mass {m:g}, base radius {r:g})"
-    if ratio > RING_FACTOR:
-        return [f"{what}: more than a thin ring at 1.5 r_b has; check the units"]
-    if ratio < DISK_FLOOR:
-        return [f"{what}: a disk of that mass and radius has 0.5 m r_b^2; check the units"]
-    return []
+
+    return plausible
+
+
+_plausible = _plausible_of(ring=False)
 
 
 #: Design data of a gear or ring (``add_gear(..., module=3e-3, face_width=0.04)``):

@@ -19,6 +19,7 @@ default to the mesh's own ``ste`` and zero.
 
 from __future__ import annotations
 
+import contextlib
 import math
 
 from ..core.validation import check_number
@@ -109,14 +110,19 @@ def _layout(comp: str, data, fields, ends, internal: bool) -> tuple[dict, dict]:
         "pitch_point": [float(x) for x in loa.pitch_point],
         "driver_sense": sense,
     }
-    _check_pitch(comp, (n1, a1), (n2, a2), a, internal)
+    geometry |= _check_pitch(
+        comp, (n1, a1), (n2, a2), a, internal, data.get("stiffness") == ISO6336
+    )
     return derived, geometry
 
 
-def _check_pitch(comp: str, e1, e2, a: float, internal: bool) -> None:
-    """Warn if the centre distance of positioned gears with design data is far (more
-    than :data:`CENTRE_SLACK` modules) from their zero-backlash centre distance (the
-    reference distance of unshifted gears): pitch circles overlapping or apart."""
+def _check_pitch(comp: str, e1, e2, a: float, internal: bool, iso: bool) -> dict:
+    """Positioned gears with design data at centre distance ``a``: an error if a tip
+    cuts into the other gear's root (the gears cannot fit there); a warning if ``a``
+    is far (more than :data:`CENTRE_SLACK` modules) from their zero-backlash centre
+    distance (the reference distance of unshifted gears: pitch circles overlapping or
+    apart), and if the contact ratio there is below 1 (unless ``iso``: ISO 6336's
+    stiffness reports it). Returns ``{"eps_alpha": ...}`` when it is known."""
     from ..errors import warn
     from ..geometry import involute
     from .gear import DESIGN_DEFAULTS
@@ -125,17 +131,15 @@ def _check_pitch(comp: str, e1, e2, a: float, internal: bool) -> None:
     for _, attrs in (e1, e2):
         d = {**DESIGN_DEFAULTS, **(attrs.get("design") or {})}
         if "module" not in d or not attrs.get("teeth"):
-            return
+            return {}
         g.append(d | {"teeth": attrs["teeth"]})
     if not math.isclose(g[0]["module"], g[1]["module"], rel_tol=1e-12):
-        return  # the stiffness (if asked) reports the mismatch
+        return {}  # the stiffness (if asked) reports the mismatch
     z = (-g[0]["teeth"], g[1]["teeth"]) if internal else (g[0]["teeth"], g[1]["teeth"])
     m = g[0]["module"]
-    a0 = float(
-        involute.center_distance(
-            z, m, (g[0]["shift"], g[1]["shift"]), g[0]["pressure_angle"], g[0]["helix_angle"]
-        )
-    )
+    alpha, beta = g[0]["pressure_angle"], g[0]["helix_angle"]
+    _check_fit(comp, (e1[0], e2[0]), g, z, a, internal)
+    a0 = float(involute.center_distance(z, m, (g[0]["shift"], g[1]["shift"]), alpha, beta))
     if abs(a - a0) > CENTRE_SLACK * m:
         how = "overlap" if a < a0 else "leave a gap"
         warn(
@@ -143,6 +147,68 @@ def _check_pitch(comp: str, e1, e2, a: float, internal: bool) -> None:
             f"backlash at {a0:.6g} m: their pitch circles {how} of {abs(a - a0) / m:.3g} "
             f"modules (more than {CENTRE_SLACK:g}); check the positions"
         )
+    # the external gear first, as the signed contact ratio takes an internal pair
+    order = (1, 0) if internal else (0, 1)
+    eps = float(
+        involute.contact_ratio(
+            tuple(z[i] for i in order),
+            m,
+            a,
+            tuple(g[i]["shift"] for i in order),
+            alpha,
+            beta,
+            tuple(g[i]["addendum"] for i in order),
+        )
+    )
+    if eps < 1 and not iso:
+        warn(
+            f"{comp}: eps_alpha = {eps:.4g} < 1 at the positions' centre distance {a:.6g} "
+            f"m: {e1[0]!r} and {e2[0]!r} lose contact once per mesh cycle"
+        )
+    return {"eps_alpha": eps}
+
+
+def _check_fit(comp: str, names, g, z, a: float, internal: bool) -> None:
+    """A gear cannot fit at centre distance ``a`` if its tip circle cuts into the
+    other gear's root circle (negative tip clearance along the line of centres)."""
+    from ..geometry import involute
+
+    ra, rf = [], []
+    for d, zi in zip(g, z):
+        h = (d["shift"], d["helix_angle"])
+        ra.append(abs(float(involute.tip_diameter(zi, d["module"], *h, d["addendum"]))) / 2)
+        rf.append(abs(float(involute.root_diameter(zi, d["module"], *h, d["dedendum"]))) / 2)
+    if internal:  # ends (ring, pinion): the pinion's tip and root against the ring's
+        clear = ((rf[0] - a - ra[1], 1, 0), (ra[0] - a - rf[1], 0, 1))
+    else:
+        clear = ((a - ra[0] - rf[1], 0, 1), (a - ra[1] - rf[0], 1, 0))
+    for c, tip, root in clear:
+        if c < -1e-12 * a:
+            raise ParameterError(
+                f"{comp}: {names[tip]!r} cannot fit {a:.6g} m from {names[root]!r}: its tip "
+                f"cuts into the root of {names[root]!r} (tip clearance {c:.3g} m); check "
+                "the positions"
+            )
+
+
+@contextlib.contextmanager
+def _named(comp: str, skip: str | None = None):
+    """Issue the geometry functions' warnings again, named for the component (they
+    name only the function and the field); those containing ``skip`` (said already)
+    are dropped."""
+    import warnings
+
+    from ..errors import GearTrainWarning, warn
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        yield
+    for w in caught:
+        if issubclass(w.category, GearTrainWarning):
+            if skip is None or skip not in str(w.message):
+                warn(f"{comp}: {w.message}")
+        else:  # not ours: as it was
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
 
 
 def _governing_blank(g) -> tuple:
@@ -204,22 +270,25 @@ def _derive(internal: bool):
         if load is not None:
             load = check_number(comp, "load", load)
         try:
-            s = iso6336(
-                z=(g[0]["teeth"], -g[1]["teeth"] if internal else g[1]["teeth"]),
-                module=g[0]["module"],
-                pressure_angle=g[0]["pressure_angle"],
-                helix_angle=abs(g[0]["helix_angle"]),
-                face_width=min(g[0]["face_width"], g[1]["face_width"]),
-                shift=(g[0]["shift"], g[1]["shift"]),
-                center_distance=a,
-                internal=internal,
-                material=None if steel else mats,
-                dedendum=(g[0]["dedendum"], g[1]["dedendum"]),
-                addendum=(g[0]["addendum"], g[1]["addendum"]),
-                web=web,
-                rim=rim,
-                load=load,
-            )
+            # positioned: the pitch check has named the gears that sit too close
+            jam = "the teeth jam" if "position_distance" in geometry else None
+            with _named(comp, skip=jam):
+                s = iso6336(
+                    z=(g[0]["teeth"], -g[1]["teeth"] if internal else g[1]["teeth"]),
+                    module=g[0]["module"],
+                    pressure_angle=g[0]["pressure_angle"],
+                    helix_angle=abs(g[0]["helix_angle"]),
+                    face_width=min(g[0]["face_width"], g[1]["face_width"]),
+                    shift=(g[0]["shift"], g[1]["shift"]),
+                    center_distance=a,
+                    internal=internal,
+                    material=None if steel else mats,
+                    dedendum=(g[0]["dedendum"], g[1]["dedendum"]),
+                    addendum=(g[0]["addendum"], g[1]["addendum"]),
+                    web=web,
+                    rim=rim,
+                    load=load,
+                )
         except ParameterError as err:
             raise ParameterError(f"{comp}: {err}") from None
         if "stiffness" not in fields:

@@ -5,7 +5,7 @@ base radius is the one they read."""
 from __future__ import annotations
 
 from .base import Design, FileForm, Kind
-from .gear import DESIGN_KEYS, GEAR, _derive
+from .gear import DESIGN_KEYS, GEAR, _derive, _plausible_of
 
 #: A ring's design data: a gear's, with its rim's ``outer_diameter`` (the blank is an
 #: annulus from the mean diameter of the teeth out to it; without it mass and inertia
@@ -27,7 +27,7 @@ RING = Kind(
     draw_radius="base_radius",
     plural="rings",
     description="ring gear (internal teeth): translation in x, y and rotation theta",
-    plausible=GEAR.plausible,
+    plausible=_plausible_of(ring=True),
     teeth=GEAR.teeth,
     design=RING_DESIGN,
 )
