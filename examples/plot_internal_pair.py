@@ -11,8 +11,8 @@ tooth count infinite), and its contact ratio is the internal one,
 ``[sqrt(r_a1^2 - r_b1^2) - sqrt(r_a2^2 - r_b2^2) + a sin alpha_wt] / p_bt``.
 Ring and pinion turn the same way, at the ratio 23/80.
 
-The figure: the layout and the dynamic mesh force per 3 µm of STE, 2 % damping, with
-the mesh frequency at a motor speed of 3000 rpm.
+The figure: the layout and the dynamic bearing forces of ring and pinion per 3 µm of
+STE, 2 % damping, with the mesh frequency at a motor speed of 3000 rpm.
 
 Run: ``python examples/plot_internal_pair.py [OUT_DIR]`` (with OUT_DIR, the figure is
 also written there as ``internal_pair.png``).
@@ -49,22 +49,17 @@ modes = train.modes()
 print("natural frequencies (Hz):", np.round(modes.frequencies_hz, 1))
 
 # %%
-# The mesh force per unit STE.
+# What the housing feels: the force in each bearing per unit STE.
 f = np.geomspace(20, 20000, 1000)
-r = gt.frf(train, f, damping=0.02, excitation=gt.Excitation(friction=False))
-fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.5), layout="constrained")
-plot_topology(train, ax=left)
-left.set_title(f"pinion inside a ring, eps_alpha {d['eps_alpha']:.3f}")
-plot_spectra(
-    {f"internal mesh {mesh}": (r.frequency_hz, r.mesh_force(mesh))},
-    ylabel="dynamic mesh force (N)",
-    title="STE excitation (3 µm), 2 % damping",
-    ax=right,
-    markers={
-        "natural frequencies": [x for x in modes.frequencies_hz if 0 < x < 20000],
-        "mesh frequency, 3000 rpm": [speeds.mesh_hz[mesh]],
-    },
-)
+response = gt.frf(train, f, damping=0.02, excitation=gt.Excitation(friction=False))
+forces = {f"bearing of the {b}": (f, response.bearing_force(b)) for b in ("ring", "pinion")}
+natural = [x for x in modes.frequencies_hz if 0 < x < 20000]
+fig, axes = plt.subplots(1, 2, figsize=(11, 4.5), layout="constrained")
+plot_topology(train, ax=axes[0])
+axes[0].set_title(f"pinion inside a ring, eps_alpha {d['eps_alpha']:.3f}")
+markers = {"natural frequencies": natural, "mesh frequency, 3000 rpm": [speeds.mesh_hz[mesh]]}
+plot_spectra(forces, ylabel="bearing force (N)", ax=axes[1], markers=markers,
+             title="STE excitation (3 µm) of the internal mesh, 2 % damping")  # fmt: skip
 if len(sys.argv) > 1:
     save_figure(fig, Path(sys.argv[1]) / "internal_pair.png", overwrite=True)
 else:

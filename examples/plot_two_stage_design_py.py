@@ -52,11 +52,15 @@ train.add_shaft("g2", "load", stiffness=1.5e6)
 train.set_drive("motor", -1)  # clockwise seen from +z: every mesh's loaded flank follows
 
 print(train)
+# what geartrain derived from the design data (SI: m, kg, kg m^2)
 for g in train.gears:
-    d = train.body(g)
     print(
-        f"{g}: {d['teeth']} teeth, r_b = {d['base_radius'] * 1e3:.3f} mm, "
-        f"m = {d['mass']:.3f} kg, J = {d['inertia']:.4g} kg m^2"
+        g,
+        {
+            k: float(f"{v:.5g}")
+            for k, v in train.derived(g).items()
+            if k in ("base_radius", "mass", "inertia")
+        },
     )
 speeds = train.speeds("motor", -1500.0)
 for m in train.meshes:

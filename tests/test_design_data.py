@@ -155,11 +155,18 @@ def test_setting_a_derived_field_makes_it_given():
     assert gt.loads(gt.dumps(t)).body("p")["inertia"] == 1e-3
 
 
+#: The example train files written from design data.
+DESIGNED = {"two_stage_design.toml", "helical_pair.toml", "internal_pair.toml"}
+
+
 @pytest.mark.parametrize("path", sorted(EXAMPLES.glob("*.toml")), ids=lambda p: p.name)
 def test_existing_files_carry_no_design_data_and_round_trip(path):
     t = gt.load(path)
-    if path.name == "two_stage_design.toml":
-        assert t.design_data("p1")
+    if path.name in DESIGNED:  # the examples from design data (issue 13)
+        assert all(t.design_data(n) for n in t.bodies if t.body(n)["kind"] in ("gear", "ring"))
+        u = gt.loads(gt.dumps(t))
+        assert gt.dumps(u) == gt.dumps(t)
+        assert all(u.derived(e.name) == t.derived(e.name) for e in t.elements())
         return
     assert all(not t.design_data(n) for n in t.bodies)
     assert all("design" not in e.attrs for e in t.elements())

@@ -846,9 +846,14 @@ class GearTrain:
     def _rederive(self, role: str, name: str) -> None:
         """Derive ``(role, name)`` again from its design data, and then every element
         that reads it (a body's meshes), with the declared drive's senses."""
-        drive = self._drive_data(check=False) if self.drive is not None else {}
-        self._rederive_one(role, name, drive.get(name))
-        for r, n in self._readers(role, name):
+        items = [(role, name)] + self._readers(role, name)
+        items = [(r, n) for r, n in items if kind_of(self.attrs_of(r, n)["kind"]).design]
+        if not items:  # nothing designed: a plain train's set() stays a plain set
+            return
+        drive = {}
+        if self.drive is not None and any(_drive_hook(self.attrs_of(*i)["kind"]) for i in items):
+            drive = self._drive_data(check=False)
+        for r, n in items:
             self._rederive_one(r, n, drive.get(n))
 
     def _rederive_one(self, role: str, name: str, extra: dict | None = None) -> None:
@@ -946,9 +951,16 @@ class GearTrain:
             self._refresh(check=False)
 
     def _refresh(self, check: bool) -> None:
+        import warnings
+
+        from ..errors import GearTrainWarning
+
         self.graph.graph.pop("stale", None)  # first: kinematics reads the groups
         try:
-            senses = self._drive_data(check)
+            with warnings.catch_warnings():
+                # the validation of the kinematics: its warnings are the analyses' to give
+                warnings.simplefilter("ignore", GearTrainWarning)
+                senses = self._drive_data(check)
             for e in self.elements():
                 if _drive_hook(e.kind):
                     self._rederive_one("element", e.name, senses.get(e.name))
