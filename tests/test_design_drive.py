@@ -249,3 +249,19 @@ def test_set_on_trains_without_design_data_is_unchanged():
     m = t.meshes[0]
     t.set(m, "stiffness", 1.5 * t.element(m).attrs["stiffness"])
     assert "design" not in t.element(m).attrs and t.derived(m) == {}
+
+
+@pytest.mark.parametrize(
+    "line, message",
+    [
+        ('drive = "motor"', "drive must be a table"),
+        ("drive = { sense = 1 }", "drive: missing required key 'input'"),
+        ('drive = { input = "motor", sense = 1, speed = 3 }', "drive: unknown key 'speed'"),
+        ('drive = { input = "motor", sense = 2 }', "drive: .*sense must be \\+1 or -1"),
+        ('drive = { input = "nobody" }', "drive: .*unknown input body 'nobody'"),
+    ],
+)
+def test_bad_drive_in_a_train_file_names_the_key(line, message):
+    text = without_senses(TWO_STAGE, -1).replace('drive = { input = "motor", sense = -1 }', line)
+    with pytest.raises(gt.errors.GearTrainError, match=message):
+        gt.loads(text)

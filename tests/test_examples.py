@@ -108,7 +108,7 @@ def test_the_python_two_stage_example_is_the_toml_train(tmp_path, monkeypatch):
     a, b = assemble(py), assemble(toml)
     assert py.dofs == toml.dofs
     assert np.array_equal(a.M, b.M)
-    assert np.allclose(a.K, b.K, rtol=0, atol=1e-12 * np.abs(b.K).max())
+    assert np.array_equal(a.K, b.K)
     assert all(py.derived(m)["driver_sense"] == toml.derived(m)["driver_sense"] for m in py.meshes)
 
 

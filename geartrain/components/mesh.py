@@ -147,6 +147,8 @@ def _check_pitch(comp: str, e1, e2, a: float, internal: bool, iso: bool) -> dict
             f"backlash at {a0:.6g} m: their pitch circles {how} of {abs(a - a0) / m:.3g} "
             f"modules (more than {CENTRE_SLACK:g}); check the positions"
         )
+    if iso:  # ISO 6336's stiffness computes (and reports) the contact ratio
+        return {}
     # the external gear first, as the signed contact ratio takes an internal pair
     order = (1, 0) if internal else (0, 1)
     eps = float(
@@ -160,7 +162,7 @@ def _check_pitch(comp: str, e1, e2, a: float, internal: bool, iso: bool) -> dict
             tuple(g[i]["addendum"] for i in order),
         )
     )
-    if eps < 1 and not iso:
+    if eps < 1:
         warn(
             f"{comp}: eps_alpha = {eps:.4g} < 1 at the positions' centre distance {a:.6g} "
             f"m: {e1[0]!r} and {e2[0]!r} lose contact once per mesh cycle"
