@@ -775,6 +775,16 @@ class GearTrain:
         makes it given (it is written to a train file from then on); the other derived
         fields follow it (a given ``base_radius`` moves the mesh's LOA angle). On an
         error nothing changes.
+
+        Parameters
+        ----------
+        component : str
+            A body or element name.
+        field : str
+            One of its kind's fields (``"bearing.kx"`` for an inline support) or
+            design-data keys.
+        value
+            The new value (design data: ``None`` removes the key).
         """
         target = self._design_target(component, field)
         if target is not None:
@@ -908,6 +918,13 @@ class GearTrain:
         input drives, in the sense :meth:`speeds` gives it (relative to a carrier for
         planets). ``None`` removes the drive (each mesh's own ``driver_sense``, default
         +1, again). Elements added later are placed at the next analysis.
+
+        Parameters
+        ----------
+        input : str or None
+            The driving body (a motor inertia, a gear ...); ``None``: no drive.
+        sense : {+1, -1}
+            Its sense of rotation.
 
         Raises
         ------
