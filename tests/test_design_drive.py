@@ -265,3 +265,65 @@ def test_bad_drive_in_a_train_file_names_the_key(line, message):
     text = without_senses(TWO_STAGE, -1).replace('drive = { input = "motor", sense = -1 }', line)
     with pytest.raises(gt.errors.GearTrainError, match=message):
         gt.loads(text)
+
+
+def positioned_set(source, held, sense, angles=(0.0, 120.0, 240.0)):
+    """A planetary set of positioned sun, ring and planets on a carrier, ``held``
+    held (torsion rigid) and a motor on ``source``, driven in ``sense``."""
+    r_c, r_p, a_s, a_r = 0.08, 0.025, math.radians(21.0), math.radians(24.0)
+    t = gt.GearTrain("set", units="m-N-s")
+
+    def hold(n):
+        return {"torsion": "rigid"} if n == held else {}
+
+    brg = {"bearing": (2e8, 2e8)}
+    t.add_gear("sun", mass=1.0, inertia=1e-3, base_radius=r_c * math.cos(a_s) - r_p,
+               position=(0.0, 0.0), **brg, **hold("sun"))  # fmt: skip
+    t.add_ring("ring", mass=5.0, inertia=5e-2, base_radius=r_c * math.cos(a_r) + r_p,
+               position=(0.0, 0.0), **brg, **hold("ring"))  # fmt: skip
+    t.add_carrier("carrier", mass=3.0, inertia=2e-2, radius=r_c, **brg, **hold("carrier"))
+    for i, psi in enumerate(angles):
+        c = (r_c * math.cos(math.radians(psi)), r_c * math.sin(math.radians(psi)))
+        t.add_gear(f"p{i}", mass=0.5, inertia=1e-4, base_radius=r_p, position=c)
+        t.add_pin("carrier", f"p{i}", angle=psi, kr=2e8, kt=3e8)
+        t.add_mesh("sun", f"p{i}", stiffness=4e8)
+        t.add_internal_mesh("ring", f"p{i}", stiffness=5e8)
+    t.add_inertia("motor", inertia=0.01)
+    t.add_shaft("motor", source, stiffness=1e5)
+    t.set_drive("motor", sense)
+    return t
+
+
+SETS = [("sun", "ring"), ("sun", "carrier"), ("ring", "sun"), ("ring", "carrier"),
+        ("carrier", "sun"), ("carrier", "ring")]  # fmt: skip
+
+
+@pytest.mark.parametrize("sense", [1, -1])
+@pytest.mark.parametrize("source, held", SETS)
+def test_planetary_flanks_follow_the_planets_equilibrium(source, held, sense):
+    """A planet in equilibrium takes opposite pushes on its two sides: the sun and the
+    ring push it the same way round the set, its pin the other. Driven through a
+    central gear (sense s), the planets push back on it, -s, and so on the other
+    central gear; driven through the carrier, they push both central gears forward,
+    +s. The contact force on each central gear (the first end of its meshes: -n, n
+    the LOA) must turn it that way, whichever member is held."""
+    t = positioned_set(source, held, sense)
+    want = sense if source == "carrier" else -sense
+    for mesh in t.meshes + t.names_of("internal_mesh"):
+        d = t.derived(mesh)
+        n = np.array(
+            [math.cos(math.radians(d["loa_angle"])), math.sin(math.radians(d["loa_angle"]))]
+        )
+        r = np.array(d["pitch_point"])  # from the central gear's centre, the origin
+        torque = r[0] * -n[1] - r[1] * -n[0]
+        assert np.sign(torque) == want, (mesh, d["driver_sense"])
+
+
+def test_sun_driven_set_with_the_ring_held_is_the_builders():
+    """Lin & Parker's set, as the planetary builder writes it (the sun driving
+    counter-clockwise, the ring held): the drive gives the builder's mesh angles."""
+    t = positioned_set("sun", "ring", 1, angles=(10.0, 95.0, 183.0, 290.0))
+    for i, psi in enumerate((10.0, 95.0, 183.0, 290.0)):
+        for mesh, want in ((f"sun-p{i}", psi + 90 - 21.0), (f"ring-p{i}", psi + 90 + 24.0)):
+            diff = t.element(mesh).attrs["angle"] - want
+            assert math.cos(math.radians(diff)) == pytest.approx(1.0, abs=1e-13), mesh

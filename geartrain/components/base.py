@@ -208,7 +208,8 @@ class Design:
     drive : callable or None
         Element kinds whose derivation depends on which end drives (a mesh's loaded
         flank): ``drive(end, sense) -> dict`` of design data for the end ``end`` (0 or
-        1) driving in ``sense`` (+1, -1); a train with a declared drive
+        1; ``"frame"``: the carrier of a mesh whose line of centres turns) driving in
+        ``sense`` (+1, -1); a train with a declared drive
         (:meth:`~geartrain.core.train.GearTrain.set_drive`) derives with them where
         the component's own data do not give those keys.
     """

@@ -329,9 +329,14 @@ def _drive(internal: bool):
     (relative to the line of centres): the loaded flank depends only on the sign of
     the torque each gear receives, so an external mesh's driver_sense is the driving
     end's sense, whichever end it is; inside a ring, whose teeth turn with the planet's,
-    a driving planet loads the flank a ring driving the other way would."""
+    a driving planet loads the flank a ring driving the other way would. A carrier
+    that drives (``end == "frame"``, turning in ``sense``) makes each planet push both
+    central gears forward, in ``sense``: the flank a central gear driving backwards
+    (``-sense``) would load, external or internal."""
 
-    def drive(end: int, sense: int) -> dict:
+    def drive(end, sense: int) -> dict:
+        if end == "frame":
+            return {"driver_sense": -sense}
         return {"driver_sense": -sense if internal and end == 1 else sense}
 
     return drive

@@ -693,7 +693,10 @@ def drive_senses(train: GearTrain, input: str, sense: int, *, check: bool = True
     The driving end of a mesh is the one nearer the input (fewer elements away in the
     train's graph: power flows outward from the input); its sense is that of its
     speed relative to the mesh's line of centres (:attr:`Speeds.frame_rpm`: a
-    carrier's, 0 on fixed axes), from :func:`speeds`.
+    carrier's, 0 on fixed axes), from :func:`speeds`. A mesh whose line of centres
+    turns, and whose nearer end the drive reaches through a body turning with that
+    line (a planet through its carrier), is driven by the **frame**: the carrier
+    pushes the planet, which pushes both central gears forward, whichever is held.
 
     Parameters
     ----------
@@ -708,15 +711,23 @@ def drive_senses(train: GearTrain, input: str, sense: int, *, check: bool = True
     Returns
     -------
     dict
-        ``{mesh name: (end, sense)}``: the index (0 or 1) of the driving end and its
-        sense (+1, -1); ``end`` is ``None`` when both ends are equally near the input
-        (a loop), ``sense`` 0 when the driving end does not turn against the frame.
+        ``{mesh name: (end, sense)}``: the index (0 or 1) of the driving end, or
+        ``"frame"``, and its sense (+1, -1; the frame's own); ``end`` is ``None`` when
+        both ends are equally near the input (a loop) or the drive reaches the nearer
+        end both through the frame and not, ``sense`` 0 when the driving end does not
+        turn against the frame.
     """
     import networkx as nx
 
     s = speeds(train, input, float(sense), check=check)
     graph, _ = _body_graph(train)
     dist = nx.single_source_shortest_path_length(graph, input)
+    before = nx.predecessor(graph, input)  # each body's neighbours one step nearer
+    tol = 1e-9  # rpm, at an input speed of 1 rpm
+
+    def sign(x: float) -> int:
+        return 0 if abs(x) < tol else int(math.copysign(1, x))
+
     out = {}
     for name, frame in s.frame_rpm.items():
         ends = train.element(name).ends[:2]
@@ -725,6 +736,14 @@ def drive_senses(train: GearTrain, input: str, sense: int, *, check: bool = True
             out[name] = (None, 0)
             continue
         up = 0 if near[0] < near[1] else 1
-        rel = s.rpm.get(ends[up], 0.0) - frame
-        out[name] = (up, 0 if abs(rel) < 1e-9 else int(math.copysign(1, rel)))
+        if sign(frame):
+            via = [b for b in before.get(ends[up], []) if b != ends[1 - up]]
+            carried = [abs(s.rpm.get(b, 0.0) - frame) < tol for b in via]
+            if carried and all(carried):
+                out[name] = ("frame", sign(frame))
+                continue
+            if any(carried):
+                out[name] = (None, 0)
+                continue
+        out[name] = (up, sign(s.rpm.get(ends[up], 0.0) - frame))
     return out
