@@ -111,15 +111,24 @@ def _check_rigid(train: GearTrain) -> None:
 
 
 def _check_plausible(train: GearTrain) -> None:
-    """One warning listing what each kind finds valid but unlikely (:attr:`Kind.plausible`)."""
+    """One warning listing what each kind finds valid but unlikely (:attr:`Kind.plausible`).
+
+    A designed component's test reads its fields in SI, as its design data and geometry
+    are stored (a gear's tip radius against its base radius), whatever the train's
+    units; the others' fields stand alone (their tests compare ratios)."""
+    from .train import _attrs_si
+
+    def fields(attrs):
+        return _attrs_si(attrs, train.units) if "design" in attrs else attrs
+
     found = []
     for name in train.bodies:
         attrs = train.body(name)
         test = kind_of(attrs["kind"]).plausible
-        found += [f"{attrs['kind']} {name!r}: {m}" for m in (test(attrs) if test else [])]
+        found += [f"{attrs['kind']} {name!r}: {m}" for m in (test(fields(attrs)) if test else [])]
     for e in train.elements():
         test = kind_of(e.kind).plausible
-        found += [f"{e.kind} {e.name!r}: {m}" for m in (test(e.attrs) if test else [])]
+        found += [f"{e.kind} {e.name!r}: {m}" for m in (test(fields(e.attrs)) if test else [])]
     if found:
         more = f" (and {len(found) - 5} more)" if len(found) > 5 else ""
         warn(f"train {train.name!r}, unlikely values: " + "; ".join(found[:5]) + more)
