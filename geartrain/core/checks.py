@@ -10,6 +10,7 @@ import numpy as np
 from ..components import GROUND
 from ..components import kind as kind_of
 from ..errors import TopologyError, warn
+from .quantities import fields_si
 
 if TYPE_CHECKING:
     from .train import GearTrain
@@ -116,10 +117,10 @@ def _check_plausible(train: GearTrain) -> None:
     A designed component's test reads its fields in SI, as its design data and geometry
     are stored (a gear's tip radius against its base radius), whatever the train's
     units; the others' fields stand alone (their tests compare ratios)."""
-    from .train import _attrs_si
 
     def fields(attrs):
-        return _attrs_si(attrs, train.units) if "design" in attrs else attrs
+        k = kind_of(attrs["kind"])
+        return fields_si(k.fields, attrs, train.units) if "design" in attrs else attrs
 
     found = []
     for name in train.bodies:

@@ -173,6 +173,18 @@ def from_si(x: float, dim: str, units: str) -> float:
     return x if f == 1.0 else x / f
 
 
+def fields_si(fields, values: Mapping, units: str) -> dict:
+    """``values`` (``{field name: value}``, numbers of system ``units``) with those of
+    the ``fields`` (:class:`~geartrain.components.base.Field`: their ``dim``; integer
+    fields are counts) in SI; other entries kept."""
+    out = dict(values)
+    for f in fields:
+        x = out.get(f.name)
+        if isinstance(x, (int, float)) and not isinstance(x, bool) and not f.integer:
+            out[f.name] = to_si(x, f.dim, units)
+    return out
+
+
 def rescale(dim: str, units: str, to: str) -> float:
     """The factor from system ``units`` to system ``to`` for dimension ``dim``: a value
     of ``dim`` in ``units`` times it is the value in ``to`` (outputs, ``--units``)."""

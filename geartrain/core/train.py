@@ -1219,12 +1219,7 @@ def _in_system(k: Kind, comp: str, fname: str, value: Any, units: str) -> Any:
 
 def _fields_si(k: Kind, fields: Mapping, units: str) -> dict:
     """Field values of kind ``k`` in the train's system, as SI numbers (others kept)."""
-    out = dict(fields)
-    for f in k.fields:
-        x = out.get(f.name)
-        if isinstance(x, (int, float)) and not isinstance(x, bool) and not f.integer:
-            out[f.name] = quantities.to_si(x, f.dim, units)
-    return out
+    return quantities.fields_si(k.fields, fields, units)
 
 
 def _attrs_si(attrs: Mapping, units: str) -> dict:
