@@ -327,3 +327,123 @@ def test_sun_driven_set_with_the_ring_held_is_the_builders():
         for mesh, want in ((f"sun-p{i}", psi + 90 - 21.0), (f"ring-p{i}", psi + 90 + 24.0)):
             diff = t.element(mesh).attrs["angle"] - want
             assert math.cos(math.radians(diff)) == pytest.approx(1.0, abs=1e-13), mesh
+
+
+# ------------------------------------ re-derivation in SI, whatever the train's units
+#: What a mm-N-s number is in SI, per dimension (tonne, t mm^2, N/mm, N mm/rad).
+MM = {"length": 1e-3, "mass": 1e3, "inertia": 1e-3, "force/length": 1e3, "torque/angle": 1e-3}
+
+
+def designed_pair(units: str, drive: bool = False):
+    """A positioned, designed pair driven by a motor, built from the same numbers
+    written in ``units`` (``"SI"`` or ``"mm-N-s"``): p at the origin, g at the pair's
+    zero-backlash distance along x, both on bearings, g turning a brake's inertia."""
+    f = {k: 1.0 for k in MM} if units == "SI" else {k: 1 / v for k, v in MM.items()}
+    L = f["length"]
+    t = gt.GearTrain("pair", units=units)
+    a = (20 + 61) * M / 2
+    kw = dict(module=M * L, bore=0.02 * L, bearing=(1e9 * f["force/length"],) * 2)
+    t.add_gear("p", teeth=20, face_width=0.04 * L, position=(0.0, 0.0), **kw)
+    t.add_gear("g", teeth=61, face_width=0.04 * L, position=(a * L, 0.0), **kw)
+    t.add_mesh("p", "g", stiffness="iso6336", load=60e3 * f["force/length"])
+    t.add_inertia("motor", inertia=0.01 * f["inertia"])
+    t.add_inertia("brake", inertia=0.5 * f["inertia"])
+    t.add_shaft("motor", "p", stiffness=1e4 * f["torque/angle"])
+    t.add_shaft("g", "brake", stiffness=2e5 * f["torque/angle"])
+    if drive:
+        t.set_drive("motor", -1)
+    return t
+
+
+def _moved(t, with_units: bool):
+    """Widen g (50 mm), narrow p (35 mm), and move g round p by 30 degrees at the same
+    centre distance: with unit strings, or with bare numbers of the train's units."""
+    a = (20 + 61) * M / 2
+    gx, gy = a * math.cos(math.radians(30)), a * math.sin(math.radians(30))
+    if with_units:
+        t.set("g", "face_width", "50 mm")
+        t.set("p", "face_width", "3.5 cm")
+        t.set("g", "position", (f"{gx * 1e3!r} mm", f"{gy!r} m"))
+    else:
+        L = 1.0 if t.units == "SI" else 1e3
+        t.set("g", "face_width", 0.05 * L)
+        t.set("p", "face_width", 0.035 * L)
+        t.set("g", "position", (gx * L, gy * L))
+    return t
+
+
+@pytest.mark.parametrize("drive", [False, True])
+@pytest.mark.parametrize("units_in", ["SI", "mm-N-s"])
+def test_set_re_derives_in_si_in_any_units(drive, units_in):
+    """The same designed pair in mm-N-s numbers and in SI has the same frequencies
+    (1e-12), built and after set() of face widths and of a position (unit strings in
+    one train, bare numbers of its own units in the other): set() stores design data
+    in SI and re-derives in SI, the derived fields coming back in the train's units."""
+    si, mm = designed_pair("SI", drive), designed_pair("mm-N-s", drive)
+    f0 = si.modes().frequencies_hz
+    np.testing.assert_allclose(mm.modes().frequencies_hz, f0, rtol=1e-12)
+    _moved(si, with_units=units_in == "SI")
+    _moved(mm, with_units=units_in == "mm-N-s")
+    f1 = si.modes().frequencies_hz
+    assert not np.allclose(f1, f0, rtol=1e-6)  # the sets changed the train
+    np.testing.assert_allclose(mm.modes().frequencies_hz, f1, rtol=1e-12)
+    # stored in SI on both, and the derived fields in each train's own units
+    assert mm.design_data("g")["face_width"] == pytest.approx(0.05, rel=1e-15)
+    assert mm.design_data("p")["face_width"] == pytest.approx(0.035, rel=1e-15)
+    np.testing.assert_allclose(mm.design_data("g")["position"], si.design_data("g")["position"],
+                               rtol=1e-15, atol=1e-18)  # fmt: skip
+    for n, field, dim in (("g", "mass", "mass"), ("g", "inertia", "inertia"),
+                          ("g", "base_radius", "length")):  # fmt: skip
+        assert mm.body(n)[field] * MM[dim] == pytest.approx(si.body(n)[field], rel=1e-13)
+    k_mm, k_si = mm.element("p-g").attrs["stiffness"], si.element("p-g").attrs["stiffness"]
+    assert k_mm * MM["force/length"] == pytest.approx(k_si, rel=1e-13)
+    assert mm.element("p-g").attrs["angle"] == pytest.approx(si.element("p-g").attrs["angle"],
+                                                             abs=1e-10)  # fmt: skip
+    # a fresh build from the final data is the same train
+    fresh = gt.loads(gt.dumps(mm))
+    np.testing.assert_allclose(fresh.modes().frequencies_hz, f1, rtol=1e-12)
+
+
+def test_a_drive_with_positions_in_mm():
+    """A declared drive on a mm-N-s train with positions in mm takes the same flanks
+    and LOA angles as the SI train, follows a set() of a position (a bare mm number)
+    and of the drive's sense, and round-trips through a train file."""
+    si, mm = designed_pair("SI", drive=True), designed_pair("mm-N-s", drive=True)
+    assert mm.design_data("g")["position"] == pytest.approx([0.1215, 0.0], rel=1e-15)
+    for t in (si, mm):
+        assert t.derived("p-g")["driver_sense"] == -1  # the motor turns p clockwise
+    assert mm.element("p-g").attrs["angle"] == pytest.approx(si.element("p-g").attrs["angle"],
+                                                             abs=1e-10)  # fmt: skip
+    a = (20 + 61) * M / 2
+    si.set("g", "position", (0.0, a))
+    mm.set("g", "position", (0.0, a * 1e3))
+    si.set_drive("motor", 1)
+    mm.set_drive("motor", 1)
+    for t in (si, mm):
+        assert t.derived("p-g")["driver_sense"] == 1
+    assert mm.element("p-g").attrs["angle"] == pytest.approx(si.element("p-g").attrs["angle"],
+                                                             abs=1e-10)  # fmt: skip
+    np.testing.assert_allclose(mm.modes().frequencies_hz, si.modes().frequencies_hz, rtol=1e-12)
+    text = gt.dumps(mm)
+    assert 'drive = { input = "motor", sense = 1 }' in text
+    u = gt.loads(text)
+    assert u.units == "mm-N-s" and u.drive == ("motor", 1)
+    assert u.design_data("g")["position"] == mm.design_data("g")["position"]
+    assert u.element("p-g").attrs == mm.element("p-g").attrs
+
+
+def test_set_of_a_table_and_of_a_field_with_units_on_a_designed_train():
+    """set() of a mesh's table (variation) still sets it (and None removes it); set()
+    of a field takes a unit string in the train's units; neither touches what the
+    design data derive."""
+    t = designed_pair("mm-N-s")
+    k = t.element("p-g").attrs["stiffness"]
+    t.set("p-g", "variation", {"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.5})
+    assert t.table("p-g", "variation")["contact_ratio"] == 1.6
+    t.set("p-g", "variation", None)
+    assert t.table("p-g", "variation") is None
+    t.set("p-g", "damping", "2 N s/m")
+    assert t.element("p-g").attrs["damping"] == pytest.approx(2e-3, rel=1e-15)  # N s/mm
+    t.set("g", "bearing.kx", "2e9 N/m")
+    assert t.element("g").attrs["kx"] == pytest.approx(2e6, rel=1e-15)
+    assert t.element("p-g").attrs["stiffness"] == k
