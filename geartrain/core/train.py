@@ -802,17 +802,20 @@ class GearTrain:
         body (a mesh's angle, stiffness and contact ratio). Setting a derived field
         makes it given (it is written to a train file from then on); the other derived
         fields follow it (a given ``base_radius`` moves the mesh's LOA angle). On an
-        error nothing changes.
+        error nothing changes. A table (:attr:`Kind.tables`, a mesh's ``variation``)
+        is set the same way, or removed with ``None``.
 
         Parameters
         ----------
         component : str
             A body or element name.
         field : str
-            One of its kind's fields (``"bearing.kx"`` for an inline support) or
-            design-data keys.
+            One of its kind's fields (``"bearing.kx"`` for an inline support),
+            design-data keys or tables.
         value
-            The new value (design data: ``None`` removes the key).
+            The new value: a bare number in the train's ``units``, or a value with a
+            unit (``"50 mm"``, a pint Quantity); design data are stored in SI
+            (``None`` removes a design-data key or a table).
         """
         d = self._table_owner(component, field)
         if d is not None:
