@@ -226,6 +226,13 @@ class Design:
         (:func:`geartrain.core.quantities.design_to_si`); the fields derived are
         converted back into the train's system. Keys not listed (names, flags) are kept
         as given.
+    drive : callable or None
+        Element kinds whose derivation depends on which end drives (a mesh's loaded
+        flank): ``drive(end, sense) -> dict`` of design data for the end ``end`` (0 or
+        1; ``"frame"``: the carrier of a mesh whose line of centres turns) driving in
+        ``sense`` (+1, -1); a train with a declared drive
+        (:meth:`~geartrain.core.train.GearTrain.set_drive`) derives with them where
+        the component's own data do not give those keys.
     """
 
     keys: tuple[str, ...] = ()
@@ -234,6 +241,7 @@ class Design:
     derive: Callable[..., tuple[dict, dict]] | None = None
     from_ends: tuple[str, ...] = ()
     dims: Mapping[str, Any] = field(default_factory=dict)
+    drive: Callable[[int, int], dict] | None = None
 
     def wanted_by(self, ends) -> bool:
         """Whether an end body ``(name, attrs)`` of ``ends`` holds one of the

@@ -69,18 +69,41 @@ RING_FACTOR = 1.5**2
 DISK_FLOOR = 1e-3
 
 
-def _plausible(f) -> list[str]:
-    m, J, r = f["mass"], f["inertia"], f["base_radius"]
-    if J == 0 or m == 0:  # a massless pinion: deliberate
+def _plausible_of(ring: bool):
+    def plausible(f) -> list[str]:
+        """Inertia impossible for the mass and radius: ``J = int r^2 dm <= m r_max^2``
+        for a body whose mass lies within ``r_max`` of its axis (equality: all of it
+        at ``r_max``). ``r_max`` is a gear's tip radius when design data give it, a
+        ring's rim radius (``outer_diameter``) when given, else 1.5 r_b; an inertia
+        below a thousandth of a disk's is a unit slip."""
+        m, J, r = f["mass"], f["inertia"], f["base_radius"]
+        if J == 0 or m == 0:  # a massless pinion: deliberate
+            return []
+        # in logs: m r^2 of extreme values underflows or overflows
+        ratio = math.exp(min(700.0, max(-700.0, math.log(J) - math.log(m) - 2 * math.log(r))))
+        what = f"inertia {J:g} is {ratio:.3g} m r_b^2 (mass {m:g}, base radius {r:g})"
+        if ring:
+            outer = (f.get("design") or {}).get("outer_diameter")
+            edge, where = (outer / 2, "its rim's outer radius") if outer else (None, "")
+        else:
+            tip = (f.get("geometry") or {}).get("tip_diameter")
+            edge, where = (tip / 2, "its tip radius") if tip else (None, "")
+        if edge is not None and ratio > (edge / r) ** 2 * (1 + 1e-12):
+            return [
+                f"{what}: more than m r_max^2 = {m * edge**2:.4g} with r_max = "
+                f"{edge:.6g}, {where}: no body of that mass inside it has that inertia "
+                "(J <= m r_max^2); check the values and units"
+            ]
+        if edge is None and ratio > RING_FACTOR:
+            return [f"{what}: more than a thin ring at 1.5 r_b has; check the units"]
+        if ratio < DISK_FLOOR:
+            return [f"{what}: a disk of that mass and radius has 0.5 m r_b^2; check the units"]
         return []
-    # in logs: m r^2 of extreme values underflows or overflows
-    ratio = math.exp(min(700.0, max(-700.0, math.log(J) - math.log(m) - 2 * math.log(r))))
-    what = f"inertia {J:g} is {ratio:.3g} m r_b^2 (mass {m:g}, base radius {r:g})"
-    if ratio > RING_FACTOR:
-        return [f"{what}: more than a thin ring at 1.5 r_b has; check the units"]
-    if ratio < DISK_FLOOR:
-        return [f"{what}: a disk of that mass and radius has 0.5 m r_b^2; check the units"]
-    return []
+
+    return plausible
+
+
+_plausible = _plausible_of(ring=False)
 
 
 #: Design data of a gear or ring (``add_gear(..., module=3e-3, face_width=0.04)``):
@@ -94,7 +117,15 @@ DESIGN_KEYS = (
     "bore",
     "material",
     "position",
+    "addendum",
+    "dedendum",
 )
+#: Design data of a gear's blank other than a (bored) disk: a web-and-rim wheel, its
+#: ``web`` (b_s/b, the web's width over the face width) and ``rim`` (s_R, the rim
+#: thickness under the tooth roots, m), with an optional ``hub`` (the hub's outer
+#: diameter, m; without it the web reaches the bore). They set the mass and inertia
+#: and, on a ``stiffness = "iso6336"`` mesh, ISO 6336-1's C_R.
+BLANK_KEYS = ("web", "rim", "hub")
 #: The dimensions of the design data that are quantities (units at the boundary: a
 #: train in mm-N-s reads ``module = 3`` as 3 mm; ``"3 mm"`` reads so in any system).
 DESIGN_DIMS = {
@@ -106,14 +137,22 @@ DESIGN_DIMS = {
     "bore": "length",
     "position": ("length",),  # [x, y]
     "material": {"E": "pressure", "nu": "", "density": "density"},
+    "addendum": "",
+    "dedendum": "",
+    "web": "",
+    "rim": "length",
+    "hub": "length",
 }
-#: Defaults of the optional design data.
+#: Defaults of the optional design data (``addendum``, ``dedendum``: the basic rack's
+#: h_aP/m_n and h_fP/m_n).
 DESIGN_DEFAULTS = {
     "pressure_angle": 20.0,
     "helix_angle": 0.0,
     "shift": 0.0,
     "bore": 0.0,
     "material": "steel",
+    "addendum": 1.0,
+    "dedendum": 1.25,
 }
 
 
@@ -158,6 +197,20 @@ def design_data(comp: str, data: Mapping, *, ring: bool = False) -> dict:
     for key in ("pressure_angle", "helix_angle", "shift", "bore", "outer_diameter"):
         if key in out:
             out[key] = check_number(comp, key, out[key], minimum=None)
+    for key in ("addendum", "dedendum"):  # h_aP/m_n, h_fP/m_n: 1 and 1.25 for ISO 53 A
+        out[key] = check_number(comp, key, out[key])
+    for key in BLANK_KEYS:
+        if key in out:
+            out[key] = check_number(comp, key, out[key])
+    if ("web" in out) != ("rim" in out):
+        have, need = ("web", "rim") if "web" in out else ("rim", "web")
+        raise ParameterError(
+            f"{comp}: {have} is given without {need}: a web-and-rim blank needs both web "
+            "(b_s/b, the web's width over the face width) and rim (s_R, the rim thickness "
+            "under the tooth roots, m)"
+        )
+    if "hub" in out and "web" not in out:
+        raise ParameterError(f"{comp}: hub is read only with web and rim (a web-and-rim blank)")
     if not 0 < out["pressure_angle"] < 45:
         alpha = out["pressure_angle"]
         raise ParameterError(f"{comp}: pressure_angle must be in (0, 45) degrees, got {alpha!r}")
@@ -171,6 +224,39 @@ def design_data(comp: str, data: Mapping, *, ring: bool = False) -> dict:
         raise ParameterError(f"{comp}: internal must be true for a ring (its teeth are internal)")
     out["material"] = _material(comp, out["material"])
     return out
+
+
+def _blank(comp: str, d: Mapping, dm: float, df: float, b: float, rho: float):
+    """A gear's blank: a disk of the mean diameter with its bore, or a web-and-rim
+    wheel (rim from the mean diameter down to ``d_f - 2 s_R`` over the face width, web
+    of width ``web b`` down to the hub or the bore, hub of the face width)."""
+    from ..geometry import blanks
+
+    bore = d["bore"]
+    if d["bore"] >= df:
+        raise ParameterError(
+            f"{comp}: bore = {bore:g} m must be smaller than the root diameter {df:.6g} m"
+        )
+    if "web" not in d:
+        return blanks.disk(dm, b, rho, bore)
+    inner = df - 2 * d["rim"]
+    hub = d.get("hub")
+    below = max(bore, hub or 0.0)
+    if inner <= below:
+        what = (
+            f"the hub ({hub:g} m)" if hub is not None and hub >= bore else f"the bore ({bore:g} m)"
+        )
+        raise ParameterError(
+            f"{comp}: rim = {d['rim']:g} m leaves no web: the rim's inner diameter "
+            f"d_f - 2 s_R = {inner:.6g} m must exceed {what}"
+        )
+    if hub is not None and hub <= bore:
+        raise ParameterError(f"{comp}: hub = {hub:g} m must exceed the bore {bore:g} m")
+    if hub is None:
+        return blanks.annulus(dm, inner, b, rho) + blanks.annulus(inner, bore, d["web"] * b, rho)
+    return blanks.web_and_rim(
+        dm, b, rho, rim_diameter=inner, web_width=d["web"] * b, hub_diameter=hub, bore=bore
+    )
 
 
 def _derive(ring: bool):
@@ -194,8 +280,9 @@ def _derive(ring: bool):
         m, b, x = d["module"], d["face_width"], d["shift"]
         alpha, beta = d["pressure_angle"], d["helix_angle"]
         zs = -z if ring else z  # the geometry's signed convention: internal teeth < 0
+        h_a, h_f = d["addendum"], d["dedendum"]
         if not ring:
-            x_min = float(involute.undercut_shift(z, alpha, beta))
+            x_min = float(involute.undercut_shift(z, alpha, beta, h_a))
             if x < x_min - 1e-12:
                 raise ParameterError(
                     f"{comp}: shift = {x:g}: {z} teeth at {alpha:g} degrees are undercut; "
@@ -203,8 +290,8 @@ def _derive(ring: bool):
                 )
         ref = abs(float(involute.reference_diameter(zs, m, beta)))
         db = abs(float(involute.base_diameter(zs, m, alpha, beta)))
-        da = abs(float(involute.tip_diameter(zs, m, x, beta)))
-        df = abs(float(involute.root_diameter(zs, m, x, beta)))
+        da = abs(float(involute.tip_diameter(zs, m, x, beta, h_a)))
+        df = abs(float(involute.root_diameter(zs, m, x, beta, h_f)))
         dm = (da + df) / 2
         geometry = {
             "reference_diameter": ref,
@@ -233,12 +320,7 @@ def _derive(ring: bool):
                         "mass and inertia from design data only with its rim's outer_diameter"
                     )
         else:
-            if d["bore"] >= df:
-                raise ParameterError(
-                    f"{comp}: bore = {d['bore']:g} m must be smaller than the root diameter "
-                    f"{df:.6g} m"
-                )
-            blank = blanks.disk(dm, b, rho, d["bore"])
+            blank = _blank(comp, d, dm, df, b, rho)
             derived.update(mass=blank.mass, inertia=blank.inertia)
         return {k: v for k, v in derived.items() if fields.get(k) is None}, geometry
 
@@ -246,7 +328,7 @@ def _derive(ring: bool):
 
 
 GEAR_DESIGN = Design(
-    keys=DESIGN_KEYS,
+    keys=DESIGN_KEYS + BLANK_KEYS,
     derives=("mass", "inertia", "base_radius"),
     derive=_derive(ring=False),
     dims=DESIGN_DIMS,

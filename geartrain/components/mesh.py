@@ -19,6 +19,7 @@ default to the mesh's own ``ste`` and zero.
 
 from __future__ import annotations
 
+import contextlib
 import math
 
 from ..core.orders import STE_ORDERS as STE_ORDERS_KEY
@@ -112,14 +113,19 @@ def _layout(comp: str, data, fields, ends, internal: bool) -> tuple[dict, dict]:
         "pitch_point": [float(x) for x in loa.pitch_point],
         "driver_sense": sense,
     }
-    _check_pitch(comp, (n1, a1), (n2, a2), a, internal)
+    geometry |= _check_pitch(
+        comp, (n1, a1), (n2, a2), a, internal, data.get("stiffness") == ISO6336
+    )
     return derived, geometry
 
 
-def _check_pitch(comp: str, e1, e2, a: float, internal: bool) -> None:
-    """Warn if the centre distance of positioned gears with design data is far (more
-    than :data:`CENTRE_SLACK` modules) from their zero-backlash centre distance (the
-    reference distance of unshifted gears): pitch circles overlapping or apart."""
+def _check_pitch(comp: str, e1, e2, a: float, internal: bool, iso: bool) -> dict:
+    """Positioned gears with design data at centre distance ``a``: an error if a tip
+    cuts into the other gear's root (the gears cannot fit there); a warning if ``a``
+    is far (more than :data:`CENTRE_SLACK` modules) from their zero-backlash centre
+    distance (the reference distance of unshifted gears: pitch circles overlapping or
+    apart), and if the contact ratio there is below 1 (unless ``iso``: ISO 6336's
+    stiffness reports it). Returns ``{"eps_alpha": ...}`` when it is known."""
     from ..errors import warn
     from ..geometry import involute
     from .gear import DESIGN_DEFAULTS
@@ -128,17 +134,15 @@ def _check_pitch(comp: str, e1, e2, a: float, internal: bool) -> None:
     for _, attrs in (e1, e2):
         d = {**DESIGN_DEFAULTS, **(attrs.get("design") or {})}
         if "module" not in d or not attrs.get("teeth"):
-            return
+            return {}
         g.append(d | {"teeth": attrs["teeth"]})
     if not math.isclose(g[0]["module"], g[1]["module"], rel_tol=1e-12):
-        return  # the stiffness (if asked) reports the mismatch
+        return {}  # the stiffness (if asked) reports the mismatch
     z = (-g[0]["teeth"], g[1]["teeth"]) if internal else (g[0]["teeth"], g[1]["teeth"])
     m = g[0]["module"]
-    a0 = float(
-        involute.center_distance(
-            z, m, (g[0]["shift"], g[1]["shift"]), g[0]["pressure_angle"], g[0]["helix_angle"]
-        )
-    )
+    alpha, beta = g[0]["pressure_angle"], g[0]["helix_angle"]
+    _check_fit(comp, (e1[0], e2[0]), g, z, a, internal)
+    a0 = float(involute.center_distance(z, m, (g[0]["shift"], g[1]["shift"]), alpha, beta))
     if abs(a - a0) > CENTRE_SLACK * m:
         how = "overlap" if a < a0 else "leave a gap"
         warn(
@@ -146,6 +150,84 @@ def _check_pitch(comp: str, e1, e2, a: float, internal: bool) -> None:
             f"backlash at {a0:.6g} m: their pitch circles {how} of {abs(a - a0) / m:.3g} "
             f"modules (more than {CENTRE_SLACK:g}); check the positions"
         )
+    if iso:  # ISO 6336's stiffness computes (and reports) the contact ratio
+        return {}
+    # the external gear first, as the signed contact ratio takes an internal pair
+    order = (1, 0) if internal else (0, 1)
+    eps = float(
+        involute.contact_ratio(
+            tuple(z[i] for i in order),
+            m,
+            a,
+            tuple(g[i]["shift"] for i in order),
+            alpha,
+            beta,
+            tuple(g[i]["addendum"] for i in order),
+        )
+    )
+    if eps < 1:
+        warn(
+            f"{comp}: eps_alpha = {eps:.4g} < 1 at the positions' centre distance {a:.6g} "
+            f"m: {e1[0]!r} and {e2[0]!r} lose contact once per mesh cycle"
+        )
+    return {"eps_alpha": eps}
+
+
+def _check_fit(comp: str, names, g, z, a: float, internal: bool) -> None:
+    """A gear cannot fit at centre distance ``a`` if its tip circle cuts into the
+    other gear's root circle (negative tip clearance along the line of centres)."""
+    from ..geometry import involute
+
+    ra, rf = [], []
+    for d, zi in zip(g, z):
+        h = (d["shift"], d["helix_angle"])
+        ra.append(abs(float(involute.tip_diameter(zi, d["module"], *h, d["addendum"]))) / 2)
+        rf.append(abs(float(involute.root_diameter(zi, d["module"], *h, d["dedendum"]))) / 2)
+    if internal:  # ends (ring, pinion): the pinion's tip and root against the ring's
+        clear = ((rf[0] - a - ra[1], 1, 0), (ra[0] - a - rf[1], 0, 1))
+    else:
+        clear = ((a - ra[0] - rf[1], 0, 1), (a - ra[1] - rf[0], 1, 0))
+    for c, tip, root in clear:
+        if c < -1e-12 * a:
+            raise ParameterError(
+                f"{comp}: {names[tip]!r} cannot fit {a:.6g} m from {names[root]!r}: its tip "
+                f"cuts into the root of {names[root]!r} (tip clearance {c:.3g} m); check "
+                "the positions"
+            )
+
+
+@contextlib.contextmanager
+def _named(comp: str, skip: str | None = None):
+    """Issue the geometry functions' warnings again, named for the component (they
+    name only the function and the field); those containing ``skip`` (said already)
+    are dropped."""
+    import warnings
+
+    from ..errors import GearTrainWarning, warn
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        yield
+    for w in caught:
+        if issubclass(w.category, GearTrainWarning):
+            if skip is None or skip not in str(w.message):
+                warn(f"{comp}: {w.message}")
+        else:  # not ours: as it was
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+
+
+def _governing_blank(g) -> tuple:
+    """``(web, rim)`` for ISO 6336-1's C_R from the two gears' blanks: ``(None, None)``
+    if both are solid; else the web-and-rim gear's, and of two web-and-rim gears the
+    one with the smaller C_R (ISO gives C_R for a pair with one such wheel; the more
+    compliant blank governs, the conservative choice for the stiffness)."""
+    from ..geometry.stiffness import blank_factor
+
+    webbed = [d for d in g if "web" in d]
+    if not webbed:
+        return None, None
+    best = min(webbed, key=lambda d: float(blank_factor(d["web"], d["rim"], d["module"])))
+    return best["web"], best["rim"]
 
 
 def _derive(internal: bool):
@@ -158,10 +240,9 @@ def _derive(internal: bool):
         derived, geometry = _layout(comp, data, fields, ends, internal)
         a = data.get("center_distance")
         if data.get("stiffness") != ISO6336:
-            if a is not None:
-                raise ParameterError(
-                    f"{comp}: center_distance is read by stiffness = {ISO6336!r} only"
-                )
+            for key in ("center_distance", "load"):
+                if data.get(key) is not None:
+                    raise ParameterError(f"{comp}: {key} is read by stiffness = {ISO6336!r} only")
             return derived, geometry
         if a is not None:
             a = check_number(comp, "center_distance", a)
@@ -189,18 +270,30 @@ def _derive(internal: bool):
             )
         mats = (g[0]["material"], g[1]["material"])
         steel = all(isinstance(x, str) and x == "steel" for x in mats)
+        web, rim = _governing_blank(g)
+        load = data.get("load")
+        if load is not None:  # stored in SI, N/m; ISO 6336-1 reads it in N/mm
+            load = check_number(comp, "load", load) / 1000.0
         try:
-            s = iso6336(
-                z=(g[0]["teeth"], -g[1]["teeth"] if internal else g[1]["teeth"]),
-                module=g[0]["module"],
-                pressure_angle=g[0]["pressure_angle"],
-                helix_angle=abs(g[0]["helix_angle"]),
-                face_width=min(g[0]["face_width"], g[1]["face_width"]),
-                shift=(g[0]["shift"], g[1]["shift"]),
-                center_distance=a,
-                internal=internal,
-                material=None if steel else mats,
-            )
+            # positioned: the pitch check has named the gears that sit too close
+            jam = "the teeth jam" if "position_distance" in geometry else None
+            with _named(comp, skip=jam):
+                s = iso6336(
+                    z=(g[0]["teeth"], -g[1]["teeth"] if internal else g[1]["teeth"]),
+                    module=g[0]["module"],
+                    pressure_angle=g[0]["pressure_angle"],
+                    helix_angle=abs(g[0]["helix_angle"]),
+                    face_width=min(g[0]["face_width"], g[1]["face_width"]),
+                    shift=(g[0]["shift"], g[1]["shift"]),
+                    center_distance=a,
+                    internal=internal,
+                    material=None if steel else mats,
+                    dedendum=(g[0]["dedendum"], g[1]["dedendum"]),
+                    addendum=(g[0]["addendum"], g[1]["addendum"]),
+                    web=web,
+                    rim=rim,
+                    load=load,
+                )
         except ParameterError as err:
             raise ParameterError(f"{comp}: {err}") from None
         if "stiffness" not in fields:
@@ -212,6 +305,9 @@ def _derive(internal: bool):
             "alpha_wt": s.alpha_wt,
             "c_gamma_alpha": s.c_gamma_alpha,
             "c_prime": s.c_prime,
+            "C_R": s.C_R,
+            "C_B": s.C_B,
+            "light_load": s.light_load,
         }
         return derived, geometry
 
@@ -222,13 +318,32 @@ def _derive(internal: bool):
 #: ``driver_sense`` (+1 or -1) between positioned gears, whose centres give the angle.
 def mesh_design(internal: bool) -> Design:
     return Design(
-        keys=("center_distance", "driver_sense"),
+        keys=("center_distance", "driver_sense", "load"),
         derives=("stiffness", "angle"),
         tokens={"stiffness": (ISO6336,)},
         derive=_derive(internal),
         from_ends=("position",),
-        dims={"center_distance": "length"},
+        dims={"center_distance": "length", "load": "force/length"},
+        drive=_drive(internal),
     )
+
+
+def _drive(internal: bool):
+    """The ``driver_sense`` of a mesh whose end ``end`` drives, turning in ``sense``
+    (relative to the line of centres): the loaded flank depends only on the sign of
+    the torque each gear receives, so an external mesh's driver_sense is the driving
+    end's sense, whichever end it is; inside a ring, whose teeth turn with the planet's,
+    a driving planet loads the flank a ring driving the other way would. A carrier
+    that drives (``end == "frame"``, turning in ``sense``) makes each planet push both
+    central gears forward, in ``sense``: the flank a central gear driving backwards
+    (``-sense``) would load, external or internal."""
+
+    def drive(end, sense: int) -> dict:
+        if end == "frame":
+            return {"driver_sense": -sense}
+        return {"driver_sense": -sense if internal and end == 1 else sense}
+
+    return drive
 
 
 def _deflections(planet_sign: int):
