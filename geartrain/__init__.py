@@ -19,6 +19,7 @@ from .core.excitation import Excitation
 from .core.harmonic import HarmonicAnalysis, frf
 from .core.modes import Modes, modal_analysis
 from .core.response import Response, frequency_grid
+from .core.simulate import Simulation, SweepResult, simulate, simulate_sweep
 from .core.study import Study, StudyResult
 from .core.train import GROUND, GearTrain
 from .core.trainfile import dumps, load, loads, save
@@ -52,6 +53,8 @@ __all__ = [
     "RayleighDamping",
     "Response",
     "RunupResult",
+    "Simulation",
+    "SweepResult",
     "Study",
     "StudyResult",
     "ParameterError",
@@ -70,4 +73,6 @@ __all__ = [
     "runup",
     "save",
     "set_damping_ratio",
+    "simulate",
+    "simulate_sweep",
 ]

@@ -30,6 +30,9 @@ from .variation import Variation, variation_of
 #: The table of an element kind that makes it time-varying.
 VARIATION = "variation"
 
+#: The shape of an element split out without a variation table: ``rho = 1``.
+CONSTANT = Variation("fourier", cos=np.zeros(0), sin=np.zeros(0))
+
 
 @dataclass
 class VaryingElement:
@@ -119,7 +122,7 @@ class Parametric:
         return np.stack(cols, -1) if cols else np.zeros(tau.shape)
 
 
-def parametric(train, outputs: set[str] | None = None) -> Parametric:
+def parametric(train, outputs: set[str] | None = None, split=()) -> Parametric:
     """Split ``train`` into its constant and time-varying parts.
 
     Parameters
@@ -127,6 +130,10 @@ def parametric(train, outputs: set[str] | None = None) -> Parametric:
     train : GearTrain
     outputs : set of str, optional
         Output kinds of the channels (default every one).
+    split : collection of str, optional
+        Elements (of a kind with a ``variation`` table) to split out even without
+        one, with a constant shape ``rho = 1``: the time simulation gives such a mesh
+        a backlash (:mod:`geartrain.core.simulate`).
 
     Returns
     -------
@@ -160,7 +167,7 @@ def parametric(train, outputs: set[str] | None = None) -> Parametric:
         for i, name in enumerate(grp.names):
             attrs = train.element(name).attrs
             table = attrs.get(VARIATION)
-            if table is None:
+            if table is None and name not in split:
                 continue
             where = f"{grp.kind.name} {name!r}"
             Ke = np.zeros((N, N))
@@ -181,7 +188,7 @@ def parametric(train, outputs: set[str] | None = None) -> Parametric:
                 VaryingElement(
                     name,
                     grp.kind.name,
-                    variation_of(where, table, attrs),
+                    CONSTANT if table is None else variation_of(where, table, attrs),
                     T.T @ Ke @ T,
                     np.array(inputs, dtype=int),
                     np.array(forces, dtype=int),
