@@ -73,3 +73,19 @@ def test_five_planet_phases_are_sequential():
     ring = [train.element(f"s5.ring-p{n}").attrs["phase"] for n in range(1, 6)]
     assert np.allclose(sun, [0, 0.2, 0.4, 0.6, 0.8])
     assert np.allclose(ring, [0, 0.2, 0.4, 0.6, 0.8])
+
+
+def test_backlash_sweep_example_shows_its_jump(tmp_path, capsys, monkeypatch):
+    """The gallery's backlash sweep runs, writes its figure only where it is told, and
+    prints the speeds with two responses (the hysteresis below the mesh resonance)."""
+    import runpy
+    import sys
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    monkeypatch.setattr(sys, "argv", ["plot_backlash_sweep.py", str(tmp_path)])
+    runpy.run_path(str(EXAMPLES / "plot_backlash_sweep.py"), run_name="__main__")
+    assert [p.name for p in tmp_path.iterdir()] == ["backlash_sweep.png"]
+    out = capsys.readouterr().out
+    assert "two responses between" in out

@@ -18,7 +18,11 @@ measured from the nominal rotation at constant speed::
       g(x) = x + b    x < -b         contact on the back flank (a back-side impact)
 
   Without backlash ``g(x) = x`` (``b = 0`` is the same: both flanks touch). With a
-  positive mean load ``x`` stays positive and the mesh is linear. ``d_e`` is the row
+  mean load large enough ``x`` stays on one side and the mesh is linear. Which flank
+  the load closes follows from the sign conventions (``docs/theory.md``): in a chain
+  such as Model C one mesh may run on its ``x < -b`` flank, which is the same physics
+  mirrored; the run starts from the static equilibrium with the dead zones, and
+  *contact loss* is the time the teeth spend apart, on neither flank. ``d_e`` is the row
   of the mesh's deflection output (its ``dte``) and ``k_e`` follows from its stiffness
   matrix ``K_e = k_e d_e d_e^T``.
 * Damping is linear (Kahraman and Singh 1991 keep the viscous mesh damping while the
@@ -478,12 +482,13 @@ class Simulation:
         return complex(2 * np.mean(x * np.exp(-2j * np.pi * h * self.frequency_hz * t)))
 
     def contact_loss(self, mesh: str) -> float:
-        """The fraction of :attr:`window` that the mesh spends off its drive flank."""
+        """The fraction of :attr:`window` that the teeth of ``mesh`` spend apart (in
+        the backlash, on neither flank)."""
         if mesh not in self.contact:
             raise TopologyError(
                 f"simulation: mesh {mesh!r} has no backlash (meshes with one: {list(self.contact)})"
             )
-        return float(np.mean(self.contact[mesh][self.window] != DRIVE))
+        return float(np.mean(self.contact[mesh][self.window] == FREE))
 
     @property
     def final(self) -> tuple[np.ndarray, np.ndarray]:
@@ -810,6 +815,8 @@ def _integrate(model: _Model, hz, t, u, ud, initial):
     if initial is None:
         us = model.u_static
         q0 = _static(model, model.Gc @ us + sum((e.GV @ us[e.inputs] for e in els), np.zeros(n)))
+        if bl:
+            q0 = _static_contact(model, q0, bl, Db, bvec)
         v0 = np.zeros(n)
     else:
         q0, v0 = initial
@@ -836,6 +843,25 @@ def _integrate(model: _Model, hz, t, u, ud, initial):
             S[k] = st
         Z[k] = z = zn
     return Z[:, :n], Z[:, n : 2 * n], Z[:, 2 * n :], S, unresolved
+
+
+def _static_contact(model: _Model, q_lin, bl, Db, bvec) -> np.ndarray:
+    """The static equilibrium with the dead zones: a mesh that the load closes on its
+    back flank (``x < 0``) sits a backlash further, ``K q = f - sum_back k b d``."""
+    els = model.elements
+    eps = np.array([model.u_static[els[i].inputs] @ els[i].w for i in bl])
+    shift = np.zeros_like(q_lin)
+    for _ in range(MAX_NEWTON):
+        st = _state((Db @ (q_lin + shift) - eps).tolist(), bvec)
+        f = np.zeros_like(q_lin)
+        for j, i in enumerate(bl):
+            if st[j] == BACK:
+                f -= els[i].k * bvec[j] * els[i].d
+        new = _static(model, f)
+        if np.array_equal(new, shift):
+            break
+        shift = new
+    return q_lin + shift
 
 
 def _static(model: _Model, f: np.ndarray) -> np.ndarray:
@@ -887,7 +913,7 @@ class SweepResult:
     up, down : dict
         ``{mesh: {"rms": array, "peak": array, "loss": array}}``: the RMS and the peak
         of the dynamic mesh force (the force less its mean over the window) and the
-        fraction of the window off the drive flank (0 without backlash), per speed.
+        fraction of the window with the teeth apart (0 without backlash), per speed.
     backlash : dict
     periods : int
         Mesh periods simulated at each speed.
