@@ -14,8 +14,10 @@ mesh's own STE (5e-5 in) and friction, 2 % modal damping, at 4,500 rpm of the dr
   g(delta_e - eps_e) d_e = f(t)``, as a first-order system for ``solve_ivp`` (its
   default RK45, ``rtol=1e-6``, and Radau with the same tolerance and the exact
   Jacobian; ``--skip-radau`` to leave Radau out), sampled at the same times. Both runs
-  start from the same state; the table gives the largest difference of their DTEs
-  against the DTE's range.
+  start from the same state (the static equilibrium plus the mean system's steady
+  state); the table gives the largest difference of the meshes' DTEs against each
+  DTE's range. ``gt.simulate`` also runs at 160 steps per period: at 40 steps the
+  7.7 kHz modes, which the stiffness jumps excite, have 8 steps per period.
 
 Times are medians of ``--repeat`` runs (the baseline: ``--base-repeat``); the ratios
 compare runs measured in this process. BLAS runs on one thread.
@@ -148,14 +150,12 @@ def main() -> None:
     ours, _, sim = runs[STEPS]
     print(f"Model C, rectangular stiffness and backlash {BACKLASH:g} in, {RPM:g} rpm")
     print(f"{args.periods} mesh periods, {len(sim.t) - 1} steps of {sim.dt * 1e6:.2f} us")
-    x = sim.dte("p1-g1")
-    span = np.ptp(x)
-    fine = runs[4 * STEPS][2]
     for steps, (med, reps, s) in runs.items():
         loss = {m: round(s.contact_loss(m), 3) for m in s.contact}
         print(
             f"gt.simulate, {steps} steps/period: median {med:.3f} s of {reps}; contact loss "
-            f"{loss}; steady RMS dynamic mesh force p1-g1 {_rms(s, s.mesh_force('p1-g1')):.4g}"
+            f"{loss}; RMS dynamic mesh force "
+            + ", ".join(f"{m} {_rms(s, s.mesh_force(m)):.4g}" for m in s.contact)
         )
     methods = [("RK45", args.periods)]
     if args.radau_periods:
@@ -170,20 +170,24 @@ def main() -> None:
             print(f"solve_ivp {method}: failed ({r.message})")
             continue
         med = statistics.median(base) * args.periods / periods
-        d = model.elements[0].d
-        xb = r.y[: model.n].T @ d
-        n_t = len(xb)
-        # the same start: the differences of the 40- and 160-step runs over that span
-        diffs = [np.abs(xb - s.dte("p1-g1")[:n_t * (k // STEPS):k // STEPS]).max() / span
-                 for k, (_, _, s) in runs.items()]  # fmt: skip
+        n_t = r.y.shape[1]
+        # the same start: the largest DTE difference of the 40- and 160-step runs from
+        # it over that span, against each DTE's range
+        diffs = []
+        for k, (_, _, s) in runs.items():
+            worst = 0.0
+            for e in model.elements:
+                xb = r.y[: model.n].T @ e.d
+                x = s.dte(e.name)[: n_t * (k // STEPS) : k // STEPS]
+                worst = max(worst, float(np.abs(xb - x).max() / np.ptp(xb)))
+            diffs.append(worst)
         how = "" if periods == args.periods else f" (over {periods} periods, scaled)"
         print(
             f"solve_ivp {method} (rtol 1e-6): median {med:.3f} s{how} of {args.base_repeat}, "
             f"{r.nfev} rhs calls; ratio {med / ours:.1f}x against {STEPS} steps/period; "
-            f"max DTE difference over its span: {diffs[0]:.2e} ({STEPS} steps/period), "
+            f"largest DTE difference over its span: {diffs[0]:.2e} ({STEPS} steps/period), "
             f"{diffs[1]:.2e} ({4 * STEPS}) of the DTE's range"
         )
-    del fine
 
 
 if __name__ == "__main__":

@@ -43,13 +43,21 @@ steps_per_period``, ``f_mesh`` the highest mesh frequency): unconditionally stab
 without numerical damping, and for a linear undamped system it keeps the discrete
 energy exactly. Each step solves the piecewise-linear equations by Newton iteration on
 the contact states (exact once the states of the step agree with the deflections they
-give); the matrices of every (stiffness level, contact state) combination of a
-piecewise-constant stiffness are factorised once. A fixed step gives whole mesh
-periods for the spectra. The error of a mode of frequency ``f`` is a period
-elongation of ``(2 pi f dt)^2 / 12``: a step with fewer than :data:`MIN_STEPS_PER_MODE`
-steps per period of the highest mode of the mean system (a period error above ~9 %)
-is refused unless ``allow_coarse=True``. A stiffness that jumps inside a step (the
-rectangular model) is taken at the step's end: first order at the jumps.
+give); the matrices of every (step, stiffness level, contact state) combination of a
+piecewise-constant stiffness are factorised once. A step in which such a stiffness
+jumps is split at the jump and the acceleration restarts there from the equilibrium
+at the new level, so the rectangular model stays second order; a smooth stiffness is
+taken at each step's end. A change of contact inside a step is not located: the
+force is continuous there and the energy error falls with the step (tested). A fixed
+step gives whole mesh periods for the spectra. The error of a mode of frequency ``f``
+is a period elongation of ``(2 pi f dt)^2 / 12``: a step with fewer than
+:data:`MIN_STEPS_PER_MODE` steps per period of the highest mode of the mean system (a
+period error above ~9 %) is refused unless ``allow_coarse=True``.
+
+**Start.** By default from the static equilibrium under the load (with the dead
+zones) plus the periodic steady state of the mean linear system (``gt.frf``'s), so
+that only the stiffness variation and the contact loss start a transient; or
+``initial="rest"``, or a previous run's last state (a sweep).
 
 **Spectra.** The first ``transient`` seconds (default half the run, in whole mesh
 periods) are dropped; the amplitude spectrum of a series is the FFT over the largest
@@ -234,6 +242,7 @@ class _Model:
         Gc = ch.G.copy()
         Gc[:, varying_cols] -= ch.G_V[:, varying_cols]
         self.Gc = T.T @ Gc
+        self.Gall = T.T @ ch.G
         self.Grate = T.T @ G_rate
         self._check_balanced()
 
@@ -527,15 +536,15 @@ class Simulation:
 
 
 def _check_initial(train, initial, n: int):
-    if initial is None:
-        return None
+    if initial is None or (isinstance(initial, str) and initial == "rest"):
+        return initial
     if isinstance(initial, Simulation):
         initial = initial.final
     try:
         q, v = (np.asarray(x, dtype=float) for x in initial)
     except (TypeError, ValueError):
         raise ParameterError(
-            f"{_where(train)}: initial must be a Simulation or (q, v), got {initial!r:.60}"
+            f"{_where(train)}: initial must be a Simulation, (q, v) or 'rest', got {initial!r:.60}"
         ) from None
     finite = np.all(np.isfinite(q)) and np.all(np.isfinite(v))
     if q.shape != (n,) or v.shape != (n,) or not finite:
@@ -593,9 +602,12 @@ def simulate(
         The integrator (average acceleration, Newton on the contact states).
     transient : float, optional
         Seconds dropped before the spectra; default half the duration.
-    initial : Simulation or (q, v), optional
-        The state to start from (a previous run's last); default the static
-        equilibrium of the mean system under ``load``, at rest.
+    initial : Simulation, (q, v) or "rest", optional
+        The state to start from: a previous run's last, or ``"rest"``, the static
+        equilibrium under ``load`` (with the dead zones). Default: that equilibrium
+        plus the periodic steady state of the mean linear system under the harmonic
+        inputs, which leaves a small transient (from the stiffness variation, the
+        contact loss and the step) in place of the shock of a start from rest.
     outputs : list of str, optional
         As for :func:`geartrain.frf`; default every output.
     allow_coarse : bool
@@ -680,7 +692,8 @@ def _run(model: _Model, rpm, duration, transient, steps_per_period, allow_coarse
         transient = math.floor(n_steps / N / 2) * N * dt
     t = np.arange(n_steps + 1) * dt
     u, ud = _inputs(model, hz, f_ref, t)
-    q, v, a, states, unresolved = _integrate(model, hz, t, u, ud, initial)
+    offset = _steady(model, hz, f_ref) if initial is None else None
+    q, v, a, states, unresolved = _integrate(model, hz, t, u, ud, initial, offset)
     y, contact = _recover(model, hz, t, u, ud, q, v, states)
     return Simulation(
         model.train.name,
@@ -703,6 +716,10 @@ def _run(model: _Model, rpm, duration, transient, steps_per_period, allow_coarse
         unresolved=unresolved,
         a=a,
     )
+
+
+def _inputs_at_times(model: _Model, hz, t):
+    return _inputs(model, hz, max(hz.values()), t)
 
 
 def _inputs(model: _Model, hz, f_ref, t):
@@ -740,108 +757,231 @@ def _state(x, b) -> tuple:
     return tuple(DRIVE if xi > 0 else (BACK if xi < -bi else FREE) for xi, bi in zip(x, b))
 
 
-def _integrate(model: _Model, hz, t, u, ud, initial):
+def _steady(model: _Model, hz, f_ref) -> tuple[np.ndarray, np.ndarray]:
+    """``(q, v)`` at ``t = 0`` of the mean linear system's steady response to the
+    harmonic inputs, ``Q = (K - w^2 M + i w C)^-1 (G + i w G_rate) U`` per frequency."""
+    n = model.n
+    q, v = np.zeros(n), np.zeros(n)
+    for h, U in model.amplitudes(f_ref):
+        f = np.array([hz.get(c, 0.0) for c in model.components]) * h
+        for fj in np.unique(f[(f > 0) & (np.abs(U) > 0)]):
+            cols = f == fj
+            w = 2 * np.pi * fj
+            F = (model.Gall[:, cols] + 1j * w * model.Grate[:, cols]) @ U[cols]
+            Q = np.linalg.solve(model.K - w**2 * model.M + 1j * w * model.C, F)
+            q += Q.real
+            v += (1j * w * Q).real
+    return q, v
+
+
+def _jumps(model: _Model, hz, t) -> np.ndarray:
+    """The times strictly inside the run where a piecewise-constant stiffness jumps and
+    that are not on the step grid (those are the ends of steps already)."""
+    h, end = t[1] - t[0], t[-1]
+    out = []
+    for e in model.elements:
+        pieces = e.variation.pieces()
+        if pieces is None or len(pieces) < 2:
+            continue
+        f = hz[e.name]
+        for edge in np.cumsum([d for d, _ in pieces])[:-1].tolist() + [0.0]:
+            m = np.arange(math.floor(-edge), math.ceil(end * f - edge) + 1)
+            out.append((m + edge) / f)
+    if not out:
+        return np.zeros(0)
+    tj = np.unique(np.concatenate(out))
+    tj = tj[(tj > 0) & (tj < end)]
+    k = tj / h
+    return tj[np.abs(k - np.round(k)) > 1e-9]
+
+
+def _piecewise(model: _Model) -> bool:
+    return all(e.variation.pieces() is not None for e in model.elements)
+
+
+def _step_rho(model: _Model, hz, t) -> np.ndarray:
+    """The stiffness each step ending at ``t`` integrates with: a piecewise-constant
+    stiffness's level over the step (at its midpoint; the steps are split at the jumps),
+    a smooth one's value at the step's end (Newmark's equilibrium there)."""
+    if not _piecewise(model) or len(t) < 2:
+        return _rho(model, hz, t)
+    h = t[1] - t[0] if len(t) > 1 else 0.0
+    mid = np.concatenate([[t[0]], t[1:] - h / 2])
+    return _rho(model, hz, mid)
+
+
+def _integrate(model: _Model, hz, t, u, ud, initial, offset=None):
     """Newmark average acceleration with Newton iterations on the contact states.
 
     The state ``z = (q, v, a)`` of a step follows from the last by
     ``z_new = P z + Gamma r``, with ``r`` the load and the meshes' terms at the step's
-    end; ``P, Gamma`` depend on the stiffness level and the contact states only, so
-    for a piecewise-constant stiffness each combination is formed once.
+    end; ``P, Gamma`` depend on the step, the stiffness level and the contact states
+    only, so for a piecewise-constant stiffness each combination is formed once. A step
+    in which such a stiffness jumps is split at the jump, and where the level changes
+    the acceleration restarts from the equilibrium at the new level (its jump), which
+    keeps the rule second order.
     """
     M, C, K0 = model.M, model.C, model.P.K0
     els = model.elements
     n, n_t = model.n, len(t)
     h = t[1] - t[0]
-    a0, a1, a2 = 4.0 / h**2, 2.0 / h, 4.0 / h
-    rho = _rho(model, hz, t)
+    rho = _step_rho(model, hz, t)
     bl = [i for i, e in enumerate(els) if e.backlash is not None]
     pos = {i: j for j, i in enumerate(bl)}
     bvec = [els[i].backlash for i in bl]
     Db = np.array([els[i].d for i in bl]).reshape(len(bl), n)
-    eps = np.stack([u[:, els[i].inputs] @ els[i].w for i in bl], -1) if bl else None
-    # the load, with the elastic terms of the meshes without backlash (rho G_e u)
-    R = u @ model.Gc.T + ud @ model.Grate.T
-    for i, e in enumerate(els):
-        if i not in pos:
-            R += rho[:, i, None] * (u[:, e.inputs] @ e.GV.T)
-    # meshes with backlash: rho G_e u in contact, less rho k b d on the back flank
-    Pe = [rho[:, i, None] * (u[:, els[i].inputs] @ els[i].GV.T) for i in bl]
-    Be = [rho[:, i, None] * (els[i].backlash * els[i].k * els[i].d) for i in bl]
+    kbd = [els[i].backlash * els[i].k * els[i].d for i in bl]
+    Minv = np.linalg.inv(M)
 
-    def load(k, st):
-        r = R[k]
+    def terms(u, ud, rho):
+        """The right-hand sides at samples of ``u`` with the levels ``rho``: every mesh
+        in contact (``L``), and what a mesh with backlash takes off when apart (``P``:
+        its ``rho G_e u``) and on the back flank (``B``: ``rho k b d``); its STE; and the
+        parts at ``rho = 1`` for a restart at another level."""
+        R0 = u @ model.Gc.T + ud @ model.Grate.T
+        Ge = [u[:, e.inputs] @ e.GV.T for e in els]
+        L = R0.copy()
+        for i in range(len(els)):
+            L += rho[:, i, None] * Ge[i]
+        P = [rho[:, i, None] * Ge[i] for i in bl]
+        B = [rho[:, i, None] * kbd[j] for j, i in enumerate(bl)]
+        eps = np.stack([u[:, els[i].inputs] @ els[i].w for i in bl], -1) if bl else None
+        return L, P, B, eps, R0, Ge
+
+    def load(T, m, st):
+        """The right-hand side at sample ``m`` of terms ``T`` in the contact states."""
+        L, P, B = T[0], T[1], T[2]
+        out = L[m]
         for j, s in enumerate(st):
-            if s == DRIVE:
-                r = r + Pe[j][k]
+            if s == FREE:
+                out = out - P[j][m]
             elif s == BACK:
-                r = r + (Pe[j][k] - Be[j][k])
-        return r
+                out = out - B[j][m]
+        return out
 
-    base = a0 * M + a1 * C + K0
-    Wm = np.hstack([a0 * M + a1 * C, a2 * M + C, M])  # r_step = r + Wm z
+    def load_at(T, m, r, st):
+        """The same at other levels ``r`` (a restart where the stiffness jumps)."""
+        R0, Ge = T[4], T[5]
+        out = R0[m].copy()
+        for i in range(len(els)):
+            s = st[pos[i]] if i in pos else DRIVE
+            if s != FREE:
+                out += r[i] * Ge[i][m]
+            if s == BACK:
+                out -= r[i] * kbd[pos[i]]
+        return out
+
+    grid = terms(u, ud, rho)
+
+    # the steps split at a stiffness jump: the ends of their sub-steps and levels
+    split: dict[int, list] = {}
+    tj = _jumps(model, hz, t)
+    extra = None
+    if len(tj):
+        k_of = np.floor(tj / h).astype(int) + 1  # the step (ending at t_k) each is in
+        starts, ends, steps = [], [], []
+        for k in np.unique(k_of).tolist():
+            pts = [float(t[k - 1])] + sorted(tj[k_of == k].tolist()) + [float(t[k])]
+            starts += pts[:-1]
+            ends += pts[1:]
+            steps += [k] * (len(pts) - 1)
+        a, b = np.array(starts), np.array(ends)
+        rj = _rho(model, hz, (a + b) / 2)
+        extra = terms(*_inputs_at_times(model, hz, b), rj)
+        for m, k in enumerate(steps):
+            split.setdefault(k, []).append((m, b[m] - a[m], rj[m]))
+
     I3 = np.eye(3 * n)
     Eq, Ev, Ea = I3[:n], I3[n : 2 * n], I3[2 * n :]
 
-    def tangent(r, st):
-        A = base.copy()
+    def stiffness(r, st):
+        A = K0.copy()
         for i, e in enumerate(els):
             if i not in pos or st[pos[i]] != FREE:
                 A += r[i] * e.K
         return A
 
-    def propagator(A):
-        inv = np.linalg.inv(A)
-        X = inv @ Wm
+    def propagator(hs, r, st):
+        a0, a1, a2 = 4.0 / hs**2, 2.0 / hs, 4.0 / hs
+        inv = np.linalg.inv(a0 * M + a1 * C + stiffness(r, st))
+        X = inv @ np.hstack([a0 * M + a1 * C, a2 * M + C, M])  # r_step = r + Wm z
         P = np.vstack([X, a1 * (X - Eq) - Ev, a0 * (X - Eq) - a2 * Ev - Ea])
         return P, np.vstack([inv, a1 * inv, a0 * inv])
 
-    # the stiffness levels of a piecewise-constant stiffness: one propagator each
-    if els:
+    piecewise = _piecewise(model)
+    if els and piecewise:
         levels, code = np.unique(rho, axis=0, return_inverse=True)
         code = np.asarray(code).reshape(-1).tolist() if len(levels) <= MAX_LEVELS else None
+    elif els:
+        code = None  # a smooth stiffness: a new matrix at every step
     else:
         code = [0] * n_t
     cache: dict = {}
 
-    def step(k, z, st):
-        key = None if code is None else (code[k], st)
-        pg = cache.get(key) if key is not None else None
-        if pg is None:
-            pg = propagator(tangent(rho[k], st))
-            if key is not None:
-                cache[key] = pg
-        return pg[0] @ z + pg[1] @ load(k, st)
+    def advance(z, st, hs, r, T, m, key):
+        """One (sub-)step to sample ``m`` of terms ``T``, with Newton iterations on the
+        contact states."""
+        for _ in range(MAX_NEWTON):
+            full = None if key is None else key + (st,)
+            pg = cache.get(full) if full is not None else None
+            if pg is None:
+                pg = propagator(hs, r, st)
+                if full is not None and len(cache) < 4096:
+                    cache[full] = pg
+            zn = pg[0] @ z + pg[1] @ load(T, m, st)
+            if not bl:
+                return zn, st, 0
+            new = _state((Dz @ zn - T[3][m]).tolist(), bvec)
+            if new == st:
+                return zn, st, 0
+            st = new
+        return zn, st, 1
 
-    if initial is None:
+    def restart(z, st, r, T, m):
+        """The acceleration of the equilibrium at sample ``m`` at the levels ``r``."""
+        q, v = z[:n], z[n : 2 * n]
+        acc = Minv @ (load_at(T, m, r, st) - C @ v - stiffness(r, st) @ q)
+        return np.concatenate([q, v, acc])
+
+    if initial is None or isinstance(initial, str):
         us = model.u_static
         q0 = _static(model, model.Gc @ us + sum((e.GV @ us[e.inputs] for e in els), np.zeros(n)))
         if bl:
             q0 = _static_contact(model, q0, bl, Db, bvec)
         v0 = np.zeros(n)
+        if offset is not None:
+            q0, v0 = q0 + offset[0], v0 + offset[1]
     else:
         q0, v0 = initial
     Z = np.empty((n_t, 3 * n))
     S = np.empty((n_t, len(bl)), dtype=np.int8)
-    st = _state((Db @ q0 - eps[0]).tolist(), bvec) if bl else ()
-    K_now = tangent(rho[0], st) - base
-    acc0 = np.linalg.solve(M, load(0, st) - C @ v0 - (K0 + K_now) @ q0)
-    z = np.concatenate([q0, v0, acc0])
-    Z[0], S[0] = z, st
+    st = _state((Db @ q0 - grid[3][0]).tolist(), bvec) if bl else ()
     Dz = np.hstack([Db, np.zeros((len(bl), 2 * n))])
+    # each step's stiffness level as a tuple: where it changes the acceleration jumps
+    lid = [tuple(x) for x in rho.tolist()] if piecewise and els else [()] * n_t
+    r_now = lid[1] if n_t > 1 else lid[0]
+    z = restart(np.concatenate([q0, v0, np.zeros(n)]), st, rho[min(1, n_t - 1)], grid, 0)
+    Z[0], S[0] = z, st
+    start = (grid, 0)  # the terms at the start of the next (sub-)step
     unresolved = 0
+    plain = [(None, h, None)]
     for k in range(1, n_t):
-        zn = step(k, z, st)
-        if bl:
-            for _ in range(MAX_NEWTON):
-                new = _state((Dz @ zn - eps[k]).tolist(), bvec)
-                if new == st:
-                    break
-                st = new
-                zn = step(k, z, st)
+        for m, hs, r in split.get(k, plain):
+            if m is None:
+                r, T, key, rid = rho[k], grid, (None if code is None else (code[k],)), lid[k]
+                m = k
             else:
-                unresolved += 1
+                rid = tuple(r.tolist())
+                T, key = extra, ("split", round(hs / h, 9), rid)
+            if rid != r_now:
+                z = restart(z, st, r, *start)
+                r_now = rid
+            z, st, bad = advance(z, st, hs, r, T, m, key)
+            unresolved += bad
+            start = (T, m)
+        Z[k] = z
+        if bl:
             S[k] = st
-        Z[k] = z = zn
     return Z[:, :n], Z[:, n : 2 * n], Z[:, 2 * n :], S, unresolved
 
 
@@ -876,7 +1016,7 @@ def _recover(model: _Model, hz, t, u, ud, q, v, states):
     rows = model.rows
     Rq, Rv, D, Dr = model.Rq[rows], model.Rv[rows], model.D[rows], model.D_rate[rows]
     y = q @ Rq.T + v @ Rv.T + u @ D.T + ud @ Dr.T
-    rho = _rho(model, hz, t)
+    rho = _step_rho(model, hz, t)
     where = {int(r): j for j, r in enumerate(rows)}
     contact = {}
     bl = [e for e in model.elements if e.backlash is not None]
