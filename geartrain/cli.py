@@ -1,4 +1,4 @@
-"""Command-line interface: ``geartrain modes|frf|speeds|campbell|runup|latex|thesis ...``."""
+"""Command-line interface: ``geartrain modes|frf|speeds|campbell|runup|simulate|latex|thesis``."""
 
 from __future__ import annotations
 
@@ -331,6 +331,62 @@ def _cmd_runup(args) -> int:
         i = int(total.argmax())
         kv = f"  {r.k_v[m].max():.4g}" if r.k_v and m in r.k_v else ""
         print(f"{m:<{width}}  {total[i]:>11.4g}  {n[i]:>8.5g}{kv}")
+    return 0
+
+
+def _parse_torques(text: str) -> dict[str, float]:
+    """``BODY=T,BODY=T`` of ``simulate --load``."""
+    out = {}
+    for item in text.split(","):
+        body, eq, value = item.partition("=")
+        try:
+            if not eq:
+                raise ValueError
+            out[body.strip()] = float(value)
+        except ValueError:
+            raise GearTrainError(
+                f"--load must be BODY=TORQUE,BODY=TORQUE (balanced constant torques), got {text!r}"
+            ) from None
+    return out
+
+
+def _cmd_simulate(args) -> int:
+    from .core.simulate import simulate
+
+    train = resolve_train(args.train)
+    load = None if args.load is None else _parse_torques(args.load)
+    s = simulate(
+        train,
+        args.duration,
+        input=args.input,
+        rpm=args.rpm,
+        backlash=args.backlash,
+        load=load,
+        damping=args.damping,
+        steps_per_period=args.steps,
+        allow_coarse=args.allow_coarse,
+    )
+    if args.json:
+        print(_strict_json(s.to_dict(series=args.series), indent=2))
+        return 0
+    print(
+        f"{train.name}: {args.input!r} at {args.rpm:g} rpm, {len(s.t) - 1} steps of "
+        f"{s.dt:.4g} s ({s.steps_per_period} per mesh period of {s.frequency_hz:.6g} Hz); "
+        f"the last {s.t[-1] - s.t[s.window][0] + s.dt:.4g} s; units {train.units}"
+    )
+    for m, share in ((m, s.contact_loss(m)) for m in s.contact):
+        print(f"mesh {m!r}: backlash {s.backlash[m]:g}, teeth apart {100 * share:.1f} %")
+    rows = s.summary()
+    names = [r["component"] + (f".{r['part']}" if r["part"] else "") for r in rows]
+    width = max([len("output")] + [len(r["kind"]) + 1 + len(n) for r, n in zip(rows, names)])
+    heads = ("mean", "RMS dyn", "peak dyn", "at 1x mesh")
+    print(f"{'output':<{width}}" + "".join(f"  {h:>11}" for h in heads))
+    for r, n in zip(rows, names):
+        label = f"{r['kind']} {n}"
+        print(
+            f"{label:<{width}}  {r['mean']:>11.4g}  {r['rms']:>11.4g}  {r['peak']:>11.4g}  "
+            f"{r['harmonics'][0]:>11.4g}"
+        )
     return 0
 
 
@@ -694,6 +750,39 @@ def build_parser() -> argparse.ArgumentParser:
     )
     ru.add_argument("--force", action="store_true", help="overwrite an existing --plot file")
     ru.set_defaults(func=_cmd_runup)
+    si = sub.add_parser(
+        "simulate",
+        help="time-domain simulation with time-varying mesh stiffness and backlash",
+    )
+    si.add_argument("train", help=train_help)
+    si.add_argument("--input", required=True, help="the body whose speed is given")
+    si.add_argument("--rpm", type=float, required=True, help="its speed, rpm (> 0)")
+    si.add_argument("--duration", type=float, required=True, help="seconds simulated (> 0)")
+    si.add_argument("--backlash", type=float, help="backlash of every mesh (length; default none)")
+    si.add_argument("--load", help="constant torques BODY=T,BODY=T, balanced (default none)")
+    si.add_argument(
+        "--damping",
+        type=float,
+        default=0.02,
+        help="modal damping ratio of the mean system (default %(default)s)",
+    )
+    si.add_argument(
+        "--steps", type=int, help="steps per mesh period (default 40, or as the highest mode needs)"
+    )
+    si.add_argument(
+        "--allow-coarse",
+        action="store_true",
+        help="accept steps that resolve the highest mode with fewer than 6 per period",
+    )
+    si.add_argument(
+        "--json",
+        action="store_true",
+        help="print one JSON object: per output the mean, RMS, peak and mesh harmonics",
+    )
+    si.add_argument(
+        "--series", action="store_true", help="with --json: every time series and spectrum too"
+    )
+    si.set_defaults(func=_cmd_simulate)
     la = sub.add_parser("latex", help="LaTeX of the symbolic M, K, F (and q, C)")
     la.add_argument("train", help=train_help)
     la.add_argument(

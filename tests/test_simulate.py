@@ -7,7 +7,9 @@ of the linear time-varying equations written here, and the linear simulation its
 where the teeth never separate.
 """
 
+import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -18,6 +20,7 @@ import geartrain as gt
 from geartrain.core.parametric import parametric
 from geartrain.errors import GearTrainError, ParameterError, TopologyError
 
+MODEL_C = Path(__file__).parents[1] / "examples" / "model_c_teeth.toml"
 QUIET = gt.Excitation(ste=False, friction=False)
 STE = gt.Excitation(friction=False)
 
@@ -221,7 +224,7 @@ def test_sweep_shows_the_jump_with_backlash_and_none_without():
 
 
 def test_results_and_spectra_of_model_c_with_rectangular_stiffness():
-    t = gt.load("examples/model_c_teeth.toml")
+    t = gt.load(MODEL_C)
     for m in ("p1-g1", "p2-g2"):
         t.set(m, "variation", {"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.5})
     s = gt.simulate(t, 0.01, input="driver", rpm=4500.0, backlash=1e-4,
@@ -267,3 +270,23 @@ def test_bad_input():
         gt.simulate_sweep(t, input="p", rpm=[2000.0, 1000.0])
     with pytest.raises(GearTrainError):
         gt.simulate(t, 0.01, steps_per_period=1, **kw)
+
+
+def test_cli_simulate_json_and_errors(capsys):
+    from geartrain.cli import main
+
+    argv = ["simulate", str(MODEL_C), "--input", "driver", "--rpm", "4500", "--duration",
+            "0.01", "--backlash", "1e-4", "--load", "driver=100,load=-100"]  # fmt: skip
+    assert main(argv + ["--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert "series" not in data and set(data["contact_loss"]) == {"p1-g1", "p2-g2"}
+    rows = {(r["kind"], r["component"]): r for r in data["summary"]}
+    # the torque balance of each mesh's pinion: the mean mesh force is T / r_b
+    assert abs(rows[("mesh_force", "p1-g1")]["mean"]) == pytest.approx(100 / 1.39, rel=1e-3)
+    assert abs(rows[("mesh_force", "p2-g2")]["mean"]) == pytest.approx(100 / 1.39, rel=1e-3)
+    assert main(argv) == 0
+    assert "teeth apart" in capsys.readouterr().out
+    assert main(argv[:6] + ["--duration", "-1"]) == 2
+    assert "duration must be > 0" in capsys.readouterr().err
+    assert main(argv[:8] + ["--backlash", "-1"]) == 2
+    assert "backlash" in capsys.readouterr().err

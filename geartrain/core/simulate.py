@@ -504,23 +504,67 @@ class Simulation:
         """The last state ``(q, v)`` (reduced coordinates), to continue from."""
         return self.q[-1].copy(), self.v[-1].copy()
 
-    def to_dict(self) -> dict:
-        """The run as plain JSON data (time series of the mesh forces, DTEs and bearing
-        forces, and their spectra over the window)."""
+    def summary(self, harmonics: int = 3) -> list[dict]:
+        """Per output (displacements left out) over :attr:`window`: its mean, the RMS and
+        the peak of its dynamic part (less the mean), and its amplitude at the first
+        ``harmonics`` multiples of the mesh frequency.
+
+        Returns
+        -------
+        list of dict
+            ``{"kind", "component", "part", "mean", "rms", "peak", "harmonics"}``.
+        """
+        out = []
+        for kind, comp, part in self.outputs:
+            if kind == "displacement":
+                continue
+            y = self.output(kind, comp, part)
+            w = y[self.window]
+            dyn = w - w.mean()
+            out.append(
+                {
+                    "kind": kind,
+                    "component": comp,
+                    "part": part,
+                    "mean": float(w.mean()),
+                    "rms": float(np.sqrt(np.mean(dyn**2))),
+                    "peak": float(np.abs(dyn).max()),
+                    "harmonics": [abs(self.harmonic(y, h)) for h in range(1, harmonics + 1)],
+                }
+            )
+        return out
+
+    def to_dict(self, series: bool = True) -> dict:
+        """The run as plain JSON data: its :meth:`summary`, and with ``series`` the
+        time series of every output but the displacements and their spectra over the
+        window."""
         out = {
             "train": self.train,
             "input": self.input,
             "rpm": self.rpm,
-            "units": self.units,
+            "units": {
+                "system": self.units,
+                "rpm": "rpm of the input body",
+                "mesh_frequency_hz": "Hz",
+                "dt": "s",
+                "transient": "s",
+                "t": "s",
+                "spectrum_hz": "Hz",
+                "backlash": f"length [{self.units}], along the line of action",
+                "contact_loss": "fraction of the window with the teeth apart, 0-1",
+                "summary": f"each output in its own unit (force, length, torque) [{self.units}]",
+            },
             "mesh_frequency_hz": self.mesh_hz,
             "dt": self.dt,
             "steps_per_period": self.steps_per_period,
             "transient": self.transient,
             "backlash": self.backlash,
-            "t": self.t.tolist(),
-            "series": {},
-            "spectra": {},
+            "contact_loss": {m: self.contact_loss(m) for m in self.contact},
+            "summary": self.summary(),
         }
+        if not series:
+            return out
+        out |= {"t": self.t.tolist(), "series": {}, "spectra": {}}
         f = None
         for kind, comp, part in self.outputs:
             if kind == "displacement":
@@ -531,7 +575,6 @@ class Simulation:
             out["series"][key] = y.tolist()
             out["spectra"][key] = a.tolist()
         out["spectrum_hz"] = [] if f is None else f.tolist()
-        out["contact_loss"] = {m: self.contact_loss(m) for m in self.contact}
         return out
 
 
@@ -1088,7 +1131,15 @@ class SweepResult:
         return {
             "train": self.train,
             "input": self.input,
-            "units": self.units,
+            "units": {
+                "system": self.units,
+                "speeds_rpm": "rpm of the input body",
+                "mesh_frequency_hz": "Hz",
+                "rms": f"force [{self.units}]",
+                "peak": f"force [{self.units}]",
+                "loss": "fraction of the window with the teeth apart, 0-1",
+                "backlash": f"length [{self.units}]",
+            },
             "speeds_rpm": self.speeds_rpm.tolist(),
             "mesh_frequency_hz": {m: f.tolist() for m, f in self.mesh_hz.items()},
             "up": lists(self.up),

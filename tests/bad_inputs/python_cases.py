@@ -434,4 +434,22 @@ CASES = [
         "ParameterError",
         "study case(s) 'I' (1): train 'Model A': DOF 'p1.x'",
     ),
+    (
+        "a simulation of no duration",
+        lambda t: gt.simulate(t, 0.0, input="p1", rpm=1000.0),
+        "ParameterError",
+        "simulate: train 'Model A': duration must be > 0, got 0.0",
+    ),
+    (
+        "a negative backlash",
+        lambda t: gt.simulate(t, 0.01, input="p1", rpm=1000.0, backlash={"p1-g1": -1e-4}),
+        "ParameterError",
+        "simulate: mesh 'p1-g1': backlash must be >= 0, got -0.0001",
+    ),
+    (
+        "a backlash on an unknown mesh",
+        lambda t: gt.simulate(t, 0.01, input="p1", rpm=1000.0, backlash={"p9-g9": 1e-4}),
+        "TopologyError",
+        "backlash given for unknown mesh 'p9-g9'",
+    ),
 ]
