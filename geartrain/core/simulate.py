@@ -198,7 +198,9 @@ class _Model:
         T = P.T
         n = P.n
         self.M, self.K = P.M, P.K
-        lam, Phi = _eig(P.K, P.M)
+        from scipy.linalg import eigh
+
+        lam, Phi = eigh(P.K, P.M)  # the mean system's modes
         self.f_max = math.sqrt(max(lam.max(), 0.0)) / (2 * math.pi)
         rigid = lam <= RIGID_REL * lam.max()
         self._Phi, self._lam, self._rigid = Phi, lam, rigid
@@ -227,7 +229,7 @@ class _Model:
             if inp == "torque" and c in self.load:
                 self.u_static[j] = self.load[c]
         self.excitation = excitation
-        self.U = {int(excitation.harmonic): None}  # filled per speed (callables of f)
+        self.harmonics = (int(excitation.harmonic),)
         self.components = [c for _, c, _ in ch.inputs]
 
         self.elements: list[_Element] = []
@@ -321,9 +323,13 @@ class _Model:
         return hz, max(hz.values())
 
     def amplitudes(self, f_ref: float) -> list[tuple[int, np.ndarray]]:
+        """``[(h, U_h)]``: the complex amplitude of every input channel at harmonic
+        ``h`` of its mesh's frequency (the excitation's own harmonic, its phases
+        applied). Everything downstream (the load over time, the steady start) sums
+        over this list, so a series of STE harmonics per mesh adds entries here."""
         ch = self.P.channels
         out = []
-        for h in self.U:
+        for h in self.harmonics:
             U = self.excitation.amplitudes(
                 ch.inputs, ch.defaults, np.array([h * f_ref]), ch.phases
             )[0]
@@ -353,13 +359,6 @@ class _Model:
                 f"steps_per_period >= {math.ceil(need)} (or allow_coarse=True)"
             )
         return N
-
-
-def _eig(K, M):
-    from scipy.linalg import eigh
-
-    lam, Phi = eigh(K, M)
-    return lam, Phi
 
 
 @dataclass
@@ -776,7 +775,7 @@ def _inputs(model: _Model, hz, f_ref, t):
         if np.any(np.abs(U[silent]) > 0):
             j = int(np.flatnonzero(silent & (np.abs(U) > 0))[0])
             raise TopologyError(
-                f"{_where(model.train)}: {ch_label(model, j)} is excited but has no mesh "
+                f"{_where(model.train)}: {_input_label(model, j)} is excited but has no mesh "
                 "frequency (give the gears teeth)"
             )
         ph = np.exp(2j * np.pi * t[:, None] * f[None, :])
@@ -785,7 +784,7 @@ def _inputs(model: _Model, hz, f_ref, t):
     return u, ud
 
 
-def ch_label(model, j) -> str:
+def _input_label(model, j) -> str:
     kind, comp, inp = model.P.channels.inputs[j]
     return f"input {inp} of {kind} {comp!r}"
 
