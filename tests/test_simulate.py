@@ -148,6 +148,12 @@ def test_backlash_with_a_large_mean_load_equals_the_linear_simulation():
     np.testing.assert_allclose(nl.y, lin.y, rtol=0, atol=1e-9 * scale.max())
     F = lin.mesh_force("p-g")
     assert F.mean() == pytest.approx(1000.0, rel=0.02)  # the static mesh force
+    # a constant mesh: with backlash it is split out of K_0 (rho = 1), without it stays
+    plain = _pair()
+    lin = gt.simulate(plain, 0.05, **kw)
+    nl = gt.simulate(plain, 0.05, backlash=2e-5, **kw)
+    assert np.all(nl.contact["p-g"] == 1)
+    np.testing.assert_allclose(nl.y, lin.y, rtol=0, atol=1e-9 * np.abs(lin.y).max())
 
 
 def test_time_varying_stiffness_against_an_independent_solve_ivp():
