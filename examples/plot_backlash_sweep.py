@@ -15,7 +15,7 @@ the state the last one ended in. Speeding up, the response stays on the linear b
 until the teeth start to separate; slowing down it stays on the contact-loss branch
 below the speed where the up-sweep left the linear one: between the two, two responses
 coexist (the hysteresis), and at its ends the amplitude jumps. Without backlash the
-two sweeps are the same curve.
+two sweeps are the same curve, the frequency response's.
 
 Run: ``python examples/plot_backlash_sweep.py [OUT_DIR]`` (with OUT_DIR, the figure is
 written there as ``backlash_sweep.png``).
@@ -37,26 +37,33 @@ train.add_mesh("p", "g", stiffness=2e8, ste=1e-6)
 
 f_mesh_mode = train.modes().frequencies_hz[1]
 resonance_rpm = f_mesh_mode * 60 / 20  # the pinion speed whose mesh frequency is it
-speeds = resonance_rpm * np.linspace(0.8, 1.1, 31)
+speeds = resonance_rpm * np.linspace(0.82, 1.1, 29)
 force = 1000.0  # mean mesh force, N: balanced torques on both gears (r = 0.02, 0.06 m)
 common = dict(
     input="p",
     rpm=speeds,
-    periods=60,
+    periods=50,
     load={"p": force * 0.02, "g": force * 0.06},
     damping=0.05,
     steps_per_period=20,
     excitation=gt.Excitation(friction=False),
 )
-linear = gt.simulate_sweep(train, **common)
 nonlinear = gt.simulate_sweep(train, backlash=50e-6, **common)
+# without backlash the steady response is the frequency response's, RMS = |F| / sqrt 2,
+# at the frequency where the integrator's rule responds as the continuous system does:
+# tan(pi f dt) / (pi dt) (docs/simulation.md; 20 steps per period move it by 0.8 %)
+f_mesh = 20 * speeds / 60
+dt = 1 / (f_mesh * common["steps_per_period"])
+warped = np.tan(np.pi * f_mesh * dt) / (np.pi * dt)
+frf = gt.frf(train, warped, damping=0.05, excitation=common["excitation"])
+linear = np.abs(frf.mesh_force("p-g")) / np.sqrt(2)
 
 print(f"mesh mode {f_mesh_mode:.0f} Hz: resonance at {resonance_rpm:.0f} rpm of the pinion")
 print("  rpm    linear    up       down     apart (up, down)")
 for i, n in enumerate(speeds):
     up, down = nonlinear.up["p-g"], nonlinear.down["p-g"]
     print(
-        f"{n:7.0f} {linear.up['p-g']['rms'][i]:8.1f} {up['rms'][i]:8.1f} {down['rms'][i]:8.1f}"
+        f"{n:7.0f} {linear[i]:8.1f} {up['rms'][i]:8.1f} {down['rms'][i]:8.1f}"
         f"   {up['loss'][i]:.2f}, {down['loss'][i]:.2f}"
     )
 gap = np.abs(nonlinear.hysteresis("p-g"))
@@ -75,7 +82,7 @@ print(f"at {resonance_rpm:.0f} rpm the teeth are apart {share:.0f} % of the time
 
 fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.5), layout="constrained")
 ax = left
-ax.plot(speeds, linear.up["p-g"]["rms"], "k-", lw=1, label="no backlash")
+ax.plot(speeds, linear, "k-", lw=1, label="no backlash (gt.frf)")
 nonlinear.plot("p-g", ax=ax)
 ax.set_ylabel("RMS dynamic mesh force (N)")
 ax.set_title("speed up and down through the mesh resonance")
