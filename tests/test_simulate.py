@@ -192,6 +192,24 @@ def test_time_varying_stiffness_against_an_independent_solve_ivp():
     assert errors[0] / errors[1] == pytest.approx(4.0, rel=0.1)  # second order
 
 
+def test_phased_rectangular_meshes_converge_at_second_order():
+    """Six meshes of a star gearbox, the planets' phased by thirds of a mesh cycle: the
+    stiffness jumps inside steps (split there; the sun and ring meshes of a planet jump
+    at the same instant up to round-off) and the DTE converges as the step squared."""
+    t = gt.load(Path(__file__).parents[1] / "examples" / "star.toml")
+    meshes = [e.name for e in t.elements() if "variation" in gt.components.kind(e.kind).table_names]
+    assert len(meshes) == 6
+    for m in meshes:
+        t.set(m, "variation", {"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.5})
+    kw = dict(input="star.sun", rpm=3000.0, damping=0.03)
+    ref = gt.simulate(t, 0.004, steps_per_period=800, **kw).dte("star.sun-p2")
+    err = []
+    for N in (100, 200):
+        x = gt.simulate(t, 0.004, steps_per_period=N, **kw).dte("star.sun-p2")
+        err.append(np.abs(x - ref[:: 800 // N]).max() / np.ptp(ref))
+    assert err[0] < 0.01 and err[0] / err[1] > 3.0
+
+
 def test_contact_is_lost_near_resonance_with_a_small_load():
     t = _torsional()
     rpm = 3 * _torsional_hz()  # mesh frequency at the mesh mode (20 / 60 rev)

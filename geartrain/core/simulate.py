@@ -96,6 +96,10 @@ MAX_VALUES = 400_000_000
 #: factorised once (more: solved at every step).
 MAX_LEVELS = 64
 
+#: Stiffness jumps closer than this many steps to each other or to a step's end are
+#: taken as one, at that end (a sub-step that short would only lose digits).
+JUMP_TOL = 1e-6
+
 #: A mode whose omega^2 is below this fraction of the largest is a rigid-body mode.
 RIGID_REL = 1e-12
 
@@ -308,7 +312,7 @@ class _Model:
         from .kinematics import speeds
 
         s = speeds(self.train, self.input, rpm)
-        hz = {m: float(abs(f)) for m, f in s.mesh_hz.items()}
+        hz = {m: float(abs(f)) for m, f in s.mesh_hz.items() if f is not None}
         if not hz or max(hz.values()) <= 0:
             raise TopologyError(
                 f"{_where(self.train)}: no mesh with teeth turns: no mesh frequency "
@@ -831,10 +835,14 @@ def _jumps(model: _Model, hz, t) -> np.ndarray:
             out.append((m + edge) / f)
     if not out:
         return np.zeros(0)
-    tj = np.unique(np.concatenate(out))
-    tj = tj[(tj > 0) & (tj < end)]
+    # jumps closer than JUMP_TOL steps (the same phase of two meshes, up to round-off)
+    # are one, and one that close to a step's end is at that end
+    tj = np.sort(np.concatenate(out))
+    tj = tj[(tj > JUMP_TOL * h) & (tj < end - JUMP_TOL * h)]
+    if len(tj):
+        tj = tj[np.concatenate([[True], np.diff(tj) > JUMP_TOL * h])]
     k = tj / h
-    return tj[np.abs(k - np.round(k)) > 1e-9]
+    return tj[np.abs(k - np.round(k)) > JUMP_TOL]
 
 
 def _piecewise(model: _Model) -> bool:
