@@ -20,6 +20,7 @@ from .core.harmonic import HarmonicAnalysis, frf
 from .core.hill import PeriodicResponse, periodic
 from .core.modes import Modes, modal_analysis
 from .core.response import Response, frequency_grid
+from .core.simulate import Simulation, SweepResult, simulate, simulate_sweep
 from .core.speed_modes import SpeedModes, modes_at_speed
 from .core.study import Study, StudyResult
 from .core.train import GROUND, GearTrain
@@ -56,6 +57,8 @@ __all__ = [
     "RayleighDamping",
     "Response",
     "RunupResult",
+    "Simulation",
+    "SweepResult",
     "Study",
     "StudyResult",
     "ParameterError",
@@ -81,4 +84,6 @@ __all__ = [
     "StabilityChart",
     "stability",
     "stability_chart",
+    "simulate",
+    "simulate_sweep",
 ]

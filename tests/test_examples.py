@@ -203,3 +203,19 @@ def test_internal_pair_example_contact_ratio_kinematics_and_flank():
     for body, force, sign in (("ring", -n, 1), ("pinion", n, -1)):
         r = P - np.array(t.design_data(body)["position"])
         assert sign * (r[0] * force[1] - r[1] * force[0]) * s[body] > 0
+
+
+def test_backlash_sweep_example_shows_its_jump(tmp_path, capsys, monkeypatch):
+    """The gallery's backlash sweep runs, writes its figure only where it is told, and
+    prints the speeds with two responses (the hysteresis below the mesh resonance)."""
+    import runpy
+    import sys
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    monkeypatch.setattr(sys, "argv", ["plot_backlash_sweep.py", str(tmp_path)])
+    runpy.run_path(str(EXAMPLES / "plot_backlash_sweep.py"), run_name="__main__")
+    assert [p.name for p in tmp_path.iterdir()] == ["backlash_sweep.png"]
+    out = capsys.readouterr().out
+    assert "two responses between" in out

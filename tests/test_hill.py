@@ -460,3 +460,12 @@ def test_time_varying_runup_refuses_what_the_periodic_state_does_not_carry():
     wind = gt.load(Path(__file__).parent.parent / "examples" / "wind_turbine.toml")
     with pytest.raises(ParameterError, match="turning carrier"):
         gt.runup(wind, input="rotor", rpm=(5, 20, 3), time_varying=True)
+
+
+def test_the_time_varying_analyses_refuse_an_ste_series_they_would_not_see():
+    t = _pair({"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.5}, ste=0.0)
+    t.set("p-g", "ste_orders", {"amplitude": [1e-6, 2e-7]})
+    with pytest.raises(ParameterError, match=r"periodic: the STE series \(ste_orders\) of 'p-g'"):
+        gt.periodic(t, input="p", rpm=3000)
+    with pytest.raises(ParameterError, match=r"simulate: the STE series \(ste_orders\) of 'p-g'"):
+        gt.simulate(t, 0.01, input="p", rpm=3000)

@@ -330,6 +330,7 @@ class HillSystem:
 
     def __init__(self, train, *, damping: Any = 0.01, outputs=None, rigid_tol: float = RIGID_TOL):
         from .harmonic import _requested_kinds, _select
+        from .orders import refuse_series
         from .parametric import parametric
         from .train import GearTrain
 
@@ -339,6 +340,7 @@ class HillSystem:
         check_rigid_tol(rigid_tol)
         self.train = train
         self.P = P = parametric(train, _requested_kinds(outputs))
+        refuse_series(train, P.channels.inputs, "periodic")
         ch = P.channels
         sel = _select(ch.outputs, outputs)
         self.outputs = [ch.outputs[i] for i in sel]

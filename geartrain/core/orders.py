@@ -335,3 +335,33 @@ def runout_ste(train, body: str, table: Mapping, sense: int, groups=None) -> dic
                 dy = Cd[i_e, 0, coords.index(f"y_{role}")]
                 out[grp.names[i_e]] = complex(-rot * (dx - 1j * sense * dy))
     return out
+
+
+def refuse_series(train, inputs, analysis: str) -> None:
+    """Refuse a train whose inputs have a series (a mesh's ``ste_orders``) in an
+    analysis that reads only each input's field (its ``ste``): it would see no STE.
+
+    Parameters
+    ----------
+    train : GearTrain
+    inputs : list of (kind, component, input)
+        The input channels.
+    analysis : str
+        Its name, for the message.
+
+    Returns
+    -------
+    None
+
+    Raises
+    ------
+    ParameterError
+        Naming the components with a series.
+    """
+    series = input_series(train, inputs)
+    if series:
+        names = sorted({inputs[j][1] for j in series})
+        raise ParameterError(
+            f"{analysis}: the STE series (ste_orders) of {', '.join(repr(n) for n in names)} "
+            "are not carried by the time-varying analyses yet; give those meshes `ste`"
+        )
