@@ -349,6 +349,24 @@ def _parse_load(text: str):
         ) from None
 
 
+def _refuse_plot_target(args) -> None:
+    """Refuse an existing ``--plot`` file without ``--force`` before any numerics."""
+    if args.plot:
+        from .core.files import check_target
+
+        check_target(args.plot, overwrite=args.force)
+
+
+def _write_plot(args, result, module: str, function: str) -> None:
+    """Write ``--plot`` with ``geartrain.views.<module>.<function>`` (imported only then:
+    matplotlib is loaded only by a command that draws)."""
+    if args.plot:
+        import importlib
+
+        plot = getattr(importlib.import_module(f"geartrain.views.{module}"), function)
+        plot(result, path=args.plot, overwrite=args.force)
+
+
 def _cmd_runup(args) -> int:
     from .core.units import unit_of
     from .views.runup import runup
@@ -357,10 +375,7 @@ def _cmd_runup(args) -> int:
     rpm = _parse_rpm(args.rpm)
     orders = None if args.orders is None else _parse_orders(args.orders)
     load = None if args.load is None else _parse_load(args.load)
-    if args.plot:  # refused before any numerics
-        from .core.files import check_target
-
-        check_target(args.plot, overwrite=args.force)
+    _refuse_plot_target(args)
     r = runup(
         train,
         input=args.input,
@@ -373,10 +388,7 @@ def _cmd_runup(args) -> int:
     )
     if args.units:
         r = r.to_units(args.units)
-    if args.plot:
-        from .views.runup import plot_runup
-
-        plot_runup(r, path=args.plot, overwrite=args.force)
+    _write_plot(args, r, "runup", "plot_runup")
     if args.json:
         print(_strict_json(r.to_dict(), indent=2))
         return 0
@@ -401,15 +413,9 @@ def _cmd_stability(args) -> int:
 
     train = resolve_train(args.train)
     rpm = _parse_rpm(args.rpm)
-    if args.plot:  # refused before any numerics
-        from .core.files import check_target
-
-        check_target(args.plot, overwrite=args.force)
+    _refuse_plot_target(args)
     r = stability(train, input=args.input, rpm=rpm, damping=args.damping)
-    if args.plot:
-        from .views.stability import plot_stability
-
-        plot_stability(r, path=args.plot, overwrite=args.force)
+    _write_plot(args, r, "stability", "plot_stability")
     if args.json:
         print(_strict_json(r.to_dict(), indent=2))
         return 0
@@ -493,10 +499,7 @@ def _cmd_campbell(args) -> int:
     orders = _parse_orders(args.orders)
     if args.top < 0:
         raise GearTrainError(f"--top must be >= 0 (0: every crossing), got {args.top}")
-    if args.plot:  # refused before any numerics
-        from .core.files import check_target
-
-        check_target(args.plot, overwrite=args.force)
+    _refuse_plot_target(args)
     c = campbell(
         train,
         input=args.input,
@@ -506,10 +509,7 @@ def _cmd_campbell(args) -> int:
         combination=args.combination,
         at_speed=not args.at_rest,
     )
-    if args.plot:
-        from .views.campbell import plot_campbell
-
-        plot_campbell(c, path=args.plot, overwrite=args.force)
+    _write_plot(args, c, "campbell", "plot_campbell")
     if args.json:
         out = c.to_dict()
         out["units"] = {"system": train.units, **CAMPBELL_UNITS}
