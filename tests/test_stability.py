@@ -403,3 +403,23 @@ def test_damped_rigid_body_velocity_is_kept():
     ours = F.multipliers[0, 0]
     np.testing.assert_allclose(np.sort(np.abs(ours)), np.sort(np.abs(ref)), atol=1e-8)
     assert np.min(np.abs(np.abs(ours) - np.exp(-c * T))) < 1e-9
+
+
+def test_the_periodic_analyses_warn_where_the_train_is_parametrically_unstable():
+    """Inside an instability tongue no periodic state exists: the harmonic balance, the
+    time-varying run-up and the simulation (full contact) say so instead of returning
+    numbers that look steady (the tongue of examples/spur_pair_varying.toml at 1 %
+    modal damping, 8839-8960 rpm, from gt.stability)."""
+    from geartrain.errors import GearTrainWarning
+
+    t = gt.load(TRAIN)
+    t.set("p-g", "ste", 1e-6)
+    (region,) = gt.stability(t, input="p", rpm=(8000, 9500, 61), damping=0.01).regions
+    inside = (region.rpm_from + region.rpm_to) / 2
+    with pytest.warns(GearTrainWarning, match="periodic: .* parametrically unstable at"):
+        gt.periodic(t, input="p", rpm=inside, damping=0.01)
+    with pytest.warns(GearTrainWarning, match="simulate: .* parametrically unstable"):
+        gt.simulate(t, 0.002, input="p", rpm=inside, damping=0.01)
+    with pytest.warns(GearTrainWarning, match=r"runup \(time_varying\): .* unstable at"):
+        gt.runup(t, input="p", rpm=(8900, 9400, 3), damping=0.01, time_varying=True)
+    gt.periodic(t, input="p", rpm=7000, damping=0.01)  # outside: no warning (an error here)

@@ -482,3 +482,68 @@ def _magnus(systems, P_list, period, T, n) -> np.ndarray:
 def is_unstable(max_modulus: np.ndarray) -> np.ndarray:
     """Unstable where the largest multiplier modulus exceeds ``1 + UNSTABLE_TOL``."""
     return np.asarray(max_modulus) > 1.0 + UNSTABLE_TOL
+
+
+def warn_if_unstable(train, P, input: str, speeds_rpm, damping, analysis: str) -> None:
+    """Warn where the train is parametrically unstable at ``speeds_rpm``: there its
+    periodic state is never reached (the response grows without bound), whatever a
+    periodic analysis or a finite simulation returns.
+
+    The check is the exact Floquet analysis of :func:`floquet` under the same damping,
+    where it can be told: a bare or single modal ratio, or element damping (a modal
+    ratio per mode, Rayleigh damping, or incommensurate mesh periods: no check).
+
+    Parameters
+    ----------
+    train : GearTrain
+    P : Parametric
+        Its constant and varying parts (:func:`geartrain.core.parametric.parametric`).
+    input : str
+        The body whose speed is given.
+    speeds_rpm : array_like
+        Input speeds, rpm.
+    damping
+        The analysis's damping (:func:`geartrain.core.damping.resolve`).
+    analysis : str
+        Its name, for the message.
+
+    Returns
+    -------
+    None
+    """
+    from ..errors import GearTrainError, warn
+    from .damping import ElementDamping, ModalDamping, resolve
+    from .parametric import cycles_per_revolution
+
+    if not P.elements:
+        return
+    model = resolve(damping)
+    if isinstance(model, ElementDamping):
+        Z = None
+    elif isinstance(model, ModalDamping) and np.ndim(model.zeta) == 0:
+        Z = float(model.zeta)
+    else:
+        return
+    speeds = np.atleast_1d(np.asarray(speeds_rpm, dtype=float))
+    speeds = speeds[speeds > 0]
+    if not len(speeds):
+        return
+    try:
+        cpr = cycles_per_revolution(train, P.elements, input)
+        period = common_period(cpr, [e.name for e in P.elements])
+        top = floquet([modal_system(P, Z)], [P], period, speeds).max_modulus[0]
+    except GearTrainError:  # incommensurate periods, a smooth stiffness that will not settle
+        return
+    bad = is_unstable(top)
+    if np.any(bad):
+        where = speeds[bad]
+        at = (
+            f"{where[0]:.6g} rpm"
+            if len(where) == 1
+            else (f"{len(where)} of its speeds, {where.min():.6g}-{where.max():.6g} rpm")
+        )
+        warn(
+            f"{analysis}: train {train.name!r} is parametrically unstable at {at} (largest "
+            f"Floquet multiplier {top[bad].max():.6g} > 1): no periodic state exists there "
+            "and the response grows without bound; see gt.stability"
+        )

@@ -906,7 +906,7 @@ def periodic(
     1000.0
     """
     system = HillSystem(train, damping=damping, outputs=outputs)
-    return steady_state(
+    result = steady_state(
         system,
         input,
         rpm,
@@ -916,3 +916,7 @@ def periodic(
         tol=tol,
         orders=orders,
     )
+    from .floquet import warn_if_unstable
+
+    warn_if_unstable(train, system.P, input, rpm, damping, "periodic")
+    return result

@@ -701,6 +701,10 @@ def simulate(
     )
     rpm = check_number(_where(train), "rpm", rpm, minimum=0.0)
     initial = _check_initial(train, initial, model.n)
+    from .floquet import warn_if_unstable
+
+    # with full tooth contact: a backlash bounds the growth by losing it
+    warn_if_unstable(train, model.P, input, rpm, damping, "simulate")
     return _run(model, rpm, duration, transient, steps_per_period, allow_coarse, initial)
 
 

@@ -61,6 +61,9 @@ def periodic_components(
     from .campbell import mesh_name
 
     system = HillSystem(train, damping=damping, outputs=["mesh_force", "bearing_force"])
+    from ..core.floquet import warn_if_unstable
+
+    warn_if_unstable(train, system.P, input, speeds, damping, "runup (time_varying)")
     meshes = [c for _, c, inp in system.inputs if inp == "ste"]
     by_order = {}
     for k in orders:
