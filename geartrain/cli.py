@@ -375,6 +375,11 @@ def _cmd_runup(args) -> int:
     rpm = _parse_rpm(args.rpm)
     orders = None if args.orders is None else _parse_orders(args.orders)
     load = None if args.load is None else _parse_load(args.load)
+    if args.time_varying and not any(e.attrs.get("variation") for e in train.elements()):
+        raise GearTrainError(
+            f"--time-varying: no mesh of train {train.name!r} has a stiffness `variation` "
+            "(without one the run-up is the constant-stiffness one: drop --time-varying)"
+        )
     _refuse_plot_target(args)
     r = runup(
         train,
@@ -421,6 +426,8 @@ def _cmd_stability(args) -> int:
         return 0
     n = r.speeds_rpm
     damp = "element damping" if r.damping is None else f"modal damping {r.damping:g}"
+    if not r.damped:
+        damp = "undamped (no --damping, no element damping)"
     print(
         f"{train.name}: {args.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), {damp}; "
         f"{r.method}; largest multiplier {r.max_multiplier.max():.6g}"
@@ -451,6 +458,16 @@ def _parse_torques(text: str) -> dict[str, float]:
     return out
 
 
+def _bare_or_unit(text: str | None):
+    """An option's value: a bare number (in the train's system) or a string with a unit."""
+    if text is None:
+        return None
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
 def _cmd_simulate(args) -> int:
     from .core.simulate import simulate
 
@@ -461,7 +478,7 @@ def _cmd_simulate(args) -> int:
         args.duration,
         input=args.input,
         rpm=args.rpm,
-        backlash=args.backlash,
+        backlash=_bare_or_unit(args.backlash),
         load=load,
         damping=args.damping,
         steps_per_period=args.steps,
@@ -914,7 +931,10 @@ def build_parser() -> argparse.ArgumentParser:
     si.add_argument("--input", required=True, help="the body whose speed is given")
     si.add_argument("--rpm", type=float, required=True, help="its speed, rpm (> 0)")
     si.add_argument("--duration", type=float, required=True, help="seconds simulated (> 0)")
-    si.add_argument("--backlash", type=float, help="backlash of every mesh (length; default none)")
+    si.add_argument(
+        "--backlash",
+        help='backlash of every mesh (a length, or with a unit: "50 um"; default none)',
+    )
     si.add_argument("--load", help="constant torques BODY=T,BODY=T, balanced (default none)")
     si.add_argument(
         "--damping",

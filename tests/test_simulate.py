@@ -314,3 +314,12 @@ def test_cli_simulate_json_and_errors(capsys):
     assert "duration must be > 0" in capsys.readouterr().err
     assert main(argv[:8] + ["--backlash", "-1"]) == 2
     assert "backlash" in capsys.readouterr().err
+
+
+def test_backlash_takes_a_unit_like_every_length():
+    t = gt.load(Path(__file__).parents[1] / "examples" / "spur_pair_varying.toml")
+    bare = gt.simulate(t, 0.001, input="p", rpm=5000, backlash=5e-6)
+    unit = gt.simulate(t, 0.001, input="p", rpm=5000, backlash="5 um")
+    assert unit.backlash["p-g"] == pytest.approx(bare.backlash["p-g"], rel=1e-12)
+    with pytest.raises(ParameterError, match=r"simulate: backlash = '5 kg'.*\[length\]"):
+        gt.simulate(t, 0.001, input="p", rpm=5000, backlash="5 kg")

@@ -423,3 +423,22 @@ def test_the_periodic_analyses_warn_where_the_train_is_parametrically_unstable()
     with pytest.warns(GearTrainWarning, match=r"runup \(time_varying\): .* unstable at"):
         gt.runup(t, input="p", rpm=(8900, 9400, 3), damping=0.01, time_varying=True)
     gt.periodic(t, input="p", rpm=7000, damping=0.01)  # outside: no warning (an error here)
+
+
+def test_cli_says_undamped_and_json_names_the_unit_system(capsys):
+    from geartrain.cli import main
+
+    assert main(["stability", str(TRAIN), "--input", "p", "--rpm", "500:12000:20"]) == 0
+    assert "undamped (no --damping, no element damping)" in capsys.readouterr().out
+    assert main(["stability", str(TRAIN), "--input", "p", "--rpm", "500:12000:20", "--json"]) == 0
+    units = json.loads(capsys.readouterr().out)["units"]
+    assert units["system"] == gt.load(TRAIN).units and units["rpm_from"].startswith("rpm")
+
+
+def test_cli_runup_time_varying_needs_a_varying_mesh(capsys):
+    from geartrain.cli import main
+
+    model_c = Path(__file__).parents[1] / "examples" / "model_c_teeth.toml"
+    args = ["runup", str(model_c), "--input", "driver", "--rpm", "300:6000:5", "--time-varying"]
+    assert main(args) == 2
+    assert "--time-varying: no mesh of train" in capsys.readouterr().err

@@ -75,6 +75,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import ParameterError, ResourceError, TopologyError
+from . import quantities
 from .orders import refuse_series
 from .parametric import VARIATION, parametric
 from .validation import check_number
@@ -120,7 +121,9 @@ def _check_backlash(train, value, candidates: list[str]) -> dict[str, float]:
         return {}
 
     def one(mesh, b):
-        return check_number(f"simulate: mesh {mesh!r}", "backlash", b, minimum=0.0, strict=False)
+        where = "simulate" if mesh is None else f"simulate: mesh {mesh!r}"
+        b = quantities.convert(where, "backlash", b, "length", train.units)  # "50 um"
+        return check_number(where, "backlash", b, minimum=0.0, strict=False)
 
     if isinstance(value, Mapping):
         out = {}
@@ -131,7 +134,7 @@ def _check_backlash(train, value, candidates: list[str]) -> dict[str, float]:
                 )
             out[m] = one(m, b)
         return out
-    b = one("every", value)
+    b = one(None, value)
     return {m: b for m in candidates}
 
 

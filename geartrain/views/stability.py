@@ -113,6 +113,10 @@ class Stability:
     method : str
     accuracy : float
         0 (exact product) or the smooth integration's last change of ``max_multiplier``.
+    system : str
+        The train's unit system (:mod:`geartrain.core.units`).
+    damped : bool
+        Whether any damping acts (a modal ratio > 0, or element damping in the train).
     """
 
     train: str
@@ -129,6 +133,8 @@ class Stability:
     damping: float | None = None
     method: str = ""
     accuracy: float = 0.0
+    system: str = ""
+    damped: bool = True
 
     def to_dict(self) -> dict:
         """Plain data (JSON), the contract: ``speeds_rpm``, ``mesh_frequency_hz`` (``{mesh:
@@ -152,8 +158,15 @@ class Stability:
             "method": self.method,
             "accuracy": self.accuracy,
             "units": {
+                "system": self.system,
                 "speeds_rpm": "rpm of the input body",
+                "rpm_from": "rpm of the input body",
+                "rpm_to": "rpm of the input body",
+                "peak_rpm": "rpm of the input body",
                 "mesh_frequency_hz": "Hz",
+                "natural_frequencies_hz": "Hz (the mean, time-invariant system's)",
+                "damping": "modal damping ratio of the mean system (null: element damping)",
+                "accuracy": "1 (last change of max_multiplier; 0 for the exact product)",
                 "max_multiplier": "1 (modulus of the Floquet multiplier over one period)",
                 "modes": "mode numbers, 1-based, as geartrain modes prints them",
                 "harmonic": "multiple of the common period's frequency",
@@ -363,6 +376,8 @@ def stability(
         damping=Z,
         method=F.method,
         accuracy=F.accuracy,
+        system=train.units,
+        damped=bool(Z) if Z is not None else bool(np.any(P.C)),
     )
 
 
