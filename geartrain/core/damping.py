@@ -127,6 +127,33 @@ def resolve(damping) -> ModalDamping | RayleighDamping | ElementDamping:
     )
 
 
+def damping_matrix(model, M, K, C_element, modes=None) -> np.ndarray:
+    """The damping matrix that a damping model puts on a system (the module docstring):
+    ``M Phi diag(2 zeta_r omega_r) Phi^T M`` for :class:`ModalDamping` (rigid-body modes
+    undamped), else ``alpha M + beta K`` plus the elements' own ``C_element`` where the
+    model lets them act.
+
+    Parameters
+    ----------
+    model : ModalDamping, RayleighDamping or ElementDamping
+    M, K, C_element : ndarray, shape (..., n, n)
+        Mass, stiffness and element damping, in the coordinates wanted.
+    modes : (shapes, lam, rigid), optional
+        Mass-normalised mode shapes (n, m) in those coordinates, their squared circular
+        frequencies and rigid-body flags; needed for :class:`ModalDamping`.
+
+    Returns
+    -------
+    ndarray, shape (..., n, n)
+    """
+    if isinstance(model, ModalDamping):
+        shapes, lam, rigid = modes
+        c = 2 * model.ratios(rigid) * np.sqrt(np.where(rigid, 0.0, lam))
+        return M @ (shapes * c) @ shapes.T @ M
+    C = model.alpha * M + model.beta * K
+    return C + C_element if model.element else C
+
+
 def effective_masses(train: GearTrain, name: str) -> dict[str, float]:
     """The mass each deflection of element ``name`` acts on: ``1 / (Cd M^-1 Cd^T)``
     over the DOFs it moves, from the element and body matrices (a bearing: the body's

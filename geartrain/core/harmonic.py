@@ -24,7 +24,7 @@ from ..errors import GearTrainError, ParameterError, TopologyError, warn
 from . import kernels
 from .assembly import assemble, element_groups, require_dense
 from .channels import build_channels, lines_of_action, output_kinds
-from .damping import ElementDamping, ModalDamping, resolve
+from .damping import ElementDamping, ModalDamping, damping_matrix, resolve
 from .excitation import Excitation
 from .memory import require
 from .modes import RIGID_TOL, check_rigid_tol, eigensolution
@@ -411,10 +411,8 @@ class HarmonicAnalysis:
         else:
             if self.batch_shape:
                 raise ParameterError("batched variants take modal damping only")
-            C = damping.alpha * self.system.M + damping.beta * self.system.K
-            if damping.element:
-                C = C + self.system.C
-            self.C = C
+            sysm = self.system
+            self.C = C = damping_matrix(damping, sysm.M, sysm.K, sysm.C)
             self.proportional, self.modal_damping = _is_proportional(Phi, C)
             if self.residual is not None and np.any(C[..., red.condensed, :]):
                 # a massless DOF that a damping matrix acts on moves with it, not

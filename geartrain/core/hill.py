@@ -56,7 +56,7 @@ import numpy as np
 
 from ..errors import ParameterError, TopologyError
 from .assembly import assemble
-from .damping import ModalDamping, RayleighDamping, resolve
+from .damping import damping_matrix, resolve
 from .excitation import Excitation
 from .memory import require
 from .modes import RIGID_TOL, check_rigid_tol, eigensolution
@@ -352,13 +352,7 @@ class HillSystem:
             Phi = np.linalg.lstsq(T, Phi, rcond=None)[0]
         self.rigid_shapes = Phi[:, rigid]
         self.lam_max = float(lam.max()) if lam.size else 1.0
-        if isinstance(damping, ModalDamping):
-            c = 2 * damping.ratios(rigid) * np.sqrt(lam)
-            self.C = P.M @ (Phi * c) @ Phi.T @ P.M
-        elif isinstance(damping, RayleighDamping):
-            self.C = damping.alpha * P.M + damping.beta * P.K
-        else:
-            self.C = P.C.copy()
+        self.C = damping_matrix(damping, P.M, P.K, P.C, (Phi, lam, rigid))
         # the modal path where the damping is proportional (as gt.frf decides)
         Cm = Phi.T @ self.C @ Phi
         cr = np.diag(Cm).copy()

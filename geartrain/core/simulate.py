@@ -178,7 +178,7 @@ class _Model:
 
     def __init__(self, train, *, backlash, load, excitation, damping, outputs):
         from ..components import kind as kind_of
-        from .damping import ModalDamping, RayleighDamping, resolve
+        from .damping import damping_matrix, resolve
         from .excitation import Excitation
         from .harmonic import _requested_kinds, _select
 
@@ -214,15 +214,7 @@ class _Model:
         rigid = lam <= RIGID_REL * lam.max()
         self._Phi, self._lam, self._rigid = Phi, lam, rigid
         dmp = self.damping
-        if isinstance(dmp, ModalDamping):
-            zeta = dmp.ratios(rigid)
-            w = np.sqrt(np.where(rigid, 0.0, lam))
-            MPhi = P.M @ Phi
-            self.C = MPhi @ np.diag(2 * zeta * w) @ MPhi.T
-        elif isinstance(dmp, RayleighDamping):
-            self.C = dmp.alpha * P.M + dmp.beta * P.K
-        else:
-            self.C = P.C
+        self.C = damping_matrix(dmp, P.M, P.K, P.C, (Phi, lam, rigid))
         G_rate, Cv, D_rate = ch.damped_by(dmp.element, dmp.beta)
         n_out = len(ch.outputs)
         if Cv is None:
