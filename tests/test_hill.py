@@ -455,7 +455,8 @@ def test_a_mesh_phase_delays_the_whole_periodic_state():
 def test_time_varying_runup_refuses_what_the_periodic_state_does_not_carry():
     t = _pair({"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.5}, ste=0.0)
     t.set("p-g", "ste_orders", {"amplitude": [1e-6, 2e-7]})
-    with pytest.raises(ParameterError, match="does not carry STE series"):
+    # the periodic state's own refusal (core.orders.refuse_series)
+    with pytest.raises(ParameterError, match=r"the STE series \(ste_orders\) of 'p-g' are not"):
         gt.runup(t, input="p", rpm=(500, 6000, 4), time_varying=True)
     wind = gt.load(Path(__file__).parent.parent / "examples" / "wind_turbine.toml")
     with pytest.raises(ParameterError, match="turning carrier"):

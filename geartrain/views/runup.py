@@ -460,11 +460,6 @@ def runup(
     if time_varying:  # the periodic state of the time-varying train at every speed
         from .periodic_runup import periodic_components
 
-        if series:  # the periodic state reads each mesh's `ste` (all orders alike)
-            raise ParameterError(
-                f"runup: time_varying=True does not carry STE series yet: mesh(es) "
-                f"{', '.join(sorted(series))} have ste_orders (give them `ste` instead)"
-            )
         if analysis.frame is not None and analysis.frame.turning:
             raise ParameterError(
                 "runup: time_varying=True does not model a turning carrier's gyroscopic "
