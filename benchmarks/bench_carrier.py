@@ -2,7 +2,7 @@
 turns (examples/planetary_5.toml, driven at its carrier), over ``--speeds`` input speeds
 (default 1,000), batched over speed against a Python loop of single-speed solves.
 
-* batched: :func:`geartrain.core.speed_modes.speed_frequencies` on one prepared problem
+* batched: :func:`geartrain.analysis.speed_modes.speed_frequencies` on one prepared problem
   (the gyroscopic state matrices of every speed stacked, one batched ``eigh``, or the
   batched general ``eig`` where the free rotation diverges), and the whole
   ``gt.campbell`` (frequencies, lines, crossings on the speed-dependent curves, the
@@ -33,7 +33,7 @@ for _key in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS"):
 import numpy as np  # noqa: E402
 
 import geartrain as gt  # noqa: E402
-from geartrain.core.speed_modes import prepare, speed_frequencies  # noqa: E402
+from geartrain.analysis.speed_modes import prepare, speed_frequencies  # noqa: E402
 
 TRAIN = Path(__file__).resolve().parents[1] / "examples" / "planetary_5.toml"
 INPUT = "s5.carrier"

@@ -41,7 +41,7 @@ import sys
 from geartrain import cli
 sys.stdout = open(__import__("os").devnull, "w")
 cli.main({FRF_ARGS!r})
-from geartrain.core import kernels
+from geartrain.numeric import kernels
 calls = kernels.calls
 path = "numba" if calls["numba"] else "numpy"
 print(f"{{path}} (calls: numpy {{calls['numpy']}}, numba {{calls['numba']}}); "

@@ -19,8 +19,8 @@ sys.path.insert(0, str(Path(__file__).parent))
 from chains import chain  # noqa: E402
 
 import geartrain as gt  # noqa: E402
-from geartrain.core.assembly import assemble, element_groups  # noqa: E402
-from geartrain.core.channels import build_channels  # noqa: E402
+from geartrain.numeric.assembly import assemble, element_groups  # noqa: E402
+from geartrain.numeric.channels import build_channels  # noqa: E402
 
 
 def median_time(fn, repeat):

@@ -36,7 +36,7 @@ for _key in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS"):
 import numpy as np  # noqa: E402
 
 import geartrain as gt  # noqa: E402
-from geartrain.core.hill import HillSystem, steady_state  # noqa: E402
+from geartrain.analysis.hill import HillSystem, steady_state  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))

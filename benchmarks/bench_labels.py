@@ -18,7 +18,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).parent))
 from chains import chain  # noqa: E402
 
-from geartrain.views.labels import label_modes  # noqa: E402
+from geartrain.analysis.labels import label_modes  # noqa: E402
 
 
 def median(fn, repeat):

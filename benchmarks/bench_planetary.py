@@ -42,8 +42,8 @@ import numpy as np  # noqa: E402
 import scipy.linalg  # noqa: E402
 
 import geartrain as gt  # noqa: E402
-from geartrain.core.assembly import assemble  # noqa: E402
-from geartrain.core.modes import modes_of_system  # noqa: E402
+from geartrain.analysis.modes import modes_of_system  # noqa: E402
+from geartrain.numeric.assembly import assemble  # noqa: E402
 
 # add_planetary writes LOA angles psi_n + alpha + 90 unreduced, so with 4 planets or
 # more the plausibility check warns about angles beyond 360 degrees that no user wrote

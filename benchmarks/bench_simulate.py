@@ -40,7 +40,7 @@ import numpy as np  # noqa: E402
 from scipy.integrate import solve_ivp  # noqa: E402
 
 import geartrain as gt  # noqa: E402
-from geartrain.core.simulate import _Model  # noqa: E402
+from geartrain.analysis.simulate import _Model  # noqa: E402
 
 TRAIN = Path(__file__).parents[1] / "examples" / "model_c_teeth.toml"
 RPM = 4500.0

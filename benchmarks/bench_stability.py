@@ -42,8 +42,8 @@ import numpy as np  # noqa: E402
 from scipy.integrate import solve_ivp  # noqa: E402
 
 import geartrain as gt  # noqa: E402
-from geartrain.core.floquet import modal_system  # noqa: E402
-from geartrain.core.parametric import parametric  # noqa: E402
+from geartrain.analysis.floquet import modal_system  # noqa: E402
+from geartrain.numeric.parametric import parametric  # noqa: E402
 
 ZETA = 0.01
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"

@@ -12,7 +12,7 @@ sys.path.insert(0, str(Path(__file__).parent))
 from chains import chain  # noqa: E402
 
 import geartrain as gt  # noqa: E402
-from geartrain.core.symbolic import symbolic_model  # noqa: E402
+from geartrain.numeric.symbolic import symbolic_model  # noqa: E402
 from geartrain.views.latex import to_latex  # noqa: E402
 
 gt.models.model_a().modes()  # sympy imported and element types derived once

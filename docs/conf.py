@@ -43,7 +43,7 @@ def _generate(app):
     of the three-planet set of examples/planetary_3.toml, and Lin & Parker's Table 2
     against the same set built by geartrain (docs/lin_parker.py)."""
     import geartrain as gt
-    from geartrain.core.symbolic import symbolic_model
+    from geartrain.numeric.symbolic import symbolic_model
     from geartrain.thesis.table import table_3_2_markdown
     from geartrain.views.latex import to_latex
 

@@ -23,7 +23,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import geartrain as gt
-from geartrain.views.labels import label_modes
+from geartrain.analysis.labels import label_modes
 from geartrain.views.plotting import plot_spectra, save_figure
 
 try:

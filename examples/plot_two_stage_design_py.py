@@ -26,8 +26,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import geartrain as gt
+from geartrain.analysis.labels import label_modes
 from geartrain.views.drawing import plot_topology
-from geartrain.views.labels import label_modes
 from geartrain.views.plotting import plot_spectra, save_figure
 
 train = gt.GearTrain("two-stage reduction from design data", units="m-N-s")

@@ -5,7 +5,7 @@ Wind-turbine drivetrain at speed: Campbell diagram and run-up, carrier turning
 The drivetrain of ``wind_turbine.toml`` driven at its rotor, 0-30 rpm (rated 22 rpm).
 Its planetary carrier turns with the rotor, so the set's members are analysed in the
 carrier's turning frame, with the gyroscopic and centripetal terms derived from their
-kinetic energy (:mod:`geartrain.core.gyroscopic`): every natural frequency is solved at
+kinetic energy (:mod:`geartrain.numeric.gyroscopic`): every natural frequency is solved at
 every speed (batched over speed), the translational pairs of the set split into a
 forward and a backward whirl, and the crossings are found on the speed-dependent
 curves. At 22 rpm the carrier turns at 2.3 rad/s, small against the set's modes

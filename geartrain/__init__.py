@@ -12,20 +12,28 @@ an element's matrices are derived, matplotlib only by plotting functions.
 
 from __future__ import annotations
 
-from . import geometry
-from .builders.planetary import PlanetarySet, add_planetary
-from .core.damping import ElementDamping, ModalDamping, RayleighDamping, set_damping_ratio
-from .core.excitation import Excitation
-from .core.harmonic import HarmonicAnalysis, frf
-from .core.hill import PeriodicResponse, periodic
-from .core.modes import Modes, modal_analysis
-from .core.response import Response, frequency_grid
-from .core.simulate import Simulation, SweepResult, simulate, simulate_sweep
-from .core.speed_modes import SpeedModes, modes_at_speed
-from .core.study import Study, StudyResult
-from .core.train import GROUND, GearTrain
-from .core.trainfile import dumps, load, loads, save
-from .errors import (
+from geartrain import (
+    geometry,
+    views,  # noqa: F401  (views register the drawers results plot with)
+)
+from geartrain.analysis.campbell import CampbellResult, campbell
+from geartrain.analysis.damping import (
+    ElementDamping,
+    ModalDamping,
+    RayleighDamping,
+    set_damping_ratio,
+)
+from geartrain.analysis.excitation import Excitation
+from geartrain.analysis.harmonic import HarmonicAnalysis, frf
+from geartrain.analysis.hill import PeriodicResponse, periodic
+from geartrain.analysis.modes import Modes, modal_analysis
+from geartrain.analysis.response import Response, frequency_grid
+from geartrain.analysis.runup import RunupResult, runup
+from geartrain.analysis.simulate import Simulation, SweepResult, simulate, simulate_sweep
+from geartrain.analysis.speed_modes import SpeedModes, modes_at_speed
+from geartrain.analysis.stability import Stability, StabilityChart, stability, stability_chart
+from geartrain.analysis.study import Study, StudyResult
+from geartrain.errors import (
     GearTrainError,
     GearTrainWarning,
     ParameterError,
@@ -33,12 +41,12 @@ from .errors import (
     TopologyError,
     TrainFileError,
 )
-from .thesis import models
-from .views.campbell import CampbellResult, campbell
-from .views.runup import RunupResult, runup
-from .views.stability import Stability, StabilityChart, stability, stability_chart
-
-__version__ = "0.1.0"
+from geartrain.model.planetary import PlanetarySet, add_planetary
+from geartrain.model.train import GROUND, GearTrain
+from geartrain.model.trainfile import dumps, load, loads, save
+from geartrain.numeric import checks, kinematics  # noqa: F401  (they provide the train's services)
+from geartrain.thesis import models
+from geartrain.version import __version__ as __version__
 
 __all__ = [
     "CampbellResult",

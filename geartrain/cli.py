@@ -13,9 +13,9 @@ import tempfile
 import warnings
 from pathlib import Path
 
-from .core.train import GearTrain
-from .errors import GearTrainError
-from .thesis.models import BUILTIN
+from geartrain.errors import GearTrainError
+from geartrain.model.train import GearTrain
+from geartrain.thesis.models import BUILTIN
 
 
 def _strict_json(data, **kw) -> str:
@@ -36,7 +36,7 @@ def resolve_train(spec: str) -> GearTrain:
         return BUILTIN[spec.lower()]()
     path = Path(spec)
     if path.suffix.lower() == ".toml" or path.exists():
-        from .core.trainfile import load
+        from geartrain.model.trainfile import load
 
         return load(path)
     raise GearTrainError(
@@ -47,7 +47,7 @@ def resolve_train(spec: str) -> GearTrain:
 def _cmd_modes_at_speed(args, train) -> int:
     """``modes --input BODY --rpm N``: the modes at that speed (carrier frame where a
     planetary carrier turns), beside those at rest and their labels."""
-    from .views.labels import label_modes
+    from geartrain.analysis.labels import label_modes
 
     if args.input is None or args.rpm is None:
         raise GearTrainError("modes at speed: give both --input BODY and --rpm N")
@@ -75,7 +75,7 @@ def _cmd_modes_at_speed(args, train) -> int:
 
 
 def _cmd_modes(args) -> int:
-    from .views.labels import label_modes
+    from geartrain.analysis.labels import label_modes
 
     train = resolve_train(args.train)
     if args.input is not None or args.rpm is not None:
@@ -126,8 +126,8 @@ def _planetary_sets(train, modes) -> list[dict]:
     whether their modes have the families (else why not)."""
     import math
 
-    from .views.planetary import find_sets
-    from .views.planetary_modes import set_modes
+    from geartrain.analysis.families import set_modes
+    from geartrain.model.sets import find_sets
 
     out = []
     for s in find_sets(train):
@@ -147,14 +147,14 @@ def _planetary_sets(train, modes) -> list[dict]:
 
 
 def _cmd_frf(args) -> int:
-    from .core.files import check_target
-    from .core.harmonic import frf
+    from geartrain.analysis.harmonic import frf
+    from geartrain.quantities.files import check_target
 
     train = resolve_train(args.train)
     for target in (args.csv, args.plot):  # refused before any numerics
         if target:
             check_target(target, overwrite=args.force)
-    from .core.excitation import Excitation
+    from geartrain.analysis.excitation import Excitation
 
     excitation = Excitation(harmonic=args.harmonic)
     r = frf(train, (args.fmin, args.fmax, args.points), excitation=excitation, damping=args.damping)
@@ -163,7 +163,7 @@ def _cmd_frf(args) -> int:
     if args.csv:
         r.to_csv(args.csv, overwrite=args.force)
     if args.plot:
-        from .views.plotting import axis_label, plot_spectra
+        from geartrain.views.plotting import axis_label, plot_spectra
 
         curves = {"summed bearing force": (r.frequency_hz, r.bearing_force_sum())}
         curves.update(
@@ -215,7 +215,7 @@ def _cmd_frf(args) -> int:
 def _frf_units(r, out: dict) -> dict:
     """The unit of each quantity key of ``out`` (a :meth:`Response.to_dict`), from
     :meth:`Response.unit`, and the train's unit system."""
-    from .errors import TopologyError
+    from geartrain.errors import TopologyError
 
     units = {"system": r.units, "frequency_hz": "Hz"}
     for key in out:
@@ -284,7 +284,7 @@ def _sweep_arguments(p, train_help: str, rpm_default: str) -> None:
 def _units_argument(p) -> None:
     """``--units SYSTEM``: print (and write) a command's dimensional results in another
     unit system than the train's (frequencies stay Hz, speeds rpm)."""
-    from .core.units import UNIT_SYSTEMS
+    from geartrain.quantities.units import UNIT_SYSTEMS
 
     p.add_argument(
         "--units",
@@ -352,7 +352,7 @@ def _parse_load(text: str):
 def _refuse_plot_target(args) -> None:
     """Refuse an existing ``--plot`` file without ``--force`` before any numerics."""
     if args.plot:
-        from .core.files import check_target
+        from geartrain.quantities.files import check_target
 
         check_target(args.plot, overwrite=args.force)
 
@@ -368,8 +368,8 @@ def _write_plot(args, result, module: str, function: str) -> None:
 
 
 def _cmd_runup(args) -> int:
-    from .core.units import unit_of
-    from .views.runup import runup
+    from geartrain.analysis.runup import runup
+    from geartrain.quantities.units import unit_of
 
     train = resolve_train(args.train)
     rpm = _parse_rpm(args.rpm)
@@ -414,7 +414,7 @@ def _cmd_runup(args) -> int:
 
 
 def _cmd_stability(args) -> int:
-    from .views.stability import stability
+    from geartrain.analysis.stability import stability
 
     train = resolve_train(args.train)
     rpm = _parse_rpm(args.rpm)
@@ -469,7 +469,7 @@ def _bare_or_unit(text: str | None):
 
 
 def _cmd_simulate(args) -> int:
-    from .core.simulate import simulate
+    from geartrain.analysis.simulate import simulate
 
     train = resolve_train(args.train)
     load = None if args.load is None else _parse_torques(args.load)
@@ -509,7 +509,7 @@ def _cmd_simulate(args) -> int:
 
 
 def _cmd_campbell(args) -> int:
-    from .views.campbell import campbell
+    from geartrain.analysis.campbell import campbell
 
     train = resolve_train(args.train)
     rpm = _parse_rpm(args.rpm)
@@ -566,8 +566,8 @@ def _cmd_campbell(args) -> int:
 
 
 def _cmd_latex(args) -> int:
-    from .core.symbolic import symbolic_model
-    from .views.latex import to_latex
+    from geartrain.numeric.symbolic import symbolic_model
+    from geartrain.views.latex import to_latex
 
     train = resolve_train(args.train)
     model = symbolic_model(train)
@@ -581,7 +581,7 @@ def _cmd_latex(args) -> int:
         title=train.name,
     )
     if args.output:
-        from .core.files import write_text
+        from geartrain.quantities.files import write_text
 
         write_text(Path(args.output), text, overwrite=args.force)
         print(f"wrote {args.output}")
@@ -591,7 +591,7 @@ def _cmd_latex(args) -> int:
 
 
 def _cmd_thesis(args) -> int:
-    from .thesis.table import reproduce_table_3_2, table_3_2_markdown
+    from geartrain.thesis.table import reproduce_table_3_2, table_3_2_markdown
 
     if args.out:  # the folder is checked before any numerics
         _check_out_dir(Path(args.out), args.force)
@@ -601,9 +601,9 @@ def _cmd_thesis(args) -> int:
     print(text)
     if not args.out:
         return 0
-    from .thesis import figures as thesis_figures
-    from .thesis import report as thesis_report
-    from .thesis import studies as thesis_studies
+    from geartrain.thesis import figures as thesis_figures
+    from geartrain.thesis import report as thesis_report
+    from geartrain.thesis import studies as thesis_studies
 
     final = Path(args.out)
     _check_out_dir(final, args.force)
@@ -707,7 +707,7 @@ def build_parser() -> argparse.ArgumentParser:
     -------
     argparse.ArgumentParser
     """
-    from . import __version__
+    from geartrain.version import __version__
 
     p = argparse.ArgumentParser(
         prog="geartrain", description="Vibration analysis of parallel-axis gear trains."
@@ -1017,7 +1017,7 @@ def _warning_printer():
     ``geartrain: warning: <message>`` on stderr: no Python source line (it would name
     geartrain's internals, or the CLI's own call), and no repeat when a check runs more
     than once in a command (modes, then their labels, each check the train)."""
-    from .errors import GearTrainWarning
+    from geartrain.errors import GearTrainWarning
 
     seen: set[tuple[type, str]] = set()
 

@@ -59,7 +59,8 @@ from pathlib import Path
 import numpy as np
 
 import geartrain as gt
-from geartrain.core import kernels, trainfile
+from geartrain.model import trainfile
+from geartrain.numeric import kernels
 
 ROOT = Path(__file__).resolve().parent.parent
 PACKAGE = Path(gt.__file__).resolve().parent

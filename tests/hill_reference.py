@@ -1,7 +1,7 @@
 """An independent periodic steady state for tests: time integration of the linear
 time-varying train with scipy's solve_ivp.
 
-The equations come straight from :func:`geartrain.core.parametric.parametric` (its
+The equations come straight from :func:`geartrain.numeric.parametric.parametric` (its
 reduced M, K_0, K_e and channels), the damping matrix from scipy's own eigensolver;
 nothing of the harmonic balance is used. The stiffness is integrated piece by piece
 between its switching times (a rectangular stiffness jumps), and the Fourier
@@ -15,7 +15,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.linalg import eigh
 
-from geartrain.core.parametric import parametric
+from geartrain.numeric.parametric import parametric
 
 GAUSS = np.polynomial.legendre.leggauss(24)
 

@@ -5,8 +5,8 @@ import pytest
 from reference import reference_mk, renamed
 
 import geartrain as gt
-from geartrain.core.assembly import assemble
-from geartrain.core.channels import build_channels
+from geartrain.numeric.assembly import assemble
+from geartrain.numeric.channels import build_channels
 from geartrain.thesis.models import model_a, model_b, model_c
 
 
@@ -118,7 +118,7 @@ def test_small_block_search_agrees_with_the_sparse_graph(monkeypatch):
     scipy's connected components. Both give the same partition."""
     from randomtrains import random_train
 
-    from geartrain.core import modes
+    from geartrain.analysis import modes
 
     for t in [model_a(), model_b(), model_c(), branch_train()] + [
         random_train(s) for s in range(20)

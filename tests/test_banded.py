@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 import geartrain as gt
-import geartrain.core.harmonic as harmonic
-import geartrain.core.modes as modes
-from geartrain.core import banded
+import geartrain.analysis.harmonic as harmonic
+import geartrain.analysis.modes as modes
+from geartrain.numeric import banded
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 from chains import chain  # noqa: E402
@@ -100,8 +100,8 @@ def test_split_modal_sum_equals_the_single_product(monkeypatch):
 
 
 def test_sparse_channels_hold_the_dense_entries():
-    from geartrain.core.assembly import element_groups
-    from geartrain.core.channels import build_channels
+    from geartrain.numeric.assembly import element_groups
+    from geartrain.numeric.channels import build_channels
 
     for t in (gt.models.model_a(), gt.models.model_c(), chain(5)):
         g = element_groups(t)

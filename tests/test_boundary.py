@@ -132,7 +132,7 @@ def test_cli_refuses_output_problems_before_any_numerics(tmp_path, capsys, monke
     from geartrain import cli
 
     calls = []
-    monkeypatch.setattr("geartrain.core.harmonic.frf", lambda *a, **k: calls.append(1))
+    monkeypatch.setattr("geartrain.analysis.harmonic.frf", lambda *a, **k: calls.append(1))
     (tmp_path / "f.png").write_bytes(b"keep")
     for argv in (
         ["frf", "model-a", "--plot", str(tmp_path / "f.png")],

@@ -1,4 +1,4 @@
-"""The on-disk cache of generated source modules (geartrain.core.codecache)."""
+"""The on-disk cache of generated source modules (geartrain.numeric.codecache)."""
 
 import os
 import subprocess
@@ -11,7 +11,7 @@ import pytest
 import sympy as sp
 
 import geartrain
-from geartrain.core import codecache
+from geartrain.numeric import codecache
 
 PACKAGE_ROOT = str(Path(geartrain.__file__).resolve().parents[1])
 
@@ -196,7 +196,7 @@ def test_loading_from_the_cache_does_not_import_sympy(cache):
     out = run(
         f"""
         import sys
-        from geartrain.core import codecache
+        from geartrain.numeric import codecache
         m = codecache.load({key!r}, lambda: 1 / 0)
         print(m.g(2.0), "sympy" in sys.modules)
         """,
@@ -209,7 +209,7 @@ def test_processes_building_one_key_at_once_all_get_a_whole_module(cache):
     key = codecache.source_key("race")
     code = f"""
         import time
-        from geartrain.core import codecache
+        from geartrain.numeric import codecache
         def build():
             time.sleep(0.2)  # so that every process is building before any has written
             return "def f():\\n    return [42]\\n" + "# padding\\n" * 20000

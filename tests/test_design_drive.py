@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 import geartrain as gt
-from geartrain.core.assembly import assemble
 from geartrain.errors import ParameterError, TopologyError
+from geartrain.numeric.assembly import assemble
 
 EXAMPLES = Path(__file__).parents[1] / "examples"
 TWO_STAGE = (EXAMPLES / "two_stage_design.toml").read_text()

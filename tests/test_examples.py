@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import geartrain as gt
-from geartrain.core.assembly import assemble
+from geartrain.numeric.assembly import assemble
 
 EXAMPLES = Path(__file__).parents[1] / "examples"
 FILES = sorted(EXAMPLES.glob("*.toml"))

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import geartrain as gt
-from geartrain.views.labels import label_modes
+from geartrain.analysis.labels import label_modes
 
 
 def stacked_pair(k1=2e8, k2=5e7, m1=1.5, m2=0.4):
@@ -221,7 +221,7 @@ def test_small_contracts_of_the_new_api(tmp_path):
 
 
 def test_latex_names_stay_distinct():
-    from geartrain.core.symbolic import symbolic_model
+    from geartrain.numeric.symbolic import symbolic_model
 
     t = gt.GearTrain()
     for name in ("ab", "a~b", "a^b"):

@@ -35,8 +35,8 @@ def test_model_c_eigenvalues_to_1e_10():
 
 def test_high_precision_reference_sees_the_unrefined_error():
     """The check is sharp: eigh alone misses the 3.7 Hz mode by more than 1e-10."""
-    from geartrain.core.assembly import assemble
-    from geartrain.core.modes import solve_modes
+    from geartrain.analysis.modes import solve_modes
+    from geartrain.numeric.assembly import assemble
 
     t = gt.models.model_c()
     s = assemble(t)
@@ -95,8 +95,8 @@ def test_stiff_or_light_trains_against_50_digits(make):
 def test_stiff_train_defeats_the_plain_eigensolver():
     """The check is sharp: on the same matrices plain eigh misses the 12.6 Hz mode by
     more than 1 % and calls it rigid at the old threshold."""
-    from geartrain.core.assembly import assemble
-    from geartrain.core.modes import solve_modes
+    from geartrain.analysis.modes import solve_modes
+    from geartrain.numeric.assembly import assemble
 
     t = STIFF_OR_LIGHT["A, mesh x1e11"]()
     s = assemble(t)

@@ -1,4 +1,4 @@
-"""Periodic steady state by harmonic balance (geartrain.core.hill, issue 15 item 3).
+"""Periodic steady state by harmonic balance (geartrain.analysis.hill, issue 15 item 3).
 
 Independent sources: today's frequency response (constant stiffness), time
 integration of the same linear time-varying equations with scipy's solve_ivp
@@ -16,7 +16,7 @@ import pytest
 from hill_reference import TimeModel
 
 import geartrain as gt
-from geartrain.core.hill import HillSystem, periodic, steady_state
+from geartrain.analysis.hill import HillSystem, periodic, steady_state
 from geartrain.errors import ParameterError, TopologyError
 
 EXAMPLES = Path(__file__).parents[1] / "examples"

@@ -1,5 +1,5 @@
 """The frequency-sweep kernels: numpy and numba paths agree, and the dispatcher
-chooses between them by the work done so far (geartrain.core.kernels)."""
+chooses between them by the work done so far (geartrain.numeric.kernels)."""
 
 import subprocess
 import sys
@@ -8,7 +8,7 @@ import warnings
 import numpy as np
 import pytest
 
-from geartrain.core import kernels
+from geartrain.numeric import kernels
 
 numba = pytest.importorskip("numba")
 
@@ -134,7 +134,7 @@ def test_without_numba_numpy_serves_every_call(fresh, monkeypatch):
 
 
 def test_importing_the_kernels_does_not_import_numba():
-    code = "import sys, geartrain.core.kernels; print('numba' in sys.modules)"
+    code = "import sys, geartrain.numeric.kernels; print('numba' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.split() == ["False"]
 
@@ -154,7 +154,7 @@ def test_numba_caches_beside_geartrains_code_not_in_the_package(tmp_path):
     from pathlib import Path
 
     probe = (
-        "import numpy as np; from geartrain.core import kernels; kernels.NUMBA_THRESHOLD = 0; "
+        "import numpy as np; from geartrain.numeric import kernels; kernels.NUMBA_THRESHOLD = 0; "
         "a = np.ones((1, 2)); kernels.receptance_rows(a, a, np.ones(3), np.empty((1, 5, 3))); "
         "print(kernels.calls['numba'], kernels.numba_error)"
     )

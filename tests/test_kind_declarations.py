@@ -11,8 +11,8 @@ import tie_rod
 import torsion_support
 
 import geartrain as gt
+from geartrain.analysis.labels import label_modes
 from geartrain.components import Field, Param, Report, register, unregister
-from geartrain.views.labels import label_modes
 
 BASE = torsion_support.TORSION_SUPPORT
 

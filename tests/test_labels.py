@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import geartrain as gt
-from geartrain.views.labels import label_modes, mode_energies
+from geartrain.analysis.labels import label_modes, mode_energies
 
 R = ("rigid",)
 TA = ("torsional", "body")

@@ -1,11 +1,15 @@
 """The layout shows the architecture, and the code keeps to it: read from the source.
 
-* the imports between geartrain's modules (at module level and inside functions, but
-  not those only for type checking) form no circle;
-* layers point one way: components <- core <- views <- thesis application; the core
-  and the components never import the thesis, nor a view at load time (a result's own
-  ``plot`` method draws through :mod:`geartrain.views.plotting` when called);
-* the core names no component kind: what it knows of kinds comes from the registry.
+* the imports between geartrain's modules (at module level and inside functions, a
+  package's ``__init__`` importing its own submodules included; not those only for type
+  checking) form no circle;
+* layers point one way (:data:`LAYERS`): errors <- quantities, geometry <- components
+  <- model <- numeric <- analysis <- views <- thesis, cli; results draw through the
+  drawers views register (:mod:`geartrain.analysis.results`), and the train calls its
+  analyses through the services they provide (:mod:`geartrain.model.services`);
+* the model, numeric and analysis layers name no component kind (the planetary builder
+  aside, which writes kinds as a user would): what they know of kinds comes from the
+  registry.
 """
 
 import ast
@@ -95,27 +99,68 @@ FILES = sorted(PACKAGE.rglob("*.py"))
 MODULES = {module_name(p) for p in FILES}
 
 
-def test_no_import_circle():
+#: The layers, lowest first: a module may import its own layer and those below it only.
+#: The package itself (``geartrain/__init__.py``) sits on top of them all.
+LAYERS = (
+    ("geartrain.errors", "geartrain.version"),
+    ("geartrain.quantities", "geartrain.geometry"),
+    ("geartrain.components",),
+    ("geartrain.model",),
+    ("geartrain.numeric",),
+    ("geartrain.analysis",),
+    ("geartrain.views",),
+    ("geartrain.thesis", "geartrain.cli", "geartrain.__main__"),
+)
+
+
+def layer(module: str) -> int:
+    if module == "geartrain":
+        return len(LAYERS)
+    for i, names in enumerate(LAYERS):
+        if any(module == n or module.startswith(n + ".") for n in names):
+            return i
+    raise AssertionError(f"{module} is in no layer: add its folder to LAYERS")
+
+
+def graph() -> nx.DiGraph:
+    """Every import the interpreter runs: module-level and function-level ones, a
+    package's ``__init__`` importing its own submodules included."""
     g = nx.DiGraph()
+    g.add_nodes_from(MODULES)
     for p in FILES:
         for target in imports(p):
             g.add_edge(module_name(p), target)
-    # a package's __init__ importing its own submodules is not a circle of stages
-    g.remove_edges_from([(a, b) for a, b in g.edges if b.startswith(a + ".")])
-    cycles = list(nx.simple_cycles(g))
+    return g
+
+
+def test_no_import_circle():
+    cycles = [c for c in nx.strongly_connected_components(graph()) if len(c) > 1]
     assert not cycles, cycles
 
 
-def test_layers_point_one_way():
-    lower = ("geartrain.components", "geartrain.core")
-    for p in FILES:
-        name = module_name(p)
-        if name.startswith(lower):
-            bad = {m for m in imports(p) if m.startswith("geartrain.thesis")}
-            bad |= {m for m in imports(p, load_time=True) if m.startswith("geartrain.views")}
-            assert not bad, (name, bad)
-        if name.startswith("geartrain.views"):
-            assert not {m for m in imports(p) if m.startswith("geartrain.thesis")}, name
+def test_every_import_points_down():
+    up = [(a, b) for a, b in graph().edges if layer(b) > layer(a)]
+    assert not up, up
+
+
+def test_every_folder_says_what_it_holds_and_may_import():
+    for init in PACKAGE.glob("*/__init__.py"):
+        doc = ast.get_docstring(ast.parse(init.read_text())) or ""
+        assert "import" in doc, f"{init.parent.name}/__init__.py: say what it may import"
+
+
+def test_layer_check_catches_an_upward_import(tmp_path):
+    # the check itself can fail: a model module importing an analysis is caught
+    fake = tmp_path / "geartrain" / "model" / "x.py"
+    fake.parent.mkdir(parents=True)
+    fake.write_text("def f():\n    from geartrain.analysis.modes import Modes\n")
+    assert layer("geartrain.analysis.modes") > layer("geartrain.model.x")
+
+
+#: Modules that spell kind names by design: the planetary builder writes kinds as a
+#: user would; a Campbell line's kind (``"mesh"``, ``"shaft"``) and a label family share
+#: their words with kinds, not their meaning.
+NAMING = ("planetary.py", "campbell.py", "runup.py", "labels.py", "families.py", "sets.py")
 
 
 def _docstrings(tree) -> set[int]:
@@ -131,7 +176,9 @@ def _docstrings(tree) -> set[int]:
 def test_the_core_names_no_kind():
     names = set(KINDS)
     found = []
-    for p in sorted((PACKAGE / "core").glob("*.py")):
+    layers = ("model", "numeric", "analysis")
+    files = [p for d in layers for p in (PACKAGE / d).glob("*.py") if p.name not in NAMING]
+    for p in sorted(files):
         tree = ast.parse(p.read_text())
         docs = _docstrings(tree)
         allowed = set()

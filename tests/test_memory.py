@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 import geartrain as gt
-import geartrain.core.harmonic as harmonic
-import geartrain.core.study as study
-from geartrain.core import memory
+import geartrain.analysis.harmonic as harmonic
+import geartrain.analysis.study as study
+from geartrain.quantities import memory
 
 
 @pytest.mark.parametrize(

@@ -9,9 +9,9 @@ import torsion_support
 from compare import kind_scaled_error
 
 import geartrain as gt
-from geartrain.core.channels import output_kinds
-from geartrain.core.symbolic import symbolic_model
-from geartrain.views.labels import label_modes, mode_energies
+from geartrain.analysis.labels import label_modes, mode_energies
+from geartrain.numeric.channels import output_kinds
+from geartrain.numeric.symbolic import symbolic_model
 from geartrain.views.latex import to_latex
 
 K_SUPPORT = 3.5  # lbf in / rad, soft against Model A's shafts (7.09, 10.08)

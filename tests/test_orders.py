@@ -16,7 +16,7 @@ import pytest
 from test_planetary_phasing import planetary
 
 import geartrain as gt
-from geartrain.core.orders import runout_ste
+from geartrain.analysis.orders import runout_ste
 from geartrain.errors import GearTrainError, GearTrainWarning, ParameterError
 
 RP, RG, JP, JG, K = 0.02, 0.06, 2e-4, 4e-3, 2e8

@@ -150,7 +150,7 @@ def test_a_broken_numba_falls_back_to_numpy_with_the_same_numbers(monkeypatch):
     import numpy as np
 
     import geartrain as gt
-    from geartrain.core import kernels
+    from geartrain.numeric import kernels
 
     def sweep():
         r = gt.frf(gt.models.model_a(), (10, 100, 5))

@@ -25,7 +25,7 @@ from compare import kind_scaled_error
 
 import geartrain as gt
 from geartrain.cli import main
-from geartrain.core.assembly import assemble
+from geartrain.numeric.assembly import assemble
 
 CENTRAL = ("sun", "ring", "carrier")
 

@@ -172,7 +172,7 @@ def test_equally_spaced_identical_planets_have_lin_parkers_families(planets):
     3 (N + 3) - 6 - 12 = 3 (N - 3), are planet modes: the 3 coordinates of the N - 3
     remaining harmonics round the set, 3 frequencies of multiplicity N - 3 (Lin &
     Parker 1999)."""
-    from geartrain.views.labels import label_modes
+    from geartrain.analysis.labels import label_modes
 
     t, spec = random_set(planets, seed=100 + planets)
     modes = t.modes()
@@ -221,7 +221,7 @@ def test_equally_spaced_identical_planets_have_lin_parkers_families(planets):
 
 
 def _families(t):
-    from geartrain.views.labels import label_modes
+    from geartrain.analysis.labels import label_modes
 
     return [lb.planetary for lb in label_modes(t)]
 
@@ -286,7 +286,7 @@ def test_a_set_written_component_by_component_is_found(tmp_path):
     """Ring (x, y, theta) and carrier (x, y): 1 + 3 = 4 rotational modes, 2 + 3 = 5
     translational pairs and 3 (4 - 3) = 3 planet modes, 17 DOFs. One frequency holds
     modes of two families, and both are counted."""
-    from geartrain.views.planetary import find_sets
+    from geartrain.model.sets import find_sets
 
     t = ring_only(tmp_path)
     (s,) = find_sets(t)
@@ -315,7 +315,7 @@ def test_a_saved_and_reloaded_set_is_the_same_set(tmp_path):
 
 def _energy_labels(t, monkeypatch):
     """The labels a train gets when no set is recognised: by energies alone."""
-    from geartrain.views import labels
+    from geartrain.analysis import labels
 
     with monkeypatch.context() as m:
         m.setattr(labels, "find_sets", lambda train: [])
@@ -336,9 +336,9 @@ def test_a_set_without_the_structure_is_labelled_by_its_energies(build, reason, 
     central members of every mode still only rotate, only translate or stay still, but
     the pairs split), one planet 6% heavier, or a sun bearing stiffer in y (the pairs
     split): no family is forced, and every label is the energy label."""
-    from geartrain.views.labels import label_modes
-    from geartrain.views.planetary import find_sets
-    from geartrain.views.planetary_modes import set_modes
+    from geartrain.analysis.families import set_modes
+    from geartrain.analysis.labels import label_modes
+    from geartrain.model.sets import find_sets
 
     t = build()
     (s,) = find_sets(t)
@@ -355,8 +355,8 @@ def _changed(t, where, value):
 
 @pytest.mark.parametrize("model", ["model_a", "model_b", "model_c"])
 def test_parallel_trains_have_no_set_and_the_labels_they_had(model, monkeypatch):
-    from geartrain.views.labels import label_modes
-    from geartrain.views.planetary import find_sets
+    from geartrain.analysis.labels import label_modes
+    from geartrain.model.sets import find_sets
 
     t = getattr(gt.models, model)()
     assert find_sets(t) == []
@@ -368,9 +368,9 @@ def test_a_set_driving_a_parallel_stage_keeps_its_translational_and_planet_modes
     rotational modes can feel it. The translational pairs and planet modes keep the
     lone set's frequencies; the rest are rotational modes of the set where it holds
     most of the kinetic energy, and energy labels elsewhere."""
-    from geartrain.views.labels import SET_SHARE, label_modes
-    from geartrain.views.planetary import find_sets
-    from geartrain.views.planetary_modes import set_modes
+    from geartrain.analysis.families import set_modes
+    from geartrain.analysis.labels import SET_SHARE, label_modes
+    from geartrain.model.sets import find_sets
 
     alone = lin_parker(4)
     t = lin_parker(4)
@@ -443,8 +443,8 @@ def test_a_planet_mode_drawing_leaves_the_central_members_at_rest():
     import matplotlib
 
     matplotlib.use("Agg")
+    from geartrain.analysis.labels import label_modes
     from geartrain.views.drawing import plot_mode
-    from geartrain.views.labels import label_modes
 
     t = lin_parker(4)
     modes = t.modes()

@@ -14,8 +14,8 @@ import pytest
 
 import geartrain as gt
 from geartrain.components import kind as kind_of
-from geartrain.core.assembly import assemble
 from geartrain.errors import GearTrainWarning, ParameterError
+from geartrain.numeric.assembly import assemble
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 

@@ -13,7 +13,7 @@ from reference import renamed
 from strategies import trains
 
 import geartrain as gt
-from geartrain.core.assembly import assemble
+from geartrain.numeric.assembly import assemble
 
 pytestmark = pytest.mark.filterwarnings("ignore::geartrain.errors.GearTrainWarning")
 PROPERTY = settings(max_examples=200, deadline=None)

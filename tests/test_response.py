@@ -9,8 +9,8 @@ from randomtrains import random_train
 from test_assembly import branch_train
 
 import geartrain as gt
-from geartrain.core.assembly import assemble
-from geartrain.core.channels import build_channels
+from geartrain.numeric.assembly import assemble
+from geartrain.numeric.channels import build_channels
 
 F_GRID = (10, 20000, 400)
 
@@ -46,7 +46,7 @@ def test_modal_equals_direct_on_random_trains(seed, damping):
 def test_modal_sum_blocking_does_not_change_the_result(monkeypatch, block):
     # the sweep is cut into blocks of cases, or of frequencies when one case is large;
     # every cut must give the unblocked sum, and the direct solve
-    import geartrain.core.harmonic as response
+    import geartrain.analysis.harmonic as response
 
     t = gt.models.model_c()
     study = gt.Study(t, {"I": {}, "II": {"bearing_scale": 0.8}, "III": {"zeta": 0.05}})

@@ -1,12 +1,12 @@
-"""Rigid connections and massless bodies (geartrain.core.constraints), against the
+"""Rigid connections and massless bodies (geartrain.numeric.constraints), against the
 limit of stiff elements, hand-reduced closed forms and a second solution path."""
 
 import numpy as np
 import pytest
 
 import geartrain as gt
-from geartrain.core.assembly import assemble
-from geartrain.core.symbolic import symbolic_model
+from geartrain.numeric.assembly import assemble
+from geartrain.numeric.symbolic import symbolic_model
 
 F = (10.0, 3000.0, 300)
 

@@ -29,9 +29,9 @@ from test_planetary import (
 )
 
 import geartrain as gt
-from geartrain.core.assembly import assemble
-from geartrain.core.gyroscopic import RAD_PER_RPM, carrier_frame
 from geartrain.errors import ParameterError
+from geartrain.numeric.assembly import assemble
+from geartrain.numeric.gyroscopic import RAD_PER_RPM, carrier_frame
 
 SPEEDS_RPM = (0.0, 1500.0, 6000.0, 20000.0, -9000.0)
 
@@ -382,7 +382,7 @@ def test_mode_shapes_solve_the_quadratic_eigenproblem():
 def test_hermitian_and_general_state_space_solvers_agree():
     """The Hermitian form (eigh of -i A) and the general eig of the first-order form give
     the same frequencies for a positive definite stiffness (a shifted one here)."""
-    from geartrain.core.speed_modes import _general, _indefinite, _state, prepare
+    from geartrain.analysis.speed_modes import _general, _indefinite, _state, prepare
 
     problem = prepare(gt.load("examples/planetary_5.toml"), "s5.carrier")
     Kt, Gw = problem.mass_scaled(np.array([2000.0, 9000.0]) * RAD_PER_RPM)

@@ -1,4 +1,4 @@
-"""Time-domain simulation with time-varying stiffness and backlash (geartrain.core.simulate).
+"""Time-domain simulation with time-varying stiffness and backlash (geartrain.analysis.simulate).
 
 Checked against physical laws and independent methods: energy conservation of an
 undamped system, the closed-form modal solution of free vibration (second order in the
@@ -17,8 +17,8 @@ from scipy.integrate import solve_ivp
 from scipy.linalg import eigh
 
 import geartrain as gt
-from geartrain.core.parametric import parametric
 from geartrain.errors import GearTrainError, ParameterError, TopologyError
+from geartrain.numeric.parametric import parametric
 
 MODEL_C = Path(__file__).parents[1] / "examples" / "model_c_teeth.toml"
 QUIET = gt.Excitation(ste=False, friction=False)

@@ -1,4 +1,4 @@
-"""Parametric stability (geartrain.views.stability, core.floquet, core.resonances):
+"""Parametric stability (geartrain.analysis.stability, core.floquet, core.resonances):
 Floquet multipliers against independent Floquet computations (solve_ivp of the
 fundamental matrix, written here) and against the damped Mathieu equation's closed-form
 instability tongues."""
@@ -12,8 +12,8 @@ from scipy.integrate import solve_ivp
 
 import geartrain as gt
 from geartrain.cli import main
-from geartrain.core.parametric import parametric
 from geartrain.errors import ParameterError, TopologyError
+from geartrain.numeric.parametric import parametric
 
 KM, JP, JG, RP, RG = 1e8, 1e-3, 4e-3, 0.03, 0.06
 W = np.sqrt(KM * (RP**2 / JP + RG**2 / JG))  # the pair's one flexible mode, rad/s
@@ -374,8 +374,8 @@ def test_damped_rigid_body_velocity_is_kept():
     multiplier 1 is left out of the full system's."""
     import dataclasses
 
-    from geartrain.core.floquet import common_period, floquet, modal_system
-    from geartrain.core.parametric import cycles_per_revolution
+    from geartrain.analysis.floquet import common_period, floquet, modal_system
+    from geartrain.numeric.parametric import cycles_per_revolution
 
     t = _lateral_pair()
     c = 40.0

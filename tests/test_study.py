@@ -72,7 +72,7 @@ def test_chunks_and_executors_give_identical_numbers():
 
 
 def test_default_chunk_follows_the_response_size(monkeypatch):
-    import geartrain.core.study as study_module
+    import geartrain.analysis.study as study_module
 
     base = gt.models.model_c()
     cases = {f"s{i}": {"bearing_scale": 0.9 + 0.02 * i} for i in range(10)}

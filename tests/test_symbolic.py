@@ -10,9 +10,9 @@ import sympy as sp
 from randomtrains import random_train
 
 import geartrain as gt
-from geartrain.core.assembly import assemble
-from geartrain.core.channels import build_channels
-from geartrain.core.symbolic import symbolic_model
+from geartrain.numeric.assembly import assemble
+from geartrain.numeric.channels import build_channels
+from geartrain.numeric.symbolic import symbolic_model
 from geartrain.views.latex import to_latex
 
 TRAINS = [gt.models.model_a, gt.models.model_b, gt.models.model_c] + [

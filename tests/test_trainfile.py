@@ -6,7 +6,7 @@ from conftest import EXAMPLES
 from test_assembly import branch_train
 
 import geartrain as gt
-from geartrain.core.assembly import assemble
+from geartrain.numeric.assembly import assemble
 
 BUILDERS = {"a": gt.models.model_a, "b": gt.models.model_b, "c": gt.models.model_c}
 

@@ -20,9 +20,10 @@ import pytest
 import geartrain as gt
 from geartrain.cli import main
 from geartrain.components import KINDS
-from geartrain.core import quantities, units
-from geartrain.core.assembly import assemble
-from geartrain.core.trainfile import from_dict
+from geartrain.model.trainfile import from_dict
+from geartrain.numeric.assembly import assemble
+from geartrain.quantities import units
+from geartrain.quantities import values as quantities
 from geartrain.thesis.models import BUILTIN
 
 INCH = 0.0254  # m, exact (1959)

@@ -1,13 +1,13 @@
 """Mesh stiffness over a mesh cycle: the ``variation`` models and the split of a train
-into its constant and varying parts (geartrain.core.variation, core.parametric)."""
+into its constant and varying parts (geartrain.quantities.variation, core.parametric)."""
 
 import numpy as np
 import pytest
 
 import geartrain as gt
-from geartrain.core.parametric import cycles_per_revolution, parametric
-from geartrain.core.variation import variation_of
 from geartrain.errors import GearTrainError, ParameterError
+from geartrain.numeric.parametric import cycles_per_revolution, parametric
+from geartrain.quantities.variation import variation_of
 
 TAU = (np.arange(400_000) + 0.5) / 400_000  # midpoint rule over one cycle
 

@@ -4,22 +4,36 @@ Register a new kind with :func:`register`; see ``docs/theory.md`` ("Component ki
 the registry, and how to add a kind") for a worked example. Registry order is the
 order of element groups, inputs and outputs, and of the sections of a written train
 file.
+
+A kind imports only :mod:`geartrain.quantities`, :mod:`geartrain.geometry` and
+:mod:`geartrain.errors`: it knows no train, no assembly and no analysis.
 """
 
 from __future__ import annotations
 
-from ..errors import TopologyError
-from .base import GROUND, REQUIRED, RIGID, Field, FileForm, Kind, Param, Report, Symbols, Table
-from .bearing import BEARING
-from .carrier import CARRIER
-from .gear import GEAR
-from .inertia import INERTIA
-from .internal_mesh import INTERNAL_MESH
-from .mesh import MESH
-from .pin import PIN
-from .ring import RING
-from .shaft import SHAFT
-from .torsion import TORSION
+from geartrain.components.base import (
+    GROUND,
+    REQUIRED,
+    RIGID,
+    Field,
+    FileForm,
+    Kind,
+    Param,
+    Report,
+    Symbols,
+    Table,
+)
+from geartrain.components.bearing import BEARING
+from geartrain.components.carrier import CARRIER
+from geartrain.components.gear import GEAR
+from geartrain.components.inertia import INERTIA
+from geartrain.components.internal_mesh import INTERNAL_MESH
+from geartrain.components.mesh import MESH
+from geartrain.components.pin import PIN
+from geartrain.components.ring import RING
+from geartrain.components.shaft import SHAFT
+from geartrain.components.torsion import TORSION
+from geartrain.errors import TopologyError
 
 #: Every kind, by name, in registry order.
 KINDS: dict[str, Kind] = {}
@@ -74,7 +88,7 @@ def check_kind(kind: Kind, others: list[Kind]) -> None:
     import math
     import numbers
 
-    from .base import RULES
+    from geartrain.components.base import RULES
 
     def bad(what: str):
         raise TypeError(f"component kind {kind.name!r}: {what}")

@@ -26,9 +26,9 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-from ..core.quantities import convert, is_quantity
-from ..core.validation import check_number
-from ..errors import ParameterError
+from geartrain.errors import ParameterError
+from geartrain.quantities.validation import check_number
+from geartrain.quantities.values import convert, is_quantity
 
 #: Name of the reserved ground node: what an element end fixed in space is joined to.
 GROUND = "ground"
@@ -63,7 +63,7 @@ class Field:
         ``massless`` is ``>= 0`` for a mass or an inertia (0: massless; a positive value
         divides, so it must be a normal double).
     dim : str
-        Physical dimension, a key of :data:`geartrain.core.units.DIMENSIONS` (e.g.
+        Physical dimension, a key of :data:`geartrain.quantities.units.DIMENSIONS` (e.g.
         ``"mass"``, ``"force/length"``, ``"angle (degrees)"``, ``""`` dimensionless):
         a value with a unit (``"3 kg"``) is converted into the train's system by it, and
         outputs and plots name the field's unit by it.
@@ -79,7 +79,7 @@ class Field:
     rigid : bool
         The field may be ``"rigid"`` (a stiffness): the element then holds all its
         deflections at zero, a constraint eliminated exactly from the equations of
-        motion (:mod:`geartrain.core.constraints`), with no energy of its own.
+        motion (:mod:`geartrain.numeric.constraints`), with no energy of its own.
     integer : bool
         The value is a whole number (a count, such as a gear's teeth): an int, or a
         float without fractional part; it is stored as an int.
@@ -108,7 +108,7 @@ class Field:
         type, finiteness and bounds (or ``"rigid"``, where the field allows it).
 
         A value with a unit (``"3 mm"``, a pint Quantity) is first converted into the
-        train's system ``units`` (:func:`geartrain.core.quantities.convert`); a bare
+        train's system ``units`` (:func:`geartrain.quantities.values.convert`); a bare
         number is in that system already. ``units=None``: no system known, so only a
         dimensionless field takes a value with a unit."""
         if self.rigid and isinstance(value, str) and value == RIGID:
@@ -218,12 +218,12 @@ class Design:
         gears with a ``position`` derives its LOA angle from their centres).
     dims : dict
         ``{key: dimension}`` of the design data that are quantities (a dimension of
-        :data:`geartrain.core.units.DIMENSIONS`; a dict for a table of data, such as a
+        :data:`geartrain.quantities.units.DIMENSIONS`; a dict for a table of data, such as a
         material's ``{E, nu, density}``; a 1-tuple ``("length",)`` for a list of data of
         that dimension, such as a position ``[x, y]``). Design data are stored, and
         ``derive`` reads them, in SI: bare numbers are read in the train's system and
         values with a unit converted
-        (:func:`geartrain.core.quantities.design_to_si`); the fields derived are
+        (:func:`geartrain.quantities.values.design_to_si`); the fields derived are
         converted back into the train's system. Keys not listed (names, flags) are kept
         as given.
     drive : callable or None
@@ -231,7 +231,7 @@ class Design:
         flank): ``drive(end, sense) -> dict`` of design data for the end ``end`` (0 or
         1; ``"frame"``: the carrier of a mesh whose line of centres turns) driving in
         ``sense`` (+1, -1); a train with a declared drive
-        (:meth:`~geartrain.core.train.GearTrain.set_drive`) derives with them where
+        (:meth:`~geartrain.model.train.GearTrain.set_drive`) derives with them where
         the component's own data do not give those keys.
     """
 
@@ -273,7 +273,7 @@ class Table:
     as a mesh's stiffness ``variation``, kept as given (normalised) and written back.
 
     A table is not a field: it is not one number and no energy reads it; the analyses
-    that need it (the time-varying ones, :mod:`geartrain.core.parametric`) interpret it.
+    that need it (the time-varying ones, :mod:`geartrain.numeric.parametric`) interpret it.
 
     Attributes
     ----------
@@ -291,7 +291,7 @@ class Table:
         "phase": [phi_h]}`` (degrees), and order ``h``'s complex amplitude ``a_h
         exp(-i phi_h)`` is the default, at mesh harmonic ``h``, of every input whose
         default amplitude the field is (a mesh's ``ste_orders``,
-        :mod:`geartrain.core.orders`).
+        :mod:`geartrain.analysis.orders`).
     """
 
     name: str
@@ -370,7 +370,7 @@ class Kind:
         number of teeth (0: not given) and the field its meshes read that is
         proportional to it (the base radius). Kinematics takes a speed ratio from the
         teeth where every body whose radius an element reads has them given
-        (:mod:`geartrain.core.kinematics`).
+        (:mod:`geartrain.numeric.kinematics`).
     design : Design or None
         How the kind derives fields from design data (:class:`Design`), if it can.
     tables : tuple of Table

@@ -10,7 +10,7 @@ bearing to ground is usually written inline in its train-file table,
 
 from __future__ import annotations
 
-from .base import Field, FileForm, Kind, Param, Report
+from geartrain.components.base import Field, FileForm, Kind, Param, Report
 
 
 def _deflections(s):

@@ -7,8 +7,8 @@ motion of a pin point; here the coordinate is ``theta`` and the pins read ``radi
 
 from __future__ import annotations
 
-from .base import Field, FileForm, Kind
-from .gear import GEAR, INERTIA_FIELD, MASS_FIELD
+from geartrain.components.base import Field, FileForm, Kind
+from geartrain.components.gear import GEAR, INERTIA_FIELD, MASS_FIELD
 
 CARRIER = Kind(
     name="carrier",

@@ -4,7 +4,7 @@ Its base radius is not an energy parameter of the disk itself: the meshes it tak
 part in read it (see :mod:`geartrain.components.mesh`). Its number of teeth (optional,
 0: not given) enters no energy either: kinematics takes the speed ratio of a mesh
 between two gears with teeth from them, exactly, rather than from the rounded base
-radii (:mod:`geartrain.core.kinematics`), and gives the mesh frequency.
+radii (:mod:`geartrain.numeric.kinematics`), and gives the mesh frequency.
 """
 
 from __future__ import annotations
@@ -12,12 +12,12 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 
-from ..core.orders import RUNOUT as RUNOUT_KEY
-from ..core.orders import TORQUE_ORDERS as TORQUE_ORDERS_KEY
-from ..core.orders import parse_runout, parse_torque_orders
-from ..core.validation import check_number
-from ..errors import ParameterError
-from .base import Design, Field, FileForm, Kind, Param, Table
+from geartrain.components.base import Design, Field, FileForm, Kind, Param, Table
+from geartrain.errors import ParameterError
+from geartrain.quantities.order_tables import RUNOUT as RUNOUT_KEY
+from geartrain.quantities.order_tables import TORQUE_ORDERS as TORQUE_ORDERS_KEY
+from geartrain.quantities.order_tables import parse_runout, parse_torque_orders
+from geartrain.quantities.validation import check_number
 
 #: A body's mass; 0 is a massless translation (a pinion on a rigid bearing, whose mass
 #: nothing uses, or one that follows its bearings statically).
@@ -30,7 +30,7 @@ MASS_FIELD = Field(
 )
 
 #: A body's polar inertia; 0 is a massless rotation, which rigid connections or static
-#: condensation remove (:mod:`geartrain.core.constraints`).
+#: condensation remove (:mod:`geartrain.numeric.constraints`).
 INERTIA_FIELD = Field(
     "inertia",
     rule="massless",
@@ -159,7 +159,7 @@ DESIGN_DEFAULTS = {
 def _material(comp: str, value):
     """A material name or user table ``{E, nu, density}``, checked (the message names
     the component and the key)."""
-    from ..geometry import material
+    from geartrain.geometry import material
 
     if isinstance(value, Mapping):
         value = {k: value[k] for k in value}
@@ -230,7 +230,7 @@ def _blank(comp: str, d: Mapping, dm: float, df: float, b: float, rho: float):
     """A gear's blank: a disk of the mean diameter with its bore, or a web-and-rim
     wheel (rim from the mean diameter down to ``d_f - 2 s_R`` over the face width, web
     of width ``web b`` down to the hub or the bore, hub of the face width)."""
-    from ..geometry import blanks
+    from geartrain.geometry import blanks
 
     bore = d["bore"]
     if d["bore"] >= df:
@@ -265,7 +265,7 @@ def _derive(ring: bool):
 
         A ``position`` alone (the centre, which meshes read for their LOA) derives
         nothing; it is checked and stored as ``[x, y]`` floats."""
-        from ..geometry import blanks, involute, material
+        from geartrain.geometry import blanks, involute, material
 
         rest = {k: x for k, x in data.items() if k != "position"}
         if "position" in data:
@@ -334,7 +334,7 @@ GEAR_DESIGN = Design(
     dims=DESIGN_DIMS,
 )
 
-#: A gear's once-per-revolution runout (:mod:`geartrain.core.orders`): its geometric
+#: A gear's once-per-revolution runout (:mod:`geartrain.quantities.order_tables`): its geometric
 #: centre ``eccentricity`` from its axis, towards ``angle`` (degrees) at t = 0, turning
 #: with it: a transmission error at its shaft speed on each of its meshes.
 RUNOUT = Table(

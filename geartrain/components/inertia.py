@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from .base import FileForm, Kind, Param
-from .gear import INERTIA_FIELD, TORQUE_ORDERS
+from geartrain.components.base import FileForm, Kind, Param
+from geartrain.components.gear import INERTIA_FIELD, TORQUE_ORDERS
 
 
 def _energies(s):

@@ -14,8 +14,8 @@ which is Lin & Parker's ring-planet deflection (``../shared/spec/wave2.md`` §2)
 
 from __future__ import annotations
 
-from .base import FileForm
-from .mesh import mesh_kind
+from geartrain.components.base import FileForm
+from geartrain.components.mesh import mesh_kind
 
 INTERNAL_MESH = mesh_kind(
     "internal_mesh",

@@ -22,12 +22,12 @@ from __future__ import annotations
 import contextlib
 import math
 
-from ..core.orders import STE_ORDERS as STE_ORDERS_KEY
-from ..core.orders import parse_ste_orders
-from ..core.validation import check_number
-from ..core.variation import parse_variation
-from ..errors import ParameterError
-from .base import Design, Field, FileForm, Kind, Param, Report, Table
+from geartrain.components.base import Design, Field, FileForm, Kind, Param, Report, Table
+from geartrain.errors import ParameterError
+from geartrain.quantities.order_tables import STE_ORDERS as STE_ORDERS_KEY
+from geartrain.quantities.order_tables import parse_ste_orders
+from geartrain.quantities.validation import check_number
+from geartrain.quantities.variation import parse_variation
 
 #: The ``stiffness`` value that asks for ISO 6336-1 (method B) from the gears' design data.
 ISO6336 = "iso6336"
@@ -36,7 +36,7 @@ ISO6336 = "iso6336"
 def _gear_data(comp: str, name: str, attrs: dict) -> dict:
     """One end's design data with defaults, or an error naming the mesh, the body and
     what it lacks."""
-    from .gear import DESIGN_DEFAULTS
+    from geartrain.components.gear import DESIGN_DEFAULTS
 
     data = attrs.get("design") or {}
     missing = [k for k in ("module", "face_width") if k not in data]
@@ -65,7 +65,7 @@ def _sense(comp: str, value) -> int:
 def _layout(comp: str, data, fields, ends, internal: bool) -> tuple[dict, dict]:
     """The LOA ``angle`` of a mesh between two positioned gears (spec §3's rule via
     :func:`geartrain.geometry.line_of_action`), checked against an explicit one."""
-    from ..geometry import line_of_action
+    from geartrain.geometry import line_of_action
 
     sense = _sense(comp, data.get("driver_sense", 1))
     pos = [(a.get("design") or {}).get("position") for _, a in ends]
@@ -126,9 +126,9 @@ def _check_pitch(comp: str, e1, e2, a: float, internal: bool, iso: bool) -> dict
     distance (the reference distance of unshifted gears: pitch circles overlapping or
     apart), and if the contact ratio there is below 1 (unless ``iso``: ISO 6336's
     stiffness reports it). Returns ``{"eps_alpha": ...}`` when it is known."""
-    from ..errors import warn
-    from ..geometry import involute
-    from .gear import DESIGN_DEFAULTS
+    from geartrain.components.gear import DESIGN_DEFAULTS
+    from geartrain.errors import warn
+    from geartrain.geometry import involute
 
     g = []
     for _, attrs in (e1, e2):
@@ -176,7 +176,7 @@ def _check_pitch(comp: str, e1, e2, a: float, internal: bool, iso: bool) -> dict
 def _check_fit(comp: str, names, g, z, a: float, internal: bool) -> None:
     """A gear cannot fit at centre distance ``a`` if its tip circle cuts into the
     other gear's root circle (negative tip clearance along the line of centres)."""
-    from ..geometry import involute
+    from geartrain.geometry import involute
 
     ra, rf = [], []
     for d, zi in zip(g, z):
@@ -203,7 +203,7 @@ def _named(comp: str, skip: str | None = None):
     are dropped."""
     import warnings
 
-    from ..errors import GearTrainWarning, warn
+    from geartrain.errors import GearTrainWarning, warn
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
@@ -221,7 +221,7 @@ def _governing_blank(g) -> tuple:
     if both are solid; else the web-and-rim gear's, and of two web-and-rim gears the
     one with the smaller C_R (ISO gives C_R for a pair with one such wheel; the more
     compliant blank governs, the conservative choice for the stiffness)."""
-    from ..geometry.stiffness import blank_factor
+    from geartrain.geometry.stiffness import blank_factor
 
     webbed = [d for d in g if "web" in d]
     if not webbed:
@@ -235,7 +235,7 @@ def _derive(internal: bool):
         """The LOA angle from positioned gears, and the ISO 6336-1 stiffness
         c_gamma_alpha b of the mesh from both gears' design data (and the centre
         distance: given, from the positions, or zero-backlash)."""
-        from ..geometry import iso6336
+        from geartrain.geometry import iso6336
 
         derived, geometry = _layout(comp, data, fields, ends, internal)
         a = data.get("center_distance")
@@ -459,7 +459,7 @@ def mesh_kind(
     )
 
 
-#: The mesh stiffness over a mesh cycle (:mod:`geartrain.core.variation`); the
+#: The mesh stiffness over a mesh cycle (:mod:`geartrain.quantities.variation`); the
 #: ``stiffness`` field stays its mean, which every time-invariant analysis uses.
 VARIATION = Table(
     "variation",
@@ -469,7 +469,7 @@ VARIATION = Table(
     '{ model = "fourier", cos, sin, phase } | { model = "table", values, phase }',
 )
 
-#: The STE as a harmonic series in mesh orders (:mod:`geartrain.core.orders`): order
+#: The STE as a harmonic series in mesh orders (:mod:`geartrain.quantities.order_tables`): order
 #: ``h`` has amplitude ``amplitude[h-1]`` and lags by ``phase[h-1]`` degrees of its own
 #: cycle; it replaces ``ste`` (which must then be 0) at every harmonic.
 STE_ORDERS = Table(

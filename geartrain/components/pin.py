@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import math
 
-from .base import Field, FileForm, Kind, Param, Report
+from geartrain.components.base import Field, FileForm, Kind, Param, Report
 
 
 def _deflections(s):

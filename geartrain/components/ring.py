@@ -4,8 +4,8 @@ base radius is the one they read."""
 
 from __future__ import annotations
 
-from .base import Design, FileForm, Kind
-from .gear import DESIGN_DIMS, DESIGN_KEYS, GEAR, _derive, _plausible_of
+from geartrain.components.base import Design, FileForm, Kind
+from geartrain.components.gear import DESIGN_DIMS, DESIGN_KEYS, GEAR, _derive, _plausible_of
 
 #: A ring's design data: a gear's, with its rim's ``outer_diameter`` (the blank is an
 #: annulus from the mean diameter of the teeth out to it; without it mass and inertia

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from .base import Field, FileForm, Kind, Param, Report
+from geartrain.components.base import Field, FileForm, Kind, Param, Report
 
 
 def _deflections(s):

@@ -9,8 +9,8 @@ rotation is held: not a DOF).
 
 from __future__ import annotations
 
-from .base import Field, FileForm, Kind, Param, Report
-from .shaft import SHAFT
+from geartrain.components.base import Field, FileForm, Kind, Param, Report
+from geartrain.components.shaft import SHAFT
 
 TORSION = Kind(
     name="torsion",

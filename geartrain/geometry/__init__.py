@@ -3,7 +3,8 @@ materials and lines of action from centre positions.
 
 Pure, vectorised functions (numpy only). Angles are in degrees, lengths in metres
 (pure geometry works in any one unit), internal gears have negative tooth counts;
-``docs/theory.md`` (*Gear geometry*) documents every convention.
+``docs/theory.md`` (*Gear geometry*) documents every convention. It imports only
+:mod:`geartrain.errors`: nothing here knows a train.
 
 >>> import geartrain as gt
 >>> s = gt.geometry.iso6336(z=(23, 61), module=4e-3, helix_angle=12.0, face_width=0.045,
@@ -14,9 +15,9 @@ True
 
 from __future__ import annotations
 
-from . import blanks, involute, layout, materials, stiffness
-from .blanks import Blank, annulus, disk, gear_disk, mean_diameter, web_and_rim
-from .involute import (
+from geartrain.geometry import blanks, involute, layout, materials, stiffness
+from geartrain.geometry.blanks import Blank, annulus, disk, gear_disk, mean_diameter, web_and_rim
+from geartrain.geometry.involute import (
     base_diameter,
     base_helix_angle,
     base_pitch,
@@ -37,10 +38,16 @@ from .involute import (
     working_pressure_angle,
     zero_backlash_pressure_angle,
 )
-from .involute import involute as inv
-from .layout import LineOfAction, line_of_action
-from .materials import MATERIALS, Material, material
-from .stiffness import MeshStiffness, iso6336, reduced_mass, resonance_speed, single_stiffness
+from geartrain.geometry.involute import involute as inv
+from geartrain.geometry.layout import LineOfAction, line_of_action
+from geartrain.geometry.materials import MATERIALS, Material, material
+from geartrain.geometry.stiffness import (
+    MeshStiffness,
+    iso6336,
+    reduced_mass,
+    resonance_speed,
+    single_stiffness,
+)
 
 __all__ = [
     "Blank",

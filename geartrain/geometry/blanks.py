@@ -18,10 +18,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import ParameterError
-from . import involute
-from . import validate as v
-from .materials import Material, material
+from geartrain.errors import ParameterError
+from geartrain.geometry import involute
+from geartrain.geometry import validate as v
+from geartrain.geometry.materials import Material, material
 
 __all__ = ["Blank", "annulus", "disk", "web_and_rim", "gear_disk", "mean_diameter"]
 

@@ -28,8 +28,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import ParameterError
-from . import validate as v
+from geartrain.errors import ParameterError
+from geartrain.geometry import validate as v
 
 __all__ = [
     "involute",

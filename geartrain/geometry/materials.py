@@ -23,8 +23,8 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass
 
-from ..errors import ParameterError
-from . import validate as v
+from geartrain.errors import ParameterError
+from geartrain.geometry import validate as v
 
 __all__ = ["Material", "MATERIALS", "material", "E_STEEL"]
 

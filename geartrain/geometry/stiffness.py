@@ -34,11 +34,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import ParameterError, warn
-from . import involute as inv
-from . import validate as v
-from .materials import E_STEEL
-from .materials import material as _material
+from geartrain.errors import ParameterError, warn
+from geartrain.geometry import involute as inv
+from geartrain.geometry import validate as v
+from geartrain.geometry.materials import E_STEEL
+from geartrain.geometry.materials import material as _material
 
 __all__ = [
     "C",

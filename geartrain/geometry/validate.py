@@ -13,7 +13,7 @@ import numbers
 
 import numpy as np
 
-from ..errors import ParameterError
+from geartrain.errors import ParameterError
 
 
 def _first_bad(values: np.ndarray, bad: np.ndarray) -> str:

@@ -5,9 +5,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..core.harmonic import frf
-from ..views.plotting import axis_label, plot_spectra
-from .models import THESIS_MODELS
+from geartrain.analysis.harmonic import frf
+from geartrain.thesis.models import THESIS_MODELS
+from geartrain.views.plotting import axis_label, plot_spectra
 
 GRID = (10.0, 20000.0, 4000)
 UNITS = "in-lbf-s"

@@ -15,8 +15,8 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from ..core.train import GearTrain
-from ..errors import ParameterError
+from geartrain.errors import ParameterError
+from geartrain.model.train import GearTrain
 
 #: Nominal excitation of the thesis (Sec. 3.1).
 NOMINAL_STE = 50e-6  # in

@@ -10,10 +10,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..core.excitation import Excitation
-from ..views.labels import label_modes
-from . import studies as ts
-from .models import FIRST_MESH, NOMINAL_STE
+from geartrain.analysis.excitation import Excitation
+from geartrain.analysis.labels import label_modes
+from geartrain.thesis import studies as ts
+from geartrain.thesis.models import FIRST_MESH, NOMINAL_STE
 
 MESH_BAND = (5000.0, 10000.0)
 BELOW_SUPPORT = (10.0, 1000.0)

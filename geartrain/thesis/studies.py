@@ -1,6 +1,6 @@
 """The thesis's sensitivity studies (Tables 3.3-3.6, Figs. 3.7-3.14) as data.
 
-Each study is a set of named cases of changes (see :mod:`geartrain.core.study`) applied to
+Each study is a set of named cases of changes (see :mod:`geartrain.analysis.study`) applied to
 Models B and C at the nominal excitation (zeta = 0.01, mu = 0.03, epsilon = 50 micro-
 inch), reported as the dynamic bearing force at the input pinion ``p1`` over
 10-20,000 Hz: its magnitude, or its LOA and OLOA parts for Table 3.4.
@@ -10,9 +10,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..core.study import Study
-from ..views.plotting import _pyplot, axis_label, save_figure, series_style
-from .models import THESIS_MODELS
+from geartrain.analysis.study import Study
+from geartrain.thesis.models import THESIS_MODELS
+from geartrain.views.plotting import _pyplot, axis_label, save_figure, series_style
 
 GRID = (10.0, 20000.0, 3000)
 UNITS = "in-lbf-s"
@@ -88,7 +88,7 @@ def cases_for(train, study: str) -> dict:
 
 
 def run(study: str, model: str, grid=GRID, excitation=None):
-    """Run one study on Model B or C; returns the :class:`~geartrain.core.study.StudyResult`."""
+    """Run one study on Model B or C; returns the :class:`~geartrain.analysis.study.StudyResult`."""
     train = MODELS[model]()
     s = Study(train, cases_for(train, study), excitation=excitation)
     return s.run(grid, outputs=[f"bearing_force:{INPUT_PINION}"])

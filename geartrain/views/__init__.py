@@ -1,1 +1,6 @@
-"""Views of a train and its results: mode labels, drawings, plots and LaTeX."""
+"""Views of trains and results: drawings, spectra, Campbell, run-up and stability figures,
+and LaTeX. They read results and compute nothing; they import every layer below them and
+are imported only by the applications (:mod:`geartrain.cli`, :mod:`geartrain.thesis`).
+"""
+
+from geartrain.views import campbell, plotting, runup, stability  # noqa: F401  (register drawers)

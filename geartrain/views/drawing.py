@@ -8,7 +8,7 @@ coloured when displaced; the shape is scaled so that its dominant motion (larges
 ``|x|``, ``|y|``, ``|r theta|``) is 1, drawn as a third of the largest radius (and a
 rotation of 1 as 45 degrees).
 
-A planetary set (:mod:`geartrain.views.planetary`) is placed whole, where the rule
+A planetary set (:mod:`geartrain.model.sets`) is placed whole, where the rule
 above puts the first of its bodies reached: sun, ring and carrier at the set's centre,
 planet n at ``r_c (cos psi_n, sin psi_n)`` from it, ``psi_n`` its pin's angle.
 
@@ -26,10 +26,10 @@ import math
 
 import numpy as np
 
-from ..components import GROUND, KINDS
-from .geometry import radii
-from .planetary import find_sets
-from .plotting import _pyplot, save_figure
+from geartrain.components import GROUND, KINDS
+from geartrain.model.sets import find_sets
+from geartrain.model.sizes import radii
+from geartrain.views.plotting import _pyplot, save_figure
 
 
 def _shape(train, n: str) -> str:
@@ -223,7 +223,7 @@ def plot_mode(train, modes, r: int, ax=None, label: str | None = None):
 
 def plot_modes(train, path=None, modes=None, columns: int = 3, overwrite: bool = False):
     """Every mode of ``train`` in a grid, each titled with its frequency and label."""
-    from .labels import label_modes
+    from geartrain.analysis.labels import label_modes
 
     plt = _pyplot()
     modes = train.modes() if modes is None else modes

@@ -1,4 +1,4 @@
-"""LaTeX of a train's symbolic model (:mod:`geartrain.core.symbolic`).
+"""LaTeX of a train's symbolic model (:mod:`geartrain.numeric.symbolic`).
 
 Matrices are written entry by entry with ``sympy.latex`` and the model's symbol names,
 one LaTeX row per DOF. Wide matrices are split into column blocks (``split`` columns
@@ -8,7 +8,7 @@ each), which keeps Model C's 14 x 14 on a landscape page; ``style="small"`` uses
 
 from __future__ import annotations
 
-from ..errors import ParameterError
+from geartrain.errors import ParameterError
 
 MATRICES = ("M", "C", "K", "F", "q")
 STYLES = ("bmatrix", "small")

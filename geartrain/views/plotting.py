@@ -7,7 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core.units import unit_of
+from geartrain.analysis.results import drawer
+from geartrain.quantities.units import unit_of
 
 #: Length and force unit names of the unit systems trains declare.
 QUANTITY = {
@@ -90,7 +91,7 @@ def figure_axes(ax, path, overwrite: bool, figsize=(8, 6)):
     (module, matplotlib Axes)
     """
     if path is not None:
-        from ..core.files import check_target
+        from geartrain.quantities.files import check_target
 
         check_target(path, overwrite=overwrite)
     plt = _pyplot()
@@ -106,6 +107,7 @@ def axis_label(quantity: str, units: str = "") -> str:
     return f"{name} ({unit_of(dim, units)})"
 
 
+@drawer("spectra")
 def plot_spectra(
     curves: Mapping[str, tuple[np.ndarray, np.ndarray]],
     *,
@@ -137,7 +139,7 @@ def plot_spectra(
     matplotlib.axes.Axes
     """
     if ax is not None and not callable(getattr(ax, "loglog", None)):
-        from ..errors import ParameterError
+        from geartrain.errors import ParameterError
 
         raise ParameterError(f"plot: ax must be a matplotlib Axes, got {ax!r}")
     plt = _pyplot()
@@ -178,8 +180,8 @@ def save_figure(fig, path, *, dpi: int = 120, overwrite: bool = False) -> None:
     """
     from pathlib import Path
 
-    from ..core.files import check_target, replace_atomic
-    from ..errors import GearTrainError
+    from geartrain.errors import GearTrainError
+    from geartrain.quantities.files import check_target, replace_atomic
 
     plt = _pyplot()
     path = Path(path)

@@ -1,0 +1,163 @@
+"""Excitation orders: what the order tables mean for an assembled train.
+
+The tables themselves (``ste_orders``, ``runout``, ``torque_orders``) are parsed and
+checked where the kinds declare them (:mod:`geartrain.quantities.order_tables`, whose
+docstring gives their meaning); this module turns them into the input channels'
+amplitudes per order, the STE a runout causes, and the refusals of analyses that do
+not carry a series.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+
+import numpy as np
+
+from geartrain.errors import ParameterError
+from geartrain.quantities.order_tables import complex_terms
+
+
+def input_series(train, inputs) -> dict[int, np.ndarray]:
+    """The series tables that give input channels their amplitude per order.
+
+    A kind's table with :attr:`~geartrain.components.Table.series_of` ``= field`` is
+    the series of every input whose default amplitude is that field (a mesh's
+    ``ste_orders``: its STE and the friction the STE sizes).
+
+    Parameters
+    ----------
+    train : GearTrain
+    inputs : list of (kind, component, input)
+        The input channels (:attr:`Channels.inputs`).
+
+    Returns
+    -------
+    dict
+        ``{column: complex array (a_h exp(-i phi_h), h = 1 ... n)}`` of the channels
+        with a series.
+
+    Raises
+    ------
+    ParameterError
+        A component with both a series and a nonzero field it replaces (the field set
+        after the series).
+    """
+    from geartrain.components import kind as kind_of
+    from geartrain.model.train import describe
+
+    out = {}
+    found: dict = {}  # (kind, input) -> (kind, field, its series tables), looked up once
+    for j, (kname, name, inp) in enumerate(inputs):
+        if (kname, inp) not in found:
+            k = kind_of(kname)
+            fname = k.inputs.get(inp)
+            found[(kname, inp)] = (
+                k,
+                fname,
+                [t for t in k.tables if fname is not None and t.series_of == fname],
+            )
+        k, fname, tables = found[(kname, inp)]
+        if not tables:
+            continue
+        attrs = train.graph.nodes[name] if k.is_body else train.element(name).attrs
+        for t in tables:
+            table = attrs.get(t.name)
+            if table is None:
+                continue
+            if attrs.get(fname):
+                raise ParameterError(
+                    f"{describe(kname, name)}: {fname} = {attrs[fname]:g} together with "
+                    f"{t.name}: give {fname} or {t.name}, not both"
+                )
+            out[j] = complex_terms(table)
+    return out
+
+
+def term(series: np.ndarray, h: int) -> complex:
+    """Order ``h`` (1-based) of a series of complex terms: 0 beyond its end."""
+    return complex(series[h - 1]) if 1 <= h <= len(series) else 0j
+
+
+def runout_ste(train, body: str, table: Mapping, sense: int, groups=None) -> dict:
+    """The STE that a gear's runout makes on each of its meshes (module docstring).
+
+    The mesh deflection's coefficients of the gear's translation are read from the
+    element's own deflection rows (the ones its energy is written through), so the
+    projection on the line of action and its sign at either end are the element's.
+
+    Parameters
+    ----------
+    train : GearTrain
+    body : str
+        The gear with the runout.
+    table : mapping
+        Its normalised ``runout`` table (``eccentricity``, ``angle`` in degrees).
+    sense : {+1, -1}
+        The sign of the gear's speed relative to the meshes' frame (+1:
+        counter-clockwise seen from +z).
+    groups : dict, optional
+        The train's element groups (:func:`geartrain.numeric.assembly.element_groups`),
+        if already built. Elements with an ``ste`` input, a line of action and one
+        deflection (the meshes) take part.
+
+    Returns
+    -------
+    dict
+        ``{element: complex STE amplitude at the gear's shaft frequency}``; the
+        amplitude ``-e exp(i s beta) (d_x - i s d_y)``.
+    """
+    from geartrain.numeric.assembly import element_groups
+
+    e = float(table["eccentricity"])
+    rot = e * np.exp(1j * sense * math.radians(float(table["angle"])))
+    out = {}
+    for grp in (element_groups(train) if groups is None else groups).values():
+        k = grp.kind
+        if "ste" not in k.inputs or k.line_of_action is None:
+            continue
+        if body not in {b for ends in grp.ends for b in ends}:
+            continue
+        Cd = np.asarray(grp.matrix("Cd"), dtype=float)
+        if Cd.ndim != 3 or Cd.shape[1] != 1:
+            continue
+        coords = list(k.local_coords())
+        for i_e, ends in enumerate(grp.ends):
+            for i, end in enumerate(ends):
+                if end != body:
+                    continue
+                role = k.ends[i]
+                dx = Cd[i_e, 0, coords.index(f"x_{role}")]
+                dy = Cd[i_e, 0, coords.index(f"y_{role}")]
+                out[grp.names[i_e]] = complex(-rot * (dx - 1j * sense * dy))
+    return out
+
+
+def refuse_series(train, inputs, analysis: str) -> None:
+    """Refuse a train whose inputs have a series (a mesh's ``ste_orders``) in an
+    analysis that reads only each input's field (its ``ste``): it would see no STE.
+
+    Parameters
+    ----------
+    train : GearTrain
+    inputs : list of (kind, component, input)
+        The input channels.
+    analysis : str
+        Its name, for the message.
+
+    Returns
+    -------
+    None
+
+    Raises
+    ------
+    ParameterError
+        Naming the components with a series.
+    """
+    series = input_series(train, inputs)
+    if series:
+        names = sorted({inputs[j][1] for j in series})
+        raise ParameterError(
+            f"{analysis}: the STE series (ste_orders) of {', '.join(repr(n) for n in names)} "
+            "are not carried by the time-varying analyses yet; give those meshes `ste`"
+        )

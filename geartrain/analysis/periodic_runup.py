@@ -1,0 +1,104 @@
+"""The run-up with the time-varying mesh stiffness (``gt.runup(..., time_varying=True)``).
+
+At every speed the periodic steady state of the time-varying train
+(:mod:`geartrain.analysis.hill`) is solved once, with every mesh's STE at every order of
+the run-up acting together (coherently: they are phase-locked by the teeth), and each
+run-up component (order ``k``, mesh line group) takes the lines at ``k f_group``: the
+mesh forces' moduli and the bearing forces' magnitudes there. Mesh line groups that
+share their frequency at every speed (Model C's two meshes) are one component, since
+the periodic state has one line at that frequency. Lines at other frequencies (the
+higher harmonics the stiffness variation creates, combination tones of meshes at
+different frequencies) are not run-up orders and are left out of the totals.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+
+def periodic_components(
+    train,
+    input: str,
+    speeds: np.ndarray,
+    orders: tuple[int, ...],
+    groups: list[list[str]],
+    toothed: Mapping[str, float],
+    amplitudes: Mapping[int, Any],
+    damping: Any,
+    mesh_names: list[str],
+    bearings: list[str],
+) -> list:
+    """The run-up components from the periodic state at every speed, as the fields of
+    :class:`geartrain.analysis.runup.RunupComponent`.
+
+    Parameters
+    ----------
+    train : GearTrain
+    input : str
+    speeds : ndarray
+        rpm.
+    orders : tuple of int
+    groups : list of list of str
+        Mesh line groups (:func:`geartrain.analysis.campbell.mesh_line_groups`).
+    toothed : mapping
+        ``{mesh: Hz per rpm}``.
+    amplitudes : mapping
+        The run-up's checked ``ste`` (``{order: amplitude or {mesh: amplitude}}``).
+    damping : Any
+    mesh_names, bearings : list of str
+        The outputs to fill.
+
+    Returns
+    -------
+    list of tuple
+        ``(name, order, meshes, frequency_hz, mesh_force, bearing_force)`` each.
+    """
+    from geartrain.analysis.campbell import mesh_name
+    from geartrain.analysis.excitation import Excitation
+    from geartrain.analysis.hill import HillSystem, steady_state
+
+    system = HillSystem(train, damping=damping, outputs=["mesh_force", "bearing_force"])
+    from geartrain.analysis.floquet import warn_if_unstable
+
+    warn_if_unstable(train, system.P, input, speeds, damping, "runup (time_varying)")
+    meshes = [c for _, c, inp in system.inputs if inp == "ste"]
+    by_order = {}
+    for k in orders:
+        given = amplitudes.get(k, True)
+        if isinstance(given, Mapping):
+            ste = {m: given.get(m, True) for m in meshes}
+        else:
+            ste = {m: given for m in meshes}
+        by_order[k] = Excitation(ste=ste)
+    # groups at one frequency per rpm are one line of the periodic state
+    merged: dict[float, list[str]] = {}
+    for ms in groups:
+        key = next((f for f in merged if np.isclose(f, toothed[ms[0]], rtol=1e-12)), None)
+        merged.setdefault(toothed[ms[0]] if key is None else key, []).extend(ms)
+    n = len(speeds)
+    out = {
+        (k, f): ({m: np.zeros(n) for m in mesh_names}, {b: np.zeros(n) for b in bearings})
+        for k in orders
+        for f in merged
+    }
+    start = None  # each speed's doubling starts from the last one's converged H / 2
+    for i, rpm in enumerate(speeds):
+        if rpm <= 0:
+            continue  # nothing turns: nothing is excited
+        r = steady_state(
+            system, input, float(rpm), excitation=by_order, orders=max(orders), start=start
+        )
+        start = r.harmonics // 4  # the doubling compares H / 2 with H: start one below
+        for (k, f), (mf, bf) in out.items():
+            j = r.line(k * f * rpm)
+            for m in mesh_names:
+                mf[m][i] = abs(r.mesh_force(m)[j])
+            for b in bearings:
+                bf[b][i] = r.bearing_force(b)[j]
+    return [
+        (f"{k}x {mesh_name(merged[f])}", k, tuple(merged[f]), k * f * speeds, mf, bf)
+        for (k, f), (mf, bf) in out.items()
+    ]

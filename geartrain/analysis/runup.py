@@ -1,0 +1,549 @@
+"""Run-up response: the forced response to every mesh order and every shaft-order
+source (runout, torque ripple) at its own frequency, over a sweep of input speeds,
+superposed.
+
+At every input speed ``n`` (rpm) of the sweep and for every mesh order ``k`` of
+``orders``, each **mesh line group** (the meshes that share a body and a tooth-pass
+frequency: an idler's two meshes, the sun and ring meshes of one planetary set; the
+groups of :func:`geartrain.analysis.campbell.mesh_line_groups`, as the Campbell diagram
+draws them) is one excitation: the order-``k`` STE of its meshes, at its own frequency
+``k f_mesh(n)``, ``f_mesh = z |n - n_frame| / 60`` (from the kinematics, teeth where
+given). It is solved as ``gt.frf`` solves it, with
+``Excitation(ste={its meshes: amplitude, every other mesh: 0}, harmonic=k)``: the
+planet mesh phases are applied at harmonic ``k`` (so at orders where a planetary set's
+phases cancel, the modes they would excite stay quiet), and friction acts as in
+``gt.frf``'s default (each mesh's own ``mu``, sized by the same STE). Meshes of other
+groups run at other tooth-pass frequencies and are separate excitations at their own
+frequencies.
+
+**STE amplitudes** (``ste``): by default every mesh's own STE: order ``k`` of its
+``ste_orders`` series where it has one (:mod:`geartrain.analysis.orders`; 0 beyond the
+series), else its ``ste`` field at every order (a flat spectrum).
+``ste={order: amplitude}`` gives one amplitude to every mesh at that order,
+``ste={order: {mesh: amplitude}}`` per mesh; orders not named, and meshes not named in
+an order's mapping, keep their own STE.
+
+**Shaft orders.** Every gear with a ``runout`` and every body with ``torque_orders``
+is excited too (:func:`shaft_sources`): a runout at the gear's speed relative to its
+meshes' frame, ``|n_g - n_frame| / 60``, its eccentricity turning in the gear's
+physical sense (``sense``, the input's, times the sign of its speed in the
+kinematics), as the STE it makes on each of its meshes (its projection on their lines
+of action, :func:`geartrain.analysis.orders.runout_ste`, not phased by the planet mesh
+phases: it turns once per revolution, not per tooth); a
+torque ripple order ``k`` at ``k |n_b| / 60`` as a torque on the body. Sources at the
+same frequency (per input rpm, a compound shaft's runouts, a motor's 1x ripple and its
+pinion's runout) are one excitation, their complex amplitudes added with their phases;
+each such excitation is a component of kind ``"shaft"``, named after its sources
+(``"1x runout p1"``, ``"2x torque motor"``, joined by ``" + "``), and its forces are
+listed under that name beside the mesh orders.
+
+**Superposition.** The responses at different frequencies are not coherent, so they add
+in power: the force of one order is ``sqrt(sum_g |F_{k,g}|^2)`` over the mesh groups
+``g``, and the total at a speed ``F_dyn = sqrt(sum_k sum_g |F_{k,g}|^2)`` over orders
+and groups, and over the shaft-order components (an RMS-like amplitude, not a peak).
+Mesh-order and shaft-order sources are always added in power, even where their
+frequencies meet: the data give no common time origin for an STE series and a runout.
+Mesh forces are the complex dynamic mesh force's modulus; bearing forces the magnitude
+``sqrt(|F_x|^2 + |F_y|^2)``, added in power the same way.
+
+**Dynamic factor** ``K_v = 1 + F_dyn / F_static`` per mesh, with ``F_dyn`` the total
+above and ``F_static`` the static mesh force given by ``load`` (N, or the train's force
+unit; one number for every mesh with teeth, or ``{mesh: force}``). Without ``load``
+there is no ``K_v``: no static load is invented.
+
+At an input speed of 0 nothing turns and nothing is excited: the response there is 0.
+Where a planetary carrier turns, each speed's response is solved in the carrier's
+turning frame with that speed's gyroscopic and centripetal terms
+(:mod:`geartrain.numeric.gyroscopic`; ``HarmonicAnalysis.response(..., rpm=...)``), as the
+Campbell diagram's natural frequencies are; trains without one are solved as at rest.
+
+This module is a view of the forced response and the kinematics, beside
+:mod:`geartrain.analysis.campbell`.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from geartrain.analysis.campbell import (
+    SAME_SPEED,
+    check_orders,
+    mesh_line_groups,
+    mesh_name,
+    speed_range,
+)
+from geartrain.errors import ParameterError, TopologyError
+
+if TYPE_CHECKING:
+    from geartrain.model.train import GearTrain
+
+
+@dataclass
+class RunupComponent:
+    """One excitation of the run-up: mesh order ``order`` of the mesh line group
+    ``meshes`` (``kind`` ``"mesh"``), or the shaft-order sources at one frequency
+    (``kind`` ``"shaft"``: runouts and torque ripple orders, ``order`` the first
+    source's shaft order, ``meshes`` the meshes a runout loads), at ``frequency_hz``
+    (per speed), with the force amplitudes it gives (``{mesh: |F|}``, ``{bearing:
+    |F|}``, arrays over the speeds)."""
+
+    name: str
+    order: int
+    meshes: tuple[str, ...]
+    frequency_hz: np.ndarray
+    mesh_force: dict[str, np.ndarray]
+    bearing_force: dict[str, np.ndarray]
+    kind: str = "mesh"
+
+
+@dataclass
+class RunupResult:
+    """A run-up response (:func:`runup`).
+
+    Attributes
+    ----------
+    train, input : str
+    speeds_rpm : ndarray (n_speeds,)
+    orders : tuple of int
+    components : list of RunupComponent
+        Every (order, mesh line group) excitation, its frequency and its forces.
+    mesh_force, bearing_force : dict
+        ``{component: {order: array, ..., shaft component name: array, "total":
+        array}}``: the force amplitude per mesh order (power sum over the mesh line
+        groups), per shaft-order component, and in total (power sum over all),
+        against speed.
+    k_v : dict or None
+        ``{mesh: array}``: ``1 + F_dyn / F_static`` per mesh of ``load``; None without
+        a load.
+    load : dict or None
+        The static mesh forces ``{mesh: F_static}``.
+    damping : Any
+    units : str
+        The unit system of the forces (the train's; :meth:`to_units` converts).
+    untoothed : list of str
+        Meshes without teeth: no mesh frequency, not excited.
+    """
+
+    train: str
+    input: str
+    speeds_rpm: np.ndarray
+    orders: tuple[int, ...]
+    components: list[RunupComponent]
+    mesh_force: dict[str, dict]
+    bearing_force: dict[str, dict]
+    k_v: dict[str, np.ndarray] | None = None
+    load: dict[str, float] | None = None
+    damping: Any = None
+    units: str = ""
+    untoothed: list[str] = field(default_factory=list)
+
+    def to_dict(self) -> dict:
+        """Plain data (JSON): ``speeds_rpm``, ``orders``, ``mesh_force`` and
+        ``bearing_force`` (``{component: {"1": [...], ..., "total": [...]}}``), ``k_v``
+        (``{mesh: [...]}``, only with a load), ``load``, ``components`` (``name``,
+        ``order``, ``meshes``, ``frequency_hz``), ``units``, and ``train``, ``input``,
+        ``untoothed``."""
+
+        from geartrain.quantities.units import unit_of
+
+        force = unit_of("force", self.units)
+
+        def table(d):
+            return {
+                c: {str(k): np.asarray(v).tolist() for k, v in per.items()} for c, per in d.items()
+            }
+
+        out = {
+            "train": self.train,
+            "input": self.input,
+            "speeds_rpm": self.speeds_rpm.tolist(),
+            "orders": list(self.orders),
+            "mesh_force": table(self.mesh_force),
+            "bearing_force": table(self.bearing_force),
+            "components": [
+                {
+                    "name": c.name,
+                    "kind": c.kind,
+                    "order": c.order,
+                    "meshes": list(c.meshes),
+                    "frequency_hz": c.frequency_hz.tolist(),
+                }
+                for c in self.components
+            ],
+            "untoothed": list(self.untoothed),
+            "units": {
+                "system": self.units,
+                "speeds_rpm": "rpm of the input body",
+                "frequency_hz": "Hz",
+                "mesh_force": f"force [{force}], amplitude; totals add orders in power",
+                "bearing_force": f"force [{force}], amplitude; totals add orders in power",
+                "load": f"force [{force}], static mesh force",
+                "k_v": "1 (1 + F_dyn / F_static)",
+            },
+        }
+        if self.k_v is not None:
+            out["k_v"] = {m: v.tolist() for m, v in self.k_v.items()}
+            out["load"] = dict(self.load)
+        return out
+
+    def to_units(self, units: str) -> RunupResult:
+        """The same run-up with its forces (and static loads) in unit system ``units``;
+        speeds, frequencies and ``k_v`` are unchanged.
+
+        Raises
+        ------
+        ParameterError
+            If ``units`` is not a known system.
+        """
+        from dataclasses import replace
+
+        from geartrain.quantities.values import check_system, rescale
+
+        units = check_system("units", units)
+        f = rescale("force", self.units, units)
+
+        def table(d):
+            return {c: {k: np.asarray(v) * f for k, v in per.items()} for c, per in d.items()}
+
+        def forces(d):
+            return {c: np.asarray(v) * f for c, v in d.items()}
+
+        return replace(
+            self,
+            components=[
+                replace(c, mesh_force=forces(c.mesh_force), bearing_force=forces(c.bearing_force))
+                for c in self.components
+            ],
+            mesh_force=table(self.mesh_force),
+            bearing_force=table(self.bearing_force),
+            load=None if self.load is None else {m: v * f for m, v in self.load.items()},
+            units=units,
+        )
+
+    def plot(self, **kwargs):
+        """The figure: :func:`plot_runup` (``path``, ``overwrite``, ``ax``)."""
+        from geartrain.analysis.results import draw
+
+        return draw("runup", self, **kwargs)
+
+
+def _check_load(load, toothed: list[str], meshes: list[str]) -> dict[str, float] | None:
+    if load is None:
+        return None
+
+    def value(m, v):
+        if isinstance(v, bool) or not isinstance(v, numbers.Real) or not math.isfinite(v):
+            raise ParameterError(f"runup: load of mesh {m!r} must be a finite number, got {v!r}")
+        if v <= 0:
+            raise ParameterError(f"runup: load of mesh {m!r} must be > 0 (N), got {v!r}")
+        return float(v)
+
+    if isinstance(load, Mapping):
+        for m in load:
+            if m not in meshes:
+                raise TopologyError(f"runup: load given for unknown mesh {m!r} (meshes: {meshes})")
+            if m not in toothed:
+                raise ParameterError(f"runup: load given for mesh {m!r}, which has no teeth")
+        return {m: value(m, v) for m, v in load.items()}
+    return {m: value(m, load) for m in toothed}
+
+
+def _check_ste(ste, orders, meshes: list[str]) -> dict[int, Any]:
+    if ste is None:
+        return {}
+    if not isinstance(ste, Mapping):
+        raise ParameterError(
+            f"runup: ste must be None or {{order: amplitude or {{mesh: amplitude}}}}, got {ste!r}"
+        )
+    out = {}
+    for k, v in ste.items():
+        if k not in orders:
+            raise ParameterError(f"runup: ste given for order {k!r}, not one of orders {orders}")
+        if isinstance(v, Mapping):
+            for m in v:
+                if m not in meshes:
+                    raise TopologyError(
+                        f"runup: ste of order {k} given for unknown mesh {m!r} (meshes: {meshes})"
+                    )
+        elif isinstance(v, bool) or not isinstance(v, numbers.Number):
+            raise ParameterError(
+                f"runup: ste of order {k} must be a number or {{mesh: amplitude}}, got {v!r}"
+            )
+        out[int(k)] = v
+    return out
+
+
+def _zero(own, field: float, terms, k: int) -> bool:
+    """Whether a mesh's order-``k`` amplitude is 0: given as 0, or its own (``True``)
+    and its series has no order ``k`` (without a series: its ``ste`` field is 0)."""
+    if own is True:
+        if terms is None:
+            return field == 0
+        return k > len(terms) or terms[k - 1] == 0
+    return not callable(own) and own == 0
+
+
+def shaft_sources(train: GearTrain, unit, meshes: list[str], sense: int = 1) -> list[tuple]:
+    """The shaft-order excitations of ``train``: gears' runouts and bodies' torque
+    ripple orders (:mod:`geartrain.analysis.orders`), those at the same frequency joined
+    into one excitation (their amplitudes add with their phases).
+
+    Parameters
+    ----------
+    train : GearTrain
+    unit : Speeds
+        The kinematics at 1 rpm of the input.
+    meshes : list of str
+        Every mesh (the ``ste`` inputs), each given an amplitude (0 where no runout
+        loads it).
+    sense : {+1, -1}
+        The input's physical sense of rotation (+1 counter-clockwise seen from +z):
+        a body turns in ``sense`` times the sign of its speed in the kinematics, and
+        its eccentricity with it.
+
+    Returns
+    -------
+    list of (name, order, slope, Excitation, meshes)
+        ``slope``: the frequency per input rpm (Hz/rpm); ``meshes``: those a runout
+        loads. A source whose body does not turn (relative to its meshes' frame) is
+        left out.
+    """
+    from geartrain.analysis.excitation import Excitation
+    from geartrain.analysis.orders import runout_ste
+    from geartrain.numeric.assembly import element_groups
+    from geartrain.quantities.order_tables import RUNOUT, TORQUE_ORDERS, complex_terms
+
+    found = []  # (slope, name, order, {mesh: ste}, {body: torque})
+    groups = None
+    for b in train.bodies:
+        d = train.body(b)
+        table = d.get(RUNOUT)
+        if table is not None and table["eccentricity"] > 0:
+            groups = element_groups(train) if groups is None else groups
+            by_speed: list = []  # [|relative speed per rpm|, {mesh: ste}]
+            for s in (1, -1):
+                for m, te in runout_ste(train, b, table, s, groups).items():
+                    rel = unit.ratios.get(b, 0.0) - unit.frame_rpm.get(m, 0.0)
+                    if abs(rel) <= SAME_SPEED or sense * (1 if rel > 0 else -1) != s:
+                        continue
+                    for entry in by_speed:
+                        if abs(entry[0] - abs(rel)) <= SAME_SPEED * abs(rel):
+                            entry[1][m] = te
+                            break
+                    else:
+                        by_speed.append([abs(rel), {m: te}])
+            for rel, ste in by_speed:
+                found.append((rel / 60.0, f"1x runout {b}", 1, ste, {}))
+        table = d.get(TORQUE_ORDERS)
+        r = abs(unit.ratios.get(b, 0.0))
+        if table is not None and r > SAME_SPEED:
+            for k, c in zip(table["order"], complex_terms(table)):
+                if c != 0:
+                    found.append((k * r / 60.0, f"{k}x torque {b}", k, {}, {b: complex(c)}))
+    joined: list[list] = []
+    for slope, name, order, ste, torque in found:
+        for j in joined:
+            if abs(j[0] - slope) <= SAME_SPEED * max(j[0], slope):
+                j[1].append(name)
+                for m, v in ste.items():
+                    j[3][m] = j[3].get(m, 0.0) + v
+                for body, v in torque.items():
+                    j[4][body] = j[4].get(body, 0.0) + v
+                break
+        else:
+            joined.append([slope, [name], order, dict(ste), dict(torque)])
+    out = []
+    for slope, names, order, ste, torque in joined:
+        exc = Excitation(
+            ste={m: ste.get(m, 0.0) for m in meshes}, torque=torque, harmonic=1, phased=False
+        )
+        out.append((" + ".join(names), order, slope, exc, tuple(ste)))
+    return out
+
+
+def runup(
+    train: GearTrain,
+    input: str,
+    rpm=(100.0, 6000.0, 300),
+    orders=None,
+    ste=None,
+    damping: Any = 0.02,
+    load=None,
+    sense: int = 1,
+    time_varying: bool = False,
+) -> RunupResult:
+    """The run-up response of ``train`` driven at ``input`` (module docstring).
+
+    Parameters
+    ----------
+    train : GearTrain
+    input : str
+        The body driven.
+    rpm : (start, stop, points)
+        Input speeds, rpm: ``points`` (>= 2) evenly spaced, ``0 <= start < stop``.
+    orders : sequence of int, optional
+        Mesh orders ``k`` (> 0), each excited at ``k f_mesh``. Default ``1 ... N``, ``N``
+        the longest ``ste_orders`` series of the train's meshes, or ``(1, 2, 3)`` when
+        none has one.
+    ste : mapping, optional
+        ``{order: amplitude}`` or ``{order: {mesh: amplitude}}``; default each mesh's
+        own STE at every order: its ``ste_orders`` series' term, or its ``ste``.
+    damping : float or damping model
+        As for :func:`geartrain.frf` (a bare number: modal damping ratio).
+    load : float or mapping, optional
+        Static mesh force ``F_static`` (one for every mesh with teeth, or ``{mesh:
+        force}``), for ``K_v = 1 + F_dyn / F_static``; no ``K_v`` without it.
+    sense : {+1, -1}
+        The input's physical sense of rotation: +1 counter-clockwise seen from +z,
+        -1 clockwise (a train drawn with ``driver_sense = -1`` at its input). Only the
+        phases of runouts depend on it (their eccentricities turn with their gears).
+    time_varying : bool
+        Include the meshes' time-varying stiffness (their ``variation``): the periodic
+        steady state at every speed (:mod:`geartrain.analysis.periodic_runup`) instead of
+        the constant-stiffness frequency response.
+
+    Returns
+    -------
+    RunupResult
+
+    Raises
+    ------
+    ParameterError
+        A bad ``rpm``, ``orders``, ``ste`` or ``load``.
+    TopologyError
+        An unknown input body or mesh, ratios that cannot be found, or no mesh with
+        teeth (no mesh frequency).
+
+    Examples
+    --------
+    >>> import geartrain as gt
+    >>> t = gt.GearTrain("pair")
+    >>> t.add_gear("p", mass=1, inertia=2e-4, base_radius=0.02, teeth=20,
+    ...            bearing={"kx": 1e8, "ky": 1e8})
+    >>> t.add_gear("g", mass=2, inertia=4e-3, base_radius=0.06, teeth=60,
+    ...            bearing={"kx": 1e8, "ky": 1e8})
+    >>> t.add_mesh("p", "g", stiffness=2e8, ste=1e-6)
+    >>> r = gt.runup(t, input="p", rpm=(100, 6000, 50), orders=(1, 2), load=500.0)
+    >>> list(r.mesh_force["p-g"]), r.k_v["p-g"].shape
+    ([1, 2, 'total'], (50,))
+    """
+    from geartrain.analysis.excitation import Excitation
+    from geartrain.analysis.harmonic import HarmonicAnalysis
+
+    speeds = speed_range(rpm)
+    if isinstance(sense, bool) or sense not in (1, -1):
+        raise ParameterError(f"runup: sense must be +1 or -1 (the input's rotation), got {sense!r}")
+    if orders is not None:
+        orders = check_orders(orders)
+    unit, toothed, untoothed, groups = mesh_line_groups(train, input, who="runup")
+    if not toothed:
+        raise TopologyError(
+            f"runup: train {train.name!r} has no mesh with teeth: no mesh frequency to "
+            "excite (give the gears teeth = N)"
+        )
+    analysis = HarmonicAnalysis(
+        train, damping=damping, outputs=["mesh_force", "bearing_force"], input=input
+    )
+    inputs = analysis.channels.inputs
+    meshes = [name for _, name, inp in inputs if inp == "ste"]
+    series = {inputs[j][1]: c for j, c in analysis.series.items() if inputs[j][2] == "ste"}
+    flat = {name: analysis.channels.defaults[j] for j, (_, name, inp) in enumerate(inputs)
+            if inp == "ste"}  # fmt: skip
+    if orders is None:
+        orders = tuple(range(1, max((len(c) for c in series.values()), default=3) + 1))
+    amplitudes = _check_ste(ste, orders, meshes)
+    load = _check_load(load, list(toothed), meshes)
+
+    n = len(speeds)
+    components: list[RunupComponent] = []
+    mesh_names = list(dict.fromkeys(c for k, c, _ in analysis.outputs if k == "mesh_force"))
+    bearings = list(dict.fromkeys(c for k, c, _ in analysis.outputs if k == "bearing_force"))
+    if not isinstance(time_varying, (bool, np.bool_)):
+        raise ParameterError(f"runup: time_varying must be True or False, got {time_varying!r}")
+    if time_varying:  # the periodic state of the time-varying train at every speed
+        from geartrain.analysis.periodic_runup import periodic_components
+
+        if analysis.frame is not None and analysis.frame.turning:
+            raise ParameterError(
+                "runup: time_varying=True does not model a turning carrier's gyroscopic "
+                "terms: use the constant-stiffness run-up at speed"
+            )
+
+        fields = periodic_components(
+            train, input, speeds, orders, groups, toothed, amplitudes, damping, mesh_names, bearings
+        )
+        components = [RunupComponent(*f) for f in fields]
+    for k in () if time_varying else orders:
+        given = amplitudes.get(k, True)
+        for ms in groups:
+            f = k * toothed[ms[0]] * speeds
+            on = f > 0
+            own = {}
+            for m in meshes:
+                if m not in ms:
+                    own[m] = 0.0
+                elif isinstance(given, Mapping):
+                    own[m] = given.get(m, True)
+                else:
+                    own[m] = given
+            exc = Excitation(ste=own, harmonic=k)
+            mf = {m: np.zeros(n) for m in mesh_names}
+            bf = {b: np.zeros(n) for b in bearings}
+            # nothing to solve: no STE on the group's meshes at this order
+            silent = all(_zero(own[m], flat[m], series.get(m), k) for m in ms)
+            if np.any(on) and not silent:
+                r = analysis.response(f[on], exc, rpm=speeds[on])  # at its own speed
+                for m in mesh_names:
+                    mf[m][on] = np.abs(r.mesh_force(m))
+                for b in bearings:
+                    bf[b][on] = r.bearing_force(b)
+            components.append(RunupComponent(f"{k}x {mesh_name(ms)}", k, tuple(ms), f, mf, bf))
+    for name, order, slope, exc, loaded in shaft_sources(train, unit, meshes, sense):
+        f = slope * speeds
+        on = f > 0
+        mf = {m: np.zeros(n) for m in mesh_names}
+        bf = {b: np.zeros(n) for b in bearings}
+        if np.any(on):
+            r = analysis.response(f[on], exc, rpm=speeds[on])
+            for m in mesh_names:
+                mf[m][on] = np.abs(r.mesh_force(m))
+            for b in bearings:
+                bf[b][on] = r.bearing_force(b)
+        components.append(RunupComponent(name, order, loaded, f, mf, bf, kind="shaft"))
+
+    def superpose(attr, names):
+        out = {}
+        for c in names:
+            per = {k: np.zeros(n) for k in orders}
+            for comp in components:
+                key = comp.order if comp.kind == "mesh" else comp.name
+                per[key] = per.get(key, 0.0) + getattr(comp, attr)[c] ** 2
+            total = np.sqrt(sum(per.values()))
+            out[c] = {**{k: np.sqrt(v) for k, v in per.items()}, "total": total}
+        return out
+
+    mesh_force = superpose("mesh_force", mesh_names)
+    bearing_force = superpose("bearing_force", bearings)
+    k_v = None
+    if load is not None:
+        k_v = {m: 1.0 + mesh_force[m]["total"] / f0 for m, f0 in load.items()}
+    return RunupResult(
+        train.name,
+        input,
+        speeds,
+        orders,
+        components,
+        mesh_force,
+        bearing_force,
+        k_v=k_v,
+        load=load,
+        damping=damping,
+        units=train.units,
+        untoothed=untoothed,
+    )

@@ -1,0 +1,1277 @@
+"""Time-domain simulation with time-varying mesh stiffness and backlash.
+
+In the coordinates the rigid connections leave (:mod:`geartrain.numeric.parametric`),
+measured from the nominal rotation at constant speed::
+
+    M q'' + C q' + K_0 q + sum_e rho_e(f_e t) F_e(q, t) = f(t)
+
+* ``K_0`` is the constant part of the stiffness, ``rho_e`` the stiffness of element
+  ``e`` (a mesh with a ``variation`` table, or one given a backlash) relative to its
+  mean, at its mesh phase ``f_e t`` (``f_e`` its mesh frequency at the speed).
+* The elastic force of such a mesh, with mean stiffness ``k_e``, deflection
+  ``delta_e = d_e^T q`` (its DTE) and STE ``epsilon_e(t)``, is
+  ``F_e = k_e g_e(delta_e - epsilon_e) d_e``, where ``g_e`` is the **dead zone** of a
+  backlash ``b_e >= 0`` (length along the line of action)::
+
+      g(x) = x        x > 0          contact on the drive flank
+      g(x) = 0        -b <= x <= 0   free flight: the teeth are apart
+      g(x) = x + b    x < -b         contact on the back flank (a back-side impact)
+
+  Without backlash ``g(x) = x`` (``b = 0`` is the same: both flanks touch). With a
+  mean load large enough ``x`` stays on one side and the mesh is linear. Which flank
+  the load closes follows from the sign conventions (``docs/theory.md``): in a chain
+  such as Model C one mesh may run on its ``x < -b`` flank, which is the same physics
+  mirrored; the run starts from the static equilibrium with the dead zones, and
+  *contact loss* is the time the teeth spend apart, on neither flank. ``d_e`` is the row
+  of the mesh's deflection output (its ``dte``) and ``k_e`` follows from its stiffness
+  matrix ``K_e = k_e d_e d_e^T``.
+* Damping is linear (Kahraman and Singh 1991 keep the viscous mesh damping while the
+  teeth are apart): ``damping`` is a modal ratio of the *mean* system
+  (``C = M Phi diag(2 zeta omega) Phi^T M``, rigid-body modes undamped), a Rayleigh
+  model (``alpha M + beta K`` with the mean ``K``) or ``"element"`` (the elements' own).
+* ``f(t)`` is the static load (constant torques, ``load={body: torque}``, which must
+  not accelerate a rigid-body mode) plus the harmonic inputs: every input of a mesh
+  at each harmonic ``h`` of its mesh frequency, ``Re(U_h exp(2 pi i h f_e t))``, with
+  the amplitudes ``U_h`` the frequency response uses (:class:`Excitation`, its
+  ``harmonic``; a mesh's ``ste`` with its ``phase``). The load of a mesh's STE scales
+  with its stiffness (``rho k epsilon``), its friction does not.
+
+**Integrator.** Newmark's average-acceleration rule (the trapezoidal rule in
+``q, q'``), written once, at a fixed step ``dt = 1 / (f_mesh N)`` (``N =
+steps_per_period``, ``f_mesh`` the highest mesh frequency): unconditionally stable
+(stiff bearings cost accuracy in modes no one excites, never a blow-up), second order,
+without numerical damping, and for a linear undamped system it keeps the discrete
+energy exactly. Each step solves the piecewise-linear equations by Newton iteration on
+the contact states (exact once the states of the step agree with the deflections they
+give); the matrices of every (step, stiffness level, contact state) combination of a
+piecewise-constant stiffness are factorised once. A step in which such a stiffness
+jumps is split at the jump and the acceleration restarts there from the equilibrium
+at the new level, so the rectangular model stays second order; a smooth stiffness is
+taken at each step's end. A change of contact inside a step is not located: the
+force is continuous there and the energy error falls with the step (tested). A fixed
+step gives whole mesh periods for the spectra. The error of a mode of frequency ``f``
+is a period elongation of ``(2 pi f dt)^2 / 12``: a step with fewer than
+:data:`MIN_STEPS_PER_MODE` steps per period of the highest mode of the mean system (a
+period error above ~9 %) is refused unless ``allow_coarse=True``.
+
+**Start.** By default from the static equilibrium under the load (with the dead
+zones) plus the periodic steady state of the mean linear system (``gt.frf``'s), so
+that only the stiffness variation and the contact loss start a transient; or
+``initial="rest"``, or a previous run's last state (a sweep).
+
+**Spectra.** The first ``transient`` seconds (default half the run, in whole mesh
+periods) are dropped; the amplitude spectrum of a series is the FFT over the largest
+whole number of mesh periods left, as one-sided amplitudes (the mean at 0 Hz).
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from geartrain.analysis.orders import refuse_series
+from geartrain.errors import ParameterError, ResourceError, TopologyError
+from geartrain.numeric.parametric import VARIATION, parametric
+from geartrain.quantities import values as quantities
+from geartrain.quantities.validation import check_number
+
+#: Fewest steps per period of the highest mode of the mean system (period error
+#: ``pi^2 / (3 N^2)``, 9 % at 6) accepted without ``allow_coarse``.
+MIN_STEPS_PER_MODE = 6
+
+#: Steps per mesh period when none are given (or more, as the highest mode needs).
+DEFAULT_STEPS = 40
+
+#: Most Newton iterations on the contact states in one step.
+MAX_NEWTON = 30
+
+#: Most steps of one run, and most stored values (steps times coordinates).
+MAX_STEPS = 20_000_000
+MAX_VALUES = 400_000_000
+
+#: Most distinct stiffness levels of a piecewise-constant stiffness whose matrices are
+#: factorised once (more: solved at every step).
+MAX_LEVELS = 64
+
+#: Stiffness jumps closer than this many steps to each other or to a step's end are
+#: taken as one, at that end (a sub-step that short would only lose digits).
+JUMP_TOL = 1e-6
+
+#: A mode whose omega^2 is below this fraction of the largest is a rigid-body mode.
+RIGID_REL = 1e-12
+
+METHODS = ("newmark",)
+
+#: Contact states of a mesh with backlash.
+DRIVE, FREE, BACK = 1, 0, -1
+
+
+def _where(train) -> str:
+    return f"simulate: train {train.name!r}"
+
+
+def _check_backlash(train, value, candidates: list[str]) -> dict[str, float]:
+    """``{mesh: b}`` from a number (every mesh) or a mapping, checked."""
+    if value is None:
+        return {}
+
+    def one(mesh, b):
+        where = "simulate" if mesh is None else f"simulate: mesh {mesh!r}"
+        b = quantities.convert(where, "backlash", b, "length", train.units)  # "50 um"
+        return check_number(where, "backlash", b, minimum=0.0, strict=False)
+
+    if isinstance(value, Mapping):
+        out = {}
+        for m, b in value.items():
+            if m not in candidates:
+                raise TopologyError(
+                    f"{_where(train)}: backlash given for unknown mesh {m!r} (meshes: {candidates})"
+                )
+            out[m] = one(m, b)
+        return out
+    b = one(None, value)
+    return {m: b for m in candidates}
+
+
+def _check_load(train, load, bodies: list[str]) -> dict[str, float]:
+    if load is None:
+        return {}
+    if not isinstance(load, Mapping):
+        raise ParameterError(
+            f"{_where(train)}: load must be {{body: torque}} (a constant torque on each "
+            f"body named), got {load!r}"
+        )
+    out = {}
+    for b, v in load.items():
+        if b not in bodies:
+            raise TopologyError(
+                f"{_where(train)}: load on unknown body {b!r} (bodies with a torque: {bodies})"
+            )
+        out[b] = check_number(f"simulate: load on {b!r}", "torque", v, minimum=None)
+    return out
+
+
+@dataclass
+class _Element:
+    """A mesh of the simulation: its stiffness shape and the terms of its force."""
+
+    name: str
+    variation: Any
+    K: np.ndarray  # mean stiffness matrix (reduced)
+    GV: np.ndarray  # (n, n_in_e) elastic load of its inputs (reduced)
+    inputs: np.ndarray
+    forces: np.ndarray
+    backlash: float | None = None
+    d: np.ndarray | None = None  # deflection row (reduced), backlash meshes
+    k: float = 0.0
+    w: np.ndarray | None = None  # epsilon = u[inputs] . w
+    row_scale: dict = field(default_factory=dict)  # force row -> its factor of x
+
+
+class _Model:
+    """A train prepared for simulation (once for every speed of a sweep)."""
+
+    def __init__(self, train, *, backlash, load, excitation, damping, outputs):
+        from geartrain.analysis.damping import damping_matrix, resolve
+        from geartrain.analysis.excitation import Excitation
+        from geartrain.analysis.harmonic import _requested_kinds, _select
+        from geartrain.components import kind as kind_of
+
+        self.train = train
+        candidates = [
+            el.name for el in train.elements() if VARIATION in kind_of(el.kind).table_names
+        ]
+        self.backlash = _check_backlash(train, backlash, candidates)
+        if excitation is None:
+            excitation = Excitation()
+        if not isinstance(excitation, Excitation):
+            raise ParameterError(
+                f"{_where(train)}: excitation must be an Excitation, got {excitation!r}"
+            )
+        if excitation.torque:
+            raise ParameterError(
+                f"{_where(train)}: excitation.torque has no frequency in the time domain; "
+                "give a constant torque as load={body: torque}"
+            )
+        self.damping = resolve(damping)
+        kinds = _requested_kinds(outputs)
+        P = parametric(train, None, split=set(self.backlash))
+        refuse_series(train, P.channels.inputs, "simulate")
+        self.P = P
+        ch = P.channels
+        T = P.T
+        n = P.n
+        self.M, self.K = P.M, P.K
+        from scipy.linalg import eigh
+
+        lam, Phi = eigh(P.K, P.M)  # the mean system's modes
+        self.f_max = math.sqrt(max(lam.max(), 0.0)) / (2 * math.pi)
+        rigid = lam <= RIGID_REL * lam.max()
+        self._Phi, self._lam, self._rigid = Phi, lam, rigid
+        dmp = self.damping
+        self.C = damping_matrix(dmp, P.M, P.K, P.C, (Phi, lam, rigid))
+        G_rate, Cv, D_rate = ch.damped_by(dmp.element, dmp.beta)
+        n_out = len(ch.outputs)
+        if Cv is None:
+            Cv = np.zeros((n_out, len(P.dofs)))
+
+        # inputs: static torques and harmonic amplitudes per harmonic (a series of
+        # harmonics, e.g. of the STE, adds entries here)
+        bodies = [c for _, c, inp in ch.inputs if inp == "torque"]
+        self.load = _check_load(train, load, bodies)
+        n_in = len(ch.inputs)
+        self.u_static = np.zeros(n_in)
+        for j, (_, c, inp) in enumerate(ch.inputs):
+            if inp == "torque" and c in self.load:
+                self.u_static[j] = self.load[c]
+        self.excitation = excitation
+        self.harmonics = (int(excitation.harmonic),)
+        self.components = [c for _, c, _ in ch.inputs]
+
+        self.elements: list[_Element] = []
+        varying_cols = []
+        for e in P.elements:
+            el = _Element(e.name, e.variation, e.K, T.T @ ch.G_V[:, e.inputs], e.inputs, e.forces)
+            varying_cols += list(e.inputs)
+            if e.name in self.backlash:
+                self._rank_one(el, kind_of(train.element(e.name).kind), ch, T)
+                el.backlash = self.backlash[e.name]
+            self.elements.append(el)
+        Gc = ch.G.copy()
+        Gc[:, varying_cols] -= ch.G_V[:, varying_cols]
+        self.Gc = T.T @ Gc
+        self.Gall = T.T @ ch.G
+        self.Grate = T.T @ G_rate
+        self._check_balanced()
+
+        sel = _select(ch.outputs, outputs) if kinds is not None else np.arange(n_out)
+        self.rows = np.asarray(sel, dtype=int)
+        self.outputs = [ch.outputs[i] for i in self.rows]
+        self.Rq = ch.Cq @ T
+        self.Rv = Cv @ T
+        self.D, self.D_rate = ch.D, D_rate
+        self.n = n
+
+    def _rank_one(self, el: _Element, kind, ch, T) -> None:
+        """The deflection row ``d`` and stiffness ``k`` of a mesh with backlash."""
+        rows = [
+            j
+            for j, (okind, comp, part) in enumerate(ch.outputs)
+            if comp == el.name
+            and okind in kind.reports
+            and kind.reports[okind][part].quantity == "deflection"
+        ]
+        d = (ch.Cq[rows[0]] @ T) if rows else None
+        dd = float(d @ d) if d is not None else 0.0
+        k = float(d @ el.K @ d) / dd**2 if dd > 0 else 0.0
+        off = np.abs(el.K - k * np.outer(d, d)).max() if d is not None else np.inf
+        if k <= 0 or off > 1e-9 * np.abs(el.K).max():
+            raise ParameterError(
+                f"simulate: {kind.name} {el.name!r}: backlash needs one deflection along "
+                "one line of action (a stiffness matrix k d d^T)"
+            )
+        el.d, el.k = d, k
+        el.w = el.GV.T @ d / (k * dd)
+        el.row_scale = {int(r): float(self.P.channels.Cq[r] @ T @ d) / dd for r in el.forces}
+
+    def _check_balanced(self) -> None:
+        """A static load must not accelerate a rigid-body mode (the simulation is about
+        a nominal constant speed)."""
+        if not np.any(self.u_static) or not np.any(self._rigid):
+            return
+        f = self.Gc @ self.u_static
+        Pr = self._Phi[:, self._rigid]
+        net = Pr.T @ f
+        if np.abs(net).max() > 1e-9 * np.abs(f).max() * np.abs(Pr).max():
+            hint = ""
+            if Pr.shape[1] == 1:
+                ch = self.P.channels
+                tips = []
+                for j, (_, c, inp) in enumerate(ch.inputs):
+                    if inp == "torque" and c not in self.load:
+                        s = float(Pr[:, 0] @ self.Gc[:, j])
+                        if abs(s) > 1e-12 * np.abs(Pr).max():
+                            tips.append(f"{c!r}: {-float(net[0]) / s:.6g}")
+                if tips:
+                    hint = "; a reaction torque on one of " + ", ".join(tips[:4]) + " balances it"
+            raise ParameterError(
+                f"{_where(self.train)}: load does not balance: its torques accelerate the "
+                f"train as a rigid body (net {float(np.abs(net).max()):.6g} on a rigid-body "
+                f"mode){hint}"
+            )
+
+    def frequencies(self, rpm: float) -> tuple[dict[str, float], float]:
+        from geartrain.numeric.kinematics import speeds
+
+        s = speeds(self.train, self.input, rpm)
+        hz = {m: float(abs(f)) for m, f in s.mesh_hz.items() if f is not None}
+        if not hz or max(hz.values()) <= 0:
+            raise TopologyError(
+                f"{_where(self.train)}: no mesh with teeth turns: no mesh frequency "
+                "(give the gears teeth = N)"
+            )
+        for e in self.elements:
+            if e.name not in hz:
+                raise TopologyError(
+                    f"{_where(self.train)}: mesh {e.name!r} varies over its mesh cycle or has "
+                    "a backlash, but its mesh frequency is unknown: give its gears `teeth`"
+                )
+        return hz, max(hz.values())
+
+    def amplitudes(self, f_ref: float) -> list[tuple[int, np.ndarray]]:
+        """``[(h, U_h)]``: the complex amplitude of every input channel at harmonic
+        ``h`` of its mesh's frequency (the excitation's own harmonic, its phases
+        applied). Everything downstream (the load over time, the steady start) sums
+        over this list, so a series of STE harmonics per mesh adds entries here."""
+        ch = self.P.channels
+        out = []
+        for h in self.harmonics:
+            U = self.excitation.amplitudes(
+                ch.inputs, ch.defaults, np.array([h * f_ref]), ch.phases
+            )[0]
+            out.append((h, U))
+        return out
+
+    def steps(self, f_ref: float, steps_per_period, allow_coarse: bool) -> int:
+        need = MIN_STEPS_PER_MODE * self.f_max / f_ref
+        if steps_per_period is None:
+            return max(DEFAULT_STEPS, math.ceil(need))
+        if (
+            isinstance(steps_per_period, bool)
+            or not isinstance(steps_per_period, numbers.Integral)
+            or steps_per_period < 2
+        ):
+            raise ParameterError(
+                f"{_where(self.train)}: steps_per_period must be an integer >= 2, got "
+                f"{steps_per_period!r}"
+            )
+        N = int(steps_per_period)
+        if N < need and not allow_coarse:
+            dt = 1.0 / (f_ref * N)
+            raise ParameterError(
+                f"{_where(self.train)}: steps_per_period = {N} is too coarse: the step "
+                f"{dt:.4g} s gives {1 / (self.f_max * dt):.3g} steps per period of the highest "
+                f"mode ({self.f_max:.6g} Hz), below {MIN_STEPS_PER_MODE}; give "
+                f"steps_per_period >= {math.ceil(need)} (or allow_coarse=True)"
+            )
+        return N
+
+
+@dataclass
+class Simulation:
+    """A time-domain simulation (:func:`simulate`).
+
+    Attributes
+    ----------
+    train, input : str
+    rpm : float
+        The input body's speed.
+    mesh_hz : dict
+        Every toothed mesh's frequency, Hz.
+    frequency_hz : float
+        The mesh frequency the step and the spectra count periods of (the highest).
+    dt : float
+        The time step, s.
+    steps_per_period : int
+    t : ndarray (n_t,)
+        Times, s, from 0 to the duration (``n_t = steps + 1``).
+    outputs : list of (kind, component, part)
+    y : ndarray (n_t, n_outputs)
+        Every output over time: forces elastic plus damping (of element and Rayleigh
+        damping; the elastic force alone under modal damping), as ``gt.frf`` recovers
+        them, with the stiffness variation and the dead zone.
+    contact : dict
+        ``{mesh: int8 array (n_t,)}`` for meshes with backlash: +1 drive flank, 0 apart,
+        -1 back flank.
+    backlash : dict
+    transient : float
+        Seconds dropped before the spectra.
+    q, v : ndarray (n_t, n)
+        Displacements and velocities in the reduced coordinates (``q_phys = T q``).
+    T : ndarray
+    units : str
+    unresolved : int
+        Steps whose contact iteration did not settle in :data:`MAX_NEWTON` iterations
+        (accepted: ``g`` is continuous, so the force error is small).
+    """
+
+    train: str
+    input: str
+    rpm: float
+    mesh_hz: dict[str, float]
+    frequency_hz: float
+    dt: float
+    steps_per_period: int
+    t: np.ndarray
+    outputs: list
+    y: np.ndarray
+    contact: dict[str, np.ndarray]
+    backlash: dict[str, float]
+    transient: float
+    q: np.ndarray
+    v: np.ndarray
+    T: np.ndarray
+    units: str = "SI"
+    unresolved: int = 0
+    a: np.ndarray | None = field(default=None, repr=False)
+
+    def __repr__(self) -> str:
+        return (
+            f"Simulation({self.train!r}, {self.rpm:g} rpm of {self.input!r}, "
+            f"{len(self.t) - 1} steps of {self.dt:.4g} s, {len(self.outputs)} outputs)"
+        )
+
+    def output(self, kind: str, component: str, part: str | None = None) -> np.ndarray:
+        """One output over time, shape ``(n_t,)``."""
+        key = (kind, component, part)
+        if key not in self.outputs:
+            have = sorted({c for k, c, _ in self.outputs if k == kind})
+            raise TopologyError(
+                f"simulation: no output {kind} of {component!r}"
+                + (f" part {part!r}" if part else "")
+                + f" (components: {have})"
+            )
+        return self.y[:, self.outputs.index(key)]
+
+    def mesh_force(self, mesh: str) -> np.ndarray:
+        """The mesh force over time (static plus dynamic)."""
+        return self.output("mesh_force", mesh)
+
+    def dte(self, mesh: str) -> np.ndarray:
+        """The dynamic transmission error (the mesh deflection) over time."""
+        return self.output("dte", mesh)
+
+    def bearing_force(self, gear: str, part: str = "magnitude") -> np.ndarray:
+        """A bearing's force over time: ``"x"``, ``"y"`` or ``"magnitude"``."""
+        if part == "magnitude":
+            return np.hypot(self.bearing_force(gear, "x"), self.bearing_force(gear, "y"))
+        return self.output("bearing_force", gear, part)
+
+    @property
+    def window(self) -> slice:
+        """The samples after the transient over whole mesh periods, for the spectra."""
+        N = self.steps_per_period
+        n_t = len(self.t)
+        first = min(int(math.ceil(self.transient / self.dt - 1e-9)), n_t - 1)
+        m = (n_t - 1 - first) // N
+        if m < 1:
+            raise ParameterError(
+                f"simulation: no whole mesh period after the transient ({self.transient:g} "
+                "s): simulate longer or drop less"
+            )
+        return slice(n_t - m * N, n_t)
+
+    def spectrum(self, series) -> tuple[np.ndarray, np.ndarray]:
+        """The one-sided amplitude spectrum of a series (an array over :attr:`t`, e.g.
+        ``sim.mesh_force("p-g")``) over :attr:`window`.
+
+        Returns
+        -------
+        f_hz, amplitude : ndarray
+            ``amplitude[0]`` the mean, ``amplitude[k]`` the amplitude at ``f_hz[k]``.
+        """
+        x = np.asarray(series, dtype=float)[self.window]
+        X = np.fft.rfft(x) / len(x)
+        X[1:] *= 2
+        if len(x) % 2 == 0:
+            X[-1] /= 2
+        return np.fft.rfftfreq(len(x), self.dt), np.abs(X)
+
+    def harmonic(self, series, h: float = 1.0) -> complex:
+        """The complex amplitude of a series at ``h`` times the mesh frequency
+        (``series ~ Re(A exp(2 pi i h f t))``) over :attr:`window`."""
+        s = self.window
+        x = np.asarray(series, dtype=float)[s]
+        t = self.t[s]
+        return complex(2 * np.mean(x * np.exp(-2j * np.pi * h * self.frequency_hz * t)))
+
+    def contact_loss(self, mesh: str) -> float:
+        """The fraction of :attr:`window` that the teeth of ``mesh`` spend apart (in
+        the backlash, on neither flank)."""
+        if mesh not in self.contact:
+            raise TopologyError(
+                f"simulation: mesh {mesh!r} has no backlash (meshes with one: {list(self.contact)})"
+            )
+        return float(np.mean(self.contact[mesh][self.window] == FREE))
+
+    @property
+    def final(self) -> tuple[np.ndarray, np.ndarray]:
+        """The last state ``(q, v)`` (reduced coordinates), to continue from."""
+        return self.q[-1].copy(), self.v[-1].copy()
+
+    def summary(self, harmonics: int = 3) -> list[dict]:
+        """Per output (displacements left out) over :attr:`window`: its mean, the RMS and
+        the peak of its dynamic part (less the mean), and its amplitude at the first
+        ``harmonics`` multiples of the mesh frequency.
+
+        Returns
+        -------
+        list of dict
+            ``{"kind", "component", "part", "mean", "rms", "peak", "harmonics"}``.
+        """
+        out = []
+        for kind, comp, part in self.outputs:
+            if kind == "displacement":
+                continue
+            y = self.output(kind, comp, part)
+            w = y[self.window]
+            dyn = w - w.mean()
+            out.append(
+                {
+                    "kind": kind,
+                    "component": comp,
+                    "part": part,
+                    "mean": float(w.mean()),
+                    "rms": float(np.sqrt(np.mean(dyn**2))),
+                    "peak": float(np.abs(dyn).max()),
+                    "harmonics": [abs(self.harmonic(y, h)) for h in range(1, harmonics + 1)],
+                }
+            )
+        return out
+
+    def to_dict(self, series: bool = True) -> dict:
+        """The run as plain JSON data: its :meth:`summary`, and with ``series`` the
+        time series of every output but the displacements and their spectra over the
+        window."""
+        out = {
+            "train": self.train,
+            "input": self.input,
+            "rpm": self.rpm,
+            "units": {
+                "system": self.units,
+                "rpm": "rpm of the input body",
+                "mesh_frequency_hz": "Hz",
+                "dt": "s",
+                "transient": "s",
+                "t": "s",
+                "spectrum_hz": "Hz",
+                "backlash": f"length [{self.units}], along the line of action",
+                "contact_loss": "fraction of the window with the teeth apart, 0-1",
+                "summary": f"each output in its own unit (force, length, torque) [{self.units}]",
+            },
+            "mesh_frequency_hz": self.mesh_hz,
+            "dt": self.dt,
+            "steps_per_period": self.steps_per_period,
+            "transient": self.transient,
+            "backlash": self.backlash,
+            "contact_loss": {m: self.contact_loss(m) for m in self.contact},
+            "summary": self.summary(),
+        }
+        if not series:
+            return out
+        out |= {"t": self.t.tolist(), "series": {}, "spectra": {}}
+        f = None
+        for kind, comp, part in self.outputs:
+            if kind == "displacement":
+                continue
+            key = f"{kind}:{comp}" + (f":{part}" if part else "")
+            y = self.output(kind, comp, part)
+            f, a = self.spectrum(y)
+            out["series"][key] = y.tolist()
+            out["spectra"][key] = a.tolist()
+        out["spectrum_hz"] = [] if f is None else f.tolist()
+        return out
+
+
+def _check_initial(train, initial, n: int):
+    if initial is None or (isinstance(initial, str) and initial == "rest"):
+        return initial
+    if isinstance(initial, Simulation):
+        initial = initial.final
+    try:
+        q, v = (np.asarray(x, dtype=float) for x in initial)
+    except (TypeError, ValueError):
+        raise ParameterError(
+            f"{_where(train)}: initial must be a Simulation, (q, v) or 'rest', got {initial!r:.60}"
+        ) from None
+    finite = np.all(np.isfinite(q)) and np.all(np.isfinite(v))
+    if q.shape != (n,) or v.shape != (n,) or not finite:
+        raise ParameterError(
+            f"{_where(train)}: initial (q, v) must be two finite arrays of {n} reduced "
+            f"coordinates, got shapes {q.shape}, {v.shape}"
+        )
+    return q, v
+
+
+def simulate(
+    train,
+    duration: float,
+    *,
+    input: str,
+    rpm: float,
+    backlash=None,
+    load: Mapping[str, float] | None = None,
+    excitation=None,
+    damping: Any = 0.02,
+    steps_per_period: int | None = None,
+    method: str = "newmark",
+    transient: float | None = None,
+    initial=None,
+    outputs=None,
+    allow_coarse: bool = False,
+) -> Simulation:
+    """Integrate ``train`` in time at a constant speed (module docstring).
+
+    Parameters
+    ----------
+    train : GearTrain
+    duration : float
+        Seconds (> 0); rounded to whole steps.
+    input : str
+        The body whose speed is given.
+    rpm : float
+        Its speed (> 0), rpm; the mesh frequencies follow from the kinematics.
+    backlash : float or mapping, optional
+        A dead zone ``b >= 0`` (length along the line of action) for every mesh, or
+        ``{mesh: b}``; default none (linear meshes).
+    load : mapping, optional
+        ``{body: torque}``: constant torques (the mean load), in each body's positive
+        sense; they must balance (no net torque on a rigid-body mode).
+    excitation : Excitation, optional
+        The harmonic inputs (default each mesh's own STE and friction), at its
+        ``harmonic`` of each mesh's frequency; a function of frequency is read at that
+        harmonic of the highest mesh frequency. No harmonic torque.
+    damping : float or damping model
+        As for :func:`geartrain.frf`; a bare number is a modal ratio of the mean system.
+    steps_per_period : int, optional
+        Steps per period of the highest mesh frequency; default :data:`DEFAULT_STEPS`,
+        or more as the highest mode needs.
+    method : {"newmark"}
+        The integrator (average acceleration, Newton on the contact states).
+    transient : float, optional
+        Seconds dropped before the spectra; default half the duration.
+    initial : Simulation, (q, v) or "rest", optional
+        The state to start from: a previous run's last, or ``"rest"``, the static
+        equilibrium under ``load`` (with the dead zones). Default: that equilibrium
+        plus the periodic steady state of the mean linear system under the harmonic
+        inputs, which leaves a small transient (from the stiffness variation, the
+        contact loss and the step) in place of the shock of a start from rest.
+    outputs : list of str, optional
+        As for :func:`geartrain.frf`; default every output.
+    allow_coarse : bool
+        Accept a step that resolves the highest mode with fewer than
+        :data:`MIN_STEPS_PER_MODE` steps per period.
+
+    Returns
+    -------
+    Simulation
+
+    Raises
+    ------
+    ParameterError
+        A duration or speed that is not a finite number > 0, a negative or non-finite
+        backlash, steps too coarse for the highest mode, a load that does not balance.
+    TopologyError
+        An unknown input body, mesh or loaded body; a mesh with a variation or a
+        backlash but no teeth.
+
+    Examples
+    --------
+    >>> import geartrain as gt
+    >>> t = gt.GearTrain("pair")
+    >>> t.add_gear("p", mass=1.0, inertia=2e-4, base_radius=0.02, teeth=20, bearing="rigid")
+    >>> t.add_gear("g", mass=2.0, inertia=4e-3, base_radius=0.06, teeth=60, bearing="rigid")
+    >>> t.add_mesh("p", "g", stiffness=2e8, ste=1e-6)
+    >>> s = gt.simulate(t, 0.05, input="p", rpm=3000, backlash=5e-6,
+    ...                 load={"p": 10.0, "g": 30.0})
+    >>> s.mesh_force("p-g").shape == s.t.shape
+    True
+    """
+    model, duration, transient = _prepare(
+        train,
+        duration,
+        transient,
+        method,
+        backlash=backlash,
+        load=load,
+        excitation=excitation,
+        damping=damping,
+        outputs=outputs,
+        input=input,
+    )
+    rpm = check_number(_where(train), "rpm", rpm, minimum=0.0)
+    initial = _check_initial(train, initial, model.n)
+    from geartrain.analysis.floquet import warn_if_unstable
+
+    # with full tooth contact: a backlash bounds the growth by losing it
+    warn_if_unstable(train, model.P, input, rpm, damping, "simulate")
+    return _run(model, rpm, duration, transient, steps_per_period, allow_coarse, initial)
+
+
+def _prepare(train, duration, transient, method, *, input, **kw):
+    """Check the run's arguments and prepare the train."""
+    duration = check_number(_where(train), "duration", duration, minimum=0.0)
+    if transient is not None:
+        transient = check_number(_where(train), "transient", transient, minimum=0.0, strict=False)
+        if transient >= duration:
+            raise ParameterError(
+                f"{_where(train)}: transient = {transient:g} s must be shorter than the "
+                f"duration ({duration:g} s)"
+            )
+    if method not in METHODS:
+        raise ParameterError(f"{_where(train)}: method must be one of {METHODS}, got {method!r}")
+    if not isinstance(input, str) or input not in train.bodies:
+        raise TopologyError(
+            f"{_where(train)}: unknown input body {input!r} (bodies: {list(train.bodies)})"
+        )
+    model = _Model(train, **kw)
+    model.input = input
+    return model, duration, transient
+
+
+def _run(model: _Model, rpm, duration, transient, steps_per_period, allow_coarse, initial):
+    hz, f_ref = model.frequencies(rpm)
+    N = model.steps(f_ref, steps_per_period, allow_coarse)
+    dt = 1.0 / (f_ref * N)
+    n_steps = max(1, int(round(duration / dt)))
+    if n_steps > MAX_STEPS or n_steps * model.n > MAX_VALUES:
+        raise ResourceError(
+            f"{_where(model.train)}: {n_steps} steps of {model.n} coordinates exceed the "
+            f"limit ({MAX_STEPS} steps, {MAX_VALUES} values): simulate less time or fewer "
+            "steps per period"
+        )
+    if transient is None:
+        transient = math.floor(n_steps / N / 2) * N * dt
+    t = np.arange(n_steps + 1) * dt
+    u, ud = _inputs(model, hz, f_ref, t)
+    offset = _steady(model, hz, f_ref) if initial is None else None
+    q, v, a, states, unresolved = _integrate(model, hz, t, u, ud, initial, offset)
+    y, contact = _recover(model, hz, t, u, ud, q, v, states)
+    return Simulation(
+        model.train.name,
+        model.input,
+        rpm,
+        hz,
+        f_ref,
+        dt,
+        N,
+        t,
+        model.outputs,
+        y,
+        contact,
+        dict(model.backlash),
+        float(transient),
+        q,
+        v,
+        model.P.T,
+        units=model.train.units,
+        unresolved=unresolved,
+        a=a,
+    )
+
+
+def _inputs_at_times(model: _Model, hz, t):
+    return _inputs(model, hz, max(hz.values()), t)
+
+
+def _inputs(model: _Model, hz, f_ref, t):
+    """Every input channel over time, ``u(t)`` and its rate, ``(n_t, n_in)``."""
+    n_in = len(model.u_static)
+    u = np.broadcast_to(model.u_static, (len(t), n_in)).copy()
+    ud = np.zeros_like(u)
+    for h, U in model.amplitudes(f_ref):
+        f = np.array([hz.get(c, 0.0) for c in model.components]) * h
+        silent = f == 0
+        if np.any(np.abs(U[silent]) > 0):
+            j = int(np.flatnonzero(silent & (np.abs(U) > 0))[0])
+            raise TopologyError(
+                f"{_where(model.train)}: {_input_label(model, j)} is excited but has no mesh "
+                "frequency (give the gears teeth)"
+            )
+        ph = np.exp(2j * np.pi * t[:, None] * f[None, :])
+        u += np.real(U * ph)
+        ud += np.real(2j * np.pi * f * U * ph)
+    return u, ud
+
+
+def _input_label(model, j) -> str:
+    kind, comp, inp = model.P.channels.inputs[j]
+    return f"input {inp} of {kind} {comp!r}"
+
+
+def _rho(model: _Model, hz, t) -> np.ndarray:
+    cols = [e.variation.relative(hz[e.name] * t) for e in model.elements]
+    return np.stack(cols, -1) if cols else np.zeros((len(t), 0))
+
+
+def _state(x, b) -> tuple:
+    """The contact state of each mesh with backlash from its ``x = delta - epsilon``."""
+    return tuple(DRIVE if xi > 0 else (BACK if xi < -bi else FREE) for xi, bi in zip(x, b))
+
+
+def _steady(model: _Model, hz, f_ref) -> tuple[np.ndarray, np.ndarray]:
+    """``(q, v)`` at ``t = 0`` of the mean linear system's steady response to the
+    harmonic inputs, ``Q = (K - w^2 M + i w C)^-1 (G + i w G_rate) U`` per frequency."""
+    n = model.n
+    q, v = np.zeros(n), np.zeros(n)
+    for h, U in model.amplitudes(f_ref):
+        f = np.array([hz.get(c, 0.0) for c in model.components]) * h
+        for fj in np.unique(f[(f > 0) & (np.abs(U) > 0)]):
+            cols = f == fj
+            w = 2 * np.pi * fj
+            F = (model.Gall[:, cols] + 1j * w * model.Grate[:, cols]) @ U[cols]
+            Q = np.linalg.solve(model.K - w**2 * model.M + 1j * w * model.C, F)
+            q += Q.real
+            v += (1j * w * Q).real
+    return q, v
+
+
+def _jumps(model: _Model, hz, t) -> np.ndarray:
+    """The times strictly inside the run where a piecewise-constant stiffness jumps and
+    that are not on the step grid (those are the ends of steps already)."""
+    h, end = t[1] - t[0], t[-1]
+    out = []
+    for e in model.elements:
+        pieces = e.variation.pieces()
+        if pieces is None or len(pieces) < 2:
+            continue
+        f = hz[e.name]
+        for edge in np.cumsum([d for d, _ in pieces])[:-1].tolist() + [0.0]:
+            m = np.arange(math.floor(-edge), math.ceil(end * f - edge) + 1)
+            out.append((m + edge) / f)
+    if not out:
+        return np.zeros(0)
+    # jumps closer than JUMP_TOL steps (the same phase of two meshes, up to round-off)
+    # are one, and one that close to a step's end is at that end
+    tj = np.sort(np.concatenate(out))
+    tj = tj[(tj > JUMP_TOL * h) & (tj < end - JUMP_TOL * h)]
+    if len(tj):
+        tj = tj[np.concatenate([[True], np.diff(tj) > JUMP_TOL * h])]
+    k = tj / h
+    return tj[np.abs(k - np.round(k)) > JUMP_TOL]
+
+
+def _piecewise(model: _Model) -> bool:
+    return all(e.variation.pieces() is not None for e in model.elements)
+
+
+def _step_rho(model: _Model, hz, t) -> np.ndarray:
+    """The stiffness each step ending at ``t`` integrates with: a piecewise-constant
+    stiffness's level over the step (at its midpoint; the steps are split at the jumps),
+    a smooth one's value at the step's end (Newmark's equilibrium there)."""
+    if not _piecewise(model) or len(t) < 2:
+        return _rho(model, hz, t)
+    h = t[1] - t[0] if len(t) > 1 else 0.0
+    mid = np.concatenate([[t[0]], t[1:] - h / 2])
+    return _rho(model, hz, mid)
+
+
+def _integrate(model: _Model, hz, t, u, ud, initial, offset=None):
+    """Newmark average acceleration with Newton iterations on the contact states.
+
+    The state ``z = (q, v, a)`` of a step follows from the last by
+    ``z_new = P z + Gamma r``, with ``r`` the load and the meshes' terms at the step's
+    end; ``P, Gamma`` depend on the step, the stiffness level and the contact states
+    only, so for a piecewise-constant stiffness each combination is formed once. A step
+    in which such a stiffness jumps is split at the jump, and where the level changes
+    the acceleration restarts from the equilibrium at the new level (its jump), which
+    keeps the rule second order.
+    """
+    M, C, K0 = model.M, model.C, model.P.K0
+    els = model.elements
+    n, n_t = model.n, len(t)
+    h = t[1] - t[0]
+    rho = _step_rho(model, hz, t)
+    bl = [i for i, e in enumerate(els) if e.backlash is not None]
+    pos = {i: j for j, i in enumerate(bl)}
+    bvec = [els[i].backlash for i in bl]
+    Db = np.array([els[i].d for i in bl]).reshape(len(bl), n)
+    kbd = [els[i].backlash * els[i].k * els[i].d for i in bl]
+    Minv = np.linalg.inv(M)
+
+    def terms(u, ud, rho):
+        """The right-hand sides at samples of ``u`` with the levels ``rho``: every mesh
+        in contact (``L``), and what a mesh with backlash takes off when apart (``P``:
+        its ``rho G_e u``) and on the back flank (``B``: ``rho k b d``); its STE; and the
+        parts at ``rho = 1`` for a restart at another level."""
+        R0 = u @ model.Gc.T + ud @ model.Grate.T
+        Ge = [u[:, e.inputs] @ e.GV.T for e in els]
+        L = R0.copy()
+        for i in range(len(els)):
+            L += rho[:, i, None] * Ge[i]
+        P = [rho[:, i, None] * Ge[i] for i in bl]
+        B = [rho[:, i, None] * kbd[j] for j, i in enumerate(bl)]
+        eps = np.stack([u[:, els[i].inputs] @ els[i].w for i in bl], -1) if bl else None
+        return L, P, B, eps, R0, Ge
+
+    def load(T, m, st):
+        """The right-hand side at sample ``m`` of terms ``T`` in the contact states."""
+        L, P, B = T[0], T[1], T[2]
+        out = L[m]
+        for j, s in enumerate(st):
+            if s == FREE:
+                out = out - P[j][m]
+            elif s == BACK:
+                out = out - B[j][m]
+        return out
+
+    def load_at(T, m, r, st):
+        """The same at other levels ``r`` (a restart where the stiffness jumps)."""
+        R0, Ge = T[4], T[5]
+        out = R0[m].copy()
+        for i in range(len(els)):
+            s = st[pos[i]] if i in pos else DRIVE
+            if s != FREE:
+                out += r[i] * Ge[i][m]
+            if s == BACK:
+                out -= r[i] * kbd[pos[i]]
+        return out
+
+    grid = terms(u, ud, rho)
+
+    # the steps split at a stiffness jump: the ends of their sub-steps and levels
+    split: dict[int, list] = {}
+    tj = _jumps(model, hz, t)
+    extra = None
+    if len(tj):
+        k_of = np.floor(tj / h).astype(int) + 1  # the step (ending at t_k) each is in
+        starts, ends, steps = [], [], []
+        for k in np.unique(k_of).tolist():
+            pts = [float(t[k - 1])] + sorted(tj[k_of == k].tolist()) + [float(t[k])]
+            starts += pts[:-1]
+            ends += pts[1:]
+            steps += [k] * (len(pts) - 1)
+        a, b = np.array(starts), np.array(ends)
+        rj = _rho(model, hz, (a + b) / 2)
+        extra = terms(*_inputs_at_times(model, hz, b), rj)
+        for m, k in enumerate(steps):
+            split.setdefault(k, []).append((m, b[m] - a[m], rj[m]))
+
+    I3 = np.eye(3 * n)
+    Eq, Ev, Ea = I3[:n], I3[n : 2 * n], I3[2 * n :]
+
+    def stiffness(r, st):
+        A = K0.copy()
+        for i, e in enumerate(els):
+            if i not in pos or st[pos[i]] != FREE:
+                A += r[i] * e.K
+        return A
+
+    def propagator(hs, r, st):
+        a0, a1, a2 = 4.0 / hs**2, 2.0 / hs, 4.0 / hs
+        inv = np.linalg.inv(a0 * M + a1 * C + stiffness(r, st))
+        X = inv @ np.hstack([a0 * M + a1 * C, a2 * M + C, M])  # r_step = r + Wm z
+        P = np.vstack([X, a1 * (X - Eq) - Ev, a0 * (X - Eq) - a2 * Ev - Ea])
+        return P, np.vstack([inv, a1 * inv, a0 * inv])
+
+    piecewise = _piecewise(model)
+    if els and piecewise:
+        levels, code = np.unique(rho, axis=0, return_inverse=True)
+        code = np.asarray(code).reshape(-1).tolist() if len(levels) <= MAX_LEVELS else None
+    elif els:
+        code = None  # a smooth stiffness: a new matrix at every step
+    else:
+        code = [0] * n_t
+    cache: dict = {}
+
+    def advance(z, st, hs, r, T, m, key):
+        """One (sub-)step to sample ``m`` of terms ``T``, with Newton iterations on the
+        contact states."""
+        for _ in range(MAX_NEWTON):
+            full = None if key is None else key + (st,)
+            pg = cache.get(full) if full is not None else None
+            if pg is None:
+                pg = propagator(hs, r, st)
+                if full is not None and len(cache) < 4096:
+                    cache[full] = pg
+            zn = pg[0] @ z + pg[1] @ load(T, m, st)
+            if not bl:
+                return zn, st, 0
+            new = _state((Dz @ zn - T[3][m]).tolist(), bvec)
+            if new == st:
+                return zn, st, 0
+            st = new
+        return zn, st, 1
+
+    def restart(z, st, r, T, m):
+        """The acceleration of the equilibrium at sample ``m`` at the levels ``r``."""
+        q, v = z[:n], z[n : 2 * n]
+        acc = Minv @ (load_at(T, m, r, st) - C @ v - stiffness(r, st) @ q)
+        return np.concatenate([q, v, acc])
+
+    if initial is None or isinstance(initial, str):
+        us = model.u_static
+        q0 = _static(model, model.Gc @ us + sum((e.GV @ us[e.inputs] for e in els), np.zeros(n)))
+        if bl:
+            q0 = _static_contact(model, q0, bl, Db, bvec)
+        v0 = np.zeros(n)
+        if offset is not None:
+            q0, v0 = q0 + offset[0], v0 + offset[1]
+    else:
+        q0, v0 = initial
+    Z = np.empty((n_t, 3 * n))
+    S = np.empty((n_t, len(bl)), dtype=np.int8)
+    st = _state((Db @ q0 - grid[3][0]).tolist(), bvec) if bl else ()
+    Dz = np.hstack([Db, np.zeros((len(bl), 2 * n))])
+    # each step's stiffness level as a tuple: where it changes the acceleration jumps
+    lid = [tuple(x) for x in rho.tolist()] if piecewise and els else [()] * n_t
+    r_now = lid[1] if n_t > 1 else lid[0]
+    z = restart(np.concatenate([q0, v0, np.zeros(n)]), st, rho[min(1, n_t - 1)], grid, 0)
+    Z[0], S[0] = z, st
+    start = (grid, 0)  # the terms at the start of the next (sub-)step
+    unresolved = 0
+    plain = [(None, h, None)]
+    for k in range(1, n_t):
+        for m, hs, r in split.get(k, plain):
+            if m is None:
+                r, T, key, rid = rho[k], grid, (None if code is None else (code[k],)), lid[k]
+                m = k
+            else:
+                rid = tuple(r.tolist())
+                T, key = extra, ("split", round(hs / h, 9), rid)
+            if rid != r_now:
+                z = restart(z, st, r, *start)
+                r_now = rid
+            z, st, bad = advance(z, st, hs, r, T, m, key)
+            unresolved += bad
+            start = (T, m)
+        Z[k] = z
+        if bl:
+            S[k] = st
+    return Z[:, :n], Z[:, n : 2 * n], Z[:, 2 * n :], S, unresolved
+
+
+def _static_contact(model: _Model, q_lin, bl, Db, bvec) -> np.ndarray:
+    """The static equilibrium with the dead zones: a mesh that the load closes on its
+    back flank (``x < 0``) sits a backlash further, ``K q = f - sum_back k b d``."""
+    els = model.elements
+    eps = np.array([model.u_static[els[i].inputs] @ els[i].w for i in bl])
+    shift = np.zeros_like(q_lin)
+    for _ in range(MAX_NEWTON):
+        st = _state((Db @ (q_lin + shift) - eps).tolist(), bvec)
+        f = np.zeros_like(q_lin)
+        for j, i in enumerate(bl):
+            if st[j] == BACK:
+                f -= els[i].k * bvec[j] * els[i].d
+        new = _static(model, f)
+        if np.array_equal(new, shift):
+            break
+        shift = new
+    return q_lin + shift
+
+
+def _static(model: _Model, f: np.ndarray) -> np.ndarray:
+    """The static deflection of the mean system under ``f``, without rigid-body motion."""
+    Phi, lam, rigid = model._Phi, model._lam, model._rigid
+    flex = ~rigid
+    return Phi[:, flex] @ ((Phi[:, flex].T @ f) / lam[flex])
+
+
+def _recover(model: _Model, hz, t, u, ud, q, v, states):
+    """Every output over time, with the stiffness variation and the dead zone."""
+    rows = model.rows
+    Rq, Rv, D, Dr = model.Rq[rows], model.Rv[rows], model.D[rows], model.D_rate[rows]
+    y = q @ Rq.T + v @ Rv.T + u @ D.T + ud @ Dr.T
+    rho = _step_rho(model, hz, t)
+    where = {int(r): j for j, r in enumerate(rows)}
+    contact = {}
+    bl = [e for e in model.elements if e.backlash is not None]
+    for i, e in enumerate(model.elements):
+        for r in e.forces:
+            j = where.get(int(r))
+            if j is None:
+                continue
+            el = q @ model.Rq[r] + u @ model.D[r]  # the elastic part at the mean stiffness
+            if e.backlash is not None:
+                s = states[:, bl.index(e)]
+                x = q @ e.d - u[:, e.inputs] @ e.w
+                gap = np.where(s == DRIVE, 0.0, np.where(s == FREE, x, -e.backlash))
+                new = rho[:, i] * (el - e.row_scale[int(r)] * gap)
+            else:
+                new = rho[:, i] * el
+            y[:, j] += new - el
+    for j, e in enumerate(bl):
+        contact[e.name] = states[:, j].astype(np.int8)
+    return y, contact
+
+
+@dataclass
+class SweepResult:
+    """A speed sweep up and then down (:func:`simulate_sweep`).
+
+    Attributes
+    ----------
+    train, input : str
+    speeds_rpm : ndarray (n,)
+        The speeds, ascending; the down-sweep's values are in the same order.
+    mesh_hz : dict
+        ``{mesh: array (n,)}``, each toothed mesh's frequency.
+    up, down : dict
+        ``{mesh: {"rms": array, "peak": array, "loss": array}}``: the RMS and the peak
+        of the dynamic mesh force (the force less its mean over the window) and the
+        fraction of the window with the teeth apart (0 without backlash), per speed.
+    backlash : dict
+    periods : int
+        Mesh periods simulated at each speed.
+    units : str
+    """
+
+    train: str
+    input: str
+    speeds_rpm: np.ndarray
+    mesh_hz: dict[str, np.ndarray]
+    up: dict[str, dict[str, np.ndarray]]
+    down: dict[str, dict[str, np.ndarray]]
+    backlash: dict[str, float]
+    periods: int
+    units: str = "SI"
+
+    def hysteresis(self, mesh: str, what: str = "rms") -> np.ndarray:
+        """``up - down`` of the RMS (or ``"peak"``) dynamic force of ``mesh``, per speed:
+        nonzero where the two sweeps are on different branches (the jump)."""
+        if mesh not in self.up:
+            raise TopologyError(f"sweep: no mesh {mesh!r} (meshes: {list(self.up)})")
+        if what not in ("rms", "peak", "loss"):
+            raise ParameterError(f"sweep: what must be 'rms', 'peak' or 'loss', got {what!r}")
+        return self.up[mesh][what] - self.down[mesh][what]
+
+    def to_dict(self) -> dict:
+        """Plain JSON data."""
+
+        def lists(d):
+            return {m: {k: v.tolist() for k, v in x.items()} for m, x in d.items()}
+
+        return {
+            "train": self.train,
+            "input": self.input,
+            "units": {
+                "system": self.units,
+                "speeds_rpm": "rpm of the input body",
+                "mesh_frequency_hz": "Hz",
+                "rms": f"force [{self.units}]",
+                "peak": f"force [{self.units}]",
+                "loss": "fraction of the window with the teeth apart, 0-1",
+                "backlash": f"length [{self.units}]",
+            },
+            "speeds_rpm": self.speeds_rpm.tolist(),
+            "mesh_frequency_hz": {m: f.tolist() for m, f in self.mesh_hz.items()},
+            "up": lists(self.up),
+            "down": lists(self.down),
+            "backlash": self.backlash,
+            "periods": self.periods,
+        }
+
+    def plot(self, mesh: str, *, ax=None, what: str = "rms"):
+        """The up- and down-sweep's dynamic mesh force against speed (matplotlib)."""
+        import matplotlib.pyplot as plt
+
+        if ax is None:
+            _, ax = plt.subplots(figsize=(6, 4))
+        ax.plot(self.speeds_rpm, self.up[mesh][what], "o-", ms=3, label="speed up")
+        ax.plot(self.speeds_rpm, self.down[mesh][what], "s--", ms=3, label="speed down")
+        ax.set_xlabel(f"speed of {self.input} (rpm)")
+        ax.set_ylabel(f"{what} dynamic mesh force of {mesh}")
+        ax.legend()
+        return ax
+
+
+def _check_speeds(train, rpm) -> np.ndarray:
+    try:
+        s = np.asarray(rpm, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        raise ParameterError(
+            f"{_where(train)}: rpm must be a list of speeds, got {rpm!r:.60}"
+        ) from None
+    if len(s) < 2 or not np.all(np.isfinite(s)) or np.any(s <= 0) or np.any(np.diff(s) <= 0):
+        raise ParameterError(
+            f"{_where(train)}: rpm must be at least 2 finite speeds > 0 in ascending order, "
+            f"got {rpm!r:.80}"
+        )
+    return s
+
+
+def simulate_sweep(
+    train,
+    *,
+    input: str,
+    rpm,
+    periods: int = 150,
+    drop: float = 0.5,
+    backlash=None,
+    load: Mapping[str, float] | None = None,
+    excitation=None,
+    damping: Any = 0.02,
+    steps_per_period: int | None = None,
+    allow_coarse: bool = False,
+) -> SweepResult:
+    """Step the speed up through ``rpm`` and back down, each speed starting from the
+    last state of the one before, and report the dynamic mesh forces of both sweeps.
+
+    Near a mesh resonance with backlash the two differ: speeding up, the response
+    follows the large-amplitude (contact-loss, softening) branch until it drops; slowing
+    down it stays on the small one until it jumps up (Kahraman and Singh 1991).
+
+    Parameters
+    ----------
+    train : GearTrain
+    input : str
+        The body whose speed is given.
+    rpm : sequence of float
+        Speeds, ascending (> 0).
+    periods : int
+        Mesh periods simulated at each speed (>= 2).
+    drop : float
+        The fraction of them dropped as transient before the forces are measured.
+    backlash, load, excitation, damping, steps_per_period, allow_coarse
+        As for :func:`simulate` (``steps_per_period`` by default as the lowest speed
+        needs, the same at every speed).
+
+    Returns
+    -------
+    SweepResult
+    """
+    speeds = _check_speeds(train, rpm)
+    if isinstance(periods, bool) or not isinstance(periods, numbers.Integral) or periods < 2:
+        raise ParameterError(f"{_where(train)}: periods must be an integer >= 2, got {periods!r}")
+    drop = check_number(_where(train), "drop", drop, minimum=0.0, strict=False)
+    if drop >= 1:
+        raise ParameterError(f"{_where(train)}: drop must be below 1, got {drop!r}")
+    model, _, _ = _prepare(
+        train,
+        1.0,
+        None,
+        "newmark",
+        backlash=backlash,
+        load=load,
+        excitation=excitation,
+        damping=damping,
+        outputs=["mesh_force"],
+        input=input,
+    )
+    _, f_low = model.frequencies(float(speeds[0]))
+    N = model.steps(f_low, steps_per_period, allow_coarse)
+    meshes = [c for _, c, _ in model.outputs]
+    n = len(speeds)
+
+    def blank():
+        return {m: {k: np.zeros(n) for k in ("rms", "peak", "loss")} for m in meshes}
+
+    up, down = blank(), blank()
+    hz_of = {}
+    state = None
+    for order, out in ((range(n), up), (range(n - 1, -1, -1), down)):
+        for i in order:
+            hz, f_ref = model.frequencies(float(speeds[i]))
+            T = 1.0 / f_ref
+            sim = _run(
+                model, float(speeds[i]), periods * T, math.floor(periods * drop) * T, N, True, state
+            )
+            state = sim.final
+            w = sim.window
+            for m in meshes:
+                F = sim.mesh_force(m)[w]
+                dyn = F - F.mean()
+                out[m]["rms"][i] = math.sqrt(float(np.mean(dyn**2)))
+                out[m]["peak"][i] = float(np.abs(dyn).max())
+                if m in sim.contact:
+                    out[m]["loss"][i] = sim.contact_loss(m)
+            for m, f in hz.items():
+                hz_of.setdefault(m, np.zeros(n))[i] = f
+    return SweepResult(
+        train.name, input, speeds, hz_of, up, down, dict(model.backlash), int(periods), train.units
+    )

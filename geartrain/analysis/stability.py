@@ -1,0 +1,604 @@
+"""Parametric stability of a train with time-varying mesh stiffness: Floquet multipliers
+against input speed (:func:`stability`), a stability chart over speed and a second
+parameter (:func:`stability_chart`), and their figures.
+
+At each input speed the varying elements' stiffness repeats with the common period
+``T`` (:func:`geartrain.analysis.floquet.common_period`); the train is **unstable** where the
+largest Floquet multiplier modulus (eigenvalue of the monodromy matrix, the state
+transition over ``T``) exceeds ``1 + 1e-6``. The multipliers are exact for a
+piecewise-constant (rectangular) stiffness and integrated to a checked accuracy for a
+smooth one (:mod:`geartrain.analysis.floquet`). Rigid-body modes are left out of the state
+(their multiplier is 1, a drift). Beside the exact result, the first-order closed-form
+screen (:mod:`geartrain.analysis.resonances`) gives the regions each primary and
+combination resonance would make unstable, as a fast estimate and a guide to the
+labels. See ``docs/time_varying.md``.
+
+**Damping.** ``damping=Z``: a modal damping ratio of the mean system's flexible modes,
+held constant over the period, ``C = M Phi diag(2 Z omega_r) Phi^T M``; ``None``: the
+train's element damping (undamped if it has none).
+
+**Speeds** must be > 0: at rest nothing varies in time (the period is infinite).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from geartrain.analysis.campbell import speed_range
+from geartrain.errors import ParameterError
+from geartrain.numeric.parametric import VARIATION
+
+if TYPE_CHECKING:
+    from geartrain.model.train import GearTrain
+
+
+@dataclass
+class Region:
+    """An unstable range of input speed.
+
+    Attributes
+    ----------
+    rpm_from, rpm_to : float
+        Its ends, rpm of the input (exact result: where the largest multiplier modulus
+        crosses 1, interpolated linearly between the speeds; the sweep's ends where the
+        region reaches them).
+    modes : tuple of int
+        Mode numbers (1-based, as ``geartrain modes`` prints them).
+    type : {"primary", "combination"}
+    harmonic : int
+        The harmonic of the common period's frequency that drives it.
+    peak_rpm, peak_multiplier : float or None
+        Exact result: the speed of the largest multiplier in the region, and its modulus.
+    """
+
+    rpm_from: float
+    rpm_to: float
+    modes: tuple[int, ...]
+    type: str
+    harmonic: int
+    peak_rpm: float | None = None
+    peak_multiplier: float | None = None
+
+    def to_dict(self) -> dict:
+        out = {
+            "rpm_from": float(self.rpm_from),
+            "rpm_to": float(self.rpm_to),
+            "modes": list(self.modes),
+            "type": self.type,
+            "harmonic": int(self.harmonic),
+        }
+        if self.peak_rpm is not None:
+            out["peak_rpm"] = float(self.peak_rpm)
+            out["peak_multiplier"] = float(self.peak_multiplier)
+        return out
+
+    def text(self) -> str:
+        """``"mode 3, primary (j = 2)"``: a label for figures."""
+        modes = " + ".join(map(str, self.modes))
+        return (
+            f"mode{'s' if len(self.modes) > 1 else ''} {modes}, {self.type} (j = {self.harmonic})"
+        )
+
+
+@dataclass
+class Stability:
+    """Floquet stability against input speed (:func:`stability`).
+
+    Attributes
+    ----------
+    train, input : str
+    speeds_rpm : ndarray (S,)
+    mesh_frequency_hz : dict of str to ndarray (S,)
+        Each varying element's mesh frequency.
+    multipliers : ndarray of complex (S, n_state)
+        Floquet multipliers, largest modulus first (rigid-body modes left out).
+    max_multiplier : ndarray (S,)
+        The largest multiplier modulus.
+    unstable : ndarray of bool (S,)
+    regions : list of Region
+        The unstable ranges of the exact result, labelled.
+    screen : list of Region
+        The first-order screen's unstable ranges within the sweep.
+    natural_frequencies_hz : ndarray
+        The mean system's modes (rigid-body modes 0), numbered from 1.
+    period_cycles : dict of str to int
+        Each varying element's cycles in one common period.
+    damping : float or None
+        The modal damping ratio, or None for the element damping.
+    method : str
+    accuracy : float
+        0 (exact product) or the smooth integration's last change of ``max_multiplier``.
+    system : str
+        The train's unit system (:mod:`geartrain.quantities.units`).
+    damped : bool
+        Whether any damping acts (a modal ratio > 0, or element damping in the train).
+    """
+
+    train: str
+    input: str
+    speeds_rpm: np.ndarray
+    mesh_frequency_hz: dict[str, np.ndarray]
+    multipliers: np.ndarray
+    max_multiplier: np.ndarray
+    unstable: np.ndarray
+    regions: list[Region]
+    screen: list[Region]
+    natural_frequencies_hz: np.ndarray
+    period_cycles: dict[str, int] = field(default_factory=dict)
+    damping: float | None = None
+    method: str = ""
+    accuracy: float = 0.0
+    system: str = ""
+    damped: bool = True
+
+    def to_dict(self) -> dict:
+        """Plain data (JSON), the contract: ``speeds_rpm``, ``mesh_frequency_hz`` (``{mesh:
+        [...]}`` per speed), ``max_multiplier``, ``unstable``, ``regions`` (each
+        ``rpm_from``, ``rpm_to``, ``modes``, ``type``, and ``harmonic``, ``peak_rpm``,
+        ``peak_multiplier``); also ``screen`` (regions of the first-order screen),
+        ``natural_frequencies_hz``, ``period_cycles``, ``damping``, ``method``,
+        ``accuracy``, ``train``, ``input``, ``units``."""
+        return {
+            "train": self.train,
+            "input": self.input,
+            "speeds_rpm": self.speeds_rpm.tolist(),
+            "mesh_frequency_hz": {m: v.tolist() for m, v in self.mesh_frequency_hz.items()},
+            "max_multiplier": self.max_multiplier.tolist(),
+            "unstable": [bool(u) for u in self.unstable],
+            "regions": [r.to_dict() for r in self.regions],
+            "screen": [r.to_dict() for r in self.screen],
+            "natural_frequencies_hz": self.natural_frequencies_hz.tolist(),
+            "period_cycles": dict(self.period_cycles),
+            "damping": self.damping,
+            "method": self.method,
+            "accuracy": self.accuracy,
+            "units": {
+                "system": self.system,
+                "speeds_rpm": "rpm of the input body",
+                "rpm_from": "rpm of the input body",
+                "rpm_to": "rpm of the input body",
+                "peak_rpm": "rpm of the input body",
+                "mesh_frequency_hz": "Hz",
+                "natural_frequencies_hz": "Hz (the mean, time-invariant system's)",
+                "damping": "modal damping ratio of the mean system (null: element damping)",
+                "accuracy": "1 (last change of max_multiplier; 0 for the exact product)",
+                "max_multiplier": "1 (modulus of the Floquet multiplier over one period)",
+                "modes": "mode numbers, 1-based, as geartrain modes prints them",
+                "harmonic": "multiple of the common period's frequency",
+            },
+        }
+
+    def plot(self, **kwargs):
+        """The figure: :func:`plot_stability` (``path``, ``overwrite``, ``ax``)."""
+        from geartrain.analysis.results import draw
+
+        return draw("stability", self, **kwargs)
+
+
+@dataclass
+class StabilityChart:
+    """A stability chart over input speed and one more parameter (:func:`stability_chart`).
+
+    Attributes
+    ----------
+    train, input : str
+    parameter : str
+        ``"damping"`` or ``"component.field"`` (``"p-g.variation.contact_ratio"``).
+    values : ndarray (V,)
+    speeds_rpm : ndarray (S,)
+    max_multiplier : ndarray (V, S)
+    unstable : ndarray of bool (V, S)
+    regions : list of dict
+        Each connected unstable region of the chart: ``value_from``, ``value_to``,
+        ``rpm_from``, ``rpm_to`` (its extent on the grid), ``modes``, ``type``,
+        ``harmonic`` (labelled at its largest multiplier), ``peak_value``,
+        ``peak_rpm``, ``peak_multiplier``.
+    natural_frequencies_hz : ndarray (V, n)
+    method : str
+    """
+
+    train: str
+    input: str
+    parameter: str
+    values: np.ndarray
+    speeds_rpm: np.ndarray
+    max_multiplier: np.ndarray
+    unstable: np.ndarray
+    regions: list[dict]
+    natural_frequencies_hz: np.ndarray
+    method: str = ""
+
+    def to_dict(self) -> dict:
+        """Plain data (JSON): every attribute, arrays as lists."""
+        return {
+            "train": self.train,
+            "input": self.input,
+            "parameter": self.parameter,
+            "values": self.values.tolist(),
+            "speeds_rpm": self.speeds_rpm.tolist(),
+            "max_multiplier": self.max_multiplier.tolist(),
+            "unstable": self.unstable.tolist(),
+            "regions": list(self.regions),
+            "natural_frequencies_hz": self.natural_frequencies_hz.tolist(),
+            "method": self.method,
+        }
+
+    def plot(self, **kwargs):
+        """The figure: :func:`plot_stability_chart` (``path``, ``overwrite``, ``ax``)."""
+        from geartrain.analysis.results import draw
+
+        return draw("stability_chart", self, **kwargs)
+
+
+# --------------------------------------------------------------------- checks
+def _speeds(rpm) -> np.ndarray:
+    n = speed_range(rpm)
+    if not n[0] > 0:
+        raise ParameterError(
+            f"stability: rpm start must be > 0, got {rpm[0]!r} (at rest nothing varies in "
+            "time: the period is infinite)"
+        )
+    return n
+
+
+def _damping(damping) -> float | None:
+    if damping is None:
+        return None
+    from geartrain.quantities.validation import check_number
+
+    return check_number("stability", "damping", damping, minimum=0.0, strict=False)
+
+
+def _tol(tol) -> float:
+    from geartrain.quantities.validation import check_number
+
+    return check_number("stability", "tol", tol, minimum=0.0)
+
+
+def _whole(name: str, value, minimum: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
+        raise ParameterError(
+            f"stability: {name} must be a whole number >= {minimum}, got {value!r}"
+        )
+    return int(value)
+
+
+def _varying(train):
+    from geartrain.numeric.parametric import parametric
+
+    P = parametric(train)
+    if not P.elements:
+        raise ParameterError(
+            f"train {train.name!r}: stability needs a stiffness that varies in time, but no "
+            f"element has a {VARIATION!r} table (give a mesh "
+            '`variation = { model = "rectangular", contact_ratio = 1.6, ratio = 1.5 }`)'
+        )
+    return P
+
+
+def _period(train, P, input: str, max_cycles: int):
+    from geartrain.analysis.floquet import common_period
+    from geartrain.numeric.parametric import cycles_per_revolution
+
+    cpr = cycles_per_revolution(train, P.elements, input)
+    return cpr, common_period(cpr, [e.name for e in P.elements], max_cycles)
+
+
+# --------------------------------------------------------------------- analyses
+def stability(
+    train: GearTrain,
+    input: str,
+    rpm,
+    damping: float | None = None,
+    *,
+    harmonics: int = 6,
+    max_cycles: int = 200,
+    tol: float = 1e-7,
+) -> Stability:
+    """Floquet stability of ``train`` at every input speed of ``rpm``.
+
+    Parameters
+    ----------
+    train : GearTrain
+        With at least one mesh ``variation`` and teeth on its gears (for the mesh
+        frequencies).
+    input : str
+        The body whose speed ``rpm`` gives.
+    rpm : (start, stop, points)
+        Input speeds, rpm, ``0 < start < stop``, ``points >= 2``.
+    damping : float, optional
+        Modal damping ratio ``Z >= 0`` of the mean system's flexible modes; None: the
+        train's element damping.
+    harmonics : int
+        Harmonics of each element's stiffness in the first-order screen.
+    max_cycles : int
+        The most cycles of one element in the common period (more: incommensurate).
+    tol : float
+        Smooth stiffness: the accuracy asked of the largest multiplier modulus.
+
+    Returns
+    -------
+    Stability
+
+    Raises
+    ------
+    ParameterError
+        Bad speeds or damping, no varying element, incommensurate mesh periods.
+    TopologyError
+        A varying mesh without teeth (its frequency is unknown), an unknown input.
+
+    Examples
+    --------
+    >>> import geartrain as gt
+    >>> t = gt.GearTrain("pair", units="SI")
+    >>> t.add_gear("p", mass=1.0, inertia=1e-3, base_radius=0.03, bearing="rigid", teeth=20)
+    >>> t.add_gear("g", mass=2.0, inertia=4e-3, base_radius=0.06, bearing="rigid", teeth=40)
+    >>> t.add_mesh("p", "g", stiffness=1e8, variation={"model": "fourier", "cos": [0.2]})
+    >>> s = gt.stability(t, input="p", rpm=(1000, 60000, 400), damping=0.01)
+    >>> [(r.modes, r.type) for r in s.regions][:1]
+    [((2,), 'primary')]
+    """
+    from geartrain.analysis.floquet import floquet, is_unstable, modal_system
+    from geartrain.analysis.resonances import screen
+
+    n = _speeds(rpm)
+    Z = _damping(damping)
+    harmonics = _whole("harmonics", harmonics, 1)
+    max_cycles = _whole("max_cycles", max_cycles, 1)
+    tol = _tol(tol)
+    P = _varying(train)
+    cpr, period = _period(train, P, input, max_cycles)
+    ms = modal_system(P, Z)
+    F = floquet([ms], [P], period, n, tol=tol)
+    top = F.max_modulus[0]
+    unstable = is_unstable(top)
+    regions = _regions(n, top, unstable, F, ms, period)
+    lo, hi = n[0], n[-1]
+    scr = []
+    for r in screen(ms, P, period, harmonics):
+        a, b = r.rpm(period.per_revolution)
+        if b > lo and a < hi:
+            scr.append(Region(max(a, lo), min(b, hi), r.modes, r.type, r.harmonic))
+    names = [e.name for e in P.elements]
+    return Stability(
+        train=train.name,
+        input=input,
+        speeds_rpm=n,
+        mesh_frequency_hz={m: p * n / 60.0 for m, p in zip(names, cpr)},
+        multipliers=F.multipliers[0],
+        max_multiplier=top,
+        unstable=unstable,
+        regions=regions,
+        screen=scr,
+        natural_frequencies_hz=np.sqrt(ms.omega2) / (2 * np.pi),
+        period_cycles={m: int(c) for m, c in zip(names, period.cycles)},
+        damping=Z,
+        method=F.method,
+        accuracy=F.accuracy,
+        system=train.units,
+        damped=bool(Z) if Z is not None else bool(np.any(P.C)),
+    )
+
+
+def _crossing(n, top, i_out, i_in) -> float:
+    """The speed between ``n[i_out]`` (stable) and ``n[i_in]`` (unstable) where ``top``
+    crosses the threshold, linearly."""
+    from geartrain.analysis.floquet import UNSTABLE_TOL
+
+    a, b = top[i_out] - 1.0 - UNSTABLE_TOL, top[i_in] - 1.0 - UNSTABLE_TOL
+    f = a / (a - b) if a != b else 0.5
+    return float(n[i_out] + f * (n[i_in] - n[i_out]))
+
+
+def _regions(n, top, unstable, F, ms, period) -> list[Region]:
+    from geartrain.analysis.resonances import label
+
+    out = []
+    idx = np.flatnonzero(unstable)
+    if not len(idx):
+        return out
+    runs = np.split(idx, np.flatnonzero(np.diff(idx) > 1) + 1)
+    for run in runs:
+        i0, i1 = int(run[0]), int(run[-1])
+        a = n[0] if i0 == 0 else _crossing(n, top, i0 - 1, i0)
+        b = n[-1] if i1 == len(n) - 1 else _crossing(n, top, i1 + 1, i1)
+        k = int(run[np.argmax(top[run])])
+        omega0 = 2 * np.pi * period.per_revolution * n[k] / 60.0
+        modes, kind, j = label(ms, F.vector((0, k)), omega0)
+        out.append(Region(a, b, modes, kind, j, float(n[k]), float(top[k])))
+    return out
+
+
+def _parse_vary(train, vary):
+    """``(parameter name, values, variants)``: ``variants(P0, Z, period, input,
+    max_cycles)`` gives the lists of Parametric and of ModalSystem, one per value."""
+    from geartrain.analysis.floquet import modal_system
+
+    if not isinstance(vary, Sequence) or isinstance(vary, str) or len(vary) not in (2, 3):
+        raise ParameterError(
+            "stability_chart: vary must be ('damping', values) or (component, field, values), "
+            f"e.g. ('p-g', 'variation.contact_ratio', [1.2, 1.4]), got {vary!r}"
+        )
+    *where, values = vary
+    values = np.asarray(values, dtype=float).ravel()
+    if len(values) < 2 or not np.all(np.isfinite(values)):
+        raise ParameterError(
+            f"stability_chart: vary needs at least 2 finite values, got {len(values)}"
+        )
+    if len(where) == 1:
+        if where[0] != "damping":
+            raise ParameterError(
+                f"stability_chart: vary ({where[0]!r}, values) is only for 'damping'; give "
+                "(component, field, values) for a field"
+            )
+        for v in values:
+            _damping(float(v))
+
+        def damped(P0, Z, period, input, max_cycles):
+            return [P0] * len(values), [modal_system(P0, float(v)) for v in values]
+
+        return "damping", values, damped
+    component, fname = where
+    head, _, key = str(fname).partition(".")
+    if head == VARIATION and key:
+        table = train.table(component, VARIATION)
+        if table is None:
+            raise ParameterError(
+                f"stability_chart: {component!r} has no {VARIATION} table to vary {fname!r} in"
+            )
+        from geartrain.quantities.variation import parse_variation, variation_of
+
+        e = train.element(component)
+        here = f"{e.kind} {component!r}"
+        # each value checked as the train file checks it; only this element's shape
+        # changes: the mean system, its modes and the mesh periods stay
+        shapes = [
+            variation_of(here, parse_variation(here, {**table, key: float(v)}, e.attrs), e.attrs)
+            for v in values
+        ]
+
+        def reshaped(P0, Z, period, input, max_cycles):
+            import dataclasses
+
+            ms = modal_system(P0, Z)
+            P_list = [
+                dataclasses.replace(
+                    P0,
+                    elements=[
+                        dataclasses.replace(x, variation=shape) if x.name == component else x
+                        for x in P0.elements
+                    ],
+                )
+                for shape in shapes
+            ]
+            return P_list, [ms] * len(values)
+
+        return f"{component}.{fname}", values, reshaped
+
+    parameter = f"{component}.{fname}"
+
+    def rebuilt(P0, Z, period, input, max_cycles):
+        P_list, systems = [], []
+        for v in values:
+            t = train.copy()
+            t.set(component, fname, float(v))
+            P = _varying(t)
+            _, p = _period(t, P, input, max_cycles)
+            if not np.array_equal(p.cycles, period.cycles) or not math.isclose(
+                p.per_revolution, period.per_revolution, rel_tol=1e-12
+            ):
+                raise ParameterError(
+                    f"stability_chart: varying {parameter} changes the mesh periods (the "
+                    "chart holds them fixed); vary another field"
+                )
+            P_list.append(P)
+            systems.append(modal_system(P, Z))
+        return P_list, systems
+
+    return parameter, values, rebuilt
+
+
+def stability_chart(
+    train: GearTrain,
+    input: str,
+    rpm,
+    vary,
+    damping: float | None = None,
+    *,
+    max_cycles: int = 200,
+    tol: float = 1e-7,
+) -> StabilityChart:
+    """A stability chart: the largest Floquet multiplier over input speed and one more
+    parameter, every grid point in one batch.
+
+    Parameters
+    ----------
+    train : GearTrain
+    input : str
+    rpm : (start, stop, points)
+        Input speeds, rpm, ``0 < start < stop``.
+    vary : tuple
+        The second parameter and its values: ``("damping", values)`` (the modal damping
+        ratio ``Z``), or ``(component, field, values)``: a field (``("p-g", "stiffness",
+        ...)``) or a key of an element's variation table (``("p-g",
+        "variation.contact_ratio", ...)``, ``"variation.ratio"``). Each value is checked as
+        the train file would check it. It must not change the mesh periods.
+    damping : float, optional
+        The modal damping ratio where ``vary`` is not the damping; None: element damping.
+    max_cycles, tol
+        As :func:`stability`.
+
+    Returns
+    -------
+    StabilityChart
+    """
+    from geartrain.analysis.floquet import floquet, is_unstable
+    from geartrain.analysis.resonances import label
+
+    n = _speeds(rpm)
+    Z = _damping(damping)
+    max_cycles = _whole("max_cycles", max_cycles, 1)
+    tol = _tol(tol)
+    parameter, values, variants = _parse_vary(train, vary)
+    P0 = _varying(train)
+    _, period = _period(train, P0, input, max_cycles)
+    P_list, systems = variants(P0, Z, period, input, max_cycles)
+    if len({ms.size for ms in systems}) > 1:
+        raise ParameterError(
+            f"stability_chart: varying {parameter} changes the train's rigid-body modes; "
+            "vary another field"
+        )
+    F = floquet(systems, P_list, period, n, tol=tol)
+    top = F.max_modulus
+    unstable = is_unstable(top)
+    regions = []
+    if unstable.any():
+        from scipy.ndimage import label as connected
+
+        lab, count = connected(unstable)
+        for r in range(1, count + 1):
+            vi, si = np.nonzero(lab == r)
+            k = int(np.argmax(top[vi, si]))
+            v, s = int(vi[k]), int(si[k])
+            omega0 = 2 * np.pi * period.per_revolution * n[s] / 60.0
+            modes, kind, j = label(systems[v], F.vector((v, s)), omega0)
+            regions.append(
+                {
+                    "value_from": float(values[vi.min()]),
+                    "value_to": float(values[vi.max()]),
+                    "rpm_from": float(n[si.min()]),
+                    "rpm_to": float(n[si.max()]),
+                    "modes": list(modes),
+                    "type": kind,
+                    "harmonic": j,
+                    "peak_value": float(values[v]),
+                    "peak_rpm": float(n[s]),
+                    "peak_multiplier": float(top[v, s]),
+                }
+            )
+    return StabilityChart(
+        train=train.name,
+        input=input,
+        parameter=parameter,
+        values=values,
+        speeds_rpm=n,
+        max_multiplier=top,
+        unstable=unstable,
+        regions=regions,
+        natural_frequencies_hz=np.array([np.sqrt(ms.omega2) / (2 * np.pi) for ms in systems]),
+        method=F.method,
+    )
+
+
+__all__: list[Any] = [
+    "Region",
+    "Stability",
+    "StabilityChart",
+    "stability",
+    "stability_chart",
+]

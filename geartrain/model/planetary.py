@@ -1,0 +1,297 @@
+"""Planetary sets: the builder that writes a sun, a ring, a carrier and N planets, with
+their meshes, pins and supports, as ordinary components of a train.
+
+The planar model is Lin & Parker's (1999; ``../shared/spec/wave2.md`` §2). Planet ``n``
+sits at angle ``psi_n`` on the carrier's pin circle (radius ``r_c``). With every
+rotation measured in one common sense (counter-clockwise seen from +z), the loaded
+flanks are those a positive sun rotation closes, and
+
+* the sun-planet mesh is an external mesh from the sun, LOA angle
+  ``psi_n - alpha_s + 90°``;
+* the ring-planet mesh is an internal mesh from the ring, LOA angle
+  ``psi_n + alpha_r + 90°`` (the planet's rotation opens it);
+* the pin joins the carrier point at ``psi_n`` to the planet centre (radial and
+  tangential springs).
+
+The mesh LOA angles are written modulo 360°: the ring mesh of a planet at 300° with
+alpha_r = 24.6° lies at 54.6°, not at 414.6°, which the mesh's plausibility check
+would warn about.
+
+Each planet's meshes get a mesh phase (Parker & Lin 2004), the fraction of a mesh
+cycle by which planet ``n`` lags the first, when the tooth numbers are given (the
+``teeth`` of the sun, ring and planet tables, stored on those bodies):
+``frac(Z_s psi_n / 2 pi)`` at the sun and ``frac(-Z_r psi_n / 2 pi)`` at the ring. The
+signs follow from the kinematics: relative to the carrier the sun and the ring turn
+in opposite senses, so a sun tooth reaches planet ``n`` ``Z_s psi_n / 2 pi`` cycles
+after planet 1, and a ring tooth ``Z_r psi_n / 2 pi`` cycles *before* it. (With
+``(Z_s + Z_r) / N`` whole, as equally spaced planets need, both phases of a planet are
+then equal. ``../shared/spec/wave2.md`` writes ``+Z_r``: the sense of a ring turning
+with the sun.) The phase between a planet's own sun and ring meshes depends on its
+tooth geometry and is taken as 0.
+
+Bodies are named ``<set>.sun``, ``<set>.ring``, ``<set>.carrier``, ``<set>.p1`` ...;
+elements ``<set>.sun-p1`` (sun mesh), ``<set>.ring-p1`` (ring mesh), ``<set>.pin1``,
+and the supports after their body (``<set>.sun``, ``<set>.sun.torsion``).
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from geartrain.errors import GearTrainError, ParameterError, TopologyError
+from geartrain.quantities.validation import check_name, check_number
+
+if TYPE_CHECKING:
+    from geartrain.model.train import GearTrain
+
+#: The parts of a set and the keys each takes (besides the body kind's fields).
+CENTRAL = ("sun", "ring", "carrier")
+PART_KEYS = {
+    "sun": ("mass", "inertia", "base_radius", "bearing", "torsion", "teeth"),
+    "ring": ("mass", "inertia", "base_radius", "bearing", "torsion", "teeth"),
+    "carrier": ("mass", "inertia", "radius", "bearing", "torsion"),
+    "planet": ("mass", "inertia", "base_radius", "pin", "teeth"),
+}
+MESH_KEYS = ("stiffness", "pressure_angle", "ste", "friction", "damping", "arm_driver",
+             "arm_driven")  # fmt: skip
+PIN_KEYS = ("kr", "kt", "cr", "ct")
+#: The keys of a set's table in a train file (``[planetary.s1]``).
+SET_KEYS = ("planets", "angles") + tuple(PART_KEYS) + ("sun_mesh", "ring_mesh")
+KIND_OF = {"sun": "gear", "ring": "ring", "carrier": "carrier", "planet": "gear"}
+
+
+@dataclass
+class PlanetarySet:
+    """What :func:`add_planetary` built.
+
+    Attributes
+    ----------
+    name : str
+    sun, ring, carrier : str
+        Body names.
+    planets : list of str
+        Planet body names, in order of their angles.
+    angles : list of float
+        Planet angles psi_n, degrees.
+    sun_meshes, ring_meshes, pins : list of str
+        Element names, one per planet.
+    sun_phases, ring_phases : list of float
+        Each planet's mesh phase, as a fraction of a mesh cycle (0 without tooth numbers).
+    """
+
+    name: str
+    sun: str
+    ring: str
+    carrier: str
+    planets: list[str] = field(default_factory=list)
+    angles: list[float] = field(default_factory=list)
+    sun_meshes: list[str] = field(default_factory=list)
+    ring_meshes: list[str] = field(default_factory=list)
+    pins: list[str] = field(default_factory=list)
+    sun_phases: list[float] = field(default_factory=list)
+    ring_phases: list[float] = field(default_factory=list)
+
+    def to_dict(self) -> dict:
+        """Plain data (JSON)."""
+        return dict(self.__dict__)
+
+
+def _table(where: str, part: str, value: Any, allowed: Sequence[str]) -> dict:
+    if value is None:
+        value = {}
+    if not isinstance(value, Mapping):
+        raise ParameterError(f"{where}: {part} must be a table of its fields, got {value!r}")
+    unknown = sorted(set(value) - set(allowed))
+    if unknown:
+        raise TopologyError(
+            f"{where}: {part} has unknown field(s) {unknown}; allowed: {', '.join(allowed)}"
+        )
+    return dict(value)
+
+
+#: More planets than this is a mistake, not a gearbox (sets have 2 to about 12).
+MAX_PLANETS = 100
+
+
+def _angles(where: str, planets: Any, angles: Any) -> list[float]:
+    """The planet angles in degrees, from a count (equally spaced) or a list."""
+    if angles is None:
+        planets = 3 if planets is None else planets
+        if isinstance(planets, (bool, np.bool_)) or not isinstance(planets, numbers.Integral):
+            raise ParameterError(f"{where}: planets must be an integer, got {planets!r}")
+        planets = int(planets)
+        if not 2 <= planets <= MAX_PLANETS:
+            raise ParameterError(f"{where}: planets must be 2 to {MAX_PLANETS}, got {planets}")
+        return [360.0 * n / planets for n in range(planets)]
+    if isinstance(angles, np.ndarray) and angles.ndim == 1:
+        angles = angles.tolist()
+    if isinstance(angles, (str, bytes)) or not isinstance(angles, Sequence):
+        raise ParameterError(f"{where}: angles must be a list of degrees, got {angles!r}")
+    if len(angles) > MAX_PLANETS:
+        raise ParameterError(f"{where}: angles places {len(angles)} planets; at most {MAX_PLANETS}")
+    out = [check_number(where, f"angles[{i}]", a, minimum=None) for i, a in enumerate(angles)]
+    if len(out) < 2:
+        raise ParameterError(f"{where}: angles must place 2 planets or more, got {len(out)}")
+    if planets is not None and planets != len(out):
+        raise ParameterError(f"{where}: planets = {planets!r} but angles lists {len(out)} planets")
+    return out
+
+
+def _check_spacing(angles: list[float], r_c: float, r_p: float) -> None:
+    """Neighbouring planets must not overlap: their centres, on the pin circle, at
+    least two planet base radii apart."""
+    order = sorted(range(len(angles)), key=lambda i: angles[i] % 360.0)
+    for a, b in zip(order, order[1:] + order[:1]):
+        gap = (angles[b] - angles[a]) % 360.0 or (360.0 if len(angles) == 1 else 0.0)
+        chord = 2 * r_c * math.sin(math.radians(gap) / 2)
+        if chord < 2 * r_p:
+            raise TopologyError(
+                f"angles: planets p{a + 1} ({angles[a]:g}°) and p{b + 1} "
+                f"({angles[b]:g}°) overlap: their centres are {chord:.4g} apart on the pin "
+                f"circle of radius {r_c:g}, less than two planet base radii ({2 * r_p:g})"
+            )
+
+
+def _phase(teeth: int, psi_deg: float) -> float:
+    """Parker & Lin's mesh phase: the fraction of a mesh cycle by which a planet at
+    ``psi`` lags the first, ``frac(Z psi / 2 pi)`` (0 without teeth: ``teeth`` 0)."""
+    if not teeth:
+        return 0.0
+    f = (teeth * psi_deg / 360.0) % 1.0
+    return 0.0 if min(f, 1.0 - f) < 1e-9 else f
+
+
+def add_planetary(
+    train: GearTrain,
+    name: str,
+    *,
+    planets: int | None = None,
+    sun: Mapping | None = None,
+    ring: Mapping | None = None,
+    carrier: Mapping | None = None,
+    planet: Mapping | None = None,
+    sun_mesh: Mapping | None = None,
+    ring_mesh: Mapping | None = None,
+    angles: Sequence[float] | None = None,
+) -> PlanetarySet:
+    """Add a planetary set ``name`` to ``train``: see the module docstring.
+
+    Parameters
+    ----------
+    train : GearTrain
+    name : str
+        The set's name, the prefix of its components' names.
+    planets : int, optional
+        Number of planets, equally spaced (default 3); with ``angles``, it may be
+        omitted, and must agree if given.
+    sun, ring : dict
+        ``mass``, ``inertia``, ``base_radius``; optional ``bearing`` (``{kx, ky}``,
+        ``"rigid"`` or None), ``torsion`` (torsional stiffness to ground; 0: free;
+        ``"rigid"``: held) and ``teeth`` (a whole number >= 5, stored on the body:
+        the mesh phases, and kinematics' exact ratios).
+    carrier : dict
+        ``mass``, ``inertia``, ``radius`` (of the pin circle); optional ``bearing`` and
+        ``torsion``.
+    planet : dict
+        Every planet alike: ``mass``, ``inertia``, ``base_radius``, ``pin`` (``{kr, kt}``,
+        optional damping ``cr``, ``ct``), optional ``teeth`` (as for the sun).
+    sun_mesh, ring_mesh : dict
+        ``stiffness``, ``pressure_angle`` (degrees), and optional mesh fields ``ste``,
+        ``friction``, ``damping``, ``arm_driver``, ``arm_driven``.
+    angles : list of float, optional
+        Planet angles in degrees.
+
+    Returns
+    -------
+    PlanetarySet
+
+    Raises
+    ------
+    ParameterError, TopologyError
+        Naming the set and the field, before anything is added to the train.
+    """
+    check_name("planetary set", name)
+    where = f"planetary {name!r}"
+    specs = {
+        "sun": _table(where, "sun", sun, PART_KEYS["sun"]),
+        "ring": _table(where, "ring", ring, PART_KEYS["ring"]),
+        "carrier": _table(where, "carrier", carrier, PART_KEYS["carrier"]),
+        "planet": _table(where, "planet", planet, PART_KEYS["planet"]),
+    }
+    meshes = {
+        "sun_mesh": _table(where, "sun_mesh", sun_mesh, MESH_KEYS),
+        "ring_mesh": _table(where, "ring_mesh", ring_mesh, MESH_KEYS),
+    }
+    psi = _angles(where, planets, angles)
+    for part in ("sun_mesh", "ring_mesh"):
+        if "pressure_angle" not in meshes[part]:
+            raise ParameterError(f"{where}: {part}: missing required field 'pressure_angle'")
+    pin = specs["planet"].pop("pin", None)
+    if pin is None:
+        raise ParameterError(f"{where}: planet: missing required field 'pin' ({{kr, kt}})")
+    pin = _table(where, "planet.pin", pin, PIN_KEYS)
+    alpha = {
+        p: check_number(
+            f"{where}: {p}",
+            "pressure_angle",
+            meshes[p].pop("pressure_angle"),
+            minimum=0.0,
+            strict=False,
+        )  # fmt: skip
+        for p in meshes
+    }
+    for p, a in alpha.items():
+        if not a < 90.0:
+            raise ParameterError(f"{where}: {p}.pressure_angle must be below 90°, got {a:g}")
+
+    # everything is built on a scratch copy and swapped in: a bad field leaves the
+    # train as it was
+    scratch = train.copy()
+    built = PlanetarySet(name, f"{name}.sun", f"{name}.ring", f"{name}.carrier")
+    try:
+        for part in CENTRAL:
+            spec = dict(specs[part])
+            inline = {k: spec.pop(k) for k in ("bearing", "torsion") if k in spec}
+            scratch.add_body(KIND_OF[part], f"{name}.{part}", inline=inline, **spec)
+        r_c = scratch.body(built.carrier)["radius"]
+        planet_fields = dict(specs["planet"])
+        for n in range(1, len(psi) + 1):
+            p = f"{name}.p{n}"
+            scratch.add_body("gear", p, **planet_fields)
+            built.planets.append(p)
+            if n == 1:  # its fields checked: the spacing, before N bodies are built
+                _check_spacing(psi, r_c, scratch.body(p)["base_radius"])
+        # the teeth are the bodies' own field (validated there: 0 is "not given")
+        teeth = {
+            "sun": scratch.body(built.sun)["teeth"],
+            "ring": scratch.body(built.ring)["teeth"],
+        }
+        for n, (p, angle) in enumerate(zip(built.planets, psi), start=1):
+            phases = (_phase(teeth["sun"], angle), _phase(teeth["ring"], -angle))
+            sm = scratch.add_element(
+                "mesh", built.sun, p, name=f"{name}.sun-p{n}", phase=phases[0],
+                angle=(angle - alpha["sun_mesh"] + 90.0) % 360.0, **meshes["sun_mesh"],
+            )  # fmt: skip
+            rm = scratch.add_element(
+                "internal_mesh", built.ring, p, name=f"{name}.ring-p{n}", phase=phases[1],
+                angle=(angle + alpha["ring_mesh"] + 90.0) % 360.0, **meshes["ring_mesh"],
+            )  # fmt: skip
+            pn = scratch.add_element(
+                "pin", built.carrier, p, name=f"{name}.pin{n}", angle=angle, **pin
+            )
+            built.angles.append(angle)
+            built.sun_meshes.append(sm)
+            built.ring_meshes.append(rm)
+            built.pins.append(pn)
+            built.sun_phases.append(phases[0])
+            built.ring_phases.append(phases[1])
+    except GearTrainError as err:
+        raise type(err)(f"{where}: {err}") from None
+    train.graph, train._elements = scratch.graph, scratch._elements
+    return built

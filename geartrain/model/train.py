@@ -1,0 +1,1330 @@
+"""The gear train as a graph: the single source of truth for topology and parameters.
+
+A :class:`GearTrain` wraps a :class:`networkx.MultiDiGraph`:
+
+* nodes are bodies, with attribute ``kind`` (a body kind of the registry,
+  :mod:`geartrain.components`: ``"gear"``, ``"inertia"`` ...) and that kind's fields;
+  an optional ``fixed`` tuple lists coordinates held at zero (a gear on a rigid
+  bearing has ``fixed=("x", "y")``). The reserved node :data:`GROUND` (kind
+  ``"ground"``) has no DOFs and exists once an element ends on it.
+* edges are elements, keyed by their unique name, with attributes ``kind`` (an element
+  kind: ``"mesh"``, ``"shaft"``, ``"bearing"`` ...), ``name`` and that kind's fields. An
+  edge runs from the element's first end to its second (driver to driven, a bearing's
+  body to what supports it). Several elements may join the same pair of bodies.
+
+Attribute dicts are plain data, so ``train.graph`` can be inspected with any networkx
+tool. Build a train with the ``add_*`` methods (or the generic :meth:`GearTrain.add_body`
+and :meth:`GearTrain.add_element`): they validate every field. Element lookups by name
+are O(1), so building a train of E elements costs O(E).
+"""
+
+from __future__ import annotations
+
+import copy
+from collections.abc import Iterator, Mapping
+from typing import Any, NamedTuple
+
+import networkx as nx
+
+from geartrain.components import GROUND, KINDS, Kind
+from geartrain.components import kind as kind_of
+from geartrain.errors import ParameterError, TopologyError
+from geartrain.model import services
+from geartrain.quantities import values as quantities
+from geartrain.quantities.units import check_units
+from geartrain.quantities.validation import check_name, check_number
+
+__all__ = ["GROUND", "Element", "GearTrain", "describe", "inline_kind", "is_inline"]
+
+
+class Element(NamedTuple):
+    """One element: its name, kind, the bodies at its ends (in the kind's role order)
+    and its attribute dict (live: edits change the train)."""
+
+    name: str
+    kind: str
+    ends: tuple[str, ...]
+    attrs: dict
+
+
+def describe(kind: str, name: str) -> str:
+    """How messages name a component: ``mesh 'p1-g1'``."""
+    return f"{kind} {name!r}"
+
+
+class GearTrain:
+    """A parallel-axis gear train: bodies joined by elements (meshes, shafts, bearings).
+
+    Parameters
+    ----------
+    name : str, optional
+        A label for reports.
+    units : str, optional
+        The unit system the train runs in (``"SI"``, ``"m-N-s"``, ``"mm-N-s"``,
+        ``"in-lbf-s"``; :mod:`geartrain.quantities.units`); default (or ``""``) ``"SI"``. Bare
+        numbers are in it; a value with a unit (``add_gear(mass="3 kg")``, a pint
+        Quantity) is converted into it. An unknown name is a ParameterError.
+
+    Examples
+    --------
+    >>> import geartrain as gt
+    >>> t = gt.GearTrain("pair")
+    >>> t.add_inertia("motor", inertia=1e-3)
+    >>> t.add_gear("p", mass=0.5, inertia=1e-3, base_radius=0.02, bearing=(1e8, 1e8))
+    >>> t.add_gear("g", mass=1.0, inertia=4e-3, base_radius=0.04, bearing=(1e8, 1e8))
+    >>> t.add_mesh("p", "g", stiffness=2e8)
+    >>> t.add_shaft("motor", "p", stiffness=1e3)
+    >>> t.dofs
+    ['motor.theta', 'p.x', 'p.y', 'p.theta', 'g.x', 'g.y', 'g.theta']
+    """
+
+    def __init__(self, name: str = "gear train", units: str = ""):
+        system = check_units(str(name), units)
+        self.graph = nx.MultiDiGraph(name=str(name), units=system)
+        self._elements: dict[str, tuple[str, str]] = {}
+
+    # ------------------------------------------------------------------ properties
+    @property
+    def name(self) -> str:
+        return self.graph.graph["name"]
+
+    @property
+    def units(self) -> str:
+        return self.graph.graph["units"]
+
+    def __repr__(self) -> str:
+        counts = []
+        for k in KINDS.values():
+            n = len(self.bodies_of(k.name) if k.is_body else self.names_of(k.name))
+            if n:
+                counts.append(f"{n} {k.plural or k.name}")
+        return f"GearTrain({self.name!r}: {', '.join(counts) or 'empty'})"
+
+    # ------------------------------------------------------------------ building
+    def add_body(self, kind: str, name: str, *, fixed=(), inline=None, **fields) -> None:
+        """Add a body of a registered body kind.
+
+        Parameters
+        ----------
+        kind : str
+            A body kind (``"gear"``, ``"inertia"`` ...).
+        name : str
+            Unique body name; its DOFs are ``name.<coord>``.
+        fixed : tuple of str
+            Coordinates held at zero (not DOFs).
+        inline : dict, optional
+            ``{key: value}`` for elements written inline (:attr:`FileForm.inline`):
+            ``{"bearing": {"kx": ..., "ky": ...}}`` adds a bearing named ``name`` to
+            ground, ``{"bearing": "rigid"}`` fixes the coordinates a bearing would
+            support, ``None`` values add nothing; a kind with one required field takes
+            a bare number (``{"torsion": 2e5}``; ``0`` adds nothing).
+        **fields
+            The kind's fields.
+        """
+        self._kind(kind, body=True)
+        check_name(kind, name)
+        comp = describe(kind, name)
+        fixed = _fixed_coords(comp, fixed)
+        supports = []
+        for key, value in (inline or {}).items():
+            sk = inline_kind(key)
+            if sk is None:
+                raise TopologyError(f"{comp}: unknown field {key!r}")
+            if isinstance(value, str) and value == "rigid":
+                fixed = tuple(fixed) + tuple(c for c in sk.coords[0] if c not in fixed)
+            elif _is_zero(value):  # a bare 0: no support (``torsion = 0``: free)
+                continue
+            elif value is not None:
+                supports.append((sk, _support_fields(sk, comp, value, self.units)))
+        self._new_body(kind, name, fixed, fields)
+        try:
+            for sk, values in supports:
+                self.add_element(sk.name, name, name=sk.file.inline_name.format(name), **values)
+        except Exception:
+            self.graph.remove_node(name)
+            raise
+
+    def _new_body(self, kind: str, name: str, fixed, fields: dict) -> None:
+        k = self._kind(kind, body=True)
+        check_name(kind, name)
+        comp = describe(kind, name)
+        if name == GROUND:
+            raise TopologyError(f"{kind} name {GROUND!r} is reserved for the ground node")
+        if name in self.graph:
+            other = self.graph.nodes[name]["kind"]
+            raise TopologyError(f"duplicate node name {name!r}: already used by a {other}")
+        self._check_unknown(k, comp, fields)
+        fields, tables = _split_tables(k, fields)
+        given = dict(fields)
+        fields, data, derived, geometry = _designed(k, comp, fields, (), self.units)
+        attrs = k.checked_fields(comp, fields, self.units)
+        _keep_design(k, attrs, data, derived, geometry, given)
+        attrs.update(k.checked_tables(comp, tables, attrs))
+        fixed = _fixed_coords(comp, fixed)
+        bad = [c for c in fixed if c not in k.coords]
+        if bad:
+            raise TopologyError(f"{comp}: cannot fix {bad}: its coordinates are {k.coords}")
+        if fixed:
+            attrs["fixed"] = fixed
+        self.graph.add_node(name, kind=kind, **attrs)
+
+    def add_element(self, kind: str, *ends: str, name: str | None = None, **fields) -> str:
+        """Add an element of a registered element kind between bodies.
+
+        Parameters
+        ----------
+        kind : str
+            An element kind (``"mesh"``, ``"shaft"``, ``"bearing"`` ...).
+        *ends : str
+            The bodies joined, in the kind's role order (``driver, driven``); the end
+            that may be ground (:attr:`Kind.ground_end`) defaults to :data:`GROUND`.
+        name : str, optional
+            Unique element name; default from the kind (``"driver-driven"``).
+        **fields
+            The kind's fields.
+
+        Returns
+        -------
+        str
+            The element's name.
+        """
+        k = self._kind(kind, body=False)
+        ends = tuple(ends)
+        if len(ends) == len(k.ends) - 1 and k.ground_end == len(k.ends) - 1:
+            ends = ends + (GROUND,)
+        if len(ends) != len(k.ends):
+            raise TopologyError(
+                f"{kind}: takes {len(k.ends)} ends ({', '.join(k.ends)}), got {list(ends)}"
+            )
+        for end in ends:
+            if not isinstance(end, str):
+                raise TopologyError(f"{kind}: body names must be strings, got {end!r}")
+        if name is None:
+            name = k.default_name.format(*ends)
+        check_name(kind, name)
+        if name == GROUND:
+            raise TopologyError(f"{kind} name {GROUND!r} is reserved for the ground node")
+        comp = describe(kind, name)
+        if name in self._elements:
+            a, b = self._elements[name]
+            other = self.graph.edges[a, b, name]["kind"]
+            raise TopologyError(f"duplicate element name {name!r} ({other} {a}-{b})")
+        self._check_ends(k, comp, ends)
+        ends_attrs = tuple((e, self.graph.nodes[e]) for e in ends if e != GROUND)
+        self._check_unknown(k, comp, fields)
+        fields, tables = _split_tables(k, fields)
+        given = dict(fields)
+        fields, data, derived, geometry = _designed(k, comp, fields, ends_attrs, self.units)
+        attrs = k.checked_fields(comp, fields, self.units)
+        _keep_design(k, attrs, data, derived, geometry, given)
+        attrs.update(k.checked_tables(comp, tables, attrs))
+        if GROUND in ends and GROUND not in self.graph:
+            self.graph.add_node(GROUND, kind="ground")
+        self.graph.add_edge(ends[0], ends[1], key=name, kind=kind, name=name, **attrs)
+        self._elements[name] = (ends[0], ends[1])
+        if self.drive is not None:  # the kinematics changed: place the meshes again
+            self.graph.graph["stale"] = True
+        return name
+
+    @staticmethod
+    def _kind(kind: str, body: bool) -> Kind:
+        k = kind_of(kind)
+        if k.is_body != body:
+            what = "body" if body else "element"
+            raise TopologyError(f"{kind!r} is not a {what} kind")
+        return k
+
+    @staticmethod
+    def _check_unknown(k: Kind, comp: str, fields: Mapping) -> None:
+        known = set(k.field_names) | set(k.design.keys if k.design is not None else ())
+        unknown = sorted(set(fields) - known - set(k.table_names))
+        if unknown:
+            data = f"; design data: {list(k.design.keys)}" if k.design is not None else ""
+            tables = f"; tables: {list(k.table_names)}" if k.tables else ""
+            raise TopologyError(
+                f"{comp}: unknown field(s) {unknown}; {k.name} fields: {list(k.field_names)}"
+                + data
+                + tables
+            )
+
+    def _check_ends(self, k: Kind, comp: str, ends: tuple[str, ...]) -> None:
+        for i, end in enumerate(ends):
+            if end == GROUND:
+                if k.ground_end != i:
+                    where = (
+                        f"its {k.ends[k.ground_end]} end" if k.ground_end is not None else "none"
+                    )
+                    raise TopologyError(
+                        f"{comp}: its {k.ends[i]} cannot be {GROUND!r} (ground may be {where})"
+                    )
+                continue
+            if end not in self.graph:
+                known = ", ".join(repr(n) for n in self.bodies) or "none yet"
+                raise TopologyError(f"{comp}: unknown node {end!r} (known nodes: {known})")
+        for i, end in enumerate(ends):
+            if end == GROUND:
+                continue
+            body = kind_of(self.graph.nodes[end]["kind"])
+            if not _fits(k, i, body):
+                fits = [b.name for b in KINDS.values() if b.is_body and _fits(k, i, b)]
+                every = [
+                    [b.name for b in KINDS.values() if b.is_body and _fits(k, j, b)]
+                    for j in range(len(k.ends))
+                ]
+                if len(fits) == 1 and all(f == fits for f in every):
+                    rule = f"{k.plural or k.name} join {len(k.ends)} {fits[0]}s".replace(
+                        "join 2 ", "join two "
+                    )
+                else:
+                    rule = (
+                        f"the {k.ends[i]} of {_article(k.name)} {k.name} is "
+                        f"{_article(fits[0]) if fits else 'a'} {' or '.join(fits) or 'body'}"
+                    )
+                takes = [
+                    e.plural or e.name
+                    for e in KINDS.values()
+                    if not e.is_body and any(_fits(e, j, body) for j in range(len(e.ends)))
+                ]
+                also = f" ({_article(body.name)} {body.name} takes {', '.join(takes)})"
+                raise TopologyError(
+                    f"{comp}: {end!r} is {_article(body.name)} {body.name} node; {rule}"
+                    + (also if takes else "")
+                )
+        if len(set(ends)) < len(ends):
+            raise TopologyError(f"{comp}: joins node {ends[0]!r} to itself")
+        if k.unique_pair:
+            a, b = ends[0], ends[1]
+            for u, v in ((a, b), (b, a)):
+                for other, d in (self.graph.get_edge_data(u, v) or {}).items():
+                    if KINDS[d["kind"]].unique_pair:
+                        rivals = " or ".join(x.name for x in KINDS.values() if x.unique_pair)
+                        raise TopologyError(
+                            f"{comp}: {a!r} and {b!r} are already joined by {d['kind']} "
+                            f"{other!r}; a pair of bodies takes one {rivals} (a shaft joins "
+                            "coaxial bodies, a mesh gears on parallel axes)"
+                        )
+
+    def add_gear(
+        self,
+        name: str,
+        *,
+        mass: float | None = None,
+        inertia: float | None = None,
+        base_radius: float | None = None,
+        bearing: Any = None,
+        torsion: Any = None,
+        teeth: int = 0,
+        **design: Any,
+    ) -> None:
+        """Add a gear (a rigid disk), optionally on its own bearing to ground.
+
+        Parameters
+        ----------
+        name : str
+            Unique node name; DOFs are ``name.x``, ``name.y``, ``name.theta``.
+        mass, inertia, base_radius : float
+            Positive and finite. ``inertia`` is the polar mass moment of inertia.
+        bearing : dict, (kx, ky), "rigid" or None
+            Support stiffness in x and y (``{"kx", "ky"}``, optional damping
+            ``{"cx", "cy"}``): a bearing element named ``name`` to ground. ``"rigid"``
+            fixes ``x`` and ``y`` (not DOFs); ``None`` leaves the centre free (or for
+            :meth:`add_bearing` to support).
+        torsion : float, dict, "rigid" or None
+            A torsional support to ground (its stiffness, or ``{"stiffness",
+            "damping"}``), named ``name.torsion``; ``"rigid"`` holds ``theta``; ``None``
+            or 0: free.
+        teeth : int
+            Number of teeth, a whole number >= 5 (0: not given). Kinematics
+            (:meth:`speeds`) takes a mesh's speed ratio from the teeth of its gears when
+            both have them, and gives its mesh frequency.
+        **design
+            Design data (``docs/design_data.md``): ``module`` (normal module, m),
+            ``face_width`` (m), ``pressure_angle`` (degrees, default 20),
+            ``helix_angle`` (degrees, default 0), ``shift`` (profile shift coefficient,
+            default 0), ``bore`` (m, default 0), ``material`` (a name of
+            :data:`geartrain.geometry.MATERIALS` or ``{"E", "nu", "density"}``,
+            default ``"steel"``), ``addendum``, ``dedendum`` (the basic rack's
+            h_aP/m_n and h_fP/m_n, default 1 and 1.25), ``web``, ``rim`` (a
+            web-and-rim blank: b_s/b and s_R in m) and ``hub`` (its hub diameter, m).
+            With them (and ``teeth``) ``base_radius`` is ``d_b / 2`` and ``mass``,
+            ``inertia`` those of a disk of the mean diameter ``(d_a + d_f) / 2`` with
+            the bore (or of the web-and-rim wheel); an explicit value overrides.
+            ``position=(x, y)``: the gear's centre (m, global frame); a mesh between
+            two positioned gears derives its LOA ``angle`` from the centres
+            (:meth:`add_mesh`).
+        """
+        self._supported(
+            "gear", name, bearing, torsion, mass=mass, inertia=inertia,
+            base_radius=base_radius, teeth=teeth, **design,
+        )  # fmt: skip
+
+    def add_ring(
+        self,
+        name: str,
+        *,
+        mass: float | None = None,
+        inertia: float | None = None,
+        base_radius: float | None = None,
+        bearing: Any = None,
+        torsion: Any = None,
+        teeth: int = 0,
+        **design: Any,
+    ) -> None:
+        """Add a ring gear (internal teeth); ``bearing``, ``torsion``, ``teeth`` and the
+        design data as for :meth:`add_gear` (no ``bore``; ``outer_diameter``, the rim's,
+        makes the blank an annulus from the teeth's mean diameter out to it, so that
+        mass and inertia are derived too; ``internal`` may be given, true). Only
+        internal meshes (:meth:`add_internal_mesh`) join it."""
+        self._supported(
+            "ring", name, bearing, torsion, mass=mass, inertia=inertia,
+            base_radius=base_radius, teeth=teeth, **design,
+        )  # fmt: skip
+
+    def add_carrier(
+        self,
+        name: str,
+        *,
+        mass: float,
+        inertia: float,
+        radius: float,
+        bearing: Any = None,
+        torsion: Any = None,
+    ) -> None:
+        """Add a planet carrier whose pins (:meth:`add_pin`) lie on the circle of
+        ``radius``; ``bearing`` and ``torsion`` as for :meth:`add_gear`."""
+        self._supported(
+            "carrier", name, bearing, torsion, mass=mass, inertia=inertia, radius=radius
+        )
+
+    def add_internal_mesh(self, ring: str, planet: str, *, name: str | None = None, **fields):
+        """Add an internal mesh from ``ring`` to the gear ``planet`` inside it: the fields
+        of :meth:`add_mesh`, with ``angle`` the LOA angle from the ring to the planet
+        (derived from the centres of a positioned ring and planet, with
+        ``driver_sense`` the ring's sense as the driving end).
+
+        Returns
+        -------
+        str
+            The element's name (default ``"ring-planet"``).
+        """
+        return self.add_element("internal_mesh", ring, planet, name=name, **fields)
+
+    def add_pin(
+        self,
+        carrier: str,
+        planet: str,
+        *,
+        angle: float,
+        kr: float,
+        kt: float,
+        cr: float = 0.0,
+        ct: float = 0.0,
+        name: str | None = None,
+    ) -> str:
+        """Add a planet pin: radial (``kr``) and tangential (``kt``) springs from the
+        carrier point at ``angle`` (degrees) on its pin circle to the planet's centre.
+
+        Returns
+        -------
+        str
+            The element's name (default ``"carrier-planet"``).
+        """
+        return self.add_element(
+            "pin", carrier, planet, name=name, angle=angle, kr=kr, kt=kt, cr=cr, ct=ct
+        )
+
+    def add_torsion(
+        self,
+        body: str,
+        to: str = GROUND,
+        *,
+        stiffness: float,
+        damping: float = 0.0,
+        name: str | None = None,
+    ) -> str:
+        """Add a torsional support of ``body``'s rotation to ground (or to ``to``).
+
+        Returns
+        -------
+        str
+            The element's name (default ``"body.torsion"``).
+        """
+        return self.add_element(
+            "torsion", body, to, name=name, stiffness=stiffness, damping=damping
+        )
+
+    def _supported(self, kind: str, name: str, bearing, torsion, **fields) -> None:
+        """A body with its inline bearing and torsional support (the add_* shorthands)."""
+        self.add_body(kind, name, inline={"bearing": bearing, "torsion": torsion}, **fields)
+
+    def add_inertia(self, name: str, *, inertia: float, torque_orders: dict | None = None) -> None:
+        """Add a rotational inertia (motor, load, flywheel) with the single DOF ``name.theta``.
+
+        ``torque_orders``: its torque ripple at orders of its own shaft speed,
+        ``{"order": [k, ...], "amplitude": [...], "phase": [degrees, ...]}``
+        (:mod:`geartrain.analysis.orders`); the run-up excites it.
+        """
+        self.add_body("inertia", name, inertia=inertia, torque_orders=torque_orders)
+
+    def add_mesh(
+        self,
+        driver: str,
+        driven: str,
+        *,
+        stiffness: float | str,
+        ste: float = 0.0,
+        friction: float = 0.0,
+        angle: float | None = None,
+        damping: float = 0.0,
+        arm_driver: float = 0.0,
+        arm_driven: float = 0.0,
+        phase: float = 0.0,
+        name: str | None = None,
+        center_distance: float | None = None,
+        driver_sense: int | None = None,
+        variation: dict | None = None,
+        ste_orders: dict | None = None,
+        load: float | None = None,
+    ) -> None:
+        """Add a mesh from ``driver`` to ``driven``.
+
+        The line of action depends on which flank carries the load, so driver and
+        driven are not interchangeable: ``angle`` (psi, degrees, in the train's global
+        frame) is the direction of the LOA from driver to driven.
+
+        Parameters
+        ----------
+        stiffness : float, "rigid" or "iso6336"
+            Time-averaged mesh stiffness, > 0; ``"rigid"`` a constraint; ``"iso6336"``
+            the ISO 6336-1 (method B) mean mesh stiffness ``c_gamma_alpha b`` from both
+            gears' design data (:func:`geartrain.geometry.iso6336`); :meth:`derived`
+            then gives its contact ratio ``eps_alpha``.
+        center_distance : float, optional
+            With ``stiffness="iso6336"``: the working centre distance, m (default: the
+            zero-backlash distance of the gears' profile shifts).
+        ste : float
+            Static transmission error amplitude epsilon, >= 0.
+        friction : float
+            Sliding friction coefficient mu, >= 0.
+        angle : float, optional
+            LOA angle psi in degrees (default 0: LOA along global x, as in the
+            thesis). Between two gears with a ``position``, the default is the angle
+            from their centres (``docs/theory.md``, *Gear geometry*); an explicit
+            angle must then agree with it (1e-6 degrees).
+        driver_sense : {+1, -1}, optional
+            With positioned gears: the driver's sense of rotation, +1 (default)
+            counter-clockwise seen from +z (geartrain's positive theta), -1
+            clockwise; it selects the loaded flank, the one a rotation of the driver
+            in that sense closes. Without it, a train with a declared drive
+            (:meth:`set_drive`) takes it from the kinematics.
+        load : float or str, optional
+            With ``stiffness="iso6336"``: ``F_t K_A / b``, a force per face width (a
+            bare number in the train's system: N/m in SI, N/mm in mm-N-s; ``"50
+            N/mm"`` in any); below 100 N/mm, ISO's light-load factor
+            ``(F_t K_A / b / 100 N/mm)^0.25`` reduces the stiffness.
+        damping : float
+            Mesh damping coefficient c_m, >= 0 (element damping; see docs).
+        arm_driver, arm_driven : float
+            Signed moment arms of the friction force about each gear's axis.
+        phase : float
+            Mesh phase: the fraction of a mesh cycle by which this mesh's STE lags
+            (planetary sets; see :class:`~geartrain.analysis.excitation.Excitation`).
+        name : str, optional
+            Element name; defaults to ``"driver-driven"``.
+        variation : dict, optional
+            The stiffness over a mesh cycle, relative to the mean ``stiffness``
+            (:mod:`geartrain.quantities.variation`), e.g. ``{"model": "rectangular",
+            "contact_ratio": 1.6, "ratio": 1.5}``; only time-varying analyses read it.
+        ste_orders : dict, optional
+            The STE as a series in mesh orders, ``{"amplitude": [a_1, a_2, ...],
+            "phase": [degrees, ...]}`` (:mod:`geartrain.analysis.orders`), in place of
+            ``ste`` (which must then be 0).
+        """
+        self.add_element(
+            "mesh",
+            driver,
+            driven,
+            name=name,
+            stiffness=stiffness,
+            ste=ste,
+            friction=friction,
+            angle=angle,
+            damping=damping,
+            arm_driver=arm_driver,
+            arm_driven=arm_driven,
+            phase=phase,
+            center_distance=center_distance,
+            driver_sense=driver_sense,
+            variation=variation,
+            ste_orders=ste_orders,
+            load=load,
+        )
+
+    def add_shaft(
+        self,
+        a: str,
+        b: str = GROUND,
+        *,
+        stiffness: float,
+        damping: float = 0.0,
+        name: str | None = None,
+    ) -> None:
+        """Add a torsional shaft between coaxial bodies ``a`` and ``b``.
+
+        ``b`` defaults to :data:`GROUND`: a shaft clamped at one end.
+        """
+        self.add_element("shaft", a, b, name=name, stiffness=stiffness, damping=damping)
+
+    def add_bearing(
+        self,
+        body: str,
+        to: str = GROUND,
+        *,
+        kx: float,
+        ky: float,
+        cx: float = 0.0,
+        cy: float = 0.0,
+        name: str | None = None,
+    ) -> None:
+        """Add a bearing supporting ``body`` in x and y, on ground or on body ``to``.
+
+        ``name`` defaults to the body's name (one bearing to ground per body).
+        """
+        self.add_element("bearing", body, to, name=name, kx=kx, ky=ky, cx=cx, cy=cy)
+
+    def add_planetary(self, name: str, **spec):
+        """Add a planetary set (sun, ring, carrier, planets, their meshes and pins);
+        see :func:`geartrain.model.planetary.add_planetary` for ``spec``.
+
+        Returns
+        -------
+        PlanetarySet
+            The names of what was built, the planet angles and mesh phases.
+        """
+        from geartrain.model.planetary import add_planetary
+
+        return add_planetary(self, name, **spec)
+
+    # ------------------------------------------------------------------ queries
+    def bodies_of(self, kind: str) -> list[str]:
+        """Body names of ``kind``, in insertion order."""
+        return [n for n, d in self.graph.nodes(data=True) if d["kind"] == kind]
+
+    @property
+    def gears(self) -> list[str]:
+        """Gear node names, in insertion order."""
+        return self.bodies_of("gear")
+
+    @property
+    def inertias(self) -> list[str]:
+        """Inertia node names, in insertion order."""
+        return self.bodies_of("inertia")
+
+    @property
+    def bodies(self) -> list[str]:
+        """Every node that carries DOFs, in insertion order."""
+        return [n for n, d in self.graph.nodes(data=True) if d["kind"] != "ground"]
+
+    def body(self, name: str) -> dict:
+        """The attribute dict of body ``name``."""
+        if name == GROUND or name not in self.graph:
+            raise TopologyError(f"no body named {name!r} (known: {self.bodies})")
+        return self.graph.nodes[name]
+
+    def elements(self, kind: str | None = None) -> list[Element]:
+        """Every element (of ``kind``), in graph order (by first end, then insertion)."""
+        out = []
+        for a, b, name, d in self.graph.edges(keys=True, data=True):
+            if kind is None or d["kind"] == kind:
+                out.append(Element(name, d["kind"], (a, b), d))
+        return out
+
+    def names_of(self, kind: str) -> list[str]:
+        """Element names of ``kind``, in graph order."""
+        return [e.name for e in self.elements(kind)]
+
+    def element(self, name: str) -> Element:
+        """The element called ``name`` (O(1))."""
+        try:
+            a, b = self._elements[name]
+        except (KeyError, TypeError):
+            raise TopologyError(
+                f"no element named {name!r} (known: {list(self._elements)})"
+            ) from None
+        d = self.graph.edges[a, b, name]
+        return Element(name, d["kind"], (a, b), d)
+
+    def has_element(self, name: str) -> bool:
+        return isinstance(name, str) and name in self._elements
+
+    @property
+    def meshes(self) -> list[str]:
+        """Mesh names."""
+        return self.names_of("mesh")
+
+    @property
+    def shafts(self) -> list[str]:
+        """Shaft names."""
+        return self.names_of("shaft")
+
+    @property
+    def bearings(self) -> list[str]:
+        """Bearing names."""
+        return self.names_of("bearing")
+
+    def edge(self, name: str) -> tuple[str, str, dict]:
+        """``(a, b, attributes)`` of the element called ``name``."""
+        e = self.element(name)
+        return e.ends[0], e.ends[1], e.attrs
+
+    def iter_meshes(self) -> Iterator[tuple[str, str, dict]]:
+        """``(driver, driven, attributes)`` of every mesh."""
+        return iter([(*e.ends, e.attrs) for e in self.elements("mesh")])
+
+    def iter_shafts(self) -> Iterator[tuple[str, str, dict]]:
+        """``(a, b, attributes)`` of every shaft."""
+        return iter([(*e.ends, e.attrs) for e in self.elements("shaft")])
+
+    def support(self, body: str):
+        """A body's inline support as the train file writes it: the field dict of its
+        bearing to ground named after it, ``"rigid"`` if its centre is fixed, else None."""
+        sk = inline_kind("bearing")
+        if self.body(body).get("fixed") == tuple(sk.coords[0]):
+            return "rigid"
+        e = self.inline_element(body, sk)
+        return None if e is None else {f: e.attrs[f] for f in sk.field_names}
+
+    def inline_element(self, body: str, kind: Kind) -> Element | None:
+        """The element of ``kind`` that is ``body``'s inline support (named after it,
+        to ground: what ``bearing = {...}`` in its table makes), or None."""
+        name = kind.file.inline_name.format(body)
+        if not self.has_element(name):
+            return None
+        e = self.element(name)
+        return e if e.kind == kind.name and is_inline(kind, e.name, e.ends) else None
+
+    def coords(self, node: str) -> tuple[str, ...]:
+        """The DOF coordinates a node carries (``()`` for ground)."""
+        d = self.graph.nodes[node]
+        if d["kind"] == "ground":
+            return ()
+        fixed = d.get("fixed", ())
+        return tuple(c for c in kind_of(d["kind"]).coords if c not in fixed)
+
+    @property
+    def dofs(self) -> list[str]:
+        """DOF names in global order: bodies in insertion order, each kind's coordinates
+        in its own order (``x, y, theta`` for a gear)."""
+        return [f"{n}.{c}" for n in self.bodies for c in self.coords(n)]
+
+    def copy(self) -> GearTrain:
+        """An independent deep copy."""
+        new = GearTrain.__new__(GearTrain)
+        new.graph = copy.deepcopy(self.graph)
+        new._elements = dict(self._elements)
+        return new
+
+    # ------------------------------------------------------------------ modifying
+    def resolve(self, component: str, field: str) -> tuple[str, str, str]:
+        """Where ``(component, field)`` lives: ``("body" or "element", name, field)``.
+
+        A body's inline support is addressed through the body, ``("p1", "bearing.kx")``.
+        A name used by both a body and an element resolves to the one with the field.
+
+        Raises
+        ------
+        TopologyError
+            Naming the component and its fields if there is no such field.
+        """
+        if not isinstance(component, str) or not isinstance(field, str):
+            raise TopologyError(
+                f"a field is addressed as (component, field) strings, got {(component, field)!r}"
+            )
+        if component in self.graph and component != GROUND:
+            d = self.graph.nodes[component]
+            k = kind_of(d["kind"])
+            head, _, rest = field.partition(".")
+            sk = inline_kind(head) if rest else None
+            if sk is not None:
+                if self.inline_element(component, sk) is None:
+                    raise TopologyError(
+                        f"{describe(k.name, component)} has no compliant {head} to set {field} on"
+                    )
+                if rest not in sk.field_names:
+                    raise TopologyError(
+                        f"{describe(k.name, component)}: {head} has no field {rest!r} "
+                        f"(fields: {list(sk.field_names)})"
+                    )
+                return ("element", sk.file.inline_name.format(component), rest)
+            if field in k.field_names:
+                return ("body", component, field)
+            other = (
+                self.graph.edges[self._elements[component] + (component,)]
+                if (self.has_element(component))
+                else None
+            )
+            if other is None or field not in kind_of(other["kind"]).field_names:
+                raise TopologyError(
+                    f"{describe(k.name, component)} has no field {field!r} "
+                    f"(fields: {sorted(k.field_names)})"
+                )
+        e = self.element(component)
+        k = kind_of(e.kind)
+        if field not in k.field_names:
+            raise TopologyError(
+                f"{describe(k.name, component)} has no field {field!r} "
+                f"(fields: {sorted(k.field_names)})"
+            )
+        return ("element", component, field)
+
+    def attrs_of(self, role: str, name: str) -> dict:
+        """The attribute dict of a body or element, as :meth:`resolve` names it."""
+        if role == "body":
+            return self.graph.nodes[name]
+        a, b = self._elements[name]
+        return self.graph.edges[a, b, name]
+
+    def check(self, component: str, field: str, value: Any) -> float:
+        """Validate a new value of ``(component, field)`` without setting it."""
+        role, name, fname = self.resolve(component, field)
+        d = self.attrs_of(role, name)
+        return kind_of(d["kind"]).field(fname).check(describe(d["kind"], name), value, self.units)
+
+    def set(self, component: str, field: str, value: Any) -> None:
+        """Change one validated field of a body or element, e.g.
+        ``set("p-g", "friction", 0.15)``; a body's inline bearing is ``("p", "bearing.kx")``.
+
+        Design data may be changed too (``set("p", "position", (0.0, 0.13))``,
+        ``set("g", "face_width", 0.05)``, ``set("p-g", "driver_sense", -1)``): what
+        they derive follows, on the component and on every element that reads its
+        body (a mesh's angle, stiffness and contact ratio). Setting a derived field
+        makes it given (it is written to a train file from then on); the other derived
+        fields follow it (a given ``base_radius`` moves the mesh's LOA angle). On an
+        error nothing changes. A table (:attr:`Kind.tables`, a mesh's ``variation``)
+        is set the same way, or removed with ``None``.
+
+        Parameters
+        ----------
+        component : str
+            A body or element name.
+        field : str
+            One of its kind's fields (``"bearing.kx"`` for an inline support),
+            design-data keys or tables.
+        value
+            The new value: a bare number in the train's ``units``, or a value with a
+            unit (``"50 mm"``, a pint Quantity); design data are stored in SI
+            (``None`` removes a design-data key or a table).
+        """
+        d = self._table_owner(component, field)
+        if d is not None:
+            k = kind_of(d["kind"])
+            if value is None:
+                d.pop(field, None)
+            else:
+                d[field] = k.table(field).parse(describe(k.name, component), value, d)
+            return
+        target = self._design_target(component, field)
+        if target is not None:
+            role, name = target
+            d = self.attrs_of(role, name)
+            before = self._snapshot([(role, name)] + self._readers(role, name))
+            try:
+                data = d.setdefault("design", {})
+                if value is None:
+                    data.pop(field, None)
+                else:  # in SI, as design data are stored (a bare number: the train's system)
+                    k = kind_of(d["kind"])
+                    given = {field: copy.deepcopy(value)}
+                    comp = describe(k.name, name)
+                    data |= quantities.design_to_si(comp, given, k.design.dims, self.units)
+                self._rederive(role, name)
+            except Exception:
+                self._restore(before)
+                raise
+            return
+        role, name, fname = self.resolve(component, field)
+        d = self.attrs_of(role, name)
+        k = kind_of(d["kind"])
+        checked = k.field(fname).check(describe(d["kind"], name), value, self.units)
+        before = self._snapshot([(role, name)] + self._readers(role, name))
+        try:
+            d[fname] = checked
+            if fname in d.get("derived", {}):  # now given: no longer derived (nor its token)
+                del d["derived"][fname]
+                d.get("design", {}).pop(fname, None)
+            if "given" in d and fname in k.design.derives and fname not in d["given"]:
+                d["given"] = sorted([*d["given"], fname])
+            self._rederive(role, name)
+        except Exception:
+            self._restore(before)
+            raise
+
+    # ------------------------------------------------------------------ derivation
+    def _design_target(self, component: str, field: str) -> tuple[str, str] | None:
+        """``(role, name)`` if ``field`` is a design-data key of ``component``'s kind."""
+        if not isinstance(component, str) or not isinstance(field, str):
+            return None
+        if component in self.graph and component != GROUND:
+            k = kind_of(self.graph.nodes[component]["kind"])
+            if k.design is not None and field in k.design.keys:
+                return ("body", component)
+        if self.has_element(component):
+            k = kind_of(self.element(component).kind)
+            if k.design is not None and field in k.design.keys:
+                return ("element", component)
+        return None
+
+    def _readers(self, role: str, name: str) -> list[tuple[str, str]]:
+        """The elements whose derivation reads the body ``name`` (none for an element)."""
+        if role != "body":
+            return []
+        return [
+            ("element", e.name)
+            for e in self.elements()
+            if name in e.ends and kind_of(e.kind).design is not None
+        ]
+
+    def _snapshot(self, items) -> list:
+        return [(self.attrs_of(r, n), copy.deepcopy(dict(self.attrs_of(r, n)))) for r, n in items]
+
+    @staticmethod
+    def _restore(snapshot) -> None:
+        for d, saved in snapshot:
+            d.clear()
+            d.update(saved)
+
+    def _rederive(self, role: str, name: str) -> None:
+        """Derive ``(role, name)`` again from its design data, and then every element
+        that reads it (a body's meshes), with the declared drive's senses."""
+        items = [(role, name)] + self._readers(role, name)
+        items = [(r, n) for r, n in items if kind_of(self.attrs_of(r, n)["kind"]).design]
+        if not items:  # nothing designed: a plain train's set() stays a plain set
+            return
+        drive = {}
+        if self.drive is not None and any(_drive_hook(self.attrs_of(*i)["kind"]) for i in items):
+            drive = self._drive_data(check=False)
+        for r, n in items:
+            self._rederive_one(r, n, drive.get(n))
+
+    def _rederive_one(self, role: str, name: str, extra: dict | None = None) -> None:
+        d = self.attrs_of(role, name)
+        k = kind_of(d["kind"])
+        if k.design is None:
+            return
+        comp = describe(k.name, name)
+        ends = ()
+        if role == "element":
+            ends = tuple((b, self.graph.nodes[b]) for b in self._elements[name] if b != GROUND)
+        data = copy.deepcopy(d.get("design", {}))
+        if not data and not k.design.wanted_by(ends) and "derived" not in d:
+            return
+        given = d.get("given")
+        if given is None:  # never designed: those off their defaults were given
+            given = [
+                f for f in k.design.derives if k.field(f).required or d[f] != k.field(f).default
+            ]
+        previous = d.get("derived", {})
+        fields = {f: d[f] for f in k.field_names if f not in k.design.derives or f in given}
+        work = {**data, **(extra or {})}
+        derived, geometry = _derive_si(k, comp, work, fields, ends, self.units)
+        for key in data:  # derive normalises some (a position as floats)
+            data[key] = work[key]
+        for f in previous:  # derived before, not now (a position removed): its default
+            if f not in derived and not k.field(f).required:
+                d[f] = k.field(f).default_value
+        for f, x in derived.items():
+            d[f] = k.field(f).check(comp, x, self.units)
+        if data or derived or geometry:
+            d["design"] = data
+            d["derived"] = {f: d[f] for f in derived}
+            d["geometry"] = dict(geometry)
+            d["given"] = sorted(given)
+        else:
+            for key in DESIGN_ATTRS:
+                d.pop(key, None)
+
+    # ------------------------------------------------------------------ drive
+    @property
+    def drive(self) -> tuple[str, int] | None:
+        """The declared drive ``(input body, sense)`` (:meth:`set_drive`), or ``None``."""
+        d = self.graph.graph.get("drive")
+        return None if d is None else (d[0], d[1])
+
+    def set_drive(self, input: str | None, sense: int = 1) -> None:
+        """Declare the body that drives the train and its sense of rotation (+1
+        counter-clockwise seen from +z, -1 clockwise): every mesh between positioned
+        gears that gives no ``driver_sense`` of its own then takes its loaded flank
+        from the kinematics (``docs/design_data.md``, *The drive*): the end nearer the
+        input drives, in the sense :meth:`speeds` gives it (relative to a carrier for
+        planets). ``None`` removes the drive (each mesh's own ``driver_sense``, default
+        +1, again). Elements added later are placed at the next analysis.
+
+        Parameters
+        ----------
+        input : str or None
+            The driving body (a motor inertia, a gear ...); ``None``: no drive.
+        sense : {+1, -1}
+            Its sense of rotation.
+
+        Raises
+        ------
+        TopologyError
+            An unknown input body, or kinematics that cannot drive the train from it.
+        ParameterError
+            A sense other than +1 or -1, or a mesh whose driving end the kinematics
+            cannot tell (a loop; one that does not turn): it needs its own
+            ``driver_sense``.
+        """
+        where = f"train {self.name!r}"
+        if input is not None:
+            if not isinstance(input, str) or input == GROUND or input not in self.graph:
+                raise TopologyError(
+                    f"{where}: drive: unknown input body {input!r} (bodies: "
+                    f"{', '.join(repr(b) for b in self.bodies)})"
+                )
+            if isinstance(sense, bool) or sense not in (1, -1):
+                raise ParameterError(f"{where}: drive sense must be +1 or -1, got {sense!r}")
+        old = self.graph.graph.get("drive")
+        items = [("element", e.name) for e in self.elements() if _drive_hook(e.kind)]
+        before = self._snapshot(items)
+        try:
+            if input is None:
+                self.graph.graph.pop("drive", None)
+            else:
+                self.graph.graph["drive"] = (input, int(sense))
+            self._refresh(check=True)
+        except Exception:
+            self._restore(before)
+            if old is None:
+                self.graph.graph.pop("drive", None)
+            else:
+                self.graph.graph["drive"] = old
+            raise
+
+    def refresh(self) -> None:
+        """Place what a declared drive places (:meth:`set_drive`) if elements were
+        added since; analyses call it before reading the fields."""
+        if self.graph.graph.get("stale"):
+            self._refresh(check=False)
+
+    def _refresh(self, check: bool) -> None:
+        import warnings
+
+        from geartrain.errors import GearTrainWarning
+
+        self.graph.graph.pop("stale", None)  # first: kinematics reads the groups
+        try:
+            with warnings.catch_warnings():
+                # the validation of the kinematics: its warnings are the analyses' to give
+                warnings.simplefilter("ignore", GearTrainWarning)
+                senses = self._drive_data(check)
+            for e in self.elements():
+                if _drive_hook(e.kind):
+                    self._rederive_one("element", e.name, senses.get(e.name))
+        except Exception:
+            self.graph.graph["stale"] = True
+            raise
+
+    def _drive_data(self, check: bool) -> dict:
+        """``{element: design data}`` that the declared drive gives (:attr:`Design.drive`)."""
+        if self.drive is None:
+            return {}
+        drive_senses = services.use("drive_senses")
+        source, sense = self.drive
+        try:
+            found = drive_senses(self, source, sense, check=check)
+        except TopologyError as err:
+            raise TopologyError(f"drive from {source!r} ({sense:+d}): {err}") from None
+        out = {}
+        for e in self.elements():
+            k = kind_of(e.kind)
+            if not _drive_hook(e.kind) or e.name not in found:
+                continue
+            ends = [self.graph.nodes[b] for b in e.ends if b != GROUND]
+            placed = len(ends) == len(k.ends) and all(
+                all(key in (a.get("design") or {}) for key in k.design.from_ends) for a in ends
+            )
+            own = e.attrs.get("design") or {}
+            keys = k.design.drive(0, 1)
+            if not placed or any(key in own for key in keys):
+                continue
+            end, s = found[e.name]
+            if end is None or s == 0:
+                why = (
+                    "both its ends are equally near the input (a loop)"
+                    if end is None
+                    else f"its driving end {e.ends[end]!r} does not turn"
+                )
+                raise ParameterError(
+                    f"{describe(k.name, e.name)}: the drive from {source!r} cannot tell its "
+                    f"loaded flank: {why}; give it {', '.join(keys)}"
+                )
+            out[e.name] = k.design.drive(end, s)
+        return out
+
+    def _table_owner(self, component: str, field: str) -> dict | None:
+        """The attributes of the body or element ``component`` if ``field`` is one of
+        its kind's tables, else None."""
+        if not isinstance(component, str) or not isinstance(field, str):
+            return None
+        owners = []
+        if component in self.graph and component != GROUND:
+            owners.append(self.graph.nodes[component])
+        if self.has_element(component):
+            owners.append(self.attrs_of("element", component))
+        for d in owners:
+            if field in kind_of(d["kind"]).table_names:
+                return d
+        return None
+
+    def table(self, component: str, name: str) -> dict | None:
+        """The table ``name`` (a mesh's ``variation``) of a body or element, as
+        normalised, or None if it has none."""
+        d = self._table_owner(component, name)
+        if d is None:
+            raise TopologyError(f"{component!r} has no table {name!r}")
+        value = d.get(name)
+        return copy.deepcopy(value) if value is not None else None
+
+    def derived(self, name: str) -> dict:
+        """What a body or element derived from its design data: the derived fields and
+        further geometry, e.g. a gear's ``base_radius``, ``mass``, ``inertia``,
+        ``root_diameter`` ...; a ``stiffness="iso6336"`` mesh's ``stiffness``,
+        ``eps_alpha`` (transverse contact ratio), ``eps_beta``, ``center_distance``,
+        ``alpha_wt`` (degrees), ``c_gamma_alpha`` (N/(mm um)). Empty without design data.
+        """
+        self.refresh()
+        d = self.body(name) if name in self.graph and name != GROUND else self.element(name).attrs
+        return {**d.get("derived", {}), **d.get("geometry", {})}
+
+    def design_data(self, name: str) -> dict:
+        """The design data a body or element was given (what a train file writes)."""
+        d = self.body(name) if name in self.graph and name != GROUND else self.element(name).attrs
+        return dict(d.get("design", {}))
+
+    def scale(self, tag: str, factor: float) -> None:
+        """Multiply every field tagged ``tag`` (:attr:`Kind.scale_tags`) by ``factor`` > 0."""
+        factor = check_number("train", f"{tag} scale factor", factor)
+        for e in self.elements():
+            for f in kind_of(e.kind).scale_tags.get(tag, ()):
+                if not isinstance(e.attrs[f], str):  # "rigid" stays rigid
+                    e.attrs[f] *= factor
+
+    def scale_bearings(self, factor: float) -> None:
+        """Multiply every bearing stiffness by ``factor`` (> 0)."""
+        self.scale("bearing", factor)
+
+    # ------------------------------------------------------------------ analysis
+    def validate(self, groups=None) -> None:
+        """Check the whole train; raise :class:`~geartrain.errors.TopologyError` on errors.
+
+        Called by every analysis before any numerics; ``groups`` (the train's element
+        groups, :func:`~geartrain.numeric.assembly.element_groups`) saves building them twice.
+        """
+        services.use("check_train")(self, groups)
+
+    def assemble(self):
+        """Numeric global matrices; see :func:`geartrain.numeric.assembly.assemble`."""
+        return services.use("assemble")(self)
+
+    def modes(self, input: str | None = None, rpm: float | None = None, **kwargs):
+        """Natural frequencies and mode shapes; see :func:`geartrain.analysis.modes.modal_analysis`.
+
+        With ``input`` and ``rpm`` (the body driven and its speed): the modes at that
+        speed, gyroscopic where planetary carriers turn, a
+        :class:`~geartrain.analysis.speed_modes.SpeedModes`; see
+        :func:`geartrain.analysis.speed_modes.modes_at_speed`.
+        """
+        if input is None and rpm is None:
+            return services.use("modes")(self, **kwargs)
+        return services.use("modes_at_speed")(self, input, rpm, **kwargs)
+
+    def speeds(self, input: str, rpm: float):
+        """The steady speed of every body (rpm, signed in the common sense) and each
+        mesh's frequency when body ``input`` turns at ``rpm``; see
+        :func:`geartrain.numeric.kinematics.speeds`.
+
+        Examples
+        --------
+        >>> import geartrain as gt
+        >>> t = gt.GearTrain("pair")
+        >>> t.add_gear("p", mass=1, inertia=2e-4, base_radius=0.02, bearing="rigid", teeth=20)
+        >>> t.add_gear("g", mass=2, inertia=4e-3, base_radius=0.06, bearing="rigid", teeth=60)
+        >>> t.add_mesh("p", "g", stiffness=2e8)
+        >>> s = t.speeds(input="p", rpm=1500)
+        >>> round(s["g"], 6), s.mesh_hz["p-g"]
+        (-500.0, 500.0)
+        """
+        return services.use("speeds")(self, input, rpm)
+
+
+#: Attribute keys of a designed component (:class:`~geartrain.components.base.Design`):
+#: its design data, the fields derived, further geometry and the fields given.
+DESIGN_ATTRS = ("design", "derived", "geometry", "given")
+
+
+def _drive_hook(kind: str) -> bool:
+    """Whether elements of ``kind`` derive with a declared drive (:attr:`Design.drive`)."""
+    k = kind_of(kind)
+    return k.design is not None and k.design.drive is not None
+
+
+def _designed(k: Kind, comp: str, fields: dict, ends: tuple, units: str):
+    """``(fields, design data, derived fields, geometry)``: the design data split from
+    the fields, and the fields the kind derives from them filled in where not given.
+
+    The kind derives in SI (:attr:`Design.dims`): its design data are stored in SI, the
+    fields it reads (its own given ones, its end bodies') are handed to it in SI, and
+    the fields it derives come back into the train's system ``units``."""
+    if k.design is None:
+        return fields, {}, {}, {}
+    fields, data = k.design.split(fields)
+    if not data and not k.design.wanted_by(ends):
+        return fields, {}, {}, {}
+    unknown = sorted(set(data) - set(k.design.keys) - set(k.design.tokens))
+    if unknown:  # pragma: no cover - split only returns known keys
+        raise TopologyError(f"{comp}: unknown design data {unknown}")
+    data = quantities.design_to_si(comp, data, k.design.dims, units)
+    fields = {f: _in_system(k, comp, f, v, units) for f, v in fields.items()}
+    derived, geometry = _derive_si(k, comp, data, fields, ends, units)
+    return {**fields, **derived}, data, derived, geometry
+
+
+def _derive_si(k: Kind, comp: str, data: dict, fields: Mapping, ends: tuple, units: str):
+    """``(derived fields, geometry)`` of ``k.design.derive``, run in SI: ``data`` (design
+    data, stored in SI) as they are, the ``fields`` (numbers of the train's system
+    ``units``) and the end bodies' ``(name, attrs)`` handed over in SI, and the fields
+    derived converted back into ``units`` (geometry stays in SI). Every derivation
+    goes through it: a component added (:func:`_designed`) and one derived again
+    (:meth:`GearTrain.set`, a declared drive)."""
+    derived, geometry = k.design.derive(
+        comp, data, _fields_si(k, fields, units), tuple((n, _attrs_si(a, units)) for n, a in ends)
+    )
+    derived = {f: quantities.from_si(v, k.field(f).dim, units) for f, v in derived.items()}
+    return derived, geometry
+
+
+def _split_tables(k: Kind, values: dict) -> tuple[dict, dict]:
+    """``(fields and design data, tables)`` of the keywords ``values``."""
+    names = set(k.table_names)
+    return (
+        {n: v for n, v in values.items() if n not in names},
+        {n: v for n, v in values.items() if n in names},
+    )
+
+
+def _in_system(k: Kind, comp: str, fname: str, value: Any, units: str) -> Any:
+    """A given field's value in the train's system (a value with a unit converted)."""
+    if fname not in k.field_names:
+        return value
+    f = k.field(fname)
+    if f.rigid and isinstance(value, str) and value == "rigid":
+        return value
+    return quantities.convert(comp, fname, value, f.dim, units)
+
+
+def _fields_si(k: Kind, fields: Mapping, units: str) -> dict:
+    """Field values of kind ``k`` in the train's system, as SI numbers (others kept)."""
+    return quantities.fields_si(k.fields, fields, units)
+
+
+def _attrs_si(attrs: Mapping, units: str) -> dict:
+    """A body's attribute dict with its fields in SI (its design data are already)."""
+    return _fields_si(kind_of(attrs["kind"]), attrs, units)
+
+
+def _keep_design(k: Kind, attrs: dict, data: dict, derived: dict, geometry: dict, given) -> None:
+    if data or derived or geometry:
+        attrs["design"] = copy.deepcopy(data)
+        attrs["derived"] = {f: attrs[f] for f in derived}
+        attrs["geometry"] = dict(geometry)
+        # of the fields it can derive, those given (the others are derived or default)
+        attrs["given"] = sorted(
+            f for f in k.design.derives if given.get(f) is not None and f not in derived
+        )
+
+
+def _fits(k: Kind, i: int, body: Kind) -> bool:
+    """Whether a body of kind ``body`` can be end ``i`` of an element of kind ``k``: it
+    is of a kind accepted there (:attr:`Kind.end_kinds`), and it has the coordinates
+    the element uses there and the fields it reads."""
+    if k.end_kinds and k.end_kinds[i] is not None and body.name not in k.end_kinds[i]:
+        return False
+    return all(c in body.coords for c in k.coords[i]) and all(
+        p.field in body.field_names for p in k.params.values() if p.end == i
+    )
+
+
+def _article(word: str) -> str:
+    return "an" if word[:1] in "aeiou" else "a"
+
+
+def _is_zero(value: Any) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and value == 0
+
+
+def _fixed_coords(comp: str, fixed: Any) -> tuple[str, ...]:
+    """``fixed`` as a tuple of coordinate names: one name, or a list or tuple of them."""
+    if isinstance(fixed, str):
+        return (fixed,)
+    if isinstance(fixed, (tuple, list)) and all(isinstance(c, str) for c in fixed):
+        return tuple(fixed)
+    raise TopologyError(
+        f"{comp}: fixed must be a coordinate name or a list of them, got "
+        f"{type(fixed).__name__} {fixed!r}"
+    )
+
+
+def is_inline(kind: Kind, name: str, ends: tuple) -> bool:
+    """Whether an element is written inline in its body's table: its kind is written
+    so, it is named after its first end (:attr:`FileForm.inline_name`), and its other
+    end is ground."""
+    if not (kind.file and kind.file.inline) or len(ends) != 2 or ends[1] != GROUND:
+        return False
+    return name == kind.file.inline_name.format(ends[0])
+
+
+def inline_kind(key: str) -> Kind | None:
+    """The element kind written inline in body tables under ``key`` (``"bearing"``)."""
+    for k in KINDS.values():
+        if k.file is not None and k.file.inline == key:
+            return k
+    return None
+
+
+def _support_fields(sk: Kind, comp: str, support: Any, units: str) -> dict:
+    """An inline support value as the support kind's fields (values with a unit
+    converted into the train's system ``units``)."""
+    names = [f.name for f in sk.fields if f.required]
+    table = "{" + ", ".join(f"{n!r}: ..." for n in names) + "}"
+    shape = f"{table}, ({', '.join(names)}), 'rigid' or None"
+    if len(names) == 1:
+        shape = f"a number ({names[0]}; 0: none), {shape}"
+    if len(names) == 1 and (
+        (isinstance(support, (int, float)) and not isinstance(support, bool))
+        or quantities.is_quantity(support)
+    ):  # a bare number or a value with a unit: the one required field
+        values = {names[0]: support}
+    elif isinstance(support, Mapping):
+        unknown = sorted(set(support) - set(sk.field_names))
+        if unknown:
+            raise TopologyError(
+                f"{comp}: {sk.file.inline} has unknown field(s) {unknown}; expected "
+                f"{', '.join(names)} and optional "
+                f"{', '.join(f.name for f in sk.fields if not f.required)}"
+            )
+        missing = sorted(set(names) - set(support))
+        if missing:
+            raise TopologyError(f"{comp}: {sk.file.inline} is missing {missing}")
+        values = dict(support)
+    elif isinstance(support, (tuple, list)) and len(support) == len(names):
+        values = dict(zip(names, support))
+    else:
+        raise TopologyError(f"{comp}: {sk.file.inline} must be {shape}, got {support!r}")
+    try:
+        return sk.checked_fields(comp, values, units)
+    except ParameterError as err:
+        # name the field as the user wrote it: bearing.kx
+        raise ParameterError(
+            str(err).replace(f"{comp}: ", f"{comp}: {sk.file.inline}.", 1)
+        ) from None
