@@ -9,7 +9,6 @@ import json
 import os
 import shutil
 import sys
-import tempfile
 import warnings
 from pathlib import Path
 
@@ -148,12 +147,11 @@ def _planetary_sets(train, modes) -> list[dict]:
 
 def _cmd_frf(args) -> int:
     from geartrain.analysis.harmonic import frf
-    from geartrain.quantities.files import check_target
+    from geartrain.quantities.files import check_targets
 
     train = resolve_train(args.train)
-    for target in (args.csv, args.plot):  # refused before any numerics
-        if target:
-            check_target(target, overwrite=args.force)
+    # every output refused before any numerics, --force for all of them together
+    check_targets((args.csv, args.plot), overwrite=args.force)
     from geartrain.analysis.excitation import Excitation
 
     excitation = Excitation(harmonic=args.harmonic)
@@ -177,6 +175,7 @@ def _cmd_frf(args) -> int:
             ylabel=axis_label("force", r.units),
             title=f"{train.name}: dynamic forces (zeta = {args.damping:g})",
             path=args.plot,
+            overwrite=args.force,
         )
     if args.json:
         out = r.to_dict()
@@ -570,6 +569,10 @@ def _cmd_latex(args) -> int:
     from geartrain.views.latex import to_latex
 
     train = resolve_train(args.train)
+    if args.output:  # refused before the (symbolic, slow) model is built
+        from geartrain.quantities.files import check_target
+
+        check_target(Path(args.output), overwrite=args.force)
     model = symbolic_model(train)
     text = to_latex(
         model,
@@ -607,7 +610,9 @@ def _cmd_thesis(args) -> int:
 
     final = Path(args.out)
     _check_out_dir(final, args.force)
-    out = Path(tempfile.mkdtemp(dir=final.parent, prefix=f".{final.name}."))
+    from geartrain.quantities.files import temp_dir
+
+    out = temp_dir(final)
     try:
         names = _write_thesis(out, text, rows, thesis_figures, thesis_report, thesis_studies)
         (out / MANIFEST).write_text("\n".join(names) + "\n", encoding="utf-8")
@@ -650,7 +655,9 @@ def _swap_in(new: Path, final: Path) -> None:
     if not final.exists():
         os.replace(new, final)
         return
-    old = Path(tempfile.mkdtemp(dir=final.parent, prefix=f".{final.name}.old."))
+    from geartrain.quantities.files import temp_dir
+
+    old = temp_dir(final)
     os.rmdir(old)
     os.replace(final, old)
     os.replace(new, final)
@@ -1032,6 +1039,33 @@ def _warning_printer():
     return show
 
 
+def _join_negative_values(parser: argparse.ArgumentParser, argv: list[str]) -> list[str]:
+    """``--rpm -5:10:3`` as ``--rpm=-5:10:3``: argparse takes a value that starts with
+    ``-`` and is not a plain number for an option, and refuses the option for want of
+    its argument; a value-taking option followed by such a value is joined to it."""
+    takes_value = set()
+    actions = list(parser._actions)
+    for a in parser._actions:
+        if isinstance(a, argparse._SubParsersAction):
+            for sub in a.choices.values():
+                actions += sub._actions
+    for a in actions:
+        if a.option_strings and a.nargs is None and not isinstance(a.const, bool):
+            takes_value.update(o for o in a.option_strings if o.startswith("--"))
+    out: list[str] = []
+    i = 0
+    while i < len(argv):
+        a = argv[i]
+        nxt = argv[i + 1] if i + 1 < len(argv) else ""
+        if a in takes_value and len(nxt) > 1 and nxt[0] == "-" and nxt[1] in "0123456789.":
+            out.append(f"{a}={nxt}")
+            i += 2
+            continue
+        out.append(a)
+        i += 1
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the ``geartrain`` command line.
 
@@ -1048,18 +1082,27 @@ def main(argv: list[str] | None = None) -> int:
     """
     # the command line draws into files only: no window, whatever the machine has
     os.environ.setdefault("MPLBACKEND", "Agg")
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    argv = _join_negative_values(parser, sys.argv[1:] if argv is None else list(argv))
+    args = parser.parse_args(argv)
     if sys.stdout is None:  # started with its output closed (geartrain ... >&-)
         print("geartrain: error: standard output is closed", file=sys.stderr)
         return 2
+    from geartrain.quantities import progress
+
     with warnings.catch_warnings():
         warnings.simplefilter("always")  # every distinct warning, each printed once:
         warnings.showwarning = _warning_printer()  # restored on leaving the block
+        progress.enable()  # long runs say what they do on stderr
         try:
             return args.func(args)
         except GearTrainError as err:
             print(f"geartrain: error: {err}", file=sys.stderr)
             return 2
+        except KeyboardInterrupt:
+            # Ctrl-C: the writers have removed their temporaries; no traceback
+            print("geartrain: interrupted", file=sys.stderr)
+            return 130
         except BrokenPipeError:
             # the reader went away (geartrain modes ... | head): stop quietly, and keep
             # Python's own flush at exit from raising the same error again
@@ -1069,6 +1112,8 @@ def main(argv: list[str] | None = None) -> int:
         except OSError as err:  # the output cannot be written (a full disk, /dev/full)
             print(f"geartrain: error: cannot write the output: {err}", file=sys.stderr)
             return 2
+        finally:
+            progress.enable(False)
 
 
 if __name__ == "__main__":  # pragma: no cover

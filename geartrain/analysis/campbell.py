@@ -213,6 +213,16 @@ class CampbellResult:
         }
 
 
+#: The most speeds of a sweep (``rpm`` points): finer than any curve needs, and what
+#: a sweep's memory estimate is checked against.
+MAX_SPEEDS = 1_000_000
+
+
+#: The highest mesh order a line or a run-up excites (a tooth-mesh harmonic past a few
+#: dozen carries nothing a model of mesh stiffness resolves).
+MAX_ORDER = 1000
+
+
 def speed_range(rpm) -> np.ndarray:
     """The input speeds of ``rpm = (start, stop, points)``: ``points`` evenly spaced
     speeds, ends included; checked (field ``rpm``)."""
@@ -228,12 +238,14 @@ def speed_range(rpm) -> np.ndarray:
             raise ParameterError(f"rpm {name} must be finite, got {v!r}")
         if float(v) < 0:
             raise ParameterError(f"rpm {name} must be >= 0 (speeds are magnitudes here), got {v!r}")
-    if isinstance(points, bool) or not isinstance(points, (int, np.integer)):
-        if not (isinstance(points, float) and points.is_integer()):
-            raise ParameterError(f"rpm points must be a whole number, got {points!r}")
-    points = int(points)
-    if points < 2:
-        raise ParameterError(f"rpm points must be at least 2, got {points}")
+    from geartrain.quantities.validation import MAX_RPM, check_count
+
+    points = check_count("rpm", "points", points, 2, MAX_SPEEDS)
+    for name, v in (("start", start), ("stop", stop)):
+        if float(v) > MAX_RPM:
+            raise ParameterError(
+                f"rpm {name} must be at most {MAX_RPM:g} rpm (beyond any machine), got {v!r}"
+            )
     if float(stop) <= float(start):
         raise ParameterError(f"rpm stop ({stop!r}) must be greater than rpm start ({start!r})")
     return np.linspace(float(start), float(stop), points)
@@ -254,6 +266,10 @@ def check_orders(orders) -> tuple[int, ...]:
             raise ParameterError(f"orders must be whole numbers, got {k!r}")
         if int(k) <= 0:
             raise ParameterError(f"orders must be > 0, got {k!r}")
+        if int(k) > MAX_ORDER:
+            from geartrain.quantities.validation import shown
+
+            raise ParameterError(f"orders must be at most {MAX_ORDER:,}, got {shown(int(k))}")
         out.append(int(k))
     return tuple(dict.fromkeys(out))
 
@@ -495,6 +511,15 @@ def campbell(
         )
 
     freqs = np.asarray(modes.frequencies_hz, dtype=float)
+    from geartrain.quantities.memory import require
+
+    # the frequencies of every mode at every speed, a few copies; at speed, a complex
+    # eigenproblem of the state (2 N) per speed, solved a block of speeds at a time
+    require(
+        8.0 * len(speeds_rpm) * n_modes * (4 + len(lines)),
+        f"campbell: {len(speeds_rpm)} speeds x {n_modes} modes x {len(lines)} lines",
+        "ask for fewer speeds (rpm points) or fewer orders",
+    )
     if gyroscopic:
         nat = speed_frequencies(problem, speeds_rpm)
     else:

@@ -380,8 +380,34 @@ class Floquet:
 
 
 def _sorted_multipliers(Phi: np.ndarray) -> np.ndarray:
-    w = np.linalg.eigvals(Phi)
+    if not np.all(np.isfinite(Phi)):
+        # the state transition overflowed: a damping, a stiffness or a speed so large
+        # that exp(T lambda) leaves the floating-point range; the caller names which
+        raise ParameterError(
+            "stability: the state transition over a period is not finite (it overflows "
+            "the floating-point range)"
+        )
+    try:
+        w = np.linalg.eigvals(Phi)
+    except np.linalg.LinAlgError:
+        raise ParameterError(
+            "stability: the multipliers of the state transition over a period cannot be "
+            "found (its eigenvalues do not converge: entries beyond the floating-point range)"
+        ) from None
     return np.take_along_axis(w, np.argsort(-np.abs(w), axis=-1), -1)
+
+
+def _require(variants: int, K: int, S: int, d: int, what: str) -> None:
+    """Refuse before allocating a monodromy product that would not fit in memory: the
+    exponentials (variants x K x S x d, complex) and three (S, d, d) complex products."""
+    from geartrain.quantities.memory import require
+
+    nbytes = 16.0 * variants * (K * S * d + K * d * d * 3 + 3 * S * d * d)
+    require(
+        nbytes,
+        f"stability: {S} speeds x {what} ({d} states)",
+        "ask for fewer speeds (rpm points) or a coarser stiffness shape",
+    )
 
 
 def floquet(
@@ -418,10 +444,19 @@ def floquet(
         A smooth stiffness whose multipliers do not settle to ``tol`` within
         ``max_steps`` steps.
     """
+    from geartrain.quantities.progress import stage
+
     T = 60.0 / (period.per_revolution * np.asarray(speeds_rpm, dtype=float))
     pieces = [switch_pieces(P, period) for P in P_list]
     if all(p is not None for p in pieces):
         K = max(len(c) for c, _ in pieces)
+        d = systems[0].size
+        _require(len(systems), K, len(T), d, "exact product")
+        stage(
+            "stability",
+            f"exact product of {K} pieces at {len(T)} speeds",
+            work=2.0 * K * len(T) * len(systems) * d**3,
+        )
         c = np.zeros((len(pieces), K))
         B = np.zeros((len(pieces), K, systems[0].size, systems[0].size))
         for i, ((ci, rho), ms) in enumerate(zip(pieces, systems)):
@@ -433,8 +468,24 @@ def floquet(
     m_max = int(period.cycles.max())
     harmonics = max(_resolution(P) for P in P_list)
     n = max(16, 8 * harmonics * m_max)
+    if 2 * n > max_steps:  # two passes are needed to check the accuracy: refuse now
+        raise ResourceError(
+            f"stability: the smooth stiffness ({harmonics} harmonics, {m_max} cycles per "
+            f"period) needs {n} Magnus steps per period and twice that to check them, more "
+            f"than max_steps = {max_steps}; use fewer Fourier terms or table samples, or "
+            "raise max_steps"
+        )
     prev = None
+    passes = 0
     while True:
+        passes += 1
+        d = systems[0].size
+        _require(len(systems), 2 * n, len(T), d, f"{n} Magnus steps per period")
+        stage(
+            "stability",
+            f"Magnus pass {passes}: {n} steps per period at {len(T)} speeds",
+            work=2.0 * n * len(T) * len(systems) * d**3,
+        )
         Phi = _magnus(systems, P_list, period, T, n)
         w = _sorted_multipliers(Phi)
         top = np.abs(w[..., 0])

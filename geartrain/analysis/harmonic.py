@@ -696,6 +696,27 @@ class HarmonicAnalysis:
             "that mode damping or move the grid off it"
         )
 
+    def _overflow_cause(self) -> str:
+        """What most likely made a response overflow, for its message: an argument (a
+        damping ratio, an input's amplitude) before the train's own scale."""
+        zeta = np.asarray(getattr(self.damping, "zeta", 0.0), dtype=float)
+        if isinstance(self.damping, ModalDamping) and zeta.size and np.max(zeta) > 1e3:
+            return (
+                f"damping = {float(np.max(zeta))!r} (a modal damping ratio) is beyond any "
+                "physical damping and overflows double precision; give a ratio well below 1"
+            )
+        amplitudes = np.abs(np.asarray(self.channels.defaults, dtype=float))
+        amplitudes = amplitudes.reshape(-1, amplitudes.shape[-1]) if amplitudes.size else None
+        if amplitudes is not None and np.max(amplitudes) > 1e100:
+            j = int(np.argmax(amplitudes.max(axis=0)))
+            kind, comp, inp = self.channels.inputs[j]
+            return (
+                f"{kind} {comp!r}: {inp} = {float(amplitudes[:, j].max())!r} overflows double "
+                "precision in the response; give it in the train's units (an amplitude of "
+                "that size is no excitation)"
+            )
+        return "the train's values overflow double precision there; rescale its units"
+
     def _result(self, f, Y, use_modal: bool) -> Response:
         # a last guard: no result carries NaN or inf unannounced (a sum is finite only
         # if every term is, and costs a tenth of an element-wise test)
@@ -704,7 +725,7 @@ class HarmonicAnalysis:
             raise GearTrainError(
                 f"train {self.train.name!r}: the response at {f[idx[-2]]:.6g} Hz "
                 f"({' '.join(str(p) for p in self.outputs[idx[-1]] if p)}) is not finite: "
-                "the train's values overflow double precision there; rescale its units"
+                f"{self._overflow_cause()}"
             )
         info = {
             "train": self.train.name,

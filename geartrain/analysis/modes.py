@@ -277,7 +277,7 @@ def eigensolution(system: System, rigid_tol: float = RIGID_TOL):
         Tt = np.swapaxes(T, -1, -2)
         M, K = _symmetric(Tt @ M @ T), _symmetric(Tt @ K @ T)
     blocks = coupled_blocks(M, K)
-    counts = rigid_counts(system.groups, M.shape[-1], blocks, T)
+    counts = rigid_counts(system.groups, M.shape[-1], blocks, T, reduction=red)
     n_phys = system.M.shape[-1]
     lam = np.empty(M.shape[:-1])
     shapes = np.zeros(M.shape[:-2] + (n_phys, M.shape[-1]))

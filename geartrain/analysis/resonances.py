@@ -37,6 +37,7 @@ more than four times the energy of any other: ``primary``, its mode(s); else
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -134,9 +135,11 @@ def screen(ms, P, period, harmonics: int = SCREEN_HARMONICS) -> list[Resonance]:
                 a, b = float(np.mean(mu[gm])), float(np.mean(mu[gn]))
                 if gm is gn:
                     hw2 = 4 * (gamma**2 - a**2)
-                elif a > 0 and b > 0:
+                elif a > 0 and b > 0 and a * b > 0:
                     hw2 = (a + b) ** 2 / (a * b) * (gamma**2 - a * b)
-                else:
+                else:  # undamped, or damping so light its product underflows
+                    hw2 = 4 * gamma**2
+                if not math.isfinite(hw2):  # one damping vanishingly light beside the other
                     hw2 = 4 * gamma**2
                 if hw2 <= 0:
                     continue

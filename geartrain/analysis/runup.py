@@ -466,6 +466,15 @@ def runup(
     bearings = list(dict.fromkeys(c for k, c, _ in analysis.outputs if k == "bearing_force"))
     if not isinstance(time_varying, (bool, np.bool_)):
         raise ParameterError(f"runup: time_varying must be True or False, got {time_varying!r}")
+    from geartrain.quantities.memory import require
+
+    # per speed and order: the complex response of every output and DOF, a few copies
+    n_out = len(analysis.outputs)
+    require(
+        16.0 * 4 * n * len(orders) * (n_out + len(train.dofs)),
+        f"runup: {n} speeds x {len(orders)} orders x {n_out} outputs",
+        "ask for fewer speeds (rpm points) or fewer orders",
+    )
     if time_varying:  # the periodic state of the time-varying train at every speed
         from geartrain.analysis.periodic_runup import periodic_components
 

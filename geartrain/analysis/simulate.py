@@ -344,11 +344,13 @@ class _Model:
         if (
             isinstance(steps_per_period, bool)
             or not isinstance(steps_per_period, numbers.Integral)
-            or steps_per_period < 2
+            or not 2 <= steps_per_period <= MAX_STEPS
         ):
+            from geartrain.quantities.validation import shown
+
             raise ParameterError(
-                f"{_where(self.train)}: steps_per_period must be an integer >= 2, got "
-                f"{steps_per_period!r}"
+                f"{_where(self.train)}: steps_per_period must be an integer in 2 ... "
+                f"{MAX_STEPS:,}, got {shown(steps_per_period)}"
             )
         N = int(steps_per_period)
         if N < need and not allow_coarse:
@@ -695,6 +697,12 @@ def simulate(
         input=input,
     )
     rpm = check_number(_where(train), "rpm", rpm, minimum=0.0)
+    from geartrain.quantities.validation import MAX_RPM
+
+    if rpm > MAX_RPM:
+        raise ParameterError(
+            f"{_where(train)}: rpm must be at most {MAX_RPM:g} (beyond any machine), got {rpm!r}"
+        )
     initial = _check_initial(train, initial, model.n)
     from geartrain.analysis.floquet import warn_if_unstable
 
@@ -735,13 +743,20 @@ def _run(model: _Model, rpm, duration, transient, steps_per_period, allow_coarse
             f"limit ({MAX_STEPS} steps, {MAX_VALUES} values): simulate less time or fewer "
             "steps per period"
         )
+    _require_memory(model, n_steps, duration)
     if transient is None:
         transient = math.floor(n_steps / N / 2) * N * dt
+    from geartrain.quantities.progress import stage
+
+    work = float(n_steps) * model.n**2 * 4
+    stage("simulate", f"{n_steps} steps of {dt:.3g} s, {model.n} coordinates", work)
     t = np.arange(n_steps + 1) * dt
     u, ud = _inputs(model, hz, f_ref, t)
     offset = _steady(model, hz, f_ref) if initial is None else None
     q, v, a, states, unresolved = _integrate(model, hz, t, u, ud, initial, offset)
+    stage("simulate", "forces from the motion", work)
     y, contact = _recover(model, hz, t, u, ud, q, v, states)
+    _check_finite(model, y)
     return Simulation(
         model.train.name,
         model.input,
@@ -763,6 +778,39 @@ def _run(model: _Model, rpm, duration, transient, steps_per_period, allow_coarse
         unresolved=unresolved,
         a=a,
     )
+
+
+#: The largest output a simulation returns (any unit system): beyond it the squares
+#: in its RMS values and spectra overflow a double.
+MAX_OUTPUT = 1e150
+
+
+def _require_memory(model: _Model, n_steps: int, duration: float) -> None:
+    """Refuse, before allocating, a run whose time series do not fit in memory: the
+    motion (q, v, a), the inputs and their rates, and the outputs, per step."""
+    from geartrain.quantities.memory import require
+
+    # twice the arrays kept: the integration's and the spectra's temporaries
+    per_step = 2 * (3 * model.n + 2 * len(model.u_static) + 2 * len(model.outputs) + 4)
+    require(
+        8.0 * (n_steps + 1) * per_step,
+        f"{_where(model.train)}: duration = {duration:g} s ({n_steps} steps of {model.n} "
+        "coordinates)",
+        "simulate less time (duration) or fewer steps per period",
+    )
+
+
+def _check_finite(model: _Model, y: np.ndarray) -> None:
+    """Refuse a response beyond the floating-point range (a load of 1e300): named by
+    its inputs, never printed as ``inf``."""
+    with np.errstate(all="ignore"):
+        top = float(np.max(np.abs(y), initial=0.0))
+    if not math.isfinite(top) or top > MAX_OUTPUT:
+        raise ParameterError(
+            f"{_where(model.train)}: the response reaches {top:.3g}, beyond what can be "
+            f"computed with (> {MAX_OUTPUT:g}: its squares overflow); the load or the "
+            "excitation is out of range: check load, backlash and the meshes' ste"
+        )
 
 
 def _inputs_at_times(model: _Model, hz, t):

@@ -418,9 +418,16 @@ def _whirl(problem: SpeedProblem, shapes: np.ndarray) -> np.ndarray:
 
 def check_speed(rpm) -> float:
     """``rpm`` as a finite float (field ``rpm``)."""
-    from geartrain.quantities.validation import check_number
+    from geartrain.errors import ParameterError
+    from geartrain.quantities.validation import MAX_RPM, check_number
 
-    return check_number("modes at speed", "rpm", rpm, minimum=None)
+    n = check_number("modes at speed", "rpm", rpm, minimum=None)
+    if abs(n) > MAX_RPM:
+        raise ParameterError(
+            f"modes at speed: rpm must be at most {MAX_RPM:g} in magnitude (beyond any "
+            f"machine), got {n!r}"
+        )
+    return n
 
 
 def modes_at_speed(

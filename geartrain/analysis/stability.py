@@ -260,10 +260,23 @@ def _tol(tol) -> float:
     return check_number("stability", "tol", tol, minimum=0.0)
 
 
-def _whole(name: str, value, minimum: int) -> int:
+#: The most harmonics the first-order screen sums (the stiffness shapes' own are at
+#: most :data:`geartrain.quantities.variation.MAX_TERMS`; a screen past a few dozen
+#: adds resonances far above any mode) and the most cycles of one element in a period.
+MAX_SCREEN_HARMONICS = 1000
+MAX_CYCLES = 100_000
+
+
+def _whole(name: str, value, minimum: int, maximum: int) -> int:
+    from geartrain.quantities.validation import shown
+
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
         raise ParameterError(
-            f"stability: {name} must be a whole number >= {minimum}, got {value!r}"
+            f"stability: {name} must be a whole number >= {minimum}, got {shown(value)}"
+        )
+    if value > maximum:
+        raise ParameterError(
+            f"stability: {name} must be at most {maximum:,}, got {shown(int(value))}"
         )
     return int(value)
 
@@ -287,6 +300,38 @@ def _period(train, P, input: str, max_cycles: int):
 
     cpr = cycles_per_revolution(train, P.elements, input)
     return cpr, common_period(cpr, [e.name for e in P.elements], max_cycles)
+
+
+def _floquet(systems, P_list, period, n, tol, Z, rpm):
+    """:func:`~geartrain.analysis.floquet.floquet`, with a failure of the numerics (a
+    state transition beyond the floating-point range) named by its likely cause: the
+    damping ratio when one is given and large, else the speeds or the train's scale."""
+    from geartrain.analysis.floquet import floquet
+
+    omega = max((float(np.max(ms.omega, initial=0.0)) for ms in systems), default=0.0)
+    with np.errstate(all="ignore"):
+        try:
+            F = floquet(systems, P_list, period, n, tol=tol)
+        except ParameterError as err:
+            if "state transition" not in str(err):
+                raise
+            F = None
+        ok = F is not None and np.all(np.isfinite(F.max_modulus))
+    if ok:
+        return F
+    T = 60.0 / (period.per_revolution * float(n[0]))
+    if Z is not None and Z >= 1 and Z * omega * T > 700:  # exp(-Z omega T) out of range
+        raise ParameterError(
+            f"stability: damping = {Z!r} is too large to integrate over a period (Z omega T "
+            f"= {Z * omega * T:.3g}: the decay exp(-Z omega T) is beyond the floating-point "
+            "range); a modal damping ratio is well below 1 for gears"
+        )
+    raise ParameterError(
+        f"stability: the Floquet multipliers at rpm = {rpm!r} are not finite (the state "
+        f"transition over a period overflows: the highest mode, {omega / (2 * np.pi):.4g} "
+        "Hz, or the element damping, is too large for the period); check the train's "
+        "stiffness and damping values"
+    )
 
 
 # --------------------------------------------------------------------- analyses
@@ -343,18 +388,18 @@ def stability(
     >>> [(r.modes, r.type) for r in s.regions][:1]
     [((2,), 'primary')]
     """
-    from geartrain.analysis.floquet import floquet, is_unstable, modal_system
+    from geartrain.analysis.floquet import is_unstable, modal_system
     from geartrain.analysis.resonances import screen
 
     n = _speeds(rpm)
     Z = _damping(damping)
-    harmonics = _whole("harmonics", harmonics, 1)
-    max_cycles = _whole("max_cycles", max_cycles, 1)
+    harmonics = _whole("harmonics", harmonics, 1, MAX_SCREEN_HARMONICS)
+    max_cycles = _whole("max_cycles", max_cycles, 1, MAX_CYCLES)
     tol = _tol(tol)
     P = _varying(train)
     cpr, period = _period(train, P, input, max_cycles)
     ms = modal_system(P, Z)
-    F = floquet([ms], [P], period, n, tol=tol)
+    F = _floquet([ms], [P], period, n, tol, Z, rpm)
     top = F.max_modulus[0]
     unstable = is_unstable(top)
     regions = _regions(n, top, unstable, F, ms, period)
@@ -537,12 +582,12 @@ def stability_chart(
     -------
     StabilityChart
     """
-    from geartrain.analysis.floquet import floquet, is_unstable
+    from geartrain.analysis.floquet import is_unstable
     from geartrain.analysis.resonances import label
 
     n = _speeds(rpm)
     Z = _damping(damping)
-    max_cycles = _whole("max_cycles", max_cycles, 1)
+    max_cycles = _whole("max_cycles", max_cycles, 1, MAX_CYCLES)
     tol = _tol(tol)
     parameter, values, variants = _parse_vary(train, vary)
     P0 = _varying(train)
@@ -553,7 +598,7 @@ def stability_chart(
             f"stability_chart: varying {parameter} changes the train's rigid-body modes; "
             "vary another field"
         )
-    F = floquet(systems, P_list, period, n, tol=tol)
+    F = _floquet(systems, P_list, period, n, tol, Z, rpm)
     top = F.max_modulus
     unstable = is_unstable(top)
     regions = []

@@ -304,6 +304,14 @@ class Study:
         if not self.excitation.is_constant():
             raise ParameterError("studies take constant excitation amplitudes")
         resolved: dict = {}
+        seen: dict[str, object] = {}
+        for n in cases:  # names are strings in the result: 1 and "1" would be one
+            if str(n) in seen:
+                raise ParameterError(
+                    f"study: case names {seen[str(n)]!r} and {n!r} are the same name "
+                    f"{str(n)!r} (case names are strings); rename one"
+                )
+            seen[str(n)] = n
         self.cases = [
             (str(n), _normalise_case(base, str(n), c, resolved)) for n, c in cases.items()
         ]

@@ -49,6 +49,11 @@ RULES = {
 }
 
 
+#: The largest whole-number field (a count: a gear's teeth); a girth gear has some
+#: hundreds, and a mesh frequency of 10^18 teeth per turn only overflows what follows.
+MAX_COUNT = 10_000
+
+
 @dataclass(frozen=True)
 class Field:
     """One field of a component kind.
@@ -133,6 +138,11 @@ class Field:
         if not fits or (self.integer and not x.is_integer()):
             what = "a whole number" if self.integer else "a number"
             raise ParameterError(f"{component}: {self.name} must be {what}{bound}, got {value!r}")
+        if self.integer and x > MAX_COUNT:
+            raise ParameterError(
+                f"{component}: {self.name} must be at most {MAX_COUNT:,} (no gear has more "
+                f"teeth), got {value!r}"
+            )
         return int(x) if self.integer else x
 
     @property

@@ -361,6 +361,17 @@ def _written_fields(k: Kind, d: dict, units: str) -> dict:
     return out
 
 
+def _written_inline(g, k: Kind, e) -> bool:
+    """Whether element ``e`` (of kind ``k``) is written in its body's table: named
+    as an inline one, and its body's inline key is not already taken by ``"rigid"``
+    (a body held rigidly that also has a support element of the same name writes it
+    as a ``[[section]]``, or the table would hold the key twice)."""
+    if not is_inline(k, e.name, e.ends):
+        return False
+    fixed = set(g.nodes[e.ends[0]].get("fixed", ()))
+    return not (fixed and set(k.coords[0]) <= fixed)
+
+
 def dumps(train: GearTrain) -> str:
     """The train as TOML text; ``loads(dumps(t))`` rebuilds ``t`` exactly."""
     if not isinstance(train, GearTrain):
@@ -373,7 +384,7 @@ def dumps(train: GearTrain) -> str:
     inline_of: dict[str, list] = {}
     for e in train.elements():
         k = KINDS[e.kind]
-        if is_inline(k, e.name, e.ends):
+        if _written_inline(g, k, e):
             inline_of.setdefault(e.ends[0], []).append((k, e.attrs))
     for k in KINDS.values():
         if not k.is_body or k.file is None:
@@ -397,7 +408,7 @@ def dumps(train: GearTrain) -> str:
             continue
         form = k.file
         for e in train.elements(k.name):
-            if is_inline(k, e.name, e.ends):
+            if _written_inline(g, k, e):
                 continue
             lines += ["", f"[[{form.section}]]", f"name = {_value(e.name)}"]
             ends = list(e.ends)

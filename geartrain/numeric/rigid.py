@@ -142,7 +142,9 @@ def _rank(core: np.ndarray) -> np.ndarray:
     return np.count_nonzero(s > RANK_TOL * top, axis=-1)
 
 
-def rigid_counts(groups: dict, n_dofs: int, blocks: list[np.ndarray], T=None) -> np.ndarray:
+def rigid_counts(
+    groups: dict, n_dofs: int, blocks: list[np.ndarray], T=None, reduction=None
+) -> np.ndarray:
     """Number of rigid-body modes in each block of coupled DOFs.
 
     Parameters
@@ -158,12 +160,19 @@ def rigid_counts(groups: dict, n_dofs: int, blocks: list[np.ndarray], T=None) ->
         The reduction by rigid connections (:mod:`geartrain.numeric.constraints`): the
         blocks and the count are then in its coordinates, ``D T``.
 
+    reduction : Reduction, optional
+        The reduction ``T`` comes from (:func:`geartrain.numeric.constraints.reduction`):
+        with massless DOFs condensed, the count is taken in the coordinates of its
+        constraint map ``T1``, before the condensation (see :func:`_condensed_counts`).
+
     Returns
     -------
     ndarray of int, shape (..., n_blocks)
         The nullity of the deflection rows restricted to each block, per case.
     """
     row, col, value = deflection_rows(groups)
+    if reduction is not None and len(reduction.condensed):
+        return _condensed_counts(row, col, value, reduction, blocks)
     if T is not None:
         return _reduced_counts(row, col, value, T, blocks)
     free, core_rows, core_cols = _peel(row, col, n_dofs)
@@ -203,4 +212,43 @@ def _reduced_counts(row, col, value, T: np.ndarray, blocks: list[np.ndarray]) ->
         sub = Dr[..., idx]
         live = np.flatnonzero(np.abs(sub).reshape(-1, *sub.shape[-2:]).max(axis=(0, 2)) > 0)
         counts[..., b] = len(idx) - (_rank(sub[..., live, :]) if len(live) else 0)
+    return counts
+
+
+def _condensed_counts(row, col, value, red, blocks: list[np.ndarray]) -> np.ndarray:
+    """:func:`rigid_counts` of a reduction that condenses massless DOFs, from the
+    deflection rows on the constraint map's coordinates ``D T1``, which hold geometry
+    and the square roots of stiffnesses but no ratio of them.
+
+    A static condensation keeps every rigid-body mode (a motion that strains no element
+    leaves the massless DOFs nothing to balance: they follow it as they follow any
+    static motion), so the nullity of ``D T1`` on a block's coordinates, massive and
+    the condensed ones tied to them, is the count of ``D T``. ``D T`` itself weighs the
+    rows by the condensation's ratios ``k1 / (k1 + k2)``: beside a shaft 1e9 times
+    stiffer, ``1 - k2 / (k1 + k2)`` keeps only its rounding, and a rigid-body mode would
+    be read as flexible.
+    """
+    T1, T = red.T1, red.T
+    batch = np.broadcast_shapes(value.shape[:-1], T1.shape[:-2])
+    n_rows = int(row.max()) + 1 if len(row) else 0
+    if n_rows == 0:
+        return np.broadcast_to(np.array([len(b) for b in blocks]), batch + (len(blocks),))
+    D = np.zeros(batch + (n_rows, T1.shape[-2]))
+    np.add.at(D, (..., row, col), np.broadcast_to(value, batch + value.shape[-1:]))
+    D1 = D @ T1
+    size = np.abs(D) @ np.abs(T1)
+    D1 = np.where(np.abs(D1) > CANCELLATION_TOL * size, D1, 0.0)
+    kept = list(red.kept)
+    at = {int(d): i for i, d in enumerate(kept)}
+    massive = np.array([at[int(d)] for d in red.dynamic], dtype=np.intp)
+    light = np.array([at[int(d)] for d in red.condensed], dtype=np.intp)
+    # T2 = T[kept]: the condensed coordinates each dynamic one carries along
+    T2s = np.abs(T[..., red.kept[light], :]).reshape(-1, len(light), T.shape[-1]).max(axis=0)
+    counts = np.zeros(batch + (len(blocks),), dtype=np.intp)
+    for b, idx in enumerate(blocks):
+        tied = light[(T2s[:, idx] > 0).any(axis=1)]
+        cols = np.concatenate([massive[idx], tied])
+        sub = D1[..., cols]
+        live = np.flatnonzero(np.abs(sub).reshape(-1, *sub.shape[-2:]).max(axis=(0, 2)) > 0)
+        counts[..., b] = len(cols) - (_rank(sub[..., live, :]) if len(live) else 0)
     return counts

@@ -17,6 +17,11 @@ _FORBIDDEN_IN_NAMES = "\n\t "
 
 _SMALLEST_NORMAL = 2.2250738585072014e-308
 
+#: The highest input speed an analysis takes, rpm: a hundred times the fastest gear
+#: drives (some 100,000 rpm); far beyond, the turning frame's centripetal and
+#: gyroscopic terms swamp the stiffness and the eigenproblem loses every digit.
+MAX_RPM = 1e7
+
 
 def check_name(kind: str, name: object) -> str:
     """Return ``name`` if it is a usable component name, else raise TopologyError.
@@ -97,3 +102,43 @@ def check_number(
         if not strict and not x >= minimum:
             raise ParameterError(f"{where} must be >= {minimum:g}, got {x!r}")
     return x
+
+
+def shown(value: object) -> str:
+    """``value`` for a message: a huge integer by its size (``"an integer of 300
+    digits"``), a long text cut, anything else as ``repr``."""
+    if isinstance(value, int) and not isinstance(value, bool) and abs(value) >= 10**30:
+        return f"an integer of {len(str(abs(value)))} digits"
+    text = repr(value)
+    return text if len(text) <= 80 else text[:77] + "..."
+
+
+def check_count(component: str, field: str, value: object, minimum: int, maximum: int) -> int:
+    """Return ``value`` as an int after checking it is a whole number (an int, or a
+    float with no fraction) in ``minimum ... maximum``.
+
+    Parameters
+    ----------
+    component, field : str
+        For the message: ``"rpm"``, ``"points"``.
+    value : object
+    minimum, maximum : int
+        The bounds, inclusive (the maximum where the physics or the memory ends).
+
+    Returns
+    -------
+    int
+    """
+    where = f"{component} {field}".strip()
+    whole = not isinstance(value, bool) and (
+        isinstance(value, numbers.Integral)
+        or (isinstance(value, float) and math.isfinite(value) and value.is_integer())
+    )
+    if not whole:
+        raise ParameterError(f"{where} must be a whole number, got {shown(value)}")
+    n = int(value)
+    if n < minimum:
+        raise ParameterError(f"{where} must be at least {minimum:,}, got {shown(n)}")
+    if n > maximum:
+        raise ParameterError(f"{where} must be at most {maximum:,}, got {shown(n)}")
+    return n

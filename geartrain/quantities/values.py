@@ -41,6 +41,34 @@ from geartrain.quantities.units import (
 #: A leading number (what ``float`` reads) and the rest, the unit.
 _NUMBER = re.compile(r"^\s*([+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?)\s*(.*?)\s*$")
 
+#: The longest value with a unit read (characters): a unit is a few symbols, and pint's
+#: work grows with the text it parses.
+MAX_TEXT = 100
+#: The largest power a unit may raise to (``m^4`` of an area moment is the most physics
+#: needs; pint evaluates ``9**9**9`` as an integer while parsing, which never ends).
+MAX_EXPONENT = 12
+#: An exponent operator and what follows it (a signed plain number, else anything).
+_POWER = re.compile(r"(\*\*|\^)\s*([+-]?\s*(?:\d+(?:\.\d*)?|\.\d+))?")
+
+
+def _check_unit_text(where: str, text: str) -> None:
+    """Refuse, before pint evaluates it, a unit whose parsing could take unbounded work:
+    an exponent that is not a plain number of at most :data:`MAX_EXPONENT`, or one
+    raised again (an exponent tower such as ``m**9**9**9``)."""
+    for m in _POWER.finditer(text):
+        power = m.group(2)
+        rest = text[m.end() :].lstrip()
+        if power is None or rest.startswith(("**", "^")) or rest[:1].isdigit():
+            raise ParameterError(
+                f"{where}: the unit {text!r} raises to a power that is not a plain number "
+                f"(write a power as m^2 or s^-1, at most {MAX_EXPONENT})"
+            )
+        if abs(float(power.replace(" ", ""))) > MAX_EXPONENT:
+            raise ParameterError(
+                f"{where}: the unit {text!r} raises to the power {power.strip()}, more than "
+                f"{MAX_EXPONENT} (no physical unit needs it)"
+            )
+
 
 @functools.cache
 def registry():
@@ -74,6 +102,11 @@ def to_unit(component: str, key: str, value: Any, target: str) -> float:
         Naming ``component`` and ``key``: a string that is no number with a unit, a unit
         pint does not know, or one of another dimension than ``target``.
     """
+    if isinstance(value, str) and len(value) > MAX_TEXT:
+        raise ParameterError(
+            f"{component}: {key} = {value[:40]!r}...: a value with a unit must be at most "
+            f"{MAX_TEXT} characters, got {len(value)}"
+        )
     where = f"{component}: {key} = {value!r}"
     if isinstance(value, str):
         m = _NUMBER.match(value)
@@ -84,6 +117,7 @@ def to_unit(component: str, key: str, value: Any, target: str) -> float:
                 f'is a number with a unit, such as "3 mm" or "4e8 N/m")'
             )
         magnitude, text = float(m.group(1)), m.group(2)
+        _check_unit_text(where, text)
         ureg = registry()
         try:
             unit = ureg.parse_units(text)
@@ -111,7 +145,16 @@ def to_unit(component: str, key: str, value: Any, target: str) -> float:
             f"{where}: a unit of {_dims_text(unit)}, but {key} is in "
             f"{target or 'no unit (dimensionless)'} ({_dims_text(want)})"
         ) from None
-    return magnitude if scale == 1 else magnitude * scale
+    try:
+        out = magnitude if scale == 1 else magnitude * float(scale)
+    except OverflowError:  # a factor beyond a float (an integer power of a number)
+        out = math.inf
+    if not math.isfinite(out) or (out == 0 and magnitude != 0):
+        raise ParameterError(
+            f"{where}: out of range in {target or 'no unit'} (the unit's factor "
+            "overflows or underflows a float)"
+        )
+    return out
 
 
 def convert(component: str, key: str, value: Any, dim: str, units: str | None) -> Any:
