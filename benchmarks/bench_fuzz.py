@@ -4,6 +4,8 @@
     python benchmarks/bench_fuzz.py --mutations 2000 --api 300 --jobs 2
     python benchmarks/bench_fuzz.py --show-train 42   # one case's file and outcome
     python benchmarks/bench_fuzz.py --show-api 17     # one API call and its outcome
+    python benchmarks/bench_fuzz.py --mutations 0 --api 0 --new-mutations 5000 --cli 600 \
+        --new-api 1000 --seeds 1 2 3                  # the new surfaces (issue 22)
 
 Prints outcome counts overall, per mutation class and per API class, then every case
 whose outcome is bad (``escape``, ``nonfinite``, ``slow``) or doubtful
@@ -22,6 +24,11 @@ import time
 from collections import defaultdict
 from pathlib import Path
 
+# one BLAS thread per job, as the other benchmarks (small matrices on a shared machine:
+# threads only contend)
+for _key in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS"):
+    os.environ.setdefault(_key, "1")
+
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
 
 import fuzz  # noqa: E402
@@ -34,6 +41,7 @@ def _init():
     os.environ.setdefault("MPLBACKEND", "Agg")
     _WORKDIR = Path(tempfile.mkdtemp(prefix="gt-fuzz-"))
     fuzz.sources()
+    fuzz.warm_up()  # imports and compiled kernels: not a case's time
 
 
 def _train(args):
@@ -44,6 +52,21 @@ def _train(args):
 def _api(args):
     seed, i = args
     return fuzz.api_case(seed, i)
+
+
+def _new_train(args):
+    seed, i = args
+    return fuzz.new_train_case(seed, i, _WORKDIR)
+
+
+def _cli(args):
+    seed, i = args
+    return fuzz.cli_case(seed, i)
+
+
+def _new_api(args):
+    seed, i = args
+    return fuzz.new_api_case(seed, i)
 
 
 def _table(title: str, counts: dict[str, dict[str, int]]) -> None:
@@ -94,14 +117,39 @@ def _show_api(seed: int, i: int) -> None:
     print(c.outcome)
 
 
+def _show_new(seed: int, i: int, which: str) -> None:
+    if which == "train":
+        source, mutation, desc, data = fuzz.new_mutated_train(seed, i)
+        print(f"# {source}, {mutation}: {desc}\n")
+        print(data.decode("utf-8", errors="backslashreplace")[:5000])
+        with tempfile.TemporaryDirectory() as d:
+            c = fuzz.new_train_case(seed, i, Path(d), cli_every=1)
+    else:
+        c = fuzz.cli_case(seed, i) if which == "cli" else fuzz.new_api_case(seed, i)
+    print(c.description)
+    print(c.outcome)
+    print("cli:", c.cli)
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--seed", type=int, default=20240611)
+    p.add_argument(
+        "--seeds", type=int, nargs="+", help="run every harness once per seed (default --seed)"
+    )
     p.add_argument("--mutations", type=int, default=10_000)
     p.add_argument("--api", type=int, default=800)
+    p.add_argument(
+        "--new-mutations", type=int, default=0, help="mutated train files of the new surfaces"
+    )
+    p.add_argument("--cli", type=int, default=0, help="bad command lines of every command")
+    p.add_argument("--new-api", type=int, default=0, help="bad calls of the speed analyses")
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--show-train", type=int, metavar="INDEX")
     p.add_argument("--show-api", type=int, metavar="INDEX")
+    p.add_argument("--show-new-train", type=int, metavar="INDEX")
+    p.add_argument("--show-cli", type=int, metavar="INDEX")
+    p.add_argument("--show-new-api", type=int, metavar="INDEX")
     args = p.parse_args(argv)
     if args.show_train is not None:
         _show_train(args.seed, args.show_train)
@@ -109,18 +157,35 @@ def main(argv=None) -> int:
     if args.show_api is not None:
         _show_api(args.seed, args.show_api)
         return 0
+    for which, i in (("train", args.show_new_train), ("cli", args.show_cli),
+                     ("api", args.show_new_api)):  # fmt: skip
+        if i is not None:
+            _show_new(args.seed, i, which)
+            return 0
     bad = 0
+    totals = {}
     ctx = multiprocessing.get_context("fork")
     with ctx.Pool(args.jobs, initializer=_init) as pool:
-        for label, fn, n in (
-            ("train files", _train, args.mutations),
-            ("API calls", _api, args.api),
-        ):
-            start = time.perf_counter()
-            work = [(args.seed, i) for i in range(n)]
-            cases = list(pool.imap_unordered(fn, work, chunksize=20))
-            cases.sort(key=lambda c: c.index)
-            bad += _report(label, cases, time.perf_counter() - start)
+        for seed in args.seeds or [args.seed]:
+            for label, fn, n in (
+                ("train files", _train, args.mutations),
+                ("API calls", _api, args.api),
+                ("new-surface train files", _new_train, args.new_mutations),
+                ("command lines", _cli, args.cli),
+                ("speed-analysis API calls", _new_api, args.new_api),
+            ):
+                if not n:
+                    continue
+                start = time.perf_counter()
+                work = [(seed, i) for i in range(n)]
+                cases = list(pool.imap_unordered(fn, work, chunksize=10))
+                cases.sort(key=lambda c: c.index)
+                found = _report(f"seed {seed}, {label}", cases, time.perf_counter() - start)
+                totals[(seed, label)] = (len(cases), found)
+                bad += found
+    print("\nper seed and harness: cases, bad")
+    for (seed, label), (n, found) in totals.items():
+        print(f"  seed {seed:>10}  {label:<26} {n:>6} {found:>4}")
     print(f"\n{bad} bad case(s)")
     return 1 if bad else 0
 

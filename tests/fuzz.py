@@ -1556,3 +1556,821 @@ def summary(cases: list[Case]) -> dict:
         if c.cli is not None:
             cli[c.cli.kind] += 1
     return {"total": total, "cli": cli, "per_class": per}
+
+
+# ---------------------------------------------------------------------- new surfaces
+#
+# Planetary sets, [[bearings]], internal meshes, pins, unit strings, design data,
+# variation tables and the speed analyses (issue 22): mutated train files whose
+# analyses include the speed commands, the command line's arguments of every command,
+# and the Python API of the speed analyses. The same outcome classes as above.
+
+#: The sources of the new surfaces: the examples that use them, and small trains
+#: written here that carry what no example does (unit strings, [[bearings]] with a
+#: rigid body, fourier and table variations).
+NEW_EXAMPLES = (
+    "planetary_3.toml",
+    "planetary_5.toml",
+    "internal_pair.toml",
+    "star.toml",
+    "wind_turbine.toml",
+    "two_stage_design.toml",
+    "spur_pair_varying.toml",
+    "helical_pair.toml",
+    "model_c_teeth.toml",
+)
+
+UNIT_TRAIN = """
+name = "units and bearings"
+units = "mm-N-s"
+order = ["motor", "p", "g", "load"]
+
+[inertias.motor]
+inertia = "0.02 kg*m^2"
+
+[inertias.load]
+inertia = "0.5 kg m**2"
+
+[gears.p]
+teeth = 23
+mass = "0.88 kg"
+inertia = "5.2e-4 kg*m^2"
+base_radius = "32.4 mm"
+bearing = "rigid"
+
+[gears.g]
+teeth = 61
+mass = "6.2 kg"
+inertia = "0.026 kg*m^2"
+base_radius = "86 mm"
+bearing = { kx = "5e8 N/m", ky = "5e8 N/m" }
+
+[[bearings]]
+body = "p"
+kx = "4e8 N/m"
+ky = "4e8 N/m"
+
+[[meshes]]
+driver = "p"
+driven = "g"
+stiffness = "4e8 N/m"
+ste = "1 um"
+variation = { model = "fourier", cos = [0.1, 0.02], sin = [0.0, 0.01] }
+
+[[shafts]]
+between = ["motor", "p"]
+stiffness = "2e5 N*m/rad"
+
+[[shafts]]
+between = ["g", "load"]
+stiffness = "8e5 N m/rad"
+"""
+
+TABLE_TRAIN = """
+name = "table variation"
+units = "SI"
+order = ["p", "g"]
+
+[gears.p]
+teeth = 20
+mass = 1.0
+inertia = 2e-4
+base_radius = 0.02
+bearing = { kx = 1e8, ky = 1e8 }
+
+[gears.g]
+teeth = 40
+mass = 2.0
+inertia = 3e-3
+base_radius = 0.04
+bearing = { kx = 1e8, ky = 1e8 }
+
+[[meshes]]
+driver = "p"
+driven = "g"
+stiffness = 2e8
+ste = 1e-6
+variation = { model = "table", values = [1.2, 0.9, 0.8, 1.1, 1.2] }
+"""
+
+_NEW_SOURCES: list[tuple[str, str]] | None = None
+
+
+def new_sources() -> list[tuple[str, str]]:
+    """``(name, TOML text)`` of the new surfaces' sources (:data:`NEW_EXAMPLES` and the
+    trains written here)."""
+    global _NEW_SOURCES
+    if _NEW_SOURCES is None:
+        out = [(n, (ROOT / "examples" / n).read_text(encoding="utf-8")) for n in NEW_EXAMPLES]
+        out += [("units_train", UNIT_TRAIN), ("table_train", TABLE_TRAIN)]
+        _NEW_SOURCES = out
+    return _NEW_SOURCES
+
+
+#: Unit strings a user might write, well or badly: towers, wrong dimensions, unknown
+#: units, absurd magnitudes, long text.
+UNIT_STRINGS = (
+    "3 (9**9**9)*kg*m^2",
+    "3 kg*m**9**9**9",
+    "3 m**99",
+    "3 kg*m^(2)",
+    "2 kg*m^2",
+    "2 kg m**2",
+    "2 mm",
+    "2 um",
+    "2e8 N/m",
+    "2e5 N m/rad",
+    "2 lbf*in",
+    "20 deg",
+    "1e300 kg",
+    "1e-300 kg",
+    "1e308 Mg*km^2",
+    "3 parsec",
+    "3 furlong/fortnight",
+    "3 nope",
+    "3",
+    "",
+    " ",
+    "kg",
+    "nan kg",
+    "inf N/m",
+    "-3 kg",
+    "3 kg " * 30,
+    "3 kg*m^2 9",
+    "3 dimensionless",
+    "3 %",
+    "3 rad",
+    "3 1e300*kg",
+)
+
+
+def _mutate_unit_string(rng, doc, text):
+    nums = _numeric_paths(doc)
+    strings = [
+        p for p in _paths(doc) if isinstance(_get(doc, p), str) and _NUM_UNIT.match(_get(doc, p))
+    ]
+    pool = nums + strings
+    if not pool:
+        return _mutate_deleted_key(rng, doc, text)
+    p = _pick(rng, pool)
+    new = _pick(rng, UNIT_STRINGS)
+    _set(doc, p, new)
+    return f"{'.'.join(map(str, p))} = {new[:40]!r}"
+
+
+_NUM_UNIT = re.compile(r"^\s*[-+.\d]")
+
+VARIATIONS = (
+    {"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.5},
+    {"model": "rectangular", "contact_ratio": 2.0, "ratio": 1.5},
+    {"model": "rectangular", "contact_ratio": 0.5, "ratio": 1.5},
+    {"model": "rectangular", "contact_ratio": 1.6, "ratio": -1.0},
+    {"model": "rectangular", "contact_ratio": 1e300, "ratio": 1e300},
+    {"model": "rectangular", "contact_ratio": math.nan, "ratio": 1.5},
+    {"model": "rectangular"},
+    {"model": "fourier", "cos": [0.1]},
+    {"model": "fourier", "cos": [0.1, 0.05], "sin": [0.02]},
+    {"model": "fourier", "cos": [2.0]},
+    {"model": "fourier", "cos": [1e-5] * 10_000},
+    {"model": "fourier", "cos": [1e-5] * 10_001},
+    {"model": "fourier", "cos": [1e-4] * 600},
+    {"model": "fourier", "cos": [math.inf]},
+    {"model": "fourier", "cos": []},
+    {"model": "fourier", "cos": "0.1"},
+    {"model": "table", "values": [1.0, 1.1, 0.9, 1.0]},
+    {"model": "table", "values": [1.2, 0.8, 1.2]},
+    {"model": "table", "values": [1.0] * 10_001},
+    {"model": "table", "values": [1.0, -1.0, 3.0, 1.0]},
+    {"model": "table", "values": [1.0]},
+    {"model": "table", "values": [1.0, 2.0, 1.0]},
+    {"model": "nope"},
+    {"model": 3},
+    {},
+    "rectangular",
+    {"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.5, "phase": 0.25},
+    {"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.5, "phase": 1e300},
+    {"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.5, "extra": 1},
+)
+
+
+def _mutate_variation(rng, doc, text):
+    meshes = [
+        (sec, i)
+        for sec in ("meshes", "internal_meshes")
+        if isinstance(doc.get(sec), list)
+        for i, m in enumerate(doc[sec])
+        if isinstance(m, dict)
+    ]
+    if not meshes:
+        return _mutate_extreme_number(rng, doc, text)
+    sec, i = _pick(rng, meshes)
+    v = copy.deepcopy(_pick(rng, VARIATIONS))
+    doc[sec][i]["variation"] = v
+    shown = (
+        {
+            k: (f"[{len(x)} values]" if isinstance(x, list) and len(x) > 4 else x)
+            for k, x in v.items()
+        }
+        if isinstance(v, dict)
+        else v
+    )
+    return f"{sec}[{i}].variation = {shown!r}"
+
+
+def _mutate_planetary(rng, doc, text):
+    sets = doc.get("planetary")
+    if not isinstance(sets, dict) or not sets:
+        return _mutate_bearings(rng, doc, text)
+    name = _pick(rng, list(sets))
+    s = sets[name]
+    if not isinstance(s, dict):
+        return f"planetary.{name} (not a table)"
+    choice = int(rng.integers(5))
+    if choice == 0:
+        s["planets"] = new = _pick(rng, (1, 0, -3, 2, 7, 101, 10**6, 2.5, "3", True, 10**400))
+        return f"planetary.{name}.planets = {new!r}"[:120]
+    if choice == 1:
+        s["angles"] = new = _pick(
+            rng,
+            (
+                [0.0],
+                [0.0, 0.0, 180.0],
+                [0.0, 120.0, 240.0, 300.0],
+                [0.0, math.nan, 9.0],
+                "0 120",
+                [0.0, 1e300, 2.0],
+                [],
+            ),
+        )
+        return f"planetary.{name}.angles = {new!r}"
+    members = [k for k, v in s.items() if isinstance(v, dict)]
+    if not members:
+        return _mutate_extreme_number(rng, doc, text)
+    m = _pick(rng, members)
+    table = s[m]
+    if choice == 2:
+        key = _pick(rng, list(table) + ["pin", "bearing", "teeth", "nope"])
+        table[key] = new = _pick(rng, EXTREMES + SWAPS + ("rigid", {"kr": 1e300, "kt": -1.0}))
+        return f"planetary.{name}.{m}.{key} = {new!r}"[:120]
+    if choice == 3 and table:
+        key = _pick(rng, list(table))
+        del table[key]
+        return f"delete planetary.{name}.{m}.{key}"
+    key = _pick(rng, list(table) or ["mass"])
+    table[key] = new = _pick(rng, UNIT_STRINGS)
+    return f"planetary.{name}.{m}.{key} = {new[:40]!r}"
+
+
+def _mutate_bearings(rng, doc, text):
+    bodies = _body_names(doc)
+    if not bodies:
+        return _mutate_deleted_key(rng, doc, text)
+    body = _pick(rng, bodies)
+    entry = {"body": body}
+    entry.update(
+        _pick(
+            rng,
+            (
+                {"kx": 1e8, "ky": 1e8},
+                {"kx": 1e300, "ky": 1e300},
+                {"kx": -1.0, "ky": 1e8},
+                {"kx": "4e8 N/m", "ky": "4e8 N/m"},
+                {"kx": "4e8 kg", "ky": 1e8},
+                {"kx": 1e8},
+                {"kx": 1e8, "ky": 1e8, "cx": 1e300},
+                {"kx": 1e8, "ky": 1e8, "name": body},
+                {"kx": math.nan, "ky": 1e8},
+                {},
+            ),
+        )
+    )
+    doc.setdefault("bearings", [])
+    if not isinstance(doc["bearings"], list):
+        doc["bearings"] = []
+    doc["bearings"].append(entry)
+    if rng.random() < 0.4:
+        for sec in ("gears", "inertias"):
+            if isinstance(doc.get(sec), dict) and isinstance(doc[sec].get(body), dict):
+                doc[sec][body]["bearing"] = "rigid"
+    return f"add [[bearings]] {entry!r}"
+
+
+DESIGN_VALUES = {
+    "module": (3e-3, "3 mm", "3 kg", -1.0, 0.0, 1e300, 1e-300, "3 (9**9**9)*mm", math.nan),
+    "face_width": (0.03, "30 mm", -0.03, 1e300, "30 s"),
+    "bore": (0.02, 1.0, -1.0, "20 mm", 1e300),
+    "material": (
+        "steel",
+        "unobtainium",
+        {"E": 2.1e11, "nu": 0.3, "density": 7850.0},
+        {"E": -1.0, "nu": 0.3, "density": 7850.0},
+        {"E": 2.1e11},
+        3,
+    ),
+    "teeth": (0, 5, 4, 10**6, 10**18, 23.5, -23, "23"),
+    "position": ([0.0, 0.0], [1e300, 0.0], ["0 mm", "1 m"], [0.0], "0 0", [math.nan, 0.0]),
+    "stiffness": ("iso6336", "ISO6336", 2e8, "2e8 N/m", "rigid"),
+}
+
+
+def _mutate_design(rng, doc, text):
+    tables = [
+        (sec, n)
+        for sec in ("gears",)
+        if isinstance(doc.get(sec), dict)
+        for n in doc[sec]
+        if isinstance(doc[sec][n], dict)
+    ]
+    meshes = [
+        ("meshes", i)
+        for i, m in enumerate(doc.get("meshes", []) if isinstance(doc.get("meshes"), list) else [])
+        if isinstance(m, dict)
+    ]
+    if not tables:
+        return _mutate_unit_string(rng, doc, text)
+    if meshes and rng.random() < 0.2:
+        sec, i = _pick(rng, meshes)
+        doc[sec][i]["stiffness"] = new = _pick(rng, DESIGN_VALUES["stiffness"])
+        return f"meshes[{i}].stiffness = {new!r}"
+    sec, n = _pick(rng, tables)
+    key = _pick(rng, tuple(k for k in DESIGN_VALUES if k != "stiffness"))
+    doc[sec][n][key] = new = copy.deepcopy(_pick(rng, DESIGN_VALUES[key]))
+    return f"{sec}.{n}.{key} = {new!r}"[:120]
+
+
+#: Mutation classes of the new surfaces (the old ones apply to their sources too).
+NEW_DOC_MUTATIONS = {
+    "unit_string": _mutate_unit_string,
+    "variation": _mutate_variation,
+    "planetary": _mutate_planetary,
+    "bearings": _mutate_bearings,
+    "design_data": _mutate_design,
+    "extreme_number": _mutate_extreme_number,
+    "swapped_type": _mutate_swapped_type,
+    "deleted_key": _mutate_deleted_key,
+    "unknown_name": _mutate_unknown_name,
+}
+NEW_MUTATIONS = tuple(NEW_DOC_MUTATIONS)
+
+
+def new_mutated_train(seed: int, index: int) -> tuple[str, str, str, bytes]:
+    """The ``index``-th mutated train file of the new surfaces of ``seed``.
+
+    Returns
+    -------
+    (source, mutation class, description, file bytes)
+    """
+    rng = np.random.default_rng([seed, index, 22])
+    srcs = new_sources()
+    name, text = srcs[int(rng.integers(len(srcs)))]
+    mutation = NEW_MUTATIONS[int(rng.integers(len(NEW_MUTATIONS)))]
+    doc = tomllib.loads(text)
+    got = NEW_DOC_MUTATIONS[mutation](rng, doc, text)
+    if isinstance(got, tuple):
+        return name, mutation, got[2], got[1].encode("utf-8")
+    return name, mutation, got, to_toml(doc).encode("utf-8")
+
+
+def _input_body(t) -> str | None:
+    """A body to drive: the declared drive's, else a toothed gear, else the first."""
+    if t.drive is not None:
+        return t.drive[0]
+    toothed = [b for b in t.bodies if t.graph.nodes[b].get("teeth")]
+    return (toothed or list(t.bodies) or [None])[0]
+
+
+#: The speed analyses a train-file case runs (one per case, by the case's index).
+SPEED_STAGES = ("speeds", "campbell", "runup", "stability", "simulate", "modes_at_speed")
+
+
+def analyse_new_file(path: Path, stage: str) -> list:
+    """Load, modes, a 20-point FRF, and one speed analysis (``stage``) at small sizes."""
+    t = gt.load(path)
+    m = t.modes()
+    out = [("modes.frequencies_hz", m.frequencies_hz), ("modes.shapes", m.shapes)]
+    out.append(("frf.values", gt.frf(t, (10.0, 20000.0, 20)).values))
+    body = _input_body(t)
+    if body is None:
+        return out
+    if stage == "speeds":
+        s = t.speeds(input=body, rpm=1500.0)
+        out.append(("speeds.rpm", list(s.rpm.values())))
+    elif stage == "campbell":
+        c = gt.campbell(t, input=body, rpm=(0.0, 1500.0, 12))
+        out.append(("campbell.natural_frequencies_hz", c.natural_frequencies_hz))
+    elif stage == "runup":
+        r = gt.runup(t, input=body, rpm=(100.0, 6000.0, 12))
+        out += [(f"runup.{m}", v["total"]) for m, v in r.mesh_force.items()]
+    elif stage == "stability":
+        if any(e.attrs.get("variation") for e in t.elements()):
+            s = gt.stability(t, input=body, rpm=(500.0, 6000.0, 8), damping=0.02)
+            out.append(("stability.max_multiplier", s.max_multiplier))
+    elif stage == "simulate":
+        s = gt.simulate(t, 0.005, input=body, rpm=1500.0)
+        out.append(("simulate.y", s.y))
+    else:
+        mm = t.modes(input=body, rpm=3000.0)
+        out.append(("modes_at_speed.frequencies_hz", mm.frequencies_hz))
+    return out
+
+
+#: The analyses' own errors that a train file may provoke and that name what they
+#: refuse without naming the file: the train's analysis (``train 'NAME'``) or the
+#: analysis by its name.
+ANALYSIS_NAMES = (
+    "train ",
+    "campbell",
+    "runup",
+    "stability",
+    "simulate",
+    "modes at speed",
+    "speeds",
+    "input",
+    "mesh",
+    "gear",
+    "rpm",
+)
+
+
+def new_train_case(
+    seed: int, index: int, workdir: Path, *, cli_every: int = 6, skip: tuple[str, ...] = ()
+) -> Case | None:
+    """Generate and run the ``index``-th mutated train file of the new surfaces; every
+    ``cli_every``-th also runs the matching command line. A case from a source named
+    in ``skip`` is not run (None)."""
+    source, mutation, desc, data = new_mutated_train(seed, index)
+    if source in skip:
+        return None
+    path = Path(workdir) / f"new_{seed}_{index}.toml"
+    path.write_bytes(data)
+    stage = SPEED_STAGES[index % len(SPEED_STAGES)]
+    names = (str(path), *ANALYSIS_NAMES)
+    outcome = run_guarded(lambda: analyse_new_file(path, stage), names=names)
+    cli = None
+    if cli_every and index % cli_every == 0:
+        try:
+            body = _input_body(gt.load(path))
+        except Exception:  # noqa: BLE001 - the library run above classified it
+            body = None
+        argv = {
+            "speeds": ["speeds", str(path), "--input", str(body), "--rpm", "1500"],
+            "campbell": ["campbell", str(path), "--input", str(body), "--rpm", "0:1500:12"],
+            "runup": ["runup", str(path), "--input", str(body), "--rpm", "100:6000:12"],
+            "stability": ["stability", str(path), "--input", str(body), "--rpm", "500:6000:8"],
+            "simulate": [
+                "simulate",
+                str(path),
+                "--input",
+                str(body),
+                "--rpm",
+                "1500",
+                "--duration",
+                "0.005",
+            ],
+            "modes_at_speed": ["modes", str(path), "--input", str(body), "--rpm", "3000"],
+        }[stage]
+        if index % (2 * cli_every) == 0 and stage != "simulate":
+            argv.append("--json")
+        if body is None:
+            argv = ["modes", str(path)]
+        cli = run_cli(argv, names=names)
+    repro = (
+        f"# {source}, {mutation}: {desc}\n"
+        f"# python benchmarks/bench_fuzz.py --seed {seed} --show-new-train {index}"
+    )
+    path.unlink(missing_ok=True)
+    return Case("new-train", index, mutation, f"{source}: {desc} [{stage}]", outcome, cli, repro)
+
+
+# ---- the command line's arguments
+
+_SPUR = str(ROOT / "examples" / "spur_pair_varying.toml")
+_PLANETARY = str(ROOT / "examples" / "planetary_3.toml")
+
+BAD_RPM_TEXT = (
+    "-5:10:3",
+    "0:1e300:5",
+    "1:2:99999999999999999999",
+    "100:200:100000000",
+    "1:2:" + "9" * 300,
+    "10:5:3",
+    "5:5:3",
+    "1:2",
+    "a:b:c",
+    "1:2:1.5",
+    "nan:10:3",
+    "0:inf:3",
+    "1:2:-3",
+    "1:2:0",
+    "",
+    ":::",
+    "1e-300:1e-299:3",
+    "100:6000:7",
+    "-100:-10:3",
+    "0:6000:2",
+)
+BAD_NUMBER_TEXT = (
+    "-1",
+    "0",
+    "1e300",
+    "1e-300",
+    "nan",
+    "inf",
+    "-inf",
+    "x",
+    "",
+    "1e309",
+    "9" * 400,
+    "-0",
+    "0.5",
+    "2",
+)
+
+
+def _cli_argv(rng, d: Path) -> tuple[list[str], tuple[str, ...]]:
+    """One bad command line and the fragments its error must name."""
+    cmd = _pick(
+        rng,
+        (
+            "modes",
+            "frf",
+            "speeds",
+            "campbell",
+            "runup",
+            "stability",
+            "simulate",
+            "latex",
+            "targets",
+        ),
+    )
+    train = _pick(rng, (_SPUR, _SPUR, _PLANETARY, "model-a"))
+    body = {"model-a": "driver", _PLANETARY: "s1.sun"}.get(train, "p")
+    if rng.random() < 0.1:
+        body = _pick(rng, ("nope", "", "ground", "-p"))
+    if cmd == "modes":
+        opt = _pick(rng, ("--rpm", "--input"))
+        if opt == "--rpm":
+            return ["modes", train, "--input", body, "--rpm", _pick(rng, BAD_NUMBER_TEXT)], (
+                "rpm",
+                "input",
+                body,
+            )
+        return ["modes", train, "--input", body, "--rpm"], ("rpm", "input")
+    if cmd == "frf":
+        opt = _pick(rng, ("--points", "--fmin", "--fmax", "--damping", "--harmonic"))
+        return ["frf", train, opt, _pick(rng, BAD_NUMBER_TEXT), "--points", "20"][
+            : 6 if opt != "--points" else 4
+        ], (opt.lstrip("-"), "frequenc", "damping", "harmonic", "points")
+    if cmd == "speeds":
+        return ["speeds", train, "--input", body, "--rpm", _pick(rng, BAD_NUMBER_TEXT)], (
+            "rpm",
+            "input",
+            body,
+        )
+    if cmd in ("campbell", "runup", "stability"):
+        argv = [cmd, train, "--input", body, "--rpm", _pick(rng, BAD_RPM_TEXT)]
+        names = ["rpm", "input", body, "stability", "variation"]
+        extra = _pick(rng, ("", "--damping", "--orders", "--load", "--top"))
+        if extra == "--damping" and cmd != "campbell":
+            argv += ["--damping", _pick(rng, BAD_NUMBER_TEXT)]
+            names.append("damping")
+        elif extra == "--orders" and cmd != "stability":
+            argv += ["--orders", _pick(rng, ("0", "-1", "1,x", "1,2,3", "9" * 300, "1.5", ""))]
+            names.append("orders")
+        elif extra == "--load" and cmd == "runup":
+            argv += ["--load", _pick(rng, ("1e300", "-1", "p-g=x", "nope=1", "nan", "500"))]
+            names += ["load", "mesh"]
+        elif extra == "--top" and cmd == "campbell":
+            argv += ["--top", _pick(rng, ("-1", "0", "x", "9" * 300))]
+            names.append("top")
+        if rng.random() < 0.5:
+            argv[5] = _pick(rng, ("100:6000:12", "500:12000:10"))
+        return argv, tuple(names)
+    if cmd == "simulate":
+        argv = ["simulate", train, "--input", body, "--rpm", "1500", "--duration", "0.005"]
+        opt = _pick(rng, ("--rpm", "--duration", "--steps", "--damping", "--backlash", "--load"))
+        value = {
+            "--backlash": _pick(rng, ("50 um", "-1", "nan", "50 kg", "1e300", "3 (9**9**9)*m")),
+            "--load": _pick(
+                rng,
+                (
+                    "motor=1e300,load=-1e300",
+                    "p=1",
+                    "x",
+                    "motor=nan,load=1",
+                    "motor=1,load=2.65",
+                    "nope=1,load=1",
+                ),
+            ),
+        }.get(opt, _pick(rng, BAD_NUMBER_TEXT))
+        if opt in argv:
+            argv[argv.index(opt) + 1] = value
+        else:
+            argv += [opt, value]
+        return argv, (opt.lstrip("-"), "steps_per_period", "input", body, "simulate", "mesh")
+    if cmd == "latex":
+        return ["latex", "model-a", "--split", _pick(rng, ("0", "-2", "x", "9" * 300))], ("split",)
+    # output targets: existing, dangling symlinks, folders, missing folders
+    target = _pick(rng, ("exists", "dangling", "dir", "missing", "ok"))
+    suffix = _pick(rng, (".png", ".csv", ".tex"))
+    path = {
+        "exists": d / f"e{suffix}",
+        "dangling": d / f"dangling{suffix}",
+        "dir": d,
+        "missing": d / "no" / f"x{suffix}",
+        "ok": d / f"new{rng.integers(1 << 30)}{suffix}",
+    }[target]
+    force = ["--force"] if rng.random() < 0.3 else []
+    which = _pick(rng, ("frf-plot", "frf-csv", "latex", "campbell", "stability"))
+    argv = {
+        "frf-plot": ["frf", "model-a", "--points", "20", "--plot", str(path)],
+        "frf-csv": ["frf", "model-a", "--points", "20", "--csv", str(path)],
+        "latex": ["latex", "model-a", "-o", str(path)],
+        "campbell": ["campbell", _SPUR, "--input", "p", "--rpm", "0:6000:12", "--plot", str(path)],
+        "stability": [
+            "stability",
+            _SPUR,
+            "--input",
+            "p",
+            "--rpm",
+            "500:6000:8",
+            "--plot",
+            str(path),
+        ],
+    }[which]
+    return argv + force, (str(path), "exists", "symlink", "directory", "folder", "format")
+
+
+def cli_case(seed: int, index: int) -> Case:
+    """Run the ``index``-th bad command line of ``seed`` (the new surfaces' commands)."""
+    rng = np.random.default_rng([seed, index, 7])
+    with tempfile.TemporaryDirectory() as tmp:
+        d = Path(tmp)
+        (d / "e.png").write_text("x")
+        (d / "e.csv").write_text("x")
+        (d / "e.tex").write_text("x")
+        for s in (".png", ".csv", ".tex"):
+            (d / f"dangling{s}").symlink_to(d / f"nowhere{s}")
+        argv, names = _cli_argv(rng, d)
+        # an error about the train itself (no teeth, no variation) names the train
+        outcome = run_cli(argv, names=names + ("train ",))
+        left = sorted(p.name for p in d.iterdir() if TEMP_LEFT.search(p.name))
+        if left and outcome.kind in ("ok", "clean_error"):
+            outcome = Outcome("escape", "escape:temporary-left", f"left {left}", outcome.warned)
+    repro = f"# python benchmarks/bench_fuzz.py --seed {seed} --show-cli {index}"
+    shown = " ".join(a if len(a) < 40 else a[:20] + "..." for a in argv)
+    return Case("cli", index, argv[0], f"geartrain {shown}", outcome, None, repro)
+
+
+#: A temporary a writer left behind (a named temporary or a results folder).
+TEMP_LEFT = re.compile(r"^\.|\.tmp$")
+
+
+# ---- the Python API of the speed analyses
+
+BAD_RPM = (
+    (100.0, 200.0, 99999999999999999999),
+    (100.0, 200.0, 10**300),
+    (100.0, 200.0, 100_000_000),
+    (0.0, 1e300, 5),
+    (-5.0, 10.0, 3),
+    (10.0, 5.0, 3),
+    (1.0, 2.0),
+    (1.0, 2.0, 1.5),
+    (math.nan, 10.0, 3),
+    (0.0, math.inf, 3),
+    "0:6000:10",
+    None,
+    3000.0,
+    (1e-300, 1e-299, 3),
+    (100.0, 6000.0, 12),
+    (100.0, 6000.0, 12),
+    np.array([100.0, 6000.0, 12]),
+    (True, 10.0, 3),
+    (100.0, 6000.0, np.int64(12)),
+)
+
+
+def _api_speed(rng):
+    what = _pick(
+        rng,
+        (
+            "campbell",
+            "runup",
+            "stability",
+            "stability_chart",
+            "simulate",
+            "modes_at_speed",
+            "speeds",
+            "stability_fourier",
+        ),
+    )
+    source = _pick(rng, (_SPUR, _SPUR, _PLANETARY))
+    body = "p" if source == _SPUR else "s1.sun"
+    kw: dict = {}
+    part = "rpm"
+    rpm = _pick(rng, BAD_RPM)
+    if rng.random() < 0.15:
+        body = _pick(rng, BAD_NAMES)
+        part = "input"
+    if what in ("runup", "stability", "stability_chart", "simulate") and rng.random() < 0.4:
+        kw["damping"] = _pick(rng, BAD_DAMPING + (1e300, 1e-300, 1e3))
+        part = "damping"
+        rpm = (500.0, 6000.0, 8)
+    if what == "stability" and rng.random() < 0.3:
+        kw = {"harmonics": _pick(rng, (10**6, 0, -1, 1.5, 10**300, 6, None))}
+        part, rpm = "harmonics", (500.0, 6000.0, 8)
+    if what in ("campbell", "runup") and rng.random() < 0.3:
+        kw = {"orders": _pick(rng, ((0,), (-1,), (10**300,), (1, 2), "1,2", (), (1.5,), None))}
+        part, rpm = "orders", (100.0, 6000.0, 12)
+
+    def action():
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            t = gt.load(source)
+        if what == "campbell":
+            return [("c", gt.campbell(t, input=body, rpm=rpm, **kw).natural_frequencies_hz)]
+        if what == "runup":
+            r = gt.runup(t, input=body, rpm=rpm, **kw)
+            return [(f"runup.{m}", v["total"]) for m, v in r.mesh_force.items()]
+        if what == "stability":
+            return [("s", gt.stability(t, input=body, rpm=rpm, **kw).max_multiplier)]
+        if what == "stability_fourier":
+            n = int(_pick(rng, (10, 600, 10_000)))
+            if source == _SPUR:
+                t.set("p-g", "variation", {"model": "fourier", "cos": [1e-5] * n})
+            return [
+                (
+                    "s",
+                    gt.stability(
+                        t, input=body, rpm=(500.0, 1000.0, 3), damping=0.01
+                    ).max_multiplier,
+                )
+            ]
+        if what == "stability_chart":
+            vary = _pick(
+                rng,
+                (
+                    ("damping", [0.01, 0.02]),
+                    ("damping", [1e300, 0.1]),
+                    ("p-g", "stiffness", [1e8, 1e300]),
+                    ("damping", [0.01]),
+                    ("p-g", "variation.contact_ratio", [1.4, 1.6]),
+                    "damping",
+                ),
+            )
+            return [
+                ("sc", gt.stability_chart(t, input=body, rpm=rpm, vary=vary, **kw).max_multiplier)
+            ]
+        if what == "simulate":
+            n = rpm[1] if isinstance(rpm, tuple) and len(rpm) > 1 else rpm
+            s = gt.simulate(
+                t,
+                _pick(rng, (0.005, 0.005, -1.0, math.nan, 1e300, 10**400)),
+                input=body,
+                rpm=n,
+                **kw,
+            )
+            return [("y", s.y)]
+        if what == "modes_at_speed":
+            n = rpm[1] if isinstance(rpm, tuple) and len(rpm) > 1 else rpm
+            return [("m", t.modes(input=body, rpm=n).frequencies_hz)]
+        n = rpm[1] if isinstance(rpm, tuple) and len(rpm) > 1 else rpm
+        return [("sp", list(t.speeds(input=body, rpm=n).rpm.values()))]
+
+    names = {
+        "rpm": ("rpm", "speed", "duration", "input"),
+        "input": ("input", str(body), "body", "rpm"),
+        "damping": ("damping", "rpm", "duration"),
+        "harmonics": ("harmonics",),
+        "orders": ("orders",),
+    }[part] + ("Fourier", "vary", "stability_chart", "teeth", "train ", "variation")
+    return f"{what}({part}: rpm={rpm!r}, {kw!r}, input={body!r})"[:200], action, names
+
+
+def new_api_case(seed: int, index: int) -> Case:
+    """Make and run the ``index``-th bad call of the speed analyses' API."""
+    rng = np.random.default_rng([seed, index, 5])
+    desc, action, names = _api_speed(rng)
+    outcome = run_guarded(action, names=names)
+    repro = f"# python benchmarks/bench_fuzz.py --seed {seed} --show-new-api {index}\n# {desc}"
+    return Case("new-api", index, desc.partition("(")[0], desc, outcome, None, repro)
+
+
+def warm_up() -> None:
+    """Run each kind of analysis once, so that imports and compiled kernels are loaded
+    before the first timed case (a cold start is not a case's slowness)."""
+    import os
+
+    os.environ.setdefault("MPLBACKEND", "Agg")
+    with warnings.catch_warnings(), tempfile.TemporaryDirectory() as d:
+        warnings.simplefilter("ignore")
+        for stage in SPEED_STAGES:
+            path = Path(d) / "w.toml"
+            path.write_text(new_sources()[6][1], encoding="utf-8")  # the varying spur pair
+            try:
+                analyse_new_file(path, stage)
+            except gt.GearTrainError:
+                pass
+        run_cli(["frf", "model-a", "--points", "20", "--plot", str(Path(d) / "w.png")])
+        run_cli(["latex", "model-a"])

@@ -76,3 +76,49 @@ def test_slow_cases_are_caught():
         return []
 
     assert fuzz.run_guarded(action, timeout=0.2).kind == "slow"
+
+
+# the new surfaces (issue 22): planetary sets, bearings, units, design data, variation
+# tables, every command's arguments and the speed analyses' API, a seeded subset
+NEW_SEED = 22
+NEW_TRAIN_CASES = 120
+CLI_CASES = 60
+NEW_API_CASES = 100
+
+
+@pytest.fixture(scope="module")
+def _warm():
+    fuzz.warm_up()
+
+
+def test_new_surface_train_files_end_cleanly(tmp_path, _warm):
+    # the wind turbine's Campbell diagram at speed solves one eigenproblem per crossing
+    # (some 350): seconds of legitimate work, measured by benchmarks/bench_fuzz.py only
+    cases = [fuzz.new_train_case(NEW_SEED, i, tmp_path, skip=("wind_turbine.toml",))
+             for i in range(NEW_TRAIN_CASES)]  # fmt: skip
+    cases = [c for c in cases if c is not None]
+    assert not fuzz.bad_cases(cases), _failures(cases)
+    counts = fuzz.summary(cases)
+    assert set(counts["per_class"]) == set(fuzz.NEW_MUTATIONS)
+    assert counts["total"]["ok"] > 0 and counts["total"]["clean_error"] > 0
+    assert sum(counts["cli"].values()) >= len(cases) // 8
+
+
+def test_command_lines_end_cleanly(_warm):
+    cases = [fuzz.cli_case(NEW_SEED, i) for i in range(CLI_CASES)]
+    assert not fuzz.bad_cases(cases), _failures(cases)
+    counts = fuzz.summary(cases)
+    assert counts["total"]["ok"] > 0 and counts["total"]["clean_error"] > 0
+
+
+def test_speed_analysis_calls_end_cleanly(_warm):
+    cases = [fuzz.new_api_case(NEW_SEED, i) for i in range(NEW_API_CASES)]
+    assert not fuzz.bad_cases(cases), _failures(cases)
+    counts = fuzz.summary(cases)
+    assert counts["total"]["ok"] > 0 and counts["total"]["clean_error"] > 0
+    assert len(counts["per_class"]) >= 6
+
+
+def test_new_generation_is_seeded():
+    assert fuzz.new_mutated_train(NEW_SEED, 7) == fuzz.new_mutated_train(NEW_SEED, 7)
+    assert fuzz.new_mutated_train(NEW_SEED, 7) != fuzz.new_mutated_train(NEW_SEED + 1, 7)

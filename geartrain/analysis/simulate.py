@@ -736,13 +736,14 @@ def _run(model: _Model, rpm, duration, transient, steps_per_period, allow_coarse
     hz, f_ref = model.frequencies(rpm)
     N = model.steps(f_ref, steps_per_period, allow_coarse)
     dt = 1.0 / (f_ref * N)
-    n_steps = max(1, int(round(duration / dt)))
-    if n_steps > MAX_STEPS or n_steps * model.n > MAX_VALUES:
+    steps = duration / dt  # a float: a duration of 1e300 s is refused, never printed whole
+    if steps > MAX_STEPS or steps * model.n > MAX_VALUES:
         raise ResourceError(
-            f"{_where(model.train)}: {n_steps} steps of {model.n} coordinates exceed the "
+            f"{_where(model.train)}: {steps:.3g} steps of {model.n} coordinates exceed the "
             f"limit ({MAX_STEPS} steps, {MAX_VALUES} values): simulate less time or fewer "
             "steps per period"
         )
+    n_steps = max(1, int(round(steps)))
     _require_memory(model, n_steps, duration)
     if transient is None:
         transient = math.floor(n_steps / N / 2) * N * dt
@@ -805,12 +806,20 @@ def _check_finite(model: _Model, y: np.ndarray) -> None:
     its inputs, never printed as ``inf``."""
     with np.errstate(all="ignore"):
         top = float(np.max(np.abs(y), initial=0.0))
-    if not math.isfinite(top) or top > MAX_OUTPUT:
+    if math.isfinite(top) and top <= MAX_OUTPUT:
+        return
+    zeta = np.asarray(getattr(model.damping, "zeta", 0.0), dtype=float)
+    if zeta.size and np.max(zeta) > 1e3:
         raise ParameterError(
-            f"{_where(model.train)}: the response reaches {top:.3g}, beyond what can be "
-            f"computed with (> {MAX_OUTPUT:g}: its squares overflow); the load or the "
-            "excitation is out of range: check load, backlash and the meshes' ste"
+            f"{_where(model.train)}: damping = {float(np.max(zeta))!r} (a modal damping "
+            "ratio) is beyond any physical damping: the integration does not stay finite; "
+            "give a ratio well below 1"
         )
+    raise ParameterError(
+        f"{_where(model.train)}: the response reaches {top:.3g}, beyond what can be "
+        f"computed with (> {MAX_OUTPUT:g}: its squares overflow); the load or the "
+        "excitation is out of range: check load, backlash and the meshes' ste"
+    )
 
 
 def _inputs_at_times(model: _Model, hz, t):

@@ -273,9 +273,17 @@ def _datum_to_si(component: str, key: str, value: Any, dim: Any, units: str) -> 
         if isinstance(value, str) and not _NUMBER.match(value):
             return value  # a token, or a slip its own check names
         return to_unit(component, key, value, unit_of(dim, DEFAULT_SYSTEM))
-    if isinstance(value, (int, float)) and math.isfinite(value):
+    if isinstance(value, (int, float)) and _finite(value):
         return to_si(value, dim, units)
     return value  # not a number: the datum's own check names it
+
+
+def _finite(x: int | float) -> bool:
+    """Whether a number is a finite double (an int beyond the float range is not)."""
+    try:
+        return math.isfinite(x)
+    except OverflowError:
+        return False
 
 
 def design_to_si(component: str, data: Mapping, dims: Mapping, units: str) -> dict:
