@@ -82,8 +82,8 @@ def test_scaling_every_stiffness_scales_omega_squared(t, s):
         if isinstance(b, dict):
             t.set(g, "bearing.kx", b["kx"] * s)
             t.set(g, "bearing.ky", b["ky"] * s)
-    for _, _, d in list(t.iter_meshes()) + list(t.iter_shafts()):
-        d["stiffness"] *= s
+    for name in t.meshes + t.shafts:  # writes go through the train's methods
+        t.set(name, "stiffness", t.element(name).attrs["stiffness"] * s)
     _eig_close(t.modes().omega2, s * w0)
 
 

@@ -27,7 +27,7 @@ from geartrain.analysis.orders import input_series
 from geartrain.analysis.response import VECTOR, Response, frequency_grid
 from geartrain.errors import GearTrainError, ParameterError, TopologyError, warn
 from geartrain.numeric import kernels
-from geartrain.numeric.assembly import assemble, element_groups, require_dense
+from geartrain.numeric.assembly import System, element_groups, prepare, require_dense
 from geartrain.numeric.channels import build_channels, lines_of_action, output_kinds
 from geartrain.quantities.memory import require
 
@@ -300,7 +300,8 @@ class HarmonicAnalysis:
 
     Parameters
     ----------
-    train : GearTrain
+    train : GearTrain or System
+        The train, or its prepared system (:func:`geartrain.numeric.assembly.prepare`).
     damping : float, ModalDamping, RayleighDamping, ElementDamping or "element"
         A bare number is a modal damping ratio for every flexible mode.
     outputs : list of str, optional
@@ -332,18 +333,19 @@ class HarmonicAnalysis:
         input: str | None = None,
         rpm: float | None = None,
     ):
-        from geartrain.model.train import GearTrain
-
-        if not isinstance(train, GearTrain):
-            raise ParameterError(f"train must be a GearTrain, got {type(train).__name__} {train!r}")
+        if not isinstance(train, System):
+            if not hasattr(train, "snapshot"):
+                raise ParameterError(
+                    f"train must be a GearTrain, got {type(train).__name__} {train!r}"
+                )
         damping = resolve(damping)
         check_rigid_tol(rigid_tol)
         _requested_kinds(outputs)  # a bad request is refused before any numerics
-        require_dense(len(train.dofs))
-        groups = element_groups(train)
-        train.validate(groups)
-        speed = _check_speed(train, input, rpm)
-        self._prepare(train, damping, assemble(train, groups, validate=False), outputs, rigid_tol)
+        if not isinstance(train, System):
+            require_dense(len(train.dofs))
+        system = prepare(train)
+        speed = _check_speed(system.train, input, rpm)
+        self._prepare(system.train, damping, system, outputs, rigid_tol)
         if speed is not None:
             self._per_response = speed[1] is None
             self._at_speed(*speed)

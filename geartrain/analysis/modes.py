@@ -408,9 +408,9 @@ def modal_analysis(train: GearTrain, rigid_tol: float = RIGID_TOL) -> Modes:
     >>> m.n_rigid, round(float(m.frequencies_hz[-1]))
     (1, 7704)
     """
-    from geartrain.numeric.assembly import assemble
+    from geartrain.numeric.assembly import prepare
 
-    return modes_of_system(assemble(train), rigid_tol)
+    return modes_of_system(prepare(train), rigid_tol)
 
 
 provide("modes", modal_analysis)

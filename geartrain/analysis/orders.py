@@ -60,7 +60,7 @@ def input_series(train, inputs) -> dict[int, np.ndarray]:
         k, fname, tables = found[(kname, inp)]
         if not tables:
             continue
-        attrs = train.graph.nodes[name] if k.is_body else train.element(name).attrs
+        attrs = train.body(name) if k.is_body else train.element(name).attrs
         for t in tables:
             table = attrs.get(t.name)
             if table is None:

@@ -293,5 +293,6 @@ def add_planetary(
             built.ring_phases.append(phases[1])
     except GearTrainError as err:
         raise type(err)(f"{where}: {err}") from None
-    train.graph, train._elements = scratch.graph, scratch._elements
+    train._writable()
+    train._graph, train._elements = scratch._graph, scratch._elements
     return built

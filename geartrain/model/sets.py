@@ -90,7 +90,7 @@ def _param(train, element, name: str) -> float:
     """The value of a kind's energy parameter ``name`` for one element (its own field,
     or a field of the body at the end the parameter reads), as the energies see it."""
     p = KINDS[element.kind].params[name]
-    attrs = element.attrs if p.end is None else train.graph.nodes[element.ends[p.end]]
+    attrs = element.attrs if p.end is None else train.body(element.ends[p.end])
     return p.scale * attrs[p.field]
 
 
@@ -132,9 +132,9 @@ def _partners(train, carrier: str, planets: tuple[str, ...]):
     partners = {"sun_mesh": set(), "ring_mesh": set()}
     patterns = set()
     members = set(planets) | {carrier}
+    g = train.graph  # a read-only copy, once
     for p in planets:
         pattern = []
-        g = train.graph
         for a, b, name in list(g.in_edges(p, keys=True)) + list(g.out_edges(p, keys=True)):
             part = KINDS[g.edges[a, b, name]["kind"]].planetary
             other = a if b == p else b

@@ -9,10 +9,10 @@ from geartrain.components import KINDS
 def radii(train) -> dict[str, float]:
     """Drawing radius of every body: its kind's ``draw_radius`` field, or a third of the
     largest such radius for kinds without one (an inertia's square)."""
-    g = train.graph
     own = {}
     for n in train.bodies:
-        field = KINDS[g.nodes[n]["kind"]].draw_radius
-        own[n] = g.nodes[n][field] if field else None
+        d = train.body(n)
+        field = KINDS[d["kind"]].draw_radius
+        own[n] = d[field] if field else None
     big = max([r for r in own.values() if r] or [1.0])
     return {n: (r if r else 0.35 * big) for n, r in own.items()}

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import copy
 from collections.abc import Iterator, Mapping
+from types import MappingProxyType
 from typing import Any, NamedTuple
 
 import networkx as nx
@@ -39,12 +40,12 @@ __all__ = ["GROUND", "Element", "GearTrain", "describe", "inline_kind", "is_inli
 
 class Element(NamedTuple):
     """One element: its name, kind, the bodies at its ends (in the kind's role order)
-    and its attribute dict (live: edits change the train)."""
+    and its attributes (a read-only view: change a field with :meth:`GearTrain.set`)."""
 
     name: str
     kind: str
     ends: tuple[str, ...]
-    attrs: dict
+    attrs: Mapping
 
 
 def describe(kind: str, name: str) -> str:
@@ -80,17 +81,62 @@ class GearTrain:
 
     def __init__(self, name: str = "gear train", units: str = ""):
         system = check_units(str(name), units)
-        self.graph = nx.MultiDiGraph(name=str(name), units=system)
+        self._graph = nx.MultiDiGraph(name=str(name), units=system)
         self._elements: dict[str, tuple[str, str]] = {}
 
     # ------------------------------------------------------------------ properties
     @property
+    def graph(self) -> nx.MultiDiGraph:
+        """The train's graph, read-only: a frozen copy (writing to it, or to its
+        attribute dicts, cannot change the train; change it through the train's
+        methods: :meth:`add_body`, :meth:`add_element`, :meth:`set` ...)."""
+        return nx.freeze(copy.deepcopy(self._graph))
+
+    @property
+    def frozen(self) -> bool:
+        """Whether this train is a snapshot that refuses changes (:meth:`snapshot`)."""
+        return self.__dict__.get("_frozen", False)
+
+    @property
+    def stale(self) -> bool:
+        """Whether a declared drive has elements to place that were added since
+        (:meth:`set_drive`); an analysis then reads a refreshed snapshot."""
+        return bool(self._graph.graph.get("stale"))
+
+    def snapshot(self) -> GearTrain:
+        """The train as it is now, frozen: what a prepared system reads.
+
+        The copy is independent of this train (changing one never changes the other)
+        and refuses changes; a declared drive's pending placements
+        (:meth:`set_drive`) are made on the copy, so reading never mutates this train.
+
+        Returns
+        -------
+        GearTrain
+            A frozen train (``self`` if this one is frozen already).
+        """
+        if self.frozen:
+            return self
+        snap = self.copy()
+        if snap.stale:
+            snap._refresh(check=False)
+        snap._frozen = True
+        return snap
+
+    def _writable(self) -> None:
+        if self.frozen:
+            raise TopologyError(
+                f"train {self.name!r} is a frozen snapshot of a prepared system: change "
+                "the train it was made from (train.copy() gives a writable one)"
+            )
+
+    @property
     def name(self) -> str:
-        return self.graph.graph["name"]
+        return self._graph.graph["name"]
 
     @property
     def units(self) -> str:
-        return self.graph.graph["units"]
+        return self._graph.graph["units"]
 
     def __repr__(self) -> str:
         counts = []
@@ -121,6 +167,7 @@ class GearTrain:
         **fields
             The kind's fields.
         """
+        self._writable()
         self._kind(kind, body=True)
         check_name(kind, name)
         comp = describe(kind, name)
@@ -141,7 +188,7 @@ class GearTrain:
             for sk, values in supports:
                 self.add_element(sk.name, name, name=sk.file.inline_name.format(name), **values)
         except Exception:
-            self.graph.remove_node(name)
+            self._graph.remove_node(name)
             raise
 
     def _new_body(self, kind: str, name: str, fixed, fields: dict) -> None:
@@ -150,8 +197,8 @@ class GearTrain:
         comp = describe(kind, name)
         if name == GROUND:
             raise TopologyError(f"{kind} name {GROUND!r} is reserved for the ground node")
-        if name in self.graph:
-            other = self.graph.nodes[name]["kind"]
+        if name in self._graph:
+            other = self._graph.nodes[name]["kind"]
             raise TopologyError(f"duplicate node name {name!r}: already used by a {other}")
         self._check_unknown(k, comp, fields)
         fields, tables = _split_tables(k, fields)
@@ -166,7 +213,7 @@ class GearTrain:
             raise TopologyError(f"{comp}: cannot fix {bad}: its coordinates are {k.coords}")
         if fixed:
             attrs["fixed"] = fixed
-        self.graph.add_node(name, kind=kind, **attrs)
+        self._graph.add_node(name, kind=kind, **attrs)
 
     def add_element(self, kind: str, *ends: str, name: str | None = None, **fields) -> str:
         """Add an element of a registered element kind between bodies.
@@ -188,6 +235,7 @@ class GearTrain:
         str
             The element's name.
         """
+        self._writable()
         k = self._kind(kind, body=False)
         ends = tuple(ends)
         if len(ends) == len(k.ends) - 1 and k.ground_end == len(k.ends) - 1:
@@ -207,10 +255,10 @@ class GearTrain:
         comp = describe(kind, name)
         if name in self._elements:
             a, b = self._elements[name]
-            other = self.graph.edges[a, b, name]["kind"]
+            other = self._graph.edges[a, b, name]["kind"]
             raise TopologyError(f"duplicate element name {name!r} ({other} {a}-{b})")
         self._check_ends(k, comp, ends)
-        ends_attrs = tuple((e, self.graph.nodes[e]) for e in ends if e != GROUND)
+        ends_attrs = tuple((e, self._graph.nodes[e]) for e in ends if e != GROUND)
         self._check_unknown(k, comp, fields)
         fields, tables = _split_tables(k, fields)
         given = dict(fields)
@@ -218,12 +266,12 @@ class GearTrain:
         attrs = k.checked_fields(comp, fields, self.units)
         _keep_design(k, attrs, data, derived, geometry, given)
         attrs.update(k.checked_tables(comp, tables, attrs))
-        if GROUND in ends and GROUND not in self.graph:
-            self.graph.add_node(GROUND, kind="ground")
-        self.graph.add_edge(ends[0], ends[1], key=name, kind=kind, name=name, **attrs)
+        if GROUND in ends and GROUND not in self._graph:
+            self._graph.add_node(GROUND, kind="ground")
+        self._graph.add_edge(ends[0], ends[1], key=name, kind=kind, name=name, **attrs)
         self._elements[name] = (ends[0], ends[1])
         if self.drive is not None:  # the kinematics changed: place the meshes again
-            self.graph.graph["stale"] = True
+            self._graph.graph["stale"] = True
         return name
 
     @staticmethod
@@ -258,13 +306,13 @@ class GearTrain:
                         f"{comp}: its {k.ends[i]} cannot be {GROUND!r} (ground may be {where})"
                     )
                 continue
-            if end not in self.graph:
+            if end not in self._graph:
                 known = ", ".join(repr(n) for n in self.bodies) or "none yet"
                 raise TopologyError(f"{comp}: unknown node {end!r} (known nodes: {known})")
         for i, end in enumerate(ends):
             if end == GROUND:
                 continue
-            body = kind_of(self.graph.nodes[end]["kind"])
+            body = kind_of(self._graph.nodes[end]["kind"])
             if not _fits(k, i, body):
                 fits = [b.name for b in KINDS.values() if b.is_body and _fits(k, i, b)]
                 every = [
@@ -295,7 +343,7 @@ class GearTrain:
         if k.unique_pair:
             a, b = ends[0], ends[1]
             for u, v in ((a, b), (b, a)):
-                for other, d in (self.graph.get_edge_data(u, v) or {}).items():
+                for other, d in (self._graph.get_edge_data(u, v) or {}).items():
                     if KINDS[d["kind"]].unique_pair:
                         rivals = " or ".join(x.name for x in KINDS.values() if x.unique_pair)
                         raise TopologyError(
@@ -608,7 +656,7 @@ class GearTrain:
     # ------------------------------------------------------------------ queries
     def bodies_of(self, kind: str) -> list[str]:
         """Body names of ``kind``, in insertion order."""
-        return [n for n, d in self.graph.nodes(data=True) if d["kind"] == kind]
+        return [n for n, d in self._graph.nodes(data=True) if d["kind"] == kind]
 
     @property
     def gears(self) -> list[str]:
@@ -623,20 +671,37 @@ class GearTrain:
     @property
     def bodies(self) -> list[str]:
         """Every node that carries DOFs, in insertion order."""
-        return [n for n, d in self.graph.nodes(data=True) if d["kind"] != "ground"]
+        return [n for n, d in self._graph.nodes(data=True) if d["kind"] != "ground"]
 
-    def body(self, name: str) -> dict:
+    def body(self, name: str) -> Mapping:
         """The attribute dict of body ``name``."""
-        if name == GROUND or name not in self.graph:
+        if name == GROUND or name not in self._graph:
             raise TopologyError(f"no body named {name!r} (known: {self.bodies})")
-        return self.graph.nodes[name]
+        return MappingProxyType(self._graph.nodes[name])
 
     def elements(self, kind: str | None = None) -> list[Element]:
         """Every element (of ``kind``), in graph order (by first end, then insertion)."""
         out = []
-        for a, b, name, d in self.graph.edges(keys=True, data=True):
+        for a, b, name, d in self._graph.edges(keys=True, data=True):
             if kind is None or d["kind"] == kind:
-                out.append(Element(name, d["kind"], (a, b), d))
+                out.append(Element(name, d["kind"], (a, b), MappingProxyType(d)))
+        return out
+
+    def inventory(self) -> dict[str, list[tuple[str, tuple[str, ...], Mapping]]]:
+        """Every component by kind, read in one pass: ``{kind: [(name, ends, attrs)]}``,
+        bodies (``ends = (name,)``) in insertion order, elements in graph order; the
+        attributes read-only. What assembly groups.
+
+        Returns
+        -------
+        dict
+        """
+        out: dict[str, list] = {}
+        for n, d in self._graph.nodes(data=True):
+            if d["kind"] != "ground":
+                out.setdefault(d["kind"], []).append((n, (n,), MappingProxyType(d)))
+        for a, b, name, d in self._graph.edges(keys=True, data=True):
+            out.setdefault(d["kind"], []).append((name, (a, b), MappingProxyType(d)))
         return out
 
     def names_of(self, kind: str) -> list[str]:
@@ -651,8 +716,8 @@ class GearTrain:
             raise TopologyError(
                 f"no element named {name!r} (known: {list(self._elements)})"
             ) from None
-        d = self.graph.edges[a, b, name]
-        return Element(name, d["kind"], (a, b), d)
+        d = self._graph.edges[a, b, name]
+        return Element(name, d["kind"], (a, b), MappingProxyType(d))
 
     def has_element(self, name: str) -> bool:
         return isinstance(name, str) and name in self._elements
@@ -705,7 +770,7 @@ class GearTrain:
 
     def coords(self, node: str) -> tuple[str, ...]:
         """The DOF coordinates a node carries (``()`` for ground)."""
-        d = self.graph.nodes[node]
+        d = self._graph.nodes[node]
         if d["kind"] == "ground":
             return ()
         fixed = d.get("fixed", ())
@@ -720,7 +785,7 @@ class GearTrain:
     def copy(self) -> GearTrain:
         """An independent deep copy."""
         new = GearTrain.__new__(GearTrain)
-        new.graph = copy.deepcopy(self.graph)
+        new._graph = copy.deepcopy(self._graph)
         new._elements = dict(self._elements)
         return new
 
@@ -740,8 +805,8 @@ class GearTrain:
             raise TopologyError(
                 f"a field is addressed as (component, field) strings, got {(component, field)!r}"
             )
-        if component in self.graph and component != GROUND:
-            d = self.graph.nodes[component]
+        if component in self._graph and component != GROUND:
+            d = self._graph.nodes[component]
             k = kind_of(d["kind"])
             head, _, rest = field.partition(".")
             sk = inline_kind(head) if rest else None
@@ -759,7 +824,7 @@ class GearTrain:
             if field in k.field_names:
                 return ("body", component, field)
             other = (
-                self.graph.edges[self._elements[component] + (component,)]
+                self._graph.edges[self._elements[component] + (component,)]
                 if (self.has_element(component))
                 else None
             )
@@ -780,9 +845,9 @@ class GearTrain:
     def attrs_of(self, role: str, name: str) -> dict:
         """The attribute dict of a body or element, as :meth:`resolve` names it."""
         if role == "body":
-            return self.graph.nodes[name]
+            return self._graph.nodes[name]
         a, b = self._elements[name]
-        return self.graph.edges[a, b, name]
+        return self._graph.edges[a, b, name]
 
     def check(self, component: str, field: str, value: Any) -> float:
         """Validate a new value of ``(component, field)`` without setting it."""
@@ -815,6 +880,7 @@ class GearTrain:
             unit (``"50 mm"``, a pint Quantity); design data are stored in SI
             (``None`` removes a design-data key or a table).
         """
+        self._writable()
         d = self._table_owner(component, field)
         if d is not None:
             k = kind_of(d["kind"])
@@ -864,8 +930,8 @@ class GearTrain:
         """``(role, name)`` if ``field`` is a design-data key of ``component``'s kind."""
         if not isinstance(component, str) or not isinstance(field, str):
             return None
-        if component in self.graph and component != GROUND:
-            k = kind_of(self.graph.nodes[component]["kind"])
+        if component in self._graph and component != GROUND:
+            k = kind_of(self._graph.nodes[component]["kind"])
             if k.design is not None and field in k.design.keys:
                 return ("body", component)
         if self.has_element(component):
@@ -914,7 +980,7 @@ class GearTrain:
         comp = describe(k.name, name)
         ends = ()
         if role == "element":
-            ends = tuple((b, self.graph.nodes[b]) for b in self._elements[name] if b != GROUND)
+            ends = tuple((b, self._graph.nodes[b]) for b in self._elements[name] if b != GROUND)
         data = copy.deepcopy(d.get("design", {}))
         if not data and not k.design.wanted_by(ends) and "derived" not in d:
             return
@@ -947,7 +1013,7 @@ class GearTrain:
     @property
     def drive(self) -> tuple[str, int] | None:
         """The declared drive ``(input body, sense)`` (:meth:`set_drive`), or ``None``."""
-        d = self.graph.graph.get("drive")
+        d = self._graph.graph.get("drive")
         return None if d is None else (d[0], d[1])
 
     def set_drive(self, input: str | None, sense: int = 1) -> None:
@@ -975,36 +1041,37 @@ class GearTrain:
             cannot tell (a loop; one that does not turn): it needs its own
             ``driver_sense``.
         """
+        self._writable()
         where = f"train {self.name!r}"
         if input is not None:
-            if not isinstance(input, str) or input == GROUND or input not in self.graph:
+            if not isinstance(input, str) or input == GROUND or input not in self._graph:
                 raise TopologyError(
                     f"{where}: drive: unknown input body {input!r} (bodies: "
                     f"{', '.join(repr(b) for b in self.bodies)})"
                 )
             if isinstance(sense, bool) or sense not in (1, -1):
                 raise ParameterError(f"{where}: drive sense must be +1 or -1, got {sense!r}")
-        old = self.graph.graph.get("drive")
+        old = self._graph.graph.get("drive")
         items = [("element", e.name) for e in self.elements() if _drive_hook(e.kind)]
         before = self._snapshot(items)
         try:
             if input is None:
-                self.graph.graph.pop("drive", None)
+                self._graph.graph.pop("drive", None)
             else:
-                self.graph.graph["drive"] = (input, int(sense))
+                self._graph.graph["drive"] = (input, int(sense))
             self._refresh(check=True)
         except Exception:
             self._restore(before)
             if old is None:
-                self.graph.graph.pop("drive", None)
+                self._graph.graph.pop("drive", None)
             else:
-                self.graph.graph["drive"] = old
+                self._graph.graph["drive"] = old
             raise
 
     def refresh(self) -> None:
         """Place what a declared drive places (:meth:`set_drive`) if elements were
         added since; analyses call it before reading the fields."""
-        if self.graph.graph.get("stale"):
+        if self._graph.graph.get("stale"):
             self._refresh(check=False)
 
     def _refresh(self, check: bool) -> None:
@@ -1012,7 +1079,7 @@ class GearTrain:
 
         from geartrain.errors import GearTrainWarning
 
-        self.graph.graph.pop("stale", None)  # first: kinematics reads the groups
+        self._graph.graph.pop("stale", None)  # first: kinematics reads the groups
         try:
             with warnings.catch_warnings():
                 # the validation of the kinematics: its warnings are the analyses' to give
@@ -1022,7 +1089,7 @@ class GearTrain:
                 if _drive_hook(e.kind):
                     self._rederive_one("element", e.name, senses.get(e.name))
         except Exception:
-            self.graph.graph["stale"] = True
+            self._graph.graph["stale"] = True
             raise
 
     def _drive_data(self, check: bool) -> dict:
@@ -1040,7 +1107,7 @@ class GearTrain:
             k = kind_of(e.kind)
             if not _drive_hook(e.kind) or e.name not in found:
                 continue
-            ends = [self.graph.nodes[b] for b in e.ends if b != GROUND]
+            ends = [self._graph.nodes[b] for b in e.ends if b != GROUND]
             placed = len(ends) == len(k.ends) and all(
                 all(key in (a.get("design") or {}) for key in k.design.from_ends) for a in ends
             )
@@ -1068,8 +1135,8 @@ class GearTrain:
         if not isinstance(component, str) or not isinstance(field, str):
             return None
         owners = []
-        if component in self.graph and component != GROUND:
-            owners.append(self.graph.nodes[component])
+        if component in self._graph and component != GROUND:
+            owners.append(self._graph.nodes[component])
         if self.has_element(component):
             owners.append(self.attrs_of("element", component))
         for d in owners:
@@ -1094,21 +1161,22 @@ class GearTrain:
         ``alpha_wt`` (degrees), ``c_gamma_alpha`` (N/(mm um)). Empty without design data.
         """
         self.refresh()
-        d = self.body(name) if name in self.graph and name != GROUND else self.element(name).attrs
+        d = self.body(name) if name in self._graph and name != GROUND else self.element(name).attrs
         return {**d.get("derived", {}), **d.get("geometry", {})}
 
     def design_data(self, name: str) -> dict:
         """The design data a body or element was given (what a train file writes)."""
-        d = self.body(name) if name in self.graph and name != GROUND else self.element(name).attrs
+        d = self.body(name) if name in self._graph and name != GROUND else self.element(name).attrs
         return dict(d.get("design", {}))
 
     def scale(self, tag: str, factor: float) -> None:
         """Multiply every field tagged ``tag`` (:attr:`Kind.scale_tags`) by ``factor`` > 0."""
+        self._writable()
         factor = check_number("train", f"{tag} scale factor", factor)
         for e in self.elements():
             for f in kind_of(e.kind).scale_tags.get(tag, ()):
                 if not isinstance(e.attrs[f], str):  # "rigid" stays rigid
-                    e.attrs[f] *= factor
+                    self.attrs_of("element", e.name)[f] *= factor
 
     def scale_bearings(self, factor: float) -> None:
         """Multiply every bearing stiffness by ``factor`` (> 0)."""

@@ -107,12 +107,6 @@ def dof_index(train: GearTrain) -> dict[str, int]:
     return {d: i for i, d in enumerate(train.dofs)}
 
 
-def _instances(train: GearTrain, kind: Kind) -> list[tuple[str, tuple[str, ...], dict]]:
-    if kind.is_body:
-        return [(n, (n,), train.graph.nodes[n]) for n in train.bodies_of(kind.name)]
-    return [(e.name, e.ends, e.attrs) for e in train.elements(kind.name)]
-
-
 def _column(values: list[float], names: list[str], fname: str, overrides: dict) -> np.ndarray:
     """One field over the instances ``names``; overridden entries carry a case axis."""
     col = np.array(values, dtype=float)
@@ -159,18 +153,21 @@ def element_groups(train: GearTrain, overrides: dict | None = None) -> Groups:
         One group per kind present, in registry order; rigid elements in
         ``groups.rigid``.
     """
-    train.refresh()  # a declared drive places meshes added since (GearTrain.set_drive)
+    if train.stale:  # a declared drive's pending placements, made on a snapshot
+        train = train.snapshot()
     idx = dof_index(train)
     body_over = {k[1:]: v for k, v in (overrides or {}).items() if k[0] == "body"}
     elem_over = {k[1:]: v for k, v in (overrides or {}).items() if k[0] == "element"}
     groups, groups.rigid = Groups(), {}
+    inventory = train.inventory()  # the train read once
+    bodies = {n: a for k in KINDS.values() if k.is_body for n, _, a in inventory.get(k.name, [])}
     for kind in KINDS.values():
-        every = _instances(train, kind)
+        every = inventory.get(kind.name, [])
         rigid = [(n, e, _unit_rigid(kind, a)) for n, e, a in every if kind.is_rigid(a)]
         compliant = [it for it in every if not kind.is_rigid(it[2])]
         for items, out in ((compliant, groups), (rigid, groups.rigid)):
             if items:
-                out[kind.name] = _group(train, kind, items, idx, body_over, elem_over)
+                out[kind.name] = _group(bodies, kind, items, idx, body_over, elem_over)
     return groups
 
 
@@ -180,8 +177,9 @@ def _unit_rigid(kind: Kind, attrs: dict) -> dict:
     return {k: (1.0 if v == RIGID else v) for k, v in attrs.items()}
 
 
-def _group(train, kind: Kind, items, idx, body_over, elem_over) -> ElementGroup:
-    """The group of ``items`` ``(name, ends, attrs)`` of one kind."""
+def _group(bodies, kind: Kind, items, idx, body_over, elem_over) -> ElementGroup:
+    """The group of ``items`` ``(name, ends, attrs)`` of one kind; ``bodies`` maps each
+    body to its attributes."""
     names = [it[0] for it in items]
     own = body_over if kind.is_body else elem_over
     fields = {f: _column([it[2][f] for it in items], names, f, own) for f in kind.field_names}
@@ -198,7 +196,7 @@ def _group(train, kind: Kind, items, idx, body_over, elem_over) -> ElementGroup:
             col = fields[p.field]
         else:
             ends = [it[1][p.end] for it in items]
-            col = _column([train.graph.nodes[b][p.field] for b in ends], ends, p.field, body_over)
+            col = _column([bodies[b][p.field] for b in ends], ends, p.field, body_over)
         params[pname] = col * p.scale if p.scale != 1.0 else col
     return ElementGroup(
         kind,
@@ -263,6 +261,10 @@ class System:
     reduction : Reduction or None
         The exact reduction by rigid connections and massless DOFs
         (:mod:`geartrain.numeric.constraints`); None when the train has neither.
+    train : GearTrain or None
+        The frozen snapshot of the train it was assembled from
+        (:meth:`GearTrain.snapshot`): what every analysis of this system reads for
+        names, units and topology, so that none asks the user's train again.
     """
 
     dofs: list[str]
@@ -272,6 +274,12 @@ class System:
     groups: dict[str, ElementGroup]
     name: str = ""
     reduction: Any = None
+    train: Any = None
+
+    @property
+    def units(self) -> str:
+        """The unit system of the train's numbers."""
+        return self.train.units if self.train is not None else ""
 
     @property
     def n_dof(self) -> int:
@@ -324,8 +332,21 @@ def assemble(
 
     The train is validated first, unless the caller has (``validate=False``).
     ``groups`` may be passed to assemble modified (e.g. batched) parameters of the same
-    topology.
+    topology. The system keeps a frozen snapshot of the train (:attr:`System.train`).
+
+    Parameters
+    ----------
+    train : GearTrain
+    groups : Groups, optional
+        Its element groups (default: built here).
+    validate : bool
+        Run the whole-train checks first.
+
+    Returns
+    -------
+    System
     """
+    train = train.snapshot()
     groups = element_groups(train) if groups is None else groups
     if validate:
         train.validate(groups)
@@ -342,7 +363,37 @@ def assemble(
         groups=groups,
         name=train.name,
         reduction=reduction(train, train.dofs, M, K, getattr(groups, "rigid", {})),
+        train=train,
     )
+
+
+def prepare(train) -> System:
+    """The prepared system every analysis takes: the train read once, in one forward
+    pass (a frozen snapshot, its element groups, the whole-train checks, the assembly
+    and the exact reduction).
+
+    Parameters
+    ----------
+    train : GearTrain or System
+        A train, or a system already prepared (returned as it is).
+
+    Returns
+    -------
+    System
+        With :attr:`System.train` the snapshot it was made from.
+
+    Raises
+    ------
+    ParameterError
+        ``train`` is neither.
+    """
+    if isinstance(train, System):
+        return train
+    if not hasattr(train, "snapshot"):
+        from geartrain.errors import ParameterError
+
+        raise ParameterError(f"train must be a GearTrain, got {type(train).__name__} {train!r}")
+    return assemble(train)
 
 
 provide("assemble", assemble)

@@ -205,7 +205,7 @@ def reduction(train, dofs: list[str], M: np.ndarray, K: np.ndarray, rigid: dict)
 
     def name_of(i: int) -> str:
         node = dofs[kept[i]].rpartition(".")[0]
-        d = train.graph.nodes[node]
+        d = train.body(node)
         zero = [f"{f} 0" for f in kind_of(d["kind"]).field_names if d[f] == 0]
         return (
             f"train {train.name!r}: DOF {dofs[kept[i]]!r} of {d['kind']} {node!r} "

@@ -196,7 +196,7 @@ def _toothed(train: GearTrain, grp) -> tuple[dict, dict]:
             body = ends[p.end]
             if body == GROUND:
                 continue
-            d = train.graph.nodes[body]
+            d = train.body(body)
             tk = KINDS[d["kind"]].teeth
             if tk is not None and tk[1] == p.field:
                 m[e], z[e] = True, d.get(tk[0], 0)
@@ -545,7 +545,7 @@ def speeds(train: GearTrain, input: str, rpm: float, *, check: bool = True) -> S
     ParameterError
         A speed that is not a finite number.
     """
-    if not isinstance(input, str) or input == GROUND or input not in train.graph:
+    if not isinstance(input, str) or input == GROUND or input not in train.bodies:
         raise TopologyError(
             f"train {train.name!r}: unknown input body {input!r} (bodies: "
             f"{', '.join(repr(b) for b in train.bodies)})"

@@ -33,14 +33,14 @@ from geartrain.views.plotting import _pyplot, save_figure
 
 
 def _shape(train, n: str) -> str:
-    return KINDS[train.graph.nodes[n]["kind"]].draw_shape
+    return KINDS[train.body(n)["kind"]].draw_shape
 
 
 def positions(train) -> dict[str, tuple[float, float]]:
     """The bodies given a ``position`` (design data), at it."""
     out = {}
     for n in train.bodies:
-        p = (train.graph.nodes[n].get("design") or {}).get("position")
+        p = (train.body(n).get("design") or {}).get("position")
         if p is not None:
             out[n] = (float(p[0]), float(p[1]))
     return out
@@ -153,7 +153,7 @@ def plot_topology(train, ax=None, path=None, overwrite: bool = False):
             n, (x, y + radius[n]) if inner else (x, y), ha="center",
             va="bottom" if inner else "center", fontsize=9,
         )  # fmt: skip
-        pitch = (train.graph.nodes[n].get("geometry") or {}).get("reference_diameter")
+        pitch = (train.body(n).get("geometry") or {}).get("reference_diameter")
         if n in placed and pitch:
             ax.add_patch(plt.Circle(pos[n], pitch / 2, fill=False, ls="--", color="0.5", lw=0.8))
     names_at: dict[tuple, int] = {}
