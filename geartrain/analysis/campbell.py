@@ -419,6 +419,9 @@ def campbell(
     >>> [ln.name for ln in c.lines if ln.kind == "mesh"]
     ['1x mesh p-g']
     """
+    from geartrain.numeric.assembly import frozen
+
+    train = frozen(train)  # read once: a prepared system or a snapshot
     from geartrain.numeric.assembly import assemble
 
     speeds_rpm = speed_range(rpm)

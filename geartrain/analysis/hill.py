@@ -336,6 +336,7 @@ class HillSystem:
 
         if not isinstance(train, GearTrain):
             raise ParameterError(f"train must be a GearTrain, got {type(train).__name__} {train!r}")
+        train = train.snapshot()  # read once; its groups and assembly are cached on it
         self.damping = damping = resolve(damping)
         check_rigid_tol(rigid_tol)
         self.train = train
@@ -899,6 +900,9 @@ def periodic(
     >>> r.fundamental_hz
     1000.0
     """
+    from geartrain.numeric.assembly import frozen
+
+    train = frozen(train)  # read once: a prepared system or a snapshot
     system = HillSystem(train, damping=damping, outputs=outputs)
     result = steady_state(
         system,

@@ -101,6 +101,9 @@ class ModeEnergies:
 
 def mode_energies(train, modes: Modes | None = None) -> tuple[Modes, ModeEnergies]:
     """Modes of ``train`` and their strain/kinetic energy fractions."""
+    from geartrain.numeric.assembly import frozen
+
+    train = frozen(train)  # read once: a prepared system or a snapshot
     system = assemble(train)
     modes = modes_of_system(system) if modes is None else modes
     strain, family, where = {}, {}, {}
@@ -237,6 +240,9 @@ def _label(train, modes: Modes, e: ModeEnergies, r: int, lines, supports, shares
 
 def label_modes(train, modes: Modes | None = None) -> list[ModeLabel]:
     """A :class:`ModeLabel` for every mode of ``train``, in ascending order."""
+    from geartrain.numeric.assembly import frozen
+
+    train = frozen(train)  # read once: a prepared system or a snapshot
     modes, e = mode_energies(train, modes)
     lines = e.lines
     supports: dict[tuple[str, str], list[str]] = {}

@@ -43,8 +43,8 @@ def input_series(train, inputs) -> dict[int, np.ndarray]:
         A component with both a series and a nonzero field it replaces (the field set
         after the series).
     """
+    from geartrain.components import describe
     from geartrain.components import kind as kind_of
-    from geartrain.model.train import describe
 
     out = {}
     found: dict = {}  # (kind, input) -> (kind, field, its series tables), looked up once

@@ -433,6 +433,9 @@ def runup(
     >>> list(r.mesh_force["p-g"]), r.k_v["p-g"].shape
     ([1, 2, 'total'], (50,))
     """
+    from geartrain.numeric.assembly import frozen
+
+    train = frozen(train)  # read once: a prepared system or a snapshot
     from geartrain.analysis.excitation import Excitation
     from geartrain.analysis.harmonic import HarmonicAnalysis
 

@@ -682,6 +682,9 @@ def simulate(
     >>> s.mesh_force("p-g").shape == s.t.shape
     True
     """
+    from geartrain.numeric.assembly import frozen
+
+    train = frozen(train)  # read once: a prepared system or a snapshot
     model, duration, transient = _prepare(
         train,
         duration,
@@ -1225,6 +1228,9 @@ def simulate_sweep(
     -------
     SweepResult
     """
+    from geartrain.numeric.assembly import frozen
+
+    train = frozen(train)  # read once: a prepared system or a snapshot
     speeds = _check_speeds(train, rpm)
     if isinstance(periods, bool) or not isinstance(periods, numbers.Integral) or periods < 2:
         raise ParameterError(f"{_where(train)}: periods must be an integer >= 2, got {periods!r}")

@@ -455,6 +455,9 @@ def modes_at_speed(
     >>> t = gt.load("examples/planetary_3.toml")  # doctest: +SKIP
     >>> m = gt.modes_at_speed(t, input="s1.carrier", rpm=3000)  # doctest: +SKIP
     """
+    from geartrain.numeric.assembly import frozen
+
+    train = frozen(train)  # read once: a prepared system or a snapshot
     rpm = check_speed(rpm)
     if not isinstance(input, str) or input not in train.bodies:
         from geartrain.errors import TopologyError

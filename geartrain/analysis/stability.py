@@ -343,6 +343,9 @@ def stability(
     >>> [(r.modes, r.type) for r in s.regions][:1]
     [((2,), 'primary')]
     """
+    from geartrain.numeric.assembly import frozen
+
+    train = frozen(train)  # read once: a prepared system or a snapshot
     from geartrain.analysis.floquet import floquet, is_unstable, modal_system
     from geartrain.analysis.resonances import screen
 
@@ -537,6 +540,9 @@ def stability_chart(
     -------
     StabilityChart
     """
+    from geartrain.numeric.assembly import frozen
+
+    train = frozen(train)  # read once: a prepared system or a snapshot
     from geartrain.analysis.floquet import floquet, is_unstable
     from geartrain.analysis.resonances import label
 

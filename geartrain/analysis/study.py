@@ -288,6 +288,7 @@ class Study:
     ):
         if not isinstance(base, GearTrain):
             raise ParameterError(f"study: base must be a GearTrain, got {type(base).__name__}")
+        base = base.snapshot()  # the study reads the base as it is now, once
         if not isinstance(cases, Mapping):
             raise ParameterError(
                 f"study: cases must be a mapping {{case name: {{change: value}}}}, got "

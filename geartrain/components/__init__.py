@@ -227,6 +227,23 @@ def unregister(name: str) -> None:
     KINDS.pop(name, None)
 
 
+def describe(kind: str, name: str) -> str:
+    """How messages name a component: ``mesh 'p1-g1'``.
+
+    Parameters
+    ----------
+    kind : str
+        The kind's name.
+    name : str
+        The component's name.
+
+    Returns
+    -------
+    str
+    """
+    return f"{kind} {name!r}"
+
+
 def kind(name: str) -> Kind:
     """The registered kind ``name``."""
     try:
@@ -273,6 +290,7 @@ __all__ = [
     "body_kinds",
     "element_kinds",
     "check_kind",
+    "describe",
     "kind",
     "output_dimension",
     "register",

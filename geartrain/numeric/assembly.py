@@ -155,6 +155,16 @@ def element_groups(train: GearTrain, overrides: dict | None = None) -> Groups:
     """
     if train.stale:  # a declared drive's pending placements, made on a snapshot
         train = train.snapshot()
+    store = train.cache if not overrides else None
+    if store is not None and "groups" in store:
+        return store["groups"]
+    groups = _element_groups(train, overrides)
+    if store is not None:
+        store["groups"] = groups
+    return groups
+
+
+def _element_groups(train: GearTrain, overrides: dict | None) -> Groups:
     idx = dof_index(train)
     body_over = {k[1:]: v for k, v in (overrides or {}).items() if k[0] == "body"}
     elem_over = {k[1:]: v for k, v in (overrides or {}).items() if k[0] == "element"}
@@ -347,6 +357,9 @@ def assemble(
     System
     """
     train = train.snapshot()
+    store = train.cache if groups is None and validate else None
+    if store is not None and "system" in store:
+        return store["system"]  # validated, grouped and assembled once per snapshot
     groups = element_groups(train) if groups is None else groups
     if validate:
         train.validate(groups)
@@ -355,7 +368,7 @@ def assemble(
     n = len(train.dofs)
     require_dense(n, int(np.prod(_batch(groups), dtype=np.int64)))
     M, K = scatter_matrix(groups, "M", n), scatter_matrix(groups, "K", n)
-    return System(
+    system = System(
         dofs=train.dofs,
         M=M,
         K=K,
@@ -365,6 +378,40 @@ def assemble(
         reduction=reduction(train, train.dofs, M, K, getattr(groups, "rigid", {})),
         train=train,
     )
+    if store is not None:
+        for a in (system.M, system.K, system.C):
+            a.flags.writeable = False  # shared by every analysis of this snapshot
+        store["system"] = system
+    return system
+
+
+def frozen(train):
+    """The frozen snapshot an analysis reads: of a train (:meth:`GearTrain.snapshot`),
+    or the one a prepared :class:`System` keeps. Every analysis starts here, so that it
+    reads the train once and every later grouping and assembly of the snapshot is the
+    one done first (cached on it).
+
+    Parameters
+    ----------
+    train : GearTrain or System
+
+    Returns
+    -------
+    GearTrain
+        Frozen.
+
+    Raises
+    ------
+    ParameterError
+        ``train`` is neither.
+    """
+    if isinstance(train, System):
+        return train.train
+    if not hasattr(train, "snapshot"):
+        from geartrain.errors import ParameterError
+
+        raise ParameterError(f"train must be a GearTrain, got {type(train).__name__} {train!r}")
+    return train.snapshot()
 
 
 def prepare(train) -> System:
@@ -389,11 +436,7 @@ def prepare(train) -> System:
     """
     if isinstance(train, System):
         return train
-    if not hasattr(train, "snapshot"):
-        from geartrain.errors import ParameterError
-
-        raise ParameterError(f"train must be a GearTrain, got {type(train).__name__} {train!r}")
-    return assemble(train)
+    return assemble(frozen(train))
 
 
 provide("assemble", assemble)

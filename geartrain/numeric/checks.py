@@ -23,7 +23,20 @@ _TRANSLATIONS = ("x", "y")
 def check_train(train: GearTrain, groups=None) -> None:
     """Raise :class:`TopologyError` for an unusable train; warn for a suspicious one.
 
-    ``groups`` are the train's element groups, if the caller has them."""
+    ``groups`` are the train's element groups, if the caller has them. A frozen
+    snapshot (:meth:`GearTrain.snapshot`) is checked once: its checks (and their
+    warnings) are not repeated by the analyses that read it."""
+    store = train.cache
+    if store is not None:
+        if store.get("checked"):
+            return
+        _check_train(train, groups)
+        store["checked"] = True
+        return
+    _check_train(train, groups)
+
+
+def _check_train(train: GearTrain, groups=None) -> None:
     bodies = train.bodies
     if not bodies:
         raise TopologyError(f"train {train.name!r} is empty: add gears or inertias first")
