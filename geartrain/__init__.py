@@ -45,6 +45,7 @@ from geartrain.model.planetary import PlanetarySet, add_planetary
 from geartrain.model.train import GROUND, GearTrain
 from geartrain.model.trainfile import dumps, load, loads, save
 from geartrain.numeric import checks, kinematics  # noqa: F401  (they provide the train's services)
+from geartrain.numeric.assembly import System, prepare
 from geartrain.thesis import models
 from geartrain.version import __version__ as __version__
 
@@ -67,6 +68,7 @@ __all__ = [
     "RunupResult",
     "Simulation",
     "SweepResult",
+    "System",
     "Study",
     "StudyResult",
     "ParameterError",
@@ -85,6 +87,7 @@ __all__ = [
     "SpeedModes",
     "models",
     "periodic",
+    "prepare",
     "runup",
     "save",
     "set_damping_ratio",

@@ -118,3 +118,21 @@ def test_a_prepared_system_is_assembled_once_and_shared():
     np.testing.assert_array_equal(gt.modal_analysis(s).frequencies_hz, t.modes().frequencies_hz)
     with pytest.raises(gt.ParameterError, match="must be a GearTrain"):
         prepare("model_c")
+
+
+def test_every_speed_analysis_takes_a_prepared_system():
+    t = gt.load("examples/model_c_teeth.toml")
+    s = gt.prepare(t)
+    a = gt.modes_at_speed(t, input="driver", rpm=1500.0)
+    b = gt.modes_at_speed(s, input="driver", rpm=1500.0)
+    np.testing.assert_array_equal(a.frequencies_hz, b.frequencies_hz)
+    rpm = gt.Sweep(500, 3000, 6) if hasattr(gt, "Sweep") else (500, 3000, 6)
+    c1 = gt.campbell(t, input="driver", rpm=rpm)
+    c2 = gt.campbell(s, input="driver", rpm=rpm)
+    np.testing.assert_array_equal(c1.natural_frequencies_hz, c2.natural_frequencies_hz)
+    r1 = gt.runup(t, input="driver", rpm=rpm)
+    r2 = gt.runup(s, input="driver", rpm=rpm)
+    assert [k.name for k in r1.components] == [k.name for k in r2.components]
+    for k1, k2 in zip(r1.components, r2.components):
+        for m in k1.mesh_force:
+            np.testing.assert_array_equal(k1.mesh_force[m], k2.mesh_force[m])
