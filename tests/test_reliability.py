@@ -118,11 +118,11 @@ def test_every_example_round_trips(path):
     _round_trip(gt.load(path))
 
 
-def _corpus(seed, n):
+def _corpus(seed, n, generate=fuzz.mutated_train):
     """Mutated train files of the fuzz corpus that load."""
     out = []
     for i in range(n):
-        _, _, _, data = fuzz.mutated_train(seed, i)
+        _, _, _, data = generate(seed, i)
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
@@ -134,7 +134,9 @@ def _corpus(seed, n):
 
 def test_the_fuzz_corpus_round_trips():
     # every mutated file that loads saves to a file that loads to the same train
-    trains = _corpus(20240611, 400)
+    trains = _corpus(20240611, 250)
+    # and the new surfaces' corpus: planetary sets, bearings, units, design data, tables
+    trains += _corpus(22, 100, fuzz.new_mutated_train)
     assert len(trains) > 30
     for t in trains:
         text = gt.dumps(t)
