@@ -324,3 +324,44 @@ def test_rigid_mode_through_a_massless_body_at_any_stiffness_ratio(ratio):
 def test_study_case_names_that_print_alike_collide_loudly():
     with pytest.raises(gt.ParameterError, match="same name"):
         gt.Study(gt.models.model_a(), {1: {}, "1": {"zeta": 0.05}})
+
+
+# --------------------------------------------------------------------- as a user would
+
+_BIG = str(10**20 - 1)
+
+
+@pytest.mark.parametrize(
+    "argv, named",
+    [
+        (["stability", SPUR, "--input", "p", "--rpm", "500:12000:5", "--damping", "1e300"],
+         "damping = 1e"),
+        (["modes", PLANETARY, "--input", "s1.carrier", "--rpm", "1e300"], "rpm"),
+        (["campbell", SPUR, "--input", "p", "--rpm", f"1:2:{_BIG}"], "rpm points"),
+        (["runup", SPUR, "--input", "p", "--rpm", f"1:2:{_BIG}"], "rpm points"),
+        (["stability", SPUR, "--input", "p", "--rpm", f"1:2:{_BIG}"], "rpm points"),
+        (["stability", SPUR, "--input", "p", "--rpm", "100:200:100000000"], "rpm points"),
+        (["runup", SPUR, "--input", "p", "--rpm", "0:1e300:5"], "rpm stop"),
+        (["runup", SPUR, "--input", "p", "--rpm", "-5:10:3"], "rpm start"),
+        (["simulate", SPUR, "--input", "p", "--rpm", "1000", "--duration", "1e300"], "steps"),
+    ],
+)  # fmt: skip
+def test_the_command_line_reproducers_end_in_a_named_error(argv, named, capsys):
+    status, out, err = _cli(argv, capsys)
+    assert status == 2, err
+    assert err.startswith("geartrain: error:") and named in err
+    assert "Traceback" not in err and len(err) < 600
+
+
+def test_the_stability_command_takes_a_vanishing_damping(capsys):
+    argv = ["stability", SPUR, "--input", "p", "--rpm", "500:12000:5", "--damping", "1e-300"]
+    status, out, err = _cli(argv, capsys)
+    assert status == 0 and "Traceback" not in err
+
+
+def test_the_simulate_command_never_prints_inf(capsys):
+    t, load = _balanced(1e300)
+    argv = ["simulate", SPUR, "--input", "p", "--rpm", "1000", "--duration", "0.02", "--load",
+            f"motor={load['motor']!r},load={load['load']!r}"]  # fmt: skip
+    status, out, err = _cli(argv, capsys)
+    assert status == 2 and "inf" not in out and "geartrain: error:" in err
