@@ -1989,6 +1989,13 @@ ANALYSIS_NAMES = (
     "mesh",
     "gear",
     "rpm",
+    "bearing ",
+    "pin ",
+    "shaft ",
+    "carrier ",
+    "ring ",
+    "inertia ",
+    "planetary ",
 )
 
 

@@ -53,6 +53,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from geartrain.analysis.modes import RIGID_TOL, Modes, _symmetric, modes_of_system
+from geartrain.errors import ParameterError
 from geartrain.model.services import provide
 from geartrain.numeric.gyroscopic import PLANE, RAD_PER_RPM, CarrierFrame, carrier_frame
 
@@ -169,7 +170,19 @@ class SpeedProblem:
     def mass_scaled(self, omega_in: np.ndarray):
         """``(Kt, Gt)`` at input speeds ``omega_in`` (rad/s), stacked."""
         w = np.asarray(omega_in, dtype=float)[..., None, None]
-        return self.Kt - w**2 * self.KOt, w * self.Gt
+        with np.errstate(over="ignore", invalid="ignore"):
+            Kt, Gt = self.Kt - w**2 * self.KOt, w * self.Gt
+        if not (np.all(np.isfinite(Kt)) and np.all(np.isfinite(Gt))):
+            # a mass or stiffness near the float range, or a speed that squares past it:
+            # named here, before an eigensolver meets inf (LinAlgError)
+            top = float(np.max(np.abs(omega_in))) / RAD_PER_RPM
+            raise ParameterError(
+                f"modes at speed: train {self.train_name!r}: the turning frame's stiffness "
+                f"and gyroscopic matrices at {top:.6g} rpm are not finite (a mass, an "
+                "inertia or a stiffness near the floating-point range); check the train's "
+                "values"
+            )
+        return Kt, Gt
 
 
 def prepare(

@@ -110,7 +110,7 @@ def replace_atomic(
     mode = _kept_mode(path) if overwrite else None
     fd, name = _create(path, error)
     try:
-        if mode is not None:
+        if mode is not None and hasattr(os, "fchmod"):
             os.fchmod(fd, mode)
         produce(Path(f"/proc/self/fd/{fd}") if name is None else Path(name))
         _publish(fd, name, path, overwrite, error)
@@ -194,7 +194,10 @@ def _hard_link(source: str, path: Path) -> None:
     """``linkat(source, path, AT_SYMLINK_FOLLOW)``: a folder descriptor makes Python
     call ``linkat`` (a bare ``os.link`` calls ``link``, which would link the
     ``/proc/self/fd`` entry itself, not the unnamed file it stands for)."""
-    folder = os.open(path.parent, os.O_RDONLY | getattr(os, "O_DIRECTORY", 0))
+    if os.link not in os.supports_dir_fd or not hasattr(os, "O_DIRECTORY"):
+        os.link(source, path)  # a named temporary: nothing to follow
+        return
+    folder = os.open(path.parent, os.O_RDONLY | os.O_DIRECTORY)
     try:
         os.link(source, path.name, dst_dir_fd=folder, follow_symlinks=True)
     finally:
