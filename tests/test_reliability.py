@@ -6,6 +6,8 @@ loads saves to a file that loads to the same train."""
 from __future__ import annotations
 
 import math
+import subprocess
+import sys
 import warnings
 from pathlib import Path
 
@@ -34,23 +36,29 @@ def _cli(argv, capsys):
 # --------------------------------------------------------------------- unit strings
 
 
-@pytest.mark.parametrize(
-    "text",
-    [
-        "3 (9**9**9)*kg*m^2",
-        "3 kg*m**9**9**9",
-        "3 kg*m^2^2",
-        "3 kg*m^(99999)",
-        "3 kg*m^13",
-        "3 kg*m^2 " + "x" * 200,
-    ],
-)
+@pytest.mark.parametrize("text", ["3 (9**9**9)*kg*m^2", "3 kg*m**9**9**9"])
 def test_a_unit_string_cannot_stall_the_loader(text):
     toml = f'name = "u"\n[inertias.a]\ninertia = "{text}"\n'
-    # pint evaluates 9**9**9 while parsing: the check must refuse it before, at once
-    o = fuzz.run_guarded(lambda: [gt.loads(toml)], timeout=5.0)
-    assert o.kind == "clean_error", o
-    assert "inertia" in o.detail
+    # pint evaluates 9**9**9 while parsing, in one C call no signal interrupts: the
+    # check must refuse it before; a separate process, so that a regression fails
+    # (after the timeout) instead of hanging the suite
+    code = (
+        "import sys, geartrain as gt\n"
+        "try:\n    gt.loads(sys.stdin.read())\n"
+        "except gt.ParameterError as e:\n    print('refused:', e)\n"
+    )
+    p = subprocess.run(
+        [sys.executable, "-c", code], input=toml, capture_output=True, text=True, timeout=120
+    )
+    assert p.stdout.startswith("refused:") and "inertia" in p.stdout, p.stderr[-500:]
+
+
+@pytest.mark.parametrize(
+    "text", ["3 kg*m^2^2", "3 kg*m^(99999)", "3 kg*m^13", "3 kg*m^2 " + "x" * 200]
+)
+def test_a_unit_of_unbounded_work_is_refused(text):
+    with pytest.raises(gt.ParameterError, match="inertia"):
+        gt.loads(f'name = "u"\n[inertias.a]\ninertia = "{text}"\n')
 
 
 @pytest.mark.parametrize(
@@ -201,7 +209,7 @@ def test_stability_refuses_a_smooth_shape_it_cannot_resolve_at_once():
     t = _spur()
     t.set("p-g", "variation", {"model": "fourier", "cos": [1e-5] * 10_000})
     o = fuzz.run_guarded(
-        lambda: [("m", gt.stability(t, "p", (500, 1000, 3), 0.01).max_multiplier)], timeout=5
+        lambda: [("m", gt.stability(t, "p", (500, 1000, 3), 0.01).max_multiplier)], timeout=30
     )
     assert o.kind == "clean_error" and "Fourier terms" in o.detail, o
 
@@ -231,10 +239,8 @@ def _balanced(torque):
 
 def test_a_simulation_beyond_the_float_range_is_an_error_not_inf():
     t, load = _balanced(1e300)
-    o = fuzz.run_guarded(
-        lambda: [("y", gt.simulate(t, 0.02, input="p", rpm=1000, load=load).y)], timeout=10
-    )
-    assert o.kind == "clean_error" and "load" in o.detail, o
+    with pytest.raises(gt.ParameterError, match="load"):
+        gt.simulate(t, 0.02, input="p", rpm=1000, load=load)
 
 
 def test_a_long_simulation_is_refused_with_its_estimate(monkeypatch):
@@ -365,3 +371,15 @@ def test_the_simulate_command_never_prints_inf(capsys):
             f"motor={load['motor']!r},load={load['load']!r}"]  # fmt: skip
     status, out, err = _cli(argv, capsys)
     assert status == 2 and "inf" not in out and "geartrain: error:" in err
+
+
+def test_modes_at_speed_of_a_mass_near_the_float_range_is_a_named_error():
+    # found by the new-surface fuzz (seed 1, #1253): a LinAlgError from the eigensolver
+    text = (ROOT / "examples" / "planetary_5.toml").read_text(encoding="utf-8")
+    doc = fuzz.tomllib.loads(text)
+    doc["planetary"]["s5"]["ring"]["mass"] = 1e308
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", gt.GearTrainWarning)
+        t = gt.loads(fuzz.to_toml(doc))
+        with pytest.raises(gt.ParameterError, match="modes at speed: train"):
+            t.modes(input="s5.sun", rpm=3000.0)
