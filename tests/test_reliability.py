@@ -383,3 +383,15 @@ def test_modes_at_speed_of_a_mass_near_the_float_range_is_a_named_error():
         t = gt.loads(fuzz.to_toml(doc))
         with pytest.raises(gt.ParameterError, match="modes at speed: train"):
             t.modes(input="s5.sun", rpm=3000.0)
+
+
+def test_a_step_forced_by_an_absurdly_stiff_bearing_is_refused_not_run_for_minutes():
+    # found by the new-surface fuzz (seed 2, #1702): a bearing of 9.2e18 N/m made a
+    # 5 ms simulation 9.7 million steps (minutes) that nobody asked for
+    t = gt.load(ROOT / "examples" / "helical_pair.toml")
+    t.set("pinion", "bearing.kx", 9223372036854775808)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", gt.GearTrainWarning)
+        with pytest.raises(gt.ResourceError, match="highest mode") as err:
+            gt.simulate(t, 0.005, input=t.bodies[0], rpm=1500.0)
+    assert "steps_per_period" in str(err.value)

@@ -747,6 +747,16 @@ def _run(model: _Model, rpm, duration, transient, steps_per_period, allow_coarse
             "steps per period"
         )
     n_steps = max(1, int(round(steps)))
+    if steps_per_period is None and N > DEFAULT_STEPS and n_steps > MAX_AUTO_STEPS:
+        # the step is set by the highest mode, not asked for: a very stiff element (a
+        # bearing of 1e18) would make minutes of work out of a few periods, unasked
+        raise ResourceError(
+            f"{_where(model.train)}: the highest mode, {model.f_max:.4g} Hz, needs "
+            f"{N:,} steps per mesh period ({MIN_STEPS_PER_MODE} per period of that mode): "
+            f"{n_steps:,} steps for duration = {duration:g} s, more than the "
+            f"{MAX_AUTO_STEPS:,} taken unasked; check the train's stiffest element, or "
+            "give steps_per_period (--steps) and allow_coarse"
+        )
     _require_memory(model, n_steps, duration)
     if transient is None:
         transient = math.floor(n_steps / N / 2) * N * dt
@@ -783,6 +793,10 @@ def _run(model: _Model, rpm, duration, transient, steps_per_period, allow_coarse
         a=a,
     )
 
+
+#: The most steps a simulation takes where the highest mode, not the caller, sets the
+#: step (``steps_per_period`` not given and above :data:`DEFAULT_STEPS`).
+MAX_AUTO_STEPS = 1_000_000
 
 #: The largest output a simulation returns (any unit system): beyond it the squares
 #: in its RMS values and spectra overflow a double.
