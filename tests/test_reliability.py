@@ -395,3 +395,13 @@ def test_a_step_forced_by_an_absurdly_stiff_bearing_is_refused_not_run_for_minut
         with pytest.raises(gt.ResourceError, match="highest mode") as err:
             gt.simulate(t, 0.005, input=t.bodies[0], rpm=1500.0)
     assert "steps_per_period" in str(err.value)
+
+
+def test_a_runup_of_a_huge_ste_is_finite():
+    # found by the new-surface fuzz (seed 3, #3752): the orders' squares overflowed
+    # (inf) at an STE of 1e200; the response is linear in the STE: 1e194 times 1e-6's
+    t = _spur()
+    ref = gt.runup(t, input="p", rpm=(100.0, 6000.0, 12), ste={1: 1e-6, 2: 3e-7})
+    big = gt.runup(t, input="p", rpm=(100.0, 6000.0, 12), ste={1: 1e200, 2: 3e199})
+    for m, per in ref.mesh_force.items():
+        np.testing.assert_allclose(big.mesh_force[m]["total"], 1e206 * per["total"], rtol=1e-12)

@@ -532,12 +532,17 @@ def runup(
     def superpose(attr, names):
         out = {}
         for c in names:
+            # squares of amplitudes scaled by the largest, so that an amplitude past
+            # 1e154 (an STE of 1e200) is summed without overflowing: the same sum
+            parts = [(comp, np.abs(getattr(comp, attr)[c])) for comp in components]
+            scale = max((float(np.max(a, initial=0.0)) for _, a in parts), default=0.0)
+            scale = scale if 0.0 < scale < np.inf else 1.0
             per = {k: np.zeros(n) for k in orders}
-            for comp in components:
+            for comp, a in parts:
                 key = comp.order if comp.kind == "mesh" else comp.name
-                per[key] = per.get(key, 0.0) + getattr(comp, attr)[c] ** 2
-            total = np.sqrt(sum(per.values()))
-            out[c] = {**{k: np.sqrt(v) for k, v in per.items()}, "total": total}
+                per[key] = per.get(key, 0.0) + (a / scale) ** 2
+            total = np.sqrt(sum(per.values())) * scale
+            out[c] = {**{k: np.sqrt(v) * scale for k, v in per.items()}, "total": total}
         return out
 
     mesh_force = superpose("mesh_force", mesh_names)
