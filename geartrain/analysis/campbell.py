@@ -619,8 +619,17 @@ def _curve_crossings(problem, lines, flexible, labels, n, nat, mesh_share, body_
                 found.append((li, r, float(n[k] + t * (n[k + 1] - n[k]))))
             if d[-1] == 0:
                 found.append((li, r, float(n[-1])))
+    from geartrain.quantities.progress import stage
+
+    speeds = sorted({c[2] for c in found})
+    size = 2 * problem.Kt.shape[-1]
+    stage(
+        "campbell",
+        f"{len(found)} crossings: the modes at {len(speeds)} speeds (turning frame)",
+        work=30.0 * len(speeds) * size**3,
+    )
     at: dict[float, tuple] = {}
-    for rpm in sorted({c[2] for c in found}):
+    for rpm in speeds:
         m = solve_at(problem, rpm)
         shares = _strain_shares(problem.system, m)
         at[rpm] = (m, shares)
