@@ -2,9 +2,14 @@
 
 For a kind with coordinates ``q``, velocities ``v``, inputs ``u`` and input rates
 ``du`` (quadratic and linear forms, which the derivation checks), and deflections
-``delta(q, u)`` through which ``V`` and ``R`` are written:
+``delta(q, u)`` through which the energies are written (``V`` and ``R`` must be; ``T``
+and ``W`` may be):
 
 * rates ``delta_dot`` come from sympy's own differentiation in time;
+* every energy has its deflections and their rates substituted before anything is
+  differentiated (:func:`on_coordinates`), and may then depend only on what it is a
+  function of (``T`` on velocities, ``W`` linearly on coordinates ...): no deflection
+  symbol survives into a derivative, so none can drop out of a matrix unseen;
 * mass ``M = d2T/dv2``, stiffness ``K = d2V/dq2``, damping ``C = d2R/dv2``;
 * the generalised force at rest gives load matrices: ``B_V = d(-dV/dq)/du``,
   ``B_W = d(dW/dq)/du`` and ``B_R = d(-dR/dv)/d(du)`` (a rate input);
@@ -103,6 +108,99 @@ def _check_degree(kind: Kind, what: str, expr, variables, degree: int) -> None:
         )
 
 
+#: The energies by name, and what each may depend on once its deflections are
+#: substituted: (symbol groups of :class:`Symbols` allowed, what the energy is).
+ENERGIES = (
+    ("T", "kinetic energy", ("v", "p"), "a quadratic form of the velocities s.v"),
+    ("V", "potential energy", ("q", "u", "p"), "a function of the coordinates and inputs"),
+    ("R", "dissipation", ("v", "du", "p"), "a function of the velocities and input rates"),
+    ("W", "load work", ("q", "u", "p"), "linear in the coordinates, its loads the inputs"),
+)
+
+_GROUPS = {
+    "q": "coordinate",
+    "v": "velocity",
+    "p": "parameter",
+    "u": "input",
+    "du": "input rate",
+}
+
+
+def through_deflections(kind: Kind, s: Symbols) -> dict:
+    """``{deflection symbol: expression, deflection-rate symbol: expression}`` of
+    ``kind``: what ``s.d[name]`` and ``s.dd[name]`` stand for in coordinates, inputs
+    and their rates (rates by sympy's differentiation in time)."""
+    import sympy as sp
+
+    defl = {n: sp.expand(e) for n, e in kind.deflections(s).items()}
+    rate = _rates(defl, s)
+    return {s.d[n]: e for n, e in defl.items()} | {s.dd[n]: r for n, r in rate.items()}
+
+
+def on_coordinates(kind: Kind, s: Symbols, energies, through: dict | None = None) -> tuple:
+    """The energies ``(T, V, R, W)`` with every deflection and deflection rate written
+    out in coordinates, inputs and rates, expanded.
+
+    Every energy may be written through the deflections (``s.d``, ``s.dd``): a load's
+    work ``W = u * s.d["slip"]`` and a kinetic energy ``T = m * s.dd["slip"]**2 / 2``
+    mean what they say. What an energy may depend on once substituted is checked
+    (:data:`ENERGIES`): a velocity in ``V`` or ``W``, a coordinate in ``T`` or ``R``,
+    an input rate in ``T`` (a deflection rate that moves with an input), or a symbol
+    that is none of the kind's are refused, naming the energy and the symbol.
+
+    Parameters
+    ----------
+    kind : Kind
+    s : Symbols
+        The kind's symbols, on which ``energies`` were written.
+    energies : tuple of 4 sympy expressions
+    through : dict, optional
+        :func:`through_deflections` of the kind, if already formed.
+
+    Returns
+    -------
+    tuple of 4 sympy expressions
+
+    Raises
+    ------
+    TypeError
+        Naming the kind, the energy and the symbol it may not depend on.
+    """
+    import sympy as sp
+
+    through = through_deflections(kind, s) if through is None else through
+    names = {}
+    for group, what in _GROUPS.items():
+        for key, sym in getattr(s, group).items():
+            names[sym] = (group, f"{what} {key!r}")
+    wrote = {sym: f"deflection {key!r}" for key, sym in s.d.items()}
+    wrote |= {sym: f"deflection rate {key!r}" for key, sym in s.dd.items()}
+    out = []
+    for (letter, title, allowed, form), expr in zip(ENERGIES, energies):
+        expr = sp.sympify(expr)
+        done = sp.expand(expr.xreplace(through))
+        for sym in sorted(done.free_symbols, key=str):
+            group, what = names.get(sym, (None, f"symbol {str(sym)!r}, none of the kind's"))
+            if group in allowed:
+                continue
+            via = [w for d, w in wrote.items() if d in expr.free_symbols and sym in
+                   through[d].free_symbols]  # fmt: skip
+            how = f" (through its {', '.join(via)})" if via else ""
+            raise TypeError(
+                f"component kind {kind.name!r}: the {title} {letter} depends on the "
+                f"{what}{how}; {letter} must be {form}"
+            )
+        if letter == "W":
+            for x in s.q.values():
+                if done.diff(x).free_symbols & set(s.q.values()):
+                    raise TypeError(
+                        f"component kind {kind.name!r}: the load work W is not linear in "
+                        f"the coordinate {str(x)!r}; W must be {form}"
+                    )
+        out.append(done)
+    return tuple(out)
+
+
 def _rates(exprs: dict, s: Symbols) -> dict:
     """Time derivatives of expressions in coordinates and inputs, by sympy."""
     import sympy as sp
@@ -155,20 +253,20 @@ def _derive(kind: Kind) -> SymbolicElement:
     defl = {n: sp.expand(e) for n, e in kind.deflections(s).items()}
     for n, e in defl.items():
         _check_degree(kind, f"deflection {n!r}", e, q + u, 1)
-    rate = _rates(defl, s)
-    through = {s.d[n]: e for n, e in defl.items()} | {s.dd[n]: r for n, r in rate.items()}
+    through = through_deflections(kind, s)
     energies = kind.energies(s)
     if not isinstance(energies, (tuple, list)) or len(energies) != 4:
         raise TypeError(f"component kind {kind.name!r}: energies(s) must return (T, V, R, W)")
-    T, V_d, R_d, W = (sp.sympify(e) for e in energies)
+    T_d, V_d, R_d, W_d = (sp.sympify(e) for e in energies)
     stray = V_d.free_symbols & set(q) | R_d.free_symbols & set(v)
     if stray:
         raise TypeError(
             f"component kind {kind.name!r}: write V and R through the deflections "
             f"(s.d, s.dd), not the coordinates {sorted(map(str, stray))}"
         )
-    V, R = sp.expand(V_d.xreplace(through)), sp.expand(R_d.xreplace(through))
-    T, W = sp.expand(T), sp.expand(W)
+    # every energy goes through the same substitution: a deflection left standing in T
+    # or W would be a symbol no derivative is taken by, and its physics lost silently
+    T, V, R, W = on_coordinates(kind, s, (T_d, V_d, R_d, W_d), through)
     _check_degree(kind, "kinetic energy", T, v, 2)
     _check_degree(kind, "potential energy", V, q + u, 2)
     _check_degree(kind, "dissipation", R, v + du, 2)

@@ -73,12 +73,15 @@ def _symbolic(kind: Kind):
     import sympy as sp
 
     from geartrain.components import Symbols
+    from geartrain.numeric.derive import on_coordinates
 
     s = Symbols(kind)
     W = sp.Symbol("Omega", real=True)
     X0, Y0 = sp.symbols("X0 Y0", real=True)
     q, v = [s.q[c] for c in kind.coords], [s.v[c] for c in kind.coords]
-    T = sp.sympify(kind.energies(s)[0])
+    # T as the derivation reads it: a kinetic energy written through deflection rates
+    # is the same T here as in the mass matrix
+    T = on_coordinates(kind, s, kind.energies(s))[0]
     turning = {
         s.v["x"]: s.v["x"] - W * (Y0 + s.q["y"]),
         s.v["y"]: s.v["y"] + W * (X0 + s.q["x"]),
