@@ -27,6 +27,15 @@ class TrainFileError(GearTrainError):
     """
 
 
+class KindError(GearTrainError, TypeError):
+    """A component kind is declared wrongly, clashes with a registered one, or an
+    installed package's kind (entry-point group ``geartrain.kinds``) cannot be loaded.
+
+    The message names the kind (or the entry point) and the declaration at fault. It is
+    also a :class:`TypeError`, which a malformed kind has always raised.
+    """
+
+
 class ResourceError(GearTrainError):
     """A request would need more memory than this machine has: refused before solving.
 

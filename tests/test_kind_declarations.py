@@ -34,8 +34,11 @@ def variant(**changes):
         (dict(scale_tags={"s": ("nope",)}), "unknown fields ['nope']"),
         (dict(inputs={"kick": "nope"}), "unknown field 'nope'"),
         (dict(line_of_action="nope"), "line_of_action"),
-        (dict(family="axial"), "family 'axial'"),
-        (dict(planetary="sun"), "planetary 'sun' is not one of"),
+        # families and planetary parts are open (a kind brings its own), but names
+        (dict(family="axial load"), "family 'axial load' must be None or a name"),
+        (dict(planetary=3), "planetary 3 must be None or a name"),
+        (dict(roles={"kick": "ste"}), "roles: 'kick' is not one of its inputs"),
+        (dict(inputs={"kick": None}, roles={"kick": ""}), "role of input 'kick' must be a name"),
         (dict(planetary="pin"), "planetary pin reads the planet angle"),
         (dict(reports={"torque": {None: Report("twist", quantity="energy")}}), "quantity"),
         (dict(reports={"shaft_torque": {None: Report("twist")}}), "already reported by kind"),

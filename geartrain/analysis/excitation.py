@@ -16,8 +16,13 @@ input is, from the channel list and the default amplitudes the components' field
 * **torque** on any inertia node or gear (motor or load torque fluctuation), which the
   thesis left out.
 
-Input names: ``ste`` (the STE that loads the LOA), ``friction_ste`` (the STE that
-sizes the friction force), ``normal_load`` (``W``) and ``torque``.
+An excitation reads each input's *role* from its kind (:attr:`Kind.roles
+<geartrain.components.base.Kind.roles>`), never its name: ``ste`` (the STE that loads
+the LOA), ``friction_ste`` (the STE that sizes the friction force), ``normal_load``
+(``W``) and ``torque``. A kind from outside joins a role by declaring it (its own
+torque input is then driven by ``torque={body: ...}``); an input with no role, or with a
+role this model does not name, acts with its default amplitude unless ``inputs=``
+gives one.
 """
 
 from __future__ import annotations
@@ -31,12 +36,10 @@ from typing import Any
 
 import numpy as np
 
+from geartrain.components import input_role
 from geartrain.errors import ParameterError, TopologyError
 
 Amplitude = float | complex | Callable[[np.ndarray], Any]
-
-#: The input roles this excitation model names; any other input acts with its default.
-ROLES = ("ste", "friction_ste", "normal_load", "torque")
 
 
 def _constant(where: str, value: Any, *, nonneg: bool) -> complex:
@@ -271,8 +274,9 @@ class Excitation:
             raise ParameterError(
                 f"excitation: friction_load must be 'ste' or 'normal', got {self.friction_load!r}"
             )
-        meshes = [name for _, name, inp in inputs if inp == "ste"]
-        bodies = [name for _, name, inp in inputs if inp == "torque"]
+        roles = [input_role(k, inp) for k, _, inp in inputs]
+        meshes = [name for (_, name, _), role in zip(inputs, roles) if role == "ste"]
+        bodies = [name for (_, name, _), role in zip(inputs, roles) if role == "torque"]
         self._check_names("ste", self.ste, meshes)
         self._check_names("friction", self.friction, meshes)
         self._check_names("normal_load", self.normal_load, meshes)
@@ -306,24 +310,27 @@ class Excitation:
         batch = defaults.shape[:-1]
         u = np.zeros(batch + (len(f_hz), len(inputs)), dtype=complex)
         ones = np.ones(len(f_hz))
-        for j, (_, name, inp) in enumerate(inputs):
+        for j, ((_, name, inp), role) in enumerate(zip(inputs, roles)):
             own = defaults[..., j, None] * ones  # (..., n_f)
             if (name, inp) in self.inputs:
                 u[..., j] = _amplitude(
                     f"excitation: {inp} of {name!r}", self.inputs[(name, inp)], f_hz, nonneg=False
                 )
-            elif inp not in ROLES:  # a kind's own input: its default amplitude
-                u[..., j] = own
-            elif inp == "ste":
+            elif role == "ste":
                 u[..., j] = self._ste(name, own, f_hz) if self.ste_load else 0.0
-            elif inp == "friction_ste" and self._rubs(name) and self.friction_load == "ste":
-                u[..., j] = self._ste(name, own, f_hz)
-            elif inp == "normal_load" and self._rubs(name) and self.friction_load == "normal":
-                u[..., j] = self._normal_load(name, f_hz)
-            elif inp == "torque" and name in self.torque:
-                u[..., j] = _amplitude(
-                    f"excitation: torque on {name!r}", self.torque[name], f_hz, nonneg=False
-                )
+            elif role == "friction_ste":
+                if self._rubs(name) and self.friction_load == "ste":
+                    u[..., j] = self._ste(name, own, f_hz)
+            elif role == "normal_load":
+                if self._rubs(name) and self.friction_load == "normal":
+                    u[..., j] = self._normal_load(name, f_hz)
+            elif role == "torque":
+                if name in self.torque:
+                    u[..., j] = _amplitude(
+                        f"excitation: torque on {name!r}", self.torque[name], f_hz, nonneg=False
+                    )
+            else:  # no role this model names (a kind's own input): its default amplitude
+                u[..., j] = own
         if self.phased and phases is not None and np.any(phases):
             lag = np.exp(-2j * np.pi * self.harmonic * np.asarray(phases, dtype=float))
             u = u * lag[..., None, :]

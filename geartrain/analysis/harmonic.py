@@ -25,6 +25,7 @@ from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.modes import RIGID_TOL, check_rigid_tol, eigensolution
 from geartrain.analysis.orders import input_series
 from geartrain.analysis.response import VECTOR, Response, frequency_grid
+from geartrain.components import input_role
 from geartrain.errors import GearTrainError, ParameterError, TopologyError, warn
 from geartrain.numeric import kernels
 from geartrain.numeric.assembly import assemble, element_groups, require_dense
@@ -486,7 +487,7 @@ class HarmonicAnalysis:
         """``(G, G_rate)`` under the excitation's field changes (a per-mesh friction
         coefficient), through the same forward map as any other field."""
         changes = excitation.field_changes(
-            [n for _, n, inp in self.channels.inputs if inp == "ste"]
+            [n for k, n, inp in self.channels.inputs if input_role(k, inp) == "ste"]
         )
         if not changes:
             return self.channels.G, self.G_rate

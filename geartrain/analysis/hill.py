@@ -58,6 +58,7 @@ from geartrain.analysis.damping import damping_matrix, resolve
 from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.modes import RIGID_TOL, check_rigid_tol, eigensolution
 from geartrain.analysis.response import Response
+from geartrain.components import input_role
 from geartrain.errors import ParameterError, TopologyError
 from geartrain.numeric.assembly import assemble
 from geartrain.quantities.memory import require
@@ -451,7 +452,9 @@ class HillSystem:
                 u = groups.setdefault(0.0, {}).setdefault(m, np.zeros(n_in, complex))
                 u[j] += col[fs.index(m)]
         for node, lines in torque.items():
-            j = self.inputs.index(next(i for i in self.inputs if i[1] == node and i[2] == "torque"))
+            j = self.inputs.index(
+                next(i for i in self.inputs if i[1] == node and input_role(i[0], i[2]) == "torque")
+            )
             f0_hz = f0 * rpm
             for order, amp in lines.items():
                 f = order * rpm / 60.0
@@ -766,7 +769,7 @@ def steady_state(
     rpm = _check_rpm(rpm)
     _check_harmonics(harmonics, tol, orders)
     by_order = _check_orders_of(excitation)
-    bodies = [c for _, c, inp in system.inputs if inp == "torque"]
+    bodies = [c for k, c, inp in system.inputs if input_role(k, inp) == "torque"]
     torque = _check_torque(torque, bodies)
     excited = []  # the meshes whose inputs act (a function of frequency: every mesh)
     for exc in by_order.values():

@@ -18,6 +18,13 @@ to its label family (:attr:`Kind.family`), and the label follows from where it s
   with at least ``PARTNER_SHARE`` of the support energy, the pair moves *in phase*
   (same sign of displacement) or *out of phase* across that mesh.
 
+* **a family of a kind's own** (any other :attr:`Kind.family`, e.g. a user's
+  ``"axial"``): that family holds the largest share; named by it and its element
+  with most strain (``axial, thrust_pad p1``).
+
+The families are those the registered kinds declare (in registry order), not a list
+kept here: a kind from outside brings its own.
+
 A mode of a planetary set with equally spaced identical planets is named by its
 family in the set instead (:mod:`geartrain.analysis.families`): ``rotational``,
 ``translational pair`` or ``planet mode xM`` (M = N - 3 when more than one), ``...,
@@ -36,6 +43,7 @@ import numpy as np
 from geartrain.analysis.families import set_modes
 from geartrain.analysis.modes import Modes, modes_of_system
 from geartrain.analysis.response import _same_direction
+from geartrain.components import label_families
 from geartrain.model.sets import find_sets
 from geartrain.numeric.assembly import assemble
 from geartrain.numeric.channels import lines_of_action
@@ -44,8 +52,6 @@ from geartrain.numeric.energy import deflection_energies
 #: A mesh partner bends "with" the dominant gear when it holds this share of the
 #: support strain energy.
 PARTNER_SHARE = 0.05
-
-FAMILIES = ("bending", "mesh", "torsional")
 
 #: A mode is named after a planetary set's family when the set holds this share of
 #: its kinetic energy.
@@ -56,9 +62,10 @@ SET_SHARE = 0.5
 class ModeLabel:
     """A mode's family and the components it involves.
 
-    ``family`` is one of ``"rigid"``, ``"torsional"``, ``"bending"``, ``"mesh"``, or for
-    a mode of a planetary set with the cyclic structure, ``"rotational"``,
-    ``"translational"``, ``"planet"``. ``planetary`` is that family also for a
+    ``family`` is one of ``"rigid"``, ``"torsional"``, ``"bending"``, ``"mesh"``, a
+    family a registered kind declares (then ``element`` names the element with most
+    strain), or for a mode of a planetary set with the cyclic structure,
+    ``"rotational"``, ``"translational"``, ``"planet"``. ``planetary`` is that family also for a
     rigid-body mode, ``multiplicity`` the family's (1, 2 or N - 3) and ``carrier`` the
     set's carrier; all three None for any other mode.
     """
@@ -75,6 +82,7 @@ class ModeLabel:
     planetary: str | None = None  # "rotational", "translational" or "planet"
     multiplicity: int | None = None
     carrier: str | None = None
+    element: str | None = None  # the element naming a mode of a kind's own family
 
 
 @dataclass
@@ -172,9 +180,12 @@ class _Shares:
         self.keys = list(e.strain)
         n = len(modes)
         S = np.array([e.strain[k] for k in self.keys]).reshape(len(self.keys), n)
-        self.family_sum = np.zeros((len(FAMILIES), n))
+        # every family of the registry (a family with no element here holds 0), in
+        # registry order: the built-in ones come first, bending, mesh, torsional
+        self.families = label_families()
+        self.family_sum = np.zeros((len(self.families), n))
         self.top: dict[str, np.ndarray] = {}
-        for f, fam in enumerate(FAMILIES):
+        for f, fam in enumerate(self.families):
             idx = np.array([i for i, k in enumerate(self.keys) if e.family[k] == fam], np.intp)
             if len(idx):
                 for i in idx:  # in key order, as the fractions were formed
@@ -184,7 +195,7 @@ class _Shares:
         self.rotor_kinetic = np.array([e.kinetic[f"{b}.theta"] for b in self.rotors])
 
     def family(self, r: int) -> str:
-        return FAMILIES[int(np.argmax(self.family_sum[:, r]))]
+        return self.families[int(np.argmax(self.family_sum[:, r]))]
 
     def top_key(self, fam: str, r: int) -> str:
         return self.keys[int(self.top[fam][r])]
@@ -209,12 +220,15 @@ def _label(train, modes: Modes, e: ModeEnergies, r: int, lines, supports, shares
                 return ModeLabel("torsional", f"torsional, {body}", body=body)
         kname, shaft = e.where[top("torsional")][:2]
         return ModeLabel("torsional", f"torsional, {kname} {shaft}", shaft=shaft)
+    if family != "bending":  # a family of a kind's own: named by its top element
+        kname, element = e.where[top(family)][:2]
+        return ModeLabel(family, f"{family}, {kname} {element}", element=element)
 
     key = top("bending")
     kname, support, deflection, ends, axis = e.where[key]
     gear = ends[0]
     direction = _direction(gear, deflection, axis, lines)
-    share = shares.family_sum[FAMILIES.index("bending"), r]
+    share = shares.family_sum[shares.families.index("bending"), r]
     best = None
     for mesh, ends_m in e.meshes_at.get(gear, ()):
         other = ends_m[1] if ends_m[0] == gear else ends_m[0]

@@ -18,6 +18,8 @@ from typing import Any
 
 import numpy as np
 
+from geartrain.components import input_role
+
 
 def periodic_components(
     train,
@@ -64,7 +66,7 @@ def periodic_components(
     from geartrain.analysis.floquet import warn_if_unstable
 
     warn_if_unstable(train, system.P, input, speeds, damping, "runup (time_varying)")
-    meshes = [c for _, c, inp in system.inputs if inp == "ste"]
+    meshes = [c for k, c, inp in system.inputs if input_role(k, inp) == "ste"]
     by_order = {}
     for k in orders:
         given = amplitudes.get(k, True)

@@ -78,6 +78,7 @@ from geartrain.analysis.campbell import (
     mesh_name,
     speed_range,
 )
+from geartrain.components import input_role
 from geartrain.errors import ParameterError, TopologyError
 
 if TYPE_CHECKING:
@@ -451,10 +452,11 @@ def runup(
         train, damping=damping, outputs=["mesh_force", "bearing_force"], input=input
     )
     inputs = analysis.channels.inputs
-    meshes = [name for _, name, inp in inputs if inp == "ste"]
-    series = {inputs[j][1]: c for j, c in analysis.series.items() if inputs[j][2] == "ste"}
-    flat = {name: analysis.channels.defaults[j] for j, (_, name, inp) in enumerate(inputs)
-            if inp == "ste"}  # fmt: skip
+    meshes = [name for k, name, inp in inputs if input_role(k, inp) == "ste"]
+    series = {inputs[j][1]: c for j, c in analysis.series.items()
+              if input_role(inputs[j][0], inputs[j][2]) == "ste"}  # fmt: skip
+    flat = {name: analysis.channels.defaults[j] for j, (k, name, inp) in enumerate(inputs)
+            if input_role(k, inp) == "ste"}  # fmt: skip
     if orders is None:
         orders = tuple(range(1, max((len(c) for c in series.values()), default=3) + 1))
     amplitudes = _check_ste(ste, orders, meshes)

@@ -75,6 +75,7 @@ from typing import Any
 import numpy as np
 
 from geartrain.analysis.orders import refuse_series
+from geartrain.components import input_role
 from geartrain.errors import ParameterError, ResourceError, TopologyError
 from geartrain.numeric.parametric import VARIATION, parametric
 from geartrain.quantities import values as quantities
@@ -222,12 +223,12 @@ class _Model:
 
         # inputs: static torques and harmonic amplitudes per harmonic (a series of
         # harmonics, e.g. of the STE, adds entries here)
-        bodies = [c for _, c, inp in ch.inputs if inp == "torque"]
+        bodies = [c for k, c, inp in ch.inputs if input_role(k, inp) == "torque"]
         self.load = _check_load(train, load, bodies)
         n_in = len(ch.inputs)
         self.u_static = np.zeros(n_in)
-        for j, (_, c, inp) in enumerate(ch.inputs):
-            if inp == "torque" and c in self.load:
+        for j, (k, c, inp) in enumerate(ch.inputs):
+            if input_role(k, inp) == "torque" and c in self.load:
                 self.u_static[j] = self.load[c]
         self.excitation = excitation
         self.harmonics = (int(excitation.harmonic),)
@@ -292,8 +293,8 @@ class _Model:
             if Pr.shape[1] == 1:
                 ch = self.P.channels
                 tips = []
-                for j, (_, c, inp) in enumerate(ch.inputs):
-                    if inp == "torque" and c not in self.load:
+                for j, (k, c, inp) in enumerate(ch.inputs):
+                    if input_role(k, inp) == "torque" and c not in self.load:
                         s = float(Pr[:, 0] @ self.Gc[:, j])
                         if abs(s) > 1e-12 * np.abs(Pr).max():
                             tips.append(f"{c!r}: {-float(net[0]) / s:.6g}")

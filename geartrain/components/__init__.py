@@ -1,9 +1,12 @@
 """The registry of component kinds: one file per kind, every stage iterates this.
 
-Register a new kind with :func:`register`; see ``docs/theory.md`` ("Component kinds:
-the registry, and how to add a kind") for a worked example. Registry order is the
-order of element groups, inputs and outputs, and of the sections of a written train
-file.
+Register a new kind with :func:`register` (``geartrain.register_kind``), or from an
+installed package through the entry-point group ``geartrain.kinds``
+(:data:`ENTRY_POINTS`), whose kinds are loaded once, at the registry's first lookup;
+see ``docs/theory.md`` ("Component kinds: the registry, and how to add a kind") for a
+worked example. Registry order is the order of element groups, inputs and outputs, and
+of the sections of a written train file: the built-in kinds, then installed ones, then
+those registered since.
 
 A kind imports only :mod:`geartrain.quantities`, :mod:`geartrain.geometry` and
 :mod:`geartrain.errors`: it knows no train, no assembly and no analysis.
@@ -33,41 +36,202 @@ from geartrain.components.pin import PIN
 from geartrain.components.ring import RING
 from geartrain.components.shaft import SHAFT
 from geartrain.components.torsion import TORSION
-from geartrain.errors import TopologyError
+from geartrain.errors import KindError, TopologyError
+
+#: The entry-point group through which an installed package declares kinds: each entry
+#: point names a :class:`Kind` (or a list or tuple of kinds), e.g. in its
+#: ``pyproject.toml``: ``[project.entry-points."geartrain.kinds"]`` ``tie_rod =
+#: "mypackage.kinds:TIE_ROD"``.
+ENTRY_POINTS = "geartrain.kinds"
+
+
+class Registry(dict):
+    """The kinds by name, in registry order: a dict that loads the kinds installed
+    packages declare (:data:`ENTRY_POINTS`) the first time it is read, so that
+    ``import geartrain`` does not pay for scanning the installed packages and a kind
+    from outside is there for every stage that looks one up."""
+
+    def _read(self):
+        if _installed.pending:
+            load_installed()
+
+    def __getitem__(self, name):
+        self._read()
+        return dict.__getitem__(self, name)
+
+    def __contains__(self, name):
+        self._read()
+        return dict.__contains__(self, name)
+
+    def __iter__(self):
+        self._read()
+        return dict.__iter__(self)
+
+    def __len__(self):
+        self._read()
+        return dict.__len__(self)
+
+    def get(self, name, default=None):
+        self._read()
+        return dict.get(self, name, default)
+
+    def keys(self):
+        self._read()
+        return dict.keys(self)
+
+    def values(self):
+        self._read()
+        return dict.values(self)
+
+    def items(self):
+        self._read()
+        return dict.items(self)
+
+    def __repr__(self):
+        self._read()
+        return dict.__repr__(self)
+
+
+class _Installed:
+    """Where the installed kinds stand: ``pending`` until the registry is first read
+    (after the built-in kinds are in), ``loaded`` the entry points already registered
+    (by ``(name, value)``, so that a second scan adds only new ones)."""
+
+    def __init__(self):
+        self.pending = False
+        self.loaded: dict[tuple[str, str], tuple[str, ...]] = {}
+
+
+_installed = _Installed()
 
 #: Every kind, by name, in registry order.
-KINDS: dict[str, Kind] = {}
+KINDS: dict[str, Kind] = Registry()
 
 
 def register(kind: Kind, *, replace: bool = False) -> Kind:
     """Add ``kind`` to the registry (``replace=True`` to redefine one of that name).
 
+    Once registered, a kind works in every stage: ``add_body``/``add_element``, train
+    files (its :class:`FileForm`), the CLI, assembly, responses, labels (its
+    :attr:`~Kind.family`), excitation (its :attr:`~Kind.roles`), planetary sets (its
+    :attr:`~Kind.planetary` part), the symbolic model, drawings and studies.
+
     Parameters
     ----------
     kind : Kind
+        The kind, checked against its own declarations and against the registered
+        kinds (file sections, output kinds) before it joins.
     replace : bool
+        Redefine the kind of that name (a kind's derivation is cached per object, so
+        the new definition is derived afresh).
 
     Returns
     -------
     Kind
         ``kind``, so that a module can write ``MY_KIND = register(Kind(...))``.
+
+    Raises
+    ------
+    KindError
+        Naming the kind: not a :class:`Kind`, a name already registered (without
+        ``replace``) or reserved, or a malformed declaration (:func:`check_kind`).
     """
     if not isinstance(kind, Kind):
-        raise TypeError(f"register() takes a Kind, got {type(kind).__name__}")
+        raise KindError(f"register_kind() takes a Kind, got {type(kind).__name__} {kind!r:.60}")
     if kind.name in KINDS and not replace:
-        raise TopologyError(f"a component kind {kind.name!r} is already registered")
+        where = _origin(kind.name)
+        raise KindError(f"a component kind {kind.name!r} is already registered{where}")
     if kind.name == GROUND:
-        raise TopologyError(f"{GROUND!r} is reserved for the ground node")
+        raise KindError(f"{GROUND!r} is reserved for the ground node, not a kind's name")
     check_kind(kind, [k for k in KINDS.values() if k.name != kind.name])
-    KINDS[kind.name] = kind
+    dict.__setitem__(KINDS, kind.name, kind)
     return kind
+
+
+def _origin(name: str) -> str:
+    """Where a registered kind came from, for messages: `` (built in)``, `` (entry
+    point ...)`` or nothing (registered in Python)."""
+    if name in BUILT_IN:
+        return " (built in)"
+    for (ep, value), names in _installed.loaded.items():
+        if name in names:
+            return f" (entry point {ep!r} = {value!r} of group {ENTRY_POINTS!r})"
+    return ""
+
+
+def load_installed(*, rescan: bool = False) -> list[Kind]:
+    """Register the kinds that installed packages declare in the entry-point group
+    :data:`ENTRY_POINTS` (once: the registry calls it at its first lookup).
+
+    Parameters
+    ----------
+    rescan : bool
+        Scan the installed packages again (after ``sys.path`` changed, say) and add the
+        kinds of entry points not loaded before.
+
+    Returns
+    -------
+    list of Kind
+        The kinds this call registered.
+
+    Raises
+    ------
+    KindError
+        Naming the entry point (and its distribution) whose module fails to import,
+        whose object is not a kind, or whose kind is refused (a name already taken, a
+        malformed declaration). The kinds of the other entry points stay registered.
+    """
+    import importlib
+    from importlib.metadata import entry_points
+
+    _installed.pending = False
+    if rescan:
+        importlib.invalidate_caches()
+    added, failures = [], []
+    for ep in entry_points(group=ENTRY_POINTS):
+        key = (ep.name, ep.value)
+        if key in _installed.loaded:
+            continue
+        dist = getattr(ep, "dist", None)
+        where = f"entry point {ep.name!r} = {ep.value!r} of group {ENTRY_POINTS!r}"
+        if dist is not None:
+            where += f" (distribution {dist.name} {dist.version})"
+        try:
+            obj = ep.load()
+        except Exception as err:  # a broken package: say which, and go on with the others
+            failures.append(f"{where} failed to import: {type(err).__name__}: {err}")
+            _installed.loaded[key] = ()
+            continue
+        kinds = list(obj) if isinstance(obj, (list, tuple)) else [obj]
+        bad = [k for k in kinds if not isinstance(k, Kind)]
+        if bad or not kinds:
+            failures.append(
+                f"{where} names {type(bad[0] if bad else obj).__name__} {obj!r:.60}, not a "
+                "component Kind (or a list of kinds)"
+            )
+            _installed.loaded[key] = ()
+            continue
+        names = []
+        for k in kinds:
+            if dict.get(KINDS, getattr(k, "name", None)) is k:
+                names.append(k.name)  # its module registered it on import
+                continue
+            try:
+                register(k)
+            except KindError as err:
+                failures.append(f"{where}: {err}")
+                continue
+            names.append(k.name)
+            added.append(k)
+        _installed.loaded[key] = tuple(names)
+    if failures:
+        raise KindError("; ".join(failures))
+    return added
 
 
 #: Attribute names the graph itself uses (and the design data a kind keeps beside its
 #: fields): no field may take them.
 RESERVED_FIELDS = ("kind", "name", "fixed", "design", "derived", "geometry", "given")
-FAMILIES = (None, "bending", "mesh", "torsional")
-PLANETARY_PARTS = (None, "pin", "sun_mesh", "ring_mesh")
 QUANTITIES = ("force", "deflection")
 
 
@@ -82,8 +246,9 @@ def check_kind(kind: Kind, others: list[Kind]) -> None:
 
     Raises
     ------
-    TypeError
-        Naming the kind and the declaration that is malformed.
+    KindError
+        Naming the kind and the declaration that is malformed (a
+        :class:`~geartrain.errors.GearTrainError` and a :class:`TypeError`).
     """
     import math
     import numbers
@@ -91,7 +256,7 @@ def check_kind(kind: Kind, others: list[Kind]) -> None:
     from geartrain.components.base import RULES
 
     def bad(what: str):
-        raise TypeError(f"component kind {kind.name!r}: {what}")
+        raise KindError(f"component kind {kind.name!r}: {what}")
 
     if not isinstance(kind.name, str) or not kind.name or "." in kind.name:
         bad("name must be a non-empty string without '.'")
@@ -172,12 +337,17 @@ def check_kind(kind: Kind, others: list[Kind]) -> None:
         for part, rep in parts.items():
             if not isinstance(rep, Report) or rep.quantity not in QUANTITIES:
                 bad(f"output {okind!r} part {part!r}: a Report with quantity in {QUANTITIES}")
-    if kind.family not in FAMILIES:
-        bad(f"family {kind.family!r} is not one of {FAMILIES}")
+    for what, word in (("family", kind.family), ("planetary", kind.planetary)):
+        # open vocabularies: the stages that read them read what the kinds declare
+        if word is not None and (not isinstance(word, str) or not word.isidentifier()):
+            bad(f"{what} {word!r} must be None or a name (letters, digits, '_')")
+    for inp, role in kind.roles.items():
+        if inp not in kind.inputs:
+            bad(f"roles: {inp!r} is not one of its inputs {list(kind.inputs)}")
+        if not isinstance(role, str) or not role.isidentifier():
+            bad(f"roles: the role of input {inp!r} must be a name, got {role!r}")
     if kind.line_of_action is not None and kind.line_of_action not in names:
         bad(f"line_of_action names the unknown field {kind.line_of_action!r}")
-    if kind.planetary not in PLANETARY_PARTS:
-        bad(f"planetary {kind.planetary!r} is not one of {PLANETARY_PARTS}")
     if kind.planetary is not None and len(kind.ends) != 2:
         bad(f"planetary {kind.planetary!r} is an element joining two bodies")
     if kind.planetary == "pin":
@@ -227,6 +397,19 @@ def unregister(name: str) -> None:
     KINDS.pop(name, None)
 
 
+def input_role(kind_name: str, input_name: str) -> str | None:
+    """The excitation role of input ``input_name`` of kind ``kind_name``
+    (:attr:`Kind.roles`), or None: an input without one acts with its default
+    amplitude unless given by channel."""
+    return KINDS[kind_name].roles.get(input_name)
+
+
+def label_families() -> tuple[str, ...]:
+    """Every label family the registered kinds declare (:attr:`Kind.family`), in
+    registry order of their first kind."""
+    return tuple(dict.fromkeys(k.family for k in KINDS.values() if k.family is not None))
+
+
 def kind(name: str) -> Kind:
     """The registered kind ``name``."""
     try:
@@ -255,10 +438,18 @@ def element_kinds() -> list[Kind]:
     return [k for k in KINDS.values() if not k.is_body]
 
 
-for _k in (INERTIA, GEAR, RING, CARRIER, BEARING, MESH, INTERNAL_MESH, SHAFT, PIN, TORSION):
+#: The kinds geartrain defines, in registry order.
+BUILT_IN = {
+    k.name: k
+    for k in (INERTIA, GEAR, RING, CARRIER, BEARING, MESH, INTERNAL_MESH, SHAFT, PIN, TORSION)
+}
+for _k in BUILT_IN.values():
     register(_k)
+# the installed packages' kinds join at the first lookup, after the built-in ones
+_installed.pending = True
 
 __all__ = [
+    "ENTRY_POINTS",
     "GROUND",
     "KINDS",
     "REQUIRED",
@@ -273,7 +464,10 @@ __all__ = [
     "body_kinds",
     "element_kinds",
     "check_kind",
+    "input_role",
     "kind",
+    "label_families",
+    "load_installed",
     "output_dimension",
     "register",
     "unregister",

@@ -326,6 +326,15 @@ class Kind:
         Energy parameters and the fields they come from.
     inputs : dict of str to (str or None)
         Excitation amplitudes and the field giving each one's default amplitude.
+    roles : dict of str to str
+        ``{input: role}``: the part an input plays in an
+        :class:`~geartrain.analysis.excitation.Excitation` (and the speed analyses),
+        which reads the roles from the kinds, never from input names: ``"ste"`` (an
+        STE loading its element, set by ``Excitation(ste=...)``), ``"friction_ste"``
+        (the STE that sizes a friction force), ``"normal_load"`` (``W``) and
+        ``"torque"`` (a torque on a body, ``Excitation(torque={body: ...})``). An input
+        without a role (or with a role no excitation names) acts with its default
+        amplitude unless ``Excitation(inputs={(component, input): ...})`` gives one.
     deflections : callable
         ``deflections(s) -> {name: expr}``, linear in coordinates and inputs.
     energies : callable
@@ -334,7 +343,13 @@ class Kind:
     reports : dict
         ``{output kind: {part: Report}}``; ``part`` is ``None`` for a scalar.
     family : str or None
-        Share in mode labels: ``"bending"``, ``"mesh"`` or ``"torsional"``.
+        The label family its strain energy counts for in mode labels
+        (:mod:`geartrain.analysis.labels`): ``"bending"`` (a support: labels name the
+        body and the direction; checks and drawings take it for the body's support),
+        ``"mesh"`` (coupled torsional/bending, named by the element), ``"torsional"``
+        (named by the rotor or the element), or any other name, a family of the kind's
+        own: a mode where it holds the largest share is labelled ``"<family>, <kind>
+        <element>"``. None: no strain energy (a body).
     unique_pair : bool
         At most one element of all the kinds so marked may join a pair of bodies (two
         gears mesh once; a shaft joins coaxial bodies, which do not mesh).
@@ -342,10 +357,12 @@ class Kind:
         The field that is this element's LOA angle (degrees), if it has one.
     planetary : str or None
         The element's part in a planetary set, by which labels and drawings recognise
-        sets from the graph alone: ``"pin"`` (end 0 a carrier, end 1 a planet; its
-        parameters ``psi`` and ``r_c`` are the planet's angle and the pin-circle radius),
-        ``"sun_mesh"`` (external teeth) or ``"ring_mesh"`` (internal teeth), a mesh
-        with a planet at one end.
+        sets from the graph alone (:mod:`geartrain.model.sets`): ``"pin"`` (end 0 a
+        carrier, end 1 a planet; its parameters ``psi`` and ``r_c`` are the planet's
+        angle and the pin-circle radius), ``"sun_mesh"`` (external teeth) or
+        ``"ring_mesh"`` (internal teeth), a mesh with a planet at one end. Any other
+        name is a part set recognition does not read: a planet joined by such an
+        element is not joined like the others (its set is not regular).
     scale_tags : dict
         ``{tag: fields}``: fields scaled together by a study's ``<tag>_scale``.
     file : FileForm
@@ -387,6 +404,7 @@ class Kind:
     default_name: str = "{0}-{1}"
     params: Mapping[str, Param] = field(default_factory=dict)
     inputs: Mapping[str, str | None] = field(default_factory=dict)
+    roles: Mapping[str, str] = field(default_factory=dict)
     deflections: Callable[[Any], dict] = field(default=lambda s: {})
     energies: Callable[[Any], tuple] | None = None
     reports: Mapping[str, Mapping[str | None, Report]] = field(default_factory=dict)

@@ -21,6 +21,7 @@ CARRIER = Kind(
     coords=GEAR.coords,
     params=dict(GEAR.params),
     inputs=dict(GEAR.inputs),
+    roles=dict(GEAR.roles),
     energies=GEAR.energies,
     file=FileForm("carriers"),
     draw_radius="radius",

@@ -363,6 +363,7 @@ GEAR = Kind(
     coords=("x", "y", "theta"),
     params={"m": Param("mass"), "J": Param("inertia")},
     inputs={"torque": None},
+    roles={"torque": "torque"},
     energies=_energies,
     file=FileForm("gears"),
     draw_radius="base_radius",

@@ -16,6 +16,7 @@ INERTIA = Kind(
     coords=("theta",),
     params={"J": Param("inertia")},
     inputs={"torque": None},
+    roles={"torque": "torque"},
     energies=_energies,
     file=FileForm("inertias"),
     draw_shape="square",

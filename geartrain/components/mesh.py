@@ -439,6 +439,7 @@ def mesh_kind(
         default_name="{0}-{1}",
         params=PARAMS,
         inputs={"ste": "ste", "friction_ste": "ste", "normal_load": None},
+        roles={"ste": "ste", "friction_ste": "friction_ste", "normal_load": "normal_load"},
         phases={"ste": "phase", "friction_ste": "phase", "normal_load": "phase"},
         deflections=_deflections(planet_sign),
         energies=_energies,

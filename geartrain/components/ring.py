@@ -23,6 +23,7 @@ RING = Kind(
     coords=GEAR.coords,
     params=dict(GEAR.params),
     inputs=dict(GEAR.inputs),
+    roles=dict(GEAR.roles),
     energies=GEAR.energies,
     file=FileForm("rings"),
     draw_radius="base_radius",

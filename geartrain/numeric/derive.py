@@ -41,6 +41,7 @@ from typing import Any
 import numpy as np
 
 from geartrain.components import Kind, Symbols
+from geartrain.errors import KindError
 
 MATRICES = ("M", "K", "C", "B_V", "B_W", "B_R", "Cd", "Dd", "H")
 OUTPUT_PARTS = ("Cq", "D", "Cv", "D_rate")
@@ -102,7 +103,7 @@ def _check_degree(kind: Kind, what: str, expr, variables, degree: int) -> None:
         or poly.total_degree() > degree
         or (degree == 2 and any(sum(m) not in (0, 2) for m in poly.monoms()))
     ):
-        raise TypeError(
+        raise KindError(
             f"component kind {kind.name!r}: {what} is not "
             f"{'quadratic' if degree == 2 else 'linear'} in its coordinates"
         )
@@ -163,7 +164,7 @@ def on_coordinates(kind: Kind, s: Symbols, energies, through: dict | None = None
 
     Raises
     ------
-    TypeError
+    KindError
         Naming the kind, the energy and the symbol it may not depend on.
     """
     import sympy as sp
@@ -186,14 +187,14 @@ def on_coordinates(kind: Kind, s: Symbols, energies, through: dict | None = None
             via = [w for d, w in wrote.items() if d in expr.free_symbols and sym in
                    through[d].free_symbols]  # fmt: skip
             how = f" (through its {', '.join(via)})" if via else ""
-            raise TypeError(
+            raise KindError(
                 f"component kind {kind.name!r}: the {title} {letter} depends on the "
                 f"{what}{how}; {letter} must be {form}"
             )
         if letter == "W":
             for x in s.q.values():
                 if done.diff(x).free_symbols & set(s.q.values()):
-                    raise TypeError(
+                    raise KindError(
                         f"component kind {kind.name!r}: the load work W is not linear in "
                         f"the coordinate {str(x)!r}; W must be {form}"
                     )
@@ -223,7 +224,7 @@ def symbolic(kind: Kind) -> SymbolicElement:
 
     Raises
     ------
-    TypeError
+    KindError
         Naming the kind, when its energies or deflections are not of the form the
         derivation needs (or fail when evaluated on the symbols).
     """
@@ -234,9 +235,9 @@ def symbolic(kind: Kind) -> SymbolicElement:
     except TypeError as err:
         if str(err).startswith(f"component kind {kind.name!r}"):
             raise
-        raise TypeError(f"component kind {kind.name!r}: {err}") from err
+        raise KindError(f"component kind {kind.name!r}: {err}") from err
     except (KeyError, IndexError, ValueError, AttributeError, sp.PolynomialError) as err:
-        raise TypeError(
+        raise KindError(
             f"component kind {kind.name!r}: its energies or deflections failed on the "
             f"kind's symbols ({type(err).__name__}: {err}); use s.q, s.v, s.p, s.u, s.d, "
             "s.dd and s.end(i) with the names the kind declares"
@@ -256,11 +257,11 @@ def _derive(kind: Kind) -> SymbolicElement:
     through = through_deflections(kind, s)
     energies = kind.energies(s)
     if not isinstance(energies, (tuple, list)) or len(energies) != 4:
-        raise TypeError(f"component kind {kind.name!r}: energies(s) must return (T, V, R, W)")
+        raise KindError(f"component kind {kind.name!r}: energies(s) must return (T, V, R, W)")
     T_d, V_d, R_d, W_d = (sp.sympify(e) for e in energies)
     stray = V_d.free_symbols & set(q) | R_d.free_symbols & set(v)
     if stray:
-        raise TypeError(
+        raise KindError(
             f"component kind {kind.name!r}: write V and R through the deflections "
             f"(s.d, s.dd), not the coordinates {sorted(map(str, stray))}"
         )
@@ -289,7 +290,7 @@ def _derive(kind: Kind) -> SymbolicElement:
         "H": H,
     }
     if d_sym and any(sp.expand(e) != 0 for e in Cd.T * H * Cd - mats["K"]):
-        raise TypeError(
+        raise KindError(
             f"component kind {kind.name!r}: V must be a quadratic form of the deflections"
         )
 
@@ -297,7 +298,7 @@ def _derive(kind: Kind) -> SymbolicElement:
     for okind, parts in kind.reports.items():
         for part, rep in parts.items():
             if rep.deflection not in defl:
-                raise TypeError(
+                raise KindError(
                     f"component kind {kind.name!r}: output {okind!r} reports the unknown "
                     f"deflection {rep.deflection!r} (deflections: {list(defl)})"
                 )

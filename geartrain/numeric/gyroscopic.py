@@ -49,7 +49,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from geartrain.components import GROUND, Kind
-from geartrain.errors import ParameterError
+from geartrain.errors import KindError, ParameterError
 
 if TYPE_CHECKING:
     from geartrain.model.train import GearTrain
@@ -94,7 +94,7 @@ def _symbolic(kind: Kind):
     for what, m in (("G", G), ("K_Omega", K_om), ("M", Mw - M0)):
         stray = m.free_symbols & {W, X0, Y0}
         if stray or (what == "M" and any(e != 0 for e in m)):
-            raise TypeError(
+            raise KindError(
                 f"component kind {kind.name!r}: its kinetic energy in a turning frame is not "
                 f"of the form a turning carrier's analysis needs ({what})"
             )
