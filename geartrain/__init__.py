@@ -33,9 +33,11 @@ from geartrain.analysis.simulate import Simulation, SweepResult, simulate, simul
 from geartrain.analysis.speed_modes import SpeedModes, modes_at_speed
 from geartrain.analysis.stability import Stability, StabilityChart, stability, stability_chart
 from geartrain.analysis.study import Study, StudyResult
+from geartrain.components import register as register_kind
 from geartrain.errors import (
     GearTrainError,
     GearTrainWarning,
+    KindError,
     ParameterError,
     ResourceError,
     TopologyError,
@@ -59,6 +61,7 @@ __all__ = [
     "GearTrainError",
     "GearTrainWarning",
     "HarmonicAnalysis",
+    "KindError",
     "ModalDamping",
     "Modes",
     "PeriodicResponse",
@@ -85,6 +88,7 @@ __all__ = [
     "SpeedModes",
     "models",
     "periodic",
+    "register_kind",
     "runup",
     "save",
     "set_damping_ratio",

@@ -95,11 +95,11 @@ class Registry(dict):
 class _Installed:
     """Where the installed kinds stand: ``pending`` until the registry is first read
     (after the built-in kinds are in), ``loaded`` the entry points already registered
-    (by ``(name, value)``, so that a second scan adds only new ones)."""
+    (by ``(location, name, value)``, so that a second scan adds only new ones)."""
 
     def __init__(self):
         self.pending = False
-        self.loaded: dict[tuple[str, str], tuple[str, ...]] = {}
+        self.loaded: dict[tuple[str, str, str], tuple[str, ...]] = {}
 
 
 _installed = _Installed()
@@ -153,7 +153,7 @@ def _origin(name: str) -> str:
     point ...)`` or nothing (registered in Python)."""
     if name in BUILT_IN:
         return " (built in)"
-    for (ep, value), names in _installed.loaded.items():
+    for (_, ep, value), names in _installed.loaded.items():
         if name in names:
             return f" (entry point {ep!r} = {value!r} of group {ENTRY_POINTS!r})"
     return ""
@@ -189,10 +189,11 @@ def load_installed(*, rescan: bool = False) -> list[Kind]:
         importlib.invalidate_caches()
     added, failures = [], []
     for ep in entry_points(group=ENTRY_POINTS):
-        key = (ep.name, ep.value)
+        dist = getattr(ep, "dist", None)
+        # an entry point is the same one only from the same place on the path
+        key = (str(dist.locate_file("")) if dist is not None else "", ep.name, ep.value)
         if key in _installed.loaded:
             continue
-        dist = getattr(ep, "dist", None)
         where = f"entry point {ep.name!r} = {ep.value!r} of group {ENTRY_POINTS!r}"
         if dist is not None:
             where += f" (distribution {dist.name} {dist.version})"
