@@ -775,7 +775,9 @@ def steady_state(
     for exc in by_order.values():
         u = exc.amplitudes(system.inputs, system.defaults, np.ones(1), system.phases)[0]
         live = np.ones(len(u), bool) if not exc.is_constant() else u != 0
-        excited += [c for (_, c, inp), x in zip(system.inputs, live) if x and inp != "torque"]
+        excited += [
+            c for (k, c, inp), x in zip(system.inputs, live) if x and input_role(k, inp) != "torque"
+        ]
     excited = list(dict.fromkeys(excited))
     f0, p, per_rpm = system.frequencies(input, excited)
     groups = system.input_lines(rpm, f0, p, per_rpm, by_order, torque)

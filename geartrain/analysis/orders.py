@@ -114,7 +114,7 @@ def runout_ste(train, body: str, table: Mapping, sense: int, groups=None) -> dic
     out = {}
     for grp in (element_groups(train) if groups is None else groups).values():
         k = grp.kind
-        if "ste" not in k.inputs or k.line_of_action is None:
+        if "ste" not in k.roles.values() or k.line_of_action is None:
             continue
         if body not in {b for ends in grp.ends for b in ends}:
             continue

@@ -203,7 +203,7 @@ def _overrides(base: GearTrain, cases: list, excitation: Excitation) -> dict:
             if key in changes:
                 column[c] = changes[key]
         overrides[key] = column
-    meshes = [e.name for e in base.elements() if "ste" in KINDS[e.kind].inputs]
+    meshes = [e.name for e in base.elements() if "ste" in KINDS[e.kind].roles.values()]
     for (m, fieldname), v in excitation.field_changes(meshes).items():
         overrides[("element", m, fieldname)] = np.full(n, v)
     return overrides

@@ -7,7 +7,10 @@ carrier and end 1 the planet. Its **sun** is the one body the planets mesh with 
 ``"sun_mesh"`` elements (external teeth), its **ring** the one they mesh with through
 ``"ring_mesh"`` elements (internal teeth). Either may be missing (a set without sun is
 still a set), and a held coordinate changes nothing (a star set, whose carrier does
-not turn). The same set is found whether :func:`~geartrain.model.planetary.add_planetary`
+not turn). These three parts are what recognition reads; the parts are declared by the
+kinds, not listed here, so a user's kind that declares one takes part, and a kind
+declaring any other part joins a planet in a way recognition does not read (the set is
+then not :attr:`~RecognisedSet.regular`). The same set is found whether :func:`~geartrain.model.planetary.add_planetary`
 built it or a train file wrote its components one by one (``[[pins]]``,
 ``[[internal_meshes]]``, ``[[meshes]]``).
 
