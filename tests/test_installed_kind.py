@@ -306,3 +306,28 @@ def test_a_bad_entry_point_stops_the_cli_with_its_name(tmp_path):
     probe = "import geartrain.components as c; print(c._installed.pending)"
     run = subprocess.run([sys.executable, "-c", probe], env=env, capture_output=True, text=True)
     assert run.returncode == 0 and run.stdout.strip() == "True"
+
+
+def test_installed_kinds_in_the_symbolic_model_drawings_and_studies(installed, tmp_path):
+    from geartrain.numeric.symbolic import symbolic_model
+    from geartrain.views.drawing import plot_topology
+
+    t = mounted()
+    m = symbolic_model(t)
+    k = m.symbol("load-ground", "stiffness")
+    assert str(k) == "k_x[load-ground]" and m.values[k] == K_MOUNT
+    np.testing.assert_allclose(m.numeric()["K"], t.assemble().K, rtol=1e-14)
+    np.testing.assert_allclose(m.numeric()["M"], t.assemble().M, rtol=1e-14)
+    plot_topology(t, path=tmp_path / "topology.png")
+    assert (tmp_path / "topology.png").stat().st_size > 5_000
+    # a study varies the installed kind's field as it would a built-in one's
+    cases = {"soft": {("load-ground", "stiffness"): 1.0}, "stiff": {("wheel", "inertia"): 5e-3}}
+    result = gt.Study(t, cases).run((10, 20000, 100))
+    for name, changes in cases.items():
+        single = t.copy()
+        for (component, fieldname), value in changes.items():
+            single.set(component, fieldname, value)
+        i = result.names.index(name)
+        np.testing.assert_allclose(
+            result.frequencies_hz[i], single.modes().frequencies_hz, rtol=1e-12, atol=1e-9
+        )

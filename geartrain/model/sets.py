@@ -10,9 +10,9 @@ still a set), and a held coordinate changes nothing (a star set, whose carrier d
 not turn). These three parts are what recognition reads; the parts are declared by the
 kinds, not listed here, so a user's kind that declares one takes part, and a kind
 declaring any other part joins a planet in a way recognition does not read (the set is
-then not :attr:`~RecognisedSet.regular`). The same set is found whether :func:`~geartrain.model.planetary.add_planetary`
-built it or a train file wrote its components one by one (``[[pins]]``,
-``[[internal_meshes]]``, ``[[meshes]]``).
+then not :attr:`~RecognisedSet.regular`). The same set is found whether
+:func:`~geartrain.model.planetary.add_planetary` built it or a train file wrote its
+components one by one (``[[pins]]``, ``[[internal_meshes]]``, ``[[meshes]]``).
 
 Planet ``n`` sits at ``r_c (cos psi_n, sin psi_n)`` from the set's centre, ``psi_n`` its
 pin's angle and ``r_c`` the carrier's pin-circle radius (the pin kind's parameters
