@@ -156,3 +156,51 @@ def test_labels_read_the_direction_from_the_deflection(rod):
     for r, lb in bending:
         in_x = m.participation[x, r].sum() > 0.5
         assert lb.direction == ("x" if in_x else "y"), (r, lb)
+
+
+def _rod_of(kind, runout=2e-6):
+    """rod_train's bodies and springs, joined by a rod of ``kind``."""
+    t = gt.GearTrain("rod")
+    t.add_gear("a", mass=1.5, inertia=1e-3, base_radius=0.05, bearing=(2e8, 2e8))
+    t.add_gear("b", mass=0.8, inertia=4e-4, base_radius=0.03, bearing=(3e8, 3e8))
+    t.add_element(kind.name, "a", "b", rate=5e7, runout=runout)
+    t.add_shaft("a", stiffness=500.0)
+    t.add_shaft("b", stiffness=300.0)
+    return t
+
+
+def _rod_force(kind, excitation):
+    register(kind, replace=True)
+    try:
+        r = gt.frf(_rod_of(kind), [0.5], excitation=excitation, damping=0.001)
+        return r.output("tie_force", "a~b")[0]
+    finally:
+        unregister(kind.name)
+
+
+def test_an_input_plays_the_role_its_kind_declares_not_its_name():
+    """Roles come from Kind.roles: the rod's runout given the role "ste" is switched off
+    by Excitation(ste=False) and set by ste=; the same input renamed "ste" without a
+    role acts with its default amplitude whatever ste= says (the rod force of its own
+    runout, test above)."""
+    e = 2e-6
+    quiet = gt.Excitation(ste=False, friction=False)
+    own = _rod_force(tie_rod.TIE_ROD, quiet)
+    assert own.real == pytest.approx(-e / (1 / 5e7 + 1 / 2e8 + 1 / 3e8), rel=1e-6)
+    as_ste = dataclasses.replace(tie_rod.TIE_ROD, name="rod_ste", roles={"runout": "ste"})
+    with pytest.warns(gt.GearTrainWarning, match="no excitation acts"):
+        assert _rod_force(as_ste, quiet) == 0
+    assert _rod_force(as_ste, gt.Excitation(friction=False)) == pytest.approx(own, rel=1e-12)
+    doubled = gt.Excitation(ste=2 * e, friction=False)
+    assert _rod_force(as_ste, doubled) == pytest.approx(2 * own, rel=1e-12)
+
+    def named_ste(s):
+        k, c, u, du = s.p["k"], s.p["c"], s.u["ste"], s.du["ste"]
+        V = k * (s.d["stretch"] - u) ** 2 / 2
+        return 0, V, c * (s.dd["stretch"] - du) ** 2 / 2, 0
+
+    no_role = dataclasses.replace(
+        tie_rod.TIE_ROD, name="rod_named", inputs={"ste": "runout"}, energies=named_ste
+    )
+    assert _rod_force(no_role, quiet) == pytest.approx(own, rel=1e-12)
+    assert _rod_force(no_role, doubled) == pytest.approx(own, rel=1e-12)
