@@ -247,6 +247,13 @@ BAD = {
         "KIND = dataclasses.replace(KINDS['shaft'], file=None, reports={})\n",
         "gt_taken:KIND",
     ),
+    "half": (  # a good kind beside a bad one: the entry point's kinds join together or not
+        "gt_half",
+        "import dataclasses\nfrom geartrain.components import KINDS\n"
+        "shaft = dataclasses.replace(KINDS['shaft'], file=None, reports={})\n"
+        "BOTH = [dataclasses.replace(shaft, name='half_good'), shaft]\n",
+        "gt_half:BOTH",
+    ),
     "fieldless": (
         "gt_fieldless",
         "from geartrain.components import Kind\nKIND = Kind(name='fieldless')\n",
@@ -268,6 +275,7 @@ BAD = {
         ("broken", "failed to import: ModuleNotFoundError: No module named 'not_a_module"),
         ("nokind", "names dict {'name': 'nokind'}, not a component Kind"),
         ("taken", "component kind 'shaft' is already registered (built in)"),
+        ("half", "component kind 'shaft' is already registered (built in)"),
         ("fieldless", "failed to import: TypeError"),
         ("unfinished", "component kind 'unfinished': energies and deflections must be"),
     ],

@@ -212,18 +212,19 @@ def load_installed(*, rescan: bool = False) -> list[Kind]:
             )
             _installed.loaded[key] = ()
             continue
-        names = []
-        for k in kinds:
-            if dict.get(KINDS, getattr(k, "name", None)) is k:
-                names.append(k.name)  # its module registered it on import
-                continue
-            try:
-                register(k)
-            except KindError as err:
-                failures.append(f"{where}: {err}")
-                continue
-            names.append(k.name)
-            added.append(k)
+        names, mine = [], []
+        try:
+            for k in kinds:
+                if dict.get(KINDS, k.name) is not k:  # (its module may have registered it)
+                    mine.append(register(k))
+                names.append(k.name)
+        except KindError as err:
+            # an entry point's kinds join together or not at all
+            for k in mine:
+                KINDS.pop(k.name, None)
+            failures.append(f"{where}: {err}")
+            names, mine = [], []
+        added += mine
         _installed.loaded[key] = tuple(names)
     if failures:
         raise KindError("; ".join(failures))

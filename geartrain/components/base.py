@@ -11,6 +11,9 @@ iterate the registry (:mod:`geartrain.components`) and never name a kind:
 * **physics**: the energies ``T, V, R, W`` in sympy on local coordinates, written
   through the element's named *deflections* (a mesh's transmission error, a shaft's
   twist, a bearing's displacement); forces are derived from them, never typed in;
+* **roles and families**: the excitation role of each input (:attr:`Kind.roles`) and
+  the label family of its strain energy (:attr:`Kind.family`), which the excitation
+  and the labels read; no stage keeps a closed list of them;
 * **parameters**: how each energy parameter follows from the fields (a single
   vectorised forward map, so a study batches fields and a single train uses the same
   code);
@@ -338,8 +341,11 @@ class Kind:
     deflections : callable
         ``deflections(s) -> {name: expr}``, linear in coordinates and inputs.
     energies : callable
-        ``energies(s) -> (T, V, R, W)``; ``V`` and ``R`` may use the deflection
-        symbols ``s.d[name]`` and their rates ``s.dd[name]``.
+        ``energies(s) -> (T, V, R, W)``; ``V`` and ``R`` are written through the
+        deflection symbols ``s.d[name]`` and their rates ``s.dd[name]``, ``T`` and
+        ``W`` may be (a load's work ``u * s.d["slip"]``, a kinetic energy of
+        ``s.dd[...]``): the derivation substitutes them in every energy
+        (:func:`geartrain.numeric.derive.on_coordinates`).
     reports : dict
         ``{output kind: {part: Report}}``; ``part`` is ``None`` for a scalar.
     family : str or None
