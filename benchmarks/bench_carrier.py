@@ -33,7 +33,7 @@ for _key in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS"):
 import numpy as np  # noqa: E402
 
 import geartrain as gt  # noqa: E402
-from geartrain.analysis.speed_modes import prepare, speed_frequencies  # noqa: E402
+from geartrain.analysis.speed_modes import speed_frequencies, speed_problem  # noqa: E402
 
 TRAIN = Path(__file__).resolve().parents[1] / "examples" / "planetary_5.toml"
 INPUT = "s5.carrier"
@@ -60,7 +60,7 @@ def main() -> None:
     gt.modes_at_speed(train, INPUT, 1000.0)  # code generation, imports: not timed
 
     def batched():
-        return speed_frequencies(prepare(train, INPUT), speeds)
+        return speed_frequencies(speed_problem(train, INPUT), speeds)
 
     def campbell():
         return gt.campbell(train, input=INPUT, rpm=(0.0, TOP_RPM, args.speeds))

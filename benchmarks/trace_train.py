@@ -1,16 +1,24 @@
-"""Follow a train through one analysis: the modules whose functions receive it.
+"""Follow a train through one analysis: the modules its calls pass through.
 
-    python benchmarks/trace_train.py [TRAIN_FILE]      (default examples/model_c.toml)
+    python benchmarks/trace_train.py [TRAIN_FILE [INPUT RPM]]
 
-Loads the train file, then runs ``gt.frf`` on it with a profiler that records every
-Python call one of whose arguments (``self`` included) is the train object: each such
-call is a *stop*; consecutive stops in one module count once. Prints the stops in
-order, the modules visited and the returns to a module already visited (issue 21's
-measure: at most 10 modules and 3 returns from file to result).
+Default: examples/model_c.toml at rest, then examples/planetary_3.toml with its
+carrier turning at 1000 rpm. Loads the train file and runs ``gt.frf`` on it (at speed
+with INPUT and RPM) under a profiler. A *stop* is a Python
+call in geartrain that receives the train; consecutive stops in one module count once.
+Printed, each with its modules and its returns to a module already visited (issue
+21's measure: at most 10 modules and 3 returns from file to result):
 
-The user's train is read once, into the frozen snapshot the prepared system keeps
-(:meth:`GearTrain.snapshot`, :func:`geartrain.numeric.assembly.prepare`); the second
-trace follows that snapshot, the prepared data the stages read.
+* **passed on**: calls that take the train, or the frozen snapshot the prepared system
+  keeps of it (:meth:`GearTrain.snapshot`), as an argument (the train's own methods,
+  ``self``, not counted): where the train travels;
+* **asked, the train**: every call that receives the user's train, its own methods
+  included: how often the user's train is asked;
+* **asked, its snapshot**: the same for the snapshot, the prepared data the stages
+  read.
+
+Runs on an older checkout too (``PYTHONPATH=OLD python benchmarks/trace_train.py``):
+there, with no snapshot, the two "asked" traces are one.
 """
 
 from __future__ import annotations
@@ -23,28 +31,42 @@ import geartrain as gt
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def trace(path: Path) -> tuple[list[str], list[str]]:
-    """The stops of the user's train and of its snapshot during ``gt.frf``.
+def trace(path: Path, input: str | None = None, rpm: float | None = None) -> dict[str, list[str]]:
+    """The stops of the three traces during ``gt.frf`` of the train file ``path``.
 
     Parameters
     ----------
     path : Path
         A train file.
+    input : str, optional
+        With ``rpm``: the body driven, for the response at speed.
+    rpm : float, optional
 
     Returns
     -------
-    tuple of list of str
-        Module names, in call order, for the train and for its snapshot.
+    dict
+        ``{"passed on", "asked, the train", "asked, its snapshot"}``: module names in
+        call order.
     """
     train = gt.load(path)
-    watched = {id(train): []}  # id -> stops
-    orig = type(train).snapshot
+    snaps: set[int] = set()
+    cls = type(train)
+    orig = getattr(cls, "snapshot", None)
+    if orig is not None:
 
-    def snapshot(self):
-        out = orig(self)
-        if id(self) == id(train) and out is not self:
-            watched.setdefault(id(out), [])
-        return out
+        def snapshot(self):
+            out = orig(self)
+            if out is not self:
+                snaps.add(id(out))
+            return out
+
+        cls.snapshot = snapshot
+    out: dict[str, list[str]] = {"passed on": [], "asked, the train": [], "asked, its snapshot": []}
+
+    def add(key: str, mod: str) -> None:
+        stops = out[key]
+        if not stops or stops[-1] != mod:
+            stops.append(mod)
 
     def profile(frame, event, arg):
         if event != "call":
@@ -54,25 +76,37 @@ def trace(path: Path) -> tuple[list[str], list[str]]:
             return
         code = frame.f_code
         names = code.co_varnames[: code.co_argcount + code.co_kwonlyargcount]
-        hit = {id(frame.f_locals.get(n)) for n in names} & watched.keys()
-        for key in hit:
-            stops = watched[key]
-            if not stops or stops[-1] != mod:
-                stops.append(mod)
+        ids = {n: id(frame.f_locals.get(n)) for n in names}
+        if any(i == id(train) or i in snaps for n, i in ids.items() if n != "self"):
+            add("passed on", mod)
+        if id(train) in ids.values():
+            add("asked, the train", mod)
+        if snaps & set(ids.values()):
+            add("asked, its snapshot", mod)
 
-    type(train).snapshot = snapshot
     sys.setprofile(profile)
     try:
-        gt.frf(train, gt.frequency_grid(points=50))
+        gt.frf(train, gt.frequency_grid(points=50), input=input, rpm=rpm)
     finally:
         sys.setprofile(None)
-        type(train).snapshot = orig
-    mine = ["geartrain.model.trainfile"] + watched.pop(id(train))
-    snap = next(iter(watched.values()), [])
-    return mine, snap
+        if orig is not None:
+            cls.snapshot = orig
+    for key in ("passed on", "asked, the train"):
+        out[key].insert(0, "geartrain.model.trainfile")
+    return out
 
 
-def _summary(stops: list[str]) -> str:
+def summary(stops: list[str]) -> str:
+    """``"N stops, M modules, R returns ..."`` of one trace.
+
+    Parameters
+    ----------
+    stops : list of str
+
+    Returns
+    -------
+    str
+    """
     seen: set[str] = set()
     returns = 0
     for s in stops:
@@ -82,12 +116,21 @@ def _summary(stops: list[str]) -> str:
 
 
 def main() -> int:
-    path = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT / "examples" / "model_c.toml"
-    mine, snap = trace(path)
-    print("the train:   ", " -> ".join(s.removeprefix("geartrain.") for s in mine))
-    print("             ", _summary(mine))
-    print("its snapshot:", " -> ".join(s.removeprefix("geartrain.") for s in snap))
-    print("             ", _summary(snap))
+    if len(sys.argv) > 1:
+        runs = [
+            (Path(sys.argv[1]), *(sys.argv[2:3] or [None]), *(map(float, sys.argv[3:4]) or [None]))
+        ]
+    else:
+        runs = [
+            (ROOT / "examples" / "model_c.toml", None, None),
+            (ROOT / "examples" / "planetary_3.toml", "s1.carrier", 1000.0),
+        ]
+    for path, input, rpm in runs:
+        print(f"== gt.frf({path.name}" + (f", input={input!r}, rpm={rpm:g})" if input else ")"))
+        for key, stops in trace(path, input, rpm).items():
+            if stops:
+                print(f"{key}: " + " -> ".join(s.removeprefix("geartrain.") for s in stops))
+                print(f"    {summary(stops)}")
     return 0
 
 

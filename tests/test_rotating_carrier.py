@@ -382,9 +382,9 @@ def test_mode_shapes_solve_the_quadratic_eigenproblem():
 def test_hermitian_and_general_state_space_solvers_agree():
     """The Hermitian form (eigh of -i A) and the general eig of the first-order form give
     the same frequencies for a positive definite stiffness (a shifted one here)."""
-    from geartrain.analysis.speed_modes import _general, _indefinite, _state, prepare
+    from geartrain.analysis.speed_modes import _general, _indefinite, _state, speed_problem
 
-    problem = prepare(gt.load("examples/planetary_5.toml"), "s5.carrier")
+    problem = speed_problem(gt.load("examples/planetary_5.toml"), "s5.carrier")
     Kt, Gw = problem.mass_scaled(np.array([2000.0, 9000.0]) * RAD_PER_RPM)
     shift = 2 * abs(np.linalg.eigvalsh(Kt).min()) + 1.0  # positive definite now
     Kt = Kt + shift * np.eye(len(Kt[0]))

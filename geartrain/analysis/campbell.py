@@ -476,10 +476,10 @@ def campbell(
 
     # modes at rest, their labels and energy shares
     from geartrain.analysis.labels import label_modes
-    from geartrain.analysis.speed_modes import prepare, speed_frequencies
+    from geartrain.analysis.speed_modes import speed_frequencies, speed_problem
 
     system = assemble(train)
-    problem = prepare(train, input, system=system, check=at_speed)
+    problem = speed_problem(train, input, system=system, check=at_speed)
     gyroscopic = problem.frame.turning and at_speed
     modes = problem.static
     labels = [lb.text for lb in label_modes(train, modes)]

@@ -343,8 +343,9 @@ class HarmonicAnalysis:
         _requested_kinds(outputs)  # a bad request is refused before any numerics
         if not isinstance(train, System):
             require_dense(len(train.dofs))
+        # the arguments first, then the numerics
+        speed = _check_speed(train.train if isinstance(train, System) else train, input, rpm)
         system = prepare(train)
-        speed = _check_speed(system.train, input, rpm)
         self._prepare(system.train, damping, system, outputs, rigid_tol)
         if speed is not None:
             self._per_response = speed[1] is None

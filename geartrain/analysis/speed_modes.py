@@ -150,7 +150,7 @@ class SpeedModes:
 @dataclass
 class SpeedProblem:
     """A train prepared for modes at many speeds: the static solution and the reduced,
-    mass-scaled matrices (:func:`prepare`)."""
+    mass-scaled matrices (:func:`speed_problem`)."""
 
     train_name: str
     input: str
@@ -172,7 +172,7 @@ class SpeedProblem:
         return self.Kt - w**2 * self.KOt, w * self.Gt
 
 
-def prepare(
+def speed_problem(
     train: GearTrain,
     input: str,
     rigid_tol: float = RIGID_TOL,
@@ -296,7 +296,7 @@ def speed_frequencies(problem: SpeedProblem, speeds_rpm) -> np.ndarray:
     Parameters
     ----------
     problem : SpeedProblem
-        From :func:`prepare`.
+        From :func:`speed_problem`.
     speeds_rpm : array_like (n_speeds,)
 
     Returns
@@ -463,7 +463,7 @@ def modes_at_speed(
         from geartrain.errors import TopologyError
 
         raise TopologyError(f"modes at speed: train {train.name!r}: unknown input body {input!r}")
-    return solve_at(prepare(train, input, rigid_tol, check=rpm != 0), rpm)
+    return solve_at(speed_problem(train, input, rigid_tol, check=rpm != 0), rpm)
 
 
 provide("modes_at_speed", modes_at_speed)

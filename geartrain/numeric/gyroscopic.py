@@ -293,7 +293,7 @@ def carrier_frame(
 
     if system.M.ndim != 2:
         raise ParameterError("the analysis at speed takes one train, not a batch of variants")
-    unit = speeds(train, input=input, rpm=1.0)
+    unit = speeds(train, input=input, rpm=1.0, groups=system.groups)
     n = len(system.dofs)
     G, K_om = np.zeros((n, n)), np.zeros((n, n))
     carriers, members, central = {}, {}, {}

@@ -519,7 +519,7 @@ def _all_rows(groups: list[_Group], which: str) -> _Rows:
     return _Rows(cat(rr, np.intp), cat(cc, np.intp), cat(vv, float), owner, ends)
 
 
-def speeds(train: GearTrain, input: str, rpm: float, *, check: bool = True) -> Speeds:
+def speeds(train: GearTrain, input: str, rpm: float, *, check: bool = True, groups=None) -> Speeds:
     """The speed of every body and each mesh's frequency, from one input speed.
 
     Parameters
@@ -531,6 +531,8 @@ def speeds(train: GearTrain, input: str, rpm: float, *, check: bool = True) -> S
         Its speed in rpm, signed: positive counter-clockwise seen from +z.
     check : bool
         Validate the train first (``False``: the caller has, or will).
+    groups : Groups, optional
+        The train's element groups, from a prepared system (built here otherwise).
 
     Returns
     -------
@@ -551,8 +553,8 @@ def speeds(train: GearTrain, input: str, rpm: float, *, check: bool = True) -> S
             f"{', '.join(repr(b) for b in train.bodies)})"
         )
     rpm = check_number(f"train {train.name!r}", "input speed (rpm)", rpm, minimum=None)
-    groups = element_groups(train)
-    if check:
+    groups = element_groups(train) if groups is None else groups
+    if check and not (train.cache or {}).get("checked"):  # a snapshot is checked once
         train.validate(groups)
     d = train.body(input)
     if THETA not in KINDS[d["kind"]].coords:
