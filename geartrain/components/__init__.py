@@ -400,16 +400,51 @@ def unregister(name: str) -> None:
 
 
 def input_role(kind_name: str, input_name: str) -> str | None:
-    """The excitation role of input ``input_name`` of kind ``kind_name``
-    (:attr:`Kind.roles`), or None: an input without one acts with its default
-    amplitude unless given by channel."""
+    """The excitation role of an input, as its kind declares it (:attr:`Kind.roles`).
+
+    Parameters
+    ----------
+    kind_name : str
+        A registered kind's name.
+    input_name : str
+        One of its inputs.
+
+    Returns
+    -------
+    str or None
+        The role (``"ste"``, ``"torque"`` ...), or None: an input without one acts
+        with its default amplitude unless an excitation gives it by channel.
+    """
     return KINDS[kind_name].roles.get(input_name)
 
 
 def label_families() -> tuple[str, ...]:
-    """Every label family the registered kinds declare (:attr:`Kind.family`), in
-    registry order of their first kind."""
+    """Every label family the registered kinds declare (:attr:`Kind.family`).
+
+    Returns
+    -------
+    tuple of str
+        In registry order of each family's first kind: the built-in ``bending``,
+        ``mesh``, ``torsional``, then the families of kinds from outside.
+    """
     return tuple(dict.fromkeys(k.family for k in KINDS.values() if k.family is not None))
+
+
+def describe(kind: str, name: str) -> str:
+    """How messages name a component: ``mesh 'p1-g1'``.
+
+    Parameters
+    ----------
+    kind : str
+        The kind's name.
+    name : str
+        The component's name.
+
+    Returns
+    -------
+    str
+    """
+    return f"{kind} {name!r}"
 
 
 def kind(name: str) -> Kind:
@@ -467,6 +502,7 @@ __all__ = [
     "element_kinds",
     "check_kind",
     "input_role",
+    "describe",
     "kind",
     "label_families",
     "load_installed",
