@@ -25,6 +25,7 @@ from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.modes import RIGID_TOL, check_rigid_tol, eigensolution
 from geartrain.analysis.orders import input_series
 from geartrain.analysis.response import VECTOR, Response, frequency_grid
+from geartrain.components import input_role
 from geartrain.errors import GearTrainError, ParameterError, TopologyError, warn
 from geartrain.numeric import kernels
 from geartrain.numeric.assembly import System, element_groups, prepare, require_dense
@@ -343,8 +344,9 @@ class HarmonicAnalysis:
         _requested_kinds(outputs)  # a bad request is refused before any numerics
         if not isinstance(train, System):
             require_dense(len(train.dofs))
+        # the arguments first, then the numerics
+        speed = _check_speed(train.train if isinstance(train, System) else train, input, rpm)
         system = prepare(train)
-        speed = _check_speed(system.train, input, rpm)
         self._prepare(system.train, damping, system, outputs, rigid_tol)
         if speed is not None:
             self._per_response = speed[1] is None
@@ -488,7 +490,7 @@ class HarmonicAnalysis:
         """``(G, G_rate)`` under the excitation's field changes (a per-mesh friction
         coefficient), through the same forward map as any other field."""
         changes = excitation.field_changes(
-            [n for _, n, inp in self.channels.inputs if inp == "ste"]
+            [n for k, n, inp in self.channels.inputs if input_role(k, inp) == "ste"]
         )
         if not changes:
             return self.channels.G, self.G_rate
