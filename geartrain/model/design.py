@@ -286,9 +286,17 @@ def _derive_si(k: Kind, comp: str, data: dict, fields: Mapping, ends: tuple, uni
     derived converted back into ``units`` (geometry stays in SI). Every derivation
     goes through it: a component added (:func:`designed`) and one derived again
     (:meth:`GearTrain.set`, a declared drive)."""
-    derived, geometry = k.design.derive(
-        comp, data, _fields_si(k, fields, units), tuple((n, _attrs_si(a, units)) for n, a in ends)
-    )
+    import numpy as np
+
+    # design data near the float range (a module of 1e300) overflow in the geometry:
+    # no raw RuntimeWarning, the derived fields' own checks name the value
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        derived, geometry = k.design.derive(
+            comp,
+            data,
+            _fields_si(k, fields, units),
+            tuple((n, _attrs_si(a, units)) for n, a in ends),
+        )
     derived = {f: quantities.from_si(v, k.field(f).dim, units) for f, v in derived.items()}
     return derived, geometry
 
