@@ -379,7 +379,8 @@ def test_modes_at_speed_of_a_mass_near_the_float_range_is_a_named_error():
     doc = fuzz.tomllib.loads(text)
     doc["planetary"]["s5"]["ring"]["mass"] = 1e308
     with warnings.catch_warnings():
-        warnings.simplefilter("ignore", gt.GearTrainWarning)
+        # the assembly's own overflow warnings (a mass of 1e308 times 2) come first
+        warnings.simplefilter("ignore")
         t = gt.loads(fuzz.to_toml(doc))
         with pytest.raises(gt.ParameterError, match="modes at speed: train"):
             t.modes(input="s5.sun", rpm=3000.0)
