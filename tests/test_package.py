@@ -18,6 +18,19 @@ def test_import_does_not_load_sympy_matplotlib_or_numba():
     assert out.stdout.split() == ["False", "False", "False"]
 
 
+def test_one_train_modes_do_not_load_scipy_sparse():
+    # scipy.sparse (with what it pulls in, ~0.2 s of a new process) serves batches of
+    # variants only; neither the import nor one train's modes through the CLI need it
+    code = (
+        "import sys, io, contextlib, geartrain; a = 'scipy.sparse' in sys.modules\n"
+        "from geartrain.cli import main\n"
+        "with contextlib.redirect_stdout(io.StringIO()): main(['modes', 'model-c'])\n"
+        "print(a, 'scipy.sparse' in sys.modules)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["False", "False"]
+
+
 def test_numeric_assembly_does_not_call_sympy_after_first_derivation(monkeypatch):
     import sympy
 

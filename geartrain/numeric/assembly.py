@@ -216,8 +216,6 @@ def scatter_matrix(groups, name: str, n_dof: int) -> np.ndarray:
     The scatter is one sparse product (entries x destinations), so a batch of variants
     costs one pass however many cases it holds; a single train's is one weighted count.
     """
-    from scipy.sparse import csr_matrix
-
     flats, vals = [], []
     for grp in groups.values():
         v = grp.matrix(name)  # (..., n, r, c)
@@ -238,6 +236,10 @@ def scatter_matrix(groups, name: str, n_dof: int) -> np.ndarray:
     )
     if not batch:  # one train: a weighted count is the whole scatter
         return np.bincount(flat, weights=values, minlength=n_dof * n_dof).reshape(n_dof, n_dof)
+    # imported here, not at the top: a single train never gets this far, and
+    # scipy.sparse costs a new process tens of milliseconds it would not use
+    from scipy.sparse import csr_matrix
+
     S = csr_matrix(
         (np.ones(len(flat)), (flat, np.arange(len(flat)))), shape=(n_dof * n_dof, len(flat))
     )
