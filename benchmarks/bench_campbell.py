@@ -97,7 +97,7 @@ def main(argv=None):
         f"OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS')}"
     )
     train = three_stage()
-    rpm = (0.0, 6000.0, a.speeds)
+    rpm = gt.Sweep(0.0, 6000.0, a.speeds)
     speeds = np.linspace(*rpm[:2], a.speeds)
     gt.campbell(train, input="motor", rpm=rpm, orders=ORDERS)  # warm: derivations cached
     t_c, c = median_time(

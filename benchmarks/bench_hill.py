@@ -170,10 +170,10 @@ def main() -> None:
         print(f"  ratio                  {t_ode / t_hb:9.1f} x")
 
     # -- run-up ---------------------------------------------------------------------
-    rpm_range = (300.0, 6000.0, args.speeds)
-    t_lti, _ = median(lambda: gt.runup(c, "driver", rpm=rpm_range, damping=0.02), args.repeat)
+    rpm_range = gt.Sweep(300.0, 6000.0, args.speeds)
+    t_lti, _ = median(lambda: gt.runup(c, input="driver", rpm=rpm_range, damping=0.02), args.repeat)
     t_tv, _ = median(
-        lambda: gt.runup(c, "driver", rpm=rpm_range, damping=0.02, time_varying=True), 1
+        lambda: gt.runup(c, input="driver", rpm=rpm_range, damping=0.02, time_varying=True), 1
     )
     print(f"Model C run-up, {args.speeds} speeds, orders 1-3")
     print(f"  constant stiffness     {t_lti * 1e3:9.1f} ms")

@@ -98,7 +98,7 @@ def main() -> None:
     args = ap.parse_args()
     train = spur_pair()
     eps = np.linspace(1.1, 1.95, args.ratios)
-    rpm = (500.0, 12000.0, args.speeds)
+    rpm = gt.Sweep(500.0, 12000.0, args.speeds)
     vary = ("p-g", "variation.contact_ratio", eps)
     gt.stability_chart(train, input="p", rpm=rpm, vary=vary, damping=ZETA)  # warm caches
     times = []

@@ -65,7 +65,7 @@ for k in (15, 16, 23, 24):
 
 # %%
 # The largest Floquet multiplier against sun speed, 1 % modal damping.
-rpm = (18500, 25000, 300)
+rpm = gt.Sweep(18500, 25000, 300)
 results = {
     "phased (as built)": gt.stability(phased, input="s5.sun", rpm=rpm, damping=0.01),
     "in phase": gt.stability(in_phase, input="s5.sun", rpm=rpm, damping=0.01),

@@ -42,7 +42,7 @@ eps = np.linspace(1.1, 1.95, 35)
 chart = gt.stability_chart(
     train,
     input="p",
-    rpm=(2000, 12000, 200),
+    rpm=gt.Sweep(2000, 12000, 200),
     vary=("p-g", "variation.contact_ratio", eps),
     damping=0.01,
 )
@@ -57,7 +57,7 @@ for r in chart.regions:
 # %%
 # The first-order screen at one contact ratio, beside the exact result: the closed-form
 # tongue widths from the modal projections of the stiffness harmonics.
-one = gt.stability(train, input="p", rpm=(2000, 12000, 400), damping=0.01)
+one = gt.stability(train, input="p", rpm=gt.Sweep(2000, 12000, 400), damping=0.01)
 for r in one.screen:
     print(f"screen: {r.text():32s} {r.rpm_from:6.0f}-{r.rpm_to:6.0f} rpm")
 

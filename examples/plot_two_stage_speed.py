@@ -45,7 +45,7 @@ train.set("motor", "torque_orders", {"order": [6, 12], "amplitude": [2.0, 0.5]})
 
 # %%
 # The interference diagram, 0-3000 rpm of the motor, mesh orders 1-3.
-c = gt.campbell(train, input="motor", rpm=(0, 3000, 301), orders=(1, 2, 3))
+c = gt.campbell(train, input="motor", rpm=gt.Sweep(0, 3000, 301), orders=(1, 2, 3))
 print(f"{'line':<28} {'mode':>4}  {'label':<34} {'rpm':>7} {'Hz':>8} {'energy':>7}")
 for x in c.strongest(12):
     print(
@@ -63,7 +63,7 @@ load = {
     "p2-g2": torque * ratio_1 / train.body("p2")["base_radius"],
 }
 # the motor turns p1 clockwise (the file's driver_sense = -1): the runouts turn so
-r = gt.runup(train, input="motor", rpm=(100, 3000, 300), damping=0.02, load=load, sense=-1)
+r = gt.runup(train, input="motor", rpm=gt.Sweep(100, 3000, 300), damping=0.02, load=load, sense=-1)
 for m, per in r.mesh_force.items():
     i = int(per["total"].argmax())
     print(

@@ -52,7 +52,7 @@ for r in range(1, 12):
 
 # %%
 # The interference diagram at speed and its strongest crossings.
-campbell = gt.campbell(train, input="rotor", rpm=(0.0, 30.0, 301), orders=(1, 2, 3))
+campbell = gt.campbell(train, input="rotor", rpm=gt.Sweep(0.0, 30.0, 301), orders=(1, 2, 3))
 print(f"gyroscopic: {campbell.gyroscopic}; {len(campbell.crossings)} crossings; strongest:")
 print(f"{'line':30s} {'mode':>4s} {'rpm':>7s} {'Hz':>8s} {'energy':>6s}  label")
 for x in campbell.strongest(8):
@@ -64,7 +64,7 @@ for x in campbell.strongest(8):
 # %%
 # The run-up: every mesh order at its own frequency, each speed with its own
 # turning-frame terms.
-runup = gt.runup(train, input="rotor", rpm=(2.0, 30.0, 141), orders=(1, 2, 3), damping=0.02)
+runup = gt.runup(train, input="rotor", rpm=gt.Sweep(2.0, 30.0, 141), orders=(1, 2, 3), damping=0.02)
 peak = {m: float(np.max(runup.mesh_force[m]["total"])) for m in ("lss.sun-p1", "ims", "hss")}
 print("run-up: largest total dynamic mesh force (N):", end="")
 print(", ".join(f" {m} {v:.3g}" for m, v in peak.items()))

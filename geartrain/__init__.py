@@ -45,6 +45,7 @@ from geartrain.model.planetary import PlanetarySet, add_planetary
 from geartrain.model.train import GROUND, GearTrain
 from geartrain.model.trainfile import dumps, load, loads, save
 from geartrain.numeric import checks, kinematics  # noqa: F401  (they provide the train's services)
+from geartrain.quantities.speeds import Sweep
 from geartrain.thesis import models
 from geartrain.version import __version__ as __version__
 
@@ -66,6 +67,7 @@ __all__ = [
     "Response",
     "RunupResult",
     "Simulation",
+    "Sweep",
     "SweepResult",
     "Study",
     "StudyResult",

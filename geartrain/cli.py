@@ -13,8 +13,10 @@ import tempfile
 import warnings
 from pathlib import Path
 
+from geartrain.analysis.damping import SPEED_DAMPING
 from geartrain.errors import GearTrainError
 from geartrain.model.train import GearTrain
+from geartrain.quantities.speeds import Sweep
 from geartrain.thesis.models import BUILTIN
 
 
@@ -276,7 +278,8 @@ def _sweep_arguments(p, train_help: str, rpm_default: str) -> None:
     p.add_argument(
         "--rpm",
         default=rpm_default,
-        help="input speeds START:STOP:POINTS, rpm, 0 <= START < STOP, POINTS >= 2 "
+        help="input speeds, rpm: START:STOP:POINTS (POINTS evenly spaced, ends included, "
+        "START < STOP, POINTS >= 2), one speed N, or speeds N,N,N in ascending order "
         "(default %(default)s)",
     )
 
@@ -296,19 +299,41 @@ def _units_argument(p) -> None:
 
 
 def _parse_rpm(text: str):
-    """``START:STOP:POINTS`` of ``--rpm``."""
-    parts = text.split(":")
-    if len(parts) != 3:
-        raise GearTrainError(f"--rpm must be START:STOP:POINTS (e.g. 0:6000:600), got {text!r}")
+    """``--rpm`` of a command over input speed, as the analyses take it
+    (:mod:`geartrain.quantities.speeds`): ``START:STOP:POINTS`` a
+    :class:`~geartrain.Sweep`, ``N`` one speed, ``N,N,N`` those speeds. The analysis
+    checks the values."""
+    shape = "START:STOP:POINTS (e.g. 0:6000:600), one speed N or speeds N,N,N"
+    if ":" in text:
+        parts = text.split(":")
+        if len(parts) != 3:
+            raise GearTrainError(f"--rpm must be {shape}, got {text!r}")
+        try:
+            start, stop = float(parts[0]), float(parts[1])
+        except ValueError:
+            raise GearTrainError(f"--rpm START and STOP must be numbers, got {text!r}") from None
+        try:
+            points = int(parts[2])
+        except ValueError:
+            raise GearTrainError(f"--rpm POINTS must be a whole number, got {parts[2]!r}") from None
+        return Sweep(start, stop, points)
     try:
-        start, stop = float(parts[0]), float(parts[1])
+        speeds = [float(v) for v in text.split(",")]
     except ValueError:
-        raise GearTrainError(f"--rpm START and STOP must be numbers, got {text!r}") from None
+        raise GearTrainError(f"--rpm must be {shape}, got {text!r}") from None
+    return speeds[0] if len(speeds) == 1 else speeds
+
+
+def _parse_damping(text: str):
+    """``--damping`` of ``stability``: a modal damping ratio, or ``element``."""
+    if text == "element":
+        return text
     try:
-        points = int(parts[2])
+        return float(text)
     except ValueError:
-        raise GearTrainError(f"--rpm POINTS must be a whole number, got {parts[2]!r}") from None
-    return start, stop, points
+        raise GearTrainError(
+            f"--damping must be a modal damping ratio or 'element', got {text!r}"
+        ) from None
 
 
 def _parse_orders(text: str):
@@ -419,7 +444,7 @@ def _cmd_stability(args) -> int:
     train = resolve_train(args.train)
     rpm = _parse_rpm(args.rpm)
     _refuse_plot_target(args)
-    r = stability(train, input=args.input, rpm=rpm, damping=args.damping)
+    r = stability(train, input=args.input, rpm=rpm, damping=_parse_damping(args.damping))
     _write_plot(args, r, "stability", "plot_stability")
     if args.json:
         print(_strict_json(r.to_dict(), indent=2))
@@ -427,7 +452,11 @@ def _cmd_stability(args) -> int:
     n = r.speeds_rpm
     damp = "element damping" if r.damping is None else f"modal damping {r.damping:g}"
     if not r.damped:
-        damp = "undamped (no --damping, no element damping)"
+        damp = (
+            "undamped (--damping element, and no element carries damping)"
+            if r.damping is None
+            else "undamped (--damping 0)"
+        )
     print(
         f"{train.name}: {args.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), {damp}; "
         f"{r.method}; largest multiplier {r.max_multiplier.max():.6g}"
@@ -863,7 +892,7 @@ def build_parser() -> argparse.ArgumentParser:
     ru.add_argument(
         "--damping",
         type=float,
-        default=0.02,
+        default=SPEED_DAMPING,
         help="modal damping ratio of every flexible mode (default %(default)s)",
     )
     ru.add_argument(
@@ -905,10 +934,9 @@ def build_parser() -> argparse.ArgumentParser:
     _sweep_arguments(st, train_help, "100:6000:300")
     st.add_argument(
         "--damping",
-        type=float,
-        default=None,
+        default=str(SPEED_DAMPING),
         help="modal damping ratio Z of the mean system's flexible modes, held over the "
-        "period (default: the train's element damping)",
+        "period, or 'element': the train's element damping (default %(default)s)",
     )
     st.add_argument(
         "--json",
@@ -939,7 +967,7 @@ def build_parser() -> argparse.ArgumentParser:
     si.add_argument(
         "--damping",
         type=float,
-        default=0.02,
+        default=SPEED_DAMPING,
         help="modal damping ratio of the mean system (default %(default)s)",
     )
     si.add_argument(

@@ -29,7 +29,7 @@ def model_c():
 
 @pytest.fixture(scope="module")
 def diagram(model_c):
-    return gt.campbell(model_c, input="driver", rpm=(0, 20000, 201), orders=(1, 2, 3))
+    return gt.campbell(model_c, input="driver", rpm=gt.Sweep(0, 20000, 201), orders=(1, 2, 3))
 
 
 def _line(c, name):
@@ -111,7 +111,7 @@ def test_crossing_speeds_equal_the_closed_form(model_c, diagram):
 
 
 def test_crossings_inside_the_range_only(model_c):
-    c = gt.campbell(model_c, input="driver", rpm=(1000, 2000, 11), orders=(1,))
+    c = gt.campbell(model_c, input="driver", rpm=gt.Sweep(1000, 2000, 11), orders=(1,))
     assert c.crossings and all(1000 <= x.rpm <= 2000 for x in c.crossings)
     f = model_c.modes().frequencies_hz
     line = [x for x in c.crossings if x.line == "1x mesh p1-g1"]
@@ -124,7 +124,7 @@ def test_a_pair_gives_f_n_60_over_order_z():
     t.add_gear("p", mass=1, inertia=2e-4, base_radius=0.02, teeth=20, bearing=BEARING)
     t.add_gear("g", mass=2, inertia=4e-3, base_radius=0.06, teeth=60, bearing=BEARING)
     t.add_mesh("p", "g", stiffness=2e8)
-    c = gt.campbell(t, input="g", rpm=(0, 1e5, 2), orders=(2,), parametric=False)
+    c = gt.campbell(t, input="g", rpm=gt.Sweep(0, 1e5, 2), orders=(2,), parametric=False)
     f = t.modes().frequencies_hz
     for x in c.crossings:
         if x.line == "2x mesh p-g":
@@ -135,7 +135,9 @@ def test_a_pair_gives_f_n_60_over_order_z():
 
 
 def test_combination_lines(model_c):
-    c = gt.campbell(model_c, input="driver", rpm=(0, 20000, 3), orders=(1,), combination=True)
+    c = gt.campbell(
+        model_c, input="driver", rpm=gt.Sweep(0, 20000, 3), orders=(1,), combination=True
+    )
     f = model_c.modes().frequencies_hz
     comb = [x for x in c.crossings if x.line.startswith("combination 1x mesh p2-g2 - f")]
     assert comb
@@ -189,7 +191,9 @@ def test_shaft_energy_fraction_is_its_shafts_and_bearings(model_c, diagram):
 @pytest.mark.parametrize("path, body", [(MODEL_C, "driver"), (WIND, "rotor")])
 def test_energy_fractions_are_shares(path, body):
     t = gt.load(path)
-    c = gt.campbell(t, input=body, rpm=(0, 20000 if body == "driver" else 30, 5), orders=(1,))
+    c = gt.campbell(
+        t, input=body, rpm=gt.Sweep(0, 20000 if body == "driver" else 30, 5), orders=(1,)
+    )
     assert all(0.0 <= x.energy_fraction <= 1.0 for x in c.crossings)
     per_mode = {}
     for x in c.crossings:
@@ -201,7 +205,7 @@ def test_energy_fractions_are_shares(path, body):
 # ---------------------------------------------------------------- planetary, wind turbine
 def test_wind_turbine_crossings(capsys):
     t = gt.load(WIND)
-    c = gt.campbell(t, input="rotor", rpm=(0, 25, 251))
+    c = gt.campbell(t, input="rotor", rpm=gt.Sweep(0, 25, 251))
     # the carrier turns: natural frequencies at speed (tests/test_rotating_carrier.py)
     assert c.gyroscopic is True and c.turning_carriers == ["lss.carrier"]
     names = [ln.name for ln in c.lines]
@@ -236,7 +240,7 @@ def test_json_keys_are_the_contract(model_c, capsys):
     for x in out["crossings"]:
         assert set(x) == {"line", "mode", "label", "rpm", "frequency_hz", "energy_fraction"}
     assert out["gyroscopic"] is False
-    d = gt.campbell(model_c, input="driver", rpm=(0, 6000, 7)).to_dict()
+    d = gt.campbell(model_c, input="driver", rpm=gt.Sweep(0, 6000, 7)).to_dict()
     assert json.loads(json.dumps(d))["crossings"] == out["crossings"]
     assert set(out) - set(d) == {"units"}
 
@@ -246,12 +250,16 @@ def test_json_keys_are_the_contract(model_c, capsys):
     "kw, match",
     [
         ({"input": "motr"}, "unknown input body 'motr'"),
-        ({"rpm": (6000, 0, 10)}, "rpm stop"),
-        ({"rpm": (0, 6000, 1)}, "rpm points must be at least 2"),
-        ({"rpm": (-10, 6000, 10)}, "rpm start must be >= 0"),
-        ({"rpm": (0, 6000, 10.5)}, "rpm points must be a whole number"),
-        ({"rpm": (0, float("nan"), 10)}, "rpm stop must be finite"),
-        ({"rpm": (0, 6000)}, r"rpm must be \(start, stop, points\)"),
+        ({"rpm": (6000, 0, 10)}, "rpm must be speeds in ascending order"),
+        ({"rpm": [-10, 0, 10]}, "every rpm must be >= 0"),
+        ({"rpm": -10}, "rpm must be >= 0"),
+        ({"rpm": [0, float("nan")]}, "rpm must be finite"),
+        ({"rpm": "fast"}, "rpm must be a number, an ascending list of speeds or gt.Sweep"),
+        ({"rpm": [[0, 1], [2, 3]]}, "rpm must be a number, an ascending list"),
+        ({"rpm": []}, "rpm is empty"),
+        # the old spelling of a sweep is three speeds now, and out of order: the
+        # message says how to write the sweep
+        ({"rpm": (0, 6000, 10)}, r"give gt.Sweep\(0, 6000, 10\)"),
         ({"orders": (0,)}, "orders must be > 0"),
         ({"orders": (-1, 2)}, "orders must be > 0"),
         ({"orders": (1.5,)}, "orders must be whole numbers"),
@@ -277,7 +285,7 @@ def test_a_train_whose_ratios_cannot_be_found():
 
 
 def test_meshes_without_teeth_have_no_lines():
-    c = gt.campbell(gt.models.model_c(), input="driver", rpm=(0, 6000, 3))
+    c = gt.campbell(gt.models.model_c(), input="driver", rpm=gt.Sweep(0, 6000, 3))
     assert c.untoothed == ["p1-g1", "p2-g2"]
     assert {ln.kind for ln in c.lines} == {"shaft"}
 

@@ -379,7 +379,7 @@ def test_bad_input_is_refused_naming_the_field():
 
 def test_time_varying_runup_with_constant_stiffness_is_todays_runup():
     t = _pair(bearing=(1e8, 1e8), friction=0.03)
-    kw = dict(input="p", rpm=(500, 12000, 6), orders=(1, 2, 3), damping=0.03, load=400.0)
+    kw = dict(input="p", rpm=gt.Sweep(500, 12000, 6), orders=(1, 2, 3), damping=0.03, load=400.0)
     lti = gt.runup(t, **kw)
     tv = gt.runup(t, **kw, time_varying=True)
     assert [c.name for c in tv.components] == [c.name for c in lti.components]
@@ -392,8 +392,10 @@ def test_time_varying_runup_with_constant_stiffness_is_todays_runup():
 
 def test_time_varying_runup_takes_the_periodic_lines_at_each_speed():
     t = _pair(RECT, bearing=(1e8, 1e8))
-    r = gt.runup(t, "p", rpm=(1000, 9000, 3), orders=(1, 2), damping=0.03, time_varying=True)
-    lti = gt.runup(t, "p", rpm=(1000, 9000, 3), orders=(1, 2), damping=0.03)
+    r = gt.runup(
+        t, input="p", rpm=gt.Sweep(1000, 9000, 3), orders=(1, 2), damping=0.03, time_varying=True
+    )
+    lti = gt.runup(t, input="p", rpm=gt.Sweep(1000, 9000, 3), orders=(1, 2), damping=0.03)
     for i, n in enumerate(r.speeds_rpm):
         p = periodic(
             t, "p", n, damping=0.03, excitation={1: gt.Excitation(), 2: gt.Excitation()}, orders=2
@@ -404,7 +406,7 @@ def test_time_varying_runup_takes_the_periodic_lines_at_each_speed():
     # the stiffness variation moves the forces (sidebands feed every order)
     assert not np.allclose(r.mesh_force["p-g"][1], lti.mesh_force["p-g"][1], rtol=1e-3)
     with pytest.raises(ParameterError, match="time_varying"):
-        gt.runup(t, "p", rpm=(1000, 9000, 3), time_varying="yes")
+        gt.runup(t, input="p", rpm=gt.Sweep(1000, 9000, 3), time_varying="yes")
 
 
 def test_an_ste_given_as_a_function_of_frequency_is_evaluated_at_the_mesh_frequency():
@@ -431,7 +433,9 @@ def test_cli_runup_time_varying(tmp_path, capsys):
     lti = json.loads(capsys.readouterr().out)
     assert main([*args, "--time-varying"]) == 0
     tv = json.loads(capsys.readouterr().out)
-    direct = gt.runup(_pair(RECT, bearing=(1e8, 1e8)), "p", rpm=(1000, 9000, 3), time_varying=True)
+    direct = gt.runup(
+        _pair(RECT, bearing=(1e8, 1e8)), input="p", rpm=gt.Sweep(1000, 9000, 3), time_varying=True
+    )
     np.testing.assert_allclose(tv["mesh_force"]["p-g"]["total"], direct.mesh_force["p-g"]["total"])
     assert tv["mesh_force"]["p-g"]["total"] != lti["mesh_force"]["p-g"]["total"]
 
@@ -457,10 +461,10 @@ def test_time_varying_runup_refuses_what_the_periodic_state_does_not_carry():
     t.set("p-g", "ste_orders", {"amplitude": [1e-6, 2e-7]})
     # the periodic state's own refusal (core.orders.refuse_series)
     with pytest.raises(ParameterError, match=r"the STE series \(ste_orders\) of 'p-g' are not"):
-        gt.runup(t, input="p", rpm=(500, 6000, 4), time_varying=True)
+        gt.runup(t, input="p", rpm=gt.Sweep(500, 6000, 4), time_varying=True)
     wind = gt.load(Path(__file__).parent.parent / "examples" / "wind_turbine.toml")
     with pytest.raises(ParameterError, match="turning carrier"):
-        gt.runup(wind, input="rotor", rpm=(5, 20, 3), time_varying=True)
+        gt.runup(wind, input="rotor", rpm=gt.Sweep(5, 20, 3), time_varying=True)
 
 
 def test_the_time_varying_analyses_refuse_an_ste_series_they_would_not_see():

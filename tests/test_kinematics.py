@@ -596,7 +596,7 @@ def test_cli_speeds_table(capsys):
     "argv, fragment",
     [
         (["--input", "nobody", "--rpm", "10"], "unknown input body 'nobody'"),
-        (["--input", "a", "--rpm", "nan"], "input speed (rpm) must be finite"),
+        (["--input", "a", "--rpm", "nan"], "input speed: rpm must be finite"),
     ],
 )
 def test_cli_speeds_errors_exit_2(tmp_path, argv, fragment, capsys):

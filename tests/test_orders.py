@@ -82,7 +82,7 @@ def test_runup_of_a_series_is_the_sum_of_its_orders():
     total their power sum."""
     a, phi = [1e-6, 3e-7, 1e-7], [0.0, 30.0, 75.0]
     t = pair(bearing={"kx": 1e8, "ky": 1e8}, ste_orders={"amplitude": a, "phase": phi})
-    rpm = (300, 6000, 9)
+    rpm = gt.Sweep(300, 6000, 9)
     r = gt.runup(t, input="p", rpm=rpm, damping=ZETA)
     assert r.orders == (1, 2, 3)  # 1 ... N of the series by default
     power = 0.0
@@ -115,7 +115,7 @@ def test_phases_of_one_mesh_group_add_coherently():
                ste_orders={"amplitude": a["p-i"], "phase": phi["p-i"]})  # fmt: skip
     t.add_mesh("i", "g", stiffness=2e8, angle=160.0,
                ste_orders={"amplitude": a["i-g"], "phase": phi["i-g"]})  # fmt: skip
-    r = gt.runup(t, input="p", rpm=(500, 5000, 4), damping=ZETA)
+    r = gt.runup(t, input="p", rpm=gt.Sweep(500, 5000, 4), damping=ZETA)
     for h in (1, 2):
         (comp,) = [c for c in r.components if c.kind == "mesh" and c.order == h]
         assert set(comp.meshes) == {"p-i", "i-g"}
@@ -147,7 +147,7 @@ def test_planet_phasing_cancels_orders_in_the_runup(n, z_sun, z_ring):
     assert len(meshes) == 2 * n  # the sun's and the ring's meshes of every planet
     for m in meshes:
         t.set(m, "ste_orders", series)
-    r = gt.runup(t, input="s.sun", rpm=(100, 3000, 6), damping=ZETA)
+    r = gt.runup(t, input="s.sun", rpm=gt.Sweep(100, 3000, 6), damping=ZETA)
     assert r.orders == tuple(range(1, orders + 1))
     sun = r.bearing_force["s.sun"]
     scale = max(sun[h].max() for h in r.orders)
@@ -206,7 +206,7 @@ def test_runout_in_the_runup_is_the_closed_form_once_per_revolution():
     e = 2e-5
     t = pair(ste=1e-6)
     t.set("p", "runout", {"eccentricity": e, "angle": 45.0})
-    r = gt.runup(t, input="p", rpm=(600, 6000, 7), orders=(1,), damping=ZETA)
+    r = gt.runup(t, input="p", rpm=gt.Sweep(600, 6000, 7), orders=(1,), damping=ZETA)
     (comp,) = [c for c in r.components if c.kind == "shaft"]
     assert comp.name == "1x runout p" and comp.meshes == ("p-g",)
     np.testing.assert_allclose(comp.frequency_hz, r.speeds_rpm / 60, rtol=1e-12)
@@ -218,7 +218,7 @@ def test_runout_in_the_runup_is_the_closed_form_once_per_revolution():
     # the wheel's runout turns at a third of the speed (20/60 teeth)
     t.set("p", "runout", None)
     t.set("g", "runout", {"eccentricity": e})
-    r = gt.runup(t, input="p", rpm=(600, 6000, 7), orders=(1,), damping=ZETA)
+    r = gt.runup(t, input="p", rpm=gt.Sweep(600, 6000, 7), orders=(1,), damping=ZETA)
     (comp,) = [c for c in r.components if c.kind == "shaft"]
     np.testing.assert_allclose(comp.frequency_hz, r.speeds_rpm / 180, rtol=1e-12)
     np.testing.assert_allclose(comp.mesh_force["p-g"], np.abs(ste_force(comp.frequency_hz, e)),
@@ -231,7 +231,7 @@ def test_runout_in_the_runup_is_the_closed_form_once_per_revolution():
 def test_torque_ripple_order_is_the_torque_response_at_k_times_shaft_speed():
     t = pair()
     t.set("p", "torque_orders", {"order": [2, 5], "amplitude": [3.0, 0.5], "phase": [0, 40]})
-    r = gt.runup(t, input="p", rpm=(300, 6000, 8), orders=(1,), damping=ZETA)
+    r = gt.runup(t, input="p", rpm=gt.Sweep(300, 6000, 8), orders=(1,), damping=ZETA)
     comps = {c.name: c for c in r.components if c.kind == "shaft"}
     assert set(comps) == {"2x torque p", "5x torque p"}
     for name, k, T in (("2x torque p", 2, 3.0), ("5x torque p", 5, 0.5)):
@@ -254,7 +254,7 @@ def test_sources_at_one_frequency_add_with_their_phases():
     t = pair()
     t.set("p", "runout", {"eccentricity": e, "angle": 0.0})
     t.set("p", "torque_orders", {"order": [1], "amplitude": [T], "phase": [phi]})
-    r = gt.runup(t, input="p", rpm=(600, 6000, 5), orders=(1,), damping=ZETA)
+    r = gt.runup(t, input="p", rpm=gt.Sweep(600, 6000, 5), orders=(1,), damping=ZETA)
     (comp,) = [c for c in r.components if c.kind == "shaft"]
     assert comp.name == "1x runout p + 1x torque p"
     f = r.speeds_rpm / 60
@@ -264,20 +264,20 @@ def test_sources_at_one_frequency_add_with_their_phases():
     apart = np.hypot(np.abs(ste_force(f, te)), np.abs(torque_force(f, T)))
     assert np.max(np.abs(comp.mesh_force["p-g"] - apart) / apart) > 1e-3
     # driven clockwise, the eccentricity turns the other way: its STE is the one of s = -1
-    r = gt.runup(t, input="p", rpm=(600, 6000, 5), orders=(1,), damping=ZETA, sense=-1)
+    r = gt.runup(t, input="p", rpm=gt.Sweep(600, 6000, 5), orders=(1,), damping=ZETA, sense=-1)
     (comp,) = [c for c in r.components if c.kind == "shaft"]
     (te,) = runout_ste(t, "p", t.body("p")["runout"], -1).values()
     ref_cw = ste_force(f, te) + torque_force(f, T * np.exp(-1j * math.radians(phi)))
     np.testing.assert_allclose(comp.mesh_force["p-g"], np.abs(ref_cw), rtol=1e-10)
     assert np.max(np.abs(np.abs(ref_cw) - np.abs(ref)) / np.abs(ref)) > 1e-3
     with pytest.raises(ParameterError, match="sense must be"):
-        gt.runup(t, input="p", rpm=(600, 6000, 5), sense=0)
+        gt.runup(t, input="p", rpm=gt.Sweep(600, 6000, 5), sense=0)
 
 
 def test_campbell_lines_of_torque_orders_cross_at_the_closed_form_speed():
     t = pair(bearing={"kx": 1e8, "ky": 1e8})
     t.set("g", "torque_orders", {"order": [1, 3], "amplitude": [1.0, 1.0]})
-    c = gt.campbell(t, input="p", rpm=(0, 60000, 11), orders=(1,))
+    c = gt.campbell(t, input="p", rpm=gt.Sweep(0, 60000, 11), orders=(1,))
     lines = {ln.name: ln for ln in c.lines if ln.kind == "shaft"}
     assert set(lines) == {"1x p", "1x g", "3x g"}
     assert lines["3x g"].order == 3
@@ -307,8 +307,8 @@ def test_train_file_round_trip(tmp_path):
     assert back.element("p-g").attrs["ste_orders"] == {"amplitude": [1e-6, 3e-7],
                                                         "phase": [0.0, 30.0]}  # fmt: skip
     assert back.body("g")["torque_orders"]["phase"] == [0.0, 0.0]
-    a = gt.runup(t, input="motor", rpm=(100, 3000, 4))
-    b = gt.runup(back, input="motor", rpm=(100, 3000, 4))
+    a = gt.runup(t, input="motor", rpm=gt.Sweep(100, 3000, 4))
+    b = gt.runup(back, input="motor", rpm=gt.Sweep(100, 3000, 4))
     for c, per in a.mesh_force.items():
         for key, v in per.items():
             np.testing.assert_array_equal(v, b.mesh_force[c][key])

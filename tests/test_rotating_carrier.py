@@ -299,8 +299,8 @@ def test_campbell_at_rest_draws_what_the_turning_frame_refuses(capsys):
     t = lin_parker_1999(3)
     t.set("s1.carrier", "ky", 2e8)  # anisotropic: refused in the turning frame
     with pytest.raises(ParameterError, match="differs between x and y"):
-        gt.campbell(t, input="s1.carrier", rpm=(0, 1000, 5))
-    c = gt.campbell(t, input="s1.carrier", rpm=(0, 1000, 5), at_speed=False)
+        gt.campbell(t, input="s1.carrier", rpm=gt.Sweep(0, 1000, 5))
+    c = gt.campbell(t, input="s1.carrier", rpm=gt.Sweep(0, 1000, 5), at_speed=False)
     assert c.gyroscopic is False
     # the modes at rest at every speed
     rest = t.modes().frequencies_hz
@@ -332,16 +332,16 @@ def test_campbell_with_a_turning_carrier_is_speed_dependent():
     mode solved at the crossing speed has the line's frequency there (to the linear
     interpolation between samples, second order in the step)."""
     t = gt.load("examples/planetary_5.toml")
-    c = gt.campbell(t, input="s5.carrier", rpm=(0, 6000, 121), orders=(1, 2))
+    c = gt.campbell(t, input="s5.carrier", rpm=gt.Sweep(0, 6000, 121), orders=(1, 2))
     assert c.gyroscopic and c.turning_carriers == ["s5.carrier"]
     assert np.array_equal(c.natural_frequencies_hz[0], t.modes().frequencies_hz)
     for i in (1, 60, 120):
-        single = gt.modes_at_speed(t, "s5.carrier", c.speeds_rpm[i]).frequencies_hz
+        single = gt.modes_at_speed(t, input="s5.carrier", rpm=c.speeds_rpm[i]).frequencies_hz
         np.testing.assert_allclose(c.natural_frequencies_hz[i], single, rtol=1e-12, atol=1e-9)
     assert np.ptp(c.natural_frequencies_hz[:, 1]) > 1.0  # the lowest pair splits
     assert c.crossings
     for x in c.crossings[:20]:
-        f = gt.modes_at_speed(t, "s5.carrier", x.rpm).frequencies_hz[x.mode - 1]
+        f = gt.modes_at_speed(t, input="s5.carrier", rpm=x.rpm).frequencies_hz[x.mode - 1]
         assert abs(f - x.frequency_hz) <= 1e-3 * f
     assert any(x.label.endswith("(forward)") for x in c.crossings)
     assert any(x.label.endswith("(backward)") for x in c.crossings)
@@ -353,12 +353,12 @@ def test_campbell_with_a_turning_carrier_is_speed_dependent():
 def test_campbell_without_a_turning_carrier_is_unchanged():
     """A held carrier (a star set) turns nothing: one eigen-solution, exact crossings."""
     t = gt.load("examples/planetary_5.toml")
-    c = gt.campbell(t, input="s5.sun", rpm=(0, 6000, 31), orders=(1,))
+    c = gt.campbell(t, input="s5.sun", rpm=gt.Sweep(0, 6000, 31), orders=(1,))
     assert c.gyroscopic  # the ring is held, the carrier turns
     p = turning(random_parameters(np.random.default_rng(7), 3, equally_spaced=True))
     p["carrier"]["kth"], p["ring"]["kth"] = "rigid", 0.0  # the carrier held: a star set
     t, _ = build(p)
-    c = gt.campbell(t, input="s1.sun", rpm=(0, 6000, 31), orders=(1,))
+    c = gt.campbell(t, input="s1.sun", rpm=gt.Sweep(0, 6000, 31), orders=(1,))
     assert not c.gyroscopic and c.turning_carriers == []
     assert np.all(c.natural_frequencies_hz == c.natural_frequencies_hz[0])
 
@@ -401,7 +401,7 @@ def test_cli_modes_at_speed(capsys):
     path = "examples/planetary_5.toml"
     assert main(["modes", path, "--input", "s5.carrier", "--rpm", "3000", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
-    want = gt.modes_at_speed(gt.load(path), "s5.carrier", 3000.0)
+    want = gt.modes_at_speed(gt.load(path), input="s5.carrier", rpm=3000.0)
     assert out["frequencies_hz"] == [float(f) for f in want.frequencies_hz]
     assert out["direction"] == want.direction and out["carriers_rpm"] == {"s5.carrier": 3000.0}
     assert main(["modes", path, "--rpm", "3000"]) == 2

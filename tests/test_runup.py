@@ -26,7 +26,9 @@ def model_c():
 
 @pytest.fixture(scope="module")
 def run(model_c):
-    return gt.runup(model_c, input="driver", rpm=(100, 3000, 7), orders=(1, 2, 3), damping=ZETA)
+    return gt.runup(
+        model_c, input="driver", rpm=gt.Sweep(100, 3000, 7), orders=(1, 2, 3), damping=ZETA
+    )
 
 
 def _ste_only(train, meshes, k, amplitude=True):
@@ -57,7 +59,7 @@ def test_fixed_speed_equals_frf(model_c, run):
 def test_orders_add_in_power(model_c, run):
     """The total is sqrt(sum |F_k|^2) of separate single-order runs."""
     single = {
-        k: gt.runup(model_c, input="driver", rpm=(100, 3000, 7), orders=(k,), damping=ZETA)
+        k: gt.runup(model_c, input="driver", rpm=gt.Sweep(100, 3000, 7), orders=(k,), damping=ZETA)
         for k in (1, 2, 3)
     }
     for kind in ("mesh_force", "bearing_force"):
@@ -86,7 +88,7 @@ def test_k_v(model_c, run):
     r = gt.runup(
         model_c,
         input="driver",
-        rpm=(100, 3000, 7),
+        rpm=gt.Sweep(100, 3000, 7),
         damping=ZETA,
         load={"p1-g1": 250.0, "p2-g2": 340.0},
     )
@@ -94,7 +96,7 @@ def test_k_v(model_c, run):
         np.testing.assert_allclose(
             r.k_v[m], 1 + np.abs(run.mesh_force[m]["total"]) / f0, rtol=1e-12
         )
-    one = gt.runup(model_c, input="driver", rpm=(100, 3000, 7), damping=ZETA, load=100.0)
+    one = gt.runup(model_c, input="driver", rpm=gt.Sweep(100, 3000, 7), damping=ZETA, load=100.0)
     assert sorted(one.k_v) == ["p1-g1", "p2-g2"]
     np.testing.assert_allclose(one.k_v["p1-g1"], 1 + run.mesh_force["p1-g1"]["total"] / 100)
 
@@ -104,7 +106,7 @@ def test_ste_per_order(model_c, run):
     r = gt.runup(
         model_c,
         input="driver",
-        rpm=(100, 3000, 7),
+        rpm=gt.Sweep(100, 3000, 7),
         damping=ZETA,
         ste={2: 0.0, 3: {"p1-g1": 1e-4}},  # the file's ste is 5e-5
     )
@@ -121,7 +123,7 @@ def test_planet_phasing(tmp_path):
     planet mesh phases differ from the first harmonic's."""
     t = gt.load(PLANETARY)
     body = "s5.sun"
-    r = gt.runup(t, input=body, rpm=(500, 3000, 4), orders=(1, 2, 5), damping=ZETA)
+    r = gt.runup(t, input=body, rpm=gt.Sweep(500, 3000, 4), orders=(1, 2, 5), damping=ZETA)
     f1 = t.speeds(input=body, rpm=1.0).mesh_hz
     (comp2,) = [c for c in r.components if c.order == 2]
     assert len(comp2.meshes) == 10  # the sun and ring meshes of the set: one excitation
@@ -154,19 +156,19 @@ def test_json_keys(model_c, run):
     assert sorted(d["mesh_force"]["p1-g1"]) == ["1", "2", "3", "total"]
     assert sorted(d["bearing_force"]) == ["g1", "g2", "p1", "p2"]
     assert len(d["mesh_force"]["p1-g1"]["total"]) == 7
-    kv = gt.runup(model_c, input="driver", rpm=(100, 3000, 7), load=300.0).to_dict()
+    kv = gt.runup(model_c, input="driver", rpm=gt.Sweep(100, 3000, 7), load=300.0).to_dict()
     assert sorted(kv["k_v"]) == ["p1-g1", "p2-g2"] and kv["load"]["p1-g1"] == 300.0
 
 
 def test_zero_speed_is_quiet(model_c):
-    r = gt.runup(model_c, input="driver", rpm=(0, 3000, 4))
+    r = gt.runup(model_c, input="driver", rpm=gt.Sweep(0, 3000, 4))
     for per in r.mesh_force.values():
         assert per["total"][0] == 0 and np.all(per["total"][1:] > 0)
 
 
 def test_wind_turbine():
     t = gt.load(WIND)
-    r = gt.runup(t, input="rotor", rpm=(1, 20, 40), damping=ZETA)
+    r = gt.runup(t, input="rotor", rpm=gt.Sweep(1, 20, 40), damping=ZETA)
     assert len(r.components) == 9  # ims, hss and the planetary set, at three orders
     for per in list(r.mesh_force.values()) + list(r.bearing_force.values()):
         assert np.all(np.isfinite(per["total"])) and np.all(per["total"] > 0)
@@ -176,8 +178,8 @@ def test_wind_turbine():
     "kwargs, error, match",
     [
         ({"input": "nope"}, gt.TopologyError, "unknown input body"),
-        ({"rpm": (3000, 100, 5)}, gt.ParameterError, "greater than"),
-        ({"rpm": (100, 3000, 1)}, gt.ParameterError, "at least 2"),
+        ({"rpm": [3000, 100]}, gt.ParameterError, "ascending order"),
+        ({"rpm": [-5, 100]}, gt.ParameterError, "every rpm must be >= 0"),
         ({"orders": (0, 1)}, gt.ParameterError, "> 0"),
         ({"orders": (-1,)}, gt.ParameterError, "> 0"),
         ({"ste": {4: 1e-6}}, gt.ParameterError, "not one of orders"),
@@ -187,7 +189,7 @@ def test_wind_turbine():
     ],
 )
 def test_bad_input(model_c, kwargs, error, match):
-    args = {"input": "driver", "rpm": (100, 3000, 5), **kwargs}
+    args = {"input": "driver", "rpm": gt.Sweep(100, 3000, 5), **kwargs}
     with pytest.raises(error, match=match):
         gt.runup(model_c, **args)
 
@@ -210,7 +212,7 @@ def test_cli(tmp_path, capsys):
     d = json.loads(capsys.readouterr().out)
     assert d["orders"] == [1, 2] and list(d["k_v"]) == ["p1-g1"]
     model = gt.load(MODEL_C)
-    ref = gt.runup(model, input="driver", rpm=(100, 3000, 7), orders=(1, 2), damping=0.03)
+    ref = gt.runup(model, input="driver", rpm=gt.Sweep(100, 3000, 7), orders=(1, 2), damping=0.03)
     np.testing.assert_allclose(d["mesh_force"]["p2-g2"]["total"], ref.mesh_force["p2-g2"]["total"])
     png = tmp_path / "runup.png"
     args = ["runup", str(MODEL_C), "--input", "driver", "--rpm", "100:3000:7", "--plot", str(png)]

@@ -54,10 +54,10 @@ def _rpm(nu):
 def test_mathieu_multipliers_against_an_independent_floquet_computation(zeta, h):
     t = _torsional_pair({"model": "fourier", "cos": [h]})
     nus = W * np.array([0.7, 1.0, 1.9, 2.0, 2.02, 3.1])
-    s = gt.stability(t, input="p", rpm=(_rpm(nus[0]), _rpm(nus[-1]), 2), damping=zeta)
+    s = gt.stability(t, input="p", rpm=gt.Sweep(_rpm(nus[0]), _rpm(nus[-1]), 2), damping=zeta)
     assert s.natural_frequencies_hz[1] == pytest.approx(W / (2 * np.pi), rel=1e-12)
     for nu in nus:
-        r = gt.stability(t, input="p", rpm=(_rpm(nu), _rpm(nu) * 1.001, 2), damping=zeta)
+        r = gt.stability(t, input="p", rpm=gt.Sweep(_rpm(nu), _rpm(nu) * 1.001, 2), damping=zeta)
         ours = np.sort_complex(r.multipliers[0])
         ref = np.sort_complex(_mathieu_multipliers(W, zeta, h, nu))
         assert r.multipliers.shape == (2, 2)  # the rigid-body mode left out
@@ -71,7 +71,7 @@ def test_mathieu_tongue_boundaries_against_the_first_order_closed_form(zeta, h):
     # (nu - 2 w)^2 < w^2 (h^2 / 4 - 4 zeta^2): spec section 5, Nayfeh & Mook
     half = W * np.sqrt(h**2 / 4 - 4 * zeta**2)
     t = _torsional_pair({"model": "fourier", "cos": [h]})
-    s = gt.stability(t, input="p", rpm=(_rpm(1.9 * W), _rpm(2.1 * W), 801), damping=zeta)
+    s = gt.stability(t, input="p", rpm=gt.Sweep(_rpm(1.9 * W), _rpm(2.1 * W), 801), damping=zeta)
     (region,) = s.regions
     assert region.modes == (2,) and region.type == "primary" and region.harmonic == 1
     lo, hi = (2 * np.pi * ZP / 60 * np.array([region.rpm_from, region.rpm_to]) - 2 * W) / W
@@ -89,7 +89,9 @@ def test_mathieu_tongue_needs_h_above_4_zeta():
     h = 0.04
     for zeta, expect in ((0.9 * h / 4, True), (1.1 * h / 4, False)):
         t = _torsional_pair({"model": "fourier", "cos": [h]})
-        s = gt.stability(t, input="p", rpm=(_rpm(1.95 * W), _rpm(2.05 * W), 401), damping=zeta)
+        s = gt.stability(
+            t, input="p", rpm=gt.Sweep(_rpm(1.95 * W), _rpm(2.05 * W), 401), damping=zeta
+        )
         assert bool(s.unstable.any()) is expect
         assert bool([r for r in s.screen if r.harmonic == 1]) is expect
 
@@ -162,7 +164,7 @@ def _physical_multipliers(t, rpm, input):
 def test_exact_product_against_integration_of_the_same_rectangular_system(make, input, rpms):
     t = make()
     for rpm in rpms:
-        r = gt.stability(t, input=input, rpm=(rpm, rpm * 1.0001, 2))
+        r = gt.stability(t, input=input, rpm=[rpm, rpm * 1.0001], damping="element")
         assert r.method == "exact product"
         ref, _ = _physical_multipliers(t, rpm, input)
         # the full system has a multiplier 1 twice (the rigid-body mode's Jordan block);
@@ -177,7 +179,7 @@ def test_exact_product_against_integration_of_the_same_rectangular_system(make, 
 
 def test_several_meshes_share_a_common_period():
     t = _two_stage()
-    r = gt.stability(t, input="p1", rpm=(1000, 2000, 3))
+    r = gt.stability(t, input="p1", rpm=gt.Sweep(1000, 2000, 3), damping=None)
     assert r.period_cycles == {"p1-g1": 4, "p2-g2": 3}  # 20 n : 15 n
     np.testing.assert_allclose(r.mesh_frequency_hz["p1-g1"], 20 * r.speeds_rpm / 60)
     np.testing.assert_allclose(r.mesh_frequency_hz["p2-g2"], 15 * r.speeds_rpm / 60)
@@ -193,23 +195,26 @@ def test_constant_stiffness_is_stable_everywhere():
         t = _lateral_pair()
         t.set("p-g", "variation", variation)
         t.set("p-g", "damping", 0.0)
-        r = gt.stability(t, input="p", rpm=(500, 20000, 60))
+        r = gt.stability(t, input="p", rpm=gt.Sweep(500, 20000, 60), damping=None)
         np.testing.assert_allclose(np.abs(r.multipliers), 1.0, atol=1e-8)  # undamped
         assert not r.unstable.any() and not r.regions and not r.screen
-        d = gt.stability(t, input="p", rpm=(500, 20000, 60), damping=0.01)
+        d = gt.stability(t, input="p", rpm=gt.Sweep(500, 20000, 60), damping=0.01)
         assert np.all(d.max_multiplier < 1.0)
 
 
 def test_damping_shrinks_the_unstable_regions():
     t = _lateral_pair()
     chart = gt.stability_chart(
-        t, input="p", rpm=(1000, 15000, 300), vary=("damping", [0.0, 0.005, 0.01, 0.02, 0.04])
+        t,
+        input="p",
+        rpm=gt.Sweep(1000, 15000, 300),
+        vary=("damping", [0.0, 0.005, 0.01, 0.02, 0.04]),
     )
     count = chart.unstable.sum(axis=1)
     assert count[0] > 0
     assert np.all(np.diff(count) <= 0) and count[-1] < count[0]
     # the batched chart is the single computation at each value
-    one = gt.stability(t, input="p", rpm=(1000, 15000, 300), damping=0.01)
+    one = gt.stability(t, input="p", rpm=gt.Sweep(1000, 15000, 300), damping=0.01)
     np.testing.assert_allclose(chart.max_multiplier[2], one.max_multiplier, rtol=1e-9)
 
 
@@ -217,14 +222,14 @@ def test_chart_over_contact_ratio_matches_single_computations():
     t = _lateral_pair()
     eps = [1.3, 1.5, 1.8]
     chart = gt.stability_chart(
-        t, input="p", rpm=(2000, 12000, 50), vary=("p-g", "variation.contact_ratio", eps),
+        t, input="p", rpm=gt.Sweep(2000, 12000, 50), vary=("p-g", "variation.contact_ratio", eps),
         damping=0.01,
     )  # fmt: skip
     assert chart.max_multiplier.shape == (3, 50)
     for i, e in enumerate(eps):
         u = t.copy()
         u.set("p-g", "variation", {**t.table("p-g", "variation"), "contact_ratio": e})
-        one = gt.stability(u, input="p", rpm=(2000, 12000, 50), damping=0.01)
+        one = gt.stability(u, input="p", rpm=gt.Sweep(2000, 12000, 50), damping=0.01)
         np.testing.assert_allclose(chart.max_multiplier[i], one.max_multiplier, rtol=1e-9)
     for r in chart.regions:
         assert set(r) >= {"rpm_from", "rpm_to", "value_from", "value_to", "modes", "type"}
@@ -237,7 +242,7 @@ def test_exact_labels_agree_with_the_screen():
     # tongues; the exact result, checked above against integration, is the reference.)
     t = _lateral_pair()
     t.set("p-g", "variation", {"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.2})
-    r = gt.stability(t, input="p", rpm=(3000, 15000, 1200), damping=0.002, harmonics=12)
+    r = gt.stability(t, input="p", rpm=gt.Sweep(3000, 15000, 1200), damping=0.002, harmonics=12)
     assert len(r.regions) >= 3
     for reg in r.regions:
         near = [s for s in r.screen if s.rpm_from <= reg.rpm_to and s.rpm_to >= reg.rpm_from]
@@ -252,23 +257,23 @@ def test_exact_labels_agree_with_the_screen():
 def test_bad_input_is_refused_at_the_boundary():
     t = _torsional_pair({"model": "fourier", "cos": [0.1]})
     with pytest.raises(ParameterError, match="no element has a 'variation' table"):
-        gt.stability(_torsional_pair(None), input="p", rpm=(100, 200, 5))
+        gt.stability(_torsional_pair(None), input="p", rpm=gt.Sweep(100, 200, 5))
     with pytest.raises(TopologyError, match="teeth"):
         gt.stability(_torsional_pair({"model": "fourier", "cos": [0.1]}, teeth=(0, 0)),
-                     input="p", rpm=(100, 200, 5))  # fmt: skip
+                     input="p", rpm=gt.Sweep(100, 200, 5))  # fmt: skip
     with pytest.raises(ParameterError, match="rpm start must be > 0"):
-        gt.stability(t, input="p", rpm=(0, 200, 5))
+        gt.stability(t, input="p", rpm=gt.Sweep(0, 200, 5))
     with pytest.raises(ParameterError, match="rpm stop"):
-        gt.stability(t, input="p", rpm=(300, 200, 5))
+        gt.stability(t, input="p", rpm=gt.Sweep(300, 200, 5))
     with pytest.raises(ParameterError, match="rpm points"):
-        gt.stability(t, input="p", rpm=(100, 200, 1))
+        gt.stability(t, input="p", rpm=gt.Sweep(100, 200, 1))
     with pytest.raises(ParameterError, match="damping"):
-        gt.stability(t, input="p", rpm=(100, 200, 5), damping=-0.01)
+        gt.stability(t, input="p", rpm=gt.Sweep(100, 200, 5), damping=-0.01)
     with pytest.raises(ParameterError, match="damping"):
-        gt.stability_chart(t, input="p", rpm=(100, 200, 5), vary=("damping", [0.01, -1]))
+        gt.stability_chart(t, input="p", rpm=gt.Sweep(100, 200, 5), vary=("damping", [0.01, -1]))
     with pytest.raises(ParameterError, match="contact_ratio must be > 1"):
         gt.stability_chart(
-            _lateral_pair(), input="p", rpm=(100, 200, 5),
+            _lateral_pair(), input="p", rpm=gt.Sweep(100, 200, 5),
             vary=("p-g", "variation.contact_ratio", [1.5, 0.9]),
         )  # fmt: skip
 
@@ -276,11 +281,11 @@ def test_bad_input_is_refused_at_the_boundary():
 def test_incommensurate_mesh_periods_are_refused():
     t = _two_stage()
     with pytest.raises(ParameterError, match="incommensurate"):
-        gt.stability(t, input="p1", rpm=(100, 200, 5), max_cycles=3)  # needs 4 cycles
+        gt.stability(t, input="p1", rpm=gt.Sweep(100, 200, 5), max_cycles=3)  # needs 4 cycles
     for name, z in (("g1", 211), ("p2", 223)):  # 223 / 211: 211 cycles in the period
         t.set(name, "teeth", z)
     with pytest.raises(ParameterError, match="incommensurate"):
-        gt.stability(t, input="p1", rpm=(100, 200, 5))
+        gt.stability(t, input="p1", rpm=gt.Sweep(100, 200, 5))
 
 
 # ------------------------------------------------------------------ CLI
@@ -304,7 +309,8 @@ def test_cli_json_contract(tmp_path, capsys):
         assert r["type"] in ("primary", "combination")
         i = [k for k, n in enumerate(out["speeds_rpm"]) if r["rpm_from"] <= n <= r["rpm_to"]]
         assert all(out["unstable"][k] for k in i)
-    assert main(["stability", str(path), "--input", "p", "--rpm", "1000:15000:20"]) == 0
+    args = ["stability", str(path), "--input", "p", "--rpm", "1000:15000:20"]
+    assert main([*args, "--damping", "element"]) == 0
     assert "unstable" in capsys.readouterr().out
 
 
@@ -338,14 +344,14 @@ def test_sequential_planet_phasing_suppresses_an_instability():
     in_phase = phased.copy()
     for m in meshes:
         in_phase.set(m, "phase", 0.0)
-    rpm = (19950, 20600, 9)
+    rpm = gt.Sweep(19950, 20600, 9)
     a = gt.stability(phased, input="s5.sun", rpm=rpm, damping=0.01)
     b = gt.stability(in_phase, input="s5.sun", rpm=rpm, damping=0.01)
     assert not a.unstable.any() and b.unstable.all()
     assert [(r.modes, r.type, r.harmonic) for r in b.regions] == [((15, 16), "primary", 2)]
     f15 = b.natural_frequencies_hz[14]
     assert b.mesh_frequency_hz["s5.sun-p1"][4] == pytest.approx(f15, rel=0.02)
-    wide = (18000, 26000, 3)
+    wide = gt.Sweep(18000, 26000, 3)
     a, b = (gt.stability(t, input="s5.sun", rpm=wide, damping=0.0) for t in (phased, in_phase))
     assert any(r.modes == (24,) and r.harmonic == 4 for r in b.screen)
     assert not any(r.modes == (24,) and r.harmonic == 4 for r in a.screen)
@@ -355,17 +361,19 @@ def test_chart_over_a_plain_field_rebuilds_the_train():
     t = _lateral_pair()
     kx = [5e7, 2e8]
     chart = gt.stability_chart(
-        t, input="p", rpm=(2000, 12000, 30), vary=("p", "bearing.kx", kx), damping=0.01
+        t, input="p", rpm=gt.Sweep(2000, 12000, 30), vary=("p", "bearing.kx", kx), damping=0.01
     )
     for i, k in enumerate(kx):
         u = t.copy()
         u.set("p", "bearing.kx", k)
-        one = gt.stability(u, input="p", rpm=(2000, 12000, 30), damping=0.01)
+        one = gt.stability(u, input="p", rpm=gt.Sweep(2000, 12000, 30), damping=0.01)
         np.testing.assert_allclose(chart.max_multiplier[i], one.max_multiplier, rtol=1e-9)
         np.testing.assert_allclose(chart.natural_frequencies_hz[i], one.natural_frequencies_hz)
     assert chart.natural_frequencies_hz[0][1] != chart.natural_frequencies_hz[1][1]
     with pytest.raises(ParameterError, match="changes the mesh periods"):
-        gt.stability_chart(t, input="p", rpm=(2000, 12000, 5), vary=("p", "teeth", [20, 21]))
+        gt.stability_chart(
+            t, input="p", rpm=gt.Sweep(2000, 12000, 5), vary=("p", "teeth", [20, 21])
+        )
 
 
 def test_damped_rigid_body_velocity_is_kept():
@@ -414,22 +422,25 @@ def test_the_periodic_analyses_warn_where_the_train_is_parametrically_unstable()
 
     t = gt.load(TRAIN)
     t.set("p-g", "ste", 1e-6)
-    (region,) = gt.stability(t, input="p", rpm=(8000, 9500, 61), damping=0.01).regions
+    (region,) = gt.stability(t, input="p", rpm=gt.Sweep(8000, 9500, 61), damping=0.01).regions
     inside = (region.rpm_from + region.rpm_to) / 2
     with pytest.warns(GearTrainWarning, match="periodic: .* parametrically unstable at"):
         gt.periodic(t, input="p", rpm=inside, damping=0.01)
     with pytest.warns(GearTrainWarning, match="simulate: .* parametrically unstable"):
         gt.simulate(t, 0.002, input="p", rpm=inside, damping=0.01)
     with pytest.warns(GearTrainWarning, match=r"runup \(time_varying\): .* unstable at"):
-        gt.runup(t, input="p", rpm=(8900, 9400, 3), damping=0.01, time_varying=True)
+        gt.runup(t, input="p", rpm=gt.Sweep(8900, 9400, 3), damping=0.01, time_varying=True)
     gt.periodic(t, input="p", rpm=7000, damping=0.01)  # outside: no warning (an error here)
 
 
 def test_cli_says_undamped_and_json_names_the_unit_system(capsys):
     from geartrain.cli import main
 
-    assert main(["stability", str(TRAIN), "--input", "p", "--rpm", "500:12000:20"]) == 0
-    assert "undamped (no --damping, no element damping)" in capsys.readouterr().out
+    args = ["stability", str(TRAIN), "--input", "p", "--rpm", "500:12000:20"]
+    assert main([*args, "--damping", "element"]) == 0
+    assert "undamped (--damping element, and no element carries damping)" in capsys.readouterr().out
+    assert main([*args, "--damping", "0"]) == 0
+    assert "undamped (--damping 0)" in capsys.readouterr().out
     assert main(["stability", str(TRAIN), "--input", "p", "--rpm", "500:12000:20", "--json"]) == 0
     units = json.loads(capsys.readouterr().out)["units"]
     assert units["system"] == gt.load(TRAIN).units and units["rpm_from"].startswith("rpm")

@@ -515,7 +515,9 @@ def test_output_conversion_agrees_with_the_train_converted_at_input():
 
 def test_runup_converts_forces(capsys):
     path = Path(__file__).parents[1] / "examples" / "model_c_teeth.toml"
-    r = gt.runup(gt.load(path), input="driver", rpm=(500, 3000, 12), orders=(1,), load=100.0)
+    r = gt.runup(
+        gt.load(path), input="driver", rpm=gt.Sweep(500, 3000, 12), orders=(1,), load=100.0
+    )
     args = ["runup", str(path), "--input", "driver", "--rpm", "500:3000:12", "--orders", "1"]
     assert main([*args, "--load", "100", "--json", "--units", "SI"]) == 0
     printed = json.loads(capsys.readouterr().out)

@@ -76,6 +76,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from geartrain.errors import ParameterError, TopologyError
+from geartrain.quantities.speeds import Sweep, check_rpm
 
 if TYPE_CHECKING:
     from geartrain.model.train import GearTrain
@@ -213,32 +214,6 @@ class CampbellResult:
         }
 
 
-def speed_range(rpm) -> np.ndarray:
-    """The input speeds of ``rpm = (start, stop, points)``: ``points`` evenly spaced
-    speeds, ends included; checked (field ``rpm``)."""
-    if isinstance(rpm, np.ndarray):
-        rpm = tuple(rpm.tolist())
-    if not isinstance(rpm, (tuple, list)) or len(rpm) != 3:
-        raise ParameterError(f"rpm must be (start, stop, points), got {rpm!r}")
-    start, stop, points = rpm
-    for name, v in (("start", start), ("stop", stop)):
-        if isinstance(v, bool) or not isinstance(v, (int, float, np.number)):
-            raise ParameterError(f"rpm {name} must be a number, got {v!r}")
-        if not math.isfinite(float(v)):
-            raise ParameterError(f"rpm {name} must be finite, got {v!r}")
-        if float(v) < 0:
-            raise ParameterError(f"rpm {name} must be >= 0 (speeds are magnitudes here), got {v!r}")
-    if isinstance(points, bool) or not isinstance(points, (int, np.integer)):
-        if not (isinstance(points, float) and points.is_integer()):
-            raise ParameterError(f"rpm points must be a whole number, got {points!r}")
-    points = int(points)
-    if points < 2:
-        raise ParameterError(f"rpm points must be at least 2, got {points}")
-    if float(stop) <= float(start):
-        raise ParameterError(f"rpm stop ({stop!r}) must be greater than rpm start ({start!r})")
-    return np.linspace(float(start), float(stop), points)
-
-
 def check_orders(orders) -> tuple[int, ...]:
     """Mesh orders: positive whole numbers (field ``orders``)."""
     if isinstance(orders, (int, np.integer)) and not isinstance(orders, bool):
@@ -365,8 +340,9 @@ def mesh_line_groups(train, input: str, *, who: str = "campbell"):
 
 def campbell(
     train: GearTrain,
+    *,
     input: str,
-    rpm=(0.0, 6000.0, 600),
+    rpm=Sweep(0.0, 6000.0, 600),  # noqa: B008  (frozen: one shared default is safe)
     orders=(1, 2, 3),
     parametric: bool = True,
     combination: bool = False,
@@ -379,8 +355,10 @@ def campbell(
     train : GearTrain
     input : str
         The body driven.
-    rpm : (start, stop, points)
-        Input speeds, rpm: ``points`` (>= 2) evenly spaced, ``0 <= start < stop``.
+    rpm : float, array_like or Sweep
+        Input speeds, rpm, >= 0: one, an ascending array of them, or
+        :class:`~geartrain.Sweep` ``(start, stop, points)``
+        (:mod:`geartrain.quantities.speeds`).
     orders : sequence of int
         The mesh orders ``k`` of the ``k f_mesh`` lines (> 0).
     parametric : bool
@@ -415,13 +393,13 @@ def campbell(
     >>> t.add_gear("g", mass=2, inertia=4e-3, base_radius=0.06, teeth=60,
     ...            bearing={"kx": 1e8, "ky": 1e8})
     >>> t.add_mesh("p", "g", stiffness=2e8)
-    >>> c = gt.campbell(t, input="p", rpm=(0, 6000, 61), orders=(1,))
+    >>> c = gt.campbell(t, input="p", rpm=gt.Sweep(0, 6000, 61), orders=(1,))
     >>> [ln.name for ln in c.lines if ln.kind == "mesh"]
     ['1x mesh p-g']
     """
     from geartrain.numeric.assembly import assemble
 
-    speeds_rpm = speed_range(rpm)
+    speeds_rpm = check_rpm("campbell", rpm, why=" (speeds are magnitudes here)")
     orders = check_orders(orders)
     for name, flag in (("parametric", parametric), ("combination", combination)):
         if not isinstance(flag, (bool, np.bool_)):

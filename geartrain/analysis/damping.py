@@ -31,6 +31,12 @@ from geartrain.quantities.validation import check_number
 if TYPE_CHECKING:
     from geartrain.model.train import GearTrain
 
+#: The damping of the analyses over input speed (:func:`~geartrain.runup`,
+#: :func:`~geartrain.stability`, :func:`~geartrain.stability_chart`,
+#: :func:`~geartrain.simulate_sweep`) when none is given: modal damping, this ratio for
+#: every flexible mode (docs/campbell.md, "Damping of the speed analyses").
+SPEED_DAMPING = 0.02
+
 
 def _check_ratio(where: str, zeta: float) -> float:
     z = check_number(where, "damping ratio", zeta, strict=False)

@@ -905,7 +905,7 @@ def _check_speed(train, input, rpm):
             "forced response at speed: give both input (the body driven) and rpm, got "
             f"input={input!r}, rpm={rpm!r}"
         )
-    from geartrain.quantities.validation import check_number
+    from geartrain.quantities.speeds import check_rpm
 
     if not isinstance(input, str) or input not in train.bodies:
         raise TopologyError(
@@ -913,4 +913,4 @@ def _check_speed(train, input, rpm):
         )
     if rpm is None:
         return input, None
-    return input, check_number("forced response at speed", "rpm", rpm, minimum=None)
+    return input, check_rpm("forced response at speed", rpm, single=True, minimum=None)

@@ -727,10 +727,9 @@ def _change(Y_a: np.ndarray, Y_b: np.ndarray, outputs: list) -> float:
 
 
 def _check_rpm(rpm) -> float:
-    ok = isinstance(rpm, numbers.Real) and not isinstance(rpm, bool)
-    if not (ok and math.isfinite(rpm) and rpm > 0):
-        raise ParameterError(f"periodic: rpm must be a finite number > 0, got {rpm!r}")
-    return float(rpm)
+    from geartrain.quantities.speeds import check_rpm
+
+    return check_rpm("periodic", rpm, single=True, minimum=0.0, strict=True)
 
 
 def _check_harmonics(harmonics, tol, orders):

@@ -76,9 +76,10 @@ from geartrain.analysis.campbell import (
     check_orders,
     mesh_line_groups,
     mesh_name,
-    speed_range,
 )
+from geartrain.analysis.damping import SPEED_DAMPING
 from geartrain.errors import ParameterError, TopologyError
+from geartrain.quantities.speeds import Sweep, check_rpm
 
 if TYPE_CHECKING:
     from geartrain.model.train import GearTrain
@@ -369,11 +370,12 @@ def shaft_sources(train: GearTrain, unit, meshes: list[str], sense: int = 1) -> 
 
 def runup(
     train: GearTrain,
+    *,
     input: str,
-    rpm=(100.0, 6000.0, 300),
+    rpm=Sweep(100.0, 6000.0, 300),  # noqa: B008  (frozen: one shared default is safe)
     orders=None,
     ste=None,
-    damping: Any = 0.02,
+    damping: Any = SPEED_DAMPING,
     load=None,
     sense: int = 1,
     time_varying: bool = False,
@@ -385,8 +387,10 @@ def runup(
     train : GearTrain
     input : str
         The body driven.
-    rpm : (start, stop, points)
-        Input speeds, rpm: ``points`` (>= 2) evenly spaced, ``0 <= start < stop``.
+    rpm : float, array_like or Sweep
+        Input speeds, rpm, >= 0: one, an ascending array of them, or
+        :class:`~geartrain.Sweep` ``(start, stop, points)``
+        (:mod:`geartrain.quantities.speeds`).
     orders : sequence of int, optional
         Mesh orders ``k`` (> 0), each excited at ``k f_mesh``. Default ``1 ... N``, ``N``
         the longest ``ste_orders`` series of the train's meshes, or ``(1, 2, 3)`` when
@@ -395,7 +399,8 @@ def runup(
         ``{order: amplitude}`` or ``{order: {mesh: amplitude}}``; default each mesh's
         own STE at every order: its ``ste_orders`` series' term, or its ``ste``.
     damping : float or damping model
-        As for :func:`geartrain.frf` (a bare number: modal damping ratio).
+        As for :func:`geartrain.frf` (a bare number: modal damping ratio); default
+        :data:`~geartrain.analysis.damping.SPEED_DAMPING`, the modal ratio 0.02.
     load : float or mapping, optional
         Static mesh force ``F_static`` (one for every mesh with teeth, or ``{mesh:
         force}``), for ``K_v = 1 + F_dyn / F_static``; no ``K_v`` without it.
@@ -429,14 +434,14 @@ def runup(
     >>> t.add_gear("g", mass=2, inertia=4e-3, base_radius=0.06, teeth=60,
     ...            bearing={"kx": 1e8, "ky": 1e8})
     >>> t.add_mesh("p", "g", stiffness=2e8, ste=1e-6)
-    >>> r = gt.runup(t, input="p", rpm=(100, 6000, 50), orders=(1, 2), load=500.0)
+    >>> r = gt.runup(t, input="p", rpm=gt.Sweep(100, 6000, 50), orders=(1, 2), load=500.0)
     >>> list(r.mesh_force["p-g"]), r.k_v["p-g"].shape
     ([1, 2, 'total'], (50,))
     """
     from geartrain.analysis.excitation import Excitation
     from geartrain.analysis.harmonic import HarmonicAnalysis
 
-    speeds = speed_range(rpm)
+    speeds = check_rpm("runup", rpm, why=" (speeds are magnitudes here)")
     if isinstance(sense, bool) or sense not in (1, -1):
         raise ParameterError(f"runup: sense must be +1 or -1 (the input's rotation), got {sense!r}")
     if orders is not None:

@@ -74,10 +74,12 @@ from typing import Any
 
 import numpy as np
 
+from geartrain.analysis.damping import SPEED_DAMPING
 from geartrain.analysis.orders import refuse_series
 from geartrain.errors import ParameterError, ResourceError, TopologyError
 from geartrain.numeric.parametric import VARIATION, parametric
 from geartrain.quantities import values as quantities
+from geartrain.quantities.speeds import check_rpm
 from geartrain.quantities.validation import check_number
 
 #: Fewest steps per period of the highest mode of the mean system (period error
@@ -607,7 +609,7 @@ def simulate(
     backlash=None,
     load: Mapping[str, float] | None = None,
     excitation=None,
-    damping: Any = 0.02,
+    damping: Any = SPEED_DAMPING,
     steps_per_period: int | None = None,
     method: str = "newmark",
     transient: float | None = None,
@@ -638,6 +640,7 @@ def simulate(
         harmonic of the highest mesh frequency. No harmonic torque.
     damping : float or damping model
         As for :func:`geartrain.frf`; a bare number is a modal ratio of the mean system.
+        Default :data:`~geartrain.analysis.damping.SPEED_DAMPING` (0.02).
     steps_per_period : int, optional
         Steps per period of the highest mesh frequency; default :data:`DEFAULT_STEPS`,
         or more as the highest mode needs.
@@ -694,7 +697,7 @@ def simulate(
         outputs=outputs,
         input=input,
     )
-    rpm = check_number(_where(train), "rpm", rpm, minimum=0.0)
+    rpm = check_rpm(_where(train), rpm, single=True, minimum=0.0, strict=True)
     initial = _check_initial(train, initial, model.n)
     from geartrain.analysis.floquet import warn_if_unstable
 
@@ -1170,21 +1173,6 @@ class SweepResult:
         return ax
 
 
-def _check_speeds(train, rpm) -> np.ndarray:
-    try:
-        s = np.asarray(rpm, dtype=float).reshape(-1)
-    except (TypeError, ValueError):
-        raise ParameterError(
-            f"{_where(train)}: rpm must be a list of speeds, got {rpm!r:.60}"
-        ) from None
-    if len(s) < 2 or not np.all(np.isfinite(s)) or np.any(s <= 0) or np.any(np.diff(s) <= 0):
-        raise ParameterError(
-            f"{_where(train)}: rpm must be at least 2 finite speeds > 0 in ascending order, "
-            f"got {rpm!r:.80}"
-        )
-    return s
-
-
 def simulate_sweep(
     train,
     *,
@@ -1195,7 +1183,7 @@ def simulate_sweep(
     backlash=None,
     load: Mapping[str, float] | None = None,
     excitation=None,
-    damping: Any = 0.02,
+    damping: Any = SPEED_DAMPING,
     steps_per_period: int | None = None,
     allow_coarse: bool = False,
 ) -> SweepResult:
@@ -1211,21 +1199,24 @@ def simulate_sweep(
     train : GearTrain
     input : str
         The body whose speed is given.
-    rpm : sequence of float
-        Speeds, ascending (> 0).
+    rpm : float, array_like or Sweep
+        Input speeds, rpm, > 0: one, an ascending array of them, or
+        :class:`~geartrain.Sweep` ``(start, stop, points)``
+        (:mod:`geartrain.quantities.speeds`).
     periods : int
         Mesh periods simulated at each speed (>= 2).
     drop : float
         The fraction of them dropped as transient before the forces are measured.
     backlash, load, excitation, damping, steps_per_period, allow_coarse
-        As for :func:`simulate` (``steps_per_period`` by default as the lowest speed
-        needs, the same at every speed).
+        As for :func:`simulate` (``damping`` by default
+        :data:`~geartrain.analysis.damping.SPEED_DAMPING`; ``steps_per_period`` by
+        default as the lowest speed needs, the same at every speed).
 
     Returns
     -------
     SweepResult
     """
-    speeds = _check_speeds(train, rpm)
+    speeds = check_rpm(_where(train), rpm, minimum=0.0, strict=True)
     if isinstance(periods, bool) or not isinstance(periods, numbers.Integral) or periods < 2:
         raise ParameterError(f"{_where(train)}: periods must be an integer >= 2, got {periods!r}")
     drop = check_number(_where(train), "drop", drop, minimum=0.0, strict=False)

@@ -416,15 +416,8 @@ def _whirl(problem: SpeedProblem, shapes: np.ndarray) -> np.ndarray:
     return problem.sense * w
 
 
-def check_speed(rpm) -> float:
-    """``rpm`` as a finite float (field ``rpm``)."""
-    from geartrain.quantities.validation import check_number
-
-    return check_number("modes at speed", "rpm", rpm, minimum=None)
-
-
 def modes_at_speed(
-    train: GearTrain, input: str, rpm: float, rigid_tol: float = RIGID_TOL
+    train: GearTrain, *, input: str, rpm: float, rigid_tol: float = RIGID_TOL
 ) -> SpeedModes:
     """The modes of ``train`` with body ``input`` turning at ``rpm``.
 
@@ -455,7 +448,9 @@ def modes_at_speed(
     >>> t = gt.load("examples/planetary_3.toml")  # doctest: +SKIP
     >>> m = gt.modes_at_speed(t, input="s1.carrier", rpm=3000)  # doctest: +SKIP
     """
-    rpm = check_speed(rpm)
+    from geartrain.quantities.speeds import check_rpm
+
+    rpm = check_rpm("modes at speed", rpm, single=True, minimum=None)
     if not isinstance(input, str) or input not in train.bodies:
         from geartrain.errors import TopologyError
 

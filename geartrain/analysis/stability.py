@@ -29,7 +29,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from geartrain.analysis.campbell import speed_range
+from geartrain.analysis.damping import SPEED_DAMPING
 from geartrain.errors import ParameterError
 from geartrain.numeric.parametric import VARIATION
 
@@ -236,18 +236,15 @@ class StabilityChart:
 
 
 # --------------------------------------------------------------------- checks
-def _speeds(rpm) -> np.ndarray:
-    n = speed_range(rpm)
-    if not n[0] > 0:
-        raise ParameterError(
-            f"stability: rpm start must be > 0, got {rpm[0]!r} (at rest nothing varies in "
-            "time: the period is infinite)"
-        )
-    return n
+def _speeds(where: str, rpm) -> np.ndarray:
+    from geartrain.quantities.speeds import check_rpm
+
+    why = " (at rest nothing varies in time: the period is infinite)"
+    return check_rpm(where, rpm, minimum=0.0, strict=True, why=why)
 
 
 def _damping(damping) -> float | None:
-    if damping is None:
+    if damping is None or (isinstance(damping, str) and damping == "element"):
         return None
     from geartrain.quantities.validation import check_number
 
@@ -292,10 +289,10 @@ def _period(train, P, input: str, max_cycles: int):
 # --------------------------------------------------------------------- analyses
 def stability(
     train: GearTrain,
+    *,
     input: str,
     rpm,
-    damping: float | None = None,
-    *,
+    damping: float | str | None = SPEED_DAMPING,
     harmonics: int = 6,
     max_cycles: int = 200,
     tol: float = 1e-7,
@@ -309,11 +306,14 @@ def stability(
         frequencies).
     input : str
         The body whose speed ``rpm`` gives.
-    rpm : (start, stop, points)
-        Input speeds, rpm, ``0 < start < stop``, ``points >= 2``.
-    damping : float, optional
-        Modal damping ratio ``Z >= 0`` of the mean system's flexible modes; None: the
-        train's element damping.
+    rpm : float, array_like or Sweep
+        Input speeds, rpm, > 0: one, an ascending array of them, or
+        :class:`~geartrain.Sweep` ``(start, stop, points)``
+        (:mod:`geartrain.quantities.speeds`).
+    damping : float, "element" or None
+        Modal damping ratio ``Z >= 0`` of the mean system's flexible modes, default
+        :data:`~geartrain.analysis.damping.SPEED_DAMPING` (0.02); ``"element"`` (or
+        None): the train's element damping.
     harmonics : int
         Harmonics of each element's stiffness in the first-order screen.
     max_cycles : int
@@ -339,14 +339,14 @@ def stability(
     >>> t.add_gear("p", mass=1.0, inertia=1e-3, base_radius=0.03, bearing="rigid", teeth=20)
     >>> t.add_gear("g", mass=2.0, inertia=4e-3, base_radius=0.06, bearing="rigid", teeth=40)
     >>> t.add_mesh("p", "g", stiffness=1e8, variation={"model": "fourier", "cos": [0.2]})
-    >>> s = gt.stability(t, input="p", rpm=(1000, 60000, 400), damping=0.01)
+    >>> s = gt.stability(t, input="p", rpm=gt.Sweep(1000, 60000, 400), damping=0.01)
     >>> [(r.modes, r.type) for r in s.regions][:1]
     [((2,), 'primary')]
     """
     from geartrain.analysis.floquet import floquet, is_unstable, modal_system
     from geartrain.analysis.resonances import screen
 
-    n = _speeds(rpm)
+    n = _speeds("stability", rpm)
     Z = _damping(damping)
     harmonics = _whole("harmonics", harmonics, 1)
     max_cycles = _whole("max_cycles", max_cycles, 1)
@@ -505,11 +505,11 @@ def _parse_vary(train, vary):
 
 def stability_chart(
     train: GearTrain,
+    *,
     input: str,
     rpm,
     vary,
-    damping: float | None = None,
-    *,
+    damping: float | str | None = SPEED_DAMPING,
     max_cycles: int = 200,
     tol: float = 1e-7,
 ) -> StabilityChart:
@@ -520,16 +520,18 @@ def stability_chart(
     ----------
     train : GearTrain
     input : str
-    rpm : (start, stop, points)
-        Input speeds, rpm, ``0 < start < stop``.
+    rpm : float, array_like or Sweep
+        Input speeds, rpm, > 0, as :func:`stability`.
     vary : tuple
         The second parameter and its values: ``("damping", values)`` (the modal damping
         ratio ``Z``), or ``(component, field, values)``: a field (``("p-g", "stiffness",
         ...)``) or a key of an element's variation table (``("p-g",
         "variation.contact_ratio", ...)``, ``"variation.ratio"``). Each value is checked as
         the train file would check it. It must not change the mesh periods.
-    damping : float, optional
-        The modal damping ratio where ``vary`` is not the damping; None: element damping.
+    damping : float, "element" or None
+        The modal damping ratio where ``vary`` is not the damping, default
+        :data:`~geartrain.analysis.damping.SPEED_DAMPING` (0.02); ``"element"`` (or
+        None): element damping.
     max_cycles, tol
         As :func:`stability`.
 
@@ -540,7 +542,7 @@ def stability_chart(
     from geartrain.analysis.floquet import floquet, is_unstable
     from geartrain.analysis.resonances import label
 
-    n = _speeds(rpm)
+    n = _speeds("stability_chart", rpm)
     Z = _damping(damping)
     max_cycles = _whole("max_cycles", max_cycles, 1)
     tol = _tol(tol)

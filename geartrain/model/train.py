@@ -1137,7 +1137,7 @@ class GearTrain:
         """
         if input is None and rpm is None:
             return services.use("modes")(self, **kwargs)
-        return services.use("modes_at_speed")(self, input, rpm, **kwargs)
+        return services.use("modes_at_speed")(self, input=input, rpm=rpm, **kwargs)
 
     def speeds(self, input: str, rpm: float):
         """The steady speed of every body (rpm, signed in the common sense) and each

@@ -54,7 +54,7 @@ from geartrain.components import GROUND, KINDS
 from geartrain.errors import TopologyError
 from geartrain.model.services import provide
 from geartrain.numeric.assembly import element_groups
-from geartrain.quantities.validation import check_number
+from geartrain.quantities.speeds import check_rpm
 
 if TYPE_CHECKING:
     from geartrain.model.train import GearTrain
@@ -550,7 +550,7 @@ def speeds(train: GearTrain, input: str, rpm: float, *, check: bool = True) -> S
             f"train {train.name!r}: unknown input body {input!r} (bodies: "
             f"{', '.join(repr(b) for b in train.bodies)})"
         )
-    rpm = check_number(f"train {train.name!r}", "input speed (rpm)", rpm, minimum=None)
+    rpm = check_rpm(f"train {train.name!r}: input speed", rpm, single=True, minimum=None)
     groups = element_groups(train)
     if check:
         train.validate(groups)

@@ -437,27 +437,46 @@ CASES = [
     # parametric stability (issue 15): refused at the boundary, before any numerics
     (
         "stability of a train whose stiffness does not vary",
-        lambda t: gt.stability(t, input="driver", rpm=(100, 2000, 5)),
+        lambda t: gt.stability(t, input="driver", rpm=gt.Sweep(100, 2000, 5)),
         "ParameterError",
         "no element has a 'variation' table",
     ),
     (
         "stability with a negative damping ratio",
-        lambda t: gt.stability(t, input="driver", rpm=(100, 2000, 5), damping=-0.1),
+        lambda t: gt.stability(t, input="driver", rpm=gt.Sweep(100, 2000, 5), damping=-0.1),
         "ParameterError",
         "stability: damping",
     ),
     (
         "stability from rest",
-        lambda t: gt.stability(t, input="driver", rpm=(0, 2000, 5)),
+        lambda t: gt.stability(t, input="driver", rpm=gt.Sweep(0, 2000, 5)),
         "ParameterError",
         "stability: rpm start must be > 0",
+    ),
+    # input speeds (issue 21): one argument, one validator, named in the message
+    (
+        "a Campbell diagram over the old (start, stop, points) spelling of a sweep",
+        lambda t: gt.campbell(t, input="driver", rpm=(0, 6000, 600)),
+        "ParameterError",
+        "campbell: rpm must be speeds in ascending order",
+    ),
+    (
+        "a sweep whose stop is below its start",
+        lambda t: gt.runup(t, input="driver", rpm=gt.Sweep(3000, 100, 5)),
+        "ParameterError",
+        "Sweep: rpm stop (100) must be greater than rpm start (3000)",
+    ),
+    (
+        "the modes at a sweep of speeds",
+        lambda t: gt.modes_at_speed(t, input="driver", rpm=gt.Sweep(0, 100, 3)),
+        "ParameterError",
+        "modes at speed: rpm must be one speed",
     ),
     (
         "stability of a varying mesh without teeth",
         lambda t: (
             t.set("p1-g1", "variation", {"model": "fourier", "cos": [0.1]}),
-            gt.stability(t, input="driver", rpm=(100, 2000, 5)),
+            gt.stability(t, input="driver", rpm=gt.Sweep(100, 2000, 5)),
         ),
         "TopologyError",
         "mesh 'p1-g1' varies over its mesh cycle, but its mesh frequency is unknown",
