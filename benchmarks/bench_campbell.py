@@ -98,7 +98,7 @@ def main(argv=None):
     )
     train = three_stage()
     rpm = gt.Sweep(0.0, 6000.0, a.speeds)
-    speeds = np.linspace(*rpm[:2], a.speeds)
+    speeds = rpm.values
     gt.campbell(train, input="motor", rpm=rpm, orders=ORDERS)  # warm: derivations cached
     t_c, c = median_time(
         lambda: gt.campbell(train, input="motor", rpm=rpm, orders=ORDERS), a.repeat

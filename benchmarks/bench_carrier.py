@@ -7,7 +7,7 @@ turns (examples/planetary_5.toml, driven at its carrier), over ``--speeds`` inpu
   batched general ``eig`` where the free rotation diverges), and the whole
   ``gt.campbell`` (frequencies, lines, crossings on the speed-dependent curves, the
   modes at every crossing speed for the energy fractions and whirl labels);
-* the loop: ``gt.modes_at_speed(train, input=input, rpm=rpm)`` at every speed through the public
+* the loop: ``gt.modes_at_speed(train, input=..., rpm=n)`` at every speed through the public
   API (assembly, turning-frame terms, the state-space solution, shapes and whirl), its
   frequencies stacked: what the diagram's frequencies cost solved speed by speed.
 
@@ -66,7 +66,9 @@ def main() -> None:
         return gt.campbell(train, input=INPUT, rpm=gt.Sweep(0.0, TOP_RPM, args.speeds))
 
     def loop():
-        return np.array([gt.modes_at_speed(train, input=INPUT, rpm=n).frequencies_hz for n in speeds])
+        return np.array(
+            [gt.modes_at_speed(train, input=INPUT, rpm=n).frequencies_hz for n in speeds]
+        )
 
     t_batch, f_batch = median_time(batched, args.repeat)
     t_camp, c = median_time(campbell, args.repeat)
