@@ -7,32 +7,18 @@
 
 Importing the package loads numpy and networkx only (``gt.geometry``, the gear
 geometry and ISO 6336 functions, is numpy only); sympy is imported the first time
-an element's matrices are derived, matplotlib only by plotting functions.
+an element's matrices are derived, matplotlib only by plotting functions. The model and
+the modes are imported with the package; the other analyses (``gt.frf``,
+``gt.campbell`` ...), ``gt.geometry`` and the views when first named, so that a new
+process pays only for what it runs (``benchmarks/bench_coldstart.py``).
 """
 
 from __future__ import annotations
 
-from geartrain import (
-    geometry,
-    views,  # noqa: F401  (views register the drawers results plot with)
-)
-from geartrain.analysis.campbell import CampbellResult, campbell
-from geartrain.analysis.damping import (
-    ElementDamping,
-    ModalDamping,
-    RayleighDamping,
-    set_damping_ratio,
-)
-from geartrain.analysis.excitation import Excitation
-from geartrain.analysis.harmonic import HarmonicAnalysis, frf
-from geartrain.analysis.hill import PeriodicResponse, periodic
+import importlib
+
+from geartrain.analysis import results as _results
 from geartrain.analysis.modes import Modes, modal_analysis
-from geartrain.analysis.response import Response, frequency_grid
-from geartrain.analysis.runup import RunupResult, runup
-from geartrain.analysis.simulate import Simulation, SweepResult, simulate, simulate_sweep
-from geartrain.analysis.speed_modes import SpeedModes, modes_at_speed
-from geartrain.analysis.stability import Stability, StabilityChart, stability, stability_chart
-from geartrain.analysis.study import Study, StudyResult
 from geartrain.errors import (
     GearTrainError,
     GearTrainWarning,
@@ -41,6 +27,7 @@ from geartrain.errors import (
     TopologyError,
     TrainFileError,
 )
+from geartrain.model import services as _services
 from geartrain.model.planetary import PlanetarySet, add_planetary
 from geartrain.model.train import GROUND, GearTrain
 from geartrain.model.trainfile import dumps, load, loads, save
@@ -48,6 +35,70 @@ from geartrain.numeric import checks, kinematics  # noqa: F401  (they provide th
 from geartrain.quantities.speeds import Sweep
 from geartrain.thesis import models
 from geartrain.version import __version__ as __version__
+
+#: The rest of the API, imported on first use (PEP 562): a new process that computes the
+#: modes (``geartrain modes``) compiles and runs none of the forced-response, time-varying
+#: or speed-sweep analyses nor the views. Name -> module.
+_LAZY = {
+    "CampbellResult": "geartrain.analysis.campbell",
+    "campbell": "geartrain.analysis.campbell",
+    "ElementDamping": "geartrain.analysis.damping",
+    "ModalDamping": "geartrain.analysis.damping",
+    "RayleighDamping": "geartrain.analysis.damping",
+    "set_damping_ratio": "geartrain.analysis.damping",
+    "Excitation": "geartrain.analysis.excitation",
+    "HarmonicAnalysis": "geartrain.analysis.harmonic",
+    "frf": "geartrain.analysis.harmonic",
+    "PeriodicResponse": "geartrain.analysis.hill",
+    "periodic": "geartrain.analysis.hill",
+    "Response": "geartrain.analysis.response",
+    "frequency_grid": "geartrain.analysis.response",
+    "RunupResult": "geartrain.analysis.runup",
+    "runup": "geartrain.analysis.runup",
+    "Simulation": "geartrain.analysis.simulate",
+    "SweepResult": "geartrain.analysis.simulate",
+    "simulate": "geartrain.analysis.simulate",
+    "simulate_sweep": "geartrain.analysis.simulate",
+    "Stability": "geartrain.analysis.stability",
+    "StabilityChart": "geartrain.analysis.stability",
+    "stability": "geartrain.analysis.stability",
+    "stability_chart": "geartrain.analysis.stability",
+    "Study": "geartrain.analysis.study",
+    "StudyResult": "geartrain.analysis.study",
+    "SpeedModes": "geartrain.analysis.speed_modes",
+    "modes_at_speed": "geartrain.analysis.speed_modes",
+}
+_SUBMODULES = {"geometry": "geartrain.geometry", "views": "geartrain.views"}
+
+
+def __getattr__(name: str):
+    """The lazily imported part of the API (:data:`_LAZY`), kept once imported."""
+    if name in _LAZY:
+        value = getattr(importlib.import_module(_LAZY[name]), name)
+    elif name in _SUBMODULES:
+        value = importlib.import_module(_SUBMODULES[name])
+    else:
+        raise AttributeError(f"module 'geartrain' has no attribute {name!r}")
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY) | set(_SUBMODULES))
+
+
+# a result's plot() draws through the drawers geartrain.views registers: the views are
+# imported the first time a result draws, not with the package
+_results.load_drawers_with(lambda: importlib.import_module("geartrain.views"))
+
+
+def _modes_at_speed(train, **kwargs):
+    """The train's ``modes(input=, rpm=)``: imports the analysis at speed when first
+    asked (which then provides itself in place of this)."""
+    return __getattr__("modes_at_speed")(train, **kwargs)
+
+
+_services.provide("modes_at_speed", _modes_at_speed)
 
 __all__ = [
     "CampbellResult",

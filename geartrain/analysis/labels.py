@@ -35,10 +35,9 @@ import numpy as np
 
 from geartrain.analysis.families import set_modes
 from geartrain.analysis.modes import Modes, modes_of_system
-from geartrain.analysis.response import _same_direction
 from geartrain.model.sets import find_sets
 from geartrain.numeric.assembly import assemble
-from geartrain.numeric.channels import lines_of_action
+from geartrain.numeric.channels import lines_of_action, same_direction
 from geartrain.numeric.energy import deflection_energies
 
 #: A mesh partner bends "with" the dominant gear when it holds this share of the
@@ -148,7 +147,7 @@ def _direction(body: str, deflection: str, axis, lines) -> str:
     if axis is None:
         return deflection
     psi = list(lines.get(body, {}).values())
-    if not psi or not all(_same_direction(p, psi[0]) for p in psi):
+    if not psi or not all(same_direction(p, psi[0]) for p in psi):
         return "x" if abs(axis[0]) >= abs(axis[1]) else "y"
     n = (np.cos(psi[0]), np.sin(psi[0]))
     return "LOA" if abs(n[0] * axis[0] + n[1] * axis[1]) >= np.sqrt(0.5) else "OLOA"

@@ -18,6 +18,7 @@ import numpy as np
 
 from geartrain.errors import GearTrainError, ParameterError, TopologyError
 from geartrain.numeric.channels import DISPLACEMENT
+from geartrain.numeric.channels import same_direction as _same_direction
 from geartrain.quantities.files import write_atomic
 
 #: The output kind of every DOF's own response (a coordinate, not a vector part).
@@ -125,11 +126,6 @@ def frequency_grid(frequencies=None, *, fmin=10.0, fmax=20000.0, points=1000) ->
             f"of {len(str(int(points)))} digits"
         )
     return np.geomspace(fmin, fmax, int(points))
-
-
-def _same_direction(a, b, tol: float = 1e-12) -> np.ndarray:
-    """Whether angles ``a`` and ``b`` (radians) point the same way, modulo a turn."""
-    return np.abs(np.angle(np.exp(1j * (np.asarray(a) - np.asarray(b))))) <= tol
 
 
 @dataclass

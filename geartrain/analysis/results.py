@@ -2,8 +2,9 @@
 
 Results live in the analysis layer and draw through functions that
 :mod:`geartrain.views` registers here by name (:func:`drawer`), so that no analysis
-imports a view: ``result.plot(...)`` calls :func:`draw`, which finds the view's function
-(``geartrain.views`` is imported with the package, so its drawers are always there).
+imports a view: ``result.plot(...)`` calls :func:`draw`, which finds the view's function.
+The package imports the views only when a result first draws: it gives :func:`draw` the
+function that imports them (:func:`load_drawers_with`).
 """
 
 from __future__ import annotations
@@ -13,6 +14,8 @@ from collections.abc import Callable
 from geartrain.errors import GearTrainError
 
 _DRAWERS: dict[str, Callable] = {}
+#: imports the views (which register the drawers); set by ``geartrain/__init__``
+_LOADERS: list[Callable[[], object]] = []
 
 
 def drawer(name: str) -> Callable[[Callable], Callable]:
@@ -36,6 +39,22 @@ def drawer(name: str) -> Callable[[Callable], Callable]:
     return register
 
 
+def load_drawers_with(loader: Callable[[], object]) -> None:
+    """Have :func:`draw` call ``loader`` (which imports the views) the first time it
+    finds no drawer of a name.
+
+    Parameters
+    ----------
+    loader : callable
+        Without arguments; imports the modules that register drawers.
+
+    Returns
+    -------
+    None
+    """
+    _LOADERS.append(loader)
+
+
 def draw(name: str, *args, **kwargs):
     """Call the drawer ``name`` with the given arguments.
 
@@ -51,6 +70,8 @@ def draw(name: str, *args, **kwargs):
     matplotlib.axes.Axes
         What the drawer returns.
     """
+    while name not in _DRAWERS and _LOADERS:
+        _LOADERS.pop()()
     try:
         fn = _DRAWERS[name]
     except KeyError:

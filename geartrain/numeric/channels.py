@@ -313,6 +313,23 @@ def _sparse_channels(groups, dofs, kinds) -> Channels:
     )
 
 
+def same_direction(a, b, tol: float = 1e-12) -> np.ndarray:
+    """Whether angles ``a`` and ``b`` (radians) point the same way, modulo a turn.
+
+    Parameters
+    ----------
+    a, b : float or array_like
+        Angles, radians (lines of action, say).
+    tol : float
+        The largest difference, radians, that is the same direction.
+
+    Returns
+    -------
+    ndarray of bool
+    """
+    return np.abs(np.angle(np.exp(1j * (np.asarray(a) - np.asarray(b))))) <= tol
+
+
 def lines_of_action(groups: dict[str, ElementGroup]) -> dict[str, dict[str, np.ndarray]]:
     """For every body, the LOA angle (radians) of each element with a line of action
     that joins it: ``{body: {element: psi}}`` (``psi`` may carry case axes)."""
