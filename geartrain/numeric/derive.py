@@ -291,11 +291,18 @@ def _source(kind: Kind) -> str:
     return body + "".join(f"\n{k} = {v!r}\n" for k, v in meta.items())
 
 
+@cache
+def _sympy_version() -> str:
+    """sympy's version, read once a process (each read parses its metadata)."""
+    from importlib.metadata import version
+
+    return version("sympy")
+
+
 def cache_key(kind: Kind) -> str | None:
     """The disk-cache key of ``kind``'s generated code: everything it depends on (this
     derivation, the kind's declarations and the code of its energy functions); None
     when a function cannot be fingerprinted (then the code is made in memory)."""
-    from importlib.metadata import version
     from pathlib import Path
 
     from geartrain.numeric.codecache import callable_fingerprint, source_key
@@ -309,7 +316,7 @@ def cache_key(kind: Kind) -> str | None:
     )
     return source_key(
         "geartrain.derive",
-        version("sympy"),
+        _sympy_version(),
         (here / "numeric" / "derive.py").read_bytes(),
         (here / "components" / "base.py").read_bytes(),
         declared,

@@ -174,14 +174,21 @@ def rigid_counts(groups: dict, n_dofs: int, blocks: list[np.ndarray], T=None) ->
     counts = np.zeros(batch + (len(blocks),), dtype=np.intp)
     np.add.at(counts, (..., block_of[free]), 1)
     in_core = np.isin(row, core_rows) & np.isin(col, core_cols)
-    for b in np.unique(block_of[core_cols]):
+    for b in _distinct(block_of[core_cols]):
         cols = core_cols[block_of[core_cols] == b]
         hit = in_core & np.isin(col, cols)
-        rws = np.unique(row[hit])
+        rws = _distinct(row[hit])
         core = np.zeros(batch + (len(rws), len(cols)))
         core[..., np.searchsorted(rws, row[hit]), np.searchsorted(cols, col[hit])] = value[..., hit]
         counts[..., b] += len(cols) - _rank(core)
     return counts
+
+
+def _distinct(a: np.ndarray) -> np.ndarray:
+    """The sorted distinct values of ``a``: ``np.unique(a)``, which imports numpy.ma (a
+    new process's modes would pay some 30 ms for it)."""
+    a = np.sort(a, axis=None)
+    return a[np.concatenate(([True], a[1:] != a[:-1]))] if a.size else a
 
 
 def _reduced_counts(row, col, value, T: np.ndarray, blocks: list[np.ndarray]) -> np.ndarray:
