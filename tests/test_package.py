@@ -25,10 +25,25 @@ def test_one_train_modes_do_not_load_scipy_sparse():
         "import sys, io, contextlib, geartrain; a = 'scipy.sparse' in sys.modules\n"
         "from geartrain.cli import main\n"
         "with contextlib.redirect_stdout(io.StringIO()): main(['modes', 'model-c'])\n"
-        "print(a, 'scipy.sparse' in sys.modules)"
+        "print(a, 'scipy.sparse' in sys.modules)\n"
+        "print(*sorted(m for m in sys.modules if m.startswith('geartrain.views') or m in "
+        "('geartrain.analysis.harmonic', 'geartrain.analysis.simulate', 'geartrain.analysis.hill',"
+        " 'geartrain.analysis.campbell', 'geartrain.analysis.stability', 'geartrain.geometry')))"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.split() == ["False", "False"]
+    sparse, loaded = out.stdout.splitlines()
+    assert sparse.split() == ["False", "False"]
+    # nor do they compile and run the other analyses or the views (imported on first use)
+    assert loaded == ""
+
+
+def test_every_exported_name_resolves():
+    import geartrain as gt
+
+    for name in gt.__all__:
+        assert getattr(gt, name) is not None, name
+    assert gt.campbell.__module__ == "geartrain.analysis.campbell"
+    assert set(gt.__all__) <= set(dir(gt))
 
 
 def test_numeric_assembly_does_not_call_sympy_after_first_derivation(monkeypatch):
