@@ -32,6 +32,7 @@ from geartrain.model.planetary import PlanetarySet, add_planetary
 from geartrain.model.train import GROUND, GearTrain
 from geartrain.model.trainfile import dumps, load, loads, save
 from geartrain.numeric import checks, kinematics  # noqa: F401  (they provide the train's services)
+from geartrain.numeric.assembly import System, prepare
 from geartrain.quantities.speeds import Sweep
 from geartrain.thesis import models
 from geartrain.version import __version__ as __version__
@@ -120,6 +121,7 @@ __all__ = [
     "Simulation",
     "Sweep",
     "SweepResult",
+    "System",
     "Study",
     "StudyResult",
     "ParameterError",
@@ -138,6 +140,7 @@ __all__ = [
     "SpeedModes",
     "models",
     "periodic",
+    "prepare",
     "runup",
     "save",
     "set_damping_ratio",

@@ -43,8 +43,8 @@ def input_series(train, inputs) -> dict[int, np.ndarray]:
         A component with both a series and a nonzero field it replaces (the field set
         after the series).
     """
+    from geartrain.components import describe
     from geartrain.components import kind as kind_of
-    from geartrain.model.train import describe
 
     out = {}
     found: dict = {}  # (kind, input) -> (kind, field, its series tables), looked up once
@@ -60,7 +60,7 @@ def input_series(train, inputs) -> dict[int, np.ndarray]:
         k, fname, tables = found[(kname, inp)]
         if not tables:
             continue
-        attrs = train.graph.nodes[name] if k.is_body else train.element(name).attrs
+        attrs = train.body(name) if k.is_body else train.element(name).attrs
         for t in tables:
             table = attrs.get(t.name)
             if table is None:

@@ -448,8 +448,10 @@ def modes_at_speed(
     >>> t = gt.load("examples/planetary_3.toml")  # doctest: +SKIP
     >>> m = gt.modes_at_speed(t, input="s1.carrier", rpm=3000)  # doctest: +SKIP
     """
+    from geartrain.numeric.assembly import frozen
     from geartrain.quantities.speeds import check_rpm
 
+    train = frozen(train)  # read once: a prepared system or a snapshot
     rpm = check_rpm("modes at speed", rpm, single=True, minimum=None)
     if not isinstance(input, str) or input not in train.bodies:
         from geartrain.errors import TopologyError
