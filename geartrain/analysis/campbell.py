@@ -397,12 +397,13 @@ def campbell(
     >>> [ln.name for ln in c.lines if ln.kind == "mesh"]
     ['1x mesh p-g']
     """
+    # the speeds first: a bad rpm is refused before the train is read
+    speeds_rpm = check_rpm("campbell", rpm, why=" (speeds are magnitudes here)")
     from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     from geartrain.numeric.assembly import assemble
 
-    speeds_rpm = check_rpm("campbell", rpm, why=" (speeds are magnitudes here)")
     orders = check_orders(orders)
     for name, flag in (("parametric", parametric), ("combination", combination)):
         if not isinstance(flag, (bool, np.bool_)):

@@ -438,13 +438,14 @@ def runup(
     >>> list(r.mesh_force["p-g"]), r.k_v["p-g"].shape
     ([1, 2, 'total'], (50,))
     """
+    # the speeds first: a bad rpm is refused before the train is read
+    speeds = check_rpm("runup", rpm, why=" (speeds are magnitudes here)")
     from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     from geartrain.analysis.excitation import Excitation
     from geartrain.analysis.harmonic import HarmonicAnalysis
 
-    speeds = check_rpm("runup", rpm, why=" (speeds are magnitudes here)")
     if isinstance(sense, bool) or sense not in (1, -1):
         raise ParameterError(f"runup: sense must be +1 or -1 (the input's rotation), got {sense!r}")
     if orders is not None:

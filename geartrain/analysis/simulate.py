@@ -1219,10 +1219,10 @@ def simulate_sweep(
     -------
     SweepResult
     """
+    speeds = check_rpm(_where(train), rpm, minimum=0.0, strict=True)  # before it is read
     from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
-    speeds = check_rpm(_where(train), rpm, minimum=0.0, strict=True)
     if isinstance(periods, bool) or not isinstance(periods, numbers.Integral) or periods < 2:
         raise ParameterError(f"{_where(train)}: periods must be an integer >= 2, got {periods!r}")
     drop = check_number(_where(train), "drop", drop, minimum=0.0, strict=False)

@@ -451,8 +451,8 @@ def modes_at_speed(
     from geartrain.numeric.assembly import frozen
     from geartrain.quantities.speeds import check_rpm
 
+    rpm = check_rpm("modes at speed", rpm, single=True, minimum=None)  # before it is read
     train = frozen(train)  # read once: a prepared system or a snapshot
-    rpm = check_rpm("modes at speed", rpm, single=True, minimum=None)
     if not isinstance(input, str) or input not in train.bodies:
         from geartrain.errors import TopologyError
 

@@ -343,13 +343,13 @@ def stability(
     >>> [(r.modes, r.type) for r in s.regions][:1]
     [((2,), 'primary')]
     """
+    n = _speeds("stability", rpm)  # before the train is read
     from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     from geartrain.analysis.floquet import floquet, is_unstable, modal_system
     from geartrain.analysis.resonances import screen
 
-    n = _speeds("stability", rpm)
     Z = _damping(damping)
     harmonics = _whole("harmonics", harmonics, 1)
     max_cycles = _whole("max_cycles", max_cycles, 1)
@@ -542,13 +542,13 @@ def stability_chart(
     -------
     StabilityChart
     """
+    n = _speeds("stability_chart", rpm)  # before the train is read
     from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     from geartrain.analysis.floquet import floquet, is_unstable
     from geartrain.analysis.resonances import label
 
-    n = _speeds("stability_chart", rpm)
     Z = _damping(damping)
     max_cycles = _whole("max_cycles", max_cycles, 1)
     tol = _tol(tol)
