@@ -19,9 +19,11 @@ import importlib
 
 from geartrain.analysis import results as _results
 from geartrain.analysis.modes import Modes, modal_analysis
+from geartrain.components import register as register_kind
 from geartrain.errors import (
     GearTrainError,
     GearTrainWarning,
+    KindError,
     ParameterError,
     ResourceError,
     TopologyError,
@@ -112,6 +114,7 @@ __all__ = [
     "GearTrainError",
     "GearTrainWarning",
     "HarmonicAnalysis",
+    "KindError",
     "ModalDamping",
     "Modes",
     "PeriodicResponse",
@@ -141,6 +144,7 @@ __all__ = [
     "models",
     "periodic",
     "prepare",
+    "register_kind",
     "runup",
     "save",
     "set_damping_ratio",
