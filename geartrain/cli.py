@@ -33,14 +33,17 @@ def _strict_json(data, **kw) -> str:
 
 
 def resolve_train(spec: str) -> GearTrain:
-    """A built-in name (``model-a`` ...) or the path of a ``.toml`` train file."""
+    """A built-in name (``model-a`` ...) or the path of a ``.toml`` train file, as the
+    frozen snapshot every analysis of one command reads: the train is checked, grouped
+    and assembled once however many analyses the command runs (modes and their labels).
+    """
     if spec.lower() in BUILTIN:
-        return BUILTIN[spec.lower()]()
+        return BUILTIN[spec.lower()]().snapshot()
     path = Path(spec)
     if path.suffix.lower() == ".toml" or path.exists():
         from geartrain.model.trainfile import load
 
-        return load(path)
+        return load(path).snapshot()
     raise GearTrainError(
         f"unknown train {spec!r}: give a .toml file or one of {', '.join(BUILTIN)}"
     )

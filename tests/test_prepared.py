@@ -132,3 +132,12 @@ def test_every_speed_analysis_takes_a_prepared_system():
     for k1, k2 in zip(r1.components, r2.components):
         for m in k1.mesh_force:
             np.testing.assert_array_equal(k1.mesh_force[m], k2.mesh_force[m])
+
+
+def test_one_command_checks_and_groups_the_train_once(monkeypatch, capsys):
+    from geartrain.cli import main
+
+    calls = _counting(monkeypatch)
+    assert main(["modes", "examples/model_c_teeth.toml"]) == 0
+    assert "label" in capsys.readouterr().out
+    assert calls == {"check": 1, "groups": 1}
