@@ -1956,14 +1956,14 @@ def analyse_new_file(path: Path, stage: str) -> list:
         s = t.speeds(input=body, rpm=1500.0)
         out.append(("speeds.rpm", list(s.rpm.values())))
     elif stage == "campbell":
-        c = gt.campbell(t, input=body, rpm=(0.0, 1500.0, 12))
+        c = gt.campbell(t, input=body, rpm=gt.Sweep(0.0, 1500.0, 12))
         out.append(("campbell.natural_frequencies_hz", c.natural_frequencies_hz))
     elif stage == "runup":
-        r = gt.runup(t, input=body, rpm=(100.0, 6000.0, 12))
+        r = gt.runup(t, input=body, rpm=gt.Sweep(100.0, 6000.0, 12))
         out += [(f"runup.{m}", v["total"]) for m, v in r.mesh_force.items()]
     elif stage == "stability":
         if any(e.attrs.get("variation") for e in t.elements()):
-            s = gt.stability(t, input=body, rpm=(500.0, 6000.0, 8), damping=0.02)
+            s = gt.stability(t, input=body, rpm=gt.Sweep(500.0, 6000.0, 8), damping=0.02)
             out.append(("stability.max_multiplier", s.max_multiplier))
     elif stage == "simulate":
         s = gt.simulate(t, 0.005, input=body, rpm=1500.0)
@@ -2255,7 +2255,39 @@ BAD_RPM = (
     np.array([100.0, 6000.0, 12]),
     (True, 10.0, 3),
     (100.0, 6000.0, np.int64(12)),
+    # sweeps (gt.Sweep(start, stop, points), built in the call: its own checks count)
+    ("sweep", 100.0, 200.0, 99999999999999999999),
+    ("sweep", 100.0, 200.0, 10**300),
+    ("sweep", 100.0, 200.0, 100_000_000),
+    ("sweep", 0.0, 1e300, 5),
+    ("sweep", -5.0, 10.0, 3),
+    ("sweep", 10.0, 5.0, 3),
+    ("sweep", 1.0, 2.0, 1.5),
+    ("sweep", math.nan, 10.0, 3),
+    ("sweep", 1e-300, 1e-299, 3),
+    ("sweep", 100.0, 6000.0, 12),
+    ("sweep", 100.0, 6000.0, 12),
+    ("sweep", 100.0, 6000.0, np.int64(12)),
+    [1e300],
+    [100.0, 1e8],
+    [3000.0],
 )
+
+
+def _rpm_of(rpm):
+    """A :data:`BAD_RPM` entry as the argument: a ``("sweep", ...)`` built now."""
+    if isinstance(rpm, tuple) and rpm and rpm[0] == "sweep":
+        return gt.Sweep(*rpm[1:])
+    return rpm
+
+
+def _one_speed(rpm):
+    """One speed from a :data:`BAD_RPM` entry, for the analyses that take one."""
+    if isinstance(rpm, tuple) and rpm and rpm[0] == "sweep":
+        return rpm[2]
+    if isinstance(rpm, (tuple, list)) and len(rpm) > 1:
+        return rpm[1]
+    return rpm
 
 
 def _api_speed(rng):
@@ -2283,18 +2315,21 @@ def _api_speed(rng):
     if what in ("runup", "stability", "stability_chart", "simulate") and rng.random() < 0.4:
         kw["damping"] = _pick(rng, BAD_DAMPING + (1e300, 1e-300, 1e3))
         part = "damping"
-        rpm = (500.0, 6000.0, 8)
+        rpm = ("sweep", 500.0, 6000.0, 8)
     if what == "stability" and rng.random() < 0.3:
         kw = {"harmonics": _pick(rng, (10**6, 0, -1, 1.5, 10**300, 6, None))}
-        part, rpm = "harmonics", (500.0, 6000.0, 8)
+        part, rpm = "harmonics", ("sweep", 500.0, 6000.0, 8)
     if what in ("campbell", "runup") and rng.random() < 0.3:
         kw = {"orders": _pick(rng, ((0,), (-1,), (10**300,), (1, 2), "1,2", (), (1.5,), None))}
-        part, rpm = "orders", (100.0, 6000.0, 12)
+        part, rpm = "orders", ("sweep", 100.0, 6000.0, 12)
+
+    given = rpm
 
     def action():
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             t = gt.load(source)
+        rpm = _rpm_of(given)
         if what == "campbell":
             return [("c", gt.campbell(t, input=body, rpm=rpm, **kw).natural_frequencies_hz)]
         if what == "runup":
@@ -2310,7 +2345,7 @@ def _api_speed(rng):
                 (
                     "s",
                     gt.stability(
-                        t, input=body, rpm=(500.0, 1000.0, 3), damping=0.01
+                        t, input=body, rpm=gt.Sweep(500.0, 1000.0, 3), damping=0.01
                     ).max_multiplier,
                 )
             ]
@@ -2330,7 +2365,7 @@ def _api_speed(rng):
                 ("sc", gt.stability_chart(t, input=body, rpm=rpm, vary=vary, **kw).max_multiplier)
             ]
         if what == "simulate":
-            n = rpm[1] if isinstance(rpm, tuple) and len(rpm) > 1 else rpm
+            n = _one_speed(given)
             s = gt.simulate(
                 t,
                 _pick(rng, (0.005, 0.005, -1.0, math.nan, 1e300, 10**400)),
@@ -2340,9 +2375,9 @@ def _api_speed(rng):
             )
             return [("y", s.y)]
         if what == "modes_at_speed":
-            n = rpm[1] if isinstance(rpm, tuple) and len(rpm) > 1 else rpm
+            n = _one_speed(given)
             return [("m", t.modes(input=body, rpm=n).frequencies_hz)]
-        n = rpm[1] if isinstance(rpm, tuple) and len(rpm) > 1 else rpm
+        n = _one_speed(given)
         return [("sp", list(t.speeds(input=body, rpm=n).rpm.values()))]
 
     names = {

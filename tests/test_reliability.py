@@ -157,13 +157,13 @@ def test_the_fuzz_corpus_round_trips():
 
 def test_stability_names_a_huge_damping():
     with pytest.raises(gt.ParameterError, match="damping = 1e"):
-        gt.stability(_spur(), input="p", rpm=(500, 12000, 5), damping=1e300)
+        gt.stability(_spur(), input="p", rpm=gt.Sweep(500, 12000, 5), damping=1e300)
 
 
 def test_stability_takes_a_vanishing_damping():
     # a ratio so light that the product of two modes' rates underflows: undamped
-    s = gt.stability(_spur(), input="p", rpm=(500, 12000, 5), damping=1e-300)
-    ref = gt.stability(_spur(), input="p", rpm=(500, 12000, 5), damping=0.0)
+    s = gt.stability(_spur(), input="p", rpm=gt.Sweep(500, 12000, 5), damping=1e-300)
+    ref = gt.stability(_spur(), input="p", rpm=gt.Sweep(500, 12000, 5), damping=0.0)
     np.testing.assert_allclose(s.max_multiplier, ref.max_multiplier, rtol=1e-12)
 
 
@@ -174,7 +174,7 @@ def test_stability_of_a_bearing_of_1e300_is_a_named_error():
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", gt.GearTrainWarning)
         with pytest.raises(gt.GearTrainError, match="stability"):
-            gt.stability(t, input="p", rpm=(500, 12000, 5))
+            gt.stability(t, input="p", rpm=gt.Sweep(500, 12000, 5))
 
 
 def test_modes_at_an_absurd_speed_are_refused():
@@ -187,7 +187,7 @@ def test_modes_at_an_absurd_speed_are_refused():
 @pytest.mark.parametrize("points", [99999999999999999999, 10**300, 100_000_000])
 def test_a_sweep_of_too_many_speeds_is_refused_before_allocating(analysis, points):
     with pytest.raises(gt.ParameterError, match="rpm points") as err:
-        getattr(gt, analysis)(_spur(), input="p", rpm=(100, 200, points))
+        getattr(gt, analysis)(_spur(), input="p", rpm=gt.Sweep(100, 200, points))
     assert len(str(err.value)) < 200  # never a 300-digit number
 
 
@@ -195,12 +195,12 @@ def test_a_sweep_of_too_many_speeds_is_refused_before_allocating(analysis, point
 def test_a_sweep_over_the_memory_limit_gives_the_estimate(analysis, monkeypatch):
     monkeypatch.setenv("GEARTRAIN_MEMORY_LIMIT", "1M")
     with pytest.raises(gt.ResourceError, match=r"would take about .* more than the 1 MiB"):
-        getattr(gt, analysis)(_spur(), input="p", rpm=(100, 200, 200_000))
+        getattr(gt, analysis)(_spur(), input="p", rpm=gt.Sweep(100, 200, 200_000))
 
 
 def test_runup_names_rpm_for_an_absurd_stop():
     with pytest.raises(gt.ParameterError, match="rpm stop"):
-        gt.runup(_spur(), input="p", rpm=(0, 1e300, 5))
+        gt.runup(_spur(), input="p", rpm=gt.Sweep(0, 1e300, 5))
 
 
 def test_stability_refuses_a_smooth_shape_it_cannot_resolve_at_once():
@@ -209,7 +209,13 @@ def test_stability_refuses_a_smooth_shape_it_cannot_resolve_at_once():
     t = _spur()
     t.set("p-g", "variation", {"model": "fourier", "cos": [1e-5] * 10_000})
     o = fuzz.run_guarded(
-        lambda: [("m", gt.stability(t, "p", (500, 1000, 3), 0.01).max_multiplier)], timeout=30
+        lambda: [
+            (
+                "m",
+                gt.stability(t, input="p", rpm=gt.Sweep(500, 1000, 3), damping=0.01).max_multiplier,
+            )
+        ],
+        timeout=30,
     )
     assert o.kind == "clean_error" and "Fourier terms" in o.detail, o
 
@@ -217,7 +223,9 @@ def test_stability_refuses_a_smooth_shape_it_cannot_resolve_at_once():
 @pytest.mark.parametrize("harmonics", [10**6, 10**300])
 def test_stability_bounds_the_screen_harmonics(harmonics):
     with pytest.raises(gt.ParameterError, match="harmonics must be at most") as err:
-        gt.stability(_spur(), "p", (500, 1000, 3), 0.01, harmonics=harmonics)
+        gt.stability(
+            _spur(), input="p", rpm=gt.Sweep(500, 1000, 3), damping=0.01, harmonics=harmonics
+        )
     assert len(str(err.value)) < 200
 
 
@@ -402,7 +410,7 @@ def test_a_runup_of_a_huge_ste_is_finite():
     # found by the new-surface fuzz (seed 3, #3752): the orders' squares overflowed
     # (inf) at an STE of 1e200; the response is linear in the STE: 1e194 times 1e-6's
     t = _spur()
-    ref = gt.runup(t, input="p", rpm=(100.0, 6000.0, 12), ste={1: 1e-6, 2: 3e-7})
-    big = gt.runup(t, input="p", rpm=(100.0, 6000.0, 12), ste={1: 1e200, 2: 3e199})
+    ref = gt.runup(t, input="p", rpm=gt.Sweep(100.0, 6000.0, 12), ste={1: 1e-6, 2: 3e-7})
+    big = gt.runup(t, input="p", rpm=gt.Sweep(100.0, 6000.0, 12), ste={1: 1e200, 2: 3e199})
     for m, per in ref.mesh_force.items():
         np.testing.assert_allclose(big.mesh_force[m]["total"], 1e206 * per["total"], rtol=1e-12)

@@ -17,11 +17,6 @@ _FORBIDDEN_IN_NAMES = "\n\t "
 
 _SMALLEST_NORMAL = 2.2250738585072014e-308
 
-#: The highest input speed an analysis takes, rpm: a hundred times the fastest gear
-#: drives (some 100,000 rpm); far beyond, the turning frame's centripetal and
-#: gyroscopic terms swamp the stiffness and the eigenproblem loses every digit.
-MAX_RPM = 1e7
-
 
 def check_name(kind: str, name: object) -> str:
     """Return ``name`` if it is a usable component name, else raise TopologyError.
