@@ -483,6 +483,7 @@ def _cmd_simulate(args) -> int:
         damping=args.damping,
         steps_per_period=args.steps,
         allow_coarse=args.allow_coarse,
+        rtol=args.rtol,
     )
     if args.json:
         print(_strict_json(s.to_dict(series=args.series), indent=2))
@@ -492,6 +493,15 @@ def _cmd_simulate(args) -> int:
         f"{s.dt:.4g} s ({s.steps_per_period} per mesh period of {s.frequency_hz:.6g} Hz); "
         f"the last {s.t[-1] - s.t[s.window][0] + s.dt:.4g} s; units {train.units}"
     )
+    if s.accuracy is not None:
+        how = "extrapolated from" if s.extrapolated else "the finest of"
+        print(
+            f"accuracy: estimated error {s.accuracy:.2g} of each mesh output's range "
+            f"(rtol {s.rtol:g}); {how} runs at {', '.join(map(str, s.runs))} steps per "
+            "mesh period"
+        )
+    else:
+        print("accuracy: not estimated (a fixed --steps; give --rtol for an estimate)")
     for m, share in ((m, s.contact_loss(m)) for m in s.contact):
         print(f"mesh {m!r}: backlash {s.backlash[m]:g}, teeth apart {100 * share:.1f} %")
     rows = s.summary()
@@ -943,7 +953,14 @@ def build_parser() -> argparse.ArgumentParser:
         help="modal damping ratio of the mean system (default %(default)s)",
     )
     si.add_argument(
-        "--steps", type=int, help="steps per mesh period (default 40, or as the highest mode needs)"
+        "--steps",
+        type=int,
+        help="a fixed step: steps per mesh period, no error estimate (default: as --rtol needs)",
+    )
+    si.add_argument(
+        "--rtol",
+        type=float,
+        help="accuracy: largest error of a mesh's DTE or force against its range (default 1e-3)",
     )
     si.add_argument(
         "--allow-coarse",

@@ -112,7 +112,9 @@ def test_linear_steady_state_equals_the_frequency_response(damping, tol):
     t = _pair()
     rpm = 6000.0
     f = 20 * rpm / 60
-    s = gt.simulate(t, 0.3, input="p", rpm=rpm, damping=damping, excitation=STE)
+    # one run of the rule at a fixed step (an rtol run extrapolates two)
+    s = gt.simulate(t, 0.3, input="p", rpm=rpm, damping=damping, excitation=STE,
+                    steps_per_period=40)  # fmt: skip
     # the trapezoidal rule responds at f exactly as the continuous system at the
     # pre-warped tan(pi f dt) / (pi dt): equal to round-off there
     fw = math.tan(math.pi * f * s.dt) / (math.pi * s.dt)
@@ -190,6 +192,70 @@ def test_time_varying_stiffness_against_an_independent_solve_ivp():
         np.testing.assert_allclose(s.dte("p-g"), x, atol=0.03 * np.abs(x).max())
         errors.append(np.abs(s.dte("p-g") - x).max())
     assert errors[0] / errors[1] == pytest.approx(4.0, rel=0.1)  # second order
+
+
+def _dead_zone_pair():
+    """The 6-DOF pair with a rectangular stiffness, 1 um of STE, a backlash and a small
+    load, started from rest: impacts on both flanks. Its equations for solve_ivp,
+    written here from the parametric matrices."""
+    variation = {"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.5}
+    t = _pair(variation=variation)
+    rpm, zeta, b = 5000.0, 0.02, 2e-7
+    fm = 20 * rpm / 60
+    load = {"p": 1.0, "g": 3.0}  # 50 N on the mesh: 0.25 um against 1 um of STE
+    P = parametric(t, split={"p-g"})
+    (e,) = P.elements
+    ch = P.channels
+    n = P.n
+    lam, Phi = eigh(P.K, P.M)
+    w = np.sqrt(np.clip(lam, 0, None))
+    C = P.M @ Phi @ np.diag(2 * zeta * w * (lam > 1e-6 * lam.max())) @ Phi.T @ P.M
+    d = ch.Cq[ch.outputs.index(("dte", "p-g", None))] @ P.T
+    k = float(d @ e.K @ d) / float(d @ d) ** 2
+    np.testing.assert_allclose(e.K, k * np.outer(d, d), atol=1e-9 * np.abs(e.K).max())
+    j = ch.inputs.index(("mesh", "p-g", "ste"))
+    g = P.T.T @ ch.G_V[:, j]  # the load of a unit STE: k d, up to its sign
+    sign = float(np.sign(g @ d))
+    np.testing.assert_allclose(g, sign * k * d, atol=1e-9 * np.abs(g).max())
+    f0 = np.zeros(n)
+    for body, torque in load.items():
+        f0 += P.T.T @ ch.G[:, ch.inputs.index(("gear", body, "torque"))] * torque
+    Minv = np.linalg.inv(P.M)
+
+    def rhs(time, y):
+        q, v = y[:n], y[n:]
+        x = d @ q - sign * 1e-6 * math.cos(2 * math.pi * fm * time)
+        gap = x if x > 0 else (x + b if x < -b else 0.0)
+        rho = float(e.variation.relative(fm * time))
+        f = f0 - C @ v - P.K0 @ q - rho * k * gap * d
+        return np.concatenate([v, Minv @ f])
+
+    kw = dict(input="p", rpm=rpm, damping=zeta, excitation=STE, backlash=b, load=load,
+              initial=(np.zeros(n), np.zeros(n)))  # fmt: skip
+    return t, kw, rhs, d, n
+
+
+def test_default_accuracy_against_an_independent_solve_ivp_through_impacts():
+    """With no step given the run reaches its rtol (1e-3 of the range) through contact
+    loss and back-flank impacts, and reports an estimate that holds; 40 steps per
+    mesh period (the old default) do not."""
+    t, kw, rhs, d, n = _dead_zone_pair()
+    s = gt.simulate(t, 0.006, **kw)
+    assert s.rtol == 1e-3 and s.accuracy <= 1e-3 and s.extrapolated
+    assert set(np.unique(s.contact["p-g"])) == {-1, 0, 1}  # both flanks and apart
+    ref = solve_ivp(rhs, (0, s.t[-1]), np.zeros(2 * n), method="DOP853", t_eval=s.t,
+                    rtol=1e-11, atol=1e-20)  # fmt: skip
+    x = ref.y[:n].T @ d
+    err = np.abs(s.dte("p-g") - x).max() / np.ptp(x)
+    assert err <= 1e-3
+    assert err <= 3 * s.accuracy  # the estimate is of the right size (not 10x low)
+    coarse = gt.simulate(t, 0.006, steps_per_period=40, **kw)
+    assert coarse.accuracy is None
+    assert np.abs(coarse.dte("p-g") - x[:: s.steps_per_period // 40]).max() > 10 * err * np.ptp(x)
+    with pytest.raises(ParameterError, match="not both"):
+        gt.simulate(t, 0.006, steps_per_period=40, rtol=1e-3, **kw)
+    with pytest.raises(ParameterError, match="rtol"):
+        gt.simulate(t, 0.006, rtol=0.0, **kw)
 
 
 def test_phased_rectangular_meshes_converge_at_second_order():

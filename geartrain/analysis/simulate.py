@@ -75,7 +75,7 @@ from typing import Any
 import numpy as np
 
 from geartrain.analysis.orders import refuse_series
-from geartrain.errors import ParameterError, ResourceError, TopologyError
+from geartrain.errors import ParameterError, ResourceError, TopologyError, warn
 from geartrain.numeric.parametric import VARIATION, parametric
 from geartrain.quantities import values as quantities
 from geartrain.quantities.validation import check_number
@@ -84,11 +84,22 @@ from geartrain.quantities.validation import check_number
 #: ``pi^2 / (3 N^2)``, 9 % at 6) accepted without ``allow_coarse``.
 MIN_STEPS_PER_MODE = 6
 
-#: Steps per mesh period when none are given (or more, as the highest mode needs).
+#: Steps per mesh period of the first run under ``rtol`` (or more, as the highest mode
+#: needs), and the base of a sweep's step.
 DEFAULT_STEPS = 40
+
+#: The accuracy of a simulation when neither ``rtol`` nor ``steps_per_period`` is given:
+#: the largest error of an output against its range over the run.
+DEFAULT_RTOL = 1e-3
 
 #: Most Newton iterations on the contact states in one step.
 MAX_NEWTON = 30
+
+#: Most contact changes located inside one step (more: Newton on the states at its end).
+MAX_EVENTS = 8
+
+#: A contact change closer than this fraction of a step to its ends is at that end.
+EVENT_TOL = 1e-6
 
 #: Most steps of one run, and most stored values (steps times coordinates).
 MAX_STEPS = 20_000_000
@@ -398,6 +409,20 @@ class Simulation:
     unresolved : int
         Steps whose contact iteration did not settle in :data:`MAX_NEWTON` iterations
         (accepted: ``g`` is continuous, so the force error is small).
+    runs : tuple of int
+        The steps per mesh period of each run made (one with ``steps_per_period``
+        given; the doubling sequence under ``rtol``).
+    rtol : float or None
+        The accuracy asked for (None: a fixed step was given).
+    accuracy : float or None
+        The estimated error of the result: the largest over the meshes' DTE and force
+        (or, where none is among the outputs, every output but the displacements) of
+        its error against that output's range over the run, from the differences of
+        the runs (:func:`simulate`); None for a single fixed-step run, which carries
+        no estimate.
+    extrapolated : bool
+        Whether the result is the Richardson extrapolation of the two finest runs
+        (sampled at the coarser's steps, :attr:`dt`) rather than one run's values.
     """
 
     train: str
@@ -419,6 +444,10 @@ class Simulation:
     units: str = "SI"
     unresolved: int = 0
     a: np.ndarray | None = field(default=None, repr=False)
+    runs: tuple = ()
+    rtol: float | None = None
+    accuracy: float | None = None
+    extrapolated: bool = False
 
     def __repr__(self) -> str:
         return (
@@ -547,6 +576,8 @@ class Simulation:
                 "rpm": "rpm of the input body",
                 "mesh_frequency_hz": "Hz",
                 "dt": "s",
+                "accuracy": "estimated largest error of a mesh's DTE or force, fraction of "
+                "its range over the run (null: a fixed step, not estimated)",
                 "transient": "s",
                 "t": "s",
                 "spectrum_hz": "Hz",
@@ -557,6 +588,10 @@ class Simulation:
             "mesh_frequency_hz": self.mesh_hz,
             "dt": self.dt,
             "steps_per_period": self.steps_per_period,
+            "runs_steps_per_period": list(self.runs),
+            "rtol": self.rtol,
+            "accuracy": self.accuracy,
+            "extrapolated": self.extrapolated,
             "transient": self.transient,
             "backlash": self.backlash,
             "contact_loss": {m: self.contact_loss(m) for m in self.contact},
@@ -614,6 +649,7 @@ def simulate(
     initial=None,
     outputs=None,
     allow_coarse: bool = False,
+    rtol: float | None = None,
 ) -> Simulation:
     """Integrate ``train`` in time at a constant speed (module docstring).
 
@@ -639,8 +675,9 @@ def simulate(
     damping : float or damping model
         As for :func:`geartrain.frf`; a bare number is a modal ratio of the mean system.
     steps_per_period : int, optional
-        Steps per period of the highest mesh frequency; default :data:`DEFAULT_STEPS`,
-        or more as the highest mode needs.
+        A fixed step: steps per period of the highest mesh frequency (at least as the
+        highest mode needs); one run, no error estimate (``accuracy`` None). Default:
+        the step ``rtol`` needs.
     method : {"newmark"}
         The integrator (average acceleration, Newton on the contact states).
     transient : float, optional
@@ -656,6 +693,17 @@ def simulate(
     allow_coarse : bool
         Accept a step that resolves the highest mode with fewer than
         :data:`MIN_STEPS_PER_MODE` steps per period.
+    rtol : float, optional
+        The accuracy asked for when no ``steps_per_period`` is given (default
+        :data:`DEFAULT_RTOL`): the largest error of a mesh's DTE or force over the
+        run (or, where no such output is asked for, of any output but the
+        displacements), against that output's range. The step halves,
+        from :data:`DEFAULT_STEPS` per mesh period (or as the highest mode needs),
+        until the error estimated from the runs' differences is below it; the result
+        is then the Richardson extrapolation of the two finest runs (fourth order),
+        and ``accuracy`` its estimated error. Where the step limit stops the halving
+        first, a :class:`~geartrain.errors.GearTrainWarning` says so and gives the
+        accuracy reached.
 
     Returns
     -------
@@ -700,7 +748,18 @@ def simulate(
 
     # with full tooth contact: a backlash bounds the growth by losing it
     warn_if_unstable(train, model.P, input, rpm, damping, "simulate")
-    return _run(model, rpm, duration, transient, steps_per_period, allow_coarse, initial)
+    if rtol is None:
+        rtol = DEFAULT_RTOL if steps_per_period is None else None
+    elif steps_per_period is not None:
+        raise ParameterError(
+            f"{_where(train)}: give rtol (the accuracy) or steps_per_period (a fixed "
+            "step), not both"
+        )
+    else:
+        rtol = check_number(_where(train), "rtol", rtol, minimum=0.0)
+        if rtol >= 1:
+            raise ParameterError(f"{_where(train)}: rtol must be below 1, got {rtol!r}")
+    return _run(model, rpm, duration, transient, steps_per_period, allow_coarse, initial, rtol)
 
 
 def _prepare(train, duration, transient, method, *, input, **kw):
@@ -724,17 +783,32 @@ def _prepare(train, duration, transient, method, *, input, **kw):
     return model, duration, transient
 
 
-def _run(model: _Model, rpm, duration, transient, steps_per_period, allow_coarse, initial):
+def _run(
+    model: _Model, rpm, duration, transient, steps_per_period, allow_coarse, initial, rtol=None
+):
+    """One fixed-step run (``steps_per_period`` given), or the runs that reach ``rtol``
+    (:func:`_converge`)."""
     hz, f_ref = model.frequencies(rpm)
     N = model.steps(f_ref, steps_per_period, allow_coarse)
-    dt = 1.0 / (f_ref * N)
-    n_steps = max(1, int(round(duration / dt)))
+    n_steps = _check_steps(model, max(1, int(round(duration * f_ref * N))))
+    if steps_per_period is None and rtol is not None:
+        return _converge(model, rpm, hz, f_ref, N, n_steps, transient, initial, rtol)
+    return _one(model, rpm, hz, f_ref, N, n_steps, transient, initial)
+
+
+def _check_steps(model: _Model, n_steps: int) -> int:
     if n_steps > MAX_STEPS or n_steps * model.n > MAX_VALUES:
         raise ResourceError(
             f"{_where(model.train)}: {n_steps} steps of {model.n} coordinates exceed the "
-            f"limit ({MAX_STEPS} steps, {MAX_VALUES} values): simulate less time or fewer "
-            "steps per period"
+            f"limit ({MAX_STEPS} steps, {MAX_VALUES} values): simulate less time, fewer "
+            "steps per period or a looser rtol"
         )
+    return n_steps
+
+
+def _one(model: _Model, rpm, hz, f_ref, N, n_steps, transient, initial) -> Simulation:
+    """A run of ``n_steps`` steps of ``1 / (f_ref N)``."""
+    dt = 1.0 / (f_ref * N)
     if transient is None:
         transient = math.floor(n_steps / N / 2) * N * dt
     t = np.arange(n_steps + 1) * dt
@@ -762,7 +836,108 @@ def _run(model: _Model, rpm, duration, transient, steps_per_period, allow_coarse
         units=model.train.units,
         unresolved=unresolved,
         a=a,
+        runs=(N,),
     )
+
+
+#: The outputs an accuracy is measured on when the run has any: the meshes' response.
+ACCURACY_KINDS = ("dte", "mesh_force")
+
+
+def _ranges(sim: Simulation) -> tuple[np.ndarray, np.ndarray]:
+    """The outputs the accuracy is measured on, and each one's range over the run: the
+    meshes' DTE and force (:data:`ACCURACY_KINDS`), or where none is asked for every
+    output but the displacements; an output that stays constant is left out."""
+    kinds = [k for k, _, _ in sim.outputs]
+    want = ACCURACY_KINDS if any(k in ACCURACY_KINDS for k in kinds) else None
+    cols = np.array([(k in want) if want else (k != "displacement") for k in kinds], dtype=bool)
+    rng = np.ptp(sim.y, axis=0)
+    size = np.abs(sim.y).max(axis=0)
+    cols &= rng > 1e-9 * np.maximum(size, np.finfo(float).tiny)
+    return cols, rng
+
+
+def _error(a: np.ndarray, b: np.ndarray, cols, rng) -> float:
+    """The largest difference of two runs' outputs at the same times, against each
+    output's range."""
+    if not np.any(cols):
+        return 0.0
+    return float((np.abs(a[:, cols] - b[:, cols]).max(axis=0) / rng[cols]).max())
+
+
+def _converge(model: _Model, rpm, hz, f_ref, N0, n0, transient, initial, rtol) -> Simulation:
+    """Runs at ``N0, 2 N0, 4 N0, ...`` steps per mesh period until the estimated error
+    is below ``rtol`` of each output's range.
+
+    The trapezoidal rule's error is even in the step (``e(t) = c_2(t) h^2 + c_4(t) h^4
+    + ...``) once the stiffness jumps and the contact changes fall on step ends (they
+    are split there and located), so two runs at ``h`` and ``h/2`` give Richardson's
+    extrapolation ``R = (4 y_{h/2} - y_h) / 3`` of fourth order. With two runs the
+    result is the finer, its error estimated as ``|y_{h/2} - y_h| / 3``; with three or
+    more the extrapolation of the two finest, its error estimated from the one before
+    as ``|R_{h/2} - R_h| / 15``. The result samples the finer of its two runs' grid.
+    """
+    runs = [_one(model, rpm, hz, f_ref, N0, n0, transient, initial)]
+    R_prev = None
+    while True:
+        N, n_steps = runs[-1].steps_per_period, len(runs[-1].t) - 1
+        try:
+            _check_steps(model, 2 * n_steps)
+        except ResourceError:
+            best = runs[-1] if len(runs) == 1 else _extrapolated(runs, None)
+            warn(
+                f"{_where(model.train)}: rtol = {rtol:g} not reached within the step limit "
+                f"({MAX_STEPS} steps, {MAX_VALUES} values): the result at "
+                f"{best.steps_per_period} steps per mesh period has an estimated error of "
+                f"{best.accuracy if best.accuracy is not None else float('nan'):.3g} of "
+                "its outputs' ranges"
+            )
+            return best
+        runs.append(_one(model, rpm, hz, f_ref, 2 * N, 2 * n_steps, transient, initial))
+        runs = runs[-2:]
+        coarse, fine = runs
+        cols, rng = _ranges(fine)
+        yc, yf = coarse.y, fine.y[::2]
+        R = (4 * yf - yc) / 3
+        if R_prev is None:
+            est = _error(yf, yc, cols, rng) / 3
+            if est <= rtol:
+                fine.accuracy, fine.rtol = est, rtol
+                fine.runs = tuple(_levels(N0, fine.steps_per_period))
+                return fine
+        else:
+            est = _error(R[::2], R_prev, cols, rng) / 15
+            if est <= rtol:
+                return _extrapolated(runs, (est, rtol, N0))
+        R_prev = R
+        # the extrapolation's estimate if a further run is not made: the finer run's
+        runs[-1].accuracy = _error(yf, yc, cols, rng) / 3
+
+
+def _levels(N0: int, N: int) -> list[int]:
+    out = [N0]
+    while out[-1] < N:
+        out.append(2 * out[-1])
+    return out
+
+
+def _extrapolated(runs: list[Simulation], accuracy) -> Simulation:
+    """The Richardson extrapolation of the last two runs, on the coarser one's grid
+    (where both have samples); the contact states are the finer run's."""
+    coarse, fine = runs
+    out = coarse
+    for name in ("y", "q", "v", "a"):
+        setattr(out, name, (4 * getattr(fine, name)[::2] - getattr(coarse, name)) / 3)
+    out.contact = {m: c[::2].copy() for m, c in fine.contact.items()}
+    out.unresolved = coarse.unresolved + fine.unresolved
+    if accuracy is None:
+        out.accuracy, out.rtol = fine.accuracy, None
+        out.runs = tuple(_levels(coarse.runs[0], fine.steps_per_period))
+    else:
+        out.accuracy, out.rtol, N0 = accuracy
+        out.runs = tuple(_levels(N0, fine.steps_per_period))
+    out.extrapolated = True
+    return out
 
 
 def _inputs_at_times(model: _Model, hz, t):
@@ -897,6 +1072,8 @@ def _integrate(model: _Model, hz, t, u, ud, initial, offset=None):
         P = [rho[:, i, None] * Ge[i] for i in bl]
         B = [rho[:, i, None] * kbd[j] for j, i in enumerate(bl)]
         eps = np.stack([u[:, els[i].inputs] @ els[i].w for i in bl], -1) if bl else None
+        if eps is not None:
+            eps = eps.tolist()  # read one sample at a time, as floats
         return L, P, B, eps, R0, Ge
 
     def load(T, m, st):
@@ -927,7 +1104,7 @@ def _integrate(model: _Model, hz, t, u, ud, initial, offset=None):
     # the steps split at a stiffness jump: the ends of their sub-steps and levels
     split: dict[int, list] = {}
     tj = _jumps(model, hz, t)
-    extra = None
+    extra = ends = None
     if len(tj):
         k_of = np.floor(tj / h).astype(int) + 1  # the step (ending at t_k) each is in
         starts, ends, steps = [], [], []
@@ -937,6 +1114,7 @@ def _integrate(model: _Model, hz, t, u, ud, initial, offset=None):
             ends += pts[1:]
             steps += [k] * (len(pts) - 1)
         a, b = np.array(starts), np.array(ends)
+        ends = b
         rj = _rho(model, hz, (a + b) / 2)
         extra = terms(*_inputs_at_times(model, hz, b), rj)
         for m, k in enumerate(steps):
@@ -969,24 +1147,60 @@ def _integrate(model: _Model, hz, t, u, ud, initial, offset=None):
         code = [0] * n_t
     cache: dict = {}
 
-    def advance(z, st, hs, r, T, m, key):
-        """One (sub-)step to sample ``m`` of terms ``T``, with Newton iterations on the
-        contact states."""
+    def step(z, st, hs, r, T, m, key):
+        """The propagator of a (sub-)step in the contact states ``st`` applied."""
+        full = None if key is None else key + (st,)
+        pg = cache.get(full) if full is not None else None
+        if pg is None:
+            pg = propagator(hs, r, st)
+            if full is not None and len(cache) < 4096:
+                cache[full] = pg
+        return pg[0] @ z + pg[1] @ load(T, m, st)
+
+    def advance(z, xs, st, hs, r, T, m, key, t0, start, events=0):
+        """One (sub-)step from ``t0`` to sample ``m`` of terms ``T``: where a mesh's
+        contact changes inside it the step is split at the change (located on the
+        cubic through both ends' deflections and rates) and continued in the new state;
+        past :data:`MAX_EVENTS` changes in one step, Newton iterations on the states.
+        ``xs``: the deflections and rates of the meshes with backlash at the start."""
+        zn = step(z, st, hs, r, T, m, key)
+        if not bl:
+            return zn, xs, st, 0
+        xs1 = (DZV @ zn).tolist()
+        e1 = T[3][m]
+        new = _state([x - e for x, e in zip(xs1, e1)], bvec)
+        if events < MAX_EVENTS:
+            e0 = start[0][3][start[1]]
+            x0, s0, x1, s1 = xs[:nb], xs[nb:], xs1[:nb], xs1[nb:]
+            if new == st and not _may_graze(x0, s0, x1, s1, e0, e1, hs, st, bvec):
+                return (zn if events == 0 else restart(zn, st, r, T, m)), xs1, st, 0
+            hit = _locate(x0, s0, x1, s1, e0, e1, hs, st, new, bvec)
+            if hit is not None:
+                theta, j, s_j = hit
+                tm = t0 + theta * hs
+                rm = r if piecewise else _rho(model, hz, np.array([tm]))[0]
+                Tm = terms(*_inputs_at_times(model, hz, np.array([tm])), rm[None, :])
+                st2 = st[:j] + (s_j,) + st[j + 1 :]
+                # the acceleration at the change from the equilibrium there (the same in
+                # exact arithmetic; the rule's own divides by a short sub-step squared)
+                zm = restart(step(z, st, theta * hs, rm, Tm, 0, None), st2, rm, Tm, 0)
+                xm = (DZV @ zm).tolist()
+                return advance(
+                    zm, xm, st2, (1 - theta) * hs, r, T, m, None, tm, (Tm, 0), events + 1
+                )
+        if new == st:
+            return (zn if events == 0 else restart(zn, st, r, T, m)), xs1, st, 0
+        st = new
         for _ in range(MAX_NEWTON):
-            full = None if key is None else key + (st,)
-            pg = cache.get(full) if full is not None else None
-            if pg is None:
-                pg = propagator(hs, r, st)
-                if full is not None and len(cache) < 4096:
-                    cache[full] = pg
-            zn = pg[0] @ z + pg[1] @ load(T, m, st)
-            if not bl:
-                return zn, st, 0
-            new = _state((Dz @ zn - T[3][m]).tolist(), bvec)
+            zn = step(z, st, hs, r, T, m, key)
+            xs1 = (DZV @ zn).tolist()
+            new = _state([x - e for x, e in zip(xs1, e1)], bvec)
             if new == st:
-                return zn, st, 0
+                break
             st = new
-        return zn, st, 1
+        else:
+            return zn, xs1, st, 1
+        return (zn if events == 0 else restart(zn, st, r, T, m)), xs1, st, 0
 
     def restart(z, st, r, T, m):
         """The acceleration of the equilibrium at sample ``m`` at the levels ``r``."""
@@ -1008,11 +1222,14 @@ def _integrate(model: _Model, hz, t, u, ud, initial, offset=None):
     S = np.empty((n_t, len(bl)), dtype=np.int8)
     st = _state((Db @ q0 - grid[3][0]).tolist(), bvec) if bl else ()
     Dz = np.hstack([Db, np.zeros((len(bl), 2 * n))])
+    Dv = np.hstack([np.zeros((len(bl), n)), Db, np.zeros((len(bl), n))])
+    DZV, nb = np.vstack([Dz, Dv]), len(bl)
     # each step's stiffness level as a tuple: where it changes the acceleration jumps
     lid = [tuple(x) for x in rho.tolist()] if piecewise and els else [()] * n_t
     r_now = lid[1] if n_t > 1 else lid[0]
     z = restart(np.concatenate([q0, v0, np.zeros(n)]), st, rho[min(1, n_t - 1)], grid, 0)
     Z[0], S[0] = z, st
+    xs = (DZV @ z).tolist()
     start = (grid, 0)  # the terms at the start of the next (sub-)step
     unresolved = 0
     plain = [(None, h, None)]
@@ -1020,20 +1237,124 @@ def _integrate(model: _Model, hz, t, u, ud, initial, offset=None):
         for m, hs, r in split.get(k, plain):
             if m is None:
                 r, T, key, rid = rho[k], grid, (None if code is None else (code[k],)), lid[k]
-                m = k
+                m, t_end = k, t[k]
             else:
                 rid = tuple(r.tolist())
-                T, key = extra, ("split", round(hs / h, 9), rid)
+                T, key, t_end = extra, ("split", round(hs / h, 9), rid), ends[m]
             if rid != r_now:
                 z = restart(z, st, r, *start)
                 r_now = rid
-            z, st, bad = advance(z, st, hs, r, T, m, key)
+            z, xs, st, bad = advance(z, xs, st, hs, r, T, m, key, t_end - hs, start)
             unresolved += bad
             start = (T, m)
         Z[k] = z
         if bl:
             S[k] = st
     return Z[:, :n], Z[:, n : 2 * n], Z[:, 2 * n :], S, unresolved
+
+
+def _cubic_roots(f0, d0, f1, d1) -> list[float]:
+    """The roots inside ``(0, 1)`` of the Hermite cubic with values ``f0, f1`` and
+    (step-scaled) slopes ``d0, d1`` at its ends, ascending: the cubic is monotone
+    between its turning points, so each sign change there is bracketed and refined by
+    Newton's method kept in the bracket, in floats (this runs at every step near an edge)."""
+    c3, c2 = 2 * f0 + d0 - 2 * f1 + d1, -3 * f0 - 2 * d0 + 3 * f1 - d1
+
+    def f(x):
+        return ((c3 * x + c2) * x + d0) * x + f0
+
+    # turning points: roots of 3 c3 x^2 + 2 c2 x + d0
+    cuts = [0.0]
+    if c3 != 0:
+        disc = c2 * c2 - 3 * c3 * d0
+        if disc > 0:
+            r = math.sqrt(disc)
+            cuts += sorted(x for x in ((-c2 - r) / (3 * c3), (-c2 + r) / (3 * c3)) if 0 < x < 1)
+    elif c2 != 0 and 0 < -d0 / (2 * c2) < 1:
+        cuts.append(-d0 / (2 * c2))
+    cuts.append(1.0)
+    out = []
+    for a, b in zip(cuts[:-1], cuts[1:]):
+        fa, fb = f(a), f(b)
+        if fa == 0 or fa * fb > 0:
+            continue
+        # Newton's method kept inside the bracket (bisection where it leaves it)
+        x = (a * fb - b * fa) / (fb - fa)
+        for _ in range(60):
+            fx = f(x)
+            if fx == 0:
+                break
+            if (fx > 0) == (fa > 0):
+                a, fa = x, fx
+            else:
+                b, fb = x, fx
+            dfx = (3 * c3 * x + 2 * c2) * x + d0
+            xn = x - fx / dfx if dfx != 0 else 0.5 * (a + b)
+            if not a < xn < b:
+                xn = 0.5 * (a + b)
+            if abs(xn - x) < 1e-15:
+                x = xn
+                break
+            x = xn
+        if EVENT_TOL < x < 1 - EVENT_TOL:
+            out.append(x)
+    return out
+
+
+def _locate(x0, s0, x1, s1, e0, e1, hs, st, new, bvec):
+    """The first change of contact inside a step, ``(theta, j, state)``: the fraction of
+    the step at which mesh ``j`` reaches the edge of its dead zone, and its state after.
+
+    Each mesh's deflection over the step is the cubic (Hermite) through its values
+    ``x0, x1`` and rates ``s0, s1`` at both ends (the rule's own displacement is exact
+    to that order), its STE the straight line from ``e0`` to ``e1``. A mesh whose state
+    is the same at both ends is checked too: its teeth may part (or touch) and close
+    again inside the step (a short loss of contact that the ends do not show).
+    ``None`` when no crossing is found inside the step."""
+    best = None
+    for j, (a, b) in enumerate(zip(st, new)):
+        de = e1[j] - e0[j]
+        g0, g1 = x0[j] - e0[j], x1[j] - e1[j]
+        d0, d1 = s0[j] * hs - de, s1[j] * hs - de
+        if a != b:
+            # the edge crossed first on the way from a to b, and the state beyond it
+            if a == DRIVE or (a == FREE and b == DRIVE):
+                edges = [(0.0, FREE if a == DRIVE else DRIVE)]
+            else:
+                edges = [(-bvec[j], FREE if a == BACK else BACK)]
+        else:
+            edges = {DRIVE: [(0.0, FREE)], BACK: [(-bvec[j], FREE)]}.get(
+                a, [(0.0, DRIVE), (-bvec[j], BACK)]
+            )
+        for edge, after in edges:
+            roots = _cubic_roots(g0 - edge, d0, g1 - edge, d1)
+            if a == b:
+                # a crossing and its return: a tangency (a double root) is none
+                roots = roots[:1] if len(roots) >= 2 and roots[1] - roots[0] > EVENT_TOL else []
+            elif not roots and g0 != g1:
+                theta = (g0 - edge) / (g0 - g1)  # the chord, if the cubic's root fell on an end
+                roots = [theta] if EVENT_TOL < theta < 1 - EVENT_TOL else []
+            if roots and (best is None or roots[0] < best[0]):
+                best = (roots[0], j, after)
+    return best
+
+
+def _may_graze(x0, s0, x1, s1, e0, e1, hs, st, bvec) -> bool:
+    """Whether a mesh whose state is the same at both ends of a step may leave it
+    inside: its cubic strays from the chord by at most ``4/27`` of the slopes' excess
+    over the chord's, so the bound is cheap (floats: one or two meshes a step)."""
+    for j, a in enumerate(st):
+        g0, g1 = x0[j] - e0[j], x1[j] - e1[j]
+        de, ch = e1[j] - e0[j], g1 - g0
+        dev = (abs(s0[j] * hs - de - ch) + abs(s1[j] * hs - de - ch)) * (4 / 27)
+        lo, hi = min(g0, g1) - dev, max(g0, g1) + dev
+        if a == DRIVE and lo <= 0:
+            return True
+        if a == BACK and hi >= -bvec[j]:
+            return True
+        if a == FREE and (hi >= 0 or lo <= -bvec[j]):
+            return True
+    return False
 
 
 def _static_contact(model: _Model, q_lin, bl, Db, bvec) -> np.ndarray:
@@ -1067,7 +1388,14 @@ def _recover(model: _Model, hz, t, u, ud, q, v, states):
     rows = model.rows
     Rq, Rv, D, Dr = model.Rq[rows], model.Rv[rows], model.D[rows], model.D_rate[rows]
     y = q @ Rq.T + v @ Rv.T + u @ D.T + ud @ Dr.T
-    rho = _step_rho(model, hz, t)
+    # the stiffness at each sample: a piecewise-constant one's level just before it (the
+    # level of the last sub-step to end there; just after, at the first sample), not
+    # the level at the step's midpoint, which a jump inside the step differs from
+    if _piecewise(model) and len(t) > 1:
+        eps = 1e-7 * (t[1] - t[0])
+        rho = _rho(model, hz, np.concatenate([[t[0] + eps], t[1:] - eps]))
+    else:
+        rho = _step_rho(model, hz, t)
     where = {int(r): j for j, r in enumerate(rows)}
     contact = {}
     bl = [e for e in model.elements if e.backlash is not None]
