@@ -141,7 +141,7 @@ def test_constant_stiffness_torque_ripple_equals_the_frf():
 def test_harmonic_balance_equals_long_time_integration(variation, driver, rpm):
     t = _pair(variation, driver=driver)
     zeta = 0.08
-    r = periodic(t, "p", rpm, damping=zeta, tol=1e-9)
+    r = periodic(t, "p", rpm, damping=zeta, tol=1e-9, orders=10)
     fm = r.fundamental_hz
     assert fm == pytest.approx(20 * rpm / 60)
     tm = TimeModel(t, zeta, r.mesh_hz, [(fm, {("p-g", "ste"): 1e-6})])
@@ -158,7 +158,7 @@ def test_element_damping_harmonic_balance_equals_long_time_integration():
     t = _pair(RECT, driver=True)
     for c in ("p-g", "m=p"):
         gt.set_damping_ratio(t, c, 0.15)
-    r = periodic(t, "p", 2600, damping="element", tol=1e-9)
+    r = periodic(t, "p", 2600, damping="element", tol=1e-9, orders=10)
     fm = r.fundamental_hz
     tm = TimeModel(t, 0.0, r.mesh_hz, [(fm, {("p-g", "ste"): 1e-6})], element_damping=True)
     names = [o for o in tm.ch.outputs if o[0] in ("mesh_force", "dte", "shaft_torque")]
@@ -270,8 +270,9 @@ def test_rectangular_stiffness_spreads_one_ste_harmonic_over_every_mesh_harmonic
     fm = const.fundamental_hz
     F0 = np.abs(const.mesh_force("p-g"))
     F1 = np.abs(vary.mesh_force("p-g"))
+    k0 = np.round(const.frequency_hz / fm).astype(int)  # each reports its own lines
     k = np.round(vary.frequency_hz / fm).astype(int)
-    assert F0[k != 1].max() <= 1e-12 * F0.max()
+    assert F0[k0 != 1].max() <= 1e-12 * F0.max()
     assert F1[(k >= 2) & (k <= 6)].min() > 1e-3 * F1.max()
     assert F1[k == 0].max() <= 1e-9 * F1.max()  # a free pair carries no mean force
 
@@ -314,7 +315,7 @@ def test_fuzz_harmonic_balance_against_time_integration(seed):
     fm = fn * rng.uniform(0.25, 1.4)
     rpm = fm * 60 / zp
     zeta = float(rng.uniform(0.05, 0.1))
-    r = periodic(t, "p", rpm, damping=zeta, tol=1e-9)
+    r = periodic(t, "p", rpm, damping=zeta, tol=1e-9, orders=10)
     tm = TimeModel(t, zeta, r.mesh_hz, [(fm, {("p-g", "ste"): 1e-6})])
     names = [("mesh_force", "p-g", None), ("dte", "p-g", None)]
     rows = [tm.ch.outputs.index(o) for o in names]
@@ -441,8 +442,8 @@ def test_a_mesh_phase_delays_the_whole_periodic_state():
     state is the same one delayed by gamma mesh periods, each line k turned by
     exp(-2 pi i k gamma) (time invariance)."""
     var = {"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.5}
-    a = periodic(_pair(var), "p", 2400, damping=0.05, tol=1e-9)
-    b = periodic(_pair(var, phase=0.3), "p", 2400, damping=0.05, tol=1e-9)
+    a = periodic(_pair(var), "p", 2400, damping=0.05, tol=1e-9, orders=10)
+    b = periodic(_pair(var, phase=0.3), "p", 2400, damping=0.05, tol=1e-9, orders=10)
     turn = np.exp(-2j * np.pi * a.orders * 0.3)[:, None]
     np.testing.assert_allclose(
         b.spectrum.values,
@@ -470,3 +471,27 @@ def test_the_time_varying_analyses_refuse_an_ste_series_they_would_not_see():
         gt.periodic(t, input="p", rpm=3000)
     with pytest.raises(ParameterError, match=r"simulate: the STE series \(ste_orders\) of 'p-g'"):
         gt.simulate(t, 0.01, input="p", rpm=3000)
+
+
+def test_default_periodic_state_keeps_every_harmonic_a_long_integration_from_rest_shows():
+    """Issue 23's case: examples/spur_pair_varying.toml, 1 um of STE, zeta = 0.02, 1500
+    rpm (stable). With no option given the balance grows from the excitation's own
+    line until the DTE waveform settles, and agrees over one period with a time
+    integration from rest (gt.simulate at its default accuracy, 200 mesh periods: the
+    slowest mode's transient decays to ~1e-6) to 1e-4 of its range; the former
+    default of 10 reported mesh orders drops a resonant higher harmonic (~2 %)."""
+    t = gt.load(Path(__file__).parents[1] / "examples" / "spur_pair_varying.toml")
+    t.set("p-g", "ste", 1e-6)
+    r = periodic(t, "p", 1500.0, damping=0.02)
+    assert r.tol == 1e-6 and r.truncation_error <= 1e-6
+    fm = r.fundamental_hz
+    s = gt.simulate(t, 200 / fm, input="p", rpm=1500.0, damping=0.02, initial="rest",
+                    outputs=["dte"])  # fmt: skip
+    assert s.accuracy <= 1e-3
+    last = s.t > s.t[-1] - 1 / fm - 1e-12
+    x = s.dte("p-g")[last]
+    j = r.outputs.index(("dte", "p-g", None))
+    y = r.time_series(s.t[last])[:, j]
+    assert np.abs(x - y).max() <= 1e-4 * np.ptp(y)
+    short = periodic(t, "p", 1500.0, damping=0.02, orders=10)
+    assert np.abs(x - short.time_series(s.t[last])[:, j]).max() > 1e-2 * np.ptp(y)

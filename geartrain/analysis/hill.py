@@ -206,8 +206,13 @@ class PeriodicResponse:
     harmonics : int
         The truncation ``H`` (harmonics of ``f_0`` each side of every input frequency).
     truncation_error : float
-        The largest change of a reported line between ``H // 2`` and ``H``, relative to
-        its output's largest line.
+        The truncation estimate: without ``orders``, the largest change (RMS over a
+        period) of an output's waveform between ``H // 2`` and ``H`` harmonics (a
+        line missing from the smaller balance counts as its whole amplitude), against
+        the output's range (the forces of varying meshes, which jump with a
+        piecewise-constant stiffness, left out);
+        with ``orders``, the largest change of a reported line, relative to its
+        output's largest line.
     tol : float or None
         The tolerance ``H`` was chosen for (None when ``harmonics`` was given).
     damping : str
@@ -745,8 +750,110 @@ def _check_harmonics(harmonics, tol, orders):
     if not (ok and 0 < tol < 1):
         raise ParameterError(f"periodic: tol must be a number in (0, 1), got {tol!r}")
     ok = isinstance(orders, numbers.Integral) and not isinstance(orders, bool)
-    if not (ok and orders >= 1):
+    if orders is not None and not (ok and orders >= 1):
         raise ParameterError(f"periodic: orders must be a whole number >= 1, got {orders!r}")
+
+
+def _waveform_change(fa, Ya, fb, Yb, f0_hz: float, outputs: list, varying=()) -> float:
+    """The largest change of an output's waveform from lines ``(fa, Ya)`` to lines
+    ``(fb, Yb)`` (a line missing from one is zero there), against the output's range:
+    the RMS of the change over a period, the range the waveform's over one
+    fundamental period (by FFT where every line is a multiple of the fundamental, else
+    bounded by twice the sum of its amplitudes). Outputs at rounding level of
+    their kind and part are skipped as :func:`_change` does, and so are the forces of
+    the ``varying`` meshes: a piecewise-constant stiffness makes them jump, and their
+    lines fall as ``1 / k`` (the DTE that carries them converges)."""
+    keys_b = {int(round(f / f0_hz * 1e6)): i for i, f in enumerate(fb)}
+    D = Yb.copy()
+    for i, f in enumerate(fa):
+        j = keys_b.get(int(round(f / f0_hz * 1e6)))
+        if j is None:
+            D = np.vstack([D, -Ya[i : i + 1]])
+        else:
+            D[j] -= Ya[i]
+    # the RMS of the change over a period (Parseval: a one-sided line Y is Y^2 / 2 of
+    # the mean square, the mean its square): a force with a stiffness jump has lines
+    # falling as 1 / k, which no bound on the largest change sums
+    dc = np.isclose(fb, 0.0)
+    w = np.ones(len(D))
+    w[: len(fb)][dc] = 2.0
+    change = np.sqrt(((np.abs(D) ** 2) * (w[:, None] / 2)).sum(axis=0))
+    orders = fb / f0_hz
+    whole = np.allclose(orders, np.round(orders), atol=1e-6)
+    if whole:
+        k = np.round(orders).astype(int)
+        n = 1 << int(np.ceil(np.log2(2 * k.max() + 2)))
+        spec = np.zeros((n, Yb.shape[1]), complex)
+        np.add.at(spec, k, Yb)  # y(t) = Re(sum Y_k exp(i 2 pi k t / T))
+        y = (np.fft.ifft(spec, axis=0) * n).real
+        rng = np.ptp(y, axis=0)
+    else:
+        rng = 2 * np.abs(Yb[orders > 0]).sum(axis=0)
+    big = np.abs(Yb).max(axis=0)
+    top: dict = {}
+    for i, (kind, _, part) in enumerate(outputs):
+        top[(kind, part)] = max(top.get((kind, part), 0.0), big[i])
+    err = 0.0
+    for i, (kind, comp, part) in enumerate(outputs):
+        if big[i] <= 1e-10 * top[(kind, part)] or big[i] == 0 or rng[i] == 0:
+            continue
+        if kind == "mesh_force" and comp in varying:
+            continue
+        err = max(err, float(change[i] / rng[i]))
+    return err
+
+
+def _every_line(system, input, rpm, f0, p, per_rpm, groups, top, harmonics, tol, start):
+    """:func:`steady_state` reporting every line of the balance: ``H`` doubles, from the
+    excitation's own content (twice its highest line and the meshes' orders), until
+    the waveform changes by at most ``tol`` of its range (:func:`_waveform_change`)."""
+    f0_hz = f0 * rpm
+    if harmonics is not None:
+        H = harmonics
+        lo = system.lines(rpm, f0, p, groups, max(H // 2, 1), max(H // 2, 1))
+        freq, Y = system.lines(rpm, f0, p, groups, H, H)
+        err = _waveform_change(*lo, freq, Y, f0_hz, system.outputs, system.varying)
+        used_tol = None
+    else:
+        H = max(4, 2 * (top + max(p.values())), int(start or 0))
+        lo = system.lines(rpm, f0, p, groups, H, H)
+        err = math.inf
+        while True:
+            if 2 * H > MAX_HARMONICS:
+                raise ParameterError(
+                    f"periodic: train {system.train.name!r} at {rpm:g} rpm: the waveform "
+                    f"has not converged to tol = {tol:g} within {MAX_HARMONICS} harmonics "
+                    f"(change {err:.3g}); give a looser tol or harmonics=..."
+                )
+            freq, Y = system.lines(rpm, f0, p, groups, 2 * H, 2 * H)
+            err = _waveform_change(*lo, freq, Y, f0_hz, system.outputs, system.varying)
+            H *= 2
+            if err <= tol:
+                break
+            lo = (freq, Y)
+        used_tol = float(tol)
+    spectrum = Response(
+        freq,
+        list(system.outputs),
+        Y,
+        {"train": system.train.name, "damping": repr(system.damping), "method": "hill"},
+        {},
+        system.train.units,
+    )
+    return PeriodicResponse(
+        system.train.name,
+        input,
+        rpm,
+        f0_hz,
+        {m: f * rpm for m, f in per_rpm.items()},
+        spectrum,
+        H,
+        err,
+        used_tol,
+        repr(system.damping),
+        system.train.units,
+        list(system.varying),
+    )
 
 
 def steady_state(
@@ -758,7 +865,7 @@ def steady_state(
     torque=None,
     harmonics: int | None = None,
     tol: float = TOL,
-    orders: int = ORDERS,
+    orders: int | None = None,
     start: int | None = None,
 ) -> PeriodicResponse:
     """:func:`periodic` on a prepared :class:`HillSystem` (one speed). ``start``: the
@@ -782,6 +889,8 @@ def steady_state(
             "and torque amplitude is zero)"
         )
     top = max(abs(m) for U in groups.values() for m in U)
+    if orders is None:
+        return _every_line(system, input, rpm, f0, p, per_rpm, groups, top, harmonics, tol, start)
     K_rep = orders * max(p.values()) + top
     if harmonics is not None:
         H_lo = max(harmonics // 2, 1)
@@ -849,7 +958,7 @@ def periodic(
     outputs=None,
     harmonics: int | None = None,
     tol: float = TOL,
-    orders: int = ORDERS,
+    orders: int | None = None,
 ) -> PeriodicResponse:
     """The periodic steady state of ``train`` with its time-varying mesh stiffness, driven
     at ``input`` at ``rpm``, by harmonic balance (module docstring, ``docs/steady_state.md``).
@@ -879,9 +988,16 @@ def periodic(
     harmonics : int, optional
         Fix the truncation ``H`` instead of choosing it for ``tol``.
     tol : float
-        Accepted relative change of the reported lines when ``H`` is doubled.
-    orders : int
-        Report lines up to this many mesh orders around every input frequency.
+        Without ``orders``: the accepted change of every output's waveform (its RMS
+        over a period), against its range, when ``H`` is doubled (``H`` starts from
+        the excitation's own lines and doubles until then; ``truncation_error`` is the
+        last change; the forces of varying meshes, discontinuous where a stiffness
+        jumps, are left out of the measure though reported). With
+        ``orders``: the accepted relative change of the reported lines.
+    orders : int, optional
+        Report only the lines up to this many mesh orders around every input
+        frequency (the older default, :data:`ORDERS`, drops the response's higher
+        harmonics, a resonant one among them). Default: every line of the balance.
 
     Returns
     -------
