@@ -1,6 +1,5 @@
-"""Time-domain benchmark: ``--periods`` mesh periods (default 1,000) of Model C with a
-rectangular mesh stiffness on both meshes and a backlash, at 40 steps per mesh period,
-against a plain ``scipy.integrate.solve_ivp`` of the same system.
+"""Time-domain benchmark at equal accuracy: ``--periods`` mesh periods (default 1,000)
+of Model C with a rectangular mesh stiffness on both meshes and a backlash.
 
 The system: ``examples/model_c_teeth.toml`` (14 DOF; modes up to 7.7 kHz), both meshes
 ``variation = {model = "rectangular", contact_ratio = 1.6, ratio = 1.5}``, a backlash
@@ -8,21 +7,24 @@ of ``1e-4`` in on both, 100 lbf in on the driver against 100 lbf in on the load,
 mesh's own STE (5e-5 in) and friction, 2 % modal damping, at 4,500 rpm of the driver
 (mesh frequency 1,575 Hz, near the mesh modes: the teeth separate on part of the cycle).
 
-* ``gt.simulate``: Newmark average acceleration with Newton iterations on the contact
-  states, 40 steps per mesh period (``dt`` = 15.9 us).
-* The baseline: the same equations, ``M q'' + C q' + K_0 q + sum_e rho_e k_e
-  g(delta_e - eps_e) d_e = f(t)``, as a first-order system for ``solve_ivp`` (its
-  default RK45, ``rtol=1e-6``, and Radau with the same tolerance and the exact
-  Jacobian; ``--skip-radau`` to leave Radau out), sampled at the same times. Both runs
-  start from the same state (the static equilibrium plus the mean system's steady
-  state); the table gives the largest difference of the meshes' DTEs against each
-  DTE's range. ``gt.simulate`` also runs at 160 steps per period: at 40 steps the
-  7.7 kHz modes, which the stiffness jumps excite, have 8 steps per period.
+* ``gt.simulate`` at its default accuracy (``rtol`` 1e-3): Newmark runs with the step
+  halved until the estimated error is below it, contact changes located, the result
+  the Richardson extrapolation of the two finest runs.
+* The reference: the same equations, ``M q'' + C q' + K_0 q + sum_e rho_e k_e
+  g(delta_e - eps_e) d_e = f(t)``, as a first-order system for ``solve_ivp`` (RK45) at
+  ``rtol=1e-8``, from the same state, sampled at the same times. The agreement of a
+  run is the largest difference of the meshes' DTEs from the reference, against each
+  DTE's range.
+* The baseline (the ratio's denominator): the same ``solve_ivp`` at the loosest of
+  ``--base-rtols`` whose agreement with the reference is at least gt.simulate's (equal
+  accuracy), found once; then timed.
 
-Times are medians of ``--repeat`` runs (the baseline: ``--base-repeat``); the ratios
-compare runs measured in this process. BLAS runs on one thread.
+Timings are paired and interleaved (gt.simulate, baseline, gt.simulate, ...) over
+``--repeat`` pairs; the ratio printed is the median of the pairs' ratios, with both
+agreements beside it. Nothing is extrapolated: every run covers all the periods.
+BLAS runs on one thread.
 
-Run: python benchmarks/bench_simulate.py [--periods N] [--repeat R] [--base-repeat B]
+Run: python benchmarks/bench_simulate.py [--periods N] [--repeat R]
 """
 
 from __future__ import annotations
@@ -56,26 +58,23 @@ def model_c() -> gt.GearTrain:
     return t
 
 
-def baseline(train, sim, method: str):
-    """The same equations as a first-order system for ``solve_ivp``."""
+def baseline(train, sim, rtol: float):
+    """The same equations as a first-order system for ``solve_ivp`` (RK45) at ``rtol``,
+    from ``sim``'s first state, sampled at its times: ``(seconds, DTE per mesh)``."""
     model = _Model(train, backlash=BACKLASH, load=LOAD, excitation=None, damping=0.02, outputs=None)
     model.input = "driver"
     hz, f_ref = model.frequencies(RPM)
     n = model.n
-    M, C, K0 = model.M, model.C, model.P.K0
-    Minv = np.linalg.inv(M)
+    C, K0 = model.C, model.P.K0
+    Minv = np.linalg.inv(model.M)
     els = model.elements
     Gc, Grate = model.Gc, model.Grate
     harmonics = model.amplitudes(f_ref)
     cyc = [hz[e.name] for e in els]
 
-    def inputs(t):
-        u, ud = _inputs_at(model, hz, harmonics, t)
-        return u, ud
-
     def rhs(t, y):
         q, v = y[:n], y[n:]
-        u, ud = inputs(t)
+        u, ud = _inputs_at(model, hz, harmonics, t)
         f = Gc @ u + Grate @ ud - C @ v - K0 @ q
         for e, fe in zip(els, cyc):
             rho = float(e.variation.relative(fe * t))
@@ -84,27 +83,13 @@ def baseline(train, sim, method: str):
             f -= rho * e.k * g * e.d
         return np.concatenate([v, Minv @ f])
 
-    def jac(t, y):
-        q = y[:n]
-        u, _ = inputs(t)
-        Kt = K0.copy()
-        for e, fe in zip(els, cyc):
-            x = e.d @ q - u[e.inputs] @ e.w
-            if not (-e.backlash <= x <= 0):
-                Kt += float(e.variation.relative(fe * t)) * e.K
-        J = np.zeros((2 * n, 2 * n))
-        J[:n, n:] = np.eye(n)
-        J[n:, :n] = -Minv @ Kt
-        J[n:, n:] = -Minv @ C
-        return J
-
     y0 = np.concatenate([sim.q[0], sim.v[0]])
-    kw = {"jac": jac} if method == "Radau" else {}
     t0 = time.perf_counter()
-    r = solve_ivp(rhs, (0, sim.t[-1]), y0, method=method, t_eval=sim.t, rtol=1e-6,
-                  atol=1e-12, **kw)  # fmt: skip
+    r = solve_ivp(rhs, (0, sim.t[-1]), y0, method="RK45", t_eval=sim.t, rtol=rtol, atol=1e-14)
     elapsed = time.perf_counter() - t0
-    return elapsed, r, model
+    if not r.success:
+        raise RuntimeError(f"solve_ivp rtol {rtol:g}: {r.message}")
+    return elapsed, np.stack([r.y[:n].T @ e.d for e in els], -1), r.nfev
 
 
 def _inputs_at(model, hz, harmonics, t):
@@ -119,75 +104,76 @@ def _inputs_at(model, hz, harmonics, t):
     return u, ud
 
 
-def _rms(sim, x):
-    w = x[sim.window]
-    return float(np.sqrt(np.mean((w - w.mean()) ** 2)))
+def agreement(X, ref) -> float:
+    """Largest DTE difference from the reference, against each DTE's range."""
+    return max(float(np.abs(X[:, j] - ref[:, j]).max() / np.ptp(ref[:, j])) for j in range(2))
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--periods", type=int, default=1000)
-    ap.add_argument("--repeat", type=int, default=3)
-    ap.add_argument("--base-repeat", type=int, default=1)
-    ap.add_argument(
-        "--radau-periods", type=int, default=50,
-        help="periods Radau integrates (its time is scaled to --periods); 0: no Radau",
-    )  # fmt: skip
+    ap.add_argument("--repeat", type=int, default=3, help="interleaved timing pairs")
+    ap.add_argument("--base-rtols", default="1e-4,1e-5,1e-6,1e-7")
     args = ap.parse_args()
     train = model_c()
     f_mesh = 21 * RPM / 60
     duration = args.periods / f_mesh
     kw = dict(input="driver", rpm=RPM, backlash=BACKLASH, load=LOAD)
     gt.simulate(train, 10 / f_mesh, steps_per_period=STEPS, **kw)  # warm: derivations
-    runs = {}
-    for steps in (STEPS, 4 * STEPS):
-        times = []
-        for _ in range(args.repeat if steps == STEPS else 1):
-            t0 = time.perf_counter()
-            sim = gt.simulate(train, duration, steps_per_period=steps, **kw)
-            times.append(time.perf_counter() - t0)
-        runs[steps] = (statistics.median(times), len(times), sim)
-    ours, _, sim = runs[STEPS]
-    print(f"Model C, rectangular stiffness and backlash {BACKLASH:g} in, {RPM:g} rpm")
-    print(f"{args.periods} mesh periods, {len(sim.t) - 1} steps of {sim.dt * 1e6:.2f} us")
-    for steps, (med, reps, s) in runs.items():
-        loss = {m: round(s.contact_loss(m), 3) for m in s.contact}
-        print(
-            f"gt.simulate, {steps} steps/period: median {med:.3f} s of {reps}; contact loss "
-            f"{loss}; RMS dynamic mesh force "
-            + ", ".join(f"{m} {_rms(s, s.mesh_force(m)):.4g}" for m in s.contact)
-        )
-    methods = [("RK45", args.periods)]
-    if args.radau_periods:
-        methods.append(("Radau", min(args.radau_periods, args.periods)))
-    for method, periods in methods:
-        short = gt.simulate(train, periods / f_mesh, steps_per_period=STEPS, **kw)
-        base = []
-        for _ in range(args.base_repeat):
-            elapsed, r, model = baseline(train, short, method)
-            base.append(elapsed)
-        if not r.success:
-            print(f"solve_ivp {method}: failed ({r.message})")
-            continue
-        med = statistics.median(base) * args.periods / periods
-        n_t = r.y.shape[1]
-        # the same start: the largest DTE difference of the 40- and 160-step runs from
-        # it over that span, against each DTE's range
-        diffs = []
-        for k, (_, _, s) in runs.items():
-            worst = 0.0
-            for e in model.elements:
-                xb = r.y[: model.n].T @ e.d
-                x = s.dte(e.name)[: n_t * (k // STEPS) : k // STEPS]
-                worst = max(worst, float(np.abs(xb - x).max() / np.ptp(xb)))
-            diffs.append(worst)
-        how = "" if periods == args.periods else f" (over {periods} periods, scaled)"
-        print(
-            f"solve_ivp {method} (rtol 1e-6): median {med:.3f} s{how} of {args.base_repeat}, "
-            f"{r.nfev} rhs calls; ratio {med / ours:.1f}x against {STEPS} steps/period; "
-            f"largest DTE difference over its span: {diffs[0]:.2e} ({STEPS} steps/period), "
-            f"{diffs[1]:.2e} ({4 * STEPS}) of the DTE's range"
-        )
+
+    def ours():
+        t0 = time.perf_counter()
+        s = gt.simulate(train, duration, **kw)
+        return time.perf_counter() - t0, s
+
+    t_first, sim = ours()
+    meshes = ["p1-g1", "p2-g2"]
+    X = np.stack([sim.dte(m) for m in meshes], -1)
+    t_ref, ref, nfev = baseline(train, sim, 1e-8)
+    a_ours = agreement(X, ref)
+    fixed = gt.simulate(train, duration, steps_per_period=STEPS, **kw)
+    k = sim.steps_per_period // STEPS
+    a_fixed = None
+    if k * STEPS == sim.steps_per_period:  # the old default's grid is every k-th sample
+        X40 = np.stack([fixed.dte(m) for m in meshes], -1)
+        n = min(len(X40), len(ref[::k]))
+        a_fixed = agreement(X40[:n], ref[::k][:n])
+    print(f"Model C, rectangular stiffness and backlash {BACKLASH:g} in, {RPM:g} rpm, "
+          f"{args.periods} mesh periods")  # fmt: skip
+    loss = {m: round(sim.contact_loss(m), 3) for m in sim.contact}
+    print(
+        f"gt.simulate (default rtol {sim.rtol:g}): runs at {sim.runs} steps/period, "
+        f"estimated accuracy {sim.accuracy:.2e}, extrapolated {sim.extrapolated}; contact "
+        f"loss {loss}; {t_first:.2f} s"
+    )
+    print(f"reference solve_ivp RK45 rtol 1e-8: {t_ref:.1f} s, {nfev} rhs calls")
+    print(f"gt.simulate agreement with the reference: {a_ours:.2e} of the DTE range")
+    if a_fixed is not None:
+        print(f"(the former default, {STEPS} fixed steps/period: {a_fixed:.2e})")
+    chosen = None
+    for rt in sorted((float(x) for x in args.base_rtols.split(",")), reverse=True):
+        el, Xb, nf = baseline(train, sim, rt)
+        a = agreement(Xb, ref)
+        print(f"  solve_ivp rtol {rt:g}: {el:.1f} s, {nf} rhs calls, agreement {a:.2e}")
+        if a <= a_ours:
+            chosen = rt
+            break
+    if chosen is None:
+        print("no baseline tolerance reached gt.simulate's agreement: no ratio")
+        return
+    ratios, mine, theirs = [], [], []
+    for _ in range(args.repeat):
+        t_o, _ = ours()
+        t_b, _, _ = baseline(train, sim, chosen)
+        mine.append(t_o)
+        theirs.append(t_b)
+        ratios.append(t_b / t_o)
+    print(
+        f"baseline solve_ivp RK45 rtol {chosen:g} (agreement {a:.2e}) vs gt.simulate "
+        f"(agreement {a_ours:.2e}), {args.repeat} interleaved pairs: gt.simulate median "
+        f"{statistics.median(mine):.2f} s, baseline median {statistics.median(theirs):.2f} s, "
+        f"ratio (median of pairs) {statistics.median(ratios):.1f}x"
+    )
 
 
 if __name__ == "__main__":
