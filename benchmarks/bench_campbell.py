@@ -8,16 +8,20 @@ DOF).
 * ``gt.campbell``: lines, crossings, labels and energy fractions over all speeds. Its
   natural frequencies do not depend on speed (no turning carrier), so it solves the
   modes once and broadcasts them.
-* The loop: at every speed ``train.modes()`` (assembly and eigen-solution) and
-  ``train.speeds(input, rpm)`` (the body speeds and mesh frequencies), and the line
-  frequencies (shaft speeds / 60 and ``k f_mesh`` for each order) from them: what a
-  diagram costs solved speed by speed, without labels, energies or crossings.
+* The baseline, the same answer by hand: ``train.modes()`` once (the frequencies do not
+  depend on speed here, so one eigen-solution is what a script would do too; solving
+  the same modes at every speed overstated the lead 489x), and ``train.speeds`` once
+  at 1 rpm, every line frequency (shaft speeds / 60 and ``k f_mesh`` for each order)
+  scaled linearly to each speed: without labels, energies or crossings, which
+  campbell adds (so a ratio below 1 is expected: the diagram costs more than its
+  bare lines).
 
-Times are medians of ``--repeat`` runs in this process (the loop: ``--loop-repeat``);
-the ratio compares the two measured in the same run. BLAS runs on one thread unless
-``OPENBLAS_NUM_THREADS`` / ``OMP_NUM_THREADS`` are set (see bench_planetary.py).
+Timings are paired and interleaved (campbell, baseline, campbell, ...) over
+``--repeat`` pairs; the ratio is the median of the pairs' ratios, printed with the
+agreement of the two (natural frequencies, line frequencies). BLAS runs on one thread
+unless ``OPENBLAS_NUM_THREADS`` / ``OMP_NUM_THREADS`` are set (see bench_planetary.py).
 
-Run: python benchmarks/bench_campbell.py [--speeds N] [--repeat R] [--loop-repeat L]
+Run: python benchmarks/bench_campbell.py [--speeds N] [--repeat R]
 """
 
 from __future__ import annotations
@@ -65,32 +69,28 @@ def three_stage() -> gt.GearTrain:
 
 
 def loop(train, speeds):
-    """Modes and line frequencies speed by speed."""
-    freqs, lines = [], []
-    for n in speeds:
-        m = train.modes()
-        s = train.speeds(input="motor", rpm=float(n))
-        shaft = sorted({round(abs(v) / 60, 12) for v in s.rpm.values() if v != 0})
-        mesh = [k * f for f in s.mesh_hz.values() if f for k in ORDERS]
-        freqs.append(m.frequencies_hz)
-        lines.append(shaft + mesh)
-    return np.array(freqs), lines
+    """The modes once and the kinematics once (at 1 rpm: every speed and mesh
+    frequency is linear in the input speed), the line frequencies of every speed
+    scaled from them."""
+    m = train.modes()
+    s = train.speeds(input="motor", rpm=1.0)
+    shaft = sorted({abs(v) / 60 for v in s.rpm.values() if v != 0})
+    mesh = [k * f for f in s.mesh_hz.values() if f for k in ORDERS]
+    per_rpm = np.array(shaft + mesh)
+    freqs = np.broadcast_to(m.frequencies_hz, (len(speeds), len(m.frequencies_hz)))
+    return freqs, np.outer(speeds, per_rpm)
 
 
-def median_time(fn, repeat):
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        out = fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times), out
+def timed(fn):
+    t0 = time.perf_counter()
+    out = fn()
+    return time.perf_counter() - t0, out
 
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--speeds", type=int, default=1000)
-    p.add_argument("--repeat", type=int, default=5)
-    p.add_argument("--loop-repeat", type=int, default=3)
+    p.add_argument("--repeat", type=int, default=5, help="interleaved timing pairs")
     a = p.parse_args(argv)
     print(
         f"BLAS threads: OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS')}, "
@@ -100,27 +100,35 @@ def main(argv=None):
     rpm = (0.0, 6000.0, a.speeds)
     speeds = np.linspace(*rpm[:2], a.speeds)
     gt.campbell(train, input="motor", rpm=rpm, orders=ORDERS)  # warm: derivations cached
-    t_c, c = median_time(
-        lambda: gt.campbell(train, input="motor", rpm=rpm, orders=ORDERS), a.repeat
-    )
-    t_l, (freqs, lines) = median_time(lambda: loop(train, speeds), a.loop_repeat)
-    t_m, _ = median_time(train.modes, 21)
+    pairs = []
+    for _ in range(a.repeat):
+        t_c, c = timed(lambda: gt.campbell(train, input="motor", rpm=rpm, orders=ORDERS))
+        t_l, (freqs, lines) = timed(lambda: loop(train, speeds))
+        pairs.append((t_c, t_l))
     # the same natural frequencies and line frequencies both ways
-    assert np.allclose(freqs, c.natural_frequencies_hz, rtol=1e-12, atol=1e-9)
-    for i in (1, len(speeds) // 2, len(speeds) - 1):  # (at 0 rpm the loop has none)
+    err_f = float(np.abs(freqs - c.natural_frequencies_hz).max())
+    err_l = 0.0
+    for i in range(1, len(speeds)):  # (at 0 rpm the baseline has no lines)
         ours = sorted(c.line_frequency_hz(ln)[i] for ln in c.lines if ln.kind in ("shaft", "mesh"))
-        assert np.allclose(ours, sorted(lines[i]), rtol=1e-9, atol=1e-12)
+        theirs = sorted(lines[i].tolist())
+        assert len(ours) == len(theirs)
+        err_l = max(
+            err_l, float(np.max(np.abs(np.subtract(ours, theirs)) / np.maximum(theirs, 1e-300)))
+        )
+    assert err_f < 1e-9 and err_l < 1e-9
+    ratio = statistics.median(t_l / t_c for t_c, t_l in pairs)
     print(
         f"{train.name}: {len(train.dofs)} DOF, {a.speeds} speeds, orders {ORDERS}: "
         f"{len(c.lines)} lines, {len(c.crossings)} crossings"
     )
+    t_c = statistics.median(p[0] for p in pairs)
+    t_l = statistics.median(p[1] for p in pairs)
     print(f"gt.campbell (median of {a.repeat}):           {t_c * 1e3:10.1f} ms")
-    print(f"loop of single-speed solves (median of {a.loop_repeat}): {t_l * 1e3:10.1f} ms")
-    print(f"one train.modes() (median of 21):          {t_m * 1e3:10.2f} ms")
-    print(f"ratio loop / campbell: {t_l / t_c:.1f}x (target >= 20x)")
+    print(f"baseline: modes and kinematics once, lines scaled: {t_l * 1e3:10.1f} ms")
+    print(f"agreement: natural frequencies {err_f:.1e} Hz, line frequencies {err_l:.1e} (relative)")
     print(
-        f"campbell / {a.speeds} eigen-solves (modes() x {a.speeds}): "
-        f"{t_c / (t_m * a.speeds):.4f} (target < 2)"
+        f"ratio baseline / campbell (median of {a.repeat} interleaved pairs): {ratio:.2f}x "
+        "(campbell also labels the modes, finds the crossings and their energies)"
     )
 
 

@@ -1,7 +1,10 @@
 """Study benchmark: 10,000 random variants of Model C (every bearing stiffness within
 +-20 %), natural frequencies plus the peak summed bearing force over 2,000 points,
-batched against a Python loop over variants (measured in the same run on a subset and
-scaled per variant), and the same study through a local dask.distributed cluster.
+batched against a Python loop over variants (one eigen-solution and one frequency
+response per variant; measured in the same run on a subset and scaled per variant: the
+loop's cost is linear in the variants, and the scaling is printed), and the same study
+through a local dask.distributed cluster. The agreement of the batched study with the
+loop (frequencies, peaks) is printed beside the ratios.
 
 The batched study runs in one process, on two threads and on two worker processes
 (the pool is started and warmed before the clock starts, as the dask cluster is); each
@@ -19,6 +22,7 @@ from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 import numpy as np
 
 import geartrain as gt
+from geartrain.analysis.harmonic import HarmonicAnalysis
 
 GRID = (10, 20000, 2000)
 
@@ -42,14 +46,17 @@ def peak_sum(r):
 
 
 def loop(base, cases):
-    """The baseline: build, solve and reduce each variant on its own."""
+    """The baseline: build, solve and reduce each variant on its own, one eigen-solution
+    per variant (the frequency response's own modes give its natural frequencies; a
+    separate ``t.modes()`` would solve each variant twice)."""
     freqs, peaks = [], []
     for changes in cases.values():
         t = base.copy()
         for (component, field), value in changes.items():
             t.set(component, field, value)
-        r = gt.frf(t, GRID, outputs=["bearing_force"])
-        freqs.append(t.modes().frequencies_hz)
+        a = HarmonicAnalysis(t, damping=0.01, outputs=["bearing_force"])
+        r = a.response(GRID)
+        freqs.append(np.sqrt(np.clip(a.omega2, 0.0, None)) / (2 * np.pi))
         peaks.append(r.bearing_force_sum().max())
     return np.array(freqs), np.array(peaks)
 
@@ -100,14 +107,18 @@ def main():
         f"{a.variants} variants of Model C, bearings +-20 %, modes + peak summed bearing "
         f"force over {GRID[2]} points (median of {a.repeat}, {r1.info['chunks']} chunks)"
     )
-    print(f"  {'Python loop over variants (scaled from ' + str(n) + ')':52s}: {t_loop:7.2f} s")
+    label = f"Python loop over variants ({n} timed, x {a.variants / n:g})"
+    print(f"  {label:52s}: {t_loop:7.2f} s")
     best = min(t_threads, t_procs)
     for label, t in (
         ("batched study, one process", t_batched),
         ("batched study, 2 threads", t_threads),
         ("batched study, 2 worker processes", t_procs),
     ):
-        print(f"  {label:52s}: {t:7.2f} s   loop / batched = {t_loop / t:5.1f}x")
+        print(
+            f"  {label:52s}: {t:7.2f} s   loop / batched = {t_loop / t:5.1f}x "
+            f"(agreement: frequencies {err_f:.1e}, peaks {err_p:.1e})"
+        )
     print(f"  numbers identical across the three runs: {same}")
     print(f"  batched vs loop on {n} variants: frequencies {err_f:.1e}, peaks {err_p:.1e}")
     if a.variants == 10_000:
