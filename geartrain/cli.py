@@ -55,9 +55,35 @@ def _cmd_modes_at_speed(args, train) -> int:
     rest = train.modes()
     labels = [lb.text for lb in label_modes(train, rest)]
     if args.json:
+        from geartrain.analysis.speed_modes import counterparts
+
         out = {"train": train.name, **at.to_dict(), "labels_at_rest": labels}
         out["frequencies_at_rest_hz"] = [float(f) for f in rest.frequencies_hz]
-        out["units"] = {"system": train.units, "frequencies_hz": "Hz", "rpm": "rpm"}
+        # per mode at speed, in its own (ascending) order: the at-rest mode it continues
+        # (by mode shape, one to one), whose label it carries, its whirl and growth
+        index, mac = counterparts(at, rest)
+        out["modes"] = [
+            {
+                "frequency_hz": float(at.frequencies_hz[i]),
+                "label": labels[j],
+                "at_rest_mode": int(j) + 1,
+                "at_rest_frequency_hz": float(rest.frequencies_hz[j]),
+                "shape_match": float(mac[i]),
+                "whirl": float(at.whirl[i]),
+                "direction": at.direction[i],
+                "growth": float(at.growth[i]) if len(at.growth) else 0.0,
+            }
+            for i, j in enumerate(index.tolist())
+        ]
+        out["units"] = {
+            "system": train.units,
+            "frequencies_hz": "Hz",
+            "rpm": "rpm",
+            "growth": "1/s, >= 0: the amplitude grows as exp(growth t)",
+            "whirl": "1 (-1 backward ... 1 forward)",
+            "shape_match": "1 (mass-weighted modal assurance with the at-rest mode)",
+            "at_rest_mode": "1-based index of the modes at rest",
+        }
         print(_strict_json(out, indent=2))
         return 0
     turning = ", ".join(f"{c} at {n:g} rpm" for c, n in at.carriers.items())

@@ -127,7 +127,9 @@ def test_modes_at_speed_equal_the_reference_model(n_p):
         # reference's real eigenvalue as its growth rate
         assert m.n_rigid == 1 and m.omega[0] == 0 and want[0] <= 1e-6 * want[-1]
         sigma = lam.real[np.argmax(np.abs(lam.real))]
-        assert abs(abs(m.growth).max() - abs(sigma)) <= 1e-8 * abs(lam).max()
+        # a defined sign: positive, the growing member of the pair (+-sigma)
+        assert np.all(m.growth >= 0)
+        assert abs(m.growth.max() - abs(sigma)) <= 1e-8 * abs(lam).max()
         # every other eigenvalue purely imaginary, the frequencies the reference's
         flexible = np.argsort(np.abs(lam.real))[:-1]
         assert np.abs(lam.real[flexible]).max() <= 1e-9 * np.abs(lam).max()
@@ -404,5 +406,43 @@ def test_cli_modes_at_speed(capsys):
     want = gt.modes_at_speed(gt.load(path), "s5.carrier", 3000.0)
     assert out["frequencies_hz"] == [float(f) for f in want.frequencies_hz]
     assert out["direction"] == want.direction and out["carriers_rpm"] == {"s5.carrier": 3000.0}
+    # each mode at speed with its at-rest counterpart (one to one), that mode's label,
+    # its whirl and growth
+    rows = out["modes"]
+    assert sorted(r["at_rest_mode"] for r in rows) == list(range(1, len(rows) + 1))
+    for r, f, w, g in zip(rows, want.frequencies_hz, want.whirl, want.growth):
+        assert r["label"] == out["labels_at_rest"][r["at_rest_mode"] - 1]
+        assert r["frequency_hz"] == float(f) and r["whirl"] == float(w)
+        assert r["growth"] == float(g) >= 0
+    # barely turning, an isolated mode at rest continues as itself, the same shape
+    assert main(["modes", path, "--input", "s5.carrier", "--rpm", "0.01", "--json"]) == 0
+    slow = json.loads(capsys.readouterr().out)
+    f0 = np.array(slow["frequencies_at_rest_hz"])
+    isolated = 0
+    for i, r in enumerate(slow["modes"]):
+        others = np.delete(f0, i)
+        if f0[i] > 0 and np.abs(others - f0[i]).min() > 0.01 * f0[i]:
+            assert r["at_rest_mode"] == i + 1 and r["shape_match"] > 0.999
+            isolated += 1
+    assert isolated >= 3
     assert main(["modes", path, "--rpm", "3000"]) == 2
     assert "give both --input BODY and --rpm N" in capsys.readouterr().err
+
+
+def test_growth_of_the_free_rotation_is_positive_and_of_the_carrier_speeds_order():
+    """The free rotation of a set at speed diverges (K_Omega softens the planets' path
+    round the pin circle by ``Omega^2 m_p``, with nothing stiffening it): its growth
+    rate is positive whatever the sense of rotation, and scales with the carrier's
+    speed at a fraction of it (a softening ``Omega^2 m_eff`` on an inertia ``J_eff``
+    gives ``Omega sqrt(m_eff / J_eff)``; the reference's real eigenvalue is checked
+    above): hundreds of 1/s at a few thousand rpm, not small."""
+    p, t, built, (M, K, G, KO, names) = case(3, 4203)
+    rate = {}
+    for rpm in SPEEDS_RPM[1:]:
+        m = gt.modes_at_speed(t, input="s1.carrier", rpm=rpm)
+        Om = abs(m.carriers["s1.carrier"]) * RAD_PER_RPM
+        g = float(m.growth.max())
+        assert np.all(m.growth >= 0) and 0.3 * Om < g < Om
+        rate[rpm] = g / Om
+    # nearly proportional to the speed over a factor of 4 (gyroscopic coupling bends it)
+    assert rate[6000.0] == pytest.approx(rate[1500.0], rel=0.05)

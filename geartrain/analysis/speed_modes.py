@@ -91,7 +91,14 @@ class SpeedModes:
     carriers : dict of str to float
         Each turning carrier's speed, rpm (signed, counter-clockwise positive).
     growth : ndarray (n,)
-        Real parts of the eigenvalues, 1/s: 0 below any divergence speed.
+        Growth rates, 1/s, >= 0: a mode's amplitude grows as ``exp(growth t)``; 0
+        below any divergence speed. Positive means growing: the undamped gyroscopic
+        spectrum is symmetric (``lambda, -lambda``), so a mode whose eigenvalue has a
+        real part always has a growing partner, and ``growth = |Re lambda|``. Its size
+        is not small: a set free to turn diverges at a rate of the order of its
+        carrier's angular speed (``Omega`` times the square root of the planets' share
+        of the set's rotary inertia about the centre), e.g. hundreds of 1/s at a few
+        thousand rpm.
     M, K, G, K_Omega : ndarray (N, N)
         Physical matrices; ``G`` and ``K_Omega`` per unit input speed (rad/s), so the
         equations carry ``Omega G`` and ``Omega^2 K_Omega``.
@@ -144,6 +151,7 @@ class SpeedModes:
             "rigid_body": [bool(r) for r in self.rigid],
             "whirl": [float(w) for w in self.whirl],
             "direction": self.direction,
+            "growth": [float(g) for g in self.growth] if len(self.growth) else [0.0] * len(self),
         }
 
 
@@ -366,7 +374,9 @@ def solve_at(problem: SpeedProblem, rpm: float) -> SpeedModes:
     indefinite = bool(_indefinite(Kt))
     if indefinite:
         lam, p = _general(Kt, Gw, vectors=True)
-        omega, growth = np.abs(lam.imag), lam.real
+        # the undamped gyroscopic spectrum is symmetric (lambda, -lambda): a mode with
+        # a real part has a growing partner, whichever of the two eig returned
+        omega, growth = np.abs(lam.imag), np.abs(lam.real)
     else:
         w, Z = np.linalg.eigh(_state(Kt, Gw))
         omega, Z = w[n:], Z[:, n:]
@@ -400,6 +410,33 @@ def solve_at(problem: SpeedProblem, rpm: float) -> SpeedModes:
         frame.K_Omega,
         growth,
     )
+
+
+def counterparts(at: SpeedModes, rest) -> tuple[np.ndarray, np.ndarray]:
+    """Each mode at speed's counterpart at rest: the one-to-one assignment of the modes
+    at speed to those at rest that maximises the total mass-weighted modal assurance
+    ``|phi_s^H M phi_r|^2`` (both mass-normalised, so 1 for the same shape).
+
+    Parameters
+    ----------
+    at : SpeedModes
+    rest : Modes
+        The same train's modes at rest (same DOFs).
+
+    Returns
+    -------
+    index, mac : ndarray (n,)
+        ``index[i]``: the at-rest mode (0-based) mode ``i`` at speed continues, and the
+        assurance of the pair (a translational pair at rest that speed splits into a
+        forward and a backward whirl shares its two shapes, ~0.5 each).
+    """
+    from scipy.optimize import linear_sum_assignment
+
+    overlap = np.abs(at.shapes.conj().T @ at.M @ rest.shapes) ** 2
+    rows, cols = linear_sum_assignment(-overlap)
+    index = np.empty(len(at), dtype=int)
+    index[rows] = cols
+    return index, overlap[np.arange(len(at)), index]
 
 
 def _whirl(problem: SpeedProblem, shapes: np.ndarray) -> np.ndarray:
