@@ -468,19 +468,18 @@ def _cmd_stability(args) -> int:
     return 0
 
 
-def _parse_torques(text: str) -> dict[str, float]:
-    """``BODY=T,BODY=T`` of ``simulate --load``."""
+def _parse_torques(text: str) -> dict[str, float | str]:
+    """``BODY=T,BODY=T`` of ``simulate --load``: each torque a bare number (in the
+    train's system) or a string with a unit (``driver=100 N m``)."""
     out = {}
     for item in text.split(","):
         body, eq, value = item.partition("=")
-        try:
-            if not eq:
-                raise ValueError
-            out[body.strip()] = float(value)
-        except ValueError:
+        if not eq or not body.strip() or not value.strip():
             raise GearTrainError(
-                f"--load must be BODY=TORQUE,BODY=TORQUE (balanced constant torques), got {text!r}"
-            ) from None
+                f"--load must be BODY=TORQUE,BODY=TORQUE (constant torques; one alone is "
+                f"balanced at the output or at --reaction), got {text!r}"
+            )
+        out[body.strip()] = _bare_or_unit(value.strip())
     return out
 
 
@@ -510,6 +509,7 @@ def _cmd_simulate(args) -> int:
         steps_per_period=args.steps,
         allow_coarse=args.allow_coarse,
         rtol=args.rtol,
+        reaction=args.reaction,
     )
     if args.json:
         print(_strict_json(s.to_dict(series=args.series), indent=2))
@@ -528,6 +528,8 @@ def _cmd_simulate(args) -> int:
         )
     else:
         print("accuracy: not estimated (a fixed --steps; give --rtol for an estimate)")
+    for body, torque in s.reaction.items():
+        print(f"reaction: {torque:.6g} on {body!r} balances the load (from the kinematics)")
     for m, share in ((m, s.contact_loss(m)) for m in s.contact):
         print(f"mesh {m!r}: backlash {s.backlash[m]:g}, teeth apart {100 * share:.1f} %")
     rows = s.summary()
@@ -971,7 +973,15 @@ def build_parser() -> argparse.ArgumentParser:
         "--backlash",
         help='backlash of every mesh (a length, or with a unit: "50 um"; default none)',
     )
-    si.add_argument("--load", help="constant torques BODY=T,BODY=T, balanced (default none)")
+    si.add_argument(
+        "--load",
+        help="constant torques BODY=T,BODY=T (a unit allowed: driver=100 N m); one torque "
+        "alone is balanced by a reaction at the output (default none)",
+    )
+    si.add_argument(
+        "--reaction",
+        help="the body whose torque balances --load (default: the output, with one torque)",
+    )
     si.add_argument(
         "--damping",
         type=float,

@@ -350,8 +350,8 @@ def test_bad_input():
         gt.simulate(t, 0.01, input="nope", rpm=100.0)
     with pytest.raises(TopologyError, match="unknown body 'q'"):
         gt.simulate(t, 0.01, load={"q": 1.0}, **kw)
-    with pytest.raises(ParameterError, match="does not balance.*'g': 0.03"):
-        gt.simulate(t, 0.01, load={"p": 0.01}, **kw)
+    with pytest.raises(ParameterError, match="does not balance: its torques accelerate"):
+        gt.simulate(t, 0.01, load={"p": 0.01, "g": 0.01}, **kw)  # two given: no guess
     with pytest.raises(ParameterError, match="torque"):
         gt.simulate(t, 0.01, excitation=gt.Excitation(torque={"p": 1.0}), **kw)
     with pytest.raises(ParameterError, match="transient"):
@@ -380,6 +380,37 @@ def test_cli_simulate_json_and_errors(capsys):
     assert "duration must be > 0" in capsys.readouterr().err
     assert main(argv[:8] + ["--backlash", "-1"]) == 2
     assert "backlash" in capsys.readouterr().err
+
+
+def test_one_torque_is_balanced_at_the_output_from_the_kinematics(capsys):
+    """Issue 23: a pair loaded at the pinion alone takes the reaction at the gear from
+    the kinematics: no power flows into the free rotation, T_p w_p + T_g w_g = 0 with
+    w_g / w_p = -r_b,p / r_b,g (the base radii, which the model's kinematics follow)
+    for the torsional pair's sign convention, so T_g = T_p r_b,g / r_b,p; the mean
+    mesh force is then T_p / r_b,p. A unit string is a torque."""
+    t = _torsional()
+    kw = dict(input="p", rpm=3000.0, damping=0.05, steps_per_period=40)
+    s = gt.simulate(t, 0.01, load={"p": 10.0}, **kw)
+    assert s.reaction == {"g": pytest.approx(10.0 * 0.06 / 0.02, rel=1e-12)}
+    both = gt.simulate(t, 0.01, load={"p": 10.0, "g": 30.0}, **kw)
+    np.testing.assert_allclose(s.y, both.y, rtol=0, atol=1e-9 * np.abs(both.y).max())
+    assert both.reaction == {}
+    assert np.mean(s.mesh_force("p-g")[s.window]) == pytest.approx(10.0 / 0.02, rel=1e-3)
+    unit = gt.simulate(t, 0.01, load={"p": "10000 N mm"}, **kw)
+    assert unit.reaction["g"] == pytest.approx(30.0, rel=1e-12)
+    named = gt.simulate(t, 0.01, load={"g": 30.0}, reaction="p", **kw)
+    assert named.reaction == {"p": pytest.approx(10.0, rel=1e-12)}
+    with pytest.raises(TopologyError, match="reaction at unknown body 'x'"):
+        gt.simulate(t, 0.01, load={"p": 10.0}, reaction="x", **kw)
+    with pytest.raises(ParameterError, match="which load already loads"):
+        gt.simulate(t, 0.01, load={"p": 10.0}, reaction="p", **kw)
+    from geartrain.cli import main
+
+    argv = ["simulate", str(MODEL_C), "--input", "driver", "--rpm", "4500", "--duration",
+            "0.002", "--load", "driver=100", "--steps", "40", "--json"]  # fmt: skip
+    assert main(argv) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["reaction"] == {"load": pytest.approx(-100.0, rel=1e-9)}  # output at input speed
 
 
 def test_backlash_takes_a_unit_like_every_length():

@@ -163,7 +163,9 @@ def _check_load(train, load, bodies: list[str]) -> dict[str, float]:
             raise TopologyError(
                 f"{_where(train)}: load on unknown body {b!r} (bodies with a torque: {bodies})"
             )
-        out[b] = check_number(f"simulate: load on {b!r}", "torque", v, minimum=None)
+        where = f"simulate: load on {b!r}"
+        v = quantities.convert(where, "torque", v, "torque", train.units)  # "100 N m"
+        out[b] = check_number(where, "torque", v, minimum=None)
     return out
 
 
@@ -187,7 +189,7 @@ class _Element:
 class _Model:
     """A train prepared for simulation (once for every speed of a sweep)."""
 
-    def __init__(self, train, *, backlash, load, excitation, damping, outputs):
+    def __init__(self, train, *, backlash, load, excitation, damping, outputs, reaction=None):
         from geartrain.analysis.damping import damping_matrix, resolve
         from geartrain.analysis.excitation import Excitation
         from geartrain.analysis.harmonic import _requested_kinds, _select
@@ -258,6 +260,7 @@ class _Model:
         self.Gc = T.T @ Gc
         self.Gall = T.T @ ch.G
         self.Grate = T.T @ G_rate
+        self.reaction = self._balance(reaction, bodies)
         self._check_balanced()
 
         sel = _select(ch.outputs, outputs) if kinds is not None else np.arange(n_out)
@@ -289,6 +292,63 @@ class _Model:
         el.d, el.k = d, k
         el.w = el.GV.T @ d / (k * dd)
         el.row_scale = {int(r): float(self.P.channels.Cq[r] @ T @ d) / dd for r in el.forces}
+
+    def _balance(self, reaction, bodies: list[str]) -> dict[str, float]:
+        """Supply the reaction torque that balances the load on the train's one
+        rigid-body mode: at ``reaction`` (a body), or, with one torque given and no
+        ``reaction``, at the output (the torque-carrying body the kinematics couples
+        that lies farthest from the loaded one in the train). ``{body: torque}`` of
+        the reaction added (empty when none is)."""
+        if reaction is not None and (not isinstance(reaction, str) or reaction not in bodies):
+            raise TopologyError(
+                f"{_where(self.train)}: reaction at unknown body {reaction!r} (bodies with a "
+                f"torque: {bodies})"
+            )
+        if reaction is not None and reaction in self.load:
+            raise ParameterError(
+                f"{_where(self.train)}: reaction at {reaction!r}, which load already loads: "
+                "name another body"
+            )
+        auto = reaction is None and len(self.load) == 1
+        if not self.load or not np.any(self._rigid) or not (auto or reaction is not None):
+            return {}
+        Pr = self._Phi[:, self._rigid]
+        if Pr.shape[1] != 1:
+            if reaction is None:
+                return {}  # more than one free motion: the check below says which
+            raise ParameterError(
+                f"{_where(self.train)}: reaction: the train has {Pr.shape[1]} rigid-body "
+                "modes, one reaction cannot balance them all: give balanced torques"
+            )
+        ch = self.P.channels
+        col = {c: j for j, (_, c, inp) in enumerate(ch.inputs) if inp == "torque"}
+        net = float(Pr[:, 0] @ (self.Gc @ self.u_static))
+        coupling = {c: float(Pr[:, 0] @ self.Gc[:, j]) for c, j in col.items()}
+        tiny = 1e-12 * max(abs(x) for x in coupling.values())
+        if reaction is None:
+            if abs(net) <= 1e-9 * max(abs(x) for x in coupling.values()) * max(
+                abs(v) for v in self.load.values()
+            ):
+                return {}  # balanced already
+            import networkx as nx
+
+            (loaded,) = self.load
+            g = nx.Graph(self.train.graph)
+            dist = nx.single_source_shortest_path_length(g, loaded)
+            order = list(self.train.bodies)
+            options = [c for c in col if c != loaded and abs(coupling[c]) > tiny and c in dist]
+            if not options:
+                return {}
+            reaction = max(options, key=lambda c: (dist[c], order.index(c)))
+        if abs(coupling[reaction]) <= tiny:
+            raise ParameterError(
+                f"{_where(self.train)}: reaction at {reaction!r}: a torque there does not "
+                "act on the train's free rotation; name a body the kinematics couples"
+            )
+        torque = -net / coupling[reaction]
+        self.load[reaction] = torque
+        self.u_static[col[reaction]] = torque
+        return {reaction: torque}
 
     def _check_balanced(self) -> None:
         """A static load must not accelerate a rigid-body mode (the simulation is about
@@ -420,6 +480,9 @@ class Simulation:
         its error against that output's range over the run, from the differences of
         the runs (:func:`simulate`); None for a single fixed-step run, which carries
         no estimate.
+    reaction : dict
+        ``{body: torque}``: the reaction torque the run supplied to balance the load
+        (empty when the load balanced as given).
     extrapolated : bool
         Whether the result is the Richardson extrapolation of the two finest runs
         (sampled at the coarser's steps, :attr:`dt`) rather than one run's values.
@@ -448,6 +511,7 @@ class Simulation:
     rtol: float | None = None
     accuracy: float | None = None
     extrapolated: bool = False
+    reaction: dict = field(default_factory=dict)
 
     def __repr__(self) -> str:
         return (
@@ -592,6 +656,7 @@ class Simulation:
             "rtol": self.rtol,
             "accuracy": self.accuracy,
             "extrapolated": self.extrapolated,
+            "reaction": dict(self.reaction),
             "transient": self.transient,
             "backlash": self.backlash,
             "contact_loss": {m: self.contact_loss(m) for m in self.contact},
@@ -650,6 +715,7 @@ def simulate(
     outputs=None,
     allow_coarse: bool = False,
     rtol: float | None = None,
+    reaction: str | None = None,
 ) -> Simulation:
     """Integrate ``train`` in time at a constant speed (module docstring).
 
@@ -667,7 +733,11 @@ def simulate(
         ``{mesh: b}``; default none (linear meshes).
     load : mapping, optional
         ``{body: torque}``: constant torques (the mean load), in each body's positive
-        sense; they must balance (no net torque on a rigid-body mode).
+        sense, numbers in the train's system or strings with a unit (``"100 N m"``).
+        They must balance (no net torque on a rigid-body mode), or be balanced by a
+        reaction: with one torque given, the reaction at the output (the
+        torque-carrying body farthest from the loaded one) is taken from the
+        kinematics; ``reaction`` names another body.
     excitation : Excitation, optional
         The harmonic inputs (default each mesh's own STE and friction), at its
         ``harmonic`` of each mesh's frequency; a function of frequency is read at that
@@ -693,6 +763,9 @@ def simulate(
     allow_coarse : bool
         Accept a step that resolves the highest mode with fewer than
         :data:`MIN_STEPS_PER_MODE` steps per period.
+    reaction : str, optional
+        The body whose constant torque balances ``load`` on the train's free rotation
+        (computed from the kinematics, reported as :attr:`Simulation.reaction`).
     rtol : float, optional
         The accuracy asked for when no ``steps_per_period`` is given (default
         :data:`DEFAULT_RTOL`): the largest error of a mesh's DTE or force over the
@@ -744,6 +817,7 @@ def simulate(
         damping=damping,
         outputs=outputs,
         input=input,
+        reaction=reaction,
     )
     rpm = check_number(_where(train), "rpm", rpm, minimum=0.0)
     initial = _check_initial(train, initial, model.n)
@@ -840,6 +914,7 @@ def _one(model: _Model, rpm, hz, f_ref, N, n_steps, transient, initial) -> Simul
         unresolved=unresolved,
         a=a,
         runs=(N,),
+        reaction=dict(model.reaction),
     )
 
 
