@@ -15,9 +15,10 @@ mesh's own STE (5e-5 in) and friction, 2 % modal damping, at 4,500 rpm of the dr
   ``rtol=1e-8``, from the same state, sampled at the same times. The agreement of a
   run is the largest difference of the meshes' DTEs from the reference, against each
   DTE's range.
-* The baseline (the ratio's denominator): the same ``solve_ivp`` at the loosest of
+* The baselines (the ratios' numerators): the same ``solve_ivp`` at the loosest of
   ``--base-rtols`` whose agreement with the reference is at least gt.simulate's (equal
-  accuracy), found once; then timed.
+  accuracy), and at the loosest within 0.5 % of the DTE range (the issue's agreement;
+  gt.simulate is then the more accurate of the two); found once, then timed.
 
 Timings are paired and interleaved (gt.simulate, baseline, gt.simulate, ...) over
 ``--repeat`` pairs; the ratio printed is the median of the pairs' ratios, with both
@@ -150,30 +151,36 @@ def main() -> None:
     print(f"gt.simulate agreement with the reference: {a_ours:.2e} of the DTE range")
     if a_fixed is not None:
         print(f"(the former default, {STEPS} fixed steps/period: {a_fixed:.2e})")
-    chosen = None
+    # the baselines: the loosest tolerance at least as accurate as gt.simulate (equal
+    # accuracy), and the loosest within the issue's 0.5 % of the DTE range
+    found = {}
     for rt in sorted((float(x) for x in args.base_rtols.split(",")), reverse=True):
         el, Xb, nf = baseline(train, sim, rt)
         a = agreement(Xb, ref)
         print(f"  solve_ivp rtol {rt:g}: {el:.1f} s, {nf} rhs calls, agreement {a:.2e}")
+        if a <= 5e-3:
+            found.setdefault("within 0.5 %", (rt, a))
         if a <= a_ours:
-            chosen = rt
+            found.setdefault("equal accuracy", (rt, a))
             break
-    if chosen is None:
-        print("no baseline tolerance reached gt.simulate's agreement: no ratio")
+    if not found:
+        print("no baseline tolerance reached 0.5 % or gt.simulate's agreement: no ratio")
         return
-    ratios, mine, theirs = [], [], []
-    for _ in range(args.repeat):
-        t_o, _ = ours()
-        t_b, _, _ = baseline(train, sim, chosen)
-        mine.append(t_o)
-        theirs.append(t_b)
-        ratios.append(t_b / t_o)
-    print(
-        f"baseline solve_ivp RK45 rtol {chosen:g} (agreement {a:.2e}) vs gt.simulate "
-        f"(agreement {a_ours:.2e}), {args.repeat} interleaved pairs: gt.simulate median "
-        f"{statistics.median(mine):.2f} s, baseline median {statistics.median(theirs):.2f} s, "
-        f"ratio (median of pairs) {statistics.median(ratios):.1f}x"
-    )
+    for what, (rt, a) in found.items():
+        ratios, mine, theirs = [], [], []
+        for _ in range(args.repeat):
+            t_o, _ = ours()
+            t_b, _, _ = baseline(train, sim, rt)
+            mine.append(t_o)
+            theirs.append(t_b)
+            ratios.append(t_b / t_o)
+        print(
+            f"{what}: baseline solve_ivp RK45 rtol {rt:g} (agreement {a:.2e}) vs gt.simulate "
+            f"(agreement {a_ours:.2e}), {args.repeat} interleaved pairs: gt.simulate median "
+            f"{statistics.median(mine):.2f} s, baseline median "
+            f"{statistics.median(theirs):.2f} s, ratio (median of pairs) "
+            f"{statistics.median(ratios):.2f}x (target >= 10x)"
+        )
 
 
 if __name__ == "__main__":

@@ -1022,12 +1022,13 @@ def _inputs_at_times(model: _Model, hz, t):
     return _inputs(model, hz, max(hz.values()), t)
 
 
-def _inputs(model: _Model, hz, f_ref, t):
-    """Every input channel over time, ``u(t)`` and its rate, ``(n_t, n_in)``."""
+def _inputs(model: _Model, hz, f_ref, t, amplitudes=None):
+    """Every input channel over time, ``u(t)`` and its rate, ``(n_t, n_in)``
+    (``amplitudes``: :meth:`_Model.amplitudes` at ``f_ref``, if the caller has them)."""
     n_in = len(model.u_static)
     u = np.broadcast_to(model.u_static, (len(t), n_in)).copy()
     ud = np.zeros_like(u)
-    for h, U in model.amplitudes(f_ref):
+    for h, U in model.amplitudes(f_ref) if amplitudes is None else amplitudes:
         f = np.array([hz.get(c, 0.0) for c in model.components]) * h
         silent = f == 0
         if np.any(np.abs(U[silent]) > 0):
@@ -1136,6 +1137,8 @@ def _integrate(model: _Model, hz, t, u, ud, initial, offset=None):
     Db = np.array([els[i].d for i in bl]).reshape(len(bl), n)
     kbd = [els[i].backlash * els[i].k * els[i].d for i in bl]
     Minv = np.linalg.inv(M)
+    f_top = max(hz.values())
+    amps = model.amplitudes(f_top)  # the inputs at a contact change inside a step
 
     def terms(u, ud, rho):
         """The right-hand sides at samples of ``u`` with the levels ``rho``: every mesh
@@ -1257,7 +1260,8 @@ def _integrate(model: _Model, hz, t, u, ud, initial, offset=None):
                 theta, j, s_j = hit
                 tm = t0 + theta * hs
                 rm = r if piecewise else _rho(model, hz, np.array([tm]))[0]
-                Tm = terms(*_inputs_at_times(model, hz, np.array([tm])), rm[None, :])
+                um = _inputs(model, hz, f_top, np.array([tm]), amps)
+                Tm = terms(*um, rm[None, :])
                 st2 = st[:j] + (s_j,) + st[j + 1 :]
                 # the acceleration at the change from the equilibrium there (the same in
                 # exact arithmetic; the rule's own divides by a short sub-step squared)
@@ -1422,15 +1426,21 @@ def _may_graze(x0, s0, x1, s1, e0, e1, hs, st, bvec) -> bool:
     inside: its cubic strays from the chord by at most ``4/27`` of the slopes' excess
     over the chord's, so the bound is cheap (floats: one or two meshes a step)."""
     for j, a in enumerate(st):
-        g0, g1 = x0[j] - e0[j], x1[j] - e1[j]
-        de, ch = e1[j] - e0[j], g1 - g0
-        dev = (abs(s0[j] * hs - de - ch) + abs(s1[j] * hs - de - ch)) * (4 / 27)
-        lo, hi = min(g0, g1) - dev, max(g0, g1) + dev
-        if a == DRIVE and lo <= 0:
-            return True
-        if a == BACK and hi >= -bvec[j]:
-            return True
-        if a == FREE and (hi >= 0 or lo <= -bvec[j]):
+        g0 = x0[j] - e0[j]
+        g1 = x1[j] - e1[j]
+        ch = g1 - g0 + e1[j] - e0[j]
+        dev = (abs(s0[j] * hs - ch) + abs(s1[j] * hs - ch)) * 0.14814814814814814  # 4/27
+        if g0 < g1:
+            lo, hi = g0 - dev, g1 + dev
+        else:
+            lo, hi = g1 - dev, g0 + dev
+        if a == DRIVE:
+            if lo <= 0:
+                return True
+        elif a == BACK:
+            if hi >= -bvec[j]:
+                return True
+        elif hi >= 0 or lo <= -bvec[j]:
             return True
     return False
 
