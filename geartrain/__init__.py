@@ -16,6 +16,7 @@ from geartrain import (
     geometry,
     views,  # noqa: F401  (views register the drawers results plot with)
 )
+from geartrain.analysis import labels as _labels  # noqa: F401  (modes describe themselves)
 from geartrain.analysis.campbell import CampbellResult, campbell
 from geartrain.analysis.damping import (
     ElementDamping,

@@ -47,103 +47,26 @@ def resolve_train(spec: str) -> GearTrain:
 def _cmd_modes_at_speed(args, train) -> int:
     """``modes --input BODY --rpm N``: the modes at that speed (carrier frame where a
     planetary carrier turns), beside those at rest and their labels."""
-    from geartrain.analysis.labels import label_modes
-
     if args.input is None or args.rpm is None:
         raise GearTrainError("modes at speed: give both --input BODY and --rpm N")
     at = train.modes(input=args.input, rpm=args.rpm)
-    rest = train.modes()
-    labels = [lb.text for lb in label_modes(train, rest)]
     if args.json:
-        out = {"train": train.name, **at.to_dict(), "labels_at_rest": labels}
-        out["frequencies_at_rest_hz"] = [float(f) for f in rest.frequencies_hz]
-        out["units"] = {"system": train.units, "frequencies_hz": "Hz", "rpm": "rpm"}
-        print(_strict_json(out, indent=2))
+        print(_strict_json(at.to_dict(), indent=2))
         return 0
-    turning = ", ".join(f"{c} at {n:g} rpm" for c, n in at.carriers.items())
-    print(
-        f"{train.name}: {args.input!r} at {args.rpm:g} rpm; "
-        + (f"carrier frame: {turning}" if turning else "no carrier turns: the modes at rest")
-    )
-    print(f"{'mode':>4}  {'at rest (Hz)':>12}  {'at speed (Hz)':>13}  {'whirl':<8}  label at rest")
-    for i, f in enumerate(at.frequencies_hz):
-        print(
-            f"{i + 1:>4}  {rest.frequencies_hz[i]:>12.1f}  {f:>13.1f}  "
-            f"{at.direction[i]:<8}  {labels[i]}"
-        )
+    print(at.summary())
     return 0
 
 
 def _cmd_modes(args) -> int:
-    from geartrain.analysis.labels import label_modes
-
     train = resolve_train(args.train)
     if args.input is not None or args.rpm is not None:
         return _cmd_modes_at_speed(args, train)
     modes = train.modes()
-    labels = label_modes(train, modes)
-    sets = _planetary_sets(train, modes)
     if args.json:
-        out = {"train": train.name, **modes.to_dict(), "labels": [lb.text for lb in labels]}
-        out["planetary"] = [
-            None
-            if lb.planetary is None
-            else {"family": lb.planetary, "multiplicity": lb.multiplicity, "carrier": lb.carrier}
-            for lb in labels
-        ]
-        out["planetary_sets"] = sets
-        out["units"] = {
-            "system": train.units,
-            "frequencies_hz": "Hz",
-            "dominant_dofs": "fraction of the mode's kinetic energy",
-            "angles_deg": "degrees",
-        }
-        print(_strict_json(out, indent=2))
+        print(_strict_json(modes.to_dict(), indent=2))
         return 0
-    reduced = len(modes.dofs) - len(modes)
-    extra = f" ({len(modes)} modes: rigid connections and massless bodies remove {reduced})"
-    print(
-        f"{train.name}: {len(modes.dofs)} DOF{extra if reduced else ''}, "
-        f"{modes.n_rigid} rigid-body mode(s)"
-    )
-    for s in sets:
-        parts = ", ".join(f"{k} {s[k]}" for k in ("sun", "ring") if s[k]) or "no sun or ring"
-        how = (
-            "modes labelled by family (rotational, translational, planet)"
-            if s["families"]
-            else f"modes labelled by energy: {s['broken']}"
-        )
-        print(f"planetary set on {s['carrier']}: {len(s['planets'])} planets, {parts}; {how}")
-    print(f"{'mode':>4}  {'frequency (Hz)':>14}  {'label':<52}  dominant DOFs (kinetic energy)")
-    for i, f in enumerate(modes.frequencies_hz):
-        dom = ", ".join(f"{d} {p:.0%}" for d, p in modes.dominant_dofs(i))
-        print(f"{i + 1:>4}  {f:>14.1f}  {labels[i].text:<52}  {dom}")
+    print(modes.summary())
     return 0
-
-
-def _planetary_sets(train, modes) -> list[dict]:
-    """The train's planetary sets as plain data: members, planet angles (degrees) and
-    whether their modes have the families (else why not)."""
-    import math
-
-    from geartrain.analysis.families import set_modes
-    from geartrain.model.sets import find_sets
-
-    out = []
-    for s in find_sets(train):
-        broken = set_modes(train, modes, s).broken
-        out.append(
-            {
-                "carrier": s.carrier,
-                "sun": s.sun,
-                "ring": s.ring,
-                "planets": list(s.planets),
-                "angles_deg": [math.degrees(a) for a in s.angles],
-                "families": broken is None,
-                "broken": broken,
-            }
-        )
-    return out
 
 
 def _cmd_frf(args) -> int:
@@ -179,29 +102,14 @@ def _cmd_frf(args) -> int:
             path=args.plot,
         )
     if args.json:
-        out = r.to_dict()
-        out["units"] = _frf_units(r, out)
-        print(_strict_json(out))
+        print(_strict_json(r.to_dict()))
         return 0
     f = r.frequency_hz
     print(
         f"{train.name}: {len(f)} points, {f[0]:g}-{f[-1]:g} Hz, modal damping "
         f"{args.damping:g}, {r.info['method']} solution"
     )
-    force = r.unit("bearing_force")
-    rows = [("summed bearing force", r.bearing_force_sum(), force)]
-    rows += [
-        (f"bearing force {g}", r.bearing_force(g), force) for g in r.components("bearing_force")
-    ]
-    rows += [
-        (f"mesh force {m}", abs(r.mesh_force(m)), r.unit("mesh_force"))
-        for m in r.components("mesh_force")
-    ]
-    rows += [(f"DTE {m}", abs(r.dte(m)), r.unit("dte")) for m in r.components("dte")]
-    print(f"{'output':<28} {'peak':>12} {'at (Hz)':>10}  unit")
-    for name, y, unit in rows:
-        i = int(y.argmax())
-        print(f"{name:<28} {y[i]:>12.5g} {f[i]:>10.1f}  {unit}")
+    print(r.peaks())
     if args.csv:
         print(
             f"wrote CSV: {args.csv} (frequency_hz in Hz, *:abs in the units above, "
@@ -210,21 +118,6 @@ def _cmd_frf(args) -> int:
     if args.plot:
         print(f"wrote plot: {args.plot}")
     return 0
-
-
-def _frf_units(r, out: dict) -> dict:
-    """The unit of each quantity key of ``out`` (a :meth:`Response.to_dict`), from
-    :meth:`Response.unit`, and the train's unit system."""
-    from geartrain.errors import TopologyError
-
-    units = {"system": r.units, "frequency_hz": "Hz"}
-    for key in out:
-        if key != "frequency_hz":
-            try:
-                units[key] = r.unit("bearing_force" if key == "bearing_force_sum" else key)
-            except TopologyError:  # a key that is no output kind: no unit to name
-                pass
-    return units
 
 
 #: The units of ``geartrain speeds --json``, by key.

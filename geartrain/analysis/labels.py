@@ -36,6 +36,7 @@ import numpy as np
 from geartrain.analysis.families import set_modes
 from geartrain.analysis.modes import Modes, modes_of_system
 from geartrain.analysis.response import _same_direction
+from geartrain.model.services import provide
 from geartrain.model.sets import find_sets
 from geartrain.numeric.assembly import assemble
 from geartrain.numeric.channels import lines_of_action
@@ -266,3 +267,73 @@ def _set_label(label: ModeLabel, sm, r: int) -> ModeLabel:
     if label.family == "rigid":
         family, text = "rigid", f"rigid body, {text}"
     return ModeLabel(family, text, planetary=sm.family[r], multiplicity=m, carrier=sm.set.carrier)
+
+
+def planetary_sets(train, modes: Modes) -> list[dict]:
+    """The train's planetary sets as plain data: members, planet angles (degrees) and
+    whether their modes have the families (else why not), as ``geartrain modes --json``
+    prints them under ``planetary_sets``.
+
+    Parameters
+    ----------
+    train : GearTrain
+    modes : Modes
+        Its modes.
+
+    Returns
+    -------
+    list of dict
+        ``carrier``, ``sun``, ``ring``, ``planets``, ``angles_deg``, ``families`` (bool)
+        and ``broken`` (why not, or None) per set.
+    """
+    import math
+
+    out = []
+    for s in find_sets(train):
+        broken = set_modes(train, modes, s).broken
+        out.append(
+            {
+                "carrier": s.carrier,
+                "sun": s.sun,
+                "ring": s.ring,
+                "planets": list(s.planets),
+                "angles_deg": [math.degrees(a) for a in s.angles],
+                "families": broken is None,
+                "broken": broken,
+            }
+        )
+    return out
+
+
+def describe_modes(train, modes: Modes) -> dict:
+    """What a train adds to its modes' plain data: each mode's label and planetary
+    family, and its planetary sets (the ``labels``, ``planetary`` and
+    ``planetary_sets`` of ``geartrain modes --json``; :meth:`Modes.to_dict`).
+
+    Parameters
+    ----------
+    train : GearTrain
+    modes : Modes
+        Its modes.
+
+    Returns
+    -------
+    dict
+        ``labels`` (list of str), ``planetary`` (per mode None or ``family``,
+        ``multiplicity``, ``carrier``) and ``planetary_sets`` (:func:`planetary_sets`).
+    """
+    labels = label_modes(train, modes)
+    return {
+        "labels": [lb.text for lb in labels],
+        "planetary": [
+            None
+            if lb.planetary is None
+            else {"family": lb.planetary, "multiplicity": lb.multiplicity, "carrier": lb.carrier}
+            for lb in labels
+        ],
+        "planetary_sets": planetary_sets(train, modes),
+    }
+
+
+# Modes describe themselves through this service (labels import modes, not back)
+provide("describe_modes", describe_modes)

@@ -17,12 +17,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
+from geartrain.analysis.results import Result
 from geartrain.errors import GearTrainError, ParameterError, warn
-from geartrain.model.services import provide
+from geartrain.model.services import provide, use
 from geartrain.numeric.matrices import is_diagonal
 
 if TYPE_CHECKING:
@@ -162,8 +163,8 @@ def solve_modes(M: np.ndarray, K: np.ndarray, rigid_tol: float = 1e-10):
     return np.where(rigid, 0.0, lam), shapes, rigid
 
 
-@dataclass
-class Modes:
+@dataclass(repr=False)
+class Modes(Result):
     """Result of a modal analysis.
 
     Attributes
@@ -181,6 +182,15 @@ class Modes:
         The physical mass and stiffness matrices, on ``dofs`` (with rigid connections or
         massless bodies the eigenproblem solved is their reduction ``T^T M T``,
         ``T^T K T``; :mod:`geartrain.numeric.constraints`).
+    train : str
+        The train's name.
+    units : str
+        The train's unit system (of ``M`` and ``K``; frequencies are Hz).
+
+    Modes of a train (``train.modes()``, :func:`modal_analysis`) know their labels:
+    ``print(modes)`` is the table ``geartrain modes`` prints, and :meth:`to_dict` its
+    ``--json``. All values are real: ``frequencies_hz`` (Hz), ``omega2`` ((rad/s)^2),
+    real mass-normalised ``shapes``.
     """
 
     dofs: list[str]
@@ -189,6 +199,13 @@ class Modes:
     rigid: np.ndarray
     M: np.ndarray
     K: np.ndarray
+    train: str = ""
+    units: str = ""
+
+    drawer: ClassVar[str] = "frequencies"
+    arrays: ClassVar[tuple[str, ...]] = ("frequencies_hz", "omega2", "rigid", "shapes", "M", "K")
+    #: The train the modes are of (a copy, for the labels), when known.
+    _source = None
 
     @property
     def omega(self) -> np.ndarray:
@@ -227,9 +244,32 @@ class Modes:
         order = np.argsort(-p)[:n]
         return [(self.dofs[i], float(p[i])) for i in order if p[i] >= threshold]
 
+    @cached_property
+    def _described(self) -> dict:
+        """Labels, planetary families and sets (:func:`~geartrain.analysis.labels.
+        describe_modes`) of the modes of a known train; else empty."""
+        if self._source is None:
+            return {}
+        return use("describe_modes")(self._source, self)
+
+    @property
+    def labels(self) -> list[str] | None:
+        """Each mode's label (``geartrain modes``), or None when the train is not known
+        (modes of an assembled system)."""
+        return self._described.get("labels")
+
     def to_dict(self) -> dict:
-        """Plain-data summary (JSON-ready)."""
-        return {
+        """Plain data (JSON-ready), what ``geartrain modes --json`` prints.
+
+        Returns
+        -------
+        dict
+            ``train``, ``dofs``, ``frequencies_hz`` (Hz), ``rigid_body``,
+            ``dominant_dofs`` (``[dof, kinetic-energy fraction]`` per mode), and for the
+            modes of a train ``labels``, ``planetary``, ``planetary_sets``; ``units``.
+        """
+        out = {
+            "train": self.train,
             "dofs": list(self.dofs),
             "frequencies_hz": [float(f) for f in self.frequencies_hz],
             "rigid_body": [bool(r) for r in self.rigid],
@@ -237,6 +277,75 @@ class Modes:
                 [[d, round(p, 4)] for d, p in self.dominant_dofs(i)] for i in range(len(self))
             ],
         }
+        out.update(self._described)
+        out["units"] = {
+            "system": self.units,
+            "frequencies_hz": "Hz",
+            "dominant_dofs": "fraction of the mode's kinetic energy",
+            "angles_deg": "degrees",
+        }
+        return out
+
+    def _title(self) -> str:
+        f = self.frequencies_hz
+        span = f", {f[0]:.6g}-{f[-1]:.6g} Hz" if len(f) else ""
+        return (
+            f"{self.train!r}, {len(self)} modes on {len(self.dofs)} DOF "
+            f"({self.n_rigid} rigid){span}, units {self.units or '?'}"
+        )
+
+    def summary(self) -> str:
+        """The table ``geartrain modes`` prints: each mode's frequency, label (when the
+        train is known) and dominant DOFs.
+
+        Returns
+        -------
+        str
+        """
+        reduced = len(self.dofs) - len(self)
+        extra = f" ({len(self)} modes: rigid connections and massless bodies remove {reduced})"
+        lines = [
+            f"{self.train}: {len(self.dofs)} DOF{extra if reduced else ''}, "
+            f"{self.n_rigid} rigid-body mode(s)"
+        ]
+        for s in self._described.get("planetary_sets", []):
+            parts = ", ".join(f"{k} {s[k]}" for k in ("sun", "ring") if s[k]) or "no sun or ring"
+            how = (
+                "modes labelled by family (rotational, translational, planet)"
+                if s["families"]
+                else f"modes labelled by energy: {s['broken']}"
+            )
+            lines.append(
+                f"planetary set on {s['carrier']}: {len(s['planets'])} planets, {parts}; {how}"
+            )
+        labels = self.labels
+        head = f"{'mode':>4}  {'frequency (Hz)':>14}  "
+        head += f"{'label':<52}  " if labels is not None else ""
+        lines.append(head + "dominant DOFs (kinetic energy)")
+        for i, f in enumerate(self.frequencies_hz):
+            dom = ", ".join(f"{d} {p:.0%}" for d, p in self.dominant_dofs(i))
+            label = f"{labels[i]:<52}  " if labels is not None else ""
+            lines.append(f"{i + 1:>4}  {f:>14.1f}  {label}{dom}")
+        return "\n".join(lines)
+
+
+def of_train(result, train):
+    """``result`` (modes of ``train``) with the train's name and unit system, and a copy
+    of the train for the labels its :meth:`~Result.to_dict` and table show.
+
+    Parameters
+    ----------
+    result : Modes or SpeedModes
+    train : GearTrain
+
+    Returns
+    -------
+    The same ``result``.
+    """
+    result.train = train.name
+    result.units = train.units
+    result._source = train.copy()  # the labels describe the train as it was solved
+    return result
 
 
 def check_rigid_tol(rigid_tol) -> float:
@@ -395,7 +504,7 @@ def _warn_unresolved(lam: np.ndarray, rigid: np.ndarray, rigid_tol: float) -> No
 def modes_of_system(system: System, rigid_tol: float = RIGID_TOL) -> Modes:
     """Modal analysis of an assembled (unbatched) system."""
     lam, shapes, rigid = eigensolution(system, rigid_tol)
-    return Modes(list(system.dofs), lam, shapes, rigid, system.M, system.K)
+    return Modes(list(system.dofs), lam, shapes, rigid, system.M, system.K, train=system.name)
 
 
 def modal_analysis(train: GearTrain, rigid_tol: float = RIGID_TOL) -> Modes:
@@ -410,7 +519,7 @@ def modal_analysis(train: GearTrain, rigid_tol: float = RIGID_TOL) -> Modes:
     """
     from geartrain.numeric.assembly import assemble
 
-    return modes_of_system(assemble(train), rigid_tol)
+    return of_train(modes_of_system(assemble(train), rigid_tol), train)
 
 
 provide("modes", modal_analysis)

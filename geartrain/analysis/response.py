@@ -12,10 +12,11 @@ from __future__ import annotations
 import csv
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
+from geartrain.analysis.results import Result
 from geartrain.errors import GearTrainError, ParameterError, TopologyError
 from geartrain.numeric.channels import DISPLACEMENT
 from geartrain.quantities.files import write_atomic
@@ -132,9 +133,16 @@ def _same_direction(a, b, tol: float = 1e-12) -> np.ndarray:
     return np.abs(np.angle(np.exp(1j * (np.asarray(a) - np.asarray(b))))) <= tol
 
 
-@dataclass
-class Response:
+@dataclass(repr=False)
+class Response(Result):
     """Complex frequency responses, labelled by component.
+
+    ``values`` and the accessors :meth:`mesh_force`, :meth:`dte`, :meth:`shaft_torque`,
+    :meth:`displacement` and :meth:`output` are **complex** amplitudes;
+    :meth:`bearing_force` is the real **magnitude** ``sqrt(|F_x|^2 + |F_y|^2)`` unless
+    a part is asked for (complex ``"x"``, ``"y"``, ``"loa"``, ``"oloa"``), and
+    :meth:`bearing_force_sum` a real magnitude too. :meth:`magnitude` gives any output's
+    real magnitude, :meth:`complex_amplitude` its complex value, whatever its kind.
 
     Attributes
     ----------
@@ -168,10 +176,13 @@ class Response:
     contributions: np.ndarray | None = None
     inputs: list = field(default_factory=list)
 
+    drawer: ClassVar[str] = "spectra"
+    arrays: ClassVar[tuple[str, ...]] = ("frequency_hz", "values", "contributions")
+
     def __post_init__(self):
         self._index = {o: i for i, o in enumerate(self.outputs)}
 
-    def __repr__(self) -> str:
+    def _title(self) -> str:
         batch = self.values.shape[:-2]
         kinds: dict[str, set] = {}
         for k, c, _ in self.outputs:
@@ -182,9 +193,53 @@ class Response:
         shown = ", ".join(f"{len(n)} {k}" for k, n in kinds.items())
         method = self.info.get("method")
         return (
-            f"<Response {self.info.get('train', '')!r}: {len(f)} points, {span}{cases}; "
-            f"{shown}{f'; {method}' if method else ''}>"
+            f"{self.info.get('train', '')!r}: {len(f)} points, {span}{cases}; "
+            f"{shown}{f'; {method}' if method else ''}; units {self.units or '?'}"
         )
+
+    def peaks(self) -> str:
+        """The table of ``geartrain frf``: the peak of the summed and of every bearing
+        force (magnitudes), and of every mesh force and DTE (moduli of the complex
+        amplitudes), with its frequency and unit.
+
+        Returns
+        -------
+        str
+        """
+        if self.values.ndim > 2:
+            raise ParameterError("peaks of one case at a time: response.case(i).peaks()")
+        force = self.unit("bearing_force") if self.components("bearing_force") else ""
+        rows = []
+        if self.components("bearing_force"):
+            rows.append(("summed bearing force", self.bearing_force_sum(), force))
+        rows += [
+            (f"bearing force {g}", self.bearing_force(g), force)
+            for g in self.components("bearing_force")
+        ]
+        rows += [
+            (f"mesh force {m}", abs(self.mesh_force(m)), self.unit("mesh_force"))
+            for m in self.components("mesh_force")
+        ]
+        rows += [(f"DTE {m}", abs(self.dte(m)), self.unit("dte")) for m in self.components("dte")]
+        f = self.frequency_hz
+        lines = [f"{'output':<28} {'peak':>12} {'at (Hz)':>10}  unit"]
+        for name, y, unit in rows:
+            i = int(y.argmax())
+            lines.append(f"{name:<28} {y[i]:>12.5g} {f[i]:>10.1f}  {unit}")
+        return "\n".join(lines)
+
+    def summary(self) -> str:
+        """What the response is and its :meth:`peaks` table (for a batch, the cases'
+        count: ``response.case(i)`` is one case).
+
+        Returns
+        -------
+        str
+        """
+        head = f"Response {self._title()}"
+        if self.values.ndim > 2:
+            return head + "\none table per case: response.case(i).summary()"
+        return head + "\n" + self.peaks()
 
     # ------------------------------------------------------------------ access
     def _column(self, kind: str, component: str, part: str | None = None) -> np.ndarray:
@@ -314,8 +369,49 @@ class Response:
                 )
         return out.reshape(batch + out.shape[1:]), total.reshape(batch + (n_f,))
 
+    def magnitude(self, kind: str, component: str, part: str | None = None) -> np.ndarray:
+        """The real magnitude of any output: ``|output(kind, component, part)|``, and for
+        a vector output without a part ``sqrt(|F_x|^2 + |F_y|^2)``.
+
+        Parameters
+        ----------
+        kind, component, part : str
+            As :meth:`output`.
+
+        Returns
+        -------
+        ndarray of float
+        """
+        if part is None and (kind, component, "x") in self._index and kind != DISPLACEMENT:
+            return self.vector(kind, component, "magnitude")
+        return np.abs(self.output(kind, component, part))
+
+    def complex_amplitude(self, kind: str, component: str, part: str | None = None):
+        """The complex amplitude of any output (a vector output's parts ``"x"``, ``"y"``,
+        ``"loa"``, ``"oloa"``; its magnitude is real: :meth:`magnitude`).
+
+        Parameters
+        ----------
+        kind, component, part : str
+            As :meth:`output`.
+
+        Returns
+        -------
+        ndarray of complex
+        """
+        if part == "magnitude":
+            raise ParameterError(
+                f"{kind} {component!r}: the magnitude is real, not a complex amplitude: "
+                "use magnitude()"
+            )
+        if part is None and (kind, component, "x") in self._index and kind != DISPLACEMENT:
+            raise ParameterError(
+                f"{kind} {component!r} is a vector: give its part (x, y, loa, oloa)"
+            )
+        return self.output(kind, component, part)
+
     def mesh_force(self, mesh: str) -> np.ndarray:
-        """Complex dynamic mesh force (Eq. 2.16)."""
+        """Complex dynamic mesh force (Eq. 2.16); its magnitude is ``abs()`` of it."""
         return self._column("mesh_force", mesh)
 
     def dte(self, mesh: str) -> np.ndarray:
@@ -418,17 +514,27 @@ class Response:
         )
 
     def to_dict(self) -> dict:
-        """Magnitudes, in the CLI's JSON layout; a batch gives one list per case.
+        """Magnitudes (moduli of the complex amplitudes), what ``geartrain frf --json``
+        prints; a batch gives one list per case.
 
-        Bearing forces give ``loa``, ``oloa`` and ``magnitude`` where the gear's meshes
-        share a line of action (the thesis models), else ``x``, ``y`` and ``magnitude``.
+        Every gear's bearing force has ``x``, ``y`` (global) and ``magnitude``, and
+        ``loa``, ``oloa`` too where the gear's meshes share a line of action (the thesis
+        models); ``units`` names the unit of every key.
+
+        Returns
+        -------
+        dict
+            ``frequency_hz``, ``bearing_force`` (``{gear: {part: [...]}}``),
+            ``bearing_force_sum``, one entry per other output kind (``mesh_force``,
+            ``dte``, ``shaft_torque`` ...: ``{component: [...]}`` or ``{component:
+            {part: [...]}}``), and ``units``.
         """
         out: dict[str, Any] = {"frequency_hz": self.frequency_hz.tolist()}
         gears = self.components("bearing_force")
         if gears:
             out["bearing_force"] = {}
             for g in gears:
-                parts = ("loa", "oloa") if self.has_line_of_action(g) else VECTOR
+                parts = VECTOR + (("loa", "oloa") if self.has_line_of_action(g) else ())
                 out["bearing_force"][g] = {
                     p: np.abs(self.bearing_force(g, p)).tolist() for p in parts + ("magnitude",)
                 }
@@ -448,7 +554,20 @@ class Response:
                     out[kind][comp] = col
                 else:
                     out[kind].setdefault(comp, {})[part] = col
+        out["units"] = self._json_units(out)
         return out
+
+    def _json_units(self, out: dict) -> dict:
+        """The unit of each quantity key of ``out`` (from :meth:`unit`), and the unit
+        system."""
+        units = {"system": self.units, "frequency_hz": "Hz"}
+        for key in out:
+            if key != "frequency_hz":
+                try:
+                    units[key] = self.unit("bearing_force" if key == "bearing_force_sum" else key)
+                except TopologyError:  # a key that is no output kind: no unit to name
+                    pass
+        return units
 
     def to_csv(self, path: str | Path, *, overwrite: bool = False) -> None:
         """One row per frequency (and case, for a batch); magnitude and phase (degrees)

@@ -1,4 +1,4 @@
-"""What every result shares, and the drawers through which results plot.
+"""What every result shares (:class:`Result`), and the drawers through which results plot.
 
 Results live in the analysis layer and draw through functions that
 :mod:`geartrain.views` registers here by name (:func:`drawer`), so that no analysis
@@ -9,6 +9,7 @@ imports a view: ``result.plot(...)`` calls :func:`draw`, which finds the view's 
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import ClassVar
 
 from geartrain.errors import GearTrainError
 
@@ -58,3 +59,183 @@ def draw(name: str, *args, **kwargs):
             f"no drawer {name!r}: plotting needs geartrain.views (import geartrain)"
         ) from None
     return fn(*args, **kwargs)
+
+
+# ------------------------------------------------------------------ the protocol
+def shape(x) -> str:
+    """The shape of an array (or the length of a list) as ``(3, 16)``, for a repr.
+
+    Parameters
+    ----------
+    x : array_like, list or dict
+
+    Returns
+    -------
+    str
+    """
+    s = getattr(x, "shape", None)
+    if s is None:
+        s = (len(x),)
+    return "(" + ", ".join(str(n) for n in s) + ("," if len(s) == 1 else "") + ")"
+
+
+def table(headers: list[str], rows: list[list[str]], left: tuple[int, ...] = (0,)) -> str:
+    """A plain-text table: the header, then one line per row; columns as wide as their
+    widest cell, right-aligned (numbers) but for the columns ``left`` (text).
+
+    Parameters
+    ----------
+    headers : list of str
+        The column headings (the labels of the table).
+    rows : list of list of str
+        The cells, already formatted.
+    left : tuple of int
+        The columns aligned left.
+
+    Returns
+    -------
+    str
+    """
+    widths = [max([len(h)] + [len(r[i]) for r in rows]) for i, h in enumerate(headers)]
+
+    def line(cells):
+        out = [
+            f"{c:<{w}}" if i in left else f"{c:>{w}}" for i, (c, w) in enumerate(zip(cells, widths))
+        ]
+        return "  ".join(out).rstrip()
+
+    return "\n".join([line(headers)] + [line(r) for r in rows])
+
+
+def peaks(curves: dict, x, unit: dict | str = "") -> list[list[str]]:
+    """Rows ``name, peak, at x, unit`` of a table of curves' maxima.
+
+    Parameters
+    ----------
+    curves : dict of str to ndarray
+        Real, non-negative curves over ``x``.
+    x : ndarray
+    unit : str or dict of str to str
+        The unit of every curve, or of each by name.
+
+    Returns
+    -------
+    list of list of str
+    """
+    import numpy as np
+
+    rows = []
+    for name, y in curves.items():
+        y = np.asarray(y)
+        i = int(np.argmax(y)) if y.size else 0
+        u = unit.get(name, "") if isinstance(unit, dict) else unit
+        peak = f"{y[i]:.5g}" if y.size else "-"
+        at = f"{x[i]:.5g}" if y.size else "-"
+        rows.append([name, peak, at, u])
+    return rows
+
+
+class Result:
+    """What every result of an analysis offers (``Modes``, ``Response``,
+    ``CampbellResult`` ...).
+
+    - ``units``: the unit system of its dimensional values (``"SI"``, ``"in-lbf-s"``;
+      frequencies are always Hz and speeds rpm);
+    - :meth:`to_dict`: plain data, JSON-ready (lists, floats, str), with a ``units``
+      entry naming the unit of each key: exactly what the CLI prints with ``--json``;
+    - :meth:`plot`: its figure, drawn by the view registered under :attr:`drawer`;
+    - ``repr()``: a few lines (what it is, its sizes, how to get the arrays);
+      ``str()`` / :meth:`summary`: a labelled table like the CLI's.
+
+    Subclasses give :meth:`to_dict`, :meth:`_title` (one line: what it is),
+    :meth:`summary`, :attr:`arrays` (the attributes the repr sizes) and :attr:`drawer`.
+    A dataclass result is declared ``@dataclass(repr=False)`` to keep this repr.
+    """
+
+    #: The name of the view that draws it (:func:`drawer`).
+    drawer: ClassVar[str] = ""
+    #: Attributes holding its arrays, sized in the repr.
+    arrays: ClassVar[tuple[str, ...]] = ()
+
+    def to_dict(self) -> dict:  # pragma: no cover - every result defines it
+        """Plain data, JSON-ready.
+
+        Returns
+        -------
+        dict
+        """
+        raise NotImplementedError
+
+    def to_json(self, indent: int | None = None) -> str:
+        """:meth:`to_dict` as strict JSON (no NaN or Infinity).
+
+        Parameters
+        ----------
+        indent : int, optional
+            As :func:`json.dumps`.
+
+        Returns
+        -------
+        str
+
+        Raises
+        ------
+        GearTrainError
+            If a value is not finite (JSON cannot hold it).
+        """
+        import json
+
+        try:
+            return json.dumps(self.to_dict(), allow_nan=False, indent=indent)
+        except ValueError:
+            raise GearTrainError(
+                f"{type(self).__name__}: the result has non-finite values (NaN or "
+                "infinity), which JSON cannot hold"
+            ) from None
+
+    def plot(self, ax=None, path=None, overwrite: bool = False, **options):
+        """Draw the result.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Drawn into; a new figure otherwise.
+        path : str or Path, optional
+            Also save the figure there (format by suffix), atomically.
+        overwrite : bool
+            Replace an existing ``path``.
+        **options
+            The view's own options (:attr:`drawer`).
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        return draw(self.drawer, self, ax=ax, path=path, overwrite=overwrite, **options)
+
+    def _title(self) -> str:
+        return type(self).__name__
+
+    def summary(self) -> str:
+        """A labelled plain-text table of the result (what ``print()`` shows).
+
+        Returns
+        -------
+        str
+        """
+        return self._title()
+
+    def __str__(self) -> str:
+        return self.summary()
+
+    def __repr__(self) -> str:
+        sized = []
+        for name in self.arrays:
+            value = getattr(self, name, None)
+            if value is not None:
+                sized.append(f"{name} {shape(value)}")
+        lines = [f"<{type(self).__name__}: {self._title()}>"]
+        if sized:
+            lines.append("  arrays: " + ", ".join(sized))
+        lines.append("  print() or .summary(): the table; .to_dict(): plain data (JSON); .plot()")
+        return "\n".join(lines)

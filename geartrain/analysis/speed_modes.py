@@ -48,11 +48,20 @@ returns today's modes exactly: the frequencies and the real, mass-normalised sha
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from functools import cached_property
+from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
-from geartrain.analysis.modes import RIGID_TOL, Modes, _symmetric, modes_of_system
+from geartrain.analysis.modes import (
+    RIGID_TOL,
+    Modes,
+    _symmetric,
+    modal_analysis,
+    modes_of_system,
+    of_train,
+)
+from geartrain.analysis.results import Result
 from geartrain.model.services import provide
 from geartrain.numeric.gyroscopic import PLANE, RAD_PER_RPM, CarrierFrame, carrier_frame
 
@@ -70,8 +79,8 @@ NEGATIVE_TOL = 1e-10
 CHUNK_BYTES = 64 * 2**20
 
 
-@dataclass
-class SpeedModes:
+@dataclass(repr=False)
+class SpeedModes(Result):
     """The modes of a train at one input speed (:func:`modes_at_speed`).
 
     Attributes
@@ -95,6 +104,15 @@ class SpeedModes:
     M, K, G, K_Omega : ndarray (N, N)
         Physical matrices; ``G`` and ``K_Omega`` per unit input speed (rad/s), so the
         equations carry ``Omega G`` and ``Omega^2 K_Omega``.
+    train : str
+        The train's name.
+    units : str
+        The train's unit system (frequencies are Hz, speeds rpm).
+
+    ``shapes`` are complex; ``frequencies_hz``, ``omega``, ``whirl`` and ``growth`` real.
+    Modes at speed of a train (:func:`modes_at_speed`) know the modes at rest and their
+    labels: ``print()`` is the table ``geartrain modes --input --rpm`` prints, and
+    :meth:`to_dict` its ``--json``.
     """
 
     dofs: list[str]
@@ -110,6 +128,13 @@ class SpeedModes:
     G: np.ndarray
     K_Omega: np.ndarray
     growth: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    train: str = ""
+    units: str = ""
+
+    drawer: ClassVar[str] = "frequencies"
+    arrays: ClassVar[tuple[str, ...]] = ("frequencies_hz", "whirl", "growth", "shapes", "M", "K")
+    #: The train (a copy), for the modes at rest and their labels, when known.
+    _source = None
 
     @property
     def frequencies_hz(self) -> np.ndarray:
@@ -132,9 +157,25 @@ class SpeedModes:
     def __len__(self) -> int:
         return len(self.omega)
 
+    @cached_property
+    def at_rest(self) -> Modes | None:
+        """The train's modes at rest (None when the train is not known)."""
+        if self._source is None:
+            return None
+        return modal_analysis(self._source)
+
     def to_dict(self) -> dict:
-        """Plain data (JSON-ready)."""
-        return {
+        """Plain data (JSON-ready), what ``geartrain modes --input --rpm --json`` prints.
+
+        Returns
+        -------
+        dict
+            ``train``, ``dofs``, ``input``, ``rpm``, ``carriers_rpm``, ``frame``,
+            ``frequencies_hz``, ``rigid_body``, ``whirl``, ``direction``; for the modes
+            of a train ``labels_at_rest`` and ``frequencies_at_rest_hz``; ``units``.
+        """
+        out = {
+            "train": self.train,
             "dofs": list(self.dofs),
             "input": self.input,
             "rpm": self.rpm,
@@ -145,6 +186,48 @@ class SpeedModes:
             "whirl": [float(w) for w in self.whirl],
             "direction": self.direction,
         }
+        rest = self.at_rest
+        if rest is not None:
+            out["labels_at_rest"] = list(rest.labels)
+            out["frequencies_at_rest_hz"] = [float(f) for f in rest.frequencies_hz]
+        out["units"] = {"system": self.units, "frequencies_hz": "Hz", "rpm": "rpm"}
+        return out
+
+    def _title(self) -> str:
+        turning = ", ".join(f"{c} at {n:g} rpm" for c, n in self.carriers.items())
+        return (
+            f"{self.train!r}, {self.input!r} at {self.rpm:g} rpm, {len(self)} modes "
+            f"({self.n_rigid} rigid){'; carrier frame: ' + turning if turning else ''}"
+        )
+
+    def summary(self) -> str:
+        """The table ``geartrain modes --input --rpm`` prints: each mode's frequency at
+        rest (when the train is known) and at speed, its whirl and its label at rest.
+
+        Returns
+        -------
+        str
+        """
+        turning = ", ".join(f"{c} at {n:g} rpm" for c, n in self.carriers.items())
+        lines = [
+            f"{self.train}: {self.input!r} at {self.rpm:g} rpm; "
+            + (f"carrier frame: {turning}" if turning else "no carrier turns: the modes at rest")
+        ]
+        rest = self.at_rest
+        if rest is None:
+            lines.append(f"{'mode':>4}  {'at speed (Hz)':>13}  whirl")
+            for i, f in enumerate(self.frequencies_hz):
+                lines.append(f"{i + 1:>4}  {f:>13.1f}  {self.direction[i]}".rstrip())
+            return "\n".join(lines)
+        lines.append(
+            f"{'mode':>4}  {'at rest (Hz)':>12}  {'at speed (Hz)':>13}  {'whirl':<8}  label at rest"
+        )
+        for i, f in enumerate(self.frequencies_hz):
+            lines.append(
+                f"{i + 1:>4}  {rest.frequencies_hz[i]:>12.1f}  {f:>13.1f}  "
+                f"{self.direction[i]:<8}  {rest.labels[i]}"
+            )
+        return "\n".join(lines)
 
 
 @dataclass
@@ -460,7 +543,7 @@ def modes_at_speed(
         from geartrain.errors import TopologyError
 
         raise TopologyError(f"modes at speed: train {train.name!r}: unknown input body {input!r}")
-    return solve_at(prepare(train, input, rigid_tol, check=rpm != 0), rpm)
+    return of_train(solve_at(prepare(train, input, rigid_tol, check=rpm != 0), rpm), train)
 
 
 provide("modes_at_speed", modes_at_speed)
