@@ -214,18 +214,6 @@ def _parse_orders(text: str):
         ) from None
 
 
-#: The units of ``geartrain campbell --json``, by key.
-CAMPBELL_UNITS = {
-    "speeds_rpm": "rpm of the input body",
-    "natural_frequencies_hz": "Hz (speeds x modes)",
-    "frequency_hz": "Hz",
-    "rpm": "rpm of the input body",
-    "energy_fraction": "share of the mode's strain energy in the line's mesh or shaft, 0-1",
-    "order": "multiple of the line's base frequency (shaft speed, mesh frequency)",
-    "mode": "mode number, 1-based, as geartrain modes prints it",
-}
-
-
 def _parse_load(text: str):
     """``N`` or ``MESH=N,MESH=N`` of ``--load``."""
     try:
@@ -250,19 +238,15 @@ def _refuse_plot_target(args) -> None:
         check_target(args.plot, overwrite=args.force)
 
 
-def _write_plot(args, result, module: str, function: str) -> None:
-    """Write ``--plot`` with ``geartrain.views.<module>.<function>`` (imported only then:
-    matplotlib is loaded only by a command that draws)."""
+def _write_plot(args, result) -> None:
+    """Write ``--plot`` by the result's own :meth:`plot` (matplotlib is loaded only by a
+    command that draws)."""
     if args.plot:
-        import importlib
-
-        plot = getattr(importlib.import_module(f"geartrain.views.{module}"), function)
-        plot(result, path=args.plot, overwrite=args.force)
+        result.plot(path=args.plot, overwrite=args.force)
 
 
 def _cmd_runup(args) -> int:
     from geartrain.analysis.runup import runup
-    from geartrain.quantities.units import unit_of
 
     train = resolve_train(args.train)
     rpm = _parse_rpm(args.rpm)
@@ -286,23 +270,11 @@ def _cmd_runup(args) -> int:
     )
     if args.units:
         r = r.to_units(args.units)
-    _write_plot(args, r, "runup", "plot_runup")
+    _write_plot(args, r)
     if args.json:
         print(_strict_json(r.to_dict(), indent=2))
         return 0
-    n = r.speeds_rpm
-    print(
-        f"{train.name}: {args.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), orders "
-        f"{', '.join(map(str, r.orders))}, damping {args.damping:g}; "
-        f"forces in {unit_of('force', r.units)} ({r.units})"
-    )
-    width = max(len(m) for m in r.mesh_force)
-    print(f"{'mesh':<{width}}  {'max F_dyn':>11}  {'at rpm':>8}" + ("  max K_v" if r.k_v else ""))
-    for m, per in r.mesh_force.items():
-        total = per["total"]
-        i = int(total.argmax())
-        kv = f"  {r.k_v[m].max():.4g}" if r.k_v and m in r.k_v else ""
-        print(f"{m:<{width}}  {total[i]:>11.4g}  {n[i]:>8.5g}{kv}")
+    print(r.summary())
     return 0
 
 
@@ -313,7 +285,7 @@ def _cmd_stability(args) -> int:
     rpm = _parse_rpm(args.rpm)
     _refuse_plot_target(args)
     r = stability(train, input=args.input, rpm=rpm, damping=args.damping)
-    _write_plot(args, r, "stability", "plot_stability")
+    _write_plot(args, r)
     if args.json:
         print(_strict_json(r.to_dict(), indent=2))
         return 0
@@ -419,41 +391,12 @@ def _cmd_campbell(args) -> int:
         combination=args.combination,
         at_speed=not args.at_rest,
     )
-    _write_plot(args, c, "campbell", "plot_campbell")
+    _write_plot(args, c)
     if args.json:
-        out = c.to_dict()
-        out["units"] = {"system": train.units, **CAMPBELL_UNITS}
-        print(_strict_json(out, indent=2))
+        print(_strict_json(c.to_dict(), indent=2))
         return 0
-    n = c.speeds_rpm
-    print(
-        f"{train.name}: {args.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), "
-        f"{len(c.lines)} lines, {len(c.crossings)} crossings"
-    )
-    if c.turning_carriers:
-        print(
-            f"note: carrier(s) {', '.join(c.turning_carriers)} turn; the natural frequencies "
-            + (
-                "are those at speed, in the carrier frame (gyroscopic terms)"
-                if c.gyroscopic
-                else "are those at rest (no gyroscopic terms)"
-            )
-        )
-    if c.untoothed:
-        print(f"note: no teeth on mesh(es) {', '.join(c.untoothed)}: no mesh lines for them")
-    rows = c.strongest(None if args.top == 0 else args.top)
-    if not rows:
-        print("no line crosses a mode in this speed range")
-        return 0
-    print(f"strongest crossings by energy fraction{'' if args.top == 0 else f' (top {args.top})'}:")
-    wl = max([len("line")] + [len(x.line) for x in rows])
-    print(f"{'line':<{wl}}  {'mode':>4}  {'rpm':>10}  {'freq (Hz)':>10}  {'energy':>6}  label")
-    for x in rows:
-        print(
-            f"{x.line:<{wl}}  {x.mode:>4}  {x.rpm:>10.5g}  {x.frequency_hz:>10.5g}  "
-            f"{x.energy_fraction:>6.1%}  {x.label}"
-        )
-    if args.plot:
+    print(c.summary(None if args.top == 0 else args.top))
+    if args.plot and c.crossings:
         print(f"wrote plot: {args.plot}")
     return 0
 

@@ -71,10 +71,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
+from geartrain.analysis.results import Result
 from geartrain.errors import ParameterError, TopologyError
 
 if TYPE_CHECKING:
@@ -120,8 +121,20 @@ class Crossing:
     energy_fraction: float
 
 
-@dataclass
-class CampbellResult:
+#: The units of ``geartrain campbell --json`` (:meth:`CampbellResult.to_dict`), by key.
+CAMPBELL_UNITS = {
+    "speeds_rpm": "rpm of the input body",
+    "natural_frequencies_hz": "Hz (speeds x modes)",
+    "frequency_hz": "Hz",
+    "rpm": "rpm of the input body",
+    "energy_fraction": "share of the mode's strain energy in the line's mesh or shaft, 0-1",
+    "order": "multiple of the line's base frequency (shaft speed, mesh frequency)",
+    "mode": "mode number, 1-based, as geartrain modes prints it",
+}
+
+
+@dataclass(repr=False)
+class CampbellResult(Result):
     """An interference diagram (:func:`campbell`).
 
     Attributes
@@ -145,6 +158,12 @@ class CampbellResult:
         speed.
     untoothed : list of str
         Meshes without teeth on either end: no mesh frequency, no line.
+    units : str
+        The train's unit system (every value here is a speed in rpm, a frequency in Hz
+        or dimensionless).
+
+    Every value is real. ``print()`` shows the crossings table of ``geartrain campbell``
+    (:meth:`summary`), :meth:`to_dict` its ``--json``.
     """
 
     train: str
@@ -157,6 +176,73 @@ class CampbellResult:
     gyroscopic: bool = False
     turning_carriers: list[str] = field(default_factory=list)
     untoothed: list[str] = field(default_factory=list)
+    units: str = ""
+
+    drawer: ClassVar[str] = "campbell"
+    arrays: ClassVar[tuple[str, ...]] = (
+        "speeds_rpm",
+        "natural_frequencies_hz",
+        "lines",
+        "crossings",
+    )
+
+    def _title(self) -> str:
+        n = self.speeds_rpm
+        span = f"{n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds)" if len(n) else "no speeds"
+        return (
+            f"{self.train!r}, {self.input!r} at {span}, {self.natural_frequencies_hz.shape[-1]} "
+            f"modes, {len(self.lines)} lines, {len(self.crossings)} crossings"
+        )
+
+    def summary(self, top: int | None = 20) -> str:
+        """The text of ``geartrain campbell``: the sweep, notes on turning carriers and
+        untoothed meshes, and the ``top`` strongest crossings (None: all) in a table of
+        line, mode, rpm, frequency, energy fraction and label.
+
+        Parameters
+        ----------
+        top : int or None
+
+        Returns
+        -------
+        str
+        """
+        n = self.speeds_rpm
+        lines = [
+            f"{self.train}: {self.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), "
+            f"{len(self.lines)} lines, {len(self.crossings)} crossings"
+        ]
+        if self.turning_carriers:
+            lines.append(
+                f"note: carrier(s) {', '.join(self.turning_carriers)} turn; the natural "
+                "frequencies "
+                + (
+                    "are those at speed, in the carrier frame (gyroscopic terms)"
+                    if self.gyroscopic
+                    else "are those at rest (no gyroscopic terms)"
+                )
+            )
+        if self.untoothed:
+            lines.append(
+                f"note: no teeth on mesh(es) {', '.join(self.untoothed)}: no mesh lines for them"
+            )
+        rows = self.strongest(top)
+        if not rows:
+            lines.append("no line crosses a mode in this speed range")
+            return "\n".join(lines)
+        lines.append(
+            f"strongest crossings by energy fraction{'' if top is None else f' (top {top})'}:"
+        )
+        wl = max([len("line")] + [len(x.line) for x in rows])
+        lines.append(
+            f"{'line':<{wl}}  {'mode':>4}  {'rpm':>10}  {'freq (Hz)':>10}  {'energy':>6}  label"
+        )
+        for x in rows:
+            lines.append(
+                f"{x.line:<{wl}}  {x.mode:>4}  {x.rpm:>10.5g}  {x.frequency_hz:>10.5g}  "
+                f"{x.energy_fraction:>6.1%}  {x.label}"
+            )
+        return "\n".join(lines)
 
     def line_frequency_hz(self, line: Line) -> np.ndarray:
         """The line's frequency at every speed, Hz."""
@@ -164,11 +250,24 @@ class CampbellResult:
             return line.values
         return line.slope * self.speeds_rpm + line.offset
 
-    def plot(self, **kwargs):
-        """The figure: :func:`plot_campbell` (``ax``, ``path``, ``overwrite``, ``fmax``)."""
-        from geartrain.analysis.results import draw
+    def plot(self, ax=None, path=None, overwrite: bool = False, **options):
+        """The figure: :func:`~geartrain.views.campbell.plot_campbell`.
 
-        return draw("campbell", self, **kwargs)
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+        path : str or Path, optional
+            Also save it there (atomically).
+        overwrite : bool
+            Replace an existing ``path``.
+        **options
+            ``fmax``: the top of the frequency axis, Hz.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        return super().plot(ax=ax, path=path, overwrite=overwrite, **options)
 
     def strongest(self, n: int | None = None) -> list[Crossing]:
         """The crossings by energy fraction, largest first (the first ``n``)."""
@@ -180,7 +279,8 @@ class CampbellResult:
         (speeds x modes), ``lines`` (``name``, ``kind``, ``order``, ``frequency_hz`` per
         speed), ``crossings`` (``line``, ``mode``, ``label``, ``rpm``, ``frequency_hz``,
         ``energy_fraction``), and ``train``, ``input``, ``labels``, ``gyroscopic``,
-        ``turning_carriers``, ``untoothed``."""
+        ``turning_carriers``, ``untoothed``, ``units`` (of each key): what ``geartrain
+        campbell --json`` prints."""
         return {
             "train": self.train,
             "input": self.input,
@@ -210,6 +310,7 @@ class CampbellResult:
                 }
                 for c in self.crossings
             ],
+            "units": {"system": self.units, **CAMPBELL_UNITS},
         }
 
 
@@ -536,6 +637,7 @@ def campbell(
         gyroscopic=gyroscopic,
         turning_carriers=turning,
         untoothed=untoothed,
+        units=train.units,
     )
 
 

@@ -30,6 +30,7 @@ def periodic_components(
     damping: Any,
     mesh_names: list[str],
     bearings: list[str],
+    lines: Mapping | None = None,
 ) -> list:
     """The run-up components from the periodic state at every speed, as the fields of
     :class:`geartrain.analysis.runup.RunupComponent`.
@@ -50,15 +51,20 @@ def periodic_components(
     damping : Any
     mesh_names, bearings : list of str
         The outputs to fill.
+    lines : mapping, optional
+        The bodies' lines of action (:attr:`Response.lines`), for the bearing forces'
+        ``loa`` and ``oloa`` parts.
 
     Returns
     -------
     list of tuple
-        ``(name, order, meshes, frequency_hz, mesh_force, bearing_force)`` each.
+        ``(name, order, meshes, frequency_hz, mesh_force, bearing_force,
+        bearing_parts)`` each.
     """
     from geartrain.analysis.campbell import mesh_name
     from geartrain.analysis.excitation import Excitation
     from geartrain.analysis.hill import HillSystem, steady_state
+    from geartrain.analysis.response import Response
 
     system = HillSystem(train, damping=damping, outputs=["mesh_force", "bearing_force"])
     from geartrain.analysis.floquet import warn_if_unstable
@@ -80,7 +86,11 @@ def periodic_components(
         merged.setdefault(toothed[ms[0]] if key is None else key, []).extend(ms)
     n = len(speeds)
     out = {
-        (k, f): ({m: np.zeros(n) for m in mesh_names}, {b: np.zeros(n) for b in bearings})
+        (k, f): (
+            {m: np.zeros(n) for m in mesh_names},
+            {b: np.zeros(n) for b in bearings},
+            {b: {} for b in bearings},
+        )
         for k in orders
         for f in merged
     }
@@ -92,13 +102,20 @@ def periodic_components(
             system, input, float(rpm), excitation=by_order, orders=max(orders), start=start
         )
         start = r.harmonics // 4  # the doubling compares H / 2 with H: start one below
-        for (k, f), (mf, bf) in out.items():
+        spectrum = r.spectrum
+        if lines:  # read along the lines of action too
+            spectrum = Response(
+                spectrum.frequency_hz, spectrum.outputs, spectrum.values, lines=lines
+            )
+        for (k, f), (mf, bf, bp) in out.items():
             j = r.line(k * f * rpm)
             for m in mesh_names:
                 mf[m][i] = abs(r.mesh_force(m)[j])
             for b in bearings:
                 bf[b][i] = r.bearing_force(b)[j]
+                for p, v in spectrum.bearing_force_parts(b).items():
+                    bp[b].setdefault(p, np.zeros(n))[i] = v[j]
     return [
-        (f"{k}x {mesh_name(merged[f])}", k, tuple(merged[f]), k * f * speeds, mf, bf)
-        for (k, f), (mf, bf) in out.items()
+        (f"{k}x {mesh_name(merged[f])}", k, tuple(merged[f]), k * f * speeds, mf, bf, bp)
+        for (k, f), (mf, bf, bp) in out.items()
     ]

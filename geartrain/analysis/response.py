@@ -339,6 +339,22 @@ class Response(Result):
         ``sqrt(|F_loa|^2 + |F_oloa|^2)`` (Eqs. 2.12-2.14)."""
         return self.vector("bearing_force", gear, part)
 
+    def bearing_force_parts(self, gear: str) -> dict[str, np.ndarray]:
+        """The real amplitudes ``|F_part|`` of ``gear``'s bearing force: ``x``, ``y``
+        (global), and ``loa``, ``oloa`` where the gear's meshes share a line of action
+        (the parts of ``geartrain frf --json`` but its ``magnitude``).
+
+        Parameters
+        ----------
+        gear : str
+
+        Returns
+        -------
+        dict of str to ndarray of float
+        """
+        parts = VECTOR + (("loa", "oloa") if self.has_line_of_action(gear) else ())
+        return {p: np.abs(self.bearing_force(gear, p)) for p in parts}
+
     def bearing_force_sum(self) -> np.ndarray:
         """Sum of every bearing-force magnitude (thesis Fig. 3.4)."""
         return self._magnitudes("bearing_force", self.components("bearing_force"))[1]
@@ -534,10 +550,9 @@ class Response(Result):
         if gears:
             out["bearing_force"] = {}
             for g in gears:
-                parts = VECTOR + (("loa", "oloa") if self.has_line_of_action(g) else ())
-                out["bearing_force"][g] = {
-                    p: np.abs(self.bearing_force(g, p)).tolist() for p in parts + ("magnitude",)
-                }
+                parts = {p: v.tolist() for p, v in self.bearing_force_parts(g).items()}
+                parts["magnitude"] = self.bearing_force(g).tolist()
+                out["bearing_force"][g] = parts
             out["bearing_force_sum"] = self.bearing_force_sum().tolist()
         # every other reported kind, in output order: a scalar per component (mesh_force,
         # dte, shaft_torque ...) or its parts (a pin's radial and tangential force)

@@ -67,7 +67,7 @@ import math
 import numbers
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
@@ -78,6 +78,7 @@ from geartrain.analysis.campbell import (
     mesh_name,
     speed_range,
 )
+from geartrain.analysis.results import Result
 from geartrain.errors import ParameterError, TopologyError
 
 if TYPE_CHECKING:
@@ -91,7 +92,10 @@ class RunupComponent:
     (``kind`` ``"shaft"``: runouts and torque ripple orders, ``order`` the first
     source's shaft order, ``meshes`` the meshes a runout loads), at ``frequency_hz``
     (per speed), with the force amplitudes it gives (``{mesh: |F|}``, ``{bearing:
-    |F|}``, arrays over the speeds)."""
+    |F|}``, arrays over the speeds; a bearing's ``|F|`` is its magnitude
+    ``sqrt(|F_x|^2 + |F_y|^2)``), and ``bearing_parts``, ``{bearing: {part: |F_part|}}``
+    of the parts ``x``, ``y`` (and ``loa``, ``oloa`` where the gear's meshes share a
+    line of action)."""
 
     name: str
     order: int
@@ -100,10 +104,11 @@ class RunupComponent:
     mesh_force: dict[str, np.ndarray]
     bearing_force: dict[str, np.ndarray]
     kind: str = "mesh"
+    bearing_parts: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
 
 
-@dataclass
-class RunupResult:
+@dataclass(repr=False)
+class RunupResult(Result):
     """A run-up response (:func:`runup`).
 
     Attributes
@@ -128,6 +133,15 @@ class RunupResult:
         The unit system of the forces (the train's; :meth:`to_units` converts).
     untoothed : list of str
         Meshes without teeth: no mesh frequency, not excited.
+    bearing_parts : dict
+        ``{bearing: {part: array}}``: the amplitude of each part of its force, ``x``,
+        ``y`` (global) and ``loa``, ``oloa`` where the gear's meshes share a line of
+        action, in total (power sum over all components) against speed;
+        ``x^2 + y^2 = loa^2 + oloa^2`` is the total magnitude squared.
+
+    Every force here is a real amplitude (a magnitude), not a complex value.
+    ``print()`` shows the table of ``geartrain runup`` (:meth:`summary`), and
+    :meth:`to_dict` its ``--json``.
     """
 
     train: str
@@ -142,13 +156,57 @@ class RunupResult:
     damping: Any = None
     units: str = ""
     untoothed: list[str] = field(default_factory=list)
+    bearing_parts: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
+
+    drawer: ClassVar[str] = "runup"
+    arrays: ClassVar[tuple[str, ...]] = ("speeds_rpm", "components", "mesh_force", "bearing_force")
+
+    def _title(self) -> str:
+        n = self.speeds_rpm
+        return (
+            f"{self.train!r}, {self.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), "
+            f"orders {', '.join(map(str, self.orders))}, {len(self.components)} components, "
+            f"forces in {self.units or '?'}"
+        )
+
+    def summary(self) -> str:
+        """The table ``geartrain runup`` prints: each mesh's largest dynamic force (the
+        total over the orders) and its speed, and the largest ``K_v`` with a load.
+
+        Returns
+        -------
+        str
+        """
+        from geartrain.quantities.units import unit_of
+
+        n = self.speeds_rpm
+        damping = self.damping
+        damping = f"{damping:g}" if isinstance(damping, numbers.Real) else repr(damping)
+        lines = [
+            f"{self.train}: {self.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), orders "
+            f"{', '.join(map(str, self.orders))}, damping {damping}; "
+            f"forces in {unit_of('force', self.units)} ({self.units})"
+        ]
+        width = max([len("mesh")] + [len(m) for m in self.mesh_force])
+        lines.append(
+            f"{'mesh':<{width}}  {'max F_dyn':>11}  {'at rpm':>8}"
+            + ("  max K_v" if self.k_v else "")
+        )
+        for m, per in self.mesh_force.items():
+            total = per["total"]
+            i = int(total.argmax())
+            kv = f"  {self.k_v[m].max():.4g}" if self.k_v and m in self.k_v else ""
+            lines.append(f"{m:<{width}}  {total[i]:>11.4g}  {n[i]:>8.5g}{kv}")
+        return "\n".join(lines)
 
     def to_dict(self) -> dict:
-        """Plain data (JSON): ``speeds_rpm``, ``orders``, ``mesh_force`` and
-        ``bearing_force`` (``{component: {"1": [...], ..., "total": [...]}}``), ``k_v``
-        (``{mesh: [...]}``, only with a load), ``load``, ``components`` (``name``,
-        ``order``, ``meshes``, ``frequency_hz``), ``units``, and ``train``, ``input``,
-        ``untoothed``."""
+        """Plain data (JSON), what ``geartrain runup --json`` prints: ``speeds_rpm``,
+        ``orders``, ``mesh_force`` and ``bearing_force`` (``{component: {"1": [...],
+        ..., "total": [...]}}``; every bearing also has the totals of its parts ``x``,
+        ``y`` and ``magnitude`` (= ``total``), and ``loa``, ``oloa`` where the gear's
+        meshes share a line of action), ``k_v`` (``{mesh: [...]}``, only with a load),
+        ``load``, ``components`` (``name``, ``order``, ``meshes``, ``frequency_hz``),
+        ``units``, and ``train``, ``input``, ``untoothed``."""
 
         from geartrain.quantities.units import unit_of
 
@@ -165,7 +223,9 @@ class RunupResult:
             "speeds_rpm": self.speeds_rpm.tolist(),
             "orders": list(self.orders),
             "mesh_force": table(self.mesh_force),
-            "bearing_force": table(self.bearing_force),
+            "bearing_force": {
+                b: {**per, **self._parts_of(b)} for b, per in table(self.bearing_force).items()
+            },
             "components": [
                 {
                     "name": c.name,
@@ -190,6 +250,16 @@ class RunupResult:
         if self.k_v is not None:
             out["k_v"] = {m: v.tolist() for m, v in self.k_v.items()}
             out["load"] = dict(self.load)
+        return out
+
+    def _parts_of(self, bearing: str) -> dict:
+        """The JSON parts of a bearing's total force: ``x``, ``y``, (``loa``, ``oloa``)
+        and ``magnitude``."""
+        parts = self.bearing_parts.get(bearing)
+        if not parts:
+            return {}
+        out = {p: np.asarray(v).tolist() for p, v in parts.items()}
+        out["magnitude"] = np.asarray(self.bearing_force[bearing]["total"]).tolist()
         return out
 
     def to_units(self, units: str) -> RunupResult:
@@ -217,20 +287,37 @@ class RunupResult:
         return replace(
             self,
             components=[
-                replace(c, mesh_force=forces(c.mesh_force), bearing_force=forces(c.bearing_force))
+                replace(
+                    c,
+                    mesh_force=forces(c.mesh_force),
+                    bearing_force=forces(c.bearing_force),
+                    bearing_parts=table(c.bearing_parts),
+                )
                 for c in self.components
             ],
             mesh_force=table(self.mesh_force),
             bearing_force=table(self.bearing_force),
+            bearing_parts=table(self.bearing_parts),
             load=None if self.load is None else {m: v * f for m, v in self.load.items()},
             units=units,
         )
 
-    def plot(self, **kwargs):
-        """The figure: :func:`plot_runup` (``path``, ``overwrite``, ``ax``)."""
-        from geartrain.analysis.results import draw
+    def plot(self, ax=None, path=None, overwrite: bool = False):
+        """The figure: :func:`~geartrain.views.runup.plot_runup`.
 
-        return draw("runup", self, **kwargs)
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+        path : str or Path, optional
+            Also save it there (atomically).
+        overwrite : bool
+            Replace an existing ``path``.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        return super().plot(ax=ax, path=path, overwrite=overwrite)
 
 
 def _check_load(load, toothed: list[str], meshes: list[str]) -> dict[str, float] | None:
@@ -476,9 +563,19 @@ def runup(
             )
 
         fields = periodic_components(
-            train, input, speeds, orders, groups, toothed, amplitudes, damping, mesh_names, bearings
+            train,
+            input,
+            speeds,
+            orders,
+            groups,
+            toothed,
+            amplitudes,
+            damping,
+            mesh_names,
+            bearings,
+            lines=analysis.lines,
         )
-        components = [RunupComponent(*f) for f in fields]
+        components = [RunupComponent(*f[:6], bearing_parts=f[6]) for f in fields]
     for k in () if time_varying else orders:
         given = amplitudes.get(k, True)
         for ms in groups:
@@ -495,6 +592,7 @@ def runup(
             exc = Excitation(ste=own, harmonic=k)
             mf = {m: np.zeros(n) for m in mesh_names}
             bf = {b: np.zeros(n) for b in bearings}
+            bp = {b: {} for b in bearings}
             # nothing to solve: no STE on the group's meshes at this order
             silent = all(_zero(own[m], flat[m], series.get(m), k) for m in ms)
             if np.any(on) and not silent:
@@ -503,19 +601,28 @@ def runup(
                     mf[m][on] = np.abs(r.mesh_force(m))
                 for b in bearings:
                     bf[b][on] = r.bearing_force(b)
-            components.append(RunupComponent(f"{k}x {mesh_name(ms)}", k, tuple(ms), f, mf, bf))
+                    for p, v in r.bearing_force_parts(b).items():
+                        bp[b].setdefault(p, np.zeros(n))[on] = v
+            components.append(
+                RunupComponent(f"{k}x {mesh_name(ms)}", k, tuple(ms), f, mf, bf, bearing_parts=bp)
+            )
     for name, order, slope, exc, loaded in shaft_sources(train, unit, meshes, sense):
         f = slope * speeds
         on = f > 0
         mf = {m: np.zeros(n) for m in mesh_names}
         bf = {b: np.zeros(n) for b in bearings}
+        bp = {b: {} for b in bearings}
         if np.any(on):
             r = analysis.response(f[on], exc, rpm=speeds[on])
             for m in mesh_names:
                 mf[m][on] = np.abs(r.mesh_force(m))
             for b in bearings:
                 bf[b][on] = r.bearing_force(b)
-        components.append(RunupComponent(name, order, loaded, f, mf, bf, kind="shaft"))
+                for p, v in r.bearing_force_parts(b).items():
+                    bp[b].setdefault(p, np.zeros(n))[on] = v
+        components.append(
+            RunupComponent(name, order, loaded, f, mf, bf, kind="shaft", bearing_parts=bp)
+        )
 
     def superpose(attr, names):
         out = {}
@@ -530,6 +637,19 @@ def runup(
 
     mesh_force = superpose("mesh_force", mesh_names)
     bearing_force = superpose("bearing_force", bearings)
+    parts = {}
+    for b in bearings:  # each part's total: the power sum over every component
+        names = list(dict.fromkeys(p for c in components for p in c.bearing_parts.get(b, {})))
+        parts[b] = {
+            p: np.sqrt(
+                sum(
+                    c.bearing_parts[b][p] ** 2
+                    for c in components
+                    if p in c.bearing_parts.get(b, {})
+                )
+            )
+            for p in names
+        }
     k_v = None
     if load is not None:
         k_v = {m: 1.0 + mesh_force[m]["total"] / f0 for m, f0 in load.items()}
@@ -546,4 +666,5 @@ def runup(
         damping=damping,
         units=train.units,
         untoothed=untoothed,
+        bearing_parts=parts,
     )
