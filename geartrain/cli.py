@@ -120,25 +120,11 @@ def _cmd_frf(args) -> int:
     return 0
 
 
-#: The units of ``geartrain speeds --json``, by key.
-SPEEDS_UNITS = {
-    "input_rpm": "rpm (revolutions per minute), signed: positive counter-clockwise seen from +z",
-    "speeds_rpm": "rpm, signed in the common sense (positive counter-clockwise seen from +z)",
-    "ratios": "n_body / n_input, signed, dimensionless",
-    "frequency_hz": "Hz (null: no teeth given on the mesh)",
-    "frame_rpm": "rpm, signed: the speed of the mesh's line of centres (its carrier's; "
-    "0 between fixed axes)",
-    "teeth": "teeth of each end, driver first (0: not given)",
-}
-
-
 def _cmd_speeds(args) -> int:
     train = resolve_train(args.train)
     s = train.speeds(input=args.input, rpm=args.rpm)
     if args.json:
-        out = s.to_dict()
-        out["units"] = {"system": train.units, **SPEEDS_UNITS}
-        print(_strict_json(out, indent=2))
+        print(_strict_json(s.to_dict(), indent=2))
         return 0
     print(f"{train.name}: {args.input!r} at {args.rpm:g} rpm (signed: + counter-clockwise)")
     width = max([len("body")] + [len(b) for b in s.rpm])
@@ -289,21 +275,7 @@ def _cmd_stability(args) -> int:
     if args.json:
         print(_strict_json(r.to_dict(), indent=2))
         return 0
-    n = r.speeds_rpm
-    damp = "element damping" if r.damping is None else f"modal damping {r.damping:g}"
-    if not r.damped:
-        damp = "undamped (no --damping, no element damping)"
-    print(
-        f"{train.name}: {args.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), {damp}; "
-        f"{r.method}; largest multiplier {r.max_multiplier.max():.6g}"
-    )
-    if not r.regions:
-        print("stable at every speed (no multiplier outside the unit circle)")
-    for g in r.regions:
-        print(
-            f"unstable {g.rpm_from:10.6g} - {g.rpm_to:<10.6g} rpm  {g.text()}, "
-            f"|mu| up to {g.peak_multiplier:.5g} at {g.peak_rpm:.6g} rpm"
-        )
+    print(r.summary())
     return 0
 
 
@@ -352,24 +324,7 @@ def _cmd_simulate(args) -> int:
     if args.json:
         print(_strict_json(s.to_dict(series=args.series), indent=2))
         return 0
-    print(
-        f"{train.name}: {args.input!r} at {args.rpm:g} rpm, {len(s.t) - 1} steps of "
-        f"{s.dt:.4g} s ({s.steps_per_period} per mesh period of {s.frequency_hz:.6g} Hz); "
-        f"the last {s.t[-1] - s.t[s.window][0] + s.dt:.4g} s; units {train.units}"
-    )
-    for m, share in ((m, s.contact_loss(m)) for m in s.contact):
-        print(f"mesh {m!r}: backlash {s.backlash[m]:g}, teeth apart {100 * share:.1f} %")
-    rows = s.summary()
-    names = [r["component"] + (f".{r['part']}" if r["part"] else "") for r in rows]
-    width = max([len("output")] + [len(r["kind"]) + 1 + len(n) for r, n in zip(rows, names)])
-    heads = ("mean", "RMS dyn", "peak dyn", "at 1x mesh")
-    print(f"{'output':<{width}}" + "".join(f"  {h:>11}" for h in heads))
-    for r, n in zip(rows, names):
-        label = f"{r['kind']} {n}"
-        print(
-            f"{label:<{width}}  {r['mean']:>11.4g}  {r['rms']:>11.4g}  {r['peak']:>11.4g}  "
-            f"{r['harmonics'][0]:>11.4g}"
-        )
+    print(s.table())
     return 0
 
 

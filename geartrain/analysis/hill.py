@@ -50,7 +50,7 @@ import numbers
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
@@ -58,6 +58,7 @@ from geartrain.analysis.damping import damping_matrix, resolve
 from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.modes import RIGID_TOL, check_rigid_tol, eigensolution
 from geartrain.analysis.response import Response
+from geartrain.analysis.results import Result, peaks, table
 from geartrain.errors import ParameterError, TopologyError
 from geartrain.numeric.assembly import assemble
 from geartrain.quantities.memory import require
@@ -185,8 +186,8 @@ def _check_orders_of(excitation) -> dict[int, Excitation]:
     return out
 
 
-@dataclass
-class PeriodicResponse:
+@dataclass(repr=False)
+class PeriodicResponse(Result):
     """The periodic (or quasi-periodic) steady state of a time-varying train
     (:func:`periodic`).
 
@@ -212,6 +213,10 @@ class PeriodicResponse:
         The tolerance ``H`` was chosen for (None when ``harmonics`` was given).
     damping : str
     units : str
+
+    The lines are complex amplitudes (:meth:`mesh_force`, ``spectrum.values``);
+    :meth:`bearing_force` gives real magnitudes. ``print()`` shows each output's largest
+    line (:meth:`summary`).
     """
 
     train: str
@@ -226,6 +231,47 @@ class PeriodicResponse:
     damping: str = ""
     units: str = ""
     varying: list[str] = field(default_factory=list)
+
+    drawer: ClassVar[str] = "lines"
+    arrays: ClassVar[tuple[str, ...]] = ("frequency_hz", "orders")
+
+    def _title(self) -> str:
+        return (
+            f"{self.train!r}, {self.input!r} at {self.rpm:g} rpm, f_0 = "
+            f"{self.fundamental_hz:.6g} Hz, {len(self.frequency_hz)} lines x "
+            f"{len(self.outputs)} outputs (spectrum.values {self.spectrum.values.shape}), "
+            f"H = {self.harmonics}, units {self.units or '?'}"
+        )
+
+    def summary(self) -> str:
+        """The periodic state and, per mesh force, DTE and bearing force (magnitude),
+        its largest line: amplitude, frequency and order ``f / f_0``.
+
+        Returns
+        -------
+        str
+        """
+        sp = self.spectrum
+        curves, units = {}, {}
+        for kind, label in (("mesh_force", "mesh force"), ("dte", "DTE")):
+            for c in sp.components(kind):
+                curves[f"{label} {c}"] = np.abs(sp.output(kind, c))
+                units[f"{label} {c}"] = sp.unit(kind)
+        for g in sp.components("bearing_force"):
+            curves[f"bearing force {g}"] = sp.bearing_force(g)
+            units[f"bearing force {g}"] = sp.unit("bearing_force")
+        rows = []
+        for row in peaks(curves, self.frequency_hz, units):
+            y = curves[row[0]]
+            i = int(np.argmax(y)) if y.size else 0
+            rows.append(row[:3] + [f"{self.orders[i]:.4g}" if y.size else "-"] + row[3:])
+        head = (
+            f"{self.train}: periodic state, {self.input!r} at {self.rpm:g} rpm, f_0 = "
+            f"{self.fundamental_hz:.6g} Hz, H = {self.harmonics} (truncation error "
+            f"{self.truncation_error:.2g}), damping {self.damping}"
+        )
+        heads = ["output", "largest line", "at (Hz)", "order", "unit"]
+        return head + "\n" + table(heads, rows, left=(0, 4))
 
     @property
     def frequency_hz(self) -> np.ndarray:
@@ -274,7 +320,12 @@ class PeriodicResponse:
         ``{"kind", "component", "part", "amplitude", "phase_deg"}`` (``y = amplitude
         cos(2 pi f t + phase)``), with ``train``, ``input``, ``rpm``, ``fundamental_hz``,
         ``mesh_hz``, ``harmonics``, ``truncation_error``, ``tol``, ``damping`` and
-        ``units``."""
+        ``units``.
+
+        Returns
+        -------
+        dict
+        """
         Y = self.spectrum.values
         outs = []
         for i, (kind, comp, part) in enumerate(self.outputs):

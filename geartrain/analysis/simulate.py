@@ -70,11 +70,12 @@ import math
 import numbers
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
 from geartrain.analysis.orders import refuse_series
+from geartrain.analysis.results import Result, table
 from geartrain.errors import ParameterError, ResourceError, TopologyError
 from geartrain.numeric.parametric import VARIATION, parametric
 from geartrain.quantities import values as quantities
@@ -362,8 +363,8 @@ class _Model:
         return N
 
 
-@dataclass
-class Simulation:
+@dataclass(repr=False)
+class Simulation(Result):
     """A time-domain simulation (:func:`simulate`).
 
     Attributes
@@ -398,6 +399,10 @@ class Simulation:
     unresolved : int
         Steps whose contact iteration did not settle in :data:`MAX_NEWTON` iterations
         (accepted: ``g`` is continuous, so the force error is small).
+
+    Every series is real (forces over time); :meth:`harmonic` is complex, :meth:`spectrum`
+    real amplitudes. ``print()`` shows the table of ``geartrain simulate``
+    (:meth:`table`); :meth:`summary` is kept as the list of its rows.
     """
 
     train: str
@@ -420,11 +425,50 @@ class Simulation:
     unresolved: int = 0
     a: np.ndarray | None = field(default=None, repr=False)
 
-    def __repr__(self) -> str:
+    drawer: ClassVar[str] = "time_series"
+    arrays: ClassVar[tuple[str, ...]] = ("t", "y", "q", "v")
+
+    def _title(self) -> str:
         return (
-            f"Simulation({self.train!r}, {self.rpm:g} rpm of {self.input!r}, "
-            f"{len(self.t) - 1} steps of {self.dt:.4g} s, {len(self.outputs)} outputs)"
+            f"{self.train!r}, {self.rpm:g} rpm of {self.input!r}, "
+            f"{len(self.t) - 1} steps of {self.dt:.4g} s, {len(self.outputs)} outputs, "
+            f"units {self.units}"
         )
+
+    def table(self) -> str:
+        """What ``geartrain simulate`` prints: the run, each backlash mesh's contact
+        loss, and per output its mean and the RMS, peak and first mesh harmonic of its
+        dynamic part over :attr:`window`.
+
+        Returns
+        -------
+        str
+        """
+        lines = [
+            f"{self.train}: {self.input!r} at {self.rpm:g} rpm, {len(self.t) - 1} steps of "
+            f"{self.dt:.4g} s ({self.steps_per_period} per mesh period of "
+            f"{self.frequency_hz:.6g} Hz); the last "
+            f"{self.t[-1] - self.t[self.window][0] + self.dt:.4g} s; units {self.units}"
+        ]
+        for m, share in ((m, self.contact_loss(m)) for m in self.contact):
+            lines.append(
+                f"mesh {m!r}: backlash {self.backlash[m]:g}, teeth apart {100 * share:.1f} %"
+            )
+        rows = self.summary()
+        names = [r["component"] + (f".{r['part']}" if r["part"] else "") for r in rows]
+        width = max([len("output")] + [len(r["kind"]) + 1 + len(n) for r, n in zip(rows, names)])
+        heads = ("mean", "RMS dyn", "peak dyn", "at 1x mesh")
+        lines.append(f"{'output':<{width}}" + "".join(f"  {h:>11}" for h in heads))
+        for r, n in zip(rows, names):
+            label = f"{r['kind']} {n}"
+            lines.append(
+                f"{label:<{width}}  {r['mean']:>11.4g}  {r['rms']:>11.4g}  {r['peak']:>11.4g}  "
+                f"{r['harmonics'][0]:>11.4g}"
+            )
+        return "\n".join(lines)
+
+    def __str__(self) -> str:
+        return self.table()
 
     def output(self, kind: str, component: str, part: str | None = None) -> np.ndarray:
         """One output over time, shape ``(n_t,)``."""
@@ -537,7 +581,16 @@ class Simulation:
     def to_dict(self, series: bool = True) -> dict:
         """The run as plain JSON data: its :meth:`summary`, and with ``series`` the
         time series of every output but the displacements and their spectra over the
-        window."""
+        window (``geartrain simulate --json`` prints it without, ``--series`` with).
+
+        Parameters
+        ----------
+        series : bool
+
+        Returns
+        -------
+        dict
+        """
         out = {
             "train": self.train,
             "input": self.input,
@@ -1090,8 +1143,8 @@ def _recover(model: _Model, hz, t, u, ud, q, v, states):
     return y, contact
 
 
-@dataclass
-class SweepResult:
+@dataclass(repr=False)
+class SweepResult(Result):
     """A speed sweep up and then down (:func:`simulate_sweep`).
 
     Attributes
@@ -1109,6 +1162,8 @@ class SweepResult:
     periods : int
         Mesh periods simulated at each speed.
     units : str
+
+    Every value is real. ``print()`` shows the RMS force up and down per speed.
     """
 
     train: str
@@ -1121,6 +1176,38 @@ class SweepResult:
     periods: int
     units: str = "SI"
 
+    drawer: ClassVar[str] = "sweep"
+    arrays: ClassVar[tuple[str, ...]] = ("speeds_rpm",)
+
+    def _title(self) -> str:
+        n = self.speeds_rpm
+        return (
+            f"{self.train!r}, {self.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds, up "
+            f"and down), meshes {', '.join(self.up)}, {self.periods} periods each, units "
+            f"{self.units}"
+        )
+
+    def summary(self) -> str:
+        """Per speed and mesh: the RMS dynamic mesh force speeding up and slowing down,
+        and the fraction of the time the teeth were apart.
+
+        Returns
+        -------
+        str
+        """
+        heads = ["rpm"]
+        for m in self.up:
+            heads += [f"{m} RMS up", f"{m} RMS down", f"{m} apart up", f"{m} apart down"]
+        rows = []
+        for i, n in enumerate(self.speeds_rpm):
+            row = [f"{n:.6g}"]
+            for m in self.up:
+                row += [f"{self.up[m]['rms'][i]:.4g}", f"{self.down[m]['rms'][i]:.4g}"]
+                row += [f"{self.up[m]['loss'][i]:.1%}", f"{self.down[m]['loss'][i]:.1%}"]
+            rows.append(row)
+        head = f"{self.train}: speed sweep of {self.input!r}; forces in {self.units}"
+        return head + "\n" + table(heads, rows, left=())
+
     def hysteresis(self, mesh: str, what: str = "rms") -> np.ndarray:
         """``up - down`` of the RMS (or ``"peak"``) dynamic force of ``mesh``, per speed:
         nonzero where the two sweeps are on different branches (the jump)."""
@@ -1131,7 +1218,12 @@ class SweepResult:
         return self.up[mesh][what] - self.down[mesh][what]
 
     def to_dict(self) -> dict:
-        """Plain JSON data."""
+        """Plain JSON data.
+
+        Returns
+        -------
+        dict
+        """
 
         def lists(d):
             return {m: {k: v.tolist() for k, v in x.items()} for m, x in d.items()}
@@ -1156,18 +1248,33 @@ class SweepResult:
             "periods": self.periods,
         }
 
-    def plot(self, mesh: str, *, ax=None, what: str = "rms"):
-        """The up- and down-sweep's dynamic mesh force against speed (matplotlib)."""
-        import matplotlib.pyplot as plt
+    def plot(
+        self, mesh: str | None = None, *, ax=None, path=None, overwrite: bool = False, what="rms"
+    ):
+        """The up- and down-sweep's dynamic mesh force against speed
+        (:func:`~geartrain.views.plotting.plot_sweep`).
 
-        if ax is None:
-            _, ax = plt.subplots(figsize=(6, 4))
-        ax.plot(self.speeds_rpm, self.up[mesh][what], "o-", ms=3, label="speed up")
-        ax.plot(self.speeds_rpm, self.down[mesh][what], "s--", ms=3, label="speed down")
-        ax.set_xlabel(f"speed of {self.input} (rpm)")
-        ax.set_ylabel(f"{what} dynamic mesh force of {mesh}")
-        ax.legend()
-        return ax
+        Parameters
+        ----------
+        mesh : str, optional
+            The mesh drawn (default: the first).
+        ax : matplotlib.axes.Axes, optional
+        path : str or Path, optional
+            Also save it there (atomically).
+        overwrite : bool
+            Replace an existing ``path``.
+        what : {"rms", "peak", "loss"}
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        if mesh is not None and mesh not in self.up:
+            raise TopologyError(f"sweep: no mesh {mesh!r} (meshes: {list(self.up)})")
+        if what not in ("rms", "peak", "loss"):
+            raise ParameterError(f"sweep: what must be 'rms', 'peak' or 'loss', got {what!r}")
+        mesh = next(iter(self.up)) if mesh is None else mesh
+        return super().plot(ax=ax, path=path, overwrite=overwrite, mesh=mesh, what=what)
 
 
 def _check_speeds(train, rpm) -> np.ndarray:

@@ -25,11 +25,12 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
 from geartrain.analysis.campbell import speed_range
+from geartrain.analysis.results import Result, table
 from geartrain.errors import ParameterError
 from geartrain.numeric.parametric import VARIATION
 
@@ -85,8 +86,8 @@ class Region:
         )
 
 
-@dataclass
-class Stability:
+@dataclass(repr=False)
+class Stability(Result):
     """Floquet stability against input speed (:func:`stability`).
 
     Attributes
@@ -117,6 +118,10 @@ class Stability:
         The train's unit system (:mod:`geartrain.quantities.units`).
     damped : bool
         Whether any damping acts (a modal ratio > 0, or element damping in the train).
+
+    ``multipliers`` are complex, ``max_multiplier`` their real largest modulus.
+    ``print()`` shows what ``geartrain stability`` prints (:meth:`summary`),
+    :meth:`to_dict` its ``--json``; ``units`` is :attr:`system`.
     """
 
     train: str
@@ -135,6 +140,54 @@ class Stability:
     accuracy: float = 0.0
     system: str = ""
     damped: bool = True
+
+    drawer: ClassVar[str] = "stability"
+    arrays: ClassVar[tuple[str, ...]] = (
+        "speeds_rpm",
+        "multipliers",
+        "max_multiplier",
+        "unstable",
+        "natural_frequencies_hz",
+    )
+
+    @property
+    def units(self) -> str:
+        """The train's unit system (:attr:`system`)."""
+        return self.system
+
+    def _title(self) -> str:
+        n = self.speeds_rpm
+        return (
+            f"{self.train!r}, {self.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), "
+            f"{len(self.regions)} unstable region(s), largest multiplier "
+            f"{self.max_multiplier.max():.6g}"
+        )
+
+    def summary(self) -> str:
+        """What ``geartrain stability`` prints: the sweep, the damping, the method and
+        the largest multiplier, then one line per unstable region (its speeds, modes,
+        type and peak).
+
+        Returns
+        -------
+        str
+        """
+        n = self.speeds_rpm
+        damp = "element damping" if self.damping is None else f"modal damping {self.damping:g}"
+        if not self.damped:
+            damp = "undamped (no --damping, no element damping)"
+        lines = [
+            f"{self.train}: {self.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), {damp}; "
+            f"{self.method}; largest multiplier {self.max_multiplier.max():.6g}"
+        ]
+        if not self.regions:
+            lines.append("stable at every speed (no multiplier outside the unit circle)")
+        for g in self.regions:
+            lines.append(
+                f"unstable {g.rpm_from:10.6g} - {g.rpm_to:<10.6g} rpm  {g.text()}, "
+                f"|mu| up to {g.peak_multiplier:.5g} at {g.peak_rpm:.6g} rpm"
+            )
+        return "\n".join(lines)
 
     def to_dict(self) -> dict:
         """Plain data (JSON), the contract: ``speeds_rpm``, ``mesh_frequency_hz`` (``{mesh:
@@ -173,15 +226,26 @@ class Stability:
             },
         }
 
-    def plot(self, **kwargs):
-        """The figure: :func:`plot_stability` (``path``, ``overwrite``, ``ax``)."""
-        from geartrain.analysis.results import draw
+    def plot(self, ax=None, path=None, overwrite: bool = False):
+        """The figure: :func:`~geartrain.views.stability.plot_stability`.
 
-        return draw("stability", self, **kwargs)
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+        path : str or Path, optional
+            Also save it there (atomically).
+        overwrite : bool
+            Replace an existing ``path``.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        return super().plot(ax=ax, path=path, overwrite=overwrite)
 
 
-@dataclass
-class StabilityChart:
+@dataclass(repr=False)
+class StabilityChart(Result):
     """A stability chart over input speed and one more parameter (:func:`stability_chart`).
 
     Attributes
@@ -200,6 +264,11 @@ class StabilityChart:
         ``peak_rpm``, ``peak_multiplier``.
     natural_frequencies_hz : ndarray (V, n)
     method : str
+    units : str
+        The train's unit system.
+
+    Every value is real (multiplier moduli). ``print()`` shows the regions
+    (:meth:`summary`).
     """
 
     train: str
@@ -212,9 +281,59 @@ class StabilityChart:
     regions: list[dict]
     natural_frequencies_hz: np.ndarray
     method: str = ""
+    units: str = ""
+
+    drawer: ClassVar[str] = "stability_chart"
+    arrays: ClassVar[tuple[str, ...]] = (
+        "values",
+        "speeds_rpm",
+        "max_multiplier",
+        "unstable",
+        "natural_frequencies_hz",
+    )
+
+    def _title(self) -> str:
+        n = self.speeds_rpm
+        return (
+            f"{self.train!r}, {self.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds) by "
+            f"{self.parameter} ({len(self.values)} values), {len(self.regions)} unstable "
+            "region(s)"
+        )
+
+    def summary(self) -> str:
+        """The chart's size and a table of its unstable regions (their extent in speed
+        and in the parameter, modes, type and peak).
+
+        Returns
+        -------
+        str
+        """
+        head = (
+            f"{self.train}: stability chart over {self.parameter} and the speed of "
+            f"{self.input!r}; {self.method}; largest multiplier {self.max_multiplier.max():.6g}"
+        )
+        if not self.regions:
+            return head + "\nstable everywhere on the chart"
+        rows = [
+            [
+                f"{r['rpm_from']:.6g}-{r['rpm_to']:.6g}",
+                f"{r['value_from']:.6g}-{r['value_to']:.6g}",
+                " + ".join(map(str, r["modes"])),
+                str(r["type"]),
+                f"{r.get('peak_multiplier', float('nan')):.5g}",
+            ]
+            for r in self.regions
+        ]
+        heads = ["rpm", self.parameter, "modes", "type", "peak |mu|"]
+        return head + "\n" + table(heads, rows, left=(0, 1, 2, 3))
 
     def to_dict(self) -> dict:
-        """Plain data (JSON): every attribute, arrays as lists."""
+        """Plain data (JSON): every attribute, arrays as lists, and ``units``.
+
+        Returns
+        -------
+        dict
+        """
         return {
             "train": self.train,
             "input": self.input,
@@ -226,13 +345,34 @@ class StabilityChart:
             "regions": list(self.regions),
             "natural_frequencies_hz": self.natural_frequencies_hz.tolist(),
             "method": self.method,
+            "units": {
+                "system": self.units,
+                "speeds_rpm": "rpm of the input body",
+                "rpm_from": "rpm of the input body",
+                "rpm_to": "rpm of the input body",
+                "peak_rpm": "rpm of the input body",
+                "natural_frequencies_hz": "Hz (the mean, time-invariant system's)",
+                "max_multiplier": "1 (modulus of the Floquet multiplier over one period)",
+                "values": "the varied parameter's own unit in the train's system",
+            },
         }
 
-    def plot(self, **kwargs):
-        """The figure: :func:`plot_stability_chart` (``path``, ``overwrite``, ``ax``)."""
-        from geartrain.analysis.results import draw
+    def plot(self, ax=None, path=None, overwrite: bool = False):
+        """The figure: :func:`~geartrain.views.stability.plot_stability_chart`.
 
-        return draw("stability_chart", self, **kwargs)
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+        path : str or Path, optional
+            Also save it there (atomically).
+        overwrite : bool
+            Replace an existing ``path``.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        return super().plot(ax=ax, path=path, overwrite=overwrite)
 
 
 # --------------------------------------------------------------------- checks
@@ -592,6 +732,7 @@ def stability_chart(
         regions=regions,
         natural_frequencies_hz=np.array([np.sqrt(ms.omega2) / (2 * np.pi) for ms in systems]),
         method=F.method,
+        units=train.units,
     )
 
 

@@ -25,13 +25,14 @@ from __future__ import annotations
 import sys
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
 from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.harmonic import HarmonicAnalysis, _vector_lines, output_channels
 from geartrain.analysis.response import Response, frequency_grid
+from geartrain.analysis.results import Result, draw, table
 from geartrain.components import KINDS
 from geartrain.errors import GearTrainError, ParameterError, TopologyError, warn
 from geartrain.model.train import GearTrain
@@ -138,8 +139,8 @@ def _normalise_case(train: GearTrain, name: str, changes: Mapping, cache: dict) 
     return out
 
 
-@dataclass
-class StudyResult:
+@dataclass(repr=False)
+class StudyResult(Result):
     """What a study computed, by case.
 
     Attributes
@@ -152,6 +153,14 @@ class StudyResult:
         run was reduced.
     reduced : ndarray or None
         ``reduce(response)`` of every case, when the run asked for it.
+    info : dict
+        How it was computed (train, cases, chunks).
+    units : str
+        The base train's unit system.
+
+    The response's values are complex (:class:`Response`); ``frequencies_hz`` real.
+    ``print()`` shows each case's lowest flexible frequency and peak summed bearing
+    force (:meth:`summary`).
     """
 
     names: list[str]
@@ -159,6 +168,69 @@ class StudyResult:
     response: Response | None = None
     reduced: np.ndarray | None = None
     info: dict = field(default_factory=dict)
+    units: str = ""
+
+    drawer: ClassVar[str] = "spectra"
+    arrays: ClassVar[tuple[str, ...]] = ("frequencies_hz", "reduced")
+
+    def _title(self) -> str:
+        kept = (
+            f"response {self.response.values.shape}"
+            if self.response is not None
+            else "reduced"
+            if self.reduced is not None
+            else "modes only"
+        )
+        train = self.info.get("train", "")
+        return f"{train!r}, {len(self.names)} cases; {kept}; units {self.units or '?'}"
+
+    def summary(self) -> str:
+        """A table of the cases: the lowest flexible natural frequency and, with a kept
+        response, the peak of the summed bearing force (magnitude) and its frequency.
+
+        Returns
+        -------
+        str
+        """
+        r = self.response
+        forces = r is not None and bool(r.components("bearing_force"))
+        heads = ["case", "lowest flexible (Hz)"]
+        if forces:
+            heads += ["peak summed bearing force", "at (Hz)"]
+            total = r.bearing_force_sum()
+        rows = []
+        for i, name in enumerate(self.names):
+            f = self.frequencies_hz[i]
+            flexible = f[f > 0]
+            row = [str(name), f"{flexible.min():.6g}" if flexible.size else "-"]
+            if forces:
+                j = int(np.argmax(total[i]))
+                row += [f"{total[i, j]:.5g}", f"{r.frequency_hz[j]:.6g}"]
+            rows.append(row)
+        unit = f"; bearing forces in {r.unit('bearing_force')}" if forces else ""
+        head = f"{self.info.get('train', '')}: study of {len(self.names)} cases{unit}"
+        return head + "\n" + table(heads, rows)
+
+    def to_dict(self) -> dict:
+        """Plain data (JSON-ready).
+
+        Returns
+        -------
+        dict
+            ``train``, ``names``, ``frequencies_hz`` (cases x modes), ``response`` (its
+            :meth:`Response.to_dict`, one list per case, or None), ``reduced`` (or
+            None) and ``units``.
+        """
+        response = None if self.response is None else self.response.to_dict()
+        return {
+            "train": self.info.get("train", ""),
+            "names": [str(n) for n in self.names],
+            "frequencies_hz": np.asarray(self.frequencies_hz).tolist(),
+            "response": response,
+            "reduced": None if self.reduced is None else np.asarray(self.reduced).tolist(),
+            "units": {"system": self.units, "frequencies_hz": "Hz"}
+            | ({} if response is None else {"response": response["units"]}),
+        }
 
     def case(self, name: str) -> Response:
         """The response of one case."""
@@ -172,18 +244,42 @@ class StudyResult:
 
     def plot(
         self,
-        quantity: Callable[[Response], np.ndarray],
+        quantity: Callable[[Response], np.ndarray] | None = None,
         *,
-        ylabel: str,
+        ylabel: str | None = None,
         title: str = "",
         ax=None,
         path=None,
         overwrite: bool = False,
     ):
         """Overlay ``quantity(response)`` (e.g. ``lambda r: r.bearing_force("p1")``) of every
-        case on log axes, labelled by case name."""
-        from geartrain.analysis.results import draw
+        case on log axes, labelled by case name.
 
+        Parameters
+        ----------
+        quantity : callable, optional
+            A real curve of a case's :class:`Response` (default: the summed bearing
+            force, a magnitude).
+        ylabel : str, optional
+            Default: the summed bearing force's unit, without ``quantity``.
+        title : str
+        ax : matplotlib.axes.Axes, optional
+        path : str or Path, optional
+            Also save it there (atomically).
+        overwrite : bool
+            Replace an existing ``path``.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        if self.response is None:
+            raise ParameterError("this study kept no responses (reduce=... or no frequencies)")
+        if quantity is None:
+            quantity = Response.bearing_force_sum
+            ylabel = ylabel or f"summed bearing force, {self.response.unit('bearing_force')}"
+        if ylabel is None:
+            raise ParameterError("plot(quantity, ylabel=...): name the quantity's axis")
         f = self.response.frequency_hz
         curves = {n: (f, quantity(self.case(n))) for n in self.names}
         return draw(
@@ -394,18 +490,23 @@ class Study:
         freq = np.concatenate([r[0] for r in results])
         names = [n for n, _ in self.cases]
         info = {"train": self.base.name, "cases": len(names), "chunks": len(pieces)}
+        units = self.base.units
         if f.size == 0:
-            return StudyResult(names, freq, info=info)
+            return StudyResult(names, freq, info=info, units=units)
         if reduce is not None:
             return StudyResult(
-                names, freq, reduced=np.concatenate([r[2] for r in results]), info=info
+                names,
+                freq,
+                reduced=np.concatenate([r[2] for r in results]),
+                info=info,
+                units=units,
             )
         values = np.concatenate([r[1] for r in results])
         lines = _vector_lines(
             element_groups(self.base, _overrides(self.base, self.cases, self.excitation))
         )
         response = Response(f, results[0][3], values, info, lines, self.base.units)
-        return StudyResult(names, freq, response, info=info)
+        return StudyResult(names, freq, response, info=info, units=units)
 
     def _default_chunk(self, n_f: int, outputs) -> int:
         """Cases whose batched response (complex, ``n_f`` by the requested outputs) fills

@@ -70,6 +70,18 @@ ENTRY_TOL = 1e-12
 DIAGNOSE_MAX_DOFS = 1000
 
 
+#: The units of ``geartrain speeds --json`` (:meth:`Speeds.to_dict`), by key.
+SPEEDS_UNITS = {
+    "input_rpm": "rpm (revolutions per minute), signed: positive counter-clockwise seen from +z",
+    "speeds_rpm": "rpm, signed in the common sense (positive counter-clockwise seen from +z)",
+    "ratios": "n_body / n_input, signed, dimensionless",
+    "frequency_hz": "Hz (null: no teeth given on the mesh)",
+    "frame_rpm": "rpm, signed: the speed of the mesh's line of centres (its carrier's; "
+    "0 between fixed axes)",
+    "teeth": "teeth of each end, driver first (0: not given)",
+}
+
+
 @dataclass
 class Speeds:
     """The steady rotation of a train driven at one speed (:func:`speeds`).
@@ -96,6 +108,8 @@ class Speeds:
         Each mesh's teeth, end by end (0: not given).
     ratios : dict of str to float
         Every body's signed speed ratio to the input, ``n_body / n_input``.
+    units : str
+        The train's unit system (every value here is in rpm, Hz or dimensionless).
     """
 
     train: str
@@ -107,6 +121,7 @@ class Speeds:
     ratio_from: dict[str, str] = field(default_factory=dict)
     teeth: dict[str, list[int]] = field(default_factory=dict)
     ratios: dict[str, float] = field(default_factory=dict)
+    units: str = ""
 
     def __getitem__(self, body: str) -> float:
         """The speed of ``body``, rpm."""
@@ -119,7 +134,13 @@ class Speeds:
     def to_dict(self) -> dict:
         """Plain data (JSON): ``train``, ``input``, ``input_rpm``, ``speeds_rpm`` and
         ``ratios`` (by body), and ``meshes`` (by mesh: ``frequency_hz``, None without
-        teeth; ``frame_rpm``; ``ratio_from``; ``teeth``)."""
+        teeth; ``frame_rpm``; ``ratio_from``; ``teeth``), and ``units``: what
+        ``geartrain speeds --json`` prints.
+
+        Returns
+        -------
+        dict
+        """
         return {
             "train": self.train,
             "input": self.input,
@@ -135,6 +156,7 @@ class Speeds:
                 }
                 for m in self.mesh_hz
             },
+            "units": {"system": self.units, **SPEEDS_UNITS},
         }
 
 
@@ -653,6 +675,7 @@ def speeds(train: GearTrain, input: str, rpm: float, *, check: bool = True) -> S
     ratio.update({b: float(x) for b, x in zip(live, unit)})
     # (+ 0.0: a held body turns at 0, not at -0, when the input turns negative)
     out = Speeds(train.name, input, rpm, {b: r * rpm + 0.0 for b, r in ratio.items()})
+    out.units = train.units
     out.ratios = ratio
     # the whole motion at unit input speed: its translations carry the planets round
     coef, *_ = np.linalg.lstsq(N[theta], unit, rcond=None)
