@@ -161,7 +161,7 @@ def test_frf_json_carries_units(capsys):
     assert main(["frf", "model-c", "--points", "20", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     r = gt.frf(gt.models.model_c(), (10.0, 20000.0, 20), damping=0.01)
-    quantities = set(r.to_dict())
+    quantities = set(r.to_dict()) - {"units"}
     assert quantities | {"units"} == set(out)  # keys only added, none renamed
     units = out["units"]
     assert quantities <= set(units), "every quantity key names its unit"

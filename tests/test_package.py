@@ -68,7 +68,8 @@ def test_cli_frf_json_schema(capsys):
     f = out["frequency_hz"]
     assert len(f) == 50 and f[0] == 10.0 and abs(f[-1] - 20000) < 1e-9
     assert set(out["bearing_force"]) == {"p1", "g1", "p2", "g2"}
-    assert set(out["bearing_force"]["p1"]) == {"loa", "oloa", "magnitude"}
+    # the thesis models' parts, and the global x and y every gear has (issue 21)
+    assert set(out["bearing_force"]["p1"]) == {"loa", "oloa", "magnitude", "x", "y"}
     assert set(out["mesh_force"]) == set(out["dte"]) == {"p1-g1", "p2-g2"}
     total = [
         sum(out["bearing_force"][g]["magnitude"][i] for g in out["bearing_force"])

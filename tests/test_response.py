@@ -381,4 +381,4 @@ def test_unknown_output_messages_say_what_is_unknown():
     with pytest.raises(gt.TopologyError) as err:
         r.bearing_force("zz")
     assert "'zz'" in str(err.value) and "part" not in str(err.value)
-    assert repr(r).endswith("modal>")
+    assert repr(r).splitlines()[0].endswith("modal>")

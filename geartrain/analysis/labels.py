@@ -335,5 +335,31 @@ def describe_modes(train, modes: Modes) -> dict:
     }
 
 
-# Modes describe themselves through this service (labels import modes, not back)
+def planetary_set_lines(sets: list[dict]) -> list[str]:
+    """One line of text per planetary set of :func:`planetary_sets` (as ``geartrain
+    modes`` prints them above its table).
+
+    Parameters
+    ----------
+    sets : list of dict
+
+    Returns
+    -------
+    list of str
+    """
+    lines = []
+    for s in sets:
+        parts = ", ".join(f"{k} {s[k]}" for k in ("sun", "ring") if s[k]) or "no sun or ring"
+        how = (
+            "modes labelled by family (rotational, translational, planet)"
+            if s["families"]
+            else f"modes labelled by energy: {s['broken']}"
+        )
+        n = len(s["planets"])
+        lines.append(f"planetary set on {s['carrier']}: {n} planets, {parts}; {how}")
+    return lines
+
+
+# Modes describe themselves through these services (labels import modes, not back)
 provide("describe_modes", describe_modes)
+provide("planetary_set_lines", planetary_set_lines)

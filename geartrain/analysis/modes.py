@@ -308,16 +308,8 @@ class Modes(Result):
             f"{self.train}: {len(self.dofs)} DOF{extra if reduced else ''}, "
             f"{self.n_rigid} rigid-body mode(s)"
         ]
-        for s in self._described.get("planetary_sets", []):
-            parts = ", ".join(f"{k} {s[k]}" for k in ("sun", "ring") if s[k]) or "no sun or ring"
-            how = (
-                "modes labelled by family (rotational, translational, planet)"
-                if s["families"]
-                else f"modes labelled by energy: {s['broken']}"
-            )
-            lines.append(
-                f"planetary set on {s['carrier']}: {len(s['planets'])} planets, {parts}; {how}"
-            )
+        if self._described.get("planetary_sets"):
+            lines += use("planetary_set_lines")(self._described["planetary_sets"])
         labels = self.labels
         head = f"{'mode':>4}  {'frequency (Hz)':>14}  "
         head += f"{'label':<52}  " if labels is not None else ""

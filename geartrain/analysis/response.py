@@ -194,7 +194,7 @@ class Response(Result):
         method = self.info.get("method")
         return (
             f"{self.info.get('train', '')!r}: {len(f)} points, {span}{cases}; "
-            f"{shown}{f'; {method}' if method else ''}; units {self.units or '?'}"
+            f"{shown}; units {self.units or '?'}{f'; {method}' if method else ''}"
         )
 
     def peaks(self) -> str:
