@@ -238,7 +238,7 @@ def test_json_keys_are_the_contract(model_c, capsys):
     assert out["gyroscopic"] is False
     d = gt.campbell(model_c, input="driver", rpm=(0, 6000, 7)).to_dict()
     assert json.loads(json.dumps(d))["crossings"] == out["crossings"]
-    assert set(out) - set(d) == {"units"}
+    assert json.loads(json.dumps(d)) == out  # the JSON is to_dict(), units included
 
 
 # ---------------------------------------------------------------- bad input

@@ -565,8 +565,7 @@ def test_cli_speeds_json(capsys):
     units = out["units"]
     assert units["system"] == "m-N-s" and units["frequency_hz"].startswith("Hz")
     assert {"input_rpm", "speeds_rpm", "ratios", "frame_rpm", "teeth"} <= set(units)
-    del out["units"]
-    assert out == json.loads(json.dumps(s.to_dict()))  # the JSON is to_dict(), and units
+    assert out == json.loads(json.dumps(s.to_dict()))  # the JSON is to_dict(), units included
 
 
 def test_cli_speeds_json_has_null_without_teeth(capsys):
