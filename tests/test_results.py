@@ -9,6 +9,7 @@ share a line of action).
 
 from __future__ import annotations
 
+import dataclasses
 import inspect
 import json
 import warnings
@@ -171,8 +172,8 @@ def test_modes_table_labels_every_mode():
     assert len(rows) == len(modes)
     for row, label, f in zip(rows, label_modes(c, modes), modes.frequencies_hz):
         assert label.text in row and f"{f:.1f}" in row
-    # modes of a bare assembled system know no train: no label column, still a table
-    bare = modes_of_system(assemble(c))
+    # modes of a system that knows no train: no label column, still a table
+    bare = modes_of_system(dataclasses.replace(assemble(c), train=None))
     assert bare.labels is None and "label" not in str(bare).splitlines()[1]
     assert "labels" not in bare.to_dict() and bare.to_dict()["dofs"] == modes.dofs
 

@@ -322,8 +322,9 @@ class Modes(Result):
 
 
 def of_train(result, train):
-    """``result`` (modes of ``train``) with the train's name and unit system, and a copy
-    of the train for the labels its :meth:`~Result.to_dict` and table show.
+    """``result`` (modes of ``train``) with the train's name and unit system, and its
+    frozen snapshot (:meth:`GearTrain.snapshot`) for the labels its
+    :meth:`~Result.to_dict` and table show.
 
     Parameters
     ----------
@@ -336,7 +337,7 @@ def of_train(result, train):
     """
     result.train = train.name
     result.units = train.units
-    result._source = train.copy()  # the labels describe the train as it was solved
+    result._source = train.snapshot()  # frozen: the labels describe the train as solved
     return result
 
 
@@ -496,7 +497,8 @@ def _warn_unresolved(lam: np.ndarray, rigid: np.ndarray, rigid_tol: float) -> No
 def modes_of_system(system: System, rigid_tol: float = RIGID_TOL) -> Modes:
     """Modal analysis of an assembled (unbatched) system."""
     lam, shapes, rigid = eigensolution(system, rigid_tol)
-    return Modes(list(system.dofs), lam, shapes, rigid, system.M, system.K, train=system.name)
+    modes = Modes(list(system.dofs), lam, shapes, rigid, system.M, system.K, train=system.name)
+    return modes if system.train is None else of_train(modes, system.train)
 
 
 def modal_analysis(train: GearTrain, rigid_tol: float = RIGID_TOL) -> Modes:
@@ -509,9 +511,9 @@ def modal_analysis(train: GearTrain, rigid_tol: float = RIGID_TOL) -> Modes:
     >>> m.n_rigid, round(float(m.frequencies_hz[-1]))
     (1, 7704)
     """
-    from geartrain.numeric.assembly import assemble
+    from geartrain.numeric.assembly import prepare
 
-    return of_train(modes_of_system(assemble(train), rigid_tol), train)
+    return modes_of_system(prepare(train), rigid_tol)
 
 
 provide("modes", modal_analysis)

@@ -543,7 +543,8 @@ def modes_at_speed(
         from geartrain.errors import TopologyError
 
         raise TopologyError(f"modes at speed: train {train.name!r}: unknown input body {input!r}")
-    return of_train(solve_at(prepare(train, input, rigid_tol, check=rpm != 0), rpm), train)
+    problem = prepare(train, input, rigid_tol, check=rpm != 0)
+    return of_train(solve_at(problem, rpm), problem.system.train)
 
 
 provide("modes_at_speed", modes_at_speed)
