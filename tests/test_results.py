@@ -330,3 +330,12 @@ def test_time_varying_runup_bearing_force_keys():
     for g, parts in r.to_dict()["bearing_force"].items():
         _check_parts(parts, True, g)
         assert parts["magnitude"] == parts["total"]
+
+
+def test_periodic_state_bearing_force_keys():
+    r = made("PeriodicResponse")
+    out = r.to_dict()["bearing_force"]
+    assert set(out) == {"p", "g"}
+    for g, parts in out.items():
+        _check_parts(parts, False, g)  # its lines carry no line of action: x and y
+        np.testing.assert_array_equal(parts["magnitude"], r.bearing_force(g))

@@ -320,7 +320,9 @@ class PeriodicResponse(Result):
         ``{"kind", "component", "part", "amplitude", "phase_deg"}`` (``y = amplitude
         cos(2 pi f t + phase)``), with ``train``, ``input``, ``rpm``, ``fundamental_hz``,
         ``mesh_hz``, ``harmonics``, ``truncation_error``, ``tol``, ``damping`` and
-        ``units``.
+        ``units``; ``bearing_force`` (``{gear: {"x", "y", "magnitude": [...]}}``, the
+        amplitude of each part at every line, as every JSON with bearing forces has
+        them), when bearing forces are reported.
 
         Returns
         -------
@@ -352,6 +354,7 @@ class PeriodicResponse(Result):
             "tol": self.tol,
             "damping": self.damping,
             "outputs": outs,
+            **self._bearing_forces(),
             "units": {
                 "system": self.units,
                 "frequency_hz": "Hz",
@@ -359,8 +362,22 @@ class PeriodicResponse(Result):
                 "orders": "1 (frequency / fundamental_hz)",
                 "amplitude": f"the output's unit in [{self.units}] (forces, lengths, radians)",
                 "phase_deg": "degrees, y = amplitude cos(2 pi f t + phase)",
-            },
+            }
+            | ({"bearing_force": self.spectrum.unit("bearing_force")} if self._gears() else {}),
         }
+
+    def _gears(self) -> list[str]:
+        return self.spectrum.components("bearing_force")
+
+    def _bearing_forces(self) -> dict:
+        """``{"bearing_force": {gear: {part: amplitudes}}}`` (x, y, loa and oloa where
+        known, and the magnitude) at every line, or nothing without bearing forces."""
+        out = {}
+        for g in self._gears():
+            parts = {p: v.tolist() for p, v in self.spectrum.bearing_force_parts(g).items()}
+            parts["magnitude"] = self.spectrum.bearing_force(g).tolist()
+            out[g] = parts
+        return {"bearing_force": out} if out else {}
 
 
 class HillSystem:
