@@ -13,8 +13,10 @@ import tempfile
 import warnings
 from pathlib import Path
 
+from geartrain.analysis.campbell import CAMPBELL_UNITS  # noqa: F401  (its JSON units, kept here)
 from geartrain.errors import GearTrainError
 from geartrain.model.train import GearTrain
+from geartrain.numeric.kinematics import SPEEDS_UNITS  # noqa: F401  (its JSON units, kept here)
 from geartrain.thesis.models import BUILTIN
 
 

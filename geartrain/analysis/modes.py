@@ -204,7 +204,7 @@ class Modes(Result):
 
     drawer: ClassVar[str] = "frequencies"
     arrays: ClassVar[tuple[str, ...]] = ("frequencies_hz", "omega2", "rigid", "shapes", "M", "K")
-    #: The train the modes are of (a copy, for the labels), when known.
+    #: The train the modes are of (its frozen snapshot, for the labels), when known.
     _source = None
 
     @property

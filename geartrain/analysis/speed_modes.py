@@ -133,7 +133,7 @@ class SpeedModes(Result):
 
     drawer: ClassVar[str] = "frequencies"
     arrays: ClassVar[tuple[str, ...]] = ("frequencies_hz", "whirl", "growth", "shapes", "M", "K")
-    #: The train (a copy), for the modes at rest and their labels, when known.
+    #: The train (its frozen snapshot), for the modes at rest and their labels, when known.
     _source = None
 
     @property
