@@ -143,7 +143,9 @@ def test_loa_of_a_gear_with_two_lines_of_action_names_them():
     np.testing.assert_allclose(np.hypot(abs(loa), abs(oloa)), r.bearing_force("g1"), rtol=1e-12)
     d = r.to_dict()
     assert set(d["bearing_force"]["p"]) == {"x", "y", "magnitude"}
-    assert set(d["bearing_force"]["g1"]) == {"loa", "oloa", "magnitude"}
+    # every gear has x, y and magnitude; loa and oloa are added where its meshes share
+    # one line of action (issue 21: a script need not branch per gear)
+    assert set(d["bearing_force"]["g1"]) == {"x", "y", "loa", "oloa", "magnitude"}
     json.dumps(d, allow_nan=False)
 
 
@@ -151,7 +153,9 @@ def test_response_object(tmp_path):
     s = gt.Study(gt.models.model_b(), {"I": {}, "II": {"friction": 0.15}})
     r = s.run((10, 20000, 40)).response
     text = repr(r)
-    assert len(text) < 200 and "2 cases" in text and "40 points" in text
+    # a few lines (issue 21: what it is, its sizes, how to get the arrays)
+    assert len(text) < 2000 and len(text.splitlines()) <= 5
+    assert "2 cases" in text and "40 points" in text and "values (2, 40, " in text
     d = r.to_dict()
     assert np.shape(d["bearing_force"]["p1"]["magnitude"]) == (2, 40)
     path = tmp_path / "study.csv"

@@ -237,5 +237,5 @@ class Result:
         lines = [f"<{type(self).__name__}: {self._title()}>"]
         if sized:
             lines.append("  arrays: " + ", ".join(sized))
-        lines.append("  print() or .summary(): the table; .to_dict(): plain data (JSON); .plot()")
+        lines.append("  print(): its table; .to_dict(): plain data (JSON); .plot(): a figure")
         return "\n".join(lines)
