@@ -233,7 +233,7 @@ class SpeedModes(Result):
 @dataclass
 class SpeedProblem:
     """A train prepared for modes at many speeds: the static solution and the reduced,
-    mass-scaled matrices (:func:`prepare`)."""
+    mass-scaled matrices (:func:`speed_problem`)."""
 
     train_name: str
     input: str
@@ -255,7 +255,7 @@ class SpeedProblem:
         return self.Kt - w**2 * self.KOt, w * self.Gt
 
 
-def prepare(
+def speed_problem(
     train: GearTrain,
     input: str,
     rigid_tol: float = RIGID_TOL,
@@ -379,7 +379,7 @@ def speed_frequencies(problem: SpeedProblem, speeds_rpm) -> np.ndarray:
     Parameters
     ----------
     problem : SpeedProblem
-        From :func:`prepare`.
+        From :func:`speed_problem`.
     speeds_rpm : array_like (n_speeds,)
 
     Returns
@@ -538,12 +538,15 @@ def modes_at_speed(
     >>> t = gt.load("examples/planetary_3.toml")  # doctest: +SKIP
     >>> m = gt.modes_at_speed(t, input="s1.carrier", rpm=3000)  # doctest: +SKIP
     """
+    from geartrain.numeric.assembly import frozen
+
+    train = frozen(train)  # read once: a prepared system or a snapshot
     rpm = check_speed(rpm)
     if not isinstance(input, str) or input not in train.bodies:
         from geartrain.errors import TopologyError
 
         raise TopologyError(f"modes at speed: train {train.name!r}: unknown input body {input!r}")
-    problem = prepare(train, input, rigid_tol, check=rpm != 0)
+    problem = speed_problem(train, input, rigid_tol, check=rpm != 0)
     return of_train(solve_at(problem, rpm), problem.system.train)
 
 
