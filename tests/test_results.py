@@ -339,3 +339,20 @@ def test_periodic_state_bearing_force_keys():
     for g, parts in out.items():
         _check_parts(parts, False, g)  # its lines carry no line of action: x and y
         np.testing.assert_array_equal(parts["magnitude"], r.bearing_force(g))
+
+
+def test_simulation_bearing_force_keys():
+    t = _varying()
+    t.set("p-g", "ste", 1e-6)
+    s = _quiet(lambda: gt.simulate(t, 0.02, input="p", rpm=2000.0))
+    out = s.to_dict(series=False)["bearing_force"]
+    assert set(out) == {"p", "g"}
+    for g, parts in out.items():
+        assert set(parts) == {"x", "y", "magnitude"}
+        # the magnitude's statistics are those of sqrt(F_x^2 + F_y^2) over time
+        mag = np.hypot(s.output("bearing_force", g, "x"), s.output("bearing_force", g, "y"))
+        w = mag[s.window]
+        assert parts["magnitude"]["mean"] == pytest.approx(w.mean(), rel=1e-12)
+        assert parts["magnitude"]["peak"] == pytest.approx(np.abs(w - w.mean()).max(), rel=1e-12)
+        row = next(r for r in s.summary() if r["component"] == g and r["part"] == "x")
+        assert parts["x"] == {k: row[k] for k in ("mean", "rms", "peak", "harmonics")}

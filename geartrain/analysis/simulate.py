@@ -563,23 +563,35 @@ class Simulation(Result):
             if kind == "displacement":
                 continue
             y = self.output(kind, comp, part)
-            w = y[self.window]
-            dyn = w - w.mean()
-            out.append(
-                {
-                    "kind": kind,
-                    "component": comp,
-                    "part": part,
-                    "mean": float(w.mean()),
-                    "rms": float(np.sqrt(np.mean(dyn**2))),
-                    "peak": float(np.abs(dyn).max()),
-                    "harmonics": [abs(self.harmonic(y, h)) for h in range(1, harmonics + 1)],
-                }
-            )
+            out.append({"kind": kind, "component": comp, "part": part, **self._stats(y, harmonics)})
         return out
 
+    def _stats(self, y: np.ndarray, harmonics: int = 3) -> dict:
+        """A series' mean, the RMS and peak of its dynamic part over :attr:`window`, and
+        its amplitudes at the first ``harmonics`` mesh orders."""
+        w = y[self.window]
+        dyn = w - w.mean()
+        return {
+            "mean": float(w.mean()),
+            "rms": float(np.sqrt(np.mean(dyn**2))),
+            "peak": float(np.abs(dyn).max()),
+            "harmonics": [abs(self.harmonic(y, h)) for h in range(1, harmonics + 1)],
+        }
+
+    def _bearing_forces(self) -> dict:
+        """``{"bearing_force": {gear: {"x", "y", "magnitude": statistics}}}`` (those of
+        :meth:`summary`; the magnitude is ``sqrt(F_x^2 + F_y^2)`` at each time), as every
+        JSON with bearing forces has them; nothing without bearing forces."""
+        gears = list(dict.fromkeys(c for k, c, _ in self.outputs if k == "bearing_force"))
+        out = {
+            g: {p: self._stats(self.bearing_force(g, p)) for p in ("x", "y", "magnitude")}
+            for g in gears
+        }
+        return {"bearing_force": out} if out else {}
+
     def to_dict(self, series: bool = True) -> dict:
-        """The run as plain JSON data: its :meth:`summary`, and with ``series`` the
+        """The run as plain JSON data: its :meth:`summary`, every gear's bearing force
+        statistics (``bearing_force``: ``x``, ``y`` and ``magnitude``), and with ``series`` the
         time series of every output but the displacements and their spectra over the
         window (``geartrain simulate --json`` prints it without, ``--series`` with).
 
@@ -606,6 +618,7 @@ class Simulation(Result):
                 "backlash": f"length [{self.units}], along the line of action",
                 "contact_loss": "fraction of the window with the teeth apart, 0-1",
                 "summary": f"each output in its own unit (force, length, torque) [{self.units}]",
+                "bearing_force": f"force [{self.units}], statistics as in summary",
             },
             "mesh_frequency_hz": self.mesh_hz,
             "dt": self.dt,
@@ -614,6 +627,7 @@ class Simulation(Result):
             "backlash": self.backlash,
             "contact_loss": {m: self.contact_loss(m) for m in self.contact},
             "summary": self.summary(),
+            **self._bearing_forces(),
         }
         if not series:
             return out
