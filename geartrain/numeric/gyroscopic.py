@@ -49,7 +49,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from geartrain.components import GROUND, Kind
-from geartrain.errors import ParameterError
+from geartrain.errors import KindError, ParameterError
 
 if TYPE_CHECKING:
     from geartrain.model.train import GearTrain
@@ -73,12 +73,15 @@ def _symbolic(kind: Kind):
     import sympy as sp
 
     from geartrain.components import Symbols
+    from geartrain.numeric.derive import on_coordinates
 
     s = Symbols(kind)
     W = sp.Symbol("Omega", real=True)
     X0, Y0 = sp.symbols("X0 Y0", real=True)
     q, v = [s.q[c] for c in kind.coords], [s.v[c] for c in kind.coords]
-    T = sp.sympify(kind.energies(s)[0])
+    # T as the derivation reads it: a kinetic energy written through deflection rates
+    # is the same T here as in the mass matrix
+    T = on_coordinates(kind, s, kind.energies(s))[0]
     turning = {
         s.v["x"]: s.v["x"] - W * (Y0 + s.q["y"]),
         s.v["y"]: s.v["y"] + W * (X0 + s.q["x"]),
@@ -91,7 +94,7 @@ def _symbolic(kind: Kind):
     for what, m in (("G", G), ("K_Omega", K_om), ("M", Mw - M0)):
         stray = m.free_symbols & {W, X0, Y0}
         if stray or (what == "M" and any(e != 0 for e in m)):
-            raise TypeError(
+            raise KindError(
                 f"component kind {kind.name!r}: its kinetic energy in a turning frame is not "
                 f"of the form a turning carrier's analysis needs ({what})"
             )
