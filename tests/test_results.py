@@ -98,6 +98,8 @@ def _subclasses(cls):
 def test_every_result_class_is_covered():
     # a new result class (a Result, or a class an exported analysis returns that has
     # to_dict) must be added to MAKERS and so to the protocol test below
+    for name in gt.__all__:  # the lazily imported API too
+        getattr(gt, name)
     classes = {c.__name__ for c in _subclasses(Result) if c.__module__.startswith("geartrain.")}
     assert classes == set(MAKERS)
     returned = set()
