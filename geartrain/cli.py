@@ -13,8 +13,10 @@ import tempfile
 import warnings
 from pathlib import Path
 
+from geartrain.analysis.damping import SPEED_DAMPING
 from geartrain.errors import GearTrainError
 from geartrain.model.train import GearTrain
+from geartrain.quantities.speeds import Sweep
 from geartrain.thesis.models import BUILTIN
 
 
@@ -31,14 +33,17 @@ def _strict_json(data, **kw) -> str:
 
 
 def resolve_train(spec: str) -> GearTrain:
-    """A built-in name (``model-a`` ...) or the path of a ``.toml`` train file."""
+    """A built-in name (``model-a`` ...) or the path of a ``.toml`` train file, as the
+    frozen snapshot every analysis of one command reads: the train is checked, grouped
+    and assembled once however many analyses the command runs (modes and their labels).
+    """
     if spec.lower() in BUILTIN:
-        return BUILTIN[spec.lower()]()
+        return BUILTIN[spec.lower()]().snapshot()
     path = Path(spec)
     if path.suffix.lower() == ".toml" or path.exists():
         from geartrain.model.trainfile import load
 
-        return load(path)
+        return load(path).snapshot()
     raise GearTrainError(
         f"unknown train {spec!r}: give a .toml file or one of {', '.join(BUILTIN)}"
     )
@@ -47,129 +52,26 @@ def resolve_train(spec: str) -> GearTrain:
 def _cmd_modes_at_speed(args, train) -> int:
     """``modes --input BODY --rpm N``: the modes at that speed (carrier frame where a
     planetary carrier turns), beside those at rest and their labels."""
-    from geartrain.analysis.labels import label_modes
-
     if args.input is None or args.rpm is None:
         raise GearTrainError("modes at speed: give both --input BODY and --rpm N")
     at = train.modes(input=args.input, rpm=args.rpm)
-    rest = train.modes()
-    labels = [lb.text for lb in label_modes(train, rest)]
     if args.json:
-        from geartrain.analysis.speed_modes import counterparts
-
-        out = {"train": train.name, **at.to_dict(), "labels_at_rest": labels}
-        out["frequencies_at_rest_hz"] = [float(f) for f in rest.frequencies_hz]
-        # per mode at speed, in its own (ascending) order: the at-rest mode it continues
-        # (by mode shape, one to one), whose label it carries, its whirl and growth
-        index, mac = counterparts(at, rest)
-        out["modes"] = [
-            {
-                "frequency_hz": float(at.frequencies_hz[i]),
-                "label": labels[j],
-                "at_rest_mode": int(j) + 1,
-                "at_rest_frequency_hz": float(rest.frequencies_hz[j]),
-                "shape_match": float(mac[i]),
-                "whirl": float(at.whirl[i]),
-                "direction": at.direction[i],
-                "growth": float(at.growth[i]) if len(at.growth) else 0.0,
-            }
-            for i, j in enumerate(index.tolist())
-        ]
-        out["units"] = {
-            "system": train.units,
-            "frequencies_hz": "Hz",
-            "rpm": "rpm",
-            "growth": "1/s, >= 0: the amplitude grows as exp(growth t)",
-            "whirl": "1 (-1 backward ... 1 forward)",
-            "shape_match": "1 (mass-weighted modal assurance with the at-rest mode)",
-            "at_rest_mode": "1-based index of the modes at rest",
-        }
-        print(_strict_json(out, indent=2))
+        print(_strict_json(at.to_dict(), indent=2))
         return 0
-    turning = ", ".join(f"{c} at {n:g} rpm" for c, n in at.carriers.items())
-    print(
-        f"{train.name}: {args.input!r} at {args.rpm:g} rpm; "
-        + (f"carrier frame: {turning}" if turning else "no carrier turns: the modes at rest")
-    )
-    print(f"{'mode':>4}  {'at rest (Hz)':>12}  {'at speed (Hz)':>13}  {'whirl':<8}  label at rest")
-    for i, f in enumerate(at.frequencies_hz):
-        print(
-            f"{i + 1:>4}  {rest.frequencies_hz[i]:>12.1f}  {f:>13.1f}  "
-            f"{at.direction[i]:<8}  {labels[i]}"
-        )
+    print(at.summary())
     return 0
 
 
 def _cmd_modes(args) -> int:
-    from geartrain.analysis.labels import label_modes
-
     train = resolve_train(args.train)
     if args.input is not None or args.rpm is not None:
         return _cmd_modes_at_speed(args, train)
     modes = train.modes()
-    labels = label_modes(train, modes)
-    sets = _planetary_sets(train, modes)
     if args.json:
-        out = {"train": train.name, **modes.to_dict(), "labels": [lb.text for lb in labels]}
-        out["planetary"] = [
-            None
-            if lb.planetary is None
-            else {"family": lb.planetary, "multiplicity": lb.multiplicity, "carrier": lb.carrier}
-            for lb in labels
-        ]
-        out["planetary_sets"] = sets
-        out["units"] = {
-            "system": train.units,
-            "frequencies_hz": "Hz",
-            "dominant_dofs": "fraction of the mode's kinetic energy",
-            "angles_deg": "degrees",
-        }
-        print(_strict_json(out, indent=2))
+        print(_strict_json(modes.to_dict(), indent=2))
         return 0
-    reduced = len(modes.dofs) - len(modes)
-    extra = f" ({len(modes)} modes: rigid connections and massless bodies remove {reduced})"
-    print(
-        f"{train.name}: {len(modes.dofs)} DOF{extra if reduced else ''}, "
-        f"{modes.n_rigid} rigid-body mode(s)"
-    )
-    for s in sets:
-        parts = ", ".join(f"{k} {s[k]}" for k in ("sun", "ring") if s[k]) or "no sun or ring"
-        how = (
-            "modes labelled by family (rotational, translational, planet)"
-            if s["families"]
-            else f"modes labelled by energy: {s['broken']}"
-        )
-        print(f"planetary set on {s['carrier']}: {len(s['planets'])} planets, {parts}; {how}")
-    print(f"{'mode':>4}  {'frequency (Hz)':>14}  {'label':<52}  dominant DOFs (kinetic energy)")
-    for i, f in enumerate(modes.frequencies_hz):
-        dom = ", ".join(f"{d} {p:.0%}" for d, p in modes.dominant_dofs(i))
-        print(f"{i + 1:>4}  {f:>14.1f}  {labels[i].text:<52}  {dom}")
+    print(modes.summary())
     return 0
-
-
-def _planetary_sets(train, modes) -> list[dict]:
-    """The train's planetary sets as plain data: members, planet angles (degrees) and
-    whether their modes have the families (else why not)."""
-    import math
-
-    from geartrain.analysis.families import set_modes
-    from geartrain.model.sets import find_sets
-
-    out = []
-    for s in find_sets(train):
-        broken = set_modes(train, modes, s).broken
-        out.append(
-            {
-                "carrier": s.carrier,
-                "sun": s.sun,
-                "ring": s.ring,
-                "planets": list(s.planets),
-                "angles_deg": [math.degrees(a) for a in s.angles],
-                "families": broken is None,
-                "broken": broken,
-            }
-        )
-    return out
 
 
 def _cmd_frf(args) -> int:
@@ -205,29 +107,14 @@ def _cmd_frf(args) -> int:
             path=args.plot,
         )
     if args.json:
-        out = r.to_dict()
-        out["units"] = _frf_units(r, out)
-        print(_strict_json(out))
+        print(_strict_json(r.to_dict()))
         return 0
     f = r.frequency_hz
     print(
         f"{train.name}: {len(f)} points, {f[0]:g}-{f[-1]:g} Hz, modal damping "
         f"{args.damping:g}, {r.info['method']} solution"
     )
-    force = r.unit("bearing_force")
-    rows = [("summed bearing force", r.bearing_force_sum(), force)]
-    rows += [
-        (f"bearing force {g}", r.bearing_force(g), force) for g in r.components("bearing_force")
-    ]
-    rows += [
-        (f"mesh force {m}", abs(r.mesh_force(m)), r.unit("mesh_force"))
-        for m in r.components("mesh_force")
-    ]
-    rows += [(f"DTE {m}", abs(r.dte(m)), r.unit("dte")) for m in r.components("dte")]
-    print(f"{'output':<28} {'peak':>12} {'at (Hz)':>10}  unit")
-    for name, y, unit in rows:
-        i = int(y.argmax())
-        print(f"{name:<28} {y[i]:>12.5g} {f[i]:>10.1f}  {unit}")
+    print(r.peaks())
     if args.csv:
         print(
             f"wrote CSV: {args.csv} (frequency_hz in Hz, *:abs in the units above, "
@@ -238,40 +125,11 @@ def _cmd_frf(args) -> int:
     return 0
 
 
-def _frf_units(r, out: dict) -> dict:
-    """The unit of each quantity key of ``out`` (a :meth:`Response.to_dict`), from
-    :meth:`Response.unit`, and the train's unit system."""
-    from geartrain.errors import TopologyError
-
-    units = {"system": r.units, "frequency_hz": "Hz"}
-    for key in out:
-        if key != "frequency_hz":
-            try:
-                units[key] = r.unit("bearing_force" if key == "bearing_force_sum" else key)
-            except TopologyError:  # a key that is no output kind: no unit to name
-                pass
-    return units
-
-
-#: The units of ``geartrain speeds --json``, by key.
-SPEEDS_UNITS = {
-    "input_rpm": "rpm (revolutions per minute), signed: positive counter-clockwise seen from +z",
-    "speeds_rpm": "rpm, signed in the common sense (positive counter-clockwise seen from +z)",
-    "ratios": "n_body / n_input, signed, dimensionless",
-    "frequency_hz": "Hz (null: no teeth given on the mesh)",
-    "frame_rpm": "rpm, signed: the speed of the mesh's line of centres (its carrier's; "
-    "0 between fixed axes)",
-    "teeth": "teeth of each end, driver first (0: not given)",
-}
-
-
 def _cmd_speeds(args) -> int:
     train = resolve_train(args.train)
     s = train.speeds(input=args.input, rpm=args.rpm)
     if args.json:
-        out = s.to_dict()
-        out["units"] = {"system": train.units, **SPEEDS_UNITS}
-        print(_strict_json(out, indent=2))
+        print(_strict_json(s.to_dict(), indent=2))
         return 0
     print(f"{train.name}: {args.input!r} at {args.rpm:g} rpm (signed: + counter-clockwise)")
     width = max([len("body")] + [len(b) for b in s.rpm])
@@ -302,7 +160,8 @@ def _sweep_arguments(p, train_help: str, rpm_default: str) -> None:
     p.add_argument(
         "--rpm",
         default=rpm_default,
-        help="input speeds START:STOP:POINTS, rpm, 0 <= START < STOP, POINTS >= 2 "
+        help="input speeds, rpm: START:STOP:POINTS (POINTS evenly spaced, ends included, "
+        "START < STOP, POINTS >= 2), one speed N, or speeds N,N,N in ascending order "
         "(default %(default)s)",
     )
 
@@ -322,19 +181,41 @@ def _units_argument(p) -> None:
 
 
 def _parse_rpm(text: str):
-    """``START:STOP:POINTS`` of ``--rpm``."""
-    parts = text.split(":")
-    if len(parts) != 3:
-        raise GearTrainError(f"--rpm must be START:STOP:POINTS (e.g. 0:6000:600), got {text!r}")
+    """``--rpm`` of a command over input speed, as the analyses take it
+    (:mod:`geartrain.quantities.speeds`): ``START:STOP:POINTS`` a
+    :class:`~geartrain.Sweep`, ``N`` one speed, ``N,N,N`` those speeds. The analysis
+    checks the values."""
+    shape = "START:STOP:POINTS (e.g. 0:6000:600), one speed N or speeds N,N,N"
+    if ":" in text:
+        parts = text.split(":")
+        if len(parts) != 3:
+            raise GearTrainError(f"--rpm must be {shape}, got {text!r}")
+        try:
+            start, stop = float(parts[0]), float(parts[1])
+        except ValueError:
+            raise GearTrainError(f"--rpm START and STOP must be numbers, got {text!r}") from None
+        try:
+            points = int(parts[2])
+        except ValueError:
+            raise GearTrainError(f"--rpm POINTS must be a whole number, got {parts[2]!r}") from None
+        return Sweep(start, stop, points)
     try:
-        start, stop = float(parts[0]), float(parts[1])
+        speeds = [float(v) for v in text.split(",")]
     except ValueError:
-        raise GearTrainError(f"--rpm START and STOP must be numbers, got {text!r}") from None
+        raise GearTrainError(f"--rpm must be {shape}, got {text!r}") from None
+    return speeds[0] if len(speeds) == 1 else speeds
+
+
+def _parse_damping(text: str):
+    """``--damping`` of ``stability``: a modal damping ratio, or ``element``."""
+    if text == "element":
+        return text
     try:
-        points = int(parts[2])
+        return float(text)
     except ValueError:
-        raise GearTrainError(f"--rpm POINTS must be a whole number, got {parts[2]!r}") from None
-    return start, stop, points
+        raise GearTrainError(
+            f"--damping must be a modal damping ratio or 'element', got {text!r}"
+        ) from None
 
 
 def _parse_orders(text: str):
@@ -345,18 +226,6 @@ def _parse_orders(text: str):
         raise GearTrainError(
             f"--orders must be whole numbers separated by commas (e.g. 1,2,3), got {text!r}"
         ) from None
-
-
-#: The units of ``geartrain campbell --json``, by key.
-CAMPBELL_UNITS = {
-    "speeds_rpm": "rpm of the input body",
-    "natural_frequencies_hz": "Hz (speeds x modes)",
-    "frequency_hz": "Hz",
-    "rpm": "rpm of the input body",
-    "energy_fraction": "share of the mode's strain energy in the line's mesh or shaft, 0-1",
-    "order": "multiple of the line's base frequency (shaft speed, mesh frequency)",
-    "mode": "mode number, 1-based, as geartrain modes prints it",
-}
 
 
 def _parse_load(text: str):
@@ -383,19 +252,15 @@ def _refuse_plot_target(args) -> None:
         check_target(args.plot, overwrite=args.force)
 
 
-def _write_plot(args, result, module: str, function: str) -> None:
-    """Write ``--plot`` with ``geartrain.views.<module>.<function>`` (imported only then:
-    matplotlib is loaded only by a command that draws)."""
+def _write_plot(args, result) -> None:
+    """Write ``--plot`` by the result's own :meth:`plot` (matplotlib is loaded only by a
+    command that draws)."""
     if args.plot:
-        import importlib
-
-        plot = getattr(importlib.import_module(f"geartrain.views.{module}"), function)
-        plot(result, path=args.plot, overwrite=args.force)
+        result.plot(path=args.plot, overwrite=args.force)
 
 
 def _cmd_runup(args) -> int:
     from geartrain.analysis.runup import runup
-    from geartrain.quantities.units import unit_of
 
     train = resolve_train(args.train)
     rpm = _parse_rpm(args.rpm)
@@ -419,23 +284,11 @@ def _cmd_runup(args) -> int:
     )
     if args.units:
         r = r.to_units(args.units)
-    _write_plot(args, r, "runup", "plot_runup")
+    _write_plot(args, r)
     if args.json:
         print(_strict_json(r.to_dict(), indent=2))
         return 0
-    n = r.speeds_rpm
-    print(
-        f"{train.name}: {args.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), orders "
-        f"{', '.join(map(str, r.orders))}, damping {args.damping:g}; "
-        f"forces in {unit_of('force', r.units)} ({r.units})"
-    )
-    width = max(len(m) for m in r.mesh_force)
-    print(f"{'mesh':<{width}}  {'max F_dyn':>11}  {'at rpm':>8}" + ("  max K_v" if r.k_v else ""))
-    for m, per in r.mesh_force.items():
-        total = per["total"]
-        i = int(total.argmax())
-        kv = f"  {r.k_v[m].max():.4g}" if r.k_v and m in r.k_v else ""
-        print(f"{m:<{width}}  {total[i]:>11.4g}  {n[i]:>8.5g}{kv}")
+    print(r.summary())
     return 0
 
 
@@ -445,26 +298,12 @@ def _cmd_stability(args) -> int:
     train = resolve_train(args.train)
     rpm = _parse_rpm(args.rpm)
     _refuse_plot_target(args)
-    r = stability(train, input=args.input, rpm=rpm, damping=args.damping)
-    _write_plot(args, r, "stability", "plot_stability")
+    r = stability(train, input=args.input, rpm=rpm, damping=_parse_damping(args.damping))
+    _write_plot(args, r)
     if args.json:
         print(_strict_json(r.to_dict(), indent=2))
         return 0
-    n = r.speeds_rpm
-    damp = "element damping" if r.damping is None else f"modal damping {r.damping:g}"
-    if not r.damped:
-        damp = "undamped (no --damping, no element damping)"
-    print(
-        f"{train.name}: {args.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), {damp}; "
-        f"{r.method}; largest multiplier {r.max_multiplier.max():.6g}"
-    )
-    if not r.regions:
-        print("stable at every speed (no multiplier outside the unit circle)")
-    for g in r.regions:
-        print(
-            f"unstable {g.rpm_from:10.6g} - {g.rpm_to:<10.6g} rpm  {g.text()}, "
-            f"|mu| up to {g.peak_multiplier:.5g} at {g.peak_rpm:.6g} rpm"
-        )
+    print(r.summary())
     return 0
 
 
@@ -514,35 +353,7 @@ def _cmd_simulate(args) -> int:
     if args.json:
         print(_strict_json(s.to_dict(series=args.series), indent=2))
         return 0
-    print(
-        f"{train.name}: {args.input!r} at {args.rpm:g} rpm, {len(s.t) - 1} steps of "
-        f"{s.dt:.4g} s ({s.steps_per_period} per mesh period of {s.frequency_hz:.6g} Hz); "
-        f"the last {s.t[-1] - s.t[s.window][0] + s.dt:.4g} s; units {train.units}"
-    )
-    if s.accuracy is not None:
-        how = "extrapolated from" if s.extrapolated else "the finest of"
-        print(
-            f"accuracy: estimated error {s.accuracy:.2g} of each mesh output's range "
-            f"(rtol {s.rtol:g}); {how} runs at {', '.join(map(str, s.runs))} steps per "
-            "mesh period"
-        )
-    else:
-        print("accuracy: not estimated (a fixed --steps; give --rtol for an estimate)")
-    for body, torque in s.reaction.items():
-        print(f"reaction: {torque:.6g} on {body!r} balances the load (from the kinematics)")
-    for m, share in ((m, s.contact_loss(m)) for m in s.contact):
-        print(f"mesh {m!r}: backlash {s.backlash[m]:g}, teeth apart {100 * share:.1f} %")
-    rows = s.summary()
-    names = [r["component"] + (f".{r['part']}" if r["part"] else "") for r in rows]
-    width = max([len("output")] + [len(r["kind"]) + 1 + len(n) for r, n in zip(rows, names)])
-    heads = ("mean", "RMS dyn", "peak dyn", "at 1x mesh")
-    print(f"{'output':<{width}}" + "".join(f"  {h:>11}" for h in heads))
-    for r, n in zip(rows, names):
-        label = f"{r['kind']} {n}"
-        print(
-            f"{label:<{width}}  {r['mean']:>11.4g}  {r['rms']:>11.4g}  {r['peak']:>11.4g}  "
-            f"{r['harmonics'][0]:>11.4g}"
-        )
+    print(s.table())
     return 0
 
 
@@ -564,41 +375,12 @@ def _cmd_campbell(args) -> int:
         combination=args.combination,
         at_speed=not args.at_rest,
     )
-    _write_plot(args, c, "campbell", "plot_campbell")
+    _write_plot(args, c)
     if args.json:
-        out = c.to_dict()
-        out["units"] = {"system": train.units, **CAMPBELL_UNITS}
-        print(_strict_json(out, indent=2))
+        print(_strict_json(c.to_dict(), indent=2))
         return 0
-    n = c.speeds_rpm
-    print(
-        f"{train.name}: {args.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), "
-        f"{len(c.lines)} lines, {len(c.crossings)} crossings"
-    )
-    if c.turning_carriers:
-        print(
-            f"note: carrier(s) {', '.join(c.turning_carriers)} turn; the natural frequencies "
-            + (
-                "are those at speed, in the carrier frame (gyroscopic terms)"
-                if c.gyroscopic
-                else "are those at rest (no gyroscopic terms)"
-            )
-        )
-    if c.untoothed:
-        print(f"note: no teeth on mesh(es) {', '.join(c.untoothed)}: no mesh lines for them")
-    rows = c.strongest(None if args.top == 0 else args.top)
-    if not rows:
-        print("no line crosses a mode in this speed range")
-        return 0
-    print(f"strongest crossings by energy fraction{'' if args.top == 0 else f' (top {args.top})'}:")
-    wl = max([len("line")] + [len(x.line) for x in rows])
-    print(f"{'line':<{wl}}  {'mode':>4}  {'rpm':>10}  {'freq (Hz)':>10}  {'energy':>6}  label")
-    for x in rows:
-        print(
-            f"{x.line:<{wl}}  {x.mode:>4}  {x.rpm:>10.5g}  {x.frequency_hz:>10.5g}  "
-            f"{x.energy_fraction:>6.1%}  {x.label}"
-        )
-    if args.plot:
+    print(c.summary(None if args.top == 0 else args.top))
+    if args.plot and c.crossings:
         print(f"wrote plot: {args.plot}")
     return 0
 
@@ -901,7 +683,7 @@ def build_parser() -> argparse.ArgumentParser:
     ru.add_argument(
         "--damping",
         type=float,
-        default=0.02,
+        default=SPEED_DAMPING,
         help="modal damping ratio of every flexible mode (default %(default)s)",
     )
     ru.add_argument(
@@ -943,10 +725,9 @@ def build_parser() -> argparse.ArgumentParser:
     _sweep_arguments(st, train_help, "100:6000:300")
     st.add_argument(
         "--damping",
-        type=float,
-        default=None,
+        default=str(SPEED_DAMPING),
         help="modal damping ratio Z of the mean system's flexible modes, held over the "
-        "period (default: the train's element damping)",
+        "period, or 'element': the train's element damping (default %(default)s)",
     )
     st.add_argument(
         "--json",
@@ -985,7 +766,7 @@ def build_parser() -> argparse.ArgumentParser:
     si.add_argument(
         "--damping",
         type=float,
-        default=0.02,
+        default=SPEED_DAMPING,
         help="modal damping ratio of the mean system (default %(default)s)",
     )
     si.add_argument(

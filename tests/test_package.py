@@ -18,6 +18,34 @@ def test_import_does_not_load_sympy_matplotlib_or_numba():
     assert out.stdout.split() == ["False", "False", "False"]
 
 
+def test_one_train_modes_do_not_load_scipy_sparse():
+    # scipy.sparse (with what it pulls in, ~0.2 s of a new process) serves batches of
+    # variants only; neither the import nor one train's modes through the CLI need it
+    code = (
+        "import sys, io, contextlib, geartrain; a = 'scipy.sparse' in sys.modules\n"
+        "from geartrain.cli import main\n"
+        "with contextlib.redirect_stdout(io.StringIO()): main(['modes', 'model-c'])\n"
+        "print(a, 'scipy.sparse' in sys.modules)\n"
+        "print(*sorted(m for m in sys.modules if m.startswith('geartrain.views') or m in "
+        "('geartrain.analysis.harmonic', 'geartrain.analysis.simulate', 'geartrain.analysis.hill',"
+        " 'geartrain.analysis.campbell', 'geartrain.analysis.stability', 'geartrain.geometry')))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    sparse, loaded = out.stdout.splitlines()
+    assert sparse.split() == ["False", "False"]
+    # nor do they compile and run the other analyses or the views (imported on first use)
+    assert loaded == ""
+
+
+def test_every_exported_name_resolves():
+    import geartrain as gt
+
+    for name in gt.__all__:
+        assert getattr(gt, name) is not None, name
+    assert gt.campbell.__module__ == "geartrain.analysis.campbell"
+    assert set(gt.__all__) <= set(dir(gt))
+
+
 def test_numeric_assembly_does_not_call_sympy_after_first_derivation(monkeypatch):
     import sympy
 
@@ -68,7 +96,8 @@ def test_cli_frf_json_schema(capsys):
     f = out["frequency_hz"]
     assert len(f) == 50 and f[0] == 10.0 and abs(f[-1] - 20000) < 1e-9
     assert set(out["bearing_force"]) == {"p1", "g1", "p2", "g2"}
-    assert set(out["bearing_force"]["p1"]) == {"loa", "oloa", "magnitude"}
+    # the thesis models' parts, and the global x and y every gear has (issue 21)
+    assert set(out["bearing_force"]["p1"]) == {"loa", "oloa", "magnitude", "x", "y"}
     assert set(out["mesh_force"]) == set(out["dte"]) == {"p1-g1", "p2-g2"}
     total = [
         sum(out["bearing_force"][g]["magnitude"][i] for g in out["bearing_force"])

@@ -42,11 +42,7 @@ def test_frf_at_speed_validates_and_groups_once(monkeypatch):
         lambda t: t.modes(),
         lambda t: gt.frf(t, gt.frequency_grid(points=20)),
         lambda t: gt.modes_at_speed(t, input="driver", rpm=1500.0),
-        lambda t: (
-            gt.campbell(t, input="driver", rpm=gt.Sweep(0, 3000, 5))
-            if hasattr(gt, "Sweep")
-            else gt.campbell(t, input="driver", rpm=(0, 3000, 5))
-        ),
+        lambda t: gt.campbell(t, input="driver", rpm=gt.Sweep(0, 3000, 5)),
     ],
 )
 def test_reading_never_mutates_the_train(run):
@@ -126,7 +122,7 @@ def test_every_speed_analysis_takes_a_prepared_system():
     a = gt.modes_at_speed(t, input="driver", rpm=1500.0)
     b = gt.modes_at_speed(s, input="driver", rpm=1500.0)
     np.testing.assert_array_equal(a.frequencies_hz, b.frequencies_hz)
-    rpm = gt.Sweep(500, 3000, 6) if hasattr(gt, "Sweep") else (500, 3000, 6)
+    rpm = gt.Sweep(500, 3000, 6)
     c1 = gt.campbell(t, input="driver", rpm=rpm)
     c2 = gt.campbell(s, input="driver", rpm=rpm)
     np.testing.assert_array_equal(c1.natural_frequencies_hz, c2.natural_frequencies_hz)
@@ -136,3 +132,12 @@ def test_every_speed_analysis_takes_a_prepared_system():
     for k1, k2 in zip(r1.components, r2.components):
         for m in k1.mesh_force:
             np.testing.assert_array_equal(k1.mesh_force[m], k2.mesh_force[m])
+
+
+def test_one_command_checks_and_groups_the_train_once(monkeypatch, capsys):
+    from geartrain.cli import main
+
+    calls = _counting(monkeypatch)
+    assert main(["modes", "examples/model_c_teeth.toml"]) == 0
+    assert "label" in capsys.readouterr().out
+    assert calls == {"check": 1, "groups": 1}

@@ -71,11 +71,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
+from geartrain.analysis.results import Result
 from geartrain.errors import ParameterError, TopologyError
+from geartrain.quantities.speeds import Sweep, check_rpm
 
 if TYPE_CHECKING:
     from geartrain.model.train import GearTrain
@@ -120,8 +122,20 @@ class Crossing:
     energy_fraction: float
 
 
-@dataclass
-class CampbellResult:
+#: The units of ``geartrain campbell --json`` (:meth:`CampbellResult.to_dict`), by key.
+CAMPBELL_UNITS = {
+    "speeds_rpm": "rpm of the input body",
+    "natural_frequencies_hz": "Hz (speeds x modes)",
+    "frequency_hz": "Hz",
+    "rpm": "rpm of the input body",
+    "energy_fraction": "share of the mode's strain energy in the line's mesh or shaft, 0-1",
+    "order": "multiple of the line's base frequency (shaft speed, mesh frequency)",
+    "mode": "mode number, 1-based, as geartrain modes prints it",
+}
+
+
+@dataclass(repr=False)
+class CampbellResult(Result):
     """An interference diagram (:func:`campbell`).
 
     Attributes
@@ -145,6 +159,12 @@ class CampbellResult:
         speed.
     untoothed : list of str
         Meshes without teeth on either end: no mesh frequency, no line.
+    units : str
+        The train's unit system (every value here is a speed in rpm, a frequency in Hz
+        or dimensionless).
+
+    Every value is real. ``print()`` shows the crossings table of ``geartrain campbell``
+    (:meth:`summary`), :meth:`to_dict` its ``--json``.
     """
 
     train: str
@@ -157,6 +177,73 @@ class CampbellResult:
     gyroscopic: bool = False
     turning_carriers: list[str] = field(default_factory=list)
     untoothed: list[str] = field(default_factory=list)
+    units: str = ""
+
+    drawer: ClassVar[str] = "campbell"
+    arrays: ClassVar[tuple[str, ...]] = (
+        "speeds_rpm",
+        "natural_frequencies_hz",
+        "lines",
+        "crossings",
+    )
+
+    def _title(self) -> str:
+        n = self.speeds_rpm
+        span = f"{n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds)" if len(n) else "no speeds"
+        return (
+            f"{self.train!r}, {self.input!r} at {span}, {self.natural_frequencies_hz.shape[-1]} "
+            f"modes, {len(self.lines)} lines, {len(self.crossings)} crossings"
+        )
+
+    def summary(self, top: int | None = 20) -> str:
+        """The text of ``geartrain campbell``: the sweep, notes on turning carriers and
+        untoothed meshes, and the ``top`` strongest crossings (None: all) in a table of
+        line, mode, rpm, frequency, energy fraction and label.
+
+        Parameters
+        ----------
+        top : int or None
+
+        Returns
+        -------
+        str
+        """
+        n = self.speeds_rpm
+        lines = [
+            f"{self.train}: {self.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), "
+            f"{len(self.lines)} lines, {len(self.crossings)} crossings"
+        ]
+        if self.turning_carriers:
+            lines.append(
+                f"note: carrier(s) {', '.join(self.turning_carriers)} turn; the natural "
+                "frequencies "
+                + (
+                    "are those at speed, in the carrier frame (gyroscopic terms)"
+                    if self.gyroscopic
+                    else "are those at rest (no gyroscopic terms)"
+                )
+            )
+        if self.untoothed:
+            lines.append(
+                f"note: no teeth on mesh(es) {', '.join(self.untoothed)}: no mesh lines for them"
+            )
+        rows = self.strongest(top)
+        if not rows:
+            lines.append("no line crosses a mode in this speed range")
+            return "\n".join(lines)
+        lines.append(
+            f"strongest crossings by energy fraction{'' if top is None else f' (top {top})'}:"
+        )
+        wl = max([len("line")] + [len(x.line) for x in rows])
+        lines.append(
+            f"{'line':<{wl}}  {'mode':>4}  {'rpm':>10}  {'freq (Hz)':>10}  {'energy':>6}  label"
+        )
+        for x in rows:
+            lines.append(
+                f"{x.line:<{wl}}  {x.mode:>4}  {x.rpm:>10.5g}  {x.frequency_hz:>10.5g}  "
+                f"{x.energy_fraction:>6.1%}  {x.label}"
+            )
+        return "\n".join(lines)
 
     def line_frequency_hz(self, line: Line) -> np.ndarray:
         """The line's frequency at every speed, Hz."""
@@ -164,11 +251,24 @@ class CampbellResult:
             return line.values
         return line.slope * self.speeds_rpm + line.offset
 
-    def plot(self, **kwargs):
-        """The figure: :func:`plot_campbell` (``ax``, ``path``, ``overwrite``, ``fmax``)."""
-        from geartrain.analysis.results import draw
+    def plot(self, ax=None, path=None, overwrite: bool = False, **options):
+        """The figure: :func:`~geartrain.views.campbell.plot_campbell`.
 
-        return draw("campbell", self, **kwargs)
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+        path : str or Path, optional
+            Also save it there (atomically).
+        overwrite : bool
+            Replace an existing ``path``.
+        **options
+            ``fmax``: the top of the frequency axis, Hz.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        return super().plot(ax=ax, path=path, overwrite=overwrite, **options)
 
     def strongest(self, n: int | None = None) -> list[Crossing]:
         """The crossings by energy fraction, largest first (the first ``n``)."""
@@ -180,7 +280,8 @@ class CampbellResult:
         (speeds x modes), ``lines`` (``name``, ``kind``, ``order``, ``frequency_hz`` per
         speed), ``crossings`` (``line``, ``mode``, ``label``, ``rpm``, ``frequency_hz``,
         ``energy_fraction``), and ``train``, ``input``, ``labels``, ``gyroscopic``,
-        ``turning_carriers``, ``untoothed``."""
+        ``turning_carriers``, ``untoothed``, ``units`` (of each key): what ``geartrain
+        campbell --json`` prints."""
         return {
             "train": self.train,
             "input": self.input,
@@ -210,33 +311,8 @@ class CampbellResult:
                 }
                 for c in self.crossings
             ],
+            "units": {"system": self.units, **CAMPBELL_UNITS},
         }
-
-
-def speed_range(rpm) -> np.ndarray:
-    """The input speeds of ``rpm = (start, stop, points)``: ``points`` evenly spaced
-    speeds, ends included; checked (field ``rpm``)."""
-    if isinstance(rpm, np.ndarray):
-        rpm = tuple(rpm.tolist())
-    if not isinstance(rpm, (tuple, list)) or len(rpm) != 3:
-        raise ParameterError(f"rpm must be (start, stop, points), got {rpm!r}")
-    start, stop, points = rpm
-    for name, v in (("start", start), ("stop", stop)):
-        if isinstance(v, bool) or not isinstance(v, (int, float, np.number)):
-            raise ParameterError(f"rpm {name} must be a number, got {v!r}")
-        if not math.isfinite(float(v)):
-            raise ParameterError(f"rpm {name} must be finite, got {v!r}")
-        if float(v) < 0:
-            raise ParameterError(f"rpm {name} must be >= 0 (speeds are magnitudes here), got {v!r}")
-    if isinstance(points, bool) or not isinstance(points, (int, np.integer)):
-        if not (isinstance(points, float) and points.is_integer()):
-            raise ParameterError(f"rpm points must be a whole number, got {points!r}")
-    points = int(points)
-    if points < 2:
-        raise ParameterError(f"rpm points must be at least 2, got {points}")
-    if float(stop) <= float(start):
-        raise ParameterError(f"rpm stop ({stop!r}) must be greater than rpm start ({start!r})")
-    return np.linspace(float(start), float(stop), points)
 
 
 def check_orders(orders) -> tuple[int, ...]:
@@ -365,8 +441,9 @@ def mesh_line_groups(train, input: str, *, who: str = "campbell"):
 
 def campbell(
     train: GearTrain,
+    *,
     input: str,
-    rpm=(0.0, 6000.0, 600),
+    rpm=Sweep(0.0, 6000.0, 600),  # noqa: B008  (frozen: one shared default is safe)
     orders=(1, 2, 3),
     parametric: bool = True,
     combination: bool = False,
@@ -379,8 +456,10 @@ def campbell(
     train : GearTrain
     input : str
         The body driven.
-    rpm : (start, stop, points)
-        Input speeds, rpm: ``points`` (>= 2) evenly spaced, ``0 <= start < stop``.
+    rpm : float, array_like or Sweep
+        Input speeds, rpm, >= 0: one, an ascending array of them, or
+        :class:`~geartrain.Sweep` ``(start, stop, points)``
+        (:mod:`geartrain.quantities.speeds`).
     orders : sequence of int
         The mesh orders ``k`` of the ``k f_mesh`` lines (> 0).
     parametric : bool
@@ -415,16 +494,17 @@ def campbell(
     >>> t.add_gear("g", mass=2, inertia=4e-3, base_radius=0.06, teeth=60,
     ...            bearing={"kx": 1e8, "ky": 1e8})
     >>> t.add_mesh("p", "g", stiffness=2e8)
-    >>> c = gt.campbell(t, input="p", rpm=(0, 6000, 61), orders=(1,))
+    >>> c = gt.campbell(t, input="p", rpm=gt.Sweep(0, 6000, 61), orders=(1,))
     >>> [ln.name for ln in c.lines if ln.kind == "mesh"]
     ['1x mesh p-g']
     """
+    # the speeds first: a bad rpm is refused before the train is read
+    speeds_rpm = check_rpm("campbell", rpm, why=" (speeds are magnitudes here)")
     from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     from geartrain.numeric.assembly import assemble
 
-    speeds_rpm = speed_range(rpm)
     orders = check_orders(orders)
     for name, flag in (("parametric", parametric), ("combination", combination)):
         if not isinstance(flag, (bool, np.bool_)):
@@ -539,6 +619,7 @@ def campbell(
         gyroscopic=gyroscopic,
         turning_carriers=turning,
         untoothed=untoothed,
+        units=train.units,
     )
 
 

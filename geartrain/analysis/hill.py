@@ -50,7 +50,7 @@ import numbers
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
@@ -58,6 +58,7 @@ from geartrain.analysis.damping import damping_matrix, resolve
 from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.modes import RIGID_TOL, check_rigid_tol, eigensolution
 from geartrain.analysis.response import Response
+from geartrain.analysis.results import Result, peaks, table
 from geartrain.components import input_role
 from geartrain.errors import ParameterError, TopologyError
 from geartrain.numeric.assembly import assemble
@@ -186,8 +187,8 @@ def _check_orders_of(excitation) -> dict[int, Excitation]:
     return out
 
 
-@dataclass
-class PeriodicResponse:
+@dataclass(repr=False)
+class PeriodicResponse(Result):
     """The periodic (or quasi-periodic) steady state of a time-varying train
     (:func:`periodic`).
 
@@ -218,6 +219,10 @@ class PeriodicResponse:
         The tolerance ``H`` was chosen for (None when ``harmonics`` was given).
     damping : str
     units : str
+
+    The lines are complex amplitudes (:meth:`mesh_force`, ``spectrum.values``);
+    :meth:`bearing_force` gives real magnitudes. ``print()`` shows each output's largest
+    line (:meth:`summary`).
     """
 
     train: str
@@ -232,6 +237,47 @@ class PeriodicResponse:
     damping: str = ""
     units: str = ""
     varying: list[str] = field(default_factory=list)
+
+    drawer: ClassVar[str] = "lines"
+    arrays: ClassVar[tuple[str, ...]] = ("frequency_hz", "orders")
+
+    def _title(self) -> str:
+        return (
+            f"{self.train!r}, {self.input!r} at {self.rpm:g} rpm, f_0 = "
+            f"{self.fundamental_hz:.6g} Hz, {len(self.frequency_hz)} lines x "
+            f"{len(self.outputs)} outputs (spectrum.values {self.spectrum.values.shape}), "
+            f"H = {self.harmonics}, units {self.units or '?'}"
+        )
+
+    def summary(self) -> str:
+        """The periodic state and, per mesh force, DTE and bearing force (magnitude),
+        its largest line: amplitude, frequency and order ``f / f_0``.
+
+        Returns
+        -------
+        str
+        """
+        sp = self.spectrum
+        curves, units = {}, {}
+        for kind, label in (("mesh_force", "mesh force"), ("dte", "DTE")):
+            for c in sp.components(kind):
+                curves[f"{label} {c}"] = np.abs(sp.output(kind, c))
+                units[f"{label} {c}"] = sp.unit(kind)
+        for g in sp.components("bearing_force"):
+            curves[f"bearing force {g}"] = sp.bearing_force(g)
+            units[f"bearing force {g}"] = sp.unit("bearing_force")
+        rows = []
+        for row in peaks(curves, self.frequency_hz, units):
+            y = curves[row[0]]
+            i = int(np.argmax(y)) if y.size else 0
+            rows.append(row[:3] + [f"{self.orders[i]:.4g}" if y.size else "-"] + row[3:])
+        head = (
+            f"{self.train}: periodic state, {self.input!r} at {self.rpm:g} rpm, f_0 = "
+            f"{self.fundamental_hz:.6g} Hz, H = {self.harmonics} (truncation error "
+            f"{self.truncation_error:.2g}), damping {self.damping}"
+        )
+        heads = ["output", "largest line", "at (Hz)", "order", "unit"]
+        return head + "\n" + table(heads, rows, left=(0, 4))
 
     @property
     def frequency_hz(self) -> np.ndarray:
@@ -280,7 +326,14 @@ class PeriodicResponse:
         ``{"kind", "component", "part", "amplitude", "phase_deg"}`` (``y = amplitude
         cos(2 pi f t + phase)``), with ``train``, ``input``, ``rpm``, ``fundamental_hz``,
         ``mesh_hz``, ``harmonics``, ``truncation_error``, ``tol``, ``damping`` and
-        ``units``."""
+        ``units``; ``bearing_force`` (``{gear: {"x", "y", "magnitude": [...]}}``, the
+        amplitude of each part at every line, as every JSON with bearing forces has
+        them), when bearing forces are reported.
+
+        Returns
+        -------
+        dict
+        """
         Y = self.spectrum.values
         outs = []
         for i, (kind, comp, part) in enumerate(self.outputs):
@@ -307,6 +360,7 @@ class PeriodicResponse:
             "tol": self.tol,
             "damping": self.damping,
             "outputs": outs,
+            **self._bearing_forces(),
             "units": {
                 "system": self.units,
                 "frequency_hz": "Hz",
@@ -314,8 +368,22 @@ class PeriodicResponse:
                 "orders": "1 (frequency / fundamental_hz)",
                 "amplitude": f"the output's unit in [{self.units}] (forces, lengths, radians)",
                 "phase_deg": "degrees, y = amplitude cos(2 pi f t + phase)",
-            },
+            }
+            | ({"bearing_force": self.spectrum.unit("bearing_force")} if self._gears() else {}),
         }
+
+    def _gears(self) -> list[str]:
+        return self.spectrum.components("bearing_force")
+
+    def _bearing_forces(self) -> dict:
+        """``{"bearing_force": {gear: {part: amplitudes}}}`` (x, y, loa and oloa where
+        known, and the magnitude) at every line, or nothing without bearing forces."""
+        out = {}
+        for g in self._gears():
+            parts = {p: v.tolist() for p, v in self.spectrum.bearing_force_parts(g).items()}
+            parts["magnitude"] = self.spectrum.bearing_force(g).tolist()
+            out[g] = parts
+        return {"bearing_force": out} if out else {}
 
 
 class HillSystem:
@@ -736,10 +804,9 @@ def _change(Y_a: np.ndarray, Y_b: np.ndarray, outputs: list) -> float:
 
 
 def _check_rpm(rpm) -> float:
-    ok = isinstance(rpm, numbers.Real) and not isinstance(rpm, bool)
-    if not (ok and math.isfinite(rpm) and rpm > 0):
-        raise ParameterError(f"periodic: rpm must be a finite number > 0, got {rpm!r}")
-    return float(rpm)
+    from geartrain.quantities.speeds import check_rpm
+
+    return check_rpm("periodic", rpm, single=True, minimum=0.0, strict=True)
 
 
 def _check_harmonics(harmonics, tol, orders):

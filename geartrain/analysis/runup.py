@@ -67,7 +67,7 @@ import math
 import numbers
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
@@ -76,10 +76,12 @@ from geartrain.analysis.campbell import (
     check_orders,
     mesh_line_groups,
     mesh_name,
-    speed_range,
 )
+from geartrain.analysis.damping import SPEED_DAMPING
+from geartrain.analysis.results import Result
 from geartrain.components import input_role
 from geartrain.errors import ParameterError, TopologyError
+from geartrain.quantities.speeds import Sweep, check_rpm
 
 if TYPE_CHECKING:
     from geartrain.model.train import GearTrain
@@ -92,7 +94,10 @@ class RunupComponent:
     (``kind`` ``"shaft"``: runouts and torque ripple orders, ``order`` the first
     source's shaft order, ``meshes`` the meshes a runout loads), at ``frequency_hz``
     (per speed), with the force amplitudes it gives (``{mesh: |F|}``, ``{bearing:
-    |F|}``, arrays over the speeds)."""
+    |F|}``, arrays over the speeds; a bearing's ``|F|`` is its magnitude
+    ``sqrt(|F_x|^2 + |F_y|^2)``), and ``bearing_parts``, ``{bearing: {part: |F_part|}}``
+    of the parts ``x``, ``y`` (and ``loa``, ``oloa`` where the gear's meshes share a
+    line of action)."""
 
     name: str
     order: int
@@ -101,10 +106,11 @@ class RunupComponent:
     mesh_force: dict[str, np.ndarray]
     bearing_force: dict[str, np.ndarray]
     kind: str = "mesh"
+    bearing_parts: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
 
 
-@dataclass
-class RunupResult:
+@dataclass(repr=False)
+class RunupResult(Result):
     """A run-up response (:func:`runup`).
 
     Attributes
@@ -129,6 +135,15 @@ class RunupResult:
         The unit system of the forces (the train's; :meth:`to_units` converts).
     untoothed : list of str
         Meshes without teeth: no mesh frequency, not excited.
+    bearing_parts : dict
+        ``{bearing: {part: array}}``: the amplitude of each part of its force, ``x``,
+        ``y`` (global) and ``loa``, ``oloa`` where the gear's meshes share a line of
+        action, in total (power sum over all components) against speed;
+        ``x^2 + y^2 = loa^2 + oloa^2`` is the total magnitude squared.
+
+    Every force here is a real amplitude (a magnitude), not a complex value.
+    ``print()`` shows the table of ``geartrain runup`` (:meth:`summary`), and
+    :meth:`to_dict` its ``--json``.
     """
 
     train: str
@@ -143,13 +158,57 @@ class RunupResult:
     damping: Any = None
     units: str = ""
     untoothed: list[str] = field(default_factory=list)
+    bearing_parts: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
+
+    drawer: ClassVar[str] = "runup"
+    arrays: ClassVar[tuple[str, ...]] = ("speeds_rpm", "components", "mesh_force", "bearing_force")
+
+    def _title(self) -> str:
+        n = self.speeds_rpm
+        return (
+            f"{self.train!r}, {self.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), "
+            f"orders {', '.join(map(str, self.orders))}, {len(self.components)} components, "
+            f"forces in {self.units or '?'}"
+        )
+
+    def summary(self) -> str:
+        """The table ``geartrain runup`` prints: each mesh's largest dynamic force (the
+        total over the orders) and its speed, and the largest ``K_v`` with a load.
+
+        Returns
+        -------
+        str
+        """
+        from geartrain.quantities.units import unit_of
+
+        n = self.speeds_rpm
+        damping = self.damping
+        damping = f"{damping:g}" if isinstance(damping, numbers.Real) else repr(damping)
+        lines = [
+            f"{self.train}: {self.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), orders "
+            f"{', '.join(map(str, self.orders))}, damping {damping}; "
+            f"forces in {unit_of('force', self.units)} ({self.units})"
+        ]
+        width = max([len("mesh")] + [len(m) for m in self.mesh_force])
+        lines.append(
+            f"{'mesh':<{width}}  {'max F_dyn':>11}  {'at rpm':>8}"
+            + ("  max K_v" if self.k_v else "")
+        )
+        for m, per in self.mesh_force.items():
+            total = per["total"]
+            i = int(total.argmax())
+            kv = f"  {self.k_v[m].max():.4g}" if self.k_v and m in self.k_v else ""
+            lines.append(f"{m:<{width}}  {total[i]:>11.4g}  {n[i]:>8.5g}{kv}")
+        return "\n".join(lines)
 
     def to_dict(self) -> dict:
-        """Plain data (JSON): ``speeds_rpm``, ``orders``, ``mesh_force`` and
-        ``bearing_force`` (``{component: {"1": [...], ..., "total": [...]}}``), ``k_v``
-        (``{mesh: [...]}``, only with a load), ``load``, ``components`` (``name``,
-        ``order``, ``meshes``, ``frequency_hz``), ``units``, and ``train``, ``input``,
-        ``untoothed``."""
+        """Plain data (JSON), what ``geartrain runup --json`` prints: ``speeds_rpm``,
+        ``orders``, ``mesh_force`` and ``bearing_force`` (``{component: {"1": [...],
+        ..., "total": [...]}}``; every bearing also has the totals of its parts ``x``,
+        ``y`` and ``magnitude`` (= ``total``), and ``loa``, ``oloa`` where the gear's
+        meshes share a line of action), ``k_v`` (``{mesh: [...]}``, only with a load),
+        ``load``, ``components`` (``name``, ``order``, ``meshes``, ``frequency_hz``),
+        ``units``, and ``train``, ``input``, ``untoothed``."""
 
         from geartrain.quantities.units import unit_of
 
@@ -166,7 +225,9 @@ class RunupResult:
             "speeds_rpm": self.speeds_rpm.tolist(),
             "orders": list(self.orders),
             "mesh_force": table(self.mesh_force),
-            "bearing_force": table(self.bearing_force),
+            "bearing_force": {
+                b: {**per, **self._parts_of(b)} for b, per in table(self.bearing_force).items()
+            },
             "components": [
                 {
                     "name": c.name,
@@ -191,6 +252,16 @@ class RunupResult:
         if self.k_v is not None:
             out["k_v"] = {m: v.tolist() for m, v in self.k_v.items()}
             out["load"] = dict(self.load)
+        return out
+
+    def _parts_of(self, bearing: str) -> dict:
+        """The JSON parts of a bearing's total force: ``x``, ``y``, (``loa``, ``oloa``)
+        and ``magnitude``."""
+        parts = self.bearing_parts.get(bearing)
+        if not parts:
+            return {}
+        out = {p: np.asarray(v).tolist() for p, v in parts.items()}
+        out["magnitude"] = np.asarray(self.bearing_force[bearing]["total"]).tolist()
         return out
 
     def to_units(self, units: str) -> RunupResult:
@@ -218,20 +289,37 @@ class RunupResult:
         return replace(
             self,
             components=[
-                replace(c, mesh_force=forces(c.mesh_force), bearing_force=forces(c.bearing_force))
+                replace(
+                    c,
+                    mesh_force=forces(c.mesh_force),
+                    bearing_force=forces(c.bearing_force),
+                    bearing_parts=table(c.bearing_parts),
+                )
                 for c in self.components
             ],
             mesh_force=table(self.mesh_force),
             bearing_force=table(self.bearing_force),
+            bearing_parts=table(self.bearing_parts),
             load=None if self.load is None else {m: v * f for m, v in self.load.items()},
             units=units,
         )
 
-    def plot(self, **kwargs):
-        """The figure: :func:`plot_runup` (``path``, ``overwrite``, ``ax``)."""
-        from geartrain.analysis.results import draw
+    def plot(self, ax=None, path=None, overwrite: bool = False):
+        """The figure: :func:`~geartrain.views.runup.plot_runup`.
 
-        return draw("runup", self, **kwargs)
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+        path : str or Path, optional
+            Also save it there (atomically).
+        overwrite : bool
+            Replace an existing ``path``.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        return super().plot(ax=ax, path=path, overwrite=overwrite)
 
 
 def _check_load(load, toothed: list[str], meshes: list[str]) -> dict[str, float] | None:
@@ -370,11 +458,12 @@ def shaft_sources(train: GearTrain, unit, meshes: list[str], sense: int = 1) -> 
 
 def runup(
     train: GearTrain,
+    *,
     input: str,
-    rpm=(100.0, 6000.0, 300),
+    rpm=Sweep(100.0, 6000.0, 300),  # noqa: B008  (frozen: one shared default is safe)
     orders=None,
     ste=None,
-    damping: Any = 0.02,
+    damping: Any = SPEED_DAMPING,
     load=None,
     sense: int = 1,
     time_varying: bool = False,
@@ -386,8 +475,10 @@ def runup(
     train : GearTrain
     input : str
         The body driven.
-    rpm : (start, stop, points)
-        Input speeds, rpm: ``points`` (>= 2) evenly spaced, ``0 <= start < stop``.
+    rpm : float, array_like or Sweep
+        Input speeds, rpm, >= 0: one, an ascending array of them, or
+        :class:`~geartrain.Sweep` ``(start, stop, points)``
+        (:mod:`geartrain.quantities.speeds`).
     orders : sequence of int, optional
         Mesh orders ``k`` (> 0), each excited at ``k f_mesh``. Default ``1 ... N``, ``N``
         the longest ``ste_orders`` series of the train's meshes, or ``(1, 2, 3)`` when
@@ -396,7 +487,8 @@ def runup(
         ``{order: amplitude}`` or ``{order: {mesh: amplitude}}``; default each mesh's
         own STE at every order: its ``ste_orders`` series' term, or its ``ste``.
     damping : float or damping model
-        As for :func:`geartrain.frf` (a bare number: modal damping ratio).
+        As for :func:`geartrain.frf` (a bare number: modal damping ratio); default
+        :data:`~geartrain.analysis.damping.SPEED_DAMPING`, the modal ratio 0.02.
     load : float or mapping, optional
         Static mesh force ``F_static`` (one for every mesh with teeth, or ``{mesh:
         force}``), for ``K_v = 1 + F_dyn / F_static``; no ``K_v`` without it.
@@ -430,17 +522,18 @@ def runup(
     >>> t.add_gear("g", mass=2, inertia=4e-3, base_radius=0.06, teeth=60,
     ...            bearing={"kx": 1e8, "ky": 1e8})
     >>> t.add_mesh("p", "g", stiffness=2e8, ste=1e-6)
-    >>> r = gt.runup(t, input="p", rpm=(100, 6000, 50), orders=(1, 2), load=500.0)
+    >>> r = gt.runup(t, input="p", rpm=gt.Sweep(100, 6000, 50), orders=(1, 2), load=500.0)
     >>> list(r.mesh_force["p-g"]), r.k_v["p-g"].shape
     ([1, 2, 'total'], (50,))
     """
+    # the speeds first: a bad rpm is refused before the train is read
+    speeds = check_rpm("runup", rpm, why=" (speeds are magnitudes here)")
     from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     from geartrain.analysis.excitation import Excitation
     from geartrain.analysis.harmonic import HarmonicAnalysis
 
-    speeds = speed_range(rpm)
     if isinstance(sense, bool) or sense not in (1, -1):
         raise ParameterError(f"runup: sense must be +1 or -1 (the input's rotation), got {sense!r}")
     if orders is not None:
@@ -481,9 +574,19 @@ def runup(
             )
 
         fields = periodic_components(
-            train, input, speeds, orders, groups, toothed, amplitudes, damping, mesh_names, bearings
+            train,
+            input,
+            speeds,
+            orders,
+            groups,
+            toothed,
+            amplitudes,
+            damping,
+            mesh_names,
+            bearings,
+            lines=analysis.lines,
         )
-        components = [RunupComponent(*f) for f in fields]
+        components = [RunupComponent(*f[:6], bearing_parts=f[6]) for f in fields]
     for k in () if time_varying else orders:
         given = amplitudes.get(k, True)
         for ms in groups:
@@ -500,6 +603,7 @@ def runup(
             exc = Excitation(ste=own, harmonic=k)
             mf = {m: np.zeros(n) for m in mesh_names}
             bf = {b: np.zeros(n) for b in bearings}
+            bp = {b: {} for b in bearings}
             # nothing to solve: no STE on the group's meshes at this order
             silent = all(_zero(own[m], flat[m], series.get(m), k) for m in ms)
             if np.any(on) and not silent:
@@ -508,19 +612,28 @@ def runup(
                     mf[m][on] = np.abs(r.mesh_force(m))
                 for b in bearings:
                     bf[b][on] = r.bearing_force(b)
-            components.append(RunupComponent(f"{k}x {mesh_name(ms)}", k, tuple(ms), f, mf, bf))
+                    for p, v in r.bearing_force_parts(b).items():
+                        bp[b].setdefault(p, np.zeros(n))[on] = v
+            components.append(
+                RunupComponent(f"{k}x {mesh_name(ms)}", k, tuple(ms), f, mf, bf, bearing_parts=bp)
+            )
     for name, order, slope, exc, loaded in shaft_sources(train, unit, meshes, sense):
         f = slope * speeds
         on = f > 0
         mf = {m: np.zeros(n) for m in mesh_names}
         bf = {b: np.zeros(n) for b in bearings}
+        bp = {b: {} for b in bearings}
         if np.any(on):
             r = analysis.response(f[on], exc, rpm=speeds[on])
             for m in mesh_names:
                 mf[m][on] = np.abs(r.mesh_force(m))
             for b in bearings:
                 bf[b][on] = r.bearing_force(b)
-        components.append(RunupComponent(name, order, loaded, f, mf, bf, kind="shaft"))
+                for p, v in r.bearing_force_parts(b).items():
+                    bp[b].setdefault(p, np.zeros(n))[on] = v
+        components.append(
+            RunupComponent(name, order, loaded, f, mf, bf, kind="shaft", bearing_parts=bp)
+        )
 
     def superpose(attr, names):
         out = {}
@@ -535,6 +648,19 @@ def runup(
 
     mesh_force = superpose("mesh_force", mesh_names)
     bearing_force = superpose("bearing_force", bearings)
+    parts = {}
+    for b in bearings:  # each part's total: the power sum over every component
+        names = list(dict.fromkeys(p for c in components for p in c.bearing_parts.get(b, {})))
+        parts[b] = {
+            p: np.sqrt(
+                sum(
+                    c.bearing_parts[b][p] ** 2
+                    for c in components
+                    if p in c.bearing_parts.get(b, {})
+                )
+            )
+            for p in names
+        }
     k_v = None
     if load is not None:
         k_v = {m: 1.0 + mesh_force[m]["total"] / f0 for m, f0 in load.items()}
@@ -551,4 +677,5 @@ def runup(
         damping=damping,
         units=train.units,
         untoothed=untoothed,
+        bearing_parts=parts,
     )

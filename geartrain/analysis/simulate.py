@@ -70,15 +70,18 @@ import math
 import numbers
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
+from geartrain.analysis.damping import SPEED_DAMPING
 from geartrain.analysis.orders import refuse_series
+from geartrain.analysis.results import Result, table
 from geartrain.components import input_role
 from geartrain.errors import ParameterError, ResourceError, TopologyError, warn
 from geartrain.numeric.parametric import VARIATION, parametric
 from geartrain.quantities import values as quantities
+from geartrain.quantities.speeds import check_rpm
 from geartrain.quantities.validation import check_number
 
 #: Fewest steps per period of the highest mode of the mean system (period error
@@ -434,8 +437,8 @@ class _Model:
         return N
 
 
-@dataclass
-class Simulation:
+@dataclass(repr=False)
+class Simulation(Result):
     """A time-domain simulation (:func:`simulate`).
 
     Attributes
@@ -487,6 +490,10 @@ class Simulation:
     extrapolated : bool
         Whether the result is the Richardson extrapolation of the two finest runs
         (sampled at the coarser's steps, :attr:`dt`) rather than one run's values.
+
+    Every series is real (forces over time); :meth:`harmonic` is complex, :meth:`spectrum`
+    real amplitudes. ``print()`` shows the table of ``geartrain simulate``
+    (:meth:`table`); :meth:`summary` is kept as the list of its rows.
     """
 
     train: str
@@ -514,11 +521,63 @@ class Simulation:
     extrapolated: bool = False
     reaction: dict = field(default_factory=dict)
 
-    def __repr__(self) -> str:
+    drawer: ClassVar[str] = "time_series"
+    arrays: ClassVar[tuple[str, ...]] = ("t", "y", "q", "v")
+
+    def _title(self) -> str:
         return (
-            f"Simulation({self.train!r}, {self.rpm:g} rpm of {self.input!r}, "
-            f"{len(self.t) - 1} steps of {self.dt:.4g} s, {len(self.outputs)} outputs)"
+            f"{self.train!r}, {self.rpm:g} rpm of {self.input!r}, "
+            f"{len(self.t) - 1} steps of {self.dt:.4g} s, {len(self.outputs)} outputs, "
+            f"units {self.units}"
         )
+
+    def table(self) -> str:
+        """What ``geartrain simulate`` prints: the run, each backlash mesh's contact
+        loss, and per output its mean and the RMS, peak and first mesh harmonic of its
+        dynamic part over :attr:`window`.
+
+        Returns
+        -------
+        str
+        """
+        lines = [
+            f"{self.train}: {self.input!r} at {self.rpm:g} rpm, {len(self.t) - 1} steps of "
+            f"{self.dt:.4g} s ({self.steps_per_period} per mesh period of "
+            f"{self.frequency_hz:.6g} Hz); the last "
+            f"{self.t[-1] - self.t[self.window][0] + self.dt:.4g} s; units {self.units}"
+        ]
+        if self.accuracy is not None:
+            how = "extrapolated from" if self.extrapolated else "the finest of"
+            lines.append(
+                f"accuracy: estimated error {self.accuracy:.2g} of each mesh output's range "
+                f"(rtol {self.rtol:g}); {how} runs at {', '.join(map(str, self.runs))} "
+                "steps per mesh period"
+            )
+        else:
+            lines.append("accuracy: not estimated (a fixed --steps; give --rtol for an estimate)")
+        for body, torque in self.reaction.items():
+            lines.append(
+                f"reaction: {torque:.6g} on {body!r} balances the load (from the kinematics)"
+            )
+        for m, share in ((m, self.contact_loss(m)) for m in self.contact):
+            lines.append(
+                f"mesh {m!r}: backlash {self.backlash[m]:g}, teeth apart {100 * share:.1f} %"
+            )
+        rows = self.summary()
+        names = [r["component"] + (f".{r['part']}" if r["part"] else "") for r in rows]
+        width = max([len("output")] + [len(r["kind"]) + 1 + len(n) for r, n in zip(rows, names)])
+        heads = ("mean", "RMS dyn", "peak dyn", "at 1x mesh")
+        lines.append(f"{'output':<{width}}" + "".join(f"  {h:>11}" for h in heads))
+        for r, n in zip(rows, names):
+            label = f"{r['kind']} {n}"
+            lines.append(
+                f"{label:<{width}}  {r['mean']:>11.4g}  {r['rms']:>11.4g}  {r['peak']:>11.4g}  "
+                f"{r['harmonics'][0]:>11.4g}"
+            )
+        return "\n".join(lines)
+
+    def __str__(self) -> str:
+        return self.table()
 
     def output(self, kind: str, component: str, part: str | None = None) -> np.ndarray:
         """One output over time, shape ``(n_t,)``."""
@@ -613,25 +672,46 @@ class Simulation:
             if kind == "displacement":
                 continue
             y = self.output(kind, comp, part)
-            w = y[self.window]
-            dyn = w - w.mean()
-            out.append(
-                {
-                    "kind": kind,
-                    "component": comp,
-                    "part": part,
-                    "mean": float(w.mean()),
-                    "rms": float(np.sqrt(np.mean(dyn**2))),
-                    "peak": float(np.abs(dyn).max()),
-                    "harmonics": [abs(self.harmonic(y, h)) for h in range(1, harmonics + 1)],
-                }
-            )
+            out.append({"kind": kind, "component": comp, "part": part, **self._stats(y, harmonics)})
         return out
 
+    def _stats(self, y: np.ndarray, harmonics: int = 3) -> dict:
+        """A series' mean, the RMS and peak of its dynamic part over :attr:`window`, and
+        its amplitudes at the first ``harmonics`` mesh orders."""
+        w = y[self.window]
+        dyn = w - w.mean()
+        return {
+            "mean": float(w.mean()),
+            "rms": float(np.sqrt(np.mean(dyn**2))),
+            "peak": float(np.abs(dyn).max()),
+            "harmonics": [abs(self.harmonic(y, h)) for h in range(1, harmonics + 1)],
+        }
+
+    def _bearing_forces(self) -> dict:
+        """``{"bearing_force": {gear: {"x", "y", "magnitude": statistics}}}`` (those of
+        :meth:`summary`; the magnitude is ``sqrt(F_x^2 + F_y^2)`` at each time), as every
+        JSON with bearing forces has them; nothing without bearing forces."""
+        gears = list(dict.fromkeys(c for k, c, _ in self.outputs if k == "bearing_force"))
+        out = {
+            g: {p: self._stats(self.bearing_force(g, p)) for p in ("x", "y", "magnitude")}
+            for g in gears
+        }
+        return {"bearing_force": out} if out else {}
+
     def to_dict(self, series: bool = True) -> dict:
-        """The run as plain JSON data: its :meth:`summary`, and with ``series`` the
+        """The run as plain JSON data: its :meth:`summary`, every gear's bearing force
+        statistics (``bearing_force``: ``x``, ``y`` and ``magnitude``), and with ``series`` the
         time series of every output but the displacements and their spectra over the
-        window."""
+        window (``geartrain simulate --json`` prints it without, ``--series`` with).
+
+        Parameters
+        ----------
+        series : bool
+
+        Returns
+        -------
+        dict
+        """
         out = {
             "train": self.train,
             "input": self.input,
@@ -649,6 +729,7 @@ class Simulation:
                 "backlash": f"length [{self.units}], along the line of action",
                 "contact_loss": "fraction of the window with the teeth apart, 0-1",
                 "summary": f"each output in its own unit (force, length, torque) [{self.units}]",
+                "bearing_force": f"force [{self.units}], statistics as in summary",
             },
             "mesh_frequency_hz": self.mesh_hz,
             "dt": self.dt,
@@ -662,6 +743,7 @@ class Simulation:
             "backlash": self.backlash,
             "contact_loss": {m: self.contact_loss(m) for m in self.contact},
             "summary": self.summary(),
+            **self._bearing_forces(),
         }
         if not series:
             return out
@@ -708,7 +790,7 @@ def simulate(
     backlash=None,
     load: Mapping[str, float] | None = None,
     excitation=None,
-    damping: Any = 0.02,
+    damping: Any = SPEED_DAMPING,
     steps_per_period: int | None = None,
     method: str = "newmark",
     transient: float | None = None,
@@ -745,6 +827,7 @@ def simulate(
         harmonic of the highest mesh frequency. No harmonic torque.
     damping : float or damping model
         As for :func:`geartrain.frf`; a bare number is a modal ratio of the mean system.
+        Default :data:`~geartrain.analysis.damping.SPEED_DAMPING` (0.02).
     steps_per_period : int, optional
         A fixed step: steps per period of the highest mesh frequency (at least as the
         highest mode needs); one run, no error estimate (``accuracy`` None). Default:
@@ -820,7 +903,7 @@ def simulate(
         input=input,
         reaction=reaction,
     )
-    rpm = check_number(_where(train), "rpm", rpm, minimum=0.0)
+    rpm = check_rpm(_where(train), rpm, single=True, minimum=0.0, strict=True)
     initial = _check_initial(train, initial, model.n)
     from geartrain.analysis.floquet import warn_if_unstable
 
@@ -1507,8 +1590,8 @@ def _recover(model: _Model, hz, t, u, ud, q, v, states):
     return y, contact
 
 
-@dataclass
-class SweepResult:
+@dataclass(repr=False)
+class SweepResult(Result):
     """A speed sweep up and then down (:func:`simulate_sweep`).
 
     Attributes
@@ -1526,6 +1609,8 @@ class SweepResult:
     periods : int
         Mesh periods simulated at each speed.
     units : str
+
+    Every value is real. ``print()`` shows the RMS force up and down per speed.
     """
 
     train: str
@@ -1538,6 +1623,38 @@ class SweepResult:
     periods: int
     units: str = "SI"
 
+    drawer: ClassVar[str] = "sweep"
+    arrays: ClassVar[tuple[str, ...]] = ("speeds_rpm",)
+
+    def _title(self) -> str:
+        n = self.speeds_rpm
+        return (
+            f"{self.train!r}, {self.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds, up "
+            f"and down), meshes {', '.join(self.up)}, {self.periods} periods each, units "
+            f"{self.units}"
+        )
+
+    def summary(self) -> str:
+        """Per speed and mesh: the RMS dynamic mesh force speeding up and slowing down,
+        and the fraction of the time the teeth were apart.
+
+        Returns
+        -------
+        str
+        """
+        heads = ["rpm"]
+        for m in self.up:
+            heads += [f"{m} RMS up", f"{m} RMS down", f"{m} apart up", f"{m} apart down"]
+        rows = []
+        for i, n in enumerate(self.speeds_rpm):
+            row = [f"{n:.6g}"]
+            for m in self.up:
+                row += [f"{self.up[m]['rms'][i]:.4g}", f"{self.down[m]['rms'][i]:.4g}"]
+                row += [f"{self.up[m]['loss'][i]:.1%}", f"{self.down[m]['loss'][i]:.1%}"]
+            rows.append(row)
+        head = f"{self.train}: speed sweep of {self.input!r}; forces in {self.units}"
+        return head + "\n" + table(heads, rows, left=())
+
     def hysteresis(self, mesh: str, what: str = "rms") -> np.ndarray:
         """``up - down`` of the RMS (or ``"peak"``) dynamic force of ``mesh``, per speed:
         nonzero where the two sweeps are on different branches (the jump)."""
@@ -1548,7 +1665,12 @@ class SweepResult:
         return self.up[mesh][what] - self.down[mesh][what]
 
     def to_dict(self) -> dict:
-        """Plain JSON data."""
+        """Plain JSON data.
+
+        Returns
+        -------
+        dict
+        """
 
         def lists(d):
             return {m: {k: v.tolist() for k, v in x.items()} for m, x in d.items()}
@@ -1573,33 +1695,33 @@ class SweepResult:
             "periods": self.periods,
         }
 
-    def plot(self, mesh: str, *, ax=None, what: str = "rms"):
-        """The up- and down-sweep's dynamic mesh force against speed (matplotlib)."""
-        import matplotlib.pyplot as plt
+    def plot(
+        self, mesh: str | None = None, *, ax=None, path=None, overwrite: bool = False, what="rms"
+    ):
+        """The up- and down-sweep's dynamic mesh force against speed
+        (:func:`~geartrain.views.plotting.plot_sweep`).
 
-        if ax is None:
-            _, ax = plt.subplots(figsize=(6, 4))
-        ax.plot(self.speeds_rpm, self.up[mesh][what], "o-", ms=3, label="speed up")
-        ax.plot(self.speeds_rpm, self.down[mesh][what], "s--", ms=3, label="speed down")
-        ax.set_xlabel(f"speed of {self.input} (rpm)")
-        ax.set_ylabel(f"{what} dynamic mesh force of {mesh}")
-        ax.legend()
-        return ax
+        Parameters
+        ----------
+        mesh : str, optional
+            The mesh drawn (default: the first).
+        ax : matplotlib.axes.Axes, optional
+        path : str or Path, optional
+            Also save it there (atomically).
+        overwrite : bool
+            Replace an existing ``path``.
+        what : {"rms", "peak", "loss"}
 
-
-def _check_speeds(train, rpm) -> np.ndarray:
-    try:
-        s = np.asarray(rpm, dtype=float).reshape(-1)
-    except (TypeError, ValueError):
-        raise ParameterError(
-            f"{_where(train)}: rpm must be a list of speeds, got {rpm!r:.60}"
-        ) from None
-    if len(s) < 2 or not np.all(np.isfinite(s)) or np.any(s <= 0) or np.any(np.diff(s) <= 0):
-        raise ParameterError(
-            f"{_where(train)}: rpm must be at least 2 finite speeds > 0 in ascending order, "
-            f"got {rpm!r:.80}"
-        )
-    return s
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        if mesh is not None and mesh not in self.up:
+            raise TopologyError(f"sweep: no mesh {mesh!r} (meshes: {list(self.up)})")
+        if what not in ("rms", "peak", "loss"):
+            raise ParameterError(f"sweep: what must be 'rms', 'peak' or 'loss', got {what!r}")
+        mesh = next(iter(self.up)) if mesh is None else mesh
+        return super().plot(ax=ax, path=path, overwrite=overwrite, mesh=mesh, what=what)
 
 
 def simulate_sweep(
@@ -1612,7 +1734,7 @@ def simulate_sweep(
     backlash=None,
     load: Mapping[str, float] | None = None,
     excitation=None,
-    damping: Any = 0.02,
+    damping: Any = SPEED_DAMPING,
     steps_per_period: int | None = None,
     allow_coarse: bool = False,
 ) -> SweepResult:
@@ -1628,24 +1750,27 @@ def simulate_sweep(
     train : GearTrain
     input : str
         The body whose speed is given.
-    rpm : sequence of float
-        Speeds, ascending (> 0).
+    rpm : float, array_like or Sweep
+        Input speeds, rpm, > 0: one, an ascending array of them, or
+        :class:`~geartrain.Sweep` ``(start, stop, points)``
+        (:mod:`geartrain.quantities.speeds`).
     periods : int
         Mesh periods simulated at each speed (>= 2).
     drop : float
         The fraction of them dropped as transient before the forces are measured.
     backlash, load, excitation, damping, steps_per_period, allow_coarse
-        As for :func:`simulate` (``steps_per_period`` by default as the lowest speed
-        needs, the same at every speed).
+        As for :func:`simulate` (``damping`` by default
+        :data:`~geartrain.analysis.damping.SPEED_DAMPING`; ``steps_per_period`` by
+        default as the lowest speed needs, the same at every speed).
 
     Returns
     -------
     SweepResult
     """
+    speeds = check_rpm(_where(train), rpm, minimum=0.0, strict=True)  # before it is read
     from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
-    speeds = _check_speeds(train, rpm)
     if isinstance(periods, bool) or not isinstance(periods, numbers.Integral) or periods < 2:
         raise ParameterError(f"{_where(train)}: periods must be an integer >= 2, got {periods!r}")
     drop = check_number(_where(train), "drop", drop, minimum=0.0, strict=False)

@@ -48,11 +48,20 @@ returns today's modes exactly: the frequencies and the real, mass-normalised sha
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from functools import cached_property
+from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
-from geartrain.analysis.modes import RIGID_TOL, Modes, _symmetric, modes_of_system
+from geartrain.analysis.modes import (
+    RIGID_TOL,
+    Modes,
+    _symmetric,
+    modal_analysis,
+    modes_of_system,
+    of_train,
+)
+from geartrain.analysis.results import Result
 from geartrain.model.services import provide
 from geartrain.numeric.gyroscopic import PLANE, RAD_PER_RPM, CarrierFrame, carrier_frame
 
@@ -70,8 +79,8 @@ NEGATIVE_TOL = 1e-10
 CHUNK_BYTES = 64 * 2**20
 
 
-@dataclass
-class SpeedModes:
+@dataclass(repr=False)
+class SpeedModes(Result):
     """The modes of a train at one input speed (:func:`modes_at_speed`).
 
     Attributes
@@ -102,6 +111,15 @@ class SpeedModes:
     M, K, G, K_Omega : ndarray (N, N)
         Physical matrices; ``G`` and ``K_Omega`` per unit input speed (rad/s), so the
         equations carry ``Omega G`` and ``Omega^2 K_Omega``.
+    train : str
+        The train's name.
+    units : str
+        The train's unit system (frequencies are Hz, speeds rpm).
+
+    ``shapes`` are complex; ``frequencies_hz``, ``omega``, ``whirl`` and ``growth`` real.
+    Modes at speed of a train (:func:`modes_at_speed`) know the modes at rest and their
+    labels: ``print()`` is the table ``geartrain modes --input --rpm`` prints, and
+    :meth:`to_dict` its ``--json``.
     """
 
     dofs: list[str]
@@ -117,6 +135,13 @@ class SpeedModes:
     G: np.ndarray
     K_Omega: np.ndarray
     growth: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    train: str = ""
+    units: str = ""
+
+    drawer: ClassVar[str] = "frequencies"
+    arrays: ClassVar[tuple[str, ...]] = ("frequencies_hz", "whirl", "growth", "shapes", "M", "K")
+    #: The train (its frozen snapshot), for the modes at rest and their labels, when known.
+    _source = None
 
     @property
     def frequencies_hz(self) -> np.ndarray:
@@ -139,9 +164,27 @@ class SpeedModes:
     def __len__(self) -> int:
         return len(self.omega)
 
+    @cached_property
+    def at_rest(self) -> Modes | None:
+        """The train's modes at rest (None when the train is not known)."""
+        if self._source is None:
+            return None
+        return modal_analysis(self._source)
+
     def to_dict(self) -> dict:
-        """Plain data (JSON-ready)."""
-        return {
+        """Plain data (JSON-ready), what ``geartrain modes --input --rpm --json`` prints.
+
+        Returns
+        -------
+        dict
+            ``train``, ``dofs``, ``input``, ``rpm``, ``carriers_rpm``, ``frame``,
+            ``frequencies_hz``, ``rigid_body``, ``whirl``, ``direction``, ``growth``;
+            for the modes of a train ``labels_at_rest``, ``frequencies_at_rest_hz`` and
+            ``modes`` (per mode at speed: its label, its at-rest counterpart, shape
+            match, whirl and growth, :func:`counterparts`); ``units``.
+        """
+        out = {
+            "train": self.train,
             "dofs": list(self.dofs),
             "input": self.input,
             "rpm": self.rpm,
@@ -153,6 +196,71 @@ class SpeedModes:
             "direction": self.direction,
             "growth": [float(g) for g in self.growth] if len(self.growth) else [0.0] * len(self),
         }
+        rest = self.at_rest
+        units = {"system": self.units, "frequencies_hz": "Hz", "rpm": "rpm"}
+        units["growth"] = "1/s, >= 0: the amplitude grows as exp(growth t)"
+        if rest is not None:
+            labels = list(rest.labels)
+            out["labels_at_rest"] = labels
+            out["frequencies_at_rest_hz"] = [float(f) for f in rest.frequencies_hz]
+            # per mode at speed, in its own (ascending) order: the at-rest mode it
+            # continues (by mode shape, one to one), whose label it carries, its whirl
+            # and its growth
+            index, mac = counterparts(self, rest)
+            out["modes"] = [
+                {
+                    "frequency_hz": float(self.frequencies_hz[i]),
+                    "label": labels[j],
+                    "at_rest_mode": int(j) + 1,
+                    "at_rest_frequency_hz": float(rest.frequencies_hz[j]),
+                    "shape_match": float(mac[i]),
+                    "whirl": float(self.whirl[i]),
+                    "direction": self.direction[i],
+                    "growth": float(self.growth[i]) if len(self.growth) else 0.0,
+                }
+                for i, j in enumerate(index.tolist())
+            ]
+            units["whirl"] = "1 (-1 backward ... 1 forward)"
+            units["shape_match"] = "1 (mass-weighted modal assurance with the at-rest mode)"
+            units["at_rest_mode"] = "1-based index of the modes at rest"
+        out["units"] = units
+        return out
+
+    def _title(self) -> str:
+        turning = ", ".join(f"{c} at {n:g} rpm" for c, n in self.carriers.items())
+        return (
+            f"{self.train!r}, {self.input!r} at {self.rpm:g} rpm, {len(self)} modes "
+            f"({self.n_rigid} rigid){'; carrier frame: ' + turning if turning else ''}"
+        )
+
+    def summary(self) -> str:
+        """The table ``geartrain modes --input --rpm`` prints: each mode's frequency at
+        rest (when the train is known) and at speed, its whirl and its label at rest.
+
+        Returns
+        -------
+        str
+        """
+        turning = ", ".join(f"{c} at {n:g} rpm" for c, n in self.carriers.items())
+        lines = [
+            f"{self.train}: {self.input!r} at {self.rpm:g} rpm; "
+            + (f"carrier frame: {turning}" if turning else "no carrier turns: the modes at rest")
+        ]
+        rest = self.at_rest
+        if rest is None:
+            lines.append(f"{'mode':>4}  {'at speed (Hz)':>13}  whirl")
+            for i, f in enumerate(self.frequencies_hz):
+                lines.append(f"{i + 1:>4}  {f:>13.1f}  {self.direction[i]}".rstrip())
+            return "\n".join(lines)
+        lines.append(
+            f"{'mode':>4}  {'at rest (Hz)':>12}  {'at speed (Hz)':>13}  {'whirl':<8}  label at rest"
+        )
+        for i, f in enumerate(self.frequencies_hz):
+            lines.append(
+                f"{i + 1:>4}  {rest.frequencies_hz[i]:>12.1f}  {f:>13.1f}  "
+                f"{self.direction[i]:<8}  {rest.labels[i]}"
+            )
+        return "\n".join(lines)
 
 
 @dataclass
@@ -453,15 +561,8 @@ def _whirl(problem: SpeedProblem, shapes: np.ndarray) -> np.ndarray:
     return problem.sense * w
 
 
-def check_speed(rpm) -> float:
-    """``rpm`` as a finite float (field ``rpm``)."""
-    from geartrain.quantities.validation import check_number
-
-    return check_number("modes at speed", "rpm", rpm, minimum=None)
-
-
 def modes_at_speed(
-    train: GearTrain, input: str, rpm: float, rigid_tol: float = RIGID_TOL
+    train: GearTrain, *, input: str, rpm: float, rigid_tol: float = RIGID_TOL
 ) -> SpeedModes:
     """The modes of ``train`` with body ``input`` turning at ``rpm``.
 
@@ -493,14 +594,16 @@ def modes_at_speed(
     >>> m = gt.modes_at_speed(t, input="s1.carrier", rpm=3000)  # doctest: +SKIP
     """
     from geartrain.numeric.assembly import frozen
+    from geartrain.quantities.speeds import check_rpm
 
+    rpm = check_rpm("modes at speed", rpm, single=True, minimum=None)  # before it is read
     train = frozen(train)  # read once: a prepared system or a snapshot
-    rpm = check_speed(rpm)
     if not isinstance(input, str) or input not in train.bodies:
         from geartrain.errors import TopologyError
 
         raise TopologyError(f"modes at speed: train {train.name!r}: unknown input body {input!r}")
-    return solve_at(speed_problem(train, input, rigid_tol, check=rpm != 0), rpm)
+    problem = speed_problem(train, input, rigid_tol, check=rpm != 0)
+    return of_train(solve_at(problem, rpm), problem.system.train)
 
 
 provide("modes_at_speed", modes_at_speed)

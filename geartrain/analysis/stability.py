@@ -25,11 +25,12 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
-from geartrain.analysis.campbell import speed_range
+from geartrain.analysis.damping import SPEED_DAMPING
+from geartrain.analysis.results import Result, table
 from geartrain.errors import ParameterError
 from geartrain.numeric.parametric import VARIATION
 
@@ -85,8 +86,8 @@ class Region:
         )
 
 
-@dataclass
-class Stability:
+@dataclass(repr=False)
+class Stability(Result):
     """Floquet stability against input speed (:func:`stability`).
 
     Attributes
@@ -117,6 +118,10 @@ class Stability:
         The train's unit system (:mod:`geartrain.quantities.units`).
     damped : bool
         Whether any damping acts (a modal ratio > 0, or element damping in the train).
+
+    ``multipliers`` are complex, ``max_multiplier`` their real largest modulus.
+    ``print()`` shows what ``geartrain stability`` prints (:meth:`summary`),
+    :meth:`to_dict` its ``--json``; ``units`` is :attr:`system`.
     """
 
     train: str
@@ -135,6 +140,58 @@ class Stability:
     accuracy: float = 0.0
     system: str = ""
     damped: bool = True
+
+    drawer: ClassVar[str] = "stability"
+    arrays: ClassVar[tuple[str, ...]] = (
+        "speeds_rpm",
+        "multipliers",
+        "max_multiplier",
+        "unstable",
+        "natural_frequencies_hz",
+    )
+
+    @property
+    def units(self) -> str:
+        """The train's unit system (:attr:`system`)."""
+        return self.system
+
+    def _title(self) -> str:
+        n = self.speeds_rpm
+        return (
+            f"{self.train!r}, {self.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), "
+            f"{len(self.regions)} unstable region(s), largest multiplier "
+            f"{self.max_multiplier.max():.6g}"
+        )
+
+    def summary(self) -> str:
+        """What ``geartrain stability`` prints: the sweep, the damping, the method and
+        the largest multiplier, then one line per unstable region (its speeds, modes,
+        type and peak).
+
+        Returns
+        -------
+        str
+        """
+        n = self.speeds_rpm
+        damp = "element damping" if self.damping is None else f"modal damping {self.damping:g}"
+        if not self.damped:
+            damp = (
+                "undamped (--damping element, and no element carries damping)"
+                if self.damping is None
+                else "undamped (--damping 0)"
+            )
+        lines = [
+            f"{self.train}: {self.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), {damp}; "
+            f"{self.method}; largest multiplier {self.max_multiplier.max():.6g}"
+        ]
+        if not self.regions:
+            lines.append("stable at every speed (no multiplier outside the unit circle)")
+        for g in self.regions:
+            lines.append(
+                f"unstable {g.rpm_from:10.6g} - {g.rpm_to:<10.6g} rpm  {g.text()}, "
+                f"|mu| up to {g.peak_multiplier:.5g} at {g.peak_rpm:.6g} rpm"
+            )
+        return "\n".join(lines)
 
     def to_dict(self) -> dict:
         """Plain data (JSON), the contract: ``speeds_rpm``, ``mesh_frequency_hz`` (``{mesh:
@@ -173,15 +230,26 @@ class Stability:
             },
         }
 
-    def plot(self, **kwargs):
-        """The figure: :func:`plot_stability` (``path``, ``overwrite``, ``ax``)."""
-        from geartrain.analysis.results import draw
+    def plot(self, ax=None, path=None, overwrite: bool = False):
+        """The figure: :func:`~geartrain.views.stability.plot_stability`.
 
-        return draw("stability", self, **kwargs)
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+        path : str or Path, optional
+            Also save it there (atomically).
+        overwrite : bool
+            Replace an existing ``path``.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        return super().plot(ax=ax, path=path, overwrite=overwrite)
 
 
-@dataclass
-class StabilityChart:
+@dataclass(repr=False)
+class StabilityChart(Result):
     """A stability chart over input speed and one more parameter (:func:`stability_chart`).
 
     Attributes
@@ -200,6 +268,11 @@ class StabilityChart:
         ``peak_rpm``, ``peak_multiplier``.
     natural_frequencies_hz : ndarray (V, n)
     method : str
+    units : str
+        The train's unit system.
+
+    Every value is real (multiplier moduli). ``print()`` shows the regions
+    (:meth:`summary`).
     """
 
     train: str
@@ -212,9 +285,59 @@ class StabilityChart:
     regions: list[dict]
     natural_frequencies_hz: np.ndarray
     method: str = ""
+    units: str = ""
+
+    drawer: ClassVar[str] = "stability_chart"
+    arrays: ClassVar[tuple[str, ...]] = (
+        "values",
+        "speeds_rpm",
+        "max_multiplier",
+        "unstable",
+        "natural_frequencies_hz",
+    )
+
+    def _title(self) -> str:
+        n = self.speeds_rpm
+        return (
+            f"{self.train!r}, {self.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds) by "
+            f"{self.parameter} ({len(self.values)} values), {len(self.regions)} unstable "
+            "region(s)"
+        )
+
+    def summary(self) -> str:
+        """The chart's size and a table of its unstable regions (their extent in speed
+        and in the parameter, modes, type and peak).
+
+        Returns
+        -------
+        str
+        """
+        head = (
+            f"{self.train}: stability chart over {self.parameter} and the speed of "
+            f"{self.input!r}; {self.method}; largest multiplier {self.max_multiplier.max():.6g}"
+        )
+        if not self.regions:
+            return head + "\nstable everywhere on the chart"
+        rows = [
+            [
+                f"{r['rpm_from']:.6g}-{r['rpm_to']:.6g}",
+                f"{r['value_from']:.6g}-{r['value_to']:.6g}",
+                " + ".join(map(str, r["modes"])),
+                str(r["type"]),
+                f"{r.get('peak_multiplier', float('nan')):.5g}",
+            ]
+            for r in self.regions
+        ]
+        heads = ["rpm", self.parameter, "modes", "type", "peak |mu|"]
+        return head + "\n" + table(heads, rows, left=(0, 1, 2, 3))
 
     def to_dict(self) -> dict:
-        """Plain data (JSON): every attribute, arrays as lists."""
+        """Plain data (JSON): every attribute, arrays as lists, and ``units``.
+
+        Returns
+        -------
+        dict
+        """
         return {
             "train": self.train,
             "input": self.input,
@@ -226,28 +349,46 @@ class StabilityChart:
             "regions": list(self.regions),
             "natural_frequencies_hz": self.natural_frequencies_hz.tolist(),
             "method": self.method,
+            "units": {
+                "system": self.units,
+                "speeds_rpm": "rpm of the input body",
+                "rpm_from": "rpm of the input body",
+                "rpm_to": "rpm of the input body",
+                "peak_rpm": "rpm of the input body",
+                "natural_frequencies_hz": "Hz (the mean, time-invariant system's)",
+                "max_multiplier": "1 (modulus of the Floquet multiplier over one period)",
+                "values": "the varied parameter's own unit in the train's system",
+            },
         }
 
-    def plot(self, **kwargs):
-        """The figure: :func:`plot_stability_chart` (``path``, ``overwrite``, ``ax``)."""
-        from geartrain.analysis.results import draw
+    def plot(self, ax=None, path=None, overwrite: bool = False):
+        """The figure: :func:`~geartrain.views.stability.plot_stability_chart`.
 
-        return draw("stability_chart", self, **kwargs)
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+        path : str or Path, optional
+            Also save it there (atomically).
+        overwrite : bool
+            Replace an existing ``path``.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        return super().plot(ax=ax, path=path, overwrite=overwrite)
 
 
 # --------------------------------------------------------------------- checks
-def _speeds(rpm) -> np.ndarray:
-    n = speed_range(rpm)
-    if not n[0] > 0:
-        raise ParameterError(
-            f"stability: rpm start must be > 0, got {rpm[0]!r} (at rest nothing varies in "
-            "time: the period is infinite)"
-        )
-    return n
+def _speeds(where: str, rpm) -> np.ndarray:
+    from geartrain.quantities.speeds import check_rpm
+
+    why = " (at rest nothing varies in time: the period is infinite)"
+    return check_rpm(where, rpm, minimum=0.0, strict=True, why=why)
 
 
 def _damping(damping) -> float | None:
-    if damping is None:
+    if damping is None or (isinstance(damping, str) and damping == "element"):
         return None
     from geartrain.quantities.validation import check_number
 
@@ -292,10 +433,10 @@ def _period(train, P, input: str, max_cycles: int):
 # --------------------------------------------------------------------- analyses
 def stability(
     train: GearTrain,
+    *,
     input: str,
     rpm,
-    damping: float | None = None,
-    *,
+    damping: float | str | None = SPEED_DAMPING,
     harmonics: int = 6,
     max_cycles: int = 200,
     tol: float = 1e-7,
@@ -309,11 +450,14 @@ def stability(
         frequencies).
     input : str
         The body whose speed ``rpm`` gives.
-    rpm : (start, stop, points)
-        Input speeds, rpm, ``0 < start < stop``, ``points >= 2``.
-    damping : float, optional
-        Modal damping ratio ``Z >= 0`` of the mean system's flexible modes; None: the
-        train's element damping.
+    rpm : float, array_like or Sweep
+        Input speeds, rpm, > 0: one, an ascending array of them, or
+        :class:`~geartrain.Sweep` ``(start, stop, points)``
+        (:mod:`geartrain.quantities.speeds`).
+    damping : float, "element" or None
+        Modal damping ratio ``Z >= 0`` of the mean system's flexible modes, default
+        :data:`~geartrain.analysis.damping.SPEED_DAMPING` (0.02); ``"element"`` (or
+        None): the train's element damping.
     harmonics : int
         Harmonics of each element's stiffness in the first-order screen.
     max_cycles : int
@@ -339,17 +483,17 @@ def stability(
     >>> t.add_gear("p", mass=1.0, inertia=1e-3, base_radius=0.03, bearing="rigid", teeth=20)
     >>> t.add_gear("g", mass=2.0, inertia=4e-3, base_radius=0.06, bearing="rigid", teeth=40)
     >>> t.add_mesh("p", "g", stiffness=1e8, variation={"model": "fourier", "cos": [0.2]})
-    >>> s = gt.stability(t, input="p", rpm=(1000, 60000, 400), damping=0.01)
+    >>> s = gt.stability(t, input="p", rpm=gt.Sweep(1000, 60000, 400), damping=0.01)
     >>> [(r.modes, r.type) for r in s.regions][:1]
     [((2,), 'primary')]
     """
+    n = _speeds("stability", rpm)  # before the train is read
     from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     from geartrain.analysis.floquet import floquet, is_unstable, modal_system
     from geartrain.analysis.resonances import screen
 
-    n = _speeds(rpm)
     Z = _damping(damping)
     harmonics = _whole("harmonics", harmonics, 1)
     max_cycles = _whole("max_cycles", max_cycles, 1)
@@ -508,11 +652,11 @@ def _parse_vary(train, vary):
 
 def stability_chart(
     train: GearTrain,
+    *,
     input: str,
     rpm,
     vary,
-    damping: float | None = None,
-    *,
+    damping: float | str | None = SPEED_DAMPING,
     max_cycles: int = 200,
     tol: float = 1e-7,
 ) -> StabilityChart:
@@ -523,16 +667,18 @@ def stability_chart(
     ----------
     train : GearTrain
     input : str
-    rpm : (start, stop, points)
-        Input speeds, rpm, ``0 < start < stop``.
+    rpm : float, array_like or Sweep
+        Input speeds, rpm, > 0, as :func:`stability`.
     vary : tuple
         The second parameter and its values: ``("damping", values)`` (the modal damping
         ratio ``Z``), or ``(component, field, values)``: a field (``("p-g", "stiffness",
         ...)``) or a key of an element's variation table (``("p-g",
         "variation.contact_ratio", ...)``, ``"variation.ratio"``). Each value is checked as
         the train file would check it. It must not change the mesh periods.
-    damping : float, optional
-        The modal damping ratio where ``vary`` is not the damping; None: element damping.
+    damping : float, "element" or None
+        The modal damping ratio where ``vary`` is not the damping, default
+        :data:`~geartrain.analysis.damping.SPEED_DAMPING` (0.02); ``"element"`` (or
+        None): element damping.
     max_cycles, tol
         As :func:`stability`.
 
@@ -540,13 +686,13 @@ def stability_chart(
     -------
     StabilityChart
     """
+    n = _speeds("stability_chart", rpm)  # before the train is read
     from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     from geartrain.analysis.floquet import floquet, is_unstable
     from geartrain.analysis.resonances import label
 
-    n = _speeds(rpm)
     Z = _damping(damping)
     max_cycles = _whole("max_cycles", max_cycles, 1)
     tol = _tol(tol)
@@ -598,6 +744,7 @@ def stability_chart(
         regions=regions,
         natural_frequencies_hz=np.array([np.sqrt(ms.omega2) / (2 * np.pi) for ms in systems]),
         method=F.method,
+        units=train.units,
     )
 
 
