@@ -51,103 +51,26 @@ def resolve_train(spec: str) -> GearTrain:
 def _cmd_modes_at_speed(args, train) -> int:
     """``modes --input BODY --rpm N``: the modes at that speed (carrier frame where a
     planetary carrier turns), beside those at rest and their labels."""
-    from geartrain.analysis.labels import label_modes
-
     if args.input is None or args.rpm is None:
         raise GearTrainError("modes at speed: give both --input BODY and --rpm N")
     at = train.modes(input=args.input, rpm=args.rpm)
-    rest = train.modes()
-    labels = [lb.text for lb in label_modes(train, rest)]
     if args.json:
-        out = {"train": train.name, **at.to_dict(), "labels_at_rest": labels}
-        out["frequencies_at_rest_hz"] = [float(f) for f in rest.frequencies_hz]
-        out["units"] = {"system": train.units, "frequencies_hz": "Hz", "rpm": "rpm"}
-        print(_strict_json(out, indent=2))
+        print(_strict_json(at.to_dict(), indent=2))
         return 0
-    turning = ", ".join(f"{c} at {n:g} rpm" for c, n in at.carriers.items())
-    print(
-        f"{train.name}: {args.input!r} at {args.rpm:g} rpm; "
-        + (f"carrier frame: {turning}" if turning else "no carrier turns: the modes at rest")
-    )
-    print(f"{'mode':>4}  {'at rest (Hz)':>12}  {'at speed (Hz)':>13}  {'whirl':<8}  label at rest")
-    for i, f in enumerate(at.frequencies_hz):
-        print(
-            f"{i + 1:>4}  {rest.frequencies_hz[i]:>12.1f}  {f:>13.1f}  "
-            f"{at.direction[i]:<8}  {labels[i]}"
-        )
+    print(at.summary())
     return 0
 
 
 def _cmd_modes(args) -> int:
-    from geartrain.analysis.labels import label_modes
-
     train = resolve_train(args.train)
     if args.input is not None or args.rpm is not None:
         return _cmd_modes_at_speed(args, train)
     modes = train.modes()
-    labels = label_modes(train, modes)
-    sets = _planetary_sets(train, modes)
     if args.json:
-        out = {"train": train.name, **modes.to_dict(), "labels": [lb.text for lb in labels]}
-        out["planetary"] = [
-            None
-            if lb.planetary is None
-            else {"family": lb.planetary, "multiplicity": lb.multiplicity, "carrier": lb.carrier}
-            for lb in labels
-        ]
-        out["planetary_sets"] = sets
-        out["units"] = {
-            "system": train.units,
-            "frequencies_hz": "Hz",
-            "dominant_dofs": "fraction of the mode's kinetic energy",
-            "angles_deg": "degrees",
-        }
-        print(_strict_json(out, indent=2))
+        print(_strict_json(modes.to_dict(), indent=2))
         return 0
-    reduced = len(modes.dofs) - len(modes)
-    extra = f" ({len(modes)} modes: rigid connections and massless bodies remove {reduced})"
-    print(
-        f"{train.name}: {len(modes.dofs)} DOF{extra if reduced else ''}, "
-        f"{modes.n_rigid} rigid-body mode(s)"
-    )
-    for s in sets:
-        parts = ", ".join(f"{k} {s[k]}" for k in ("sun", "ring") if s[k]) or "no sun or ring"
-        how = (
-            "modes labelled by family (rotational, translational, planet)"
-            if s["families"]
-            else f"modes labelled by energy: {s['broken']}"
-        )
-        print(f"planetary set on {s['carrier']}: {len(s['planets'])} planets, {parts}; {how}")
-    print(f"{'mode':>4}  {'frequency (Hz)':>14}  {'label':<52}  dominant DOFs (kinetic energy)")
-    for i, f in enumerate(modes.frequencies_hz):
-        dom = ", ".join(f"{d} {p:.0%}" for d, p in modes.dominant_dofs(i))
-        print(f"{i + 1:>4}  {f:>14.1f}  {labels[i].text:<52}  {dom}")
+    print(modes.summary())
     return 0
-
-
-def _planetary_sets(train, modes) -> list[dict]:
-    """The train's planetary sets as plain data: members, planet angles (degrees) and
-    whether their modes have the families (else why not)."""
-    import math
-
-    from geartrain.analysis.families import set_modes
-    from geartrain.model.sets import find_sets
-
-    out = []
-    for s in find_sets(train):
-        broken = set_modes(train, modes, s).broken
-        out.append(
-            {
-                "carrier": s.carrier,
-                "sun": s.sun,
-                "ring": s.ring,
-                "planets": list(s.planets),
-                "angles_deg": [math.degrees(a) for a in s.angles],
-                "families": broken is None,
-                "broken": broken,
-            }
-        )
-    return out
 
 
 def _cmd_frf(args) -> int:
@@ -183,29 +106,14 @@ def _cmd_frf(args) -> int:
             overwrite=args.force,
         )
     if args.json:
-        out = r.to_dict()
-        out["units"] = _frf_units(r, out)
-        print(_strict_json(out))
+        print(_strict_json(r.to_dict()))
         return 0
     f = r.frequency_hz
     print(
         f"{train.name}: {len(f)} points, {f[0]:g}-{f[-1]:g} Hz, modal damping "
         f"{args.damping:g}, {r.info['method']} solution"
     )
-    force = r.unit("bearing_force")
-    rows = [("summed bearing force", r.bearing_force_sum(), force)]
-    rows += [
-        (f"bearing force {g}", r.bearing_force(g), force) for g in r.components("bearing_force")
-    ]
-    rows += [
-        (f"mesh force {m}", abs(r.mesh_force(m)), r.unit("mesh_force"))
-        for m in r.components("mesh_force")
-    ]
-    rows += [(f"DTE {m}", abs(r.dte(m)), r.unit("dte")) for m in r.components("dte")]
-    print(f"{'output':<28} {'peak':>12} {'at (Hz)':>10}  unit")
-    for name, y, unit in rows:
-        i = int(y.argmax())
-        print(f"{name:<28} {y[i]:>12.5g} {f[i]:>10.1f}  {unit}")
+    print(r.peaks())
     if args.csv:
         print(
             f"wrote CSV: {args.csv} (frequency_hz in Hz, *:abs in the units above, "
@@ -216,40 +124,11 @@ def _cmd_frf(args) -> int:
     return 0
 
 
-def _frf_units(r, out: dict) -> dict:
-    """The unit of each quantity key of ``out`` (a :meth:`Response.to_dict`), from
-    :meth:`Response.unit`, and the train's unit system."""
-    from geartrain.errors import TopologyError
-
-    units = {"system": r.units, "frequency_hz": "Hz"}
-    for key in out:
-        if key != "frequency_hz":
-            try:
-                units[key] = r.unit("bearing_force" if key == "bearing_force_sum" else key)
-            except TopologyError:  # a key that is no output kind: no unit to name
-                pass
-    return units
-
-
-#: The units of ``geartrain speeds --json``, by key.
-SPEEDS_UNITS = {
-    "input_rpm": "rpm (revolutions per minute), signed: positive counter-clockwise seen from +z",
-    "speeds_rpm": "rpm, signed in the common sense (positive counter-clockwise seen from +z)",
-    "ratios": "n_body / n_input, signed, dimensionless",
-    "frequency_hz": "Hz (null: no teeth given on the mesh)",
-    "frame_rpm": "rpm, signed: the speed of the mesh's line of centres (its carrier's; "
-    "0 between fixed axes)",
-    "teeth": "teeth of each end, driver first (0: not given)",
-}
-
-
 def _cmd_speeds(args) -> int:
     train = resolve_train(args.train)
     s = train.speeds(input=args.input, rpm=args.rpm)
     if args.json:
-        out = s.to_dict()
-        out["units"] = {"system": train.units, **SPEEDS_UNITS}
-        print(_strict_json(out, indent=2))
+        print(_strict_json(s.to_dict(), indent=2))
         return 0
     print(f"{train.name}: {args.input!r} at {args.rpm:g} rpm (signed: + counter-clockwise)")
     width = max([len("body")] + [len(b) for b in s.rpm])
@@ -348,18 +227,6 @@ def _parse_orders(text: str):
         ) from None
 
 
-#: The units of ``geartrain campbell --json``, by key.
-CAMPBELL_UNITS = {
-    "speeds_rpm": "rpm of the input body",
-    "natural_frequencies_hz": "Hz (speeds x modes)",
-    "frequency_hz": "Hz",
-    "rpm": "rpm of the input body",
-    "energy_fraction": "share of the mode's strain energy in the line's mesh or shaft, 0-1",
-    "order": "multiple of the line's base frequency (shaft speed, mesh frequency)",
-    "mode": "mode number, 1-based, as geartrain modes prints it",
-}
-
-
 def _parse_load(text: str):
     """``N`` or ``MESH=N,MESH=N`` of ``--load``."""
     try:
@@ -384,19 +251,15 @@ def _refuse_plot_target(args) -> None:
         check_target(args.plot, overwrite=args.force)
 
 
-def _write_plot(args, result, module: str, function: str) -> None:
-    """Write ``--plot`` with ``geartrain.views.<module>.<function>`` (imported only then:
-    matplotlib is loaded only by a command that draws)."""
+def _write_plot(args, result) -> None:
+    """Write ``--plot`` by the result's own :meth:`plot` (matplotlib is loaded only by a
+    command that draws)."""
     if args.plot:
-        import importlib
-
-        plot = getattr(importlib.import_module(f"geartrain.views.{module}"), function)
-        plot(result, path=args.plot, overwrite=args.force)
+        result.plot(path=args.plot, overwrite=args.force)
 
 
 def _cmd_runup(args) -> int:
     from geartrain.analysis.runup import runup
-    from geartrain.quantities.units import unit_of
 
     train = resolve_train(args.train)
     rpm = _parse_rpm(args.rpm)
@@ -420,23 +283,11 @@ def _cmd_runup(args) -> int:
     )
     if args.units:
         r = r.to_units(args.units)
-    _write_plot(args, r, "runup", "plot_runup")
+    _write_plot(args, r)
     if args.json:
         print(_strict_json(r.to_dict(), indent=2))
         return 0
-    n = r.speeds_rpm
-    print(
-        f"{train.name}: {args.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), orders "
-        f"{', '.join(map(str, r.orders))}, damping {args.damping:g}; "
-        f"forces in {unit_of('force', r.units)} ({r.units})"
-    )
-    width = max(len(m) for m in r.mesh_force)
-    print(f"{'mesh':<{width}}  {'max F_dyn':>11}  {'at rpm':>8}" + ("  max K_v" if r.k_v else ""))
-    for m, per in r.mesh_force.items():
-        total = per["total"]
-        i = int(total.argmax())
-        kv = f"  {r.k_v[m].max():.4g}" if r.k_v and m in r.k_v else ""
-        print(f"{m:<{width}}  {total[i]:>11.4g}  {n[i]:>8.5g}{kv}")
+    print(r.summary())
     return 0
 
 
@@ -447,45 +298,26 @@ def _cmd_stability(args) -> int:
     rpm = _parse_rpm(args.rpm)
     _refuse_plot_target(args)
     r = stability(train, input=args.input, rpm=rpm, damping=_parse_damping(args.damping))
-    _write_plot(args, r, "stability", "plot_stability")
+    _write_plot(args, r)
     if args.json:
         print(_strict_json(r.to_dict(), indent=2))
         return 0
-    n = r.speeds_rpm
-    damp = "element damping" if r.damping is None else f"modal damping {r.damping:g}"
-    if not r.damped:
-        damp = (
-            "undamped (--damping element, and no element carries damping)"
-            if r.damping is None
-            else "undamped (--damping 0)"
-        )
-    print(
-        f"{train.name}: {args.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), {damp}; "
-        f"{r.method}; largest multiplier {r.max_multiplier.max():.6g}"
-    )
-    if not r.regions:
-        print("stable at every speed (no multiplier outside the unit circle)")
-    for g in r.regions:
-        print(
-            f"unstable {g.rpm_from:10.6g} - {g.rpm_to:<10.6g} rpm  {g.text()}, "
-            f"|mu| up to {g.peak_multiplier:.5g} at {g.peak_rpm:.6g} rpm"
-        )
+    print(r.summary())
     return 0
 
 
-def _parse_torques(text: str) -> dict[str, float]:
-    """``BODY=T,BODY=T`` of ``simulate --load``."""
+def _parse_torques(text: str) -> dict[str, float | str]:
+    """``BODY=T,BODY=T`` of ``simulate --load``: each torque a bare number (in the
+    train's system) or a string with a unit (``driver=100 N m``)."""
     out = {}
     for item in text.split(","):
         body, eq, value = item.partition("=")
-        try:
-            if not eq:
-                raise ValueError
-            out[body.strip()] = float(value)
-        except ValueError:
+        if not eq or not body.strip() or not value.strip():
             raise GearTrainError(
-                f"--load must be BODY=TORQUE,BODY=TORQUE (balanced constant torques), got {text!r}"
-            ) from None
+                f"--load must be BODY=TORQUE,BODY=TORQUE (constant torques; one alone is "
+                f"balanced at the output or at --reaction), got {text!r}"
+            )
+        out[body.strip()] = _bare_or_unit(value.strip())
     return out
 
 
@@ -514,28 +346,13 @@ def _cmd_simulate(args) -> int:
         damping=args.damping,
         steps_per_period=args.steps,
         allow_coarse=args.allow_coarse,
+        rtol=args.rtol,
+        reaction=args.reaction,
     )
     if args.json:
         print(_strict_json(s.to_dict(series=args.series), indent=2))
         return 0
-    print(
-        f"{train.name}: {args.input!r} at {args.rpm:g} rpm, {len(s.t) - 1} steps of "
-        f"{s.dt:.4g} s ({s.steps_per_period} per mesh period of {s.frequency_hz:.6g} Hz); "
-        f"the last {s.t[-1] - s.t[s.window][0] + s.dt:.4g} s; units {train.units}"
-    )
-    for m, share in ((m, s.contact_loss(m)) for m in s.contact):
-        print(f"mesh {m!r}: backlash {s.backlash[m]:g}, teeth apart {100 * share:.1f} %")
-    rows = s.summary()
-    names = [r["component"] + (f".{r['part']}" if r["part"] else "") for r in rows]
-    width = max([len("output")] + [len(r["kind"]) + 1 + len(n) for r, n in zip(rows, names)])
-    heads = ("mean", "RMS dyn", "peak dyn", "at 1x mesh")
-    print(f"{'output':<{width}}" + "".join(f"  {h:>11}" for h in heads))
-    for r, n in zip(rows, names):
-        label = f"{r['kind']} {n}"
-        print(
-            f"{label:<{width}}  {r['mean']:>11.4g}  {r['rms']:>11.4g}  {r['peak']:>11.4g}  "
-            f"{r['harmonics'][0]:>11.4g}"
-        )
+    print(s.table())
     return 0
 
 
@@ -557,41 +374,12 @@ def _cmd_campbell(args) -> int:
         combination=args.combination,
         at_speed=not args.at_rest,
     )
-    _write_plot(args, c, "campbell", "plot_campbell")
+    _write_plot(args, c)
     if args.json:
-        out = c.to_dict()
-        out["units"] = {"system": train.units, **CAMPBELL_UNITS}
-        print(_strict_json(out, indent=2))
+        print(_strict_json(c.to_dict(), indent=2))
         return 0
-    n = c.speeds_rpm
-    print(
-        f"{train.name}: {args.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), "
-        f"{len(c.lines)} lines, {len(c.crossings)} crossings"
-    )
-    if c.turning_carriers:
-        print(
-            f"note: carrier(s) {', '.join(c.turning_carriers)} turn; the natural frequencies "
-            + (
-                "are those at speed, in the carrier frame (gyroscopic terms)"
-                if c.gyroscopic
-                else "are those at rest (no gyroscopic terms)"
-            )
-        )
-    if c.untoothed:
-        print(f"note: no teeth on mesh(es) {', '.join(c.untoothed)}: no mesh lines for them")
-    rows = c.strongest(None if args.top == 0 else args.top)
-    if not rows:
-        print("no line crosses a mode in this speed range")
-        return 0
-    print(f"strongest crossings by energy fraction{'' if args.top == 0 else f' (top {args.top})'}:")
-    wl = max([len("line")] + [len(x.line) for x in rows])
-    print(f"{'line':<{wl}}  {'mode':>4}  {'rpm':>10}  {'freq (Hz)':>10}  {'energy':>6}  label")
-    for x in rows:
-        print(
-            f"{x.line:<{wl}}  {x.mode:>4}  {x.rpm:>10.5g}  {x.frequency_hz:>10.5g}  "
-            f"{x.energy_fraction:>6.1%}  {x.label}"
-        )
-    if args.plot:
+    print(c.summary(None if args.top == 0 else args.top))
+    if args.plot and c.crossings:
         print(f"wrote plot: {args.plot}")
     return 0
 
@@ -973,7 +761,15 @@ def build_parser() -> argparse.ArgumentParser:
         "--backlash",
         help='backlash of every mesh (a length, or with a unit: "50 um"; default none)',
     )
-    si.add_argument("--load", help="constant torques BODY=T,BODY=T, balanced (default none)")
+    si.add_argument(
+        "--load",
+        help="constant torques BODY=T,BODY=T (a unit allowed: driver=100 N m); one torque "
+        "alone is balanced by a reaction at the output (default none)",
+    )
+    si.add_argument(
+        "--reaction",
+        help="the body whose torque balances --load (default: the output, with one torque)",
+    )
     si.add_argument(
         "--damping",
         type=float,
@@ -981,7 +777,14 @@ def build_parser() -> argparse.ArgumentParser:
         help="modal damping ratio of the mean system (default %(default)s)",
     )
     si.add_argument(
-        "--steps", type=int, help="steps per mesh period (default 40, or as the highest mode needs)"
+        "--steps",
+        type=int,
+        help="a fixed step: steps per mesh period, no error estimate (default: as --rtol needs)",
+    )
+    si.add_argument(
+        "--rtol",
+        type=float,
+        help="accuracy: largest error of a mesh's DTE or force against its range (default 1e-3)",
     )
     si.add_argument(
         "--allow-coarse",
