@@ -666,12 +666,12 @@ def runup(
     for b in bearings:  # each part's total: the power sum over every component
         names = list(dict.fromkeys(p for c in components for p in c.bearing_parts.get(b, {})))
         parts[b] = {
-            p: np.sqrt(
-                sum(
-                    c.bearing_parts[b][p] ** 2
+            p: _power_sum(
+                [
+                    np.abs(c.bearing_parts[b][p])
                     for c in components
                     if p in c.bearing_parts.get(b, {})
-                )
+                ]
             )
             for p in names
         }
@@ -693,3 +693,11 @@ def runup(
         untoothed=untoothed,
         bearing_parts=parts,
     )
+
+
+def _power_sum(amplitudes: list) -> np.ndarray:
+    """``sqrt(sum a_k^2)`` of non-negative arrays, scaled by the largest so that an
+    amplitude past 1e154 (an STE of 1e200) does not overflow its square."""
+    scale = max((float(np.max(a, initial=0.0)) for a in amplitudes), default=0.0)
+    scale = scale if 0.0 < scale < np.inf else 1.0
+    return np.sqrt(sum((a / scale) ** 2 for a in amplitudes)) * scale
