@@ -222,13 +222,36 @@ class Modes:
     def dominant_dofs(
         self, mode: int, n: int = 3, threshold: float = 0.05
     ) -> list[tuple[str, float]]:
-        """The ``n`` DOFs with the largest participation in ``mode`` (above ``threshold``)."""
+        """The ``n`` DOFs with the largest participation in ``mode`` (above ``threshold``).
+
+        Parameters
+        ----------
+        mode : int
+            Mode index (0-based, in ascending frequency).
+        n : int, optional
+            At most this many DOFs; default 3.
+        threshold : float, optional
+            The least kinetic-energy fraction (:attr:`participation`) a DOF must
+            have to be listed; default 0.05.
+
+        Returns
+        -------
+        list of (str, float)
+            ``(dof, fraction)``, largest first.
+        """
         p = self.participation[:, mode]
         order = np.argsort(-p)[:n]
         return [(self.dofs[i], float(p[i])) for i in order if p[i] >= threshold]
 
     def to_dict(self) -> dict:
-        """Plain-data summary (JSON-ready)."""
+        """Plain-data summary (JSON-ready).
+
+        Returns
+        -------
+        dict
+            ``dofs``, ``frequencies_hz``, ``rigid_body`` (bool per mode) and
+            ``dominant_dofs`` (per mode, ``[dof, fraction]`` pairs).
+        """
         return {
             "dofs": list(self.dofs),
             "frequencies_hz": [float(f) for f in self.frequencies_hz],
@@ -400,6 +423,20 @@ def modes_of_system(system: System, rigid_tol: float = RIGID_TOL) -> Modes:
 
 def modal_analysis(train: GearTrain, rigid_tol: float = RIGID_TOL) -> Modes:
     """Natural frequencies (Hz, ascending) and mass-normalised mode shapes of ``train``.
+
+    Parameters
+    ----------
+    train : GearTrain
+        The train (validated first).
+    rigid_tol : float, optional
+        A flexible mode whose omega^2 is below this fraction of the largest is
+        reported with a warning (rigid-body modes are counted from the elements'
+        deflections, not by this threshold); in (0, 1), default 1e-24.
+
+    Returns
+    -------
+    Modes
+        Frequencies, mass-normalised shapes and the rigid-body mask.
 
     Examples
     --------

@@ -202,7 +202,19 @@ class Response:
         return self.values[..., i]
 
     def components(self, kind: str) -> list[str]:
-        """Components that have an output of ``kind``, in order."""
+        """Components that have an output of ``kind``, in order.
+
+        Parameters
+        ----------
+        kind : str
+            An output kind (``"bearing_force"``, ``"mesh_force"``, ``"dte"``,
+            ``"displacement"`` ...).
+
+        Returns
+        -------
+        list of str
+            Their names, in output order (empty if the kind has no output).
+        """
         seen = []
         for k, c, _ in self.outputs:
             if k == kind and c not in seen:
@@ -212,6 +224,19 @@ class Response:
     def line_of_action(self, component: str, element: str | None = None):
         """The LOA angle (radians) along which ``component``'s vector output is read:
         that of ``element``, or the one LOA all elements at its body share.
+
+        Parameters
+        ----------
+        component : str
+            A component with a vector output (a gear's bearing).
+        element : str, optional
+            One element at its body with a line of action (a mesh); default None:
+            the LOA all of them share.
+
+        Returns
+        -------
+        float or ndarray
+            The LOA angle psi in radians (an array over the cases of a batch).
 
         Raises
         ------
@@ -245,6 +270,19 @@ class Response:
         )
 
     def has_line_of_action(self, component: str) -> bool:
+        """Whether the elements at ``component``'s body share one line of action.
+
+        Parameters
+        ----------
+        component : str
+            A component with a vector output (a gear's bearing).
+
+        Returns
+        -------
+        bool
+            True if :meth:`line_of_action` gives one angle for it (its parts
+            ``"loa"``, ``"oloa"`` exist), False if it has no LOA or several.
+        """
         try:
             self.line_of_action(component)
         except TopologyError:
@@ -254,7 +292,24 @@ class Response:
     def vector(self, kind: str, component: str, part: str = "magnitude") -> np.ndarray:
         """A vector output's part: complex ``"x"``, ``"y"`` (global), ``"loa"``,
         ``"oloa"`` (along and across the line of action; ``"loa:MESH"`` for one mesh's),
-        or the real ``"magnitude"`` ``sqrt(|F_x|^2 + |F_y|^2)``."""
+        or the real ``"magnitude"`` ``sqrt(|F_x|^2 + |F_y|^2)``.
+
+        Parameters
+        ----------
+        kind : str
+            A vector output kind (``"bearing_force"``).
+        component : str
+            Its component (a gear's bearing name).
+        part : str, optional
+            ``"x"``, ``"y"``, ``"loa"``, ``"oloa"``, ``"loa:MESH"``, ``"oloa:MESH"``
+            or ``"magnitude"`` (default).
+
+        Returns
+        -------
+        ndarray, shape (..., n_f)
+            Complex for the directional parts, real for ``"magnitude"``, in the
+            response's units.
+        """
         if not isinstance(part, str):
             raise ParameterError(
                 f"{kind} {component!r}: part must be a string (x, y, loa, oloa, loa:MESH, "
@@ -281,11 +336,31 @@ class Response:
     def bearing_force(self, gear: str, part: str = "magnitude") -> np.ndarray:
         """Dynamic bearing force of ``gear`` (its bearing's name): complex parts ``"x"``,
         ``"y"``, ``"loa"``, ``"oloa"`` (``"loa:MESH"``), or the real ``"magnitude"``
-        ``sqrt(|F_loa|^2 + |F_oloa|^2)`` (Eqs. 2.12-2.14)."""
+        ``sqrt(|F_loa|^2 + |F_oloa|^2)`` (Eqs. 2.12-2.14).
+
+        Parameters
+        ----------
+        gear : str
+            The gear (its bearing's name).
+        part : str, optional
+            A part of :meth:`vector`; default ``"magnitude"``.
+
+        Returns
+        -------
+        ndarray, shape (..., n_f)
+            Force in the response's units: complex for ``"x"``, ``"y"``, ``"loa"``,
+            ``"oloa"``, real magnitudes for ``"magnitude"``.
+        """
         return self.vector("bearing_force", gear, part)
 
     def bearing_force_sum(self) -> np.ndarray:
-        """Sum of every bearing-force magnitude (thesis Fig. 3.4)."""
+        """Sum of every bearing-force magnitude (thesis Fig. 3.4).
+
+        Returns
+        -------
+        ndarray, shape (..., n_f)
+            Real, in the response's force unit.
+        """
         return self._magnitudes("bearing_force", self.components("bearing_force"))[1]
 
     def _magnitudes(self, kind: str, names: list[str]) -> tuple[np.ndarray, np.ndarray]:
@@ -315,19 +390,64 @@ class Response:
         return out.reshape(batch + out.shape[1:]), total.reshape(batch + (n_f,))
 
     def mesh_force(self, mesh: str) -> np.ndarray:
-        """Complex dynamic mesh force (Eq. 2.16)."""
+        """Complex dynamic mesh force (Eq. 2.16).
+
+        Parameters
+        ----------
+        mesh : str
+            The mesh's name.
+
+        Returns
+        -------
+        ndarray, complex, shape (..., n_f)
+            Force in the response's units (``np.abs`` for magnitudes).
+        """
         return self._column("mesh_force", mesh)
 
     def dte(self, mesh: str) -> np.ndarray:
-        """Complex dynamic transmission error (Eq. 2.15)."""
+        """Complex dynamic transmission error (Eq. 2.15).
+
+        Parameters
+        ----------
+        mesh : str
+            The mesh's name.
+
+        Returns
+        -------
+        ndarray, complex, shape (..., n_f)
+            Length along the line of action, in the response's units.
+        """
         return self._column("dte", mesh)
 
     def shaft_torque(self, shaft: str) -> np.ndarray:
-        """Complex dynamic shaft torque."""
+        """Complex dynamic shaft torque.
+
+        Parameters
+        ----------
+        shaft : str
+            The shaft's name.
+
+        Returns
+        -------
+        ndarray, complex, shape (..., n_f)
+            Torque in the response's units.
+        """
         return self._column("shaft_torque", shaft)
 
     def displacement(self, dof: str) -> np.ndarray:
-        """Complex response of the DOF ``dof`` (e.g. ``"p1.x"``)."""
+        """Complex response of the DOF ``dof`` (e.g. ``"p1.x"``).
+
+        Parameters
+        ----------
+        dof : str
+            A DOF name, ``"node.coord"``; the response must have been computed with
+            displacement outputs.
+
+        Returns
+        -------
+        ndarray, complex, shape (..., n_f)
+            Length (``x``, ``y``) or angle (``theta``, rad), in the response's units.
+        """
         if not isinstance(dof, str):
             raise TopologyError(f"displacement: a DOF is named 'node.coord', got {dof!r}")
         node, _, coord = dof.rpartition(".")
@@ -335,16 +455,55 @@ class Response:
 
     def output(self, kind: str, component: str, part: str | None = None) -> np.ndarray:
         """Any output: ``output("mesh_force", "p1-g1")``, ``output("bearing_force",
-        "p1", "loa")``; vector outputs take the parts of :meth:`vector`."""
+        "p1", "loa")``; vector outputs take the parts of :meth:`vector`.
+
+        Parameters
+        ----------
+        kind : str
+            The output kind (``"mesh_force"``, ``"bearing_force"``, ``"dte"``,
+            ``"displacement"`` ...).
+        component : str
+            The component's name (a node's for ``"displacement"``).
+        part : str, optional
+            The part: a vector part of :meth:`vector`, a displacement's coordinate,
+            or a kind's named part (a pin force's ``"radial"``); default None for
+            scalar outputs.
+
+        Returns
+        -------
+        ndarray, shape (..., n_f)
+            Complex values, real for a ``"magnitude"`` part.
+        """
         if kind != DISPLACEMENT and (kind, component, "x") in self._index:
             if part not in (None, "x", "y"):
                 return self.vector(kind, component, part)
         return self._column(kind, component, part)
 
     def contribution(self, kind: str, component: str, input: str, part: str | None = None):
-        """The share of one output that one input causes: ``contribution("mesh",
-        "p1-g1", "friction_ste", ...)`` of the output named as in :meth:`output`
-        (vector parts ``"x"``, ``"y"`` only)."""
+        """The share of every output that one input causes: ``contribution("mesh",
+        "p1-g1", "friction_ste")[:, j]`` is output ``j``'s (``outputs[j]``).
+
+        Parameters
+        ----------
+        kind : str
+            The kind of the component the input acts on (``"mesh"``).
+        component : str
+            That component's name.
+        input : str
+            Its input (``"ste"``, ``"friction_ste"`` ...), as in :attr:`inputs`.
+        part : str, optional
+            Not used: every output's column is returned.
+
+        Returns
+        -------
+        ndarray, complex, shape (..., n_f, n_outputs)
+            Summed over every input in :attr:`inputs`, this is ``values``.
+
+        Raises
+        ------
+        ParameterError
+            If the response was computed without ``contributions=True``.
+        """
         if self.contributions is None:
             raise ParameterError("computed without contributions=True")
         try:
@@ -356,7 +515,18 @@ class Response:
         return self.contributions[..., j]
 
     def case(self, index) -> Response:
-        """One case of a batched response."""
+        """One case of a batched response.
+
+        Parameters
+        ----------
+        index : int
+            The case, in ``[-n, n)`` for a batch of ``n``.
+
+        Returns
+        -------
+        Response
+            That case's response (frequencies, outputs, units shared).
+        """
         if self.values.ndim < 3:
             raise ParameterError("case(): this response is one train's, not a batch of cases")
         n = self.values.shape[0]
@@ -377,7 +547,21 @@ class Response:
     # ------------------------------------------------------------------ export
     def unit(self, kind: str, part: str | None = None) -> str:
         """The unit of an output kind: its dimension and the unit of that in the
-        response's system (``"force [lbf]"``, ``"length [m]"``, ``"angle [rad]"``)."""
+        response's system (``"force [lbf]"``, ``"length [m]"``, ``"angle [rad]"``).
+
+        Parameters
+        ----------
+        kind : str
+            An output kind (``"bearing_force"``, ``"dte"``, ``"displacement"`` ...).
+        part : str, optional
+            Its part, where the dimension depends on it (a displacement's ``"x"`` or
+            ``"theta"``); default None.
+
+        Returns
+        -------
+        str
+            ``"dimension [unit]"``.
+        """
         from geartrain.components import output_dimension
         from geartrain.quantities.units import unit_of
 
@@ -388,6 +572,16 @@ class Response:
         """The same response in unit system ``units`` (``"SI"``, ``"in-lbf-s"`` ...):
         each output column scaled by the factor of its dimension (frequencies stay Hz,
         phases unchanged).
+
+        Parameters
+        ----------
+        units : str
+            A unit system (:mod:`geartrain.quantities.units`).
+
+        Returns
+        -------
+        Response
+            A new response; this one is unchanged.
 
         Raises
         ------
@@ -422,6 +616,12 @@ class Response:
 
         Bearing forces give ``loa``, ``oloa`` and ``magnitude`` where the gear's meshes
         share a line of action (the thesis models), else ``x``, ``y`` and ``magnitude``.
+
+        Returns
+        -------
+        dict
+            ``frequency_hz`` and, by output kind and component, lists of magnitudes
+            (nested one level deeper per case for a batch); JSON-ready.
         """
         out: dict[str, Any] = {"frequency_hz": self.frequency_hz.tolist()}
         gears = self.components("bearing_force")
@@ -453,7 +653,15 @@ class Response:
     def to_csv(self, path: str | Path, *, overwrite: bool = False) -> None:
         """One row per frequency (and case, for a batch); magnitude and phase (degrees)
         of every output. Written atomically; an existing file is kept unless
-        ``overwrite``."""
+        ``overwrite``.
+
+        Parameters
+        ----------
+        path : str or Path
+            The CSV file to write.
+        overwrite : bool, optional
+            Replace an existing file; default False (a GearTrainError instead).
+        """
         batch = self.values.shape[:-2]
         header = (["case"] if batch else []) + ["frequency_hz"]
         for kind, comp, part in self.outputs:
@@ -478,6 +686,20 @@ class Response:
     def plot(self, *outputs: str, ax=None, path=None, title: str = "", overwrite: bool = False):
         """Magnitudes on log axes: ``plot("bearing_force:p1", "mesh_force:p1-g1")``;
         with no argument, the summed bearing force and every mesh force.
+
+        Parameters
+        ----------
+        *outputs : str
+            ``"kind:component"`` or ``"kind:component:part"``, one curve each (a
+            bearing force's magnitude unless a part is given).
+        ax : matplotlib.axes.Axes, optional
+            Draw into it; default None: a new figure.
+        path : str or Path, optional
+            Save the figure there.
+        title : str, optional
+            Default: the train's name.
+        overwrite : bool, optional
+            Replace an existing ``path``; default False.
 
         Returns
         -------

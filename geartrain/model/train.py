@@ -370,11 +370,30 @@ class GearTrain:
         teeth: int = 0,
         **design: Any,
     ) -> None:
-        """Add a ring gear (internal teeth); ``bearing``, ``torsion``, ``teeth`` and the
-        design data as for :meth:`add_gear` (no ``bore``; ``outer_diameter``, the rim's,
-        makes the blank an annulus from the teeth's mean diameter out to it, so that
-        mass and inertia are derived too; ``internal`` may be given, true). Only
-        internal meshes (:meth:`add_internal_mesh`) join it."""
+        """Add a ring gear (internal teeth). Only internal meshes
+        (:meth:`add_internal_mesh`) join it.
+
+        Parameters
+        ----------
+        name : str
+            Unique node name; DOFs are ``name.x``, ``name.y``, ``name.theta``.
+        mass, inertia, base_radius : float, optional
+            Positive and finite, in the train's units; ``inertia`` is the polar mass
+            moment of inertia, ``base_radius`` the base radius the internal meshes
+            read. Required unless derived from the design data.
+        bearing : dict, (kx, ky), "rigid" or None, optional
+            Its support in x and y, as for :meth:`add_gear`.
+        torsion : float, dict, "rigid" or None, optional
+            Its torsional support to ground, as for :meth:`add_gear` (a ring held in
+            its housing: ``"rigid"`` or a stiffness).
+        teeth : int, optional
+            Number of (internal) teeth, a whole number >= 5; default 0: not given.
+        **design
+            The design data of :meth:`add_gear` (no ``bore``), plus
+            ``outer_diameter`` (m), the rim's: it makes the blank an annulus from the
+            teeth's mean diameter out to it, so that mass and inertia are derived
+            too; ``internal`` may be given, true.
+        """
         self._supported(
             "ring", name, bearing, torsion, mass=mass, inertia=inertia,
             base_radius=base_radius, teeth=teeth, **design,
@@ -391,7 +410,21 @@ class GearTrain:
         torsion: Any = None,
     ) -> None:
         """Add a planet carrier whose pins (:meth:`add_pin`) lie on the circle of
-        ``radius``; ``bearing`` and ``torsion`` as for :meth:`add_gear`."""
+        ``radius``.
+
+        Parameters
+        ----------
+        name : str
+            Unique node name; DOFs are ``name.x``, ``name.y``, ``name.theta``.
+        mass, inertia : float
+            Its mass and polar mass moment of inertia, positive, in the train's units.
+        radius : float
+            The radius of the circle the planet centres (the pins) lie on, > 0.
+        bearing : dict, (kx, ky), "rigid" or None, optional
+            Its support in x and y, as for :meth:`add_gear`; default None: free.
+        torsion : float, dict, "rigid" or None, optional
+            Its torsional support to ground, as for :meth:`add_gear`; default None.
+        """
         self._supported(
             "carrier", name, bearing, torsion, mass=mass, inertia=inertia, radius=radius
         )
@@ -401,6 +434,19 @@ class GearTrain:
         of :meth:`add_mesh`, with ``angle`` the LOA angle from the ring to the planet
         (derived from the centres of a positioned ring and planet, with
         ``driver_sense`` the ring's sense as the driving end).
+
+        Parameters
+        ----------
+        ring : str
+            The ring (a ``ring`` body), the mesh's first end.
+        planet : str
+            The gear inside it, the second end.
+        name : str, optional
+            Unique element name; default ``"ring-planet"``.
+        **fields
+            The internal mesh's fields, as the keywords of :meth:`add_mesh`
+            (``stiffness`` required; ``ste``, ``friction``, ``angle``, ``damping``,
+            ``phase`` ...).
 
         Returns
         -------
@@ -424,6 +470,23 @@ class GearTrain:
         """Add a planet pin: radial (``kr``) and tangential (``kt``) springs from the
         carrier point at ``angle`` (degrees) on its pin circle to the planet's centre.
 
+        Parameters
+        ----------
+        carrier : str
+            The carrier (a ``carrier`` body; its ``radius`` is the pin circle's).
+        planet : str
+            The planet gear the pin carries.
+        angle : float
+            The pin's angle psi on the pin circle, degrees, from the global x axis.
+        kr, kt : float
+            Radial and tangential stiffness, force/length in the train's units
+            (N/m in SI), > 0; they may differ (an anisotropic pin).
+        cr, ct : float, optional
+            Radial and tangential damping, force*time/length (N s/m in SI), >= 0;
+            default 0.
+        name : str, optional
+            Unique element name; default ``"carrier-planet"``.
+
         Returns
         -------
         str
@@ -444,6 +507,19 @@ class GearTrain:
     ) -> str:
         """Add a torsional support of ``body``'s rotation to ground (or to ``to``).
 
+        Parameters
+        ----------
+        body : str
+            The body whose rotation ``theta`` is supported.
+        to : str, optional
+            What supports it: another body, or :data:`GROUND` (default).
+        stiffness : float
+            Torsional stiffness, torque/angle in the train's units (N m/rad in SI), > 0.
+        damping : float, optional
+            Torsional damping, torque*time/angle (N m s/rad in SI), >= 0; default 0.
+        name : str, optional
+            Unique element name; default ``"body.torsion"``.
+
         Returns
         -------
         str
@@ -460,9 +536,17 @@ class GearTrain:
     def add_inertia(self, name: str, *, inertia: float, torque_orders: dict | None = None) -> None:
         """Add a rotational inertia (motor, load, flywheel) with the single DOF ``name.theta``.
 
-        ``torque_orders``: its torque ripple at orders of its own shaft speed,
-        ``{"order": [k, ...], "amplitude": [...], "phase": [degrees, ...]}``
-        (:mod:`geartrain.analysis.orders`); the run-up excites it.
+        Parameters
+        ----------
+        name : str
+            Unique node name.
+        inertia : float
+            Polar mass moment of inertia, > 0, in the train's units (kg m^2 in SI).
+        torque_orders : dict, optional
+            Its torque ripple at orders of its own shaft speed,
+            ``{"order": [k, ...], "amplitude": [...], "phase": [degrees, ...]}``
+            (:mod:`geartrain.analysis.orders`); the run-up excites it. Default None:
+            no ripple.
         """
         self.add_body("inertia", name, inertia=inertia, torque_orders=torque_orders)
 
@@ -506,6 +590,10 @@ class GearTrain:
             Static transmission error amplitude epsilon, >= 0.
         friction : float
             Sliding friction coefficient mu, >= 0.
+        driver : str
+            The driving gear: the LOA runs from it to ``driven``.
+        driven : str
+            The driven gear.
         angle : float, optional
             LOA angle psi in degrees (default 0: LOA along global x, as in the
             thesis). Between two gears with a ``position``, the default is the angle
@@ -571,7 +659,20 @@ class GearTrain:
     ) -> None:
         """Add a torsional shaft between coaxial bodies ``a`` and ``b``.
 
-        ``b`` defaults to :data:`GROUND`: a shaft clamped at one end.
+        Parameters
+        ----------
+        a : str
+            The body at its first end.
+        b : str, optional
+            The body at its second end; default :data:`GROUND`: a shaft clamped at
+            one end.
+        stiffness : float or "rigid"
+            Torsional stiffness, torque/angle in the train's units (N m/rad in SI),
+            > 0; ``"rigid"`` makes it a rigid coupling (a constraint).
+        damping : float, optional
+            Torsional damping, torque*time/angle (N m s/rad in SI), >= 0; default 0.
+        name : str, optional
+            Unique element name; default ``"a=b"``.
         """
         self.add_element("shaft", a, b, name=name, stiffness=stiffness, damping=damping)
 
@@ -588,13 +689,34 @@ class GearTrain:
     ) -> None:
         """Add a bearing supporting ``body`` in x and y, on ground or on body ``to``.
 
-        ``name`` defaults to the body's name (one bearing to ground per body).
+        Parameters
+        ----------
+        body : str
+            The body supported (its ``x`` and ``y``).
+        to : str, optional
+            What supports it: another body (a planet on its carrier), or
+            :data:`GROUND` (default).
+        kx, ky : float
+            Stiffness along global x and y, force/length in the train's units (N/m
+            in SI), > 0.
+        cx, cy : float, optional
+            Damping along x and y, force*time/length (N s/m in SI), >= 0; default 0.
+        name : str, optional
+            Unique element name; default the body's name (one bearing to ground per
+            body).
         """
         self.add_element("bearing", body, to, name=name, kx=kx, ky=ky, cx=cx, cy=cy)
 
     def add_planetary(self, name: str, **spec):
-        """Add a planetary set (sun, ring, carrier, planets, their meshes and pins);
-        see :func:`geartrain.model.planetary.add_planetary` for ``spec``.
+        """Add a planetary set (sun, ring, carrier, planets, their meshes and pins).
+
+        Parameters
+        ----------
+        name : str
+            The set's name, the prefix of what it builds (``"name.sun"`` ...).
+        **spec
+            The keywords of :func:`geartrain.model.planetary.add_planetary` after
+            ``name`` (``planets``, ``sun``, ``ring``, ``carrier``, ``mesh``, ...).
 
         Returns
         -------
@@ -607,7 +729,18 @@ class GearTrain:
 
     # ------------------------------------------------------------------ queries
     def bodies_of(self, kind: str) -> list[str]:
-        """Body names of ``kind``, in insertion order."""
+        """Body names of ``kind``, in insertion order.
+
+        Parameters
+        ----------
+        kind : str
+            A body kind (``"gear"``, ``"inertia"``, ``"ring"``, ``"carrier"`` ...).
+
+        Returns
+        -------
+        list of str
+            The names (empty if there is none).
+        """
         return [n for n, d in self.graph.nodes(data=True) if d["kind"] == kind]
 
     @property
@@ -626,13 +759,40 @@ class GearTrain:
         return [n for n, d in self.graph.nodes(data=True) if d["kind"] != "ground"]
 
     def body(self, name: str) -> dict:
-        """The attribute dict of body ``name``."""
+        """The attribute dict of body ``name``.
+
+        Parameters
+        ----------
+        name : str
+            A body's name (not :data:`GROUND`).
+
+        Returns
+        -------
+        dict
+            Its attributes, live (``kind``, its fields, ``fixed`` ...).
+
+        Raises
+        ------
+        TopologyError
+            If there is no such body.
+        """
         if name == GROUND or name not in self.graph:
             raise TopologyError(f"no body named {name!r} (known: {self.bodies})")
         return self.graph.nodes[name]
 
     def elements(self, kind: str | None = None) -> list[Element]:
-        """Every element (of ``kind``), in graph order (by first end, then insertion)."""
+        """Every element (of ``kind``), in graph order (by first end, then insertion).
+
+        Parameters
+        ----------
+        kind : str, optional
+            An element kind (``"mesh"``, ``"bearing"`` ...); default None: every kind.
+
+        Returns
+        -------
+        list of Element
+            ``(name, kind, ends, attrs)`` of each.
+        """
         out = []
         for a, b, name, d in self.graph.edges(keys=True, data=True):
             if kind is None or d["kind"] == kind:
@@ -640,11 +800,38 @@ class GearTrain:
         return out
 
     def names_of(self, kind: str) -> list[str]:
-        """Element names of ``kind``, in graph order."""
+        """Element names of ``kind``, in graph order.
+
+        Parameters
+        ----------
+        kind : str
+            An element kind (``"mesh"``, ``"shaft"``, ``"bearing"`` ...).
+
+        Returns
+        -------
+        list of str
+            The names (empty if there is none).
+        """
         return [e.name for e in self.elements(kind)]
 
     def element(self, name: str) -> Element:
-        """The element called ``name`` (O(1))."""
+        """The element called ``name`` (O(1)).
+
+        Parameters
+        ----------
+        name : str
+            The element's name.
+
+        Returns
+        -------
+        Element
+            Its ``(name, kind, ends, attrs)``; ``attrs`` is live.
+
+        Raises
+        ------
+        TopologyError
+            If there is no such element.
+        """
         try:
             a, b = self._elements[name]
         except (KeyError, TypeError):
@@ -655,6 +842,17 @@ class GearTrain:
         return Element(name, d["kind"], (a, b), d)
 
     def has_element(self, name: str) -> bool:
+        """Whether the train has an element called ``name``.
+
+        Parameters
+        ----------
+        name : str
+            An element name (anything else is not one: False).
+
+        Returns
+        -------
+        bool
+        """
         return isinstance(name, str) and name in self._elements
 
     @property
@@ -673,21 +871,55 @@ class GearTrain:
         return self.names_of("bearing")
 
     def edge(self, name: str) -> tuple[str, str, dict]:
-        """``(a, b, attributes)`` of the element called ``name``."""
+        """The ends and attributes of the element called ``name``.
+
+        Parameters
+        ----------
+        name : str
+            The element's name.
+
+        Returns
+        -------
+        tuple of (str, str, dict)
+            ``(a, b, attributes)``: its first and second end and its attribute dict.
+        """
         e = self.element(name)
         return e.ends[0], e.ends[1], e.attrs
 
     def iter_meshes(self) -> Iterator[tuple[str, str, dict]]:
-        """``(driver, driven, attributes)`` of every mesh."""
+        """Iterate over the meshes.
+
+        Returns
+        -------
+        iterator of (str, str, dict)
+            ``(driver, driven, attributes)`` of every mesh, in graph order.
+        """
         return iter([(*e.ends, e.attrs) for e in self.elements("mesh")])
 
     def iter_shafts(self) -> Iterator[tuple[str, str, dict]]:
-        """``(a, b, attributes)`` of every shaft."""
+        """Iterate over the shafts.
+
+        Returns
+        -------
+        iterator of (str, str, dict)
+            ``(a, b, attributes)`` of every shaft, in graph order.
+        """
         return iter([(*e.ends, e.attrs) for e in self.elements("shaft")])
 
     def support(self, body: str):
-        """A body's inline support as the train file writes it: the field dict of its
-        bearing to ground named after it, ``"rigid"`` if its centre is fixed, else None."""
+        """A body's inline support as the train file writes it.
+
+        Parameters
+        ----------
+        body : str
+            A body's name.
+
+        Returns
+        -------
+        dict, "rigid" or None
+            The field dict of its bearing to ground named after it, ``"rigid"`` if
+            its centre is fixed, else None.
+        """
         sk = inline_kind("bearing")
         if self.body(body).get("fixed") == tuple(sk.coords[0]):
             return "rigid"
@@ -695,8 +927,21 @@ class GearTrain:
         return None if e is None else {f: e.attrs[f] for f in sk.field_names}
 
     def inline_element(self, body: str, kind: Kind) -> Element | None:
-        """The element of ``kind`` that is ``body``'s inline support (named after it,
-        to ground: what ``bearing = {...}`` in its table makes), or None."""
+        """The element of ``kind`` that is ``body``'s inline support.
+
+        Parameters
+        ----------
+        body : str
+            A body's name.
+        kind : Kind
+            An element kind written inline (:func:`inline_kind`, e.g. the bearing's).
+
+        Returns
+        -------
+        Element or None
+            The element named after the body, to ground (what ``bearing = {...}`` in
+            its table makes), or None if it has none.
+        """
         name = kind.file.inline_name.format(body)
         if not self.has_element(name):
             return None
@@ -704,7 +949,19 @@ class GearTrain:
         return e if e.kind == kind.name and is_inline(kind, e.name, e.ends) else None
 
     def coords(self, node: str) -> tuple[str, ...]:
-        """The DOF coordinates a node carries (``()`` for ground)."""
+        """The DOF coordinates a node carries.
+
+        Parameters
+        ----------
+        node : str
+            A node's name (a body, or :data:`GROUND`).
+
+        Returns
+        -------
+        tuple of str
+            Its kind's coordinates less the fixed ones (``("x", "y", "theta")`` for a
+            free gear); ``()`` for ground.
+        """
         d = self.graph.nodes[node]
         if d["kind"] == "ground":
             return ()
@@ -718,7 +975,13 @@ class GearTrain:
         return [f"{n}.{c}" for n in self.bodies for c in self.coords(n)]
 
     def copy(self) -> GearTrain:
-        """An independent deep copy."""
+        """An independent deep copy.
+
+        Returns
+        -------
+        GearTrain
+            A train with a deep copy of the graph: editing one leaves the other.
+        """
         new = GearTrain.__new__(GearTrain)
         new.graph = copy.deepcopy(self.graph)
         new._elements = dict(self._elements)
@@ -730,6 +993,19 @@ class GearTrain:
 
         A body's inline support is addressed through the body, ``("p1", "bearing.kx")``.
         A name used by both a body and an element resolves to the one with the field.
+
+        Parameters
+        ----------
+        component : str
+            A body or element name.
+        field : str
+            One of its kind's fields (``"bearing.kx"`` for a body's inline support).
+
+        Returns
+        -------
+        tuple of (str, str, str)
+            ``(role, name, field)``: ``"body"`` or ``"element"``, the name of the one
+            that holds the field, and the field's name there.
 
         Raises
         ------
@@ -778,14 +1054,49 @@ class GearTrain:
         return ("element", component, field)
 
     def attrs_of(self, role: str, name: str) -> dict:
-        """The attribute dict of a body or element, as :meth:`resolve` names it."""
+        """The attribute dict of a body or element, as :meth:`resolve` names it.
+
+        Parameters
+        ----------
+        role : {"body", "element"}
+            Which one ``name`` is.
+        name : str
+            Its name.
+
+        Returns
+        -------
+        dict
+            Its attributes, live.
+        """
         if role == "body":
             return self.graph.nodes[name]
         a, b = self._elements[name]
         return self.graph.edges[a, b, name]
 
     def check(self, component: str, field: str, value: Any) -> float:
-        """Validate a new value of ``(component, field)`` without setting it."""
+        """Validate a new value of ``(component, field)`` without setting it.
+
+        Parameters
+        ----------
+        component : str
+            A body or element name.
+        field : str
+            One of its kind's fields (``"bearing.kx"`` for an inline support).
+        value
+            The candidate value: a bare number in the train's ``units`` or a value
+            with a unit.
+
+        Returns
+        -------
+        float or str
+            The value as :meth:`set` would store it (converted into the train's
+            units; ``"rigid"`` where the field allows it).
+
+        Raises
+        ------
+        ParameterError
+            Naming the component and the field, if the value is not allowed.
+        """
         role, name, fname = self.resolve(component, field)
         d = self.attrs_of(role, name)
         return kind_of(d["kind"]).field(fname).check(describe(d["kind"], name), value, self.units)
@@ -1078,8 +1389,26 @@ class GearTrain:
         return None
 
     def table(self, component: str, name: str) -> dict | None:
-        """The table ``name`` (a mesh's ``variation``) of a body or element, as
-        normalised, or None if it has none."""
+        """The table ``name`` (a mesh's ``variation``) of a body or element.
+
+        Parameters
+        ----------
+        component : str
+            A body or element name.
+        name : str
+            One of its kind's tables (``"variation"``, ``"ste_orders"``,
+            ``"torque_orders"`` ...).
+
+        Returns
+        -------
+        dict or None
+            A copy of the table as normalised, or None if the component has none.
+
+        Raises
+        ------
+        TopologyError
+            If the component's kind has no table ``name``.
+        """
         d = self._table_owner(component, name)
         if d is None:
             raise TopologyError(f"{component!r} has no table {name!r}")
@@ -1091,19 +1420,50 @@ class GearTrain:
         further geometry, e.g. a gear's ``base_radius``, ``mass``, ``inertia``,
         ``root_diameter`` ...; a ``stiffness="iso6336"`` mesh's ``stiffness``,
         ``eps_alpha`` (transverse contact ratio), ``eps_beta``, ``center_distance``,
-        ``alpha_wt`` (degrees), ``c_gamma_alpha`` (N/(mm um)). Empty without design data.
+        ``alpha_wt`` (degrees), ``c_gamma_alpha`` (N/(mm um)).
+
+        Parameters
+        ----------
+        name : str
+            A body or element name.
+
+        Returns
+        -------
+        dict
+            The derived fields (in the train's units) and the further geometry (SI);
+            empty without design data.
         """
         self.refresh()
         d = self.body(name) if name in self.graph and name != GROUND else self.element(name).attrs
         return {**d.get("derived", {}), **d.get("geometry", {})}
 
     def design_data(self, name: str) -> dict:
-        """The design data a body or element was given (what a train file writes)."""
+        """The design data a body or element was given (what a train file writes).
+
+        Parameters
+        ----------
+        name : str
+            A body or element name.
+
+        Returns
+        -------
+        dict
+            A copy of its design data, in SI (empty if it has none).
+        """
         d = self.body(name) if name in self.graph and name != GROUND else self.element(name).attrs
         return dict(d.get("design", {}))
 
     def scale(self, tag: str, factor: float) -> None:
-        """Multiply every field tagged ``tag`` (:attr:`Kind.scale_tags`) by ``factor`` > 0."""
+        """Multiply every field tagged ``tag`` (:attr:`Kind.scale_tags`) in place.
+
+        Parameters
+        ----------
+        tag : str
+            A scale tag of the kinds (``"bearing"``: every bearing stiffness); fields
+            that are ``"rigid"`` stay rigid.
+        factor : float
+            The factor, > 0 and finite.
+        """
         factor = check_number("train", f"{tag} scale factor", factor)
         for e in self.elements():
             for f in kind_of(e.kind).scale_tags.get(tag, ()):
@@ -1111,20 +1471,44 @@ class GearTrain:
                     e.attrs[f] *= factor
 
     def scale_bearings(self, factor: float) -> None:
-        """Multiply every bearing stiffness by ``factor`` (> 0)."""
+        """Multiply every bearing stiffness in place.
+
+        Parameters
+        ----------
+        factor : float
+            The factor, > 0 and finite.
+        """
         self.scale("bearing", factor)
 
     # ------------------------------------------------------------------ analysis
     def validate(self, groups=None) -> None:
         """Check the whole train; raise :class:`~geartrain.errors.TopologyError` on errors.
 
-        Called by every analysis before any numerics; ``groups`` (the train's element
-        groups, :func:`~geartrain.numeric.assembly.element_groups`) saves building them twice.
+        Called by every analysis before any numerics.
+
+        Parameters
+        ----------
+        groups : optional
+            The train's element groups (:func:`~geartrain.numeric.assembly.element_groups`),
+            if the caller has them: saves building them twice. Default None: built here.
+
+        Raises
+        ------
+        TopologyError
+            Naming the component, for a train that cannot be analysed.
         """
         services.use("check_train")(self, groups)
 
     def assemble(self):
-        """Numeric global matrices; see :func:`geartrain.numeric.assembly.assemble`."""
+        """Numeric global matrices; see :func:`geartrain.numeric.assembly.assemble`.
+
+        Returns
+        -------
+        System
+            The numeric global model: DOF names and the global, DOF-indexed mass,
+            stiffness and element damping matrices ``M``, ``K``, ``C`` (in the train's
+            units), with the element groups for loads and outputs.
+        """
         return services.use("assemble")(self)
 
     def modes(self, input: str | None = None, rpm: float | None = None, **kwargs):
@@ -1134,6 +1518,22 @@ class GearTrain:
         speed, gyroscopic where planetary carriers turn, a
         :class:`~geartrain.analysis.speed_modes.SpeedModes`; see
         :func:`geartrain.analysis.speed_modes.modes_at_speed`.
+
+        Parameters
+        ----------
+        input : str, optional
+            The body driven (with ``rpm``); default None: the modes at standstill.
+        rpm : float, optional
+            Its speed, rev/min (with ``input``).
+        **kwargs
+            Passed on: ``rigid_tol`` (:func:`~geartrain.analysis.modes.modal_analysis`),
+            the fraction of the largest omega^2 below which a flexible mode is
+            reported with a warning.
+
+        Returns
+        -------
+        Modes or SpeedModes
+            The modes at standstill, or at the speed.
         """
         if input is None and rpm is None:
             return services.use("modes")(self, **kwargs)
@@ -1143,6 +1543,20 @@ class GearTrain:
         """The steady speed of every body (rpm, signed in the common sense) and each
         mesh's frequency when body ``input`` turns at ``rpm``; see
         :func:`geartrain.numeric.kinematics.speeds`.
+
+        Parameters
+        ----------
+        input : str
+            The driving body.
+        rpm : float
+            Its speed, rev/min (signed: positive counter-clockwise seen from +z).
+
+        Returns
+        -------
+        Speeds
+            ``s[body]`` is a body's speed (rpm, signed); ``s.mesh_hz`` each mesh's
+            frequency (Hz; None where neither gear has teeth), ``s.ratios`` the
+            speed ratios to the input.
 
         Examples
         --------
