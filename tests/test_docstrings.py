@@ -25,10 +25,9 @@ import textwrap
 import types
 
 import pytest
+from numpydoc import docscrape  # the test extra installs it
 
-docscrape = pytest.importorskip("numpydoc.docscrape")
-
-import geartrain as gt  # noqa: E402
+import geartrain as gt
 
 
 def _public_members(cls: type) -> list[tuple[str, object]]:

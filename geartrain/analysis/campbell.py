@@ -159,19 +159,53 @@ class CampbellResult:
     untoothed: list[str] = field(default_factory=list)
 
     def line_frequency_hz(self, line: Line) -> np.ndarray:
-        """The line's frequency at every speed, Hz."""
+        """The line's frequency at every speed, Hz.
+
+        Parameters
+        ----------
+        line : Line
+            One of :attr:`lines`.
+
+        Returns
+        -------
+        ndarray, shape (n_speeds,)
+            Its frequency at each of :attr:`speeds_rpm`, Hz.
+        """
         if line.values is not None:
             return line.values
         return line.slope * self.speeds_rpm + line.offset
 
     def plot(self, **kwargs):
-        """The figure: :func:`plot_campbell` (``ax``, ``path``, ``overwrite``, ``fmax``)."""
+        """The figure: :func:`~geartrain.views.campbell.plot_campbell`.
+
+        Parameters
+        ----------
+        **kwargs
+            Its keywords: ``ax`` (draw into it; default a new figure), ``path``
+            (write the figure there), ``overwrite`` (replace an existing ``path``;
+            default False) and ``fmax`` (the upper frequency limit, Hz).
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
         from geartrain.analysis.results import draw
 
         return draw("campbell", self, **kwargs)
 
     def strongest(self, n: int | None = None) -> list[Crossing]:
-        """The crossings by energy fraction, largest first (the first ``n``)."""
+        """The crossings by energy fraction, largest first.
+
+        Parameters
+        ----------
+        n : int, optional
+            At most this many; default None: every crossing.
+
+        Returns
+        -------
+        list of Crossing
+            Sorted by energy fraction (descending), then speed.
+        """
         out = sorted(self.crossings, key=lambda c: (-c.energy_fraction, c.rpm))
         return out if n is None else out[:n]
 
@@ -180,7 +214,13 @@ class CampbellResult:
         (speeds x modes), ``lines`` (``name``, ``kind``, ``order``, ``frequency_hz`` per
         speed), ``crossings`` (``line``, ``mode``, ``label``, ``rpm``, ``frequency_hz``,
         ``energy_fraction``), and ``train``, ``input``, ``labels``, ``gyroscopic``,
-        ``turning_carriers``, ``untoothed``."""
+        ``turning_carriers``, ``untoothed``.
+
+        Returns
+        -------
+        dict
+            JSON-ready; frequencies in Hz, speeds in rpm of the input body.
+        """
         return {
             "train": self.train,
             "input": self.input,

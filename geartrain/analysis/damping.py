@@ -67,7 +67,23 @@ class ModalDamping:
             object.__setattr__(self, "zeta", values)
 
     def ratios(self, rigid: np.ndarray) -> np.ndarray:
-        """The ratio of every mode (0 for rigid-body modes)."""
+        """The ratio of every mode (0 for rigid-body modes).
+
+        Parameters
+        ----------
+        rigid : ndarray of bool, shape (n_modes,)
+            The rigid-body mask of the modes (:attr:`Modes.rigid`).
+
+        Returns
+        -------
+        ndarray, shape (n_modes,)
+            ``zeta`` of each mode, in the modes' order.
+
+        Raises
+        ------
+        ParameterError
+            If ``zeta`` has neither one value, one per mode nor one per flexible mode.
+        """
         n, flexible = len(rigid), ~rigid
         if np.ndim(self.zeta) == 0:
             return np.where(flexible, self.zeta, 0.0)
@@ -86,7 +102,15 @@ class ModalDamping:
 
 @dataclass(frozen=True)
 class RayleighDamping:
-    """``C = alpha M + beta K`` (``alpha`` in 1/s, ``beta`` in s)."""
+    """Rayleigh (proportional) damping, ``C = alpha M + beta K``.
+
+    Parameters
+    ----------
+    alpha : float, optional
+        The mass-proportional coefficient, 1/s, >= 0; default 0.
+    beta : float, optional
+        The stiffness-proportional coefficient, s, >= 0; default 0.
+    """
 
     alpha: float = 0.0
     beta: float = 0.0
@@ -192,6 +216,20 @@ def set_damping_ratio(train: GearTrain, component: str, zeta: float) -> None:
 
     ``c = 2 zeta sqrt(k m_e)`` with the deflection's stiffness ``k`` and effective
     mass ``m_e`` (:func:`effective_masses`).
+
+    Parameters
+    ----------
+    train : GearTrain
+        The train, changed in place (through :meth:`GearTrain.set`).
+    component : str
+        An element's name (a gear's name means its bearing to ground).
+    zeta : float
+        The damping ratio, >= 0 (a warning at 1 or more: critically damped).
+
+    Raises
+    ------
+    ParameterError
+        If the element is rigid (nothing to damp) or ``zeta`` is not a number >= 0.
     """
     zeta = _check_ratio(f"{component!r}", zeta)
     e = train.element(component)  # raises, naming the known elements

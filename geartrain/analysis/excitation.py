@@ -208,16 +208,35 @@ class Excitation:
 
     @classmethod
     def ste_only(cls) -> Excitation:
-        """The meshes' own STE, no friction."""
+        """The meshes' own STE, no friction.
+
+        Returns
+        -------
+        Excitation
+            ``Excitation(ste=True, friction=False)``.
+        """
         return cls(ste=True, friction=False)
 
     @classmethod
     def friction_only(cls) -> Excitation:
-        """Friction from the meshes' own mu and STE, without the STE's own LOA load."""
+        """Friction from the meshes' own mu and STE, without the STE's own LOA load.
+
+        Returns
+        -------
+        Excitation
+            ``Excitation(ste=True, friction=True, ste_load=False)``.
+        """
         return cls(ste=True, friction=True, ste_load=False)
 
     def is_constant(self) -> bool:
-        """True when no amplitude is a function of frequency."""
+        """Whether every amplitude is the same at every frequency.
+
+        Returns
+        -------
+        bool
+            True when no amplitude (STE, normal load, torque, input) is a function of
+            frequency.
+        """
         flat = []
         for v in (self.ste, self.normal_load, self.torque, self.inputs):
             flat += list(v.values()) if isinstance(v, Mapping) else [v]
@@ -226,7 +245,19 @@ class Excitation:
     def field_changes(self, meshes: list[str]) -> dict[tuple[str, str], float]:
         """Fields this excitation replaces: ``{(mesh, "friction"): mu}``. The friction
         coefficient is a parameter of the mesh's energy, so a per-mesh ``mu`` is a
-        change of the component, applied through the same forward map as a study's."""
+        change of the component, applied through the same forward map as a study's.
+
+        Parameters
+        ----------
+        meshes : list of str
+            The train's mesh names (a friction given for another name is refused).
+
+        Returns
+        -------
+        dict of (str, str) to float
+            ``{(mesh, "friction"): mu}``; empty unless ``friction`` is a per-mesh
+            mapping of coefficients.
+        """
         self._check_names("friction", self.friction, meshes)
         if not isinstance(self.friction, Mapping):
             return {}

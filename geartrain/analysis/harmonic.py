@@ -307,7 +307,9 @@ class HarmonicAnalysis:
         Kinds (``"bearing_force"``) or ``"kind:component"`` (``"mesh_force:p1-g1"``,
         ``"displacement:p1.x"``); default every output.
     rigid_tol : float
-        Rigid-body threshold on ``omega^2 / max(omega^2)``.
+        A flexible mode whose ``omega^2 / max(omega^2)`` is below it is reported with
+        a warning (rigid-body modes are counted from the elements' deflections,
+        :func:`~geartrain.analysis.modes.modal_analysis`); default 1e-24.
     input : str, optional
         With ``rpm``: the body driven at that speed. Where a planetary carrier then
         turns, its set is solved in the carrier's turning frame
@@ -363,6 +365,10 @@ class HarmonicAnalysis:
             ``assemble(train, element_groups(train, overrides))``.
         zeta : ndarray
             The modal damping ratio of each case.
+        outputs : list of str, optional
+            As for :class:`HarmonicAnalysis`; default every output.
+        rigid_tol : float, optional
+            As for :class:`HarmonicAnalysis`; default 1e-24.
 
         Returns
         -------
@@ -478,7 +484,20 @@ class HarmonicAnalysis:
         return self.C
 
     def amplitudes(self, excitation: Excitation, f_hz: np.ndarray) -> np.ndarray:
-        """The channel amplitudes of ``excitation``, ``(..., n_f, n_inputs)``."""
+        """The channel amplitudes of ``excitation``.
+
+        Parameters
+        ----------
+        excitation : Excitation
+            What excites the train.
+        f_hz : ndarray, shape (n_f,)
+            Frequencies, Hz (amplitudes may be functions of frequency).
+
+        Returns
+        -------
+        ndarray, shape (..., n_f, n_inputs)
+            One column per input channel (:attr:`channels`), in the train's units.
+        """
         ch = self.channels
         return excitation.amplitudes(ch.inputs, ch.defaults, f_hz, ch.phases, self.series)
 
@@ -870,6 +889,13 @@ def frf(
         ``"displacement:p1.x"``); default every output.
     method : {"auto", "modal", "direct"}
         ``"auto"`` takes the modal path whenever the damping is proportional.
+    rigid_tol : float, optional
+        A flexible mode whose ``omega^2`` is below this fraction of the largest is
+        reported with a warning (rigid-body modes are counted from the elements'
+        deflections); default 1e-24.
+    chunk : int, optional
+        Frequencies per batched solve on the direct path (memory against speed);
+        default 256.
     input, rpm : str and float, optional
         The response at that input speed, with the gyroscopic and centripetal terms of
         every planetary carrier that turns (:class:`HarmonicAnalysis`); at ``rpm = 0``

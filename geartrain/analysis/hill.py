@@ -211,7 +211,11 @@ class PeriodicResponse:
     tol : float or None
         The tolerance ``H`` was chosen for (None when ``harmonics`` was given).
     damping : str
+        The damping it was computed with, as text.
     units : str
+        The unit system of the amplitudes (the train's).
+    varying : list of str
+        The elements whose stiffness varies over their mesh cycle.
     """
 
     train: str
@@ -241,15 +245,48 @@ class PeriodicResponse:
         return self.spectrum.frequency_hz / self.fundamental_hz
 
     def mesh_force(self, mesh: str) -> np.ndarray:
-        """Complex amplitude of the dynamic mesh force of ``mesh`` at every line."""
+        """Complex amplitude of the dynamic mesh force of ``mesh`` at every line.
+
+        Parameters
+        ----------
+        mesh : str
+            The mesh's name.
+
+        Returns
+        -------
+        ndarray, complex, shape (n_lines,)
+            One-sided amplitudes at :attr:`frequency_hz`, in the train's force unit.
+        """
         return self.spectrum.mesh_force(mesh)
 
     def bearing_force(self, bearing: str) -> np.ndarray:
-        """Bearing force magnitude ``sqrt(|F_x|^2 + |F_y|^2)`` at every line."""
+        """Bearing force magnitude ``sqrt(|F_x|^2 + |F_y|^2)`` at every line.
+
+        Parameters
+        ----------
+        bearing : str
+            The bearing's name (a gear's, for its bearing to ground).
+
+        Returns
+        -------
+        ndarray, shape (n_lines,)
+            Real magnitudes at :attr:`frequency_hz`, in the train's force unit.
+        """
         return self.spectrum.bearing_force(bearing)
 
     def line(self, frequency_hz: float) -> int:
-        """Index of the line nearest ``frequency_hz``."""
+        """Index of the line nearest ``frequency_hz``.
+
+        Parameters
+        ----------
+        frequency_hz : float
+            A frequency, Hz.
+
+        Returns
+        -------
+        int
+            The index into :attr:`frequency_hz` (and the lines of every output).
+        """
         return int(np.argmin(np.abs(self.frequency_hz - frequency_hz)))
 
     def time_series(self, t) -> np.ndarray:
@@ -274,7 +311,13 @@ class PeriodicResponse:
         ``{"kind", "component", "part", "amplitude", "phase_deg"}`` (``y = amplitude
         cos(2 pi f t + phase)``), with ``train``, ``input``, ``rpm``, ``fundamental_hz``,
         ``mesh_hz``, ``harmonics``, ``truncation_error``, ``tol``, ``damping`` and
-        ``units``."""
+        ``units``.
+
+        Returns
+        -------
+        dict
+            JSON-ready; ``units`` names the unit of each key.
+        """
         Y = self.spectrum.values
         outs = []
         for i, (kind, comp, part) in enumerate(self.outputs):

@@ -148,7 +148,13 @@ class RunupResult:
         ``bearing_force`` (``{component: {"1": [...], ..., "total": [...]}}``), ``k_v``
         (``{mesh: [...]}``, only with a load), ``load``, ``components`` (``name``,
         ``order``, ``meshes``, ``frequency_hz``), ``units``, and ``train``, ``input``,
-        ``untoothed``."""
+        ``untoothed``.
+
+        Returns
+        -------
+        dict
+            JSON-ready; ``units`` names the unit of each key.
+        """
 
         from geartrain.quantities.units import unit_of
 
@@ -196,6 +202,16 @@ class RunupResult:
         """The same run-up with its forces (and static loads) in unit system ``units``;
         speeds, frequencies and ``k_v`` are unchanged.
 
+        Parameters
+        ----------
+        units : str
+            A unit system (:mod:`geartrain.quantities.units`).
+
+        Returns
+        -------
+        RunupResult
+            A new result; this one is unchanged.
+
         Raises
         ------
         ParameterError
@@ -227,7 +243,19 @@ class RunupResult:
         )
 
     def plot(self, **kwargs):
-        """The figure: :func:`plot_runup` (``path``, ``overwrite``, ``ax``)."""
+        """The figure: :func:`~geartrain.views.runup.plot_runup`.
+
+        Parameters
+        ----------
+        **kwargs
+            Its keywords: ``ax`` (draw into it; default a new figure), ``path``
+            (write the figure there) and ``overwrite`` (replace an existing
+            ``path``; default False).
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
         from geartrain.analysis.results import draw
 
         return draw("runup", self, **kwargs)

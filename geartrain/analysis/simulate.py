@@ -398,6 +398,8 @@ class Simulation:
     unresolved : int
         Steps whose contact iteration did not settle in :data:`MAX_NEWTON` iterations
         (accepted: ``g`` is continuous, so the force error is small).
+    a : ndarray (n_t, n) or None
+        Accelerations in the reduced coordinates, as the integrator found them.
     """
 
     train: str
@@ -427,7 +429,23 @@ class Simulation:
         )
 
     def output(self, kind: str, component: str, part: str | None = None) -> np.ndarray:
-        """One output over time, shape ``(n_t,)``."""
+        """One output over time.
+
+        Parameters
+        ----------
+        kind : str
+            The output kind (``"mesh_force"``, ``"dte"``, ``"bearing_force"``,
+            ``"shaft_torque"``, ``"displacement"`` ...).
+        component : str
+            The component's name.
+        part : str, optional
+            Its part (a bearing force's ``"x"`` or ``"y"``); default None.
+
+        Returns
+        -------
+        ndarray, shape (n_t,)
+            In the train's units, at the times :attr:`t`.
+        """
         key = (kind, component, part)
         if key not in self.outputs:
             have = sorted({c for k, c, _ in self.outputs if k == kind})
@@ -439,15 +457,50 @@ class Simulation:
         return self.y[:, self.outputs.index(key)]
 
     def mesh_force(self, mesh: str) -> np.ndarray:
-        """The mesh force over time (static plus dynamic)."""
+        """The mesh force over time (static plus dynamic).
+
+        Parameters
+        ----------
+        mesh : str
+            The mesh's name.
+
+        Returns
+        -------
+        ndarray, shape (n_t,)
+            Force in the train's units, at the times :attr:`t`.
+        """
         return self.output("mesh_force", mesh)
 
     def dte(self, mesh: str) -> np.ndarray:
-        """The dynamic transmission error (the mesh deflection) over time."""
+        """The dynamic transmission error (the mesh deflection) over time.
+
+        Parameters
+        ----------
+        mesh : str
+            The mesh's name.
+
+        Returns
+        -------
+        ndarray, shape (n_t,)
+            Length along the line of action, in the train's units.
+        """
         return self.output("dte", mesh)
 
     def bearing_force(self, gear: str, part: str = "magnitude") -> np.ndarray:
-        """A bearing's force over time: ``"x"``, ``"y"`` or ``"magnitude"``."""
+        """A bearing's force over time.
+
+        Parameters
+        ----------
+        gear : str
+            The gear (its bearing's name).
+        part : {"magnitude", "x", "y"}, optional
+            A global component, or the magnitude ``hypot(F_x, F_y)`` (default).
+
+        Returns
+        -------
+        ndarray, shape (n_t,)
+            Force in the train's units.
+        """
         if part == "magnitude":
             return np.hypot(self.bearing_force(gear, "x"), self.bearing_force(gear, "y"))
         return self.output("bearing_force", gear, part)
@@ -470,6 +523,11 @@ class Simulation:
         """The one-sided amplitude spectrum of a series (an array over :attr:`t`, e.g.
         ``sim.mesh_force("p-g")``) over :attr:`window`.
 
+        Parameters
+        ----------
+        series : array_like, shape (n_t,)
+            Values at the times :attr:`t`.
+
         Returns
         -------
         f_hz, amplitude : ndarray
@@ -484,7 +542,20 @@ class Simulation:
 
     def harmonic(self, series, h: float = 1.0) -> complex:
         """The complex amplitude of a series at ``h`` times the mesh frequency
-        (``series ~ Re(A exp(2 pi i h f t))``) over :attr:`window`."""
+        (``series ~ Re(A exp(2 pi i h f t))``) over :attr:`window`.
+
+        Parameters
+        ----------
+        series : array_like, shape (n_t,)
+            Values at the times :attr:`t`.
+        h : float, optional
+            The multiple of the mesh frequency :attr:`frequency_hz`; default 1.
+
+        Returns
+        -------
+        complex
+            ``A``, in the series' unit (``abs`` is the amplitude).
+        """
         s = self.window
         x = np.asarray(series, dtype=float)[s]
         t = self.t[s]
@@ -492,7 +563,18 @@ class Simulation:
 
     def contact_loss(self, mesh: str) -> float:
         """The fraction of :attr:`window` that the teeth of ``mesh`` spend apart (in
-        the backlash, on neither flank)."""
+        the backlash, on neither flank).
+
+        Parameters
+        ----------
+        mesh : str
+            A mesh with backlash.
+
+        Returns
+        -------
+        float
+            Between 0 and 1.
+        """
         if mesh not in self.contact:
             raise TopologyError(
                 f"simulation: mesh {mesh!r} has no backlash (meshes with one: {list(self.contact)})"
@@ -508,6 +590,11 @@ class Simulation:
         """Per output (displacements left out) over :attr:`window`: its mean, the RMS and
         the peak of its dynamic part (less the mean), and its amplitude at the first
         ``harmonics`` multiples of the mesh frequency.
+
+        Parameters
+        ----------
+        harmonics : int, optional
+            How many multiples of the mesh frequency; default 3.
 
         Returns
         -------
@@ -537,7 +624,18 @@ class Simulation:
     def to_dict(self, series: bool = True) -> dict:
         """The run as plain JSON data: its :meth:`summary`, and with ``series`` the
         time series of every output but the displacements and their spectra over the
-        window."""
+        window.
+
+        Parameters
+        ----------
+        series : bool, optional
+            Include ``t``, ``series``, ``spectra`` and ``spectrum_hz``; default True.
+
+        Returns
+        -------
+        dict
+            JSON-ready, with a ``units`` table naming the unit of each key.
+        """
         out = {
             "train": self.train,
             "input": self.input,
@@ -1123,7 +1221,21 @@ class SweepResult:
 
     def hysteresis(self, mesh: str, what: str = "rms") -> np.ndarray:
         """``up - down`` of the RMS (or ``"peak"``) dynamic force of ``mesh``, per speed:
-        nonzero where the two sweeps are on different branches (the jump)."""
+        nonzero where the two sweeps are on different branches (the jump).
+
+        Parameters
+        ----------
+        mesh : str
+            The mesh's name.
+        what : {"rms", "peak", "loss"}, optional
+            The RMS (default) or peak dynamic force, or the contact-loss fraction.
+
+        Returns
+        -------
+        ndarray, shape (n,)
+            Per speed of :attr:`speeds_rpm`, force in the train's units (``"loss"``:
+            a fraction).
+        """
         if mesh not in self.up:
             raise TopologyError(f"sweep: no mesh {mesh!r} (meshes: {list(self.up)})")
         if what not in ("rms", "peak", "loss"):
@@ -1131,7 +1243,14 @@ class SweepResult:
         return self.up[mesh][what] - self.down[mesh][what]
 
     def to_dict(self) -> dict:
-        """Plain JSON data."""
+        """Plain JSON data.
+
+        Returns
+        -------
+        dict
+            ``train``, ``input``, ``units`` (the unit of each key), ``speeds_rpm``,
+            ``mesh_frequency_hz``, ``up``, ``down``, ``backlash`` and ``periods``.
+        """
 
         def lists(d):
             return {m: {k: v.tolist() for k, v in x.items()} for m, x in d.items()}
@@ -1157,7 +1276,21 @@ class SweepResult:
         }
 
     def plot(self, mesh: str, *, ax=None, what: str = "rms"):
-        """The up- and down-sweep's dynamic mesh force against speed (matplotlib)."""
+        """The up- and down-sweep's dynamic mesh force against speed (matplotlib).
+
+        Parameters
+        ----------
+        mesh : str
+            The mesh's name.
+        ax : matplotlib.axes.Axes, optional
+            Draw into it; default None: a new figure.
+        what : {"rms", "peak", "loss"}, optional
+            What to draw, as for :meth:`hysteresis`; default ``"rms"``.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
         import matplotlib.pyplot as plt
 
         if ax is None:

@@ -133,7 +133,15 @@ class SpeedModes:
         return len(self.omega)
 
     def to_dict(self) -> dict:
-        """Plain data (JSON-ready)."""
+        """Plain data (JSON-ready).
+
+        Returns
+        -------
+        dict
+            ``dofs``, ``input``, ``rpm``, ``carriers_rpm`` (each turning carrier's
+            speed), ``frame``, and per mode ``frequencies_hz``, ``rigid_body``,
+            ``whirl`` and ``direction``.
+        """
         return {
             "dofs": list(self.dofs),
             "input": self.input,

@@ -142,7 +142,13 @@ class Stability:
         ``rpm_from``, ``rpm_to``, ``modes``, ``type``, and ``harmonic``, ``peak_rpm``,
         ``peak_multiplier``); also ``screen`` (regions of the first-order screen),
         ``natural_frequencies_hz``, ``period_cycles``, ``damping``, ``method``,
-        ``accuracy``, ``train``, ``input``, ``units``."""
+        ``accuracy``, ``train``, ``input``, ``units``.
+
+        Returns
+        -------
+        dict
+            JSON-ready; speeds in rpm of the input body, frequencies in Hz.
+        """
         return {
             "train": self.train,
             "input": self.input,
@@ -174,7 +180,19 @@ class Stability:
         }
 
     def plot(self, **kwargs):
-        """The figure: :func:`plot_stability` (``path``, ``overwrite``, ``ax``)."""
+        """The figure: :func:`~geartrain.views.stability.plot_stability`.
+
+        Parameters
+        ----------
+        **kwargs
+            Its keywords: ``ax`` (draw into it; default a new figure), ``path``
+            (write the figure there) and ``overwrite`` (replace an existing
+            ``path``; default False).
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
         from geartrain.analysis.results import draw
 
         return draw("stability", self, **kwargs)
@@ -214,7 +232,13 @@ class StabilityChart:
     method: str = ""
 
     def to_dict(self) -> dict:
-        """Plain data (JSON): every attribute, arrays as lists."""
+        """Plain data (JSON): every attribute, arrays as lists.
+
+        Returns
+        -------
+        dict
+            JSON-ready.
+        """
         return {
             "train": self.train,
             "input": self.input,
@@ -229,7 +253,19 @@ class StabilityChart:
         }
 
     def plot(self, **kwargs):
-        """The figure: :func:`plot_stability_chart` (``path``, ``overwrite``, ``ax``)."""
+        """The figure: :func:`~geartrain.views.stability.plot_stability_chart`.
+
+        Parameters
+        ----------
+        **kwargs
+            Its keywords: ``ax`` (draw into it; default a new figure), ``path``
+            (write the figure there) and ``overwrite`` (replace an existing
+            ``path``; default False).
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
         from geartrain.analysis.results import draw
 
         return draw("stability_chart", self, **kwargs)

@@ -152,6 +152,9 @@ class StudyResult:
         run was reduced.
     reduced : ndarray or None
         ``reduce(response)`` of every case, when the run asked for it.
+    info : dict
+        How it was computed: ``train`` (the base train's name), ``cases`` (how many)
+        and ``chunks`` (how many batched solves).
     """
 
     names: list[str]
@@ -161,7 +164,23 @@ class StudyResult:
     info: dict = field(default_factory=dict)
 
     def case(self, name: str) -> Response:
-        """The response of one case."""
+        """The response of one case.
+
+        Parameters
+        ----------
+        name : str
+            The case's name, one of :attr:`names`.
+
+        Returns
+        -------
+        Response
+            Its (unbatched) response.
+
+        Raises
+        ------
+        ParameterError
+            If the study was run with ``reduce=`` (no responses kept).
+        """
         if self.response is None:
             raise ParameterError("this study was run with reduce=...: no responses kept")
         if name not in self.names:
@@ -181,7 +200,28 @@ class StudyResult:
         overwrite: bool = False,
     ):
         """Overlay ``quantity(response)`` (e.g. ``lambda r: r.bearing_force("p1")``) of every
-        case on log axes, labelled by case name."""
+        case on log axes, labelled by case name.
+
+        Parameters
+        ----------
+        quantity : callable
+            ``quantity(response) -> ndarray (n_f,)``: what to draw of each case's
+            response (its magnitude ``abs`` is drawn).
+        ylabel : str
+            The y-axis label (name the unit).
+        title : str, optional
+            Default none.
+        ax : matplotlib.axes.Axes, optional
+            Draw into it; default None: a new figure.
+        path : str or Path, optional
+            Save the figure there.
+        overwrite : bool, optional
+            Replace an existing ``path``; default False.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
         from geartrain.analysis.results import draw
 
         f = self.response.frequency_hz
@@ -354,6 +394,12 @@ class Study:
             Runs the chunks; default: in this process, one after another.
         progress : bool
             Print a progress bar to stderr.
+
+        Returns
+        -------
+        StudyResult
+            The natural frequencies of every case, and the batched response (or the
+            reduced results with ``reduce``).
         """
         f = (
             np.array([])

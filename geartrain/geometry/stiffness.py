@@ -184,6 +184,8 @@ class MeshStiffness:
         Base radii (magnitudes), m.
     internal : bool
         True for an internal pair (gear 2 internal).
+    z : (int, int)
+        The tooth counts, signed: an internal gear's (the second) negative.
     """
 
     c_th: float

@@ -98,7 +98,13 @@ class PlanetarySet:
     ring_phases: list[float] = field(default_factory=list)
 
     def to_dict(self) -> dict:
-        """Plain data (JSON)."""
+        """Plain data (JSON).
+
+        Returns
+        -------
+        dict
+            Every attribute by name (names, angles in degrees, phases).
+        """
         return dict(self.__dict__)
 
 

@@ -272,7 +272,25 @@ def from_dict(doc: dict, source: str = "<train>") -> GearTrain:
 
 
 def loads(text: str, source: str = "<string>") -> GearTrain:
-    """Parse a train from TOML text; errors name ``source``."""
+    """Parse a train from TOML text; errors name ``source``.
+
+    Parameters
+    ----------
+    text : str
+        The train file's text (TOML, the schema of this module).
+    source : str, optional
+        What the text came from, named in every error; default ``"<string>"``.
+
+    Returns
+    -------
+    GearTrain
+        The train, every field validated.
+
+    Raises
+    ------
+    TrainFileError
+        Naming ``source`` and the table, for text that is not a valid train file.
+    """
     if not isinstance(text, str):
         raise TrainFileError(
             f"{source}: a train file's text must be a str, got {type(text).__name__}"
@@ -292,7 +310,23 @@ def loads(text: str, source: str = "<string>") -> GearTrain:
 
 
 def load(path: str | Path) -> GearTrain:
-    """Read a train file (UTF-8 TOML); errors name the file and the table."""
+    """Read a train file (UTF-8 TOML); errors name the file and the table.
+
+    Parameters
+    ----------
+    path : str or Path
+        The train file (``examples/*.toml``).
+
+    Returns
+    -------
+    GearTrain
+        The train, every field validated.
+
+    Raises
+    ------
+    TrainFileError
+        If the file cannot be read, is not UTF-8, or is not a valid train file.
+    """
     if not isinstance(path, (str, PathLike)) or (isinstance(path, str) and not path):
         raise TrainFileError(f"the train file to load must be a path (str or Path), got {path!r}")
     path = Path(path)
@@ -362,7 +396,18 @@ def _written_fields(k: Kind, d: dict, units: str) -> dict:
 
 
 def dumps(train: GearTrain) -> str:
-    """The train as TOML text; ``loads(dumps(t))`` rebuilds ``t`` exactly."""
+    """The train as TOML text; ``loads(dumps(t))`` rebuilds ``t`` exactly.
+
+    Parameters
+    ----------
+    train : GearTrain
+        The train to write.
+
+    Returns
+    -------
+    str
+        The train file's text.
+    """
     if not isinstance(train, GearTrain):
         raise TrainFileError(f"can only write a GearTrain, got {type(train).__name__} {train!r}")
     g = train.graph
@@ -417,6 +462,15 @@ def dumps(train: GearTrain) -> str:
 
 def save(train: GearTrain, path: str | Path, *, overwrite: bool = False) -> None:
     """Write ``train`` to a TOML file, atomically (a temporary file, then a rename).
+
+    Parameters
+    ----------
+    train : GearTrain
+        The train to write (as :func:`dumps` gives it).
+    path : str or Path
+        The file to write.
+    overwrite : bool, optional
+        Replace an existing file; default False.
 
     Raises
     ------

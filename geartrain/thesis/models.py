@@ -98,6 +98,11 @@ def model_a(
     overrides : mapping, optional
         ``{(component, field): value}`` applied last with :meth:`GearTrain.set`,
         e.g. ``{("g1", "inertia"): 10.6e-3}``.
+
+    Returns
+    -------
+    GearTrain
+        The train, in the in-lbf-s system (Table 3.1's units).
     """
     return _build(
         "Model A",
@@ -120,8 +125,22 @@ def model_b(
 ) -> GearTrain:
     """Model B: p1 -> g1 (idler) -> g2, each on its own shaft, 11 DOF.
 
-    ``ste`` and ``friction`` take one value for both meshes or a pair
-    (first mesh, second mesh); other parameters as in :func:`model_a`.
+    Parameters
+    ----------
+    ste : float or (float, float), optional
+        STE amplitude epsilon (in), one for both meshes or (first mesh, second mesh);
+        default 50e-6 in (Sec. 3.1).
+    friction : float or (float, float), optional
+        Friction coefficient mu, one for both meshes or a pair; default 0.03.
+    bearing_scale : float, optional
+        Factor on every bearing stiffness (Table 3.6 uses 0.8, 1.0, 1.2); default 1.
+    overrides : mapping, optional
+        ``{(component, field): value}`` applied last with :meth:`GearTrain.set`.
+
+    Returns
+    -------
+    GearTrain
+        The train, in the in-lbf-s system.
     """
     return _build(
         "Model B",
@@ -144,8 +163,22 @@ def model_c(
 ) -> GearTrain:
     """Model C: p1 -> g1 = shaft = p2 -> g2, a compound intermediate shaft, 14 DOF.
 
-    ``ste`` and ``friction`` take one value for both meshes or a pair
-    (first mesh, second mesh); other parameters as in :func:`model_a`.
+    Parameters
+    ----------
+    ste : float or (float, float), optional
+        STE amplitude epsilon (in), one for both meshes or (first mesh, second mesh);
+        default 50e-6 in (Sec. 3.1).
+    friction : float or (float, float), optional
+        Friction coefficient mu, one for both meshes or a pair; default 0.03.
+    bearing_scale : float, optional
+        Factor on every bearing stiffness (Table 3.6 uses 0.8, 1.0, 1.2); default 1.
+    overrides : mapping, optional
+        ``{(component, field): value}`` applied last with :meth:`GearTrain.set`.
+
+    Returns
+    -------
+    GearTrain
+        The train, in the in-lbf-s system.
     """
     return _build(
         "Model C",
