@@ -538,7 +538,10 @@ class HarmonicAnalysis:
         Parameters
         ----------
         frequencies : array, (fmin, fmax, n) or None
+            Hz: the frequencies themselves, or a tuple for log-spaced points, ends
+            included (None: 10-20,000 Hz, 1,000 points; :func:`frequency_grid`).
         excitation : Excitation, optional
+            Default: every mesh's own STE and friction.
         method : {"auto", "modal", "direct"}
             ``"auto"``: modal whenever the damping is proportional.
         chunk : int

@@ -295,10 +295,12 @@ class PeriodicResponse:
         Parameters
         ----------
         t : array_like, shape (n_t,)
+            Times, s (finite; any range: the state is periodic).
 
         Returns
         -------
         ndarray, shape (n_t, n_outputs), real
+            Column ``j`` is output ``outputs[j]``, in the train's units.
         """
         t = np.asarray(t, dtype=float)
         if t.ndim != 1 or not np.all(np.isfinite(t)):

@@ -389,12 +389,16 @@ class Simulation:
         ``{mesh: int8 array (n_t,)}`` for meshes with backlash: +1 drive flank, 0 apart,
         -1 back flank.
     backlash : dict
+        ``{mesh: b}``: the backlash of each mesh that has one, length along the line
+        of action in the train's units.
     transient : float
         Seconds dropped before the spectra.
     q, v : ndarray (n_t, n)
         Displacements and velocities in the reduced coordinates (``q_phys = T q``).
     T : ndarray
+        The reduction to physical DOFs (``q_phys = T q``).
     units : str
+        The unit system of the outputs (the train's).
     unresolved : int
         Steps whose contact iteration did not settle in :data:`MAX_NEWTON` iterations
         (accepted: ``g`` is continuous, so the force error is small).

@@ -444,6 +444,9 @@ def modes_at_speed(
     rpm : float
         Input speed, rpm (signed, counter-clockwise seen from +z positive).
     rigid_tol : float
+        A flexible mode whose omega^2 is below this fraction of the largest is
+        reported with a warning, as for :func:`~geartrain.analysis.modes.modal_analysis`;
+        default 1e-24.
 
     Returns
     -------

@@ -556,6 +556,7 @@ def stability_chart(
     ----------
     train : GearTrain
     input : str
+        The body whose speed ``rpm`` gives.
     rpm : (start, stop, points)
         Input speeds, rpm, ``0 < start < stop``.
     vary : tuple

@@ -302,6 +302,7 @@ class Study:
     Parameters
     ----------
     base : GearTrain
+        The train every case changes (it is not modified).
     cases : mapping
         ``{case name: {change: value}}``; see the module docstring for the changes.
     damping : float
