@@ -75,6 +75,7 @@ def long_chain():
     return chain(800)  # its x-theta block of 1,602 DOF takes the banded path
 
 
+@pytest.mark.slow  # over 10 s: CI runs it in its own step (-m slow)
 def test_long_chain_banded_modes_and_frf_equal_dense(long_chain, monkeypatch):
     t = long_chain
     m = t.modes()

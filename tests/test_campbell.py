@@ -199,6 +199,7 @@ def test_energy_fractions_are_shares(path, body):
 
 
 # ---------------------------------------------------------------- planetary, wind turbine
+@pytest.mark.slow  # over 10 s: CI runs it in its own step (-m slow)
 def test_wind_turbine_crossings(capsys):
     t = gt.load(WIND)
     c = gt.campbell(t, input="rotor", rpm=(0, 25, 251))

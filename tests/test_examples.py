@@ -205,6 +205,7 @@ def test_internal_pair_example_contact_ratio_kinematics_and_flank():
         assert sign * (r[0] * force[1] - r[1] * force[0]) * s[body] > 0
 
 
+@pytest.mark.slow  # over 10 s: CI runs it in its own step (-m slow)
 def test_backlash_sweep_example_shows_its_jump(tmp_path, capsys, monkeypatch):
     """The gallery's backlash sweep runs, writes its figure only where it is told, and
     prints the speeds with two responses (the hysteresis below the mesh resonance)."""

@@ -21,6 +21,7 @@ def _failures(cases):
     return "\n".join(lines)
 
 
+@pytest.mark.slow  # over 10 s: CI runs it in its own step (-m slow)
 def test_mutated_train_files_end_cleanly(tmp_path):
     cases = [fuzz.train_case(SEED, i, tmp_path) for i in range(TRAIN_CASES)]
     assert not fuzz.bad_cases(cases), _failures(cases)

@@ -48,6 +48,7 @@ def test_cli_modes_table(capsys):
     assert "7704.4" in out and "rigid body" in out
 
 
+@pytest.mark.slow  # over 10 s: CI runs it in its own step (-m slow)
 def test_cli_thesis_writes_table(tmp_path, capsys):
     assert main(["thesis", "--out", str(tmp_path)]) == 0
     csv = (tmp_path / "table_3_2.csv").read_text().splitlines()
@@ -116,7 +117,7 @@ def test_plot_axes_are_labelled(tmp_path):
         ("fig_3_4.py", [4]),
         ("fig_3_5.py", [5]),
         ("fig_3_6.py", [6]),
-        ("fig_3_7_to_3_14.py", range(7, 15)),
+        pytest.param("fig_3_7_to_3_14.py", range(7, 15), marks=pytest.mark.slow),  # over 10 s
     ],
 )
 def test_example_figure_scripts(script, figures, tmp_path):

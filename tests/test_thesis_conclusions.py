@@ -71,6 +71,7 @@ def test_6_stiffer_bearings_raise_support_modes_and_keep_mesh_modes(model):
     assert all(x < 1 for x in c[f"{model}: mesh-mode shift with bearings x1.2 (%)"])
 
 
+@pytest.mark.slow  # over 10 s: CI runs it in its own step (-m slow)
 def test_every_thesis_figure_is_written(tmp_path):
     paths = ts.write_all(tmp_path)
     assert sorted(paths) == sorted(f"fig_3_{i}" for i in range(7, 15))
