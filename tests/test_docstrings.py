@@ -136,37 +136,32 @@ def _signature_names(obj) -> tuple[list[str], bool]:
 
 def problems(name: str, obj) -> list[str]:
     """What is wrong with ``obj``'s docstring against its signature (empty if nothing)."""
-    doc = inspect.getdoc(obj) if inspect.isclass(obj) else obj.__doc__
+    is_class = inspect.isclass(obj)
+    doc = inspect.getdoc(obj) if is_class else obj.__doc__
     if not doc or not doc.strip():
         return [f"{name}: no docstring"]
+    if is_class and obj.__init__ is object.__init__:
+        return []  # nothing to pass (ElementDamping)
     parsed = docscrape.NumpyDocString(inspect.cleandoc(doc))
+    params, var_kw = _signature_names(obj)
+    in_parameters = _documented(parsed["Parameters"])
+    documented = list(in_parameters)
+    if is_class and dataclasses.is_dataclass(obj):
+        documented += _documented(parsed["Attributes"])  # a field is both
     out = []
-    if inspect.isclass(obj):
-        if obj.__init__ is object.__init__:
-            return []
-        params, var_kw = _signature_names(obj)
-        documented = _documented(parsed["Parameters"])
-        if dataclasses.is_dataclass(obj):
-            documented += _documented(parsed["Attributes"])
-    else:
-        params, var_kw = _signature_names(obj)
-        documented = _documented(parsed["Parameters"])
     missing = [p for p in params if p not in documented]
     if missing:
         out.append(f"{name}: parameters not documented: {', '.join(missing)}")
-    if not var_kw and not inspect.isclass(obj):
-        extra = [p for p in documented if p not in params]
-        if extra:
-            out.append(f"{name}: documented parameters not in the signature: {', '.join(extra)}")
-    if inspect.isclass(obj) and not dataclasses.is_dataclass(obj) and not var_kw:
-        extra = [p for p in _documented(parsed["Parameters"]) if p not in params]
-        if extra:
-            out.append(f"{name}: documented parameters not in the signature: {', '.join(extra)}")
-    if not inspect.isclass(obj):
-        returns = bool(parsed["Returns"]) or bool(parsed["Yields"])
-        if _returns_value(obj) and not returns:
+    # a name under Parameters must be one the signature takes (Attributes may list
+    # more: properties); with **kwargs, the keywords it passes on may be named too
+    extra = [p for p in in_parameters if p not in params]
+    if extra and not var_kw:
+        out.append(f"{name}: documented parameters not in the signature: {', '.join(extra)}")
+    if not is_class:
+        returns = _returns_value(obj)
+        if returns and not (parsed["Returns"] or parsed["Yields"]):
             out.append(f"{name}: returns a value but has no Returns section")
-        if not _returns_value(obj) and parsed["Returns"]:
+        if not returns and parsed["Returns"]:
             out.append(f"{name}: has a Returns section but returns nothing")
     return out
 
@@ -242,6 +237,38 @@ def test_the_check_finds_what_it_should():
 
         inner()
 
+    class Plain:
+        """A class.
+
+        Parameters
+        ----------
+        a : float
+            A.
+        """
+
+        def __init__(self, a, b=0):
+            self.a, self.b = a, b
+
+    @dataclasses.dataclass
+    class Fields:
+        """A result.
+
+        Attributes
+        ----------
+        a : float
+            A field, so a parameter of the constructor too.
+        total : float
+            A property: listed, not a parameter.
+        """
+
+        a: float
+
+        @property
+        def total(self):
+            return self.a
+
+    assert problems("Plain", Plain) == ["Plain: parameters not documented: b"]
+    assert problems("Fields", Fields) == []
     assert problems("good", good) == []
     assert problems("undocumented", undocumented) == [
         "undocumented: parameters not documented: b",
