@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import ast
 import dataclasses
+import functools
 import inspect
 import textwrap
 import types
@@ -179,6 +180,21 @@ def test_the_exported_surface_is_collected():
 @pytest.mark.parametrize("name", sorted(ITEMS))
 def test_docstring_matches_signature(name):
     assert problems(name, ITEMS[name]) == []
+
+
+def test_every_public_property_says_what_it_is():
+    # a property takes no parameters, but an undocumented one is still an unknown
+    missing = []
+    for name, cls in ITEMS.items():
+        if not inspect.isclass(cls):
+            continue
+        for attr, member in vars(cls).items():
+            if attr.startswith("_"):
+                continue
+            if isinstance(member, property | functools.cached_property):
+                if not (member.__doc__ or "").strip():
+                    missing.append(f"{name}.{attr}")
+    assert missing == []
 
 
 def test_the_check_finds_what_it_should():

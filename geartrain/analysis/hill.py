@@ -233,10 +233,12 @@ class PeriodicResponse:
 
     @property
     def frequency_hz(self) -> np.ndarray:
+        """The lines' frequencies, Hz, ascending (those of :attr:`spectrum`)."""
         return self.spectrum.frequency_hz
 
     @property
     def outputs(self) -> list:
+        """The outputs' labels ``(kind, component, part)``, as :attr:`spectrum` has them."""
         return self.spectrum.outputs
 
     @property

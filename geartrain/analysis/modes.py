@@ -202,6 +202,7 @@ class Modes:
 
     @property
     def n_rigid(self) -> int:
+        """The number of rigid-body modes (0 Hz)."""
         return int(np.count_nonzero(self.rigid))
 
     def __len__(self) -> int:

@@ -118,10 +118,12 @@ class SpeedModes:
 
     @property
     def omega2(self) -> np.ndarray:
+        """The squares of :attr:`omega`, (rad/s)^2."""
         return self.omega**2
 
     @property
     def n_rigid(self) -> int:
+        """The number of rigid-body modes (0 Hz)."""
         return int(np.count_nonzero(self.rigid))
 
     @property

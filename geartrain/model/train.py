@@ -132,10 +132,12 @@ class GearTrain:
 
     @property
     def name(self) -> str:
+        """The train's label (reports, errors, train files)."""
         return self._graph.graph["name"]
 
     @property
     def units(self) -> str:
+        """The unit system its bare numbers are in (``"SI"``, ``"in-lbf-s"`` ...)."""
         return self._graph.graph["units"]
 
     def __repr__(self) -> str:
