@@ -31,16 +31,24 @@ from numpydoc import docscrape  # the test extra installs it
 import geartrain as gt
 
 
+def _own_classes(cls: type) -> list[type]:
+    """``cls`` and the geartrain classes it inherits from (a mixin's methods are the
+    class's methods), most derived first."""
+    return [c for c in cls.__mro__ if c.__module__.startswith("geartrain")]
+
+
 def _public_members(cls: type) -> list[tuple[str, object]]:
-    """The public methods a class defines itself (inherited ones are checked at home)."""
-    out = []
-    for name, member in vars(cls).items():
-        if name.startswith("_"):
-            continue
-        if isinstance(member, (staticmethod, classmethod)):
-            member = member.__func__
-        if inspect.isfunction(member):
-            out.append((f"{cls.__name__}.{name}", member))
+    """The public methods of a class, its own and those of its geartrain bases."""
+    out, seen = [], set()
+    for owner in _own_classes(cls):
+        for name, member in vars(owner).items():
+            if name.startswith("_") or name in seen:
+                continue
+            seen.add(name)
+            if isinstance(member, (staticmethod, classmethod)):
+                member = member.__func__
+            if inspect.isfunction(member):
+                out.append((f"{cls.__name__}.{name}", member))
     return out
 
 
@@ -173,6 +181,7 @@ ITEMS = exported()
 def test_the_exported_surface_is_collected():
     # a collector that found nothing would let every docstring pass
     assert {"frf", "GearTrain", "GearTrain.add_mesh", "Response.mesh_force"} <= set(ITEMS)
+    assert "GearTrain.derived" in ITEMS  # a method inherited from a geartrain base
     assert {"geometry.iso6336", "models.model_c", "geometry.MeshStiffness"} <= set(ITEMS)
     assert len(ITEMS) > 150
 
@@ -188,12 +197,13 @@ def test_every_public_property_says_what_it_is():
     for name, cls in ITEMS.items():
         if not inspect.isclass(cls):
             continue
-        for attr, member in vars(cls).items():
-            if attr.startswith("_"):
-                continue
-            if isinstance(member, property | functools.cached_property):
-                if not (member.__doc__ or "").strip():
-                    missing.append(f"{name}.{attr}")
+        for owner in _own_classes(cls):
+            for attr, member in vars(owner).items():
+                if attr.startswith("_"):
+                    continue
+                if isinstance(member, property | functools.cached_property):
+                    if not (member.__doc__ or "").strip():
+                        missing.append(f"{name}.{attr}")
     assert missing == []
 
 
