@@ -426,15 +426,8 @@ def _whirl(problem: SpeedProblem, shapes: np.ndarray) -> np.ndarray:
     return problem.sense * w
 
 
-def check_speed(rpm) -> float:
-    """``rpm`` as a finite float (field ``rpm``)."""
-    from geartrain.quantities.validation import check_number
-
-    return check_number("modes at speed", "rpm", rpm, minimum=None)
-
-
 def modes_at_speed(
-    train: GearTrain, input: str, rpm: float, rigid_tol: float = RIGID_TOL
+    train: GearTrain, *, input: str, rpm: float, rigid_tol: float = RIGID_TOL
 ) -> SpeedModes:
     """The modes of ``train`` with body ``input`` turning at ``rpm``.
 
@@ -469,9 +462,10 @@ def modes_at_speed(
     >>> m = gt.modes_at_speed(t, input="s1.carrier", rpm=3000)  # doctest: +SKIP
     """
     from geartrain.numeric.assembly import frozen
+    from geartrain.quantities.speeds import check_rpm
 
+    rpm = check_rpm("modes at speed", rpm, single=True, minimum=None)  # before it is read
     train = frozen(train)  # read once: a prepared system or a snapshot
-    rpm = check_speed(rpm)
     if not isinstance(input, str) or input not in train.bodies:
         from geartrain.errors import TopologyError
 
