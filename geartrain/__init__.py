@@ -103,6 +103,23 @@ def _modes_at_speed(train, **kwargs):
 
 _services.provide("modes_at_speed", _modes_at_speed)
 
+
+def _lazy_service(name: str, module: str) -> None:
+    """Provide the service ``name`` by a stub that imports ``module`` when first called
+    (the module then provides itself in place of the stub)."""
+
+    def call(*args, **kwargs):
+        importlib.import_module(module)
+        return _services.use(name)(*args, **kwargs)
+
+    _services.provide(name, call)
+
+
+# modes describe themselves (labels, planetary sets) through the labels, imported when a
+# result first prints or writes its plain data
+_lazy_service("describe_modes", "geartrain.analysis.labels")
+_lazy_service("planetary_set_lines", "geartrain.analysis.labels")
+
 __all__ = [
     "CampbellResult",
     "PlanetarySet",

@@ -43,6 +43,7 @@ import numpy as np
 from geartrain.analysis.families import set_modes
 from geartrain.analysis.modes import Modes, modes_of_system
 from geartrain.components import label_families
+from geartrain.model.services import provide
 from geartrain.model.sets import find_sets
 from geartrain.numeric.assembly import assemble
 from geartrain.numeric.channels import lines_of_action, same_direction
@@ -285,3 +286,99 @@ def _set_label(label: ModeLabel, sm, r: int) -> ModeLabel:
     if label.family == "rigid":
         family, text = "rigid", f"rigid body, {text}"
     return ModeLabel(family, text, planetary=sm.family[r], multiplicity=m, carrier=sm.set.carrier)
+
+
+def planetary_sets(train, modes: Modes) -> list[dict]:
+    """The train's planetary sets as plain data: members, planet angles (degrees) and
+    whether their modes have the families (else why not), as ``geartrain modes --json``
+    prints them under ``planetary_sets``.
+
+    Parameters
+    ----------
+    train : GearTrain
+    modes : Modes
+        Its modes.
+
+    Returns
+    -------
+    list of dict
+        ``carrier``, ``sun``, ``ring``, ``planets``, ``angles_deg``, ``families`` (bool)
+        and ``broken`` (why not, or None) per set.
+    """
+    import math
+
+    out = []
+    for s in find_sets(train):
+        broken = set_modes(train, modes, s).broken
+        out.append(
+            {
+                "carrier": s.carrier,
+                "sun": s.sun,
+                "ring": s.ring,
+                "planets": list(s.planets),
+                "angles_deg": [math.degrees(a) for a in s.angles],
+                "families": broken is None,
+                "broken": broken,
+            }
+        )
+    return out
+
+
+def describe_modes(train, modes: Modes) -> dict:
+    """What a train adds to its modes' plain data: each mode's label and planetary
+    family, and its planetary sets (the ``labels``, ``planetary`` and
+    ``planetary_sets`` of ``geartrain modes --json``; :meth:`Modes.to_dict`).
+
+    Parameters
+    ----------
+    train : GearTrain
+    modes : Modes
+        Its modes.
+
+    Returns
+    -------
+    dict
+        ``labels`` (list of str), ``planetary`` (per mode None or ``family``,
+        ``multiplicity``, ``carrier``) and ``planetary_sets`` (:func:`planetary_sets`).
+    """
+    labels = label_modes(train, modes)
+    return {
+        "labels": [lb.text for lb in labels],
+        "planetary": [
+            None
+            if lb.planetary is None
+            else {"family": lb.planetary, "multiplicity": lb.multiplicity, "carrier": lb.carrier}
+            for lb in labels
+        ],
+        "planetary_sets": planetary_sets(train, modes),
+    }
+
+
+def planetary_set_lines(sets: list[dict]) -> list[str]:
+    """One line of text per planetary set of :func:`planetary_sets` (as ``geartrain
+    modes`` prints them above its table).
+
+    Parameters
+    ----------
+    sets : list of dict
+
+    Returns
+    -------
+    list of str
+    """
+    lines = []
+    for s in sets:
+        parts = ", ".join(f"{k} {s[k]}" for k in ("sun", "ring") if s[k]) or "no sun or ring"
+        how = (
+            "modes labelled by family (rotational, translational, planet)"
+            if s["families"]
+            else f"modes labelled by energy: {s['broken']}"
+        )
+        n = len(s["planets"])
+        lines.append(f"planetary set on {s['carrier']}: {n} planets, {parts}; {how}")
+    return lines
+
+
+# Modes describe themselves through these services (labels import modes, not back)
+provide("describe_modes", describe_modes)
+provide("planetary_set_lines", planetary_set_lines)

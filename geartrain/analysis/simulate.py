@@ -70,12 +70,13 @@ import math
 import numbers
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
 from geartrain.analysis.damping import SPEED_DAMPING
 from geartrain.analysis.orders import refuse_series
+from geartrain.analysis.results import Result, table
 from geartrain.components import input_role
 from geartrain.errors import ParameterError, ResourceError, TopologyError
 from geartrain.numeric.parametric import VARIATION, parametric
@@ -365,8 +366,8 @@ class _Model:
         return N
 
 
-@dataclass
-class Simulation:
+@dataclass(repr=False)
+class Simulation(Result):
     """A time-domain simulation (:func:`simulate`).
 
     Attributes
@@ -407,6 +408,10 @@ class Simulation:
         (accepted: ``g`` is continuous, so the force error is small).
     a : ndarray (n_t, n) or None
         Accelerations in the reduced coordinates, as the integrator found them.
+
+    Every series is real (forces over time); :meth:`harmonic` is complex, :meth:`spectrum`
+    real amplitudes. ``print()`` shows the table of ``geartrain simulate``
+    (:meth:`table`); :meth:`summary` is kept as the list of its rows.
     """
 
     train: str
@@ -429,11 +434,50 @@ class Simulation:
     unresolved: int = 0
     a: np.ndarray | None = field(default=None, repr=False)
 
-    def __repr__(self) -> str:
+    drawer: ClassVar[str] = "time_series"
+    arrays: ClassVar[tuple[str, ...]] = ("t", "y", "q", "v")
+
+    def _title(self) -> str:
         return (
-            f"Simulation({self.train!r}, {self.rpm:g} rpm of {self.input!r}, "
-            f"{len(self.t) - 1} steps of {self.dt:.4g} s, {len(self.outputs)} outputs)"
+            f"{self.train!r}, {self.rpm:g} rpm of {self.input!r}, "
+            f"{len(self.t) - 1} steps of {self.dt:.4g} s, {len(self.outputs)} outputs, "
+            f"units {self.units}"
         )
+
+    def table(self) -> str:
+        """What ``geartrain simulate`` prints: the run, each backlash mesh's contact
+        loss, and per output its mean and the RMS, peak and first mesh harmonic of its
+        dynamic part over :attr:`window`.
+
+        Returns
+        -------
+        str
+        """
+        lines = [
+            f"{self.train}: {self.input!r} at {self.rpm:g} rpm, {len(self.t) - 1} steps of "
+            f"{self.dt:.4g} s ({self.steps_per_period} per mesh period of "
+            f"{self.frequency_hz:.6g} Hz); the last "
+            f"{self.t[-1] - self.t[self.window][0] + self.dt:.4g} s; units {self.units}"
+        ]
+        for m, share in ((m, self.contact_loss(m)) for m in self.contact):
+            lines.append(
+                f"mesh {m!r}: backlash {self.backlash[m]:g}, teeth apart {100 * share:.1f} %"
+            )
+        rows = self.summary()
+        names = [r["component"] + (f".{r['part']}" if r["part"] else "") for r in rows]
+        width = max([len("output")] + [len(r["kind"]) + 1 + len(n) for r, n in zip(rows, names)])
+        heads = ("mean", "RMS dyn", "peak dyn", "at 1x mesh")
+        lines.append(f"{'output':<{width}}" + "".join(f"  {h:>11}" for h in heads))
+        for r, n in zip(rows, names):
+            label = f"{r['kind']} {n}"
+            lines.append(
+                f"{label:<{width}}  {r['mean']:>11.4g}  {r['rms']:>11.4g}  {r['peak']:>11.4g}  "
+                f"{r['harmonics'][0]:>11.4g}"
+            )
+        return "\n".join(lines)
+
+    def __str__(self) -> str:
+        return self.table()
 
     def output(self, kind: str, component: str, part: str | None = None) -> np.ndarray:
         """One output over time.
@@ -613,35 +657,45 @@ class Simulation:
             if kind == "displacement":
                 continue
             y = self.output(kind, comp, part)
-            w = y[self.window]
-            dyn = w - w.mean()
-            out.append(
-                {
-                    "kind": kind,
-                    "component": comp,
-                    "part": part,
-                    "mean": float(w.mean()),
-                    "rms": float(np.sqrt(np.mean(dyn**2))),
-                    "peak": float(np.abs(dyn).max()),
-                    "harmonics": [abs(self.harmonic(y, h)) for h in range(1, harmonics + 1)],
-                }
-            )
+            out.append({"kind": kind, "component": comp, "part": part, **self._stats(y, harmonics)})
         return out
 
+    def _stats(self, y: np.ndarray, harmonics: int = 3) -> dict:
+        """A series' mean, the RMS and peak of its dynamic part over :attr:`window`, and
+        its amplitudes at the first ``harmonics`` mesh orders."""
+        w = y[self.window]
+        dyn = w - w.mean()
+        return {
+            "mean": float(w.mean()),
+            "rms": float(np.sqrt(np.mean(dyn**2))),
+            "peak": float(np.abs(dyn).max()),
+            "harmonics": [abs(self.harmonic(y, h)) for h in range(1, harmonics + 1)],
+        }
+
+    def _bearing_forces(self) -> dict:
+        """``{"bearing_force": {gear: {"x", "y", "magnitude": statistics}}}`` (those of
+        :meth:`summary`; the magnitude is ``sqrt(F_x^2 + F_y^2)`` at each time), as every
+        JSON with bearing forces has them; nothing without bearing forces."""
+        gears = list(dict.fromkeys(c for k, c, _ in self.outputs if k == "bearing_force"))
+        out = {
+            g: {p: self._stats(self.bearing_force(g, p)) for p in ("x", "y", "magnitude")}
+            for g in gears
+        }
+        return {"bearing_force": out} if out else {}
+
     def to_dict(self, series: bool = True) -> dict:
-        """The run as plain JSON data: its :meth:`summary`, and with ``series`` the
+        """The run as plain JSON data: its :meth:`summary`, every gear's bearing force
+        statistics (``bearing_force``: ``x``, ``y`` and ``magnitude``), and with ``series`` the
         time series of every output but the displacements and their spectra over the
-        window.
+        window (``geartrain simulate --json`` prints it without, ``--series`` with).
 
         Parameters
         ----------
-        series : bool, optional
-            Include ``t``, ``series``, ``spectra`` and ``spectrum_hz``; default True.
+        series : bool
 
         Returns
         -------
         dict
-            JSON-ready, with a ``units`` table naming the unit of each key.
         """
         out = {
             "train": self.train,
@@ -658,6 +712,7 @@ class Simulation:
                 "backlash": f"length [{self.units}], along the line of action",
                 "contact_loss": "fraction of the window with the teeth apart, 0-1",
                 "summary": f"each output in its own unit (force, length, torque) [{self.units}]",
+                "bearing_force": f"force [{self.units}], statistics as in summary",
             },
             "mesh_frequency_hz": self.mesh_hz,
             "dt": self.dt,
@@ -666,6 +721,7 @@ class Simulation:
             "backlash": self.backlash,
             "contact_loss": {m: self.contact_loss(m) for m in self.contact},
             "summary": self.summary(),
+            **self._bearing_forces(),
         }
         if not series:
             return out
@@ -1199,8 +1255,8 @@ def _recover(model: _Model, hz, t, u, ud, q, v, states):
     return y, contact
 
 
-@dataclass
-class SweepResult:
+@dataclass(repr=False)
+class SweepResult(Result):
     """A speed sweep up and then down (:func:`simulate_sweep`).
 
     Attributes
@@ -1218,6 +1274,8 @@ class SweepResult:
     periods : int
         Mesh periods simulated at each speed.
     units : str
+
+    Every value is real. ``print()`` shows the RMS force up and down per speed.
     """
 
     train: str
@@ -1229,6 +1287,38 @@ class SweepResult:
     backlash: dict[str, float]
     periods: int
     units: str = "SI"
+
+    drawer: ClassVar[str] = "sweep"
+    arrays: ClassVar[tuple[str, ...]] = ("speeds_rpm",)
+
+    def _title(self) -> str:
+        n = self.speeds_rpm
+        return (
+            f"{self.train!r}, {self.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds, up "
+            f"and down), meshes {', '.join(self.up)}, {self.periods} periods each, units "
+            f"{self.units}"
+        )
+
+    def summary(self) -> str:
+        """Per speed and mesh: the RMS dynamic mesh force speeding up and slowing down,
+        and the fraction of the time the teeth were apart.
+
+        Returns
+        -------
+        str
+        """
+        heads = ["rpm"]
+        for m in self.up:
+            heads += [f"{m} RMS up", f"{m} RMS down", f"{m} apart up", f"{m} apart down"]
+        rows = []
+        for i, n in enumerate(self.speeds_rpm):
+            row = [f"{n:.6g}"]
+            for m in self.up:
+                row += [f"{self.up[m]['rms'][i]:.4g}", f"{self.down[m]['rms'][i]:.4g}"]
+                row += [f"{self.up[m]['loss'][i]:.1%}", f"{self.down[m]['loss'][i]:.1%}"]
+            rows.append(row)
+        head = f"{self.train}: speed sweep of {self.input!r}; forces in {self.units}"
+        return head + "\n" + table(heads, rows, left=())
 
     def hysteresis(self, mesh: str, what: str = "rms") -> np.ndarray:
         """``up - down`` of the RMS (or ``"peak"``) dynamic force of ``mesh``, per speed:
@@ -1259,8 +1349,6 @@ class SweepResult:
         Returns
         -------
         dict
-            ``train``, ``input``, ``units`` (the unit of each key), ``speeds_rpm``,
-            ``mesh_frequency_hz``, ``up``, ``down``, ``backlash`` and ``periods``.
         """
 
         def lists(d):
@@ -1286,32 +1374,33 @@ class SweepResult:
             "periods": self.periods,
         }
 
-    def plot(self, mesh: str, *, ax=None, what: str = "rms"):
-        """The up- and down-sweep's dynamic mesh force against speed (matplotlib).
+    def plot(
+        self, mesh: str | None = None, *, ax=None, path=None, overwrite: bool = False, what="rms"
+    ):
+        """The up- and down-sweep's dynamic mesh force against speed
+        (:func:`~geartrain.views.plotting.plot_sweep`).
 
         Parameters
         ----------
-        mesh : str
-            The mesh's name.
+        mesh : str, optional
+            The mesh drawn (default: the first).
         ax : matplotlib.axes.Axes, optional
-            Draw into it; default None: a new figure.
-        what : {"rms", "peak", "loss"}, optional
-            What to draw, as for :meth:`hysteresis`; default ``"rms"``.
+        path : str or Path, optional
+            Also save it there (atomically).
+        overwrite : bool
+            Replace an existing ``path``.
+        what : {"rms", "peak", "loss"}
 
         Returns
         -------
         matplotlib.axes.Axes
         """
-        import matplotlib.pyplot as plt
-
-        if ax is None:
-            _, ax = plt.subplots(figsize=(6, 4))
-        ax.plot(self.speeds_rpm, self.up[mesh][what], "o-", ms=3, label="speed up")
-        ax.plot(self.speeds_rpm, self.down[mesh][what], "s--", ms=3, label="speed down")
-        ax.set_xlabel(f"speed of {self.input} (rpm)")
-        ax.set_ylabel(f"{what} dynamic mesh force of {mesh}")
-        ax.legend()
-        return ax
+        if mesh is not None and mesh not in self.up:
+            raise TopologyError(f"sweep: no mesh {mesh!r} (meshes: {list(self.up)})")
+        if what not in ("rms", "peak", "loss"):
+            raise ParameterError(f"sweep: what must be 'rms', 'peak' or 'loss', got {what!r}")
+        mesh = next(iter(self.up)) if mesh is None else mesh
+        return super().plot(ax=ax, path=path, overwrite=overwrite, mesh=mesh, what=what)
 
 
 def simulate_sweep(
