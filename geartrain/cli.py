@@ -307,19 +307,18 @@ def _cmd_stability(args) -> int:
     return 0
 
 
-def _parse_torques(text: str) -> dict[str, float]:
-    """``BODY=T,BODY=T`` of ``simulate --load``."""
+def _parse_torques(text: str) -> dict[str, float | str]:
+    """``BODY=T,BODY=T`` of ``simulate --load``: each torque a bare number (in the
+    train's system) or a string with a unit (``driver=100 N m``)."""
     out = {}
     for item in text.split(","):
         body, eq, value = item.partition("=")
-        try:
-            if not eq:
-                raise ValueError
-            out[body.strip()] = float(value)
-        except ValueError:
+        if not eq or not body.strip() or not value.strip():
             raise GearTrainError(
-                f"--load must be BODY=TORQUE,BODY=TORQUE (balanced constant torques), got {text!r}"
-            ) from None
+                f"--load must be BODY=TORQUE,BODY=TORQUE (constant torques; one alone is "
+                f"balanced at the output or at --reaction), got {text!r}"
+            )
+        out[body.strip()] = _bare_or_unit(value.strip())
     return out
 
 
@@ -348,6 +347,8 @@ def _cmd_simulate(args) -> int:
         damping=args.damping,
         steps_per_period=args.steps,
         allow_coarse=args.allow_coarse,
+        rtol=args.rtol,
+        reaction=args.reaction,
     )
     if args.json:
         print(_strict_json(s.to_dict(series=args.series), indent=2))
@@ -753,7 +754,15 @@ def build_parser() -> argparse.ArgumentParser:
         "--backlash",
         help='backlash of every mesh (a length, or with a unit: "50 um"; default none)',
     )
-    si.add_argument("--load", help="constant torques BODY=T,BODY=T, balanced (default none)")
+    si.add_argument(
+        "--load",
+        help="constant torques BODY=T,BODY=T (a unit allowed: driver=100 N m); one torque "
+        "alone is balanced by a reaction at the output (default none)",
+    )
+    si.add_argument(
+        "--reaction",
+        help="the body whose torque balances --load (default: the output, with one torque)",
+    )
     si.add_argument(
         "--damping",
         type=float,
@@ -761,7 +770,14 @@ def build_parser() -> argparse.ArgumentParser:
         help="modal damping ratio of the mean system (default %(default)s)",
     )
     si.add_argument(
-        "--steps", type=int, help="steps per mesh period (default 40, or as the highest mode needs)"
+        "--steps",
+        type=int,
+        help="a fixed step: steps per mesh period, no error estimate (default: as --rtol needs)",
+    )
+    si.add_argument(
+        "--rtol",
+        type=float,
+        help="accuracy: largest error of a mesh's DTE or force against its range (default 1e-3)",
     )
     si.add_argument(
         "--allow-coarse",

@@ -100,7 +100,14 @@ class SpeedModes(Result):
     carriers : dict of str to float
         Each turning carrier's speed, rpm (signed, counter-clockwise positive).
     growth : ndarray (n,)
-        Real parts of the eigenvalues, 1/s: 0 below any divergence speed.
+        Growth rates, 1/s, >= 0: a mode's amplitude grows as ``exp(growth t)``; 0
+        below any divergence speed. Positive means growing: the undamped gyroscopic
+        spectrum is symmetric (``lambda, -lambda``), so a mode whose eigenvalue has a
+        real part always has a growing partner, and ``growth = |Re lambda|``. Its size
+        is not small: a set free to turn diverges at a rate of the order of its
+        carrier's angular speed (``Omega`` times the square root of the planets' share
+        of the set's rotary inertia about the centre), e.g. hundreds of 1/s at a few
+        thousand rpm.
     M, K, G, K_Omega : ndarray (N, N)
         Physical matrices; ``G`` and ``K_Omega`` per unit input speed (rad/s), so the
         equations carry ``Omega G`` and ``Omega^2 K_Omega``.
@@ -173,8 +180,10 @@ class SpeedModes(Result):
         -------
         dict
             ``train``, ``dofs``, ``input``, ``rpm``, ``carriers_rpm``, ``frame``,
-            ``frequencies_hz``, ``rigid_body``, ``whirl``, ``direction``; for the modes
-            of a train ``labels_at_rest`` and ``frequencies_at_rest_hz``; ``units``.
+            ``frequencies_hz``, ``rigid_body``, ``whirl``, ``direction``, ``growth``;
+            for the modes of a train ``labels_at_rest``, ``frequencies_at_rest_hz`` and
+            ``modes`` (per mode at speed: its label, its at-rest counterpart, shape
+            match, whirl and growth, :func:`counterparts`); ``units``.
         """
         out = {
             "train": self.train,
@@ -187,12 +196,36 @@ class SpeedModes(Result):
             "rigid_body": [bool(r) for r in self.rigid],
             "whirl": [float(w) for w in self.whirl],
             "direction": self.direction,
+            "growth": [float(g) for g in self.growth] if len(self.growth) else [0.0] * len(self),
         }
         rest = self.at_rest
+        units = {"system": self.units, "frequencies_hz": "Hz", "rpm": "rpm"}
+        units["growth"] = "1/s, >= 0: the amplitude grows as exp(growth t)"
         if rest is not None:
-            out["labels_at_rest"] = list(rest.labels)
+            labels = list(rest.labels)
+            out["labels_at_rest"] = labels
             out["frequencies_at_rest_hz"] = [float(f) for f in rest.frequencies_hz]
-        out["units"] = {"system": self.units, "frequencies_hz": "Hz", "rpm": "rpm"}
+            # per mode at speed, in its own (ascending) order: the at-rest mode it
+            # continues (by mode shape, one to one), whose label it carries, its whirl
+            # and its growth
+            index, mac = counterparts(self, rest)
+            out["modes"] = [
+                {
+                    "frequency_hz": float(self.frequencies_hz[i]),
+                    "label": labels[j],
+                    "at_rest_mode": int(j) + 1,
+                    "at_rest_frequency_hz": float(rest.frequencies_hz[j]),
+                    "shape_match": float(mac[i]),
+                    "whirl": float(self.whirl[i]),
+                    "direction": self.direction[i],
+                    "growth": float(self.growth[i]) if len(self.growth) else 0.0,
+                }
+                for i, j in enumerate(index.tolist())
+            ]
+            units["whirl"] = "1 (-1 backward ... 1 forward)"
+            units["shape_match"] = "1 (mass-weighted modal assurance with the at-rest mode)"
+            units["at_rest_mode"] = "1-based index of the modes at rest"
+        out["units"] = units
         return out
 
     def _title(self) -> str:
@@ -451,7 +484,9 @@ def solve_at(problem: SpeedProblem, rpm: float) -> SpeedModes:
     indefinite = bool(_indefinite(Kt))
     if indefinite:
         lam, p = _general(Kt, Gw, vectors=True)
-        omega, growth = np.abs(lam.imag), lam.real
+        # the undamped gyroscopic spectrum is symmetric (lambda, -lambda): a mode with
+        # a real part has a growing partner, whichever of the two eig returned
+        omega, growth = np.abs(lam.imag), np.abs(lam.real)
     else:
         w, Z = np.linalg.eigh(_state(Kt, Gw))
         omega, Z = w[n:], Z[:, n:]
@@ -485,6 +520,33 @@ def solve_at(problem: SpeedProblem, rpm: float) -> SpeedModes:
         frame.K_Omega,
         growth,
     )
+
+
+def counterparts(at: SpeedModes, rest) -> tuple[np.ndarray, np.ndarray]:
+    """Each mode at speed's counterpart at rest: the one-to-one assignment of the modes
+    at speed to those at rest that maximises the total mass-weighted modal assurance
+    ``|phi_s^H M phi_r|^2`` (both mass-normalised, so 1 for the same shape).
+
+    Parameters
+    ----------
+    at : SpeedModes
+    rest : Modes
+        The same train's modes at rest (same DOFs).
+
+    Returns
+    -------
+    index, mac : ndarray (n,)
+        ``index[i]``: the at-rest mode (0-based) mode ``i`` at speed continues, and the
+        assurance of the pair (a translational pair at rest that speed splits into a
+        forward and a backward whirl shares its two shapes, ~0.5 each).
+    """
+    from scipy.optimize import linear_sum_assignment
+
+    overlap = np.abs(at.shapes.conj().T @ at.M @ rest.shapes) ** 2
+    rows, cols = linear_sum_assignment(-overlap)
+    index = np.empty(len(at), dtype=int)
+    index[rows] = cols
+    return index, overlap[np.arange(len(at)), index]
 
 
 def _whirl(problem: SpeedProblem, shapes: np.ndarray) -> np.ndarray:
