@@ -157,10 +157,18 @@ def test_layer_check_catches_an_upward_import(tmp_path):
     assert layer("geartrain.analysis.modes") > layer("geartrain.model.x")
 
 
-#: Modules that spell kind names by design: the planetary builder writes kinds as a
-#: user would; a Campbell line's kind (``"mesh"``, ``"shaft"``) and a label family share
-#: their words with kinds, not their meaning.
-NAMING = ("planetary.py", "campbell.py", "runup.py", "labels.py", "families.py", "sets.py")
+#: Modules that spell kind names by design: the per-kind shorthands (add_gear ...) and
+#: the planetary builder write kinds as a user would; a Campbell line's kind (``"mesh"``,
+#: ``"shaft"``) and a label family share their words with kinds, not their meaning.
+NAMING = (
+    "shorthands.py",
+    "planetary.py",
+    "campbell.py",
+    "runup.py",
+    "labels.py",
+    "families.py",
+    "sets.py",
+)
 
 
 def _docstrings(tree) -> set[int]:

@@ -430,6 +430,23 @@ def label_families() -> tuple[str, ...]:
     return tuple(dict.fromkeys(k.family for k in KINDS.values() if k.family is not None))
 
 
+def is_inline(kind: Kind, name: str, ends: tuple) -> bool:
+    """Whether an element is written inline in its body's table: its kind is written
+    so, it is named after its first end (:attr:`FileForm.inline_name`), and its other
+    end is ground."""
+    if not (kind.file and kind.file.inline) or len(ends) != 2 or ends[1] != GROUND:
+        return False
+    return name == kind.file.inline_name.format(ends[0])
+
+
+def inline_kind(key: str) -> Kind | None:
+    """The element kind written inline in body tables under ``key`` (``"bearing"``)."""
+    for k in KINDS.values():
+        if k.file is not None and k.file.inline == key:
+            return k
+    return None
+
+
 def describe(kind: str, name: str) -> str:
     """How messages name a component: ``mesh 'p1-g1'``.
 
@@ -503,6 +520,8 @@ __all__ = [
     "check_kind",
     "input_role",
     "describe",
+    "inline_kind",
+    "is_inline",
     "kind",
     "label_families",
     "load_installed",

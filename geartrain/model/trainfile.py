@@ -82,10 +82,10 @@ from os import PathLike
 from pathlib import Path
 from typing import Any
 
-from geartrain.components import GROUND, KINDS, Kind
+from geartrain.components import GROUND, KINDS, Kind, is_inline
 from geartrain.errors import GearTrainError, TrainFileError
 from geartrain.model.planetary import SET_KEYS
-from geartrain.model.train import GearTrain, is_inline
+from geartrain.model.train import GearTrain
 from geartrain.quantities.files import write_text
 from geartrain.quantities.values import design_from_si
 

@@ -34,9 +34,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from geartrain.components import KINDS
+from geartrain.components import KINDS, is_inline
 from geartrain.errors import ParameterError
-from geartrain.model.train import is_inline
 from geartrain.numeric.assembly import element_groups
 from geartrain.numeric.derive import symbolic as element_symbolic
 
