@@ -102,7 +102,7 @@ def test_every_train_file_loads_with_the_same_numbers(path):
     bare = t.copy()
     for n in bare.bodies:
         if "teeth" in bare.body(n):
-            bare.attrs_of("body", n)["teeth"] = 0  # raw: no re-derivation
+            bare._attrs("body", n)["teeth"] = 0  # raw: no re-derivation
     a, b = t.assemble(), bare.assemble()
     assert np.array_equal(a.M, b.M) and np.array_equal(a.K, b.K) and np.array_equal(a.C, b.C)
 

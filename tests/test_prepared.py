@@ -141,3 +141,11 @@ def test_one_command_checks_and_groups_the_train_once(monkeypatch, capsys):
     assert main(["modes", "examples/model_c_teeth.toml"]) == 0
     assert "label" in capsys.readouterr().out
     assert calls == {"check": 1, "groups": 1}
+
+
+def test_attrs_of_is_a_read_only_view_too():
+    t = gt.models.model_c()
+    with pytest.raises(TypeError):
+        t.attrs_of("element", "p1-g1")["stiffness"] = -1.0
+    with pytest.raises(TypeError):
+        t.attrs_of("body", "p1")["mass"] = -1.0

@@ -53,7 +53,7 @@ class DesignData:
         ]
 
     def _snapshot(self, items) -> list:
-        return [(self.attrs_of(r, n), copy.deepcopy(dict(self.attrs_of(r, n)))) for r, n in items]
+        return [(self._attrs(r, n), copy.deepcopy(dict(self._attrs(r, n)))) for r, n in items]
 
     @staticmethod
     def _restore(snapshot) -> None:
@@ -65,17 +65,17 @@ class DesignData:
         """Derive ``(role, name)`` again from its design data, and then every element
         that reads it (a body's meshes), with the declared drive's senses."""
         items = [(role, name)] + self._readers(role, name)
-        items = [(r, n) for r, n in items if kind_of(self.attrs_of(r, n)["kind"]).design]
+        items = [(r, n) for r, n in items if kind_of(self._attrs(r, n)["kind"]).design]
         if not items:  # nothing designed: a plain train's set() stays a plain set
             return
         drive = {}
-        if self.drive is not None and any(_drive_hook(self.attrs_of(*i)["kind"]) for i in items):
+        if self.drive is not None and any(_drive_hook(self._attrs(*i)["kind"]) for i in items):
             drive = self._drive_data(check=False)
         for r, n in items:
             self._rederive_one(r, n, drive.get(n))
 
     def _rederive_one(self, role: str, name: str, extra: dict | None = None) -> None:
-        d = self.attrs_of(role, name)
+        d = self._attrs(role, name)
         k = kind_of(d["kind"])
         if k.design is None:
             return

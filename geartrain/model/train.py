@@ -650,8 +650,8 @@ class GearTrain(Shorthands, DesignData):
             )
         return ("element", component, field)
 
-    def attrs_of(self, role: str, name: str) -> dict:
-        """The attribute dict of a body or element, as :meth:`resolve` names it.
+    def attrs_of(self, role: str, name: str) -> Mapping:
+        """The attributes of a body or element, as :meth:`resolve` names it.
 
         Parameters
         ----------
@@ -662,10 +662,14 @@ class GearTrain(Shorthands, DesignData):
 
         Returns
         -------
-        dict
-            Its attribute dict itself, not a copy (change fields with :meth:`set`,
-            which validates them).
+        Mapping
+            A read-only view of its attributes (change fields with :meth:`set`, which
+            validates them).
         """
+        return MappingProxyType(self._attrs(role, name))
+
+    def _attrs(self, role: str, name: str) -> dict:
+        """The live attribute dict: for the train's own writers only."""
         if role == "body":
             return self._graph.nodes[name]
         a, b = self._elements[name]
@@ -696,7 +700,7 @@ class GearTrain(Shorthands, DesignData):
             Naming the component and the field, if the value is not allowed.
         """
         role, name, fname = self.resolve(component, field)
-        d = self.attrs_of(role, name)
+        d = self._attrs(role, name)
         return kind_of(d["kind"]).field(fname).check(describe(d["kind"], name), value, self.units)
 
     def set(self, component: str, field: str, value: Any) -> None:
@@ -736,7 +740,7 @@ class GearTrain(Shorthands, DesignData):
         target = self._design_target(component, field)
         if target is not None:
             role, name = target
-            d = self.attrs_of(role, name)
+            d = self._attrs(role, name)
             before = self._snapshot([(role, name)] + self._readers(role, name))
             try:
                 data = d.setdefault("design", {})
@@ -753,7 +757,7 @@ class GearTrain(Shorthands, DesignData):
                 raise
             return
         role, name, fname = self.resolve(component, field)
-        d = self.attrs_of(role, name)
+        d = self._attrs(role, name)
         k = kind_of(d["kind"])
         checked = k.field(fname).check(describe(d["kind"], name), value, self.units)
         before = self._snapshot([(role, name)] + self._readers(role, name))
@@ -778,7 +782,7 @@ class GearTrain(Shorthands, DesignData):
         if component in self._graph and component != GROUND:
             owners.append(self._graph.nodes[component])
         if self.has_element(component):
-            owners.append(self.attrs_of("element", component))
+            owners.append(self._attrs("element", component))
         for d in owners:
             if field in kind_of(d["kind"]).table_names:
                 return d
@@ -827,7 +831,7 @@ class GearTrain(Shorthands, DesignData):
         for e in self.elements():
             for f in kind_of(e.kind).scale_tags.get(tag, ()):
                 if not isinstance(e.attrs[f], str):  # "rigid" stays rigid
-                    self.attrs_of("element", e.name)[f] *= factor
+                    self._attrs("element", e.name)[f] *= factor
 
     # ------------------------------------------------------------------ analysis
     def validate(self, groups=None) -> None:
