@@ -75,8 +75,13 @@ from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
+from geartrain.analysis.labels import label_modes
 from geartrain.analysis.results import Result
+from geartrain.analysis.speed_modes import solve_at, speed_frequencies, speed_problem
 from geartrain.errors import ParameterError, TopologyError
+from geartrain.numeric.assembly import assemble, frozen
+from geartrain.numeric.energy import deflection_energies
+from geartrain.quantities.order_tables import TORQUE_ORDERS
 from geartrain.quantities.speeds import Sweep, check_rpm
 
 if TYPE_CHECKING:
@@ -388,7 +393,6 @@ def _mesh_groups(train, meshes: dict[str, float]) -> list[list[str]]:
 def _strain_shares(system, modes):
     """Per element (kind, name): its share of every mode's strain energy (n_modes,),
     and the element's ends and whether it is a mesh."""
-    from geartrain.numeric.energy import deflection_energies
 
     shapes = modes.shapes
     energies = deflection_energies(system.groups, shapes.real)
@@ -414,7 +418,6 @@ def torque_order_lines(train, unit, groups) -> list[Line]:
     with a ``torque_orders`` table (:mod:`geartrain.analysis.orders`): ``f = k |n_b| / 60``,
     named ``kx <first body at that speed>`` (order 1 is the body's ``1x`` line
     already), one line per order and shaft speed."""
-    from geartrain.quantities.order_tables import TORQUE_ORDERS
 
     out: list[Line] = []
     seen = set()
@@ -528,10 +531,8 @@ def campbell(
     """
     # the speeds first: a bad rpm is refused before the train is read
     speeds_rpm = check_rpm("campbell", rpm, why=" (speeds are magnitudes here)")
-    from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
-    from geartrain.numeric.assembly import assemble
 
     orders = check_orders(orders)
     for name, flag in (("parametric", parametric), ("combination", combination)):
@@ -583,8 +584,6 @@ def campbell(
     )
 
     # modes at rest, their labels and energy shares
-    from geartrain.analysis.labels import label_modes
-    from geartrain.analysis.speed_modes import speed_frequencies, speed_problem
 
     system = assemble(train)
     problem = speed_problem(train, input, system=system, check=at_speed)
@@ -688,7 +687,6 @@ def _curve_crossings(problem, lines, flexible, labels, n, nat, mesh_share, body_
     """Crossings of the lines with speed-dependent natural frequencies (module
     docstring): bracketed on the sampled curves, interpolated linearly, and weighted by
     the energy shares of the modes solved at each crossing speed."""
-    from geartrain.analysis.speed_modes import solve_at
 
     found = []  # (line, mode, rpm)
     for li, ln in enumerate(lines):

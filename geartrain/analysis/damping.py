@@ -26,6 +26,8 @@ import numpy as np
 
 from geartrain.components import kind as kind_of
 from geartrain.errors import ParameterError, warn
+from geartrain.numeric.assembly import assemble
+from geartrain.numeric.derive import numeric
 from geartrain.quantities.validation import check_number
 
 if TYPE_CHECKING:
@@ -189,7 +191,6 @@ def effective_masses(train: GearTrain, name: str) -> dict[str, float]:
     over the DOFs it moves, from the element and body matrices (a bearing: the body's
     mass; a shaft: ``J_a J_b / (J_a + J_b)``; a mesh: its translational and rotational
     share, ``1 / (1/m_a + 1/m_b + r_a^2/J_a + r_b^2/J_b)`` on compliant bearings)."""
-    from geartrain.numeric.assembly import assemble
 
     e = train.element(name)  # raises, naming the known elements
     if kind_of(e.kind).is_rigid(e.attrs):
@@ -242,7 +243,6 @@ def set_damping_ratio(train: GearTrain, component: str, zeta: float) -> None:
     k = kind_of(e.kind)
     if k.is_rigid(e.attrs):
         raise ParameterError(f"{e.kind} {component!r} is rigid: it has no deflection to damp")
-    from geartrain.numeric.derive import numeric
 
     springs = numeric(k).springs
     masses = effective_masses(train, component)

@@ -36,6 +36,7 @@ from typing import Any
 
 import numpy as np
 
+from geartrain.analysis.orders import term
 from geartrain.components import input_role
 from geartrain.errors import ParameterError, TopologyError
 
@@ -333,8 +334,6 @@ class Excitation:
 
         defaults = np.asarray(defaults, dtype=float)
         if series:  # an input's series: its own amplitude at this harmonic
-            from geartrain.analysis.orders import term
-
             defaults = defaults.astype(complex)
             for j, terms in series.items():
                 defaults[..., j] = term(terms, self.harmonic)

@@ -53,7 +53,10 @@ from fractions import Fraction
 import numpy as np
 import scipy.linalg
 
-from geartrain.errors import ParameterError, ResourceError
+from geartrain.analysis.damping import ElementDamping, ModalDamping, resolve
+from geartrain.analysis.modes import solve_modes
+from geartrain.errors import GearTrainError, ParameterError, ResourceError, warn
+from geartrain.numeric.parametric import cycles_per_revolution
 
 #: Eigenvector matrices better conditioned than this give the exponentials directly.
 MAX_COND = 1e8
@@ -160,7 +163,6 @@ def modal_system(P, damping: float | None = None) -> ModalSystem:
     -------
     ModalSystem
     """
-    from geartrain.analysis.modes import solve_modes
 
     lam, shapes, rigid = solve_modes(P.M, P.K)
     flex = np.flatnonzero(~rigid)
@@ -511,9 +513,6 @@ def warn_if_unstable(train, P, input: str, speeds_rpm, damping, analysis: str) -
     -------
     None
     """
-    from geartrain.analysis.damping import ElementDamping, ModalDamping, resolve
-    from geartrain.errors import GearTrainError, warn
-    from geartrain.numeric.parametric import cycles_per_revolution
 
     if not P.elements:
         return

@@ -30,7 +30,9 @@ from geartrain.errors import GearTrainError, ParameterError, TopologyError, warn
 from geartrain.numeric import kernels
 from geartrain.numeric.assembly import System, element_groups, prepare, require_dense
 from geartrain.numeric.channels import build_channels, lines_of_action, output_kinds
+from geartrain.numeric.gyroscopic import RAD_PER_RPM, carrier_frame
 from geartrain.quantities.memory import require
+from geartrain.quantities.speeds import check_rpm
 
 #: Entries of the receptance block formed at once by the modal sum (~2 MB).
 MODAL_BLOCK = 250_000
@@ -452,7 +454,6 @@ class HarmonicAnalysis:
     def _at_speed(self, input: str, rpm: float) -> None:
         """Carry the turning-frame terms of the carriers that turn at ``rpm`` of
         ``input`` (none at rest: the analysis stays exactly as it is)."""
-        from geartrain.numeric.gyroscopic import RAD_PER_RPM, carrier_frame
 
         if rpm == 0:
             return
@@ -817,7 +818,6 @@ class HarmonicAnalysis:
         return Y + feedthrough
 
     def _direct(self, u, G, G_rate, constant, w, chunk, speeds=None):
-        from geartrain.numeric.gyroscopic import RAD_PER_RPM
 
         M, K, C = self.system.M, self.system.K, self._damping_matrix()
         if self.speed is not None:  # in the carriers' turning frame
@@ -938,7 +938,6 @@ def _check_speed(train, input, rpm):
             "forced response at speed: give both input (the body driven) and rpm, got "
             f"input={input!r}, rpm={rpm!r}"
         )
-    from geartrain.quantities.speeds import check_rpm
 
     if not isinstance(input, str) or input not in train.bodies:
         raise TopologyError(

@@ -56,13 +56,19 @@ import numpy as np
 
 from geartrain.analysis.damping import damping_matrix, resolve
 from geartrain.analysis.excitation import Excitation
+from geartrain.analysis.floquet import warn_if_unstable
+from geartrain.analysis.harmonic import _requested_kinds, _select
 from geartrain.analysis.modes import RIGID_TOL, check_rigid_tol, eigensolution
+from geartrain.analysis.orders import refuse_series
 from geartrain.analysis.response import Response
 from geartrain.analysis.results import Result, peaks, table
 from geartrain.components import input_role
 from geartrain.errors import ParameterError, TopologyError
-from geartrain.numeric.assembly import assemble
+from geartrain.model.train import GearTrain
+from geartrain.numeric.assembly import assemble, frozen
+from geartrain.numeric.parametric import parametric
 from geartrain.quantities.memory import require
+from geartrain.quantities.speeds import check_rpm
 
 #: Default relative change of the reported lines between ``H`` and ``2 H`` accepted.
 TOL = 1e-6
@@ -444,10 +450,6 @@ class HillSystem:
     """
 
     def __init__(self, train, *, damping: Any = 0.01, outputs=None, rigid_tol: float = RIGID_TOL):
-        from geartrain.analysis.harmonic import _requested_kinds, _select
-        from geartrain.analysis.orders import refuse_series
-        from geartrain.model.train import GearTrain
-        from geartrain.numeric.parametric import parametric
 
         if not isinstance(train, GearTrain):
             raise ParameterError(f"train must be a GearTrain, got {type(train).__name__} {train!r}")
@@ -845,7 +847,6 @@ def _change(Y_a: np.ndarray, Y_b: np.ndarray, outputs: list) -> float:
 
 
 def _check_rpm(rpm) -> float:
-    from geartrain.quantities.speeds import check_rpm
 
     return check_rpm("periodic", rpm, single=True, minimum=0.0, strict=True)
 
@@ -1129,7 +1130,6 @@ def periodic(
     >>> r.fundamental_hz
     1000.0
     """
-    from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     system = HillSystem(train, damping=damping, outputs=outputs)
@@ -1143,7 +1143,6 @@ def periodic(
         tol=tol,
         orders=orders,
     )
-    from geartrain.analysis.floquet import warn_if_unstable
 
     warn_if_unstable(train, system.P, input, rpm, damping, "periodic")
     return result

@@ -45,7 +45,7 @@ from geartrain.analysis.modes import Modes, modes_of_system
 from geartrain.components import label_families
 from geartrain.model.services import provide
 from geartrain.model.sets import find_sets
-from geartrain.numeric.assembly import assemble
+from geartrain.numeric.assembly import assemble, frozen
 from geartrain.numeric.channels import lines_of_action, same_direction
 from geartrain.numeric.energy import deflection_energies
 
@@ -109,7 +109,6 @@ class ModeEnergies:
 
 def mode_energies(train, modes: Modes | None = None) -> tuple[Modes, ModeEnergies]:
     """Modes of ``train`` and their strain/kinetic energy fractions."""
-    from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     system = assemble(train)
@@ -254,7 +253,6 @@ def _label(train, modes: Modes, e: ModeEnergies, r: int, lines, supports, shares
 
 def label_modes(train, modes: Modes | None = None) -> list[ModeLabel]:
     """A :class:`ModeLabel` for every mode of ``train``, in ascending order."""
-    from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     modes, e = mode_energies(train, modes)

@@ -24,7 +24,12 @@ import numpy as np
 from geartrain.analysis.results import Result
 from geartrain.errors import GearTrainError, ParameterError, warn
 from geartrain.model.services import provide, use
+from geartrain.numeric.assembly import prepare
+from geartrain.numeric.banded import banded_eigh, bandwidth_order
+from geartrain.numeric.energy import refine
 from geartrain.numeric.matrices import is_diagonal
+from geartrain.numeric.rigid import rigid_counts
+from geartrain.quantities.validation import check_number
 
 if TYPE_CHECKING:
     from geartrain.model.train import GearTrain
@@ -70,8 +75,6 @@ def _eigh_block(M: np.ndarray, K: np.ndarray):
     A = (A + np.swapaxes(A, -1, -2)) / 2
     lam = V = None
     if A.ndim == 2 and len(A) >= BANDED_MIN:
-        from geartrain.numeric.banded import banded_eigh, bandwidth_order
-
         order, b = bandwidth_order(A)
         if b * BANDED_RATIO <= len(A):
             lam, V = banded_eigh(A, order, b)
@@ -360,7 +363,6 @@ def of_train(result, train):
 
 def check_rigid_tol(rigid_tol) -> float:
     """``rigid_tol`` as a float in (0, 1), or a ParameterError."""
-    from geartrain.quantities.validation import check_number
 
     tol = check_number("modal analysis", "rigid_tol", rigid_tol)
     if not tol < 1:
@@ -378,8 +380,6 @@ def eigensolution(system: System, rigid_tol: float = RIGID_TOL):
     flexible mode whose ``omega^2`` is below ``rigid_tol`` times the largest is reported
     with a warning: that far below, even the refined value may be off by more than 1e-8.
     """
-    from geartrain.numeric.energy import refine
-    from geartrain.numeric.rigid import rigid_counts
 
     rigid_tol = check_rigid_tol(rigid_tol)
     M, K = system.M, system.K
@@ -542,7 +542,6 @@ def modal_analysis(train: GearTrain, rigid_tol: float = RIGID_TOL) -> Modes:
     >>> m.n_rigid, round(float(m.frequencies_hz[-1]))
     (1, 7704)
     """
-    from geartrain.numeric.assembly import prepare
 
     return modes_of_system(prepare(train), rigid_tol)
 

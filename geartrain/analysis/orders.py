@@ -14,7 +14,10 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from geartrain.components import describe
+from geartrain.components import kind as kind_of
 from geartrain.errors import ParameterError
+from geartrain.numeric.assembly import element_groups
 from geartrain.quantities.order_tables import complex_terms
 
 
@@ -43,8 +46,6 @@ def input_series(train, inputs) -> dict[int, np.ndarray]:
         A component with both a series and a nonzero field it replaces (the field set
         after the series).
     """
-    from geartrain.components import describe
-    from geartrain.components import kind as kind_of
 
     out = {}
     found: dict = {}  # (kind, input) -> (kind, field, its series tables), looked up once
@@ -107,7 +108,6 @@ def runout_ste(train, body: str, table: Mapping, sense: int, groups=None) -> dic
         ``{element: complex STE amplitude at the gear's shaft frequency}``; the
         amplitude ``-e exp(i s beta) (d_x - i s d_y)``.
     """
-    from geartrain.numeric.assembly import element_groups
 
     e = float(table["eccentricity"])
     rot = e * np.exp(1j * sense * math.radians(float(table["angle"])))

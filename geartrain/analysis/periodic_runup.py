@@ -18,6 +18,11 @@ from typing import Any
 
 import numpy as np
 
+from geartrain.analysis.campbell import mesh_name
+from geartrain.analysis.excitation import Excitation
+from geartrain.analysis.floquet import warn_if_unstable
+from geartrain.analysis.hill import HillSystem, steady_state
+from geartrain.analysis.response import Response
 from geartrain.components import input_role
 
 
@@ -63,13 +68,8 @@ def periodic_components(
         ``(name, order, meshes, frequency_hz, mesh_force, bearing_force,
         bearing_parts)`` each.
     """
-    from geartrain.analysis.campbell import mesh_name
-    from geartrain.analysis.excitation import Excitation
-    from geartrain.analysis.hill import HillSystem, steady_state
-    from geartrain.analysis.response import Response
 
     system = HillSystem(train, damping=damping, outputs=["mesh_force", "bearing_force"])
-    from geartrain.analysis.floquet import warn_if_unstable
 
     warn_if_unstable(train, system.P, input, speeds, damping, "runup (time_varying)")
     meshes = [c for k, c, inp in system.inputs if input_role(k, inp) == "ste"]

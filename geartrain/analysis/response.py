@@ -16,11 +16,16 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from geartrain.analysis.results import Result
+from geartrain.analysis.results import Result, draw
+from geartrain.components import output_dimension
 from geartrain.errors import GearTrainError, ParameterError, TopologyError
+from geartrain.numeric import kernels
 from geartrain.numeric.channels import DISPLACEMENT
 from geartrain.numeric.channels import same_direction as _same_direction
 from geartrain.quantities.files import write_atomic
+from geartrain.quantities.units import unit_of
+from geartrain.quantities.validation import check_number
+from geartrain.quantities.values import check_system, rescale
 
 #: The output kind of every DOF's own response (a coordinate, not a vector part).
 
@@ -70,7 +75,6 @@ def frequency_grid(frequencies=None, *, fmin=10.0, fmax=20000.0, points=1000) ->
         Naming the argument, for any other value; every frequency must lie within
         :data:`F_LIMITS`.
     """
-    from geartrain.quantities.validation import check_number
 
     if isinstance(frequencies, tuple) and len(frequencies) != 3:
         # a tuple is a grid; (10, 5) read as two frequencies would pass silently
@@ -433,7 +437,6 @@ class Response(Result):
     def _magnitudes(self, kind: str, names: list[str]) -> tuple[np.ndarray, np.ndarray]:
         """``sqrt(|F_x|^2 + |F_y|^2)`` of ``names``, shape ``(..., n_f, len(names))``,
         and its sum over them, shape ``(..., n_f)``."""
-        from geartrain.numeric import kernels
 
         xs = np.array([self._index[(kind, g, "x")] for g in names], np.intp)
         ys = np.array([self._index[(kind, g, "y")] for g in names], np.intp)
@@ -670,8 +673,6 @@ class Response(Result):
         str
             ``"dimension [unit]"``.
         """
-        from geartrain.components import output_dimension
-        from geartrain.quantities.units import unit_of
 
         q = output_dimension(kind, part)
         return f"{q} [{unit_of(q, self.units)}]"
@@ -696,8 +697,6 @@ class Response(Result):
         ParameterError
             If ``units`` is not a known system.
         """
-        from geartrain.components import output_dimension
-        from geartrain.quantities.values import check_system, rescale
 
         units = check_system("units", units)
         scale = np.array(
@@ -829,7 +828,6 @@ class Response(Result):
         -------
         matplotlib.axes.Axes
         """
-        from geartrain.analysis.results import draw
 
         if self.values.ndim > 2:
             raise ParameterError("plot one case at a time: response.case(i).plot(...)")

@@ -78,10 +78,18 @@ from geartrain.analysis.campbell import (
     mesh_name,
 )
 from geartrain.analysis.damping import SPEED_DAMPING
+from geartrain.analysis.excitation import Excitation
+from geartrain.analysis.harmonic import HarmonicAnalysis
+from geartrain.analysis.orders import runout_ste
+from geartrain.analysis.periodic_runup import periodic_components
 from geartrain.analysis.results import Result
 from geartrain.components import input_role
 from geartrain.errors import ParameterError, TopologyError
+from geartrain.numeric.assembly import element_groups, frozen
+from geartrain.quantities.order_tables import RUNOUT, TORQUE_ORDERS, complex_terms
 from geartrain.quantities.speeds import Sweep, check_rpm
+from geartrain.quantities.units import unit_of
+from geartrain.quantities.values import check_system, rescale
 
 if TYPE_CHECKING:
     from geartrain.model.train import GearTrain
@@ -179,7 +187,6 @@ class RunupResult(Result):
         -------
         str
         """
-        from geartrain.quantities.units import unit_of
 
         n = self.speeds_rpm
         damping = self.damping
@@ -215,8 +222,6 @@ class RunupResult(Result):
         dict
             JSON-ready; ``units`` names the unit of each key.
         """
-
-        from geartrain.quantities.units import unit_of
 
         force = unit_of("force", self.units)
 
@@ -290,8 +295,6 @@ class RunupResult(Result):
             If ``units`` is not a known system.
         """
         from dataclasses import replace
-
-        from geartrain.quantities.values import check_system, rescale
 
         units = check_system("units", units)
         f = rescale("force", self.units, units)
@@ -419,10 +422,6 @@ def shaft_sources(train: GearTrain, unit, meshes: list[str], sense: int = 1) -> 
         loads. A source whose body does not turn (relative to its meshes' frame) is
         left out.
     """
-    from geartrain.analysis.excitation import Excitation
-    from geartrain.analysis.orders import runout_ste
-    from geartrain.numeric.assembly import element_groups
-    from geartrain.quantities.order_tables import RUNOUT, TORQUE_ORDERS, complex_terms
 
     found = []  # (slope, name, order, {mesh: ste}, {body: torque})
     groups = None
@@ -544,11 +543,8 @@ def runup(
     """
     # the speeds first: a bad rpm is refused before the train is read
     speeds = check_rpm("runup", rpm, why=" (speeds are magnitudes here)")
-    from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
-    from geartrain.analysis.excitation import Excitation
-    from geartrain.analysis.harmonic import HarmonicAnalysis
 
     if isinstance(sense, bool) or sense not in (1, -1):
         raise ParameterError(f"runup: sense must be +1 or -1 (the input's rotation), got {sense!r}")
@@ -581,8 +577,6 @@ def runup(
     if not isinstance(time_varying, (bool, np.bool_)):
         raise ParameterError(f"runup: time_varying must be True or False, got {time_varying!r}")
     if time_varying:  # the periodic state of the time-varying train at every speed
-        from geartrain.analysis.periodic_runup import periodic_components
-
         if analysis.frame is not None and analysis.frame.turning:
             raise ParameterError(
                 "runup: time_varying=True does not model a turning carrier's gyroscopic "

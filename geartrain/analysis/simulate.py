@@ -74,11 +74,17 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from geartrain.analysis.damping import SPEED_DAMPING
+from geartrain.analysis.damping import SPEED_DAMPING, damping_matrix, resolve
+from geartrain.analysis.excitation import Excitation
+from geartrain.analysis.floquet import warn_if_unstable
+from geartrain.analysis.harmonic import _requested_kinds, _select
 from geartrain.analysis.orders import refuse_series
 from geartrain.analysis.results import Result, table
 from geartrain.components import input_role
+from geartrain.components import kind as kind_of
 from geartrain.errors import ParameterError, ResourceError, TopologyError, warn
+from geartrain.numeric.assembly import frozen
+from geartrain.numeric.kinematics import speeds
 from geartrain.numeric.parametric import VARIATION, parametric
 from geartrain.quantities import values as quantities
 from geartrain.quantities.speeds import check_rpm
@@ -194,10 +200,6 @@ class _Model:
     """A train prepared for simulation (once for every speed of a sweep)."""
 
     def __init__(self, train, *, backlash, load, excitation, damping, outputs, reaction=None):
-        from geartrain.analysis.damping import damping_matrix, resolve
-        from geartrain.analysis.excitation import Excitation
-        from geartrain.analysis.harmonic import _requested_kinds, _select
-        from geartrain.components import kind as kind_of
 
         self.train = train
         candidates = [
@@ -381,7 +383,6 @@ class _Model:
             )
 
     def frequencies(self, rpm: float) -> tuple[dict[str, float], float]:
-        from geartrain.numeric.kinematics import speeds
 
         s = speeds(self.train, self.input, rpm)
         hz = {m: float(abs(f)) for m, f in s.mesh_hz.items() if f is not None}
@@ -978,7 +979,6 @@ def simulate(
     >>> s.mesh_force("p-g").shape == s.t.shape
     True
     """
-    from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     model, duration, transient = _prepare(
@@ -996,7 +996,6 @@ def simulate(
     )
     rpm = check_rpm(_where(train), rpm, single=True, minimum=0.0, strict=True)
     initial = _check_initial(train, initial, model.n)
-    from geartrain.analysis.floquet import warn_if_unstable
 
     # with full tooth contact: a backlash bounds the growth by losing it
     warn_if_unstable(train, model.P, input, rpm, damping, "simulate")
@@ -1873,7 +1872,6 @@ def simulate_sweep(
     SweepResult
     """
     speeds = check_rpm(_where(train), rpm, minimum=0.0, strict=True)  # before it is read
-    from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     if isinstance(periods, bool) or not isinstance(periods, numbers.Integral) or periods < 2:

@@ -62,8 +62,11 @@ from geartrain.analysis.modes import (
     of_train,
 )
 from geartrain.analysis.results import Result
+from geartrain.errors import TopologyError
 from geartrain.model.services import provide
+from geartrain.numeric.assembly import assemble, frozen
 from geartrain.numeric.gyroscopic import PLANE, RAD_PER_RPM, CarrierFrame, carrier_frame
+from geartrain.quantities.speeds import check_rpm
 
 if TYPE_CHECKING:
     from geartrain.model.train import GearTrain
@@ -315,7 +318,6 @@ def speed_problem(
     -------
     SpeedProblem
     """
-    from geartrain.numeric.assembly import assemble
 
     system = assemble(train) if system is None else system
     frame = carrier_frame(train, system, input, check=check)
@@ -598,14 +600,10 @@ def modes_at_speed(
     >>> t = gt.load("examples/planetary_3.toml")  # doctest: +SKIP
     >>> m = gt.modes_at_speed(t, input="s1.carrier", rpm=3000)  # doctest: +SKIP
     """
-    from geartrain.numeric.assembly import frozen
-    from geartrain.quantities.speeds import check_rpm
 
     rpm = check_rpm("modes at speed", rpm, single=True, minimum=None)  # before it is read
     train = frozen(train)  # read once: a prepared system or a snapshot
     if not isinstance(input, str) or input not in train.bodies:
-        from geartrain.errors import TopologyError
-
         raise TopologyError(f"modes at speed: train {train.name!r}: unknown input body {input!r}")
     problem = speed_problem(train, input, rigid_tol, check=rpm != 0)
     return of_train(solve_at(problem, rpm), problem.system.train)

@@ -30,9 +30,21 @@ from typing import TYPE_CHECKING, Any, ClassVar
 import numpy as np
 
 from geartrain.analysis.damping import SPEED_DAMPING
+from geartrain.analysis.floquet import (
+    UNSTABLE_TOL,
+    common_period,
+    floquet,
+    is_unstable,
+    modal_system,
+)
+from geartrain.analysis.resonances import label, screen
 from geartrain.analysis.results import Result, table
 from geartrain.errors import ParameterError
-from geartrain.numeric.parametric import VARIATION
+from geartrain.numeric.assembly import frozen
+from geartrain.numeric.parametric import VARIATION, cycles_per_revolution, parametric
+from geartrain.quantities.speeds import check_rpm
+from geartrain.quantities.validation import check_number
+from geartrain.quantities.variation import parse_variation, variation_of
 
 if TYPE_CHECKING:
     from geartrain.model.train import GearTrain
@@ -387,7 +399,6 @@ class StabilityChart(Result):
 
 # --------------------------------------------------------------------- checks
 def _speeds(where: str, rpm) -> np.ndarray:
-    from geartrain.quantities.speeds import check_rpm
 
     why = " (at rest nothing varies in time: the period is infinite)"
     return check_rpm(where, rpm, minimum=0.0, strict=True, why=why)
@@ -396,13 +407,11 @@ def _speeds(where: str, rpm) -> np.ndarray:
 def _damping(damping) -> float | None:
     if damping is None or (isinstance(damping, str) and damping == "element"):
         return None
-    from geartrain.quantities.validation import check_number
 
     return check_number("stability", "damping", damping, minimum=0.0, strict=False)
 
 
 def _tol(tol) -> float:
-    from geartrain.quantities.validation import check_number
 
     return check_number("stability", "tol", tol, minimum=0.0)
 
@@ -416,7 +425,6 @@ def _whole(name: str, value, minimum: int) -> int:
 
 
 def _varying(train):
-    from geartrain.numeric.parametric import parametric
 
     P = parametric(train)
     if not P.elements:
@@ -429,8 +437,6 @@ def _varying(train):
 
 
 def _period(train, P, input: str, max_cycles: int):
-    from geartrain.analysis.floquet import common_period
-    from geartrain.numeric.parametric import cycles_per_revolution
 
     cpr = cycles_per_revolution(train, P.elements, input)
     return cpr, common_period(cpr, [e.name for e in P.elements], max_cycles)
@@ -494,11 +500,8 @@ def stability(
     [((2,), 'primary')]
     """
     n = _speeds("stability", rpm)  # before the train is read
-    from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
-    from geartrain.analysis.floquet import floquet, is_unstable, modal_system
-    from geartrain.analysis.resonances import screen
 
     Z = _damping(damping)
     harmonics = _whole("harmonics", harmonics, 1)
@@ -541,7 +544,6 @@ def stability(
 def _crossing(n, top, i_out, i_in) -> float:
     """The speed between ``n[i_out]`` (stable) and ``n[i_in]`` (unstable) where ``top``
     crosses the threshold, linearly."""
-    from geartrain.analysis.floquet import UNSTABLE_TOL
 
     a, b = top[i_out] - 1.0 - UNSTABLE_TOL, top[i_in] - 1.0 - UNSTABLE_TOL
     f = a / (a - b) if a != b else 0.5
@@ -549,7 +551,6 @@ def _crossing(n, top, i_out, i_in) -> float:
 
 
 def _regions(n, top, unstable, F, ms, period) -> list[Region]:
-    from geartrain.analysis.resonances import label
 
     out = []
     idx = np.flatnonzero(unstable)
@@ -570,7 +571,6 @@ def _regions(n, top, unstable, F, ms, period) -> list[Region]:
 def _parse_vary(train, vary):
     """``(parameter name, values, variants)``: ``variants(P0, Z, period, input,
     max_cycles)`` gives the lists of Parametric and of ModalSystem, one per value."""
-    from geartrain.analysis.floquet import modal_system
 
     if not isinstance(vary, Sequence) or isinstance(vary, str) or len(vary) not in (2, 3):
         raise ParameterError(
@@ -604,7 +604,6 @@ def _parse_vary(train, vary):
             raise ParameterError(
                 f"stability_chart: {component!r} has no {VARIATION} table to vary {fname!r} in"
             )
-        from geartrain.quantities.variation import parse_variation, variation_of
 
         e = train.element(component)
         here = f"{e.kind} {component!r}"
@@ -694,11 +693,8 @@ def stability_chart(
     StabilityChart
     """
     n = _speeds("stability_chart", rpm)  # before the train is read
-    from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
-    from geartrain.analysis.floquet import floquet, is_unstable
-    from geartrain.analysis.resonances import label
 
     Z = _damping(damping)
     max_cycles = _whole("max_cycles", max_cycles, 1)

@@ -37,6 +37,7 @@ from geartrain.components import KINDS
 from geartrain.errors import GearTrainError, ParameterError, TopologyError, warn
 from geartrain.model.train import GearTrain
 from geartrain.numeric.assembly import assemble, element_groups
+from geartrain.numeric.checks import check_conditioning
 from geartrain.quantities.memory import require
 from geartrain.quantities.validation import check_number
 
@@ -426,7 +427,6 @@ class Study:
     def _check_cases(self) -> None:
         """The warnings a single train gets, for every case at once: damping ratios of
         1 or more, and stiffness ratios double precision cannot resolve."""
-        from geartrain.numeric.checks import check_conditioning
 
         over = [n for n, c in self.cases if c.get("zeta", self.damping) >= 1.0]
         if over:

@@ -19,7 +19,7 @@ from typing import Any
 
 from geartrain.components import GROUND, Kind, describe
 from geartrain.components import kind as kind_of
-from geartrain.errors import ParameterError, TopologyError
+from geartrain.errors import GearTrainWarning, ParameterError, TopologyError
 from geartrain.model import services
 from geartrain.quantities import values as quantities
 
@@ -177,8 +177,6 @@ class DesignData:
 
     def _refresh(self, check: bool) -> None:
         import warnings
-
-        from geartrain.errors import GearTrainWarning
 
         self._graph.graph.pop("stale", None)  # first: kinematics reads the groups
         try:

@@ -16,6 +16,7 @@ from collections.abc import Iterator
 from typing import Any
 
 from geartrain.components import GROUND, inline_kind
+from geartrain.model.planetary import add_planetary
 
 #: The shorthand of each built-in kind: ``{method: kind name}``.
 SHORTHANDS = {
@@ -455,7 +456,6 @@ class Shorthands:
         PlanetarySet
             The names of what was built, the planet angles and mesh phases.
         """
-        from geartrain.model.planetary import add_planetary
 
         return add_planetary(self, name, **spec)
 

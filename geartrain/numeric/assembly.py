@@ -20,7 +20,9 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from geartrain.components import KINDS, RIGID, Kind
+from geartrain.errors import ParameterError
 from geartrain.model.services import provide
+from geartrain.numeric.constraints import reduction
 from geartrain.numeric.derive import numeric
 from geartrain.quantities.memory import require
 
@@ -366,7 +368,6 @@ def assemble(
     groups = element_groups(train) if groups is None else groups
     if validate:
         train.validate(groups)
-    from geartrain.numeric.constraints import reduction
 
     n = len(train.dofs)
     require_dense(n, int(np.prod(_batch(groups), dtype=np.int64)))
@@ -411,8 +412,6 @@ def frozen(train):
     if isinstance(train, System):
         return train.train
     if not hasattr(train, "snapshot"):
-        from geartrain.errors import ParameterError
-
         raise ParameterError(f"train must be a GearTrain, got {type(train).__name__} {train!r}")
     return train.snapshot()
 

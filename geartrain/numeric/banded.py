@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from geartrain.numeric.kernels import _numba_cache_dir
+
 #: Eigenvalues nearer than this fraction of the largest are one cluster.
 CLUSTER = 1e-5
 
@@ -171,8 +173,6 @@ def _shifted_solver(band: np.ndarray, b: int):
     global _loops
     if _loops is None:
         try:
-            from geartrain.numeric.kernels import _numba_cache_dir
-
             _numba_cache_dir()
             import numba
 

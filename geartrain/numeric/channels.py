@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from geartrain.components import KINDS
 from geartrain.numeric.assembly import ElementGroup
 from geartrain.numeric.matrices import scatter_columns
 
@@ -29,7 +30,6 @@ DISPLACEMENT = "displacement"
 
 def output_kinds() -> tuple[str, ...]:
     """Every output kind the registered kinds report, then ``"displacement"``."""
-    from geartrain.components import KINDS
 
     seen: list[str] = []
     for k in KINDS.values():

@@ -11,6 +11,7 @@ from geartrain.components import GROUND
 from geartrain.components import kind as kind_of
 from geartrain.errors import TopologyError, warn
 from geartrain.model.services import provide
+from geartrain.numeric.assembly import element_groups
 from geartrain.quantities.values import fields_si
 
 if TYPE_CHECKING:
@@ -160,7 +161,6 @@ def _log_scale_arrays(train: GearTrain, groups=None):
     """Per element group, ``log(k / m_e)`` of every deflection of every instance,
     ``(group, array (..., n, deflections))`` (leading axes: the cases of a study);
     ``nan`` where a deflection has no stiffness or moves no mass."""
-    from geartrain.numeric.assembly import element_groups
 
     groups = element_groups(train) if groups is None else groups
     batch = np.broadcast_shapes(*(g.matrix(m).shape[:-3] for g in groups.values() for m in "MH"))

@@ -36,6 +36,8 @@ import types
 from collections.abc import Callable
 from pathlib import Path
 
+from geartrain.version import __version__
+
 _MARKER = "# geartrain.codecache key {key}"
 _KEY = re.compile(r"[0-9a-f]{16,128}")
 _loaded: dict[str, types.ModuleType] = {}  # this process's modules, by key
@@ -88,7 +90,6 @@ def cache_dir() -> Path:
 
 
 def _version() -> str:
-    from geartrain.version import __version__
 
     return __version__
 

@@ -42,6 +42,8 @@ import numpy as np
 
 from geartrain.components import Kind, Symbols
 from geartrain.errors import KindError
+from geartrain.numeric import codecache
+from geartrain.numeric.codecache import callable_fingerprint, python_source, source_key
 
 MATRICES = ("M", "K", "C", "B_V", "B_W", "B_R", "Cd", "Dd", "H")
 OUTPUT_PARTS = ("Cq", "D", "Cv", "D_rate")
@@ -365,7 +367,6 @@ def _source(kind: Kind) -> str:
     """The generated module of ``kind``: one function ``evaluate`` returning the
     non-zero entries of every matrix and stacked output row, and the metadata (layout,
     outputs, springs) a process needs without sympy."""
-    from geartrain.numeric.codecache import python_source
 
     sym = symbolic(kind)
     params = [sym.symbols.p[p] for p in kind.params]
@@ -404,8 +405,6 @@ def cache_key(kind: Kind) -> str | None:
     when a function cannot be fingerprinted (then the code is made in memory)."""
     from pathlib import Path
 
-    from geartrain.numeric.codecache import callable_fingerprint, source_key
-
     prints = [callable_fingerprint(f) for f in (kind.deflections, kind.energies)]
     if any(p is None for p in prints):
         return None
@@ -427,7 +426,6 @@ def cache_key(kind: Kind) -> str | None:
 def numeric(kind: Kind) -> NumericElement:
     """Make (once per kind object) every matrix of ``kind`` numeric: from the disk cache
     when its code was generated before (no sympy), else derived and generated now."""
-    from geartrain.numeric import codecache
 
     key = cache_key(kind)
     if key is None:

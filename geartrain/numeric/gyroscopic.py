@@ -48,8 +48,13 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from geartrain.components import GROUND, Kind
+from geartrain.components import GROUND, KINDS, Kind, Symbols
 from geartrain.errors import KindError, ParameterError
+from geartrain.model.sets import find_sets
+from geartrain.numeric import codecache
+from geartrain.numeric.codecache import python_source
+from geartrain.numeric.derive import on_coordinates
+from geartrain.numeric.kinematics import speeds
 
 if TYPE_CHECKING:
     from geartrain.model.train import GearTrain
@@ -71,9 +76,6 @@ def _symbolic(kind: Kind):
     coefficient matrices of ``Omega`` and ``Omega^2`` (module docstring), derived from the
     kind's own kinetic energy."""
     import sympy as sp
-
-    from geartrain.components import Symbols
-    from geartrain.numeric.derive import on_coordinates
 
     s = Symbols(kind)
     W = sp.Symbol("Omega", real=True)
@@ -103,7 +105,6 @@ def _symbolic(kind: Kind):
 
 
 def _source(kind: Kind) -> str:
-    from geartrain.numeric.codecache import python_source
 
     params, G, K = _symbolic(kind)
     return python_source({"gyroscopic": (params, G), "centripetal": (params, K)})
@@ -123,8 +124,6 @@ def turning_frame(kind: Kind):
     import types
     from importlib.metadata import version
     from pathlib import Path
-
-    from geartrain.numeric import codecache
 
     if not kind.is_body or not set(PLANE) <= set(kind.coords):
         return None
@@ -196,7 +195,6 @@ class CarrierFrame:
 
 def _check_couplings(system: System, members: set[str], carrier: str) -> None:
     """Refuse the couplings that vary with time in the turning frame (module docstring)."""
-    from geartrain.components import KINDS
 
     def plane_cols(kind, j):
         start = sum(len(cs) for cs in kind.coords[:j])
@@ -291,8 +289,6 @@ def carrier_frame(
     ParameterError
         A coupling the turning frame cannot carry (module docstring), naming the element.
     """
-    from geartrain.model.sets import find_sets
-    from geartrain.numeric.kinematics import speeds
 
     if system.M.ndim != 2:
         raise ParameterError("the analysis at speed takes one train, not a batch of variants")

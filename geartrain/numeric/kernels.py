@@ -48,6 +48,8 @@ import threading
 
 import numpy as np
 
+from geartrain.numeric.codecache import cache_dir
+
 NUMBA_THRESHOLD = 20_000_000
 """Entries computed with numpy, summed over the calls of one process, after which the
 dispatchers switch to the compiled loops (the module docstring gives the measurements
@@ -144,8 +146,6 @@ def _numba_cache_dir() -> None:
     where the files outlive an uninstall and leave a ``geartrain`` directory that
     shadows a later editable install. A ``NUMBA_CACHE_DIR`` the user set is kept."""
     import os
-
-    from geartrain.numeric.codecache import cache_dir
 
     os.environ.setdefault("NUMBA_CACHE_DIR", str(cache_dir() / "numba"))
 

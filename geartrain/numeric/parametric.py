@@ -25,6 +25,7 @@ import numpy as np
 from geartrain.errors import TopologyError
 from geartrain.numeric.assembly import assemble, element_groups
 from geartrain.numeric.channels import Channels, build_channels
+from geartrain.numeric.kinematics import speeds
 from geartrain.quantities.variation import Variation, variation_of
 
 #: The table of an element kind that makes it time-varying.
@@ -219,7 +220,6 @@ def cycles_per_revolution(train, elements: list[VaryingElement], input: str) -> 
         A varying element whose frequency the kinematics cannot give (no teeth on
         either end), naming it.
     """
-    from geartrain.numeric.kinematics import speeds
 
     s = speeds(train, input, 60.0)
     out = []

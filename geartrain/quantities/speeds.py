@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from geartrain.errors import ParameterError
+from geartrain.quantities.validation import check_number
 
 
 def _real(value) -> bool:
@@ -146,7 +147,6 @@ def check_rpm(
                 f"{where}: rpm must be one speed (a number); this analysis takes no "
                 f"sweep, got {rpm!r:.80}"
             )
-        from geartrain.quantities.validation import check_number
 
         return check_number(where, "rpm", rpm, minimum=minimum, strict=strict)
     shape = "a number, an ascending list of speeds or gt.Sweep(start, stop, points)"

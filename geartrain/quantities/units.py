@@ -20,6 +20,8 @@ when a unit is met).
 
 from __future__ import annotations
 
+from geartrain.errors import ParameterError
+
 #: Unit systems by name: (length, force, time) unit names.
 UNIT_SYSTEMS = {
     "m-N-s": ("m", "N", "s"),
@@ -109,7 +111,6 @@ def check_units(train_name: str, units: str) -> str:
     ParameterError
         Naming the train's ``units`` key and the known systems.
     """
-    from geartrain.errors import ParameterError
 
     if not isinstance(units, str) or (units and units not in UNIT_SYSTEMS):
         raise ParameterError(

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from geartrain.analysis.labels import label_modes
 from geartrain.thesis import models
 
 #: (description, Model A, Model B, Model C), Hz, as printed in Table 3.2.
@@ -55,7 +56,6 @@ class ModeRow:
 
 def reproduce_table_3_2() -> list[ModeRow]:
     """Compute every model's modes and pair them, in ascending order, with Table 3.2."""
-    from geartrain.analysis.labels import label_modes
 
     rows = []
     for model, build in models.THESIS_MODELS.items():

@@ -26,6 +26,7 @@ import math
 
 import numpy as np
 
+from geartrain.analysis.labels import label_modes
 from geartrain.components import GROUND, KINDS
 from geartrain.model.sets import find_sets
 from geartrain.model.sizes import radii
@@ -223,7 +224,6 @@ def plot_mode(train, modes, r: int, ax=None, label: str | None = None):
 
 def plot_modes(train, path=None, modes=None, columns: int = 3, overwrite: bool = False):
     """Every mode of ``train`` in a grid, each titled with its frequency and label."""
-    from geartrain.analysis.labels import label_modes
 
     plt = _pyplot()
     modes = train.modes() if modes is None else modes

@@ -8,6 +8,8 @@ from pathlib import Path
 import numpy as np
 
 from geartrain.analysis.results import drawer
+from geartrain.errors import GearTrainError, ParameterError
+from geartrain.quantities.files import check_target, replace_atomic
 from geartrain.quantities.units import unit_of
 
 #: Length and force unit names of the unit systems trains declare.
@@ -91,8 +93,6 @@ def figure_axes(ax, path, overwrite: bool, figsize=(8, 6)):
     (module, matplotlib Axes)
     """
     if path is not None:
-        from geartrain.quantities.files import check_target
-
         check_target(path, overwrite=overwrite)
     plt = _pyplot()
     if ax is None:
@@ -139,8 +139,6 @@ def plot_spectra(
     matplotlib.axes.Axes
     """
     if ax is not None and not callable(getattr(ax, "loglog", None)):
-        from geartrain.errors import ParameterError
-
         raise ParameterError(f"plot: ax must be a matplotlib Axes, got {ax!r}")
     plt = _pyplot()
     if ax is None:
@@ -179,9 +177,6 @@ def save_figure(fig, path, *, dpi: int = 120, overwrite: bool = False) -> None:
     None
     """
     from pathlib import Path
-
-    from geartrain.errors import GearTrainError
-    from geartrain.quantities.files import check_target, replace_atomic
 
     plt = _pyplot()
     path = Path(path)

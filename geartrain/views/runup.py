@@ -6,6 +6,7 @@ import numpy as np
 
 from geartrain.analysis.results import drawer
 from geartrain.analysis.runup import RunupResult
+from geartrain.quantities.units import unit_of
 from geartrain.views.plotting import figure_axes, save_figure
 
 
@@ -28,7 +29,6 @@ def plot_runup(result: RunupResult, *, ax=None, path=None, overwrite: bool = Fal
     -------
     matplotlib Axes
     """
-    from geartrain.quantities.units import unit_of
 
     plt, ax = figure_axes(ax, path, overwrite)
     from matplotlib.colors import LogNorm
