@@ -30,7 +30,9 @@ from geartrain.errors import GearTrainError, ParameterError, TopologyError, warn
 from geartrain.numeric import kernels
 from geartrain.numeric.assembly import System, element_groups, prepare, require_dense
 from geartrain.numeric.channels import build_channels, lines_of_action, output_kinds
+from geartrain.numeric.gyroscopic import RAD_PER_RPM, carrier_frame
 from geartrain.quantities.memory import require
+from geartrain.quantities.speeds import check_rpm
 
 #: Entries of the receptance block formed at once by the modal sum (~2 MB).
 MODAL_BLOCK = 250_000
@@ -309,7 +311,9 @@ class HarmonicAnalysis:
         Kinds (``"bearing_force"``) or ``"kind:component"`` (``"mesh_force:p1-g1"``,
         ``"displacement:p1.x"``); default every output.
     rigid_tol : float
-        Rigid-body threshold on ``omega^2 / max(omega^2)``.
+        A flexible mode whose ``omega^2 / max(omega^2)`` is below it is reported with
+        a warning (rigid-body modes are counted from the elements' deflections,
+        :func:`~geartrain.analysis.modes.modal_analysis`); default 1e-24.
     input : str, optional
         With ``rpm``: the body driven at that speed. Where a planetary carrier then
         turns, its set is solved in the carrier's turning frame
@@ -367,6 +371,10 @@ class HarmonicAnalysis:
             ``assemble(train, element_groups(train, overrides))``.
         zeta : ndarray
             The modal damping ratio of each case.
+        outputs : list of str, optional
+            As for :class:`HarmonicAnalysis`; default every output.
+        rigid_tol : float, optional
+            As for :class:`HarmonicAnalysis`; default 1e-24.
 
         Returns
         -------
@@ -446,7 +454,6 @@ class HarmonicAnalysis:
     def _at_speed(self, input: str, rpm: float) -> None:
         """Carry the turning-frame terms of the carriers that turn at ``rpm`` of
         ``input`` (none at rest: the analysis stays exactly as it is)."""
-        from geartrain.numeric.gyroscopic import RAD_PER_RPM, carrier_frame
 
         if rpm == 0:
             return
@@ -482,7 +489,20 @@ class HarmonicAnalysis:
         return self.C
 
     def amplitudes(self, excitation: Excitation, f_hz: np.ndarray) -> np.ndarray:
-        """The channel amplitudes of ``excitation``, ``(..., n_f, n_inputs)``."""
+        """The channel amplitudes of ``excitation``.
+
+        Parameters
+        ----------
+        excitation : Excitation
+            What excites the train.
+        f_hz : ndarray, shape (n_f,)
+            Frequencies, Hz (amplitudes may be functions of frequency).
+
+        Returns
+        -------
+        ndarray, shape (..., n_f, n_inputs)
+            One column per input channel (:attr:`channels`), in the train's units.
+        """
         ch = self.channels
         return excitation.amplitudes(ch.inputs, ch.defaults, f_hz, ch.phases, self.series)
 
@@ -523,7 +543,10 @@ class HarmonicAnalysis:
         Parameters
         ----------
         frequencies : array, (fmin, fmax, n) or None
+            Hz: the frequencies themselves, or a tuple for log-spaced points, ends
+            included (None: 10-20,000 Hz, 1,000 points; :func:`frequency_grid`).
         excitation : Excitation, optional
+            Default: every mesh's own STE and friction.
         method : {"auto", "modal", "direct"}
             ``"auto"``: modal whenever the damping is proportional.
         chunk : int
@@ -816,7 +839,6 @@ class HarmonicAnalysis:
         return Y + feedthrough
 
     def _direct(self, u, G, G_rate, constant, w, chunk, speeds=None):
-        from geartrain.numeric.gyroscopic import RAD_PER_RPM
 
         M, K, C = self.system.M, self.system.K, self._damping_matrix()
         if self.speed is not None:  # in the carriers' turning frame
@@ -895,6 +917,13 @@ def frf(
         ``"displacement:p1.x"``); default every output.
     method : {"auto", "modal", "direct"}
         ``"auto"`` takes the modal path whenever the damping is proportional.
+    rigid_tol : float, optional
+        A flexible mode whose ``omega^2`` is below this fraction of the largest is
+        reported with a warning (rigid-body modes are counted from the elements'
+        deflections); default 1e-24.
+    chunk : int, optional
+        Frequencies per batched solve on the direct path (memory against speed);
+        default 256.
     input, rpm : str and float, optional
         The response at that input speed, with the gyroscopic and centripetal terms of
         every planetary carrier that turns (:class:`HarmonicAnalysis`); at ``rpm = 0``
@@ -930,7 +959,6 @@ def _check_speed(train, input, rpm):
             "forced response at speed: give both input (the body driven) and rpm, got "
             f"input={input!r}, rpm={rpm!r}"
         )
-    from geartrain.quantities.speeds import check_rpm
 
     if not isinstance(input, str) or input not in train.bodies:
         raise TopologyError(

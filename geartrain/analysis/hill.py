@@ -56,13 +56,19 @@ import numpy as np
 
 from geartrain.analysis.damping import damping_matrix, resolve
 from geartrain.analysis.excitation import Excitation
+from geartrain.analysis.floquet import warn_if_unstable
+from geartrain.analysis.harmonic import _requested_kinds, _select
 from geartrain.analysis.modes import RIGID_TOL, check_rigid_tol, eigensolution
+from geartrain.analysis.orders import refuse_series
 from geartrain.analysis.response import Response
 from geartrain.analysis.results import Result, peaks, table
 from geartrain.components import input_role
 from geartrain.errors import ParameterError, TopologyError
-from geartrain.numeric.assembly import assemble
+from geartrain.model.train import GearTrain
+from geartrain.numeric.assembly import assemble, frozen
+from geartrain.numeric.parametric import parametric
 from geartrain.quantities.memory import require
+from geartrain.quantities.speeds import check_rpm
 
 #: Default relative change of the reported lines between ``H`` and ``2 H`` accepted.
 TOL = 1e-6
@@ -218,7 +224,11 @@ class PeriodicResponse(Result):
     tol : float or None
         The tolerance ``H`` was chosen for (None when ``harmonics`` was given).
     damping : str
+        The damping it was computed with, as text.
     units : str
+        The unit system of the amplitudes (the train's).
+    varying : list of str
+        The elements whose stiffness varies over their mesh cycle.
 
     The lines are complex amplitudes (:meth:`mesh_force`, ``spectrum.values``);
     :meth:`bearing_force` gives real magnitudes. ``print()`` shows each output's largest
@@ -281,10 +291,12 @@ class PeriodicResponse(Result):
 
     @property
     def frequency_hz(self) -> np.ndarray:
+        """The lines' frequencies, Hz, ascending (those of :attr:`spectrum`)."""
         return self.spectrum.frequency_hz
 
     @property
     def outputs(self) -> list:
+        """The outputs' labels ``(kind, component, part)``, as :attr:`spectrum` has them."""
         return self.spectrum.outputs
 
     @property
@@ -293,15 +305,48 @@ class PeriodicResponse(Result):
         return self.spectrum.frequency_hz / self.fundamental_hz
 
     def mesh_force(self, mesh: str) -> np.ndarray:
-        """Complex amplitude of the dynamic mesh force of ``mesh`` at every line."""
+        """Complex amplitude of the dynamic mesh force of ``mesh`` at every line.
+
+        Parameters
+        ----------
+        mesh : str
+            The mesh's name.
+
+        Returns
+        -------
+        ndarray, complex, shape (n_lines,)
+            One-sided amplitudes at :attr:`frequency_hz`, in the train's force unit.
+        """
         return self.spectrum.mesh_force(mesh)
 
     def bearing_force(self, bearing: str) -> np.ndarray:
-        """Bearing force magnitude ``sqrt(|F_x|^2 + |F_y|^2)`` at every line."""
+        """Bearing force magnitude ``sqrt(|F_x|^2 + |F_y|^2)`` at every line.
+
+        Parameters
+        ----------
+        bearing : str
+            The bearing's name (a gear's, for its bearing to ground).
+
+        Returns
+        -------
+        ndarray, shape (n_lines,)
+            Real magnitudes at :attr:`frequency_hz`, in the train's force unit.
+        """
         return self.spectrum.bearing_force(bearing)
 
     def line(self, frequency_hz: float) -> int:
-        """Index of the line nearest ``frequency_hz``."""
+        """Index of the line nearest ``frequency_hz``.
+
+        Parameters
+        ----------
+        frequency_hz : float
+            A frequency, Hz.
+
+        Returns
+        -------
+        int
+            The index into :attr:`frequency_hz` (and the lines of every output).
+        """
         return int(np.argmin(np.abs(self.frequency_hz - frequency_hz)))
 
     def time_series(self, t) -> np.ndarray:
@@ -310,10 +355,12 @@ class PeriodicResponse(Result):
         Parameters
         ----------
         t : array_like, shape (n_t,)
+            Times, s (finite; any range: the state is periodic).
 
         Returns
         -------
         ndarray, shape (n_t, n_outputs), real
+            Column ``j`` is output ``outputs[j]``, in the train's units.
         """
         t = np.asarray(t, dtype=float)
         if t.ndim != 1 or not np.all(np.isfinite(t)):
@@ -403,10 +450,6 @@ class HillSystem:
     """
 
     def __init__(self, train, *, damping: Any = 0.01, outputs=None, rigid_tol: float = RIGID_TOL):
-        from geartrain.analysis.harmonic import _requested_kinds, _select
-        from geartrain.analysis.orders import refuse_series
-        from geartrain.model.train import GearTrain
-        from geartrain.numeric.parametric import parametric
 
         if not isinstance(train, GearTrain):
             raise ParameterError(f"train must be a GearTrain, got {type(train).__name__} {train!r}")
@@ -804,7 +847,6 @@ def _change(Y_a: np.ndarray, Y_b: np.ndarray, outputs: list) -> float:
 
 
 def _check_rpm(rpm) -> float:
-    from geartrain.quantities.speeds import check_rpm
 
     return check_rpm("periodic", rpm, single=True, minimum=0.0, strict=True)
 
@@ -1088,7 +1130,6 @@ def periodic(
     >>> r.fundamental_hz
     1000.0
     """
-    from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     system = HillSystem(train, damping=damping, outputs=outputs)
@@ -1102,7 +1143,6 @@ def periodic(
         tol=tol,
         orders=orders,
     )
-    from geartrain.analysis.floquet import warn_if_unstable
 
     warn_if_unstable(train, system.P, input, rpm, damping, "periodic")
     return result

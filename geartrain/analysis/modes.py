@@ -24,7 +24,12 @@ import numpy as np
 from geartrain.analysis.results import Result
 from geartrain.errors import GearTrainError, ParameterError, warn
 from geartrain.model.services import provide, use
+from geartrain.numeric.assembly import prepare
+from geartrain.numeric.banded import banded_eigh, bandwidth_order
+from geartrain.numeric.energy import refine
 from geartrain.numeric.matrices import is_diagonal
+from geartrain.numeric.rigid import rigid_counts
+from geartrain.quantities.validation import check_number
 
 if TYPE_CHECKING:
     from geartrain.model.train import GearTrain
@@ -70,8 +75,6 @@ def _eigh_block(M: np.ndarray, K: np.ndarray):
     A = (A + np.swapaxes(A, -1, -2)) / 2
     lam = V = None
     if A.ndim == 2 and len(A) >= BANDED_MIN:
-        from geartrain.numeric.banded import banded_eigh, bandwidth_order
-
         order, b = bandwidth_order(A)
         if b * BANDED_RATIO <= len(A):
             lam, V = banded_eigh(A, order, b)
@@ -219,6 +222,7 @@ class Modes(Result):
 
     @property
     def n_rigid(self) -> int:
+        """The number of rigid-body modes (0 Hz)."""
         return int(np.count_nonzero(self.rigid))
 
     def __len__(self) -> int:
@@ -239,7 +243,23 @@ class Modes(Result):
     def dominant_dofs(
         self, mode: int, n: int = 3, threshold: float = 0.05
     ) -> list[tuple[str, float]]:
-        """The ``n`` DOFs with the largest participation in ``mode`` (above ``threshold``)."""
+        """The ``n`` DOFs with the largest participation in ``mode`` (above ``threshold``).
+
+        Parameters
+        ----------
+        mode : int
+            Mode index (0-based, in ascending frequency).
+        n : int, optional
+            At most this many DOFs; default 3.
+        threshold : float, optional
+            The least kinetic-energy fraction (:attr:`participation`) a DOF must
+            have to be listed; default 0.05.
+
+        Returns
+        -------
+        list of (str, float)
+            ``(dof, fraction)``, largest first.
+        """
         p = self.participation[:, mode]
         order = np.argsort(-p)[:n]
         return [(self.dofs[i], float(p[i])) for i in order if p[i] >= threshold]
@@ -343,7 +363,6 @@ def of_train(result, train):
 
 def check_rigid_tol(rigid_tol) -> float:
     """``rigid_tol`` as a float in (0, 1), or a ParameterError."""
-    from geartrain.quantities.validation import check_number
 
     tol = check_number("modal analysis", "rigid_tol", rigid_tol)
     if not tol < 1:
@@ -361,8 +380,6 @@ def eigensolution(system: System, rigid_tol: float = RIGID_TOL):
     flexible mode whose ``omega^2`` is below ``rigid_tol`` times the largest is reported
     with a warning: that far below, even the refined value may be off by more than 1e-8.
     """
-    from geartrain.numeric.energy import refine
-    from geartrain.numeric.rigid import rigid_counts
 
     rigid_tol = check_rigid_tol(rigid_tol)
     M, K = system.M, system.K
@@ -504,6 +521,20 @@ def modes_of_system(system: System, rigid_tol: float = RIGID_TOL) -> Modes:
 def modal_analysis(train: GearTrain, rigid_tol: float = RIGID_TOL) -> Modes:
     """Natural frequencies (Hz, ascending) and mass-normalised mode shapes of ``train``.
 
+    Parameters
+    ----------
+    train : GearTrain
+        The train (validated first).
+    rigid_tol : float, optional
+        A flexible mode whose omega^2 is below this fraction of the largest is
+        reported with a warning (rigid-body modes are counted from the elements'
+        deflections, not by this threshold); in (0, 1), default 1e-24.
+
+    Returns
+    -------
+    Modes
+        Frequencies, mass-normalised shapes and the rigid-body mask.
+
     Examples
     --------
     >>> import geartrain as gt
@@ -511,7 +542,6 @@ def modal_analysis(train: GearTrain, rigid_tol: float = RIGID_TOL) -> Modes:
     >>> m.n_rigid, round(float(m.frequencies_hz[-1]))
     (1, 7704)
     """
-    from geartrain.numeric.assembly import prepare
 
     return modes_of_system(prepare(train), rigid_tol)
 

@@ -74,11 +74,17 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from geartrain.analysis.damping import SPEED_DAMPING
+from geartrain.analysis.damping import SPEED_DAMPING, damping_matrix, resolve
+from geartrain.analysis.excitation import Excitation
+from geartrain.analysis.floquet import warn_if_unstable
+from geartrain.analysis.harmonic import _requested_kinds, _select
 from geartrain.analysis.orders import refuse_series
 from geartrain.analysis.results import Result, table
 from geartrain.components import input_role
+from geartrain.components import kind as kind_of
 from geartrain.errors import ParameterError, ResourceError, TopologyError, warn
+from geartrain.numeric.assembly import frozen
+from geartrain.numeric.kinematics import speeds
 from geartrain.numeric.parametric import VARIATION, parametric
 from geartrain.quantities import values as quantities
 from geartrain.quantities.speeds import check_rpm
@@ -194,10 +200,6 @@ class _Model:
     """A train prepared for simulation (once for every speed of a sweep)."""
 
     def __init__(self, train, *, backlash, load, excitation, damping, outputs, reaction=None):
-        from geartrain.analysis.damping import damping_matrix, resolve
-        from geartrain.analysis.excitation import Excitation
-        from geartrain.analysis.harmonic import _requested_kinds, _select
-        from geartrain.components import kind as kind_of
 
         self.train = train
         candidates = [
@@ -381,7 +383,6 @@ class _Model:
             )
 
     def frequencies(self, rpm: float) -> tuple[dict[str, float], float]:
-        from geartrain.numeric.kinematics import speeds
 
         s = speeds(self.train, self.input, rpm)
         hz = {m: float(abs(f)) for m, f in s.mesh_hz.items() if f is not None}
@@ -466,15 +467,21 @@ class Simulation(Result):
         ``{mesh: int8 array (n_t,)}`` for meshes with backlash: +1 drive flank, 0 apart,
         -1 back flank.
     backlash : dict
+        ``{mesh: b}``: the backlash of each mesh that has one, length along the line
+        of action in the train's units.
     transient : float
         Seconds dropped before the spectra.
     q, v : ndarray (n_t, n)
         Displacements and velocities in the reduced coordinates (``q_phys = T q``).
     T : ndarray
+        The reduction to physical DOFs (``q_phys = T q``).
     units : str
+        The unit system of the outputs (the train's).
     unresolved : int
         Steps whose contact iteration did not settle in :data:`MAX_NEWTON` iterations
         (accepted: ``g`` is continuous, so the force error is small).
+    a : ndarray (n_t, n) or None
+        Accelerations in the reduced coordinates, as the integrator found them.
     runs : tuple of int
         The steps per mesh period of each run made (one with ``steps_per_period``
         given; the doubling sequence under ``rtol``).
@@ -582,7 +589,23 @@ class Simulation(Result):
         return self.table()
 
     def output(self, kind: str, component: str, part: str | None = None) -> np.ndarray:
-        """One output over time, shape ``(n_t,)``."""
+        """One output over time.
+
+        Parameters
+        ----------
+        kind : str
+            The output kind (``"mesh_force"``, ``"dte"``, ``"bearing_force"``,
+            ``"shaft_torque"``, ``"displacement"`` ...).
+        component : str
+            The component's name.
+        part : str, optional
+            Its part (a bearing force's ``"x"`` or ``"y"``); default None.
+
+        Returns
+        -------
+        ndarray, shape (n_t,)
+            In the train's units, at the times :attr:`t`.
+        """
         key = (kind, component, part)
         if key not in self.outputs:
             have = sorted({c for k, c, _ in self.outputs if k == kind})
@@ -594,15 +617,50 @@ class Simulation(Result):
         return self.y[:, self.outputs.index(key)]
 
     def mesh_force(self, mesh: str) -> np.ndarray:
-        """The mesh force over time (static plus dynamic)."""
+        """The mesh force over time (static plus dynamic).
+
+        Parameters
+        ----------
+        mesh : str
+            The mesh's name.
+
+        Returns
+        -------
+        ndarray, shape (n_t,)
+            Force in the train's units, at the times :attr:`t`.
+        """
         return self.output("mesh_force", mesh)
 
     def dte(self, mesh: str) -> np.ndarray:
-        """The dynamic transmission error (the mesh deflection) over time."""
+        """The dynamic transmission error (the mesh deflection) over time.
+
+        Parameters
+        ----------
+        mesh : str
+            The mesh's name.
+
+        Returns
+        -------
+        ndarray, shape (n_t,)
+            Length along the line of action, in the train's units.
+        """
         return self.output("dte", mesh)
 
     def bearing_force(self, gear: str, part: str = "magnitude") -> np.ndarray:
-        """A bearing's force over time: ``"x"``, ``"y"`` or ``"magnitude"``."""
+        """A bearing's force over time.
+
+        Parameters
+        ----------
+        gear : str
+            The gear (its bearing's name).
+        part : {"magnitude", "x", "y"}, optional
+            A global component, or the magnitude ``hypot(F_x, F_y)`` (default).
+
+        Returns
+        -------
+        ndarray, shape (n_t,)
+            Force in the train's units.
+        """
         if part == "magnitude":
             return np.hypot(self.bearing_force(gear, "x"), self.bearing_force(gear, "y"))
         return self.output("bearing_force", gear, part)
@@ -625,6 +683,11 @@ class Simulation(Result):
         """The one-sided amplitude spectrum of a series (an array over :attr:`t`, e.g.
         ``sim.mesh_force("p-g")``) over :attr:`window`.
 
+        Parameters
+        ----------
+        series : array_like, shape (n_t,)
+            Values at the times :attr:`t`.
+
         Returns
         -------
         f_hz, amplitude : ndarray
@@ -639,7 +702,20 @@ class Simulation(Result):
 
     def harmonic(self, series, h: float = 1.0) -> complex:
         """The complex amplitude of a series at ``h`` times the mesh frequency
-        (``series ~ Re(A exp(2 pi i h f t))``) over :attr:`window`."""
+        (``series ~ Re(A exp(2 pi i h f t))``) over :attr:`window`.
+
+        Parameters
+        ----------
+        series : array_like, shape (n_t,)
+            Values at the times :attr:`t`.
+        h : float, optional
+            The multiple of the mesh frequency :attr:`frequency_hz`; default 1.
+
+        Returns
+        -------
+        complex
+            ``A``, in the series' unit (``abs`` is the amplitude).
+        """
         s = self.window
         x = np.asarray(series, dtype=float)[s]
         t = self.t[s]
@@ -647,7 +723,18 @@ class Simulation(Result):
 
     def contact_loss(self, mesh: str) -> float:
         """The fraction of :attr:`window` that the teeth of ``mesh`` spend apart (in
-        the backlash, on neither flank)."""
+        the backlash, on neither flank).
+
+        Parameters
+        ----------
+        mesh : str
+            A mesh with backlash.
+
+        Returns
+        -------
+        float
+            Between 0 and 1.
+        """
         if mesh not in self.contact:
             raise TopologyError(
                 f"simulation: mesh {mesh!r} has no backlash (meshes with one: {list(self.contact)})"
@@ -663,6 +750,11 @@ class Simulation(Result):
         """Per output (displacements left out) over :attr:`window`: its mean, the RMS and
         the peak of its dynamic part (less the mean), and its amplitude at the first
         ``harmonics`` multiples of the mesh frequency.
+
+        Parameters
+        ----------
+        harmonics : int, optional
+            How many multiples of the mesh frequency; default 3.
 
         Returns
         -------
@@ -889,7 +981,6 @@ def simulate(
     >>> s.mesh_force("p-g").shape == s.t.shape
     True
     """
-    from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     model, duration, transient = _prepare(
@@ -907,7 +998,6 @@ def simulate(
     )
     rpm = check_rpm(_where(train), rpm, single=True, minimum=0.0, strict=True)
     initial = _check_initial(train, initial, model.n)
-    from geartrain.analysis.floquet import warn_if_unstable
 
     # with full tooth contact: a backlash bounds the growth by losing it
     warn_if_unstable(train, model.P, input, rpm, damping, "simulate")
@@ -1723,7 +1813,21 @@ class SweepResult(Result):
 
     def hysteresis(self, mesh: str, what: str = "rms") -> np.ndarray:
         """``up - down`` of the RMS (or ``"peak"``) dynamic force of ``mesh``, per speed:
-        nonzero where the two sweeps are on different branches (the jump)."""
+        nonzero where the two sweeps are on different branches (the jump).
+
+        Parameters
+        ----------
+        mesh : str
+            The mesh's name.
+        what : {"rms", "peak", "loss"}, optional
+            The RMS (default) or peak dynamic force, or the contact-loss fraction.
+
+        Returns
+        -------
+        ndarray, shape (n,)
+            Per speed of :attr:`speeds_rpm`, force in the train's units (``"loss"``:
+            a fraction).
+        """
         if mesh not in self.up:
             raise TopologyError(f"sweep: no mesh {mesh!r} (meshes: {list(self.up)})")
         if what not in ("rms", "peak", "loss"):
@@ -1834,7 +1938,6 @@ def simulate_sweep(
     SweepResult
     """
     speeds = check_rpm(_where(train), rpm, minimum=0.0, strict=True)  # before it is read
-    from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     if isinstance(periods, bool) or not isinstance(periods, numbers.Integral) or periods < 2:

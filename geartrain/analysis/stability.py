@@ -30,9 +30,21 @@ from typing import TYPE_CHECKING, Any, ClassVar
 import numpy as np
 
 from geartrain.analysis.damping import SPEED_DAMPING
+from geartrain.analysis.floquet import (
+    UNSTABLE_TOL,
+    common_period,
+    floquet,
+    is_unstable,
+    modal_system,
+)
+from geartrain.analysis.resonances import label, screen
 from geartrain.analysis.results import Result, table
 from geartrain.errors import ParameterError
-from geartrain.numeric.parametric import VARIATION
+from geartrain.numeric.assembly import frozen
+from geartrain.numeric.parametric import VARIATION, cycles_per_revolution, parametric
+from geartrain.quantities.speeds import check_rpm
+from geartrain.quantities.validation import check_number
+from geartrain.quantities.variation import parse_variation, variation_of
 
 if TYPE_CHECKING:
     from geartrain.model.train import GearTrain
@@ -199,7 +211,13 @@ class Stability(Result):
         ``rpm_from``, ``rpm_to``, ``modes``, ``type``, and ``harmonic``, ``peak_rpm``,
         ``peak_multiplier``); also ``screen`` (regions of the first-order screen),
         ``natural_frequencies_hz``, ``period_cycles``, ``damping``, ``method``,
-        ``accuracy``, ``train``, ``input``, ``units``."""
+        ``accuracy``, ``train``, ``input``, ``units``.
+
+        Returns
+        -------
+        dict
+            JSON-ready; speeds in rpm of the input body, frequencies in Hz.
+        """
         return {
             "train": self.train,
             "input": self.input,
@@ -381,7 +399,6 @@ class StabilityChart(Result):
 
 # --------------------------------------------------------------------- checks
 def _speeds(where: str, rpm) -> np.ndarray:
-    from geartrain.quantities.speeds import check_rpm
 
     why = " (at rest nothing varies in time: the period is infinite)"
     return check_rpm(where, rpm, minimum=0.0, strict=True, why=why)
@@ -390,13 +407,11 @@ def _speeds(where: str, rpm) -> np.ndarray:
 def _damping(damping) -> float | None:
     if damping is None or (isinstance(damping, str) and damping == "element"):
         return None
-    from geartrain.quantities.validation import check_number
 
     return check_number("stability", "damping", damping, minimum=0.0, strict=False)
 
 
 def _tol(tol) -> float:
-    from geartrain.quantities.validation import check_number
 
     return check_number("stability", "tol", tol, minimum=0.0)
 
@@ -423,7 +438,6 @@ def _whole(name: str, value, minimum: int, maximum: int) -> int:
 
 
 def _varying(train):
-    from geartrain.numeric.parametric import parametric
 
     P = parametric(train)
     if not P.elements:
@@ -436,8 +450,6 @@ def _varying(train):
 
 
 def _period(train, P, input: str, max_cycles: int):
-    from geartrain.analysis.floquet import common_period
-    from geartrain.numeric.parametric import cycles_per_revolution
 
     cpr = cycles_per_revolution(train, P.elements, input)
     return cpr, common_period(cpr, [e.name for e in P.elements], max_cycles)
@@ -447,8 +459,6 @@ def _floquet(systems, P_list, period, n, tol, Z, rpm):
     """:func:`~geartrain.analysis.floquet.floquet`, with a failure of the numerics (a
     state transition beyond the floating-point range) named by its likely cause: the
     damping ratio when one is given and large, else the speeds or the train's scale."""
-    from geartrain.analysis.floquet import floquet
-
     omega = max((float(np.max(ms.omega, initial=0.0)) for ms in systems), default=0.0)
     with np.errstate(all="ignore"):
         try:
@@ -533,11 +543,8 @@ def stability(
     [((2,), 'primary')]
     """
     n = _speeds("stability", rpm)  # before the train is read
-    from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
-    from geartrain.analysis.floquet import is_unstable, modal_system
-    from geartrain.analysis.resonances import screen
 
     Z = _damping(damping)
     harmonics = _whole("harmonics", harmonics, 1, MAX_SCREEN_HARMONICS)
@@ -580,7 +587,6 @@ def stability(
 def _crossing(n, top, i_out, i_in) -> float:
     """The speed between ``n[i_out]`` (stable) and ``n[i_in]`` (unstable) where ``top``
     crosses the threshold, linearly."""
-    from geartrain.analysis.floquet import UNSTABLE_TOL
 
     a, b = top[i_out] - 1.0 - UNSTABLE_TOL, top[i_in] - 1.0 - UNSTABLE_TOL
     f = a / (a - b) if a != b else 0.5
@@ -588,7 +594,6 @@ def _crossing(n, top, i_out, i_in) -> float:
 
 
 def _regions(n, top, unstable, F, ms, period) -> list[Region]:
-    from geartrain.analysis.resonances import label
 
     out = []
     idx = np.flatnonzero(unstable)
@@ -609,7 +614,6 @@ def _regions(n, top, unstable, F, ms, period) -> list[Region]:
 def _parse_vary(train, vary):
     """``(parameter name, values, variants)``: ``variants(P0, Z, period, input,
     max_cycles)`` gives the lists of Parametric and of ModalSystem, one per value."""
-    from geartrain.analysis.floquet import modal_system
 
     if not isinstance(vary, Sequence) or isinstance(vary, str) or len(vary) not in (2, 3):
         raise ParameterError(
@@ -643,7 +647,6 @@ def _parse_vary(train, vary):
             raise ParameterError(
                 f"stability_chart: {component!r} has no {VARIATION} table to vary {fname!r} in"
             )
-        from geartrain.quantities.variation import parse_variation, variation_of
 
         e = train.element(component)
         here = f"{e.kind} {component!r}"
@@ -712,6 +715,7 @@ def stability_chart(
     ----------
     train : GearTrain
     input : str
+        The body whose speed ``rpm`` gives.
     rpm : float, array_like or Sweep
         Input speeds, rpm, > 0, as :func:`stability`.
     vary : tuple
@@ -732,11 +736,8 @@ def stability_chart(
     StabilityChart
     """
     n = _speeds("stability_chart", rpm)  # before the train is read
-    from geartrain.numeric.assembly import frozen
 
     train = frozen(train)  # read once: a prepared system or a snapshot
-    from geartrain.analysis.floquet import is_unstable
-    from geartrain.analysis.resonances import label
 
     Z = _damping(damping)
     max_cycles = _whole("max_cycles", max_cycles, 1, MAX_CYCLES)

@@ -37,6 +37,7 @@ from geartrain.components import KINDS
 from geartrain.errors import GearTrainError, ParameterError, TopologyError, warn
 from geartrain.model.train import GearTrain
 from geartrain.numeric.assembly import assemble, element_groups
+from geartrain.numeric.checks import check_conditioning
 from geartrain.quantities.memory import require
 from geartrain.quantities.validation import check_number
 
@@ -233,7 +234,23 @@ class StudyResult(Result):
         }
 
     def case(self, name: str) -> Response:
-        """The response of one case."""
+        """The response of one case.
+
+        Parameters
+        ----------
+        name : str
+            The case's name, one of :attr:`names`.
+
+        Returns
+        -------
+        Response
+            Its (unbatched) response.
+
+        Raises
+        ------
+        ParameterError
+            If the study was run with ``reduce=`` (no responses kept).
+        """
         if self.response is None:
             raise ParameterError("this study was run with reduce=...: no responses kept")
         if name not in self.names:
@@ -358,6 +375,7 @@ class Study:
     Parameters
     ----------
     base : GearTrain
+        The train every case changes (it is not modified).
     cases : mapping
         ``{case name: {change: value}}``; see the module docstring for the changes.
     damping : float
@@ -417,7 +435,6 @@ class Study:
     def _check_cases(self) -> None:
         """The warnings a single train gets, for every case at once: damping ratios of
         1 or more, and stiffness ratios double precision cannot resolve."""
-        from geartrain.numeric.checks import check_conditioning
 
         over = [n for n, c in self.cases if c.get("zeta", self.damping) >= 1.0]
         if over:
@@ -459,6 +476,12 @@ class Study:
             Runs the chunks; default: in this process, one after another.
         progress : bool
             Print a progress bar to stderr.
+
+        Returns
+        -------
+        StudyResult
+            The natural frequencies of every case, and the batched response (or the
+            reduced results with ``reduce``).
         """
         f = (
             np.array([])

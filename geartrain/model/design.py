@@ -19,7 +19,7 @@ from typing import Any
 
 from geartrain.components import GROUND, Kind, describe
 from geartrain.components import kind as kind_of
-from geartrain.errors import ParameterError, TopologyError
+from geartrain.errors import GearTrainWarning, ParameterError, TopologyError
 from geartrain.model import services
 from geartrain.quantities import values as quantities
 
@@ -53,7 +53,7 @@ class DesignData:
         ]
 
     def _snapshot(self, items) -> list:
-        return [(self.attrs_of(r, n), copy.deepcopy(dict(self.attrs_of(r, n)))) for r, n in items]
+        return [(self._attrs(r, n), copy.deepcopy(dict(self._attrs(r, n)))) for r, n in items]
 
     @staticmethod
     def _restore(snapshot) -> None:
@@ -65,17 +65,17 @@ class DesignData:
         """Derive ``(role, name)`` again from its design data, and then every element
         that reads it (a body's meshes), with the declared drive's senses."""
         items = [(role, name)] + self._readers(role, name)
-        items = [(r, n) for r, n in items if kind_of(self.attrs_of(r, n)["kind"]).design]
+        items = [(r, n) for r, n in items if kind_of(self._attrs(r, n)["kind"]).design]
         if not items:  # nothing designed: a plain train's set() stays a plain set
             return
         drive = {}
-        if self.drive is not None and any(_drive_hook(self.attrs_of(*i)["kind"]) for i in items):
+        if self.drive is not None and any(_drive_hook(self._attrs(*i)["kind"]) for i in items):
             drive = self._drive_data(check=False)
         for r, n in items:
             self._rederive_one(r, n, drive.get(n))
 
     def _rederive_one(self, role: str, name: str, extra: dict | None = None) -> None:
-        d = self.attrs_of(role, name)
+        d = self._attrs(role, name)
         k = kind_of(d["kind"])
         if k.design is None:
             return
@@ -178,8 +178,6 @@ class DesignData:
     def _refresh(self, check: bool) -> None:
         import warnings
 
-        from geartrain.errors import GearTrainWarning
-
         self._graph.graph.pop("stale", None)  # first: kinematics reads the groups
         try:
             with warnings.catch_warnings():
@@ -235,14 +233,36 @@ class DesignData:
         further geometry, e.g. a gear's ``base_radius``, ``mass``, ``inertia``,
         ``root_diameter`` ...; a ``stiffness="iso6336"`` mesh's ``stiffness``,
         ``eps_alpha`` (transverse contact ratio), ``eps_beta``, ``center_distance``,
-        ``alpha_wt`` (degrees), ``c_gamma_alpha`` (N/(mm um)). Empty without design data.
+        ``alpha_wt`` (degrees), ``c_gamma_alpha`` (N/(mm um)).
+
+        Parameters
+        ----------
+        name : str
+            A body or element name.
+
+        Returns
+        -------
+        dict
+            The derived fields (in the train's units) and the further geometry (SI);
+            empty without design data.
         """
         self.refresh()
         d = self.body(name) if name in self._graph and name != GROUND else self.element(name).attrs
         return {**d.get("derived", {}), **d.get("geometry", {})}
 
     def design_data(self, name: str) -> dict:
-        """The design data a body or element was given (what a train file writes)."""
+        """The design data a body or element was given (what a train file writes).
+
+        Parameters
+        ----------
+        name : str
+            A body or element name.
+
+        Returns
+        -------
+        dict
+            A copy of its design data, in SI (empty if it has none).
+        """
         d = self.body(name) if name in self._graph and name != GROUND else self.element(name).attrs
         return dict(d.get("design", {}))
 

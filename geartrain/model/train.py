@@ -21,13 +21,13 @@ are O(1), so building a train of E elements costs O(E).
 from __future__ import annotations
 
 import copy
-from collections.abc import Iterator, Mapping
+from collections.abc import Mapping
 from types import MappingProxyType
 from typing import Any, NamedTuple
 
 import networkx as nx
 
-from geartrain.components import GROUND, KINDS, Kind, describe
+from geartrain.components import GROUND, KINDS, Kind, describe, inline_kind, is_inline
 from geartrain.components import kind as kind_of
 from geartrain.errors import ParameterError, TopologyError
 from geartrain.model import services
@@ -36,6 +36,7 @@ from geartrain.model.design import (
     designed,
     keep_design,
 )
+from geartrain.model.shorthands import Shorthands
 from geartrain.quantities import values as quantities
 from geartrain.quantities.units import check_units
 from geartrain.quantities.validation import check_name, check_number
@@ -53,7 +54,7 @@ class Element(NamedTuple):
     attrs: Mapping
 
 
-class GearTrain(DesignData):
+class GearTrain(Shorthands, DesignData):
     """A parallel-axis gear train: bodies joined by elements (meshes, shafts, bearings).
 
     Parameters
@@ -148,10 +149,12 @@ class GearTrain(DesignData):
 
     @property
     def name(self) -> str:
+        """The train's label (reports, errors, train files)."""
         return self._graph.graph["name"]
 
     @property
     def units(self) -> str:
+        """The unit system its bare numbers are in (``"SI"``, ``"in-lbf-s"`` ...)."""
         return self._graph.graph["units"]
 
     def __repr__(self) -> str:
@@ -368,321 +371,21 @@ class GearTrain(DesignData):
                             "coaxial bodies, a mesh gears on parallel axes)"
                         )
 
-    def add_gear(
-        self,
-        name: str,
-        *,
-        mass: float | None = None,
-        inertia: float | None = None,
-        base_radius: float | None = None,
-        bearing: Any = None,
-        torsion: Any = None,
-        teeth: int = 0,
-        **design: Any,
-    ) -> None:
-        """Add a gear (a rigid disk), optionally on its own bearing to ground.
-
-        Parameters
-        ----------
-        name : str
-            Unique node name; DOFs are ``name.x``, ``name.y``, ``name.theta``.
-        mass, inertia, base_radius : float
-            Positive and finite. ``inertia`` is the polar mass moment of inertia.
-        bearing : dict, (kx, ky), "rigid" or None
-            Support stiffness in x and y (``{"kx", "ky"}``, optional damping
-            ``{"cx", "cy"}``): a bearing element named ``name`` to ground. ``"rigid"``
-            fixes ``x`` and ``y`` (not DOFs); ``None`` leaves the centre free (or for
-            :meth:`add_bearing` to support).
-        torsion : float, dict, "rigid" or None
-            A torsional support to ground (its stiffness, or ``{"stiffness",
-            "damping"}``), named ``name.torsion``; ``"rigid"`` holds ``theta``; ``None``
-            or 0: free.
-        teeth : int
-            Number of teeth, a whole number >= 5 (0: not given). Kinematics
-            (:meth:`speeds`) takes a mesh's speed ratio from the teeth of its gears when
-            both have them, and gives its mesh frequency.
-        **design
-            Design data (``docs/design_data.md``): ``module`` (normal module, m),
-            ``face_width`` (m), ``pressure_angle`` (degrees, default 20),
-            ``helix_angle`` (degrees, default 0), ``shift`` (profile shift coefficient,
-            default 0), ``bore`` (m, default 0), ``material`` (a name of
-            :data:`geartrain.geometry.MATERIALS` or ``{"E", "nu", "density"}``,
-            default ``"steel"``), ``addendum``, ``dedendum`` (the basic rack's
-            h_aP/m_n and h_fP/m_n, default 1 and 1.25), ``web``, ``rim`` (a
-            web-and-rim blank: b_s/b and s_R in m) and ``hub`` (its hub diameter, m).
-            With them (and ``teeth``) ``base_radius`` is ``d_b / 2`` and ``mass``,
-            ``inertia`` those of a disk of the mean diameter ``(d_a + d_f) / 2`` with
-            the bore (or of the web-and-rim wheel); an explicit value overrides.
-            ``position=(x, y)``: the gear's centre (m, global frame); a mesh between
-            two positioned gears derives its LOA ``angle`` from the centres
-            (:meth:`add_mesh`).
-        """
-        self._supported(
-            "gear", name, bearing, torsion, mass=mass, inertia=inertia,
-            base_radius=base_radius, teeth=teeth, **design,
-        )  # fmt: skip
-
-    def add_ring(
-        self,
-        name: str,
-        *,
-        mass: float | None = None,
-        inertia: float | None = None,
-        base_radius: float | None = None,
-        bearing: Any = None,
-        torsion: Any = None,
-        teeth: int = 0,
-        **design: Any,
-    ) -> None:
-        """Add a ring gear (internal teeth); ``bearing``, ``torsion``, ``teeth`` and the
-        design data as for :meth:`add_gear` (no ``bore``; ``outer_diameter``, the rim's,
-        makes the blank an annulus from the teeth's mean diameter out to it, so that
-        mass and inertia are derived too; ``internal`` may be given, true). Only
-        internal meshes (:meth:`add_internal_mesh`) join it."""
-        self._supported(
-            "ring", name, bearing, torsion, mass=mass, inertia=inertia,
-            base_radius=base_radius, teeth=teeth, **design,
-        )  # fmt: skip
-
-    def add_carrier(
-        self,
-        name: str,
-        *,
-        mass: float,
-        inertia: float,
-        radius: float,
-        bearing: Any = None,
-        torsion: Any = None,
-    ) -> None:
-        """Add a planet carrier whose pins (:meth:`add_pin`) lie on the circle of
-        ``radius``; ``bearing`` and ``torsion`` as for :meth:`add_gear`."""
-        self._supported(
-            "carrier", name, bearing, torsion, mass=mass, inertia=inertia, radius=radius
-        )
-
-    def add_internal_mesh(self, ring: str, planet: str, *, name: str | None = None, **fields):
-        """Add an internal mesh from ``ring`` to the gear ``planet`` inside it: the fields
-        of :meth:`add_mesh`, with ``angle`` the LOA angle from the ring to the planet
-        (derived from the centres of a positioned ring and planet, with
-        ``driver_sense`` the ring's sense as the driving end).
-
-        Returns
-        -------
-        str
-            The element's name (default ``"ring-planet"``).
-        """
-        return self.add_element("internal_mesh", ring, planet, name=name, **fields)
-
-    def add_pin(
-        self,
-        carrier: str,
-        planet: str,
-        *,
-        angle: float,
-        kr: float,
-        kt: float,
-        cr: float = 0.0,
-        ct: float = 0.0,
-        name: str | None = None,
-    ) -> str:
-        """Add a planet pin: radial (``kr``) and tangential (``kt``) springs from the
-        carrier point at ``angle`` (degrees) on its pin circle to the planet's centre.
-
-        Returns
-        -------
-        str
-            The element's name (default ``"carrier-planet"``).
-        """
-        return self.add_element(
-            "pin", carrier, planet, name=name, angle=angle, kr=kr, kt=kt, cr=cr, ct=ct
-        )
-
-    def add_torsion(
-        self,
-        body: str,
-        to: str = GROUND,
-        *,
-        stiffness: float,
-        damping: float = 0.0,
-        name: str | None = None,
-    ) -> str:
-        """Add a torsional support of ``body``'s rotation to ground (or to ``to``).
-
-        Returns
-        -------
-        str
-            The element's name (default ``"body.torsion"``).
-        """
-        return self.add_element(
-            "torsion", body, to, name=name, stiffness=stiffness, damping=damping
-        )
-
-    def _supported(self, kind: str, name: str, bearing, torsion, **fields) -> None:
-        """A body with its inline bearing and torsional support (the add_* shorthands)."""
-        self.add_body(kind, name, inline={"bearing": bearing, "torsion": torsion}, **fields)
-
-    def add_inertia(self, name: str, *, inertia: float, torque_orders: dict | None = None) -> None:
-        """Add a rotational inertia (motor, load, flywheel) with the single DOF ``name.theta``.
-
-        ``torque_orders``: its torque ripple at orders of its own shaft speed,
-        ``{"order": [k, ...], "amplitude": [...], "phase": [degrees, ...]}``
-        (:mod:`geartrain.analysis.orders`); the run-up excites it.
-        """
-        self.add_body("inertia", name, inertia=inertia, torque_orders=torque_orders)
-
-    def add_mesh(
-        self,
-        driver: str,
-        driven: str,
-        *,
-        stiffness: float | str,
-        ste: float = 0.0,
-        friction: float = 0.0,
-        angle: float | None = None,
-        damping: float = 0.0,
-        arm_driver: float = 0.0,
-        arm_driven: float = 0.0,
-        phase: float = 0.0,
-        name: str | None = None,
-        center_distance: float | None = None,
-        driver_sense: int | None = None,
-        variation: dict | None = None,
-        ste_orders: dict | None = None,
-        load: float | None = None,
-    ) -> None:
-        """Add a mesh from ``driver`` to ``driven``.
-
-        The line of action depends on which flank carries the load, so driver and
-        driven are not interchangeable: ``angle`` (psi, degrees, in the train's global
-        frame) is the direction of the LOA from driver to driven.
-
-        Parameters
-        ----------
-        stiffness : float, "rigid" or "iso6336"
-            Time-averaged mesh stiffness, > 0; ``"rigid"`` a constraint; ``"iso6336"``
-            the ISO 6336-1 (method B) mean mesh stiffness ``c_gamma_alpha b`` from both
-            gears' design data (:func:`geartrain.geometry.iso6336`); :meth:`derived`
-            then gives its contact ratio ``eps_alpha``.
-        center_distance : float, optional
-            With ``stiffness="iso6336"``: the working centre distance, m (default: the
-            zero-backlash distance of the gears' profile shifts).
-        ste : float
-            Static transmission error amplitude epsilon, >= 0.
-        friction : float
-            Sliding friction coefficient mu, >= 0.
-        angle : float, optional
-            LOA angle psi in degrees (default 0: LOA along global x, as in the
-            thesis). Between two gears with a ``position``, the default is the angle
-            from their centres (``docs/theory.md``, *Gear geometry*); an explicit
-            angle must then agree with it (1e-6 degrees).
-        driver_sense : {+1, -1}, optional
-            With positioned gears: the driver's sense of rotation, +1 (default)
-            counter-clockwise seen from +z (geartrain's positive theta), -1
-            clockwise; it selects the loaded flank, the one a rotation of the driver
-            in that sense closes. Without it, a train with a declared drive
-            (:meth:`set_drive`) takes it from the kinematics.
-        load : float or str, optional
-            With ``stiffness="iso6336"``: ``F_t K_A / b``, a force per face width (a
-            bare number in the train's system: N/m in SI, N/mm in mm-N-s; ``"50
-            N/mm"`` in any); below 100 N/mm, ISO's light-load factor
-            ``(F_t K_A / b / 100 N/mm)^0.25`` reduces the stiffness.
-        damping : float
-            Mesh damping coefficient c_m, >= 0 (element damping; see docs).
-        arm_driver, arm_driven : float
-            Signed moment arms of the friction force about each gear's axis.
-        phase : float
-            Mesh phase: the fraction of a mesh cycle by which this mesh's STE lags
-            (planetary sets; see :class:`~geartrain.analysis.excitation.Excitation`).
-        name : str, optional
-            Element name; defaults to ``"driver-driven"``.
-        variation : dict, optional
-            The stiffness over a mesh cycle, relative to the mean ``stiffness``
-            (:mod:`geartrain.quantities.variation`), e.g. ``{"model": "rectangular",
-            "contact_ratio": 1.6, "ratio": 1.5}``; only time-varying analyses read it.
-        ste_orders : dict, optional
-            The STE as a series in mesh orders, ``{"amplitude": [a_1, a_2, ...],
-            "phase": [degrees, ...]}`` (:mod:`geartrain.analysis.orders`), in place of
-            ``ste`` (which must then be 0).
-        """
-        self.add_element(
-            "mesh",
-            driver,
-            driven,
-            name=name,
-            stiffness=stiffness,
-            ste=ste,
-            friction=friction,
-            angle=angle,
-            damping=damping,
-            arm_driver=arm_driver,
-            arm_driven=arm_driven,
-            phase=phase,
-            center_distance=center_distance,
-            driver_sense=driver_sense,
-            variation=variation,
-            ste_orders=ste_orders,
-            load=load,
-        )
-
-    def add_shaft(
-        self,
-        a: str,
-        b: str = GROUND,
-        *,
-        stiffness: float,
-        damping: float = 0.0,
-        name: str | None = None,
-    ) -> None:
-        """Add a torsional shaft between coaxial bodies ``a`` and ``b``.
-
-        ``b`` defaults to :data:`GROUND`: a shaft clamped at one end.
-        """
-        self.add_element("shaft", a, b, name=name, stiffness=stiffness, damping=damping)
-
-    def add_bearing(
-        self,
-        body: str,
-        to: str = GROUND,
-        *,
-        kx: float,
-        ky: float,
-        cx: float = 0.0,
-        cy: float = 0.0,
-        name: str | None = None,
-    ) -> None:
-        """Add a bearing supporting ``body`` in x and y, on ground or on body ``to``.
-
-        ``name`` defaults to the body's name (one bearing to ground per body).
-        """
-        self.add_element("bearing", body, to, name=name, kx=kx, ky=ky, cx=cx, cy=cy)
-
-    def add_planetary(self, name: str, **spec):
-        """Add a planetary set (sun, ring, carrier, planets, their meshes and pins);
-        see :func:`geartrain.model.planetary.add_planetary` for ``spec``.
-
-        Returns
-        -------
-        PlanetarySet
-            The names of what was built, the planet angles and mesh phases.
-        """
-        from geartrain.model.planetary import add_planetary
-
-        return add_planetary(self, name, **spec)
-
     # ------------------------------------------------------------------ queries
     def bodies_of(self, kind: str) -> list[str]:
-        """Body names of ``kind``, in insertion order."""
+        """Body names of ``kind``, in insertion order.
+
+        Parameters
+        ----------
+        kind : str
+            A body kind (``"gear"``, ``"inertia"``, ``"ring"``, ``"carrier"`` ...).
+
+        Returns
+        -------
+        list of str
+            The names (empty if there is none).
+        """
         return [n for n, d in self._graph.nodes(data=True) if d["kind"] == kind]
-
-    @property
-    def gears(self) -> list[str]:
-        """Gear node names, in insertion order."""
-        return self.bodies_of("gear")
-
-    @property
-    def inertias(self) -> list[str]:
-        """Inertia node names, in insertion order."""
-        return self.bodies_of("inertia")
 
     @property
     def bodies(self) -> list[str]:
@@ -690,13 +393,41 @@ class GearTrain(DesignData):
         return [n for n, d in self._graph.nodes(data=True) if d["kind"] != "ground"]
 
     def body(self, name: str) -> Mapping:
-        """The attribute dict of body ``name``."""
+        """The attribute dict of body ``name``.
+
+        Parameters
+        ----------
+        name : str
+            A body's name (not :data:`GROUND`).
+
+        Returns
+        -------
+        Mapping
+            Its attributes (``kind``, its fields, ``fixed`` ...), a read-only view:
+            change a field with :meth:`set`.
+
+        Raises
+        ------
+        TopologyError
+            If there is no such body.
+        """
         if name == GROUND or name not in self._graph:
             raise TopologyError(f"no body named {name!r} (known: {self.bodies})")
         return MappingProxyType(self._graph.nodes[name])
 
     def elements(self, kind: str | None = None) -> list[Element]:
-        """Every element (of ``kind``), in graph order (by first end, then insertion)."""
+        """Every element (of ``kind``), in graph order (by first end, then insertion).
+
+        Parameters
+        ----------
+        kind : str, optional
+            An element kind (``"mesh"``, ``"bearing"`` ...); default None: every kind.
+
+        Returns
+        -------
+        list of Element
+            ``(name, kind, ends, attrs)`` of each.
+        """
         out = []
         for a, b, name, d in self._graph.edges(keys=True, data=True):
             if kind is None or d["kind"] == kind:
@@ -721,11 +452,38 @@ class GearTrain(DesignData):
         return out
 
     def names_of(self, kind: str) -> list[str]:
-        """Element names of ``kind``, in graph order."""
+        """Element names of ``kind``, in graph order.
+
+        Parameters
+        ----------
+        kind : str
+            An element kind (``"mesh"``, ``"shaft"``, ``"bearing"`` ...).
+
+        Returns
+        -------
+        list of str
+            The names (empty if there is none).
+        """
         return [e.name for e in self.elements(kind)]
 
     def element(self, name: str) -> Element:
-        """The element called ``name`` (O(1))."""
+        """The element called ``name`` (O(1)).
+
+        Parameters
+        ----------
+        name : str
+            The element's name.
+
+        Returns
+        -------
+        Element
+            Its ``(name, kind, ends, attrs)``; ``attrs`` is a read-only view.
+
+        Raises
+        ------
+        TopologyError
+            If there is no such element.
+        """
         try:
             a, b = self._elements[name]
         except (KeyError, TypeError):
@@ -736,48 +494,51 @@ class GearTrain(DesignData):
         return Element(name, d["kind"], (a, b), MappingProxyType(d))
 
     def has_element(self, name: str) -> bool:
+        """Whether the train has an element called ``name``.
+
+        Parameters
+        ----------
+        name : str
+            An element name (anything else is not one: False).
+
+        Returns
+        -------
+        bool
+        """
         return isinstance(name, str) and name in self._elements
 
-    @property
-    def meshes(self) -> list[str]:
-        """Mesh names."""
-        return self.names_of("mesh")
-
-    @property
-    def shafts(self) -> list[str]:
-        """Shaft names."""
-        return self.names_of("shaft")
-
-    @property
-    def bearings(self) -> list[str]:
-        """Bearing names."""
-        return self.names_of("bearing")
-
     def edge(self, name: str) -> tuple[str, str, dict]:
-        """``(a, b, attributes)`` of the element called ``name``."""
+        """The ends and attributes of the element called ``name``.
+
+        Parameters
+        ----------
+        name : str
+            The element's name.
+
+        Returns
+        -------
+        tuple of (str, str, dict)
+            ``(a, b, attributes)``: its first and second end and its attribute dict.
+        """
         e = self.element(name)
         return e.ends[0], e.ends[1], e.attrs
 
-    def iter_meshes(self) -> Iterator[tuple[str, str, dict]]:
-        """``(driver, driven, attributes)`` of every mesh."""
-        return iter([(*e.ends, e.attrs) for e in self.elements("mesh")])
-
-    def iter_shafts(self) -> Iterator[tuple[str, str, dict]]:
-        """``(a, b, attributes)`` of every shaft."""
-        return iter([(*e.ends, e.attrs) for e in self.elements("shaft")])
-
-    def support(self, body: str):
-        """A body's inline support as the train file writes it: the field dict of its
-        bearing to ground named after it, ``"rigid"`` if its centre is fixed, else None."""
-        sk = inline_kind("bearing")
-        if self.body(body).get("fixed") == tuple(sk.coords[0]):
-            return "rigid"
-        e = self.inline_element(body, sk)
-        return None if e is None else {f: e.attrs[f] for f in sk.field_names}
-
     def inline_element(self, body: str, kind: Kind) -> Element | None:
-        """The element of ``kind`` that is ``body``'s inline support (named after it,
-        to ground: what ``bearing = {...}`` in its table makes), or None."""
+        """The element of ``kind`` that is ``body``'s inline support.
+
+        Parameters
+        ----------
+        body : str
+            A body's name.
+        kind : Kind
+            An element kind written inline (:func:`inline_kind`, e.g. the bearing's).
+
+        Returns
+        -------
+        Element or None
+            The element named after the body, to ground (what ``bearing = {...}`` in
+            its table makes), or None if it has none.
+        """
         name = kind.file.inline_name.format(body)
         if not self.has_element(name):
             return None
@@ -785,7 +546,19 @@ class GearTrain(DesignData):
         return e if e.kind == kind.name and is_inline(kind, e.name, e.ends) else None
 
     def coords(self, node: str) -> tuple[str, ...]:
-        """The DOF coordinates a node carries (``()`` for ground)."""
+        """The DOF coordinates a node carries.
+
+        Parameters
+        ----------
+        node : str
+            A node's name (a body, or :data:`GROUND`).
+
+        Returns
+        -------
+        tuple of str
+            Its kind's coordinates less the fixed ones (``("x", "y", "theta")`` for a
+            free gear); ``()`` for ground.
+        """
         d = self._graph.nodes[node]
         if d["kind"] == "ground":
             return ()
@@ -799,7 +572,13 @@ class GearTrain(DesignData):
         return [f"{n}.{c}" for n in self.bodies for c in self.coords(n)]
 
     def copy(self) -> GearTrain:
-        """An independent deep copy."""
+        """An independent deep copy.
+
+        Returns
+        -------
+        GearTrain
+            A train with a deep copy of the graph: editing one leaves the other.
+        """
         new = GearTrain.__new__(GearTrain)
         new._graph = copy.deepcopy(self._graph)
         new._elements = dict(self._elements)
@@ -811,6 +590,19 @@ class GearTrain(DesignData):
 
         A body's inline support is addressed through the body, ``("p1", "bearing.kx")``.
         A name used by both a body and an element resolves to the one with the field.
+
+        Parameters
+        ----------
+        component : str
+            A body or element name.
+        field : str
+            One of its kind's fields (``"bearing.kx"`` for a body's inline support).
+
+        Returns
+        -------
+        tuple of (str, str, str)
+            ``(role, name, field)``: ``"body"`` or ``"element"``, the name of the one
+            that holds the field, and the field's name there.
 
         Raises
         ------
@@ -858,17 +650,57 @@ class GearTrain(DesignData):
             )
         return ("element", component, field)
 
-    def attrs_of(self, role: str, name: str) -> dict:
-        """The attribute dict of a body or element, as :meth:`resolve` names it."""
+    def attrs_of(self, role: str, name: str) -> Mapping:
+        """The attributes of a body or element, as :meth:`resolve` names it.
+
+        Parameters
+        ----------
+        role : {"body", "element"}
+            Which one ``name`` is.
+        name : str
+            Its name.
+
+        Returns
+        -------
+        Mapping
+            A read-only view of its attributes (change fields with :meth:`set`, which
+            validates them).
+        """
+        return MappingProxyType(self._attrs(role, name))
+
+    def _attrs(self, role: str, name: str) -> dict:
+        """The live attribute dict: for the train's own writers only."""
         if role == "body":
             return self._graph.nodes[name]
         a, b = self._elements[name]
         return self._graph.edges[a, b, name]
 
     def check(self, component: str, field: str, value: Any) -> float:
-        """Validate a new value of ``(component, field)`` without setting it."""
+        """Validate a new value of ``(component, field)`` without setting it.
+
+        Parameters
+        ----------
+        component : str
+            A body or element name.
+        field : str
+            One of its kind's fields (``"bearing.kx"`` for an inline support).
+        value
+            The candidate value: a bare number in the train's ``units`` or a value
+            with a unit.
+
+        Returns
+        -------
+        float or str
+            The value as :meth:`set` would store it (converted into the train's
+            units; ``"rigid"`` where the field allows it).
+
+        Raises
+        ------
+        ParameterError
+            Naming the component and the field, if the value is not allowed.
+        """
         role, name, fname = self.resolve(component, field)
-        d = self.attrs_of(role, name)
+        d = self._attrs(role, name)
         return kind_of(d["kind"]).field(fname).check(describe(d["kind"], name), value, self.units)
 
     def set(self, component: str, field: str, value: Any) -> None:
@@ -908,7 +740,7 @@ class GearTrain(DesignData):
         target = self._design_target(component, field)
         if target is not None:
             role, name = target
-            d = self.attrs_of(role, name)
+            d = self._attrs(role, name)
             before = self._snapshot([(role, name)] + self._readers(role, name))
             try:
                 data = d.setdefault("design", {})
@@ -925,7 +757,7 @@ class GearTrain(DesignData):
                 raise
             return
         role, name, fname = self.resolve(component, field)
-        d = self.attrs_of(role, name)
+        d = self._attrs(role, name)
         k = kind_of(d["kind"])
         checked = k.field(fname).check(describe(d["kind"], name), value, self.units)
         before = self._snapshot([(role, name)] + self._readers(role, name))
@@ -950,15 +782,33 @@ class GearTrain(DesignData):
         if component in self._graph and component != GROUND:
             owners.append(self._graph.nodes[component])
         if self.has_element(component):
-            owners.append(self.attrs_of("element", component))
+            owners.append(self._attrs("element", component))
         for d in owners:
             if field in kind_of(d["kind"]).table_names:
                 return d
         return None
 
     def table(self, component: str, name: str) -> dict | None:
-        """The table ``name`` (a mesh's ``variation``) of a body or element, as
-        normalised, or None if it has none."""
+        """The table ``name`` (a mesh's ``variation``) of a body or element.
+
+        Parameters
+        ----------
+        component : str
+            A body or element name.
+        name : str
+            One of its kind's tables (``"variation"``, ``"ste_orders"``,
+            ``"torque_orders"`` ...).
+
+        Returns
+        -------
+        dict or None
+            A copy of the table as normalised, or None if the component has none.
+
+        Raises
+        ------
+        TopologyError
+            If the component's kind has no table ``name``.
+        """
         d = self._table_owner(component, name)
         if d is None:
             raise TopologyError(f"{component!r} has no table {name!r}")
@@ -966,29 +816,52 @@ class GearTrain(DesignData):
         return copy.deepcopy(value) if value is not None else None
 
     def scale(self, tag: str, factor: float) -> None:
-        """Multiply every field tagged ``tag`` (:attr:`Kind.scale_tags`) by ``factor`` > 0."""
+        """Multiply every field tagged ``tag`` (:attr:`Kind.scale_tags`) in place.
+
+        Parameters
+        ----------
+        tag : str
+            A scale tag of the kinds (``"bearing"``: every bearing stiffness); fields
+            that are ``"rigid"`` stay rigid.
+        factor : float
+            The factor, > 0 and finite.
+        """
         self._writable()
         factor = check_number("train", f"{tag} scale factor", factor)
         for e in self.elements():
             for f in kind_of(e.kind).scale_tags.get(tag, ()):
                 if not isinstance(e.attrs[f], str):  # "rigid" stays rigid
-                    self.attrs_of("element", e.name)[f] *= factor
-
-    def scale_bearings(self, factor: float) -> None:
-        """Multiply every bearing stiffness by ``factor`` (> 0)."""
-        self.scale("bearing", factor)
+                    self._attrs("element", e.name)[f] *= factor
 
     # ------------------------------------------------------------------ analysis
     def validate(self, groups=None) -> None:
         """Check the whole train; raise :class:`~geartrain.errors.TopologyError` on errors.
 
-        Called by every analysis before any numerics; ``groups`` (the train's element
-        groups, :func:`~geartrain.numeric.assembly.element_groups`) saves building them twice.
+        Called by every analysis before any numerics.
+
+        Parameters
+        ----------
+        groups : optional
+            The train's element groups (:func:`~geartrain.numeric.assembly.element_groups`),
+            if the caller has them: saves building them twice. Default None: built here.
+
+        Raises
+        ------
+        TopologyError
+            Naming the component, for a train that cannot be analysed.
         """
         services.use("check_train")(self, groups)
 
     def assemble(self):
-        """Numeric global matrices; see :func:`geartrain.numeric.assembly.assemble`."""
+        """Numeric global matrices; see :func:`geartrain.numeric.assembly.assemble`.
+
+        Returns
+        -------
+        System
+            The numeric global model: DOF names and the global, DOF-indexed mass,
+            stiffness and element damping matrices ``M``, ``K``, ``C`` (in the train's
+            units), with the element groups for loads and outputs.
+        """
         return services.use("assemble")(self)
 
     def modes(self, input: str | None = None, rpm: float | None = None, **kwargs):
@@ -998,6 +871,22 @@ class GearTrain(DesignData):
         speed, gyroscopic where planetary carriers turn, a
         :class:`~geartrain.analysis.speed_modes.SpeedModes`; see
         :func:`geartrain.analysis.speed_modes.modes_at_speed`.
+
+        Parameters
+        ----------
+        input : str, optional
+            The body driven (with ``rpm``); default None: the modes at standstill.
+        rpm : float, optional
+            Its speed, rev/min (with ``input``).
+        **kwargs
+            Passed on: ``rigid_tol`` (:func:`~geartrain.analysis.modes.modal_analysis`),
+            the fraction of the largest omega^2 below which a flexible mode is
+            reported with a warning.
+
+        Returns
+        -------
+        Modes or SpeedModes
+            The modes at standstill, or at the speed.
         """
         if input is None and rpm is None:
             return services.use("modes")(self, **kwargs)
@@ -1007,6 +896,20 @@ class GearTrain(DesignData):
         """The steady speed of every body (rpm, signed in the common sense) and each
         mesh's frequency when body ``input`` turns at ``rpm``; see
         :func:`geartrain.numeric.kinematics.speeds`.
+
+        Parameters
+        ----------
+        input : str
+            The driving body.
+        rpm : float
+            Its speed, rev/min (signed: positive counter-clockwise seen from +z).
+
+        Returns
+        -------
+        Speeds
+            ``s[body]`` is a body's speed (rpm, signed); ``s.mesh_hz`` each mesh's
+            frequency (Hz; None where neither gear has teeth), ``s.ratios`` the
+            speed ratios to the input.
 
         Examples
         --------
@@ -1060,23 +963,6 @@ def _fixed_coords(comp: str, fixed: Any) -> tuple[str, ...]:
         f"{comp}: fixed must be a coordinate name or a list of them, got "
         f"{type(fixed).__name__} {fixed!r}"
     )
-
-
-def is_inline(kind: Kind, name: str, ends: tuple) -> bool:
-    """Whether an element is written inline in its body's table: its kind is written
-    so, it is named after its first end (:attr:`FileForm.inline_name`), and its other
-    end is ground."""
-    if not (kind.file and kind.file.inline) or len(ends) != 2 or ends[1] != GROUND:
-        return False
-    return name == kind.file.inline_name.format(ends[0])
-
-
-def inline_kind(key: str) -> Kind | None:
-    """The element kind written inline in body tables under ``key`` (``"bearing"``)."""
-    for k in KINDS.values():
-        if k.file is not None and k.file.inline == key:
-            return k
-    return None
 
 
 def _support_fields(sk: Kind, comp: str, support: Any, units: str) -> dict:

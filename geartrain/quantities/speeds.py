@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from geartrain.errors import ParameterError
+from geartrain.quantities.validation import check_number
 
 #: The most speeds an analysis takes (a sweep's points, an array's length): finer than
 #: any curve needs; what a sweep's memory estimate is then checked against.
@@ -170,7 +171,6 @@ def check_rpm(
                 f"{where}: rpm must be one speed (a number); this analysis takes no "
                 f"sweep, got {rpm!r:.80}"
             )
-        from geartrain.quantities.validation import check_number
 
         n = check_number(where, "rpm", rpm, minimum=minimum, strict=strict)
         if abs(n) > MAX_RPM:
