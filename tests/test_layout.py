@@ -201,3 +201,35 @@ def test_the_core_names_no_kind():
             ):
                 found.append(f"{p.name}:{node.lineno} {node.value!r}")
     assert not found, found
+
+
+#: Where a geartrain module may be imported inside a function: the CLI loads each
+#: command's analyses when that command runs; the gear and mesh kinds load the
+#: geometry only for a component with design data; the registry scans the installed
+#: kinds on first use. Everywhere else imports sit at the top (docs/theory.md,
+#: Architecture).
+DEFERRED_ALLOWED = {
+    "geartrain.cli",
+    "geartrain.components.gear",
+    "geartrain.components.mesh",
+    "geartrain.components",
+}
+
+
+def test_deferred_imports_only_where_they_spare_a_heavy_load():
+    found = []
+    for p in FILES:
+        name = module_name(p)
+        if name in DEFERRED_ALLOWED:
+            continue
+        tree = ast.parse(p.read_text())
+        skip = _type_checking_lines(tree)
+        for fn in ast.walk(tree):
+            if not isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                continue
+            for node in ast.walk(fn):
+                if isinstance(node, ast.ImportFrom) and node.lineno not in skip:
+                    target = node.module or ""
+                    if node.level or target.startswith("geartrain"):
+                        found.append(f"{name}:{node.lineno} {ast.unparse(node)}")
+    assert not found, found

@@ -81,8 +81,11 @@ from geartrain.analysis.speed_modes import solve_at, speed_frequencies, speed_pr
 from geartrain.errors import ParameterError, TopologyError
 from geartrain.numeric.assembly import assemble, frozen
 from geartrain.numeric.energy import deflection_energies
+from geartrain.quantities.memory import require
 from geartrain.quantities.order_tables import TORQUE_ORDERS
+from geartrain.quantities.progress import stage
 from geartrain.quantities.speeds import Sweep, check_rpm
+from geartrain.quantities.validation import shown
 
 if TYPE_CHECKING:
     from geartrain.model.train import GearTrain
@@ -369,8 +372,6 @@ def check_orders(orders) -> tuple[int, ...]:
         if int(k) <= 0:
             raise ParameterError(f"orders must be > 0, got {k!r}")
         if int(k) > MAX_ORDER:
-            from geartrain.quantities.validation import shown
-
             raise ParameterError(f"orders must be at most {MAX_ORDER:,}, got {shown(int(k))}")
         out.append(int(k))
     return tuple(dict.fromkeys(out))
@@ -614,7 +615,6 @@ def campbell(
         )
 
     freqs = np.asarray(modes.frequencies_hz, dtype=float)
-    from geartrain.quantities.memory import require
 
     # the frequencies of every mode at every speed, a few copies; at speed, a complex
     # eigenproblem of the state (2 N) per speed, solved a block of speeds at a time
@@ -719,7 +719,6 @@ def _curve_crossings(problem, lines, flexible, labels, n, nat, mesh_share, body_
                 found.append((li, r, float(n[k] + t * (n[k + 1] - n[k]))))
             if d[-1] == 0:
                 found.append((li, r, float(n[-1])))
-    from geartrain.quantities.progress import stage
 
     speeds = sorted({c[2] for c in found})
     size = 2 * problem.Kt.shape[-1]

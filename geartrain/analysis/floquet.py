@@ -57,6 +57,8 @@ from geartrain.analysis.damping import ElementDamping, ModalDamping, resolve
 from geartrain.analysis.modes import solve_modes
 from geartrain.errors import GearTrainError, ParameterError, ResourceError, warn
 from geartrain.numeric.parametric import cycles_per_revolution
+from geartrain.quantities.memory import require
+from geartrain.quantities.progress import stage
 
 #: Eigenvector matrices better conditioned than this give the exponentials directly.
 MAX_COND = 1e8
@@ -402,7 +404,6 @@ def _sorted_multipliers(Phi: np.ndarray) -> np.ndarray:
 def _require(variants: int, K: int, S: int, d: int, what: str) -> None:
     """Refuse before allocating a monodromy product that would not fit in memory: the
     exponentials (variants x K x S x d, complex) and three (S, d, d) complex products."""
-    from geartrain.quantities.memory import require
 
     nbytes = 16.0 * variants * (K * S * d + K * d * d * 3 + 3 * S * d * d)
     require(
@@ -446,7 +447,6 @@ def floquet(
         A smooth stiffness whose multipliers do not settle to ``tol`` within
         ``max_steps`` steps.
     """
-    from geartrain.quantities.progress import stage
 
     T = 60.0 / (period.per_revolution * np.asarray(speeds_rpm, dtype=float))
     pieces = [switch_pieces(P, period) for P in P_list]

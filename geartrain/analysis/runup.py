@@ -86,6 +86,7 @@ from geartrain.analysis.results import Result
 from geartrain.components import input_role
 from geartrain.errors import ParameterError, TopologyError
 from geartrain.numeric.assembly import element_groups, frozen
+from geartrain.quantities.memory import require
 from geartrain.quantities.order_tables import RUNOUT, TORQUE_ORDERS, complex_terms
 from geartrain.quantities.speeds import Sweep, check_rpm
 from geartrain.quantities.units import unit_of
@@ -576,7 +577,6 @@ def runup(
     bearings = list(dict.fromkeys(c for k, c, _ in analysis.outputs if k == "bearing_force"))
     if not isinstance(time_varying, (bool, np.bool_)):
         raise ParameterError(f"runup: time_varying must be True or False, got {time_varying!r}")
-    from geartrain.quantities.memory import require
 
     # per speed and order: the complex response of every output and DOF, a few copies
     n_out = len(analysis.outputs)

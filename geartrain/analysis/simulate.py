@@ -87,8 +87,10 @@ from geartrain.numeric.assembly import frozen
 from geartrain.numeric.kinematics import speeds
 from geartrain.numeric.parametric import VARIATION, parametric
 from geartrain.quantities import values as quantities
+from geartrain.quantities.memory import require
+from geartrain.quantities.progress import stage
 from geartrain.quantities.speeds import check_rpm
-from geartrain.quantities.validation import check_number
+from geartrain.quantities.validation import check_number, shown
 
 #: Fewest steps per period of the highest mode of the mean system (period error
 #: ``pi^2 / (3 N^2)``, 9 % at 6) accepted without ``allow_coarse``.
@@ -422,8 +424,6 @@ class _Model:
             or not isinstance(steps_per_period, numbers.Integral)
             or not 2 <= steps_per_period <= MAX_STEPS
         ):
-            from geartrain.quantities.validation import shown
-
             raise ParameterError(
                 f"{_where(self.train)}: steps_per_period must be an integer in 2 ... "
                 f"{MAX_STEPS:,}, got {shown(steps_per_period)}"
@@ -1077,7 +1077,6 @@ def _one(model: _Model, rpm, hz, f_ref, N, n_steps, transient, initial) -> Simul
     dt = 1.0 / (f_ref * N)
     if transient is None:
         transient = math.floor(n_steps / N / 2) * N * dt
-    from geartrain.quantities.progress import stage
 
     work = float(n_steps) * model.n**2 * 4
     stage("simulate", f"{n_steps} steps of {dt:.3g} s, {model.n} coordinates", work)
@@ -1125,7 +1124,6 @@ MAX_OUTPUT = 1e150
 def _require_memory(model: _Model, n_steps: int, duration: float) -> None:
     """Refuse, before allocating, a run whose time series do not fit in memory: the
     motion (q, v, a), the inputs and their rates, and the outputs, per step."""
-    from geartrain.quantities.memory import require
 
     # twice the arrays kept: the integration's and the spectra's temporaries
     per_step = 2 * (3 * model.n + 2 * len(model.u_static) + 2 * len(model.outputs) + 4)

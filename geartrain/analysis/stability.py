@@ -43,7 +43,7 @@ from geartrain.errors import ParameterError
 from geartrain.numeric.assembly import frozen
 from geartrain.numeric.parametric import VARIATION, cycles_per_revolution, parametric
 from geartrain.quantities.speeds import check_rpm
-from geartrain.quantities.validation import check_number
+from geartrain.quantities.validation import check_number, shown
 from geartrain.quantities.variation import parse_variation, variation_of
 
 if TYPE_CHECKING:
@@ -424,7 +424,6 @@ MAX_CYCLES = 100_000
 
 
 def _whole(name: str, value, minimum: int, maximum: int) -> int:
-    from geartrain.quantities.validation import shown
 
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
         raise ParameterError(

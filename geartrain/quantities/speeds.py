@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from geartrain.errors import ParameterError
-from geartrain.quantities.validation import check_number
+from geartrain.quantities.validation import check_number, shown
 
 #: The most speeds an analysis takes (a sweep's points, an array's length): finer than
 #: any curve needs; what a sweep's memory estimate is then checked against.
@@ -34,7 +34,6 @@ MAX_RPM = 1e7
 
 
 def _shown(value) -> str:
-    from geartrain.quantities.validation import shown
 
     return shown(value)
 
