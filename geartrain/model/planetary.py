@@ -29,6 +29,14 @@ then equal. ``../shared/spec/wave2.md`` writes ``+Z_r``: the sense of a ring tur
 with the sun.) The phase between a planet's own sun and ring meshes depends on its
 tooth geometry and is taken as 0.
 
+With design data (teeth, ``module`` and ``face_width`` on the sun, ring and planet;
+``docs/planetary.md``, *From design data*) the gears derive their radii, masses and
+inertias as any gear does; the builder derives the carrier radius (the sun-planet
+zero-backlash centre distance, ISO 21771), each mesh's pressure angle (the working one
+there) and passes that centre distance to ``stiffness = "iso6336"`` meshes; it refuses
+teeth that cannot be assembled at the planet angles (``(Z_s + Z_r) psi_n / 2 pi``
+whole) and a ring mesh that needs another centre distance than the sun mesh.
+
 Bodies are named ``<set>.sun``, ``<set>.ring``, ``<set>.carrier``, ``<set>.p1`` ...;
 elements ``<set>.sun-p1`` (sun mesh), ``<set>.ring-p1`` (ring mesh), ``<set>.pin1``,
 and the supports after their body (``<set>.sun``, ``<set>.sun.torsion``).
@@ -44,25 +52,39 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from geartrain.components.gear import BLANK_KEYS, DESIGN_KEYS
+from geartrain.components.mesh import CENTRE_SLACK, ISO6336
 from geartrain.errors import GearTrainError, ParameterError, TopologyError
+from geartrain.quantities import values as quantities
 from geartrain.quantities.validation import check_name, check_number
 
 if TYPE_CHECKING:
     from geartrain.model.train import GearTrain
 
+#: The design data a set's gears take (a gear's, :mod:`geartrain.components.gear`,
+#: without ``position``: the set places its members itself).
+GEAR_DESIGN_KEYS = tuple(k for k in DESIGN_KEYS if k != "position")
+#: The design data a set's table may give once for its sun, ring and planets alike
+#: (a part's own value overrides it): gears that mesh share their basic rack.
+SHARED_DESIGN_KEYS = ("module", "face_width", "pressure_angle", "helix_angle")
 #: The parts of a set and the keys each takes (besides the body kind's fields).
 CENTRAL = ("sun", "ring", "carrier")
 PART_KEYS = {
-    "sun": ("mass", "inertia", "base_radius", "bearing", "torsion", "teeth"),
-    "ring": ("mass", "inertia", "base_radius", "bearing", "torsion", "teeth"),
+    "sun": ("mass", "inertia", "base_radius", "bearing", "torsion", "teeth")
+    + GEAR_DESIGN_KEYS
+    + BLANK_KEYS,
+    "ring": ("mass", "inertia", "base_radius", "bearing", "torsion", "teeth")
+    + GEAR_DESIGN_KEYS
+    + ("outer_diameter", "internal"),
     "carrier": ("mass", "inertia", "radius", "bearing", "torsion"),
-    "planet": ("mass", "inertia", "base_radius", "pin", "teeth"),
+    "planet": ("mass", "inertia", "base_radius", "pin", "teeth") + GEAR_DESIGN_KEYS + BLANK_KEYS,
 }
+GEARS = ("sun", "ring", "planet")
 MESH_KEYS = ("stiffness", "pressure_angle", "ste", "friction", "damping", "arm_driver",
-             "arm_driven")  # fmt: skip
+             "arm_driven", "load")  # fmt: skip
 PIN_KEYS = ("kr", "kt", "cr", "ct")
 #: The keys of a set's table in a train file (``[planetary.s1]``).
-SET_KEYS = ("planets", "angles") + tuple(PART_KEYS) + ("sun_mesh", "ring_mesh")
+SET_KEYS = ("planets", "angles") + tuple(PART_KEYS) + ("sun_mesh", "ring_mesh") + SHARED_DESIGN_KEYS
 KIND_OF = {"sun": "gear", "ring": "ring", "carrier": "carrier", "planet": "gear"}
 
 
@@ -149,9 +171,10 @@ def _angles(where: str, planets: Any, angles: Any) -> list[float]:
     return out
 
 
-def _check_spacing(angles: list[float], r_c: float, r_p: float) -> None:
+def _check_spacing(angles: list[float], r_c: float, r_p: float, what: str = "base") -> None:
     """Neighbouring planets must not overlap: their centres, on the pin circle, at
-    least two planet base radii apart."""
+    least two planet base radii (``what = "tip"``: tip radii, the neighbour condition of
+    a designed set) apart."""
     order = sorted(range(len(angles)), key=lambda i: angles[i] % 360.0)
     for a, b in zip(order, order[1:] + order[:1]):
         gap = (angles[b] - angles[a]) % 360.0 or (360.0 if len(angles) == 1 else 0.0)
@@ -160,8 +183,124 @@ def _check_spacing(angles: list[float], r_c: float, r_p: float) -> None:
             raise TopologyError(
                 f"angles: planets p{a + 1} ({angles[a]:g}°) and p{b + 1} "
                 f"({angles[b]:g}°) overlap: their centres are {chord:.4g} apart on the pin "
-                f"circle of radius {r_c:g}, less than two planet base radii ({2 * r_p:g})"
+                f"circle of radius {r_c:g}, less than two planet {what} radii ({2 * r_p:g})"
             )
+
+
+def _check_assembly(where: str, z_sun: int, z_ring: int, angles: list[float]) -> None:
+    """The assembly condition of a simple planetary set: planet ``n`` at ``psi_n`` fits
+    the teeth of the sun and the ring only if ``(Z_s + Z_r) psi_n / 360°`` is a whole
+    number; for ``N`` equally spaced planets, ``(Z_s + Z_r) / N`` whole (Müller,
+    *Epicyclic Drive Trains*, 1982; Parker & Lin 2004, whose mesh phases
+    ``Z_s psi_n / 2 pi`` and ``-Z_r psi_n / 2 pi`` then differ by a whole number)."""
+    total = z_sun + z_ring
+    n = len(angles)
+    spaced = all(
+        abs((a - 360.0 * i / n + 180.0) % 360.0 - 180.0) < 1e-9 for i, a in enumerate(angles)
+    )
+    if spaced and total % n:
+        raise TopologyError(
+            f"teeth: {n} equally spaced planets need (z_sun + z_ring) / {n} whole, "
+            f"got ({z_sun} + {z_ring}) / {n} = {total / n:g}: the planets cannot be assembled"
+        )
+    for i, a in enumerate(angles):
+        k = total * a / 360.0
+        if abs(k - round(k)) > 1e-9:
+            raise TopologyError(
+                f"angles[{i}] = {a:g}°: planet p{i + 1} fits the teeth only where "
+                f"(z_sun + z_ring) psi / 360° is whole, got {k:.6g} (z_sun + z_ring = {total}: "
+                f"angles must be multiples of {360.0 / total:.6g}°)"
+            )
+
+
+def _designed(where: str, probe: GearTrain, names: dict[str, str], psi: list[float]) -> dict:
+    """The geometry of a set whose sun, ring and planet have design data (SI): the
+    carrier radius (the sun-planet zero-backlash centre distance, at which the ring mesh
+    runs too) and the working transverse pressure angles of both meshes there, after
+    the checks that the three gears can form the set."""
+    from geartrain.components.gear import DESIGN_DEFAULTS
+    from geartrain.geometry import involute
+
+    d, z = {}, {}
+    for part, body in names.items():
+        data = probe.design_data(body)
+        teeth = probe.body(body)["teeth"]
+        missing = [k for k in ("module", "face_width") if k not in data]
+        if not teeth:
+            missing.insert(0, "teeth")
+        if missing:
+            raise ParameterError(
+                f"{part}: a set built from design data needs them on the sun, the "
+                f"ring and the planet: {part} has no {', '.join(missing)}"
+            )
+        d[part] = {**DESIGN_DEFAULTS, **data}
+        z[part] = int(teeth)
+    for key in ("module", "pressure_angle", "helix_angle"):
+        for part in ("ring", "planet"):
+            if not math.isclose(d[part][key], d["sun"][key], rel_tol=1e-12):
+                raise ParameterError(
+                    f"{part}.{key} = {d[part][key]:g} differs from the sun's "
+                    f"{d['sun'][key]:g}: the gears of a set share their basic rack"
+                )
+    m, alpha, beta = d["sun"]["module"], d["sun"]["pressure_angle"], d["sun"]["helix_angle"]
+    zs, zr, zp = z["sun"], z["ring"], z["planet"]
+    xs, xr, xp = d["sun"]["shift"], d["ring"]["shift"], d["planet"]["shift"]
+    _check_assembly(where, zs, zr, psi)
+    a_sun = abs(float(involute.center_distance((zs, zp), m, (xs, xp), alpha, beta)))
+    a_ring = abs(float(involute.center_distance((zp, -zr), m, (xp, xr), alpha, beta)))
+    if abs(a_ring - a_sun) > CENTRE_SLACK * m:
+        raise TopologyError(
+            f"ring.teeth: the planets cannot mesh with the sun and the ring at once: "
+            f"the sun mesh runs without backlash at {a_sun:.6g} m, the ring mesh at "
+            f"{a_ring:.6g} m, {abs(a_ring - a_sun) / m:.3g} modules apart (more than "
+            f"{CENTRE_SLACK:g}); "
+            + (
+                f"without shifts z_ring = z_sun + 2 z_planet = {zs + 2 * zp}, got {zr}"
+                if xs == xr == xp == 0
+                else "choose the shifts so that both meet at one centre distance"
+            )
+        )
+    try:
+        alpha_sun = float(involute.working_pressure_angle((zs, zp), m, a_sun, alpha, beta))
+        alpha_ring = float(involute.working_pressure_angle((zp, -zr), m, a_sun, alpha, beta))
+    except ParameterError as err:
+        raise ParameterError(f"ring_mesh: {err}") from None
+    tip = probe.derived(names["planet"])["tip_diameter"] / 2
+    _check_spacing(psi, a_sun, tip, "tip")
+    return {"radius": a_sun, "sun_mesh": alpha_sun, "ring_mesh": alpha_ring}
+
+
+def _derive_geometry(where, train, scratch, built, planet_fields, psi, carrier, alpha, meshes):
+    """A designed set's carrier ``radius`` (into ``carrier``, the carrier's fields),
+    the meshes' ``center_distance`` for ``stiffness = "iso6336"`` (into ``meshes``) and
+    the meshes' pressure angles (returned), each checked against a value given."""
+    probe = scratch.copy()  # the planet, built once to read what it derives
+    probe.add_body("gear", f"{built.name}.p1", **planet_fields)
+    names = {"sun": built.sun, "ring": built.ring, "planet": f"{built.name}.p1"}
+    geo = _designed(where, probe, names, psi)
+    r_c = quantities.from_si(geo["radius"], "length", train.units)
+    given = carrier.get("radius")
+    if given is None:
+        carrier["radius"] = r_c
+    else:
+        given = check_number("carrier", "radius", given)
+        if not math.isclose(given, r_c, rel_tol=1e-9):
+            raise ParameterError(
+                f"carrier.radius = {given:.9g} disagrees with the sun-planet centre "
+                f"distance of the design data, {r_c:.9g}; give one or the other"
+            )
+    out = {}
+    for part in ("sun_mesh", "ring_mesh"):
+        a = geo[part]
+        if part in alpha and abs(alpha[part] - a) > 1e-6:
+            raise ParameterError(
+                f"{part}.pressure_angle = {alpha[part]:.9g} disagrees with the "
+                f"working pressure angle of the design data, {a:.9g}°; give one or the other"
+            )
+        out[part] = a
+        if meshes[part].get("stiffness") == ISO6336:
+            meshes[part].setdefault("center_distance", r_c)
+    return out
 
 
 def _phase(teeth: int, psi_deg: float) -> float:
@@ -185,6 +324,10 @@ def add_planetary(
     sun_mesh: Mapping | None = None,
     ring_mesh: Mapping | None = None,
     angles: Sequence[float] | None = None,
+    module: Any = None,
+    face_width: Any = None,
+    pressure_angle: Any = None,
+    helix_angle: Any = None,
 ) -> PlanetarySet:
     """Add a planetary set ``name`` to ``train``: see the module docstring.
 
@@ -212,6 +355,15 @@ def add_planetary(
         ``friction``, ``damping``, ``arm_driver``, ``arm_driven``.
     angles : list of float, optional
         Planet angles in degrees.
+    module, face_width, pressure_angle, helix_angle : optional
+        Design data shared by the sun, the ring and the planet (a part's own value
+        overrides it). With design data (``module``, ``face_width`` and ``teeth`` on the
+        three gears, and any other key of a gear's: ``shift``, ``bore``, ``material``
+        ...; a ring's ``outer_diameter``) the gears derive their base radii, masses and
+        inertias, the carrier its ``radius`` (the sun-planet zero-backlash centre
+        distance), each mesh its ``pressure_angle`` (the working pressure angle there)
+        and, with ``stiffness = "iso6336"``, its stiffness at that centre distance
+        (``docs/planetary.md``).
 
     Returns
     -------
@@ -220,7 +372,9 @@ def add_planetary(
     Raises
     ------
     ParameterError, TopologyError
-        Naming the set and the field, before anything is added to the train.
+        Naming the set and the field, before anything is added to the train: also a
+        designed set whose teeth cannot be assembled at its planet angles, or whose ring
+        and sun meshes need different centre distances.
     """
     check_name("planetary set", name)
     where = f"planetary {name!r}"
@@ -235,8 +389,15 @@ def add_planetary(
         "ring_mesh": _table(where, "ring_mesh", ring_mesh, MESH_KEYS),
     }
     psi = _angles(where, planets, angles)
+    shared = {"module": module, "face_width": face_width, "pressure_angle": pressure_angle,
+              "helix_angle": helix_angle}  # fmt: skip
+    for part in GEARS:
+        for key, value in shared.items():
+            if value is not None:
+                specs[part].setdefault(key, value)
+    designed = any(set(specs[p]) & set(GEAR_DESIGN_KEYS + BLANK_KEYS) for p in GEARS)
     for part in ("sun_mesh", "ring_mesh"):
-        if "pressure_angle" not in meshes[part]:
+        if "pressure_angle" not in meshes[part] and not designed:
             raise ParameterError(f"{where}: {part}: missing required field 'pressure_angle'")
     pin = specs["planet"].pop("pin", None)
     if pin is None:
@@ -251,6 +412,7 @@ def add_planetary(
             strict=False,
         )  # fmt: skip
         for p in meshes
+        if "pressure_angle" in meshes[p]
     }
     for p, a in alpha.items():
         if not a < 90.0:
@@ -261,17 +423,20 @@ def add_planetary(
     scratch = train.copy()
     built = PlanetarySet(name, f"{name}.sun", f"{name}.ring", f"{name}.carrier")
     try:
+        planet_fields = dict(specs["planet"])
         for part in CENTRAL:
             spec = dict(specs[part])
             inline = {k: spec.pop(k) for k in ("bearing", "torsion") if k in spec}
+            if part == "carrier" and designed:
+                alpha |= _derive_geometry(where, train, scratch, built, planet_fields, psi,
+                                          spec, alpha, meshes)  # fmt: skip
             scratch.add_body(KIND_OF[part], f"{name}.{part}", inline=inline, **spec)
         r_c = scratch.body(built.carrier)["radius"]
-        planet_fields = dict(specs["planet"])
         for n in range(1, len(psi) + 1):
             p = f"{name}.p{n}"
             scratch.add_body("gear", p, **planet_fields)
             built.planets.append(p)
-            if n == 1:  # its fields checked: the spacing, before N bodies are built
+            if n == 1 and not designed:  # its fields checked: the spacing, before N bodies
                 _check_spacing(psi, r_c, scratch.body(p)["base_radius"])
         # the teeth are the bodies' own field (validated there: 0 is "not given")
         teeth = {
