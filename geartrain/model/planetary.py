@@ -52,7 +52,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from geartrain.components.gear import BLANK_KEYS, DESIGN_KEYS
+from geartrain.components.gear import BLANK_KEYS, DESIGN_DEFAULTS, DESIGN_KEYS
 from geartrain.components.mesh import CENTRE_SLACK, ISO6336
 from geartrain.errors import GearTrainError, ParameterError, TopologyError
 from geartrain.quantities import values as quantities
@@ -218,7 +218,7 @@ def _designed(where: str, probe: GearTrain, names: dict[str, str], psi: list[flo
     carrier radius (the sun-planet zero-backlash centre distance, at which the ring mesh
     runs too) and the working transverse pressure angles of both meshes there, after
     the checks that the three gears can form the set."""
-    from geartrain.components.gear import DESIGN_DEFAULTS
+    # deferred like the gear and mesh kinds' geometry: only design data need it
     from geartrain.geometry import involute
 
     d, z = {}, {}
