@@ -348,6 +348,11 @@ class CampbellResult(Result):
         }
 
 
+#: The highest mesh order a line or a run-up excites (a tooth-mesh harmonic past a few
+#: dozen carries nothing a model of mesh stiffness resolves).
+MAX_ORDER = 1000
+
+
 def check_orders(orders) -> tuple[int, ...]:
     """Mesh orders: positive whole numbers (field ``orders``)."""
     if isinstance(orders, (int, np.integer)) and not isinstance(orders, bool):
@@ -363,6 +368,10 @@ def check_orders(orders) -> tuple[int, ...]:
             raise ParameterError(f"orders must be whole numbers, got {k!r}")
         if int(k) <= 0:
             raise ParameterError(f"orders must be > 0, got {k!r}")
+        if int(k) > MAX_ORDER:
+            from geartrain.quantities.validation import shown
+
+            raise ParameterError(f"orders must be at most {MAX_ORDER:,}, got {shown(int(k))}")
         out.append(int(k))
     return tuple(dict.fromkeys(out))
 
@@ -605,6 +614,15 @@ def campbell(
         )
 
     freqs = np.asarray(modes.frequencies_hz, dtype=float)
+    from geartrain.quantities.memory import require
+
+    # the frequencies of every mode at every speed, a few copies; at speed, a complex
+    # eigenproblem of the state (2 N) per speed, solved a block of speeds at a time
+    require(
+        8.0 * len(speeds_rpm) * n_modes * (4 + len(lines)),
+        f"campbell: {len(speeds_rpm)} speeds x {n_modes} modes x {len(lines)} lines",
+        "ask for fewer speeds (rpm points) or fewer orders",
+    )
     if gyroscopic:
         nat = speed_frequencies(problem, speeds_rpm)
     else:
@@ -701,8 +719,17 @@ def _curve_crossings(problem, lines, flexible, labels, n, nat, mesh_share, body_
                 found.append((li, r, float(n[k] + t * (n[k + 1] - n[k]))))
             if d[-1] == 0:
                 found.append((li, r, float(n[-1])))
+    from geartrain.quantities.progress import stage
+
+    speeds = sorted({c[2] for c in found})
+    size = 2 * problem.Kt.shape[-1]
+    stage(
+        "campbell",
+        f"{len(found)} crossings: the modes at {len(speeds)} speeds (turning frame)",
+        work=30.0 * len(speeds) * size**3,
+    )
     at: dict[float, tuple] = {}
-    for rpm in sorted({c[2] for c in found}):
+    for rpm in speeds:
         m = solve_at(problem, rpm)
         shares = _strain_shares(problem.system, m)
         at[rpm] = (m, shares)

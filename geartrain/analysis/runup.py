@@ -576,6 +576,15 @@ def runup(
     bearings = list(dict.fromkeys(c for k, c, _ in analysis.outputs if k == "bearing_force"))
     if not isinstance(time_varying, (bool, np.bool_)):
         raise ParameterError(f"runup: time_varying must be True or False, got {time_varying!r}")
+    from geartrain.quantities.memory import require
+
+    # per speed and order: the complex response of every output and DOF, a few copies
+    n_out = len(analysis.outputs)
+    require(
+        16.0 * 4 * n * len(orders) * (n_out + len(train.dofs)),
+        f"runup: {n} speeds x {len(orders)} orders x {n_out} outputs",
+        "ask for fewer speeds (rpm points) or fewer orders",
+    )
     if time_varying:  # the periodic state of the time-varying train at every speed
         if analysis.frame is not None and analysis.frame.turning:
             raise ParameterError(
@@ -648,12 +657,17 @@ def runup(
     def superpose(attr, names):
         out = {}
         for c in names:
+            # squares of amplitudes scaled by the largest, so that an amplitude past
+            # 1e154 (an STE of 1e200) is summed without overflowing: the same sum
+            parts = [(comp, np.abs(getattr(comp, attr)[c])) for comp in components]
+            scale = max((float(np.max(a, initial=0.0)) for _, a in parts), default=0.0)
+            scale = scale if 0.0 < scale < np.inf else 1.0
             per = {k: np.zeros(n) for k in orders}
-            for comp in components:
+            for comp, a in parts:
                 key = comp.order if comp.kind == "mesh" else comp.name
-                per[key] = per.get(key, 0.0) + getattr(comp, attr)[c] ** 2
-            total = np.sqrt(sum(per.values()))
-            out[c] = {**{k: np.sqrt(v) for k, v in per.items()}, "total": total}
+                per[key] = per.get(key, 0.0) + (a / scale) ** 2
+            total = np.sqrt(sum(per.values())) * scale
+            out[c] = {**{k: np.sqrt(v) * scale for k, v in per.items()}, "total": total}
         return out
 
     mesh_force = superpose("mesh_force", mesh_names)
@@ -662,12 +676,12 @@ def runup(
     for b in bearings:  # each part's total: the power sum over every component
         names = list(dict.fromkeys(p for c in components for p in c.bearing_parts.get(b, {})))
         parts[b] = {
-            p: np.sqrt(
-                sum(
-                    c.bearing_parts[b][p] ** 2
+            p: _power_sum(
+                [
+                    np.abs(c.bearing_parts[b][p])
                     for c in components
                     if p in c.bearing_parts.get(b, {})
-                )
+                ]
             )
             for p in names
         }
@@ -689,3 +703,11 @@ def runup(
         untoothed=untoothed,
         bearing_parts=parts,
     )
+
+
+def _power_sum(amplitudes: list) -> np.ndarray:
+    """``sqrt(sum a_k^2)`` of non-negative arrays, scaled by the largest so that an
+    amplitude past 1e154 (an STE of 1e200) does not overflow its square."""
+    scale = max((float(np.max(a, initial=0.0)) for a in amplitudes), default=0.0)
+    scale = scale if 0.0 < scale < np.inf else 1.0
+    return np.sqrt(sum((a / scale) ** 2 for a in amplitudes)) * scale

@@ -420,11 +420,13 @@ class _Model:
         if (
             isinstance(steps_per_period, bool)
             or not isinstance(steps_per_period, numbers.Integral)
-            or steps_per_period < 2
+            or not 2 <= steps_per_period <= MAX_STEPS
         ):
+            from geartrain.quantities.validation import shown
+
             raise ParameterError(
-                f"{_where(self.train)}: steps_per_period must be an integer >= 2, got "
-                f"{steps_per_period!r}"
+                f"{_where(self.train)}: steps_per_period must be an integer in 2 ... "
+                f"{MAX_STEPS:,}, got {shown(steps_per_period)}"
             )
         N = int(steps_per_period)
         if N < need and not allow_coarse:
@@ -1041,20 +1043,33 @@ def _run(
     (:func:`_converge`)."""
     hz, f_ref = model.frequencies(rpm)
     N = model.steps(f_ref, steps_per_period, allow_coarse)
-    n_steps = _check_steps(model, max(1, int(round(duration * f_ref * N))))
+    n_steps = _check_steps(model, duration * f_ref * N)
+    if steps_per_period is None and N > DEFAULT_STEPS and n_steps > MAX_AUTO_STEPS:
+        # the step is set by the highest mode, not asked for: a very stiff element (a
+        # bearing of 1e18) would make minutes of work out of a few periods, unasked
+        raise ResourceError(
+            f"{_where(model.train)}: the highest mode, {model.f_max:.4g} Hz, needs "
+            f"{N:,} steps per mesh period ({MIN_STEPS_PER_MODE} per period of that mode): "
+            f"{n_steps:,} steps for duration = {duration:g} s, more than the "
+            f"{MAX_AUTO_STEPS:,} taken unasked; check the train's stiffest element, or "
+            "give steps_per_period (--steps) and allow_coarse"
+        )
+    _require_memory(model, n_steps, duration)
     if steps_per_period is None and rtol is not None:
         return _converge(model, rpm, hz, f_ref, N, n_steps, transient, initial, rtol)
     return _one(model, rpm, hz, f_ref, N, n_steps, transient, initial)
 
 
-def _check_steps(model: _Model, n_steps: int) -> int:
-    if n_steps > MAX_STEPS or n_steps * model.n > MAX_VALUES:
+def _check_steps(model: _Model, steps: float) -> int:
+    """``steps`` (a float: a duration of 1e300 s is refused, never printed whole) as a
+    whole number of steps, within the limits."""
+    if steps > MAX_STEPS or steps * model.n > MAX_VALUES:
         raise ResourceError(
-            f"{_where(model.train)}: {n_steps} steps of {model.n} coordinates exceed the "
-            f"limit ({MAX_STEPS} steps, {MAX_VALUES} values): simulate less time, fewer "
+            f"{_where(model.train)}: {float(steps):.3g} steps of {model.n} coordinates exceed "
+            f"the limit ({MAX_STEPS} steps, {MAX_VALUES} values): simulate less time, fewer "
             "steps per period or a looser rtol"
         )
-    return n_steps
+    return max(1, int(round(steps)))
 
 
 def _one(model: _Model, rpm, hz, f_ref, N, n_steps, transient, initial) -> Simulation:
@@ -1062,11 +1077,17 @@ def _one(model: _Model, rpm, hz, f_ref, N, n_steps, transient, initial) -> Simul
     dt = 1.0 / (f_ref * N)
     if transient is None:
         transient = math.floor(n_steps / N / 2) * N * dt
+    from geartrain.quantities.progress import stage
+
+    work = float(n_steps) * model.n**2 * 4
+    stage("simulate", f"{n_steps} steps of {dt:.3g} s, {model.n} coordinates", work)
     t = np.arange(n_steps + 1) * dt
     u, ud = _inputs(model, hz, f_ref, t)
     offset = _steady(model, hz, f_ref) if initial is None else None
     q, v, a, states, unresolved = _integrate(model, hz, t, u, ud, initial, offset)
+    stage("simulate", "forces from the motion", work)
     y, contact = _recover(model, hz, t, u, ud, q, v, states)
+    _check_finite(model, y)
     return Simulation(
         model.train.name,
         model.input,
@@ -1089,6 +1110,51 @@ def _one(model: _Model, rpm, hz, f_ref, N, n_steps, transient, initial) -> Simul
         a=a,
         runs=(N,),
         reaction=dict(model.reaction),
+    )
+
+
+#: The most steps a simulation takes where the highest mode, not the caller, sets the
+#: step (``steps_per_period`` not given and above :data:`DEFAULT_STEPS`).
+MAX_AUTO_STEPS = 1_000_000
+
+#: The largest output a simulation returns (any unit system): beyond it the squares
+#: in its RMS values and spectra overflow a double.
+MAX_OUTPUT = 1e150
+
+
+def _require_memory(model: _Model, n_steps: int, duration: float) -> None:
+    """Refuse, before allocating, a run whose time series do not fit in memory: the
+    motion (q, v, a), the inputs and their rates, and the outputs, per step."""
+    from geartrain.quantities.memory import require
+
+    # twice the arrays kept: the integration's and the spectra's temporaries
+    per_step = 2 * (3 * model.n + 2 * len(model.u_static) + 2 * len(model.outputs) + 4)
+    require(
+        8.0 * (n_steps + 1) * per_step,
+        f"{_where(model.train)}: duration = {duration:g} s ({n_steps} steps of {model.n} "
+        "coordinates)",
+        "simulate less time (duration) or fewer steps per period",
+    )
+
+
+def _check_finite(model: _Model, y: np.ndarray) -> None:
+    """Refuse a response beyond the floating-point range (a load of 1e300): named by
+    its inputs, never printed as ``inf``."""
+    with np.errstate(all="ignore"):
+        top = float(np.max(np.abs(y), initial=0.0))
+    if math.isfinite(top) and top <= MAX_OUTPUT:
+        return
+    zeta = np.asarray(getattr(model.damping, "zeta", 0.0), dtype=float)
+    if zeta.size and np.max(zeta) > 1e3:
+        raise ParameterError(
+            f"{_where(model.train)}: damping = {float(np.max(zeta))!r} (a modal damping "
+            "ratio) is beyond any physical damping: the integration does not stay finite; "
+            "give a ratio well below 1"
+        )
+    raise ParameterError(
+        f"{_where(model.train)}: the response reaches {top:.3g}, beyond what can be "
+        f"computed with (> {MAX_OUTPUT:g}: its squares overflow); the load or the "
+        "excitation is out of range: check load, backlash and the meshes' ste"
     )
 
 

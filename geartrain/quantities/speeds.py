@@ -24,6 +24,20 @@ import numpy as np
 from geartrain.errors import ParameterError
 from geartrain.quantities.validation import check_number
 
+#: The most speeds an analysis takes (a sweep's points, an array's length): finer than
+#: any curve needs; what a sweep's memory estimate is then checked against.
+MAX_SPEEDS = 1_000_000
+#: The highest input speed, rpm, in magnitude: a hundred times the fastest gear drives
+#: (some 100,000 rpm); far beyond, the turning frame's centripetal and gyroscopic terms
+#: swamp the stiffness and the eigenproblems lose every digit (or overflow).
+MAX_RPM = 1e7
+
+
+def _shown(value) -> str:
+    from geartrain.quantities.validation import shown
+
+    return shown(value)
+
 
 def _real(value) -> bool:
     return isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
@@ -77,7 +91,17 @@ class Sweep:
             raise ParameterError(f"Sweep: rpm points must be a whole number, got {n!r}")
         if int(n) < 2:
             raise ParameterError(f"Sweep: rpm points must be at least 2, got {int(n)}")
+        if int(n) > MAX_SPEEDS:
+            raise ParameterError(
+                f"Sweep: rpm points must be at most {MAX_SPEEDS:,}, got {_shown(int(n))}"
+            )
         object.__setattr__(self, "points", int(n))
+        for name in ("start", "stop"):
+            if abs(getattr(self, name)) > MAX_RPM:
+                raise ParameterError(
+                    f"Sweep: rpm {name} must be at most {MAX_RPM:g} rpm in magnitude (beyond "
+                    f"any machine), got {getattr(self, name):g}"
+                )
         if not self.stop > self.start:
             raise ParameterError(
                 f"Sweep: rpm stop ({self.stop:g}) must be greater than rpm start ({self.start:g})"
@@ -148,7 +172,13 @@ def check_rpm(
                 f"sweep, got {rpm!r:.80}"
             )
 
-        return check_number(where, "rpm", rpm, minimum=minimum, strict=strict)
+        n = check_number(where, "rpm", rpm, minimum=minimum, strict=strict)
+        if abs(n) > MAX_RPM:
+            raise ParameterError(
+                f"{where}: rpm must be at most {MAX_RPM:g} in magnitude (beyond any "
+                f"machine), got {n!r}"
+            )
+        return n
     shape = "a number, an ascending list of speeds or gt.Sweep(start, stop, points)"
     if isinstance(rpm, Sweep):
         s, low, what = rpm.values, rpm.start, "rpm start"
@@ -166,8 +196,15 @@ def check_rpm(
         s = s.astype(float).reshape(-1)
         if s.size == 0:
             raise ParameterError(f"{where}: rpm is empty: give at least one speed")
+        if s.size > MAX_SPEEDS:
+            raise ParameterError(f"{where}: rpm holds {s.size:,} speeds, more than {MAX_SPEEDS:,}")
         if not np.all(np.isfinite(s)):
             raise ParameterError(f"{where}: rpm must be finite speeds, got {rpm!r:.80}")
+        if np.max(np.abs(s)) > MAX_RPM:
+            raise ParameterError(
+                f"{where}: every rpm must be at most {MAX_RPM:g} in magnitude (beyond any "
+                f"machine), got {np.max(np.abs(s)):g}"
+            )
         if np.any(np.diff(s) <= 0):
             raise ParameterError(
                 f"{where}: rpm must be speeds in ascending order, each once, got "
