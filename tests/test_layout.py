@@ -204,14 +204,16 @@ def test_the_core_names_no_kind():
 
 
 #: Where a geartrain module may be imported inside a function: the CLI loads each
-#: command's analyses when that command runs; the gear and mesh kinds load the
-#: geometry only for a component with design data; the registry scans the installed
+#: command's analyses when that command runs; the gear and mesh kinds and the planetary
+#: builder load the geometry only for a component with design data; the registry scans
+#: the installed
 #: kinds on first use. Everywhere else imports sit at the top (docs/theory.md,
 #: Architecture).
 DEFERRED_ALLOWED = {
     "geartrain.cli",
     "geartrain.components.gear",
     "geartrain.components.mesh",
+    "geartrain.model.planetary",
     "geartrain.components",
 }
 
