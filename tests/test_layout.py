@@ -206,9 +206,8 @@ def test_the_core_names_no_kind():
 #: Where a geartrain module may be imported inside a function: the CLI loads each
 #: command's analyses when that command runs; the gear and mesh kinds and the planetary
 #: builder load the geometry only for a component with design data; the registry scans
-#: the installed
-#: kinds on first use. Everywhere else imports sit at the top (docs/theory.md,
-#: Architecture).
+#: the installed kinds on first use. Everywhere else imports sit at the top
+#: (docs/theory.md, Architecture).
 DEFERRED_ALLOWED = {
     "geartrain.cli",
     "geartrain.components.gear",
