@@ -414,3 +414,22 @@ def test_a_runup_of_a_huge_ste_is_finite():
     big = gt.runup(t, input="p", rpm=gt.Sweep(100.0, 6000.0, 12), ste={1: 1e200, 2: 3e199})
     for m, per in ref.mesh_force.items():
         np.testing.assert_allclose(big.mesh_force[m]["total"], 1e206 * per["total"], rtol=1e-12)
+
+
+def test_runup_and_periodic_report_progress_per_stage(monkeypatch, capsys):
+    from geartrain.quantities import progress
+
+    monkeypatch.setattr(progress, "QUIET_BELOW", 0.0)
+    progress.enable(True)
+    try:
+        t = gt.load("examples/model_c_teeth.toml")
+        gt.runup(t, input="driver", rpm=gt.Sweep(500, 3000, 5), orders=(1, 2))
+        err = capsys.readouterr().err
+        assert "geartrain: runup: order 1 of" in err and "geartrain: runup: order 2 of" in err
+        v = gt.load("examples/spur_pair_varying.toml")
+        mesh = v.meshes[0]
+        v.set(mesh, "ste", 1e-6)
+        gt.periodic(v, input="p", rpm=1500.0, damping=0.02)
+        assert "geartrain: periodic:" in capsys.readouterr().err
+    finally:
+        progress.enable(False)

@@ -68,6 +68,7 @@ from geartrain.model.train import GearTrain
 from geartrain.numeric.assembly import assemble, frozen
 from geartrain.numeric.parametric import parametric
 from geartrain.quantities.memory import require
+from geartrain.quantities.progress import stage
 from geartrain.quantities.speeds import check_rpm
 
 #: Default relative change of the reported lines between ``H`` and ``2 H`` accepted.
@@ -938,6 +939,7 @@ def _every_line(system, input, rpm, f0, p, per_rpm, groups, top, harmonics, tol,
                     f"has not converged to tol = {tol:g} within {MAX_HARMONICS} harmonics "
                     f"(change {err:.3g}); give a looser tol or harmonics=..."
                 )
+            stage("periodic", f"{2 * H} harmonics at {rpm:g} rpm", _work(system, 2 * H))
             freq, Y = system.lines(rpm, f0, p, groups, 2 * H, 2 * H)
             err = _waveform_change(*lo, freq, Y, f0_hz, system.outputs, system.varying)
             H *= 2
@@ -967,6 +969,12 @@ def _every_line(system, input, rpm, f0, p, per_rpm, groups, top, harmonics, tol,
         system.train.units,
         list(system.varying),
     )
+
+
+def _work(system, H: int) -> float:
+    """A rough operation count of one balance with ``H`` harmonics (a dense solve of
+    the mesh deflections at every harmonic), for progress lines."""
+    return float(2 * H + 1) ** 3 * max(len(system.outputs), 1)
 
 
 def steady_state(
@@ -1031,6 +1039,7 @@ def steady_state(
                     f"has not converged to tol = {tol:g} within {MAX_HARMONICS} harmonics "
                     f"(change {err:.3g}); give a looser tol or harmonics=..."
                 )
+            stage("periodic", f"{2 * H} harmonics at {rpm:g} rpm", _work(system, 2 * H))
             freq, Y = system.lines(rpm, f0, p, groups, 2 * H, K_rep)
             err = _change(Y_lo, Y, system.outputs)
             H *= 2

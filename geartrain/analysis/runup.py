@@ -88,6 +88,7 @@ from geartrain.errors import ParameterError, TopologyError
 from geartrain.numeric.assembly import element_groups, frozen
 from geartrain.quantities.memory import require
 from geartrain.quantities.order_tables import RUNOUT, TORQUE_ORDERS, complex_terms
+from geartrain.quantities.progress import stage
 from geartrain.quantities.speeds import Sweep, check_rpm
 from geartrain.quantities.units import unit_of
 from geartrain.quantities.values import check_system, rescale
@@ -626,6 +627,12 @@ def runup(
             # nothing to solve: no STE on the group's meshes at this order
             silent = all(_zero(own[m], flat[m], series.get(m), k) for m in ms)
             if np.any(on) and not silent:
+                count = int(np.count_nonzero(on))
+                stage(
+                    "runup",
+                    f"order {k} of {mesh_name(ms)}: {count} speeds",
+                    float(count) * len(analysis.system.dofs) ** 2,
+                )
                 r = analysis.response(f[on], exc, rpm=speeds[on])  # at its own speed
                 for m in mesh_names:
                     mf[m][on] = np.abs(r.mesh_force(m))
