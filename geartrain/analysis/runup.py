@@ -325,22 +325,6 @@ class RunupResult(Result):
             units=units,
         )
 
-    def plot(self, ax=None, path=None, overwrite: bool = False):
-        """The figure: :func:`~geartrain.views.runup.plot_runup`.
-
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-        path : str or Path, optional
-            Also save it there (atomically).
-        overwrite : bool
-            Replace an existing ``path``.
-
-        Returns
-        -------
-        matplotlib.axes.Axes
-        """
-        return super().plot(ax=ax, path=path, overwrite=overwrite)
 
 
 def _check_load(load, toothed: list[str], meshes: list[str]) -> dict[str, float] | None:

@@ -248,22 +248,6 @@ class Stability(Result):
             },
         }
 
-    def plot(self, ax=None, path=None, overwrite: bool = False):
-        """The figure: :func:`~geartrain.views.stability.plot_stability`.
-
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-        path : str or Path, optional
-            Also save it there (atomically).
-        overwrite : bool
-            Replace an existing ``path``.
-
-        Returns
-        -------
-        matplotlib.axes.Axes
-        """
-        return super().plot(ax=ax, path=path, overwrite=overwrite)
 
 
 @dataclass(repr=False)
@@ -379,22 +363,6 @@ class StabilityChart(Result):
             },
         }
 
-    def plot(self, ax=None, path=None, overwrite: bool = False):
-        """The figure: :func:`~geartrain.views.stability.plot_stability_chart`.
-
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-        path : str or Path, optional
-            Also save it there (atomically).
-        overwrite : bool
-            Replace an existing ``path``.
-
-        Returns
-        -------
-        matplotlib.axes.Axes
-        """
-        return super().plot(ax=ax, path=path, overwrite=overwrite)
 
 
 # --------------------------------------------------------------------- checks
