@@ -930,23 +930,44 @@ def _every_line(system, input, rpm, f0, p, per_rpm, groups, top, harmonics, tol,
         used_tol = None
     else:
         H = max(4, 2 * (top + max(p.values())), int(start or 0))
-        lo = system.lines(rpm, f0, p, groups, H, H)
-        err = math.inf
-        while True:
-            if 2 * H > MAX_HARMONICS:
-                raise ParameterError(
-                    f"periodic: train {system.train.name!r} at {rpm:g} rpm: the waveform "
-                    f"has not converged to tol = {tol:g} within {MAX_HARMONICS} harmonics "
-                    f"(change {err:.3g}); give a looser tol or harmonics=..."
-                )
-            stage("periodic", f"{2 * H} harmonics at {rpm:g} rpm", _work(system, 2 * H))
-            freq, Y = system.lines(rpm, f0, p, groups, 2 * H, 2 * H)
-            err = _waveform_change(*lo, freq, Y, f0_hz, system.outputs, system.varying)
-            H *= 2
-            if err <= tol:
-                break
-            lo = (freq, Y)
+        (freq, Y), H, err = _doubled(
+            system,
+            rpm,
+            tol,
+            H,
+            "waveform",
+            solve=lambda h: system.lines(rpm, f0, p, groups, h, h),
+            change=lambda lo, hi: _waveform_change(*lo, *hi, f0_hz, system.outputs, system.varying),
+        )
         used_tol = float(tol)
+    return _result(system, input, rpm, f0, per_rpm, freq, Y, H, err, used_tol)
+
+
+def _doubled(system, rpm, tol, H, what, *, solve, change):
+    """Double the truncation from ``H`` until ``change(previous, solve(2 H)) <= tol``.
+
+    Returns ``(solve's result, H reached, last change)``; refuses past
+    :data:`MAX_HARMONICS`, naming ``what`` had not converged."""
+    lo = solve(H)
+    err = math.inf
+    while True:
+        if 2 * H > MAX_HARMONICS:
+            raise ParameterError(
+                f"periodic: train {system.train.name!r} at {rpm:g} rpm: the {what} "
+                f"has not converged to tol = {tol:g} within {MAX_HARMONICS} harmonics "
+                f"(change {err:.3g}); give a looser tol or harmonics=..."
+            )
+        stage("periodic", f"{2 * H} harmonics at {rpm:g} rpm", _work(system, 2 * H))
+        hi = solve(2 * H)
+        err = change(lo, hi)
+        H *= 2
+        if err <= tol:
+            return hi, H, err
+        lo = hi
+
+
+def _result(system, input, rpm, f0, per_rpm, freq, Y, H, err, used_tol) -> PeriodicResponse:
+    """The periodic state's result from the lines ``(freq, Y)`` of truncation ``H``."""
     spectrum = Response(
         freq,
         list(system.outputs),
@@ -959,7 +980,7 @@ def _every_line(system, input, rpm, f0, p, per_rpm, groups, top, harmonics, tol,
         system.train.name,
         input,
         rpm,
-        f0_hz,
+        f0 * rpm,
         {m: f * rpm for m, f in per_rpm.items()},
         spectrum,
         H,
@@ -1030,45 +1051,17 @@ def steady_state(
                 f"fundamental ({f0 * rpm:.6g} Hz) need more than {MAX_HARMONICS} in the "
                 "balance; ask for fewer orders"
             )
-        freq, Y_lo = system.lines(rpm, f0, p, groups, H, K_rep)
-        err = math.inf
-        while True:
-            if 2 * H > MAX_HARMONICS:
-                raise ParameterError(
-                    f"periodic: train {system.train.name!r} at {rpm:g} rpm: the response "
-                    f"has not converged to tol = {tol:g} within {MAX_HARMONICS} harmonics "
-                    f"(change {err:.3g}); give a looser tol or harmonics=..."
-                )
-            stage("periodic", f"{2 * H} harmonics at {rpm:g} rpm", _work(system, 2 * H))
-            freq, Y = system.lines(rpm, f0, p, groups, 2 * H, K_rep)
-            err = _change(Y_lo, Y, system.outputs)
-            H *= 2
-            if err <= tol:
-                break
-            Y_lo = Y
+        (freq, Y), H, err = _doubled(
+            system,
+            rpm,
+            tol,
+            H,
+            "response",
+            solve=lambda h: system.lines(rpm, f0, p, groups, h, K_rep),
+            change=lambda lo, hi: _change(lo[1], hi[1], system.outputs),
+        )
         used_tol = float(tol)
-    spectrum = Response(
-        freq,
-        list(system.outputs),
-        Y,
-        {"train": system.train.name, "damping": repr(system.damping), "method": "hill"},
-        {},
-        system.train.units,
-    )
-    return PeriodicResponse(
-        system.train.name,
-        input,
-        rpm,
-        f0 * rpm,
-        {m: f * rpm for m, f in per_rpm.items()},
-        spectrum,
-        H,
-        err,
-        used_tol,
-        repr(system.damping),
-        system.train.units,
-        list(system.varying),
-    )
+    return _result(system, input, rpm, f0, per_rpm, freq, Y, H, err, used_tol)
 
 
 def periodic(
