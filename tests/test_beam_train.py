@@ -99,8 +99,10 @@ def test_beams_need_a_3d_train_and_at_names_a_node():
     t = gt.GearTrain("t", dimension="3d")
     t.add_beam("s", material={"youngs_modulus": 2e11, "shear_modulus": 8e10, "density": 7800},
                sections=[{"length": 1, "outer_diameter": 0.05}])  # fmt: skip
-    with pytest.raises(TopologyError, match="disk 'd'.*s:0.5"):
-        t.add_disk("d", at="s:0.5", mass=1.0, inertia=0.1)
+    # a station between section ends splits the section (tests/test_beam_stations.py);
+    # one beyond the beam is refused, naming the disk and its `at`
+    with pytest.raises(TopologyError, match="disk 'd'.*s:1.5.*beyond"):
+        t.add_disk("d", at="s:1.5", mass=1.0, inertia=0.1)
     assert "d" not in t.bodies
 
 

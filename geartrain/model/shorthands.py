@@ -528,7 +528,7 @@ class Shorthands:
         )  # fmt: skip
 
     # -- beam shafts in 3-D trains (geartrain.model.beam_shafts) --
-    def add_beam(self, name: str, *, material, sections, shear: str = "cowper"):
+    def add_beam(self, name: str, *, material, sections, shear: str = "cowper", stations=()):
         """Add a beam shaft of Timoshenko sections (``docs/three_d.md``, *Beam shafts*).
 
         Parameters
@@ -541,13 +541,18 @@ class Shorthands:
             ``length``, ``outer_diameter``, optional ``inner_diameter`` each.
         shear : {"cowper", "hutchinson"}, optional
             Shear coefficient formula.
+        stations : list, optional
+            Positions inside sections (``"0.35 m"``) that become nodes ``name.s0 ...``
+            (a body's ``at`` at such a position makes one too).
 
         Returns
         -------
         tuple of str
-            The node names.
+            The node names, along the axis.
         """
-        return _beams.add_beam(self, name, material=material, sections=sections, shear=shear)
+        return _beams.add_beam(
+            self, name, material=material, sections=sections, shear=shear, stations=stations
+        )
 
     def add_disk(self, name: str, *, at: str, mass: float, inertia: float,
                  diametral_inertia: float = 0.0) -> None:  # fmt: skip

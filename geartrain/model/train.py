@@ -39,6 +39,7 @@ from geartrain.components import (
 )
 from geartrain.components import kind as kind_of
 from geartrain.errors import ParameterError, TopologyError
+from geartrain.model import beam_shafts as _beams
 from geartrain.model import services
 from geartrain.model.design import (
     DesignData,
@@ -311,6 +312,10 @@ class GearTrain(Shorthands, DesignData, Housings):
         for end in ends:
             if not isinstance(end, str):
                 raise TopologyError(f"{kind}: body names must be strings, got {end!r}")
+        if any(":" in e and e.partition(":")[0] in _beams.beams_of(self) for e in ends):
+            # an end at a beam station ("s:0.35 m"): the node there (split if need be)
+            what = describe(kind, name if name is not None else "?")
+            ends = tuple(_beams.node_of(self, what, e) if ":" in e else e for e in ends)
         if name is None:
             name = k.default_name.format(*ends)
         check_name(kind, name)

@@ -210,7 +210,8 @@ def from_dict(doc: dict, source: str = "<train>") -> GearTrain:
         try:
             beam_shafts.add_beam(train, str(bname), **table)
         except TypeError:
-            _check_keys(where, table, ("material", "sections", "shear"), ("material", "sections"))
+            keys = ("material", "sections", "shear", "stations")
+            _check_keys(where, table, keys, ("material", "sections"))
             raise
         except GearTrainError as err:
             raise _relabel(where, err) from None
@@ -455,6 +456,8 @@ def _written_inline(g, k: Kind, e) -> bool:
     (a body held rigidly that also has a support element of the same name writes it
     as a ``[[section]]``, or the table would hold the key twice)."""
     if not is_inline(k, e.name, e.ends):
+        return False
+    if g.nodes[e.ends[0]].get(beam_shafts.OF_BEAM):  # a beam node has no table of its own
         return False
     fixed = set(g.nodes[e.ends[0]].get("fixed", ()))
     return not (fixed and set(_held(g, k)) <= fixed)

@@ -6,19 +6,24 @@ The contract (``../shared/spec/wave3.md`` §3, ``docs/three_d.md`` (*Beam shafts
     material = { youngs_modulus = "211 GPa", shear_modulus = "81.2 GPa",
                  density = "7810 kg/m^3" }
     sections = [ { length = "0.25 m", outer_diameter = "50 mm" }, ... ]
-    # optional: inner_diameter per section (0), shear = "cowper" | "hutchinson"
+    # optional: inner_diameter per section (0), shear = "cowper" | "hutchinson",
+    # stations = ["0.35 m"]: points inside sections that become nodes s.s0, s.s1 ...
 
     [disks.d1]
-    at = "s.n2"                 # a node, or a station "s:0.5 m" at a section end
+    at = "s.n2"                 # a node, or a station "s:0.5 m" (split there if need be)
     mass = 32.59
     inertia = 0.3296            # polar, about the axis
     diametral_inertia = 0.1781
 
 Each section is one 2-node Timoshenko element; the nodes at the section ends are named
-``s.n0, s.n1, ...`` with ``s.n0`` at ``z = 0``. Every value may carry a unit (a string
-such as ``"50 mm"`` or a pint Quantity) and is converted to the train's unit system; a
-bare number is in that system. Every error is raised here, before any numerics, and
-names the beam (or disk), the field and, for a section, its index.
+``s.n0, s.n1, ...`` with ``s.n0`` at ``z = 0``. A station (``stations``, or a body's
+``at = "s:0.35 m"`` between section ends) splits its section there into two elements
+of the same cross-section, joined at a node ``s.s0``, ``s.s1`` ... (numbered in the order
+of ``stations``); the elements ``s.e0, s.e1, ...`` are numbered along the axis. Every
+value may carry a unit (a string such as ``"50 mm"`` or a pint Quantity) and is
+converted to the train's unit system; a bare number is in that system. Every error is
+raised here, before any numerics, and names the beam (or disk), the field and, for a
+section, its index.
 
 Nothing here knows a train: :func:`parse_beams` returns plain structures (node names,
 positions, section constants) that the 3-D model places as bodies and elements.
@@ -37,7 +42,7 @@ from geartrain.quantities.validation import check_name, check_number
 from geartrain.quantities.values import convert
 
 #: The keys of a ``[beams.NAME]`` table, of its ``material`` and of each section.
-BEAM_KEYS = ("material", "sections", "shear")
+BEAM_KEYS = ("material", "sections", "shear", "stations")
 MATERIAL_KEYS = {
     "youngs_modulus": "pressure",
     "shear_modulus": "pressure",
@@ -52,6 +57,10 @@ DISK_KEYS = {
     "diametral_inertia": "moment of inertia",
 }
 SHEAR_METHODS = ("cowper", "hutchinson")
+#: A station within this share of the beam's length of a node *is* that node; one
+#: farther than that but within :data:`STATION_GAP` is refused as ambiguous (it would
+#: make an element thousands of times shorter than the beam, ill-conditioned).
+NODE_TOL, STATION_GAP = 1e-9, 1e-6
 
 
 @dataclass(frozen=True)
@@ -64,9 +73,10 @@ class Beam:
     nodes : tuple of str
         ``("s.n0", "s.n1", ...)``, one more than the sections.
     z : ndarray
-        Node positions along the axis (train length unit), ``z[0] = 0``.
+        Node positions along the axis (train length unit), ``z[0] = 0``, increasing.
     length, outer_diameter, inner_diameter : ndarray
-        Per element (section), in the train's length unit.
+        Per element (a section, or its part between stations), in the train's length
+        unit.
     youngs_modulus, shear_modulus, density : float
         The material, in the train's units.
     shear : str
@@ -83,13 +93,14 @@ class Beam:
     shear_modulus: float
     density: float
     shear: str = "cowper"
+    stations: tuple[float, ...] = ()
 
     @property
     def elements(self) -> tuple[tuple[str, str], ...]:
         """The elements as ``(node 1, node 2)`` pairs, in order."""
         return tuple(zip(self.nodes[:-1], self.nodes[1:]))
 
-    def node_at(self, position: float, tol: float = 1e-9) -> str:
+    def node_at(self, position: float, tol: float = NODE_TOL) -> str:
         """The node at ``position`` along the axis (within ``tol`` times the length).
 
         Parameters
@@ -237,10 +248,63 @@ def parse_beam(name: str, table: Any, units: str = "SI") -> Beam:
                 f"{w}: inner_diameter {inner:g} must be below outer_diameter {outer:g}"
             )
         rows.append((length, outer, inner))
-    length, outer, inner = (np.array(c) for c in zip(*rows))
-    z = np.concatenate([[0.0], np.cumsum(length)])
-    nodes = tuple(f"{name}.n{i}" for i in range(len(rows) + 1))
-    return Beam(name, nodes, z, length, outer, inner, e, g, rho, shear)
+    stations = table.get("stations", [])
+    if not isinstance(stations, (list, tuple)):
+        raise ParameterError(
+            f"{where}: stations must be a list of positions along the beam ('0.35 m'), "
+            f"got {stations!r}"
+        )
+    ends = np.concatenate([[0.0], np.cumsum([r[0] for r in rows])])
+    positions = []
+    for k, value in enumerate(stations):
+        positions.append(
+            _station(f"{where}: stations[{k}]", value, ends, positions, f"{name}.n", units)
+        )
+    return _split(name, rows, positions, e, g, rho, shear)
+
+
+def _station(where: str, value: Any, ends: np.ndarray, taken: list, prefix: str, units: str):
+    """A station's position, checked to lie inside a section, apart from every node."""
+    if isinstance(value, str):
+        text = value.strip()
+        try:
+            value = float(text)
+        except ValueError:
+            value = text
+    pos = check_number(where, "position", convert(where, "position", value, "length", units))
+    total = float(ends[-1])
+    if not 0.0 < pos < total:
+        raise ParameterError(
+            f"{where}: {pos:g} is not inside the beam (0 to {total:g}): a station splits a section"
+        )
+    points = [(f"{prefix}{i}", z) for i, z in enumerate(ends)]
+    points += [(f"station {j}", z) for j, z in enumerate(taken)]
+    for label, z in points:
+        if abs(pos - z) <= STATION_GAP * total:
+            raise ParameterError(
+                f"{where}: {pos:.9g} is within {STATION_GAP:g} of the beam's length of "
+                f"{label} at {z:.9g}: name that node, or place the station clearly apart"
+            )
+    return pos
+
+
+def _split(name, rows, positions, e, g, rho, shear) -> Beam:
+    """The beam of sections ``rows`` with nodes added at ``positions`` (stations)."""
+    ends = np.concatenate([[0.0], np.cumsum([r[0] for r in rows])])
+    points = [(float(z), f"{name}.n{i}") for i, z in enumerate(ends)]
+    points += [(float(z), f"{name}.s{k}") for k, z in enumerate(positions)]
+    points.sort()
+    z = np.array([p[0] for p in points])
+    nodes = tuple(p[1] for p in points)
+    # each piece keeps the cross-section of the section it lies in; a piece's length is
+    # the section's own where no station cuts it (bit for bit the unsplit beam)
+    section = np.searchsorted(ends, (z[:-1] + z[1:]) / 2) - 1
+    length = np.diff(z)
+    whole = np.array([not any(ends[i] < p < ends[i + 1] for p in positions) for i in section])
+    length[whole] = np.array([rows[i][0] for i in section])[whole]
+    outer = np.array([rows[i][1] for i in section])
+    inner = np.array([rows[i][2] for i in section])
+    return Beam(name, nodes, z, length, outer, inner, e, g, rho, shear, tuple(positions))
 
 
 def parse_disk(name: str, table: Any, beams: Mapping[str, Beam], units: str = "SI") -> Disk:
@@ -310,20 +374,7 @@ def resolve(where: str, at: Any, beams: Mapping[str, Beam], units: str = "SI") -
             f"{where}: at must be a beam node name ('s.n2') or a station ('s:0.35 m'), got {at!r}"
         )
     if ":" in at:
-        beam, _, text = at.partition(":")
-        if beam not in beams:
-            raise TopologyError(
-                f"{where}: at = {at!r}: no beam {beam!r}"
-                + (f" (beams: {', '.join(sorted(beams))})" if beams else "")
-            )
-        text = text.strip()
-        try:
-            value: Any = float(text)
-        except ValueError:
-            value = text
-        pos = check_number(
-            where, "at", convert(where, "at", value, "length", units), minimum=0.0, strict=False
-        )
+        beam, pos = station(where, at, beams, units)
         try:
             return beams[beam].node_at(pos)
         except TopologyError as err:
@@ -339,6 +390,55 @@ def resolve(where: str, at: Any, beams: Mapping[str, Beam], units: str = "SI") -
             else " (the train has no beams)"
         )
     )
+
+
+def station(where: str, at: str, beams: Mapping[str, Beam], units: str = "SI"):
+    """The beam and position a station ``"s:0.35 m"`` names.
+
+    Parameters
+    ----------
+    where : str
+        The component, for messages.
+    at : str
+        ``"BEAM:POSITION"``: a length with a unit, or a bare number in the train's
+        length unit.
+    beams : mapping
+        Beams by name.
+    units : str
+        The train's unit system.
+
+    Returns
+    -------
+    tuple
+        ``(beam name, position)``, the position in the train's length unit.
+
+    Raises
+    ------
+    TopologyError
+        Naming the component: an unknown beam, or a position beyond the beam's ends.
+    ParameterError
+        For a position that is no length.
+    """
+    beam, _, text = at.partition(":")
+    if beam not in beams:
+        raise TopologyError(
+            f"{where}: at = {at!r}: no beam {beam!r}"
+            + (f" (beams: {', '.join(sorted(beams))})" if beams else "")
+        )
+    text = text.strip()
+    try:
+        value: Any = float(text)
+    except ValueError:
+        value = text
+    pos = check_number(
+        where, "at", convert(where, "at", value, "length", units), minimum=0.0, strict=False
+    )
+    total = float(beams[beam].z[-1])
+    if pos > total * (1 + NODE_TOL):
+        raise TopologyError(
+            f"{where}: at = {at!r} lies beyond beam {beam!r}, which ends at {total:g}"
+        )
+    return beam, pos
 
 
 def parse_beams(document: Mapping, units: str = "SI") -> tuple[dict[str, Beam], dict[str, Disk]]:
