@@ -28,6 +28,7 @@ from geartrain.components.base import (
     Report,
 )
 from geartrain.errors import ParameterError
+from geartrain.geometry import bearings as rolling
 from geartrain.quantities.validation import check_number
 
 #: The bearing's deflections, in the order of its matrices, and their short names in
@@ -147,14 +148,41 @@ def _matrix(comp: str, key: str, value) -> list[list[float]]:
     return m
 
 
+def _from_geometry(comp: str, spec) -> list[list[float]]:
+    """The stiffness matrix of ``geometry``: one rolling bearing's table, or a list of
+    them (bearings side by side on one seat) summed; in SI."""
+    specs = spec if isinstance(spec, list) else [spec]
+    if not specs:
+        raise ParameterError(f"{comp}: geometry must be a table or a non-empty list of tables")
+    K = None
+    for i, one in enumerate(specs):
+        where = f"{comp}: geometry" + (f"[{i}]" if isinstance(spec, list) else "")
+        k = rolling.from_table(where, one).K
+        K = k if K is None else K + k
+    K = (K + K.T) / 2
+    if not (K[0, 0] > 0 and K[1, 1] > 0):
+        raise ParameterError(
+            f"{comp}: geometry gives kx = {K[0, 0]:g}, ky = {K[1, 1]:g}; a bearing needs both "
+            "> 0 (a thrust bearing, or an unloaded one with clearance, carries nothing "
+            "radially: list it beside a radial one, geometry = [{...}, {...}])"
+        )
+    return K.tolist()
+
+
 def _derive(comp: str, data, fields, ends=()) -> tuple[dict, dict]:
-    """The stiffness (damping) fields from a full ``matrix`` (``damping_matrix``); a
-    field given beside the matrix is an error (one or the other)."""
+    """The stiffness (damping) fields from a full ``matrix`` (``damping_matrix``) or the
+    rolling bearings of ``geometry``; a field given beside them is an error (one or the
+    other)."""
     derived = {}
-    for key, letter in (("matrix", "k"), ("damping_matrix", "c")):
+    if data.get("geometry") is not None and data.get("matrix") is not None:
+        raise ParameterError(f"{comp}: give matrix or geometry, not both")
+    for key, letter in (("matrix", "k"), ("damping_matrix", "c"), ("geometry", "k")):
         if data.get(key) is None:
             continue
-        m = _matrix(comp, key, data[key])
+        if key == "geometry":
+            m = _from_geometry(comp, data[key])
+        else:
+            m = _matrix(comp, key, data[key])
         for i, j in _pairs():
             name = stiffness_name(i, j, letter)
             if fields.get(name) is not None:
@@ -171,10 +199,15 @@ def _entry_dims(damping: bool) -> tuple:
 
 
 BEARING_DESIGN = Design(
-    keys=("matrix", "damping_matrix"),
+    keys=("matrix", "damping_matrix", "geometry"),
     derives=tuple(f.name for f in FIELDS),
     derive=_derive,
-    dims={"matrix": _entry_dims(False), "damping_matrix": _entry_dims(True)},
+    dims={
+        "matrix": _entry_dims(False),
+        "damping_matrix": _entry_dims(True),
+        # one rolling bearing's table, or a list of them (each converted as a table)
+        "geometry": rolling.TABLE_DIMS,
+    },
 )
 
 BEARING = Kind(

@@ -119,6 +119,62 @@ def _directions(elements, pitch_radius, contact_angle, slices, length, phase):
 EDGE = 1e-9
 
 
+def _aligned(where, b, w, free, load, contact_angle, fixed):
+    """The coordinates to solve for, with the tilts held where the contacts cannot take
+    them on their own.
+
+    The contact lines of an angular-contact bearing (``0 < alpha < 90``) all pass
+    through one point of the axis, its pressure centre ``P = (0, 0, -R tan alpha)``: a
+    rotation about an axis through ``P`` strains no element, so the tilts are not
+    determined and a moment about the bearing's centre other than ``P x F`` cannot be
+    carried. Then the rings are held aligned (``theta_x = theta_y`` at ``mean``), as in
+    Harris's analysis of a bearing under combined radial and axial load; the moment the
+    bearing carries is in ``force``. A moment given must be that one, or zero (read as
+    not given). And as every element pushes the rings apart along ``+z sin alpha``, a
+    radial load ``F_r`` needs ``F_z >= F_r tan alpha`` unless ``z`` is held.
+    """
+    cols = np.flatnonzero(free)
+    B = b[:, cols] * w[cols]
+    sv = np.linalg.svd(B, compute_uv=False) if len(cols) else np.zeros(0)
+    if len(cols) == 0 or sv.min() > 1e-9 * sv.max():
+        return free
+    tilts = [3, 4]
+    held = free.copy()
+    held[tilts] = False
+    keep = np.flatnonzero(held)
+    sv2 = np.linalg.svd(b[:, keep] * w[keep], compute_uv=False)
+    if sv2.min() <= 1e-9 * sv2.max():  # pragma: no cover - no built-in geometry does this
+        raise ParameterError(f"{where}: the elements leave a displacement unstrained")
+    # the moment about the centre the contacts carry for the force F: P x F
+    a = math.radians(contact_angle)
+    force = load[:3]
+    if any(load[i] != 0 for i in tilts if free[i]):
+        # the moment must be P x F, or no equilibrium exists (P from a row: b_theta = P x e)
+        zp = -b[0, 3] / b[0, 1] if b[0, 1] != 0 else -b[1, 3] / b[1, 1]
+        implied = np.array([-zp * force[1], zp * force[0]])
+        scale = max(np.abs(force).max() * abs(zp), 1e-300)
+        if np.abs(load[3:] - implied).max() > 1e-9 * scale:
+            raise ParameterError(
+                f"{where}: an angular-contact bearing (contact angle {contact_angle:g} "
+                f"degrees) carries a moment about its centre only as P x F, its contact "
+                f"lines meeting the axis at z = {zp:.6g}: for this force (Mx, My) = "
+                f"({implied[0]:.6g}, {implied[1]:.6g}), not ({load[3]:g}, {load[4]:g}); "
+                "give zero moments (the rings held aligned), or pair it with another "
+                "bearing in one matrix"
+            )
+    if "z" not in fixed and free[2]:
+        radial = math.hypot(force[0], force[1])
+        need = radial * math.tan(a)
+        if radial > 0 and force[2] * math.copysign(1.0, math.sin(a)) < need * (1 - 1e-12):
+            raise ParameterError(
+                f"{where}: an angular-contact bearing (contact angle {contact_angle:g} "
+                f"degrees) pushes its rings apart axially: under a radial load of "
+                f"{radial:g} it needs an axial load F_z >= F_r tan(alpha) = {need:.6g} "
+                f'along the contact angle\'s sense, got {force[2]:g} (or hold z: fixed = ["z"])'
+            )
+    return held
+
+
 def _sum(q, b, kn, n, clearance):
     delta = b @ q - clearance
     on = delta > EDGE * delta.max()
@@ -223,6 +279,7 @@ def rolling_stiffness(
     q = np.zeros(5) if mean is None else np.asarray(mean, dtype=float).copy()
     # scale: moments by the pitch radius, so the residual weighs forces and moments alike
     w = np.array([1, 1, 1, 1 / pitch_radius, 1 / pitch_radius])
+    free = _aligned(where, b, w, free, load, contact_angle, fixed)
     size = max(np.abs(load * w).max(), 1e-300)
     if not np.any(load[free]) and np.all(b @ q - clearance <= 0):
         # no load and no preload: no element touches, the tangent stiffness is zero
@@ -505,3 +562,116 @@ def radial_closed_form(kind, count, size, radial_load, contact_angle=0.0):
             f"{sorted(ratio)} elements only, got {count!r}"
         )
     return kyy, ratio[count] * kyy
+
+
+#: The rolling bearings a ``geometry`` table names (``type``), their function and keys
+#: (the function's own keywords; ``load`` and the sizes in SI, angles in degrees).
+TYPES = {
+    "ball": (
+        "balls",
+        ("balls", "ball_diameter", "pitch_diameter"),
+        ("load", "contact_angle", "clearance", "contact_constant", "phase", "fixed"),
+    ),
+    "roller": (
+        "rollers",
+        ("rollers", "roller_length", "pitch_diameter"),
+        ("load", "clearance", "contact_constant", "slices", "phase", "fixed"),
+    ),
+    "thrust_ball": (
+        "balls",
+        ("balls", "ball_diameter", "pitch_diameter"),
+        ("load", "contact_constant", "phase"),
+    ),
+}
+#: The dimensions of a ``geometry`` table's keys (for unit conversion by its reader).
+TABLE_DIMS = {
+    "ball_diameter": "length",
+    "roller_length": "length",
+    "pitch_diameter": "length",
+    "clearance": "length",
+    "contact_angle": "angle (degrees)",
+    "phase": "angle (degrees)",
+    "load": ("force", "force", "force", "torque", "torque"),
+}
+
+
+def from_table(where: str, spec) -> BearingStiffness:
+    """A rolling bearing from a train file's ``geometry`` table (in SI).
+
+    Parameters
+    ----------
+    where : str
+        The component and key, for messages (``"bearing 'b0': geometry"``).
+    spec : mapping
+        ``type`` (``"ball"``, ``"roller"``, ``"thrust_ball"``) and the keywords of
+        :func:`ball_bearing`, :func:`cylindrical_roller_bearing` or
+        :func:`thrust_ball_bearing` (``load`` a list of 5 numbers; default no load).
+
+    Returns
+    -------
+    BearingStiffness
+
+    Raises
+    ------
+    ParameterError
+        Naming ``where`` and the key: an unknown type or key, a missing or bad value,
+        a load the bearing cannot carry.
+    """
+    if not isinstance(spec, dict):
+        raise ParameterError(f"{where}: must be a table {{ type = 'ball', ... }}, got {spec!r:.60}")
+    kind = spec.get("type")
+    if kind not in TYPES:
+        raise ParameterError(
+            f"{where}: type must be one of {', '.join(map(repr, TYPES))}, got {kind!r}"
+        )
+    _, required, optional = TYPES[kind]
+    extra = sorted(set(spec) - {"type", *required, *optional})
+    if extra:
+        raise ParameterError(
+            f"{where}: unknown key {extra[0]!r} for type {kind!r} (expected "
+            f"{', '.join(required + optional)})"
+        )
+    missing = [k for k in required if k not in spec]
+    if missing:
+        raise ParameterError(f"{where}: {missing[0]} is required for type {kind!r}")
+    args = {}
+    for key in required + optional:
+        if key not in spec:
+            continue
+        v = spec[key]
+        if key == "fixed":
+            if not isinstance(v, (list, tuple)) or not all(isinstance(c, str) for c in v):
+                raise ParameterError(f"{where}: fixed must be a list of coordinates {COORDS}")
+            args[key] = tuple(v)
+            continue
+        if key == "load":
+            ok = isinstance(v, (list, tuple)) and len(v) == 5
+            if not ok or not all(_real(x) for x in v):
+                raise ParameterError(
+                    f"{where}: load must be 5 numbers [Fx, Fy, Fz, Mx, My], got {v!r:.80}"
+                )
+            args[key] = tuple(float(x) for x in v)
+            continue
+        if not _real(v) or not math.isfinite(v):
+            raise ParameterError(f"{where}: {key} must be a finite number, got {v!r:.60}")
+        if key in ("balls", "rollers", "slices") and int(v) != v:
+            raise ParameterError(f"{where}: {key} must be a whole number, got {v!r}")
+        args[key] = int(v) if key in ("balls", "rollers", "slices") else float(v)
+    if "load" not in args:
+        args["load"] = (0.0,) * 5
+    count = args.pop(required[0])
+    size, pitch = args.pop(required[1]), args.pop(required[2])
+    for key, v in ((required[1], size), ("pitch_diameter", pitch)):
+        if not v > 0:
+            raise ParameterError(f"{where}: {key} must be > 0, got {v!r}")
+    make = {"ball": ball_bearing, "roller": cylindrical_roller_bearing,
+            "thrust_ball": thrust_ball_bearing}[kind]  # fmt: skip
+    load = args.pop("load")
+    try:
+        return make(count, size, pitch, load, **args)
+    except ParameterError as err:
+        raise ParameterError(f"{where}: {err}") from None
+
+
+def _real(x) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)

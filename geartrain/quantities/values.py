@@ -258,6 +258,10 @@ def _datum_to_si(component: str, key: str, value: Any, dim: Any, units: str) -> 
     if dim is None or isinstance(value, bool):
         return value
     if isinstance(dim, Mapping):
+        if isinstance(value, list):  # a list of such tables (rolling bearings side by side)
+            return [
+                _datum_to_si(component, f"{key}[{i}]", x, dim, units) for i, x in enumerate(value)
+            ]
         if not isinstance(value, Mapping):  # a name ("steel"): the table's owner checks
             return value
         return {
@@ -312,6 +316,8 @@ def _datum_from_si(value: Any, dim: Any, units: str) -> Any:
     if dim is None or isinstance(value, bool):
         return value
     if isinstance(dim, Mapping):
+        if isinstance(value, list):
+            return [_datum_from_si(x, dim, units) for x in value]
         if not isinstance(value, Mapping):
             return value
         return {k: _datum_from_si(x, dim.get(k), units) for k, x in value.items()}
