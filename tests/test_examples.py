@@ -220,3 +220,33 @@ def test_backlash_sweep_example_shows_its_jump(tmp_path, capsys, monkeypatch):
     assert [p.name for p in tmp_path.iterdir()] == ["backlash_sweep.png"]
     out = capsys.readouterr().out
     assert "two responses between" in out
+
+
+def test_helical_planetary_example_is_the_planar_set_at_zero_helix():
+    """examples/helical_planetary_3d.toml is planetary_3.toml in 3-D with helical meshes:
+    with helix = 0 its in-plane modes (no z, theta_x, theta_y) are the planar set's, and
+    with its 20 degrees the axial motion couples into modes that also turn the set."""
+    import tomllib
+
+    from geartrain.model.trainfile import from_dict
+
+    doc = tomllib.loads((EXAMPLES / "helical_planetary_3d.toml").read_text())
+    planar = gt.load(EXAMPLES / "planetary_3.toml").modes().frequencies_hz
+    out = ("z", "theta_x", "theta_y")
+
+    def modes(helix):
+        d = {**doc, "planetary": {"s1": dict(doc["planetary"]["s1"])}}
+        for key, sign in (("sun_mesh", 1), ("ring_mesh", -1)):
+            d["planetary"]["s1"][key] = {**doc["planetary"]["s1"][key], "helix": sign * helix}
+        m = from_dict(d).modes()
+        rows = [i for i, dof in enumerate(m.dofs) if dof.rpartition(".")[2] in out]
+        share = (m.shapes[rows] ** 2).sum(axis=0) / (m.shapes**2).sum(axis=0)
+        return m, share
+
+    flat, share = modes(0.0)
+    in_plane = flat.frequencies_hz[share < 1e-20]
+    np.testing.assert_allclose(in_plane, planar, rtol=1e-9, atol=1e-6)
+    helical, share = modes(20.0)
+    assert helical.n_rigid == 1 and np.all(helical.frequencies_hz[1:] > 0)
+    mixed = (share > 1e-3) & (share < 1 - 1e-3)
+    assert mixed.sum() >= 6  # axial and in-plane motion in the same modes

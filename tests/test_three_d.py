@@ -261,8 +261,8 @@ def test_planar_only_stages_refuse_a_3d_train():
     t.add_shaft("motor", "a", stiffness=1e4)
     with pytest.raises(gt.errors.DimensionError, match="3-D.*Campbell diagram"):
         gt.campbell(t, input="motor")
-    with pytest.raises(gt.errors.DimensionError, match="symbolic model"):
-        symbolic_model(t)
+    # the symbolic model takes a 3-D train (tests/test_symbolic_3d.py)
+    assert symbolic_model(t).K.shape == (len(t.dofs), len(t.dofs))
     # modes at speed take a 3-D train (gyroscopic terms): tests/test_beam_train.py
     with pytest.raises(gt.errors.DimensionError, match="run-up"):
         gt.runup(t, input="motor")

@@ -38,7 +38,6 @@ from geartrain.components import KINDS, is_inline
 from geartrain.errors import ParameterError
 from geartrain.numeric.assembly import element_groups
 from geartrain.numeric.derive import symbolic as element_symbolic
-from geartrain.numeric.dimension import planar_only
 
 
 @dataclass
@@ -135,6 +134,8 @@ class SymbolicModel:
 
 def _dof_latex(dof: str) -> str:
     node, coord = dof.rsplit(".", 1)
+    if coord.startswith("theta_"):  # a 3-D tilt: theta_{x,p1}
+        return f"\\theta_{{{coord[6:]},{_tex(node)}}}"
     stem = "\\theta" if coord == "theta" else coord
     return f"{stem}_{{{_tex(node)}}}"
 
@@ -160,6 +161,10 @@ def _address(train, kind, name: str, fieldname: str) -> tuple[str, str]:
 def symbolic_model(train, symbolic_angles: bool = False) -> SymbolicModel:
     """Assemble the symbolic global model of ``train``.
 
+    A 3-D train (``dimension = "3d"``) gives its six-coordinate matrices from the same
+    3-D element energies as its numeric assembly (helical mesh, bearing matrix, beam
+    elements); a beam kind's symbolic derivation takes tens of seconds once per process.
+
     Parameters
     ----------
     symbolic_angles : bool
@@ -171,7 +176,6 @@ def symbolic_model(train, symbolic_angles: bool = False) -> SymbolicModel:
     -------
     SymbolicModel
     """
-    planar_only(train, "the symbolic model (and LaTeX)")
     import sympy as sp
 
     train.validate()
