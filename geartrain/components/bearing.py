@@ -28,7 +28,6 @@ from geartrain.components.base import (
     Report,
 )
 from geartrain.errors import ParameterError
-from geartrain.geometry import bearings as rolling
 from geartrain.quantities.validation import check_number
 
 #: The bearing's deflections, in the order of its matrices, and their short names in
@@ -151,6 +150,8 @@ def _matrix(comp: str, key: str, value) -> list[list[float]]:
 def _from_geometry(comp: str, spec) -> list[list[float]]:
     """The stiffness matrix of ``geometry``: one rolling bearing's table, or a list of
     them (bearings side by side on one seat) summed; in SI."""
+    from geartrain.geometry import bearings as rolling  # on first use: import stays cheap
+
     specs = spec if isinstance(spec, list) else [spec]
     if not specs:
         raise ParameterError(f"{comp}: geometry must be a table or a non-empty list of tables")
@@ -198,6 +199,18 @@ def _entry_dims(damping: bool) -> tuple:
     return tuple(tuple(_dim(i, j, damping) for j in range(n)) for i in range(n))
 
 
+#: The dimensions of a ``geometry`` table's keys (its reader converts them to SI; the
+#: keys themselves: :data:`geartrain.geometry.bearings.TYPES`).
+GEOMETRY_DIMS = {
+    "ball_diameter": "length",
+    "roller_length": "length",
+    "pitch_diameter": "length",
+    "clearance": "length",
+    "contact_angle": "angle (degrees)",
+    "phase": "angle (degrees)",
+    "load": ("force", "force", "force", "torque", "torque"),
+}
+
 BEARING_DESIGN = Design(
     keys=("matrix", "damping_matrix", "geometry"),
     derives=tuple(f.name for f in FIELDS),
@@ -206,7 +219,7 @@ BEARING_DESIGN = Design(
         "matrix": _entry_dims(False),
         "damping_matrix": _entry_dims(True),
         # one rolling bearing's table, or a list of them (each converted as a table)
-        "geometry": rolling.TABLE_DIMS,
+        "geometry": GEOMETRY_DIMS,
     },
 )
 

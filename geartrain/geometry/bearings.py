@@ -565,7 +565,8 @@ def radial_closed_form(kind, count, size, radial_load, contact_angle=0.0):
 
 
 #: The rolling bearings a ``geometry`` table names (``type``), their function and keys
-#: (the function's own keywords; ``load`` and the sizes in SI, angles in degrees).
+#: (the function's own keywords; ``load`` and the sizes in SI, angles in degrees; the
+#: bearing kind converts them: ``geartrain.components.bearing.GEOMETRY_DIMS``).
 TYPES = {
     "ball": (
         "balls",
@@ -583,18 +584,6 @@ TYPES = {
         ("load", "contact_constant", "phase"),
     ),
 }
-#: The dimensions of a ``geometry`` table's keys (for unit conversion by its reader).
-TABLE_DIMS = {
-    "ball_diameter": "length",
-    "roller_length": "length",
-    "pitch_diameter": "length",
-    "clearance": "length",
-    "contact_angle": "angle (degrees)",
-    "phase": "angle (degrees)",
-    "load": ("force", "force", "force", "torque", "torque"),
-}
-
-
 def from_table(where: str, spec) -> BearingStiffness:
     """A rolling bearing from a train file's ``geometry`` table (in SI).
 
