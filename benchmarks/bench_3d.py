@@ -1,11 +1,9 @@
-"""3-D benchmark skeleton, beam rotor part: modes and a 20,000-point FRF of every bearing
-force of a Timoshenko-beam rotor (about 300 DOFs), against a per-frequency solve loop
-in the same run (ratio with agreement printed), and ROSS side by side on Friswell et
-al.'s Example 5.9.1 where ROSS is installed.
-
-The two-stage helical gearbox of issue 27 needs the 3-D train model; until it lands
-this runs the beam rotor alone through :mod:`geartrain.numeric.rotor` (the assembly the
-3-D model will replace), so the numbers are those of the beam element and the FRF path.
+"""3-D benchmark: modes and a 20,000-point FRF of every bearing force against a
+per-frequency solve loop in the same run (ratio with agreement printed), for a
+Timoshenko-beam rotor (about 300 DOFs, through :mod:`geartrain.numeric.rotor`) and for
+the two-stage helical gearbox of ``examples/helical_two_stage_3d.py`` (332 DOFs, the
+whole ``gt.frf`` pipeline); and ROSS side by side on Friswell et al.'s Example 5.9.1
+where ROSS is installed. Numbers: ``docs/three_d.md`` (*Benchmark*).
 
 Run: python benchmarks/bench_3d.py [--quick]
 """
