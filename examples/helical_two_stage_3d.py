@@ -3,7 +3,8 @@ Two-stage helical reduction in 3-D
 ==================================
 
 Three beam shafts, helical gears on their nodes, rolling bearings from geometry
-(``docs/three_d.md``, *Beam shafts*).
+(``docs/three_d.md``, *Beam shafts*; the bearings' ``geometry`` tables are what a train
+file writes, ``geartrain.dumps(build())``).
 
 Input shaft ``a`` carries pinion ``p1`` (21 teeth), intermediate shaft ``b`` the wheel
 ``w1`` (67) and pinion ``p2`` (23), output shaft ``c`` the wheel ``w2`` (71); normal
@@ -23,22 +24,22 @@ from __future__ import annotations
 import numpy as np
 
 import geartrain as gt
-from geartrain.geometry.bearings import ball_bearing, thrust_ball_bearing
 
 STEEL = {"youngs_modulus": "211 GPa", "shear_modulus": "81.2 GPa", "density": "7810 kg/m^3"}
 
 
-def bearing_matrix(radial_load: float, axial_preload: float) -> list[list[float]]:
+def bearing_geometry(radial_load: float, axial_preload: float) -> list[dict]:
     """A 6208-size deep-groove ball bearing (12 balls of 11.9 mm on a 60 mm pitch
     circle, 5 um interference) at ``radial_load`` N along y, beside a thrust ball
-    bearing (14 balls of 9.5 mm on 70 mm) under ``axial_preload`` N: their 5 x 5
-    Hertzian stiffnesses, summed (the radial one has no axial or tilt stiffness at zero
-    contact angle; the thrust one no radial)."""
-    radial = ball_bearing(12, 11.9e-3, 60e-3, (0.0, radial_load, 0.0, 0.0, 0.0),
-                          clearance=-5e-6)  # fmt: skip
-    thrust = thrust_ball_bearing(14, 9.5e-3, 70e-3, (0.0, 0.0, axial_preload, 0.0, 0.0))
-    K = np.asarray(radial.K) + np.asarray(thrust.K)
-    return ((K + K.T) / 2).tolist()
+    bearing (14 balls of 9.5 mm on 70 mm) under ``axial_preload`` N: the bearing's
+    ``geometry``, whose 5 x 5 Hertzian stiffnesses are summed (the radial one has no
+    axial or tilt stiffness at zero contact angle; the thrust one no radial)."""
+    radial = {"type": "ball", "balls": 12, "ball_diameter": "11.9 mm",
+              "pitch_diameter": "60 mm", "clearance": -5e-6,
+              "load": [0.0, radial_load, 0.0, 0.0, 0.0]}  # fmt: skip
+    thrust = {"type": "thrust_ball", "balls": 14, "ball_diameter": "9.5 mm",
+              "pitch_diameter": "70 mm", "load": [0.0, 0.0, axial_preload, 0.0, 0.0]}  # fmt: skip
+    return [radial, thrust]
 
 
 def build(elements: int = 16) -> gt.GearTrain:
@@ -78,9 +79,9 @@ def build(elements: int = 16) -> gt.GearTrain:
     t.add_mesh("p1", "w1", stiffness="iso6336", ste=2e-6, damping=0.0)
     t.add_mesh("p2", "w2", stiffness="iso6336", ste=3e-6, damping=0.0)
     for shaft, load in (("a", 2.0e3), ("b", 6.0e3), ("c", 8.0e3)):
-        K = bearing_matrix(load, 1.0e3)
+        geometry = bearing_geometry(load, 1.0e3)
         for end in (0, elements):
-            t.add_bearing(f"{shaft}.n{end}", matrix=K, name=f"{shaft}{end}")
+            t.add_bearing(f"{shaft}.n{end}", geometry=geometry, name=f"{shaft}{end}")
     t.add_inertia("motor", inertia=0.05)
     t.add_inertia("load", inertia=4.0)
     t.add_shaft("motor", "a.n0", stiffness=2.0e4)
