@@ -127,7 +127,7 @@ def _aligned(where, b, w, free, load, contact_angle, fixed):
     through one point of the axis, its pressure centre ``P = (0, 0, -R tan alpha)``: a
     rotation about an axis through ``P`` strains no element, so the tilts are not
     determined and a moment about the bearing's centre other than ``P x F`` cannot be
-    carried. Then the rings are held aligned (``theta_x = theta_y`` at ``mean``), as in
+    carried. Then the rings are held aligned (``theta_x``, ``theta_y`` at ``mean``), as in
     Harris's analysis of a bearing under combined radial and axial load; the moment the
     bearing carries is in ``force``. A moment given must be that one, or zero (read as
     not given). And as every element pushes the rings apart along ``+z sin alpha``, a
@@ -246,7 +246,9 @@ def rolling_stiffness(
     ------
     ParameterError
         For a bad count, constant, exponent or radius; a load on a coordinate the
-        bearing cannot carry (naming it); no convergence.
+        bearing cannot carry (naming it); for an angular-contact bearing, a moment
+        other than the one its force implies or an axial load below ``F_r tan alpha``
+        (:func:`_aligned`: its tilts are held, the rings aligned); no convergence.
     """
     where = "rolling bearing"
     if isinstance(elements, bool) or int(elements) != elements or elements < 3:

@@ -158,11 +158,11 @@ def _split(train, name: str, position: float, what: str) -> str:
     old = [(a, b, e) for a, b, e, d in g.edges(keys=True, data=True)
            if d.get(OF_BEAM) == name and d.get("kind") == "beam"]  # fmt: skip
     saved = [(a, b, e, dict(g.edges[a, b, e])) for a, b, e in old]
+    train.add_body("beam_node", node)  # first: a train that cannot change refuses here
+    g.nodes[node][OF_BEAM] = name
     for a, b, e in old:
         g.remove_edge(a, b, key=e)
         train._elements.pop(e)
-    train.add_body("beam_node", node)
-    g.nodes[node][OF_BEAM] = name
     try:
         _add_elements(train, beam)
     except Exception:  # restore the beam as it was
