@@ -172,10 +172,11 @@ def test_two_stage_gearbox_example_round_trips_with_gears_on_nodes():
     assert s.reduction is not None and len(s.reduction.kept) < len(s.dofs)
 
 
-def test_modes_at_speed_refuse_a_3d_train_whose_carrier_turns():
+def test_modes_at_speed_of_a_3d_train_whose_carrier_turns():
+    # in the carrier's turning frame (tests/test_turning_3d.py checks the numbers)
     from test_three_d import helical_planetary
 
     t = helical_planetary()
     t.set("s1.carrier.torsion", "turning", True)  # the carrier drives a load: it turns
-    with pytest.raises(DimensionError, match="carrier 's1.carrier' turns"):
-        gt.modes_at_speed(t, input="s1.sun", rpm=1000)
+    m = gt.modes_at_speed(t, input="s1.sun", rpm=1000)
+    assert "s1.carrier" in m.carriers and np.all(np.isfinite(m.omega))

@@ -62,6 +62,8 @@ if TYPE_CHECKING:
 
 #: The coordinates a turning frame acts on.
 PLANE = ("x", "y")
+#: In 3-D, the tilts turn with the frame too (a rotation vector in the plane).
+TILT = ("theta_x", "theta_y")
 #: A carrier turns when its speed per input rpm exceeds this (as the Campbell diagram
 #: reads speeds).
 TURNING = 1e-9
@@ -88,6 +90,11 @@ def _symbolic(kind: Kind):
         s.v["x"]: s.v["x"] - W * (Y0 + s.q["y"]),
         s.v["y"]: s.v["y"] + W * (X0 + s.q["x"]),
     }
+    if {"theta_x", "theta_y"} <= set(kind.coords):
+        # 3-D: the tilt (a small rotation vector in the plane, measured along the turning
+        # axes) turns with the frame as a position does; its spin part is numeric/spin.py's
+        turning[s.v["theta_x"]] = s.v["theta_x"] - W * s.q["theta_y"]
+        turning[s.v["theta_y"]] = s.v["theta_y"] + W * s.q["theta_x"]
     Tw = sp.expand(T.xreplace(turning))
     N = sp.Matrix([[Tw.diff(a, b) for b in q] for a in v])
     G = sp.expand((N - N.T) / W)
@@ -198,13 +205,19 @@ def _check_couplings(system: System, members: set[str], carrier: str) -> None:
 
     def plane_cols(kind, j):
         start = sum(len(cs) for cs in kind.coords[:j])
-        return [start + i for i, c in enumerate(kind.coords[j]) if c in PLANE]
+        return [start + i for i, c in enumerate(kind.coords[j]) if c in PLANE + TILT]
+
+    def end_cols(kind, j):
+        start = sum(len(cs) for cs in kind.coords[:j])
+        return list(range(start, start + len(kind.coords[j])))
 
     groups = list(system.groups.values()) + list(getattr(system.groups, "rigid", {}).values())
     for grp in groups:
         kind = KINDS[grp.kind.name]
         if kind.is_body:
             continue
+        if any(TILT[0] in cs for cs in grp.kind.coords):
+            kind = grp.kind  # a 3-D form: its matrices are on its 3-D coordinates
         rigid = grp is not system.groups.get(kind.name)
         mats = [grp.matrix("Cd")] if rigid else [grp.matrix("K"), grp.matrix("C")]
         for e, ends in enumerate(grp.ends):
@@ -230,19 +243,52 @@ def _check_couplings(system: System, members: set[str], carrier: str) -> None:
                 if outside:
                     raise ParameterError(
                         f"{what} joins {ends[j]!r}, a member of the planetary set of turning "
-                        f"carrier {carrier!r}, in x, y to {outside[0]!r} outside the set: in "
+                        f"carrier {carrier!r}, in x, y (or its tilts) to {outside[0]!r} outside "
+                        "the set: in "
                         "the carrier's turning frame that coupling varies with time, which "
                         "the analysis at speed does not model (join them through rotations "
                         "only, e.g. a shaft, or hold the carrier)"
                     )
-                if grounded and not _isotropic(blocks, rigid, len(cols)):
+                if len(cols) == 4:  # 3-D: x, y and the tilts
+                    full = [m[e][:, end_cols(kind, j)] if rigid
+                            else m[e][np.ix_(end_cols(kind, j), end_cols(kind, j))]
+                            for m in mats]  # fmt: skip
+                    local = [c - end_cols(kind, j)[0] for c in cols]
+                    same = _invariant(full, rigid, local)
+                else:
+                    same = _isotropic(blocks, rigid, len(cols))
+                if grounded and not same:
                     raise ParameterError(
                         f"{what}: its stiffness or damping on {ends[j]!r} (a member of the "
                         f"planetary set of turning carrier {carrier!r}) differs between x "
-                        "and y: seen from the carrier's turning frame it would turn (vary "
-                        "with time), which the analysis at speed does not model; give it "
-                        "equal x and y values (kx = ky, cx = cy)"
+                        "and y (or, in 3-D, between the tilts, or couples them to z): seen "
+                        "from the carrier's turning frame it would turn (vary with time), "
+                        "which the analysis at speed does not model; give it equal x and y "
+                        "values (kx = ky, cx = cy; ktx = kty)"
                     )
+
+
+def _invariant(blocks, rigid: bool, cols: list[int]) -> bool:
+    """Whether a 3-D element end's matrices (over its coordinates; ``cols`` the ``x, y,
+    theta_x, theta_y`` among them) are unchanged by a rotation of the frame about z:
+    ``Q^T B Q = B`` with ``Q`` turning ``(x, y)`` and ``(theta_x, theta_y)`` alike (so
+    ``kx = ky``, ``ktx = kty``, no ``kxz``); a rigid element holds each pair whole."""
+    n = blocks[0].shape[-1]
+    c, s = np.cos(1.0), np.sin(1.0)
+    Q = np.eye(n)
+    for a, b in ((cols[0], cols[1]), (cols[2], cols[3])):
+        Q[np.ix_([a, b], [a, b])] = [[c, -s], [s, c]]
+    for B in blocks:
+        if rigid:
+            for a, b in ((cols[0], cols[1]), (cols[2], cols[3])):
+                rank = np.linalg.matrix_rank(B[:, [a, b]]) if B.size else 0
+                if rank not in (0, 2):
+                    return False
+            continue
+        scale = max(float(np.abs(B).max()), 1e-300)
+        if np.abs(Q.T @ B @ Q - B).max() > ISOTROPY_TOL * 10 * scale:
+            return False
+    return True
 
 
 def _isotropic(blocks, rigid: bool, n: int) -> bool:

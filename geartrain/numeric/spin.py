@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from geartrain.components import Kind, Symbols
-from geartrain.errors import DimensionError, KindError, ParameterError
+from geartrain.errors import KindError, ParameterError
 from geartrain.model.sets import find_sets
 from geartrain.numeric import codecache
 from geartrain.numeric.codecache import python_source
@@ -135,15 +135,7 @@ def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
     if system.M.ndim != 2:
         raise ParameterError("the analysis at speed takes one train, not a batch of variants")
     unit = speeds(train, input=input, rpm=1.0, groups=system.groups)
-    for s in find_sets(train):
-        if abs(float(unit.ratios.get(s.carrier, 0.0))) > TURNING:
-            # a turning carrier's frame (numeric/gyroscopic.py) is planar: refused rather
-            # than solved without its Coriolis and centripetal terms
-            raise DimensionError(
-                f"modes at speed: train {train.name!r} is 3-D and carrier {s.carrier!r} "
-                "turns: the turning carrier frame models planar trains only so far "
-                "(a 3-D train at speed takes spinning rotors on fixed axes)"
-            )
+    turning = [s for s in find_sets(train) if abs(float(unit.ratios.get(s.carrier, 0.0))) > TURNING]
     n = len(system.dofs)
     G = np.zeros((n, n))
     spinning: dict[str, float] = {}
@@ -168,4 +160,38 @@ def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
                 spinning[b] = float(r)
     plane = {d for d in system.dofs if d.endswith((".x", ".y"))}
     central = {input: tuple(b for b in spinning if f"{b}.x" in plane and f"{b}.y" in plane)}
-    return SpinFrame(input, {}, {}, central, G, np.zeros((n, n)), spinning)
+    if not turning:
+        return SpinFrame(input, {}, {}, central, G, np.zeros((n, n)), spinning)
+    return _turning_sets(train, system, input, G, central, spinning)
+
+
+def _turning_sets(train, system, input, G_spin, central, spinning) -> SpinFrame:
+    """A 3-D train whose planetary carriers turn: each set in its carrier's frame.
+
+    The members' translations and tilts are measured along the turning axes
+    (:func:`geartrain.numeric.gyroscopic.carrier_frame` on the 3-D forms: Coriolis and
+    centripetal terms of the masses and of the diametral inertias), each body's own
+    spin term stays that of its absolute speed ``Omega_b`` (``G`` above), and the spin
+    axis tilted in a frame turning at ``Omega_c`` adds the stiffness ``J Omega_b
+    Omega_c`` on each tilt (the second-order part of ``1/2 J omega_z^2``, ``omega_z =
+    Omega_b - Omega_c (theta_x^2 + theta_y^2) / 2 + ...``; docs/three_d.md). The
+    frequencies are then those seen from each set's carrier.
+    """
+    from geartrain.numeric.gyroscopic import carrier_frame
+
+    cf = carrier_frame(train, system, input)
+    K_om = np.array(cf.K_Omega)
+    index = {d: i for i, d in enumerate(system.dofs)}
+    for carrier, members in cf.members.items():
+        rc = cf.carriers[carrier]
+        for b in members:
+            i, j = index.get(f"{b}.theta_x"), index.get(f"{b}.theta_y")
+            if i is None or j is None or b not in spinning:
+                continue
+            # the body's polar inertia times its speed: G_spin[theta_x, theta_y] per unit
+            # input speed (its spin term J Omega_b theta_x' theta_y)
+            j_omega = G_spin[i, j]
+            K_om[i, i] -= j_omega * rc  # K - Omega_in^2 K_Omega: + J Omega_b Omega_c
+            K_om[j, j] -= j_omega * rc
+    merged = {**central, **cf.central}
+    return SpinFrame(input, cf.carriers, cf.members, merged, cf.G + G_spin, K_om, spinning)
