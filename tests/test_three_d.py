@@ -285,7 +285,9 @@ def _from_dict(doc):
     return from_dict(doc)
 
 
-PLANAR = [(p.name, p) for p in EXAMPLES] + [(m, m) for m in ("model_a", "model_b", "model_c")]
+PLANAR = [
+    (p.name, p) for p in EXAMPLES if tomllib.loads(p.read_text()).get("dimension", "2d") == "2d"
+] + [(m, m) for m in ("model_a", "model_b", "model_c")]  # (3-D examples have no planar form)
 
 
 @pytest.mark.parametrize("name, source", PLANAR, ids=[n for n, _ in PLANAR])
