@@ -207,13 +207,15 @@ def test_the_core_names_no_kind():
 
 #: Where a geartrain module may be imported inside a function: the CLI loads each
 #: command's analyses when that command runs; the gear and mesh kinds and the planetary
-#: builder load the geometry only for a component with design data; the registry scans
+#: builder (and the bearing kind, for a ``geometry`` table) load the geometry only for a
+#: component with design data; the registry scans
 #: the installed kinds on first use. Everywhere else imports sit at the top
 #: (docs/theory.md, Architecture).
 DEFERRED_ALLOWED = {
     "geartrain.cli",
     "geartrain.components.gear",
     "geartrain.components.mesh",
+    "geartrain.components.bearing",
     "geartrain.model.planetary",
     "geartrain.components",
 }

@@ -28,7 +28,7 @@ from geartrain.errors import KindError, ParameterError
 from geartrain.model.sets import find_sets
 from geartrain.numeric import codecache
 from geartrain.numeric.codecache import python_source
-from geartrain.numeric.gyroscopic import TURNING, CarrierFrame
+from geartrain.numeric.gyroscopic import TURNING, CarrierFrame, carrier_frame
 from geartrain.numeric.kinematics import speeds
 
 if TYPE_CHECKING:
@@ -177,8 +177,6 @@ def _turning_sets(train, system, input, G_spin, central, spinning) -> SpinFrame:
     Omega_b - Omega_c (theta_x^2 + theta_y^2) / 2 + ...``; docs/three_d.md). The
     frequencies are then those seen from each set's carrier.
     """
-    from geartrain.numeric.gyroscopic import carrier_frame
-
     cf = carrier_frame(train, system, input)
     K_om = np.array(cf.K_Omega)
     index = {d: i for i, d in enumerate(system.dofs)}
