@@ -56,7 +56,6 @@ import scipy.linalg
 from geartrain.analysis.damping import ElementDamping, ModalDamping, resolve
 from geartrain.analysis.modes import solve_modes
 from geartrain.errors import GearTrainError, ParameterError, ResourceError, warn
-from geartrain.numeric.dimension import planar_only
 from geartrain.numeric.parametric import cycles_per_revolution
 from geartrain.quantities.memory import require
 from geartrain.quantities.progress import stage
@@ -448,7 +447,6 @@ def floquet(
         A smooth stiffness whose multipliers do not settle to ``tol`` within
         ``max_steps`` steps.
     """
-    planar_only(systems, "Floquet stability")
 
     T = 60.0 / (period.per_revolution * np.asarray(speeds_rpm, dtype=float))
     pieces = [switch_pieces(P, period) for P in P_list]

@@ -66,8 +66,8 @@ from geartrain.components import input_role
 from geartrain.errors import ParameterError, TopologyError
 from geartrain.model.train import GearTrain
 from geartrain.numeric.assembly import assemble, frozen
-from geartrain.numeric.dimension import planar_only
 from geartrain.numeric.parametric import parametric
+from geartrain.numeric.spin import refuse_spinning_tilts
 from geartrain.quantities.memory import require
 from geartrain.quantities.progress import stage
 from geartrain.quantities.speeds import check_rpm
@@ -1013,7 +1013,6 @@ def steady_state(
 ) -> PeriodicResponse:
     """:func:`periodic` on a prepared :class:`HillSystem` (one speed). ``start``: the
     first truncation the doubling tries (a sweep passes one below its last speed's)."""
-    planar_only(system, "the periodic steady state")
     rpm = _check_rpm(rpm)
     _check_harmonics(harmonics, tol, orders)
     by_order = _check_orders_of(excitation)
@@ -1028,6 +1027,7 @@ def steady_state(
         ]
     excited = list(dict.fromkeys(excited))
     f0, p, per_rpm = system.frequencies(input, excited)
+    refuse_spinning_tilts(system.train, input, system.P.T, "the periodic steady state")
     groups = system.input_lines(rpm, f0, p, per_rpm, by_order, torque)
     if not groups:
         raise ParameterError(
@@ -1134,7 +1134,6 @@ def periodic(
     >>> r.fundamental_hz
     1000.0
     """
-    planar_only(train, "the periodic steady state")
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     system = HillSystem(train, damping=damping, outputs=outputs)

@@ -84,10 +84,10 @@ from geartrain.components import input_role
 from geartrain.components import kind as kind_of
 from geartrain.errors import ParameterError, ResourceError, TopologyError, warn
 from geartrain.numeric import stepping
-from geartrain.numeric.assembly import frozen
-from geartrain.numeric.dimension import planar_only
+from geartrain.numeric.assembly import element_groups, frozen
 from geartrain.numeric.kinematics import speeds
 from geartrain.numeric.parametric import VARIATION, parametric
+from geartrain.numeric.spin import refuse_spinning_tilts
 from geartrain.quantities import values as quantities
 from geartrain.quantities.memory import require
 from geartrain.quantities.progress import stage
@@ -319,14 +319,35 @@ class _Model:
         dd = float(d @ d) if d is not None else 0.0
         k = float(d @ el.K @ d) / dd**2 if dd > 0 else 0.0
         off = np.abs(el.K - k * np.outer(d, d)).max() if d is not None else np.inf
+        if d is not None and off > 1e-9 * np.abs(el.K).max():
+            k, off = self._rank_one_and_rest(el, kind, ch.outputs[rows[0]])
         if k <= 0 or off > 1e-9 * np.abs(el.K).max():
             raise ParameterError(
                 f"simulate: {kind.name} {el.name!r}: backlash needs one deflection along "
-                "one line of action (a stiffness matrix k d d^T)"
+                "one line of action (a stiffness matrix k d d^T, and in 3-D a part that "
+                "strains no deflection along it, the contact's tilting)"
             )
         el.d, el.k = d, k
         el.w = el.GV.T @ d / (k * dd)
         el.row_scale = {int(r): float(self.P.channels.Cq[r] @ T @ d) / dd for r in el.forces}
+
+    def _rank_one_and_rest(self, el: _Element, kind, output) -> tuple[float, float]:
+        """``(k, 0.0)`` when the mesh's stiffness, on its own coordinates, is
+        ``k c c^T + R`` with ``c`` its deflection row and ``R c = 0``: a 3-D mesh with
+        a face width, whose contact's tilting term (``docs/three_d.md``) strains no
+        deflection along the tooth normal. The dead zone acts on ``c``; ``R`` goes
+        with the contact (on either flank; off while the teeth are apart), as the
+        stepping does with the whole matrix. ``(0.0, inf)`` when it is not so split."""
+        grp = element_groups(self.train)[kind.name]
+        i = grp.names.index(el.name)
+        j = list(grp.numeric.outputs).index(output[::2])  # (kind, part)
+        K, c = grp.matrix("K")[i], grp.outputs("Cq")[i, j]
+        cc = float(c @ c)
+        k = float(c @ K @ c) / cc**2
+        rest = K - k * np.outer(c, c)
+        if np.abs(rest @ c).max() > 1e-12 * np.abs(K).max() * np.abs(c).max():
+            return 0.0, np.inf
+        return k, 0.0
 
     def _balance(self, reaction, bodies: list[str]) -> dict[str, float]:
         """Supply the reaction torque that balances the load on the train's one
@@ -1008,7 +1029,6 @@ def simulate(
     >>> s.mesh_force("p-g").shape == s.t.shape
     True
     """
-    planar_only(train, "time simulation")
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     model, duration, transient = _prepare(
@@ -1061,6 +1081,7 @@ def _prepare(train, duration, transient, method, *, input, **kw):
         )
     model = _Model(train, **kw)
     model.input = input
+    refuse_spinning_tilts(train, input, model.P.T, "time simulation")
     return model, duration, transient
 
 
@@ -2223,7 +2244,6 @@ def simulate_sweep(
     -------
     SweepResult
     """
-    planar_only(train, "the simulated sweep")
     speeds = check_rpm(_where(train), rpm, minimum=0.0, strict=True)  # before it is read
 
     train = frozen(train)  # read once: a prepared system or a snapshot

@@ -41,8 +41,8 @@ from geartrain.analysis.resonances import label, screen
 from geartrain.analysis.results import Result, table
 from geartrain.errors import ParameterError
 from geartrain.numeric.assembly import frozen
-from geartrain.numeric.dimension import planar_only
 from geartrain.numeric.parametric import VARIATION, cycles_per_revolution, parametric
+from geartrain.numeric.spin import refuse_spinning_tilts
 from geartrain.quantities.speeds import check_rpm
 from geartrain.quantities.validation import check_number, shown
 from geartrain.quantities.variation import parse_variation, variation_of
@@ -508,7 +508,6 @@ def stability(
     >>> [(r.modes, r.type) for r in s.regions][:1]
     [((2,), 'primary')]
     """
-    planar_only(train, "the stability analysis")
     n = _speeds("stability", rpm)  # before the train is read
 
     train = frozen(train)  # read once: a prepared system or a snapshot
@@ -519,6 +518,7 @@ def stability(
     tol = _tol(tol)
     P = _varying(train)
     cpr, period = _period(train, P, input, max_cycles)
+    refuse_spinning_tilts(train, input, P.T, "the stability analysis")
     ms = modal_system(P, Z)
     F = _floquet([ms], [P], period, n, tol, Z, rpm)
     top = F.max_modulus[0]
@@ -702,7 +702,6 @@ def stability_chart(
     -------
     StabilityChart
     """
-    planar_only(train, "the stability chart")
     n = _speeds("stability_chart", rpm)  # before the train is read
 
     train = frozen(train)  # read once: a prepared system or a snapshot
@@ -713,6 +712,7 @@ def stability_chart(
     parameter, values, variants = _parse_vary(train, vary)
     P0 = _varying(train)
     _, period = _period(train, P0, input, max_cycles)
+    refuse_spinning_tilts(train, input, P0.T, "the stability chart")
     P_list, systems = variants(P0, Z, period, input, max_cycles)
     if len({ms.size for ms in systems}) > 1:
         raise ParameterError(

@@ -47,7 +47,6 @@ from geartrain.errors import GearTrainError, ParameterError, TopologyError, warn
 from geartrain.model.train import GearTrain
 from geartrain.numeric.assembly import assemble, element_groups
 from geartrain.numeric.checks import check_conditioning
-from geartrain.numeric.dimension import planar_only
 from geartrain.quantities.memory import require
 from geartrain.quantities.validation import _SMALLEST_NORMAL, check_number
 
@@ -666,7 +665,6 @@ class Study:
         damping: float = 0.01,
         excitation: Excitation | None = None,
     ):
-        planar_only(base, "a study")
         if not isinstance(base, GearTrain):
             raise ParameterError(f"study: base must be a GearTrain, got {type(base).__name__}")
         base = base.snapshot()  # the study reads the base as it is now, once
