@@ -57,7 +57,7 @@ def rel_to_range(a, b, outputs):
         scale[kind] = max(scale.get(kind, 0.0), float(x))
     worst = 0.0
     for i, (kind, _, _) in enumerate(outputs):
-        worst = max(worst, float(np.max(np.abs(a[:, i] - b[:, i]))) / scale[kind])
+        worst = max(worst, float(np.max(np.abs(a[:, i] - b[:, i]))) / (scale[kind] or 1.0))
     return worst
 
 
@@ -219,18 +219,100 @@ def test_helical_pair_simulated_axial_force_is_f_t_tan_beta_w(varying):
     )
 
 
-def test_spinning_tilts_are_refused_with_what_is_missing():
-    """Free tilts of spinning gears carry gyroscopic terms the time-varying analyses do
-    not model: a clear refusal, never numbers without them."""
-    t = varying_3d(held=False)
+def test_gyroscopic_matrix_of_the_spinning_gears():
+    """The time-varying analyses' gyroscopic term of a 3-D pair with free tilts, per
+    unit input speed: each gear's polar inertia times its speed ratio (the teeth)
+    between its theta_x and theta_y (G[theta_x, theta_y] = +J Omega_b / Omega: Lagrange
+    on the spin energy J Omega theta_x' theta_y), nothing else; and none with the
+    tilts held."""
+    from geartrain.numeric.spin import spinning_gyroscopic
+
+    t = helical_pair(fixed=())
+    G, names = spinning_gyroscopic(t.snapshot(), "p")
+    assert sorted(names) == ["g", "p"]
+    expected = np.zeros((len(t.dofs), len(t.dofs)))
+    for gear, ratio in (("p", 1.0), ("g", -23 / 61)):
+        i, j = t.dofs.index(f"{gear}.theta_x"), t.dofs.index(f"{gear}.theta_y")
+        J = t.body(gear)["inertia"]
+        expected[i, j], expected[j, i] = J * ratio, -J * ratio
+    np.testing.assert_allclose(G, expected, rtol=1e-12, atol=1e-15 * np.abs(expected).max())
+    assert spinning_gyroscopic(helical_pair().snapshot(), "p") == (None, [])
+
+
+SMOOTH = {"model": "fourier", "cos": [0.15, 0.03], "sin": [0.05, 0.0]}
+
+
+@pytest.mark.slow
+def test_spinning_helical_pair_periodic_state_and_simulation_agree_with_gyroscopic_terms(
+    monkeypatch,
+):
+    """A helical pair with free tilts at 6000 rpm, its mesh stiffness varying: the
+    periodic state (harmonic balance, the direct path with Omega G) and the time
+    simulation (Newmark with Omega G) are two methods on one model; they agree on the
+    mesh orders, and on a bearing moment that only the gyroscopic coupling makes (the
+    wheel's moment about y: zero without G)."""
+    t = helical_pair(fixed=(), variation=SMOOTH)
     exc = gt.Excitation(ste={"p-g": 2e-6})
-    calls = [
+    kw = dict(input="p", rpm=6000.0, damping=0.02, excitation=exc)
+    r = gt.periodic(t, tol=1e-8, **kw)
+    s = gt.simulate(t, 0.04, rtol=1e-5, **kw)
+    f0 = r.fundamental_hz
+    for key, tol in {
+        ("mesh_force", "p-g", None): 1e-4,
+        ("bearing_force", "p", "z"): 1e-4,
+        ("bearing_moment", "p", "x"): 1e-4,
+        ("bearing_moment", "g", "y"): 1e-3,
+    }.items():
+        y = s.output(*key)
+        line = r.spectrum.values[r.line(f0), r.outputs.index(key)]
+        assert abs(s.harmonic(y, 1) - line) <= tol * abs(line), key
+    # without its gyroscopic terms the wheel's moment about y is not excited at all
+    import geartrain.analysis.hill as hill
+
+    monkeypatch.setattr(hill, "spinning_gyroscopic", lambda *a: (None, []))
+    without = gt.periodic(t, tol=1e-8, **kw)
+    gy = without.outputs.index(("bearing_moment", "g", "y"))
+    moment = r.spectrum.values[r.line(f0), r.outputs.index(("bearing_moment", "g", "y"))]
+    assert np.max(np.abs(without.spectrum.values[:, gy])) <= 1e-9 * abs(moment)
+
+
+def test_backlash_on_a_3d_mesh_with_its_tilting_stiffness():
+    """A helical mesh with a face width (the contact's tilting term) and free tilts
+    takes a backlash: the dead zone acts on the DTE along the tooth normal and the
+    tilting term goes with the contact. Loaded so that the teeth never part, the run is
+    the run without backlash; excited so that they part, the mesh carries no force,
+    transverse or axial, while apart."""
+    t = helical_pair(fixed=(), variation=None)
+    assert t.derived("p-g")["face_width"] > 0
+    kw = dict(input="p", rpm=3000.0, damping=0.03, steps_per_period=96, load={"p": 300.0})
+    kw["excitation"] = gt.Excitation(ste={"p-g": 2e-6})
+    a = gt.simulate(t, 0.01, **kw)
+    b = gt.simulate(t, 0.01, backlash=50e-6, **kw)
+    assert np.all(b.contact["p-g"] == 1)
+    # (the backlash path's own agreement with the linear one on a helical mesh,
+    # measured: 7.5e-11 here, 1.3e-10 with the tilts held, where the split is not used)
+    forces = [i for i, o in enumerate(a.outputs) if o[0] != "displacement"]
+    outputs = [a.outputs[i] for i in forces]
+    assert rel_to_range(a.y[:, forces], b.y[:, forces], outputs) <= 1e-9
+    kw |= {"load": {"p": 5.0}, "excitation": gt.Excitation(ste={"p-g": 40e-6})}
+    c = gt.simulate(t, 0.01, backlash=50e-6, **kw)
+    apart = c.contact["p-g"] == 0
+    assert 0 < apart.mean() < 1
+    for kind in ("mesh_force", "axial_force"):
+        y = c.output(kind, "p-g")
+        top = np.max(np.abs(y))
+        assert top > 0 and np.max(np.abs(y[apart])) <= 1e-12 * top, kind  # (rounding)
+
+
+def test_stability_refuses_spinning_tilts_with_what_is_missing():
+    """Free tilts of spinning gears carry gyroscopic terms the Floquet analysis does not
+    model: a clear refusal, never numbers without them."""
+    t = varying_3d(held=False)
+    for call in (
         lambda: gt.stability(t, input="p", rpm=gt.Sweep(1000, 2000, 3)),
-        lambda: gt.periodic(t, input="p", rpm=3000, excitation=exc),
-        lambda: gt.simulate(t, 0.01, input="p", rpm=3000, excitation=exc),
-        lambda: gt.simulate_sweep(t, rpm=[1000.0], input="p", excitation=exc),
-    ]
-    for call in calls:
+        lambda: gt.stability_chart(t, input="p", rpm=gt.Sweep(1000, 2000, 3),
+                                   vary=("p-g", "variation.contact_ratio", [1.5, 1.6])),
+    ):  # fmt: skip
         with pytest.raises(DimensionError, match="'p', 'g' spin with both tilts free"):
             call()
 

@@ -67,7 +67,7 @@ from geartrain.errors import ParameterError, TopologyError
 from geartrain.model.train import GearTrain
 from geartrain.numeric.assembly import assemble, frozen
 from geartrain.numeric.parametric import parametric
-from geartrain.numeric.spin import refuse_spinning_tilts
+from geartrain.numeric.spin import spinning_gyroscopic
 from geartrain.quantities.memory import require
 from geartrain.quantities.progress import stage
 from geartrain.quantities.speeds import check_rpm
@@ -479,6 +479,9 @@ class HillSystem:
         off = np.abs(Cm - np.diag(cr)).max(initial=0.0)
         proportional = off <= 1e-9 * max(np.abs(cr).max(initial=0.0), np.finfo(float).tiny)
         self.modal = (Phi, lam, cr, rigid) if proportional else None
+        # a 3-D train's spinning rotors: Omega G per unit input speed (steady_state
+        # sets it for its input; the direct path then adds it at each speed)
+        self.G_spin = None
         G_rate, Cv, D_rate = ch.damped_by(damping.element, damping.beta)
         self.inputs = ch.inputs
         self.defaults, self.phases = ch.defaults, ch.phases
@@ -632,7 +635,7 @@ class HillSystem:
                 if np.any(load):
                     F += c[i, Lc + k - m][:, None] * load[None, :]
         F += Uk @ self.Gc.T + (1j * w)[:, None] * (Uk @ self.Grate.T)
-        if self.modal is not None:  # modal coordinates, recovered by the modes' rows
+        if self.modal is not None and self.G_spin is None:  # modal coordinates
             Q, Cq, Cv = self._modal_solve(F, w, conv, rpm), self.CqPhi, self.CvPhi
         else:
             Q, Cq, Cv = self._direct_solve(F, w, conv, rpm), self.Cq, self.Cv
@@ -682,7 +685,10 @@ class HillSystem:
         """Hill's system by a batched solve of ``D_k`` (non-proportional damping)."""
         P = self.P
         N, n, r = F.shape[0], P.n, len(self.lam)
-        Dk = P.K[None] - (w**2)[:, None, None] * P.M[None] + 1j * w[:, None, None] * self.C[None]
+        C = self.C
+        if self.G_spin is not None:  # the rotors' gyroscopic terms at this speed
+            C = C + (2 * np.pi * rpm / 60.0) * self.G_spin
+        Dk = P.K[None] - (w**2)[:, None, None] * P.M[None] + 1j * w[:, None, None] * C[None]
         static = np.flatnonzero(w == 0)
         if len(static) and self.rigid_shapes.shape[1]:
             R = self.rigid_shapes
@@ -1027,7 +1033,7 @@ def steady_state(
         ]
     excited = list(dict.fromkeys(excited))
     f0, p, per_rpm = system.frequencies(input, excited)
-    refuse_spinning_tilts(system.train, input, system.P.T, "the periodic steady state")
+    system.G_spin, _ = spinning_gyroscopic(system.train, input, system.P.T)
     groups = system.input_lines(rpm, f0, p, per_rpm, by_order, torque)
     if not groups:
         raise ParameterError(
@@ -1148,5 +1154,6 @@ def periodic(
         orders=orders,
     )
 
-    warn_if_unstable(train, system.P, input, rpm, damping, "periodic")
+    if system.G_spin is None:  # (the check has no gyroscopic terms)
+        warn_if_unstable(train, system.P, input, rpm, damping, "periodic")
     return result

@@ -87,7 +87,7 @@ from geartrain.numeric import stepping
 from geartrain.numeric.assembly import element_groups, frozen
 from geartrain.numeric.kinematics import speeds
 from geartrain.numeric.parametric import VARIATION, parametric
-from geartrain.numeric.spin import refuse_spinning_tilts
+from geartrain.numeric.spin import spinning_gyroscopic
 from geartrain.quantities import values as quantities
 from geartrain.quantities.memory import require
 from geartrain.quantities.progress import stage
@@ -1047,8 +1047,10 @@ def simulate(
     rpm = check_rpm(_where(train), rpm, single=True, minimum=0.0, strict=True)
     initial = _check_initial(train, initial, model.n)
 
-    # with full tooth contact: a backlash bounds the growth by losing it
-    warn_if_unstable(train, model.P, input, rpm, damping, "simulate")
+    # with full tooth contact: a backlash bounds the growth by losing it (the check
+    # has no gyroscopic terms: none where the rotors carry them)
+    if model.G_spin is None:
+        warn_if_unstable(train, model.P, input, rpm, damping, "simulate")
     if rtol is None:
         rtol = DEFAULT_RTOL if steps_per_period is None else None
     elif steps_per_period is not None:
@@ -1081,7 +1083,9 @@ def _prepare(train, duration, transient, method, *, input, **kw):
         )
     model = _Model(train, **kw)
     model.input = input
-    refuse_spinning_tilts(train, input, model.P.T, "time simulation")
+    # a 3-D train's spinning rotors: Omega G joins the damping at each speed (_run)
+    model.C_rest = model.C
+    model.G_spin, _ = spinning_gyroscopic(train, input, model.P.T)
     return model, duration, transient
 
 
@@ -1091,6 +1095,8 @@ def _run(
     """One fixed-step run (``steps_per_period`` given), or the runs that reach ``rtol``
     (:func:`_converge`)."""
     hz, f_ref = model.frequencies(rpm)
+    if model.G_spin is not None:  # the rotors' gyroscopic terms at this speed
+        model.C = model.C_rest + (2 * math.pi * rpm / 60.0) * model.G_spin
     N = model.steps(f_ref, steps_per_period, allow_coarse)
     n_steps = _check_steps(model, duration * f_ref * N)
     if steps_per_period is None and N > DEFAULT_STEPS and n_steps > MAX_AUTO_STEPS:

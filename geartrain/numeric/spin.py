@@ -175,16 +175,72 @@ def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
 # -- time-varying analyses of a 3-D train (stability, periodic state, simulation) --
 
 
-def refuse_spinning_tilts(train: GearTrain, input: str, T, stage: str) -> None:
-    """Refuse a 3-D train whose spinning rotors would carry gyroscopic terms in a
-    time-varying analysis (stability, the periodic state, simulation), which does not
-    model them yet: never numbers without them.
+def spinning_gyroscopic(train: GearTrain, input: str, T=None):
+    """The gyroscopic matrix of 3-D ``train``'s spinning rotors per unit input speed, in
+    the coordinates ``q = T q_r`` of a time-varying analysis, or None where it has none.
 
-    A rotor's gyroscopic coupling (its kind's :attr:`~geartrain.components.Kind.spin`,
-    ``Omega J`` between ``theta_x`` and ``theta_y``; a beam element's) acts only where
-    the rotor spins (its speed ratio from the kinematics is not zero) and both its
-    tilts are coordinates of the analysis: a train whose tilts are held (``fixed``,
-    the planar limit) or whose shafts do not turn has none, and is taken.
+    Each body or element whose kind declares :attr:`~geartrain.components.Kind.spin`
+    adds its ``G`` (derived once per kind, :func:`spin_matrix`) times its speed ratio
+    from the kinematics, as :func:`spin_frame` does for modes at speed; a rotor that
+    does not turn, or whose tilts are held (``fixed``, the planar limit), adds none.
+    Turning carriers are not a frame here: these analyses are in the fixed frame, the
+    planar model's.
+
+    Parameters
+    ----------
+    train : GearTrain
+        Frozen (the analysis's snapshot).
+    input : str
+        The body whose speed is given.
+    T : ndarray, shape (N, n), optional
+        The reduced coordinates (default: the physical DOFs).
+
+    Returns
+    -------
+    G : ndarray (n, n) or None
+        ``Omega G`` is the gyroscopic term at input speed ``Omega`` (rad/s); None when
+        it vanishes (a planar train, held tilts, nothing spinning).
+    spinning : list of str
+        The bodies and elements whose terms it holds.
+    """
+    if getattr(train, "dimension", "2d") != "3d":
+        return None, []
+    system = assemble(train)
+    unit = speeds(train, input=input, rpm=1.0, groups=system.groups)
+    n = len(system.dofs)
+    G = np.zeros((n, n))
+    owners, scale = [], 0.0
+    for grp in system.groups.values():
+        fn = spin_matrix(grp.kind)
+        if fn is None:
+            continue
+        firsts = grp.names if grp.kind.is_body else [ends[0] for ends in grp.ends]
+        c = grp.dofs.shape[1]
+        values = [np.asarray(grp.params[p], dtype=float) for p in grp.kind.params]
+        flat = np.zeros((c * c, len(firsts)))
+        for i, e in enumerate(fn(*values)):
+            flat[i] = e
+        for j, (d, b, name) in enumerate(zip(grp.dofs, firsts, grp.names)):
+            r = float(unit.ratios.get(b, 0.0))
+            if abs(r) <= TURNING:
+                continue
+            live = np.flatnonzero(d >= 0)
+            g = flat[:, j].reshape(c, c)[np.ix_(live, live)] * r
+            if np.any(g):
+                G[np.ix_(d[live], d[live])] += g
+                owners.append(name)
+                scale = max(scale, float(np.abs(g).max()))
+    if T is not None and owners:
+        G = T.T @ G @ T
+    if not owners or float(np.abs(G).max(initial=0.0)) <= 1e-12 * scale:
+        return None, []  # (every spinning rotor's tilt held, or tied to one that is)
+    return G, owners
+
+
+def refuse_spinning_tilts(train: GearTrain, input: str, T, stage: str) -> None:
+    """Refuse a 3-D train whose spinning rotors carry gyroscopic terms
+    (:func:`spinning_gyroscopic`) in an analysis that does not model them (stability,
+    the periodic state): never numbers without them.
 
     Parameters
     ----------
@@ -204,46 +260,16 @@ def refuse_spinning_tilts(train: GearTrain, input: str, T, stage: str) -> None:
     Raises
     ------
     DimensionError
-        Naming the spinning bodies (or elements) with free tilts and the way out.
+        Naming the spinning rotors with free tilts and the ways out.
     """
-    if getattr(train, "dimension", "2d") != "3d":
+    G, names = spinning_gyroscopic(train, input, T)
+    if G is None:
         return
-    system = assemble(train)
-    unit = speeds(train, input=input, rpm=1.0, groups=system.groups)
-    n = len(system.dofs)
-    G = np.zeros((n, n))
-    owners: list[list] = []
-    for grp in system.groups.values():
-        fn = spin_matrix(grp.kind)
-        if fn is None:
-            continue
-        firsts = grp.names if grp.kind.is_body else [ends[0] for ends in grp.ends]
-        c = grp.dofs.shape[1]
-        values = [np.asarray(grp.params[p], dtype=float) for p in grp.kind.params]
-        flat = np.zeros((c * c, len(firsts)))
-        for i, e in enumerate(fn(*values)):
-            flat[i] = e
-        for j, (d, b, name) in enumerate(zip(grp.dofs, firsts, grp.names)):
-            r = float(unit.ratios.get(b, 0.0))
-            if abs(r) <= TURNING:
-                continue
-            live = np.flatnonzero(d >= 0)
-            g = flat[:, j].reshape(c, c)[np.ix_(live, live)] * r
-            if np.any(g):
-                G[np.ix_(d[live], d[live])] += g
-                owners.append([name, d[live], g])
-    if not owners:
-        return
-    Gr = T.T @ G @ T
-    scale = max(float(np.abs(g).max()) for _, _, g in owners)
-    if float(np.abs(Gr).max(initial=0.0)) <= 1e-12 * scale:
-        return  # (every spinning rotor's tilt held, or rigidly tied to one that is)
-    names = [o[0] for o in owners]
     shown = ", ".join(repr(x) for x in names[:6]) + (" ..." if len(names) > 6 else "")
     raise DimensionError(
         f"train {train.name!r} is 3-D and its rotors {shown} spin with both tilts free: "
         f"{stage} does not model their gyroscopic terms (Omega J coupling theta_x and "
-        "theta_y) yet; hold their tilts (fixed = [\"theta_x\", \"theta_y\"] or a rigid "
-        "bearing) for the time-varying analysis, or use modes at speed "
-        "(gt.modes_at_speed), which has them (docs/three_d.md, Stages)"
+        "theta_y) yet; hold their tilts (fixed = [\"theta_x\", \"theta_y\"]), or use "
+        "gt.simulate or modes at speed (gt.modes_at_speed), which have them "
+        "(docs/three_d.md, Stages)"
     )
