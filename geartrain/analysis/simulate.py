@@ -24,7 +24,10 @@ measured from the nominal rotation at constant speed::
   mirrored; the run starts from the static equilibrium with the dead zones, and
   *contact loss* is the time the teeth spend apart, on neither flank. ``d_e`` is the row
   of the mesh's deflection output (its ``dte``) and ``k_e`` follows from its stiffness
-  matrix ``K_e = k_e d_e d_e^T``.
+  matrix ``K_e = k_e d_e d_e^T`` (a 3-D mesh with a face width: plus its contact's
+  tilting term ``R``, ``R d_e = 0``, which acts while either flank touches).
+* A 3-D train's spinning rotors with free tilts add ``Omega G`` to the damping at each
+  speed (:func:`geartrain.numeric.spin.spinning_gyroscopic`).
 * Damping is linear (Kahraman and Singh 1991 keep the viscous mesh damping while the
   teeth are apart): ``damping`` is a modal ratio of the *mean* system
   (``C = M Phi diag(2 zeta omega) Phi^T M``, rigid-body modes undamped), a Rayleigh

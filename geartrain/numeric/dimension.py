@@ -3,9 +3,11 @@
 A 3-D train (``dimension = "3d"``) is assembled, solved for its modes and responses
 and its outputs recovered by the same code as a planar one: those stages read the
 kinds' 3-D forms through the element groups, and so does the kinematics. Modes at speed
-take its spinning rotors' gyroscopic terms (:mod:`geartrain.numeric.spin`). Stages that
-still assume the planar coordinates (Campbell, run-up, stability, the
-periodic state, simulation, studies, the symbolic model and drawings) call
+take its spinning rotors' gyroscopic terms (:mod:`geartrain.numeric.spin`), and so do
+the periodic state and simulation; stability refuses spinning rotors with free tilts
+(:func:`geartrain.numeric.spin.refuse_spinning_tilts`); studies batch a 3-D train as a
+planar one. Stages that still assume the planar coordinates (Campbell, run-up, the
+symbolic model and drawings) call
 :func:`planar_only` first, so that a 3-D train gets a clear error there, never numbers
 computed on the wrong coordinates.
 """
@@ -23,6 +25,12 @@ THREE_D_STAGES = (
     "speeds",
     "train files",
     "modes at speed",
+    # the time-varying stages (stability: with the spinning rotors' tilts held)
+    "stability",
+    "periodic state",
+    "simulation",
+    "simulated sweep",
+    "studies",
 )
 
 

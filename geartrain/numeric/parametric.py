@@ -3,8 +3,10 @@
 Every element with a ``variation`` table (:attr:`~geartrain.components.Kind.tables`, a
 mesh's stiffness over its cycle: :mod:`geartrain.quantities.variation`) has its potential
 energy ``V`` scaled by ``rho_e(tau_e)``, the stiffness relative to its mean at the
-element's cycle phase ``tau_e = f_e t`` (``f_e`` its mesh frequency). Everything that
-comes from ``V`` scales with it: the element's stiffness matrix, the load of its inputs
+element's cycle phase ``tau_e = f_e t`` (``f_e`` its mesh frequency); in a 3-D train
+that is the kind's 3-D energy, a helical mesh's tilting term included
+(``docs/three_d.md``, *Time-varying stages*). Everything that comes from ``V`` scales
+with it: the element's stiffness matrix, the load of its inputs
 through ``V`` (an STE), and the elastic part of its force outputs (a mesh force). Its
 damping and applied work (friction, whose size is the mean ``mu k epsilon_f``) do not.
 So, in the coordinates that the rigid connections leave (``q = T q_r``)::
