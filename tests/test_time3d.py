@@ -276,6 +276,21 @@ def test_spinning_helical_pair_periodic_state_and_simulation_agree_with_gyroscop
     assert np.max(np.abs(without.spectrum.values[:, gy])) <= 1e-9 * abs(moment)
 
 
+def test_compiled_stepping_carries_the_gyroscopic_terms(monkeypatch):
+    """A spinning helical pair with free tilts and a piecewise-constant mesh stiffness:
+    the compiled stepping loop (numeric/stepping.py) and the Python steps give one run."""
+    import geartrain.analysis.simulate as simulate
+
+    t = helical_pair(fixed=())
+    kw = dict(input="p", rpm=6000.0, damping=0.02, steps_per_period=64, load={"p": 100.0})
+    kw["excitation"] = gt.Excitation(ste={"p-g": 2e-6})
+    a = gt.simulate(t, 0.02, **kw)
+    assert len(a.t) > simulate.KERNEL_MIN_STEPS  # (the compiled loop's size)
+    monkeypatch.setattr(simulate, "KERNEL_MIN_STEPS", 10**9)  # the Python steps
+    b = gt.simulate(t, 0.02, **kw)
+    assert rel_to_range(a.y, b.y, a.outputs) <= 1e-12
+
+
 def test_backlash_on_a_3d_mesh_with_its_tilting_stiffness():
     """A helical mesh with a face width (the contact's tilting term) and free tilts
     takes a backlash: the dead zone acts on the DTE along the tooth normal and the
