@@ -259,13 +259,10 @@ def test_planar_only_stages_refuse_a_3d_train():
     t = pair()
     t.add_inertia("motor", inertia=1e-2)
     t.add_shaft("motor", "a", stiffness=1e4)
-    with pytest.raises(gt.errors.DimensionError, match="3-D.*Campbell diagram"):
-        gt.campbell(t, input="motor")
     with pytest.raises(gt.errors.DimensionError, match="symbolic model"):
         symbolic_model(t)
-    # modes at speed take a 3-D train (gyroscopic terms): tests/test_beam_train.py
-    with pytest.raises(gt.errors.DimensionError, match="run-up"):
-        gt.runup(t, input="motor")
+    # modes at speed, Campbell diagrams and run-ups take a 3-D train (gyroscopic
+    # terms): tests/test_beam_train.py, tests/test_campbell_3d.py
 
 
 def three_d_held(train):

@@ -45,6 +45,7 @@ EXPONENTS = {
     "torque*time/angle": (1, 1),
     "pressure": (-2, 1),
     "density": (-4, 1),
+    "mass*length": (0, 1),  # an unbalance: F s^2
     "angle (degrees)": (0, 0),
     "angle": (0, 0),
     "time": (0, 0),
@@ -69,6 +70,7 @@ SI_TEXT = {
     "force*time/angle": "N*s/rad",
     "pressure": "Pa",
     "density": "kg/m^3",
+    "mass*length": "kg*m",
 }
 
 

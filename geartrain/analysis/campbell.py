@@ -79,8 +79,8 @@ from geartrain.analysis.labels import label_modes
 from geartrain.analysis.results import Result
 from geartrain.analysis.speed_modes import solve_at, speed_frequencies, speed_problem
 from geartrain.errors import ParameterError, TopologyError
+from geartrain.model.beam_shafts import input_body
 from geartrain.numeric.assembly import assemble, frozen
-from geartrain.numeric.dimension import planar_only
 from geartrain.numeric.energy import deflection_energies
 from geartrain.quantities.memory import require
 from geartrain.quantities.order_tables import TORQUE_ORDERS
@@ -171,6 +171,10 @@ class CampbellResult(Result):
     units : str
         The train's unit system (every value here is a speed in rpm, a frequency in Hz
         or dimensionless).
+    spinning : dict of str to float
+        3-D trains: each spinning body's speed per input rpm (signed), whose gyroscopic
+        terms the natural frequencies include (fixed frame; whirl modes split forward
+        and backward, and a crossing's label says which); empty otherwise.
 
     Every value is real. ``print()`` shows the crossings table of ``geartrain campbell``
     (:meth:`summary`), :meth:`to_dict` its ``--json``.
@@ -187,6 +191,7 @@ class CampbellResult(Result):
     turning_carriers: list[str] = field(default_factory=list)
     untoothed: list[str] = field(default_factory=list)
     units: str = ""
+    spinning: dict[str, float] = field(default_factory=dict)
 
     drawer: ClassVar[str] = "campbell"
     arrays: ClassVar[tuple[str, ...]] = (
@@ -231,6 +236,12 @@ class CampbellResult(Result):
                     if self.gyroscopic
                     else "are those at rest (no gyroscopic terms)"
                 )
+            )
+        if self.spinning:
+            lines.append(
+                f"note: {len(self.spinning)} bodies spin (3-D): the natural frequencies are "
+                "those at speed with their gyroscopic terms (fixed frame), whirl modes "
+                "split forward/backward"
             )
         if self.untoothed:
             lines.append(
@@ -311,6 +322,7 @@ class CampbellResult(Result):
         (speeds x modes), ``lines`` (``name``, ``kind``, ``order``, ``frequency_hz`` per
         speed), ``crossings`` (``line``, ``mode``, ``label``, ``rpm``, ``frequency_hz``,
         ``energy_fraction``), and ``train``, ``input``, ``labels``, ``gyroscopic``,
+        ``spinning_rpm`` (3-D: each spinning body's speed per input rpm),
         ``turning_carriers``, ``untoothed``, ``units`` (of each key): what ``geartrain
         campbell --json`` prints.
 
@@ -325,6 +337,7 @@ class CampbellResult(Result):
             "gyroscopic": self.gyroscopic,
             "turning_carriers": list(self.turning_carriers),
             "untoothed": list(self.untoothed),
+            "spinning_rpm": dict(self.spinning),
             "labels": list(self.labels),
             "speeds_rpm": self.speeds_rpm.tolist(),
             "natural_frequencies_hz": self.natural_frequencies_hz.tolist(),
@@ -485,6 +498,7 @@ def mesh_line_groups(train, input: str, *, who: str = "campbell"):
     TopologyError
         An unknown input body, or a train whose speed ratios cannot be found.
     """
+    input = input_body(train, input)  # a beam shaft by its name: its first node
     if not isinstance(input, str) or input not in train.bodies:
         raise TopologyError(
             f"{who}: train {train.name!r}: unknown input body {input!r} (bodies: "
@@ -558,11 +572,11 @@ def campbell(
     >>> [ln.name for ln in c.lines if ln.kind == "mesh"]
     ['1x mesh p-g']
     """
-    planar_only(train, "the Campbell diagram")
     # the speeds first: a bad rpm is refused before the train is read
     speeds_rpm = check_rpm("campbell", rpm, why=" (speeds are magnitudes here)")
 
     train = frozen(train)  # read once: a prepared system or a snapshot
+    input = input_body(train, input)  # a beam shaft by its name: its first node
 
     orders = check_orders(orders)
     for name, flag in (("parametric", parametric), ("combination", combination)):
@@ -617,7 +631,10 @@ def campbell(
 
     system = assemble(train)
     problem = speed_problem(train, input, system=system, check=at_speed)
-    gyroscopic = problem.frame.turning and at_speed
+    # (a 3-D train whose spinning rotors' tilts are all held has no gyroscopic term:
+    # its problem at speed is the one at rest)
+    gyroscopic = problem.moving and at_speed
+    spinning = dict(getattr(problem.frame, "spinning", {})) if gyroscopic else {}
     modes = problem.static
     labels = [lb.text for lb in label_modes(train, modes)]
     shares = _strain_shares(system, modes)
@@ -685,6 +702,7 @@ def campbell(
         turning_carriers=turning,
         untoothed=untoothed,
         units=train.units,
+        spinning=spinning,
     )
 
 
@@ -719,6 +737,41 @@ def _exact_crossings(lines, flexible, labels, speeds_rpm, freqs, mesh_share, bod
                 )
             )
     return crossings
+
+
+#: The coordinate a label of a mode at rest ends with, which a whirl at speed turns
+#: through (one of a pair that speed splits): dropped from the label of the whirl.
+WHIRL_COORDS = (", x", ", y", ", theta_x", ", theta_y")
+
+
+def whirl_label(label: str, direction: str, spinning: bool) -> str:
+    """The label of a mode at speed: its label at rest and its whirl, ``"bending of p,
+    x (forward)"``; a 3-D train's spinning rotor (``spinning``): ``"bending of p
+    (forward whirl)"``, without the coordinate the pair's at-rest shape happened to
+    pick (a whirl turns through both).
+
+    Parameters
+    ----------
+    label : str
+        The mode's label at rest.
+    direction : str
+        ``"forward"``, ``"backward"`` or ``""``.
+    spinning : bool
+        A 3-D train's spinning rotors (fixed frame).
+
+    Returns
+    -------
+    str
+    """
+    if not direction:
+        return label
+    if not spinning:
+        return f"{label} ({direction})"
+    for tail in WHIRL_COORDS:
+        if label.endswith(tail):
+            label = label[: -len(tail)]
+            break
+    return f"{label} ({direction} whirl)"
 
 
 def _curve_crossings(problem, lines, flexible, labels, n, nat, mesh_share, body_share):
@@ -766,8 +819,7 @@ def _curve_crossings(problem, lines, flexible, labels, n, nat, mesh_share, body_
             frac = math.sqrt(max(share[ln.mode], 0.0) * max(share[r], 0.0))
         else:
             frac = float(share[r])
-        direction = m.direction[r]
-        label = f"{labels[r]} ({direction})" if direction else labels[r]
+        label = whirl_label(labels[r], m.direction[r], bool(m.spinning))
         if ln.values is not None:
             f = float(np.interp(rpm, n, ln.values))
         else:

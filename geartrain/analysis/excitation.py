@@ -140,6 +140,12 @@ class Excitation:
         above for that channel: a constant or a function of frequency. An input of a
         kind the roles above do not name (a user's kind with its own input, say) acts
         with its default amplitude (the field the kind names for it) unless given here.
+    force : mapping
+        ``{dof: amplitude}``: a harmonic force (or moment) on a DOF of the train
+        (``"p.x"``), in the DOF's positive sense and the train's units, beside every
+        input channel: a constant or a function of frequency. A shaft-order source
+        that is no input of a kind takes this path (an unbalance's force turning with
+        its body, :func:`geartrain.analysis.orders.unbalance_force`).
     harmonic : int
         The mesh harmonic ``h`` the response is at (1: the mesh frequency). A mesh with
         a phase ``gamma`` (the fraction of a mesh cycle by which it lags, e.g. a
@@ -159,6 +165,7 @@ class Excitation:
     inputs: Mapping[tuple[str, str], Amplitude] = field(default_factory=dict)
     harmonic: int = 1
     phased: bool = True
+    force: Mapping[str, Amplitude] = field(default_factory=dict)
 
     def __post_init__(self):
         """Check every field's type, sign and finiteness now, naming the field (the
@@ -200,6 +207,10 @@ class Excitation:
             raise ParameterError(f"{where}: harmonic must be a positive integer, got {h!r}")
         if not isinstance(self.phased, (bool, np.bool_)):
             raise ParameterError(f"{where}: phased must be True or False, got {self.phased!r}")
+        for d, v in _check_mapping(f"{where}: force", self.force, "{dof: amplitude}").items():
+            if not isinstance(d, str):
+                raise ParameterError(f"{where}: force: DOF names are strings, got {d!r}")
+            _check_amplitude(f"{where}: force on {d!r}", v, nonneg=False)
         shape = "{(component, input): amplitude}"
         for key, v in _check_mapping(f"{where}: inputs", self.inputs, shape).items():
             if not (
@@ -242,7 +253,7 @@ class Excitation:
             frequency.
         """
         flat = []
-        for v in (self.ste, self.normal_load, self.torque, self.inputs):
+        for v in (self.ste, self.normal_load, self.torque, self.inputs, self.force):
             flat += list(v.values()) if isinstance(v, Mapping) else [v]
         return not any(callable(v) for v in flat)
 
@@ -365,6 +376,34 @@ class Excitation:
             lag = np.exp(-2j * np.pi * self.harmonic * np.asarray(phases, dtype=float))
             u = u * lag[..., None, :]
         return u
+
+    def forces(self, dofs: list[str], f_hz: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The DOF forces of :attr:`force`: their DOF indices and amplitudes.
+
+        Parameters
+        ----------
+        dofs : list of str
+            The train's DOFs (a force on another name is refused).
+        f_hz : ndarray, shape (n_f,)
+            Frequencies, Hz.
+
+        Returns
+        -------
+        index : ndarray of int, shape (k,)
+        amplitudes : ndarray, complex, shape (n_f, k)
+        """
+        where = {d: i for i, d in enumerate(dofs)}
+        index, cols = [], []
+        for d, v in self.force.items():
+            if d not in where:
+                raise TopologyError(
+                    f"excitation: force on {d!r}, which is no DOF of the train (a held "
+                    "coordinate, or an unknown name)"
+                )
+            index.append(where[d])
+            cols.append(_amplitude(f"excitation: force on {d!r}", v, f_hz, nonneg=False))
+        amplitudes = np.stack(cols, axis=-1) if cols else np.zeros((len(f_hz), 0), complex)
+        return np.array(index, dtype=np.intp), amplitudes
 
     @staticmethod
     def _check_names(what, value, meshes):

@@ -31,7 +31,8 @@ from geartrain.errors import GearTrainError, ParameterError, TopologyError, warn
 from geartrain.numeric import kernels
 from geartrain.numeric.assembly import System, element_groups, prepare, require_dense
 from geartrain.numeric.channels import build_channels, lines_of_action, output_kinds
-from geartrain.numeric.gyroscopic import RAD_PER_RPM, carrier_frame
+from geartrain.numeric.gyroscopic import RAD_PER_RPM
+from geartrain.numeric.spin import speed_frame
 from geartrain.quantities.memory import require
 from geartrain.quantities.progress import stage
 from geartrain.quantities.speeds import check_rpm
@@ -467,9 +468,10 @@ class HarmonicAnalysis:
 
         if rpm == 0:
             return
-        frame = carrier_frame(self.train, self.system, input)
-        if not frame.turning:
-            return
+        # planar: turning carriers; 3-D: spinning rotors' gyroscopic terms (numeric/spin.py)
+        frame = speed_frame(self.train, self.system, input)
+        if not frame.turning or not (np.any(frame.G) or np.any(frame.K_Omega)):
+            return  # (a 3-D train whose tilts are all held spins on no coordinate)
         if rpm is None:  # speeds given per response (a run-up)
             self.frame = frame
             return
@@ -630,7 +632,7 @@ class HarmonicAnalysis:
         if self.batch_shape and not constant:
             raise ParameterError("batched variants take constant excitation amplitudes")
         active = np.flatnonzero(np.any(u != 0, axis=tuple(range(u.ndim - 1))))
-        if not len(active):
+        if not len(active) and not excitation.force:
             warn(
                 f"train {self.train.name!r}: no excitation acts (every STE, friction and "
                 "torque amplitude is zero): the response is zero"
@@ -640,6 +642,9 @@ class HarmonicAnalysis:
         self._check_load(G, u, [ch.inputs[i] for i in active])
         D = _cols(_rows(ch.D, sel), active)
         D_rate = _cols(_rows(self.D_rate, sel), active)
+        if excitation.force:  # forces on DOFs: unit load columns beside the channels'
+            u, G, G_rate, D, D_rate = self._with_forces(excitation, f, constant, u, G, G_rate,
+                                                        D, D_rate)  # fmt: skip
         use_modal = method == "modal" or (method == "auto" and self.proportional)
         if speeds is not None:
             if method == "modal":
@@ -669,6 +674,8 @@ class HarmonicAnalysis:
         iw = (1j * w)[:, None]
         rate = _nonzero(G_rate)
         if contributions:
+            if excitation.force:
+                raise ParameterError("contributions are not computed with DOF forces yet")
             if self.coupling is not None:
                 raise ParameterError("contributions are not computed with housings coupled yet")
             if self.batch_shape or not use_modal:
@@ -689,6 +696,30 @@ class HarmonicAnalysis:
         if self.coupling is not None:
             Y = couple(self, f, w, Y, use_modal, speeds)
         return self._result(f, Y, use_modal)
+
+    def _with_forces(self, excitation, f, constant, u, G, G_rate, D, D_rate):
+        """``u, G, G_rate, D, D_rate`` with a column per DOF force of ``excitation``
+        appended (:meth:`Excitation.forces`): a unit load on its DOF, no rate term and
+        no feedthrough, so that both solution paths carry it as any input."""
+        if self.batch_shape:
+            raise ParameterError("batched variants take no DOF forces (Excitation.force)")
+        index, amp = excitation.forces(self.system.dofs, f[:1] if constant else f)
+        n, k = len(self.system.dofs), len(index)
+        E = np.zeros((n, k))
+        E[index, np.arange(k)] = 1.0
+        amp = np.broadcast_to(amp, (u.shape[-2], k))
+        u = np.concatenate([u, amp.astype(complex)], axis=-1)
+
+        def wider(A, cols):
+            if _is_sparse(A):
+                from scipy import sparse
+
+                return sparse.hstack([A, sparse.csr_matrix(cols)], format="csr")
+            return np.concatenate([A, cols], axis=-1)
+
+        zero_out = np.zeros((D.shape[-2], k))
+        return (u, wider(G, E), wider(G_rate, np.zeros((n, k))), wider(D, zero_out),
+                wider(D_rate, zero_out))  # fmt: skip
 
     def _check_load(self, G: np.ndarray, u: np.ndarray, inputs: list) -> None:
         """Each input's load ``G u`` must be a finite double (an STE of 1e308 times a

@@ -137,6 +137,57 @@ def runout_ste(train, body: str, table: Mapping, sense: int, groups=None) -> dic
     return out
 
 
+def unbalance_force(train, body: str, sense: int, who: str = "runup") -> dict:
+    """The force of a body's unbalance per unit squared spin, on its ``x`` and ``y``.
+
+    A static unbalance ``m e`` (field ``unbalance``) at angle ``phi`` (field
+    ``unbalance_phase``, degrees from +x towards +y at t = 0) turns with its body: its
+    angle is ``phi + s Omega t`` (``Omega = |Omega_b|``, ``s = +1`` counter-clockwise
+    seen from +z), and it pulls the body's centre outward with the force
+
+        F(t) = m e Omega^2 (cos(phi + s Omega t), sin(phi + s Omega t)),
+
+    whose phasors (``F = Re(F_hat exp(i Omega t))``) are ``F_x = m e Omega^2
+    exp(i s phi)`` and ``F_y = -i s F_x``: y lags x by a quarter turn when the body
+    turns counter-clockwise (a forward circular force; leads it when clockwise).
+
+    Parameters
+    ----------
+    train : GearTrain
+    body : str
+        The body with an unbalance (a gear, a disk: a body with ``x`` and ``y``).
+    sense : {+1, -1}
+        The sign of the body's spin (+1: counter-clockwise seen from +z).
+    who : str
+        The analysis, for the messages.
+
+    Returns
+    -------
+    dict
+        ``{dof: complex}``: ``F_x / Omega^2`` on ``"body.x"`` and ``F_y / Omega^2`` on
+        ``"body.y"`` (mass times length; multiply by the square of the body's spin,
+        rad/s, for the force).
+
+    Raises
+    ------
+    ParameterError
+        A body whose ``x`` or ``y`` is not a coordinate of the train (held, or a kind
+        without them), naming the body and the field.
+    """
+    d = train.body(body)
+    me = float(d.get("unbalance", 0.0))
+    dofs = set(train.dofs)
+    missing = [c for c in ("x", "y") if f"{body}.{c}" not in dofs]
+    if missing:
+        raise ParameterError(
+            f"{who}: {describe(d['kind'], body)}: unbalance = {me:g} needs the body's x and "
+            f"y to move, but {', '.join(missing)} {'is' if len(missing) == 1 else 'are'} "
+            "held (fixed, or a rigid bearing): the force would load nothing"
+        )
+    fx = me * np.exp(1j * sense * math.radians(float(d.get("unbalance_phase", 0.0))))
+    return {f"{body}.x": complex(fx), f"{body}.y": complex(-1j * sense * fx)}
+
+
 def refuse_series(train, inputs, analysis: str) -> None:
     """Refuse a train whose inputs have a series (a mesh's ``ste_orders``) in an
     analysis that reads only each input's field (its ``ste``): it would see no STE.

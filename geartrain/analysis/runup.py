@@ -80,14 +80,16 @@ from geartrain.analysis.campbell import (
 from geartrain.analysis.damping import SPEED_DAMPING
 from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.harmonic import HarmonicAnalysis
-from geartrain.analysis.orders import runout_ste
+from geartrain.analysis.orders import runout_ste, unbalance_force
 from geartrain.analysis.periodic_runup import periodic_components
 from geartrain.analysis.results import Result
 from geartrain.analysis.simulate import static_mesh_forces
-from geartrain.components import input_role
+from geartrain.components import describe, input_role
 from geartrain.errors import ParameterError, TopologyError
+from geartrain.model.beam_shafts import input_body
+from geartrain.model.sets import find_sets
 from geartrain.numeric.assembly import element_groups, frozen
-from geartrain.numeric.dimension import planar_only
+from geartrain.numeric.dimension import dimension_of
 from geartrain.quantities.memory import require
 from geartrain.quantities.order_tables import RUNOUT, TORQUE_ORDERS, complex_terms
 from geartrain.quantities.progress import stage
@@ -218,22 +220,29 @@ class RunupResult(Result):
         damping = f"{damping:g}" if isinstance(damping, numbers.Real) else repr(damping)
         lines = [
             f"{self.train}: {self.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), orders "
-            f"{', '.join(map(str, self.orders))}, damping {damping}; "
+            f"{', '.join(map(str, self.orders)) or 'none (shaft orders only)'}, damping {damping}; "
             f"forces in {unit_of('force', self.units)} ({self.units})"
         ]
-        width = max([len("mesh")] + [len(m) for m in self.mesh_force])
+        width = max([len("mesh")] + [len(m) for m in self.mesh_force or self.bearing_force])
         lines.append(
             f"{'mesh':<{width}}  {'max F_dyn':>11}  {'at rpm':>8}"
             + ("  max K_v" if self.k_v else "")
         )
+        # a largest value at either end of the sweep may not be the maximum: say so
+        end = {0: "  (at the start of the range)", len(n) - 1: "  (at the end of the range)"}
         for m, per in self.mesh_force.items():
             total = per["total"]
             i = int(total.argmax())
             kv = f"  {self.k_v[m].max():.4g}" if self.k_v and m in self.k_v else ""
-            # a largest value at either end of the sweep may not be the maximum: say so
-            end = {0: "  (at the start of the range)", len(n) - 1: "  (at the end of the range)"}
             flag = end.get(i, "") if len(n) > 1 else ""
             lines.append(f"{m:<{width}}  {total[i]:>11.4g}  {n[i]:>8.5g}{kv}{flag}")
+        if not self.mesh_force:  # shaft orders only (an unbalanced rotor): the bearings
+            lines[-1] = f"{'bearing':<{width}}  {'max F_dyn':>11}  {'at rpm':>8}"
+            for b, per in self.bearing_force.items():
+                total = per["total"]
+                i = int(total.argmax())
+                flag = end.get(i, "") if len(n) > 1 else ""
+                lines.append(f"{b:<{width}}  {total[i]:>11.4g}  {n[i]:>8.5g}{flag}")
         return "\n".join(lines)
 
     def to_dict(self) -> dict:
@@ -471,15 +480,20 @@ def shaft_sources(train: GearTrain, unit, meshes: list[str], sense: int = 1) -> 
                     else:
                         by_speed.append([abs(rel), {m: te}])
             for rel, ste in by_speed:
-                found.append((rel / 60.0, f"1x runout {b}", 1, ste, {}))
+                found.append((rel / 60.0, f"1x runout {b}", 1, ste, {}, {}))
         table = d.get(TORQUE_ORDERS)
         r = abs(unit.ratios.get(b, 0.0))
         if table is not None and r > SAME_SPEED:
             for k, c in zip(table["order"], complex_terms(table)):
                 if c != 0:
-                    found.append((k * r / 60.0, f"{k}x torque {b}", k, {}, {b: complex(c)}))
+                    found.append((k * r / 60.0, f"{k}x torque {b}", k, {}, {b: complex(c)}, {}))
+        if d.get("unbalance", 0.0) > 0:
+            ratio = _unbalanced_spin(train, unit, b)
+            spin = sense * (1 if ratio > 0 else -1)
+            force = unbalance_force(train, b, spin)
+            found.append((abs(ratio) / 60.0, f"1x unbalance {b}", 1, {}, {}, force))
     joined: list[list] = []
-    for slope, name, order, ste, torque in found:
+    for slope, name, order, ste, torque, force in found:
         for j in joined:
             if abs(j[0] - slope) <= SAME_SPEED * max(j[0], slope):
                 j[1].append(name)
@@ -487,16 +501,50 @@ def shaft_sources(train: GearTrain, unit, meshes: list[str], sense: int = 1) -> 
                     j[3][m] = j[3].get(m, 0.0) + v
                 for body, v in torque.items():
                     j[4][body] = j[4].get(body, 0.0) + v
+                for dof, v in force.items():
+                    j[5][dof] = j[5].get(dof, 0.0) + v
                 break
         else:
-            joined.append([slope, [name], order, dict(ste), dict(torque)])
+            joined.append([slope, [name], order, dict(ste), dict(torque), dict(force)])
     out = []
-    for slope, names, order, ste, torque in joined:
+    for slope, names, order, ste, torque, force in joined:
         exc = Excitation(
-            ste={m: ste.get(m, 0.0) for m in meshes}, torque=torque, harmonic=1, phased=False
+            ste={m: ste.get(m, 0.0) for m in meshes},
+            torque=torque,
+            harmonic=1,
+            phased=False,
+            # an unbalance's force grows with the square of its spin, which is the
+            # excitation's own frequency: m e (2 pi f)^2
+            force={dof: _spun(c) for dof, c in force.items()},
         )
         out.append((" + ".join(names), order, slope, exc, tuple(ste)))
     return out
+
+
+def _spun(c: complex):
+    """``f -> c (2 pi f)^2``: an unbalance's force at its own shaft frequency ``f``."""
+    return lambda f_hz: c * (2 * np.pi * np.asarray(f_hz, dtype=float)) ** 2
+
+
+def _unbalanced_spin(train, unit, body: str) -> float:
+    """The speed per input rpm of a body with an unbalance (signed), or an error naming
+    the body and the field: a body that does not turn has no unbalance force, and one in
+    a turning carrier's frame (whose x, y turn with the carrier) is not modelled."""
+    ratio = float(unit.ratios.get(body, 0.0))
+    where = f"runup: {describe(train.body(body)['kind'], body)}: unbalance"
+    if abs(ratio) <= SAME_SPEED:
+        raise ParameterError(
+            f"{where} = {train.body(body)['unbalance']:g} on a body that does not turn "
+            f"(its speed is 0 for input {unit.input!r}): no unbalance force; remove it"
+        )
+    for s in find_sets(train):
+        if body in s.bodies and abs(float(unit.ratios.get(s.carrier, 0.0))) > SAME_SPEED:
+            raise ParameterError(
+                f"{where}: body {body!r} is a member of the planetary set "
+                f"of carrier {s.carrier!r}, which turns: an unbalance in the carrier's "
+                "turning frame is not modelled yet"
+            )
+    return ratio
 
 
 def runup(
@@ -579,21 +627,23 @@ def runup(
     >>> list(r.mesh_force["p-g"]), r.k_v["p-g"].shape
     ([1, 2, 'total'], (50,))
     """
-    planar_only(train, "the run-up")
     # the speeds first: a bad rpm is refused before the train is read
     speeds = check_rpm("runup", rpm, why=" (speeds are magnitudes here)")
 
     train = frozen(train)  # read once: a prepared system or a snapshot
+    input = input_body(train, input)  # a beam shaft by its name: its first node
 
     if isinstance(sense, bool) or sense not in (1, -1):
         raise ParameterError(f"runup: sense must be +1 or -1 (the input's rotation), got {sense!r}")
     if orders is not None:
         orders = check_orders(orders)
     unit, toothed, untoothed, groups = mesh_line_groups(train, input, who="runup")
-    if not toothed:
+    if not toothed and not any(
+        train.body(b).get(key) for b in train.bodies for key in (RUNOUT, TORQUE_ORDERS, "unbalance")
+    ):
         raise TopologyError(
-            f"runup: train {train.name!r} has no mesh with teeth: no mesh frequency to "
-            "excite (give the gears teeth = N)"
+            f"runup: train {train.name!r} has no mesh with teeth and no shaft-order source "
+            "(runout, torque_orders, unbalance): nothing to excite (give the gears teeth = N)"
         )
     analysis = HarmonicAnalysis(
         train, damping=damping, outputs=["mesh_force", "bearing_force"], input=input
@@ -606,6 +656,7 @@ def runup(
             if input_role(k, inp) == "ste"}  # fmt: skip
     if orders is None:
         orders = tuple(range(1, max((len(c) for c in series.values()), default=3) + 1))
+        orders = orders if toothed else ()  # no mesh with teeth: shaft orders only
     amplitudes = _check_ste(ste, orders, meshes)
     torque, supplied = None, {}
     if isinstance(load, Mapping) and load and all(k in train.bodies for k in load):
@@ -623,6 +674,10 @@ def runup(
     load = _check_load(load, list(toothed), meshes, train.units)
 
     n = len(speeds)
+    # the input's signed speed, for the terms at speed: a 3-D train's spinning rotors'
+    # gyroscopic terms turn with the input's physical sense (a planar train's turning
+    # carriers are solved at the speeds' magnitudes, as before)
+    spun = speeds * (sense if dimension_of(train) == "3d" else 1)
     components: list[RunupComponent] = []
     mesh_names = list(dict.fromkeys(c for k, c, _ in analysis.outputs if k == "mesh_force"))
     bearings = list(dict.fromkeys(c for k, c, _ in analysis.outputs if k == "bearing_force"))
@@ -690,7 +745,7 @@ def runup(
                     f"order {k} of {mesh_name(ms)}: {count} speeds",
                     float(count) * len(analysis.system.dofs) ** 2,
                 )
-                r = analysis.response(f[on], exc, rpm=speeds[on])  # at its own speed
+                r = analysis.response(f[on], exc, rpm=spun[on])  # at its own speed
                 _collect(r, on, mesh_names, bearings, mf, bf, bp, ph)
             components.append(
                 RunupComponent(
@@ -712,7 +767,7 @@ def runup(
         bp = {b: {} for b in bearings}
         ph = {b: np.zeros((n, 2), dtype=complex) for b in bearings}
         if np.any(on):
-            r = analysis.response(f[on], exc, rpm=speeds[on])
+            r = analysis.response(f[on], exc, rpm=spun[on])
             _collect(r, on, mesh_names, bearings, mf, bf, bp, ph)
         components.append(
             RunupComponent(

@@ -66,9 +66,8 @@ from geartrain.errors import ParameterError, TopologyError
 from geartrain.model.beam_shafts import input_body
 from geartrain.model.services import provide
 from geartrain.numeric.assembly import assemble, frozen
-from geartrain.numeric.dimension import dimension_of
-from geartrain.numeric.gyroscopic import PLANE, RAD_PER_RPM, CarrierFrame, carrier_frame
-from geartrain.numeric.spin import spin_frame
+from geartrain.numeric.gyroscopic import PLANE, RAD_PER_RPM, CarrierFrame
+from geartrain.numeric.spin import speed_frame
 from geartrain.quantities.speeds import check_rpm
 
 if TYPE_CHECKING:
@@ -81,6 +80,8 @@ WHIRL = 0.5
 WHIRL_FLOOR = 1e-6
 #: Eigenvalues of ``Kt`` below ``-NEGATIVE_TOL * max`` make it indefinite (a divergence).
 NEGATIVE_TOL = 1e-10
+#: The tilts of a spinning body in 3-D, whose whirl counts beside its translation's.
+TILTS = ("theta_x", "theta_y")
 #: Bytes of the stacked state matrices solved at once.
 CHUNK_BYTES = 64 * 2**20
 
@@ -302,6 +303,15 @@ class SpeedProblem:
     weights: np.ndarray  # (N,) the mass of each turning member's x and y DOF, else 0
     xy: tuple[np.ndarray, np.ndarray]  # paired x and y DOF indices of turning members
     sense: float  # sign of the carriers' speed per input speed
+    #: 3-D: per (x, y) and (theta_x, theta_y) pair, the sign of its body's spin per
+    #: input speed (forward is each body's own sense); None: ``sense`` for every pair
+    pair_sense: np.ndarray | None = None
+
+    @property
+    def moving(self) -> bool:
+        """Whether the modes depend on the speed (something turns or spins and its
+        terms act on the coordinates solved for)."""
+        return self.Kt.size > 0
 
     def mass_scaled(self, omega_in: np.ndarray):
         """``(Kt, Gt)`` at input speeds ``omega_in`` (rad/s), stacked."""
@@ -347,14 +357,14 @@ def speed_problem(
     SpeedProblem
     """
     system = assemble(train) if system is None else system
-    if dimension_of(train) == "3d":  # spinning rotors, fixed frame (numeric/spin.py)
-        frame = spin_frame(train, system, input)
-    else:
-        frame = carrier_frame(train, system, input, check=check)
+    # 3-D: spinning rotors, fixed frame; planar: turning carriers (numeric/spin.py)
+    frame = speed_frame(train, system, input, check=check)
     static = modes_of_system(system, rigid_tol)
     M, K = system.M, system.K
     G, KO = frame.G, frame.K_Omega
-    if not frame.turning:  # nothing turns: the modes at rest are the answer
+    # nothing turns, or what spins has no coordinates its terms act on (a 3-D train
+    # whose tilts are all held: the planar limit): the modes at rest are the answer
+    if not frame.turning or not (np.any(G) or np.any(KO)):
         none = np.zeros((0, 0))
         empty = np.zeros(0, dtype=np.intp)
         return SpeedProblem(
@@ -375,12 +385,19 @@ def speed_problem(
 
     index = {d: i for i, d in enumerate(system.dofs)}
     xs, ys = [], []
+    # 3-D: a spinning body's tilts whirl too ((theta_x, theta_y) is its slope turned by
+    # 90 degrees about z, so it turns the same way), each pair in its own body's sense
+    spinning = getattr(frame, "spinning", {})
+    pairs = (PLANE, TILTS) if spinning else (PLANE,)
+    own = []
     for bodies in frame.central.values():
         for b in bodies:
-            i, j = index.get(f"{b}.{PLANE[0]}"), index.get(f"{b}.{PLANE[1]}")
-            if i is not None and j is not None:
-                xs.append(i)
-                ys.append(j)
+            for a, c in pairs:
+                i, j = index.get(f"{b}.{a}"), index.get(f"{b}.{c}")
+                if i is not None and j is not None:
+                    xs.append(i)
+                    ys.append(j)
+                    own.append(np.sign(spinning.get(b, 1.0)))
     diag = np.diagonal(system.M)
     weights = np.zeros(len(system.dofs))
     weights[xs] = diag[xs]
@@ -399,6 +416,7 @@ def speed_problem(
         weights,
         (np.array(xs, dtype=np.intp), np.array(ys, dtype=np.intp)),
         float(signs.pop()) if len(signs) == 1 else 1.0,
+        np.array(own) if spinning else None,
     )
 
 
@@ -458,7 +476,7 @@ def speed_frequencies(problem: SpeedProblem, speeds_rpm) -> np.ndarray:
     n_rpm = np.atleast_1d(np.asarray(speeds_rpm, dtype=float))
     rest = problem.static.frequencies_hz
     out = np.broadcast_to(rest, (len(n_rpm), len(rest))).copy()
-    if not problem.frame.turning:
+    if not problem.moving:
         return out
     moving = np.flatnonzero(n_rpm != 0)
     n = problem.Kt.shape[-1]
@@ -496,7 +514,7 @@ def solve_at(problem: SpeedProblem, rpm: float) -> SpeedModes:
     frame = problem.frame
     carriers = {c: r * rpm for c, r in frame.carriers.items()}
     spinning = {b: r * rpm for b, r in getattr(frame, "spinning", {}).items()}
-    if rpm == 0 or not frame.turning:
+    if rpm == 0 or not problem.moving:
         return SpeedModes(
             list(st.dofs),
             problem.input,
@@ -546,7 +564,7 @@ def solve_at(problem: SpeedProblem, rpm: float) -> SpeedModes:
         omega,
         shapes,
         rigid,
-        _whirl(problem, shapes),
+        _whirl(problem, shapes, rpm),
         carriers,
         problem.system.M,
         problem.system.K,
@@ -584,7 +602,7 @@ def counterparts(at: SpeedModes, rest) -> tuple[np.ndarray, np.ndarray]:
     return index, overlap[np.arange(len(at)), index]
 
 
-def _whirl(problem: SpeedProblem, shapes: np.ndarray) -> np.ndarray:
+def _whirl(problem: SpeedProblem, shapes: np.ndarray, rpm: float = 1.0) -> np.ndarray:
     xs, ys = problem.xy
     if not len(xs):
         return np.zeros(shapes.shape[1])
@@ -592,10 +610,15 @@ def _whirl(problem: SpeedProblem, shapes: np.ndarray) -> np.ndarray:
     a = np.abs(shapes[xs] + 1j * shapes[ys]) ** 2
     b = np.abs(shapes[xs] - 1j * shapes[ys]) ** 2
     total = np.sum(m * (a + b), axis=0)
+    if problem.pair_sense is None:
+        sense = problem.sense
+    else:  # spinning rotors: each pair against its own body's sense at this speed
+        sense = 1.0
+        m = m * (problem.pair_sense * np.sign(rpm))[:, None]
     w = np.sum(m * (a - b), axis=0) / np.where(total > 0, total, 1.0)
     # central members (nearly) still, as in rotational and planet modes: no whirl
     w = np.where(total > WHIRL_FLOOR, w, 0.0)
-    return problem.sense * w
+    return sense * w
 
 
 def modes_at_speed(

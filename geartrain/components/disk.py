@@ -9,13 +9,19 @@ gyroscopic path, :mod:`geartrain.numeric.spin`).
 from __future__ import annotations
 
 from geartrain.components.base import BODY_3D, FileForm, Kind, Param
-from geartrain.components.gear import DIAMETRAL_FIELD, INERTIA_FIELD, MASS_FIELD
+from geartrain.components.gear import (
+    DIAMETRAL_FIELD,
+    INERTIA_FIELD,
+    MASS_FIELD,
+    UNBALANCE_FIELD,
+    UNBALANCE_PHASE_FIELD,
+)
 from geartrain.components.gear import _energies as _rigid_energies
 from geartrain.components.gear import _spin as _rigid_spin
 
 DISK = Kind(
     name="disk",
-    fields=(MASS_FIELD, INERTIA_FIELD, DIAMETRAL_FIELD),
+    fields=(MASS_FIELD, INERTIA_FIELD, DIAMETRAL_FIELD, UNBALANCE_FIELD, UNBALANCE_PHASE_FIELD),
     coords=("x", "y", "theta"),
     coords_3d=BODY_3D,
     params={"m": Param("mass"), "J": Param("inertia"), "I_d": Param("diametral_inertia")},

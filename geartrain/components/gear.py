@@ -67,6 +67,30 @@ DIAMETRAL_FIELD = Field(
     "diametral mass moment of inertia (3-D trains: tilting; 0: massless)",
 )
 
+#: A body's static unbalance ``m e`` (mass times its distance from the axis), the
+#: source of a force ``m e Omega^2`` turning with the body (the run-up's once-per-rev
+#: shaft order, :func:`geartrain.analysis.orders.unbalance_force`); enters no energy.
+UNBALANCE_FIELD = Field(
+    "unbalance",
+    0.0,
+    "nonnegative",
+    "mass*length",
+    hide_zero=True,
+    doc="static unbalance m e (mass times eccentricity, e.g. '5 g mm'; 0: none): a "
+    "force m e Omega^2 turning with the body",
+)
+
+#: Where the unbalance lies at t = 0: its angle from +x towards +y (degrees).
+UNBALANCE_PHASE_FIELD = Field(
+    "unbalance_phase",
+    0.0,
+    "any",
+    "angle (degrees)",
+    hide_zero=True,
+    doc="angle of the unbalance at t = 0, degrees from +x towards +y (counter-clockwise "
+    "seen from +z)",
+)
+
 
 def _energies(s):
     """A rigid disk's kinetic energy in 3-D (translation along x, y, z, turning about
@@ -408,6 +432,8 @@ GEAR = Kind(
         Field("base_radius", dim="length", symbol=("r", "r"), doc="base-circle radius"),
         TEETH_FIELD,
         DIAMETRAL_FIELD,
+        UNBALANCE_FIELD,
+        UNBALANCE_PHASE_FIELD,
     ),
     coords=("x", "y", "theta"),
     coords_3d=BODY_3D,

@@ -28,7 +28,8 @@ from geartrain.errors import DimensionError, KindError, ParameterError
 from geartrain.model.sets import find_sets
 from geartrain.numeric import codecache
 from geartrain.numeric.codecache import python_source
-from geartrain.numeric.gyroscopic import TURNING, CarrierFrame
+from geartrain.numeric.dimension import dimension_of
+from geartrain.numeric.gyroscopic import TURNING, CarrierFrame, carrier_frame
 from geartrain.numeric.kinematics import speeds
 
 if TYPE_CHECKING:
@@ -169,3 +170,30 @@ def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
     plane = {d for d in system.dofs if d.endswith((".x", ".y"))}
     central = {input: tuple(b for b in spinning if f"{b}.x" in plane and f"{b}.y" in plane)}
     return SpinFrame(input, {}, {}, central, G, np.zeros((n, n)), spinning)
+
+
+def speed_frame(train: GearTrain, system: System, input: str, *, check: bool = True):
+    """The terms at speed of ``train`` driven at ``input``: its spinning rotors'
+    gyroscopic terms in 3-D (:func:`spin_frame`), its turning carriers' frame in a planar
+    train (:func:`geartrain.numeric.gyroscopic.carrier_frame`). Every analysis at speed
+    (modes at speed, the Campbell diagram, the forced response and the run-up) takes its
+    terms from here, so that they cannot disagree.
+
+    Parameters
+    ----------
+    train : GearTrain
+    system : System
+        Its assembly (one train).
+    input : str
+        The body driven.
+    check : bool
+        Planar trains: refuse couplings a turning frame cannot carry.
+
+    Returns
+    -------
+    CarrierFrame
+        A :class:`SpinFrame` for a 3-D train.
+    """
+    if dimension_of(train) == "3d":
+        return spin_frame(train, system, input)
+    return carrier_frame(train, system, input, check=check)

@@ -71,6 +71,8 @@ DIMENSIONS = {
     "torque*time/angle": "{F} {L} s/rad",
     "pressure": "{F}/{L}^2",
     "density": "{M}/{L}^3",
+    # a body's unbalance: mass times eccentricity ("5 g mm")
+    "mass*length": "{M} {L}",
 }
 
 
