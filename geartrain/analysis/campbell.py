@@ -77,7 +77,7 @@ import numpy as np
 
 from geartrain.analysis.labels import label_modes
 from geartrain.analysis.results import Result
-from geartrain.analysis.speed_modes import solve_at, speed_frequencies, speed_problem
+from geartrain.analysis.speed_modes import counterparts, solve_at, speed_frequencies, speed_problem
 from geartrain.errors import ParameterError, TopologyError
 from geartrain.model.beam_shafts import input_body
 from geartrain.numeric.assembly import assemble, frozen
@@ -804,11 +804,15 @@ def _curve_crossings(problem, lines, flexible, labels, n, nat, mesh_share, body_
     for rpm in speeds:
         m = solve_at(problem, rpm)
         shares = _strain_shares(problem.system, m)
-        at[rpm] = (m, shares)
+        # 3-D: each mode at speed carries the label of the mode at rest it continues (by
+        # shape), not of the one at its index: a whirl branch that falls below another
+        # mode takes its label along (the planar turning frame keeps the index)
+        own = counterparts(m, problem.static)[0] if m.spinning else None
+        at[rpm] = (m, shares, own)
     crossings = []
     for li, r, rpm in found:
         ln = lines[li]
-        m, shares = at[rpm]
+        m, shares, own = at[rpm]
         zero = np.zeros(len(m))
         if ln.kind == "shaft":
             share = body_share(ln.bodies, shares)
@@ -819,7 +823,8 @@ def _curve_crossings(problem, lines, flexible, labels, n, nat, mesh_share, body_
             frac = math.sqrt(max(share[ln.mode], 0.0) * max(share[r], 0.0))
         else:
             frac = float(share[r])
-        label = whirl_label(labels[r], m.direction[r], bool(m.spinning))
+        label = whirl_label(labels[r if own is None else own[r]], m.direction[r],
+                            bool(m.spinning))  # fmt: skip
         if ln.values is not None:
             f = float(np.interp(rpm, n, ln.values))
         else:
