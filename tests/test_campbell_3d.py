@@ -334,6 +334,10 @@ def test_runup_of_a_3d_helical_pair_at_speed_equals_the_frf_at_each_speed():
                          input=inp, rpm=n_rpm, damping=0.02)  # fmt: skip
             assert abs(one.mesh_force(mesh)[0]) == pytest.approx(comp.mesh_force[mesh][row],
                                                                  rel=1e-9)  # fmt: skip
+            for b in comp.bearing_parts:  # the axial part of a helical pair's bearings
+                z = abs(one.values[0, one.outputs.index(("bearing_force", b, "z"))])
+                assert comp.bearing_parts[b]["z"][row] == pytest.approx(z, rel=1e-9)
+    assert all(np.max(r.bearing_parts[b]["z"]) > 0 for b in r.bearing_parts)
 
 
 # ---------------------------------------------------------------- bad input
@@ -365,3 +369,33 @@ def test_unbalance_bad_input_is_refused_naming_body_and_field(tmp_path):
     held.add_shaft("motor", "d", stiffness=K_S)
     with pytest.raises(gt.ParameterError, match="gear 'd': unbalance.*held"):
         gt.runup(held, input="motor", rpm=[1000.0])
+
+
+def test_cli_runup_json_of_an_unbalanced_friswell_rotor(tmp_path, capsys):
+    from geartrain.cli import main
+
+    doc = tomllib.loads(FRISWELL.read_text())
+    doc["disks"]["d1"] |= {"unbalance": "20 g mm", "unbalance_phase": 45.0}
+    from geartrain.model.trainfile import from_dict
+
+    t = from_dict(doc)
+    assert t.body("d1")["unbalance"] == pytest.approx(2e-5, rel=1e-12)
+    path = tmp_path / "rotor.toml"
+    path.write_text(gt.dumps(t))
+    assert main(["runup", str(path), "--input", "s", "--rpm", "100:4000:20", "--json"]) in (0, None)
+    d = json.loads(capsys.readouterr().out)
+    assert [c["name"] for c in d["components"]] == ["1x unbalance d1"]
+    assert d["orders"] == []
+    np.testing.assert_allclose(d["components"][0]["frequency_hz"], np.linspace(100, 4000, 20) / 60)
+    peak = np.array(d["bearing_force"]["b0"]["total"])
+    # the largest bearing force near a forward critical speed (the crossings of the 1x
+    # line with the forward whirl branches of the diagram)
+    c = gt.campbell(t, input="s", rpm=gt.Sweep(0.0, 4000.0, 81))
+    forward = [x.rpm for x in c.crossings if "forward whirl" in x.label]
+    n = np.linspace(100, 4000, 20)[int(np.argmax(peak))]
+    assert min(abs(n - f) for f in forward) < 250.0
+    # the Python form is the same train
+    again = gt.load(FRISWELL)
+    again.set("d1", "unbalance", "20 g mm")
+    again.set("d1", "unbalance_phase", 45.0)
+    assert gt.dumps(again) == gt.dumps(t)

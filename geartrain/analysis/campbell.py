@@ -22,6 +22,18 @@ or ``backward`` for a translational pair that speed splits) come from the modes 
 at that speed. A train without a turning carrier keeps one eigen-solution, broadcast
 over the speeds, and its crossings are solved exactly (below).
 
+**3-D trains.** Where rotors spin (:mod:`geartrain.numeric.spin`: every body and
+beam element whose kind declares a spin, at its speed ratio), the natural frequencies
+at every speed include their gyroscopic terms ``Omega G`` (fixed frame, no centripetal
+term), by the same batched eigenproblem as a turning carrier's, so the whirl pairs
+split into forward and backward branches (``spinning`` names the spinning bodies). A
+crossing's label is that of the mode at rest the mode at speed continues (by shape,
+:func:`geartrain.analysis.speed_modes.counterparts`), with its whirl: ``"bending of
+s.n6 (backward whirl)"`` (the ``, x`` or ``, y`` its at-rest shape happened to pick is
+dropped: a whirl turns through both); axial and tilting modes keep their 3-D labels. A
+3-D train whose tilts are all held (the planar limit) has no gyroscopic term: its
+diagram is the planar one, crossings solved exactly.
+
 **Lines** (``kind``, ``order``, frequency in Hz at input speed ``n``):
 
 * ``shaft``: ``f = |n_b| / 60`` for each distinct speed ``|n_b|`` of the bodies that

@@ -37,6 +37,26 @@ each such excitation is a component of kind ``"shaft"``, named after its sources
 (``"1x runout p1"``, ``"2x torque motor"``, joined by ``" + "``), and its forces are
 listed under that name beside the mesh orders.
 
+**Unbalance.** A gear or disk with an ``unbalance`` ``m e`` (mass times
+eccentricity, ``"5 g mm"``) at ``unbalance_phase`` (degrees from +x towards +y at
+t = 0) is a 1x source at its own speed ``|n_b| / 60`` (fixed frame): the force ``m e
+Omega^2`` turning with the body, on its ``x`` and ``y``
+(:func:`geartrain.analysis.orders.unbalance_force`; ``Omega`` its spin, so the force
+grows with the square of the speed), in the body's physical sense (``sense`` times the
+sign of its speed). Its component is named ``"1x unbalance <body>"``, and it joins
+the other shaft-order sources at its frequency like any of them. A train with shaft
+orders only (an unbalanced rotor without teeth) has no mesh orders (``orders`` empty
+by default). Refused: an unbalance on a body that does not turn, on one whose ``x``,
+``y`` are held, and on a member of a planetary set whose carrier turns (its turning
+frame is not modelled for it yet).
+
+**3-D trains.** Every speed's response carries the spinning rotors' gyroscopic terms
+``Omega G`` (:mod:`geartrain.numeric.spin`, the same terms as the modes at speed and
+the Campbell diagram), ``Omega`` signed by ``sense``; the bearing forces add their
+axial part ``z`` to ``bearing_parts`` (the magnitude stays the radial ``sqrt(|F_x|^2 +
+|F_y|^2)``). A 3-D train whose tilts are all held (the planar limit) has no
+gyroscopic term and gives the planar run-up.
+
 **Superposition.** The responses at different frequencies are not coherent, so they add
 in power: the force of one order is ``sqrt(sum_g |F_{k,g}|^2)`` over the mesh groups
 ``g``, and the total at a speed ``F_dyn = sqrt(sum_k sum_g |F_{k,g}|^2)`` over orders
@@ -170,7 +190,8 @@ class RunupResult(Result):
         ``{bearing: {part: array}}``: the amplitude of each part of its force, ``x``,
         ``y`` (global) and ``loa``, ``oloa`` where the gear's meshes share a line of
         action, in total (power sum over all components) against speed;
-        ``x^2 + y^2 = loa^2 + oloa^2`` is the total magnitude squared.
+        ``x^2 + y^2 = loa^2 + oloa^2`` is the total magnitude squared (the radial
+        force: a 3-D train's bearings add the axial part ``z``, not in the magnitude).
 
     Every force here is a real amplitude (a magnitude), not a complex value.
     ``print()`` shows the table of ``geartrain runup`` (:meth:`summary`), and
@@ -833,10 +854,14 @@ def _collect(r, on, mesh_names, bearings, mf, bf, bp, ph) -> None:
     arrays: mesh force moduli, bearing force magnitudes, parts and phasors."""
     for m in mesh_names:
         mf[m][on] = np.abs(r.mesh_force(m))
+    column = {o: i for i, o in enumerate(r.outputs)}
     for b in bearings:
         bf[b][on] = r.bearing_force(b)
         for p, v in r.bearing_force_parts(b).items():
             bp[b].setdefault(p, np.zeros(len(on)))[on] = v
+        axial = column.get(("bearing_force", b, "z"))
+        if axial is not None:  # 3-D: the axial part beside the radial x, y
+            bp[b].setdefault("z", np.zeros(len(on)))[on] = np.abs(r.values[:, axial])
         ph[b][on, 0] = r.bearing_force(b, "x")
         ph[b][on, 1] = r.bearing_force(b, "y")
 

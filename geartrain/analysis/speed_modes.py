@@ -38,7 +38,10 @@ sets, ``a = (phi_x + i phi_y) / 2`` the part turning counter-clockwise at ``+ome
 is whirl in the carrier's own sense. Modes with ``w > WHIRL`` are ``"forward"``,
 ``w < -WHIRL`` ``"backward"`` (the two members of a translational pair that speed
 splits); others (rotational and planet modes, which whirl
-neither way, and every mode at rest) have no direction.
+neither way, and every mode at rest) have no direction. In a 3-D train the pairs are
+the spinning bodies' ``(x, y)`` and ``(theta_x, theta_y)`` (the tilt vector is the
+slope turned by 90 degrees about z, so it turns the same way), weighted by their
+kinetic energy, each signed by its own body's spin (forward: in the body's sense).
 
 **At rest.** At zero speed (or when no carrier turns at all) :func:`modes_at_speed`
 returns today's modes exactly: the frequencies and the real, mass-normalised shapes of

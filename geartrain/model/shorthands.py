@@ -550,7 +550,8 @@ class Shorthands:
         return _beams.add_beam(self, name, material=material, sections=sections, shear=shear)
 
     def add_disk(self, name: str, *, at: str, mass: float, inertia: float,
-                 diametral_inertia: float = 0.0) -> None:  # fmt: skip
+                 diametral_inertia: float = 0.0, unbalance: Any = 0.0,
+                 unbalance_phase: Any = 0.0) -> None:  # fmt: skip
         """Add a rigid disk on a beam node.
 
         Parameters
@@ -560,9 +561,13 @@ class Shorthands:
             A beam node (``"s.n2"``) or a station (``"s:0.5 m"``).
         mass, inertia, diametral_inertia : float
             Mass, polar inertia (about the axis) and diametral inertia.
+        unbalance, unbalance_phase : float or str, optional
+            Static unbalance ``m e`` (``"5 g mm"``; default 0: none) and its angle at
+            t = 0 (degrees from +x towards +y): a 1x source of the run-up.
         """
         self.add_body("disk", name, mass=mass, inertia=inertia,
-                      diametral_inertia=diametral_inertia)  # fmt: skip
+                      diametral_inertia=diametral_inertia, unbalance=unbalance,
+                      unbalance_phase=unbalance_phase)  # fmt: skip
         try:
             _beams.place(self, name, at)
         except Exception:

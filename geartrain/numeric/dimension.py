@@ -2,9 +2,10 @@
 
 A 3-D train (``dimension = "3d"``) is assembled, solved for its modes and responses
 and its outputs recovered by the same code as a planar one: those stages read the
-kinds' 3-D forms through the element groups, and so does the kinematics. Modes at speed
-take its spinning rotors' gyroscopic terms (:mod:`geartrain.numeric.spin`). Stages that
-still assume the planar coordinates (Campbell, run-up, stability, the
+kinds' 3-D forms through the element groups, and so does the kinematics. Modes at speed,
+the Campbell diagram and the run-up (and the noise computed from it) take its spinning
+rotors' gyroscopic terms (:mod:`geartrain.numeric.spin`). Stages that
+still assume the planar coordinates (stability, the
 periodic state, simulation, studies, the symbolic model and drawings) call
 :func:`planar_only` first, so that a 3-D train gets a clear error there, never numbers
 computed on the wrong coordinates.
@@ -23,6 +24,10 @@ THREE_D_STAGES = (
     "speeds",
     "train files",
     "modes at speed",
+    # (camp3d) gyroscopic whirl, mesh and shaft orders, unbalance
+    "campbell",
+    "run-up",
+    "noise",
 )
 
 
