@@ -399,3 +399,45 @@ def test_cli_runup_json_of_an_unbalanced_friswell_rotor(tmp_path, capsys):
     again.set("d1", "unbalance", "20 g mm")
     again.set("d1", "unbalance_phase", 45.0)
     assert gt.dumps(again) == gt.dumps(t)
+
+
+# ---------------------------------------------------------------- noise rides on the run-up
+def test_noise_of_3d_trains(tmp_path):
+    from geartrain.analysis.noise import noise
+    from geartrain.quantities import acoustics as ac
+    from geartrain.quantities.transfer_files import write_table
+
+    f = np.geomspace(1.0, 60000.0, 300)
+
+    def transfers(bearings, name):
+        gains = {"x": 2e-3, "y": 1e-3}
+        paths = {
+            (f"{b}:{c}", "mic"): gains[c] * np.exp(0.7j * i) + 0 * f
+            for i, b in enumerate(bearings)
+            for c in "xy"
+        }
+        write_table(tmp_path / name, f, paths)
+        return tmp_path / name, gains
+
+    # the planar limit: the planar train's levels
+    planar = gt.load(EXAMPLES / "model_c_teeth.toml")
+    tf, _ = transfers(planar.names_of("bearing"), "c.csv")
+    rpm = gt.Sweep(200.0, 6000.0, 12)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", gt.GearTrainWarning)
+        n2 = noise(planar, tf, input="driver", rpm=rpm, weighting="A")
+        n3 = noise(held_3d(planar), tf, input="driver", rpm=rpm, weighting="A")
+    np.testing.assert_allclose(n3.level_db["mic"]["total"], n2.level_db["mic"]["total"], atol=1e-9)
+    # an unbalanced beam rotor: the level is the coherent sum of H F over its bearings'
+    # x, y forces from the run-up (gyroscopic terms included)
+    t = gt.load(FRISWELL)
+    t.set("d2", "unbalance", "50 g mm")
+    tf, gains = transfers(t.names_of("bearing"), "r.csv")
+    n = noise(t, tf, input="s", rpm=[2500.0], weighting="Z")
+    (comp,) = n.runup.components
+    p = sum(
+        gains[c] * np.exp(0.7j * i) * comp.bearing_phasors[b][0, j]
+        for i, b in enumerate(t.names_of("bearing"))
+        for j, c in enumerate("xy")
+    )
+    assert n.level_db["mic"]["total"][0] == pytest.approx(float(ac.spl(p)), abs=1e-9)
