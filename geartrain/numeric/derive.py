@@ -408,8 +408,21 @@ def cache_key(kind: Kind) -> str | None:
     from pathlib import Path
 
     prints = [callable_fingerprint(f) for f in (kind.deflections, kind.energies)]
-    if any(p is None for p in prints):
+    # a report's factor (a helical mesh's tan beta_b) by its code, not its repr: the
+    # repr holds the function's address, which changes every process (the 3-D mesh
+    # kinds were derived again in each, ~15 s)
+    times = {
+        (out, part): callable_fingerprint(r.times)
+        for out, parts in kind.reports.items()
+        for part, r in parts.items()
+        if r.times is not None
+    }
+    if any(p is None for p in prints) or any(p is None for p in times.values()):
         return None
+    reports = {
+        out: {p: (r.deflection, r.quantity, r.dim, times.get((out, p))) for p, r in parts.items()}
+        for out, parts in kind.reports.items()
+    }
     here = Path(__file__).parents[1]
     declared = repr(
         (
@@ -419,7 +432,7 @@ def cache_key(kind: Kind) -> str | None:
             kind.ends,
             dict(kind.params),
             dict(kind.inputs),
-            kind.reports,
+            reports,
         )
     )
     return source_key(
