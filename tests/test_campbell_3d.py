@@ -441,3 +441,19 @@ def test_noise_of_3d_trains(tmp_path):
         for j, c in enumerate("xy")
     )
     assert n.level_db["mic"]["total"][0] == pytest.approx(float(ac.spl(p)), abs=1e-9)
+
+
+def test_a_3d_train_whose_carrier_turns_is_refused_at_speed_and_drawn_at_rest():
+    from test_three_d import helical_planetary
+
+    t = helical_planetary()
+    t.set("s1.carrier.torsion", "turning", True)  # the carrier drives a load: it turns
+    for call in (
+        lambda: gt.campbell(t, input="s1.sun", rpm=gt.Sweep(0, 3000, 4)),
+        lambda: gt.runup(t, input="s1.sun", rpm=[1000.0]),
+    ):
+        with pytest.raises(gt.errors.DimensionError, match="carrier 's1.carrier' turns"):
+            call()
+    c = gt.campbell(t, input="s1.sun", rpm=gt.Sweep(0, 3000, 4), at_speed=False)
+    np.testing.assert_allclose(c.natural_frequencies_hz[-1], t.modes().frequencies_hz, rtol=1e-12)
+    assert not c.gyroscopic and c.turning_carriers == ["s1.carrier"]

@@ -116,7 +116,7 @@ class SpinFrame(CarrierFrame):
         return bool(self.spinning)
 
 
-def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
+def spin_frame(train: GearTrain, system: System, input: str, *, check: bool = True) -> SpinFrame:
     """The gyroscopic terms of 3-D ``train`` (assembled as ``system``) driven at ``input``.
 
     Parameters
@@ -126,6 +126,9 @@ def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
         Its assembly (one train).
     input : str
         The body driven; every other body spins at its speed ratio.
+    check : bool
+        Refuse a turning planetary carrier (False: the caller keeps the modes at rest,
+        so the terms are not used).
 
     Returns
     -------
@@ -137,13 +140,15 @@ def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
         raise ParameterError("the analysis at speed takes one train, not a batch of variants")
     unit = speeds(train, input=input, rpm=1.0, groups=system.groups)
     for s in find_sets(train):
-        if abs(float(unit.ratios.get(s.carrier, 0.0))) > TURNING:
+        if check and abs(float(unit.ratios.get(s.carrier, 0.0))) > TURNING:
             # a turning carrier's frame (numeric/gyroscopic.py) is planar: refused rather
             # than solved without its Coriolis and centripetal terms
             raise DimensionError(
-                f"modes at speed: train {train.name!r} is 3-D and carrier {s.carrier!r} "
-                "turns: the turning carrier frame models planar trains only so far "
-                "(a 3-D train at speed takes spinning rotors on fixed axes)"
+                f"the analysis at speed (modes at speed, Campbell diagram, run-up): train "
+                f"{train.name!r} is 3-D and carrier {s.carrier!r} turns: the turning "
+                "carrier frame models planar trains only so far (a 3-D train at speed "
+                "takes spinning rotors on fixed axes; a Campbell diagram with the modes "
+                "at rest: at_speed=False, --at-rest)"
             )
     n = len(system.dofs)
     G = np.zeros((n, n))
@@ -195,5 +200,5 @@ def speed_frame(train: GearTrain, system: System, input: str, *, check: bool = T
         A :class:`SpinFrame` for a 3-D train.
     """
     if dimension_of(train) == "3d":
-        return spin_frame(train, system, input)
+        return spin_frame(train, system, input, check=check)
     return carrier_frame(train, system, input, check=check)
