@@ -2,12 +2,13 @@
 
 A 3-D train (``dimension = "3d"``) is assembled, solved for its modes and responses
 and its outputs recovered by the same code as a planar one: those stages read the
-kinds' 3-D forms through the element groups, and so does the kinematics. Modes at speed
-take its spinning rotors' gyroscopic terms (:mod:`geartrain.numeric.spin`), and so do
-the periodic state and simulation; stability refuses spinning rotors with free tilts
+kinds' 3-D forms through the element groups, and so does the kinematics. Modes at speed,
+the Campbell diagram and the run-up (and the noise computed from it) take its spinning
+rotors' gyroscopic terms (:mod:`geartrain.numeric.spin`), and so do the periodic state
+and simulation; stability refuses spinning rotors with free tilts
 (:func:`geartrain.numeric.spin.refuse_spinning_tilts`); studies batch a 3-D train as a
-planar one. Stages that still assume the planar coordinates (Campbell, run-up, the
-symbolic model and drawings) call
+planar one. Stages that still assume the planar coordinates (the symbolic model and
+drawings) call
 :func:`planar_only` first, so that a 3-D train gets a clear error there, never numbers
 computed on the wrong coordinates.
 """
@@ -25,6 +26,10 @@ THREE_D_STAGES = (
     "speeds",
     "train files",
     "modes at speed",
+    # (camp3d) gyroscopic whirl, mesh and shaft orders, unbalance
+    "campbell",
+    "run-up",
+    "noise",
     # the time-varying stages (stability: with the spinning rotors' tilts held)
     "stability",
     "periodic state",

@@ -29,7 +29,8 @@ from geartrain.model.sets import find_sets
 from geartrain.numeric import codecache
 from geartrain.numeric.assembly import assemble
 from geartrain.numeric.codecache import python_source
-from geartrain.numeric.gyroscopic import TURNING, CarrierFrame
+from geartrain.numeric.dimension import dimension_of
+from geartrain.numeric.gyroscopic import TURNING, CarrierFrame, carrier_frame
 from geartrain.numeric.kinematics import speeds
 
 if TYPE_CHECKING:
@@ -116,7 +117,7 @@ class SpinFrame(CarrierFrame):
         return bool(self.spinning)
 
 
-def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
+def spin_frame(train: GearTrain, system: System, input: str, *, check: bool = True) -> SpinFrame:
     """The gyroscopic terms of 3-D ``train`` (assembled as ``system``) driven at ``input``.
 
     Parameters
@@ -126,6 +127,9 @@ def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
         Its assembly (one train).
     input : str
         The body driven; every other body spins at its speed ratio.
+    check : bool
+        Refuse a turning planetary carrier (False: the caller keeps the modes at rest,
+        so the terms are not used).
 
     Returns
     -------
@@ -137,13 +141,15 @@ def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
         raise ParameterError("the analysis at speed takes one train, not a batch of variants")
     unit = speeds(train, input=input, rpm=1.0, groups=system.groups)
     for s in find_sets(train):
-        if abs(float(unit.ratios.get(s.carrier, 0.0))) > TURNING:
+        if check and abs(float(unit.ratios.get(s.carrier, 0.0))) > TURNING:
             # a turning carrier's frame (numeric/gyroscopic.py) is planar: refused rather
             # than solved without its Coriolis and centripetal terms
             raise DimensionError(
-                f"modes at speed: train {train.name!r} is 3-D and carrier {s.carrier!r} "
-                "turns: the turning carrier frame models planar trains only so far "
-                "(a 3-D train at speed takes spinning rotors on fixed axes)"
+                f"the analysis at speed (modes at speed, Campbell diagram, run-up): train "
+                f"{train.name!r} is 3-D and carrier {s.carrier!r} turns: the turning "
+                "carrier frame models planar trains only so far (a 3-D train at speed "
+                "takes spinning rotors on fixed axes; a Campbell diagram with the modes "
+                "at rest: at_speed=False, --at-rest)"
             )
     n = len(system.dofs)
     G = np.zeros((n, n))
@@ -172,6 +178,33 @@ def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
     return SpinFrame(input, {}, {}, central, G, np.zeros((n, n)), spinning)
 
 
+def speed_frame(train: GearTrain, system: System, input: str, *, check: bool = True):
+    """The terms at speed of ``train`` driven at ``input``: its spinning rotors'
+    gyroscopic terms in 3-D (:func:`spin_frame`), its turning carriers' frame in a planar
+    train (:func:`geartrain.numeric.gyroscopic.carrier_frame`). Every analysis at speed
+    (modes at speed, the Campbell diagram, the forced response and the run-up) takes its
+    terms from here, so that they cannot disagree.
+
+    Parameters
+    ----------
+    train : GearTrain
+    system : System
+        Its assembly (one train).
+    input : str
+        The body driven.
+    check : bool
+        Planar trains: refuse couplings a turning frame cannot carry.
+
+    Returns
+    -------
+    CarrierFrame
+        A :class:`SpinFrame` for a 3-D train.
+    """
+    if dimension_of(train) == "3d":
+        return spin_frame(train, system, input, check=check)
+    return carrier_frame(train, system, input, check=check)
+
+
 # -- time-varying analyses of a 3-D train (stability, periodic state, simulation) --
 
 
@@ -179,9 +212,8 @@ def spinning_gyroscopic(train: GearTrain, input: str, T=None):
     """The gyroscopic matrix of 3-D ``train``'s spinning rotors per unit input speed, in
     the coordinates ``q = T q_r`` of a time-varying analysis, or None where it has none.
 
-    Each body or element whose kind declares :attr:`~geartrain.components.Kind.spin`
-    adds its ``G`` (derived once per kind, :func:`spin_matrix`) times its speed ratio
-    from the kinematics, as :func:`spin_frame` does for modes at speed; a rotor that
+    The terms are :func:`spin_frame`'s, those of every analysis at speed (each kind's
+    :attr:`~geartrain.components.Kind.spin` times its speed ratio); a rotor that
     does not turn, or whose tilts are held (``fixed``, the planar limit), adds none.
     Turning carriers are not a frame here: these analyses are in the fixed frame, the
     planar model's.
@@ -201,39 +233,21 @@ def spinning_gyroscopic(train: GearTrain, input: str, T=None):
         ``Omega G`` is the gyroscopic term at input speed ``Omega`` (rad/s); None when
         it vanishes (a planar train, held tilts, nothing spinning).
     spinning : list of str
-        The bodies and elements whose terms it holds.
+        The spinning bodies whose tilts are both free.
     """
-    if getattr(train, "dimension", "2d") != "3d":
+    if dimension_of(train) != "3d":
         return None, []
     system = assemble(train)
-    unit = speeds(train, input=input, rpm=1.0, groups=system.groups)
-    n = len(system.dofs)
-    G = np.zeros((n, n))
-    owners, scale = [], 0.0
-    for grp in system.groups.values():
-        fn = spin_matrix(grp.kind)
-        if fn is None:
-            continue
-        firsts = grp.names if grp.kind.is_body else [ends[0] for ends in grp.ends]
-        c = grp.dofs.shape[1]
-        values = [np.asarray(grp.params[p], dtype=float) for p in grp.kind.params]
-        flat = np.zeros((c * c, len(firsts)))
-        for i, e in enumerate(fn(*values)):
-            flat[i] = e
-        for j, (d, b, name) in enumerate(zip(grp.dofs, firsts, grp.names)):
-            r = float(unit.ratios.get(b, 0.0))
-            if abs(r) <= TURNING:
-                continue
-            live = np.flatnonzero(d >= 0)
-            g = flat[:, j].reshape(c, c)[np.ix_(live, live)] * r
-            if np.any(g):
-                G[np.ix_(d[live], d[live])] += g
-                owners.append(name)
-                scale = max(scale, float(np.abs(g).max()))
-    if T is not None and owners:
+    # the terms every analysis at speed takes (turning carriers: not a frame here)
+    frame = spin_frame(train, system, input, check=False)
+    G = frame.G
+    scale = float(np.abs(G).max(initial=0.0))
+    if T is not None:
         G = T.T @ G @ T
-    if not owners or float(np.abs(G).max(initial=0.0)) <= 1e-12 * scale:
+    if scale == 0.0 or float(np.abs(G).max(initial=0.0)) <= 1e-12 * scale:
         return None, []  # (every spinning rotor's tilt held, or tied to one that is)
+    dofs = set(system.dofs)
+    owners = [b for b in frame.spinning if {f"{b}.theta_x", f"{b}.theta_y"} <= dofs]
     return G, owners
 
 
