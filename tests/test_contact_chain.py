@@ -83,8 +83,8 @@ def test_whine_frf_from_contact_equals_typed_orders(h):
 
 
 def test_periodic_state_from_contact_stiffness_equals_typed_table():
-    # the periodic state reads no STE orders (refused there, as for any ste_orders):
-    # orders = 0 keeps the computed loaded stiffness only, with a flat STE
+    # orders = 0 keeps the computed loaded stiffness only, with a flat STE (the STE
+    # orders in the periodic state: tests/test_contact_time.py)
     src = TRAIN.replace('torque = "150 N m" }', 'torque = "150 N m", orders = 0 }')
     a = gt.loads(src)
     g = a.element("pinion-wheel").attrs["geometry"]

@@ -7,8 +7,10 @@ and the physical law that an input at f_x not on a mesh harmonic responds only a
 |f_x + k f_mesh|.
 """
 
+import cmath
 import dataclasses
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -457,24 +459,39 @@ def test_a_mesh_phase_delays_the_whole_periodic_state():
     )
 
 
-def test_time_varying_runup_refuses_what_the_periodic_state_does_not_carry():
+def test_time_varying_runup_carries_an_ste_series_and_refuses_a_turning_carrier():
     t = _pair({"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.5}, ste=0.0)
     t.set("p-g", "ste_orders", {"amplitude": [1e-6, 2e-7]})
-    # the periodic state's own refusal (core.orders.refuse_series)
-    with pytest.raises(ParameterError, match=r"the STE series \(ste_orders\) of 'p-g' are not"):
-        gt.runup(t, input="p", rpm=gt.Sweep(500, 6000, 4), time_varying=True)
+    # the series reaches the periodic state at every speed (docs/contact.md, *The STE
+    # in the time domain*): order 2 answers where order 1 alone would be its sideband
+    r = gt.runup(t, input="p", rpm=gt.Sweep(500, 6000, 4), time_varying=True)
+    assert tuple(r.orders) == (1, 2)
+    assert all(np.max(c.mesh_force["p-g"]) > 0 for c in r.components)
     wind = gt.load(Path(__file__).parent.parent / "examples" / "wind_turbine.toml")
     with pytest.raises(ParameterError, match="turning carrier"):
         gt.runup(wind, input="rotor", rpm=gt.Sweep(5, 20, 3), time_varying=True)
 
 
-def test_the_time_varying_analyses_refuse_an_ste_series_they_would_not_see():
-    t = _pair({"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.5}, ste=0.0)
-    t.set("p-g", "ste_orders", {"amplitude": [1e-6, 2e-7]})
-    with pytest.raises(ParameterError, match=r"periodic: the STE series \(ste_orders\) of 'p-g'"):
-        gt.periodic(t, input="p", rpm=3000)
-    with pytest.raises(ParameterError, match=r"simulate: the STE series \(ste_orders\) of 'p-g'"):
-        gt.simulate(t, 0.01, input="p", rpm=3000)
+def test_the_time_varying_analyses_read_an_ste_series_term_per_order():
+    """A series' term h acts at mesh order h exactly as a flat STE of that amplitude
+    given at that order alone (superposition: the train is linear)."""
+    var = {"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.5}
+    t = _pair(var, ste=0.0)
+    t.set("p-g", "ste_orders", {"amplitude": [1e-6, 2e-7], "phase": [0.0, 30.0]})
+    flat = _pair(var, ste=0.0)
+    r = gt.periodic(t, input="p", rpm=3000, damping=0.05, harmonics=32)
+    two = cmath.exp(-1j * math.radians(30.0)) * 2e-7
+    by_order = {1: gt.Excitation(ste=1e-6), 2: gt.Excitation(ste={"p-g": lambda f: two + 0 * f})}
+    q = gt.periodic(flat, input="p", rpm=3000, damping=0.05, harmonics=32, excitation=by_order)
+    scale = np.abs(q.spectrum.values).max()
+    assert scale > 0
+    np.testing.assert_allclose(r.spectrum.values, q.spectrum.values, rtol=0, atol=1e-12 * scale)
+    kw = dict(input="p", rpm=3000, damping=0.05, steps_per_period=64, outputs=["dte"])
+    s = gt.simulate(t, 0.01, **kw)
+    s1 = gt.simulate(flat, 0.01, excitation=gt.Excitation(ste=1e-6), **kw)
+    s2 = gt.simulate(flat, 0.01, excitation=dataclasses.replace(by_order[2], harmonic=2), **kw)
+    x, y = s.dte("p-g"), s1.dte("p-g") + s2.dte("p-g")
+    assert np.abs(x - y).max() <= 1e-9 * np.ptp(y)
 
 
 def test_default_periodic_state_keeps_every_harmonic_a_long_integration_from_rest_shows():

@@ -59,7 +59,7 @@ from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.floquet import warn_if_unstable
 from geartrain.analysis.harmonic import _requested_kinds, _select
 from geartrain.analysis.modes import RIGID_TOL, check_rigid_tol, eigensolution
-from geartrain.analysis.orders import refuse_series
+from geartrain.analysis.orders import input_series, series_orders
 from geartrain.analysis.response import Response
 from geartrain.analysis.results import Result, peaks, table
 from geartrain.components import input_role
@@ -460,7 +460,10 @@ class HillSystem:
         check_rigid_tol(rigid_tol)
         self.train = train
         self.P = P = parametric(train, _requested_kinds(outputs))
-        refuse_series(train, P.channels.inputs, "periodic")
+        # the meshes' STE series (ste_orders, typed or from the teeth): each order h's
+        # own term a_h exp(-i phi_h) is that input's amplitude at mesh harmonic h, as
+        # gt.frf reads it (docs/contact.md, *The STE in the time domain*)
+        self.series = input_series(train, P.channels.inputs)
         ch = P.channels
         sel = _select(ch.outputs, outputs)
         self.outputs = [ch.outputs[i] for i in sel]
@@ -556,7 +559,7 @@ class HillSystem:
             mult = {m: h * p[m] for m in p}
             fs = sorted({mult[m] for m in mult})
             f_hz = np.array(fs, dtype=float) * f0 * rpm
-            u_all = exc.amplitudes(self.inputs, self.defaults, f_hz, self.phases)
+            u_all = exc.amplitudes(self.inputs, self.defaults, f_hz, self.phases, self.series)
             for j in range(n_in):
                 col = u_all[:, j]
                 if not np.any(col):
@@ -1016,12 +1019,16 @@ def steady_state(
     planar_only(system, "the periodic steady state")
     rpm = _check_rpm(rpm)
     _check_harmonics(harmonics, tol, orders)
+    if excitation is None and system.series:  # every order of the meshes' STE series
+        excitation = {h: Excitation() for h in series_orders(system.series)}
     by_order = _check_orders_of(excitation)
     bodies = [c for k, c, inp in system.inputs if input_role(k, inp) == "torque"]
     torque = _check_torque(torque, bodies)
     excited = []  # the meshes whose inputs act (a function of frequency: every mesh)
     for exc in by_order.values():
-        u = exc.amplitudes(system.inputs, system.defaults, np.ones(1), system.phases)[0]
+        u = exc.amplitudes(
+            system.inputs, system.defaults, np.ones(1), system.phases, system.series
+        )[0]
         live = np.ones(len(u), bool) if not exc.is_constant() else u != 0
         excited += [
             c for (k, c, inp), x in zip(system.inputs, live) if x and input_role(k, inp) != "torque"
@@ -1096,7 +1103,9 @@ def periodic(
         The mesh excitation at mesh order 1 (default ``Excitation()``: every mesh's
         own STE and friction, as :func:`geartrain.frf`), or ``{order: Excitation}`` for
         several mesh orders (each mesh's inputs at ``order`` times its own frequency,
-        planet phases at that order).
+        planet phases at that order). A mesh with an STE series (``ste_orders``,
+        typed or computed by ``ste = { model = "contact" }``) has its term ``h`` at
+        order ``h``; by default then every order of the longest series acts.
     torque : mapping, optional
         ``{node: {shaft order: amplitude}}``: torque ripples at ``order`` times the
         input body's rotation frequency (any order > 0; complex amplitudes carry a

@@ -3,8 +3,8 @@
 The tables themselves (``ste_orders``, ``runout``, ``torque_orders``) are parsed and
 checked where the kinds declare them (:mod:`geartrain.quantities.order_tables`, whose
 docstring gives their meaning); this module turns them into the input channels'
-amplitudes per order, the STE a runout causes, and the refusals of analyses that do
-not carry a series.
+amplitudes per order (which the frequency response, the run-up, the periodic state
+and the simulation all read) and the STE a runout causes.
 """
 
 from __future__ import annotations
@@ -137,31 +137,18 @@ def runout_ste(train, body: str, table: Mapping, sense: int, groups=None) -> dic
     return out
 
 
-def refuse_series(train, inputs, analysis: str) -> None:
-    """Refuse a train whose inputs have a series (a mesh's ``ste_orders``) in an
-    analysis that reads only each input's field (its ``ste``): it would see no STE.
+def series_orders(series: Mapping[int, np.ndarray]) -> tuple[int, ...]:
+    """The mesh orders a train's own STE series excite: ``1 ... n`` for the longest
+    series ``n`` (empty without a series). The time-domain analyses (periodic state,
+    simulation) drive these by default, as :func:`geartrain.runup` reports them.
 
     Parameters
     ----------
-    train : GearTrain
-    inputs : list of (kind, component, input)
-        The input channels.
-    analysis : str
-        Its name, for the message.
+    series : mapping
+        ``{column: complex terms}`` (:func:`input_series`).
 
     Returns
     -------
-    None
-
-    Raises
-    ------
-    ParameterError
-        Naming the components with a series.
+    tuple of int
     """
-    series = input_series(train, inputs)
-    if series:
-        names = sorted({inputs[j][1] for j in series})
-        raise ParameterError(
-            f"{analysis}: the STE series (ste_orders) of {', '.join(repr(n) for n in names)} "
-            "are not carried by the time-varying analyses yet; give those meshes `ste`"
-        )
+    return tuple(range(1, max((len(c) for c in series.values()), default=0) + 1))

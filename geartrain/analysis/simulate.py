@@ -66,6 +66,7 @@ whole number of mesh periods left, as one-sided amplitudes (the mean at 0 Hz).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import numbers
 from collections.abc import Mapping
@@ -78,7 +79,7 @@ from geartrain.analysis.damping import SPEED_DAMPING, damping_matrix, resolve
 from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.floquet import warn_if_unstable
 from geartrain.analysis.harmonic import _requested_kinds, _select
-from geartrain.analysis.orders import refuse_series
+from geartrain.analysis.orders import input_series, series_orders
 from geartrain.analysis.results import Result, table
 from geartrain.components import input_role
 from geartrain.components import kind as kind_of
@@ -234,6 +235,7 @@ class _Model:
             el.name for el in train.elements() if VARIATION in kind_of(el.kind).table_names
         ]
         self.backlash = _check_backlash(train, backlash, candidates)
+        own = excitation is None  # the train's own STE: every order of its series
         if excitation is None:
             excitation = Excitation()
         if not isinstance(excitation, Excitation):
@@ -248,7 +250,9 @@ class _Model:
         self.damping = resolve(damping)
         kinds = _requested_kinds(outputs)
         P = parametric(train, None, split=set(self.backlash))
-        refuse_series(train, P.channels.inputs, "simulate")
+        # the meshes' STE series (ste_orders, typed or from the teeth): order h's term
+        # is the input's amplitude at harmonic h, as gt.frf and gt.periodic read it
+        self.series = input_series(train, P.channels.inputs)
         self.P = P
         ch = P.channels
         T = P.T
@@ -279,6 +283,8 @@ class _Model:
                 self.u_static[j] = self.load[c]
         self.excitation = excitation
         self.harmonics = (int(excitation.harmonic),)
+        if own and self.series:
+            self.harmonics = series_orders(self.series)
         self.components = [c for _, c, _ in ch.inputs]
 
         self.elements: list[_Element] = []
@@ -436,8 +442,11 @@ class _Model:
         ch = self.P.channels
         out = []
         for h in self.harmonics:
-            U = self.excitation.amplitudes(
-                ch.inputs, ch.defaults, np.array([h * f_ref]), ch.phases
+            exc = self.excitation
+            if exc.harmonic != h:
+                exc = dataclasses.replace(exc, harmonic=h)
+            U = exc.amplitudes(
+                ch.inputs, ch.defaults, np.array([h * f_ref]), ch.phases, self.series
             )[0]
             out.append((h, U))
         return out
@@ -945,7 +954,10 @@ def simulate(
     excitation : Excitation, optional
         The harmonic inputs (default each mesh's own STE and friction), at its
         ``harmonic`` of each mesh's frequency; a function of frequency is read at that
-        harmonic of the highest mesh frequency. No harmonic torque.
+        harmonic of the highest mesh frequency. No harmonic torque. A mesh with an
+        STE series (``ste_orders``, typed or from ``ste = { model = "contact" }``) has
+        its term ``h`` at harmonic ``h``; by default then every order of the longest
+        series acts.
     damping : float or damping model
         As for :func:`geartrain.frf`; a bare number is a modal ratio of the mean system.
         Default :data:`~geartrain.analysis.damping.SPEED_DAMPING` (0.02).
