@@ -42,6 +42,62 @@ class DesignData:
                 return ("element", component)
         return None
 
+    def _set_token(self, component: str, field: str, value: Any) -> bool:
+        """``set()`` of a field to a token of its kind's design (a mesh's ``ste = {
+        model = "contact", torque = ... }``): the table becomes design data (in SI, as
+        loading keeps it) and the component derives again; a plain value given to a
+        field that held a token drops the token (its derived series goes with it) and
+        is set as any field. True when the token was set here.
+
+        Parameters
+        ----------
+        component, field : str
+        value : Any
+
+        Returns
+        -------
+        bool
+        """
+        if not isinstance(component, str) or not self.has_element(component):
+            return False
+        d = self._attrs("element", component)
+        k = kind_of(d["kind"])
+        if k.design is None or field not in k.design.tokens or field in k.design.derives:
+            return False
+        data = d.get("design") or {}
+        if not k.design.is_token(field, value):
+            if value is not None and field in data:  # back to a plain value
+                comp = describe(k.name, component)
+                checked = k.field(field).check(comp, value, self.units)
+                self._retoken(component, field, None, checked)
+                return True
+            return False
+        comp = describe(k.name, component)
+        token = {field: copy.deepcopy(value)}
+        given = quantities.design_to_si(comp, token, k.design.dims, self.units)
+        self._retoken(component, field, given[field], k.field(field).default_value)
+        return True
+
+    def _retoken(self, name: str, field: str, token: Any, plain: Any) -> None:
+        """Give element ``name``'s ``field`` the design token ``token`` (None: none) and
+        the field value ``plain``, derive it again; on an error nothing changes."""
+        d = self._attrs("element", name)
+        before = self._snapshot([("element", name)])
+        try:
+            data = d.setdefault("design", {})
+            if token is None:
+                data.pop(field, None)
+            else:
+                data[field] = token
+            d[field] = plain
+            self._rederive("element", name)
+            for table in kind_of(d["kind"]).tables:  # a table that reads what went
+                if d.get(table.name) is not None:
+                    table.parse(describe(d["kind"], name), d[table.name], d)
+        except Exception:
+            self._restore(before)
+            raise
+
     def _readers(self, role: str, name: str) -> list[tuple[str, str]]:
         """The elements whose derivation reads the body ``name`` (none for an element)."""
         if role != "body":

@@ -786,6 +786,8 @@ class GearTrain(Shorthands, DesignData, Housings):
             else:
                 d[field] = k.table(field).parse(describe(k.name, component), value, d)
             return
+        if self._set_token(component, field, value):  # ste = {model = "contact", ...}
+            return
         target = self._design_target(component, field)
         if target is not None:
             role, name = target
