@@ -589,16 +589,10 @@ def _cmd_te(args) -> int:
     train = resolve_train(args.train)
     check_targets((args.plot,), overwrite=args.force)
     if args.loads is not None:
-        parts = args.loads.split(":")
-        if len(parts) != 3 or not parts[2].isdigit() or int(parts[2]) < 1:
-            raise GearTrainError(f"--loads {args.loads!r}: give START:STOP:POINTS (POINTS >= 1)")
-        lo, hi = (_te_value(x) for x in parts[:2])
-        if not all(isinstance(x, float) for x in (lo, hi)):
-            raise GearTrainError("--loads: START and STOP are numbers in the train's units")
-        import numpy as np
+        from geartrain.analysis.contact.analysis import load_range
 
         r = harris_map(
-            train, args.mesh, np.linspace(lo, hi, int(parts[2])), tooth_model=args.tooth_model
+            train, args.mesh, load_range(train, args.loads), tooth_model=args.tooth_model
         )
     elif args.torque is None:
         raise GearTrainError("te: give --torque T (or --loads START:STOP:POINTS)")
@@ -1053,7 +1047,8 @@ def build_parser() -> argparse.ArgumentParser:
     te.add_argument(
         "--loads",
         metavar="START:STOP:POINTS",
-        help="a Harris map: peak-to-peak STE and mesh orders 1-3 at POINTS torques",
+        help="a Harris map: peak-to-peak STE and mesh orders 1-3 at POINTS torques "
+        "(START, STOP numbers in the train's units or with a unit: '50 N m:500 N m:10')",
     )
     te.add_argument(
         "--tooth-model",

@@ -18,6 +18,7 @@ from geartrain.components import describe
 from geartrain.components import kind as kind_of
 from geartrain.errors import ParameterError
 from geartrain.numeric.assembly import element_groups
+from geartrain.quantities import values as quantities
 from geartrain.quantities.order_tables import complex_terms
 
 
@@ -68,6 +69,9 @@ def input_series(train, inputs) -> dict[int, np.ndarray]:
             table = attrs.get(t.name)
             if table is None:  # a series the component derived (ste = {model = "contact"})
                 table = (attrs.get("geometry") or {}).get(t.name)
+                if table is not None:  # geometry is SI; the channels are in the train's
+                    f = quantities.from_si(1.0, k.field(fname).dim, train.units)
+                    table = {**table, "amplitude": [a * f for a in table["amplitude"]]}
             if table is None:
                 continue
             if attrs.get(fname):

@@ -31,6 +31,7 @@ def plot_transmission_error(result: TEResult, *, ax=None, path=None, overwrite: 
     matplotlib Axes
     """
     plt, ax = figure_axes(ax, path, overwrite)
+    result = result.to_units("SI")  # drawn in um and N m whatever the train's units
     x = result.position
     ax.plot(x, result.ste * 1e6, color="k", lw=1.5, label="loaded STE")
     ax.set_xlabel("mesh cycle position (cycles)")
@@ -67,6 +68,7 @@ def plot_harris_map(result: HarrisMap, *, ax=None, path=None, overwrite: bool = 
     matplotlib Axes
     """
     plt, ax = figure_axes(ax, path, overwrite)
+    result = result.to_units("SI")
     ax.plot(result.torque, result.peak_to_peak * 1e6, "k-", lw=1.5, label="peak to peak")
     for h in range(3):
         ax.plot(result.torque, result.harmonics[:, h] * 1e6, lw=1, label=f"order {h + 1}")
@@ -96,6 +98,7 @@ def plot_contact_study(result: ContactStudy, *, ax=None, path=None, overwrite: b
     matplotlib Axes
     """
     plt, ax = figure_axes(ax, path, overwrite)
+    result = result.to_units("SI")
     x = np.arange(len(result.variants))
     ax.bar(x - 0.2, result.peak_to_peak * 1e6, 0.4, label="peak to peak")
     ax.bar(x + 0.2, result.harmonics[:, 0] * 1e6, 0.4, label="order 1")

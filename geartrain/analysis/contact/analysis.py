@@ -57,7 +57,7 @@ def contact_mesh(train, mesh: str) -> ContactMesh:
     )
 
 
-def check_flank(train, gear: str, value: Mapping) -> dict:
+def check_flank(train, gear: str, value: Mapping, base: Mapping | None = None) -> dict:
     """A flank table given to an analysis for ``gear`` (a study's variant), in SI (bare
     numbers in the train's units), checked as the train checks its own.
 
@@ -66,6 +66,10 @@ def check_flank(train, gear: str, value: Mapping) -> dict:
     train : GearTrain
     gear : str
     value : mapping
+        The keys given (the train's units or values with a unit).
+    base : mapping, optional
+        A flank table in SI (the gear's own, as its design data keep it) that ``value``
+        is applied on top of.
 
     Returns
     -------
@@ -75,6 +79,7 @@ def check_flank(train, gear: str, value: Mapping) -> dict:
     data = quantities.design_to_si(
         comp, {"flank": value}, {"flank": flanks.FLANK_DIMS}, train.units
     )
+    data["flank"] = {**(base or {}), **data["flank"]}
     attrs = train.body(gear)
     return flanks.check_flank(
         comp,
@@ -109,6 +114,47 @@ def _torque(train, value, what: str = "torque") -> np.ndarray:
             )
         out.append(x)
     return np.array(out)
+
+
+def load_range(train, text: str) -> np.ndarray:
+    """The torques of ``--loads START:STOP:POINTS``: ``POINTS`` evenly spaced from
+    ``START`` to ``STOP``, each a number in the train's units or a value with a unit
+    (``"50 N m:500 N m:10"``, ``"50:0.5 kN m:10"``), as the torque takes.
+
+    Parameters
+    ----------
+    train : GearTrain
+        Its unit system reads bare numbers.
+    text : str
+        ``START:STOP:POINTS``.
+
+    Returns
+    -------
+    ndarray
+        The torques in the train's units (``POINTS`` of them), each > 0.
+
+    Raises
+    ------
+    ParameterError
+        Not three parts, ``POINTS`` not a whole number >= 1, a value that is no torque
+        or not > 0 (naming it).
+    """
+    parts = str(text).split(":")
+    if len(parts) != 3 or not parts[2].strip().isdigit() or int(parts[2]) < 1:
+        raise ParameterError(
+            f"contact: --loads {text!r}: give START:STOP:POINTS (POINTS a whole number >= 1)"
+        )
+    ends = []
+    for key, v in zip(("START", "STOP"), parts[:2]):
+        v = v.strip()
+        try:
+            v = float(v)
+        except ValueError:
+            pass  # a value with a unit: converted below
+        # checked (> 0, a torque) and in SI, then back in the train's units
+        si = float(_torque(train, v, f"--loads {key}")[0])
+        ends.append(quantities.from_si(si, "torque", train.units))
+    return np.linspace(ends[0], ends[1], int(parts[2]))
 
 
 def _options(tooth_model: str, positions: int, slices: int) -> None:
@@ -237,7 +283,7 @@ def contact(
         eps_alpha=cm.eps_alpha,
         eps_beta=cm.eps_beta,
         info={"positions": positions, "slices": slices, "pairs": c.pairs.tolist()},
-    )
+    ).to_units(train.units)
 
 
 def _hertz(cm, s, line):
@@ -298,4 +344,4 @@ def harris_map(
         peak_to_peak=np.ptp(delta, axis=1),
         harmonics=first,
         tooth_model=tooth_model,
-    )
+    ).to_units(train.units)

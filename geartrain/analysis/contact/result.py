@@ -3,20 +3,62 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from geartrain.analysis.results import Result, table
+from geartrain.quantities.units import unit_of
+from geartrain.quantities.values import check_system, rescale
 
 
 def _order_key(order: float) -> str:
     return f"{order:.10g}"
 
 
+class _Units:
+    """What the contact results share: their quantities in a unit system (the
+    train's, as :class:`~geartrain.analysis.response.Response` has them), each field
+    of :attr:`dims` scaled by :meth:`to_units`."""
+
+    #: ``{field: dimension}`` of the dimensional fields.
+    dims: dict = {}
+
+    def to_units(self, units: str):
+        """The same result in unit system ``units`` (``"SI"``, ``"mm-N-s"`` ...).
+
+        Parameters
+        ----------
+        units : str
+            A unit system (:mod:`geartrain.quantities.units`).
+
+        Returns
+        -------
+        The same kind of result, its dimensional fields scaled.
+        """
+        units = check_system("units", units)
+        out = {}
+        for name, dim in self.dims.items():
+            x = getattr(self, name)
+            if x is not None:
+                f = rescale(dim, self.units, units)
+                out[name] = x * f if isinstance(x, np.ndarray) else float(x) * f
+        return replace(self, units=units, **out)
+
+    def unit(self, name: str) -> str:
+        """The unit of field ``name`` in the result's system (``""``: none)."""
+        dim = self.dims.get(name)
+        return unit_of(dim, self.units) if dim else ""
+
+    def _um(self, x) -> float:
+        """A length of the result's system in micrometres (titles and tables)."""
+        return x * rescale("length", self.units, "SI") * 1e6
+
+
 @dataclass(repr=False)
-class TEResult(Result):
-    """Loaded transmission error of a mesh (:func:`geartrain.contact`).
+class TEResult(_Units, Result):
+    """Loaded transmission error of a mesh (:func:`geartrain.contact`), in the train's
+    units (:attr:`units`; :meth:`to_units` converts; the units below are SI's).
 
     Attributes
     ----------
@@ -47,7 +89,7 @@ class TEResult(Result):
         The STE's harmonics (:func:`harmonics`): mesh orders, m, degrees.
     eps_alpha, eps_beta : float
     units : str
-        Always ``"SI"``.
+        The unit system of the values (the train's).
     info : dict
         The discretisation: ``positions`` per cycle, ``slices`` per contact line and
         the ``pairs`` in contact.
@@ -75,19 +117,28 @@ class TEResult(Result):
 
     drawer = "transmission_error"
     arrays = ("position", "ste", "stiffness", "load_share", "line_load")
+    dims = {
+        "torque": "torque",
+        "load": "force",
+        "ste": "length",
+        "stiffness": "force/length",
+        "line_load": "force/length",
+        "pressure": "pressure",
+        "amplitude": "length",
+    }
 
     @property
     def mean_stiffness(self) -> float:
-        """The cycle mean of the loaded mesh stiffness, N/m."""
+        """The cycle mean of the loaded mesh stiffness (N/m in SI)."""
         return float(np.mean(self.stiffness))
 
     @property
     def peak_to_peak(self) -> float:
-        """``max - min`` of the STE, m."""
+        """``max - min`` of the STE (m in SI)."""
         return float(np.ptp(self.ste))
 
     def harmonic(self, order: float) -> float:
-        """The STE amplitude at mesh order ``order`` (m; 0 if not sampled).
+        """The STE amplitude at mesh order ``order`` (a length; 0 if not sampled).
 
         Parameters
         ----------
@@ -102,8 +153,9 @@ class TEResult(Result):
 
     def _title(self) -> str:
         return (
-            f"mesh {self.mesh!r} at {self.torque:g} N m ({self.tooth_model}): ptp STE "
-            f"{self.peak_to_peak * 1e6:.4g} um, mean stiffness {self.mean_stiffness:.4g} N/m"
+            f"mesh {self.mesh!r} at {self.torque:g} {self.unit('torque')} ({self.tooth_model}): "
+            f"ptp STE {self._um(self.peak_to_peak):.4g} um, mean stiffness "
+            f"{self.mean_stiffness:.4g} {self.unit('stiffness')}"
         )
 
     def summary(self, orders: int = 5) -> str:
@@ -118,16 +170,17 @@ class TEResult(Result):
         -------
         str
         """
+        L, F, k = self.unit("ste"), self.unit("load"), self.unit("stiffness")
         rows = [
-            ["load F_bt", f"{self.load:.6g}", "N"],
-            ["mean STE", f"{np.mean(self.ste):.6g}", "m"],
-            ["peak-to-peak STE", f"{self.peak_to_peak:.6g}", "m"],
-            ["mean stiffness", f"{self.mean_stiffness:.6g}", "N/m"],
+            ["load F_bt", f"{self.load:.6g}", F],
+            ["mean STE", f"{np.mean(self.ste):.6g}", L],
+            ["peak-to-peak STE", f"{self.peak_to_peak:.6g}", L],
+            ["mean stiffness", f"{self.mean_stiffness:.6g}", k],
             ["contact loss", f"{np.mean(self.contact_loss) * 100:.3g} % of the cycle", ""],
         ]
         big = np.argsort(self.amplitude)[::-1][:orders]
         for i in sorted(big, key=lambda i: self.orders[i]):
-            rows.append([f"order {self.orders[i]:.6g}", f"{self.amplitude[i]:.6g}", "m"])
+            rows.append([f"order {self.orders[i]:.6g}", f"{self.amplitude[i]:.6g}", L])
         return f"{self._title()}\n" + table(["quantity", "value", "unit"], rows)
 
     def to_dict(self) -> dict:
@@ -157,15 +210,15 @@ class TEResult(Result):
             "eps_alpha": self.eps_alpha,
             "eps_beta": self.eps_beta,
             "units": {
-                "torque": "N m",
-                "load": "N",
+                "torque": self.unit("torque"),
+                "load": self.unit("load"),
                 "position": "mesh cycles",
-                "ste": "m",
-                "stiffness": "N/m",
-                "mean_stiffness": "N/m",
+                "ste": self.unit("ste"),
+                "stiffness": self.unit("stiffness"),
+                "mean_stiffness": self.unit("stiffness"),
                 "load_share": "",
-                "peak_to_peak": "m",
-                "harmonics": "m",
+                "peak_to_peak": self.unit("ste"),
+                "harmonics": self.unit("ste"),
                 "phases": "degrees",
                 "contact_loss": "",
                 "system": self.units,
@@ -174,8 +227,9 @@ class TEResult(Result):
 
 
 @dataclass(repr=False)
-class HarrisMap(Result):
-    """Peak-to-peak STE and its first harmonics against load (:func:`harris_map`).
+class HarrisMap(_Units, Result):
+    """Peak-to-peak STE and its first harmonics against load (:func:`harris_map`), in
+    the train's units (:attr:`units`; the units below are SI's).
 
     Attributes
     ----------
@@ -205,17 +259,24 @@ class HarrisMap(Result):
 
     drawer = "harris_map"
     arrays = ("torque", "ste", "peak_to_peak", "harmonics")
+    dims = {
+        "torque": "torque",
+        "load": "force",
+        "ste": "length",
+        "peak_to_peak": "length",
+        "harmonics": "length",
+    }
 
     @property
     def best_torque(self) -> float:
-        """The torque of the smallest peak-to-peak STE, N m."""
+        """The torque of the smallest peak-to-peak STE (N m in SI)."""
         return float(self.torque[int(np.argmin(self.peak_to_peak))])
 
     def _title(self) -> str:
         return (
             f"Harris map of mesh {self.mesh!r}: {len(self.torque)} loads "
-            f"{self.torque[0]:g}-{self.torque[-1]:g} N m, smallest ptp STE at "
-            f"{self.best_torque:.4g} N m"
+            f"{self.torque[0]:g}-{self.torque[-1]:g} {self.unit('torque')}, smallest ptp STE "
+            f"at {self.best_torque:.4g} {self.unit('torque')}"
         )
 
     def summary(self) -> str:
@@ -226,10 +287,11 @@ class HarrisMap(Result):
         str
         """
         rows = [
-            [f"{t:.5g}", f"{p * 1e6:.5g}"] + [f"{h * 1e6:.5g}" for h in hs]
+            [f"{t:.5g}", f"{self._um(p):.5g}"] + [f"{self._um(h):.5g}" for h in hs]
             for t, p, hs in zip(self.torque, self.peak_to_peak, self.harmonics)
         ]
-        heads = ["torque N m", "ptp um", "order 1 um", "order 2 um", "order 3 um"]
+        heads = [f"torque {self.unit('torque')}", "ptp um", "order 1 um", "order 2 um"]
+        heads.append("order 3 um")
         return f"{self._title()}\n" + table(heads, rows)
 
     def to_dict(self) -> dict:
@@ -248,10 +310,10 @@ class HarrisMap(Result):
             "harmonics": [{str(i + 1): float(a) for i, a in enumerate(h)} for h in self.harmonics],
             "tooth_model": self.tooth_model,
             "units": {
-                "loads": "N m",
-                "load": "N",
-                "peak_to_peak": "m",
-                "harmonics": "m",
+                "loads": self.unit("torque"),
+                "load": self.unit("load"),
+                "peak_to_peak": self.unit("ste"),
+                "harmonics": self.unit("ste"),
                 "system": self.units,
             },
         }

@@ -18,6 +18,7 @@ from geartrain.analysis.contact.analysis import (
     _torque,
     check_flank,
 )
+from geartrain.analysis.contact.result import _Units
 from geartrain.analysis.results import Result, table
 from geartrain.errors import ParameterError
 from geartrain.geometry.contact import cycle as cyc
@@ -26,8 +27,9 @@ from geartrain.geometry.contact.solve import solve
 
 
 @dataclass(repr=False)
-class ContactStudy(Result):
-    """Loaded STE per flank variant (:func:`contact_study`).
+class ContactStudy(_Units, Result):
+    """Loaded STE per flank variant (:func:`contact_study`), in the train's units
+    (:attr:`units`; the units below are SI's).
 
     Attributes
     ----------
@@ -64,6 +66,15 @@ class ContactStudy(Result):
 
     drawer = "contact_study"
     arrays = ("ste", "peak_to_peak", "harmonics")
+    dims = {
+        "torque": "torque",
+        "ste": "length",
+        "peak_to_peak": "length",
+        "harmonics": "length",
+        "loads": "torque",
+        "harris_peak_to_peak": "length",
+        "harris_harmonics": "length",
+    }
 
     @property
     def best(self) -> dict:
@@ -71,7 +82,10 @@ class ContactStudy(Result):
         return self.variants[int(np.argmin(self.peak_to_peak))]
 
     def _title(self) -> str:
-        return f"{len(self.variants)} flank variants of mesh {self.mesh!r} at {self.torque:g} N m"
+        return (
+            f"{len(self.variants)} flank variants of mesh {self.mesh!r} at {self.torque:g} "
+            f"{self.unit('torque')}"
+        )
 
     def summary(self) -> str:
         """One row per variant.
@@ -81,7 +95,7 @@ class ContactStudy(Result):
         str
         """
         rows = [
-            [str(v), f"{p * 1e6:.5g}"] + [f"{h * 1e6:.5g}" for h in hs]
+            [str(v), f"{self._um(p):.5g}"] + [f"{self._um(h):.5g}" for h in hs]
             for v, p, hs in zip(self.variants, self.peak_to_peak, self.harmonics)
         ]
         heads = ["variant", "ptp um", "order 1 um", "order 2 um", "order 3 um"]
@@ -103,13 +117,23 @@ class ContactStudy(Result):
             ],
             "peak_to_peak": self.peak_to_peak.tolist(),
             "harmonics": [{str(i + 1): float(a) for i, a in enumerate(h)} for h in self.harmonics],
-            "units": {"torque": "N m", "peak_to_peak": "m", "harmonics": "m", "system": self.units},
+            "units": {
+                "torque": self.unit("torque"),
+                "peak_to_peak": self.unit("ste"),
+                "harmonics": self.unit("ste"),
+                "system": self.units,
+            },
         }
         if self.loads is not None:  # a Harris map per variant
             out["loads"] = self.loads.tolist()
             out["harris_peak_to_peak"] = self.harris_peak_to_peak.tolist()
             out["harris_harmonics"] = self.harris_harmonics.tolist()
-            out["units"] |= {"loads": "N m", "harris_peak_to_peak": "m", "harris_harmonics": "m"}
+            L = self.unit("ste")
+            out["units"] |= {
+                "loads": self.unit("torque"),
+                "harris_peak_to_peak": L,
+                "harris_harmonics": L,
+            }
         return out
 
 
@@ -175,7 +199,7 @@ def contact_study(
         cm = base
         for g, table_ in v.items():
             own = dict(train.design_data(g).get("flank") or {})
-            cm = cm.with_flank(g, check_flank(train, g, {**own, **table_}))
+            cm = cm.with_flank(g, check_flank(train, g, table_, base=own))
         variants.append(v)
         meshes.append(cm)
     if any(cyc.has_pitch(cm) for cm in meshes):
@@ -208,4 +232,4 @@ def contact_study(
         peak_to_peak=np.ptp(delta, axis=1),
         harmonics=amp[:, :3],
         **extra,
-    )
+    ).to_units(train.units)
