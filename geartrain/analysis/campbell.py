@@ -71,6 +71,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from fractions import Fraction
 from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
@@ -357,14 +358,22 @@ class CampbellResult(Result):
 MAX_ORDER = 1000
 
 
-def check_orders(orders) -> tuple[int, ...]:
-    """Mesh orders: positive whole numbers (field ``orders``)."""
-    if isinstance(orders, (int, np.integer)) and not isinstance(orders, bool):
+def check_orders(orders, hunting: bool = False) -> tuple[int, ...]:
+    """Mesh orders: positive whole numbers (field ``orders``); with ``hunting`` also
+    positive ``Fraction`` values (hunting orders ``q / L``, kept as fractions)."""
+    if isinstance(orders, (int, np.integer, Fraction)) and not isinstance(orders, bool):
         orders = (orders,)
     if not isinstance(orders, (tuple, list)) or not orders:
         raise ParameterError(f"orders must be a non-empty list of whole numbers, got {orders!r}")
     out = []
     for k in orders:
+        if hunting and isinstance(k, Fraction) and k.denominator != 1:
+            if k <= 0 or k > MAX_ORDER:
+                raise ParameterError(f"orders must be in 0 ... {MAX_ORDER:,}, got {k}")
+            out.append(k)
+            continue
+        if isinstance(k, Fraction):
+            k = int(k) if k.denominator == 1 else k
         ok = not isinstance(k, bool) and (
             isinstance(k, (int, np.integer)) or (isinstance(k, float) and k.is_integer())
         )

@@ -32,11 +32,12 @@ import math
 import numbers
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from fractions import Fraction
 from typing import Any
 
 import numpy as np
 
-from geartrain.analysis.orders import term
+from geartrain.analysis.orders import hunting_term, term
 from geartrain.components import input_role
 from geartrain.errors import ParameterError, TopologyError
 
@@ -140,8 +141,10 @@ class Excitation:
         above for that channel: a constant or a function of frequency. An input of a
         kind the roles above do not name (a user's kind with its own input, say) acts
         with its default amplitude (the field the kind names for it) unless given here.
-    harmonic : int
-        The mesh harmonic ``h`` the response is at (1: the mesh frequency). A mesh with
+    harmonic : int or Fraction
+        The mesh harmonic ``h`` the response is at (1: the mesh frequency), or a
+        hunting order ``Fraction(q, L)`` (``L`` a mesh's hunting cycle: the lines of
+        a contact STE with pitch deviations; only those series act there). A mesh with
         a phase ``gamma`` (the fraction of a mesh cycle by which it lags, e.g. a
         planet's, :mod:`geartrain.model.planetary`) has its STE, friction and normal
         load multiplied by ``exp(-2 pi i h gamma)``: at the harmonics where a planetary
@@ -196,8 +199,15 @@ class Excitation:
         if not isinstance(self.ste_load, (bool, np.bool_)):
             raise ParameterError(f"{where}: ste_load must be True or False, got {self.ste_load!r}")
         h = self.harmonic
-        if isinstance(h, (bool, np.bool_)) or not isinstance(h, numbers.Integral) or h < 1:
-            raise ParameterError(f"{where}: harmonic must be a positive integer, got {h!r}")
+        if isinstance(h, Fraction) and h.denominator == 1:
+            self.harmonic = h = int(h)
+        integral = isinstance(h, numbers.Integral) and h >= 1
+        hunting = isinstance(h, Fraction) and h > 0
+        if isinstance(h, (bool, np.bool_)) or not (integral or hunting):
+            raise ParameterError(
+                f"{where}: harmonic must be a positive integer (a mesh order) or a "
+                f"Fraction (a hunting order, Fraction(q, L)), got {h!r}"
+            )
         if not isinstance(self.phased, (bool, np.bool_)):
             raise ParameterError(f"{where}: phased must be True or False, got {self.phased!r}")
         shape = "{(component, input): amplitude}"
@@ -279,6 +289,7 @@ class Excitation:
         f_hz: np.ndarray,
         phases: np.ndarray | None = None,
         series: Mapping[int, np.ndarray] | None = None,
+        hunting: Mapping[int, tuple[int, np.ndarray]] | None = None,
     ) -> np.ndarray:
         """Channel amplitudes ``u``, shape ``(..., n_f, n_inputs)``.
 
@@ -297,6 +308,11 @@ class Excitation:
             (:func:`geartrain.analysis.orders.input_series`): those inputs' own amplitude
             at harmonic ``h`` is ``c_h`` (0 beyond ``n``), in place of their default (a
             mesh's ``ste_orders`` in place of its ``ste``).
+        hunting : mapping, optional
+            ``{column: (L, terms)}`` (:func:`geartrain.analysis.orders.hunting_series`):
+            at a hunting ``harmonic`` (a Fraction) those inputs' own amplitude is the
+            term ``q = harmonic L``; every other input's own amplitude is 0 there (a
+            flat ``ste`` acts at mesh orders only).
 
         Returns
         -------
@@ -333,7 +349,11 @@ class Excitation:
                 )
 
         defaults = np.asarray(defaults, dtype=float)
-        if series:  # an input's series: its own amplitude at this harmonic
+        if not isinstance(self.harmonic, numbers.Integral):  # a hunting order
+            defaults = np.zeros(defaults.shape, dtype=complex)
+            for j, (cycles, terms) in (hunting or {}).items():
+                defaults[..., j] = hunting_term(cycles, terms, self.harmonic)
+        elif series:  # an input's series: its own amplitude at this harmonic
             defaults = defaults.astype(complex)
             for j, terms in series.items():
                 defaults[..., j] = term(terms, self.harmonic)
@@ -362,7 +382,7 @@ class Excitation:
             else:  # no role this model names (a kind's own input): its default amplitude
                 u[..., j] = own
         if self.phased and phases is not None and np.any(phases):
-            lag = np.exp(-2j * np.pi * self.harmonic * np.asarray(phases, dtype=float))
+            lag = np.exp(-2j * np.pi * float(self.harmonic) * np.asarray(phases, dtype=float))
             u = u * lag[..., None, :]
         return u
 

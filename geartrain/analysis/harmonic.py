@@ -24,7 +24,7 @@ from geartrain.analysis.coupling import couple, coupling_of, requested_kinds
 from geartrain.analysis.damping import ElementDamping, ModalDamping, damping_matrix, resolve
 from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.modes import RIGID_TOL, check_rigid_tol, eigensolution
-from geartrain.analysis.orders import input_series
+from geartrain.analysis.orders import hunting_series, input_series
 from geartrain.analysis.response import VECTOR, Response, frequency_grid
 from geartrain.components import input_role
 from geartrain.errors import GearTrainError, ParameterError, TopologyError, warn
@@ -406,6 +406,7 @@ class HarmonicAnalysis:
         )
         # inputs given per order (a mesh's ste_orders): their amplitude at each harmonic
         self.series = input_series(train, ch.inputs)
+        self.hunting = hunting_series(train, ch.inputs)  # lines at Fraction(q, L) orders
         self.selection = sel = _select(ch.outputs, outputs)
         # housings at the bearings (analysis/coupling.py): the coupled bearings' force
         # rows ride along after the rows asked for, and are dropped from the result
@@ -514,7 +515,9 @@ class HarmonicAnalysis:
             One column per input channel (:attr:`channels`), in the train's units.
         """
         ch = self.channels
-        return excitation.amplitudes(ch.inputs, ch.defaults, f_hz, ch.phases, self.series)
+        return excitation.amplitudes(
+            ch.inputs, ch.defaults, f_hz, ch.phases, self.series, self.hunting
+        )
 
     def _load(self, excitation: Excitation):
         """``(G, G_rate)`` under the excitation's field changes (a per-mesh friction

@@ -59,7 +59,7 @@ from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.floquet import warn_if_unstable
 from geartrain.analysis.harmonic import _requested_kinds, _select
 from geartrain.analysis.modes import RIGID_TOL, check_rigid_tol, eigensolution
-from geartrain.analysis.orders import input_series, series_orders
+from geartrain.analysis.orders import input_series, refuse_hunting, series_orders
 from geartrain.analysis.response import Response
 from geartrain.analysis.results import Result, peaks, table
 from geartrain.components import input_role
@@ -464,6 +464,7 @@ class HillSystem:
         # own term a_h exp(-i phi_h) is that input's amplitude at mesh harmonic h, as
         # gt.frf reads it (docs/contact.md, *The STE in the time domain*)
         self.series = input_series(train, P.channels.inputs)
+        refuse_hunting(train, P.channels.inputs, "periodic")
         ch = P.channels
         sel = _select(ch.outputs, outputs)
         self.outputs = [ch.outputs[i] for i in sel]

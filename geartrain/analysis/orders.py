@@ -88,6 +88,84 @@ def term(series: np.ndarray, h: int) -> complex:
     return complex(series[h - 1]) if 1 <= h <= len(series) else 0j
 
 
+#: The geometry key of a mesh's hunting orders (``ste = { model = "contact" }`` with
+#: pitch deviations, :func:`geartrain.geometry.contact.contact_series`).
+HUNTING = "ste_hunting"
+
+
+def hunting_series(train, inputs) -> dict[int, tuple[int, np.ndarray]]:
+    """The hunting orders of the input channels whose STE a contact analysis over a
+    hunting cycle computed (pitch deviations, ``docs/contact.md``).
+
+    Parameters
+    ----------
+    train : GearTrain
+    inputs : list of (kind, component, input)
+        The input channels.
+
+    Returns
+    -------
+    dict
+        ``{column: (L, complex terms c_q, q = 1 ...)}``: term ``q`` at the hunting
+        order ``q / L`` of the mesh frequency, in the train's units; the inputs the
+        mesh's STE sizes (its STE and the friction it sizes), as :func:`input_series`.
+    """
+    out = {}
+    for j, (kname, name, inp) in enumerate(inputs):
+        k = kind_of(kname)
+        fname = k.inputs.get(inp)
+        if k.is_body or fname is None or not any(t.series_of == fname for t in k.tables):
+            continue
+        table = (train.element(name).attrs.get("geometry") or {}).get(HUNTING)
+        if table is None:
+            continue
+        f = quantities.from_si(1.0, k.field(fname).dim, train.units)
+        out[j] = (int(table["cycles"]), complex_terms(table) * f)
+    return out
+
+
+def hunting_term(cycles: int, series: np.ndarray, h) -> complex:
+    """The term of a hunting series at the (rational) mesh order ``h``: ``c_q`` for
+    ``q = h L`` where that is a whole number, else 0 (no line there)."""
+    q = h * cycles
+    if abs(q - round(q)) > 1e-9 * max(1.0, abs(q)):
+        return 0j
+    return term(series, int(round(q)))
+
+
+def refuse_hunting(train, inputs, analysis: str) -> None:
+    """Refuse a train whose meshes have hunting orders in an analysis on one mesh
+    period (the periodic state, the simulation): its base period would be the
+    hunting cycle.
+
+    Parameters
+    ----------
+    train : GearTrain
+    inputs : list of (kind, component, input)
+    analysis : str
+        Its name, for the message.
+
+    Returns
+    -------
+    None
+
+    Raises
+    ------
+    ParameterError
+        Naming the meshes and their hunting cycles.
+    """
+    found = hunting_series(train, inputs)
+    if found:
+        names = {inputs[j][1]: L for j, (L, _) in found.items()}
+        listed = ", ".join(f"{m!r} (hunting cycle {L} mesh cycles)" for m, L in names.items())
+        raise ParameterError(
+            f"{analysis}: the contact STE of mesh {listed} has hunting orders (its gears' "
+            "pitch deviations), which need the hunting cycle as the base period; not "
+            "carried yet: give those gears no pitch deviations, or ste orders = 0, "
+            "or use gt.frf / gt.runup with the hunting orders (docs/contact.md)"
+        )
+
+
 def runout_ste(train, body: str, table: Mapping, sense: int, groups=None) -> dict:
     """The STE that a gear's runout makes on each of its meshes (module docstring).
 

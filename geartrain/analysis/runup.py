@@ -67,6 +67,7 @@ import math
 import numbers
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from fractions import Fraction
 from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
@@ -80,7 +81,7 @@ from geartrain.analysis.campbell import (
 from geartrain.analysis.damping import SPEED_DAMPING
 from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.harmonic import HarmonicAnalysis
-from geartrain.analysis.orders import runout_ste
+from geartrain.analysis.orders import hunting_term, runout_ste
 from geartrain.analysis.periodic_runup import periodic_components
 from geartrain.analysis.results import Result
 from geartrain.analysis.simulate import static_mesh_forces
@@ -262,7 +263,7 @@ class RunupResult(Result):
             "train": self.train,
             "input": self.input,
             "speeds_rpm": self.speeds_rpm.tolist(),
-            "orders": list(self.orders),
+            "orders": [str(k) if isinstance(k, Fraction) else k for k in self.orders],
             "mesh_force": table(self.mesh_force),
             "bearing_force": {
                 b: {**per, **self._parts_of(b)} for b, per in table(self.bearing_force).items()
@@ -411,14 +412,17 @@ def _check_ste(ste, orders, meshes: list[str]) -> dict[int, Any]:
             raise ParameterError(
                 f"runup: ste of order {k} must be a number or {{mesh: amplitude}}, got {v!r}"
             )
-        out[int(k)] = v
+        out[k if isinstance(k, Fraction) else int(k)] = v
     return out
 
 
-def _zero(own, field: float, terms, k: int) -> bool:
+def _zero(own, field: float, terms, k: int, hunting=None) -> bool:
     """Whether a mesh's order-``k`` amplitude is 0: given as 0, or its own (``True``)
-    and its series has no order ``k`` (without a series: its ``ste`` field is 0)."""
+    and its series has no order ``k`` (without a series: its ``ste`` field is 0); at a
+    hunting order (a Fraction) its own is its hunting series' term there, if any."""
     if own is True:
+        if isinstance(k, Fraction):
+            return hunting is None or hunting_term(*hunting, k) == 0
         if terms is None:
             return field == 0
         return k > len(terms) or terms[k - 1] == 0
@@ -523,10 +527,12 @@ def runup(
         Input speeds, rpm, >= 0: one, an ascending array of them, or
         :class:`~geartrain.Sweep` ``(start, stop, points)``
         (:mod:`geartrain.quantities.speeds`).
-    orders : sequence of int, optional
+    orders : sequence of int or Fraction, optional
         Mesh orders ``k`` (> 0), each excited at ``k f_mesh``. Default ``1 ... N``, ``N``
         the longest ``ste_orders`` series of the train's meshes, or ``(1, 2, 3)`` when
-        none has one.
+        none has one. A ``Fraction(q, L)`` is a hunting order (a contact STE with pitch
+        deviations over a hunting cycle of ``L`` mesh cycles, ``docs/contact.md``): only
+        the meshes' hunting series act there, named ``"q/Lx mesh"``.
     ste : mapping, optional
         ``{order: amplitude}`` or ``{order: {mesh: amplitude}}``; default each mesh's
         own STE at every order: its ``ste_orders`` series' term, or its ``ste``.
@@ -588,7 +594,7 @@ def runup(
     if isinstance(sense, bool) or sense not in (1, -1):
         raise ParameterError(f"runup: sense must be +1 or -1 (the input's rotation), got {sense!r}")
     if orders is not None:
-        orders = check_orders(orders)
+        orders = check_orders(orders, hunting=True)
     unit, toothed, untoothed, groups = mesh_line_groups(train, input, who="runup")
     if not toothed:
         raise TopologyError(
@@ -604,6 +610,8 @@ def runup(
               if input_role(inputs[j][0], inputs[j][2]) == "ste"}  # fmt: skip
     flat = {name: analysis.channels.defaults[j] for j, (k, name, inp) in enumerate(inputs)
             if input_role(k, inp) == "ste"}  # fmt: skip
+    hunting = {inputs[j][1]: c for j, c in analysis.hunting.items()
+               if input_role(inputs[j][0], inputs[j][2]) == "ste"}  # fmt: skip
     if orders is None:
         orders = tuple(range(1, max((len(c) for c in series.values()), default=3) + 1))
     amplitudes = _check_ste(ste, orders, meshes)
@@ -666,7 +674,7 @@ def runup(
     for k in () if time_varying else orders:
         given = amplitudes.get(k, True)
         for ms in groups:
-            f = k * toothed[ms[0]] * speeds
+            f = float(k) * toothed[ms[0]] * speeds
             on = f > 0
             own = {}
             for m in meshes:
@@ -682,7 +690,7 @@ def runup(
             bp = {b: {} for b in bearings}
             ph = {b: np.zeros((n, 2), dtype=complex) for b in bearings}
             # nothing to solve: no STE on the group's meshes at this order
-            silent = all(_zero(own[m], flat[m], series.get(m), k) for m in ms)
+            silent = all(_zero(own[m], flat[m], series.get(m), k, hunting.get(m)) for m in ms)
             if np.any(on) and not silent:
                 count = int(np.count_nonzero(on))
                 stage(

@@ -79,7 +79,7 @@ from geartrain.analysis.damping import SPEED_DAMPING, damping_matrix, resolve
 from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.floquet import warn_if_unstable
 from geartrain.analysis.harmonic import _requested_kinds, _select
-from geartrain.analysis.orders import input_series, series_orders
+from geartrain.analysis.orders import input_series, refuse_hunting, series_orders
 from geartrain.analysis.results import Result, table
 from geartrain.components import input_role
 from geartrain.components import kind as kind_of
@@ -253,6 +253,12 @@ class _Model:
         # the meshes' STE series (ste_orders, typed or from the teeth): order h's term
         # is the input's amplitude at harmonic h, as gt.frf and gt.periodic read it
         self.series = input_series(train, P.channels.inputs)
+        refuse_hunting(train, P.channels.inputs, "simulate")
+        if not isinstance(excitation.harmonic, numbers.Integral):
+            raise ParameterError(
+                f"{_where(train)}: excitation.harmonic = {excitation.harmonic} is a hunting "
+                "order, which needs the hunting cycle as the base period: not carried yet"
+            )
         self.P = P
         ch = P.channels
         T = P.T

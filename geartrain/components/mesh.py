@@ -410,6 +410,8 @@ def _contact_ste(comp: str, data: dict, geometry: dict, ends, internal: bool) ->
     computed = {"contact": {"values": out["values"], "mean_stiffness": out["mean_stiffness"]}}
     if n["orders"]:
         computed["ste_orders"] = {"amplitude": out["amplitude"], "phase": out["phase"]}
+        if out["hunting"] is not None:  # pitch deviations: the hunting orders too
+            computed["ste_hunting"] = out["hunting"]
     return computed
 
 

@@ -46,7 +46,18 @@ class _Units:
         return replace(self, units=units, **out)
 
     def unit(self, name: str) -> str:
-        """The unit of field ``name`` in the result's system (``""``: none)."""
+        """The unit of field ``name`` in the result's system.
+
+        Parameters
+        ----------
+        name : str
+            A field (``"ste"``, ``"stiffness"``, ``"torque"`` ...).
+
+        Returns
+        -------
+        str
+            Its unit (``"mm"``, ``"N/mm"`` ...); ``""`` for a field without one.
+        """
         dim = self.dims.get(name)
         return unit_of(dim, self.units) if dim else ""
 

@@ -50,6 +50,14 @@ class ContactStudy(_Units, Result):
         Each variant's peak-to-peak STE at each of ``loads``, m.
     harris_harmonics : ndarray (V, L, 3) or None
         Its mesh orders 1-3, m.
+    cycles : int
+        Mesh cycles spanned: 1, or with pitch deviations on a variant the hunting
+        cycle ``lcm(z_1, z_2)``.
+    orders : ndarray (Q,) or None
+        With pitch deviations: every order of the STE, ``q / cycles`` (mesh orders;
+        the hunting orders between them).
+    amplitude : ndarray (V, Q) or None
+        Each variant's STE amplitude at each of ``orders``, m.
     units : str
     """
 
@@ -62,6 +70,9 @@ class ContactStudy(_Units, Result):
     loads: np.ndarray | None = None
     harris_peak_to_peak: np.ndarray | None = None
     harris_harmonics: np.ndarray | None = None
+    cycles: int = 1
+    orders: np.ndarray | None = None
+    amplitude: np.ndarray | None = None
     units: str = "SI"
 
     drawer = "contact_study"
@@ -74,6 +85,7 @@ class ContactStudy(_Units, Result):
         "loads": "torque",
         "harris_peak_to_peak": "length",
         "harris_harmonics": "length",
+        "amplitude": "length",
     }
 
     @property
@@ -124,6 +136,13 @@ class ContactStudy(_Units, Result):
                 "system": self.units,
             },
         }
+        if self.orders is not None:  # the hunting orders per variant
+            out["cycles"] = self.cycles
+            out["hunting"] = [
+                {f"{o:.10g}": float(a) for o, a in zip(self.orders, amps)}
+                for amps in self.amplitude
+            ]
+            out["units"]["hunting"] = self.unit("ste")
         if self.loads is not None:  # a Harris map per variant
             out["loads"] = self.loads.tolist()
             out["harris_peak_to_peak"] = self.harris_peak_to_peak.tolist()
@@ -174,6 +193,9 @@ def contact_study(
     Returns
     -------
     ContactStudy
+        With pitch deviations on a variant (``pitch_deviations`` in the grid, or on a
+        gear), every variant over the hunting cycle: ``orders`` and ``amplitude`` hold
+        the hunting orders per variant.
     """
     _options(tooth_model, positions, slices)
     T = float(_torque(train, torque)[0])
@@ -202,11 +224,29 @@ def contact_study(
             cm = cm.with_flank(g, check_flank(train, g, table_, base=own))
         variants.append(v)
         meshes.append(cm)
-    if any(cyc.has_pitch(cm) for cm in meshes):
-        raise ParameterError("contact_study: pitch deviations (hunting cycles) are not batched")
-    c0, _, k, _ = cyc.prepared(meshes[0], positions, slices, tooth_model)
+    # pitch deviations on any variant: every variant over the hunting cycle (one
+    # without them repeats each mesh cycle, so only its mesh orders come out nonzero)
+    L = max(cyc.hunting_cycles(cm) if cyc.has_pitch(cm) else 1 for cm in meshes)
+    c0 = cyc.build(meshes[0], positions, slices, tooth_model)
+    N, J, S = c0.weight.shape
+    if len(meshes) * L * N * J * S > cyc.MAX_ENTRIES:
+        raise ParameterError(
+            f"contact_study: {len(meshes)} variants over {L} mesh cycles at {N} positions "
+            f"and {S} slices are {len(meshes) * L * N * J * S:.3g} slice entries (at most "
+            f"{cyc.MAX_ENTRIES:.0e}); give fewer variants, positions or slices"
+        )
     # the tooth stiffness does not depend on the flank: one k, the separations stacked
-    e = np.stack([cyc.separation(cm, c0.s, c0.y[None, None, :]).reshape(k.shape) for cm in meshes])
+    k = np.broadcast_to(c0.stiffness[None], (L, N, J, S)).reshape(L * N, J * S)
+    y = c0.y[None, None, :]
+    e = np.stack(
+        [
+            (
+                cyc.separation(cm, c0.s, y)[None]
+                + cyc.pitch_separation(cm, c0.pairs, L)[:, None, :, None]
+            ).reshape(k.shape)
+            for cm in meshes
+        ]
+    )
     V, P, M = e.shape
     Ts = np.concatenate([[T], [] if loads is None else _torque(train, list(loads), "loads")])
     delta, _ = solve(
@@ -215,14 +255,17 @@ def contact_study(
         Ts / base.gears[0].base_radius,
     )
     delta = delta.reshape(len(Ts), V, P)
-    _, amp_all, _ = harmonics(delta, 1)
+    orders, amp_all, _ = harmonics(delta, L)
+    mesh = np.arange(1, 4) * L - 1  # mesh orders 1-3: the terms q = h L
     extra = {}
     if loads is not None:
         extra = {
             "loads": Ts[1:],
             "harris_peak_to_peak": np.ptp(delta[1:], axis=-1).T,
-            "harris_harmonics": amp_all[1:, :, :3].transpose(1, 0, 2),
+            "harris_harmonics": amp_all[1:, :, mesh].transpose(1, 0, 2),
         }
+    if L > 1:  # the hunting orders per variant
+        extra |= {"cycles": int(L), "orders": orders, "amplitude": amp_all[0]}
     delta, amp = delta[0], amp_all[0]
     return ContactStudy(
         mesh=mesh,
@@ -230,6 +273,6 @@ def contact_study(
         variants=variants,
         ste=delta,
         peak_to_peak=np.ptp(delta, axis=1),
-        harmonics=amp[:, :3],
+        harmonics=amp[:, mesh],
         **extra,
     ).to_units(train.units)

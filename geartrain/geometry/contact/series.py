@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from geartrain.errors import ParameterError
 from geartrain.geometry.contact.cycle import prepared
 from geartrain.geometry.contact.solve import solve
 
@@ -44,9 +43,20 @@ def harmonics(ste, cycles: int = 1):
 def contact_series(cm, torque: float, *, orders: int, model: str, positions: int, slices: int):
     """What ``ste = { model = "contact" }`` gives a mesh's dynamics: the loaded STE's
     mesh orders 1 ... ``orders`` (as an ``ste_orders`` table: ``amplitude`` m,
-    ``phase`` degrees) and the loaded stiffness over the cycle relative to its mean
+    ``phase`` degrees), the loaded stiffness over the cycle relative to its mean
     (``values``, ``positions + 1`` samples, as a ``table`` variation), with the mean
-    (``mean_stiffness``, N/m).
+    (``mean_stiffness``, N/m), and with pitch deviations the hunting orders
+    (``hunting``, below; else None).
+
+    With pitch deviations the STE repeats only over the hunting cycle of ``L =
+    lcm(z_1, z_2)`` mesh cycles: its harmonics sit at the **hunting orders** ``q / L``
+    of the mesh frequency (``q / z_2`` ... of gear 1's rotation: ``q gcd(z_1, z_2) /
+    z_2`` times its speed). The mesh orders are the terms ``q = h L`` (``ste_orders``,
+    read as any mesh's); ``hunting = {"cycles": L, "amplitude": [...], "phase": [...]}``
+    lists every term ``q = 1 ... orders L`` (mesh orders among them) for the
+    analyses that take hunting orders. The stiffness table is the mean over the
+    hunting cycle of each cycle position (the stiffness does not depend on the pitch
+    deviations unless contact is lost).
 
     Parameters
     ----------
@@ -60,25 +70,26 @@ def contact_series(cm, torque: float, *, orders: int, model: str, positions: int
     Returns
     -------
     dict
-
-    Raises
-    ------
-    ParameterError
-        Pitch deviations on a gear (hunting orders, which mesh orders cannot hold).
     """
     _, L, k, e = prepared(cm, positions, slices, model)
-    if L != 1:
-        raise ParameterError(
-            f"mesh {cm.name!r}: ste = {{ model = 'contact' }} gives mesh orders; the gears' "
-            "pitch deviations give hunting orders, which a mesh's order tables do not hold"
-        )
     delta, stiff = solve(k, e, torque / cm.gears[0].base_radius)
-    _, amp, phase = harmonics(delta, 1)
-    n = min(orders, len(amp))
-    rel = stiff / np.mean(stiff)
+    _, amp, phase = harmonics(delta, L)
+    mesh = np.arange(1, len(amp) // L + 1) * L - 1  # the terms q = h L
+    n = min(orders, len(mesh))
+    rel = stiff.reshape(L, -1).mean(axis=0)
+    rel = rel / np.mean(rel)
+    hunting = None
+    if L > 1:
+        m = min(orders * L, len(amp))
+        hunting = {
+            "cycles": int(L),
+            "amplitude": [float(a) for a in amp[:m]],
+            "phase": [float(p) for p in phase[:m]],
+        }
     return {
-        "amplitude": [float(a) for a in amp[:n]],
-        "phase": [float(p) for p in phase[:n]],
+        "amplitude": [float(a) for a in amp[mesh[:n]]],
+        "phase": [float(p) for p in phase[mesh[:n]]],
         "values": [float(v) for v in rel] + [float(rel[0])],
         "mean_stiffness": float(np.mean(stiff)),
+        "hunting": hunting,
     }
