@@ -128,3 +128,17 @@ def test_contact_study_returns_the_hunting_orders_per_variant():
         np.testing.assert_allclose(s.harmonics[i], [te.harmonic(h) for h in (1, 2, 3)], rtol=1e-9)
     d = s.to_dict()
     assert d["cycles"] == L and len(d["hunting"]) == 2 and "0.02" in d["hunting"][0]
+
+
+def test_campbell_draws_a_hunting_line(train):
+    c = gt.campbell(train, input="motor", rpm=gt.Sweep(0, 30000, 61), orders=(Fraction(1, L), 1))
+    one = next(ln for ln in c.lines if ln.name == "1x mesh pinion-wheel")
+    hunt = next(ln for ln in c.lines if ln.name == "1/50x mesh pinion-wheel")
+    assert hunt.slope == pytest.approx(one.slope / L, rel=1e-15) and hunt.order == 1 / L
+    assert one.slope == pytest.approx(25 / 60, rel=1e-12)  # the pinion turns with the motor
+    modes = train.modes().frequencies_hz
+    mine = [x for x in c.crossings if x.line == hunt.name]
+    assert mine  # at 30000 rpm the line reaches 250 Hz: past the first mode (206 Hz)
+    for x in mine:
+        assert x.frequency_hz == pytest.approx(hunt.slope * x.rpm, rel=1e-9)
+        assert np.min(np.abs(modes - x.frequency_hz)) <= 1e-9 * x.frequency_hz

@@ -529,8 +529,10 @@ def campbell(
         Input speeds, rpm, >= 0: one, an ascending array of them, or
         :class:`~geartrain.Sweep` ``(start, stop, points)``
         (:mod:`geartrain.quantities.speeds`).
-    orders : sequence of int
-        The mesh orders ``k`` of the ``k f_mesh`` lines (> 0).
+    orders : sequence of int or Fraction
+        The mesh orders ``k`` of the ``k f_mesh`` lines (> 0); a ``Fraction(q, L)`` is
+        a hunting order (pitch deviations, ``docs/contact.md``), its line named
+        ``"q/Lx mesh ..."``.
     parametric : bool
         Add the parametric lines ``l f_mesh / 2``, ``l = 1, 2``.
     combination : bool
@@ -573,7 +575,7 @@ def campbell(
 
     train = frozen(train)  # read once: a prepared system or a snapshot
 
-    orders = check_orders(orders)
+    orders = check_orders(orders, hunting=True)
     for name, flag in (("parametric", parametric), ("combination", combination)):
         if not isinstance(flag, (bool, np.bool_)):
             raise ParameterError(f"{name} must be True or False, got {flag!r}")
@@ -599,7 +601,8 @@ def campbell(
     for ms in mesh_groups:
         f1 = toothed[ms[0]]
         for k in orders:
-            lines.append(Line(f"{k}x {mesh_name(ms)}", "mesh", k, k * f1, meshes=tuple(ms)))
+            order = float(k) if isinstance(k, Fraction) else k  # a hunting order: q/L
+            lines.append(Line(f"{k}x {mesh_name(ms)}", "mesh", order, order * f1, meshes=tuple(ms)))
         if parametric:
             for ell in PARAMETRIC:
                 lines.append(
