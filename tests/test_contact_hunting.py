@@ -126,8 +126,10 @@ def test_contact_study_returns_the_hunting_orders_per_variant():
         else:
             np.testing.assert_allclose(s.amplitude[i], lines, rtol=1e-9, atol=1e-12 * lines.max())
         np.testing.assert_allclose(s.harmonics[i], [te.harmonic(h) for h in (1, 2, 3)], rtol=1e-9)
+    assert s.mesh == MESH
     d = s.to_dict()
-    assert d["cycles"] == L and len(d["hunting"]) == 2 and "0.02" in d["hunting"][0]
+    assert d["mesh"] == MESH and d["cycles"] == L
+    assert len(d["hunting"]) == 2 and "0.02" in d["hunting"][0]
 
 
 def test_campbell_draws_a_hunting_line(train):

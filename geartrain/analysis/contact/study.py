@@ -256,13 +256,13 @@ def contact_study(
     )
     delta = delta.reshape(len(Ts), V, P)
     orders, amp_all, _ = harmonics(delta, L)
-    mesh = np.arange(1, 4) * L - 1  # mesh orders 1-3: the terms q = h L
+    at = np.arange(1, 4) * L - 1  # mesh orders 1-3: the terms q = h L
     extra = {}
     if loads is not None:
         extra = {
             "loads": Ts[1:],
             "harris_peak_to_peak": np.ptp(delta[1:], axis=-1).T,
-            "harris_harmonics": amp_all[1:, :, mesh].transpose(1, 0, 2),
+            "harris_harmonics": amp_all[1:, :, at].transpose(1, 0, 2),
         }
     if L > 1:  # the hunting orders per variant
         extra |= {"cycles": int(L), "orders": orders, "amplitude": amp_all[0]}
@@ -273,6 +273,6 @@ def contact_study(
         variants=variants,
         ste=delta,
         peak_to_peak=np.ptp(delta, axis=1),
-        harmonics=amp[:, mesh],
+        harmonics=amp[:, at],
         **extra,
     ).to_units(train.units)
