@@ -22,6 +22,18 @@ or ``backward`` for a translational pair that speed splits) come from the modes 
 at that speed. A train without a turning carrier keeps one eigen-solution, broadcast
 over the speeds, and its crossings are solved exactly (below).
 
+**3-D trains.** Where rotors spin (:mod:`geartrain.numeric.spin`: every body and
+beam element whose kind declares a spin, at its speed ratio), the natural frequencies
+at every speed include their gyroscopic terms ``Omega G`` (fixed frame, no centripetal
+term), by the same batched eigenproblem as a turning carrier's, so the whirl pairs
+split into forward and backward branches (``spinning`` names the spinning bodies). A
+crossing's label is that of the mode at rest the mode at speed continues (by shape,
+:func:`geartrain.analysis.speed_modes.counterparts`), with its whirl: ``"bending of
+s.n6 (backward whirl)"`` (the ``, x`` or ``, y`` its at-rest shape happened to pick is
+dropped: a whirl turns through both); axial and tilting modes keep their 3-D labels. A
+3-D train whose tilts are all held (the planar limit) has no gyroscopic term: its
+diagram is the planar one, crossings solved exactly.
+
 **Lines** (``kind``, ``order``, frequency in Hz at input speed ``n``):
 
 * ``shaft``: ``f = |n_b| / 60`` for each distinct speed ``|n_b|`` of the bodies that
@@ -78,10 +90,10 @@ import numpy as np
 
 from geartrain.analysis.labels import label_modes
 from geartrain.analysis.results import Result
-from geartrain.analysis.speed_modes import solve_at, speed_frequencies, speed_problem
+from geartrain.analysis.speed_modes import counterparts, solve_at, speed_frequencies, speed_problem
 from geartrain.errors import ParameterError, TopologyError
+from geartrain.model.beam_shafts import input_body
 from geartrain.numeric.assembly import assemble, frozen
-from geartrain.numeric.dimension import planar_only
 from geartrain.numeric.energy import deflection_energies
 from geartrain.quantities.memory import require
 from geartrain.quantities.order_tables import TORQUE_ORDERS
@@ -172,6 +184,10 @@ class CampbellResult(Result):
     units : str
         The train's unit system (every value here is a speed in rpm, a frequency in Hz
         or dimensionless).
+    spinning : dict of str to float
+        3-D trains: each spinning body's speed per input rpm (signed), whose gyroscopic
+        terms the natural frequencies include (fixed frame; whirl modes split forward
+        and backward, and a crossing's label says which); empty otherwise.
 
     Every value is real. ``print()`` shows the crossings table of ``geartrain campbell``
     (:meth:`summary`), :meth:`to_dict` its ``--json``.
@@ -188,6 +204,7 @@ class CampbellResult(Result):
     turning_carriers: list[str] = field(default_factory=list)
     untoothed: list[str] = field(default_factory=list)
     units: str = ""
+    spinning: dict[str, float] = field(default_factory=dict)
 
     drawer: ClassVar[str] = "campbell"
     arrays: ClassVar[tuple[str, ...]] = (
@@ -232,6 +249,12 @@ class CampbellResult(Result):
                     if self.gyroscopic
                     else "are those at rest (no gyroscopic terms)"
                 )
+            )
+        if self.spinning:
+            lines.append(
+                f"note: {len(self.spinning)} bodies spin (3-D): the natural frequencies are "
+                "those at speed with their gyroscopic terms (fixed frame), whirl modes "
+                "split forward/backward"
             )
         if self.untoothed:
             lines.append(
@@ -312,6 +335,7 @@ class CampbellResult(Result):
         (speeds x modes), ``lines`` (``name``, ``kind``, ``order``, ``frequency_hz`` per
         speed), ``crossings`` (``line``, ``mode``, ``label``, ``rpm``, ``frequency_hz``,
         ``energy_fraction``), and ``train``, ``input``, ``labels``, ``gyroscopic``,
+        ``spinning_rpm`` (3-D: each spinning body's speed per input rpm),
         ``turning_carriers``, ``untoothed``, ``units`` (of each key): what ``geartrain
         campbell --json`` prints.
 
@@ -326,6 +350,7 @@ class CampbellResult(Result):
             "gyroscopic": self.gyroscopic,
             "turning_carriers": list(self.turning_carriers),
             "untoothed": list(self.untoothed),
+            "spinning_rpm": dict(self.spinning),
             "labels": list(self.labels),
             "speeds_rpm": self.speeds_rpm.tolist(),
             "natural_frequencies_hz": self.natural_frequencies_hz.tolist(),
@@ -494,6 +519,7 @@ def mesh_line_groups(train, input: str, *, who: str = "campbell"):
     TopologyError
         An unknown input body, or a train whose speed ratios cannot be found.
     """
+    input = input_body(train, input)  # a beam shaft by its name: its first node
     if not isinstance(input, str) or input not in train.bodies:
         raise TopologyError(
             f"{who}: train {train.name!r}: unknown input body {input!r} (bodies: "
@@ -569,11 +595,11 @@ def campbell(
     >>> [ln.name for ln in c.lines if ln.kind == "mesh"]
     ['1x mesh p-g']
     """
-    planar_only(train, "the Campbell diagram")
     # the speeds first: a bad rpm is refused before the train is read
     speeds_rpm = check_rpm("campbell", rpm, why=" (speeds are magnitudes here)")
 
     train = frozen(train)  # read once: a prepared system or a snapshot
+    input = input_body(train, input)  # a beam shaft by its name: its first node
 
     orders = check_orders(orders, hunting=True)
     for name, flag in (("parametric", parametric), ("combination", combination)):
@@ -629,7 +655,10 @@ def campbell(
 
     system = assemble(train)
     problem = speed_problem(train, input, system=system, check=at_speed)
-    gyroscopic = problem.frame.turning and at_speed
+    # (a 3-D train whose spinning rotors' tilts are all held has no gyroscopic term:
+    # its problem at speed is the one at rest)
+    gyroscopic = problem.moving and at_speed
+    spinning = dict(getattr(problem.frame, "spinning", {})) if gyroscopic else {}
     modes = problem.static
     labels = [lb.text for lb in label_modes(train, modes)]
     shares = _strain_shares(system, modes)
@@ -697,6 +726,7 @@ def campbell(
         turning_carriers=turning,
         untoothed=untoothed,
         units=train.units,
+        spinning=spinning,
     )
 
 
@@ -733,6 +763,41 @@ def _exact_crossings(lines, flexible, labels, speeds_rpm, freqs, mesh_share, bod
     return crossings
 
 
+#: The coordinate a label of a mode at rest ends with, which a whirl at speed turns
+#: through (one of a pair that speed splits): dropped from the label of the whirl.
+WHIRL_COORDS = (", x", ", y", ", theta_x", ", theta_y")
+
+
+def whirl_label(label: str, direction: str, spinning: bool) -> str:
+    """The label of a mode at speed: its label at rest and its whirl, ``"bending of p,
+    x (forward)"``; a 3-D train's spinning rotor (``spinning``): ``"bending of p
+    (forward whirl)"``, without the coordinate the pair's at-rest shape happened to
+    pick (a whirl turns through both).
+
+    Parameters
+    ----------
+    label : str
+        The mode's label at rest.
+    direction : str
+        ``"forward"``, ``"backward"`` or ``""``.
+    spinning : bool
+        A 3-D train's spinning rotors (fixed frame).
+
+    Returns
+    -------
+    str
+    """
+    if not direction:
+        return label
+    if not spinning:
+        return f"{label} ({direction})"
+    for tail in WHIRL_COORDS:
+        if label.endswith(tail):
+            label = label[: -len(tail)]
+            break
+    return f"{label} ({direction} whirl)"
+
+
 def _curve_crossings(problem, lines, flexible, labels, n, nat, mesh_share, body_share):
     """Crossings of the lines with speed-dependent natural frequencies (module
     docstring): bracketed on the sampled curves, interpolated linearly, and weighted by
@@ -763,11 +828,15 @@ def _curve_crossings(problem, lines, flexible, labels, n, nat, mesh_share, body_
     for rpm in speeds:
         m = solve_at(problem, rpm)
         shares = _strain_shares(problem.system, m)
-        at[rpm] = (m, shares)
+        # 3-D: each mode at speed carries the label of the mode at rest it continues (by
+        # shape), not of the one at its index: a whirl branch that falls below another
+        # mode takes its label along (the planar turning frame keeps the index)
+        own = counterparts(m, problem.static)[0] if m.spinning else None
+        at[rpm] = (m, shares, own)
     crossings = []
     for li, r, rpm in found:
         ln = lines[li]
-        m, shares = at[rpm]
+        m, shares, own = at[rpm]
         zero = np.zeros(len(m))
         if ln.kind == "shaft":
             share = body_share(ln.bodies, shares)
@@ -778,8 +847,8 @@ def _curve_crossings(problem, lines, flexible, labels, n, nat, mesh_share, body_
             frac = math.sqrt(max(share[ln.mode], 0.0) * max(share[r], 0.0))
         else:
             frac = float(share[r])
-        direction = m.direction[r]
-        label = f"{labels[r]} ({direction})" if direction else labels[r]
+        label = whirl_label(labels[r if own is None else own[r]], m.direction[r],
+                            bool(m.spinning))  # fmt: skip
         if ln.values is not None:
             f = float(np.interp(rpm, n, ln.values))
         else:

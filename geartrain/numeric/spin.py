@@ -28,7 +28,8 @@ from geartrain.errors import DimensionError, KindError, ParameterError
 from geartrain.model.sets import find_sets
 from geartrain.numeric import codecache
 from geartrain.numeric.codecache import python_source
-from geartrain.numeric.gyroscopic import TURNING, CarrierFrame
+from geartrain.numeric.dimension import dimension_of
+from geartrain.numeric.gyroscopic import TURNING, CarrierFrame, carrier_frame
 from geartrain.numeric.kinematics import speeds
 
 if TYPE_CHECKING:
@@ -115,7 +116,7 @@ class SpinFrame(CarrierFrame):
         return bool(self.spinning)
 
 
-def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
+def spin_frame(train: GearTrain, system: System, input: str, *, check: bool = True) -> SpinFrame:
     """The gyroscopic terms of 3-D ``train`` (assembled as ``system``) driven at ``input``.
 
     Parameters
@@ -125,6 +126,9 @@ def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
         Its assembly (one train).
     input : str
         The body driven; every other body spins at its speed ratio.
+    check : bool
+        Refuse a turning planetary carrier (False: the caller keeps the modes at rest,
+        so the terms are not used).
 
     Returns
     -------
@@ -136,13 +140,15 @@ def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
         raise ParameterError("the analysis at speed takes one train, not a batch of variants")
     unit = speeds(train, input=input, rpm=1.0, groups=system.groups)
     for s in find_sets(train):
-        if abs(float(unit.ratios.get(s.carrier, 0.0))) > TURNING:
+        if check and abs(float(unit.ratios.get(s.carrier, 0.0))) > TURNING:
             # a turning carrier's frame (numeric/gyroscopic.py) is planar: refused rather
             # than solved without its Coriolis and centripetal terms
             raise DimensionError(
-                f"modes at speed: train {train.name!r} is 3-D and carrier {s.carrier!r} "
-                "turns: the turning carrier frame models planar trains only so far "
-                "(a 3-D train at speed takes spinning rotors on fixed axes)"
+                f"the analysis at speed (modes at speed, Campbell diagram, run-up): train "
+                f"{train.name!r} is 3-D and carrier {s.carrier!r} turns: the turning "
+                "carrier frame models planar trains only so far (a 3-D train at speed "
+                "takes spinning rotors on fixed axes; a Campbell diagram with the modes "
+                "at rest: at_speed=False, --at-rest)"
             )
     n = len(system.dofs)
     G = np.zeros((n, n))
@@ -169,3 +175,30 @@ def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
     plane = {d for d in system.dofs if d.endswith((".x", ".y"))}
     central = {input: tuple(b for b in spinning if f"{b}.x" in plane and f"{b}.y" in plane)}
     return SpinFrame(input, {}, {}, central, G, np.zeros((n, n)), spinning)
+
+
+def speed_frame(train: GearTrain, system: System, input: str, *, check: bool = True):
+    """The terms at speed of ``train`` driven at ``input``: its spinning rotors'
+    gyroscopic terms in 3-D (:func:`spin_frame`), its turning carriers' frame in a planar
+    train (:func:`geartrain.numeric.gyroscopic.carrier_frame`). Every analysis at speed
+    (modes at speed, the Campbell diagram, the forced response and the run-up) takes its
+    terms from here, so that they cannot disagree.
+
+    Parameters
+    ----------
+    train : GearTrain
+    system : System
+        Its assembly (one train).
+    input : str
+        The body driven.
+    check : bool
+        Planar trains: refuse couplings a turning frame cannot carry.
+
+    Returns
+    -------
+    CarrierFrame
+        A :class:`SpinFrame` for a 3-D train.
+    """
+    if dimension_of(train) == "3d":
+        return spin_frame(train, system, input, check=check)
+    return carrier_frame(train, system, input, check=check)
