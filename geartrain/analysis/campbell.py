@@ -83,6 +83,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from fractions import Fraction
 from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
@@ -382,14 +383,22 @@ class CampbellResult(Result):
 MAX_ORDER = 1000
 
 
-def check_orders(orders) -> tuple[int, ...]:
-    """Mesh orders: positive whole numbers (field ``orders``)."""
-    if isinstance(orders, (int, np.integer)) and not isinstance(orders, bool):
+def check_orders(orders, hunting: bool = False) -> tuple[int, ...]:
+    """Mesh orders: positive whole numbers (field ``orders``); with ``hunting`` also
+    positive ``Fraction`` values (hunting orders ``q / L``, kept as fractions)."""
+    if isinstance(orders, (int, np.integer, Fraction)) and not isinstance(orders, bool):
         orders = (orders,)
     if not isinstance(orders, (tuple, list)) or not orders:
         raise ParameterError(f"orders must be a non-empty list of whole numbers, got {orders!r}")
     out = []
     for k in orders:
+        if hunting and isinstance(k, Fraction) and k.denominator != 1:
+            if k <= 0 or k > MAX_ORDER:
+                raise ParameterError(f"orders must be in 0 ... {MAX_ORDER:,}, got {k}")
+            out.append(k)
+            continue
+        if isinstance(k, Fraction):
+            k = int(k) if k.denominator == 1 else k
         ok = not isinstance(k, bool) and (
             isinstance(k, (int, np.integer)) or (isinstance(k, float) and k.is_integer())
         )
@@ -546,8 +555,10 @@ def campbell(
         Input speeds, rpm, >= 0: one, an ascending array of them, or
         :class:`~geartrain.Sweep` ``(start, stop, points)``
         (:mod:`geartrain.quantities.speeds`).
-    orders : sequence of int
-        The mesh orders ``k`` of the ``k f_mesh`` lines (> 0).
+    orders : sequence of int or Fraction
+        The mesh orders ``k`` of the ``k f_mesh`` lines (> 0); a ``Fraction(q, L)`` is
+        a hunting order (pitch deviations, ``docs/contact.md``), its line named
+        ``"q/Lx mesh ..."``.
     parametric : bool
         Add the parametric lines ``l f_mesh / 2``, ``l = 1, 2``.
     combination : bool
@@ -590,7 +601,7 @@ def campbell(
     train = frozen(train)  # read once: a prepared system or a snapshot
     input = input_body(train, input)  # a beam shaft by its name: its first node
 
-    orders = check_orders(orders)
+    orders = check_orders(orders, hunting=True)
     for name, flag in (("parametric", parametric), ("combination", combination)):
         if not isinstance(flag, (bool, np.bool_)):
             raise ParameterError(f"{name} must be True or False, got {flag!r}")
@@ -616,7 +627,8 @@ def campbell(
     for ms in mesh_groups:
         f1 = toothed[ms[0]]
         for k in orders:
-            lines.append(Line(f"{k}x {mesh_name(ms)}", "mesh", k, k * f1, meshes=tuple(ms)))
+            order = float(k) if isinstance(k, Fraction) else k  # a hunting order: q/L
+            lines.append(Line(f"{k}x {mesh_name(ms)}", "mesh", order, order * f1, meshes=tuple(ms)))
         if parametric:
             for ell in PARAMETRIC:
                 lines.append(
