@@ -24,10 +24,12 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from geartrain.components import Kind, Symbols
-from geartrain.errors import KindError, ParameterError
+from geartrain.errors import DimensionError, KindError, ParameterError
 from geartrain.model.sets import find_sets
 from geartrain.numeric import codecache
+from geartrain.numeric.assembly import assemble
 from geartrain.numeric.codecache import python_source
+from geartrain.numeric.dimension import dimension_of
 from geartrain.numeric.gyroscopic import TURNING, CarrierFrame, carrier_frame
 from geartrain.numeric.kinematics import speeds
 
@@ -115,7 +117,9 @@ class SpinFrame(CarrierFrame):
         return bool(self.spinning)
 
 
-def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
+def spin_frame(
+    train: GearTrain, system: System, input: str, *, check: bool = True, carriers: bool = False
+) -> SpinFrame:
     """The gyroscopic terms of 3-D ``train`` (assembled as ``system``) driven at ``input``.
 
     Parameters
@@ -125,6 +129,12 @@ def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
         Its assembly (one train).
     input : str
         The body driven; every other body spins at its speed ratio.
+    check : bool
+        Refuse a turning planetary carrier (False: the caller keeps the modes at rest,
+        so the terms are not used).
+    carriers : bool
+        Analyse a set whose carrier turns in its carrier's frame (:func:`_turning_sets`;
+        the modes at speed); else such a set is refused (``check``) or left out.
 
     Returns
     -------
@@ -136,6 +146,15 @@ def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
         raise ParameterError("the analysis at speed takes one train, not a batch of variants")
     unit = speeds(train, input=input, rpm=1.0, groups=system.groups)
     turning = [s for s in find_sets(train) if abs(float(unit.ratios.get(s.carrier, 0.0))) > TURNING]
+    if turning and check and not carriers:
+        # the carrier frame in 3-D serves the modes at speed (carriers=True); the other
+        # analyses at speed do not take it yet: refused rather than solved without it
+        raise DimensionError(
+            f"the analysis at speed (Campbell diagram, run-up, forced response at speed): "
+            f"train {train.name!r} is 3-D and carrier {turning[0].carrier!r} turns: only "
+            "the modes at speed (gt.modes_at_speed) take a turning carrier's frame in 3-D "
+            "so far (a Campbell diagram with the modes at rest: at_speed=False, --at-rest)"
+        )
     n = len(system.dofs)
     G = np.zeros((n, n))
     spinning: dict[str, float] = {}
@@ -160,7 +179,7 @@ def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
                 spinning[b] = float(r)
     plane = {d for d in system.dofs if d.endswith((".x", ".y"))}
     central = {input: tuple(b for b in spinning if f"{b}.x" in plane and f"{b}.y" in plane)}
-    if not turning:
+    if not turning or not carriers:
         return SpinFrame(input, {}, {}, central, G, np.zeros((n, n)), spinning)
     return _turning_sets(train, system, input, G, central, spinning)
 
@@ -193,3 +212,118 @@ def _turning_sets(train, system, input, G_spin, central, spinning) -> SpinFrame:
             K_om[j, j] -= j_omega * rc
     merged = {**central, **cf.central}
     return SpinFrame(input, cf.carriers, cf.members, merged, cf.G + G_spin, K_om, spinning)
+
+
+def speed_frame(
+    train: GearTrain, system: System, input: str, *, check: bool = True, carriers: bool = False
+):
+    """The terms at speed of ``train`` driven at ``input``: its spinning rotors'
+    gyroscopic terms in 3-D (:func:`spin_frame`), its turning carriers' frame in a planar
+    train (:func:`geartrain.numeric.gyroscopic.carrier_frame`). Every analysis at speed
+    (modes at speed, the Campbell diagram, the forced response and the run-up) takes its
+    terms from here, so that they cannot disagree.
+
+    Parameters
+    ----------
+    train : GearTrain
+    system : System
+        Its assembly (one train).
+    input : str
+        The body driven.
+    check : bool
+        Planar trains: refuse couplings a turning frame cannot carry.
+    carriers : bool
+        3-D trains: take turning carriers' frames (:func:`spin_frame`).
+
+    Returns
+    -------
+    CarrierFrame
+        A :class:`SpinFrame` for a 3-D train.
+    """
+    if dimension_of(train) == "3d":
+        return spin_frame(train, system, input, check=check, carriers=carriers)
+    return carrier_frame(train, system, input, check=check)
+
+
+# -- time-varying analyses of a 3-D train (stability, periodic state, simulation) --
+
+
+def spinning_gyroscopic(train: GearTrain, input: str, T=None):
+    """The gyroscopic matrix of 3-D ``train``'s spinning rotors per unit input speed, in
+    the coordinates ``q = T q_r`` of a time-varying analysis, or None where it has none.
+
+    The terms are :func:`spin_frame`'s, those of every analysis at speed (each kind's
+    :attr:`~geartrain.components.Kind.spin` times its speed ratio); a rotor that
+    does not turn, or whose tilts are held (``fixed``, the planar limit), adds none.
+    Turning carriers are not a frame here: these analyses are in the fixed frame, the
+    planar model's.
+
+    Parameters
+    ----------
+    train : GearTrain
+        Frozen (the analysis's snapshot).
+    input : str
+        The body whose speed is given.
+    T : ndarray, shape (N, n), optional
+        The reduced coordinates (default: the physical DOFs).
+
+    Returns
+    -------
+    G : ndarray (n, n) or None
+        ``Omega G`` is the gyroscopic term at input speed ``Omega`` (rad/s); None when
+        it vanishes (a planar train, held tilts, nothing spinning).
+    spinning : list of str
+        The spinning bodies whose tilts are both free.
+    """
+    if dimension_of(train) != "3d":
+        return None, []
+    system = assemble(train)
+    # the terms every analysis at speed takes (turning carriers: not a frame here)
+    frame = spin_frame(train, system, input, check=False)
+    G = frame.G
+    scale = float(np.abs(G).max(initial=0.0))
+    if T is not None:
+        G = T.T @ G @ T
+    if scale == 0.0 or float(np.abs(G).max(initial=0.0)) <= 1e-12 * scale:
+        return None, []  # (every spinning rotor's tilt held, or tied to one that is)
+    dofs = set(system.dofs)
+    owners = [b for b in frame.spinning if {f"{b}.theta_x", f"{b}.theta_y"} <= dofs]
+    return G, owners
+
+
+def refuse_spinning_tilts(train: GearTrain, input: str, T, stage: str) -> None:
+    """Refuse a 3-D train whose spinning rotors carry gyroscopic terms
+    (:func:`spinning_gyroscopic`) in an analysis that does not model them (stability,
+    the periodic state): never numbers without them.
+
+    Parameters
+    ----------
+    train : GearTrain
+        Frozen (the analysis's snapshot).
+    input : str
+        The body whose speed is given.
+    T : ndarray, shape (N, n)
+        The reduced coordinates the analysis integrates, ``q = T q_r``.
+    stage : str
+        What was asked, for the message (``"the stability analysis"``).
+
+    Returns
+    -------
+    None
+
+    Raises
+    ------
+    DimensionError
+        Naming the spinning rotors with free tilts and the ways out.
+    """
+    G, names = spinning_gyroscopic(train, input, T)
+    if G is None:
+        return
+    shown = ", ".join(repr(x) for x in names[:6]) + (" ..." if len(names) > 6 else "")
+    raise DimensionError(
+        f"train {train.name!r} is 3-D and its rotors {shown} spin with both tilts free: "
+        f"{stage} does not model their gyroscopic terms (Omega J coupling theta_x and "
+        "theta_y) yet; hold their tilts (fixed = [\"theta_x\", \"theta_y\"]), or use "
+        "gt.simulate or modes at speed (gt.modes_at_speed), which have them "
+        "(docs/three_d.md, Stages)"
+    )
