@@ -29,7 +29,12 @@ steps and located contact changes in a compiled loop (numba,
 ``geartrain.numeric.stepping``) for runs of at least ``KERNEL_MIN_STEPS`` steps;
 ``--python`` times it with the Python steps only, as before that loop.
 
-Run: python benchmarks/bench_simulate.py [--periods N] [--repeat R]
+The reference over 1,000 periods takes long (some ten minutes of CPU): ``--reference
+FILE`` keeps its answer (the DTEs at gt.simulate's sample times, with those times and the
+start) in an ``.npz`` file and reuses it while the times and the start are the same;
+the file is written only if it does not exist (it is a result: keep it out of the repo).
+
+Run: python benchmarks/bench_simulate.py [--periods N] [--repeat R] [--reference FILE]
 """
 
 from __future__ import annotations
@@ -97,6 +102,28 @@ def baseline(train, sim, rtol: float):
     return elapsed, np.stack([r.y[:n].T @ e.d for e in els], -1), r.nfev
 
 
+def reference(train, sim, path: Path | None):
+    """The rtol 1e-8 reference (:func:`baseline`), read from ``path`` where it holds one
+    for ``sim``'s times and start, else computed (and written to ``path`` if it is new)."""
+    if path is not None and path.exists():
+        with np.load(path) as d:
+            same = (
+                d["t"].shape == sim.t.shape
+                and np.array_equal(d["t"], sim.t)
+                and np.array_equal(d["q0"], sim.q[0])
+                and np.array_equal(d["v0"], sim.v[0])
+            )
+            if same:
+                return tuple(d["elapsed"].tolist()), d["ref"], int(d["nfev"])
+        print(f"{path}: another run's reference (other times or start): computed again")
+    elapsed, ref, nfev = baseline(train, sim, 1e-8)
+    if path is not None and not path.exists():
+        tmp = path.with_name(path.name + ".part.npz")
+        np.savez(tmp, t=sim.t, q0=sim.q[0], v0=sim.v[0], ref=ref, elapsed=elapsed, nfev=nfev)
+        os.replace(tmp, path)
+    return elapsed, ref, nfev
+
+
 def _inputs_at(model, hz, harmonics, t):
     """``u(t)`` and its rate at one time (as the simulation forms them on its grid)."""
     u = model.u_static.copy()
@@ -120,6 +147,7 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=3, help="interleaved timing pairs")
     ap.add_argument("--base-rtols", default="1e-4,1e-5,1e-6,1e-7")
     ap.add_argument("--python", action="store_true", help="gt.simulate without the compiled steps")
+    ap.add_argument("--reference", type=Path, help="an .npz file keeping the rtol 1e-8 reference")
     args = ap.parse_args()
     if args.python:
         import geartrain.analysis.simulate as simulate
@@ -139,7 +167,7 @@ def main() -> None:
     t_first, sim = ours()
     meshes = ["p1-g1", "p2-g2"]
     X = np.stack([sim.dte(m) for m in meshes], -1)
-    t_ref, ref, nfev = baseline(train, sim, 1e-8)
+    t_ref, ref, nfev = reference(train, sim, args.reference)
     a_ours = agreement(X, ref)
     fixed = gt.simulate(train, duration, steps_per_period=STEPS, **kw)
     k = sim.steps_per_period // STEPS

@@ -36,7 +36,27 @@ def test_contact_loss_and_stiffness_jumps_agree_with_the_python_steps(monkeypatc
     assert err.max() < 1e-10
     compiled = stepping.calls["compiled"] - before["compiled"]
     handed = stepping.calls["python"] - before["python"]
-    assert compiled > 10 * handed > 0  # the stiffness jumps stay with Python
+    assert compiled > 10 * handed  # the stiffness jumps are compiled too
+
+
+def test_steps_split_at_stiffness_jumps_are_compiled(monkeypatch):
+    """Two meshes whose rectangular stiffnesses jump off the step grid (contact ratios
+    1.6 and 1.45 at 64 steps a period: jumps at 38.4 and 28.8 steps): every step, split
+    ones and level changes included, runs in the compiled loop, and the run is the
+    Python steps' to round-off."""
+    t = _pair(variation={"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.5})
+    t.add_gear("w", mass=3.0, inertia=6e-3, base_radius=0.07, bearing=(1e8, 1e8), teeth=71)
+    t.add_mesh("g", "w", stiffness=3e8, ste=1e-6,
+               variation={"model": "rectangular", "contact_ratio": 1.45, "ratio": 1.4})  # fmt: skip
+    kw = dict(input="p", rpm=3000.0, steps_per_period=64, excitation=STE)
+    before = dict(stepping.calls)
+    py, jit = _both(monkeypatch, t, 0.05, **kw)
+    compiled = stepping.calls["compiled"] - before["compiled"]
+    handed = stepping.calls["python"] - before["python"]
+    assert handed == 0 and compiled == len(jit.t) - 1
+    cols = [i for i, (k, _, _) in enumerate(py.outputs) if k in ("dte", "mesh_force")]
+    err = np.abs(py.y[:, cols] - jit.y[:, cols]).max(axis=0) / np.ptp(py.y[:, cols], axis=0)
+    assert err.max() < 1e-10
 
 
 def test_an_accurate_run_agrees_to_its_tolerance(monkeypatch):

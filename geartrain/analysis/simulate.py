@@ -1303,9 +1303,14 @@ def _inputs(model: _Model, hz, f_ref, t, amplitudes=None):
                 f"{_where(model.train)}: {_input_label(model, j)} is excited but has no mesh "
                 "frequency (give the gears teeth)"
             )
-        ph = np.exp(2j * np.pi * t[:, None] * f[None, :])
-        u += np.real(U * ph)
-        ud += np.real(2j * np.pi * f * U * ph)
+        # one phase series per distinct frequency, for the inputs it drives only: the
+        # same numbers as the full (n_t, n_in) product, at a fraction of the exponentials
+        live = np.flatnonzero(U != 0)
+        for fj in np.unique(f[live]).tolist():
+            cols = live[f[live] == fj]
+            ph = np.exp(2j * np.pi * t[:, None] * fj)
+            u[:, cols] += np.real(U[cols] * ph)
+            ud[:, cols] += np.real(2j * np.pi * f[cols] * U[cols] * ph)
     return u, ud
 
 
@@ -1347,7 +1352,7 @@ def _jumps(model: _Model, hz, t) -> np.ndarray:
     h, end = t[1] - t[0], t[-1]
     out = []
     for e in model.elements:
-        pieces = e.variation.pieces()
+        pieces = _pieces(e.variation)
         if pieces is None or len(pieces) < 2:
             continue
         f = hz[e.name]
@@ -1366,8 +1371,20 @@ def _jumps(model: _Model, hz, t) -> np.ndarray:
     return tj[np.abs(k - np.round(k)) > JUMP_TOL]
 
 
+def _pieces(variation) -> list[tuple[float, float]] | None:
+    """A stiffness's constant pieces over its cycle (``Variation.pieces``); a constant
+    one (a mesh split out of the constant part for its backlash only) is one piece, so
+    that its steps take the factorised propagators and the compiled loop rather than a
+    solve at every step (the same equations: its ``rho`` is 1 at every time)."""
+    pieces = variation.pieces()
+    if pieces is None and variation.model == "fourier":
+        if not np.any(variation.cos) and not np.any(variation.sin):
+            return [(1.0, 1.0)]
+    return pieces
+
+
 def _piecewise(model: _Model) -> bool:
-    return all(e.variation.pieces() is not None for e in model.elements)
+    return all(_pieces(e.variation) is not None for e in model.elements)
 
 
 def _step_rho(model: _Model, hz, t) -> np.ndarray:
@@ -1464,7 +1481,7 @@ def _integrate(model: _Model, hz, t, u, ud, initial, offset=None):
     # the steps split at a stiffness jump: the ends of their sub-steps and levels
     split: dict[int, list] = {}
     tj = _jumps(model, hz, t)
-    extra = ends = None
+    extra = ends = sub_in = None
     if len(tj):
         k_of = np.floor(tj / h).astype(int) + 1  # the step (ending at t_k) each is in
         starts, ends, steps = [], [], []
@@ -1476,7 +1493,8 @@ def _integrate(model: _Model, hz, t, u, ud, initial, offset=None):
         a, b = np.array(starts), np.array(ends)
         ends = b
         rj = _rho(model, hz, (a + b) / 2)
-        extra = terms(*_inputs_at_times(model, hz, b), rj)
+        sub_in = _inputs_at_times(model, hz, b)
+        extra = terms(*sub_in, rj)
         for m, k in enumerate(steps):
             split.setdefault(k, []).append((m, b[m] - a[m], rj[m]))
 
@@ -1603,16 +1621,18 @@ def _integrate(model: _Model, hz, t, u, ud, initial, offset=None):
     unresolved = 0
     plain = [(None, h, None)]
     kern = _Kernel.make(model, code, t, u, ud, bl, split, lid, DZV, bvec, kbd, amps, freqs)
+    if kern is not None:
+        kern.substeps(split, ends, sub_in)
     k = 0
     while k + 1 < n_t:
         k += 1
-        if kern is not None and k not in split:
+        if kern is not None:
             k_new, reason = kern.run(k, z, xs, st, Z, S, r_now)
             stepping.calls["compiled"] += k_new - k
             stepping.calls["python"] += int(k_new < n_t and reason != stepping.MISSING)
             if k_new > k:
                 z, xs, st = kern.z.copy(), kern.xs.tolist(), tuple(int(x) for x in kern.st)
-                start, r_now = (grid, k_new - 1), lid[k_new - 1]
+                start, r_now = (grid, k_new - 1), tuple(kern.cur.tolist())
             if k_new >= n_t:
                 break
             k = k_new
@@ -1706,12 +1726,9 @@ class _Kernel:
         self.GG = np.zeros((n_levels, 3**nb, n3, n))
         self.have = np.zeros((n_levels, 3**nb), dtype=bool)
         self.code = np.asarray(code, dtype=np.intp)
-        self.code_of = {lv: c for c, lv in levels.items()}
         self.levels = np.zeros((n_levels, len(els)))
         for c, lv in levels.items():
             self.levels[c, :] = lv
-        self.split = np.zeros(n_t, dtype=bool)
-        self.split[list(split)] = True
         n_in = len(model.u_static)
         f64 = np.ascontiguousarray
         self.args = dict(
@@ -1753,25 +1770,54 @@ class _Kernel:
         )
         return self
 
+    def substeps(self, split, ends, inputs) -> None:
+        """The sub-steps of the steps split at a stiffness jump (``split``: step ->
+        ``[(m, length, levels)]``; ``ends``, ``inputs``: each sub-step's end time and
+        the inputs and rates there), as the arrays the loop reads."""
+        n_t, n_el, n_in = len(self.code), self.levels.shape[1], self.args["U"].shape[1]
+        count = np.zeros(n_t + 1, dtype=np.intp)
+        rows = []
+        for k in sorted(split):
+            count[k + 1] = len(split[k])
+            rows += split[k]
+        self.sub = np.cumsum(count)
+        ms = [m for m, _, _ in rows]
+        self.sub_h = np.array([hs for _, hs, _ in rows], dtype=float)
+        self.sub_t = np.asarray(ends, dtype=float)[ms] if rows else np.zeros(0)
+        self.sub_lev = np.zeros((len(rows), n_el))
+        for i, (_, _, r) in enumerate(rows):
+            self.sub_lev[i] = r
+        if rows:
+            self.sub_U = np.ascontiguousarray(inputs[0][ms], dtype=float)
+            self.sub_UD = np.ascontiguousarray(inputs[1][ms], dtype=float)
+        else:
+            self.sub_U = self.sub_UD = np.zeros((0, n_in))
+
     def store(self, c, st, pg) -> None:
-        """The propagator of level ``c`` in contact states ``st``."""
+        """The propagator of level ``c`` in contact states ``st``; its displacement rows
+        kept as the change ``X - I`` (the loop forms the rate and acceleration from that
+        change, as the rule does, rather than from the larger displacement)."""
         s = sum((x + 1) * 3**j for j, x in enumerate(st))
         self.PP[c, s], self.GG[c, s] = pg
+        n = pg[1].shape[1]
+        self.PP[c, s, :n, :n] -= np.eye(n)
         self.have[c, s] = True
 
     def run(self, k, z, xs, st, Z, S, r_now):
         """The steps from ``k`` on; ``(first step not taken, reason)``; the state
-        reached is in ``self.z``, ``self.xs``, ``self.st``. ``r_now``: the level of the
-        (sub-)step before (where it is none of the codes, the Python step restarts the
-        acceleration at the new level first)."""
+        reached is in ``self.z``, ``self.xs``, ``self.st``, the levels of its last
+        (sub-)step in ``self.cur``. ``r_now``: the levels of the (sub-)step before
+        (where a step's differ, the loop restarts the acceleration at its levels first,
+        as the Python step does)."""
         self.z = np.array(z, dtype=float)
         self.xs = np.array(xs, dtype=float).reshape(2 * self.nb)
         self.st = np.array(st, dtype=np.int8).reshape(self.nb)
-        cur = self.code_of.get(r_now, -1)
+        self.cur = np.array(r_now, dtype=float).reshape(self.levels.shape[1])
         a = self.args
         return self.loop(
             k, len(Z), self.z, self.xs, self.st, Z, S, self.PP, self.GG, self.have,
-            self.code, int(cur), self.split, self.levels, a["U"], a["UD"], a["t"], a["M"],
+            self.code, self.cur, self.sub, self.sub_h, self.sub_t, self.sub_lev, self.sub_U,
+            self.sub_UD, self.levels, a["U"], a["UD"], a["t"], a["M"],
             a["C"], a["M_inv"], a["K0"], a["Kel"], a["Gc"], a["Gr"], a["GV"], a["W"],
             a["bl"], a["pos"], a["kbd"], a["DZV"], a["bvec"], self.h, a["us"], a["Ure"],
             a["Uim"], a["F"],

@@ -5,17 +5,21 @@ with ``(P, Gamma)`` fixed by the stiffness level and the contact states, and ``r
 load at the step's end less what a mesh apart (or on its back flank) takes off. In
 Python each step costs some 100 µs of interpreter work for a few thousand
 floating-point operations, and a located contact change some 1-2 ms.
-:func:`plain_steps` runs the steps with no stiffness jump inside and the level the one
-before's in a loop compiled by numba, contact changes included: each is located on
-the cubic through the step's ends (``_locate``, ``_cubic_roots``), the step split
-there, the acceleration restarted from the equilibrium in the new state, and the rest
-of the step taken, as the Python code does (up to :data:`MAX_EVENTS` changes a step).
-It stops at the first step it does not take (a stiffness jump inside, a level change,
-a step whose states need Newton's iterations), which the Python code then takes
+:func:`plain_steps` runs the steps in a loop compiled by numba, contact changes
+included: each is located on the cubic through the step's ends (``_locate``,
+``_cubic_roots``), the step split there, the acceleration restarted from the
+equilibrium in the new state, and the rest of the step taken, as the Python code does
+(up to :data:`MAX_EVENTS` changes a step, :func:`_advance`). Where the stiffness level
+changes from one step to the next the acceleration restarts from the equilibrium at
+the new level first; a step with a stiffness jump inside is taken as its sub-steps
+(each one solve of its own length, its level and its end's inputs given by the caller).
+It stops at the first step it does not take (one whose states need Newton's
+iterations, or whose propagator is not formed yet), which the Python code then takes
 exactly as before before handing back. The propagators are the ones the Python code
-forms, gathered into arrays by level and contact state, and the loads are formed from
-the same inputs in the same order, so a compiled step does the same operations as the
-Python one up to the order of the additions in the matrix-vector products (round-off).
+forms, gathered into arrays by level and contact state (their displacement rows as the
+change ``X - I``, from which the rate and the acceleration follow as the rule forms
+them), and the loads are formed from the same inputs in the same order, so a compiled
+step does the same operations as the Python one up to round-off.
 
 numba compiles the loop on first use and caches it on disk (``cache=True``, in
 geartrain's code cache, as :mod:`geartrain.numeric.kernels` does); if numba cannot be
@@ -70,7 +74,7 @@ def load():
 
 #: The functions the compiled loop calls, compiled with it.
 _HELPERS = ("_matvec", "_terms", "_load", "_load_at", "_stiffness", "_restart", "_direct",
-            "_cubic_roots", "_locate", "_graze", "_inputs_at")  # fmt: skip
+            "_cubic_roots", "_locate", "_graze", "_inputs_at", "_advance", "_same")  # fmt: skip
 
 #: As :data:`geartrain.analysis.simulate.MAX_EVENTS` and ``EVENT_TOL``.
 MAX_EVENTS = 8
@@ -87,12 +91,11 @@ def _matvec(A, x, out):  # pragma: no cover - compiled by numba
 
 def _terms(u, ud, lev, Gc, Gr, GV, bl, kbd, R0, Ge):  # pragma: no cover - compiled
     """``R0 = Gc u + Grate ud`` and each element's ``Ge_i = GV_i u`` at one sample."""
-    n = Gc.shape[0]
-    tmp = np.empty(n)
-    _matvec(Gc, u, R0)
-    _matvec(Gr, ud, tmp)
-    for i in range(n):
-        R0[i] += tmp[i]
+    for r in range(Gc.shape[0]):
+        acc = 0.0
+        for i in range(Gc.shape[1]):
+            acc += Gc[r, i] * u[i] + Gr[r, i] * ud[i]
+        R0[r] = acc
     for e in range(GV.shape[0]):
         _matvec(GV[e], u, Ge[e])
 
@@ -308,9 +311,104 @@ def _inputs_at(tm, us, Ure, Uim, F, u, ud):  # pragma: no cover - compiled by nu
             ud[i] += -w * Uim[h, i] * c - w * Ure[h, i] * s
 
 
-def plain_steps(k, n_t, z, xs, st, Z, S, PP, GG, have, code, cur, split, levels, U, UD, t,
-                M, C, M_inv, K0, Kel, Gc, Gr, GV, W, bl, pos, kbd, DZV, bvec, hs, us, Ure,
-                Uim, F):  # fmt: skip  # pragma: no cover - compiled by numba
+def _advance(z, xs, st, zn, hs, tc, lev, e0, e1, R0, Ge, M, C, M_inv, K0, Kel, Gc, Gr,
+             GV, W, bl, pos, kbd, DZV, bvec, us, Ure, Uim, F, out_z, out_xs,
+             out_st):  # fmt: skip  # pragma: no cover
+    """``advance`` of the simulation: the (sub-)step from ``z`` (time ``tc``, length
+    ``hs``, levels ``lev``) whose plain prediction is ``zn``, split at each located
+    contact change; ``R0, Ge`` its end's terms, ``e0, e1`` the STE at its ends. The
+    state reached goes into ``out_z, out_xs, out_st``; False (nothing written) where
+    the step needs Newton's iterations on the states (the Python step)."""
+    nb = st.shape[0]
+    n = z.shape[0] // 3
+    n_el = GV.shape[0]
+    xs1 = out_xs
+    _matvec(DZV, zn, xs1)
+    same = True
+    for j in range(nb):
+        x = xs1[j] - e1[j]
+        s = 1 if x > 0 else (-1 if x < -bvec[j] else 0)
+        if s != st[j]:
+            same = False
+    if same and not _graze(xs[:nb], xs[nb:], xs1[:nb], xs1[nb:], e0, e1, hs, st, bvec):
+        out_z[:] = zn  # the common step: no change of contact inside it
+        out_st[:] = st
+        return True
+    xs1 = np.empty(2 * nb)
+    new = np.empty(nb, dtype=np.int8)
+    em = np.empty(nb)
+    um = np.empty(W.shape[1])
+    udm = np.empty(W.shape[1])
+    R0m = np.empty(n)
+    Gem = np.empty((n_el, n))
+    f = np.empty(n)
+    zc = z.copy()
+    xc = xs.copy()
+    sc = st.copy()
+    hc = hs
+    ec = e0.copy()
+    events = 0
+    done = False
+    while True:
+        _matvec(DZV, zn, xs1)
+        same = True
+        for j in range(nb):
+            x = xs1[j] - e1[j]
+            new[j] = 1 if x > 0 else (-1 if x < -bvec[j] else 0)
+            if new[j] != sc[j]:
+                same = False
+        if events < MAX_EVENTS:
+            if same and not _graze(xc[:nb], xc[nb:], xs1[:nb], xs1[nb:], ec, e1, hc, sc,
+                                   bvec):  # fmt: skip
+                done = True
+                break
+            theta, jj, sj = _locate(xc[:nb], xc[nb:], xs1[:nb], xs1[nb:], ec, e1, hc, sc,
+                                    new, bvec)  # fmt: skip
+            if jj >= 0:
+                tm = tc + theta * hc
+                _inputs_at(tm, us, Ure, Uim, F, um, udm)
+                _terms(um, udm, lev, Gc, Gr, GV, bl, kbd, R0m, Gem)
+                for j in range(nb):
+                    acc = 0.0
+                    for i in range(W.shape[1]):
+                        acc += W[j, i] * um[i]
+                    em[j] = acc
+                fm = np.empty(n)
+                _load(R0m, Gem, lev, sc, bl, kbd, fm)
+                zs = _direct(zc, sc, theta * hc, lev, fm, M, C, K0, Kel, pos, n)
+                sc[jj] = sj
+                zc = _restart(zs, sc, lev, R0m, Gem, pos, kbd, M_inv, C, K0, Kel, n)
+                _matvec(DZV, zc, xc)
+                hc = (1 - theta) * hc
+                tc = tm
+                ec[:] = em
+                events += 1
+                _load(R0, Ge, lev, sc, bl, kbd, f)
+                zn = _direct(zc, sc, hc, lev, f, M, C, K0, Kel, pos, n)
+                continue
+        if same:
+            done = True
+        break
+    if not done:
+        return False
+    if events > 0:
+        zn = _restart(zn, sc, lev, R0, Ge, pos, kbd, M_inv, C, K0, Kel, n)
+    out_z[:] = zn
+    out_xs[:] = xs1
+    out_st[:] = sc
+    return True
+
+
+def _same(a, b):  # pragma: no cover - compiled by numba
+    for i in range(a.shape[0]):
+        if a[i] != b[i]:
+            return False
+    return True
+
+
+def plain_steps(k, n_t, z, xs, st, Z, S, PP, GG, have, code, cur, sub, sub_h, sub_t,
+                sub_lev, sub_U, sub_UD, levels, U, UD, t, M, C, M_inv, K0, Kel, Gc, Gr, GV,
+                W, bl, pos, kbd, DZV, bvec, hs, us, Ure, Uim, F):  # fmt: skip  # pragma: no cover
     """Take the steps from ``k`` on, in place, until one is not for this loop.
 
     Parameters
@@ -327,9 +425,14 @@ def plain_steps(k, n_t, z, xs, st, Z, S, PP, GG, have, code, cur, split, levels,
         The propagators by level code and contact state (index ``sum (s_j + 1) 3^j``),
         valid where ``have``.
     code : ndarray of int (n_t,)
-        Each step's level; ``cur`` the level of the (sub-)step before ``k`` (-1: none).
-    split : ndarray of bool (n_t,)
-        The steps split at a stiffness jump (for the Python code).
+        Each step's level.
+    cur : ndarray (n_elements,)
+        The levels of the (sub-)step before ``k``; updated. Where a (sub-)step's differ
+        the acceleration restarts from the equilibrium at its levels first.
+    sub : ndarray of int (n_t + 1,)
+        The sub-steps of step ``k`` (split at a stiffness jump) are ``sub[k]`` to
+        ``sub[k + 1]``: their lengths ``sub_h``, end times ``sub_t``, levels
+        ``sub_lev`` and inputs and their rates at their ends ``sub_U, sub_UD``.
     levels : ndarray (n_levels, n_elements)
         The stiffness of every varying element at each level.
     U, UD, t : ndarray
@@ -361,114 +464,115 @@ def plain_steps(k, n_t, z, xs, st, Z, S, PP, GG, have, code, cur, split, levels,
     f = np.empty(n)
     R0 = np.empty(n)
     Ge = np.empty((n_el, n))
+    R0s = np.empty(n)
+    Ges = np.empty((n_el, n))
     zn = np.empty(n3)
-    xs1 = np.empty(2 * nb)
-    new = np.empty(nb, dtype=np.int8)
     e0 = np.empty(nb)
     e1 = np.empty(nb)
-    em = np.empty(nb)
-    um = np.empty(U.shape[1])
-    udm = np.empty(U.shape[1])
-    R0m = np.empty(n)
-    Gem = np.empty((n_el, n))
+    zk = np.empty(n3)
+    xk = np.empty(2 * nb)
+    sk = np.empty(nb, dtype=np.int8)
+    zo = np.empty(n3)
+    xo = np.empty(2 * nb)
+    so = np.empty(nb, dtype=np.int8)
+    lk = np.empty(n_el)
+    a0, a1, a2 = 4.0 / hs**2, 2.0 / hs, 4.0 / hs
     while k < n_t:
-        c = code[k]
-        if split[k] or c != cur:
-            return k, 1
-        s = 0
-        p3 = 1
-        for j in range(nb):
-            s += (st[j] + 1) * p3
-            p3 *= 3
-        if not have[c, s]:
-            return k, 2
-        lev = levels[c]
-        _terms(U[k], UD[k], lev, Gc, Gr, GV, bl, kbd, R0, Ge)
         for j in range(nb):
             acc0 = 0.0
-            acc1 = 0.0
             for i in range(W.shape[1]):
                 acc0 += W[j, i] * U[k - 1, i]
-                acc1 += W[j, i] * U[k, i]
             e0[j] = acc0
-            e1[j] = acc1
-        _load(R0, Ge, lev, st, bl, kbd, f)
-        P = PP[c, s]
-        G = GG[c, s]
-        for r in range(n3):
-            acc = 0.0
-            for i in range(n3):
-                acc += P[r, i] * z[i]
-            acc2 = 0.0
-            for i in range(n):
-                acc2 += G[r, i] * f[i]
-            zn[r] = acc + acc2
-        if nb == 0:
-            for r in range(n3):
-                z[r] = zn[r]
-                Z[k, r] = zn[r]
-            k += 1
-            continue
-        # the step, with its located contact changes (advance of the simulation)
-        zc = z.copy()
-        xc = xs.copy()
-        sc = st.copy()
-        hc = hs
-        tc = t[k] - hs
-        ec = e0.copy()
-        events = 0
-        done = False
-        while True:
-            _matvec(DZV, zn, xs1)
-            same = True
+        if sub[k + 1] == sub[k]:
+            c = code[k]
+            s = 0
+            p3 = 1
             for j in range(nb):
-                x = xs1[j] - e1[j]
-                new[j] = 1 if x > 0 else (-1 if x < -bvec[j] else 0)
-                if new[j] != sc[j]:
-                    same = False
-            if events < MAX_EVENTS:
-                if same and not _graze(xc[:nb], xc[nb:], xs1[:nb], xs1[nb:], ec, e1, hc,
-                                       sc, bvec):  # fmt: skip
-                    done = True
-                    break
-                theta, jj, sj = _locate(xc[:nb], xc[nb:], xs1[:nb], xs1[nb:], ec, e1, hc,
-                                        sc, new, bvec)  # fmt: skip
-                if jj >= 0:
-                    tm = tc + theta * hc
-                    _inputs_at(tm, us, Ure, Uim, F, um, udm)
-                    _terms(um, udm, lev, Gc, Gr, GV, bl, kbd, R0m, Gem)
-                    for j in range(nb):
-                        acc = 0.0
-                        for i in range(W.shape[1]):
-                            acc += W[j, i] * um[i]
-                        em[j] = acc
-                    fm = np.empty(n)
-                    _load(R0m, Gem, lev, sc, bl, kbd, fm)
-                    zs = _direct(zc, sc, theta * hc, lev, fm, M, C, K0, Kel, pos, n)
-                    sc[jj] = sj
-                    zc = _restart(zs, sc, lev, R0m, Gem, pos, kbd, M_inv, C, K0, Kel, n)
-                    _matvec(DZV, zc, xc)
-                    hc = (1 - theta) * hc
-                    tc = tm
-                    ec[:] = em
-                    events += 1
-                    _load(R0, Ge, lev, sc, bl, kbd, f)
-                    zn = _direct(zc, sc, hc, lev, f, M, C, K0, Kel, pos, n)
-                    continue
-            if same:
-                done = True
-            break
-        if not done:
-            return k, 1  # Newton's iterations on the states: the Python step
-        if events > 0:
-            zn = _restart(zn, sc, lev, R0, Ge, pos, kbd, M_inv, C, K0, Kel, n)
+                s += (st[j] + 1) * p3
+                p3 *= 3
+            if not have[c, s]:
+                return k, 2
+            lev = levels[c]
+            zk[:] = z
+            if not _same(lev, cur):  # the level changes: restart at its start
+                _terms(U[k - 1], UD[k - 1], lev, Gc, Gr, GV, bl, kbd, R0s, Ges)
+                zk[:] = _restart(zk, st, lev, R0s, Ges, pos, kbd, M_inv, C, K0, Kel, n)
+            _terms(U[k], UD[k], lev, Gc, Gr, GV, bl, kbd, R0, Ge)
+            for j in range(nb):
+                acc1 = 0.0
+                for i in range(W.shape[1]):
+                    acc1 += W[j, i] * U[k, i]
+                e1[j] = acc1
+            _load(R0, Ge, lev, st, bl, kbd, f)
+            # the displacement rows of the propagator; the rate and acceleration follow
+            # from it by the rule itself, as in a sub-step's solve (a third of the work)
+            P = PP[c, s]
+            G = GG[c, s]
+            for r in range(n):
+                dq = 0.0  # the first rows of P are X - I (_Kernel.store): no cancellation
+                for i in range(n3):
+                    dq += P[r, i] * zk[i]
+                for i in range(n):
+                    dq += G[r, i] * f[i]
+                zn[r] = zk[r] + dq
+                zn[n + r] = a1 * dq - zk[n + r]
+                zn[2 * n + r] = a0 * dq - a2 * zk[n + r] - zk[2 * n + r]
+            if nb == 0:
+                zo[:] = zn
+            elif not _advance(zk, xs, st, zn, hs, t[k] - hs, lev, e0, e1, R0, Ge, M, C,
+                              M_inv, K0, Kel, Gc, Gr, GV, W, bl, pos, kbd, DZV, bvec, us,
+                              Ure, Uim, F, zo, xo, so):  # fmt: skip
+                return k, 1  # Newton's iterations on the states: the Python step
+            lk[:] = lev
+        else:
+            # a step split at a stiffness jump: its sub-steps one after the other, each
+            # a solve of its own length; nothing is kept unless all are taken here
+            zk[:] = z
+            xk[:] = xs
+            sk[:] = st
+            lk[:] = cur
+            Us = U[k - 1]
+            UDs = UD[k - 1]
+            for m in range(sub[k], sub[k + 1]):
+                lev = sub_lev[m]
+                hm = sub_h[m]
+                if not _same(lev, lk):
+                    _terms(Us, UDs, lev, Gc, Gr, GV, bl, kbd, R0s, Ges)
+                    zk[:] = _restart(zk, sk, lev, R0s, Ges, pos, kbd, M_inv, C, K0, Kel, n)
+                    lk[:] = lev
+                _terms(sub_U[m], sub_UD[m], lev, Gc, Gr, GV, bl, kbd, R0, Ge)
+                for j in range(nb):
+                    acc1 = 0.0
+                    for i in range(W.shape[1]):
+                        acc1 += W[j, i] * sub_U[m, i]
+                    e1[j] = acc1
+                _load(R0, Ge, lev, sk, bl, kbd, f)
+                zn[:] = _direct(zk, sk, hm, lev, f, M, C, K0, Kel, pos, n)
+                if nb == 0:
+                    zo[:] = zn
+                elif not _advance(zk, xk, sk, zn, hm, sub_t[m] - hm, lev, e0, e1, R0, Ge,
+                                  M, C, M_inv, K0, Kel, Gc, Gr, GV, W, bl, pos, kbd, DZV,
+                                  bvec, us, Ure, Uim, F, zo, xo, so):  # fmt: skip
+                    return k, 1
+                zk[:] = zo
+                if nb > 0:
+                    xk[:] = xo
+                    sk[:] = so
+                e0[:] = e1
+                Us = sub_U[m]
+                UDs = sub_UD[m]
+            zo[:] = zk
+            xo[:] = xk
+            so[:] = sk
         for r in range(n3):
-            z[r] = zn[r]
-            Z[k, r] = zn[r]
-        for r in range(2 * nb):
-            xs[r] = xs1[r]
-        for j in range(nb):
-            st[j] = sc[j]
-            S[k, j] = sc[j]
+            z[r] = zo[r]
+            Z[k, r] = zo[r]
+        if nb > 0:
+            for r in range(2 * nb):
+                xs[r] = xo[r]
+            for j in range(nb):
+                st[j] = so[j]
+                S[k, j] = so[j]
+        cur[:] = lk
         k += 1
     return k, 0
