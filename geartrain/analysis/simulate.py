@@ -1826,50 +1826,10 @@ class _Kernel:
 
 def _cubic_roots(f0, d0, f1, d1) -> list[float]:
     """The roots inside ``(0, 1)`` of the Hermite cubic with values ``f0, f1`` and
-    (step-scaled) slopes ``d0, d1`` at its ends, ascending: the cubic is monotone
-    between its turning points, so each sign change there is bracketed and refined by
-    Newton's method kept in the bracket, in floats (this runs at every step near an edge)."""
-    c3, c2 = 2 * f0 + d0 - 2 * f1 + d1, -3 * f0 - 2 * d0 + 3 * f1 - d1
-
-    def f(x):
-        return ((c3 * x + c2) * x + d0) * x + f0
-
-    # turning points: roots of 3 c3 x^2 + 2 c2 x + d0
-    cuts = [0.0]
-    if c3 != 0:
-        disc = c2 * c2 - 3 * c3 * d0
-        if disc > 0:
-            r = math.sqrt(disc)
-            cuts += sorted(x for x in ((-c2 - r) / (3 * c3), (-c2 + r) / (3 * c3)) if 0 < x < 1)
-    elif c2 != 0 and 0 < -d0 / (2 * c2) < 1:
-        cuts.append(-d0 / (2 * c2))
-    cuts.append(1.0)
-    out = []
-    for a, b in zip(cuts[:-1], cuts[1:]):
-        fa, fb = f(a), f(b)
-        if fa == 0 or fa * fb > 0:
-            continue
-        # Newton's method kept inside the bracket (bisection where it leaves it)
-        x = (a * fb - b * fa) / (fb - fa)
-        for _ in range(60):
-            fx = f(x)
-            if fx == 0:
-                break
-            if (fx > 0) == (fa > 0):
-                a, fa = x, fx
-            else:
-                b, fb = x, fx
-            dfx = (3 * c3 * x + 2 * c2) * x + d0
-            xn = x - fx / dfx if dfx != 0 else 0.5 * (a + b)
-            if not a < xn < b:
-                xn = 0.5 * (a + b)
-            if abs(xn - x) < 1e-15:
-                x = xn
-                break
-            x = xn
-        if EVENT_TOL < x < 1 - EVENT_TOL:
-            out.append(x)
-    return out
+    (step-scaled) slopes ``d0, d1`` at its ends, ascending: the compiled loop's own
+    function (``stepping.python.cubic_roots``), called as plain Python."""
+    out = [0.0, 0.0, 0.0]
+    return out[: stepping.python.cubic_roots(f0, d0, f1, d1, out)]
 
 
 def _locate(x0, s0, x1, s1, e0, e1, hs, st, new, bvec):
@@ -1912,26 +1872,8 @@ def _locate(x0, s0, x1, s1, e0, e1, hs, st, new, bvec):
 
 def _may_graze(x0, s0, x1, s1, e0, e1, hs, st, bvec) -> bool:
     """Whether a mesh whose state is the same at both ends of a step may leave it
-    inside: its cubic strays from the chord by at most ``4/27`` of the slopes' excess
-    over the chord's, so the bound is cheap (floats: one or two meshes a step)."""
-    for j, a in enumerate(st):
-        g0 = x0[j] - e0[j]
-        g1 = x1[j] - e1[j]
-        ch = g1 - g0 + e1[j] - e0[j]
-        dev = (abs(s0[j] * hs - ch) + abs(s1[j] * hs - ch)) * 0.14814814814814814  # 4/27
-        if g0 < g1:
-            lo, hi = g0 - dev, g1 + dev
-        else:
-            lo, hi = g1 - dev, g0 + dev
-        if a == DRIVE:
-            if lo <= 0:
-                return True
-        elif a == BACK:
-            if hi >= -bvec[j]:
-                return True
-        elif hi >= 0 or lo <= -bvec[j]:
-            return True
-    return False
+    inside (the compiled loop's ``stepping.python.graze``, called as plain Python)."""
+    return stepping.python.graze(x0, s0, x1, s1, e0, e1, hs, st, bvec)
 
 
 def _static_contact(model: _Model, q_lin, bl, Db, bvec) -> np.ndarray:

@@ -30,7 +30,9 @@ Importing this module does not import numba.
 
 from __future__ import annotations
 
+import math
 import threading
+from types import SimpleNamespace
 
 import numpy as np
 
@@ -173,35 +175,41 @@ def _direct(z, st, hs, lev, f, M, C, K0, Kel, pos, n):  # pragma: no cover - com
     return out
 
 
-def _cubic_roots(f0, d0, f1, d1, out):  # pragma: no cover - compiled by numba
-    """``_cubic_roots`` of the simulation: the roots inside ``(0, 1)`` into ``out``;
-    their number."""
+def _cubic_roots(f0, d0, f1, d1, out):
+    """The roots inside ``(0, 1)`` of the Hermite cubic with values ``f0, f1`` and
+    (step-scaled) slopes ``d0, d1`` at its ends, ascending, into ``out`` (3 places);
+    their number. The cubic is monotone between its turning points, so each sign change
+    there is bracketed and refined by Newton's method kept in the bracket. Scalars
+    only: the simulation's Python steps call this function as it is
+    (:data:`python`), the compiled loop its numba compilation."""
     c3 = 2 * f0 + d0 - 2 * f1 + d1
     c2 = -3 * f0 - 2 * d0 + 3 * f1 - d1
-    cuts = np.empty(4)
-    nc = 1
-    cuts[0] = 0.0
+    # the turning points inside (0, 1), ascending (2.0: none)
+    p1 = p2 = 2.0
     if c3 != 0:
         disc = c2 * c2 - 3 * c3 * d0
         if disc > 0:
-            r = np.sqrt(disc)
+            r = math.sqrt(disc)
             x1, x2 = (-c2 - r) / (3 * c3), (-c2 + r) / (3 * c3)
             if x1 > x2:
                 x1, x2 = x2, x1
             if 0 < x1 < 1:
-                cuts[nc] = x1
-                nc += 1
+                p1 = x1
             if 0 < x2 < 1:
-                cuts[nc] = x2
-                nc += 1
+                if p1 == 2.0:
+                    p1 = x2
+                else:
+                    p2 = x2
     elif c2 != 0 and 0 < -d0 / (2 * c2) < 1:
-        cuts[nc] = -d0 / (2 * c2)
-        nc += 1
-    cuts[nc] = 1.0
-    nc += 1
+        p1 = -d0 / (2 * c2)
     count = 0
-    for q in range(nc - 1):
-        a, b = cuts[q], cuts[q + 1]
+    lo = 0.0
+    for q in range(3):
+        hi = p1 if q == 0 else (p2 if q == 1 else 1.0)
+        if hi == 2.0:
+            continue
+        a, b = lo, hi
+        lo = hi
         fa = ((c3 * a + c2) * a + d0) * a + f0
         fb = ((c3 * b + c2) * b + d0) * b + f0
         if fa == 0 or fa * fb > 0:
@@ -274,9 +282,12 @@ def _locate(x0, s0, x1, s1, e0, e1, hs, st, new, bvec):  # pragma: no cover - co
     return best_t, best_j, best_s
 
 
-def _graze(x0, s0, x1, s1, e0, e1, hs, st, bvec):  # pragma: no cover - compiled
-    """``_may_graze`` of the simulation."""
-    for j in range(st.shape[0]):
+def _graze(x0, s0, x1, s1, e0, e1, hs, st, bvec):
+    """Whether a mesh whose state is the same at both ends of a step may leave it
+    inside: its cubic strays from the chord by at most ``4/27`` of the slopes' excess
+    over the chord's, so the bound is cheap (scalars: the Python steps call it as it
+    is, :data:`python`)."""
+    for j in range(len(st)):
         g0 = x0[j] - e0[j]
         g1 = x1[j] - e1[j]
         ch = g1 - g0 + e1[j] - e0[j]
@@ -576,3 +587,9 @@ def plain_steps(k, n_t, z, xs, st, Z, S, PP, GG, have, code, cur, sub, sub_h, su
         cur[:] = lk
         k += 1
     return k, 0
+
+
+#: The helpers both paths share, as plain Python, bound before :func:`load` compiles
+#: them in place: the simulation's Python steps call these (one definition; calling
+#: them costs no compilation and no numba import).
+python = SimpleNamespace(cubic_roots=_cubic_roots, graze=_graze)
