@@ -288,7 +288,9 @@ def test_compiled_stepping_carries_the_gyroscopic_terms(monkeypatch):
     assert len(a.t) > simulate.KERNEL_MIN_STEPS  # (the compiled loop's size)
     monkeypatch.setattr(simulate, "KERNEL_MIN_STEPS", 10**9)  # the Python steps
     b = gt.simulate(t, 0.02, **kw)
-    assert rel_to_range(a.y, b.y, a.outputs) <= 1e-12
+    # round-off: the compiled loop takes a step split at a stiffness jump by a solve,
+    # the Python steps by an explicit inverse (test_stepping's bound)
+    assert rel_to_range(a.y, b.y, a.outputs) <= 1e-10
 
 
 def test_backlash_on_a_3d_mesh_with_its_tilting_stiffness():
