@@ -69,7 +69,7 @@ peak = {m: float(np.max(runup.mesh_force[m]["total"])) for m in ("lss.sun-p1", "
 print("run-up: largest total dynamic mesh force (N):", end="")
 print(", ".join(f" {m} {v:.3g}" for m, v in peak.items()))
 
-fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.5), layout="constrained")
+fig, (left, right) = plt.subplots(2, 1, figsize=(10, 10), layout="constrained")
 campbell.plot(ax=left, fmax=1500.0)
 for m in ("lss.sun-p1", "ims", "hss"):
     right.semilogy(runup.speeds_rpm, runup.mesh_force[m]["total"], label=f"mesh {m}")

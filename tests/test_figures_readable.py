@@ -50,22 +50,68 @@ def drawn(ax):
     return lines, patches, texts
 
 
-def overlaps(fig) -> list[tuple[str, str]]:
-    """Pairs of visible, non-empty texts of ``fig`` (labels, annotations, titles, legend
-    entries) whose rendered boxes overlap."""
+def _ticklabels_not_drawn(fig) -> set[int]:
+    """The tick labels matplotlib keeps but does not draw: of ticks outside the view,
+    or of an axis switched off."""
+    from matplotlib.transforms import _interval_contains_close
+
+    out = set()
+    for ax in fig.axes:
+        for axis in ax._axis_map.values():
+            view = tuple(sorted(axis.get_view_interval()))
+            drawn = ax.axison and axis.get_visible()
+            for tick in axis.get_major_ticks() + axis.get_minor_ticks():
+                loc = tick.get_loc()
+                if not (drawn and loc is not None and _interval_contains_close(view, loc)):
+                    out |= {id(tick.label1), id(tick.label2)}
+    return out
+
+
+def shown_texts(fig) -> list:
+    """``(text, window extent)`` of every text artist ``fig`` draws: titles, axis and
+    tick labels, annotations, legend entries and titles, colour bar labels."""
+    from matplotlib.text import Annotation, Text
+
     fig.canvas.draw()
     r = fig.canvas.get_renderer()
-    boxes = []
-    for ax in fig.axes:
-        texts = list(ax.texts) + [ax.title]
-        legend = ax.get_legend()
-        if legend is not None:
-            texts += list(legend.get_texts())
-        for t in texts:
-            if t.get_visible() and t.get_text().strip():
-                boxes.append((t.get_text(), t.get_window_extent(r)))
+    hidden = _ticklabels_not_drawn(fig)
+    out = []
+    for t in fig.findobj(Text):
+        if id(t) in hidden or not t.get_text().strip() or not t.get_visible():
+            continue
+        if t.axes is not None and not t.axes.get_visible():
+            continue
+        legend = t.get_parent() if hasattr(t, "get_parent") else None
+        if legend is not None and not legend.get_visible():
+            continue
+        if isinstance(t, Annotation) and not t._check_xy(r):  # an anchor out of view
+            continue
+        box = t.get_window_extent(r)
+        if box.width > 0 and box.height > 0:
+            out.append((t.get_text(), box))
+    return out
+
+
+def overlaps(fig) -> list[tuple[str, str]]:
+    """Pairs of texts of ``fig`` (labels, annotations, titles, tick labels, legend
+    entries) whose rendered boxes overlap."""
+    boxes = shown_texts(fig)
     return [(a, b) for i, (a, ba) in enumerate(boxes) for b, bb in boxes[i + 1:]
             if ba.overlaps(bb)]  # fmt: skip
+
+
+def clipped(fig) -> list[str]:
+    """The texts of ``fig`` that reach outside it: what a saved figure cuts off (the
+    drawers save the whole figure, without ``bbox_inches``, and so does the gallery)."""
+    f = fig.bbox.padded(0.5)
+    return [text for text, b in shown_texts(fig)
+            if b.x0 < f.x0 or b.y0 < f.y0 or b.x1 > f.x1 or b.y1 > f.y1]  # fmt: skip
+
+
+def readable(fig) -> dict:
+    """What a reader cannot read in ``fig``: overlapping and clipped texts (empty: all)."""
+    bad = {"overlap": overlaps(fig), "clipped": clipped(fig)}
+    return {k: v for k, v in bad.items() if v}
 
 
 def test_a_positioned_train_draws_the_same_in_mm_and_in_si():
@@ -203,3 +249,122 @@ def test_a_planetary_line_names_its_meshes():
     assert set(line.meshes) == {f"s5.{m}-p{i}" for m in ("sun", "ring") for i in range(1, 6)}
     assert mesh_name(["a.sun-p1", "a.sun-p3"]) == "meshes a.sun-p1, a.sun-p3"  # no gap hidden
     assert mesh_name(["p1-g1"]) == "mesh p1-g1"
+
+
+# ------------------------------------------------------------------ every drawer
+def _figure(drawn):
+    return drawn if hasattr(drawn, "savefig") else drawn.figure
+
+
+def test_every_drawer_is_drawn_below():
+    # the drawers registered (views/) are exactly those the result classes name, and
+    # every result class has a maker (tests/test_results.py checks MAKERS covers them):
+    # so the test below draws every drawer; a new one is covered as its result is
+    from test_results import MAKERS
+
+    import geartrain.views  # noqa: F401  (registers the drawers)
+    from geartrain.analysis.results import _DRAWERS, Result
+
+    for name in gt.__all__:  # the lazily imported analyses (and their results) too
+        getattr(gt, name)
+
+    def subclasses(c):
+        return {d for s in c.__subclasses__() for d in {s} | subclasses(s)}
+
+    named = {c.drawer for c in subclasses(Result) if c.__name__ in MAKERS}
+    assert set(_DRAWERS) <= named, set(_DRAWERS) - named
+
+
+def _result_names():
+    from test_results import MAKERS
+
+    return sorted(MAKERS)
+
+
+@pytest.mark.parametrize("name", _result_names())
+def test_every_result_figure_has_no_overlapping_or_clipped_text(name):
+    from test_results import made
+
+    fig = _figure(made(name).plot())
+    try:
+        assert readable(fig) == {}
+    finally:
+        plt.close(fig)
+
+
+PLANAR = sorted(p.name for p in EXAMPLES.glob("*.toml") if 'dimension = "3d"' not in p.read_text())
+
+
+@pytest.mark.parametrize("name", PLANAR)
+def test_every_example_drawing_and_mode_drawing_is_readable(name):
+    from geartrain.views.drawing import plot_modes, plot_topology
+
+    train = gt.load(EXAMPLES / name)
+    for fig in (plot_topology(train).figure, plot_modes(train)):
+        try:
+            assert readable(fig) == {}, fig.get_suptitle() or "topology"
+        finally:
+            plt.close(fig)
+
+
+def _spectra_cases():
+    # the shipped trains with the most curves and the longest names on one figure
+    def load(name):
+        return gt.load(EXAMPLES / name)
+
+    yield "planetary_5 FRF", lambda: gt.frf(load("planetary_5.toml"), (10.0, 2e4, 200))
+    yield "wind turbine FRF", lambda: gt.frf(load("wind_turbine.toml"), (1.0, 5e3, 200))
+    yield "two-stage run-up", lambda: gt.runup(
+        load("two_stage_design.toml"), input="motor", rpm=gt.Sweep(100, 6000, 60)
+    )
+    yield "planetary_5 Campbell", lambda: gt.campbell(
+        load("planetary_5.toml"), input="s5.sun", rpm=gt.Sweep(0, 6000, 61)
+    )
+    yield "planetary_3 modes at speed", lambda: gt.modes_at_speed(
+        load("planetary_3.toml"), input="s1.sun", rpm=3000.0
+    )
+
+
+@pytest.mark.parametrize("case", list(_spectra_cases()), ids=lambda c: c[0])
+def test_shipped_spectra_and_diagrams_are_readable(case):
+    fig = _figure(case[1]().plot())
+    try:
+        assert readable(fig) == {}
+    finally:
+        plt.close(fig)
+
+
+def test_a_long_title_wraps_in_a_narrow_figure():
+    # the gallery's two-stage Campbell diagram, drawn 12 in wide and shown 9 in wide,
+    # cut its title off at both ends
+    train = gt.load(EXAMPLES / "two_stage_design.toml")
+    ax = gt.campbell(train, input="motor", rpm=gt.Sweep(0, 3000, 31)).plot()
+    try:
+        ax.figure.set_size_inches(6, 6)
+        assert readable(ax.figure) == {}
+        assert len(ax.title._get_wrapped_text().splitlines()) >= 2
+    finally:
+        plt.close(ax.figure)
+
+
+GALLERY = [("plot_two_stage_speed.py", False), ("plot_wind_turbine_campbell.py", True)]
+
+
+@pytest.mark.parametrize(
+    "script",
+    [pytest.param(s, marks=[pytest.mark.slow] if slow else []) for s, slow in GALLERY],
+)
+def test_gallery_figures_are_readable(script, monkeypatch, capsys):
+    # the docs gallery runs each script and saves every figure it leaves open
+    import runpy
+
+    monkeypatch.setattr("sys.argv", [script])
+    plt.close("all")
+    runpy.run_path(str(EXAMPLES / script), run_name="__main__")
+    numbers = plt.get_fignums()
+    assert numbers
+    try:
+        for n in numbers:
+            assert readable(plt.figure(n)) == {}, (script, n)
+    finally:
+        plt.close("all")

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from geartrain.analysis.results import drawer
-from geartrain.views.plotting import MARKERS, declutter, figure_axes, save_figure
+from geartrain.views.plotting import MARKERS, declutter, figure_axes, save_figure, set_title
 
 #: Marker area (points^2) of a crossing with all of its mode's energy in the line.
 MAX_MARKER = 220.0
@@ -120,7 +120,7 @@ def plot_campbell(result, *, ax=None, path=None, overwrite: bool = False, fmax=N
     ax.set_xlabel(f"speed of {result.input} (rpm)")
     ax.set_ylabel("frequency (Hz)")
     note = " (carrier frame, at speed)" if result.gyroscopic else " (modes at rest)"
-    ax.set_title(f"{result.train}: interference diagram{note}")
+    set_title(ax, f"{result.train}: interference diagram{note}")
     # outside the axes, on the right, beyond the mode numbers: it hides no line
     ax.legend(handles=handles, fontsize=8, loc="upper left", bbox_to_anchor=(1.04, 1.0),
               borderaxespad=0.0, labelspacing=0.6, title="lines (colour: mesh, dashes: order)",

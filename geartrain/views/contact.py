@@ -9,7 +9,7 @@ import numpy as np
 
 from geartrain.analysis.contact import ContactStudy, HarrisMap, TEResult
 from geartrain.analysis.results import drawer
-from geartrain.views.plotting import figure_axes, save_figure
+from geartrain.views.plotting import figure_axes, save_figure, set_title
 
 
 @drawer("transmission_error")
@@ -41,9 +41,10 @@ def plot_transmission_error(result: TEResult, *, ax=None, path=None, overwrite: 
             share.plot(x, result.load_share[:, j], lw=0.8, alpha=0.7)
     share.set_ylabel("load share per tooth pair")
     share.set_ylim(0, 1.05)
-    ax.set_title(
+    set_title(
+        ax,
         f"mesh {result.mesh}: {result.torque:g} N m, ptp STE "
-        f"{result.peak_to_peak * 1e6:.3g} um ({result.tooth_model})"
+        f"{result.peak_to_peak * 1e6:.3g} um ({result.tooth_model})",
     )
     if path is not None:
         save_figure(ax.figure, path, overwrite=overwrite)
@@ -73,7 +74,7 @@ def plot_harris_map(result: HarrisMap, *, ax=None, path=None, overwrite: bool = 
     ax.set_xlabel("torque on the driver (N m)")
     ax.set_ylabel("STE (um)")
     ax.legend()
-    ax.set_title(f"Harris map of mesh {result.mesh} ({result.tooth_model})")
+    set_title(ax, f"Harris map of mesh {result.mesh} ({result.tooth_model})")
     if path is not None:
         save_figure(ax.figure, path, overwrite=overwrite)
     return ax
@@ -104,7 +105,7 @@ def plot_contact_study(result: ContactStudy, *, ax=None, path=None, overwrite: b
     ax.set_xlabel("variant (ContactStudy.variants)")
     ax.set_ylabel("STE (um)")
     ax.legend()
-    ax.set_title(f"flank variants of mesh {result.mesh} at {result.torque:g} N m")
+    set_title(ax, f"flank variants of mesh {result.mesh} at {result.torque:g} N m")
     if path is not None:
         save_figure(ax.figure, path, overwrite=overwrite)
     return ax

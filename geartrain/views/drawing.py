@@ -32,7 +32,7 @@ from geartrain.model.sets import find_sets
 from geartrain.model.sizes import radii
 from geartrain.numeric.dimension import planar_only
 from geartrain.quantities.values import from_si
-from geartrain.views.plotting import _pyplot, declutter, save_figure
+from geartrain.views.plotting import _pyplot, declutter, save_figure, set_title
 
 
 def _shape(train, n: str) -> str:
@@ -193,7 +193,7 @@ def plot_topology(train, ax=None, path=None, overwrite: bool = False):
     ax.set_aspect("equal")
     ax.autoscale_view()
     ax.set_axis_off()
-    ax.set_title(f"{train.name}: topology (meshes solid, shafts dashed)")
+    set_title(ax, f"{train.name}: topology (meshes solid, shafts dashed)")
     declutter(ax, labels)  # the bodies' names first: they keep their places
     if path is not None:
         save_figure(ax.figure, path, dpi=120, overwrite=overwrite)
@@ -229,7 +229,7 @@ def plot_mode(train, modes, r: int, ax=None, label: str | None = None):
             {"color": "tab:red", "lw": 1.4},
         )
     f = modes.frequencies_hz[r]
-    ax.set_title(f"mode {r + 1}: {f:.1f} Hz" + (f"\n{label}" if label else ""), fontsize=9)
+    set_title(ax, f"mode {r + 1}: {f:.1f} Hz" + (f"\n{label}" if label else ""), fontsize=9)
     ax.set_aspect("equal")
     ax.autoscale_view()
     ax.set_axis_off()
@@ -253,7 +253,7 @@ def plot_modes(train, path=None, modes=None, columns: int = 3, overwrite: bool =
             plot_mode(train, modes, r, ax, labels[r].text)
         else:
             ax.set_axis_off()
-    fig.suptitle(f"{train.name}: mode shapes (grey: at rest)")
+    fig.suptitle(f"{train.name}: mode shapes (grey: at rest)", wrap=True)
     if path is not None:
         save_figure(fig, path, dpi=110, overwrite=overwrite)
     return fig

@@ -7,7 +7,7 @@ import numpy as np
 from geartrain.analysis.noise import NoiseResult
 from geartrain.analysis.results import drawer
 from geartrain.errors import ParameterError
-from geartrain.views.plotting import figure_axes, save_figure
+from geartrain.views.plotting import figure_axes, save_figure, set_title
 
 #: The colour map spans this many dB below the loudest line.
 RANGE_DB = 60.0
@@ -74,7 +74,7 @@ def plot_noise(
         top.set_ylabel(f"{q}{result.weighting} ({unit})")
         top.grid(True, alpha=0.3)
         top.legend(fontsize="small", ncol=2)
-        top.set_title(f"{result.train}: {q}{result.weighting} at {r!r} against speed")
+        set_title(top, f"{result.train}: {q}{result.weighting} at {r!r} against speed")
     if view in ("both", "map"):
         from matplotlib.colors import Normalize
 
@@ -87,7 +87,7 @@ def plot_noise(
         if sc is not None:
             bottom.figure.colorbar(sc, ax=bottom, label=f"{q}{result.weighting} ({unit})")
         bottom.set_ylabel("frequency (Hz)")
-        bottom.set_title(f"excitations at {r!r}: level at their frequency")
+        set_title(bottom, f"excitations at {r!r}: level at their frequency")
     (bottom if view != "orders" else top).set_xlabel(f"speed of {result.input} (rpm)")
     top.set_xlim(n[0], n[-1])
     if path is not None:

@@ -100,6 +100,31 @@ def figure_axes(ax, path, overwrite: bool, figsize=(8, 6)):
     return plt, ax
 
 
+#: Points between an axes and its title: room for a tick label at the top of the y axis
+#: (half its height stands above the axes), which matplotlib's 6 points do not leave.
+TITLE_PAD = 9.0
+
+
+def set_title(ax, text: str, **options):
+    """Title ``ax`` with ``text``, wrapped at draw time to the figure's width (a title
+    longer than its figure is never clipped, even after the figure is resized) and
+    standing clear of the tick labels.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+    text : str
+    **options
+        Passed to :meth:`matplotlib.axes.Axes.set_title` (``fontsize`` ...).
+
+    Returns
+    -------
+    matplotlib.text.Text
+    """
+    options.setdefault("pad", TITLE_PAD)
+    return ax.set_title(text, wrap=True, **options)
+
+
 def axis_label(quantity: str, units: str = "") -> str:
     """``"dynamic mesh force (lbf)"`` from a quantity key and a unit system (a train's
     ``units``; ``""`` is SI)."""
@@ -152,7 +177,7 @@ def plot_spectra(
     ax.set_xlabel("frequency (Hz)")
     ax.set_ylabel(ylabel)
     if title:
-        ax.set_title(title)
+        set_title(ax, title)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
     if path is not None:
@@ -197,8 +222,9 @@ AROUND = ((0, 1), (0, -1), (1, 0), (-1, 0))
 
 def declutter(ax, texts, step: float = 7.0, tries: int = 16, directions=AROUND) -> None:
     """Move the annotations ``texts`` (offset in points from their anchor) apart until
-    no two overlap: each in turn keeps its place if free, else takes the nearest free
-    offset among steps of ``step`` points in ``directions``. Their anchors
+    no two overlap, nor any of them the axes' title and tick labels: each in turn keeps
+    its place if free, else takes the nearest free offset among steps of ``step``
+    points in ``directions``. Their anchors
     (``xy``) do not move, and they are left out of the constrained layout, so that the
     figure keeps the axes' size it had when they were placed.
 
@@ -225,7 +251,7 @@ def declutter(ax, texts, step: float = 7.0, tries: int = 16, directions=AROUND) 
         t.set_in_layout(False)
     fig.canvas.draw()  # settle the layout (and the axes' scale) first
     renderer = fig.canvas.get_renderer()
-    placed = []
+    placed = [a.get_window_extent(renderer).padded(1.0) for a in _fixed_texts(ax)]
     moves = [(0.0, 0.0)]
     for k in range(1, tries + 1):
         moves += [(k * step * dx, k * step * dy) for dx, dy in directions]
@@ -242,3 +268,20 @@ def declutter(ax, texts, step: float = 7.0, tries: int = 16, directions=AROUND) 
                 break
         t.xyann = best
         placed.append(t.get_window_extent(renderer).padded(1.0))
+
+
+def _fixed_texts(ax) -> list:
+    """The texts of ``ax`` that :func:`declutter` does not move: its titles and the
+    tick labels it draws (those of ticks within the view)."""
+    out = [t for t in (ax.title, ax._left_title, ax._right_title) if t.get_text().strip()]
+    if not ax.axison:
+        return out
+    for axis, (lo, hi) in ((ax.xaxis, ax.get_xlim()), (ax.yaxis, ax.get_ylim())):
+        lo, hi = min(lo, hi), max(lo, hi)
+        if not axis.get_visible():
+            continue
+        for tick in axis.get_major_ticks():
+            loc = tick.get_loc()
+            if loc is not None and lo <= loc <= hi:
+                out += [t for t in (tick.label1, tick.label2) if t.get_visible() and t.get_text()]
+    return out

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from geartrain.analysis.results import drawer
-from geartrain.views.plotting import figure_axes, save_figure, series_style
+from geartrain.views.plotting import declutter, figure_axes, save_figure, series_style, set_title
 
 
 def _done(ax, path, overwrite: bool):
@@ -42,15 +42,25 @@ def plot_frequencies(result, *, ax=None, path=None, overwrite: bool = False):
     keep = f > 0
     ax.semilogy(number[keep], f[keep], "o", ms=5)
     labels = getattr(result, "labels", None)
+    placed = []
     if labels:
+        # frequencies rise with the mode number: a label left of its point in the upper
+        # half (above the lower modes), right of it in the lower half, stays in the figure
+        middle = (number[0] + number[-1]) / 2
         for n, y, text in zip(number[keep], f[keep], np.asarray(labels, dtype=object)[keep]):
-            ax.annotate(text, (n, y), xytext=(4, 0), textcoords="offset points", fontsize=6)
+            left = n > middle
+            placed.append(ax.annotate(
+                text, (n, y), xytext=(-4 if left else 4, 0), textcoords="offset points",
+                fontsize=6, va="center", ha="right" if left else "left",
+            ))  # fmt: skip
     ax.set_xlabel("mode")
     ax.set_ylabel("natural frequency (Hz)")
     rpm = getattr(result, "rpm", None)
     speed = f", {result.input} at {rpm:g} rpm" if rpm is not None else ""
-    ax.set_title(f"{result.train}: natural frequencies{speed}")
+    set_title(ax, f"{result.train}: natural frequencies{speed}")
     ax.grid(True, which="both", alpha=0.3)
+    # neighbouring modes of close frequencies: their labels moved apart, not piled up
+    declutter(ax, placed, step=3.0, tries=40, directions=((0, -1), (0, 1)))
     return _done(ax, path, overwrite)
 
 
@@ -77,7 +87,7 @@ def plot_lines(result, *, ax=None, path=None, overwrite: bool = False):
         ax.vlines(f, 0, np.abs(sp.mesh_force(m)), color=f"C{i}", lw=1.5, label=m)
     ax.set_xlabel("frequency (Hz)")
     ax.set_ylabel(f"mesh force amplitude, {sp.unit('mesh_force')}" if meshes else "amplitude")
-    ax.set_title(f"{result.train}: periodic state at {result.rpm:g} rpm of {result.input}")
+    set_title(ax, f"{result.train}: periodic state at {result.rpm:g} rpm of {result.input}")
     if meshes:
         ax.legend()
     ax.grid(True, alpha=0.3)
@@ -106,7 +116,7 @@ def plot_time_series(result, *, ax=None, path=None, overwrite: bool = False):
     ax.axvline(result.transient, color="0.6", lw=0.6, ls=":", label="transient ends")
     ax.set_xlabel("time (s)")
     ax.set_ylabel(f"mesh force ({result.units})")
-    ax.set_title(f"{result.train}: {result.rpm:g} rpm of {result.input}")
+    set_title(ax, f"{result.train}: {result.rpm:g} rpm of {result.input}")
     ax.legend()
     ax.grid(True, alpha=0.3)
     return _done(ax, path, overwrite)

@@ -14,6 +14,7 @@ from geartrain.views.plotting import (
     figure_axes,
     save_figure,
     series_style,
+    set_title,
 )
 
 
@@ -74,7 +75,7 @@ def plot_runup(result: RunupResult, *, ax=None, path=None, overwrite: bool = Fal
     ax.set_ylabel("excitation frequency (Hz)")
     shaft = sum(c.kind == "shaft" for c in result.components)
     more = f" + {shaft} shaft-order excitation{'s' if shaft > 1 else ''}" if shaft else ""
-    ax.set_title(f"{result.train}: run-up, mesh orders {', '.join(map(str, result.orders))}{more}")
+    set_title(ax, f"{result.train}: run-up, mesh orders {', '.join(map(str, result.orders))}{more}")
     if curves is not None:
         _per_order(result, curves)
     if path is not None:
@@ -104,7 +105,7 @@ def _per_order(result: RunupResult, ax) -> None:
     ax.set_xlim(n[0], n[-1])
     ax.set_xlabel(f"speed of {result.input} (rpm)")
     ax.set_ylabel(f"dynamic mesh force ({force})")
-    ax.set_title(f"per order: colour mesh ({', '.join(meshes)}), dashes order", fontsize=10)
+    set_title(ax, f"per order: colour mesh ({', '.join(meshes)}), dashes order", fontsize=10)
     ax.grid(True, which="both", alpha=0.3)
     if i:
         ax.legend(fontsize=8, ncol=2)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from geartrain.analysis.results import drawer
-from geartrain.views.plotting import figure_axes, save_figure
+from geartrain.views.plotting import figure_axes, save_figure, set_title
 
 
 def _done(ax, path, overwrite: bool):
@@ -43,7 +43,7 @@ def plot_sensitivity(result, *, output=0, ax=None, path=None, overwrite: bool = 
         ax.bar(x + shift, values, 0.4, yerr=err, capsize=3, label=name)
     ax.set_xticks(x, result.fields, rotation=30, ha="right")
     ax.set_ylabel("Sobol index")
-    ax.set_title(f"{result.outputs[i]}: {result.n} base samples")
+    set_title(ax, f"{result.outputs[i]}: {result.n} base samples")
     ax.legend()
     return _done(ax, path, overwrite)
 
@@ -72,6 +72,6 @@ def plot_tolerance(result, *, ax=None, path=None, overwrite: bool = False):
     ax.vlines(x, m.min / scale, m.max / scale, alpha=0.4, label="range")
     ax.set_xticks(x, result.outputs)
     ax.set_ylabel("value / mean")
-    ax.set_title(f"{m.n} samples ({result.method})")
+    set_title(ax, f"{m.n} samples ({result.method})")
     ax.legend()
     return _done(ax, path, overwrite)

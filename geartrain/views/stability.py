@@ -7,7 +7,7 @@ import numpy as np
 
 from geartrain.analysis.results import drawer
 from geartrain.analysis.stability import Stability, StabilityChart
-from geartrain.views.plotting import declutter, figure_axes, save_figure
+from geartrain.views.plotting import declutter, figure_axes, save_figure, set_title
 
 
 @drawer("stability")
@@ -51,7 +51,7 @@ def plot_stability(result: Stability, *, ax=None, path=None, overwrite: bool = F
     ax.set_xlabel(f"speed of {result.input} (rpm)")
     ax.set_ylabel("largest Floquet multiplier |mu|")
     damp = "element damping" if result.damping is None else f"zeta = {result.damping:g}"
-    ax.set_title(f"{result.train}: parametric stability ({damp})")
+    set_title(ax, f"{result.train}: parametric stability ({damp})")
     declutter(ax, labels, step=4.0, tries=120, directions=((0, -1),))
     if path is not None:
         save_figure(ax.figure, path, overwrite=overwrite)
@@ -100,7 +100,7 @@ def plot_stability_chart(result: StabilityChart, *, ax=None, path=None, overwrit
         )
     ax.set_xlabel(f"speed of {result.input} (rpm)")
     ax.set_ylabel(result.parameter)
-    ax.set_title(f"{result.train}: stability chart (labels: modes, type, harmonic j)")
+    set_title(ax, f"{result.train}: stability chart (labels: modes, type, harmonic j)")
     if path is not None:
         save_figure(ax.figure, path, overwrite=overwrite)
     return ax
