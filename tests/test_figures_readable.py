@@ -281,7 +281,14 @@ def _result_names():
     return sorted(MAKERS)
 
 
-@pytest.mark.parametrize("name", _result_names())
+#: The results whose making compiles the stepping loop (~30 s the first time)
+STEPPED = ("Simulation", "SweepResult")
+
+
+@pytest.mark.parametrize(
+    "name",
+    [pytest.param(n, marks=[pytest.mark.slow] if n in STEPPED else []) for n in _result_names()],
+)
 def test_every_result_figure_has_no_overlapping_or_clipped_text(name):
     from test_results import made
 
@@ -296,15 +303,32 @@ PLANAR = sorted(p.name for p in EXAMPLES.glob("*.toml") if 'dimension = "3d"' no
 
 
 @pytest.mark.parametrize("name", PLANAR)
-def test_every_example_drawing_and_mode_drawing_is_readable(name):
-    from geartrain.views.drawing import plot_modes, plot_topology
+def test_every_example_drawing_is_readable(name):
+    from geartrain.views.drawing import plot_topology
 
-    train = gt.load(EXAMPLES / name)
-    for fig in (plot_topology(train).figure, plot_modes(train)):
-        try:
-            assert readable(fig) == {}, fig.get_suptitle() or "topology"
-        finally:
-            plt.close(fig)
+    fig = plot_topology(gt.load(EXAMPLES / name)).figure
+    try:
+        assert readable(fig) == {}
+    finally:
+        plt.close(fig)
+
+
+#: Mode drawings of these in the quick run (each is a grid of every mode); all, slow
+QUICK_MODES = ("model_c.toml", "planetary_3.toml", "spur_pair_varying.toml")
+
+
+@pytest.mark.parametrize(
+    "name",
+    [pytest.param(n, marks=[] if n in QUICK_MODES else [pytest.mark.slow]) for n in PLANAR],
+)
+def test_every_example_mode_drawing_is_readable(name):
+    from geartrain.views.drawing import plot_modes
+
+    fig = plot_modes(gt.load(EXAMPLES / name))
+    try:
+        assert readable(fig) == {}
+    finally:
+        plt.close(fig)
 
 
 def _spectra_cases():
@@ -347,7 +371,7 @@ def test_a_long_title_wraps_in_a_narrow_figure():
         plt.close(ax.figure)
 
 
-GALLERY = [("plot_two_stage_speed.py", False), ("plot_wind_turbine_campbell.py", True)]
+GALLERY = [("plot_two_stage_speed.py", True), ("plot_wind_turbine_campbell.py", True)]
 
 
 @pytest.mark.parametrize(
@@ -368,3 +392,81 @@ def test_gallery_figures_are_readable(script, monkeypatch, capsys):
             assert readable(plt.figure(n)) == {}, (script, n)
     finally:
         plt.close("all")
+
+
+# ------------------------------------------------------------------ 3-D drawings
+def _end_and_side(fig):
+    end, side = fig.axes[0], fig.axes[1]
+    return end, side
+
+
+def test_a_planar_train_built_in_3d_draws_the_planar_end_view():
+    from test_three_d import three_d_held
+
+    from geartrain.views.drawing import plot_topology
+
+    for name in ("two_stage_design.toml", "planetary_3.toml"):
+        planar = gt.load(EXAMPLES / name)
+        held = three_d_held(planar)
+        assert held.dimension == "3d"
+        a, b = plot_topology(planar), plot_topology(held)
+        try:
+            assert len(b.figure.axes) == 2  # the end view and the side view
+            (la, pa, ta), (lb, pb, tb) = drawn(a), drawn(b)
+            assert len(la) == len(lb) and len(pa) == len(pb)
+            for x, y in zip(la + pa, lb + pb):
+                np.testing.assert_allclose(x, y, rtol=1e-12, atol=1e-12)
+            assert [(s, tuple(x)) for s, x in ta] == [(s, tuple(x)) for s, x in tb]
+            assert readable(b.figure) == {}
+        finally:
+            plt.close(a.figure)
+            plt.close(b.figure)
+
+
+def test_the_side_view_puts_the_beam_nodes_at_their_stations():
+    from geartrain.model.beam_shafts import parsed
+    from geartrain.views.drawing import plot_modes, plot_topology
+
+    train = gt.load(EXAMPLES / "friswell_rotor.toml")
+    beam = parsed(train)["s"]
+    # Friswell's shaft: seven nodes 0.25 m apart, disks at one and two thirds
+    np.testing.assert_allclose(beam.z, np.linspace(0.0, 1.5, 7), rtol=0, atol=1e-15)
+    ax = plot_topology(train)
+    try:
+        end, side = _end_and_side(ax.figure)
+        line = next(ln for ln in side.lines if ln.get_label() == "beam s")
+        np.testing.assert_array_equal(line.get_xdata(), beam.z)
+        np.testing.assert_array_equal(line.get_ydata(), 0.0)  # its axis in the end view
+        # the disks: bars across the shaft at their nodes' stations, as tall as a
+        # uniform disk of their mass and polar inertia (d = sqrt(8 I_p / m))
+        bars = [ln for ln in side.lines if len(ln.get_xdata()) == 2 and ln.get_linewidth() == 3]
+        for disk, z in (("d1", 0.5), ("d2", 1.0)):
+            d = train.body(disk)
+            r = (2 * d["inertia"] / d["mass"]) ** 0.5
+            assert any(np.allclose(b.get_xdata(), z) and np.allclose(b.get_ydata(), [-r, r])
+                       for b in bars), disk  # fmt: skip
+        # two supports (the bearings b0, b6) under the shaft's ends
+        feet = [ln for ln in side.lines if str(ln.get_color()) == "tab:green" and
+                len(ln.get_xdata()) == 2]  # fmt: skip
+        assert sorted(float(np.mean(f.get_xdata())) for f in feet) == [0.0, 1.5]
+        assert readable(ax.figure) == {}
+    finally:
+        plt.close(ax.figure)
+    # a mode drawing: the deflected beam line through the nodes moved by the mode's y
+    modes = train.modes()
+    ys = [modes.dofs.index(f"{n}.y") for n in beam.nodes]
+    r = int(np.argmax(np.max(np.abs(modes.shapes[ys, :]), axis=0)))  # a bending mode in y
+    fig = plot_modes(train, modes=modes)
+    try:
+        side = fig.axes[2 * r + 1]
+        phi = dict(zip(modes.dofs, modes.shapes[:, r]))
+        red = [ln for ln in side.lines if ln.get_color() == "tab:red" and len(ln.get_xdata()) == 7]
+        assert len(red) == 1
+        dy = red[0].get_ydata()
+        y = np.array([phi.get(f"{n}.y", 0.0) for n in beam.nodes])
+        # the drawn deflection is the mode's y, scaled by one factor
+        k = dy[np.argmax(np.abs(y))] / y[np.argmax(np.abs(y))]
+        np.testing.assert_allclose(dy, k * y, rtol=1e-9, atol=1e-12)
+        assert readable(fig) == {}
+    finally:
+        plt.close(fig)
