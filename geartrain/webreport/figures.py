@@ -98,9 +98,50 @@ def _join(pieces):
     return xs, ys
 
 
-def _equal_axes(fig, length: str):
-    fig.update_xaxes(title_text=f"x ({length})", zeroline=False)
-    fig.update_yaxes(title_text=f"y ({length})", scaleanchor="x", scaleratio=1, zeroline=False)
+def frame(fig, title: str, height: int, x: str, y: str, *, xaxis=None, yaxis=None, **layout):
+    """Lay ``fig`` out as every report figure is: its title and height, each axis
+    titled with its unit, and whatever else its layout needs (a legend's place, a menu).
+
+    Parameters
+    ----------
+    fig : plotly.graph_objects.Figure
+    title : str
+    height : int
+        Pixels.
+    x, y : str
+        The axis titles, each with its unit (``"speed of motor (rpm)"``).
+    xaxis, yaxis : dict, optional
+        More properties of each axis (``type="log"``, ``range``).
+    **layout
+        More layout properties.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+    """
+    fig.update_layout(title=title, height=height, **layout)
+    fig.update_xaxes(title_text=x, **(xaxis or {}))
+    fig.update_yaxes(title_text=y, **(yaxis or {}))
+    return fig
+
+
+def hover_lines(*lines: str) -> str:
+    """A hover template of ``lines`` (plotly's ``%{x}`` ... fields), one under the other,
+    without the trace's name box."""
+    return "<br>".join(lines) + "<extra></extra>"
+
+
+def _curve(go, x, y, name: str, style: dict, template: str):
+    """One overlaid curve (:func:`curve_style`), hovering its ``template``."""
+    return go.Scatter(x=x, y=y, name=name, line=style["line"], mode=style["mode"],
+                      marker=style["marker"], hovertemplate=template)  # fmt: skip
+
+
+def _equal_axes(fig, title: str, length: str, height: int, **layout):
+    """:func:`frame` of a drawing: x and y in ``length``, to one scale."""
+    plane = {"zeroline": False}
+    frame(fig, title, height, f"x ({length})", f"y ({length})", xaxis=plane,
+          yaxis={"scaleanchor": "x", "scaleratio": 1, **plane}, **layout)  # fmt: skip
 
 
 def topology(train):
@@ -185,7 +226,7 @@ def topology(train):
                 marker={"size": 7, "color": colour, "symbol": "diamond"},
                 showlegend=False,
                 name=family,
-                hovertemplate="%{text}<extra></extra>",
+                hovertemplate=hover_lines("%{text}"),
                 text=[f"{h[0]} ({h[1]})" for h in hover[family]],
             )
         )
@@ -204,10 +245,10 @@ def topology(train):
             text=names,
             marker={"size": 5, "color": "black"},
             customdata=[[train.body(n)["kind"], radius[n]] for n in names],
-            hovertemplate=(
-                f"%{{text}} (%{{customdata[0]}})<br>x %{{x:.4g}} {length}, "
-                f"y %{{y:.4g}} {length}<br>drawn radius %{{customdata[1]:.4g}} "
-                f"{length}<extra></extra>"
+            hovertemplate=hover_lines(
+                "%{text} (%{customdata[0]})",
+                f"x %{{x:.4g}} {length}, y %{{y:.4g}} {length}",
+                f"drawn radius %{{customdata[1]:.4g}} {length}",
             ),
         )
     )
@@ -223,12 +264,8 @@ def topology(train):
             hoverinfo="skip",
         )
     )
-    fig.update_layout(
-        title=f"{train.name}: topology, drawn in {length}",
-        height=460,
-        legend={"orientation": "h", "y": -0.15},
-    )
-    _equal_axes(fig, length)
+    _equal_axes(fig, f"{train.name}: topology, drawn in {length}", length, 460,
+                legend={"orientation": "h", "y": -0.15})  # fmt: skip
     return fig
 
 
@@ -310,7 +347,7 @@ def mode_shapes(train, modes, labels):
                 visible=visible,
                 text=text,
                 marker={"color": "#d62728", "size": 6},
-                hovertemplate="%{text}<extra></extra>",
+                hovertemplate=hover_lines("%{text}"),
             )
         )
         show = [True] + [False] * (2 * len(flexible))
@@ -326,8 +363,11 @@ def mode_shapes(train, modes, labels):
         )
     first = flexible[0] if flexible else 0
     f0 = modes.frequencies_hz[first]
-    fig.update_layout(
-        title=f"{train.name}: mode {first + 1}, {f0:.1f} Hz: {labels[first].text}",
+    _equal_axes(
+        fig,
+        f"{train.name}: mode {first + 1}, {f0:.1f} Hz: {labels[first].text}",
+        length,
+        480,
         updatemenus=[
             {
                 "buttons": buttons,
@@ -338,10 +378,8 @@ def mode_shapes(train, modes, labels):
                 "yanchor": "top",
             }
         ],
-        height=480,
         legend={"orientation": "h", "y": -0.15},
     )
-    _equal_axes(fig, length)
     return fig
 
 
@@ -377,9 +415,8 @@ def campbell(result):
                     name="natural frequencies",
                     legendgroup="modes",
                     showlegend=first,
-                    hovertemplate=(
-                        f"mode {r + 1}: {result.labels[r]}<br>%{{x:.5g}} rpm, "
-                        "%{y:.5g} Hz<extra></extra>"
+                    hovertemplate=hover_lines(
+                        f"mode {r + 1}: {result.labels[r]}", "%{x:.5g} rpm, %{y:.5g} Hz"
                     ),
                 )
             )
@@ -398,7 +435,7 @@ def campbell(result):
                 name=ln.name,
                 opacity=opacity,
                 line={"color": colour, "dash": dash, "width": width},
-                hovertemplate=f"{ln.name}<br>%{{x:.5g}} rpm, %{{y:.5g}} Hz<extra></extra>",
+                hovertemplate=hover_lines(ln.name, "%{x:.5g} rpm, %{y:.5g} Hz"),
             )
         )
     if result.crossings:
@@ -420,7 +457,7 @@ def campbell(result):
                     "strain energy in the line"
                     for c in cs
                 ],
-                hovertemplate="%{text}<extra></extra>",
+                hovertemplate=hover_lines("%{text}"),
             )
         )
         for share in (1.0, 0.5, 0.1):  # the size key: markers off the plotted range
@@ -439,10 +476,9 @@ def campbell(result):
                 )
             )
     note = " (carrier frame, at speed)" if result.gyroscopic else " (modes at rest)"
-    fig.update_layout(title=f"{result.train}: interference diagram{note}", height=560)
-    fig.update_xaxes(title_text=f"speed of {result.input} (rpm)", range=[n[0], n[-1]])
-    fig.update_yaxes(title_text="frequency (Hz)", range=[0, fmax])
-    return fig
+    return frame(fig, f"{result.train}: interference diagram{note}", 560,
+                 f"speed of {result.input} (rpm)", "frequency (Hz)",
+                 xaxis={"range": [n[0], n[-1]]}, yaxis={"range": [0, fmax]})  # fmt: skip
 
 
 def spectra(title, curves, ylabel, peaks=()):
@@ -464,18 +500,8 @@ def spectra(title, curves, ylabel, peaks=()):
     go = _go()
     fig = go.Figure()
     for i, (name, (f, y)) in enumerate(curves.items()):
-        style = curve_style(i, len(f))
-        fig.add_trace(
-            go.Scatter(
-                x=f,
-                y=y,
-                name=name,
-                line=style["line"],
-                mode=style["mode"],
-                marker=style["marker"],
-                hovertemplate=(f"{name}<br>%{{x:.5g}} Hz: %{{y:.4g}}<extra></extra>"),
-            )
-        )
+        template = hover_lines(name, "%{x:.5g} Hz: %{y:.4g}")
+        fig.add_trace(_curve(go, f, y, name, curve_style(i, len(f)), template))
     peaks = list(peaks)
     if peaks:
         fig.add_trace(
@@ -486,13 +512,11 @@ def spectra(title, curves, ylabel, peaks=()):
                 name="peaks",
                 marker={"symbol": "x", "size": 9, "color": "black"},
                 text=[p[0] for p in peaks],
-                hovertemplate="peak of %{text}<br>%{x:.5g} Hz: %{y:.4g}<extra></extra>",
+                hovertemplate=hover_lines("peak of %{text}", "%{x:.5g} Hz: %{y:.4g}"),
             )
         )
-    fig.update_layout(title=title, height=480)
-    fig.update_xaxes(type="log", title_text="frequency (Hz)")
-    fig.update_yaxes(type="log", title_text=ylabel, exponentformat="power")
-    return fig
+    return frame(fig, title, 480, "frequency (Hz)", ylabel, xaxis={"type": "log"},
+                 yaxis={"type": "log", "exponentformat": "power"})  # fmt: skip
 
 
 def runup_orders(result, component: str, table: dict, unit: str):
@@ -524,23 +548,11 @@ def runup_orders(result, component: str, table: dict, unit: str):
         if order == "total":
             style["line"] = {"color": "black", "width": 2.5, "dash": "solid"}
             style["marker"]["color"] = "black"
-        fig.add_trace(
-            go.Scatter(
-                x=n,
-                y=np.asarray(y),
-                name=name,
-                mode=style["mode"],
-                line=style["line"],
-                marker=style["marker"],
-                hovertemplate=(f"{name}<br>%{{x:.5g}} rpm: %{{y:.4g}} {unit}<extra></extra>"),
-            )
-        )
-    fig.update_layout(title=f"{result.train}: {component}, dynamic force per order", height=420)
-    fig.update_xaxes(title_text=f"speed of {result.input} (rpm)")
-    fig.update_yaxes(
-        type="log", title_text=f"dynamic force amplitude ({unit})", exponentformat="power"
-    )
-    return fig
+        template = hover_lines(name, f"%{{x:.5g}} rpm: %{{y:.4g}} {unit}")
+        fig.add_trace(_curve(go, n, np.asarray(y), name, style, template))
+    return frame(fig, f"{result.train}: {component}, dynamic force per order", 420,
+                 f"speed of {result.input} (rpm)", f"dynamic force amplitude ({unit})",
+                 yaxis={"type": "log", "exponentformat": "power"})  # fmt: skip
 
 
 def runup_map(result, unit: str):
@@ -584,20 +596,15 @@ def runup_map(result, unit: str):
                     "size": 6,
                     "colorbar": {"title": {"text": f"log10 mesh force ({unit})"}},
                 },
-                hovertemplate=(
-                    "%{text}<br>%{x:.5g} rpm, %{y:.5g} Hz<br>total mesh force "
-                    f"%{{customdata:.4g}} {unit}<extra></extra>"
-                ),
+                hovertemplate=hover_lines(
+                    "%{text}", "%{x:.5g} rpm, %{y:.5g} Hz",
+                    f"total mesh force %{{customdata:.4g}} {unit}",
+                ),  # fmt: skip
             )
         )
-    fig.update_layout(
-        title=f"{result.train}: run-up map (colour: total dynamic mesh force)",
-        height=460,
-        showlegend=True,
-    )
-    fig.update_xaxes(title_text=f"speed of {result.input} (rpm)")
-    fig.update_yaxes(title_text="excitation frequency (Hz)")
-    return fig
+    return frame(fig, f"{result.train}: run-up map (colour: total dynamic mesh force)", 460,
+                 f"speed of {result.input} (rpm)", "excitation frequency (Hz)",
+                 showlegend=True)  # fmt: skip
 
 
 def stability(result):
@@ -622,7 +629,7 @@ def stability(result):
             mode="lines",
             name="largest |mu|",
             line={"color": "black"},
-            hovertemplate="%{x:.5g} rpm: |mu| = %{y:.5g}<extra></extra>",
+            hovertemplate=hover_lines("%{x:.5g} rpm: |mu| = %{y:.5g}"),
         )
     )
     fig.add_trace(
@@ -649,13 +656,11 @@ def stability(result):
                 legendgroup="unstable",
                 showlegend=i == 0,
                 text=r.text(),
-                hovertemplate=(
-                    f"unstable: {r.text()}<br>{r.rpm_from:.5g}-{r.rpm_to:.5g} rpm<extra></extra>"
+                hovertemplate=hover_lines(
+                    f"unstable: {r.text()}", f"{r.rpm_from:.5g}-{r.rpm_to:.5g} rpm"
                 ),
             )
         )
     damp = "element damping" if result.damping is None else f"zeta = {result.damping:g}"
-    fig.update_layout(title=f"{result.train}: parametric stability ({damp})", height=420)
-    fig.update_xaxes(title_text=f"speed of {result.input} (rpm)")
-    fig.update_yaxes(title_text="largest Floquet multiplier |mu| (1)")
-    return fig
+    return frame(fig, f"{result.train}: parametric stability ({damp})", 420,
+                 f"speed of {result.input} (rpm)", "largest Floquet multiplier |mu| (1)")
