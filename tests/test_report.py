@@ -21,6 +21,8 @@ REPORTS = (
     ("two_stage_design", lambda: gt.load(EXAMPLES / "two_stage_design.toml"), "motor"),
 )
 MB = 1e6
+#: A 3-D train's report (issue 26 on issue 27's trains): Friswell's rotor driven at s.n0
+REPORTS_3D = (("friswell_rotor", lambda: gt.load(EXAMPLES / "friswell_rotor.toml"), "s.n0"),)
 
 
 def sections(text: str) -> list[str]:
@@ -33,7 +35,21 @@ def written(tmp_path_factory):
     out = {}
     for name, make, body in REPORTS:
         out[name] = gt.report(make(), folder / f"{name}.html", input=body)
+    for name, make, body in REPORTS_3D:
+        out[name] = gt.report(make(), folder / f"{name}.html", input=body,
+                              rpm=gt.Sweep(0, 6000, 41))  # fmt: skip
     return out
+
+
+def test_a_3d_train_reports_what_applies_and_says_why_the_rest_is_left_out(written):
+    text = written["friswell_rotor"].read_text(encoding="utf-8")
+    assert written["friswell_rotor"].stat().st_size < 10 * MB
+    assert sections(text) == ["model", "modes", "frf", "warnings"]
+    left = text[text.index("Sections left out") :]
+    # the speed analyses refuse a 3-D train: each named with the refusal's reason
+    for name in ("Campbell", "run-up"):
+        row = re.search(rf"<td>{name}</td>\s*<td>([^<]*)</td>", left)
+        assert row is not None and "3-D" in row.group(1), (name, left[:600])
 
 
 def test_each_report_is_one_offline_page_under_10_mb(written):
@@ -151,7 +167,7 @@ def _browser():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", [r[0] for r in REPORTS])
+@pytest.mark.parametrize("name", [r[0] for r in REPORTS + REPORTS_3D])
 def test_the_report_renders_in_headless_chromium(name, written, tmp_path):
     b = _browser()
     if b.chromium() is None:

@@ -13,6 +13,7 @@ from geartrain.model.sizes import radii
 from geartrain.quantities.units import unit_of
 from geartrain.quantities.values import from_si
 from geartrain.views.drawing import layout, positions
+from geartrain.views.side_view import drawing_radii, is_3d
 
 #: Dash patterns of the Campbell lines, by mesh order (1x, 2x, 3x ...), so that every
 #: order of one mesh shares its colour and differs in its dash.
@@ -78,6 +79,11 @@ def curve_style(i: int, n_points: int) -> dict:
         },
         "mode": "lines+markers",
     }
+
+
+def _radii(train) -> dict:
+    """Drawing radii, as the static drawings' (a 3-D train's beam nodes and disks sized)."""
+    return drawing_radii(train, radii(train)) if is_3d(train) else radii(train)
 
 
 def _circle(cx, cy, r, square: bool, n: int = 48):
@@ -159,7 +165,7 @@ def topology(train):
     """
     go = _go()
     length = unit_of("length", train.units)
-    pos, radius = layout(train), radii(train)
+    pos, radius = layout(train), _radii(train)
     placed = positions(train)
     fig = go.Figure()
     for shape, name in (("circle", "gears (base circles)"), ("square", "inertias")):
@@ -286,7 +292,7 @@ def mode_shapes(train, modes, labels):
     """
     go = _go()
     length = unit_of("length", train.units)
-    pos, radius = layout(train), radii(train)
+    pos, radius = layout(train), _radii(train)
     big = max(radius.values())
     names = list(train.bodies)
     square = {n: KINDS[train.body(n)["kind"]].draw_shape == "square" for n in names}
