@@ -19,6 +19,7 @@ import numpy as np
 from geartrain.components import GROUND, KINDS
 from geartrain.model.beam_shafts import parsed
 from geartrain.numeric.dimension import dimension_of
+from geartrain.quantities.units import unit_of
 
 #: Kinds whose two ends share one axis in a 3-D train: the end view puts them on one
 #: centre, and the side view shows them along it.
@@ -167,6 +168,4 @@ def draw_side(train, ax, pos, radius, *, shape=None, scale: float = 0.0, big: fl
 
 
 def _length_unit(train) -> str:
-    from geartrain.quantities.units import unit_of
-
     return unit_of("length", train.units)
