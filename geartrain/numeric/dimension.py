@@ -5,7 +5,7 @@ and its outputs recovered by the same code as a planar one: those stages read th
 kinds' 3-D forms through the element groups, and so does the kinematics. Modes at speed
 take its spinning rotors' gyroscopic terms (:mod:`geartrain.numeric.spin`). Stages that
 still assume the planar coordinates (Campbell, run-up, stability, the
-periodic state, simulation, studies, the symbolic model and drawings) call
+periodic state, simulation, studies and the symbolic model) call
 :func:`planar_only` first, so that a 3-D train gets a clear error there, never numbers
 computed on the wrong coordinates.
 """
@@ -23,6 +23,7 @@ THREE_D_STAGES = (
     "speeds",
     "train files",
     "modes at speed",
+    "drawings",
 )
 
 
