@@ -44,12 +44,13 @@ def written(tmp_path_factory):
 def test_a_3d_train_reports_what_applies_and_says_why_the_rest_is_left_out(written):
     text = written["friswell_rotor"].read_text(encoding="utf-8")
     assert written["friswell_rotor"].stat().st_size < 10 * MB
-    assert sections(text) == ["model", "modes", "frf", "warnings"]
+    # the Campbell diagram takes a 3-D train (camp3d); the run-up has nothing to excite
+    # (no teeth, no shaft-order source) and nothing varies for a stability map
+    assert sections(text) == ["model", "modes", "campbell", "frf", "warnings"]
     left = text[text.index("Sections left out") :]
-    # the speed analyses refuse a 3-D train: each named with the refusal's reason
-    for name in ("Campbell", "run-up"):
+    for name, why in (("run-up", "nothing to excite"), ("stability", "no element has")):
         row = re.search(rf"<td>{name}</td>\s*<td>([^<]*)</td>", left)
-        assert row is not None and "3-D" in row.group(1), (name, left[:600])
+        assert row is not None and why in row.group(1), (name, left[:600])
 
 
 def test_each_report_is_one_offline_page_under_10_mb(written):
