@@ -24,7 +24,10 @@ measured from the nominal rotation at constant speed::
   mirrored; the run starts from the static equilibrium with the dead zones, and
   *contact loss* is the time the teeth spend apart, on neither flank. ``d_e`` is the row
   of the mesh's deflection output (its ``dte``) and ``k_e`` follows from its stiffness
-  matrix ``K_e = k_e d_e d_e^T``.
+  matrix ``K_e = k_e d_e d_e^T`` (a 3-D mesh with a face width: plus its contact's
+  tilting term ``R``, ``R d_e = 0``, which acts while either flank touches).
+* A 3-D train's spinning rotors with free tilts add ``Omega G`` to the damping at each
+  speed (:func:`geartrain.numeric.spin.spinning_gyroscopic`).
 * Damping is linear (Kahraman and Singh 1991 keep the viscous mesh damping while the
   teeth are apart): ``damping`` is a modal ratio of the *mean* system
   (``C = M Phi diag(2 zeta omega) Phi^T M``, rigid-body modes undamped), a Rayleigh
@@ -66,6 +69,7 @@ whole number of mesh periods left, as one-sided amplitudes (the mean at 0 Hz).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import numbers
 from collections.abc import Mapping
@@ -78,16 +82,16 @@ from geartrain.analysis.damping import SPEED_DAMPING, damping_matrix, resolve
 from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.floquet import warn_if_unstable
 from geartrain.analysis.harmonic import _requested_kinds, _select
-from geartrain.analysis.orders import refuse_series
+from geartrain.analysis.orders import input_series, refuse_hunting, series_orders
 from geartrain.analysis.results import Result, table
 from geartrain.components import input_role
 from geartrain.components import kind as kind_of
 from geartrain.errors import ParameterError, ResourceError, TopologyError, warn
 from geartrain.numeric import stepping
-from geartrain.numeric.assembly import frozen
-from geartrain.numeric.dimension import planar_only
+from geartrain.numeric.assembly import element_groups, frozen
 from geartrain.numeric.kinematics import speeds
 from geartrain.numeric.parametric import VARIATION, parametric
+from geartrain.numeric.spin import spinning_gyroscopic
 from geartrain.quantities import values as quantities
 from geartrain.quantities.memory import require
 from geartrain.quantities.progress import stage
@@ -234,6 +238,7 @@ class _Model:
             el.name for el in train.elements() if VARIATION in kind_of(el.kind).table_names
         ]
         self.backlash = _check_backlash(train, backlash, candidates)
+        own = excitation is None  # the train's own STE: every order of its series
         if excitation is None:
             excitation = Excitation()
         if not isinstance(excitation, Excitation):
@@ -248,7 +253,15 @@ class _Model:
         self.damping = resolve(damping)
         kinds = _requested_kinds(outputs)
         P = parametric(train, None, split=set(self.backlash))
-        refuse_series(train, P.channels.inputs, "simulate")
+        # the meshes' STE series (ste_orders, typed or from the teeth): order h's term
+        # is the input's amplitude at harmonic h, as gt.frf and gt.periodic read it
+        self.series = input_series(train, P.channels.inputs)
+        refuse_hunting(train, P.channels.inputs, "simulate")
+        if not isinstance(excitation.harmonic, numbers.Integral):
+            raise ParameterError(
+                f"{_where(train)}: excitation.harmonic = {excitation.harmonic} is a hunting "
+                "order, which needs the hunting cycle as the base period: not carried yet"
+            )
         self.P = P
         ch = P.channels
         T = P.T
@@ -279,6 +292,8 @@ class _Model:
                 self.u_static[j] = self.load[c]
         self.excitation = excitation
         self.harmonics = (int(excitation.harmonic),)
+        if own and self.series:
+            self.harmonics = series_orders(self.series)
         self.components = [c for _, c, _ in ch.inputs]
 
         self.elements: list[_Element] = []
@@ -319,14 +334,35 @@ class _Model:
         dd = float(d @ d) if d is not None else 0.0
         k = float(d @ el.K @ d) / dd**2 if dd > 0 else 0.0
         off = np.abs(el.K - k * np.outer(d, d)).max() if d is not None else np.inf
+        if d is not None and off > 1e-9 * np.abs(el.K).max():
+            k, off = self._rank_one_and_rest(el, kind, ch.outputs[rows[0]])
         if k <= 0 or off > 1e-9 * np.abs(el.K).max():
             raise ParameterError(
                 f"simulate: {kind.name} {el.name!r}: backlash needs one deflection along "
-                "one line of action (a stiffness matrix k d d^T)"
+                "one line of action (a stiffness matrix k d d^T, and in 3-D a part that "
+                "strains no deflection along it, the contact's tilting)"
             )
         el.d, el.k = d, k
         el.w = el.GV.T @ d / (k * dd)
         el.row_scale = {int(r): float(self.P.channels.Cq[r] @ T @ d) / dd for r in el.forces}
+
+    def _rank_one_and_rest(self, el: _Element, kind, output) -> tuple[float, float]:
+        """``(k, 0.0)`` when the mesh's stiffness, on its own coordinates, is
+        ``k c c^T + R`` with ``c`` its deflection row and ``R c = 0``: a 3-D mesh with
+        a face width, whose contact's tilting term (``docs/three_d.md``) strains no
+        deflection along the tooth normal. The dead zone acts on ``c``; ``R`` goes
+        with the contact (on either flank; off while the teeth are apart), as the
+        stepping does with the whole matrix. ``(0.0, inf)`` when it is not so split."""
+        grp = element_groups(self.train)[kind.name]
+        i = grp.names.index(el.name)
+        j = list(grp.numeric.outputs).index(output[::2])  # (kind, part)
+        K, c = grp.matrix("K")[i], grp.outputs("Cq")[i, j]
+        cc = float(c @ c)
+        k = float(c @ K @ c) / cc**2
+        rest = K - k * np.outer(c, c)
+        if np.abs(rest @ c).max() > 1e-12 * np.abs(K).max() * np.abs(c).max():
+            return 0.0, np.inf
+        return k, 0.0
 
     def _balance(self, reaction, bodies: list[str]) -> dict[str, float]:
         """Supply the reaction torque that balances the load on the train's one
@@ -436,8 +472,11 @@ class _Model:
         ch = self.P.channels
         out = []
         for h in self.harmonics:
-            U = self.excitation.amplitudes(
-                ch.inputs, ch.defaults, np.array([h * f_ref]), ch.phases
+            exc = self.excitation
+            if exc.harmonic != h:
+                exc = dataclasses.replace(exc, harmonic=h)
+            U = exc.amplitudes(
+                ch.inputs, ch.defaults, np.array([h * f_ref]), ch.phases, self.series
             )[0]
             out.append((h, U))
         return out
@@ -945,7 +984,10 @@ def simulate(
     excitation : Excitation, optional
         The harmonic inputs (default each mesh's own STE and friction), at its
         ``harmonic`` of each mesh's frequency; a function of frequency is read at that
-        harmonic of the highest mesh frequency. No harmonic torque.
+        harmonic of the highest mesh frequency. No harmonic torque. A mesh with an
+        STE series (``ste_orders``, typed or from ``ste = { model = "contact" }``) has
+        its term ``h`` at harmonic ``h``; by default then every order of the longest
+        series acts.
     damping : float or damping model
         As for :func:`geartrain.frf`; a bare number is a modal ratio of the mean system.
         Default :data:`~geartrain.analysis.damping.SPEED_DAMPING` (0.02).
@@ -1008,7 +1050,6 @@ def simulate(
     >>> s.mesh_force("p-g").shape == s.t.shape
     True
     """
-    planar_only(train, "time simulation")
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     model, duration, transient = _prepare(
@@ -1027,8 +1068,10 @@ def simulate(
     rpm = check_rpm(_where(train), rpm, single=True, minimum=0.0, strict=True)
     initial = _check_initial(train, initial, model.n)
 
-    # with full tooth contact: a backlash bounds the growth by losing it
-    warn_if_unstable(train, model.P, input, rpm, damping, "simulate")
+    # with full tooth contact: a backlash bounds the growth by losing it (the check
+    # has no gyroscopic terms: none where the rotors carry them)
+    if model.G_spin is None:
+        warn_if_unstable(train, model.P, input, rpm, damping, "simulate")
     if rtol is None:
         rtol = DEFAULT_RTOL if steps_per_period is None else None
     elif steps_per_period is not None:
@@ -1061,6 +1104,9 @@ def _prepare(train, duration, transient, method, *, input, **kw):
         )
     model = _Model(train, **kw)
     model.input = input
+    # a 3-D train's spinning rotors: Omega G joins the damping at each speed (_run)
+    model.C_rest = model.C
+    model.G_spin, _ = spinning_gyroscopic(train, input, model.P.T)
     return model, duration, transient
 
 
@@ -1070,6 +1116,8 @@ def _run(
     """One fixed-step run (``steps_per_period`` given), or the runs that reach ``rtol``
     (:func:`_converge`)."""
     hz, f_ref = model.frequencies(rpm)
+    if model.G_spin is not None:  # the rotors' gyroscopic terms at this speed
+        model.C = model.C_rest + (2 * math.pi * rpm / 60.0) * model.G_spin
     N = model.steps(f_ref, steps_per_period, allow_coarse)
     n_steps = _check_steps(model, duration * f_ref * N)
     if steps_per_period is None and N > DEFAULT_STEPS and n_steps > MAX_AUTO_STEPS:
@@ -2223,7 +2271,6 @@ def simulate_sweep(
     -------
     SweepResult
     """
-    planar_only(train, "the simulated sweep")
     speeds = check_rpm(_where(train), rpm, minimum=0.0, strict=True)  # before it is read
 
     train = frozen(train)  # read once: a prepared system or a snapshot

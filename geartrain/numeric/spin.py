@@ -27,6 +27,7 @@ from geartrain.components import Kind, Symbols
 from geartrain.errors import DimensionError, KindError, ParameterError
 from geartrain.model.sets import find_sets
 from geartrain.numeric import codecache
+from geartrain.numeric.assembly import assemble
 from geartrain.numeric.codecache import python_source
 from geartrain.numeric.dimension import dimension_of
 from geartrain.numeric.gyroscopic import TURNING, CarrierFrame, carrier_frame
@@ -202,3 +203,87 @@ def speed_frame(train: GearTrain, system: System, input: str, *, check: bool = T
     if dimension_of(train) == "3d":
         return spin_frame(train, system, input, check=check)
     return carrier_frame(train, system, input, check=check)
+
+
+# -- time-varying analyses of a 3-D train (stability, periodic state, simulation) --
+
+
+def spinning_gyroscopic(train: GearTrain, input: str, T=None):
+    """The gyroscopic matrix of 3-D ``train``'s spinning rotors per unit input speed, in
+    the coordinates ``q = T q_r`` of a time-varying analysis, or None where it has none.
+
+    The terms are :func:`spin_frame`'s, those of every analysis at speed (each kind's
+    :attr:`~geartrain.components.Kind.spin` times its speed ratio); a rotor that
+    does not turn, or whose tilts are held (``fixed``, the planar limit), adds none.
+    Turning carriers are not a frame here: these analyses are in the fixed frame, the
+    planar model's.
+
+    Parameters
+    ----------
+    train : GearTrain
+        Frozen (the analysis's snapshot).
+    input : str
+        The body whose speed is given.
+    T : ndarray, shape (N, n), optional
+        The reduced coordinates (default: the physical DOFs).
+
+    Returns
+    -------
+    G : ndarray (n, n) or None
+        ``Omega G`` is the gyroscopic term at input speed ``Omega`` (rad/s); None when
+        it vanishes (a planar train, held tilts, nothing spinning).
+    spinning : list of str
+        The spinning bodies whose tilts are both free.
+    """
+    if dimension_of(train) != "3d":
+        return None, []
+    system = assemble(train)
+    # the terms every analysis at speed takes (turning carriers: not a frame here)
+    frame = spin_frame(train, system, input, check=False)
+    G = frame.G
+    scale = float(np.abs(G).max(initial=0.0))
+    if T is not None:
+        G = T.T @ G @ T
+    if scale == 0.0 or float(np.abs(G).max(initial=0.0)) <= 1e-12 * scale:
+        return None, []  # (every spinning rotor's tilt held, or tied to one that is)
+    dofs = set(system.dofs)
+    owners = [b for b in frame.spinning if {f"{b}.theta_x", f"{b}.theta_y"} <= dofs]
+    return G, owners
+
+
+def refuse_spinning_tilts(train: GearTrain, input: str, T, stage: str) -> None:
+    """Refuse a 3-D train whose spinning rotors carry gyroscopic terms
+    (:func:`spinning_gyroscopic`) in an analysis that does not model them (stability,
+    the periodic state): never numbers without them.
+
+    Parameters
+    ----------
+    train : GearTrain
+        Frozen (the analysis's snapshot).
+    input : str
+        The body whose speed is given.
+    T : ndarray, shape (N, n)
+        The reduced coordinates the analysis integrates, ``q = T q_r``.
+    stage : str
+        What was asked, for the message (``"the stability analysis"``).
+
+    Returns
+    -------
+    None
+
+    Raises
+    ------
+    DimensionError
+        Naming the spinning rotors with free tilts and the ways out.
+    """
+    G, names = spinning_gyroscopic(train, input, T)
+    if G is None:
+        return
+    shown = ", ".join(repr(x) for x in names[:6]) + (" ..." if len(names) > 6 else "")
+    raise DimensionError(
+        f"train {train.name!r} is 3-D and its rotors {shown} spin with both tilts free: "
+        f"{stage} does not model their gyroscopic terms (Omega J coupling theta_x and "
+        "theta_y) yet; hold their tilts (fixed = [\"theta_x\", \"theta_y\"]), or use "
+        "gt.simulate or modes at speed (gt.modes_at_speed), which have them "
+        "(docs/three_d.md, Stages)"
+    )
