@@ -54,8 +54,8 @@ taken at each step's end. A change of contact inside a step is located (on the
 step's Hermite cubic of each mesh deflection) and the step is split there, so the
 kink of the dead zone costs no order. A fixed step gives whole mesh periods for the
 spectra; by default that step is chosen from ``rtol`` (halving until the estimated
-error is below it, Richardson), ``steps_per_period`` overrides it. The error of a mode of frequency ``f``
-is a period elongation of ``(2 pi f dt)^2 / 12``: a step with fewer than
+error is below it, Richardson), ``steps_per_period`` overrides it. The error of a
+mode of frequency ``f`` is a period elongation of ``(2 pi f dt)^2 / 12``: a step with fewer than
 :data:`MIN_STEPS_PER_MODE` steps per period of the highest mode of the mean system (a
 period error above ~9 %) is refused unless ``allow_coarse=True``.
 
