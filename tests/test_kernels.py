@@ -170,3 +170,49 @@ def test_numba_caches_beside_geartrains_code_not_in_the_package(tmp_path):
     assert out[0] == "1"
     assert list(tmp_path.rglob("*.nbi")), "numba's index should be in the code cache"
     assert set(package.rglob("*.nb[ic]")) == before
+
+
+def sparse_sum_inputs(cases, m, n_out, n_f, seed=0):
+    """Weights of a few modes per output (uncoupled blocks), one case with a zero weight
+    where the others have one, and complex feed-through."""
+    rng = np.random.default_rng(seed)
+    lam = rng.uniform(1e4, 4e9, (cases, m))
+    c = rng.uniform(1.0, 2e3, (cases, m))
+    w = np.linspace(60.0, 2 * np.pi * 20000, n_f)
+    W = rng.standard_normal((cases, m, n_out)) * (rng.random((m, n_out)) < 0.4)
+    W[0, :, :] *= rng.random((m, n_out)) < 0.7  # case 0 drops some pairs the others use
+    reach = np.any(W != 0, axis=0).T
+    start = np.zeros(n_out + 1, np.intp)
+    np.cumsum(reach.sum(axis=1), out=start[1:])
+    modes = np.nonzero(reach)[1].astype(np.intp)
+    d = rng.standard_normal((cases, n_out, 2))
+    return lam, c, w, W, start, modes, d
+
+
+@pytest.mark.parametrize("cases, m, n_out, n_f", [(5, 14, 8, 300), (2, 3, 2, 1), (1, 9, 4, 257)])
+def test_sparse_modal_sum_numpy_equals_numba_bitwise_and_the_dense_sum(cases, m, n_out, n_f):
+    args = sparse_sum_inputs(cases, m, n_out, n_f)
+    lam, c, w, W, start, modes, d = args
+    want = np.full((cases, n_f, 2 * n_out), np.nan)
+    got = want.copy()
+    compiled()[2](*args, want)
+    kernels._sparse_modal_sum_numpy(*args, got)
+    np.testing.assert_array_equal(got, want)
+    # the second method: the complex sum over every mode, zero weights included
+    h = 1.0 / (lam[:, None, :] - (w**2)[None, :, None] + 1j * w[None, :, None] * c[:, None, :])
+    dense = np.einsum("kfr,kro->kfo", h, W) + d.view(complex)[..., 0][:, None, :]
+    scale = np.abs(dense).max()
+    assert np.abs(want.view(complex) - dense).max() <= 1e-14 * scale
+
+
+def test_sparse_modal_sum_of_a_case_does_not_depend_on_its_batch():
+    lam, c, w, W, start, modes, d = sparse_sum_inputs(4, 10, 6, 200)
+    together = np.empty((4, 200, 12))
+    compiled()[2](lam, c, w, W, start, modes, d, together)
+    alone = np.empty((1, 200, 12))
+    own = np.any(W[:1] != 0, axis=0).T  # case 0 alone: only its own pairs listed
+    start0 = np.zeros(7, np.intp)
+    np.cumsum(own.sum(axis=1), out=start0[1:])
+    modes0 = np.nonzero(own)[1].astype(np.intp)
+    compiled()[2](lam[:1], c[:1], w, W[:1], start0, modes0, d[:1], alone)
+    np.testing.assert_array_equal(alone, together[:1])

@@ -127,3 +127,50 @@ def test_study_plot_overlays_every_case(tmp_path):
     ax = r.plot(lambda resp: resp.bearing_force("p1"), ylabel="force (lbf)", title="t")
     assert [t.get_text() for t in ax.get_legend().get_texts()] == ["I", "II"]
     assert len(ax.get_lines()) == 2 and ax.get_xscale() == "log"
+
+
+def test_a_reduced_run_sweeps_its_chunk_in_slices_with_the_same_numbers(monkeypatch):
+    """A reduced run sets up a large chunk once and sweeps it a few cases at a time
+    (study.SWEEP_BYTES): each case gets the bits it gets swept whole, or kept."""
+    import geartrain.analysis.study as study_module
+
+    base = gt.models.model_c()
+    rng = np.random.default_rng(5)
+    cases = {
+        f"v{i}": {("p1", "bearing.kx"): 82e4 * rng.uniform(0.8, 1.2), "zeta": 0.01 + 0.001 * i}
+        for i in range(11)
+    }
+    kept = gt.Study(base, cases).run(GRID, outputs=["bearing_force"], chunk=11)
+    whole = gt.Study(base, cases).run(GRID, outputs=["bearing_force"], reduce=_peak, chunk=11)
+    monkeypatch.setattr(study_module, "SWEEP_BYTES", 3 * 16 * 300 * 8)  # three cases a slice
+    seen = []
+
+    def spy(r):
+        seen.append(len(r.info["cases"]))
+        return _peak(r)
+
+    sliced = gt.Study(base, cases).run(GRID, outputs=["bearing_force"], reduce=spy, chunk=11)
+    assert seen == [3, 3, 3, 2]
+    assert np.array_equal(sliced.reduced, whole.reduced)
+    assert np.array_equal(sliced.reduced, kept.response.bearing_force_sum().max(axis=-1))
+    # and the default chunk of a reduced run holds many slices (the set-up amortised)
+    assert (
+        gt.Study(base, cases).run(GRID, outputs=["bearing_force"], reduce=spy).info["chunks"] == 1
+    )
+
+
+def test_a_slice_of_a_batched_analysis_answers_as_the_batch():
+    from geartrain.analysis.harmonic import HarmonicAnalysis
+    from geartrain.numeric.assembly import assemble, element_groups
+
+    base = gt.models.model_c()
+    kx = np.linspace(7e5, 9e5, 5)
+    groups = element_groups(base, {("element", "p1", "kx"): kx})
+    a = HarmonicAnalysis.from_system(
+        base, assemble(base, groups, validate=False), zeta=np.full(5, 0.02)
+    )
+    u = np.broadcast_to(a.amplitudes(gt.Excitation(), np.array([10.0]))[..., 0, :], (5, 12))
+    whole = a.response(GRID, inputs=u)
+    part = a._cases(slice(1, 4)).response(GRID, inputs=u[1:4])
+    assert part.values.shape[0] == 3
+    assert np.array_equal(part.values, whole.values[1:4])

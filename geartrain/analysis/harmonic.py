@@ -15,6 +15,8 @@ Two paths give the same numbers:
 
 from __future__ import annotations
 
+import copy
+import dataclasses
 from collections.abc import Iterable
 from typing import Any
 
@@ -268,6 +270,50 @@ def _sliced_modal_sum(lam, c, w, fm, CqPhi, feedthrough) -> np.ndarray:
     return Y
 
 
+def _batched_modal_sum(lam, c, w, fm, CqPhi, feedthrough) -> np.ndarray | None:
+    """:func:`_modal_sum` for a batch of variants with real weights ``W = fm CqPhi^T``
+    (real input amplitudes, the usual STE and friction), summed over only the (mode,
+    output) pairs whose weight is non-zero in some case, by
+    :func:`geartrain.numeric.kernels.sparse_modal_sum`; None for complex weights. The
+    modes of uncoupled blocks reach only their own outputs (a gear's OLOA mode its one
+    bearing force; no rigid-body mode an element output), so most pairs drop out: for
+    Model C's bearing forces 44 of the 112, and the real sum needs half the arithmetic
+    of the complex layout. The sum runs in another order than the BLAS product, so the
+    numbers agree with it to rounding (1e-15 of the output's scale), not bitwise; each
+    case's numbers depend on its own weights only, so any chunking gives the same bits.
+    """
+    if np.iscomplexobj(fm) and np.any(fm.imag):
+        return None
+    batch = np.broadcast_shapes(np.shape(fm)[:-1], CqPhi.shape[:-2])
+    m, o = CqPhi.shape[-1], CqPhi.shape[-2]
+    cases = int(np.prod(batch, dtype=np.int64))
+    W = np.ascontiguousarray(
+        np.broadcast_to(np.real(fm)[..., :, None] * np.swapaxes(CqPhi, -1, -2), batch + (m, o)),
+        dtype=float,
+    ).reshape(cases, m, o)
+    reach = np.any(W != 0.0, axis=0).T  # (outputs, modes) that some case joins
+    start = np.zeros(o + 1, dtype=np.intp)
+    np.cumsum(reach.sum(axis=1), out=start[1:])
+    modes = np.nonzero(reach)[1].astype(np.intp)
+    d = np.empty((cases, o), dtype=complex)
+    d[...] = np.broadcast_to(feedthrough, batch + (o,)).reshape(cases, o)
+    flat = lambda x: np.ascontiguousarray(  # noqa: E731
+        np.broadcast_to(x, batch + (m,)), dtype=float
+    ).reshape(cases, m)
+    out = np.empty(batch + (len(w), o), dtype=complex)
+    kernels.sparse_modal_sum(
+        flat(lam),
+        flat(c),
+        np.ascontiguousarray(w, dtype=float),
+        W,
+        start,
+        modes,
+        d.view(float).reshape(cases, o, 2),
+        out.reshape(cases, len(w), o).view(float),
+    )
+    return out
+
+
 def _sparse_rows(A: np.ndarray):
     """Recovery rows touch a handful of DOFs each: a sparse product with the mode
     shapes costs O(nnz N) instead of O(rows N^2)."""
@@ -485,6 +531,60 @@ class HarmonicAnalysis:
             + ">"
         )
 
+    def _cases(self, index: slice) -> HarmonicAnalysis:
+        """The analysis of cases ``index`` of a batch of variants (one case axis), for
+        :meth:`response`: every array with a case axis cut along it, the rest shared
+        (a study prepares a large chunk at once and sweeps it a few cases at a time, so
+        that each slice's response stays in the cache until it is reduced). Each case's
+        numbers are those of the whole batch: every operation is per case.
+
+        Parameters
+        ----------
+        index : slice
+            Cases to keep.
+
+        Returns
+        -------
+        HarmonicAnalysis
+        """
+        if len(self.batch_shape) != 1 or self.coupling is not None or self.speed is not None:
+            raise ParameterError("only a batch of variants along one case axis is sliced")
+
+        def cut(a, ndim: int):
+            if a is None or np.ndim(a) == ndim or np.shape(a)[0] == 1:
+                return a  # no case axis, or one shared by every case
+            return a[index]
+
+        new = copy.copy(self)
+        new.batch_shape = (len(range(*index.indices(self.batch_shape[0]))),)
+        for name, ndim in self._CASE_ARRAYS:
+            setattr(new, name, cut(getattr(self, name), ndim))
+        ch = self.channels
+        new.channels = dataclasses.replace(
+            ch,
+            **{
+                f.name: cut(getattr(ch, f.name), 1 if f.name in ("defaults", "phases") else 2)
+                for f in dataclasses.fields(ch)
+                if f.name not in ("inputs", "outputs", "damped")
+            },
+        )
+        return new
+
+    #: The arrays :meth:`_cases` cuts, with their number of axes for one train.
+    _CASE_ARRAYS = (
+        ("omega2", 1),
+        ("rigid", 1),
+        ("modal_damping", 1),
+        ("shapes", 2),
+        ("CqPhi", 2),
+        ("CvPhi", 2),
+        ("Cq", 2),
+        ("Cv", 2),
+        ("G_rate", 2),
+        ("D_rate", 2),
+        ("residual", 2),
+    )
+
     def _recover(self, rows: np.ndarray) -> np.ndarray:
         """Recovery rows times mode shapes; sparse for one train (rows touch a handful of
         DOFs each: O(nnz N) instead of O(rows N^2)), batched matmul for variants."""
@@ -695,6 +795,8 @@ class HarmonicAnalysis:
         mesh stiffness is not): name the input before solving."""
         if not inputs or G.shape[-2] == 0 or u.shape[-2] == 0:
             return
+        if u.strides[-2] == 0:  # the same amplitudes at every frequency: one row is all
+            u = u[..., :1, :]
         with np.errstate(over="ignore", invalid="ignore"):
             top = abs(G).max(axis=0).toarray().ravel() if _is_sparse(G) else np.abs(G).max(axis=-2)
             load = top * np.abs(u).max(axis=-2)
@@ -720,6 +822,12 @@ class HarmonicAnalysis:
         if not np.any(free):
             return
         lam, c = lam[free], c[free]
+        if lam.size > 1:  # a study repeats them (every case's rigid-body mode): once each,
+            # in order of first appearance, so the first bad one is still the one named
+            pairs = np.stack([lam, c], axis=-1)
+            _, first = np.unique(pairs, axis=0, return_index=True)
+            first.sort()
+            lam, c = lam[first], c[first]
         a = np.abs(lam[None, :] - (w**2)[:, None])  # (n_f, undamped modes)
         b = np.abs(c[None, :]) * w[:, None]
         bad = ((a <= tol * lam) | (a < 1e-150)) & ((b <= tol * lam) | (b < 1e-150))
@@ -826,6 +934,12 @@ class HarmonicAnalysis:
             # modal receptances, y = sum_r h_r(w) W_r + d, done in one real product
             fm = _apply(u, np.swapaxes(Phi, -1, -2), G, constant=True)[..., 0, :]
             split = None if self.batch_shape else self._sparse_split()
+            if self.batch_shape:  # a study: the sparse real sum, for real weights
+                Y = _batched_modal_sum(
+                    lam, self.modal_damping, w, fm, self.CqPhi, feedthrough[..., 0, :]
+                )
+                if Y is not None:
+                    return Y
             if split is None:
                 return _sliced_modal_sum(
                     lam, self.modal_damping, w, fm, self.CqPhi, feedthrough[..., 0, :]

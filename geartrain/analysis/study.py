@@ -56,6 +56,14 @@ from geartrain.quantities.validation import _SMALLEST_NORMAL, check_number
 CHUNK_BYTES = 32 * 2**20
 CHUNK_MAX = 1024
 
+#: A reduced run (``reduce=``) sweeps its chunk in slices of about this many bytes of
+#: response, each reduced while it is in the cache (python benchmarks/bench_study.py),
+#: and sizes its chunk by the set-up instead: about SETUP_BYTES for SETUP_ARRAYS arrays
+#: of N x (N + outputs) doubles per case (M, K, shapes, channels and their products).
+SWEEP_BYTES = 16 * 2**20
+SETUP_BYTES = 64 * 2**20
+SETUP_ARRAYS = 16
+
 
 def _scale_keys() -> dict[str, list[tuple[str, str]]]:
     """``{"<tag>_scale": [(kind, field), ...]}`` from the kinds' scale tags."""
@@ -496,6 +504,7 @@ class _Prepared:
     f: np.ndarray
     reduce: Callable | None
     combine: Callable | None = None
+    sweep: int | None = None  # cases per response of a reduced run (None: the chunk)
 
 
 #: A worker's prepared systems, by token: shipped once, reused for every chunk.
@@ -612,23 +621,30 @@ def _run_chunk(payload) -> tuple:
             continue
         u = analysis.amplitudes(excitation, f[:1])[..., 0, :]
         u = np.broadcast_to(u, (len(idx),) + u.shape[-1:])
-        r = analysis.response(f, inputs=u)
-        outs = r.outputs
-        if reduce is not None:
+        if reduce is None:
+            r = analysis.response(f, inputs=u)
+            outs = r.outputs
+            values = np.empty((n,) + r.values.shape[1:], complex) if values is None else values
+            values[idx] = np.broadcast_to(r.values, (len(idx),) + r.values.shape[-2:])
+            continue
+        # a reduced run sweeps the chunk a few cases at a time, each slice's response
+        # reduced while it is still in the cache (the chunk's set-up is shared)
+        step = len(idx) if analysis.coupling is not None else min(p.sweep or len(idx), len(idx))
+        for s in range(0, len(idx), step):
+            sub = analysis if step == len(idx) else analysis._cases(slice(s, s + step))
+            r = sub.response(f, inputs=u[s : s + step])
+            outs = r.outputs
             r.info = r.info | {
-                "natural_frequencies_hz": fr,
-                "cases": [block.names[i] for i in idx],
+                "natural_frequencies_hz": fr[s : s + step],
+                "cases": [block.names[i] for i in idx[s : s + step]],
             }
-            if p.combine is not None:  # a fold: the pieces' results, combined in order
+            if p.combine is not None:  # a fold: the slices' results, combined in order
                 part = reduce(r)
                 reduced = part if reduced is None else p.combine(reduced, part)
                 continue
             part = np.asarray(reduce(r))
             reduced = np.empty((n,) + part.shape[1:]) if reduced is None else reduced
-            reduced[idx] = part
-        else:
-            values = np.empty((n,) + r.values.shape[1:], complex) if values is None else values
-            values[idx] = np.broadcast_to(r.values, (len(idx),) + r.values.shape[-2:])
+            reduced[idx[s : s + step]] = part
     return freq, values, reduced, outs
 
 
@@ -821,7 +837,7 @@ class Study:
                 "(outputs=), or fewer frequencies",
             )
         if chunk is None:
-            chunk = self._default_chunk(len(f), outputs)
+            chunk = self._default_chunk(len(f), outputs, reduced=reduce is not None)
         if isinstance(chunk, bool) or not isinstance(chunk, (int, np.integer)) or chunk < 1:
             raise ParameterError(f"study: chunk must be a positive integer, got {chunk!r}")
         chunk = int(chunk)
@@ -830,7 +846,10 @@ class Study:
                 f"study: executor must be a concurrent.futures.Executor (with submit), "
                 f"got {executor!r}"
             )
-        prep = _Prepared(self.base, self.damping, self.excitation, outputs, f, reduce, combine)
+        sweep = self._sweep(len(f), outputs) if reduce is not None and f.size else None
+        prep = _Prepared(
+            self.base, self.damping, self.excitation, outputs, f, reduce, combine, sweep
+        )
         token, shipped = _ship(prep, executor)
         if in_flight is None:
             in_flight = max(4, 2 * _workers(executor))
@@ -928,13 +947,27 @@ class Study:
             self._check(b)
             yield b
 
-    def _default_chunk(self, n_f: int, outputs) -> int:
+    def _default_chunk(self, n_f: int, outputs, reduced: bool = False) -> int:
         """Cases whose batched response (complex, ``n_f`` by the requested outputs) fills
-        about ``CHUNK_BYTES``; ``CHUNK_MAX`` for modes only."""
+        about ``CHUNK_BYTES``; ``CHUNK_MAX`` for modes only. A reduced run holds no
+        response beyond one slice (:meth:`_sweep`): its chunk is as large as keeps the
+        set-up's matrices near ``SETUP_BYTES``, at most ``CHUNK_MAX`` cases and at least
+        one slice, so that the set-up's fixed cost (grouping, assembly, channels,
+        rigid-body counts: some milliseconds a chunk) is spread over many cases."""
         if n_f == 0:  # modes only: no response to hold
             return CHUNK_MAX
         per_case = 16 * n_f * max(1, len(output_channels(self.base, outputs)))
+        if reduced:
+            n = len(self.base.dofs)
+            setup = 8 * SETUP_ARRAYS * n * (n + len(output_channels(self.base, outputs)))
+            return int(min(CHUNK_MAX, max(self._sweep(n_f, outputs), SETUP_BYTES // setup)))
         return int(min(CHUNK_MAX, max(1, CHUNK_BYTES // per_case)))
+
+    def _sweep(self, n_f: int, outputs) -> int:
+        """Cases per response of a reduced run: about ``SWEEP_BYTES`` of response, so that
+        it is still in the cache when ``reduce`` reads it."""
+        per_case = 16 * n_f * max(1, len(output_channels(self.base, outputs)))
+        return int(max(1, SWEEP_BYTES // per_case))
 
 
 class _Tree:

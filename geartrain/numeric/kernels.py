@@ -124,6 +124,45 @@ def pair_magnitudes(parts, first, second, out, total):
         _pair_magnitudes_numpy(parts, first, second, out, total)
 
 
+def sparse_modal_sum(lam, c, w, W, start, modes, d, out):
+    """Fill ``out`` with ``y_o(w) = sum_r h_r(w) W[r, o] + d_o`` for real weights, summed
+    only over the modes each output can reach.
+
+    ``h_r = 1 / (lam_r - w^2 + i w c_r)`` as in :func:`receptance_rows`. For output
+    ``o`` the modes ``modes[start[o] : start[o + 1]]`` are added in that order, each
+    only where its weight is non-zero in that case (an exactly zero weight adds
+    nothing, so a case's numbers do not depend on the other cases of its batch):
+    ``Re y = (sum Re h W) + Re d`` and ``Im y = Im d - (sum -Im h W)``.
+
+    Parameters
+    ----------
+    lam, c : ndarray, shape (cases, m)
+        Squared natural frequencies and modal damping coefficients, float64.
+    w : ndarray, shape (n_f,)
+        Circular frequencies, float64, contiguous.
+    W : ndarray, shape (cases, m, n_out)
+        Real modal weights, float64.
+    start : ndarray of intp, shape (n_out + 1,)
+        Where each output's modes begin in ``modes``.
+    modes : ndarray of intp
+        The modes of every output, output by output.
+    d : ndarray, shape (cases, n_out, 2)
+        Feed-through, real and imaginary parts.
+    out : ndarray, shape (cases, n_f, 2 n_out)
+        Written in place, float64: the interleaved complex result.
+
+    Returns
+    -------
+    None
+    """
+    work = lam.shape[0] * w.shape[0] * (lam.shape[1] + modes.shape[0])
+    loops = _choose(work)
+    if loops:
+        loops[2](lam, c, w, W, start, modes, d, out)
+    else:
+        _sparse_modal_sum_numpy(lam, c, w, W, start, modes, d, out)
+
+
 def _choose(work: int):
     """The compiled loops if this call takes the process past the threshold (or it
     already has), else ``None`` for numpy; counts the call either way."""
@@ -163,12 +202,24 @@ def _load_numba() -> None:
             loops = (
                 numba.njit(**opts)(_receptance_rows_loop),
                 numba.njit(**opts)(_pair_magnitudes_loop),
+                numba.njit(**opts)(_sparse_modal_sum_loop),
             )
             # compile (or load from numba's cache) here, under the lock and inside the
             # try, rather than in whichever caller comes first
             lam, index = np.zeros((1, 1)), np.zeros(1, np.intp)
             loops[0](lam, lam, np.zeros(1), np.zeros((1, 3, 1)))
             loops[1](np.zeros((1, 1, 2)), index, index, np.zeros((1, 1, 1)), lam)
+            start = np.array([0, 1], np.intp)
+            loops[2](
+                lam,
+                lam,
+                np.ones(1),
+                np.zeros((1, 1, 1)),
+                start,
+                index,
+                np.zeros((1, 1, 2)),
+                np.zeros((1, 1, 2)),
+            )
         except Exception as exc:  # ImportError, or a numba broken against this numpy
             numba_error = f"{type(exc).__name__}: {exc}"
             _compiled = False
@@ -214,6 +265,80 @@ def _pair_magnitudes_numpy(parts, first, second, out, total):
     total[...] = out[:, :, 0]
     for j in range(1, out.shape[2]):
         total += out[:, :, j]
+
+
+#: Frequencies the sparse modal sum takes at once: its receptances (2 m rows of this
+#: length) stay in the cache while every output adds them up.
+SUM_BLOCK = 128
+
+
+def _sparse_modal_sum_numpy(lam, c, w, W, start, modes, d, out):
+    # the loop's operations, in its order, on whole blocks of cases
+    cases, m = lam.shape
+    step = max(1, 250_000 // ((2 * m + 1) * max(1, w.shape[0])))  # ~2 MB of receptances
+    if cases > step:
+        for k in range(0, cases, step):
+            kk = slice(k, k + step)
+            _sparse_modal_sum_numpy(lam[kk], c[kk], w, W[kk], start, modes, d[kk], out[kk])
+        return
+    n_out = start.shape[0] - 1
+    h = np.empty((cases, 2 * m + 1, w.shape[0]))
+    _receptance_rows_numpy(lam, c, w, h)
+    re, im = out[:, :, 0::2], out[:, :, 1::2]
+    acc, term = np.empty((2, cases, w.shape[0])), np.empty((cases, w.shape[0]))
+    for o in range(n_out):
+        acc[...] = 0.0
+        for r in modes[start[o] : start[o + 1]]:
+            x = W[:, r, o, None]
+            keep = np.broadcast_to(x != 0.0, term.shape)
+            for part, row in ((0, r), (1, m + r)):
+                np.multiply(h[:, row, :], x, out=term)
+                np.add(acc[part], term, out=acc[part], where=keep)
+        np.add(acc[0], d[:, o, 0, None], out=re[:, :, o])
+        np.subtract(d[:, o, 1, None], acc[1], out=im[:, :, o])
+
+
+def _sparse_modal_sum_loop(lam, c, w, W, start, modes, d, out):  # pragma: no cover
+    # a block of frequencies at a time: its receptances and every output's sums stay in
+    # the first-level cache, and the result is written once, frequency by frequency
+    cases, m = lam.shape
+    n_f = w.shape[0]
+    n_out = start.shape[0] - 1
+    block = min(SUM_BLOCK, n_f)
+    h_re, h_im = np.empty((m, block)), np.empty((m, block))
+    acc = np.empty((n_out, 2, block))
+    for k in range(cases):
+        for s in range(0, n_f, block):
+            n = min(block, n_f - s)
+            ws = w[s : s + n]
+            for r in range(m):
+                lr, cr = lam[k, r], c[k, r]
+                hr, hi = h_re[r], h_im[r]
+                for f in range(n):
+                    a = lr - ws[f] * ws[f]
+                    b = cr * ws[f]
+                    inv = 1.0 / (a * a + b * b)
+                    hr[f] = a * inv
+                    hi[f] = b * inv
+            for o in range(n_out):
+                ar, ai = acc[o, 0], acc[o, 1]
+                ar[:n] = 0.0
+                ai[:n] = 0.0
+                for p in range(start[o], start[o + 1]):
+                    r = modes[p]
+                    x = W[k, r, o]
+                    if x == 0.0:
+                        continue
+                    hr, hi = h_re[r], h_im[r]
+                    for f in range(n):
+                        ar[f] += hr[f] * x
+                    for f in range(n):
+                        ai[f] += hi[f] * x
+            for f in range(n):
+                row = out[k, s + f]
+                for o in range(n_out):
+                    row[2 * o] = acc[o, 0, f] + d[k, o, 0]
+                    row[2 * o + 1] = d[k, o, 1] - acc[o, 1, f]
 
 
 def _receptance_rows_loop(lam, c, w, out):  # pragma: no cover - compiled by numba
