@@ -27,6 +27,7 @@ Run: python benchmarks/bench_study.py [--variants N] [--repeat R] [--no-dask]
 from __future__ import annotations
 
 import argparse
+import os
 import resource
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -36,7 +37,7 @@ import numpy as np
 import geartrain as gt
 from geartrain.analysis.harmonic import HarmonicAnalysis
 from geartrain.analysis.sampling import Moments, Outputs
-from geartrain.analysis.study import process_pool
+from geartrain.analysis.study import local_cluster, process_pool
 
 GRID = (10, 20000, 2000)
 KEYS = [(gear, f"bearing.{k}") for gear in ("p1", "g1", "p2", "g2") for k in ("kx", "ky")]
@@ -108,7 +109,9 @@ def main():
     p.add_argument("--no-dask", action="store_true")
     p.add_argument("--stream", type=int, default=0, help="stream this many variants")
     p.add_argument("--scheduler", default=None, help="a dask scheduler's address")
-    p.add_argument("--check", action="store_true", help="--stream: also in one process")
+    p.add_argument(
+        "--check", type=int, default=0, metavar="M", help="--stream: also M of them in one process"
+    )
     a = p.parse_args()
     if a.stream:
         return streamed(a)
@@ -173,31 +176,37 @@ def main():
     if a.no_dask:
         return
     try:
-        import dask
-        from dask.distributed import Client, LocalCluster
+        from dask.distributed import Client
     except ImportError:
         print("  dask.distributed not installed: pip install 'geartrain[parallel]' for that run")
         return
-    unset = {"distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None}
-    with (
-        dask.config.set(unset),  # as in streamed(): glibc's adaptive mmap threshold kept
-        LocalCluster(n_workers=2, threads_per_worker=1, processes=True) as cluster,
-        Client(cluster) as client,
-    ):
+    with local_cluster(2) as cluster, Client(cluster) as client:
         client.run(_warm, 0)
-        t_dask = np.median([clock(lambda: run(client))[0] for _ in range(a.repeat)])
-        r4 = run(client)
+        rows = []
+        for _ in range(a.repeat):  # interleaved with one process, as above
+            w1, c1, _ = clock(run)
+            before = client.run(_cpu)
+            w2, c2, r4 = clock(lambda: run(client))
+            spent = sum(v - before[k] for k, v in client.run(_cpu).items())
+            rows.append((w1, c1, w2, c2, spent))
+    w1, c1, w2, c2, spent = np.median(rows, axis=0)
     print(
-        f"  {'local dask cluster, 2 workers':52s}: {t_dask:7.2f} s   loop / batched = "
-        f"{t_loop / t_dask:5.1f}x; one process / dask = {t_batched / t_dask:4.2f}x; "
-        f"identical numbers: {_identical(r4, r1)}"
+        f"  {'local dask cluster, 2 workers (local_cluster)':52s}: {w2:7.2f} s   loop / batched = "
+        f"{t_loop / w2:5.1f}x; one process (interleaved: {w1:.2f} s wall, cpu {c1:.2f} s) / "
+        f"dask = {w1 / w2:4.2f}x wall; cpu: workers {spent:.2f} s + client and scheduler "
+        f"{c2:.2f} s; identical numbers: {_identical(r4, r1)}"
     )
+    print(f"  machine load (1, 5, 15 min): {_load()}")
 
 
 def streamed(a):
-    """``--stream N``: the fold of N streamed variants on a 2-worker dask cluster."""
-    import dask
-    from dask.distributed import Client, LocalCluster
+    """``--stream N``: the fold of N/100, N/10 and N streamed variants on a 2-worker
+    local dask cluster (:func:`~geartrain.analysis.study.local_cluster`, or
+    ``--scheduler ADDRESS``): time per variant, CPU of the workers and of this process,
+    and the peak memory of every process (this one, which also runs the scheduler and
+    the nannies, each worker, and any other child); ``--check M`` also runs M of them
+    (one of those counts) in one process and compares the statistics bit for bit."""
+    from dask.distributed import Client
 
     fold = Outputs(("peak_force", "mode1_hz", "mode5_hz"), moments=True)
     kw = dict(outputs=["bearing_force"], reduce=fold, combine=Moments.combine, chunk=a.chunk)
@@ -207,46 +216,77 @@ def streamed(a):
     def run(n, executor=None):
         return gt.Study(base, stream(n)).run(GRID, executor=executor, **kw)
 
-    # dask's nannies fix MALLOC_TRIM_THRESHOLD_ in their workers, which turns off glibc's
-    # adaptive mmap threshold: every large temporary is then mapped and page-faulted
-    # afresh (the workers' CPU per variant fell from 1,490 to 920 us with it unset)
-    unset = {"distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None}
-    with dask.config.set(unset):
-        cluster = None if a.scheduler else LocalCluster(n_workers=2, threads_per_worker=1)
+    sizes = sorted({max(1, a.stream // 100), max(1, a.stream // 10), a.stream})
+    if a.check and a.check not in sizes:
+        raise SystemExit(f"--check {a.check}: one of {sizes}")
+    cluster = None if a.scheduler else local_cluster(2)
+    rows, folds = [], {}
+    print(f"machine load (1, 5, 15 min) at the start: {_load()}", flush=True)
     with Client(a.scheduler or cluster) as client:
         client.run(_warm, 0)
-        rows = []
-        for n in (a.stream // 10, a.stream):
+        for n in sizes:
+            before = client.run(_cpu)
             w, c, r = clock(lambda n=n: run(n, client))
+            spent = sum(v - before[k] for k, v in client.run(_cpu).items())
             workers = client.run(_peak_rss)
-            rows.append((n, w, r))
+            others = _children_rss(exclude=set(client.run(os.getpid).values()))
+            total = _peak_rss() + sum(workers.values()) + others
+            rows.append((n, w))
+            folds[n] = r.reduced
             print(
-                f"{n:>9} variants streamed on {len(workers)} dask workers: {w:8.1f} s "
-                f"({1e6 * w / n:6.1f} us/variant, {r.info['chunks']} chunks); peak RSS "
-                f"here {_peak_rss() / 2**20:6.0f} MB, workers "
-                f"{', '.join(f'{v / 2**20:.0f}' for v in workers.values())} MB",
+                f"{n:>9} variants streamed on {len(workers)} dask workers: {w:8.1f} s wall "
+                f"({1e6 * w / n:6.1f} us/variant; cpu: workers {1e6 * spent / n:6.1f} us/variant, "
+                f"this process {1e6 * c / n:5.1f} us/variant; {r.info['chunks']} chunks); "
+                f"peak RSS here {_peak_rss() / 2**20:.0f} MB, workers "
+                f"{', '.join(f'{v / 2**20:.0f}' for v in workers.values())} MB, other children "
+                f"{others / 2**20:.0f} MB: {total / 2**30:.2f} GB in all "
+                f"({'within' if total <= 2**30 else 'ABOVE'} 1 GB); load {_load()}",
                 flush=True,
             )
     if cluster is not None:
         cluster.close()
-    (n1, w1, _), (n2, w2, r2) = rows
+    (n1, w1), (n2, w2) = rows[0], rows[-1]
     print(f"  time per variant, {n2} against {n1}: {w2 / n2 / (w1 / n1):.2f} (1 = linear)")
-    m = r2.reduced
+    m = folds[sizes[-1]]
     for i, name in enumerate(fold.names):
         print(
             f"  {name:10s} mean {m.mean[i]:.6g}  std {m.std[i]:.4g}  min {m.min[i]:.6g}  "
             f"max {m.max[i]:.6g}"
         )
     if a.check:
-        w, c, one = clock(lambda: run(a.stream))
+        w, c, one = clock(lambda: run(a.check))
         same = all(
-            np.array_equal(getattr(one.reduced, k), getattr(m, k))
+            np.array_equal(getattr(one.reduced, k), getattr(folds[a.check], k))
             for k in ("n", "mean", "m2", "min", "max")
         )
         print(
-            f"  one process: {w:.1f} s; statistics identical bit for bit: {same}; "
-            f"peak RSS {_peak_rss() / 2**20:.0f} MB"
+            f"  one process, the same {a.check} variants: {w:.1f} s wall, cpu {c:.1f} s; "
+            f"statistics identical to the cluster's bit for bit: {same}"
         )
+
+
+def _cpu(*_) -> float:
+    """CPU seconds of this process so far, every thread (a worker's event loop too)."""
+    return time.process_time()
+
+
+def _load() -> str:
+    return ", ".join(f"{x:.1f}" for x in os.getloadavg())
+
+
+def _children_rss(exclude: set) -> int:
+    """Resident memory now of every child process of this one (recursively) not in
+    ``exclude`` (the workers, whose peaks are measured in them), bytes."""
+    import psutil
+
+    total = 0
+    for p in psutil.Process().children(recursive=True):
+        try:
+            if p.pid not in exclude:
+                total += p.memory_info().rss
+        except psutil.NoSuchProcess:
+            pass
+    return total
 
 
 def _peak_rss() -> int:

@@ -584,6 +584,51 @@ def process_pool(workers: int = 2):
     return ProcessPoolExecutor(workers, initializer=pin_threads, initargs=(1,))
 
 
+#: The dask settings :func:`local_cluster` starts its workers with, and why.
+DASK_CONFIG = {
+    # nannies fix MALLOC_TRIM_THRESHOLD_ in their workers, which turns off glibc's
+    # adaptive mmap threshold: every large temporary is then mapped and page-faulted
+    # afresh (a worker's CPU per variant fell from 1,490 to 920 us with it unset)
+    "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None,
+    # the statistical profiler samples every thread's stack each 10 ms: on this
+    # machine 15-20 % of a worker's CPU in a study (python benchmarks/bench_study.py)
+    "distributed.worker.profile.enabled": False,
+    # the system monitor's default 0.5 s polling, for a dashboard nobody watches
+    "distributed.admin.system-monitor.interval": "5s",
+}
+
+
+def local_cluster(workers: int = 2, **kwargs):
+    """A local dask cluster for :meth:`Study.run`: ``workers`` processes of one thread
+    each (dask's nannies pin their BLAS to one thread), started with
+    :data:`DASK_CONFIG` (glibc's adaptive mmap threshold kept, the workers' profiler
+    off), so that the study's work, not the cluster's, takes the cores. Needs
+    ``geartrain[parallel]``.
+
+    Parameters
+    ----------
+    workers : int
+        Worker processes.
+    **kwargs
+        Passed to ``dask.distributed.LocalCluster`` (e.g. ``memory_limit``).
+
+    Returns
+    -------
+    dask.distributed.LocalCluster
+        Use it as a context manager; ``Client(cluster)`` is the study's executor.
+    """
+    try:
+        import dask
+        from dask.distributed import LocalCluster
+    except ImportError:
+        raise ParameterError(
+            "a dask cluster needs dask.distributed: pip install 'geartrain[parallel]'"
+        ) from None
+    opts = dict(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+    with dask.config.set(DASK_CONFIG):
+        return LocalCluster(**(opts | kwargs))
+
+
 def _run_chunk(payload) -> tuple:
     """Solve one chunk of cases (a module-level function, so process pools and dask can
     ship it): the changed fields are batched along a case axis and go through the same
