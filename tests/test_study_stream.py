@@ -94,14 +94,20 @@ def test_a_process_pool_gives_the_numbers_of_one_process_bit_for_bit():
     )
 
 
+def _profiler_setting():  # module level: run in the workers
+    import dask
+
+    return dask.config.get("distributed.worker.profile.enabled")
+
+
 def test_a_dask_cluster_gives_the_numbers_of_one_process_bit_for_bit():
     distributed = pytest.importorskip("distributed")
     base = gt.models.model_c()
     one = gt.Study(base, cases(24)).run(GRID, reduce=MOMENTS, combine=Moments.combine, chunk=4)
-    with (
-        distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True) as cluster,
-        distributed.Client(cluster) as client,
-    ):
+    with study_module.local_cluster(2) as cluster, distributed.Client(cluster) as client:
+        # its workers run without dask's profiler (study.DASK_CONFIG)
+        settings = client.run(_profiler_setting)
+        assert len(settings) == 2 and not any(settings.values())
         two = gt.Study(base, cases(24)).run(
             GRID, reduce=MOMENTS, combine=Moments.combine, chunk=4, executor=client
         )

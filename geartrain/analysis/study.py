@@ -593,8 +593,12 @@ DASK_CONFIG = {
     # the statistical profiler samples every thread's stack each 10 ms: on this
     # machine 15-20 % of a worker's CPU in a study (python benchmarks/bench_study.py)
     "distributed.worker.profile.enabled": False,
-    # the system monitor's default 0.5 s polling, for a dashboard nobody watches
+    # the system monitor's default 0.5 s polling, for a dashboard nobody watches; the
+    # event loops' health tick (20 ms) and the memory monitors (100 ms), slower: they
+    # wake every process of the cluster, the client's too, however long a task runs
     "distributed.admin.system-monitor.interval": "5s",
+    "distributed.admin.tick.interval": "200ms",
+    "distributed.worker.memory.monitor-interval": "1s",
 }
 
 
