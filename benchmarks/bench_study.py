@@ -13,15 +13,20 @@ pinned to one thread each, the prepared system unpickled once per worker) and, w
 dask.distributed installed, on a local cluster of two workers; the pools are started
 and warmed before the clock starts.
 
-``--stream N`` instead streams N variants from a generator (never held) through
-``reduce=`` with a tree fold of :class:`~geartrain.analysis.sampling.Moments` on a
-2-worker local dask cluster (or ``--scheduler ADDRESS``), at N/10 and N for the time per
-case, and prints the peak memory of this process and of the workers; with
-``--check`` the same stream also runs in one process and the statistics are compared bit
-for bit.
+``--stream N`` instead streams N/100, N/10 and N variants from a generator (never held)
+through ``reduce=`` with a tree fold of :class:`~geartrain.analysis.sampling.Moments` on
+a 2-worker local dask cluster (:func:`~geartrain.analysis.study.local_cluster`, or
+``--scheduler ADDRESS``), and prints for each count the time per variant (wall, and the
+CPU of the workers and of this process, which also runs the scheduler and the nannies),
+the peak memory of this process and of each worker and the memory of any other child
+process, summed against 1 GB; with ``--check M`` (one of those counts) the same M
+variants also run in one process and the statistics are compared bit for bit.
+
+Every timing is printed with the machine load beside it: on this shared machine the
+wall time of a run measures its share of the cores as much as its work.
 
 Run: python benchmarks/bench_study.py [--variants N] [--repeat R] [--no-dask]
-     python benchmarks/bench_study.py --stream 1000000 [--check]
+     python benchmarks/bench_study.py --stream 1000000 [--check 100000]
 """
 
 from __future__ import annotations
@@ -149,7 +154,7 @@ def main():
     print(
         f"{a.variants} variants of Model C, bearings +-20 %, modes + peak summed bearing "
         f"force over {GRID[2]} points (medians of {a.repeat}, interleaved; "
-        f"{r1.info['chunks']} chunks)"
+        f"{r1.info['chunks']} chunks); machine load (1, 5, 15 min) now {_load()}"
     )
     label = "Python loop over every variant"
     if n < a.variants:  # a scaled subset: say so
