@@ -179,3 +179,25 @@ def test_a_list_of_pairs_is_held_and_checked_like_a_mapping():
         gt.Study(base, [{"friction": 0.1}])  # refused at once: it is held
     with pytest.raises(gt.ParameterError, match="are the same name"):
         gt.Study(base, [("a", {}), ("a", {})])
+
+
+def test_on_a_process_pool_the_workers_normalise_a_stream_and_their_warnings_arrive():
+    """A stream's chunks go to the workers as read; they normalise and check them there,
+    and what they warn about is warned about here."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    def overdamped():
+        yield from cases(6)
+        yield "heavy", {"zeta": 1.5}
+
+    base = gt.models.model_c()
+    one = gt.Study(base, cases(6)).run(GRID, reduce=PEAKS, chunk=4)
+    with ProcessPoolExecutor(1) as pool:
+        two = gt.Study(base, cases(6)).run(GRID, reduce=PEAKS, chunk=4, executor=pool)
+        with pytest.warns(gt.GearTrainWarning, match=r"damping ratio >= 1.*'heavy'"):
+            gt.Study(base, overdamped()).run(GRID, reduce=PEAKS, chunk=4, executor=pool)
+        with pytest.raises(gt.ParameterError, match="study case 'bad'.*mass must be >= 0"):
+            gt.Study(base, [("bad", {("p1", "mass"): -1.0})].__iter__()).run(
+                GRID, reduce=PEAKS, executor=pool
+            )
+    assert two.names == one.names and np.array_equal(two.reduced, one.reduced)

@@ -30,6 +30,7 @@ import os
 import pickle
 import sys
 import uuid
+import warnings
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
@@ -43,7 +44,13 @@ from geartrain.analysis.response import Response, frequency_grid
 from geartrain.analysis.results import Result, draw, table
 from geartrain.components import KINDS
 from geartrain.components.base import RULES
-from geartrain.errors import GearTrainError, ParameterError, TopologyError, warn
+from geartrain.errors import (
+    GearTrainError,
+    GearTrainWarning,
+    ParameterError,
+    TopologyError,
+    warn,
+)
 from geartrain.model.train import GearTrain
 from geartrain.numeric.assembly import assemble, element_groups
 from geartrain.numeric.checks import check_conditioning
@@ -357,6 +364,18 @@ class _Block:
         )
 
 
+@dataclass
+class _Raw:
+    """A stream's chunk as read, for a worker to normalise (:class:`_Cases`) and check:
+    so that the client of a cluster only reads the stream and ships it."""
+
+    names: list[str]
+    pairs: list
+
+    def __len__(self) -> int:
+        return len(self.names)
+
+
 #: The plain numbers a study applies as arrays: anything else (a unit, a string, a
 #: bool) goes through the field's own check, case by case.
 _PLAIN = (float, int, np.float64)
@@ -478,6 +497,21 @@ class _Cases:
         raise ParameterError(f"study: a case was refused ({items[-1][0]!r})")  # not reached
 
 
+def _check_block(base: GearTrain, excitation: Excitation, block: _Block) -> None:
+    """The warnings a single train gets, for every case of ``block`` at once: damping
+    ratios of 1 or more, and stiffness ratios double precision cannot resolve."""
+    over = [block.names[i] for i in np.flatnonzero(block.zeta >= 1.0)]
+    if over:
+        warn(
+            f"study of {base.name!r}: damping ratio >= 1 (critically damped or "
+            f"more) in {len(over)} case(s): {over[:5]}{' ...' if len(over) > 5 else ''}"
+        )
+    overrides = _overrides(base, block, excitation)
+    if overrides:
+        groups = element_groups(base, overrides)
+        check_conditioning(base, groups, block.names)
+
+
 def _chunks(cases: Iterable, size: int) -> Iterator[list]:
     """``(name, changes)`` pairs, ``size`` at a time (the last shorter)."""
     it = iter(cases)
@@ -505,6 +539,16 @@ class _Prepared:
     reduce: Callable | None
     combine: Callable | None = None
     sweep: int | None = None  # cases per response of a reduced run (None: the chunk)
+    # a worker's normaliser of raw stream chunks (made there, once per run)
+    normaliser: Any = field(default=None, repr=False, compare=False)
+
+    def block(self, raw: _Raw) -> _Block:
+        """``raw`` normalised and checked, as :meth:`Study._stream_blocks` does."""
+        if self.normaliser is None:
+            self.normaliser = _Cases(self.base, self.damping)
+        b = self.normaliser.block(raw.pairs)
+        _check_block(self.base, self.excitation, b)
+        return b
 
 
 #: A worker's prepared systems, by token: shipped once, reused for every chunk.
@@ -639,6 +683,15 @@ def _run_chunk(payload) -> tuple:
     forward map (:func:`element_groups`) as a single train."""
     token, shipped, block = payload
     p = _system(token, shipped)
+    if isinstance(block, _Raw):  # normalised here; the warnings go back with the result
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            out = _solve_chunk(p, p.block(block))
+        return out + ([(str(w.message), w.category) for w in caught],)
+    return _solve_chunk(p, block) + ([],)
+
+
+def _solve_chunk(p: _Prepared, block: _Block) -> tuple:
     base, excitation, outputs, f, reduce = p.base, p.excitation, p.outputs, p.f, p.reduce
     n = len(block)
     zeta = block.zeta
@@ -793,19 +846,9 @@ class Study:
         return out
 
     def _check(self, block: _Block) -> None:
-        """The warnings a single train gets, for every case of ``block`` at once:
-        damping ratios of 1 or more, and stiffness ratios double precision cannot
-        resolve."""
-        over = [block.names[i] for i in np.flatnonzero(block.zeta >= 1.0)]
-        if over:
-            warn(
-                f"study of {self.base.name!r}: damping ratio >= 1 (critically damped or "
-                f"more) in {len(over)} case(s): {over[:5]}{' ...' if len(over) > 5 else ''}"
-            )
-        overrides = _overrides(self.base, block, self.excitation)
-        if overrides:
-            groups = element_groups(self.base, overrides)
-            check_conditioning(self.base, groups, block.names)
+        """The warnings a single train gets, for every case of ``block`` at once
+        (:func:`_check_block`)."""
+        _check_block(self.base, self.excitation, block)
 
     def run(
         self,
@@ -914,7 +957,9 @@ class Study:
             total = -(-len(block) // chunk)
         else:
             stream, self._stream = self._stream, None
-            blocks = self._stream_blocks(stream, chunk, keep_names=combine is None)
+            # on processes or a cluster the workers normalise and check the cases
+            raw = executor is not None and not isinstance(executor, ThreadPoolExecutor)
+            blocks = self._stream_blocks(stream, chunk, keep_names=combine is None, raw=raw)
             total = None
         tree = _Tree(combine) if combine is not None else None
         client = _dask_client(executor)
@@ -935,6 +980,11 @@ class Study:
             except GearTrainError as err:  # name the cases: the chunk's numerics cannot
                 which = repr(b.names[0]) if len(b) == 1 else f"{b.names[0]!r} ... {b.names[-1]!r}"
                 raise type(err)(f"study case(s) {which} ({len(b)}): {err}") from None
+            for message, category in r[4]:  # a worker's warnings, here
+                if issubclass(category, GearTrainWarning):
+                    warn(message)
+                else:
+                    warnings.warn(message, category, stacklevel=2)
             done, cases = done + 1, cases + len(b)
             if tree is not None:
                 tree.push(r[2])
@@ -980,12 +1030,15 @@ class Study:
         response = Response(f, results[0][3], values, info, lines, self.base.units)
         return StudyResult(names, freq, response, info=info, units=units)
 
-    def _stream_blocks(self, stream, chunk: int, keep_names: bool) -> Iterator[_Block]:
+    def _stream_blocks(
+        self, stream, chunk: int, keep_names: bool, raw: bool = False
+    ) -> Iterator[_Block | _Raw]:
         """A stream's chunks as blocks, each checked (names unique while they are kept;
-        the warnings, chunk by chunk)."""
+        the warnings, chunk by chunk); with ``raw``, as read (:class:`_Raw`), for the
+        workers to normalise and check."""
         seen: set = set()
         for piece in _chunks(stream, chunk):
-            b = self._normaliser.block(piece)
+            b = _Raw([str(n) for n, _ in piece], piece) if raw else self._normaliser.block(piece)
             if keep_names:
                 for n in b.names:
                     if n in seen:
@@ -993,7 +1046,8 @@ class Study:
                             f"study: case name {n!r} appears twice in the stream; rename one"
                         )
                     seen.add(n)
-            self._check(b)
+            if not raw:
+                self._check(b)
             yield b
 
     def _default_chunk(self, n_f: int, outputs, reduced: bool = False) -> int:
