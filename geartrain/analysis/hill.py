@@ -59,15 +59,15 @@ from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.floquet import warn_if_unstable
 from geartrain.analysis.harmonic import _requested_kinds, _select
 from geartrain.analysis.modes import RIGID_TOL, check_rigid_tol, eigensolution
-from geartrain.analysis.orders import refuse_series
+from geartrain.analysis.orders import input_series, refuse_hunting, series_orders
 from geartrain.analysis.response import Response
 from geartrain.analysis.results import Result, peaks, table
 from geartrain.components import input_role
 from geartrain.errors import ParameterError, TopologyError
 from geartrain.model.train import GearTrain
 from geartrain.numeric.assembly import assemble, frozen
-from geartrain.numeric.dimension import planar_only
 from geartrain.numeric.parametric import parametric
+from geartrain.numeric.spin import spinning_gyroscopic
 from geartrain.quantities.memory import require
 from geartrain.quantities.progress import stage
 from geartrain.quantities.speeds import check_rpm
@@ -460,7 +460,11 @@ class HillSystem:
         check_rigid_tol(rigid_tol)
         self.train = train
         self.P = P = parametric(train, _requested_kinds(outputs))
-        refuse_series(train, P.channels.inputs, "periodic")
+        # the meshes' STE series (ste_orders, typed or from the teeth): each order h's
+        # own term a_h exp(-i phi_h) is that input's amplitude at mesh harmonic h, as
+        # gt.frf reads it (docs/contact.md, *The STE in the time domain*)
+        self.series = input_series(train, P.channels.inputs)
+        refuse_hunting(train, P.channels.inputs, "periodic")
         ch = P.channels
         sel = _select(ch.outputs, outputs)
         self.outputs = [ch.outputs[i] for i in sel]
@@ -479,6 +483,9 @@ class HillSystem:
         off = np.abs(Cm - np.diag(cr)).max(initial=0.0)
         proportional = off <= 1e-9 * max(np.abs(cr).max(initial=0.0), np.finfo(float).tiny)
         self.modal = (Phi, lam, cr, rigid) if proportional else None
+        # a 3-D train's spinning rotors: Omega G per unit input speed (steady_state
+        # sets it for its input; the direct path then adds it at each speed)
+        self.G_spin = None
         G_rate, Cv, D_rate = ch.damped_by(damping.element, damping.beta)
         self.inputs = ch.inputs
         self.defaults, self.phases = ch.defaults, ch.phases
@@ -556,7 +563,7 @@ class HillSystem:
             mult = {m: h * p[m] for m in p}
             fs = sorted({mult[m] for m in mult})
             f_hz = np.array(fs, dtype=float) * f0 * rpm
-            u_all = exc.amplitudes(self.inputs, self.defaults, f_hz, self.phases)
+            u_all = exc.amplitudes(self.inputs, self.defaults, f_hz, self.phases, self.series)
             for j in range(n_in):
                 col = u_all[:, j]
                 if not np.any(col):
@@ -632,7 +639,7 @@ class HillSystem:
                 if np.any(load):
                     F += c[i, Lc + k - m][:, None] * load[None, :]
         F += Uk @ self.Gc.T + (1j * w)[:, None] * (Uk @ self.Grate.T)
-        if self.modal is not None:  # modal coordinates, recovered by the modes' rows
+        if self.modal is not None and self.G_spin is None:  # modal coordinates
             Q, Cq, Cv = self._modal_solve(F, w, conv, rpm), self.CqPhi, self.CvPhi
         else:
             Q, Cq, Cv = self._direct_solve(F, w, conv, rpm), self.Cq, self.Cv
@@ -682,7 +689,10 @@ class HillSystem:
         """Hill's system by a batched solve of ``D_k`` (non-proportional damping)."""
         P = self.P
         N, n, r = F.shape[0], P.n, len(self.lam)
-        Dk = P.K[None] - (w**2)[:, None, None] * P.M[None] + 1j * w[:, None, None] * self.C[None]
+        C = self.C
+        if self.G_spin is not None:  # the rotors' gyroscopic terms at this speed
+            C = C + (2 * np.pi * rpm / 60.0) * self.G_spin
+        Dk = P.K[None] - (w**2)[:, None, None] * P.M[None] + 1j * w[:, None, None] * C[None]
         static = np.flatnonzero(w == 0)
         if len(static) and self.rigid_shapes.shape[1]:
             R = self.rigid_shapes
@@ -1013,21 +1023,25 @@ def steady_state(
 ) -> PeriodicResponse:
     """:func:`periodic` on a prepared :class:`HillSystem` (one speed). ``start``: the
     first truncation the doubling tries (a sweep passes one below its last speed's)."""
-    planar_only(system, "the periodic steady state")
     rpm = _check_rpm(rpm)
     _check_harmonics(harmonics, tol, orders)
+    if excitation is None and system.series:  # every order of the meshes' STE series
+        excitation = {h: Excitation() for h in series_orders(system.series)}
     by_order = _check_orders_of(excitation)
     bodies = [c for k, c, inp in system.inputs if input_role(k, inp) == "torque"]
     torque = _check_torque(torque, bodies)
     excited = []  # the meshes whose inputs act (a function of frequency: every mesh)
     for exc in by_order.values():
-        u = exc.amplitudes(system.inputs, system.defaults, np.ones(1), system.phases)[0]
+        u = exc.amplitudes(
+            system.inputs, system.defaults, np.ones(1), system.phases, system.series
+        )[0]
         live = np.ones(len(u), bool) if not exc.is_constant() else u != 0
         excited += [
             c for (k, c, inp), x in zip(system.inputs, live) if x and input_role(k, inp) != "torque"
         ]
     excited = list(dict.fromkeys(excited))
     f0, p, per_rpm = system.frequencies(input, excited)
+    system.G_spin, _ = spinning_gyroscopic(system.train, input, system.P.T)
     groups = system.input_lines(rpm, f0, p, per_rpm, by_order, torque)
     if not groups:
         raise ParameterError(
@@ -1096,7 +1110,9 @@ def periodic(
         The mesh excitation at mesh order 1 (default ``Excitation()``: every mesh's
         own STE and friction, as :func:`geartrain.frf`), or ``{order: Excitation}`` for
         several mesh orders (each mesh's inputs at ``order`` times its own frequency,
-        planet phases at that order).
+        planet phases at that order). A mesh with an STE series (``ste_orders``,
+        typed or computed by ``ste = { model = "contact" }``) has its term ``h`` at
+        order ``h``; by default then every order of the longest series acts.
     torque : mapping, optional
         ``{node: {shaft order: amplitude}}``: torque ripples at ``order`` times the
         input body's rotation frequency (any order > 0; complex amplitudes carry a
@@ -1134,7 +1150,6 @@ def periodic(
     >>> r.fundamental_hz
     1000.0
     """
-    planar_only(train, "the periodic steady state")
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     system = HillSystem(train, damping=damping, outputs=outputs)
@@ -1149,5 +1164,6 @@ def periodic(
         orders=orders,
     )
 
-    warn_if_unstable(train, system.P, input, rpm, damping, "periodic")
+    if system.G_spin is None:  # (the check has no gyroscopic terms)
+        warn_if_unstable(train, system.P, input, rpm, damping, "periodic")
     return result

@@ -3,8 +3,8 @@
 The tables themselves (``ste_orders``, ``runout``, ``torque_orders``) are parsed and
 checked where the kinds declare them (:mod:`geartrain.quantities.order_tables`, whose
 docstring gives their meaning); this module turns them into the input channels'
-amplitudes per order, the STE a runout causes, and the refusals of analyses that do
-not carry a series.
+amplitudes per order (which the frequency response, the run-up, the periodic state
+and the simulation all read) and the STE a runout causes.
 """
 
 from __future__ import annotations
@@ -18,6 +18,7 @@ from geartrain.components import describe
 from geartrain.components import kind as kind_of
 from geartrain.errors import ParameterError
 from geartrain.numeric.assembly import element_groups
+from geartrain.quantities import values as quantities
 from geartrain.quantities.order_tables import complex_terms
 
 
@@ -68,6 +69,9 @@ def input_series(train, inputs) -> dict[int, np.ndarray]:
             table = attrs.get(t.name)
             if table is None:  # a series the component derived (ste = {model = "contact"})
                 table = (attrs.get("geometry") or {}).get(t.name)
+                if table is not None:  # geometry is SI; the channels are in the train's
+                    f = quantities.from_si(1.0, k.field(fname).dim, train.units)
+                    table = {**table, "amplitude": [a * f for a in table["amplitude"]]}
             if table is None:
                 continue
             if attrs.get(fname):
@@ -82,6 +86,84 @@ def input_series(train, inputs) -> dict[int, np.ndarray]:
 def term(series: np.ndarray, h: int) -> complex:
     """Order ``h`` (1-based) of a series of complex terms: 0 beyond its end."""
     return complex(series[h - 1]) if 1 <= h <= len(series) else 0j
+
+
+#: The geometry key of a mesh's hunting orders (``ste = { model = "contact" }`` with
+#: pitch deviations, :func:`geartrain.geometry.contact.contact_series`).
+HUNTING = "ste_hunting"
+
+
+def hunting_series(train, inputs) -> dict[int, tuple[int, np.ndarray]]:
+    """The hunting orders of the input channels whose STE a contact analysis over a
+    hunting cycle computed (pitch deviations, ``docs/contact.md``).
+
+    Parameters
+    ----------
+    train : GearTrain
+    inputs : list of (kind, component, input)
+        The input channels.
+
+    Returns
+    -------
+    dict
+        ``{column: (L, complex terms c_q, q = 1 ...)}``: term ``q`` at the hunting
+        order ``q / L`` of the mesh frequency, in the train's units; the inputs the
+        mesh's STE sizes (its STE and the friction it sizes), as :func:`input_series`.
+    """
+    out = {}
+    for j, (kname, name, inp) in enumerate(inputs):
+        k = kind_of(kname)
+        fname = k.inputs.get(inp)
+        if k.is_body or fname is None or not any(t.series_of == fname for t in k.tables):
+            continue
+        table = (train.element(name).attrs.get("geometry") or {}).get(HUNTING)
+        if table is None:
+            continue
+        f = quantities.from_si(1.0, k.field(fname).dim, train.units)
+        out[j] = (int(table["cycles"]), complex_terms(table) * f)
+    return out
+
+
+def hunting_term(cycles: int, series: np.ndarray, h) -> complex:
+    """The term of a hunting series at the (rational) mesh order ``h``: ``c_q`` for
+    ``q = h L`` where that is a whole number, else 0 (no line there)."""
+    q = h * cycles
+    if abs(q - round(q)) > 1e-9 * max(1.0, abs(q)):
+        return 0j
+    return term(series, int(round(q)))
+
+
+def refuse_hunting(train, inputs, analysis: str) -> None:
+    """Refuse a train whose meshes have hunting orders in an analysis on one mesh
+    period (the periodic state, the simulation): its base period would be the
+    hunting cycle.
+
+    Parameters
+    ----------
+    train : GearTrain
+    inputs : list of (kind, component, input)
+    analysis : str
+        Its name, for the message.
+
+    Returns
+    -------
+    None
+
+    Raises
+    ------
+    ParameterError
+        Naming the meshes and their hunting cycles.
+    """
+    found = hunting_series(train, inputs)
+    if found:
+        names = {inputs[j][1]: L for j, (L, _) in found.items()}
+        listed = ", ".join(f"{m!r} (hunting cycle {L} mesh cycles)" for m, L in names.items())
+        raise ParameterError(
+            f"{analysis}: the contact STE of mesh {listed} has hunting orders (its gears' "
+            "pitch deviations), which need the hunting cycle as the base period; not "
+            "carried yet: give those gears no pitch deviations, or ste orders = 0, "
+            "or use gt.frf / gt.runup with the hunting orders (docs/contact.md)"
+        )
 
 
 def runout_ste(train, body: str, table: Mapping, sense: int, groups=None) -> dict:
@@ -137,31 +219,69 @@ def runout_ste(train, body: str, table: Mapping, sense: int, groups=None) -> dic
     return out
 
 
-def refuse_series(train, inputs, analysis: str) -> None:
-    """Refuse a train whose inputs have a series (a mesh's ``ste_orders``) in an
-    analysis that reads only each input's field (its ``ste``): it would see no STE.
+def unbalance_force(train, body: str, sense: int, who: str = "runup") -> dict:
+    """The force of a body's unbalance per unit squared spin, on its ``x`` and ``y``.
+
+    A static unbalance ``m e`` (field ``unbalance``) at angle ``phi`` (field
+    ``unbalance_phase``, degrees from +x towards +y at t = 0) turns with its body: its
+    angle is ``phi + s Omega t`` (``Omega = |Omega_b|``, ``s = +1`` counter-clockwise
+    seen from +z), and it pulls the body's centre outward with the force
+
+        F(t) = m e Omega^2 (cos(phi + s Omega t), sin(phi + s Omega t)),
+
+    whose phasors (``F = Re(F_hat exp(i Omega t))``) are ``F_x = m e Omega^2
+    exp(i s phi)`` and ``F_y = -i s F_x``: y lags x by a quarter turn when the body
+    turns counter-clockwise (a forward circular force; leads it when clockwise).
 
     Parameters
     ----------
     train : GearTrain
-    inputs : list of (kind, component, input)
-        The input channels.
-    analysis : str
-        Its name, for the message.
+    body : str
+        The body with an unbalance (a gear, a disk: a body with ``x`` and ``y``).
+    sense : {+1, -1}
+        The sign of the body's spin (+1: counter-clockwise seen from +z).
+    who : str
+        The analysis, for the messages.
 
     Returns
     -------
-    None
+    dict
+        ``{dof: complex}``: ``F_x / Omega^2`` on ``"body.x"`` and ``F_y / Omega^2`` on
+        ``"body.y"`` (mass times length; multiply by the square of the body's spin,
+        rad/s, for the force).
 
     Raises
     ------
     ParameterError
-        Naming the components with a series.
+        A body whose ``x`` or ``y`` is not a coordinate of the train (held, or a kind
+        without them), naming the body and the field.
     """
-    series = input_series(train, inputs)
-    if series:
-        names = sorted({inputs[j][1] for j in series})
+    d = train.body(body)
+    me = float(d.get("unbalance", 0.0))
+    dofs = set(train.dofs)
+    missing = [c for c in ("x", "y") if f"{body}.{c}" not in dofs]
+    if missing:
         raise ParameterError(
-            f"{analysis}: the STE series (ste_orders) of {', '.join(repr(n) for n in names)} "
-            "are not carried by the time-varying analyses yet; give those meshes `ste`"
+            f"{who}: {describe(d['kind'], body)}: unbalance = {me:g} needs the body's x and "
+            f"y to move, but {', '.join(missing)} {'is' if len(missing) == 1 else 'are'} "
+            "held (fixed, or a rigid bearing): the force would load nothing"
         )
+    fx = me * np.exp(1j * sense * math.radians(float(d.get("unbalance_phase", 0.0))))
+    return {f"{body}.x": complex(fx), f"{body}.y": complex(-1j * sense * fx)}
+
+
+def series_orders(series: Mapping[int, np.ndarray]) -> tuple[int, ...]:
+    """The mesh orders a train's own STE series excite: ``1 ... n`` for the longest
+    series ``n`` (empty without a series). The time-domain analyses (periodic state,
+    simulation) drive these by default, as :func:`geartrain.runup` reports them.
+
+    Parameters
+    ----------
+    series : mapping
+        ``{column: complex terms}`` (:func:`input_series`).
+
+    Returns
+    -------
+    tuple of int
+    """
+    return tuple(range(1, max((len(c) for c in series.values()), default=0) + 1))

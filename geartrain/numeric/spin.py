@@ -27,8 +27,10 @@ from geartrain.components import Kind, Symbols
 from geartrain.errors import DimensionError, KindError, ParameterError
 from geartrain.model.sets import find_sets
 from geartrain.numeric import codecache
+from geartrain.numeric.assembly import assemble
 from geartrain.numeric.codecache import python_source
-from geartrain.numeric.gyroscopic import TURNING, CarrierFrame
+from geartrain.numeric.dimension import dimension_of
+from geartrain.numeric.gyroscopic import TURNING, CarrierFrame, carrier_frame
 from geartrain.numeric.kinematics import speeds
 
 if TYPE_CHECKING:
@@ -115,7 +117,7 @@ class SpinFrame(CarrierFrame):
         return bool(self.spinning)
 
 
-def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
+def spin_frame(train: GearTrain, system: System, input: str, *, check: bool = True) -> SpinFrame:
     """The gyroscopic terms of 3-D ``train`` (assembled as ``system``) driven at ``input``.
 
     Parameters
@@ -125,6 +127,9 @@ def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
         Its assembly (one train).
     input : str
         The body driven; every other body spins at its speed ratio.
+    check : bool
+        Refuse a turning planetary carrier (False: the caller keeps the modes at rest,
+        so the terms are not used).
 
     Returns
     -------
@@ -136,13 +141,15 @@ def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
         raise ParameterError("the analysis at speed takes one train, not a batch of variants")
     unit = speeds(train, input=input, rpm=1.0, groups=system.groups)
     for s in find_sets(train):
-        if abs(float(unit.ratios.get(s.carrier, 0.0))) > TURNING:
+        if check and abs(float(unit.ratios.get(s.carrier, 0.0))) > TURNING:
             # a turning carrier's frame (numeric/gyroscopic.py) is planar: refused rather
             # than solved without its Coriolis and centripetal terms
             raise DimensionError(
-                f"modes at speed: train {train.name!r} is 3-D and carrier {s.carrier!r} "
-                "turns: the turning carrier frame models planar trains only so far "
-                "(a 3-D train at speed takes spinning rotors on fixed axes)"
+                f"the analysis at speed (modes at speed, Campbell diagram, run-up): train "
+                f"{train.name!r} is 3-D and carrier {s.carrier!r} turns: the turning "
+                "carrier frame models planar trains only so far (a 3-D train at speed "
+                "takes spinning rotors on fixed axes; a Campbell diagram with the modes "
+                "at rest: at_speed=False, --at-rest)"
             )
     n = len(system.dofs)
     G = np.zeros((n, n))
@@ -169,3 +176,114 @@ def spin_frame(train: GearTrain, system: System, input: str) -> SpinFrame:
     plane = {d for d in system.dofs if d.endswith((".x", ".y"))}
     central = {input: tuple(b for b in spinning if f"{b}.x" in plane and f"{b}.y" in plane)}
     return SpinFrame(input, {}, {}, central, G, np.zeros((n, n)), spinning)
+
+
+def speed_frame(train: GearTrain, system: System, input: str, *, check: bool = True):
+    """The terms at speed of ``train`` driven at ``input``: its spinning rotors'
+    gyroscopic terms in 3-D (:func:`spin_frame`), its turning carriers' frame in a planar
+    train (:func:`geartrain.numeric.gyroscopic.carrier_frame`). Every analysis at speed
+    (modes at speed, the Campbell diagram, the forced response and the run-up) takes its
+    terms from here, so that they cannot disagree.
+
+    Parameters
+    ----------
+    train : GearTrain
+    system : System
+        Its assembly (one train).
+    input : str
+        The body driven.
+    check : bool
+        Planar trains: refuse couplings a turning frame cannot carry.
+
+    Returns
+    -------
+    CarrierFrame
+        A :class:`SpinFrame` for a 3-D train.
+    """
+    if dimension_of(train) == "3d":
+        return spin_frame(train, system, input, check=check)
+    return carrier_frame(train, system, input, check=check)
+
+
+# -- time-varying analyses of a 3-D train (stability, periodic state, simulation) --
+
+
+def spinning_gyroscopic(train: GearTrain, input: str, T=None):
+    """The gyroscopic matrix of 3-D ``train``'s spinning rotors per unit input speed, in
+    the coordinates ``q = T q_r`` of a time-varying analysis, or None where it has none.
+
+    The terms are :func:`spin_frame`'s, those of every analysis at speed (each kind's
+    :attr:`~geartrain.components.Kind.spin` times its speed ratio); a rotor that
+    does not turn, or whose tilts are held (``fixed``, the planar limit), adds none.
+    Turning carriers are not a frame here: these analyses are in the fixed frame, the
+    planar model's.
+
+    Parameters
+    ----------
+    train : GearTrain
+        Frozen (the analysis's snapshot).
+    input : str
+        The body whose speed is given.
+    T : ndarray, shape (N, n), optional
+        The reduced coordinates (default: the physical DOFs).
+
+    Returns
+    -------
+    G : ndarray (n, n) or None
+        ``Omega G`` is the gyroscopic term at input speed ``Omega`` (rad/s); None when
+        it vanishes (a planar train, held tilts, nothing spinning).
+    spinning : list of str
+        The spinning bodies whose tilts are both free.
+    """
+    if dimension_of(train) != "3d":
+        return None, []
+    system = assemble(train)
+    # the terms every analysis at speed takes (turning carriers: not a frame here)
+    frame = spin_frame(train, system, input, check=False)
+    G = frame.G
+    scale = float(np.abs(G).max(initial=0.0))
+    if T is not None:
+        G = T.T @ G @ T
+    if scale == 0.0 or float(np.abs(G).max(initial=0.0)) <= 1e-12 * scale:
+        return None, []  # (every spinning rotor's tilt held, or tied to one that is)
+    dofs = set(system.dofs)
+    owners = [b for b in frame.spinning if {f"{b}.theta_x", f"{b}.theta_y"} <= dofs]
+    return G, owners
+
+
+def refuse_spinning_tilts(train: GearTrain, input: str, T, stage: str) -> None:
+    """Refuse a 3-D train whose spinning rotors carry gyroscopic terms
+    (:func:`spinning_gyroscopic`) in an analysis that does not model them (stability,
+    the periodic state): never numbers without them.
+
+    Parameters
+    ----------
+    train : GearTrain
+        Frozen (the analysis's snapshot).
+    input : str
+        The body whose speed is given.
+    T : ndarray, shape (N, n)
+        The reduced coordinates the analysis integrates, ``q = T q_r``.
+    stage : str
+        What was asked, for the message (``"the stability analysis"``).
+
+    Returns
+    -------
+    None
+
+    Raises
+    ------
+    DimensionError
+        Naming the spinning rotors with free tilts and the ways out.
+    """
+    G, names = spinning_gyroscopic(train, input, T)
+    if G is None:
+        return
+    shown = ", ".join(repr(x) for x in names[:6]) + (" ..." if len(names) > 6 else "")
+    raise DimensionError(
+        f"train {train.name!r} is 3-D and its rotors {shown} spin with both tilts free: "
+        f"{stage} does not model their gyroscopic terms (Omega J coupling theta_x and "
+        "theta_y) yet; hold their tilts (fixed = [\"theta_x\", \"theta_y\"]), or use "
+        "gt.simulate or modes at speed (gt.modes_at_speed), which have them "
+        "(docs/three_d.md, Stages)"
+    )
