@@ -30,6 +30,7 @@ import os
 import pickle
 import sys
 import uuid
+import warnings
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
@@ -43,7 +44,13 @@ from geartrain.analysis.response import Response, frequency_grid
 from geartrain.analysis.results import Result, draw, table
 from geartrain.components import KINDS
 from geartrain.components.base import RULES
-from geartrain.errors import GearTrainError, ParameterError, TopologyError, warn
+from geartrain.errors import (
+    GearTrainError,
+    GearTrainWarning,
+    ParameterError,
+    TopologyError,
+    warn,
+)
 from geartrain.model.train import GearTrain
 from geartrain.numeric.assembly import assemble, element_groups
 from geartrain.numeric.checks import check_conditioning
@@ -54,6 +61,14 @@ from geartrain.quantities.validation import _SMALLEST_NORMAL, check_number
 #: (python benchmarks/bench_study.py: 100-200 cases of Model C at 2,000 points ran fastest).
 CHUNK_BYTES = 32 * 2**20
 CHUNK_MAX = 1024
+
+#: A reduced run (``reduce=``) sweeps its chunk in slices of about this many bytes of
+#: response, each reduced while it is in the cache (python benchmarks/bench_study.py),
+#: and sizes its chunk by the set-up instead: about SETUP_BYTES for SETUP_ARRAYS arrays
+#: of N x (N + outputs) doubles per case (M, K, shapes, channels and their products).
+SWEEP_BYTES = 16 * 2**20
+SETUP_BYTES = 64 * 2**20
+SETUP_ARRAYS = 16
 
 
 def _scale_keys() -> dict[str, list[tuple[str, str]]]:
@@ -348,6 +363,18 @@ class _Block:
         )
 
 
+@dataclass
+class _Raw:
+    """A stream's chunk as read, for a worker to normalise (:class:`_Cases`) and check:
+    so that the client of a cluster only reads the stream and ships it."""
+
+    names: list[str]
+    pairs: list
+
+    def __len__(self) -> int:
+        return len(self.names)
+
+
 #: The plain numbers a study applies as arrays: anything else (a unit, a string, a
 #: bool) goes through the field's own check, case by case.
 _PLAIN = (float, int, np.float64)
@@ -469,6 +496,21 @@ class _Cases:
         raise ParameterError(f"study: a case was refused ({items[-1][0]!r})")  # not reached
 
 
+def _check_block(base: GearTrain, excitation: Excitation, block: _Block) -> None:
+    """The warnings a single train gets, for every case of ``block`` at once: damping
+    ratios of 1 or more, and stiffness ratios double precision cannot resolve."""
+    over = [block.names[i] for i in np.flatnonzero(block.zeta >= 1.0)]
+    if over:
+        warn(
+            f"study of {base.name!r}: damping ratio >= 1 (critically damped or "
+            f"more) in {len(over)} case(s): {over[:5]}{' ...' if len(over) > 5 else ''}"
+        )
+    overrides = _overrides(base, block, excitation)
+    if overrides:
+        groups = element_groups(base, overrides)
+        check_conditioning(base, groups, block.names)
+
+
 def _chunks(cases: Iterable, size: int) -> Iterator[list]:
     """``(name, changes)`` pairs, ``size`` at a time (the last shorter)."""
     it = iter(cases)
@@ -495,6 +537,17 @@ class _Prepared:
     f: np.ndarray
     reduce: Callable | None
     combine: Callable | None = None
+    sweep: int | None = None  # cases per response of a reduced run (None: the chunk)
+    # a worker's normaliser of raw stream chunks (made there, once per run)
+    normaliser: Any = field(default=None, repr=False, compare=False)
+
+    def block(self, raw: _Raw) -> _Block:
+        """``raw`` normalised and checked, as :meth:`Study._stream_blocks` does."""
+        if self.normaliser is None:
+            self.normaliser = _Cases(self.base, self.damping)
+        b = self.normaliser.block(raw.pairs)
+        _check_block(self.base, self.excitation, b)
+        return b
 
 
 #: A worker's prepared systems, by token: shipped once, reused for every chunk.
@@ -574,12 +627,70 @@ def process_pool(workers: int = 2):
     return ProcessPoolExecutor(workers, initializer=pin_threads, initargs=(1,))
 
 
+#: The dask settings :func:`local_cluster` starts its workers with, and why.
+DASK_CONFIG = {
+    # nannies fix MALLOC_TRIM_THRESHOLD_ in their workers, which turns off glibc's
+    # adaptive mmap threshold: every large temporary is then mapped and page-faulted
+    # afresh (a worker's CPU per variant fell from 1,490 to 920 us with it unset)
+    "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None,
+    # the statistical profiler samples every thread's stack each 10 ms: on this
+    # machine 15-20 % of a worker's CPU in a study (python benchmarks/bench_study.py)
+    "distributed.worker.profile.enabled": False,
+    # the system monitor's default 0.5 s polling, for a dashboard nobody watches; the
+    # event loops' health tick (20 ms) and the memory monitors (100 ms), slower: they
+    # wake every process of the cluster, the client's too, however long a task runs
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.admin.tick.interval": "200ms",
+    "distributed.worker.memory.monitor-interval": "1s",
+}
+
+
+def local_cluster(workers: int = 2, **kwargs):
+    """A local dask cluster for :meth:`Study.run`: ``workers`` processes of one thread
+    each (dask's nannies pin their BLAS to one thread), started with
+    :data:`DASK_CONFIG` (glibc's adaptive mmap threshold kept, the workers' profiler
+    off), so that the study's work, not the cluster's, takes the cores. Needs
+    ``geartrain[parallel]``.
+
+    Parameters
+    ----------
+    workers : int
+        Worker processes.
+    **kwargs
+        Passed to ``dask.distributed.LocalCluster`` (e.g. ``memory_limit``).
+
+    Returns
+    -------
+    dask.distributed.LocalCluster
+        Use it as a context manager; ``Client(cluster)`` is the study's executor.
+    """
+    try:
+        import dask
+        from dask.distributed import LocalCluster
+    except ImportError:
+        raise ParameterError(
+            "a dask cluster needs dask.distributed: pip install 'geartrain[parallel]'"
+        ) from None
+    opts = dict(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+    with dask.config.set(DASK_CONFIG):
+        return LocalCluster(**(opts | kwargs))
+
+
 def _run_chunk(payload) -> tuple:
     """Solve one chunk of cases (a module-level function, so process pools and dask can
     ship it): the changed fields are batched along a case axis and go through the same
     forward map (:func:`element_groups`) as a single train."""
     token, shipped, block = payload
     p = _system(token, shipped)
+    if isinstance(block, _Raw):  # normalised here; the warnings go back with the result
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            out = _solve_chunk(p, p.block(block))
+        return out + ([(str(w.message), w.category) for w in caught],)
+    return _solve_chunk(p, block) + ([],)
+
+
+def _solve_chunk(p: _Prepared, block: _Block) -> tuple:
     base, excitation, outputs, f, reduce = p.base, p.excitation, p.outputs, p.f, p.reduce
     n = len(block)
     zeta = block.zeta
@@ -611,23 +722,30 @@ def _run_chunk(payload) -> tuple:
             continue
         u = analysis.amplitudes(excitation, f[:1])[..., 0, :]
         u = np.broadcast_to(u, (len(idx),) + u.shape[-1:])
-        r = analysis.response(f, inputs=u)
-        outs = r.outputs
-        if reduce is not None:
+        if reduce is None:
+            r = analysis.response(f, inputs=u)
+            outs = r.outputs
+            values = np.empty((n,) + r.values.shape[1:], complex) if values is None else values
+            values[idx] = np.broadcast_to(r.values, (len(idx),) + r.values.shape[-2:])
+            continue
+        # a reduced run sweeps the chunk a few cases at a time, each slice's response
+        # reduced while it is still in the cache (the chunk's set-up is shared)
+        step = len(idx) if analysis.coupling is not None else min(p.sweep or len(idx), len(idx))
+        for s in range(0, len(idx), step):
+            sub = analysis if step == len(idx) else analysis._cases(slice(s, s + step))
+            r = sub.response(f, inputs=u[s : s + step])
+            outs = r.outputs
             r.info = r.info | {
-                "natural_frequencies_hz": fr,
-                "cases": [block.names[i] for i in idx],
+                "natural_frequencies_hz": fr[s : s + step],
+                "cases": [block.names[i] for i in idx[s : s + step]],
             }
-            if p.combine is not None:  # a fold: the pieces' results, combined in order
+            if p.combine is not None:  # a fold: the slices' results, combined in order
                 part = reduce(r)
                 reduced = part if reduced is None else p.combine(reduced, part)
                 continue
             part = np.asarray(reduce(r))
             reduced = np.empty((n,) + part.shape[1:]) if reduced is None else reduced
-            reduced[idx] = part
-        else:
-            values = np.empty((n,) + r.values.shape[1:], complex) if values is None else values
-            values[idx] = np.broadcast_to(r.values, (len(idx),) + r.values.shape[-2:])
+            reduced[idx[s : s + step]] = part
     return freq, values, reduced, outs
 
 
@@ -726,19 +844,9 @@ class Study:
         return out
 
     def _check(self, block: _Block) -> None:
-        """The warnings a single train gets, for every case of ``block`` at once:
-        damping ratios of 1 or more, and stiffness ratios double precision cannot
-        resolve."""
-        over = [block.names[i] for i in np.flatnonzero(block.zeta >= 1.0)]
-        if over:
-            warn(
-                f"study of {self.base.name!r}: damping ratio >= 1 (critically damped or "
-                f"more) in {len(over)} case(s): {over[:5]}{' ...' if len(over) > 5 else ''}"
-            )
-        overrides = _overrides(self.base, block, self.excitation)
-        if overrides:
-            groups = element_groups(self.base, overrides)
-            check_conditioning(self.base, groups, block.names)
+        """The warnings a single train gets, for every case of ``block`` at once
+        (:func:`_check_block`)."""
+        _check_block(self.base, self.excitation, block)
 
     def run(
         self,
@@ -819,7 +927,7 @@ class Study:
                 "(outputs=), or fewer frequencies",
             )
         if chunk is None:
-            chunk = self._default_chunk(len(f), outputs)
+            chunk = self._default_chunk(len(f), outputs, reduced=reduce is not None)
         if isinstance(chunk, bool) or not isinstance(chunk, (int, np.integer)) or chunk < 1:
             raise ParameterError(f"study: chunk must be a positive integer, got {chunk!r}")
         chunk = int(chunk)
@@ -828,7 +936,10 @@ class Study:
                 f"study: executor must be a concurrent.futures.Executor (with submit), "
                 f"got {executor!r}"
             )
-        prep = _Prepared(self.base, self.damping, self.excitation, outputs, f, reduce, combine)
+        sweep = self._sweep(len(f), outputs) if reduce is not None and f.size else None
+        prep = _Prepared(
+            self.base, self.damping, self.excitation, outputs, f, reduce, combine, sweep
+        )
         token, shipped = _ship(prep, executor)
         if in_flight is None:
             in_flight = max(4, 2 * _workers(executor))
@@ -844,7 +955,9 @@ class Study:
             total = -(-len(block) // chunk)
         else:
             stream, self._stream = self._stream, None
-            blocks = self._stream_blocks(stream, chunk, keep_names=combine is None)
+            # on processes or a cluster the workers normalise and check the cases
+            raw = executor is not None and not isinstance(executor, ThreadPoolExecutor)
+            blocks = self._stream_blocks(stream, chunk, keep_names=combine is None, raw=raw)
             total = None
         tree = _Tree(combine) if combine is not None else None
         client = _dask_client(executor)
@@ -865,6 +978,11 @@ class Study:
             except GearTrainError as err:  # name the cases: the chunk's numerics cannot
                 which = repr(b.names[0]) if len(b) == 1 else f"{b.names[0]!r} ... {b.names[-1]!r}"
                 raise type(err)(f"study case(s) {which} ({len(b)}): {err}") from None
+            for message, category in r[4]:  # a worker's warnings, here
+                if issubclass(category, GearTrainWarning):
+                    warn(message)
+                else:
+                    warnings.warn(message, category, stacklevel=2)
             done, cases = done + 1, cases + len(b)
             if tree is not None:
                 tree.push(r[2])
@@ -910,12 +1028,15 @@ class Study:
         response = Response(f, results[0][3], values, info, lines, self.base.units)
         return StudyResult(names, freq, response, info=info, units=units)
 
-    def _stream_blocks(self, stream, chunk: int, keep_names: bool) -> Iterator[_Block]:
+    def _stream_blocks(
+        self, stream, chunk: int, keep_names: bool, raw: bool = False
+    ) -> Iterator[_Block | _Raw]:
         """A stream's chunks as blocks, each checked (names unique while they are kept;
-        the warnings, chunk by chunk)."""
+        the warnings, chunk by chunk); with ``raw``, as read (:class:`_Raw`), for the
+        workers to normalise and check."""
         seen: set = set()
         for piece in _chunks(stream, chunk):
-            b = self._normaliser.block(piece)
+            b = _Raw([str(n) for n, _ in piece], piece) if raw else self._normaliser.block(piece)
             if keep_names:
                 for n in b.names:
                     if n in seen:
@@ -923,16 +1044,31 @@ class Study:
                             f"study: case name {n!r} appears twice in the stream; rename one"
                         )
                     seen.add(n)
-            self._check(b)
+            if not raw:
+                self._check(b)
             yield b
 
-    def _default_chunk(self, n_f: int, outputs) -> int:
+    def _default_chunk(self, n_f: int, outputs, reduced: bool = False) -> int:
         """Cases whose batched response (complex, ``n_f`` by the requested outputs) fills
-        about ``CHUNK_BYTES``; ``CHUNK_MAX`` for modes only."""
+        about ``CHUNK_BYTES``; ``CHUNK_MAX`` for modes only. A reduced run holds no
+        response beyond one slice (:meth:`_sweep`): its chunk is as large as keeps the
+        set-up's matrices near ``SETUP_BYTES``, at most ``CHUNK_MAX`` cases and at least
+        one slice, so that the set-up's fixed cost (grouping, assembly, channels,
+        rigid-body counts: some milliseconds a chunk) is spread over many cases."""
         if n_f == 0:  # modes only: no response to hold
             return CHUNK_MAX
         per_case = 16 * n_f * max(1, len(output_channels(self.base, outputs)))
+        if reduced:
+            n = len(self.base.dofs)
+            setup = 8 * SETUP_ARRAYS * n * (n + len(output_channels(self.base, outputs)))
+            return int(min(CHUNK_MAX, max(self._sweep(n_f, outputs), SETUP_BYTES // setup)))
         return int(min(CHUNK_MAX, max(1, CHUNK_BYTES // per_case)))
+
+    def _sweep(self, n_f: int, outputs) -> int:
+        """Cases per response of a reduced run: about ``SWEEP_BYTES`` of response, so that
+        it is still in the cache when ``reduce`` reads it."""
+        per_case = 16 * n_f * max(1, len(output_channels(self.base, outputs)))
+        return int(max(1, SWEEP_BYTES // per_case))
 
 
 class _Tree:
