@@ -7,8 +7,8 @@ the Campbell diagram and the run-up (and the noise computed from it) take its sp
 rotors' gyroscopic terms (:mod:`geartrain.numeric.spin`), and so do the periodic state
 and simulation; stability refuses spinning rotors with free tilts
 (:func:`geartrain.numeric.spin.refuse_spinning_tilts`); studies batch a 3-D train as a
-planar one; the symbolic model and LaTeX take the 3-D energies. Stages that still
-assume the planar coordinates (drawings) call
+planar one; the drawings add a side view; the symbolic model and LaTeX take the 3-D
+energies. Stages that still assume the planar coordinates call
 :func:`planar_only` first, so that a 3-D train gets a clear error there, never numbers
 computed on the wrong coordinates.
 """
@@ -36,6 +36,7 @@ THREE_D_STAGES = (
     "simulation",
     "simulated sweep",
     "studies",
+    "drawings",
     # misc3d: the symbolic model and LaTeX (numeric/symbolic.py)
     "symbolic model",
     "latex",
