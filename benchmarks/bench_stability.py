@@ -94,7 +94,9 @@ def main() -> None:
     ap.add_argument("--speeds", type=int, default=200)
     ap.add_argument("--ratios", type=int, default=50)
     ap.add_argument("--repeat", type=int, default=3)
-    ap.add_argument("--loop-points", type=int, default=30)
+    ap.add_argument(
+        "--loop-points", type=int, default=30, help="grid points the loop runs (>= grid: all)"
+    )
     args = ap.parse_args()
     train = spur_pair()
     eps = np.linspace(1.1, 1.95, args.ratios)
@@ -118,15 +120,21 @@ def main() -> None:
         per_point.append(time.perf_counter() - t0)
         worst = max(worst, abs(mu - chart.max_multiplier[i, j]))
     loop = statistics.mean(per_point) * points
+    # the ratio line itself says whether the loop's time was measured or extrapolated
+    how = (
+        f"loop MEASURED on all {points} points"
+        if len(pick) == points
+        else f"loop EXTRAPOLATED from {len(pick)} of {points} points"
+    )
     print(f"train: {train.name} ({len(train.dofs)} DOF), chart {args.speeds} speeds x "
           f"{args.ratios} contact ratios = {points} points, {chart.method}")  # fmt: skip
     print(f"unstable points: {int(chart.unstable.sum())}, regions: {len(chart.regions)}")
     print(f"batched gt.stability_chart: median {batched:.3f} s of {args.repeat} runs")
     print(f"solve_ivp loop: {statistics.median(per_point) * 1e3:.1f} ms per point (median of "
-          f"{len(pick)} random points), {loop:.1f} s for the grid, EXTRAPOLATED from the "
-          f"mean {statistics.mean(per_point) * 1e3:.1f} ms per point")  # fmt: skip
+          f"{len(pick)} random points), {loop:.1f} s for the grid ({how}: mean "
+          f"{statistics.mean(per_point) * 1e3:.1f} ms per point)")  # fmt: skip
     print(f"largest difference of max |mu| on those points: {worst:.2e}")
-    print(f"ratio loop / batched: {loop / batched:.0f}x")
+    print(f"ratio loop / batched: {loop / batched:.0f}x ({how})")
 
 
 if __name__ == "__main__":
