@@ -229,6 +229,7 @@ def bench_study(n: int, n_loop: int, points: int, repeat: int) -> None:
     print(
         f"  batched study ({result.info['chunks']} chunks)          : "
         f"{t_batched:7.2f} s   loop / batched = {t_loop / t_batched:5.1f}x"
+        + ("" if m == n else f" (loop EXTRAPOLATED from {m} of {n} variants)")
     )
     print(f"  batched vs loop on {m} variants: frequencies {err_f:.1e}, peaks {err_p:.1e}")
     f = result.frequencies_hz
