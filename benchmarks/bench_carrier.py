@@ -12,8 +12,9 @@ turns (examples/planetary_5.toml, driven at its carrier), over ``--speeds`` inpu
   frequencies stacked: what the diagram's frequencies cost solved speed by speed.
 
 The batched frequencies are checked against the loop's (max relative difference
-printed). Times are medians of ``--repeat`` runs in this process (the loop:
-``--loop-repeat``); the ratios compare measurements of the same run. BLAS runs on one
+printed). Times are medians of ``--repeat`` interleaved rounds in this process (the
+loop runs in the first ``--loop-repeat`` of them); each ratio is the median of the
+rounds' own ratios. BLAS runs on one
 thread unless ``OPENBLAS_NUM_THREADS`` / ``OMP_NUM_THREADS`` are set.
 
 Run: python benchmarks/bench_carrier.py [--speeds N] [--repeat R] [--loop-repeat L]
@@ -70,9 +71,22 @@ def main() -> None:
             [gt.modes_at_speed(train, input=INPUT, rpm=n).frequencies_hz for n in speeds]
         )
 
-    t_batch, f_batch = median_time(batched, args.repeat)
-    t_camp, c = median_time(campbell, args.repeat)
-    t_loop, f_loop = median_time(loop, args.loop_repeat)
+    # interleaved rounds (batched, campbell, loop, batched, ...) so that a change in the
+    # shared machine's load falls on all three alike; the loop runs in the first
+    # --loop-repeat rounds and each ratio is the median of those rounds' own ratios
+    t_b, t_c, t_l = [], [], []
+    for r in range(max(args.repeat, args.loop_repeat)):
+        dt, f_batch = median_time(batched, 1)
+        t_b.append(dt)
+        dt, c = median_time(campbell, 1)
+        t_c.append(dt)
+        if r < args.loop_repeat:
+            dt, f_loop = median_time(loop, 1)
+            t_l.append(dt)
+    t_batch, t_camp, t_loop = (statistics.median(t) for t in (t_b, t_c, t_l))
+    n_pair = len(t_l)
+    r_batch = statistics.median(t_l[i] / t_b[i] for i in range(n_pair))
+    r_camp = statistics.median(t_l[i] / t_c[i] for i in range(n_pair))
     flexible = f_loop > 0
     diff = np.max(np.abs(f_batch - f_loop)[flexible] / f_loop[flexible])
     n_dof = len(train.dofs)
@@ -81,8 +95,11 @@ def main() -> None:
     print(f"  gt.campbell (with {len(c.crossings)} crossings)     {t_camp * 1e3:9.1f} ms (median)")
     print(f"  loop of gt.modes_at_speed               {t_loop * 1e3:9.1f} ms (median)")
     print(f"  max relative difference batched vs loop  {diff:.1e}")
-    print(f"  ratio loop / batched frequencies         {t_loop / t_batch:9.1f}x (target >= 20x)")
-    print(f"  ratio loop / gt.campbell                 {t_loop / t_camp:9.1f}x")
+    print(
+        f"  ratio loop / batched frequencies         {r_batch:9.1f}x (target >= 20x; "
+        f"median of {n_pair} interleaved rounds)"
+    )
+    print(f"  ratio loop / gt.campbell                 {r_camp:9.1f}x")
 
 
 if __name__ == "__main__":
