@@ -15,7 +15,7 @@
     per variant to the full count (stated in the output).
 
 Times are medians of ``--repeat`` runs in this process; ratios compare methods measured
-in the same run.
+in the same run ((b): interleaved pairs, the median of the pairs' ratios).
 
 Run: python benchmarks/bench_planetary.py [--planets 3 6] [--variants N] [--repeat R]
 
@@ -209,12 +209,19 @@ def bench_study(n: int, n_loop: int, points: int, repeat: int) -> None:
     small_base, small = variants(4)
     gt.Study(small_base, small).run(grid, outputs=["bearing_force"], reduce=peak_sum)  # warm
     run = lambda: gt.Study(base, cases).run(grid, outputs=["bearing_force"], reduce=peak_sum)  # noqa: E731
-    t_batched, result = median_time(run, repeat)
     sub = dict(list(cases.items())[:n_loop])
-    t_sub, (f_loop, p_loop) = median_time(lambda: loop(base, sub, grid), repeat)
-    per_variant = t_sub / len(sub)
-    t_loop = per_variant * n
     m = len(sub)
+    # interleaved pairs (batched, loop, batched, ...): a change in the shared machine's
+    # load falls on both; the ratio is the median of the pairs' own ratios
+    pairs = []
+    for _ in range(repeat):
+        t_b, result = median_time(run, 1)
+        t_s, (f_loop, p_loop) = median_time(lambda: loop(base, sub, grid), 1)
+        pairs.append((t_b, t_s / m * n))
+    t_batched = statistics.median(p[0] for p in pairs)
+    t_loop = statistics.median(p[1] for p in pairs)
+    per_variant = t_loop / n
+    ratio = statistics.median(p[1] / p[0] for p in pairs)
     err_f = np.max(np.abs(result.frequencies_hz[:m] - f_loop) / np.maximum(f_loop, 1.0))
     err_p = np.max(np.abs(result.reduced[:m] - p_loop) / p_loop)
     print(
@@ -228,7 +235,7 @@ def bench_study(n: int, n_loop: int, points: int, repeat: int) -> None:
     )
     print(
         f"  batched study ({result.info['chunks']} chunks)          : "
-        f"{t_batched:7.2f} s   loop / batched = {t_loop / t_batched:5.1f}x"
+        f"{t_batched:7.2f} s   loop / batched = {ratio:5.1f}x"
         + ("" if m == n else f" (loop EXTRAPOLATED from {m} of {n} variants)")
     )
     print(f"  batched vs loop on {m} variants: frequencies {err_f:.1e}, peaks {err_p:.1e}")
