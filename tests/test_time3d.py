@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from compare import kind_scaled_error
 
 import geartrain as gt
 from geartrain.errors import DimensionError
@@ -367,8 +368,11 @@ def test_study_over_a_3d_train_equals_the_cases_one_by_one():
         batched = result.case(name)
         assert batched.outputs == single.outputs
         assert any(o[0] == "axial_force" for o in single.outputs)
+        # same numbers up to summation order (the batched sparse modal sum, as in
+        # test_study): the frequencies bit for bit, the responses to 1e-12 of each
+        # kind's peak
         np.testing.assert_array_equal(result.frequencies_hz[i], t.modes().frequencies_hz)
-        np.testing.assert_array_equal(batched.values, single.values)
+        assert kind_scaled_error(batched, single) <= 1e-12, name
 
 
 def test_cli_runs_the_time_stages_on_a_3d_file(tmp_path, capsys):
