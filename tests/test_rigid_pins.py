@@ -33,13 +33,13 @@ R = {k: v / 2 for k, v in D.items()}
 KS, KR, ALPHA, KRU = 5e8, 3e8, 24.6, 1e9  # Lin & Parker's values, the ring mesh softer
 
 
-def torsional(n_p: int, pin=None) -> gt.GearTrain:
+def torsional(n_p: int, pin=None, dimension: str = "2d") -> gt.GearTrain:
     """Lin & Parker's Table 1 set on rigid bearings, its pins rigid (or ``pin``)."""
 
     def body(k, key="base_radius"):
         return {"mass": MASS[k], "inertia": I_R2[k] * R[k] ** 2, key: R[k], "bearing": "rigid"}
 
-    t = gt.GearTrain(f"torsional, N = {n_p}")
+    t = gt.GearTrain(f"torsional, N = {n_p}", dimension=dimension)
     t.add_planetary(
         "s",
         planets=n_p,
@@ -102,10 +102,61 @@ def test_stiff_pins_tend_to_the_rigid_ones():
     assert np.allclose(low[1:], rigid[1:], rtol=1e-4)
 
 
-def test_rigid_pins_in_a_train_file_and_one_direction_refused():
+def test_rigid_pins_in_a_train_file():
     t = torsional(3)
     text = gt.dumps(t)
     assert 'kr = "rigid"' in text and 'kt = "rigid"' in text
     assert np.array_equal(gt.loads(text).modes().frequencies_hz, t.modes().frequencies_hz)
-    with pytest.raises(gt.ParameterError, match=r'kr = "rigid" with kt a number'):
-        torsional(3, {"kr": "rigid", "kt": 1e8})
+
+
+# Pins rigid in one direction only: the other stays a spring (KP, a soft pin, so that
+# its modes are among the train's). The limit of stiff pins in the held direction is
+# the independent source: f(k) - f_rigid falls like 1/k (the first-order term of the
+# penalty), so each decade of k divides it by 10 and the Richardson extrapolation
+# f(k) + (f(k) - f(k/10)) / 9 removes that term, leaving one in 1/k^2.
+KP = 1e8
+HALF = [("kr", "kt"), ("kt", "kr")]
+
+
+@pytest.mark.parametrize("held, spring", HALF)
+def test_a_pin_rigid_in_one_direction_is_the_limit_of_a_stiff_one(held, spring):
+    rigid = torsional(3, {held: "rigid", spring: KP}).modes().frequencies_hz
+    # sun, ring, carrier rotation and each planet's rotation and one pin direction
+    assert len(rigid) == 3 + 2 * 3 and rigid[0] == 0.0
+    ks = [1e10, 1e11, 1e12, 1e13, 1e14]
+    f = [torsional(3, {held: k, spring: KP}).modes().frequencies_hz[: len(rigid)] for k in ks]
+    err = [np.max(np.abs(x[1:] - rigid[1:]) / rigid[1:]) for x in f]
+    assert err[-1] < 2e-6  # at 1e14 N/m
+    for a, b in zip(err[1:], err[2:]):  # past the first decade: 1/k
+        assert b / a == pytest.approx(0.1, rel=0.02)
+    extrapolated = f[4] + (f[4] - f[3]) / 9  # from 1e13 and 1e14 N/m: left with 1/k^2
+    assert np.allclose(extrapolated[1:], rigid[1:], rtol=1e-9, atol=0)
+    assert err[4] > 100 * 1e-9  # the extrapolation gains: 1e14 alone is not that close
+
+
+@pytest.mark.parametrize("held, spring", HALF)
+def test_a_pin_rigid_in_one_direction_round_trips(held, spring, tmp_path):
+    t = torsional(3, {held: "rigid", spring: KP, "c" + spring[1]: 50.0})
+    text = gt.dumps(t)
+    assert f'{held} = "rigid"' in text
+    back = gt.loads(text)
+    assert np.array_equal(back.modes().frequencies_hz, t.modes().frequencies_hz)
+    path = tmp_path / "half.toml"
+    gt.save(t, path)
+    assert np.array_equal(gt.load(path).modes().frequencies_hz, t.modes().frequencies_hz)
+
+
+@pytest.mark.parametrize("held, spring", HALF)
+def test_a_damper_on_the_held_direction_is_refused(held, spring):
+    damper = "c" + held[1]
+    with pytest.raises(gt.TopologyError, match=rf'{held} = "rigid": its {damper} \(50\)'):
+        torsional(3, {held: "rigid", spring: KP, damper: 50.0}).modes()
+
+
+def test_a_pin_rigid_in_one_direction_in_3d_keeps_its_axial_and_tilt_springs():
+    out = {"kt": KP, "kz": KP, "ktilt": 1e5}
+    rigid = torsional(3, {"kr": "rigid"} | out, "3d").modes().frequencies_hz
+    stiff = torsional(3, {"kr": 1e14} | out, "3d").modes().frequencies_hz
+    # only the three radial directions go: the axial and tilting springs stay
+    assert len(stiff) - len(rigid) == 3
+    assert np.allclose(stiff[1 : len(rigid)], rigid[1:], rtol=2e-6, atol=0)

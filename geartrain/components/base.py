@@ -458,6 +458,11 @@ class Kind:
         ``rho J PX' PY``). Its gyroscopic matrix ``G = N - N^T``, ``N = d2/dv dq``, is
         no energy Hessian, so it takes its own path (:mod:`geartrain.numeric.spin`):
         modes at speed of a 3-D train. None: it does not spin (a bearing, a mesh).
+    partly_rigid : bool
+        Its :attr:`Field.rigid` stiffnesses may be ``"rigid"`` one at a time (a pin's
+        ``kr`` alone): each rigid one then holds only the deflections it is the spring
+        of, and the others stay springs (:mod:`geartrain.numeric.constraints`). False:
+        rigid in all of them or in none.
     """
 
     name: str
@@ -491,6 +496,7 @@ class Kind:
     coords_3d: tuple | None = None
     reports_3d: Mapping[str, Mapping[str | None, Report]] = field(default_factory=dict)
     spin: Callable[[Any], Any] | None = None
+    partly_rigid: bool = False
 
     @property
     def is_body(self) -> bool:
@@ -559,9 +565,9 @@ class Kind:
                 out[f.name] = f.default_value
         rigid = [f.name for f in self.fields if f.rigid]
         held = [n for n in rigid if out.get(n) == RIGID]
-        if held and len(held) < len(rigid):
+        if held and len(held) < len(rigid) and not self.partly_rigid:
             # a rigid element holds all its deflections: a kind with several stiffnesses
-            # (a pin's kr, kt) is rigid in all of them or in none
+            # is rigid in all of them or in none, unless the kind holds them one at a time
             loose = [n for n in rigid if n not in held]
             raise ParameterError(
                 f'{component}: {", ".join(held)} = "rigid" with {", ".join(loose)} a number: '
@@ -576,6 +582,13 @@ class Kind:
     def is_rigid(self, values: Mapping) -> bool:
         """Whether an instance with field ``values`` is rigid (a field is ``"rigid"``)."""
         return any(f.rigid and values.get(f.name) == RIGID for f in self.fields)
+
+    def rigid_fields(self, values: Mapping) -> tuple[str, ...] | None:
+        """The ``"rigid"`` fields of a *partly* rigid instance (:attr:`partly_rigid`:
+        some stiffnesses rigid, others numbers), or None (rigid in all, or in none)."""
+        rigid = [f.name for f in self.fields if f.rigid]
+        held = tuple(n for n in rigid if values.get(n) == RIGID)
+        return held if held and len(held) < len(rigid) else None
 
 
 class Symbols:

@@ -14,8 +14,10 @@ bearing's is on what supports it), ``k delta + c
 delta_dot`` per direction. Radial and tangential stiffness may differ (an anisotropic
 pin). ``kr = kt = "rigid"`` makes the pin a constraint: the planet's centre is
 carried by the carrier exactly (no pin DOF is left: a purely torsional planetary with
-rigid central bearings; :mod:`geartrain.numeric.constraints`); one of them rigid and
-the other a number is refused (a pin rigid in one direction only is not supported).
+rigid central bearings; :mod:`geartrain.numeric.constraints`). One of them rigid and
+the other a number (``kr = "rigid"``, ``kt = 1e8``) holds only that direction, the
+planet's radial (or tangential) motion relative to the carrier point, and keeps the
+other a spring; a damping on the rigid direction is refused (it would act on nothing).
 """
 
 from __future__ import annotations
@@ -150,4 +152,5 @@ PIN = Kind(
     file=FileForm("pins", ends=("carrier", "planet"), required_ends=2),
     plural="pins",
     description="planet pin: radial and tangential springs from a carrier point to a planet",
+    partly_rigid=True,
 )

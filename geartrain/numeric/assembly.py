@@ -178,6 +178,13 @@ def _element_groups(train: GearTrain, overrides: dict | None) -> Groups:
         every = inventory.get(kind.name, [])
         rigid = [(n, e, _unit_rigid(kind, a)) for n, e, a in every if kind.is_rigid(a)]
         compliant = [it for it in every if not kind.is_rigid(it[2])]
+        # a partly rigid instance (a pin with kr = "rigid", kt a number) is in both: its
+        # springs, the rigid stiffness 0, carry the other directions' energy
+        compliant += [
+            (n, e, {k: (0.0 if v == RIGID else v) for k, v in a.items()})
+            for n, e, a in every
+            if kind.rigid_fields(a)
+        ]
         for items, out in ((compliant, groups), (rigid, groups.rigid)):
             if items:
                 out[kind.name] = _group(bodies, kind, items, idx, body_over, elem_over)
@@ -186,8 +193,14 @@ def _element_groups(train: GearTrain, overrides: dict | None) -> Groups:
 
 def _unit_rigid(kind: Kind, attrs: dict) -> dict:
     """A rigid instance's fields with its ``"rigid"`` values as 1 (no energy is taken
-    from them: only the deflection rows)."""
-    return {k: (1.0 if v == RIGID else v) for k, v in attrs.items()}
+    from them: only the deflection rows). A partly rigid one's other rigid-capable
+    stiffnesses are 0: its constraint rows are then those whose spring is 1
+    (:func:`geartrain.numeric.constraints.constraint_rows`)."""
+    partly = kind.rigid_fields(attrs) is not None
+    capable = {f.name for f in kind.fields if f.rigid}
+    return {
+        k: (1.0 if v == RIGID else 0.0 if partly and k in capable else v) for k, v in attrs.items()
+    }
 
 
 def _group(bodies, kind: Kind, items, idx, body_over, elem_over) -> ElementGroup:

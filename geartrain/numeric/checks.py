@@ -12,6 +12,7 @@ from geartrain.components import kind as kind_of
 from geartrain.errors import TopologyError, warn
 from geartrain.model.services import provide
 from geartrain.numeric.assembly import element_groups
+from geartrain.numeric.derive import numeric
 from geartrain.quantities.values import fields_si
 
 if TYPE_CHECKING:
@@ -109,6 +110,10 @@ def _check_rigid(train: GearTrain) -> None:
         k = kind_of(e.kind)
         if not k.is_rigid(e.attrs):
             continue
+        partly = k.rigid_fields(e.attrs)
+        if partly is not None:
+            _check_partly_rigid(train, e, k, partly)
+            continue
         for f in k.fields:
             if f.rule == "nonnegative" and f.default == 0 and e.attrs[f.name] != 0:
                 raise TopologyError(
@@ -124,6 +129,30 @@ def _check_rigid(train: GearTrain) -> None:
                     "on nothing (a rigid connection carries no energy); remove it, or give "
                     "the element a stiffness"
                 )
+
+
+def _check_partly_rigid(train: GearTrain, e, k, held: tuple[str, ...]) -> None:
+    """A partly rigid element (a pin with ``kr = "rigid"``, ``kt`` a number) keeps its
+    other springs and their dampers; a damper on a held direction would act on nothing,
+    and a rigid stiffness that is no single direction's spring holds nothing."""
+    field_of = {p: v.field for p, v in k.params.items() if v.end is None}
+    springs = {
+        field_of.get(kp): (d, field_of.get(cp)) for d, (kp, cp) in numeric(k).springs.items()
+    }
+    for name in held:
+        if name not in springs:
+            raise TopologyError(
+                f'train {train.name!r}: {e.kind} {e.name!r}: {name} = "rigid" is not the '
+                "stiffness of one deflection, so it cannot be held alone; make every "
+                "stiffness rigid, or none"
+            )
+        d, damper = springs[name]
+        if damper is not None and e.attrs[damper] != 0:
+            raise TopologyError(
+                f'train {train.name!r}: {e.kind} {e.name!r} has {name} = "rigid": its '
+                f"{damper} ({e.attrs[damper]:g}) would act on nothing (its {d} deflection "
+                f"is held); remove it, or give {name} a stiffness"
+            )
 
 
 def _check_plausible(train: GearTrain) -> None:

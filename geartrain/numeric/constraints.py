@@ -83,6 +83,9 @@ def constraint_rows(rigid: dict, n: int) -> tuple[np.ndarray, list[str]]:
     for grp in rigid.values():
         Cd = grp.matrix("Cd")  # (..., n_e, n_d, n_coords)
         n_e, n_d = Cd.shape[-3], Cd.shape[-2]
+        held = _held(grp)
+        if held is not None:  # a partly rigid kind: zero the rows its springs keep
+            Cd = Cd * held[:, :, None]
         cols = scatter_columns(grp, np.swapaxes(Cd, -1, -2), n)  # (..., N, n_d * n_e)
         rows.append(np.swapaxes(cols, -1, -2))
         owners += [f"{grp.kind.name} {grp.names[e]!r}" for _ in range(n_d) for e in range(n_e)]
@@ -90,6 +93,26 @@ def constraint_rows(rigid: dict, n: int) -> tuple[np.ndarray, list[str]]:
         return np.zeros((0, n)), []
     batch = np.broadcast_shapes(*(r.shape[:-2] for r in rows))
     return np.concatenate([np.broadcast_to(r, batch + r.shape[-2:]) for r in rows], -2), owners
+
+
+def _held(grp) -> np.ndarray | None:
+    """``(n_e, n_d)`` mask of the deflections each instance of a partly rigid kind
+    (:attr:`~geartrain.components.Kind.partly_rigid`) holds, or None (every kind that
+    is rigid in all its deflections). The rigid group carries a rigid stiffness as 1
+    and the rest of the kind's rigid-capable ones as 0
+    (:func:`geartrain.numeric.assembly._unit_rigid`): an instance with all of them 1
+    holds every deflection; one with some 0 only those whose spring is a 1."""
+    if not grp.kind.partly_rigid:
+        return None
+    capable = [f.name for f in grp.kind.fields if f.rigid]
+    field_of = {p: v.field for p, v in grp.kind.params.items() if v.end is None}
+    unit = {c: np.asarray(grp.fields[c]).reshape(-1, len(grp.names))[0] == 1.0 for c in capable}
+    full = np.logical_and.reduce([unit[c] for c in capable])
+    mask = np.ones((len(grp.names), len(grp.numeric.springs)))
+    for j, (k, _) in enumerate(grp.numeric.springs.values()):
+        f = field_of.get(k)
+        mask[:, j] = np.where(full, 1.0, unit[f] if f in unit else False)
+    return mask
 
 
 def _clean(a: np.ndarray) -> np.ndarray:
