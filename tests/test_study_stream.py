@@ -94,14 +94,20 @@ def test_a_process_pool_gives_the_numbers_of_one_process_bit_for_bit():
     )
 
 
+def _profiler_setting():  # module level: run in the workers
+    import dask
+
+    return dask.config.get("distributed.worker.profile.enabled")
+
+
 def test_a_dask_cluster_gives_the_numbers_of_one_process_bit_for_bit():
     distributed = pytest.importorskip("distributed")
     base = gt.models.model_c()
     one = gt.Study(base, cases(24)).run(GRID, reduce=MOMENTS, combine=Moments.combine, chunk=4)
-    with (
-        distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True) as cluster,
-        distributed.Client(cluster) as client,
-    ):
+    with study_module.local_cluster(2) as cluster, distributed.Client(cluster) as client:
+        # its workers run without dask's profiler (study.DASK_CONFIG)
+        settings = client.run(_profiler_setting)
+        assert len(settings) == 2 and not any(settings.values())
         two = gt.Study(base, cases(24)).run(
             GRID, reduce=MOMENTS, combine=Moments.combine, chunk=4, executor=client
         )
@@ -173,3 +179,25 @@ def test_a_list_of_pairs_is_held_and_checked_like_a_mapping():
         gt.Study(base, [{"friction": 0.1}])  # refused at once: it is held
     with pytest.raises(gt.ParameterError, match="are the same name"):
         gt.Study(base, [("a", {}), ("a", {})])
+
+
+def test_on_a_process_pool_the_workers_normalise_a_stream_and_their_warnings_arrive():
+    """A stream's chunks go to the workers as read; they normalise and check them there,
+    and what they warn about is warned about here."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    def overdamped():
+        yield from cases(6)
+        yield "heavy", {"zeta": 1.5}
+
+    base = gt.models.model_c()
+    one = gt.Study(base, cases(6)).run(GRID, reduce=PEAKS, chunk=4)
+    with ProcessPoolExecutor(1) as pool:
+        two = gt.Study(base, cases(6)).run(GRID, reduce=PEAKS, chunk=4, executor=pool)
+        with pytest.warns(gt.GearTrainWarning, match=r"damping ratio >= 1.*'heavy'"):
+            gt.Study(base, overdamped()).run(GRID, reduce=PEAKS, chunk=4, executor=pool)
+        with pytest.raises(gt.ParameterError, match="study case 'bad'.*mass must be >= 0"):
+            gt.Study(base, [("bad", {("p1", "mass"): -1.0})].__iter__()).run(
+                GRID, reduce=PEAKS, executor=pool
+            )
+    assert two.names == one.names and np.array_equal(two.reduced, one.reduced)

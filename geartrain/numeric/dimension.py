@@ -7,8 +7,8 @@ the Campbell diagram and the run-up (and the noise computed from it) take its sp
 rotors' gyroscopic terms (:mod:`geartrain.numeric.spin`), and so do the periodic state
 and simulation; stability refuses spinning rotors with free tilts
 (:func:`geartrain.numeric.spin.refuse_spinning_tilts`); studies batch a 3-D train as a
-planar one. Stages that still assume the planar coordinates (the symbolic model and
-drawings) call
+planar one; the drawings add a side view. Stages that still assume the planar
+coordinates (the symbolic model) call
 :func:`planar_only` first, so that a 3-D train gets a clear error there, never numbers
 computed on the wrong coordinates.
 """
@@ -36,6 +36,7 @@ THREE_D_STAGES = (
     "simulation",
     "simulated sweep",
     "studies",
+    "drawings",
 )
 
 
