@@ -470,7 +470,7 @@ def _cmd_report(args) -> int:
     check_target(Path(args.out), overwrite=args.force)  # before any numerics
     train = resolve_train(args.train)
     path = report(train, args.out, input=args.input, rpm=_parse_rpm(args.rpm),
-                  overwrite=args.force)  # fmt: skip
+                  overwrite=args.force, transfers=args.transfers)  # fmt: skip
     print(f"wrote report: {path} ({path.stat().st_size / 1e6:.1f} MB)")
     return 0
 
@@ -1074,6 +1074,12 @@ def build_parser() -> argparse.ArgumentParser:
         "--rpm",
         default="0:6000:241",
         help="with --input: input speeds, rpm, START:STOP:POINTS, N or N,N,N (default %(default)s)",
+    )
+    rp.add_argument(
+        "--transfers",
+        metavar="FILE",
+        help="with --input: a transfer-function file (docs/acoustics.md): adds the sound "
+        "levels per order at its receivers",
     )
     rp.add_argument("--force", action="store_true", help="overwrite an existing --out file")
     rp.set_defaults(func=_cmd_report)

@@ -6,10 +6,12 @@ import os
 import re
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import geartrain as gt
 from geartrain.cli import main
+from geartrain.webreport.page import num
 
 pytest.importorskip("plotly")
 
@@ -185,3 +187,34 @@ def test_the_report_renders_in_headless_chromium(name, written, tmp_path):
     shots.mkdir(parents=True, exist_ok=True)
     png = b.screenshot(written[name], shots / f"report_{name}.png", min(seen["height"], 16000))
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_transmission_error_and_sound_sections_where_their_inputs_are(tmp_path):
+    # a mesh whose STE is computed from its teeth: the loaded-STE section, its numbers
+    # those of gt.contact at the token's torque (a second run, compared in the page)
+    t = gt.load(EXAMPLES / "spur_pair_contact.toml")
+    t.set("pinion-wheel", "ste", {"model": "contact", "torque": "200 N m"})
+    te = gt.contact(t, "pinion-wheel", "200 N m")
+    page = gt.report(t, tmp_path / "te.html").read_text()
+    assert "te" in sections(page)
+    assert num(te.peak_to_peak) in page
+    # without such a mesh, or without a transfer file, each is left out with the reason
+    plain = gt.report(gt.load(EXAMPLES / "spur_pair_contact.toml"), tmp_path / "p.html")
+    text = plain.read_text()
+    assert "te" not in sections(text) and "noise" not in sections(text)
+    assert "computed from its teeth" in text and "no transfer file given" in text
+    # a transfer file: the sound levels per order at each receiver
+    from test_noise import _file, _paths
+
+    train = gt.load("examples/model_c_teeth.toml")
+    flat = np.full(400, 1e-3 + 0j)  # Pa/N on test_noise's frequency grid
+    tf = _file(tmp_path, _paths(train.names_of("bearing"), ["mic"], lambda b, c, r: flat))
+    rpm = gt.Sweep(1000, 6000, 11)
+    levels = gt.noise(train, tf, input="driver", rpm=rpm)
+    page = gt.report(train, tmp_path / "n.html", input="driver", rpm=rpm, transfers=tf)
+    text = page.read_text()
+    assert "noise" in sections(text)
+    top = levels.peaks["mic"][0]["level_db"]
+    assert f"{top:.4g}" in text
+    with pytest.raises(gt.GearTrainError, match="transfers"):
+        gt.report(train, tmp_path / "x.html", input="driver", transfers=tmp_path / "none.csv")

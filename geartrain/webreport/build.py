@@ -60,12 +60,15 @@ def report(
     frequencies=(10.0, 20000.0, 1000),
     damping: float = 0.01,
     overwrite: bool = False,
+    transfers=None,
 ) -> Path:
     """Write the HTML report of ``train``: one self-contained page (plotly's JavaScript
     embedded once, no network needed to view it) with a section per analysis that
     applies: the model (topology, parameters with units, design data, kinematics),
     the modes and their shapes, the Campbell diagram, the FRFs with their peaks, the
-    run-up per order, the stability map (where a stiffness varies), and the warnings.
+    loaded transmission error (where a mesh's STE is computed from its teeth), the
+    run-up per order, the sound levels (with a transfer file), the stability map (where
+    a stiffness varies), and the warnings.
 
     Parameters
     ----------
@@ -84,6 +87,9 @@ def report(
         The FRFs' modal damping ratio (default 0.01).
     overwrite : bool
         Replace an existing file.
+    transfers : str or Path, optional
+        A transfer-function file (docs/acoustics.md): adds the sound levels per order
+        at its receivers over the speed range (needs ``input``).
 
     Returns
     -------
@@ -112,7 +118,10 @@ def report(
     rpm = DEFAULT_RPM if rpm is None else rpm
     if hasattr(train, "snapshot"):
         train = train.snapshot()
-    ctx = Context(train, input=input, rpm=rpm, frequencies=frequencies, damping=damping)
+    if transfers is not None and not Path(transfers).is_file():
+        raise GearTrainError(f"report: transfers: no such file {str(transfers)!r}")
+    ctx = Context(train, input=input, rpm=rpm, frequencies=frequencies, damping=damping,
+                  transfers=transfers)  # fmt: skip
     text = build(ctx)
     write_text(path, text, overwrite=overwrite)
     return path

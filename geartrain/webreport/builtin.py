@@ -1,13 +1,16 @@
 """The report's sections: the model, the modes, the Campbell diagram, the FRFs, the
-run-up, the stability map and the warnings (:mod:`.sections` registers them)."""
+loaded transmission error, the run-up, the sound levels, the stability map and the
+warnings (:mod:`.sections` registers them)."""
 
 from __future__ import annotations
 
 import numpy as np
 
 from geartrain.analysis.campbell import campbell as run_campbell
+from geartrain.analysis.contact.analysis import contact as run_contact
 from geartrain.analysis.harmonic import frf as run_frf
 from geartrain.analysis.labels import label_modes
+from geartrain.analysis.noise import noise as run_noise
 from geartrain.analysis.results import noise_floor, peak
 from geartrain.analysis.runup import runup as run_runup
 from geartrain.analysis.stability import stability as run_stability
@@ -394,6 +397,125 @@ def runup(ctx) -> str | None:
     out.append(figure(ctx, figures.runup_map(r, unit)))
     out.append("<h3>Maxima over the speed range (all orders, power sum)</h3>")
     out.append(table(["force", "maximum", "unit", "at", "unit", "note"], rows, numeric=(1, 3)))
+    return "\n".join(out)
+
+
+#: The headings of the transmission-error table.
+TE_HEAD = ["mesh", "torque", "unit", "tooth model", "peak-to-peak STE", "unit",
+           "mean stiffness", "unit", "contact loss"]  # fmt: skip
+
+
+def _contact_meshes(train) -> list:
+    """``(mesh, token)`` of every mesh whose STE is the loaded tooth contact's."""
+    found = []
+    for e in train.elements():
+        token = (e.attrs.get("design") or {}).get("ste")
+        if isinstance(token, dict) and token.get("model") == "contact":
+            found.append((e.name, token))
+    return found
+
+
+@section("te", "Loaded transmission error", 45)
+def transmission_error(ctx) -> str | None:
+    """Each mesh's loaded STE over its mesh cycle and its harmonics, where a mesh's STE
+    is computed from its teeth (``ste = {model = "contact", ...}``)."""
+    meshes = _contact_meshes(ctx.train)
+    if not meshes:
+        why = 'no mesh\'s ste is computed from its teeth (ste = {model = "contact", ...})'
+        ctx.skip("transmission error", why)
+        return None
+    out, rows = [], []
+    for name, token in meshes:
+        model = token.get("tooth_model", "iso6336")
+        try:
+            # the token's torque is kept in SI (docs/contact.md): given with its unit
+            te = ctx.get(
+                f"te {name}",
+                lambda n=name, tk=token, m=model: run_contact(
+                    ctx.train, n, f"{tk['torque']!r} N m", tooth_model=m
+                ),
+            )
+        except GearTrainError as err:
+            ctx.skip(f"transmission error of {name}", str(err))
+            continue
+        length = unit_of("length", te.units)
+        out.append(
+            figure(
+                ctx,
+                figures.curves(
+                    f"{ctx.train.name}: mesh {name}, loaded STE",
+                    {"loaded STE": (te.position, te.ste)},
+                    "mesh cycle position (cycles)",
+                    f"loaded STE ({unit_text(length)})",
+                    f"%{{x:.4g}} cycles: %{{y:.4g}} {length}",
+                ),
+            )
+        )
+        torque = from_si(te.torque, "torque", te.units)
+        rows.append(
+            [name, num(torque), unit_text(unit_of("torque", te.units)), model,
+             num(te.peak_to_peak), unit_text(length),
+             num(te.mean_stiffness), unit_text(unit_of("force/length", te.units)),
+             "yes" if te.contact_loss.any() else "no"]
+        )  # fmt: skip
+        harm = [[num(o, 6), num(a), unit_text(length), num(p, 4)]
+                for o, a, p in zip(te.orders[:5], te.amplitude[:5], te.phase[:5])]  # fmt: skip
+        out.append(f"<h3>Harmonics of mesh {esc(name)}</h3>")
+        out.append(table(["order", "amplitude", "unit", "phase (deg)"], harm, numeric=(0, 1, 3)))
+    if not rows:
+        return None
+    out.insert(
+        0,
+        table(TE_HEAD, rows, numeric=(1, 4, 6)),
+    )
+    return "\n".join(out)
+
+
+@section("noise", "Sound levels", 55)
+def sound(ctx) -> str | None:
+    """The levels at each receiver per order against speed (:func:`geartrain.noise`),
+    where a transfer file is given."""
+    if ctx.transfers is None:
+        ctx.skip("sound levels", "no transfer file given (--transfers)")
+        return None
+    if not _needs_input(ctx, "sound levels"):
+        return None
+    try:
+        r = ctx.get(
+            "noise", lambda: run_noise(ctx.train, ctx.transfers, input=ctx.input, rpm=ctx.rpm)
+        )
+    except GearTrainError as err:
+        ctx.skip("sound levels", str(err))
+        return None
+    weighting = "dB(A)" if r.weighting == "A" else "dB"
+    out, rows = [], []
+    for receiver in r.receivers:
+        levels = r.level_db[receiver]
+        named = {
+            ("total" if k == "total" else f"order {k}" if isinstance(k, int) else str(k)): (
+                r.speeds_rpm,
+                v,
+            )
+            for k, v in levels.items()
+        }
+        what = "sound power level" if r.kinds.get(receiver) == "power" else "sound pressure level"
+        out.append(
+            figure(
+                ctx,
+                figures.curves(
+                    f"{ctx.train.name}: {receiver}, {what} per order",
+                    named,
+                    f"speed of {r.input} (rpm)",
+                    f"{what} ({weighting})",
+                    f"%{{x:.5g}} rpm: %{{y:.4g}} {weighting}",
+                ),
+            )
+        )
+        for pk in r.peaks.get(receiver, [])[:3]:
+            rows.append([receiver, num(pk["level_db"], 4), weighting, num(pk["rpm"]), "rpm",
+                         str(pk.get("order", "-"))])  # fmt: skip
+    out.append("<h3>Highest levels</h3>")
+    out.append(table(["receiver", "level", "unit", "at", "unit", "order"], rows, numeric=(1, 3)))
     return "\n".join(out)
 
 

@@ -670,3 +670,32 @@ def stability(result):
     damp = "element damping" if result.damping is None else f"zeta = {result.damping:g}"
     return frame(fig, f"{result.train}: parametric stability ({damp})", 420,
                  f"speed of {result.input} (rpm)", "largest Floquet multiplier |mu| (1)")
+
+
+def curves(title: str, named: dict, x: str, y: str, template: str, *, log_y: bool = False):
+    """Plain overlaid curves against one abscissa (a transmission error over the mesh
+    cycle, a sound level against speed), one styled curve each.
+
+    Parameters
+    ----------
+    title : str
+    named : dict of str to (ndarray, ndarray)
+        ``{name: (x, y)}``.
+    x, y : str
+        The axis titles, each with its unit.
+    template : str
+        The hover line of a point (plotly's ``%{x}``, ``%{y}`` fields).
+    log_y : bool
+        A logarithmic ordinate.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+    """
+    go = _go()
+    fig = go.Figure()
+    for i, (name, (xs, ys)) in enumerate(named.items()):
+        style = curve_style(i, len(xs))
+        fig.add_trace(_curve(go, xs, np.asarray(ys), name, style, hover_lines(name, template)))
+    yaxis = {"type": "log", "exponentformat": "power"} if log_y else None
+    return frame(fig, title, 420, x, y, yaxis=yaxis)

@@ -85,6 +85,8 @@ class Context:
         ``(fmin, fmax, points)`` of the FRFs, Hz.
     damping : float
         The modal damping ratio of the FRFs.
+    transfers : str, Path or None
+        The transfer-function file of the sound levels; None: that section is left out.
     warnings : list of (str, str)
         ``(analysis, message)`` of every warning raised, in order, each once.
     skipped : list of (str, str)
@@ -96,6 +98,7 @@ class Context:
     rpm: Any = None
     frequencies: tuple = (10.0, 20000.0, 1000)
     damping: float = 0.01
+    transfers: Any = None
     warnings: list = field(default_factory=list)
     skipped: list = field(default_factory=list)
     _cache: dict = field(default_factory=dict)
