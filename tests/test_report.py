@@ -172,10 +172,14 @@ def _browser():
 @pytest.mark.slow
 @pytest.mark.parametrize("name", [r[0] for r in REPORTS + REPORTS_3D])
 def test_the_report_renders_in_headless_chromium(name, written, tmp_path):
+    _renders(written[name], name, tmp_path)
+
+
+def _renders(page, name, tmp_path):
     b = _browser()
     if b.chromium() is None:
         pytest.skip("no chromium on the PATH (.ci/run installs Debian's chromium)")
-    seen = b.open_page(written[name], tmp_path)
+    seen = b.open_page(page, tmp_path)
     assert seen["errors"] == [] and seen["console"] == [], seen
     assert seen["figures"] and len(seen["figures"]) == seen["divs"]
     for fig in seen["figures"]:
@@ -185,8 +189,31 @@ def test_the_report_renders_in_headless_chromium(name, written, tmp_path):
         assert "(" in fig["xtitle"] and "(" in fig["ytitle"], fig
     shots = Path(os.environ.get("GEARTRAIN_SCREENSHOTS", tmp_path))
     shots.mkdir(parents=True, exist_ok=True)
-    png = b.screenshot(written[name], shots / f"report_{name}.png", min(seen["height"], 16000))
+    png = b.screenshot(page, shots / f"report_{name}.png", min(seen["height"], 16000))
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def _te_and_noise_pages(tmp_path):
+    t = gt.load(EXAMPLES / "spur_pair_contact.toml")
+    t.set("pinion-wheel", "ste", {"model": "contact", "torque": "200 N m"})
+    from test_noise import _file, _paths
+
+    train = gt.load("examples/model_c_teeth.toml")
+    flat = np.full(400, 1e-3 + 0j)  # Pa/N on test_noise's frequency grid
+    tf = _file(tmp_path, _paths(train.names_of("bearing"), ["mic"], lambda b, c, r: flat))
+    rpm = gt.Sweep(1000, 6000, 11)
+    return t, train, tf, rpm
+
+
+@pytest.mark.slow
+def test_the_transmission_error_and_sound_sections_render_in_headless_chromium(tmp_path):
+    t, train, tf, rpm = _te_and_noise_pages(tmp_path)
+    te = gt.report(t, tmp_path / "te.html", input="motor", rpm=rpm)
+    assert "te" in sections(te.read_text())
+    _renders(te, "spur_pair_contact_te", tmp_path)
+    sound = gt.report(train, tmp_path / "n.html", input="driver", rpm=rpm, transfers=tf)
+    assert "noise" in sections(sound.read_text())
+    _renders(sound, "model_c_teeth_noise", tmp_path)
 
 
 def test_transmission_error_and_sound_sections_where_their_inputs_are(tmp_path):
@@ -204,12 +231,7 @@ def test_transmission_error_and_sound_sections_where_their_inputs_are(tmp_path):
     assert "te" not in sections(text) and "noise" not in sections(text)
     assert "computed from its teeth" in text and "no transfer file given" in text
     # a transfer file: the sound levels per order at each receiver
-    from test_noise import _file, _paths
-
-    train = gt.load("examples/model_c_teeth.toml")
-    flat = np.full(400, 1e-3 + 0j)  # Pa/N on test_noise's frequency grid
-    tf = _file(tmp_path, _paths(train.names_of("bearing"), ["mic"], lambda b, c, r: flat))
-    rpm = gt.Sweep(1000, 6000, 11)
+    _, train, tf, rpm = _te_and_noise_pages(tmp_path)
     levels = gt.noise(train, tf, input="driver", rpm=rpm)
     page = gt.report(train, tmp_path / "n.html", input="driver", rpm=rpm, transfers=tf)
     text = page.read_text()

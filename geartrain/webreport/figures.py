@@ -698,4 +698,5 @@ def curves(title: str, named: dict, x: str, y: str, template: str, *, log_y: boo
         style = curve_style(i, len(xs))
         fig.add_trace(_curve(go, xs, np.asarray(ys), name, style, hover_lines(name, template)))
     yaxis = {"type": "log", "exponentformat": "power"} if log_y else None
-    return frame(fig, title, 420, x, y, yaxis=yaxis)
+    # a legend even for one curve: the reader is told what the curve is
+    return frame(fig, title, 420, x, y, yaxis=yaxis, showlegend=True)
