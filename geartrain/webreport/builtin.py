@@ -427,12 +427,14 @@ def transmission_error(ctx) -> str | None:
     out, rows = [], []
     for name, token in meshes:
         model = token.get("tooth_model", "iso6336")
+        # the discretisation the chain used, so that the page shows the STE it computed
+        options = {k: token[k] for k in ("tooth_model", "positions", "slices") if k in token}
         try:
             # the token's torque is kept in SI (docs/contact.md): given with its unit
             te = ctx.get(
                 f"te {name}",
-                lambda n=name, tk=token, m=model: run_contact(
-                    ctx.train, n, f"{tk['torque']!r} N m", tooth_model=m
+                lambda n=name, tk=token, o=options: run_contact(
+                    ctx.train, n, f"{tk['torque']!r} N m", **o
                 ),
             )
         except GearTrainError as err:
