@@ -238,5 +238,11 @@ def test_transmission_error_and_sound_sections_where_their_inputs_are(tmp_path):
     assert "noise" in sections(text)
     top = levels.peaks["mic"][0]["level_db"]
     assert f"{top:.4g}" in text
+    # a transfer file already read gives the same page's levels
+    from geartrain.quantities.transfer_files import read_transfers
+
+    again = gt.report(train, tmp_path / "n2.html", input="driver", rpm=rpm,
+                      transfers=read_transfers(tf))  # fmt: skip
+    assert f"{top:.4g}" in again.read_text()
     with pytest.raises(gt.GearTrainError, match="transfers"):
         gt.report(train, tmp_path / "x.html", input="driver", transfers=tmp_path / "none.csv")

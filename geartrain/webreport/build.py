@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 from geartrain.errors import GearTrainError
@@ -87,9 +88,9 @@ def report(
         The FRFs' modal damping ratio (default 0.01).
     overwrite : bool
         Replace an existing file.
-    transfers : str or Path, optional
-        A transfer-function file (docs/acoustics.md): adds the sound levels per order
-        at its receivers over the speed range (needs ``input``).
+    transfers : str, Path or Transfers, optional
+        A transfer-function file (docs/acoustics.md), or one already read: adds the
+        sound levels per order at its receivers over the speed range (needs ``input``).
 
     Returns
     -------
@@ -118,7 +119,8 @@ def report(
     rpm = DEFAULT_RPM if rpm is None else rpm
     if hasattr(train, "snapshot"):
         train = train.snapshot()
-    if transfers is not None and not Path(transfers).is_file():
+    # a file named is checked here, before any numerics; a Transfers already read is not
+    if isinstance(transfers, (str, os.PathLike)) and not Path(transfers).is_file():
         raise GearTrainError(f"report: transfers: no such file {str(transfers)!r}")
     ctx = Context(train, input=input, rpm=rpm, frequencies=frequencies, damping=damping,
                   transfers=transfers)  # fmt: skip

@@ -493,13 +493,7 @@ def sound(ctx) -> str | None:
     out, rows = [], []
     for receiver in r.receivers:
         levels = r.level_db[receiver]
-        named = {
-            ("total" if k == "total" else f"order {k}" if isinstance(k, int) else str(k)): (
-                r.speeds_rpm,
-                v,
-            )
-            for k, v in levels.items()
-        }
+        named = {figures.order_label(k): (r.speeds_rpm, v) for k, v in levels.items()}
         what = "sound power level" if r.kinds.get(receiver) == "power" else "sound pressure level"
         out.append(
             figure(

@@ -525,6 +525,23 @@ def spectra(title, curves, ylabel, peaks=()):
                  yaxis={"type": "log", "exponentformat": "power"})  # fmt: skip
 
 
+def order_label(order) -> str:
+    """A legend name of a per-order table's key: ``order 3``, a source's own name, or
+    the ``total`` (the orders' power sum).
+
+    Parameters
+    ----------
+    order : int or str
+
+    Returns
+    -------
+    str
+    """
+    if order == "total":
+        return "total (power sum)"
+    return f"order {order}" if isinstance(order, int) else str(order)
+
+
 def runup_orders(result, component: str, table: dict, unit: str):
     """One force's amplitude per order (and in total) against the input speed.
 
@@ -545,11 +562,7 @@ def runup_orders(result, component: str, table: dict, unit: str):
     n = result.speeds_rpm
     fig = go.Figure()
     for i, (order, y) in enumerate(table.items()):
-        name = (
-            "total (power sum)"
-            if order == "total"
-            else (f"order {order}" if isinstance(order, int) else str(order))
-        )
+        name = order_label(order)
         style = curve_style(i, len(n))
         if order == "total":
             style["line"] = {"color": "black", "width": 2.5, "dash": "solid"}
