@@ -1245,8 +1245,12 @@ def _ranges(sim: Simulation) -> tuple[np.ndarray, np.ndarray]:
     kinds = [k for k, _, _ in sim.outputs]
     want = ACCURACY_KINDS if any(k in ACCURACY_KINDS for k in kinds) else None
     cols = np.array([(k in want) if want else (k != "displacement") for k in kinds], dtype=bool)
-    rng = np.ptp(sim.y, axis=0)
-    size = np.abs(sim.y).max(axis=0)
+    # the ranges of the outputs measured only (a long run's other columns cost time)
+    rng = np.zeros(len(kinds))
+    y = sim.y[:, cols]
+    rng[cols] = np.ptp(y, axis=0)
+    size = np.zeros(len(kinds))
+    size[cols] = np.abs(y).max(axis=0, initial=0.0)
     cols &= rng > 1e-9 * np.maximum(size, np.finfo(float).tiny)
     return cols, rng
 
@@ -1525,9 +1529,6 @@ def _integrate(model: _Model, hz, t, u, ud, initial, offset=None):
                 out -= r[i] * kbd[pos[i]]
         return out
 
-    # with the compiled steps the Python ones are few: the STE stays an array
-    grid = terms(u, ud, rho, as_list=n_t < KERNEL_MIN_STEPS or not stepping.load())
-
     # the steps split at a stiffness jump: the ends of their sub-steps and levels
     split: dict[int, list] = {}
     tj = _jumps(model, hz, t)
@@ -1657,22 +1658,40 @@ def _integrate(model: _Model, hz, t, u, ud, initial, offset=None):
         q0, v0 = initial
     Z = np.empty((n_t, 3 * n))
     S = np.empty((n_t, len(bl)), dtype=np.int8)
-    st = _state((Db @ q0 - grid[3][0]).tolist(), bvec) if bl else ()
     Dz = np.hstack([Db, np.zeros((len(bl), 2 * n))])
     Dv = np.hstack([np.zeros((len(bl), n)), Db, np.zeros((len(bl), n))])
     DZV, nb = np.vstack([Dz, Dv]), len(bl)
     # each step's stiffness level as a tuple: where it changes the acceleration jumps
     lid = _Levels(rho if piecewise and els else np.zeros((n_t, 0)))
-    r_now = lid[1] if n_t > 1 else lid[0]
-    z = restart(np.concatenate([q0, v0, np.zeros(n)]), st, rho[min(1, n_t - 1)], grid, 0)
-    Z[0], S[0] = z, st
-    xs = (DZV @ z).tolist()
-    start = (grid, 0)  # the terms at the start of the next (sub-)step
-    unresolved = 0
-    plain = [(None, h, None)]
     kern = _Kernel.make(model, code, t, u, ud, bl, split, lid, DZV, bvec, kbd, amps, freqs)
     if kern is not None:
         kern.substeps(split, ends, sub_in)
+        # the compiled loop forms its own loads: the few Python steps left (a start,
+        # Newton's iterations) take their terms one sample at a time, not as arrays
+        # over the whole run (a fifth of a long run's time, for a handful of samples)
+        cached: dict = {}
+
+        def grid_at(k):
+            T = cached.get(k)
+            if T is None:
+                if len(cached) >= 64:
+                    cached.clear()
+                T = cached[k] = terms(u[k : k + 1], ud[k : k + 1], rho[k : k + 1])
+            return T, 0
+    else:
+        grid = terms(u, ud, rho)
+
+        def grid_at(k):
+            return grid, k
+
+    st = _state((Db @ q0 - grid_at(0)[0][3][0]).tolist(), bvec) if bl else ()
+    r_now = lid[1] if n_t > 1 else lid[0]
+    z = restart(np.concatenate([q0, v0, np.zeros(n)]), st, rho[min(1, n_t - 1)], *grid_at(0))
+    Z[0], S[0] = z, st
+    xs = (DZV @ z).tolist()
+    start = grid_at(0)  # the terms at the start of the next (sub-)step
+    unresolved = 0
+    plain = [(None, h, None)]
     k = 0
     while k + 1 < n_t:
         k += 1
@@ -1682,7 +1701,7 @@ def _integrate(model: _Model, hz, t, u, ud, initial, offset=None):
             stepping.calls["python"] += int(k_new < n_t and reason != stepping.MISSING)
             if k_new > k:
                 z, xs, st = kern.z.copy(), kern.xs.tolist(), tuple(int(x) for x in kern.st)
-                start, r_now = (grid, k_new - 1), tuple(kern.cur.tolist())
+                start, r_now = grid_at(k_new - 1), tuple(kern.cur.tolist())
             if k_new >= n_t:
                 break
             k = k_new
@@ -1698,8 +1717,8 @@ def _integrate(model: _Model, hz, t, u, ud, initial, offset=None):
                 continue
         for m, hs, r in split.get(k, plain):
             if m is None:
-                r, T, key, rid = rho[k], grid, (None if code is None else (code[k],)), lid[k]
-                m, t_end = k, t[k]
+                r, key, rid = rho[k], (None if code is None else (code[k],)), lid[k]
+                (T, m), t_end = grid_at(k), t[k]
             else:
                 rid = tuple(r.tolist())
                 T, key, t_end = extra, ("split", round(hs / h, 9), rid), ends[m]
@@ -2008,7 +2027,13 @@ def _recover(model: _Model, hz, t, u, ud, q, v, states):
     """Every output over time, with the stiffness variation and the dead zone."""
     rows = model.rows
     Rq, Rv, D, Dr = model.Rq[rows], model.Rv[rows], model.D[rows], model.D_rate[rows]
-    y = q @ Rq.T + v @ Rv.T + u @ D.T + ud @ Dr.T
+    y = q @ Rq.T + u @ D.T
+    # the rate terms vanish under modal damping (the elastic force alone): a product
+    # of zeros over every sample is a third of the recovery's time, for nothing
+    if np.any(Rv):
+        y += v @ Rv.T
+    if np.any(Dr):
+        y += ud @ Dr.T
     # the stiffness at each sample: a piecewise-constant one's level just before it (the
     # level of the last sub-step to end there; just after, at the first sample), not
     # the level at the step's midpoint, which a jump inside the step differs from
