@@ -491,6 +491,13 @@ def plain_steps(k, n_t, z, xs, st, Z, S, PP, GU, GUD, GB, have, code, cur, sub, 
     so = np.empty(nb, dtype=np.int8)
     lk = np.empty(n_el)
     n_in = U.shape[1]
+    # the rates enter only with element or Rayleigh damping (none under modal damping:
+    # their products are zeros at every step); the deflection rows DZV read q and v only
+    rated = False
+    for r in range(Gr.shape[0]):
+        for i in range(Gr.shape[1]):
+            if Gr[r, i] != 0.0:
+                rated = True
     a0, a1, a2 = 4.0 / hs**2, 2.0 / hs, 4.0 / hs
     while k < n_t:
         for j in range(nb):
@@ -530,8 +537,12 @@ def plain_steps(k, n_t, z, xs, st, Z, S, PP, GU, GUD, GB, have, code, cur, sub, 
                 dq = Gb[r]  # the first rows of P are X - I (_Kernel.store): no cancellation
                 for i in range(n3):
                     dq += P[r, i] * zk[i]
-                for i in range(n_in):
-                    dq += Gu[r, i] * U[k, i] + Gud[r, i] * UD[k, i]
+                if rated:
+                    for i in range(n_in):
+                        dq += Gu[r, i] * U[k, i] + Gud[r, i] * UD[k, i]
+                else:
+                    for i in range(n_in):
+                        dq += Gu[r, i] * U[k, i]
                 zn[r] = zk[r] + dq
                 zn[n + r] = a1 * dq - zk[n + r]
                 zn[2 * n + r] = a0 * dq - a2 * zk[n + r] - zk[2 * n + r]
@@ -540,7 +551,11 @@ def plain_steps(k, n_t, z, xs, st, Z, S, PP, GU, GUD, GB, have, code, cur, sub, 
             else:
                 # the common step first (_advance's own first test): no change of
                 # contact inside it, and the end's terms are not needed
-                _matvec(DZV, zn, xo)
+                for r in range(2 * nb):
+                    acc = 0.0
+                    for i in range(2 * n):
+                        acc += DZV[r, i] * zn[i]
+                    xo[r] = acc
                 same = True
                 for j in range(nb):
                     x = xo[j] - e1[j]
