@@ -1792,10 +1792,7 @@ class _Kernel:
         self = cls()
         self.loop, self.nb, self.h = loop, nb, float(t[1] - t[0])
         self.PP = np.zeros((n_levels, 3**nb, n3, n3))
-        n_in = len(model.u_static)
-        self.GU = np.zeros((n_levels, 3**nb, n, n_in))
-        self.GUD = np.zeros((n_levels, 3**nb, n, n_in))
-        self.GB = np.zeros((n_levels, 3**nb, n))
+        self.GG = np.zeros((n_levels, 3**nb, n3, n))
         self.have = np.zeros((n_levels, 3**nb), dtype=bool)
         self.code = np.asarray(code, dtype=np.intp)
         self.levels = np.zeros((n_levels, len(els)))
@@ -1870,24 +1867,9 @@ class _Kernel:
         kept as the change ``X - I`` (the loop forms the rate and acceleration from that
         change, as the rule does, rather than from the larger displacement)."""
         s = sum((x + 1) * 3**j for j, x in enumerate(st))
-        self.PP[c, s] = pg[0]
+        self.PP[c, s], self.GG[c, s] = pg
         n = pg[1].shape[1]
         self.PP[c, s, :n, :n] -= np.eye(n)
-        # the load of level c in states st as the loop's _load forms it, linear in the
-        # inputs and their rates: A u + Gr u' + b, taken through the propagator's
-        # displacement rows once here
-        a, lev = self.args, self.levels[c]
-        A = a["Gc"].copy()
-        b = np.zeros(n)
-        for e in range(len(lev)):
-            p = a["pos"][e]
-            se = st[p] if p >= 0 else 1
-            if se != 0:
-                A += lev[e] * a["GV"][e]
-            if se == -1:
-                b -= lev[e] * a["kbd"][p]
-        inv = pg[1][:n]
-        self.GU[c, s], self.GUD[c, s], self.GB[c, s] = inv @ A, inv @ a["Gr"], inv @ b
         self.have[c, s] = True
 
     def run(self, k, z, xs, st, Z, S, r_now):
@@ -1902,8 +1884,7 @@ class _Kernel:
         self.cur = np.array(r_now, dtype=float).reshape(self.levels.shape[1])
         a = self.args
         return self.loop(
-            k, len(Z), self.z, self.xs, self.st, Z, S, self.PP, self.GU, self.GUD, self.GB,
-            self.have,
+            k, len(Z), self.z, self.xs, self.st, Z, S, self.PP, self.GG, self.have,
             self.code, self.cur, self.sub, self.sub_h, self.sub_t, self.sub_lev, self.sub_U,
             self.sub_UD, self.levels, a["U"], a["UD"], a["t"], a["M"],
             a["C"], a["M_inv"], a["K0"], a["Kel"], a["Gc"], a["Gr"], a["GV"], a["W"],

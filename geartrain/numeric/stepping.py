@@ -417,7 +417,7 @@ def _same(a, b):  # pragma: no cover - compiled by numba
     return True
 
 
-def plain_steps(k, n_t, z, xs, st, Z, S, PP, GU, GUD, GB, have, code, cur, sub, sub_h, sub_t,
+def plain_steps(k, n_t, z, xs, st, Z, S, PP, GG, have, code, cur, sub, sub_h, sub_t,
                 sub_lev, sub_U, sub_UD, levels, U, UD, t, M, C, M_inv, K0, Kel, Gc, Gr, GV,
                 W, bl, pos, kbd, DZV, bvec, hs, us, Ure, Uim, F):  # fmt: skip  # pragma: no cover
     """Take the steps from ``k`` on, in place, until one is not for this loop.
@@ -432,12 +432,9 @@ def plain_steps(k, n_t, z, xs, st, Z, S, PP, GU, GUD, GB, have, code, cur, sub, 
         flank, int8); updated.
     Z, S : ndarray (n_t, 3 n), (n_t, nb)
         Every sample's state and contact states; written from ``k`` on.
-    PP, GU, GUD, GB, have : ndarray
+    PP, GG, have : ndarray
         The propagators by level code and contact state (index ``sum (s_j + 1) 3^j``),
-        valid where ``have``: ``PP`` on the state (its displacement rows less the
-        identity), ``GU, GUD`` on the inputs and their rates and ``GB`` the constant
-        part (the back flanks' offsets), the displacement rows of the load's
-        propagator times the load of the level and state.
+        valid where ``have``.
     code : ndarray of int (n_t,)
         Each step's level.
     cur : ndarray (n_elements,)
@@ -490,14 +487,6 @@ def plain_steps(k, n_t, z, xs, st, Z, S, PP, GU, GUD, GB, have, code, cur, sub, 
     xo = np.empty(2 * nb)
     so = np.empty(nb, dtype=np.int8)
     lk = np.empty(n_el)
-    n_in = U.shape[1]
-    # the rates enter only with element or Rayleigh damping (none under modal damping:
-    # their products are zeros at every step); the deflection rows DZV read q and v only
-    rated = False
-    for r in range(Gr.shape[0]):
-        for i in range(Gr.shape[1]):
-            if Gr[r, i] != 0.0:
-                rated = True
     a0, a1, a2 = 4.0 / hs**2, 2.0 / hs, 4.0 / hs
     while k < n_t:
         for j in range(nb):
@@ -519,59 +508,32 @@ def plain_steps(k, n_t, z, xs, st, Z, S, PP, GU, GUD, GB, have, code, cur, sub, 
             if not _same(lev, cur):  # the level changes: restart at its start
                 _terms(U[k - 1], UD[k - 1], lev, Gc, Gr, GV, bl, kbd, R0s, Ges)
                 zk[:] = _restart(zk, st, lev, R0s, Ges, pos, kbd, M_inv, C, K0, Kel, n)
+            _terms(U[k], UD[k], lev, Gc, Gr, GV, bl, kbd, R0, Ge)
             for j in range(nb):
                 acc1 = 0.0
                 for i in range(W.shape[1]):
                     acc1 += W[j, i] * U[k, i]
                 e1[j] = acc1
+            _load(R0, Ge, lev, st, bl, kbd, f)
             # the displacement rows of the propagator; the rate and acceleration follow
-            # from it by the rule itself, as in a sub-step's solve (a third of the work).
-            # The load enters through its inputs: the propagator's load rows times the
-            # level's and state's load matrices, formed once (_Kernel.store), rather
-            # than the load itself formed from the inputs at every step
+            # from it by the rule itself, as in a sub-step's solve (a third of the work)
             P = PP[c, s]
-            Gu = GU[c, s]
-            Gud = GUD[c, s]
-            Gb = GB[c, s]
+            G = GG[c, s]
             for r in range(n):
-                dq = Gb[r]  # the first rows of P are X - I (_Kernel.store): no cancellation
+                dq = 0.0  # the first rows of P are X - I (_Kernel.store): no cancellation
                 for i in range(n3):
                     dq += P[r, i] * zk[i]
-                if rated:
-                    for i in range(n_in):
-                        dq += Gu[r, i] * U[k, i] + Gud[r, i] * UD[k, i]
-                else:
-                    for i in range(n_in):
-                        dq += Gu[r, i] * U[k, i]
+                for i in range(n):
+                    dq += G[r, i] * f[i]
                 zn[r] = zk[r] + dq
                 zn[n + r] = a1 * dq - zk[n + r]
                 zn[2 * n + r] = a0 * dq - a2 * zk[n + r] - zk[2 * n + r]
             if nb == 0:
                 zo[:] = zn
-            else:
-                # the common step first (_advance's own first test): no change of
-                # contact inside it, and the end's terms are not needed
-                for r in range(2 * nb):
-                    acc = 0.0
-                    for i in range(2 * n):
-                        acc += DZV[r, i] * zn[i]
-                    xo[r] = acc
-                same = True
-                for j in range(nb):
-                    x = xo[j] - e1[j]
-                    sj = 1 if x > 0 else (-1 if x < -bvec[j] else 0)
-                    if sj != st[j]:
-                        same = False
-                if same and not _graze(xs[:nb], xs[nb:], xo[:nb], xo[nb:], e0, e1, hs, st,
-                                       bvec):  # fmt: skip
-                    zo[:] = zn
-                    so[:] = st
-                else:
-                    _terms(U[k], UD[k], lev, Gc, Gr, GV, bl, kbd, R0, Ge)
-                    if not _advance(zk, xs, st, zn, hs, t[k] - hs, lev, e0, e1, R0, Ge, M,
-                                    C, M_inv, K0, Kel, Gc, Gr, GV, W, bl, pos, kbd, DZV,
-                                    bvec, us, Ure, Uim, F, zo, xo, so):  # fmt: skip
-                        return k, 1  # Newton's iterations on the states: the Python step
+            elif not _advance(zk, xs, st, zn, hs, t[k] - hs, lev, e0, e1, R0, Ge, M, C,
+                              M_inv, K0, Kel, Gc, Gr, GV, W, bl, pos, kbd, DZV, bvec, us,
+                              Ure, Uim, F, zo, xo, so):  # fmt: skip
+                return k, 1  # Newton's iterations on the states: the Python step
             lk[:] = lev
         else:
             # a step split at a stiffness jump: its sub-steps one after the other, each
