@@ -216,3 +216,36 @@ def test_sparse_modal_sum_of_a_case_does_not_depend_on_its_batch():
     modes0 = np.nonzero(own)[1].astype(np.intp)
     compiled()[2](lam[:1], c[:1], w, W[:1], start0, modes0, d[:1], alone)
     np.testing.assert_array_equal(alone, together[:1])
+
+
+@pytest.mark.parametrize(
+    "cases, m, n_out, n_f, pairs",
+    [(5, 14, 8, 300, ([0, 1, 2, 3], [4, 5, 6, 7])), (3, 9, 6, 257, ([4, 0], [1, 5])),
+     (2, 3, 2, 1, ([0], [1]))],
+)  # fmt: skip
+def test_sparse_modal_magnitudes_equal_the_sum_then_the_magnitudes_bitwise(
+    cases, m, n_out, n_f, pairs
+):
+    """The fused kernel gives the bits of sparse_modal_sum followed by pair_magnitudes
+    (the same operations in the same order), compiled and in numpy, with each vector's
+    magnitude or the sum alone, and with outputs no pair uses left out."""
+    args = sparse_sum_inputs(cases, m, n_out, n_f, seed=2)
+    first, second = (np.array(p, np.intp) for p in pairs)
+    parts = np.empty((cases, n_f, 2 * n_out))
+    compiled()[2](*args, parts)
+    want, want_total = np.empty((cases, n_f, len(first))), np.empty((cases, n_f))
+    compiled()[1](parts, first, second, want, want_total)
+    for run in (compiled()[3], kernels._sparse_modal_magnitudes_numpy):
+        got, total = np.full_like(want, np.nan), np.full_like(want_total, np.nan)
+        run(*args, first, second, got, total)
+        np.testing.assert_array_equal(got, want)
+        np.testing.assert_array_equal(total, want_total)
+        total[...] = np.nan
+        run(*args, first, second, np.empty((cases, n_f, 0)), total)
+        np.testing.assert_array_equal(total, want_total)
+    # the second method: magnitudes of the dense complex sum
+    lam, c, w, W, _, _, d = args
+    h = 1.0 / (lam[:, None, :] - (w**2)[None, :, None] + 1j * w[None, :, None] * c[:, None, :])
+    y = np.einsum("kfr,kro->kfo", h, W) + d.view(complex)[..., 0][:, None, :]
+    dense = np.sqrt(np.abs(y[..., first]) ** 2 + np.abs(y[..., second]) ** 2)
+    assert np.abs(want - dense).max() <= 1e-14 * np.abs(y).max()

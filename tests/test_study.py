@@ -159,6 +159,55 @@ def test_a_reduced_run_sweeps_its_chunk_in_slices_with_the_same_numbers(monkeypa
     )
 
 
+def test_a_batched_response_gives_its_magnitudes_without_forming_its_values():
+    """A batch's response computes its outputs when first read; until then its
+    bearing-force magnitudes come straight from the modal data (a reduce that reads
+    only them never forms the complex outputs), with the bits the outputs give."""
+    import pickle
+
+    from geartrain.analysis.harmonic import HarmonicAnalysis
+    from geartrain.numeric.assembly import assemble, element_groups
+
+    base = gt.models.model_c()
+    kx = np.linspace(7e5, 9e5, 5)
+    groups = element_groups(base, {("element", "p1", "kx"): kx})
+    a = HarmonicAnalysis.from_system(
+        base, assemble(base, groups, validate=False), zeta=np.full(5, 0.02)
+    )
+    u = np.broadcast_to(a.amplitudes(gt.Excitation(), np.array([10.0]))[..., 0, :], (5, 12))
+    lazy, read = a.response(GRID, inputs=u), a.response(GRID, inputs=u)
+    want = (read.values, read.bearing_force_sum(), read.bearing_force("g1"))
+    total, g1 = lazy.bearing_force_sum(), lazy.bearing_force("g1")
+    assert lazy.__dict__.get("_values") is None  # not formed
+    assert np.array_equal(total, want[1]) and np.array_equal(g1, want[2])
+    # a single train's magnitudes of the same case: to rounding (another summation)
+    t = base.copy()
+    t.set("p1", "bearing.kx", kx[3])
+    one = gt.frf(t, GRID, damping=0.02)
+    assert np.abs(g1[3] - one.bearing_force("g1")).max() <= 1e-12 * one.bearing_force("g1").max()
+    again = pickle.loads(pickle.dumps(lazy))  # pickled with its values
+    assert np.array_equal(again.values, want[0]) and np.array_equal(lazy.values, want[0])
+
+
+def test_a_study_whose_squared_forces_overflow_keeps_finite_magnitudes():
+    """|F|^2 overflows beyond 1.3e154: the magnitudes from the modal data are then not
+    finite, and the study takes the outputs' scaled path (as a single train does),
+    1e160 times the study of ste = 5e-5 by linearity."""
+    base = gt.models.model_a()
+    for e in base.elements("mesh"):
+        base.set(e.name, "friction", 0.0)
+    cases = {"a": {"ste": 5e-5}, "b": {"ste": 4e-5}}
+    big = {n: {"ste": c["ste"] * 1e160} for n, c in cases.items()}
+    run = lambda cs: gt.Study(base, cs).run(GRID, reduce=_total).reduced  # noqa: E731
+    small, large = run(cases), run(big)
+    assert np.isfinite(large).all() and large.max() > 1e154
+    np.testing.assert_allclose(large, 1e160 * small, rtol=0, atol=1e-12 * 1e160 * small.max())
+
+
+def _total(r):
+    return r.bearing_force_sum()
+
+
 def test_a_slice_of_a_batched_analysis_answers_as_the_batch():
     from geartrain.analysis.harmonic import HarmonicAnalysis
     from geartrain.numeric.assembly import assemble, element_groups

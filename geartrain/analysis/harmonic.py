@@ -27,7 +27,7 @@ from geartrain.analysis.damping import ElementDamping, ModalDamping, damping_mat
 from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.modes import RIGID_TOL, check_rigid_tol, eigensolution
 from geartrain.analysis.orders import hunting_series, input_series
-from geartrain.analysis.response import VECTOR, Response, frequency_grid
+from geartrain.analysis.response import VECTOR, Response, deferred_response, frequency_grid
 from geartrain.components import input_role
 from geartrain.errors import GearTrainError, ParameterError, TopologyError, warn
 from geartrain.numeric import kernels
@@ -271,7 +271,7 @@ def _sliced_modal_sum(lam, c, w, fm, CqPhi, feedthrough) -> np.ndarray:
     return Y
 
 
-def _batched_modal_sum(lam, c, w, fm, CqPhi, feedthrough) -> np.ndarray | None:
+def _batched_modal_sum(lam, c, w, fm, CqPhi, feedthrough) -> _BatchedSum | None:
     """:func:`_modal_sum` for a batch of variants with real weights ``W = fm CqPhi^T``
     (real input amplitudes, the usual STE and friction), summed over only the (mode,
     output) pairs whose weight is non-zero in some case, by
@@ -282,37 +282,62 @@ def _batched_modal_sum(lam, c, w, fm, CqPhi, feedthrough) -> np.ndarray | None:
     of the complex layout. The sum runs in another order than the BLAS product, so the
     numbers agree with it to rounding (1e-15 of the output's scale), not bitwise; each
     case's numbers depend on its own weights only, so any chunking gives the same bits.
+
+    Returns the sum prepared (:class:`_BatchedSum`): its ``values()`` are the outputs,
+    its ``magnitudes()`` the vector outputs' magnitudes straight from the modal data.
     """
     if np.iscomplexobj(fm) and np.any(fm.imag):
         return None
-    batch = np.broadcast_shapes(np.shape(fm)[:-1], CqPhi.shape[:-2])
-    m, o = CqPhi.shape[-1], CqPhi.shape[-2]
-    cases = int(np.prod(batch, dtype=np.int64))
-    W = np.ascontiguousarray(
-        np.broadcast_to(np.real(fm)[..., :, None] * np.swapaxes(CqPhi, -1, -2), batch + (m, o)),
-        dtype=float,
-    ).reshape(cases, m, o)
-    reach = np.any(W != 0.0, axis=0).T  # (outputs, modes) that some case joins
-    start = np.zeros(o + 1, dtype=np.intp)
-    np.cumsum(reach.sum(axis=1), out=start[1:])
-    modes = np.nonzero(reach)[1].astype(np.intp)
-    d = np.empty((cases, o), dtype=complex)
-    d[...] = np.broadcast_to(feedthrough, batch + (o,)).reshape(cases, o)
-    flat = lambda x: np.ascontiguousarray(  # noqa: E731
-        np.broadcast_to(x, batch + (m,)), dtype=float
-    ).reshape(cases, m)
-    out = np.empty(batch + (len(w), o), dtype=complex)
-    kernels.sparse_modal_sum(
-        flat(lam),
-        flat(c),
-        np.ascontiguousarray(w, dtype=float),
-        W,
-        start,
-        modes,
-        d.view(float).reshape(cases, o, 2),
-        out.reshape(cases, len(w), o).view(float),
-    )
-    return out
+    return _BatchedSum(lam, c, w, fm, CqPhi, feedthrough)
+
+
+class _BatchedSum:
+    """The arguments of the sparse real modal sum of a batch, laid out once, for its
+    outputs (:meth:`values`) or for the magnitudes of vector outputs alone
+    (:meth:`magnitudes`, which never forms the complex outputs: a study's reduce that
+    reads only bearing-force magnitudes costs a third less)."""
+
+    def __init__(self, lam, c, w, fm, CqPhi, feedthrough):
+        batch = np.broadcast_shapes(np.shape(fm)[:-1], CqPhi.shape[:-2])
+        m, o = CqPhi.shape[-1], CqPhi.shape[-2]
+        cases = int(np.prod(batch, dtype=np.int64))
+        W = np.ascontiguousarray(
+            np.broadcast_to(np.real(fm)[..., :, None] * np.swapaxes(CqPhi, -1, -2), batch + (m, o)),
+            dtype=float,
+        ).reshape(cases, m, o)
+        reach = np.any(W != 0.0, axis=0).T  # (outputs, modes) that some case joins
+        start = np.zeros(o + 1, dtype=np.intp)
+        np.cumsum(reach.sum(axis=1), out=start[1:])
+        modes = np.nonzero(reach)[1].astype(np.intp)
+        d = np.empty((cases, o), dtype=complex)
+        d[...] = np.broadcast_to(feedthrough, batch + (o,)).reshape(cases, o)
+        flat = lambda x: np.ascontiguousarray(  # noqa: E731
+            np.broadcast_to(x, batch + (m,)), dtype=float
+        ).reshape(cases, m)
+        self.batch, self.cases, self.outputs = batch, cases, o
+        self.w = np.ascontiguousarray(w, dtype=float)
+        d = d.view(float).reshape(cases, o, 2)
+        self.args = (flat(lam), flat(c), self.w, W, start, modes, d)
+
+    def values(self) -> np.ndarray:
+        """The outputs, complex, shape ``batch + (n_f, outputs)``."""
+        out = np.empty(self.batch + (len(self.w), self.outputs), dtype=complex)
+        kernels.sparse_modal_sum(*self.args, out.reshape(self.cases, len(self.w), -1).view(float))
+        return out
+
+    def magnitudes(self, first, second, each: bool) -> tuple[np.ndarray | None, np.ndarray]:
+        """``sqrt(|y_first|^2 + |y_second|^2)`` of each pair of outputs (``each``), else
+        None, and their sum, as :meth:`values` then
+        :func:`geartrain.numeric.kernels.pair_magnitudes` give them, bit for bit."""
+        n_f = len(self.w)
+        out = np.empty((self.cases, n_f, len(first) if each else 0))
+        total = np.empty((self.cases, n_f))
+        first = np.ascontiguousarray(first, dtype=np.intp)
+        second = np.ascontiguousarray(second, dtype=np.intp)
+        with np.errstate(over="ignore", invalid="ignore"):  # the caller checks the sum
+            kernels.sparse_modal_magnitudes(*self.args, first, second, out, total)
+        each_out = out.reshape(self.batch + out.shape[1:]) if each else None
+        return each_out, total.reshape(self.batch + (n_f,))
 
 
 def _sparse_rows(A: np.ndarray):
@@ -792,6 +817,10 @@ class HarmonicAnalysis:
         feed = _apply(u, D, constant=constant)
         if use_modal:
             Y = self._modal(u, G, G_rate if rate else None, constant, w, feed)
+            if isinstance(Y, _BatchedSum):  # a batch of variants: the outputs when read
+                if not _nonzero(D_rate) and self.coupling is None:
+                    return self._deferred(f, Y)
+                Y = Y.values()
         else:
             Y = self._direct(u, G, G_rate if rate else None, constant, w, chunk, speeds) + feed
         if _nonzero(D_rate):
@@ -901,6 +930,12 @@ class HarmonicAnalysis:
         return "the train's values overflow double precision there; rescale its units"
 
     def _result(self, f, Y, use_modal: bool) -> Response:
+        self._check_finite(f, Y)
+        outputs = self.outputs if self.coupling is None else self.outputs[: self.coupling.n_user]
+        info, units = self._info(use_modal), self.train.units
+        return Response(f, list(outputs), np.ascontiguousarray(Y), info, self.lines, units)
+
+    def _check_finite(self, f, Y) -> None:
         # a last guard: no result carries NaN or inf unannounced (a sum is finite only
         # if every term is, and costs a tenth of an element-wise test)
         if not np.isfinite(np.sum(Y)) and not (finite := np.isfinite(Y)).all():
@@ -910,6 +945,30 @@ class HarmonicAnalysis:
                 f"({' '.join(str(p) for p in self.outputs[idx[-1]] if p)}) is not finite: "
                 f"{self._overflow_cause()}"
             )
+
+    def _deferred(self, f, batched: _BatchedSum) -> Response:
+        """The response of a batch of variants, its outputs computed when first read
+        (and checked as :meth:`_result` checks them); the magnitudes of its vector
+        outputs, while they are not, straight from the modal sum (a study's reduce that
+        asks for bearing-force magnitudes only never forms the complex outputs). A
+        magnitude that is not finite, or overflows, is left to the outputs' own path,
+        which names the frequency and output or takes the scaled one."""
+
+        def values():
+            Y = batched.values()
+            self._check_finite(f, Y)
+            return Y
+
+        def magnitudes(first, second, each):
+            out, total = batched.magnitudes(first, second, each)
+            if not np.isfinite(np.sum(total)) and not np.isfinite(total).all():
+                return None
+            return out, total
+
+        info, units = self._info(True), self.train.units
+        return deferred_response(f, list(self.outputs), values, magnitudes, info, self.lines, units)
+
+    def _info(self, use_modal: bool) -> dict:
         info = {
             "train": self.train.name,
             "damping": repr(self.damping),
@@ -919,10 +978,7 @@ class HarmonicAnalysis:
             info["input"], info["rpm"] = self.speed[0], self.speed[1]
         if isinstance(self.damping, ElementDamping) and not np.any(self.system.C):
             info["note"] = "element damping requested but no element carries damping"
-        outputs = self.outputs if self.coupling is None else self.outputs[: self.coupling.n_user]
-        return Response(
-            f, list(outputs), np.ascontiguousarray(Y), info, self.lines, self.train.units
-        )
+        return info
 
     def _transfer(self, G, G_rate, D, D_rate, w) -> np.ndarray:
         """``H[f, output, input]``: each output per unit amplitude of each input, by

@@ -250,6 +250,10 @@ class Response(Result):
 
     # ------------------------------------------------------------------ access
     def _column(self, kind: str, component: str, part: str | None = None) -> np.ndarray:
+        return self.values[..., self._position(kind, component, part)]
+
+    def _position(self, kind: str, component: str, part: str | None = None) -> int:
+        """The column of an output, or a TopologyError naming what there is."""
         i = self._index.get((kind, component, part))
         if i is None:
             known = sorted({c for k, c, _ in self.outputs if k == kind})
@@ -261,7 +265,7 @@ class Response(Result):
             raise TopologyError(
                 f"response has no {kind} output for {component!r}{shown} (available: {known})"
             )
-        return self.values[..., i]
+        return i
 
     def components(self, kind: str) -> list[str]:
         """Components that have an output of ``kind``, in order.
@@ -378,7 +382,7 @@ class Response(Result):
                 f"oloa:MESH or magnitude), got {part!r}"
             )
         if part == "magnitude":
-            self._column(kind, component, "x")  # names the component if it has none
+            self._position(kind, component, "x")  # names the component if it has none
             return self._magnitudes(kind, [component])[0][..., 0]
         if part in VECTOR:
             return self._column(kind, component, part)
@@ -439,14 +443,19 @@ class Response(Result):
         ndarray, shape (..., n_f)
             Real, in the response's force unit.
         """
-        return self._magnitudes("bearing_force", self.components("bearing_force"))[1]
+        return self._magnitudes("bearing_force", self.components("bearing_force"), each=False)[1]
 
-    def _magnitudes(self, kind: str, names: list[str]) -> tuple[np.ndarray, np.ndarray]:
-        """``sqrt(|F_x|^2 + |F_y|^2)`` of ``names``, shape ``(..., n_f, len(names))``,
-        and its sum over them, shape ``(..., n_f)``."""
+    def _magnitudes(
+        self, kind: str, names: list[str], each: bool = True
+    ) -> tuple[np.ndarray | None, np.ndarray]:
+        """``sqrt(|F_x|^2 + |F_y|^2)`` of ``names``, shape ``(..., n_f, len(names))``
+        (None unless ``each``), and its sum over them, shape ``(..., n_f)``."""
 
         xs = np.array([self._index[(kind, g, "x")] for g in names], np.intp)
         ys = np.array([self._index[(kind, g, "y")] for g in names], np.intp)
+        fused = self._fused_magnitudes(xs, ys, each)
+        if fused is not None:
+            return fused
         values = np.ascontiguousarray(self.values)
         batch, (n_f, n_out) = values.shape[:-2], values.shape[-2:]
         parts = values.view(float).reshape(-1, n_f, 2 * n_out)  # interleaved re, im
@@ -465,6 +474,10 @@ class Response(Result):
                     "rescale the train's units"
                 )
         return out.reshape(batch + out.shape[1:]), total.reshape(batch + (n_f,))
+
+    def _fused_magnitudes(self, xs, ys, each: bool):
+        """The magnitudes computed without the values (a deferred response), or None."""
+        return None
 
     def magnitude(self, kind: str, component: str, part: str | None = None) -> np.ndarray:
         """The real magnitude of any output: ``|output(kind, component, part)|``, and for
@@ -857,3 +870,61 @@ class Response(Result):
         return draw(
             "spectra", curves, ylabel=ylabel, title=title, ax=ax, path=path, overwrite=overwrite
         )
+
+
+class _DeferredResponse(Response):
+    """A :class:`Response` whose ``values`` are computed when first read: a batch of
+    variants (:meth:`geartrain.analysis.harmonic.HarmonicAnalysis.response`), whose
+    study may reduce it to bearing-force magnitudes alone, which ``magnitudes`` gives
+    straight from the modal data, the same numbers bit for bit. Once the values are
+    read (any accessor but the magnitudes, ``repr``, a pickle) it is a plain response."""
+
+    _compute = None
+    _fused = None
+
+    @property
+    def values(self):
+        v = self.__dict__.get("_values")
+        if v is None and self._compute is not None:
+            v = self.__dict__["_values"] = self._compute()
+            self._compute = self._fused = None
+        return v
+
+    @values.setter
+    def values(self, v):
+        self.__dict__["_values"] = v
+
+    def _fused_magnitudes(self, xs, ys, each: bool):
+        if self._fused is None or self.__dict__.get("_values") is not None:
+            return None
+        return self._fused(xs, ys, each)
+
+    def __getstate__(self):
+        self.values  # noqa: B018 - computed, so that no closure needs pickling
+        return {k: v for k, v in self.__dict__.items() if k not in ("_compute", "_fused")}
+
+
+def deferred_response(f, outputs, compute, magnitudes, info, lines, units) -> Response:
+    """A response whose values ``compute()`` gives when first read, and whose vector
+    magnitudes ``magnitudes(first, second, each)`` gives until then (``(each or None,
+    total)`` as :meth:`Response._magnitudes`, or None to compute the values instead).
+
+    Parameters
+    ----------
+    f : ndarray
+        Frequencies, Hz.
+    outputs : list of (kind, component, part)
+    compute : callable
+        ``compute() -> values``, complex, shape ``(..., n_f, n_outputs)``.
+    magnitudes : callable
+        See above.
+    info, lines, units
+        As :class:`Response`.
+
+    Returns
+    -------
+    Response
+    """
+    r = _DeferredResponse(f, outputs, None, info, lines, units)
+    r._compute, r._fused = compute, magnitudes
+    return r

@@ -39,6 +39,12 @@ If numba fails to import (a numba built for another numpy, say) or to compile th
 loops, the numpy implementations serve every call and no error is raised;
 :data:`numba_error` then says why. :data:`calls` counts the calls each path served.
 
+:func:`sparse_modal_magnitudes` fuses :func:`sparse_modal_sum` with
+:func:`pair_magnitudes` for a study whose reduce reads only vector magnitudes: the same
+operations in the same order, block by block of frequencies in the first-level cache,
+without writing the complex outputs (22 ns a case and frequency for Model C's bearing
+forces against 48 ns for the two passes).
+
 Importing this module does not import numba.
 """
 
@@ -163,6 +169,40 @@ def sparse_modal_sum(lam, c, w, W, start, modes, d, out):
         _sparse_modal_sum_numpy(lam, c, w, W, start, modes, d, out)
 
 
+def sparse_modal_magnitudes(lam, c, w, W, start, modes, d, first, second, out, total):
+    """The magnitudes of vector outputs of :func:`sparse_modal_sum`, and their sum,
+    computed from the modal data without forming the complex outputs.
+
+    Equal bit for bit to :func:`sparse_modal_sum` followed by :func:`pair_magnitudes`
+    (the same operations in the same order), but each block of frequencies is summed
+    and reduced while it is in the first-level cache, and only the outputs named in
+    ``first`` and ``second`` are summed: the complex result (8 doubles a frequency for
+    each vector) is never written to memory and read back.
+
+    Parameters
+    ----------
+    lam, c, w, W, start, modes, d : ndarray
+        As :func:`sparse_modal_sum`.
+    first, second : ndarray of intp, shape (n,)
+        The two components of each vector, indices of outputs (as
+        :func:`pair_magnitudes`).
+    out : ndarray, shape (cases, n_f, n) or (cases, n_f, 0)
+        Each vector's magnitude, written in place; with no columns, not computed.
+    total : ndarray, shape (cases, n_f)
+        The sum of the magnitudes, in order of ``first``; written in place.
+
+    Returns
+    -------
+    None
+    """
+    work = lam.shape[0] * w.shape[0] * (lam.shape[1] + modes.shape[0])
+    loops = _choose(work)
+    if loops:
+        loops[3](lam, c, w, W, start, modes, d, first, second, out, total)
+    else:
+        _sparse_modal_magnitudes_numpy(lam, c, w, W, start, modes, d, first, second, out, total)
+
+
 def _choose(work: int):
     """The compiled loops if this call takes the process past the threshold (or it
     already has), else ``None`` for numpy; counts the call either way."""
@@ -203,6 +243,7 @@ def _load_numba() -> None:
                 numba.njit(**opts)(_receptance_rows_loop),
                 numba.njit(**opts)(_pair_magnitudes_loop),
                 numba.njit(**opts)(_sparse_modal_sum_loop),
+                numba.njit(**opts)(_sparse_modal_magnitudes_loop),
             )
             # compile (or load from numba's cache) here, under the lock and inside the
             # try, rather than in whichever caller comes first
@@ -219,6 +260,19 @@ def _load_numba() -> None:
                 index,
                 np.zeros((1, 1, 2)),
                 np.zeros((1, 1, 2)),
+            )
+            loops[3](
+                lam,
+                lam,
+                np.ones(1),
+                np.zeros((1, 1, 1)),
+                start,
+                index,
+                np.zeros((1, 1, 2)),
+                index,
+                index,
+                np.zeros((1, 1, 1)),
+                lam,
             )
         except Exception as exc:  # ImportError, or a numba broken against this numpy
             numba_error = f"{type(exc).__name__}: {exc}"
@@ -339,6 +393,89 @@ def _sparse_modal_sum_loop(lam, c, w, W, start, modes, d, out):  # pragma: no co
                 for o in range(n_out):
                     row[2 * o] = acc[o, 0, f] + d[k, o, 0]
                     row[2 * o + 1] = d[k, o, 1] - acc[o, 1, f]
+
+
+def _sparse_modal_magnitudes_numpy(lam, c, w, W, start, modes, d, first, second, out, total):
+    # the two numpy twins one after the other, on blocks of cases small enough that the
+    # complex outputs between them stay a few megabytes: the loop's operations, in order
+    cases, n_f = lam.shape[0], w.shape[0]
+    n_out = start.shape[0] - 1
+    step = max(1, 250_000 // max(1, n_f * 2 * n_out))
+    each = out.shape[2] > 0
+    for k in range(0, cases, step):
+        kk = slice(k, k + step)
+        n = len(lam[kk])
+        parts = np.empty((n, n_f, 2 * n_out))
+        _sparse_modal_sum_numpy(lam[kk], c[kk], w, W[kk], start, modes, d[kk], parts)
+        mags = out[kk] if each else np.empty((n, n_f, first.shape[0]))
+        _pair_magnitudes_numpy(parts, first, second, mags, total[kk])
+
+
+def _sparse_modal_magnitudes_loop(
+    lam, c, w, W, start, modes, d, first, second, out, total
+):  # pragma: no cover - compiled by numba
+    # _sparse_modal_sum_loop's sums for the outputs the vectors use, then
+    # _pair_magnitudes_loop's arithmetic on them, block by block of frequencies
+    cases, m = lam.shape
+    n_f = w.shape[0]
+    n_out = start.shape[0] - 1
+    block = min(SUM_BLOCK, n_f)
+    each = out.shape[2] > 0
+    need = np.zeros(n_out, np.bool_)
+    for j in range(first.shape[0]):
+        need[first[j]] = True
+        need[second[j]] = True
+    h_re, h_im = np.empty((m, block)), np.empty((m, block))
+    acc = np.empty((n_out, 2, block))
+    tot = np.empty(block)
+    for k in range(cases):
+        for s in range(0, n_f, block):
+            n = min(block, n_f - s)
+            ws = w[s : s + n]
+            for r in range(m):
+                lr, cr = lam[k, r], c[k, r]
+                hr, hi = h_re[r], h_im[r]
+                for f in range(n):
+                    a = lr - ws[f] * ws[f]
+                    b = cr * ws[f]
+                    inv = 1.0 / (a * a + b * b)
+                    hr[f] = a * inv
+                    hi[f] = b * inv
+            for o in range(n_out):
+                if not need[o]:
+                    continue
+                ar, ai = acc[o, 0], acc[o, 1]
+                ar[:n] = 0.0
+                ai[:n] = 0.0
+                for p in range(start[o], start[o + 1]):
+                    r = modes[p]
+                    x = W[k, r, o]
+                    if x == 0.0:
+                        continue
+                    hr, hi = h_re[r], h_im[r]
+                    for f in range(n):
+                        ar[f] += hr[f] * x
+                    for f in range(n):
+                        ai[f] += hi[f] * x
+            tot[:n] = 0.0
+            for j in range(first.shape[0]):
+                p, q = first[j], second[j]
+                dpr, dpi, dqr, dqi = d[k, p, 0], d[k, p, 1], d[k, q, 0], d[k, q, 1]
+                apr, api, aqr, aqi = acc[p, 0], acc[p, 1], acc[q, 0], acc[q, 1]
+                for f in range(n):
+                    # the output as sparse_modal_sum writes it, then its magnitude
+                    pr = apr[f] + dpr
+                    pi = dpi - api[f]
+                    qr = aqr[f] + dqr
+                    qi = dqi - aqi[f]
+                    sq = pr * pr + pi * pi
+                    sq += qr * qr + qi * qi
+                    mag = np.sqrt(sq)
+                    tot[f] += mag
+                    if each:
+                        out[k, s + f, j] = mag
+            for f in range(n):
+                total[k, s + f] = tot[f]
 
 
 def _receptance_rows_loop(lam, c, w, out):  # pragma: no cover - compiled by numba
