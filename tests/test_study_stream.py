@@ -119,6 +119,29 @@ def test_a_dask_cluster_gives_the_numbers_of_one_process_bit_for_bit():
         assert np.array_equal(getattr(one.reduced, a), getattr(ex.reduced, a)), a
 
 
+def test_a_local_cluster_leaves_port_8787_alone():
+    """local_cluster() starts no dashboard: its scheduler's HTTP routes take a port the
+    system picks, so a cluster already on 8787 (another user's) draws no "Port 8787 is
+    already in use" warning."""
+    import socket
+    import warnings
+
+    distributed = pytest.importorskip("distributed")
+    with socket.socket() as busy:
+        try:
+            busy.bind(("127.0.0.1", 8787))
+            busy.listen()
+        except OSError:
+            pass  # another program has it already: the case this test is about
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            with study_module.local_cluster(1) as cluster, distributed.Client(cluster) as client:
+                port = cluster.scheduler.http_server.port
+                assert client.submit(sum, [1, 2]).result() == 3
+    assert port not in (0, 8787)
+    assert not [w for w in caught if "8787" in str(w.message)], [str(w.message) for w in caught]
+
+
 @pytest.mark.parametrize(
     "stream, fragment",
     [

@@ -672,8 +672,16 @@ def local_cluster(workers: int = 2, **kwargs):
             "a dask cluster needs dask.distributed: pip install 'geartrain[parallel]'"
         ) from None
     opts = dict(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+    opts |= kwargs
+    if opts["dashboard_address"] is None:
+        # no dashboard, but dask's scheduler still serves its HTTP routes (health,
+        # metrics) on dashboard_address, or on port 8787 when that is None: with another
+        # cluster on this machine it then warns "Port 8787 is already in use". A port the
+        # system picks, on this machine only, is what "no dashboard" means here.
+        http = {"dashboard": False, "dashboard_address": "127.0.0.1:0"}
+        opts["scheduler_kwargs"] = http | (opts.get("scheduler_kwargs") or {})
     with dask.config.set(DASK_CONFIG):
-        return LocalCluster(**(opts | kwargs))
+        return LocalCluster(**opts)
 
 
 def _run_chunk(payload) -> tuple:
