@@ -42,7 +42,7 @@ import numpy as np
 import geartrain as gt
 from geartrain.analysis.harmonic import HarmonicAnalysis
 from geartrain.analysis.sampling import Moments, Outputs
-from geartrain.analysis.study import local_cluster, process_pool
+from geartrain.analysis.study import DASK_CONFIG, local_cluster, process_pool
 
 GRID = (10, 20000, 2000)
 KEYS = [(gear, f"bearing.{k}") for gear in ("p1", "g1", "p2", "g2") for k in ("kx", "ky")]
@@ -181,11 +181,11 @@ def main():
     if a.no_dask:
         return
     try:
-        from dask.distributed import Client
+        import dask.distributed  # noqa: F401 - the cluster's run needs it
     except ImportError:
         print("  dask.distributed not installed: pip install 'geartrain[parallel]' for that run")
         return
-    with local_cluster(2) as cluster, Client(cluster) as client:
+    with local_cluster(2) as cluster, _client(cluster) as client:
         client.run(_warm, 0)
         rows = []
         for _ in range(a.repeat):  # interleaved with one process, as above
@@ -201,7 +201,28 @@ def main():
         f"dask = {w1 / w2:4.2f}x wall; cpu: workers {spent:.2f} s + client and scheduler "
         f"{c2:.2f} s; identical numbers: {_identical(r4, r1)}"
     )
+    # what the cores gave this session: with the kernel's autogroups on, CPU time is
+    # shared fairly between sessions, and every process of a local cluster is in this
+    # one: two workers then get together what one process gets alone, and the cluster
+    # can win only when the other sessions leave more than a core idle
+    print(
+        f"  cores this session got: one process {c1 / w1:.2f}, the cluster {(spent + c2) / w2:.2f} "
+        f"(workers and client); {_autogroup()}"
+    )
     print(f"  machine load (1, 5, 15 min): {_load()}")
+
+
+def _autogroup() -> str:
+    try:
+        with open("/proc/sys/kernel/sched_autogroup_enabled") as fh:
+            on = fh.read().strip() == "1"
+    except OSError:
+        return "scheduler autogroups unknown"
+    return (
+        "autogroups ON: the cores are shared per session, and the cluster is one session"
+        if on
+        else "autogroups off: the cores are shared per process"
+    )
 
 
 def streamed(a):
@@ -211,8 +232,6 @@ def streamed(a):
     and the peak memory of every process (this one, which also runs the scheduler and
     the nannies, each worker, and any other child); ``--check M`` also runs M of them
     (one of those counts) in one process and compares the statistics bit for bit."""
-    from dask.distributed import Client
-
     fold = Outputs(("peak_force", "mode1_hz", "mode5_hz"), moments=True)
     kw = dict(outputs=["bearing_force"], reduce=fold, combine=Moments.combine, chunk=a.chunk)
     base = gt.models.model_c()
@@ -227,7 +246,7 @@ def streamed(a):
     cluster = None if a.scheduler else local_cluster(2)
     rows, folds = [], {}
     print(f"machine load (1, 5, 15 min) at the start: {_load()}", flush=True)
-    with Client(a.scheduler or cluster) as client:
+    with _client(a.scheduler or cluster) as client:
         client.run(_warm, 0)
         for n in sizes:
             before = client.run(_cpu)
@@ -268,6 +287,16 @@ def streamed(a):
             f"  one process, the same {a.check} variants: {w:.1f} s wall, cpu {c:.1f} s; "
             f"statistics identical to the cluster's bit for bit: {same}"
         )
+
+
+def _client(address):
+    """A dask Client made with the study's dask settings (DASK_CONFIG: its comm keeps
+    50 recent messages, not 1,000 chunks of cases)."""
+    import dask
+    from dask.distributed import Client
+
+    with dask.config.set(DASK_CONFIG):
+        return Client(address)
 
 
 def _cpu(*_) -> float:

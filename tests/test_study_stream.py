@@ -224,3 +224,19 @@ def test_on_a_process_pool_the_workers_normalise_a_stream_and_their_warnings_arr
                 GRID, reduce=PEAKS, executor=pool
             )
     assert two.names == one.names and np.array_equal(two.reduced, one.reduced)
+
+
+def test_a_raw_chunk_travels_as_one_pickle_with_its_first_and_last_names():
+    """A stream's chunk shipped to workers holds its pairs as one bytes object (dask
+    keeps recent messages whole: as bytes they are a sixth of the Python objects) and,
+    once pickled, only its first and last names (for messages); the pairs come back
+    equal."""
+    import pickle
+
+    pairs = list(cases(7))
+    raw = study_module._Raw(pairs)
+    assert raw.names == [n for n, _ in pairs] and len(raw) == 7
+    shipped = pickle.loads(pickle.dumps(raw))
+    assert shipped.names == ["v0", "v6"] and len(shipped) == 7
+    assert shipped.pairs == pairs
+    assert [type(v) for v in vars(shipped).values()] == [bytes, list, int]

@@ -363,16 +363,31 @@ class _Block:
         )
 
 
-@dataclass
 class _Raw:
     """A stream's chunk as read, for a worker to normalise (:class:`_Cases`) and check:
-    so that the client of a cluster only reads the stream and ships it."""
+    so that the client of a cluster only reads the stream and ships it.
 
-    names: list[str]
-    pairs: list
+    Its pairs are pickled once, here, into one bytes object, and only that and the first
+    and last names travel: dask keeps its recent messages (up to
+    ``distributed.admin.low-level-log-length`` of them, each holding a task's arguments)
+    in the client, the scheduler and the workers, which as Python objects made a chunk of
+    1,024 cases of Model C 0.67 MB wherever it was kept, and as bytes 0.1 MB. ``names``
+    is every name here (the study may keep them), the first and last after a pickle."""
+
+    def __init__(self, pairs: list):
+        self.data = pickle.dumps(pairs, protocol=pickle.HIGHEST_PROTOCOL)
+        self.names = [str(n) for n, _ in pairs]
+        self.n = len(pairs)
 
     def __len__(self) -> int:
-        return len(self.names)
+        return self.n
+
+    @property
+    def pairs(self) -> list:
+        return pickle.loads(self.data)
+
+    def __getstate__(self) -> dict:
+        return {"data": self.data, "names": self.names[:1] + self.names[-1:], "n": self.n}
 
 
 #: The plain numbers a study applies as arrays: anything else (a unit, a string, a
@@ -642,6 +657,12 @@ DASK_CONFIG = {
     "distributed.admin.system-monitor.interval": "5s",
     "distributed.admin.tick.interval": "200ms",
     "distributed.worker.memory.monitor-interval": "1s",
+    # every comm keeps its last messages, the scheduler its last transitions and events
+    # and a worker its last stimuli, this many of each (default 1,000), for debugging:
+    # each a task with its arguments, a chunk of cases, so that a stream's memory grew
+    # with its count up to 1,000 chunks (python benchmarks/bench_study.py --stream). The
+    # client's own comm takes the setting when the Client is made in it.
+    "distributed.admin.low-level-log-length": 50,
 }
 
 
@@ -1044,7 +1065,7 @@ class Study:
         workers to normalise and check."""
         seen: set = set()
         for piece in _chunks(stream, chunk):
-            b = _Raw([str(n) for n, _ in piece], piece) if raw else self._normaliser.block(piece)
+            b = _Raw(piece) if raw else self._normaliser.block(piece)
             if keep_names:
                 for n in b.names:
                     if n in seen:
