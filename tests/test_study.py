@@ -185,7 +185,8 @@ def test_a_batched_response_gives_its_magnitudes_without_forming_its_values():
     t.set("p1", "bearing.kx", kx[3])
     one = gt.frf(t, GRID, damping=0.02)
     assert np.abs(g1[3] - one.bearing_force("g1")).max() <= 1e-12 * one.bearing_force("g1").max()
-    again = pickle.loads(pickle.dumps(lazy))  # pickled with its values
+    again = pickle.loads(pickle.dumps(lazy))  # pickled as a plain response, with its values
+    assert type(again) is gt.Response and repr(lazy).startswith("<Response:")
     assert np.array_equal(again.values, want[0]) and np.array_equal(lazy.values, want[0])
 
 

@@ -899,9 +899,14 @@ class _DeferredResponse(Response):
             return None
         return self._fused(xs, ys, each)
 
-    def __getstate__(self):
-        self.values  # noqa: B018 - computed, so that no closure needs pickling
-        return {k: v for k, v in self.__dict__.items() if k not in ("_compute", "_fused")}
+    def __reduce__(self):
+        # pickled as the plain response it stands for, its values computed
+        fields = (self.frequency_hz, self.outputs, self.values, self.info, self.lines)
+        return Response, fields + (self.units, self.contributions, self.inputs)
+
+
+# what it is to its reader (its repr, its messages): a Response
+_DeferredResponse.__name__ = "Response"
 
 
 def deferred_response(f, outputs, compute, magnitudes, info, lines, units) -> Response:

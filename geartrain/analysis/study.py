@@ -428,6 +428,9 @@ class _Cases:
         return out
 
     def block(self, items: list) -> _Block:
+        uniform = self._uniform(items)
+        if uniform is not None:
+            return uniform
         n = len(items)
         names = [str(name) for name, _ in items]
         zeta = np.full(n, float(self.damping))
@@ -487,6 +490,51 @@ class _Cases:
         if bad:
             self._reference(items[: min(bad) + 1])
         return _Block(names, zeta, cols, touched)
+
+    def _uniform(self, items: list) -> _Block | None:
+        """:meth:`block` for the usual chunk, every case a dict of the same keys, each a
+        field applied as an array (or ``"zeta"``), every value a plain number: its
+        values read a case at a time into one table, then checked column by column (a
+        tenth of the work of the case-by-case path, whose numbers it gives); None for any
+        other chunk."""
+        if not items or type(items[0][1]) is not dict:
+            return None
+        keys = tuple(items[0][1])
+        slots = [None if k == "zeta" else self._slot(k) for k in keys]
+        fields = [x for x in slots if x is not None]
+        if len(fields) + keys.count("zeta") != len(keys) or keys.count("zeta") > 1:
+            return None
+        if len({slot for slot, _ in fields}) < len(fields):  # two keys, one field
+            return None
+        rows = []
+        for _, changes in items:
+            if type(changes) is not dict or tuple(changes) != keys:
+                return None
+            rows.append(tuple(changes.values()))
+        if not set(map(type, itertools.chain.from_iterable(rows))) <= set(_PLAIN):
+            return None
+        n = len(items)
+        try:
+            table = np.array(rows, dtype=float).reshape(n, len(keys))
+        except (OverflowError, ValueError):  # an integer beyond a double: named the slow way
+            return None
+        zeta = np.full(n, float(self.damping))
+        cols, touched, plain, rules = {}, {}, {}, {}
+        for j, x in enumerate(slots):
+            if x is None:
+                zeta = np.ascontiguousarray(table[:, j])
+                bad = ~(zeta >= 0.0) | ~np.isfinite(zeta)
+                if bad.any():
+                    self._reference(items[: int(np.argmax(bad)) + 1])
+                continue
+            slot, f = x
+            cols[slot] = np.ascontiguousarray(table[:, j])
+            touched[slot] = plain[slot] = np.ones(n, bool)
+            rules[slot] = f
+        bad = [int(np.argmax(m)) for m in self._bad(cols, plain, rules) if m.any()]
+        if bad:
+            self._reference(items[: min(bad) + 1])
+        return _Block([str(name) for name, _ in items], zeta, cols, touched)
 
     @staticmethod
     def _bad(cols, plain, rules):
