@@ -240,3 +240,22 @@ def test_a_raw_chunk_travels_as_one_pickle_with_its_first_and_last_names():
     assert shipped.names == ["v0", "v6"] and len(shipped) == 7
     assert shipped.pairs == pairs
     assert [type(v) for v in vars(shipped).values()] == [bytes, list, int]
+
+
+def test_a_uniform_chunk_is_read_as_a_table_with_the_case_by_case_numbers(monkeypatch):
+    """Cases of the same keys and plain numbers are read into one table: the same
+    columns, damping ratios and masks as the case-by-case path, and its messages."""
+    base = gt.models.model_c()
+    pairs = [(n, c | {"zeta": 0.01 + 1e-4 * i}) for i, (n, c) in enumerate(cases(9))]
+    fast = study_module._Cases(base, 0.01).block(pairs)
+    assert study_module._Cases(base, 0.01)._uniform(pairs) is not None  # the table's path
+    monkeypatch.setattr(study_module._Cases, "_uniform", lambda self, items: None)
+    slow = study_module._Cases(base, 0.01).block(pairs)
+    assert fast.names == slow.names and np.array_equal(fast.zeta, slow.zeta)
+    assert list(fast.cols) == list(slow.cols) and len(fast.cols) == 2
+    for k in slow.cols:
+        assert np.array_equal(fast.cols[k], slow.cols[k]) and fast.touched[k].all()
+    monkeypatch.undo()
+    bad = pairs[:4] + [(pairs[4][0], pairs[4][1] | {"zeta": -0.5})] + pairs[5:]
+    with pytest.raises(gt.ParameterError, match="study case 'v4'.*zeta"):
+        study_module._Cases(base, 0.01).block(bad)
