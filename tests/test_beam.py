@@ -302,9 +302,17 @@ def test_assembly_loads_cached_code_without_sympy(tmp_path):
 
 @pytest.mark.slow
 def test_ross_agrees_on_the_same_rotor():
+    """ROSS (>= 2.3, its Timoshenko ShaftElement: shear, rotary inertia, consistent mass,
+    gyroscopic; Cowper's coefficient) on Friswell's rotor: the same 42 x 42 matrices in
+    the same DOF order (x, y, z, alpha = theta_x, beta = theta_y, theta per node) and the
+    same whirl frequencies at rest and at speed. Measured with ross-rotordynamics
+    2.3.0: matrices to 1.4e-16 of their largest entry, the first 18 frequencies at 0,
+    4000 and 10000 rpm to 7.7e-10 (relative)."""
     rs = pytest.importorskip("ross")
     from ross.materials import steel
 
+    # the spec's material: ROSS's steel is Friswell's (E 211 GPa, G 81.2 GPa, 7810 kg/m^3)
+    assert (steel.E, steel.G_s, steel.rho) == (211e9, 81.2e9, 7810.0)
     shaft = [rs.ShaftElement(L=0.25, material=steel, n=i, idl=0, odl=0.05) for i in range(6)]
     disks = [
         rs.DiskElement.from_geometry(n=2, material=steel, width=0.07, i_d=0.05, o_d=0.28),
@@ -313,9 +321,13 @@ def test_ross_agrees_on_the_same_rotor():
     bearings = [rs.BearingElement(n=n, kxx=1e6, kyy=1e6, cxx=0, cyy=0) for n in (0, 6)]
     theirs = rs.Rotor(shaft, disks, bearings)
     ours = friswell_rotor()
-    for speed in (0.0, 4000 * np.pi / 30):
-        wn = theirs.run_modal(speed, num_modes=24).wn[:10]
-        np.testing.assert_allclose(rotor.whirl(ours, speed).wn[:10], wn, rtol=1e-6)
+    assert theirs.M(0).shape == ours.M.shape
+    for a, b in ((ours.M, theirs.M(0)), (ours.K, theirs.K(0)), (ours.G, theirs.G())):
+        np.testing.assert_allclose(a, b, rtol=0, atol=1e-12 * np.abs(b).max())
+    for rpm in (0.0, 4000.0, 10000.0):
+        speed = rpm * np.pi / 30
+        wn = theirs.run_modal(speed, num_modes=40).wn[:18]
+        np.testing.assert_allclose(rotor.whirl(ours, speed).wn[:18], wn, rtol=1e-6)
 
 
 @pytest.mark.slow
