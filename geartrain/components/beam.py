@@ -14,6 +14,12 @@ Hessian) come from the same functions: :func:`strain_density`,
 Signs (``docs/three_d.md``): bending in x-z has slope ``dx/dz = +theta_y``, in y-z
 ``dy/dz = -theta_x``. In a planar train the element keeps only the twist: a
 torsional spring ``G J / L`` (and the polar inertia of its mass).
+
+Outputs (3-D, :data:`BEAM_REPORTS`): the stress resultants on the face of end ``b``,
+``beam_shear`` (x, y), ``beam_moment`` (x, y), ``beam_axial``, ``beam_torque``. Material
+damping: the field ``material_damping`` (``beta``, s) makes ``R = beta V`` of the
+deformation rates, ``C_e = beta K_e`` (``docs/three_d.md``, *Beam outputs*, *Beam
+material damping*).
 """
 
 from __future__ import annotations
@@ -22,7 +28,7 @@ from functools import cache
 
 import numpy as np
 
-from geartrain.components.base import BODY_3D, REQUIRED, Field, Kind, Param
+from geartrain.components.base import BODY_3D, REQUIRED, Field, Kind, Param, Report
 from geartrain.errors import ParameterError
 
 #: Shear coefficient formulas :func:`shear_coefficient` knows.
@@ -318,7 +324,12 @@ def _energies(s):
     # V does not change under a rigid motion: end a at rest, end b at the deformations
     sub.update(zip(q, [0] * 6 + [s.d[c] for c in BODY_3D]))
     sub.update(zip(v, (s.end_rate(i)[c] for i, c in _ENDS)))
-    return T.xreplace(sub), V.xreplace(sub), 0, 0
+    # material damping, stiffness-proportional: R = beta V of the deformation rates, so
+    # C_e = beta K_e, and the resultants carry beta times their rate (docs/three_d.md,
+    # *Beam material damping*); beta = 0 (the default) makes R vanish term by term
+    rates = dict(zip(q, [0] * 6 + [s.dd[c] for c in BODY_3D]))
+    R = s.p["beta"] * V.xreplace({**sub, **rates})
+    return T.xreplace(sub), V.xreplace(sub), R, 0
 
 
 def _spin(s):
@@ -339,8 +350,24 @@ _FIELDS = (
     ("diametral_inertia_per_length", "", "rho I (rotary inertia)"),
     ("polar_inertia_per_length", "", "rho J"),
 )
+#: The material damping field (not a section constant): Rayleigh's stiffness-proportional
+#: coefficient of the element, seconds (``C_e = beta K_e``; 0: undamped).
+DAMPING_FIELD = "material_damping"
 #: The kind's fields, in :data:`PARAMS` order.
 FIELD_NAMES = tuple(f for f, _, _ in _FIELDS)
+
+
+#: The beam's outputs: the resultants on the face of end ``b`` (outward normal ``+z``),
+#: the force and moment the shaft beyond exerts on the element (``K_e u_e`` at end b).
+BEAM_REPORTS = {
+    "beam_shear": {"x": Report("x"), "y": Report("y")},
+    "beam_moment": {
+        "x": Report("theta_x", dim="torque"),
+        "y": Report("theta_y", dim="torque"),
+    },
+    "beam_axial": {None: Report("z")},
+    "beam_torque": {None: Report("theta", dim="torque")},
+}
 
 
 BEAM = Kind(
@@ -358,14 +385,27 @@ BEAM = Kind(
         )
         for i, (f, dim, doc) in enumerate(_FIELDS)
         for rule in ("nonnegative" if f in ("shear_parameter",) or "inertia" in f else "positive",)
+    )
+    + (
+        Field(
+            DAMPING_FIELD,
+            0.0,
+            "nonnegative",
+            "time",
+            ("beta_b", "beta_{b,%s}"),
+            doc="beta, stiffness-proportional material damping (C_e = beta K_e), s",
+        ),
     ),
     ends=("a", "b"),
     coords=(("theta",), ("theta",)),
     coords_3d=(BODY_3D, BODY_3D),
-    params={p: Param(f) for p, f in zip(PARAMS, FIELD_NAMES)},
+    params={**{p: Param(f) for p, f in zip(PARAMS, FIELD_NAMES)}, "beta": Param(DAMPING_FIELD)},
     deflections=_deflections,
     energies=_energies,
     spin=_spin,
+    # the stress resultants at end b (docs/three_d.md, *Beam outputs*): dV/d delta of
+    # the deformations with end a held, so f_b = K_bb delta = (K_e u_e) at end b
+    reports_3d=BEAM_REPORTS,
     family="bending",
     plural="beam elements",
     description="2-node Timoshenko shaft element (3-D: bending in two planes with shear "

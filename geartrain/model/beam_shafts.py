@@ -18,9 +18,16 @@ from __future__ import annotations
 
 from typing import Any
 
-from geartrain.components.beam import section_constants
+from geartrain.components.beam import DAMPING_FIELD, section_constants
 from geartrain.errors import DimensionError, GearTrainError, TopologyError
-from geartrain.quantities.beams import NODE_TOL, STATION_GAP, parse_beam, resolve, station
+from geartrain.quantities.beams import (
+    NODE_TOL,
+    STATION_GAP,
+    beam_damping,
+    parse_beam,
+    resolve,
+    station,
+)
 
 #: The train-file section of beams and the body key placing a body on a node.
 BEAMS_KEY = "beams"
@@ -57,7 +64,8 @@ def parsed(train) -> dict:
     return {n: parse_beam(n, t, units) for n, t in beams_of(train).items()}
 
 
-def add_beam(train, name: str, *, material: Any, sections: Any, shear: str = "cowper", stations=()):
+def add_beam(train, name: str, *, material: Any, sections: Any, shear: str = "cowper", stations=(),
+             damping: Any = None):  # fmt: skip
     """Add a beam shaft: its nodes ``name.n0 ...`` and its elements ``name.e0 ...``.
 
     Parameters
@@ -75,6 +83,11 @@ def add_beam(train, name: str, *, material: Any, sections: Any, shear: str = "co
         Shear coefficient formula.
     stations : list, optional
         Positions inside sections (``"0.35 m"``) that become nodes ``name.s0 ...``.
+    damping : dict, optional
+        Material damping of every element: ``{"beta": ...}`` (s, ``C_e = beta K_e``) or
+        ``{"loss_factor": eta, "at_hz": f}`` (``beta = eta / (2 pi f)``)
+        (:func:`geartrain.quantities.beams.beam_damping`). Elements carry it: it acts
+        under element damping (``damping="element"``).
 
     Returns
     -------
@@ -95,6 +108,8 @@ def add_beam(train, name: str, *, material: Any, sections: Any, shear: str = "co
     given = {"material": material, "sections": sections, "shear": shear}
     if len(stations):
         given["stations"] = stations
+    if damping is not None:
+        given["damping"] = damping
     beam = parse_beam(name, given, train.units or "SI")
     g = train._graph  # the writable graph: the marks are the train's own
     added_nodes, added_elements = [], []
@@ -128,6 +143,8 @@ def add_beam(train, name: str, *, material: Any, sections: Any, shear: str = "co
     }
     if beam.stations:
         table["stations"] = [float(z) for z in beam.stations]
+    if damping is not None:  # as given (the train's numbers), read again on loading
+        table["damping"] = _damping_numbers(damping, train.units or "SI")
     g.graph[BEAMS_KEY] = {**beams_of(train), name: table}  # a copy shares no dict
     return beam.nodes
 
@@ -140,10 +157,19 @@ def _add_elements(train, beam) -> list[str]:
     added = []
     for i, (a, b) in enumerate(beam.elements):
         fields = {f: float(v[i]) for f, v in consts.items()}
+        if beam.damping:
+            fields[DAMPING_FIELD] = float(beam.damping)
         e = train.add_element("beam", a, b, name=f"{beam.name}.e{i}", **fields)
         added.append(e)
         train._graph.edges[a, b, e][OF_BEAM] = beam.name
     return added
+
+
+def _damping_numbers(damping, units: str) -> dict:
+    """A beam's ``damping`` table in numbers: ``beta`` in seconds, as read."""
+    if "beta" in damping:
+        return {"beta": beam_damping("beam", damping, units)}
+    return {k: float(damping[k]) for k in ("loss_factor", "at_hz")}
 
 
 def _split(train, name: str, position: float, what: str) -> str:
@@ -272,3 +298,28 @@ def input_body(train, name):
     if isinstance(name, str) and name not in train.bodies and name in beams_of(train):
         return f"{name}.n0"
     return name
+
+
+def damped_spinning(train, spinning) -> list[str]:
+    """The beam elements with material damping that spin (either end in ``spinning``
+    with a nonzero speed ratio): the analyses at speed refuse them under element
+    damping, as their rotating damping is not modelled in a train (docs/three_d.md,
+    *Beam material damping*).
+
+    Parameters
+    ----------
+    train : GearTrain
+    spinning : mapping of str to float
+        Each spinning body's speed per input speed.
+
+    Returns
+    -------
+    list of str
+        The element names.
+    """
+    return [
+        e.name
+        for e in train.elements("beam")
+        if e.attrs.get(DAMPING_FIELD, 0.0) > 0
+        and any(spinning.get(n, 0.0) != 0 for n in e.ends)
+    ]

@@ -528,7 +528,8 @@ class Shorthands:
         )  # fmt: skip
 
     # -- beam shafts in 3-D trains (geartrain.model.beam_shafts) --
-    def add_beam(self, name: str, *, material, sections, shear: str = "cowper", stations=()):
+    def add_beam(self, name: str, *, material, sections, shear: str = "cowper", stations=(),
+                 damping=None):  # fmt: skip
         """Add a beam shaft of Timoshenko sections (``docs/three_d.md``, *Beam shafts*).
 
         Parameters
@@ -544,6 +545,9 @@ class Shorthands:
         stations : list, optional
             Positions inside sections (``"0.35 m"``) that become nodes ``name.s0 ...``
             (a body's ``at`` at such a position makes one too).
+        damping : dict, optional
+            Material damping, ``{"beta": ...}`` (s) or ``{"loss_factor": eta, "at_hz":
+            f}`` (``docs/three_d.md``, *Beam material damping*).
 
         Returns
         -------
@@ -551,8 +555,9 @@ class Shorthands:
             The node names, along the axis.
         """
         return _beams.add_beam(
-            self, name, material=material, sections=sections, shear=shear, stations=stations
-        )
+            self, name, material=material, sections=sections, shear=shear, stations=stations,
+            damping=damping,
+        )  # fmt: skip
 
     def add_disk(self, name: str, *, at: str, mass: float, inertia: float,
                  diametral_inertia: float = 0.0, unbalance: Any = 0.0,

@@ -210,7 +210,7 @@ def from_dict(doc: dict, source: str = "<train>") -> GearTrain:
         try:
             beam_shafts.add_beam(train, str(bname), **table)
         except TypeError:
-            keys = ("material", "sections", "shear", "stations")
+            keys = ("material", "sections", "shear", "stations", "damping")
             _check_keys(where, table, keys, ("material", "sections"))
             raise
         except GearTrainError as err:

@@ -12,6 +12,14 @@ The equations are ``M q'' + (C + Omega G) q' + K q = f`` (spin ``Omega`` in rad/
 ``s = (q, q')``, ``A = [[0, I], [-K, -(C + Omega G)]]``, ``B = [[I, 0], [0, M]]``; a
 natural frequency is ``|lambda|`` (rad/s), as Friswell et al. and ROSS report it. The
 pencil is solved as the standard problem ``B^-1 A`` (``M`` is positive definite).
+
+**Internal (rotating) damping.** A beam's material damping (``Beam.damping``, ``beta``)
+turns with the shaft: ``C_i = beta K_e`` acts on the velocity seen in the rotating
+frame, ``q' - Omega E q``, where ``E`` turns each node's ``(x, y)`` and ``(theta_x,
+theta_y)`` by 90 degrees about ``+z`` (``E (x, y) = (-y, x)``). In the fixed frame the
+equations become ``M q'' + (C + C_i + Omega G) q' + (K - Omega C_i E) q = f``: the
+circulatory term ``-Omega C_i E`` (skew for an isotropic rotor) destabilises forward
+whirl above ``omega_n (1 + c_e / c_i)`` (the Jeffcott rotor, ``tests/test_beam_outputs.py``).
 """
 
 from __future__ import annotations
@@ -94,6 +102,10 @@ class Rotor:
         ``(n, n)``; ``G`` per unit spin (rad/s).
     nodes : tuple of str
         Node names, in DOF order (six DOFs each).
+    Ci : ndarray or None
+        ``(n, n)`` internal (rotating) damping, ``beta K_e`` of the damped beams' elements
+        (None: none): at spin ``Omega`` it adds ``C_i`` to the damping and the
+        circulatory ``-Omega C_i E`` to the stiffness (the module docstring).
     """
 
     dofs: tuple[str, ...]
@@ -102,6 +114,37 @@ class Rotor:
     C: np.ndarray
     G: np.ndarray
     nodes: tuple[str, ...] = field(default=())
+    Ci: np.ndarray | None = None
+
+    def turning(self) -> np.ndarray:
+        """``E``: each node's ``(x, y)`` and ``(theta_x, theta_y)`` turned by 90 degrees
+        about ``+z`` (the rate of a vector fixed in the spinning frame, per unit spin).
+
+        Returns
+        -------
+        ndarray
+            ``(n, n)``.
+        """
+        e = np.zeros((6, 6))
+        e[1, 0] = e[4, 3] = 1.0
+        e[0, 1] = e[3, 4] = -1.0
+        return np.kron(np.eye(len(self.dofs) // 6), e)
+
+    def at_speed(self, speed: float) -> tuple[np.ndarray, np.ndarray]:
+        """``(K - Omega C_i E, C + C_i + Omega G)``: stiffness and damping at spin
+        ``speed`` (rad/s) in the fixed frame.
+
+        Parameters
+        ----------
+        speed : float
+
+        Returns
+        -------
+        tuple of ndarray
+        """
+        if self.Ci is None:
+            return self.K, self.C + speed * self.G
+        return self.K - speed * self.Ci @ self.turning(), self.C + self.Ci + speed * self.G
 
     def index(self, node: str, coord: str) -> int:
         """The row of ``coord`` at ``node``.
@@ -145,7 +188,7 @@ def assemble(
         raise TopologyError("beams: two beams share a node name")
     where = {n: i for i, n in enumerate(nodes)}
     size = 6 * len(nodes)
-    M, K, C, G = (np.zeros((size, size)) for _ in range(4))
+    M, K, C, G, Ci = (np.zeros((size, size)) for _ in range(5))
     for b in beams:
         el = beam_element.timoshenko(
             b.length,
@@ -163,6 +206,7 @@ def assemble(
             M[ix] += el.M[e]
             K[ix] += el.K[e]
             G[ix] += el.G[e]
+            Ci[ix] += getattr(b, "damping", 0.0) * el.K[e]
     disks = list(disks)
     if disks:
         md, gd = beam_element.disk(
@@ -185,7 +229,7 @@ def assemble(
         if sup.damping is not None:
             C[s, s] += _six(w, sup.damping)
     dofs = tuple(f"{n}.{c}" for n in nodes for c in COORDS)
-    return Rotor(dofs, M, K, C, G, nodes)
+    return Rotor(dofs, M, K, C, G, nodes, Ci if Ci.any() else None)
 
 
 @dataclass(frozen=True)
@@ -216,7 +260,7 @@ def _first_order(rotor: Rotor, speed: float) -> np.ndarray:
     (M is positive definite), several times cheaper than the generalised one."""
     n = len(rotor.dofs)
     factor = scipy.linalg.cho_factor(rotor.M)
-    lower = -scipy.linalg.cho_solve(factor, np.hstack([rotor.K, rotor.C + speed * rotor.G]))
+    lower = -scipy.linalg.cho_solve(factor, np.hstack(rotor.at_speed(speed)))
     return np.block([[np.zeros((n, n)), np.eye(n)], [lower]])
 
 
@@ -286,12 +330,12 @@ def receptance(
     rows = np.eye(n)[out] if out.ndim == 1 else out.astype(float)
     inputs = np.asarray(inputs, dtype=int)
     if method == "direct":
-        damp = rotor.C + speed * rotor.G
+        stiff, damp = rotor.at_speed(speed)
         f = np.zeros((n, len(inputs)))
         f[inputs, np.arange(len(inputs))] = 1.0
         res = np.empty((len(omega), rows.shape[0], len(inputs)), dtype=complex)
         for k, w in enumerate(omega):
-            z = rotor.K - w**2 * rotor.M + 1j * w * damp
+            z = stiff - w**2 * rotor.M + 1j * w * damp
             res[k] = rows @ np.linalg.solve(z, f)
         return res
     if method != "modal":

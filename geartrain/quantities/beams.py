@@ -42,7 +42,10 @@ from geartrain.quantities.validation import check_name, check_number
 from geartrain.quantities.values import convert
 
 #: The keys of a ``[beams.NAME]`` table, of its ``material`` and of each section.
-BEAM_KEYS = ("material", "sections", "shear", "stations")
+BEAM_KEYS = ("material", "sections", "shear", "stations", "damping")
+#: The keys of a beam's ``damping`` table: Rayleigh's stiffness-proportional ``beta``
+#: (time), or a loss factor matched at one frequency (``at_hz``, Hz).
+DAMPING_KEYS = ("beta", "loss_factor", "at_hz")
 MATERIAL_KEYS = {
     "youngs_modulus": "pressure",
     "shear_modulus": "pressure",
@@ -94,6 +97,8 @@ class Beam:
     density: float
     shear: str = "cowper"
     stations: tuple[float, ...] = ()
+    #: Material damping: ``beta`` (s) of ``C_e = beta K_e`` on every element (0: none).
+    damping: float = 0.0
 
     @property
     def elements(self) -> tuple[tuple[str, str], ...]:
@@ -260,7 +265,53 @@ def parse_beam(name: str, table: Any, units: str = "SI") -> Beam:
         positions.append(
             _station(f"{where}: stations[{k}]", value, ends, positions, f"{name}.n", units)
         )
-    return _split(name, rows, positions, e, g, rho, shear)
+    damping = beam_damping(where, table.get("damping"), units)
+    return _split(name, rows, positions, e, g, rho, shear, damping)
+
+
+def beam_damping(where: str, value: Any, units: str = "SI") -> float:
+    """The material damping ``beta`` (seconds) of a beam's ``damping`` table.
+
+    Parameters
+    ----------
+    where : str
+        The beam, for messages.
+    value : mapping or None
+        ``{beta = ...}`` (a time: a bare number in seconds or ``"2e-6 s"``), or
+        ``{loss_factor = eta, at_hz = f}``: the viscous ``beta = eta / (2 pi f)`` whose
+        modal damping ratio ``beta omega / 2`` is ``eta / 2`` at ``f`` (a hysteretic
+        loss factor is not viscous: it is matched there only). None: no damping.
+    units : str
+        The train's unit system.
+
+    Returns
+    -------
+    float
+        ``beta`` in seconds (``>= 0``).
+
+    Raises
+    ------
+    ParameterError, TrainFileError
+        Naming the beam and the key: an unknown key, both forms or neither, a negative
+        or non-finite value, ``at_hz`` not positive.
+    """
+    if value is None:
+        return 0.0
+    w = f"{where}: damping"
+    table = _table(w, value, "damping")
+    _unknown(w, table, DAMPING_KEYS)
+    if "beta" in table:
+        if "loss_factor" in table or "at_hz" in table:
+            raise ParameterError(f"{w}: give beta, or loss_factor with at_hz, not both")
+        return _value(w, "beta", table, "time", units, strict=False)
+    if "loss_factor" not in table or "at_hz" not in table:
+        raise ParameterError(
+            f"{w}: expected {{beta = ...}} (s) or {{loss_factor = ..., at_hz = ...}}, "
+            f"got keys {sorted(table)}"
+        )
+    eta = _value(w, "loss_factor", table, "", units, strict=False)
+    f0 = _value(w, "at_hz", table, "", units)
+    return float(eta / (2 * np.pi * f0))
 
 
 def _station(where: str, value: Any, ends: np.ndarray, taken: list, prefix: str, units: str):
@@ -288,7 +339,7 @@ def _station(where: str, value: Any, ends: np.ndarray, taken: list, prefix: str,
     return pos
 
 
-def _split(name, rows, positions, e, g, rho, shear) -> Beam:
+def _split(name, rows, positions, e, g, rho, shear, damping=0.0) -> Beam:
     """The beam of sections ``rows`` with nodes added at ``positions`` (stations)."""
     ends = np.concatenate([[0.0], np.cumsum([r[0] for r in rows])])
     points = [(float(z), f"{name}.n{i}") for i, z in enumerate(ends)]
@@ -304,7 +355,7 @@ def _split(name, rows, positions, e, g, rho, shear) -> Beam:
     length[whole] = np.array([rows[i][0] for i in section])[whole]
     outer = np.array([rows[i][1] for i in section])
     inner = np.array([rows[i][2] for i in section])
-    return Beam(name, nodes, z, length, outer, inner, e, g, rho, shear, tuple(positions))
+    return Beam(name, nodes, z, length, outer, inner, e, g, rho, shear, tuple(positions), damping)
 
 
 def parse_disk(name: str, table: Any, beams: Mapping[str, Beam], units: str = "SI") -> Disk:
