@@ -301,3 +301,21 @@ def _supports(r, sup):
         i = r.nodes.index(s.node) * 6
         K[i : i + 6, i : i + 6] += s.stiffness
     return K
+
+
+def test_beam_outputs_are_requested_by_kind_and_exported_with_units():
+    t = _train(1.0, 0.05, 4, {"s.n0": [1e6, 1e6, 1e8, 0, 0], "s.n4": [1e6, 1e6, 0, 0, 0]},
+               torsion=True)  # fmt: skip
+    exc = gt.Excitation(ste=False, friction=False, force={"s.n2.x": 1.0})
+    r = gt.frf(t, [40.0, 60.0], excitation=exc, outputs=["beam_moment", "beam_shear:s.e1"])
+    assert {o[0] for o in r.outputs} == {"beam_moment", "beam_shear"}
+    assert [o for o in r.outputs if o[0] == "beam_shear"] == [
+        ("beam_shear", "s.e1", "x"),
+        ("beam_shear", "s.e1", "y"),
+    ]
+    assert r.unit("beam_moment", "y") == "torque [N m]"
+    assert r.unit("beam_shear", "x") == "force [N]"
+    d = r.to_dict()
+    assert "beam_moment" in d and "beam_shear" in d
+    # the 3-D-only kinds of other components may be asked for by name as well
+    assert gt.frf(t, [40.0], excitation=exc, outputs=["bearing_moment"]).outputs

@@ -29,11 +29,16 @@ DISPLACEMENT = "displacement"
 
 
 def output_kinds() -> tuple[str, ...]:
-    """Every output kind the registered kinds report, then ``"displacement"``."""
+    """Every output kind the registered kinds report (planar, then 3-D only), then
+    ``"displacement"``."""
 
     seen: list[str] = []
     for k in KINDS.values():
         seen += [o for o in k.reports if o not in seen]
+    # then the kinds only a 3-D form reports (bearing_moment, axial_force, beam_shear
+    # ...), so that a request may name them too (their planar order unchanged)
+    for k in KINDS.values():
+        seen += [o for o in k.reports_3d if o not in seen]
     return tuple(seen) + (DISPLACEMENT,)
 
 
