@@ -308,8 +308,12 @@ def test_ross_agrees_on_the_same_rotor():
     same whirl frequencies at rest and at speed. Measured with ross-rotordynamics
     2.3.0: matrices to 1.4e-16 of their largest entry, the first 18 frequencies at 0,
     4000 and 10000 rpm to 7.7e-10 (relative)."""
-    rs = pytest.importorskip("ross")
-    from ross.materials import steel
+    try:  # ROSS 2.3 fails at import (a ValueError) beside plotly >= 6: skip, saying so
+        import ross as rs
+        from ross.materials import steel
+    except Exception as err:
+        pytest.skip(f"ROSS not importable here ({type(err).__name__}): pip install -e "
+                    "'.[ross]' 'plotly<6' in a venv of its own")  # fmt: skip
 
     # the spec's material: ROSS's steel is Friswell's (E 211 GPa, G 81.2 GPa, 7810 kg/m^3)
     assert (steel.E, steel.G_s, steel.rho) == (211e9, 81.2e9, 7810.0)
