@@ -310,7 +310,7 @@ def test_source_detail_splits_ste_and_friction_linearly(train, tmp_path):
     parts = _source_phasors(train, r.runup, comps, {**kw, "damping": 0.02, "sense": 1})
     for i, c in enumerate(comps):
         for b, v in c.bearing_phasors.items():
-            total = sum(p[i][b] for p in parts.values())
+            total = sum(p[0][i][b] for p in parts.values())
             assert np.abs(total - v).max() <= 1e-12 * np.abs(v).max()
     # without friction there is no friction source, and each mesh's STE is its group
     quiet = train.copy()

@@ -4,9 +4,12 @@
 The run-up (:func:`geartrain.analysis.runup.runup`) gives, per excitation (mesh order
 ``k`` of a mesh line group, or a shaft-order source) and per speed, the complex bearing
 force phasors ``F_b = (F_x, F_y)`` (peak, the force the support takes) at the
-excitation's frequency ``f``. A transfer file (:mod:`geartrain.quantities.transfer_files`)
-gives ``H_{r,b,c}(f)`` from each bearing-force component to each receiver ``r``: a
-microphone's pressure (Pa/N) or a surface patch's normal velocity ((m/s)/N). Then:
+excitation's frequency ``f``; a 3-D train's bearings also carry the axial force
+``F_z`` and the moments ``M_x``, ``M_y`` (helical meshes, tilting), which a transfer
+file may take as the components ``z``, ``mx``, ``my``. A transfer file
+(:mod:`geartrain.quantities.transfer_files`) gives ``H_{r,b,c}(f)`` from each
+bearing-load component to each receiver ``r``: a microphone's pressure (Pa/N, Pa/(N m)
+from a moment) or a surface patch's normal velocity ((m/s)/N). Then:
 
 - **within one excitation** the paths add coherently: ``p_r = sum_b sum_c H_{r,b,c}
   F_{b,c}`` (the path of bearing ``b`` alone is ``p_{r,b} = sum_c H_{r,b,c} F_{b,c}``);
@@ -39,10 +42,17 @@ from geartrain.analysis.harmonic import output_channels
 from geartrain.analysis.results import Result, table
 from geartrain.analysis.runup import RunupResult, runup
 from geartrain.errors import GearTrainError, ParameterError
+from geartrain.numeric.dimension import dimension_of
 from geartrain.quantities import acoustics as ac
 from geartrain.quantities.files import write_atomic
 from geartrain.quantities.speeds import Sweep
-from geartrain.quantities.transfer_files import Receiver, Transfers, read_transfers
+from geartrain.quantities.transfer_files import (
+    COMPONENTS,
+    OUTPUT_OF,
+    Receiver,
+    Transfers,
+    read_transfers,
+)
 from geartrain.quantities.values import rescale
 
 #: The receiver that holds the sound power of every velocity patch (ERP).
@@ -280,9 +290,10 @@ def _finite(v) -> list:
     return np.maximum(np.asarray(v, dtype=float), SILENT_DB).tolist()
 
 
-def _source_phasors(train, ru, comps, kw) -> dict[str, list]:
-    """Each mesh's STE and friction apart: ``{"STE m": phasors, "friction m":
-    phasors}``, each a list over ``comps`` of ``{bearing: (n, 2)}``. Two run-ups per
+def _source_phasors(train, ru, comps, kw) -> dict[str, tuple]:
+    """Each mesh's STE and friction apart: ``{"STE m": (phasors, phasors_3d),
+    "friction m": (...)}``, each a list over ``comps`` of ``{bearing: (n, 2)}`` and of
+    ``{bearing: {"z", "mx", "my": (n,)}}`` (empty on a planar train). Two run-ups per
     mesh with the STE of that mesh alone: without any friction and with it (the
     response is linear in both, so the friction's share is their difference)."""
     meshes = list(dict.fromkeys(c for _, c, _ in output_channels(train, "mesh_force")))
@@ -298,20 +309,35 @@ def _source_phasors(train, ru, comps, kw) -> dict[str, list]:
         alone = {k: {mm: 0.0 for mm in meshes if mm != m} for k in ru.orders}
         r_ste = {c_.name: c_ for c_ in runup(quiet, ste=alone, **kw).components}
         r_all = {c_.name: c_ for c_ in runup(train, ste=alone, **kw).components}
-        ste, fr = [], []
+        ste, fr, ste3, fr3 = [], [], [], []
         for c_ in comps:
             zero = {b: np.zeros_like(v) for b, v in c_.bearing_phasors.items()}
+            zero3 = {b: {q: np.zeros_like(v) for q, v in per.items()}
+                     for b, per in c_.bearing_phasors_3d.items()}  # fmt: skip
             if c_.key == c_.name or m not in c_.meshes:
                 ste.append(zero)
                 fr.append(zero)
+                ste3.append(zero3)
+                fr3.append(zero3)
                 continue
             a, b = r_ste[c_.name].bearing_phasors, r_all[c_.name].bearing_phasors
             ste.append(a)
             fr.append({k: b[k] - a[k] for k in a})
-        out[f"STE {m}"] = ste
-        if any(np.any(p[k]) for p in fr for k in p):
-            out[f"friction {m}"] = fr
+            a3, b3 = r_ste[c_.name].bearing_phasors_3d, r_all[c_.name].bearing_phasors_3d
+            ste3.append(a3)
+            fr3.append({k: {q: b3[k][q] - v for q, v in per.items()} for k, per in a3.items()})
+        out[f"STE {m}"] = (ste, ste3)
+        if any(np.any(p[k]) for p in fr for k in p) or any(
+            np.any(v) for p in fr3 for per in p.values() for v in per.values()
+        ):
+            out[f"friction {m}"] = (fr, fr3)
     return out
+
+
+def _load_outputs(train) -> list[str]:
+    """The bearing outputs a transfer path may start from on ``train``: the bearing
+    forces, and a 3-D train's bearing moments."""
+    return ["bearing_force"] + (["bearing_moment"] if dimension_of(train) == "3d" else [])
 
 
 def _local_peaks(y: np.ndarray, count: int) -> list[int]:
@@ -402,10 +428,17 @@ def noise(
                 )
         shown = [r for r in shown if r in receivers]
 
-    # the paths' bearings before any numerics: the bearing-force outputs of the train
+    # the paths' bearings and components before any numerics: the bearing outputs of
+    # the train (z, mx, my only where it is 3-D)
+    carried: dict[str, list] = {}
+    for kind_, b, part in output_channels(train, _load_outputs(train)):
+        for comp, out in OUTPUT_OF.items():
+            if out == (kind_, part):
+                carried.setdefault(b, []).append(comp)
     transfers.check_bearings(
         dict.fromkeys(c for _, c, _ in output_channels(train, "bearing_force"))
     )
+    transfers.check_components(carried)
     if sources not in ("excitations", "detail"):
         raise ParameterError(f"noise: sources must be 'excitations' or 'detail', got {sources!r}")
     if sources == "detail" and ste is not None:
@@ -415,13 +448,15 @@ def noise(
     speeds = ru.speeds_rpm
     n = len(speeds)
     to_newton = rescale("force", ru.units, "SI")
+    to_newton_metre = rescale("torque", ru.units, "SI")
     comps = ru.components
     # every excitation at every speed where it sounds, interpolated in one call
     ons = [c_.frequency_hz > 0 for c_ in comps]
     freqs = np.concatenate([c_.frequency_hz[on] for c_, on in zip(comps, ons)] or [np.zeros(0)])
-    H = transfers.matrix(freqs)  # (receivers, file bearings, 2, n_all)
+    H = transfers.matrix(freqs)  # (receivers, file bearings, components, n_all)
     recv = list(transfers.receivers)
     brg = list(transfers.bearings)
+    out_of_plane = transfers.components[len(COMPONENTS):]  # z, mx, my: a 3-D train's
     ci = np.concatenate([np.full(int(on.sum()), i) for i, on in enumerate(ons)] or [[]])
     si = np.concatenate([np.flatnonzero(on) for on in ons] or [[]])
     ci, si = ci.astype(np.intp), si.astype(np.intp)
@@ -436,16 +471,23 @@ def noise(
         ref2 = np.append(ref2, ac.W_REF)
     R, B, C = len(shown), len(brg), len(comps)
 
-    def energies(phasors):
+    def energies(phasors, phasors_3d=None):
         """Weighted energies of the receivers shown from the components' bearing force
-        phasors ``[{bearing: (n, 2)}]``: per component and speed ``(R, C, n)`` and per
-        path and speed ``(R, B, n)``."""
-        F = np.zeros((len(brg), 2, len(freqs)), dtype=complex)
+        phasors ``[{bearing: (n, 2)}]`` (and a 3-D train's out-of-plane ones
+        ``[{bearing: {"z", "mx", "my": (n,)}}]``): per component and speed ``(R, C, n)``
+        and per path and speed ``(R, B, n)``."""
+        F = np.zeros((len(brg), len(transfers.components), len(freqs)), dtype=complex)
         for j, b in enumerate(brg):
-            F[j] = np.concatenate(
+            F[j, :2] = np.concatenate(
                 [ph[b][on].T * to_newton for ph, on in zip(phasors, ons)] or [np.zeros((2, 0))],
                 axis=1,
             )
+            for q, name in enumerate(out_of_plane, start=2):
+                unit = to_newton if name == "z" else to_newton_metre
+                F[j, q] = np.concatenate(
+                    [ph3[b][name][on] * unit for ph3, on in zip(phasors_3d, ons)]
+                    or [np.zeros(0)]
+                )
         per_path = (H * F[None]).sum(axis=2)  # (receivers, bearings, n_all): coherent
         e_tot = 0.5 * np.abs(per_path[rows].sum(axis=1)) ** 2
         e_path = 0.5 * np.abs(per_path[rows]) ** 2
@@ -460,11 +502,13 @@ def noise(
         path_e[:, :, ci, si] = e_path * gain
         return src, path_e.sum(axis=2)
 
-    src, path_e = energies([c_.bearing_phasors for c_ in comps])
+    src, path_e = energies(
+        [c_.bearing_phasors for c_ in comps], [c_.bearing_phasors_3d for c_ in comps]
+    )
     detail = {}  # {source: (R, n)}: each mesh's STE and friction apart, energies over orders
     if sources == "detail":
-        for name, phasors in _source_phasors(train, ru, comps, kw).items():
-            detail[name] = energies(phasors)[0].sum(axis=1)
+        for name, (phasors, phasors_3d) in _source_phasors(train, ru, comps, kw).items():
+            detail[name] = energies(phasors, phasors_3d)[0].sum(axis=1)
         for i, c_ in enumerate(comps):
             if c_.key == c_.name:
                 detail[c_.name] = src[:, i]  # a shaft-order component as it is

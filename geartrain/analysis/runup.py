@@ -146,6 +146,10 @@ class RunupComponent:
     #: global ``x``, ``y`` at each speed (0 where nothing is excited), for the noise
     #: analysis (:mod:`geartrain.analysis.noise`), which adds paths coherently
     bearing_phasors: dict[str, np.ndarray] = field(default_factory=dict)
+    #: A 3-D train's: ``{bearing: {"z": array, "mx": array, "my": array}}``, complex
+    #: (n_speeds,): the axial force and the moments about x and y (peak), beside
+    #: ``bearing_phasors``, for the noise analysis's out-of-plane paths (empty planar)
+    bearing_phasors_3d: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
 
     @property
     def key(self):
@@ -380,6 +384,10 @@ class RunupResult(Result):
                     bearing_force=forces(c.bearing_force),
                     bearing_parts=table(c.bearing_parts),
                     bearing_phasors=forces(c.bearing_phasors),
+                    bearing_phasors_3d={
+                        b: {p: v * (f if p == "z" else ft) for p, v in per.items()}
+                        for b, per in c.bearing_phasors_3d.items()
+                    },
                 )
                 for c in self.components
             ],
@@ -672,9 +680,10 @@ def runup(
             f"runup: train {train.name!r} has no mesh with teeth and no shaft-order source "
             "(runout, torque_orders, unbalance): nothing to excite (give the gears teeth = N)"
         )
-    analysis = HarmonicAnalysis(
-        train, damping=damping, outputs=["mesh_force", "bearing_force"], input=input
-    )
+    # a 3-D train's bearing moments too: the noise paths from them (bearing_phasors_3d)
+    wanted = ["mesh_force", "bearing_force"]
+    wanted += ["bearing_moment"] if dimension_of(train) == "3d" else []
+    analysis = HarmonicAnalysis(train, damping=damping, outputs=wanted, input=input)
     inputs = analysis.channels.inputs
     meshes = [name for k, name, inp in inputs if input_role(k, inp) == "ste"]
     series = {inputs[j][1]: c for j, c in analysis.series.items()
@@ -765,6 +774,7 @@ def runup(
             bf = {b: np.zeros(n) for b in bearings}
             bp = {b: {} for b in bearings}
             ph = {b: np.zeros((n, 2), dtype=complex) for b in bearings}
+            ph3 = _phasors_3d(analysis, bearings, n)
             # nothing to solve: no STE on the group's meshes at this order
             silent = all(_zero(own[m], flat[m], series.get(m), k, hunting.get(m)) for m in ms)
             if np.any(on) and not silent:
@@ -775,7 +785,7 @@ def runup(
                     float(count) * len(analysis.system.dofs) ** 2,
                 )
                 r = analysis.response(f[on], exc, rpm=spun[on])  # at its own speed
-                _collect(r, on, mesh_names, bearings, mf, bf, bp, ph)
+                _collect(r, on, mesh_names, bearings, mf, bf, bp, ph, ph3)
             components.append(
                 RunupComponent(
                     f"{k}x {mesh_name(ms)}",
@@ -786,6 +796,7 @@ def runup(
                     bf,
                     bearing_parts=bp,
                     bearing_phasors=ph,
+                    bearing_phasors_3d=ph3,
                 )
             )
     for name, order, slope, exc, loaded in shaft_sources(train, unit, meshes, sense):
@@ -795,13 +806,15 @@ def runup(
         bf = {b: np.zeros(n) for b in bearings}
         bp = {b: {} for b in bearings}
         ph = {b: np.zeros((n, 2), dtype=complex) for b in bearings}
+        ph3 = _phasors_3d(analysis, bearings, n)
         if np.any(on):
             r = analysis.response(f[on], exc, rpm=spun[on])
-            _collect(r, on, mesh_names, bearings, mf, bf, bp, ph)
+            _collect(r, on, mesh_names, bearings, mf, bf, bp, ph, ph3)
         components.append(
             RunupComponent(
-                name, order, loaded, f, mf, bf, kind="shaft", bearing_parts=bp, bearing_phasors=ph
-            )
+                name, order, loaded, f, mf, bf, kind="shaft", bearing_parts=bp, bearing_phasors=ph,
+                bearing_phasors_3d=ph3,
+            )  # fmt: skip
         )
 
     def superpose(attr, names):
@@ -857,9 +870,26 @@ def runup(
     )
 
 
-def _collect(r, on, mesh_names, bearings, mf, bf, bp, ph) -> None:
+#: A 3-D bearing's out-of-plane loads: ``(name in bearing_phasors_3d, output kind, part)``.
+_OUT_OF_PLANE = (("z", "bearing_force", "z"), ("mx", "bearing_moment", "x"),
+                 ("my", "bearing_moment", "y"))  # fmt: skip
+
+
+def _phasors_3d(analysis, bearings, n) -> dict:
+    """Zero out-of-plane phasors ``{bearing: {"z", "mx", "my": (n,)}}`` of the bearings
+    whose outputs carry them (none on a planar train)."""
+    have = set(analysis.outputs)
+    return {
+        b: {q: np.zeros(n, dtype=complex) for q, k, p in _OUT_OF_PLANE if (k, b, p) in have}
+        for b in bearings
+        if any((k, b, p) in have for _, k, p in _OUT_OF_PLANE)
+    }
+
+
+def _collect(r, on, mesh_names, bearings, mf, bf, bp, ph, ph3=None) -> None:
     """One excitation's response ``r`` at the speeds ``on`` into the component's
-    arrays: mesh force moduli, bearing force magnitudes, parts and phasors."""
+    arrays: mesh force moduli, bearing force magnitudes, parts and phasors (and a 3-D
+    train's out-of-plane phasors ``ph3``)."""
     for m in mesh_names:
         mf[m][on] = np.abs(r.mesh_force(m))
     column = {o: i for i, o in enumerate(r.outputs)}
@@ -872,6 +902,9 @@ def _collect(r, on, mesh_names, bearings, mf, bf, bp, ph) -> None:
             bp[b].setdefault("z", np.zeros(len(on)))[on] = np.abs(r.values[:, axial])
         ph[b][on, 0] = r.bearing_force(b, "x")
         ph[b][on, 1] = r.bearing_force(b, "y")
+        for q, k, p in _OUT_OF_PLANE:
+            if ph3 is not None and q in ph3.get(b, {}):
+                ph3[b][q][on] = r.values[:, column[(k, b, p)]]
 
 
 def _power_sum(amplitudes: list) -> np.ndarray:

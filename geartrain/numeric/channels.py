@@ -29,11 +29,14 @@ DISPLACEMENT = "displacement"
 
 
 def output_kinds() -> tuple[str, ...]:
-    """Every output kind the registered kinds report, then ``"displacement"``."""
+    """Every output kind the registered kinds report (the planar ones, then those only
+    a 3-D train has: ``bearing_moment`` ...), then ``"displacement"``."""
 
     seen: list[str] = []
     for k in KINDS.values():
         seen += [o for o in k.reports if o not in seen]
+    for k in KINDS.values():  # a 3-D train's own kinds: requested by name like any
+        seen += [o for o in k.reports_3d if o not in seen]
     return tuple(seen) + (DISPLACEMENT,)
 
 

@@ -6,9 +6,12 @@ allowed before it): a ``frequency_hz`` column, strictly increasing, and per path
 pair of columns ``re(SOURCE->TARGET)`` and ``im(SOURCE->TARGET)``:
 
 - transfer functions: ``SOURCE = BEARING:COMPONENT`` (``x`` or ``y``, the global
-  in-plane components of the bearing force, the force the support takes), ``TARGET = a
-  receiver``: ``re(p1:x->mic)``, Pa/N (a microphone) or (m/s)/N (a surface patch's
-  normal velocity);
+  in-plane components of the bearing force, the force the support takes; on a 3-D
+  train also ``z``, the axial force, and ``mx``, ``my``, the bearing's moments about
+  the global x and y), ``TARGET = a receiver``: ``re(p1:x->mic)``, Pa/N (a microphone)
+  or (m/s)/N (a surface patch's normal velocity), per N m for ``mx`` and ``my``. A
+  bearing's path to a receiver gives ``x`` with ``y`` and ``mx`` with ``my`` (either
+  pair, or ``z``, may be left out: no path);
 - receptances: ``SOURCE = POINT:DIRECTION`` (the force), ``TARGET =
   POINT:DIRECTION`` (the displacement): ``re(p1:x->p2:y)``, m/N. Reciprocity fills a
   pair given one way only; a pair given neither way is an error.
@@ -38,6 +41,19 @@ from geartrain.quantities.files import write_atomic
 FREQUENCY = "frequency_hz"
 _COLUMN = re.compile(r"^(re|im)\(\s*([^()]+?)\s*->\s*([^()]+?)\s*\)$")
 COMPONENTS = ("x", "y")
+#: The bearing-load components a transfer path may start from, in the order of
+#: :meth:`Transfers.matrix`: the in-plane forces, then (3-D trains) the axial force and
+#: the moments about x and y. ``x``, ``y`` and ``mx``, ``my`` come in pairs.
+TRANSFER_COMPONENTS = ("x", "y", "z", "mx", "my")
+_PAIRS = (("x", "y"), ("mx", "my"))
+#: Each component's bearing output, ``(output kind, part)``, as the FRF names it.
+OUTPUT_OF = {
+    "x": ("bearing_force", "x"),
+    "y": ("bearing_force", "y"),
+    "z": ("bearing_force", "z"),
+    "mx": ("bearing_moment", "x"),
+    "my": ("bearing_moment", "y"),
+}
 #: Suffixes read as universal files (UFF 58, through pyuff).
 UFF_SUFFIXES = (".unv", ".uff")
 
@@ -306,6 +322,35 @@ class Transfers:
     def path(self) -> str:
         return self.table.path
 
+    @property
+    def components(self) -> tuple[str, ...]:
+        """The bearing-load components the paths start from, in
+        :data:`TRANSFER_COMPONENTS` order: ``("x", "y")`` for a planar file (always
+        both), then ``"z"``, ``"mx"``, ``"my"`` where some path starts there."""
+        used = {key[0].rpartition(":")[2] for key in self.table.paths}
+        return tuple(c for c in TRANSFER_COMPONENTS if c in COMPONENTS or c in used)
+
+    def check_components(self, available) -> None:
+        """Refuse a path from a component its bearing does not have (``z``, ``mx``,
+        ``my`` on a planar train), naming the file, line and column, the bearing and
+        the component.
+
+        Parameters
+        ----------
+        available : mapping of str to collection of str
+            ``{bearing: components}`` the train's bearings carry
+            (:data:`TRANSFER_COMPONENTS` names).
+        """
+        for key in self.table.paths:
+            b, _, c = key[0].rpartition(":")
+            have = available.get(b, ())
+            if c not in have:
+                raise TransferFileError(
+                    f"{self.table.where(key)}: bearing {b!r} has no component {c!r} (it "
+                    f"carries {', '.join(have)}; z, mx and my are a 3-D train's: "
+                    'dimension = "3d")'
+                )
+
     def check_bearings(self, bearings) -> None:
         """Refuse a path whose bearing is not one of ``bearings``, naming the file, line
         and column."""
@@ -320,8 +365,8 @@ class Transfers:
 
     def matrix(self, f) -> np.ndarray:
         """The paths at the frequencies ``f`` (Hz): ``H[receiver, bearing, component,
-        f]`` (component x, y), interpolated (:func:`interpolate`); refused outside the
-        band.
+        f]`` (components :attr:`components`: x, y, and z, mx, my where the file has
+        them), interpolated (:func:`interpolate`); refused outside the band.
 
         Parameters
         ----------
@@ -329,16 +374,16 @@ class Transfers:
 
         Returns
         -------
-        ndarray, complex, shape (n_receivers, n_bearings, 2, n_f)
+        ndarray, complex, shape (n_receivers, n_bearings, n_components, n_f)
         """
         f = np.asarray(f, dtype=float)
         self.table.check_band(f)
-        recv, brg = list(self.receivers), list(self.bearings)
+        recv, brg, comps = list(self.receivers), list(self.bearings), list(self.components)
         order = {}
         for key in self.table.paths:
             b, _, c = key[0].rpartition(":")
-            order[(recv.index(key[1]), brg.index(b), COMPONENTS.index(c))] = key
-        shape = (len(recv), len(brg), 2)
+            order[(recv.index(key[1]), brg.index(b), comps.index(c))] = key
+        shape = (len(recv), len(brg), len(comps))
         if len(order) == int(np.prod(shape)):  # every path given: interpolated in place
             keys = [order[i] for i in np.ndindex(*shape)]
             vals = interpolate(self.table.frequency_hz, [self.table.paths[k] for k in keys], f)
@@ -353,7 +398,7 @@ class Transfers:
 
 def read_transfers(path, receivers=None) -> Transfers:
     """Read a transfer-function CSV (module docstring): ``re(BEARING:x->RECEIVER)``,
-    ``im(...)`` per path.
+    ``im(...)`` per path (``x``, ``y``; on a 3-D train also ``z``, ``mx``, ``my``).
 
     Parameters
     ----------
@@ -369,9 +414,9 @@ def read_transfers(path, receivers=None) -> Transfers:
     Raises
     ------
     TransferFileError
-        As :func:`read_table`; a source that is not ``BEARING:x`` or ``BEARING:y``; a
-        missing path: a bearing with a path to a receiver in one component and not the
-        other.
+        As :func:`read_table`; a source that is not ``BEARING:COMPONENT`` of
+        :data:`TRANSFER_COMPONENTS`; a missing path: a bearing with a path to a
+        receiver in one component of a pair (x, y or mx, my) and not the other.
     """
     t = read_table(path, "transfer file")
     bearings: list[str] = []
@@ -380,10 +425,11 @@ def read_transfers(path, receivers=None) -> Transfers:
     for key in t.paths:
         src, dst = key
         b, sep, c = src.rpartition(":")
-        if not sep or not b or c not in COMPONENTS:
+        if not sep or not b or c not in TRANSFER_COMPONENTS:
             raise TransferFileError(
                 f"{t.where(key)}: the source must be BEARING:x or BEARING:y (a bearing "
-                f"force component), got {src!r}"
+                "force component; on a 3-D train also BEARING:z, BEARING:mx, BEARING:my), "
+                f"got {src!r}"
             )
         if ":" in dst:
             raise TransferFileError(
@@ -393,14 +439,18 @@ def read_transfers(path, receivers=None) -> Transfers:
         names += [dst] if dst not in names else []
         have.setdefault((b, dst), set()).add(c)
     for (b, dst), got in have.items():
-        if got != set(COMPONENTS):
-            (c,) = set(COMPONENTS) - got
-            (g,) = got
-            raise TransferFileError(
-                f"{t.where((f'{b}:{g}', dst))}: missing path {b}:{c}->{dst} (columns "
-                f"re({b}:{c}->{dst}) and im({b}:{c}->{dst})): each bearing's path to a "
-                "receiver needs both force components"
-            )
+        # x with y (as ever; a bearing's out-of-plane paths alone may leave them out),
+        # and mx with my: a pair given half is a missing path
+        for pair in [p for p in _PAIRS if set(p) & got]:
+            if not set(pair) <= got:
+                (c,) = set(pair) - got
+                (g,) = set(pair) & got
+                what = "force" if pair == COMPONENTS else "moment"
+                raise TransferFileError(
+                    f"{t.where((f'{b}:{g}', dst))}: missing path {b}:{c}->{dst} (columns "
+                    f"re({b}:{c}->{dst}) and im({b}:{c}->{dst})): each bearing's path to a "
+                    f"receiver needs both {what} components ({' and '.join(pair)})"
+                )
     declared = {}
     for n, r in dict(receivers or {}).items():
         declared[n] = r if isinstance(r, Receiver) else check_receiver(n, **r)
