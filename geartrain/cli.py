@@ -83,6 +83,8 @@ def _cmd_frf(args) -> int:
     from geartrain.analysis.excitation import Excitation
 
     excitation = Excitation(harmonic=args.harmonic)
+    if args.unbalance:  # a body's unbalance alone, against its own 1x frequency
+        excitation = Excitation.unbalance_only(args.unbalance, args.unbalance_sense)
     r = frf(train, (args.fmin, args.fmax, args.points), excitation=excitation, damping=args.damping)
     if args.units:
         r = r.to_units(args.units)
@@ -682,6 +684,20 @@ def build_parser() -> argparse.ArgumentParser:
         default=1,
         help="mesh harmonic h the STE is at: a mesh with a phase gamma (planet meshes) "
         "lags by exp(-2 pi i h gamma) (default %(default)d)",
+    )
+    fr.add_argument(
+        "--unbalance",
+        metavar="BODY",
+        help="drive the body's unbalance alone (its field unbalance, m e): the frequency "
+        "axis is the body's own 1x, the force m e (2 pi f)^2 turning with it",
+    )
+    fr.add_argument(
+        "--unbalance-sense",
+        type=int,
+        choices=(1, -1),
+        default=1,
+        help="with --unbalance: the body's sense of rotation, +1 counter-clockwise seen "
+        "from +z (default %(default)d)",
     )
     out = fr.add_mutually_exclusive_group()
     out.add_argument(

@@ -157,6 +157,18 @@ class Excitation:
         set's phases cancel, the modes they would excite stay quiet.
     phased : bool
         ``False``: every mesh in phase (the phases are ignored).
+    unbalance : str or sequence of str, optional
+        A body (or bodies) whose ``unbalance`` ``m e`` (at ``unbalance_phase``) acts as
+        the run-up's 1x source (``docs/campbell.md``): the frequency axis is the body's
+        own spin frequency, ``Omega = 2 pi f``, and the force on its ``x``, ``y`` is
+        ``F_x = m e Omega^2 exp(i s phi)``, ``F_y = -i s F_x``
+        (:func:`geartrain.analysis.orders.unbalance_force`). It adds to every other
+        excitation given (the meshes' own STE by default: :meth:`unbalance_only` for the
+        unbalance alone). Read from the train when the response is solved, which
+        refuses a body without ``unbalance`` or whose ``x``, ``y`` are held.
+    unbalance_sense : {+1, -1}
+        ``s``: the sense the unbalanced body turns, +1 counter-clockwise seen from +z
+        (the run-up's ``sense`` times the sign of the body's speed).
     """
 
     ste: Any = True
@@ -169,6 +181,8 @@ class Excitation:
     harmonic: int = 1
     phased: bool = True
     force: Mapping[str, Amplitude] = field(default_factory=dict)
+    unbalance: str | tuple[str, ...] | None = None
+    unbalance_sense: int = 1
 
     def __post_init__(self):
         """Check every field's type, sign and finiteness now, naming the field (the
@@ -221,6 +235,22 @@ class Excitation:
             if not isinstance(d, str):
                 raise ParameterError(f"{where}: force: DOF names are strings, got {d!r}")
             _check_amplitude(f"{where}: force on {d!r}", v, nonneg=False)
+        if self.unbalance is not None:
+            bodies = (self.unbalance,) if isinstance(self.unbalance, str) else self.unbalance
+            if not isinstance(bodies, (list, tuple)) or not bodies or not all(
+                isinstance(b, str) for b in bodies
+            ):
+                raise ParameterError(
+                    f"{where}: unbalance must be a body's name or a list of them, got "
+                    f"{self.unbalance!r}"
+                )
+            self.unbalance = tuple(bodies)
+        sense = self.unbalance_sense
+        if isinstance(sense, (bool, np.bool_)) or sense not in (1, -1):
+            raise ParameterError(
+                f"{where}: unbalance_sense must be +1 or -1 (the body's sense of rotation), "
+                f"got {self.unbalance_sense!r}"
+            )
         shape = "{(component, input): amplitude}"
         for key, v in _check_mapping(f"{where}: inputs", self.inputs, shape).items():
             if not (
@@ -253,6 +283,25 @@ class Excitation:
         """
         return cls(ste=True, friction=True, ste_load=False)
 
+    @classmethod
+    def unbalance_only(cls, body, sense: int = 1) -> Excitation:
+        """The unbalance of ``body`` alone, against its own spin frequency.
+
+        Parameters
+        ----------
+        body : str or sequence of str
+            The unbalanced body (bodies).
+        sense : {+1, -1}
+            Its sense of rotation (+1 counter-clockwise seen from +z).
+
+        Returns
+        -------
+        Excitation
+            ``Excitation(ste=False, friction=False, unbalance=body,
+            unbalance_sense=sense)``.
+        """
+        return cls(ste=False, friction=False, unbalance=body, unbalance_sense=sense)
+
     def is_constant(self) -> bool:
         """Whether every amplitude is the same at every frequency.
 
@@ -265,7 +314,8 @@ class Excitation:
         flat = []
         for v in (self.ste, self.normal_load, self.torque, self.inputs, self.force):
             flat += list(v.values()) if isinstance(v, Mapping) else [v]
-        return not any(callable(v) for v in flat)
+        # an unbalance's force grows with the square of its frequency
+        return self.unbalance is None and not any(callable(v) for v in flat)
 
     def field_changes(self, meshes: list[str]) -> dict[tuple[str, str], float]:
         """Fields this excitation replaces: ``{(mesh, "friction"): mu}``. The friction

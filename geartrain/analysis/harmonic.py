@@ -26,7 +26,7 @@ from geartrain.analysis.coupling import couple, coupling_of, requested_kinds
 from geartrain.analysis.damping import ElementDamping, ModalDamping, damping_matrix, resolve
 from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.modes import RIGID_TOL, check_rigid_tol, eigensolution
-from geartrain.analysis.orders import hunting_series, input_series
+from geartrain.analysis.orders import hunting_series, input_series, unbalance_excitation_forces
 from geartrain.analysis.response import VECTOR, Response, frequency_grid
 from geartrain.components import input_role
 from geartrain.errors import GearTrainError, ParameterError, TopologyError, warn
@@ -724,6 +724,9 @@ class HarmonicAnalysis:
         excitation = Excitation() if excitation is None else excitation
         if not isinstance(excitation, Excitation):
             raise ParameterError(f"excitation must be an Excitation, got {excitation!r}")
+        if excitation.unbalance is not None:  # the bodies' 1x forces, read from the train
+            forces = unbalance_excitation_forces(self.train, excitation)
+            excitation = dataclasses.replace(excitation, force=forces, unbalance=None)
         ch, sel = self.channels, self.selection
         G, G_rate = self._load(excitation)
         if inputs is not None:

@@ -16,7 +16,7 @@ import numpy as np
 
 from geartrain.components import describe
 from geartrain.components import kind as kind_of
-from geartrain.errors import ParameterError
+from geartrain.errors import ParameterError, TopologyError
 from geartrain.numeric.assembly import element_groups
 from geartrain.quantities import values as quantities
 from geartrain.quantities.order_tables import complex_terms
@@ -268,6 +268,70 @@ def unbalance_force(train, body: str, sense: int, who: str = "runup") -> dict:
         )
     fx = me * np.exp(1j * sense * math.radians(float(d.get("unbalance_phase", 0.0))))
     return {f"{body}.x": complex(fx), f"{body}.y": complex(-1j * sense * fx)}
+
+
+def spun_force(c: complex):
+    """``f -> c (2 pi f)^2``: an unbalance's force at its own shaft frequency ``f`` (Hz),
+    ``c`` a term of :func:`unbalance_force`.
+
+    Parameters
+    ----------
+    c : complex
+        The force per unit squared spin (mass times length).
+
+    Returns
+    -------
+    callable
+        ``f_hz -> ndarray`` of complex forces.
+    """
+    return lambda f_hz: c * (2 * np.pi * np.asarray(f_hz, dtype=float)) ** 2
+
+
+def unbalance_excitation_forces(train, excitation, who: str = "frf") -> dict:
+    """The DOF forces of an :class:`~geartrain.analysis.excitation.Excitation`'s
+    ``unbalance`` (its bodies' 1x forces at the frequency axis, :func:`spun_force`)
+    added to its own ``force``.
+
+    Parameters
+    ----------
+    train : GearTrain or prepared system
+    excitation : Excitation
+    who : str
+        The analysis, for the messages.
+
+    Returns
+    -------
+    dict
+        ``{dof: amplitude}``: ``excitation.force`` and the unbalance forces.
+
+    Raises
+    ------
+    TopologyError
+        A body the train does not have.
+    ParameterError
+        A body without an ``unbalance`` (or 0), or whose ``x``, ``y`` are held; a force
+        given on the same DOF.
+    """
+    out = dict(excitation.force)
+    for b in excitation.unbalance or ():
+        if b not in train.bodies:
+            raise TopologyError(
+                f"{who}: excitation: unbalance of unknown body {b!r} (bodies: "
+                f"{list(train.bodies)})"
+            )
+        if not float(train.body(b).get("unbalance", 0.0) or 0.0) > 0:
+            raise ParameterError(
+                f"{who}: excitation: unbalance of {describe(train.body(b)['kind'], b)}, "
+                "which has none (its field unbalance is 0: give it, e.g. '5 g mm')"
+            )
+        for dof, c in unbalance_force(train, b, excitation.unbalance_sense, who=who).items():
+            if dof in out:
+                raise ParameterError(
+                    f"{who}: excitation: a force on {dof!r} beside the unbalance of {b!r} "
+                    "(give one of them)"
+                )
+            out[dof] = spun_force(c)
+    return out
 
 
 def series_orders(series: Mapping[int, np.ndarray]) -> tuple[int, ...]:

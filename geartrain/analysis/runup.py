@@ -101,7 +101,7 @@ from geartrain.analysis.campbell import (
 from geartrain.analysis.damping import SPEED_DAMPING
 from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.harmonic import HarmonicAnalysis
-from geartrain.analysis.orders import hunting_term, runout_ste, unbalance_force
+from geartrain.analysis.orders import hunting_term, runout_ste, spun_force, unbalance_force
 from geartrain.analysis.periodic_runup import periodic_components
 from geartrain.analysis.results import Result
 from geartrain.analysis.simulate import static_mesh_forces
@@ -554,9 +554,8 @@ def shaft_sources(train: GearTrain, unit, meshes: list[str], sense: int = 1) -> 
     return out
 
 
-def _spun(c: complex):
-    """``f -> c (2 pi f)^2``: an unbalance's force at its own shaft frequency ``f``."""
-    return lambda f_hz: c * (2 * np.pi * np.asarray(f_hz, dtype=float)) ** 2
+#: ``f -> c (2 pi f)^2`` (gt.frf's unbalance excitation uses the same)
+_spun = spun_force
 
 
 def _unbalanced_spin(train, unit, body: str) -> float:
