@@ -879,15 +879,18 @@ def _check_harmonics(harmonics, tol, orders):
         raise ParameterError(f"periodic: orders must be a whole number >= 1, got {orders!r}")
 
 
-def _waveform_change(fa, Ya, fb, Yb, f0_hz: float, outputs: list, varying=()) -> float:
+def _waveform_change(fa, Ya, fb, Yb, f0_hz: float, outputs: list, jumps=()) -> float:
     """The largest change of an output's waveform from lines ``(fa, Ya)`` to lines
     ``(fb, Yb)`` (a line missing from one is zero there), against the output's range:
     the RMS of the change over a period, the range the waveform's over one
     fundamental period (by FFT where every line is a multiple of the fundamental, else
     bounded by twice the sum of its amplitudes). Outputs at rounding level of
-    their kind and part are skipped as :func:`_change` does, and so are the forces of
-    the ``varying`` meshes: a piecewise-constant stiffness makes them jump, and their
-    lines fall as ``1 / k`` (the DTE that carries them converges)."""
+    their kind and part are skipped as :func:`_change` does, and so are the outputs
+    ``jumps`` (indices): the force rows of the varying meshes, which the balance
+    scales with ``rho(t)`` (:attr:`HillSystem.force_rows`: the mesh force, and a 3-D
+    helical mesh's axial force ``F tan beta_b``): a piecewise-constant stiffness makes
+    them jump, and their lines fall as ``1 / k`` (the DTE that carries them
+    converges)."""
     keys_b = {int(round(f / f0_hz * 1e6)): i for i, f in enumerate(fb)}
     D = Yb.copy()
     for i, f in enumerate(fa):
@@ -919,13 +922,20 @@ def _waveform_change(fa, Ya, fb, Yb, f0_hz: float, outputs: list, varying=()) ->
     for i, (kind, _, part) in enumerate(outputs):
         top[(kind, part)] = max(top.get((kind, part), 0.0), big[i])
     err = 0.0
-    for i, (kind, comp, part) in enumerate(outputs):
+    for i, (kind, _comp, part) in enumerate(outputs):
         if big[i] <= 1e-10 * top[(kind, part)] or big[i] == 0 or rng[i] == 0:
             continue
-        if kind == "mesh_force" and comp in varying:
+        if i in jumps:
             continue
         err = max(err, float(change[i] / rng[i]))
     return err
+
+
+def _jumps(system) -> set[int]:
+    """The outputs that jump with a piecewise-constant stiffness: every varying
+    element's force rows (those the balance multiplies by ``rho(t)``), whatever their
+    output kind (a 3-D mesh's ``axial_force`` as its ``mesh_force``)."""
+    return {int(i) for rows in system.force_rows for i in rows}
 
 
 def _every_line(system, input, rpm, f0, p, per_rpm, groups, top, harmonics, tol, start):
@@ -937,7 +947,7 @@ def _every_line(system, input, rpm, f0, p, per_rpm, groups, top, harmonics, tol,
         H = harmonics
         lo = system.lines(rpm, f0, p, groups, max(H // 2, 1), max(H // 2, 1))
         freq, Y = system.lines(rpm, f0, p, groups, H, H)
-        err = _waveform_change(*lo, freq, Y, f0_hz, system.outputs, system.varying)
+        err = _waveform_change(*lo, freq, Y, f0_hz, system.outputs, _jumps(system))
         used_tol = None
     else:
         H = max(4, 2 * (top + max(p.values())), int(start or 0))
@@ -948,7 +958,7 @@ def _every_line(system, input, rpm, f0, p, per_rpm, groups, top, harmonics, tol,
             H,
             "waveform",
             solve=lambda h: system.lines(rpm, f0, p, groups, h, h),
-            change=lambda lo, hi: _waveform_change(*lo, *hi, f0_hz, system.outputs, system.varying),
+            change=lambda lo, hi: _waveform_change(*lo, *hi, f0_hz, system.outputs, _jumps(system)),
         )
         used_tol = float(tol)
     return _result(system, input, rpm, f0, per_rpm, freq, Y, H, err, used_tol)
