@@ -858,7 +858,8 @@ def build_parser() -> argparse.ArgumentParser:
         required=True,
         metavar="FILE",
         help="transfer functions from bearing forces to receivers: CSV with frequency_hz "
-        "and re(BEARING:x->RECEIVER), im(...) columns (docs/acoustics.md), or UFF 58",
+        "and re(BEARING:x->RECEIVER), im(...) columns (x, y; a 3-D train also z, mx, my: "
+        "docs/acoustics.md), or UFF 58",
     )
     no.add_argument("--receiver", default=None, help="report this receiver only")
     no.add_argument(

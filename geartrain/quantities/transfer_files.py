@@ -590,7 +590,8 @@ def read_uff58(path, what: str = "transfer file") -> Table:
     (the optional ``uff`` extra) as a :class:`Table`: a record's reference (the force)
     is the source, its response the target, each named by its entity name
     (``ref_ent_name``, ``rsp_ent_name``: the bearing, point or receiver) or, without
-    one, its node number; directions 1 and 2 are ``x`` and ``y``, and a response of
+    one, its node number; directions 1 and 2 are ``x`` and ``y`` (3, 4, 5: ``z``,
+    ``mx``, ``my``, a 3-D train's axial force and moments), and a response of
     direction 0 (a scalar: a pressure) is the receiver itself.
 
     Parameters
@@ -624,13 +625,15 @@ def read_uff58(path, what: str = "transfer file") -> Table:
         raise TransferFileError(f"{path}: no dataset 58 (function) records")
     f = np.asarray(records[0]["x"], dtype=float)
     paths, columns = {}, {}
-    direction = {1: "x", 2: "y", -1: "x", -2: "y"}
+    # UFF direction codes 1-5: X, Y, Z, RX, RY (a 3-D train's z and moments mx, my)
+    names = {1: "x", 2: "y", 3: "z", 4: "mx", 5: "my"}
+    direction = {**names, **{-k: v for k, v in names.items()}}
     for k, r in enumerate(records):
         if not np.array_equal(np.asarray(r["x"], dtype=float), f):
             raise TransferFileError(f"{path}, record {k + 1}: its frequency lines differ")
         src = f"{_entity(r, 'ref')}:{direction.get(int(r['ref_dir']), r['ref_dir'])}"
         rd = int(r["rsp_dir"])
-        dst = _entity(r, "rsp") if rd == 0 else f"{_entity(r, 'rsp')}:{direction[rd]}"
+        dst = _entity(r, "rsp") if rd == 0 else f"{_entity(r, 'rsp')}:{direction.get(rd, rd)}"
         paths[(src, dst)] = np.asarray(r["data"], dtype=complex)
         columns[(src, dst)] = (k + 1, f"record {k + 1}")
     columns[FREQUENCY] = (0, FREQUENCY)
