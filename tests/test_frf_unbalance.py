@@ -132,3 +132,17 @@ def test_cli_frf_takes_an_unbalance(tmp_path):
     np.testing.assert_allclose(got, np.abs(r.bearing_force("d", "x")), rtol=1e-12)
     bad = subprocess.run(run[:-3] + ["--unbalance", "motor"], capture_output=True, text=True)
     assert bad.returncode == 2 and "geartrain: error:" in bad.stderr and "motor" in bad.stderr
+
+
+def test_time_domain_stages_refuse_an_unbalance_they_would_leave_out():
+    t = gt.GearTrain("pair")
+    t.add_gear("p", mass=1.0, inertia=1e-3, base_radius=0.03, teeth=20,
+               bearing={"kx": 1e8, "ky": 1e8}, unbalance="5 g mm")  # fmt: skip
+    t.add_gear("g", mass=2.0, inertia=4e-3, base_radius=0.06, teeth=40, bearing="rigid")
+    t.add_mesh("p", "g", stiffness=2e8, ste=1e-6,
+               variation={"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.5})  # fmt: skip
+    exc = Excitation(unbalance="p")
+    with pytest.raises(ParameterError, match=r"unbalance \(p\)"):
+        gt.periodic(t, input="p", rpm=3000, excitation=exc)
+    with pytest.raises(ParameterError, match=r"unbalance \(p\)"):
+        gt.simulate(t, 0.01, input="p", rpm=3000, excitation=exc)

@@ -191,6 +191,12 @@ def _check_orders_of(excitation) -> dict[int, Excitation]:
                 "periodic: a torque in an Excitation has no frequency of its own here; give "
                 "torque ripples as torque={node: {shaft order: amplitude}}"
             )
+        if exc.unbalance is not None:  # (it would be left out unseen)
+            raise ParameterError(
+                f"periodic: the Excitation's unbalance ({', '.join(exc.unbalance)}) acts at "
+                "its body's own 1x, not at a mesh order: not modelled in the periodic state "
+                "(gt.runup or gt.frf take it)"
+            )
         out[int(h)] = dataclasses.replace(exc, harmonic=int(h))
     return out
 

@@ -252,6 +252,11 @@ class _Model:
                 f"{_where(train)}: excitation.torque has no frequency in the time domain; "
                 "give a constant torque as load={body: torque}"
             )
+        if excitation.unbalance is not None:  # (it would be left out unseen)
+            raise ParameterError(
+                f"{_where(train)}: the Excitation's unbalance ({', '.join(excitation.unbalance)}) "
+                "is not modelled in the time domain (gt.runup or gt.frf take it)"
+            )
         self.damping = resolve(damping)
         kinds = _requested_kinds(outputs)
         P = parametric(train, None, split=set(self.backlash))
