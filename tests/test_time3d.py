@@ -17,7 +17,6 @@ import pytest
 from compare import kind_scaled_error
 
 import geartrain as gt
-from geartrain.errors import DimensionError
 from geartrain.model.trainfile import from_dict
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -320,26 +319,6 @@ def test_backlash_on_a_3d_mesh_with_its_tilting_stiffness():
         y = c.output(kind, "p-g")
         top = np.max(np.abs(y))
         assert top > 0 and np.max(np.abs(y[apart])) <= 1e-12 * top, kind  # (rounding)
-
-
-def test_stability_refuses_spinning_tilts_with_what_is_missing(tmp_path, capsys):
-    """Free tilts of spinning gears carry gyroscopic terms the Floquet analysis does not
-    model: a clear refusal, never numbers without them (the CLI exits 2)."""
-    from geartrain.cli import main
-
-    t = varying_3d(held=False)
-    path = tmp_path / "free_tilts.toml"
-    path.write_text(gt.dumps(t))
-    assert main(["stability", str(path), "--input", "p", "--rpm", "500:12000:40"]) == 2
-    err = capsys.readouterr().err
-    assert err.startswith("geartrain: error: ") and "spin with both tilts free" in err
-    for call in (
-        lambda: gt.stability(t, input="p", rpm=gt.Sweep(1000, 2000, 3)),
-        lambda: gt.stability_chart(t, input="p", rpm=gt.Sweep(1000, 2000, 3),
-                                   vary=("p-g", "variation.contact_ratio", [1.5, 1.6])),
-    ):  # fmt: skip
-        with pytest.raises(DimensionError, match="'p', 'g' spin with both tilts free"):
-            call()
 
 
 CASES = {

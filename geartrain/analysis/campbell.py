@@ -654,7 +654,8 @@ def campbell(
     # modes at rest, their labels and energy shares
 
     system = assemble(train)
-    problem = speed_problem(train, input, system=system, check=at_speed)
+    # (3-D: a set whose carrier turns in its carrier's frame, as the modes at speed)
+    problem = speed_problem(train, input, system=system, check=at_speed, carriers=True)
     # (a 3-D train whose spinning rotors' tilts are all held has no gyroscopic term:
     # its problem at speed is the one at rest)
     gyroscopic = problem.moving and at_speed

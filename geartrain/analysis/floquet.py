@@ -46,6 +46,7 @@ lambda)) V^-1``); a generator whose eigenvector matrix has a condition number ab
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from fractions import Fraction
@@ -57,6 +58,7 @@ from geartrain.analysis.damping import ElementDamping, ModalDamping, resolve
 from geartrain.analysis.modes import solve_modes
 from geartrain.errors import GearTrainError, ParameterError, ResourceError, warn
 from geartrain.numeric.parametric import cycles_per_revolution
+from geartrain.numeric.spin import spinning_gyroscopic
 from geartrain.quantities.memory import require
 from geartrain.quantities.progress import stage
 
@@ -104,6 +106,10 @@ class ModalSystem:
         Damped rigid-body velocities kept in the state.
     mu : ndarray (n_f,)
         Each flexible mode's decay rate ``zeta omega = (Phi^T C Phi)_mm / 2``.
+    Gw : ndarray (n_w, n_w) or None
+        A 3-D train's spinning rotors: ``Psi^T G Psi`` on the velocities, per unit input
+        speed (rad/s), so that the velocity block at input speed ``Omega`` is ``-(Cw +
+        Omega Gw)`` (:meth:`at_speed`); None where nothing spins.
     """
 
     omega2: np.ndarray
@@ -114,6 +120,24 @@ class ModalSystem:
     Cw: np.ndarray
     n_rigid_velocities: int
     mu: np.ndarray
+    Gw: np.ndarray | None = None
+
+    def at_speed(self, omega: float) -> ModalSystem:
+        """The system at input speed ``omega`` (rad/s): its gyroscopic term joined to
+        the damping (``Cw + omega Gw``; ``G`` is skew, so the decay rates ``mu`` stay).
+
+        Parameters
+        ----------
+        omega : float
+
+        Returns
+        -------
+        ModalSystem
+            Without a speed-dependent part (``Gw`` None).
+        """
+        if self.Gw is None:
+            return self
+        return dataclasses.replace(self, Cw=self.Cw + omega * self.Gw, Gw=None)
 
     @property
     def n_flexible(self) -> int:
@@ -150,7 +174,7 @@ class ModalSystem:
         return A
 
 
-def modal_system(P, damping: float | None = None) -> ModalSystem:
+def modal_system(P, damping: float | None = None, G=None) -> ModalSystem:
     """The :class:`ModalSystem` of a :class:`~geartrain.numeric.parametric.Parametric`.
 
     Parameters
@@ -160,11 +184,17 @@ def modal_system(P, damping: float | None = None) -> ModalSystem:
         A modal damping ratio ``Z`` of every flexible mode of the mean system,
         ``C = M Phi diag(2 Z omega) Phi^T M`` (rigid-body modes undamped); None: the
         train's element damping ``P.C``.
+    G : ndarray (n, n), optional
+        A 3-D train's gyroscopic matrix per unit input speed in ``P``'s coordinates
+        (:func:`geartrain.numeric.spin.spinning_gyroscopic`); the rigid-body velocities
+        it couples to the flexible modes are kept in the state, as the damped ones.
 
     Returns
     -------
     ModalSystem
     """
+    if G is not None:
+        return _gyroscopic_system(P, damping, G)
 
     lam, shapes, rigid = solve_modes(P.M, P.K)
     flex = np.flatnonzero(~rigid)
@@ -190,6 +220,54 @@ def modal_system(P, damping: float | None = None) -> ModalSystem:
     nf = len(flex)
     mu = np.diag(Cw)[Cw.shape[0] - nf :] / 2
     return ModalSystem(lam, flex, Phi, W0, We, Cw, Rc.shape[1], mu)
+
+
+def _acting(R: np.ndarray, X: np.ndarray, ref: float) -> np.ndarray:
+    """An orthonormal basis (in the rigid modes' coordinates) of the rigid-body motions
+    ``R`` on which ``X`` acts (``X R u != 0``), to round-off relative to ``ref``."""
+    if not R.shape[1] or ref == 0.0:
+        return np.zeros((R.shape[1], 0))
+    XR = X @ R
+    d, U = np.linalg.eigh(XR.T @ XR)
+    return U[:, d > (1e-10 * ref) ** 2]
+
+
+def _gyroscopic_system(P, damping, G) -> ModalSystem:
+    """:func:`modal_system` with a spinning rotor's ``G`` (per unit input speed).
+
+    The state is that of the module docstring with ``C + Omega G`` for ``C``: the rigid
+    modes kept are those either acts on (a rigid-body mode neither touches has a
+    constant, uncoupled velocity, as without ``G``); ``Cw`` and ``Gw`` are their
+    projections on ``Psi = [R_c, Phi]``.
+    """
+    lam, shapes, rigid = solve_modes(P.M, P.K)
+    flex = np.flatnonzero(~rigid)
+    Phi = shapes[:, flex]
+    R = shapes[:, rigid]
+    W0 = Phi.T @ P.K0 @ Phi
+    We = np.array([Phi.T @ e.K @ Phi for e in P.elements]).reshape(-1, len(flex), len(flex))
+    G = np.asarray(G, dtype=float)
+    C = None if damping is not None else P.C
+    parts = [_acting(R, G, float(np.abs(Phi.T @ G @ Phi).max(initial=0.0)))]
+    if C is not None:
+        parts.append(_acting(R, C, float(np.abs(Phi.T @ C @ Phi).max(initial=0.0))))
+    U = np.hstack(parts)
+    if U.shape[1]:
+        # the union of the two spans, orthonormal (R is mass-normalised, so R U is too)
+        u, sv, _ = np.linalg.svd(U, full_matrices=False)
+        U = u[:, sv > 1e-8 * sv.max()]
+    Rc = R @ U
+    Psi = np.hstack([Rc, Phi])
+    nr, nf = Rc.shape[1], len(flex)
+    if C is None:
+        Cw = np.zeros((nr + nf, nr + nf))
+        Cw[nr:, nr:] = np.diag(2 * damping * np.sqrt(lam[flex]))
+    else:
+        Cw = Psi.T @ C @ Psi
+    Gw = Psi.T @ G @ Psi
+    Gw = (Gw - Gw.T) / 2
+    mu = np.diag(Cw)[nr:] / 2
+    return ModalSystem(lam, flex, Phi, W0, We, Cw, nr, mu, Gw)
 
 
 @dataclass(frozen=True)
@@ -448,6 +526,8 @@ def floquet(
         ``max_steps`` steps.
     """
 
+    if any(ms.Gw is not None for ms in systems):
+        return _at_each_speed(systems, P_list, period, speeds_rpm, tol, max_steps)
     T = 60.0 / (period.per_revolution * np.asarray(speeds_rpm, dtype=float))
     pieces = [switch_pieces(P, period) for P in P_list]
     if all(p is not None for p in pieces):
@@ -504,6 +584,27 @@ def floquet(
         prev, n = top, 2 * n
 
 
+def _at_each_speed(systems, P_list, period, speeds_rpm, tol, max_steps) -> Floquet:
+    """:func:`floquet` of systems with a gyroscopic term: ``Omega G`` changes the
+    generators with the speed, so one eigendecomposition no longer serves every speed;
+    each speed is its own computation (its systems at that speed, :meth:`ModalSystem.
+    at_speed`), and the results are joined along the speed axis. The smooth stiffness's
+    accuracy check runs at each speed; the steps and the accuracy reported are the
+    largest."""
+    parts = []
+    for n in np.asarray(speeds_rpm, dtype=float):
+        omega = 2 * np.pi * float(n) / 60.0
+        here = [ms.at_speed(omega) for ms in systems]
+        parts.append(floquet(here, P_list, period, np.array([n]), tol, max_steps))
+    return Floquet(
+        np.concatenate([f.monodromy for f in parts], axis=1),
+        np.concatenate([f.multipliers for f in parts], axis=1),
+        parts[0].method,
+        max(f.steps for f in parts),
+        max(f.accuracy for f in parts),
+    )
+
+
 def _resolution(P) -> int:
     """Harmonics of the stiffness worth resolving per cycle (smooth models)."""
     out = 1
@@ -545,6 +646,8 @@ def warn_if_unstable(train, P, input: str, speeds_rpm, damping, analysis: str) -
     The check is the exact Floquet analysis of :func:`floquet` under the same damping,
     where it can be told: a bare or single modal ratio, or element damping (a modal
     ratio per mode, Rayleigh damping, or incommensurate mesh periods: no check).
+    A 3-D train's spinning rotors enter with their gyroscopic terms, as in
+    :func:`geartrain.analysis.stability.stability`.
 
     Parameters
     ----------
@@ -581,7 +684,8 @@ def warn_if_unstable(train, P, input: str, speeds_rpm, damping, analysis: str) -
     try:
         cpr = cycles_per_revolution(train, P.elements, input)
         period = common_period(cpr, [e.name for e in P.elements])
-        top = floquet([modal_system(P, Z)], [P], period, speeds).max_modulus[0]
+        G, _ = spinning_gyroscopic(train, input, P.T)
+        top = floquet([modal_system(P, Z, G)], [P], period, speeds).max_modulus[0]
     except GearTrainError:  # incommensurate periods, a smooth stiffness that will not settle
         return
     bad = is_unstable(top)

@@ -515,8 +515,9 @@ class HarmonicAnalysis:
 
         if rpm == 0:
             return
-        # planar: turning carriers; 3-D: spinning rotors' gyroscopic terms (numeric/spin.py)
-        frame = speed_frame(self.train, self.system, input)
+        # planar: turning carriers; 3-D: spinning rotors' gyroscopic terms, a set whose
+        # carrier turns in its carrier's frame (numeric/spin.py), as the modes at speed
+        frame = speed_frame(self.train, self.system, input, carriers=True)
         if not frame.turning or not (np.any(frame.G) or np.any(frame.K_Omega)):
             return  # (a 3-D train whose tilts are all held spins on no coordinate)
         if rpm is None:  # speeds given per response (a run-up)

@@ -1164,6 +1164,6 @@ def periodic(
         orders=orders,
     )
 
-    if system.G_spin is None:  # (the check has no gyroscopic terms)
-        warn_if_unstable(train, system.P, input, rpm, damping, "periodic")
+    # (the check has the spinning rotors' gyroscopic terms, as the solve)
+    warn_if_unstable(train, system.P, input, rpm, damping, "periodic")
     return result

@@ -1071,9 +1071,8 @@ def simulate(
     initial = _check_initial(train, initial, model.n)
 
     # with full tooth contact: a backlash bounds the growth by losing it (the check
-    # has no gyroscopic terms: none where the rotors carry them)
-    if model.G_spin is None:
-        warn_if_unstable(train, model.P, input, rpm, damping, "simulate")
+    # has the spinning rotors' gyroscopic terms, as the run)
+    warn_if_unstable(train, model.P, input, rpm, damping, "simulate")
     if rtol is None:
         rtol = DEFAULT_RTOL if steps_per_period is None else None
     elif steps_per_period is not None:

@@ -18,6 +18,16 @@ held constant over the period, ``C = M Phi diag(2 Z omega_r) Phi^T M``; ``None``
 train's element damping (undamped if it has none).
 
 **Speeds** must be > 0: at rest nothing varies in time (the period is infinite).
+
+**Spinning rotors (3-D).** A 3-D train whose spinning rotors have free tilts adds
+``Omega G`` to the damping term (:func:`geartrain.numeric.spin.spinning_gyroscopic`, the
+terms of every analysis at speed): ``M q'' + (C + Omega G) q' + K(t) q = 0`` at input
+speed ``Omega``, solved in the mean system's modes at rest with ``G`` projected on them
+and on the rigid-body velocities it couples (no mode is truncated: the state holds
+every flexible mode, so the multipliers are exact), one monodromy per speed
+(``docs/three_d.md``, *Stability with spinning rotors*). The first-order screen is
+that of the modes at rest, which speed splits: it is left out (``screen`` empty) there,
+and the labels name the modes at rest the unstable motion is made of.
 """
 
 from __future__ import annotations
@@ -42,7 +52,7 @@ from geartrain.analysis.results import Result, table
 from geartrain.errors import ParameterError
 from geartrain.numeric.assembly import frozen
 from geartrain.numeric.parametric import VARIATION, cycles_per_revolution, parametric
-from geartrain.numeric.spin import refuse_spinning_tilts
+from geartrain.numeric.spin import spinning_gyroscopic
 from geartrain.quantities.speeds import check_rpm
 from geartrain.quantities.validation import check_number, shown
 from geartrain.quantities.variation import parse_variation, variation_of
@@ -131,6 +141,9 @@ class Stability(Result):
         The train's unit system (:mod:`geartrain.quantities.units`).
     damped : bool
         Whether any damping acts (a modal ratio > 0, or element damping in the train).
+    spinning : list of str
+        3-D: the spinning rotors whose gyroscopic terms the multipliers include (their
+        tilts free); empty otherwise.
 
     ``multipliers`` are complex, ``max_multiplier`` their real largest modulus.
     ``print()`` shows what ``geartrain stability`` prints (:meth:`summary`),
@@ -153,6 +166,7 @@ class Stability(Result):
     accuracy: float = 0.0
     system: str = ""
     damped: bool = True
+    spinning: list[str] = field(default_factory=list)
 
     drawer: ClassVar[str] = "stability"
     arrays: ClassVar[tuple[str, ...]] = (
@@ -212,7 +226,8 @@ class Stability(Result):
         ``rpm_from``, ``rpm_to``, ``modes``, ``type``, and ``harmonic``, ``peak_rpm``,
         ``peak_multiplier``); also ``screen`` (regions of the first-order screen),
         ``natural_frequencies_hz``, ``period_cycles``, ``damping``, ``method``,
-        ``accuracy``, ``train``, ``input``, ``units``.
+        ``accuracy``, ``spinning`` (3-D: the rotors whose gyroscopic terms are in),
+        ``train``, ``input``, ``units``.
 
         Returns
         -------
@@ -233,6 +248,7 @@ class Stability(Result):
             "damping": self.damping,
             "method": self.method,
             "accuracy": self.accuracy,
+            "spinning": list(self.spinning),
             "units": {
                 "system": self.system,
                 "speeds_rpm": "rpm of the input body",
@@ -518,15 +534,16 @@ def stability(
     tol = _tol(tol)
     P = _varying(train)
     cpr, period = _period(train, P, input, max_cycles)
-    refuse_spinning_tilts(train, input, P.T, "the stability analysis")
-    ms = modal_system(P, Z)
+    G, spinning = spinning_gyroscopic(train, input, P.T)
+    ms = modal_system(P, Z, G)
     F = _floquet([ms], [P], period, n, tol, Z, rpm)
     top = F.max_modulus[0]
     unstable = is_unstable(top)
     regions = _regions(n, top, unstable, F, ms, period)
     lo, hi = n[0], n[-1]
     scr = []
-    for r in screen(ms, P, period, harmonics):
+    # (the screen is of the modes at rest: without it where the rotors' spin splits them)
+    for r in screen(ms, P, period, harmonics) if G is None else ():
         a, b = r.rpm(period.per_revolution)
         if b > lo and a < hi:
             scr.append(Region(max(a, lo), min(b, hi), r.modes, r.type, r.harmonic))
@@ -548,6 +565,7 @@ def stability(
         accuracy=F.accuracy,
         system=train.units,
         damped=bool(Z) if Z is not None else bool(np.any(P.C)),
+        spinning=list(spinning),
     )
 
 
@@ -578,6 +596,13 @@ def _regions(n, top, unstable, F, ms, period) -> list[Region]:
     return out
 
 
+def _modal(train, P, Z, input: str):
+    """The :class:`~geartrain.analysis.floquet.ModalSystem` of ``P`` (of ``train``) with
+    its spinning rotors' gyroscopic terms, if it has any (3-D)."""
+    G, _ = spinning_gyroscopic(train, input, P.T)
+    return modal_system(P, Z, G)
+
+
 def _parse_vary(train, vary):
     """``(parameter name, values, variants)``: ``variants(P0, Z, period, input,
     max_cycles)`` gives the lists of Parametric and of ModalSystem, one per value."""
@@ -603,7 +628,8 @@ def _parse_vary(train, vary):
             _damping(float(v))
 
         def damped(P0, Z, period, input, max_cycles):
-            return [P0] * len(values), [modal_system(P0, float(v)) for v in values]
+            G, _ = spinning_gyroscopic(train, input, P0.T)
+            return [P0] * len(values), [modal_system(P0, float(v), G) for v in values]
 
         return "damping", values, damped
     component, fname = where
@@ -627,7 +653,7 @@ def _parse_vary(train, vary):
         def reshaped(P0, Z, period, input, max_cycles):
             import dataclasses
 
-            ms = modal_system(P0, Z)
+            ms = _modal(train, P0, Z, input)
             P_list = [
                 dataclasses.replace(
                     P0,
@@ -659,7 +685,7 @@ def _parse_vary(train, vary):
                     "chart holds them fixed); vary another field"
                 )
             P_list.append(P)
-            systems.append(modal_system(P, Z))
+            systems.append(_modal(t, P, Z, input))
         return P_list, systems
 
     return parameter, values, rebuilt
@@ -712,7 +738,6 @@ def stability_chart(
     parameter, values, variants = _parse_vary(train, vary)
     P0 = _varying(train)
     _, period = _period(train, P0, input, max_cycles)
-    refuse_spinning_tilts(train, input, P0.T, "the stability chart")
     P_list, systems = variants(P0, Z, period, input, max_cycles)
     if len({ms.size for ms in systems}) > 1:
         raise ParameterError(
