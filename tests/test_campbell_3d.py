@@ -443,17 +443,20 @@ def test_noise_of_3d_trains(tmp_path):
     assert n.level_db["mic"]["total"][0] == pytest.approx(float(ac.spl(p)), abs=1e-9)
 
 
-def test_a_3d_train_whose_carrier_turns_is_refused_at_speed_and_drawn_at_rest():
+def test_a_3d_train_whose_carrier_turns_is_taken_at_speed_and_drawn_at_rest():
     from test_three_d import helical_planetary
 
     t = helical_planetary()
     t.set("s1.carrier.torsion", "turning", True)  # the carrier drives a load: it turns
-    for call in (
-        lambda: gt.campbell(t, input="s1.sun", rpm=gt.Sweep(0, 3000, 4)),
-        lambda: gt.runup(t, input="s1.sun", rpm=[1000.0]),
-    ):
-        with pytest.raises(gt.errors.DimensionError, match="carrier 's1.carrier' turns"):
-            call()
+    # at speed in its carrier's frame (tests/test_gyro_turning.py), as the modes at speed
+    at = gt.campbell(t, input="s1.sun", rpm=gt.Sweep(0, 3000, 4))
+    m = gt.modes_at_speed(t, input="s1.sun", rpm=3000.0)
+    top = float(np.max(m.frequencies_hz))
+    assert at.gyroscopic and np.allclose(
+        np.sort(at.natural_frequencies_hz[-1]), np.sort(m.frequencies_hz), rtol=0, atol=1e-10 * top
+    )
+    r = gt.runup(t, input="s1.sun", rpm=[1000.0])
+    assert all(np.all(np.isfinite(v["total"])) for v in r.bearing_force.values())
     c = gt.campbell(t, input="s1.sun", rpm=gt.Sweep(0, 3000, 4), at_speed=False)
     np.testing.assert_allclose(c.natural_frequencies_hz[-1], t.modes().frequencies_hz, rtol=1e-12)
     assert not c.gyroscopic and c.turning_carriers == ["s1.carrier"]

@@ -47,8 +47,17 @@ sign of its speed). Its component is named ``"1x unbalance <body>"``, and it joi
 the other shaft-order sources at its frequency like any of them. A train with shaft
 orders only (an unbalanced rotor without teeth) has no mesh orders (``orders`` empty
 by default). Refused: an unbalance on a body that does not turn, on one whose ``x``,
-``y`` are held, and on a member of a planetary set whose carrier turns (its turning
-frame is not modelled for it yet).
+``y`` are held, and on a body that turns with the frame of its planetary set (a
+turning carrier itself: the force stands still in that frame).
+
+**Unbalance in a turning carrier's frame.** A member of a planetary set whose carrier
+turns at ``Omega_c`` has its ``x``, ``y`` along the carrier's axes, which have turned by
+``Omega_c t``. The force ``m e Omega_b^2 (cos(phi + Omega_b t), sin(phi + Omega_b t))``
+(``Omega_b`` the body's absolute speed) has, along those axes, the components ``m e
+Omega_b^2 (cos(phi + (Omega_b - Omega_c) t), sin(...))``: seen from the carrier it
+turns at the relative speed ``Omega_b - Omega_c`` (its sense that of the difference)
+with the size of the absolute spin. Its frequency is ``|n_b - n_c| / 60``, as the mesh
+orders of the set are, and its forces are the carrier frame's (docs/three_d.md).
 
 **3-D trains.** Every speed's response carries the spinning rotors' gyroscopic terms
 ``Omega G`` (:mod:`geartrain.numeric.spin`, the same terms as the modes at speed and
@@ -513,10 +522,15 @@ def shaft_sources(train: GearTrain, unit, meshes: list[str], sense: int = 1) -> 
                 if c != 0:
                     found.append((k * r / 60.0, f"{k}x torque {b}", k, {}, {b: complex(c)}, {}))
         if d.get("unbalance", 0.0) > 0:
-            ratio = _unbalanced_spin(train, unit, b)
-            spin = sense * (1 if ratio > 0 else -1)
+            ratio, frame = _unbalanced_spin(train, unit, b)
+            # in a turning carrier's frame the force turns at the body's speed relative
+            # to the carrier, its size that of the body's own spin (module docstring)
+            rel = ratio - frame
+            spin = sense * (1 if rel > 0 else -1)
             force = unbalance_force(train, b, spin)
-            found.append((abs(ratio) / 60.0, f"1x unbalance {b}", 1, {}, {}, force))
+            if frame:
+                force = {dof: c * (ratio / rel) ** 2 for dof, c in force.items()}
+            found.append((abs(rel) / 60.0, f"1x unbalance {b}", 1, {}, {}, force))
     joined: list[list] = []
     for slope, name, order, ste, torque, force in found:
         for j in joined:
@@ -551,10 +565,12 @@ def _spun(c: complex):
     return lambda f_hz: c * (2 * np.pi * np.asarray(f_hz, dtype=float)) ** 2
 
 
-def _unbalanced_spin(train, unit, body: str) -> float:
-    """The speed per input rpm of a body with an unbalance (signed), or an error naming
-    the body and the field: a body that does not turn has no unbalance force, and one in
-    a turning carrier's frame (whose x, y turn with the carrier) is not modelled."""
+def _unbalanced_spin(train, unit, body: str) -> tuple[float, float]:
+    """``(speed, frame speed)`` per input rpm of a body with an unbalance (signed): its
+    own, and that of the carrier whose turning frame its ``x``, ``y`` are measured in (0
+    outside a turning set); or an error naming the body and the field: a body that
+    does not turn has no unbalance force, and a turning carrier's own unbalance is a
+    steady force in its own frame (no vibration there to sweep)."""
     ratio = float(unit.ratios.get(body, 0.0))
     where = f"runup: {describe(train.body(body)['kind'], body)}: unbalance"
     if abs(ratio) <= SAME_SPEED:
@@ -563,13 +579,19 @@ def _unbalanced_spin(train, unit, body: str) -> float:
             f"(its speed is 0 for input {unit.input!r}): no unbalance force; remove it"
         )
     for s in find_sets(train):
-        if body in s.bodies and abs(float(unit.ratios.get(s.carrier, 0.0))) > SAME_SPEED:
-            raise ParameterError(
-                f"{where}: body {body!r} is a member of the planetary set "
-                f"of carrier {s.carrier!r}, which turns: an unbalance in the carrier's "
-                "turning frame is not modelled yet"
-            )
-    return ratio
+        frame = float(unit.ratios.get(s.carrier, 0.0))
+        if body in s.bodies and abs(frame) > SAME_SPEED:
+            if abs(ratio - frame) <= SAME_SPEED * abs(ratio):
+                # its set is analysed in the frame turning with it: there the force
+                # stands still (a static load turning with the carrier), not a 1x order
+                raise ParameterError(
+                    f"{where}: {body!r} turns with the frame of its planetary set (carrier "
+                    f"{s.carrier!r}), in which the set is analysed: there its unbalance is "
+                    "a steady force, not a vibration the run-up sweeps; remove it (the "
+                    "modes at speed and the static load are the carrier frame's)"
+                )
+            return ratio, frame
+    return ratio, 0.0
 
 
 def runup(
