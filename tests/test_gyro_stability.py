@@ -155,3 +155,26 @@ def test_cli_stability_with_free_tilts(tmp_path, capsys):
     out = json.loads(capsys.readouterr().out)
     assert out["spinning"] == ["p", "g"]
     assert len(out["max_multiplier"]) == 12 and all(map(math.isfinite, out["max_multiplier"]))
+
+
+def test_smooth_stiffness_per_speed_magnus_equals_solve_ivp():
+    """A smooth (Fourier) stiffness, ``rho = 1 + 0.2 cos(2 pi t / T)``: the per-speed
+    Magnus product (its accuracy checked by doubling) against the integrated
+    monodromy."""
+    t = varying_3d(held=False, variation={"model": "fourier", "cos": [0.2]})
+    rpm, Z = 5000.0, 0.01
+    s = gt.stability(t, input="p", rpm=[rpm], damping=Z, tol=1e-10)
+    M, C, K0, Ke, G = equations(t, Z)
+    n = len(M)
+    Minv = np.linalg.inv(M)
+    Om, T = 2 * np.pi * rpm / 60.0, 60.0 / (TEETH * rpm)
+
+    def rhs(time, y):
+        rho = 1.0 + 0.2 * np.cos(2 * np.pi * time / T)
+        X = y.reshape(2 * n, 2 * n)
+        q, v = X[:n], X[n:]
+        return np.vstack([v, -Minv @ ((K0 + rho * Ke) @ q + (C + Om * G) @ v)]).ravel()
+
+    sol = solve_ivp(rhs, (0.0, T), np.eye(2 * n).ravel(), method="DOP853", rtol=1e-10, atol=1e-12)
+    mu = np.linalg.eigvals(sol.y[:, -1].reshape(2 * n, 2 * n))
+    assert matched(s.multipliers[0], mu) <= 1e-6

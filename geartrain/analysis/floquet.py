@@ -20,6 +20,13 @@ the flexible modal velocities, and ``z' = A(t) z`` with::
 Every multiplier of this state is one of the full system's; the full system has, in
 addition, a multiplier 1 (twice, a Jordan block) for every rigid-body mode.
 
+**Spinning rotors (3-D).** With a gyroscopic term ``Omega G`` (per unit input speed
+``G``, :func:`modal_system`'s ``G``) the damping block is ``C_w + Omega G_w``, ``G_w =
+Psi^T G Psi``, and the rigid velocities kept are those ``C`` or ``G`` couples. The
+generators then change with the speed: :func:`floquet` solves each speed on its own
+(:meth:`ModalSystem.at_speed`), every flexible mode kept (docs/three_d.md, *Stability
+with spinning rotors*).
+
 **Common period.** Element ``e`` makes ``m_e`` whole cycles in the common period ``T``:
 the elements' cycles per revolution of the input are turned into rationals
 (:func:`common_period`), and ``T = 1 / f_0`` with ``f_e = m_e f_0``. Ratios that are

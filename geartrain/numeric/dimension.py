@@ -4,9 +4,9 @@ A 3-D train (``dimension = "3d"``) is assembled, solved for its modes and respon
 and its outputs recovered by the same code as a planar one: those stages read the
 kinds' 3-D forms through the element groups, and so does the kinematics. Modes at speed,
 the Campbell diagram and the run-up (and the noise computed from it) take its spinning
-rotors' gyroscopic terms (:mod:`geartrain.numeric.spin`), and so do the periodic state
-and simulation; stability refuses spinning rotors with free tilts
-(:func:`geartrain.numeric.spin.refuse_spinning_tilts`); studies batch a 3-D train as a
+rotors' gyroscopic terms (:mod:`geartrain.numeric.spin`), and so do the periodic state,
+simulation and stability (:func:`geartrain.numeric.spin.spinning_gyroscopic`); studies
+batch a 3-D train as a
 planar one; the drawings add a side view; the symbolic model and LaTeX take the 3-D
 energies. Stages that still assume the planar coordinates call
 :func:`planar_only` first, so that a 3-D train gets a clear error there, never numbers

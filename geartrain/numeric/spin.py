@@ -147,13 +147,13 @@ def spin_frame(
     unit = speeds(train, input=input, rpm=1.0, groups=system.groups)
     turning = [s for s in find_sets(train) if abs(float(unit.ratios.get(s.carrier, 0.0))) > TURNING]
     if turning and check and not carriers:
-        # the carrier frame in 3-D serves the modes at speed (carriers=True); the other
-        # analyses at speed do not take it yet: refused rather than solved without it
+        # every analysis at speed asks for the carrier frame (carriers=True); a caller
+        # that does not is refused rather than solved without it
         raise DimensionError(
-            f"the analysis at speed (Campbell diagram, run-up, forced response at speed): "
-            f"train {train.name!r} is 3-D and carrier {turning[0].carrier!r} turns: only "
-            "the modes at speed (gt.modes_at_speed) take a turning carrier's frame in 3-D "
-            "so far (a Campbell diagram with the modes at rest: at_speed=False, --at-rest)"
+            f"the analysis at speed: train {train.name!r} is 3-D and carrier "
+            f"{turning[0].carrier!r} turns: its set needs the carrier's frame "
+            "(spin_frame(..., carriers=True), as the modes at speed, the Campbell "
+            "diagram, the run-up and the forced response at speed take it)"
         )
     n = len(system.dofs)
     G = np.zeros((n, n))
@@ -290,40 +290,3 @@ def spinning_gyroscopic(train: GearTrain, input: str, T=None):
     owners = [b for b in frame.spinning if {f"{b}.theta_x", f"{b}.theta_y"} <= dofs]
     return G, owners
 
-
-def refuse_spinning_tilts(train: GearTrain, input: str, T, stage: str) -> None:
-    """Refuse a 3-D train whose spinning rotors carry gyroscopic terms
-    (:func:`spinning_gyroscopic`) in an analysis that does not model them (stability,
-    the periodic state): never numbers without them.
-
-    Parameters
-    ----------
-    train : GearTrain
-        Frozen (the analysis's snapshot).
-    input : str
-        The body whose speed is given.
-    T : ndarray, shape (N, n)
-        The reduced coordinates the analysis integrates, ``q = T q_r``.
-    stage : str
-        What was asked, for the message (``"the stability analysis"``).
-
-    Returns
-    -------
-    None
-
-    Raises
-    ------
-    DimensionError
-        Naming the spinning rotors with free tilts and the ways out.
-    """
-    G, names = spinning_gyroscopic(train, input, T)
-    if G is None:
-        return
-    shown = ", ".join(repr(x) for x in names[:6]) + (" ..." if len(names) > 6 else "")
-    raise DimensionError(
-        f"train {train.name!r} is 3-D and its rotors {shown} spin with both tilts free: "
-        f"{stage} does not model their gyroscopic terms (Omega J coupling theta_x and "
-        "theta_y) yet; hold their tilts (fixed = [\"theta_x\", \"theta_y\"]), or use "
-        "gt.simulate or modes at speed (gt.modes_at_speed), which have them "
-        "(docs/three_d.md, Stages)"
-    )
