@@ -178,3 +178,23 @@ def test_smooth_stiffness_per_speed_magnus_equals_solve_ivp():
     sol = solve_ivp(rhs, (0.0, T), np.eye(2 * n).ravel(), method="DOP853", rtol=1e-10, atol=1e-12)
     mu = np.linalg.eigvals(sol.y[:, -1].reshape(2 * n, 2 * n))
     assert matched(s.multipliers[0], mu) <= 1e-6
+
+
+def test_summary_names_the_spinning_rotors(tmp_path, capsys):
+    from geartrain.cli import main
+
+    path = tmp_path / "free_tilts.toml"
+    path.write_text(gt.dumps(varying_3d(held=False)))
+    assert (
+        main(["stability", str(path), "--input", "p", "--rpm", "8000:9500:16", "--damping", "0.01"])
+        == 0
+    )
+    out = capsys.readouterr().out
+    assert "gyroscopic terms of 'p', 'g'" in out and "unstable" in out
+    held = tmp_path / "held.toml"
+    held.write_text(gt.dumps(varying_3d()))
+    assert (
+        main(["stability", str(held), "--input", "p", "--rpm", "8000:9500:16", "--damping", "0.01"])
+        == 0
+    )
+    assert "gyroscopic" not in capsys.readouterr().out

@@ -207,6 +207,8 @@ class Stability(Result):
                 if self.damping is None
                 else "undamped (--damping 0)"
             )
+        if self.spinning:  # (3-D: the rotors whose gyroscopic terms are in)
+            damp += ", gyroscopic terms of " + ", ".join(repr(b) for b in self.spinning)
         lines = [
             f"{self.train}: {self.input!r} at {n[0]:g}-{n[-1]:g} rpm ({len(n)} speeds), {damp}; "
             f"{self.method}; largest multiplier {self.max_multiplier.max():.6g}"
