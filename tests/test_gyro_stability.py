@@ -198,3 +198,40 @@ def test_summary_names_the_spinning_rotors(tmp_path, capsys):
         == 0
     )
     assert "gyroscopic" not in capsys.readouterr().out
+
+
+def friswell_with_a_gear() -> gt.GearTrain:
+    """Friswell's rotor (examples/friswell_rotor.toml: a Timoshenko beam shaft, two
+    disks) with a pinion on node 3 meshing with a wheel on its own bearings, the mesh
+    stiffness constant: every beam element, disk and gear spins (beam elements by their
+    ``int rho J PX' PY dz``)."""
+    import tomllib
+
+    from geartrain.model.trainfile import from_dict
+
+    doc = tomllib.loads(open("examples/friswell_rotor.toml").read())
+    bearing = {"kx": 5e7, "ky": 5e7, "kz": 5e7, "ktx": 1e5, "kty": 1e5}
+    doc["gears"] = {
+        "p": {"at": "s.n3", "teeth": 30, "mass": 2.0, "inertia": 2e-3,
+              "diametral_inertia": 1e-3, "base_radius": 0.045},
+        "g": {"teeth": 45, "mass": 4.0, "inertia": 9e-3, "diametral_inertia": 5e-3,
+              "base_radius": 0.0675, "bearing": bearing},
+    }  # fmt: skip
+    doc["meshes"] = [{"driver": "p", "driven": "g", "stiffness": 2e7, "variation": CONSTANT}]
+    return from_dict(doc)
+
+
+@pytest.mark.parametrize("rpm", [1000.0, 4000.0])
+def test_beam_rotor_multipliers_are_the_modes_at_speed(rpm):
+    """The same check on Friswell's beam rotor geared to a wheel (66 DOFs): the
+    multipliers are exp(+-i omega_r T) of gt.modes_at_speed, the beam's distributed
+    gyroscopic terms included; the input given by the shaft's name."""
+    t = friswell_with_a_gear()
+    s = gt.stability(t, input="s", rpm=[rpm], damping=0.0)
+    assert {"p", "g", "d1", "d2", "s.n3"} <= set(s.spinning)
+    T = 60.0 / (30 * rpm)
+    w = 2 * np.pi * np.asarray(gt.modes_at_speed(t, input="s", rpm=rpm).frequencies_hz)
+    w = w[w > 0]
+    mu = s.multipliers[0]
+    assert len(mu) == 2 * len(w)
+    assert matched(np.concatenate([np.exp(1j * w * T), np.exp(-1j * w * T)]), mu) <= 1e-8

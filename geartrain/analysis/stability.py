@@ -50,6 +50,7 @@ from geartrain.analysis.floquet import (
 from geartrain.analysis.resonances import label, screen
 from geartrain.analysis.results import Result, table
 from geartrain.errors import ParameterError
+from geartrain.model.beam_shafts import input_body
 from geartrain.numeric.assembly import frozen
 from geartrain.numeric.parametric import VARIATION, cycles_per_revolution, parametric
 from geartrain.numeric.spin import spinning_gyroscopic
@@ -529,6 +530,7 @@ def stability(
     n = _speeds("stability", rpm)  # before the train is read
 
     train = frozen(train)  # read once: a prepared system or a snapshot
+    input = input_body(train, input)  # a beam shaft by its name: its first node
 
     Z = _damping(damping)
     harmonics = _whole("harmonics", harmonics, 1, MAX_SCREEN_HARMONICS)
@@ -733,6 +735,7 @@ def stability_chart(
     n = _speeds("stability_chart", rpm)  # before the train is read
 
     train = frozen(train)  # read once: a prepared system or a snapshot
+    input = input_body(train, input)  # a beam shaft by its name: its first node
 
     Z = _damping(damping)
     max_cycles = _whole("max_cycles", max_cycles, 1, MAX_CYCLES)
