@@ -166,3 +166,15 @@ def test_sun_unbalance_with_a_fixed_and_a_turning_carrier(carrier_turns):
     if carrier_turns:  # (the frame's shift matters: the fixed frame's 1x misses)
         fx, _ = direct_unbalance(t, float(rpm[-1]), 0.0)
         assert abs(c.bearing_parts["s1.sun"]["x"][-1] - fx) > 1e-3 * fx
+
+
+def test_frf_refuses_an_unbalance_in_a_turning_carriers_frame():
+    """gt.frf's unbalance sweeps the body's own 1x; in a turning carrier's frame the
+    force is at the relative speed with the absolute spin's size: refused there, with
+    the way out (the run-up), and taken where the carrier is held."""
+    exc = gt.Excitation.unbalance_only("s1.sun")
+    f = (50.0, 2000.0, 20)
+    with pytest.raises(gt.errors.ParameterError, match="relative to the carrier"):
+        gt.frf(unbalanced(True), f, input="s1.sun", rpm=3000.0, excitation=exc)
+    r = gt.frf(unbalanced(False), f, input="s1.sun", rpm=3000.0, excitation=exc)
+    assert np.all(np.isfinite(np.asarray(r.values)))

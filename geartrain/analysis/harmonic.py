@@ -468,6 +468,7 @@ class HarmonicAnalysis:
         self.speed = None  # (input, rpm, K - Omega^2 K_Omega, Omega G) at speed
         self.frame = None  # the turning-frame terms, for speeds given per response
         self._per_response = False  # made with input= and no rpm
+        self._turning_members = {}  # {member: its carrier} of each set whose carrier turns
         self.omega2, self.shapes, self.rigid = eigensolution(self.system, rigid_tol)
         lam, Phi = self.omega2, self.shapes
         if isinstance(damping, ModalDamping):
@@ -518,6 +519,7 @@ class HarmonicAnalysis:
         # planar: turning carriers; 3-D: spinning rotors' gyroscopic terms, a set whose
         # carrier turns in its carrier's frame (numeric/spin.py), as the modes at speed
         frame = speed_frame(self.train, self.system, input, carriers=True)
+        self._turning_members = {b: c for c, ms in frame.members.items() for b in ms}
         if not frame.turning or not (np.any(frame.G) or np.any(frame.K_Omega)):
             return  # (a 3-D train whose tilts are all held spins on no coordinate)
         if rpm is None:  # speeds given per response (a run-up)
@@ -726,6 +728,19 @@ class HarmonicAnalysis:
         if not isinstance(excitation, Excitation):
             raise ParameterError(f"excitation must be an Excitation, got {excitation!r}")
         if excitation.unbalance is not None:  # the bodies' 1x forces, read from the train
+            named = excitation.unbalance
+            for b in (named,) if isinstance(named, str) else named:
+                if b in self._turning_members:
+                    # in the carrier's frame the force turns at the body's speed relative
+                    # to the carrier with the size of its own spin (docs/three_d.md): a
+                    # frequency axis of its own 1x does not hold it
+                    raise ParameterError(
+                        f"frf: excitation: unbalance of {b!r}, a member of the planetary "
+                        f"set of carrier {self._turning_members[b]!r}, which turns: in the "
+                        "carrier's frame its force turns at its speed relative to the "
+                        "carrier, not along its own 1x axis; use gt.runup, which excites it "
+                        "there"
+                    )
             forces = unbalance_excitation_forces(self.train, excitation)
             excitation = dataclasses.replace(excitation, force=forces, unbalance=None)
         ch, sel = self.channels, self.selection
