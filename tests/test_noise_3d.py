@@ -160,3 +160,14 @@ def test_out_of_plane_path_on_a_planar_train_is_refused(planar, tmp_path):
         read_transfers(_file(tmp_path, half, "half.csv"))
     with pytest.raises(TrainFileError, match=r"BEARING:mx"):
         read_transfers(_file(tmp_path, {("p1:mz", "mic"): 1 + 0 * F}, "mz.csv"))
+
+
+def test_response_reads_a_3d_bearing_force_axial_part_by_name():
+    # Response.bearing_force(b, "z") is the column the FRF computed (it was refused as
+    # "not x, y, loa ..."), and an unknown part names the parts this bearing has
+    t = helical_pair()
+    frf = gt.frf(t, [150.0, 900.0], input="motor")
+    col = frf.values[:, frf.outputs.index(("bearing_force", "p", "z"))]
+    np.testing.assert_array_equal(frf.bearing_force("p", "z"), col)
+    with pytest.raises(gt.errors.ParameterError, match="x, y, z, loa"):
+        frf.bearing_force("p", "w")

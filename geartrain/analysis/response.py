@@ -380,12 +380,15 @@ class Response(Result):
         if part == "magnitude":
             self._column(kind, component, "x")  # names the component if it has none
             return self._magnitudes(kind, [component])[0][..., 0]
-        if part in VECTOR:
-            return self._column(kind, component, part)
+        if part in VECTOR or (kind, component, part) in self._index:
+            return self._column(kind, component, part)  # (a 3-D bearing's "z" too)
         head, colon, element = part.partition(":")
         if head not in ("loa", "oloa") or (colon and not element):
+            extra = "".join(
+                f"{p}, " for k, c, p in self.outputs if k == kind and c == component and p not in VECTOR
+            )
             raise ParameterError(
-                f"{kind} part must be x, y, loa, oloa, loa:MESH, oloa:MESH or magnitude, "
+                f"{kind} part must be x, y, {extra}loa, oloa, loa:MESH, oloa:MESH or magnitude, "
                 f"got {part!r}"
             )
         x, y = self._column(kind, component, "x"), self._column(kind, component, "y")
