@@ -252,6 +252,11 @@ class _Model:
                 f"{_where(train)}: excitation.torque has no frequency in the time domain; "
                 "give a constant torque as load={body: torque}"
             )
+        if excitation.unbalance is not None:  # (it would be left out unseen)
+            raise ParameterError(
+                f"{_where(train)}: the Excitation's unbalance ({', '.join(excitation.unbalance)}) "
+                "is not modelled in the time domain (gt.runup or gt.frf take it)"
+            )
         self.damping = resolve(damping)
         kinds = _requested_kinds(outputs)
         P = parametric(train, None, split=set(self.backlash))
@@ -1071,9 +1076,8 @@ def simulate(
     initial = _check_initial(train, initial, model.n)
 
     # with full tooth contact: a backlash bounds the growth by losing it (the check
-    # has no gyroscopic terms: none where the rotors carry them)
-    if model.G_spin is None:
-        warn_if_unstable(train, model.P, input, rpm, damping, "simulate")
+    # has the spinning rotors' gyroscopic terms, as the run)
+    warn_if_unstable(train, model.P, input, rpm, damping, "simulate")
     if rtol is None:
         rtol = DEFAULT_RTOL if steps_per_period is None else None
     elif steps_per_period is not None:
