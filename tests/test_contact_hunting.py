@@ -3,7 +3,7 @@ repeat over the hunting cycle ``L = lcm(z_1, z_2)`` mesh cycles, with lines at t
 hunting orders ``q / L`` of the mesh frequency. A mesh's ``ste = { model = "contact"
 }`` keeps them (``ste_hunting``), the FRF and the run-up take them as
 ``Fraction(q, L)`` orders, contact_study returns them per variant; the periodic state
-and the simulation refuse them, naming the mesh."""
+and the simulation take them (tests/test_hunting_time.py)."""
 
 from fractions import Fraction
 
@@ -12,7 +12,7 @@ import pytest
 from test_contact_chain import TRAIN
 
 import geartrain as gt
-from geartrain.errors import GearTrainWarning, ParameterError
+from geartrain.errors import GearTrainWarning
 
 MESH = "pinion-wheel"
 E = 4e-6  # one displaced pinion tooth: f_pt = [e, -e, 0, ...], F_p = [e, 0, 0, ...]
@@ -98,12 +98,9 @@ def test_runup_at_a_hunting_order_is_the_frf_at_that_frequency(train):
     assert d["orders"] == ["1/50", "3/50", 1] and "1/50" in d["mesh_force"][MESH]
 
 
-def test_time_domain_analyses_refuse_hunting_orders_naming_the_mesh(train):
-    with pytest.raises(ParameterError, match=r"periodic: .*mesh 'pinion-wheel' \(hunting cycle 50"):
-        gt.periodic(train, "motor", 1500.0)
-    with pytest.raises(ParameterError, match=r"simulate: .*mesh 'pinion-wheel' \(hunting cycle 50"):
-        gt.simulate(train, 0.01, input="motor", rpm=1500.0)
-    # orders = 0 keeps no STE lines: the loaded stiffness only, which they take
+def test_orders_zero_keeps_no_hunting_lines():
+    # orders = 0 keeps no STE lines: the loaded stiffness only (the time-domain
+    # analyses take the hunting lines since: tests/test_hunting_time.py)
     quiet = _displaced(orders=0)
     assert "ste_hunting" not in quiet.element(MESH).attrs["geometry"]
 

@@ -59,7 +59,7 @@ from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.floquet import warn_if_unstable
 from geartrain.analysis.harmonic import _requested_kinds, _select
 from geartrain.analysis.modes import RIGID_TOL, check_rigid_tol, eigensolution
-from geartrain.analysis.orders import input_series, refuse_hunting, series_orders
+from geartrain.analysis.orders import hunting_lines, hunting_series, input_series, series_orders
 from geartrain.analysis.response import Response
 from geartrain.analysis.results import Result, peaks, table
 from geartrain.components import input_role
@@ -180,8 +180,14 @@ def _check_orders_of(excitation) -> dict[int, Excitation]:
         )
     out = {}
     for h, exc in excitation.items():
-        if isinstance(h, bool) or not isinstance(h, numbers.Integral) or h < 1:
-            raise ParameterError(f"periodic: mesh orders are whole numbers >= 1, got {h!r}")
+        if isinstance(h, Fraction) and h.denominator == 1:
+            h = int(h)
+        hunting = isinstance(h, Fraction) and h > 0  # a hunting order q / L
+        if not hunting and (isinstance(h, bool) or not isinstance(h, numbers.Integral) or h < 1):
+            raise ParameterError(
+                "periodic: mesh orders are whole numbers >= 1 or hunting orders "
+                f"Fraction(q, L) > 0, got {h!r}"
+            )
         if not isinstance(exc, Excitation):
             raise ParameterError(
                 f"periodic: the excitation of mesh order {h} must be an Excitation, got {exc!r}"
@@ -191,7 +197,8 @@ def _check_orders_of(excitation) -> dict[int, Excitation]:
                 "periodic: a torque in an Excitation has no frequency of its own here; give "
                 "torque ripples as torque={node: {shaft order: amplitude}}"
             )
-        out[int(h)] = dataclasses.replace(exc, harmonic=int(h))
+        h = h if hunting else int(h)
+        out[h] = dataclasses.replace(exc, harmonic=h)
     return out
 
 
@@ -464,7 +471,9 @@ class HillSystem:
         # own term a_h exp(-i phi_h) is that input's amplitude at mesh harmonic h, as
         # gt.frf reads it (docs/contact.md, *The STE in the time domain*)
         self.series = input_series(train, P.channels.inputs)
-        refuse_hunting(train, P.channels.inputs, "periodic")
+        # and their hunting lines (pitch deviations): Fraction(q, L) orders, each a line
+        # (q / L) f_m, which the balance takes as a shifted group (input_lines)
+        self.hunting = hunting_series(train, P.channels.inputs)
         ch = P.channels
         sel = _select(ch.outputs, outputs)
         self.outputs = [ch.outputs[i] for i in sel]
@@ -559,11 +568,14 @@ class HillSystem:
         groups: dict[float, dict[int, np.ndarray]] = {}
         n_in = len(self.inputs)
         comps = [c for _, c, _ in self.inputs]
+        shifts: dict[Fraction, float] = {}  # a hunting line's shift (fundamentals) -> Hz
         for h, exc in orders.items():
             mult = {m: h * p[m] for m in p}
             fs = sorted({mult[m] for m in mult})
-            f_hz = np.array(fs, dtype=float) * f0 * rpm
-            u_all = exc.amplitudes(self.inputs, self.defaults, f_hz, self.phases, self.series)
+            f_hz = np.array([float(f) for f in fs]) * f0 * rpm
+            u_all = exc.amplitudes(
+                self.inputs, self.defaults, f_hz, self.phases, self.series, self.hunting
+            )
             for j in range(n_in):
                 col = u_all[:, j]
                 if not np.any(col):
@@ -575,7 +587,14 @@ class HillSystem:
                         "mesh frequency (give its gears `teeth`, or set it to 0)"
                     )
                 m = mult[comps[j]]
-                u = groups.setdefault(0.0, {}).setdefault(m, np.zeros(n_in, complex))
+                key, idx = 0.0, m
+                if isinstance(m, Fraction) and m.denominator != 1:
+                    # a hunting line (q / L) f_m = (shift + idx) f_0: the lines of one
+                    # class q mod L couple through a mesh-periodic stiffness only among
+                    # themselves, a balance of their own (docs/contact.md)
+                    idx = math.floor(m)
+                    key = shifts.setdefault(m - idx, float(m - idx) * f0 * rpm)
+                u = groups.setdefault(key, {}).setdefault(int(idx), np.zeros(n_in, complex))
                 u[j] += col[fs.index(m)]
         for node, lines in torque.items():
             j = self.inputs.index(
@@ -627,9 +646,14 @@ class HillSystem:
                 f"periodic: an input at harmonic {top} of the fundamental lies beyond the "
                 f"truncation H = {H}: give more harmonics"
             )
-        c = self._coefficients(p, 2 * H + top)
+        # the same for every group of one balance (many with hunting lines): once
+        key = (tuple(sorted(p.items())), 2 * H + top, N)
+        cache = getattr(self, "_conv", {})
+        if key not in cache:
+            c = self._coefficients(p, 2 * H + top)
+            self._conv = cache = {key: (c, _Toeplitz(c, N))}  # keep one balance's only
+        c, conv = cache[key]
         Lc = (c.shape[1] - 1) // 2
-        conv = _Toeplitz(c, N)
         F = np.zeros((N, n), dtype=complex)
         Uk = np.zeros((N, len(self.inputs)), dtype=complex)
         for m, u in U.items():
@@ -1025,15 +1049,22 @@ def steady_state(
     first truncation the doubling tries (a sweep passes one below its last speed's)."""
     rpm = _check_rpm(rpm)
     _check_harmonics(harmonics, tol, orders)
-    if excitation is None and system.series:  # every order of the meshes' STE series
-        excitation = {h: Excitation() for h in series_orders(system.series)}
+    if excitation is None and (system.series or system.hunting):
+        # every order of the meshes' STE series, and every hunting line beside them
+        own = series_orders(system.series) + hunting_lines(system.hunting)
+        excitation = {h: Excitation() for h in own}
     by_order = _check_orders_of(excitation)
     bodies = [c for k, c, inp in system.inputs if input_role(k, inp) == "torque"]
     torque = _check_torque(torque, bodies)
     excited = []  # the meshes whose inputs act (a function of frequency: every mesh)
     for exc in by_order.values():
         u = exc.amplitudes(
-            system.inputs, system.defaults, np.ones(1), system.phases, system.series
+            system.inputs,
+            system.defaults,
+            np.ones(1),
+            system.phases,
+            system.series,
+            system.hunting,
         )[0]
         live = np.ones(len(u), bool) if not exc.is_constant() else u != 0
         excited += [

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from fractions import Fraction
 
 import numpy as np
 
@@ -133,37 +134,34 @@ def hunting_term(cycles: int, series: np.ndarray, h) -> complex:
     return term(series, int(round(q)))
 
 
-def refuse_hunting(train, inputs, analysis: str) -> None:
-    """Refuse a train whose meshes have hunting orders in an analysis on one mesh
-    period (the periodic state, the simulation): its base period would be the
-    hunting cycle.
+#: A hunting line below this fraction of its series' largest is not driven by default
+#: (the FFT's rounding of the contact STE, some 1e-16 of it, is not a line).
+HUNTING_NOISE = 1e-12
+
+
+def hunting_lines(hunting: Mapping[int, tuple[int, np.ndarray]]) -> tuple:
+    """The hunting orders a train's own hunting series excite beside its mesh orders:
+    ``Fraction(q, L)`` for every nonzero term ``q`` that is no multiple of ``L`` (those
+    are the mesh orders, :func:`series_orders`), ascending. The time-domain analyses
+    drive these by default with the mesh orders.
 
     Parameters
     ----------
-    train : GearTrain
-    inputs : list of (kind, component, input)
-    analysis : str
-        Its name, for the message.
+    hunting : mapping
+        ``{column: (L, terms)}`` (:func:`hunting_series`).
 
     Returns
     -------
-    None
-
-    Raises
-    ------
-    ParameterError
-        Naming the meshes and their hunting cycles.
+    tuple of Fraction
     """
-    found = hunting_series(train, inputs)
-    if found:
-        names = {inputs[j][1]: L for j, (L, _) in found.items()}
-        listed = ", ".join(f"{m!r} (hunting cycle {L} mesh cycles)" for m, L in names.items())
-        raise ParameterError(
-            f"{analysis}: the contact STE of mesh {listed} has hunting orders (its gears' "
-            "pitch deviations), which need the hunting cycle as the base period; not "
-            "carried yet: give those gears no pitch deviations, or ste orders = 0, "
-            "or use gt.frf / gt.runup with the hunting orders (docs/contact.md)"
-        )
+    out = set()
+    for cycles, terms in hunting.values():
+        a = np.abs(np.asarray(terms))
+        # a line at rounding level of the series' largest is the contact solve's noise
+        # (a pinion's pitch deviations alone give lines at multiples of 1 / z_1 only)
+        q = np.flatnonzero(a > HUNTING_NOISE * a.max(initial=0.0)) + 1
+        out.update(Fraction(int(k), int(cycles)) for k in q if k % cycles)
+    return tuple(sorted(out))
 
 
 def runout_ste(train, body: str, table: Mapping, sense: int, groups=None) -> dict:

@@ -76,6 +76,7 @@ import math
 import numbers
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from fractions import Fraction
 from typing import Any, ClassVar
 
 import numpy as np
@@ -84,7 +85,13 @@ from geartrain.analysis.damping import SPEED_DAMPING, damping_matrix, resolve
 from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.floquet import warn_if_unstable
 from geartrain.analysis.harmonic import _requested_kinds, _select
-from geartrain.analysis.orders import input_series, refuse_hunting, series_orders
+from geartrain.analysis.orders import (
+    HUNTING_NOISE,
+    hunting_lines,
+    hunting_series,
+    input_series,
+    series_orders,
+)
 from geartrain.analysis.results import Result, table
 from geartrain.components import input_role
 from geartrain.components import kind as kind_of
@@ -107,6 +114,12 @@ MIN_STEPS_PER_MODE = 6
 #: Steps per mesh period of the first run under ``rtol`` (or more, as the highest mode
 #: needs), and the base of a sweep's step.
 DEFAULT_STEPS = 40
+
+#: Steps per period of the highest excitation line (mesh order, hunting line) the
+#: first run under ``rtol`` takes at least: a phase error of ``pi^2 / (3 N^2)`` (3 %
+#: at 10) per period, inside the range where the step halving's Richardson estimate
+#: holds (2.5 steps a period of order 16 at 40 per mesh period is not).
+MIN_STEPS_PER_ORDER = 10
 
 #: The accuracy of a simulation when neither ``rtol`` nor ``steps_per_period`` is given:
 #: the largest error of an output against its range over the run.
@@ -258,12 +271,9 @@ class _Model:
         # the meshes' STE series (ste_orders, typed or from the teeth): order h's term
         # is the input's amplitude at harmonic h, as gt.frf and gt.periodic read it
         self.series = input_series(train, P.channels.inputs)
-        refuse_hunting(train, P.channels.inputs, "simulate")
-        if not isinstance(excitation.harmonic, numbers.Integral):
-            raise ParameterError(
-                f"{_where(train)}: excitation.harmonic = {excitation.harmonic} is a hunting "
-                "order, which needs the hunting cycle as the base period: not carried yet"
-            )
+        # and their hunting lines (pitch deviations): the STE's full series over the
+        # hunting cycle of L mesh cycles, lines at Fraction(q, L) (docs/contact.md)
+        self.hunting = hunting_series(train, P.channels.inputs)
         self.P = P
         ch = P.channels
         T = P.T
@@ -293,9 +303,12 @@ class _Model:
             if input_role(k, inp) == "torque" and c in self.load:
                 self.u_static[j] = self.load[c]
         self.excitation = excitation
-        self.harmonics = (int(excitation.harmonic),)
-        if own and self.series:
-            self.harmonics = series_orders(self.series)
+        self.harmonics = (excitation.harmonic,)
+        if own and (self.series or self.hunting):
+            self.harmonics = series_orders(self.series) + hunting_lines(self.hunting)
+        # the inputs' period in mesh periods: the hunting cycle with hunting lines
+        self.cycles = math.lcm(1, *(Fraction(h).denominator for h in self.harmonics))
+        self._amplitudes: dict = {}
         self.components = [c for _, c, _ in ch.inputs]
 
         self.elements: list[_Element] = []
@@ -471,6 +484,8 @@ class _Model:
         ``h`` of its mesh's frequency (the excitation's own harmonic, its phases
         applied). Everything downstream (the load over time, the steady start) sums
         over this list, so a series of STE harmonics per mesh adds entries here."""
+        if f_ref in self._amplitudes:  # each run asks several times; the same numbers
+            return self._amplitudes[f_ref]
         ch = self.P.channels
         out = []
         for h in self.harmonics:
@@ -478,15 +493,36 @@ class _Model:
             if exc.harmonic != h:
                 exc = dataclasses.replace(exc, harmonic=h)
             U = exc.amplitudes(
-                ch.inputs, ch.defaults, np.array([h * f_ref]), ch.phases, self.series
+                ch.inputs,
+                ch.defaults,
+                np.array([float(h) * f_ref]),
+                ch.phases,
+                self.series,
+                self.hunting,
             )[0]
             out.append((h, U))
+        self._amplitudes = {f_ref: out}
         return out
 
-    def steps(self, f_ref: float, steps_per_period, allow_coarse: bool) -> int:
+    def top_order(self, hz, f_ref: float) -> float:
+        """The highest frequency of an input line, in periods of ``f_ref``: a line
+        whose amplitude is below :data:`~geartrain.analysis.orders.HUNTING_NOISE` of
+        its input's largest (a contact STE's rounding) does not count."""
+        amps = self.amplitudes(f_ref)
+        if not amps:
+            return 0.0
+        freqs = np.array([hz.get(c, 0.0) for c in self.components]) / f_ref
+        A = np.abs(np.array([U for _, U in amps]))  # (lines, inputs)
+        big = A > HUNTING_NOISE * A.max(axis=0, initial=0.0)[None, :]
+        orders = np.array([float(h) for h, _ in amps])[:, None] * freqs[None, :]
+        return float(np.max(np.where(big, orders, 0.0), initial=0.0))
+
+    def steps(self, f_ref: float, steps_per_period, allow_coarse: bool, hz=None) -> int:
         need = MIN_STEPS_PER_MODE * self.f_max / f_ref
         if steps_per_period is None:
-            return max(DEFAULT_STEPS, math.ceil(need))
+            # every line of the excitation resolved too, not only the highest mode
+            lines = MIN_STEPS_PER_ORDER * self.top_order(hz, f_ref) if hz else 0.0
+            return max(DEFAULT_STEPS, math.ceil(need), math.ceil(lines - 1e-9))
         if (
             isinstance(steps_per_period, bool)
             or not isinstance(steps_per_period, numbers.Integral)
@@ -567,6 +603,10 @@ class Simulation(Result):
     extrapolated : bool
         Whether the result is the Richardson extrapolation of the two finest runs
         (sampled at the coarser's steps, :attr:`dt`) rather than one run's values.
+    cycles : int
+        The inputs' period in mesh periods: 1, or the hunting cycle ``L`` where a
+        mesh's contact STE has hunting lines (pitch deviations); :attr:`window` then
+        spans whole hunting cycles where it can.
 
     Every series is real (forces over time); :meth:`harmonic` is complex, :meth:`spectrum`
     real amplitudes. ``print()`` shows the table of ``geartrain simulate``
@@ -597,6 +637,7 @@ class Simulation(Result):
     accuracy: float | None = None
     extrapolated: bool = False
     reaction: dict = field(default_factory=dict)
+    cycles: int = 1
 
     drawer: ClassVar[str] = "time_series"
     arrays: ClassVar[tuple[str, ...]] = ("t", "y", "q", "v")
@@ -735,10 +776,15 @@ class Simulation(Result):
 
     @property
     def window(self) -> slice:
-        """The samples after the transient over whole mesh periods, for the spectra."""
+        """The samples after the transient over whole mesh periods, for the spectra:
+        over whole periods of the inputs (:attr:`cycles` mesh periods, the hunting
+        cycle) where at least one fits, so that the hunting lines fall on the
+        spectrum's lines; else whole mesh periods (:func:`simulate` warns)."""
         N = self.steps_per_period
         n_t = len(self.t)
         first = min(int(math.ceil(self.transient / self.dt - 1e-9)), n_t - 1)
+        if (n_t - 1 - first) // (N * self.cycles) >= 1:
+            N = N * self.cycles
         m = (n_t - 1 - first) // N
         if m < 1:
             raise ParameterError(
@@ -901,6 +947,7 @@ class Simulation(Result):
             "accuracy": self.accuracy,
             "extrapolated": self.extrapolated,
             "reaction": dict(self.reaction),
+            "cycles": self.cycles,
             "transient": self.transient,
             "backlash": self.backlash,
             "contact_loss": {m: self.contact_loss(m) for m in self.contact},
@@ -1085,7 +1132,26 @@ def simulate(
         rtol = check_number(_where(train), "rtol", rtol, minimum=0.0)
         if rtol >= 1:
             raise ParameterError(f"{_where(train)}: rtol must be below 1, got {rtol!r}")
-    return _run(model, rpm, duration, transient, steps_per_period, allow_coarse, initial, rtol)
+    sim = _run(model, rpm, duration, transient, steps_per_period, allow_coarse, initial, rtol)
+    _warn_short(sim)
+    return sim
+
+
+def _warn_short(sim: Simulation) -> None:
+    """Warn where the spectra's window holds no whole hunting cycle: its lines then
+    smear the hunting lines (the spectra are over whole mesh periods only)."""
+    if sim.cycles == 1 or not len(sim.t):
+        return
+    first = min(int(math.ceil(sim.transient / sim.dt - 1e-9)), len(sim.t) - 1)
+    if (len(sim.t) - 1 - first) // (sim.steps_per_period * sim.cycles) < 1:
+        period = sim.cycles / sim.frequency_hz
+        warn(
+            f"simulate: train {sim.train!r}: the excitation repeats over the hunting cycle "
+            f"of {sim.cycles} mesh periods ({period:.4g} s), longer than the "
+            f"{sim.t[-1] - sim.transient:.4g} s after the transient: the spectra (over whole "
+            "mesh periods) do not resolve the hunting lines; simulate at least "
+            f"transient + {period:.4g} s"
+        )
 
 
 def _prepare(train, duration, transient, method, *, input, **kw):
@@ -1120,14 +1186,21 @@ def _run(
     hz, f_ref = model.frequencies(rpm)
     if model.G_spin is not None:  # the rotors' gyroscopic terms at this speed
         model.C = model.C_rest + (2 * math.pi * rpm / 60.0) * model.G_spin
-    N = model.steps(f_ref, steps_per_period, allow_coarse)
+    N = model.steps(f_ref, steps_per_period, allow_coarse, hz)
     n_steps = _check_steps(model, duration * f_ref * N)
     if steps_per_period is None and N > DEFAULT_STEPS and n_steps > MAX_AUTO_STEPS:
         # the step is set by the highest mode, not asked for: a very stiff element (a
         # bearing of 1e18) would make minutes of work out of a few periods, unasked
+        top = model.top_order(hz, f_ref)
+        what = (
+            f"the highest mode, {model.f_max:.4g} Hz, needs {N:,} steps per mesh period "
+            f"({MIN_STEPS_PER_MODE} per period of that mode)"
+            if N <= math.ceil(MIN_STEPS_PER_MODE * model.f_max / f_ref)
+            else f"the excitation's highest line, order {top:.4g}, needs {N:,} steps per "
+            f"mesh period ({MIN_STEPS_PER_ORDER} per period of that line)"
+        )
         raise ResourceError(
-            f"{_where(model.train)}: the highest mode, {model.f_max:.4g} Hz, needs "
-            f"{N:,} steps per mesh period ({MIN_STEPS_PER_MODE} per period of that mode): "
+            f"{_where(model.train)}: {what}: "
             f"{n_steps:,} steps for duration = {duration:g} s, more than the "
             f"{MAX_AUTO_STEPS:,} taken unasked; check the train's stiffest element, or "
             "give steps_per_period (--steps) and allow_coarse"
@@ -1187,7 +1260,21 @@ def _one(model: _Model, rpm, hz, f_ref, N, n_steps, transient, initial) -> Simul
         a=a,
         runs=(N,),
         reaction=dict(model.reaction),
+        cycles=_cycles(model, hz, f_ref),
     )
+
+
+def _cycles(model: _Model, hz, f_ref) -> int:
+    """The inputs' period in periods of ``f_ref``: the hunting cycle ``L`` of a mesh
+    at ``f_ref``, ``L b`` of one at ``a / b`` of it (1 without hunting lines)."""
+    out = model.cycles
+    if out > 1:
+        for j in model.hunting:
+            f = hz.get(model.components[j], 0.0)
+            if f > 0:
+                b = Fraction(f / f_ref).limit_denominator(64).denominator
+                out = math.lcm(out, model.cycles * b)
+    return out
 
 
 #: The most steps a simulation takes where the highest mode, not the caller, sets the
@@ -1344,8 +1431,11 @@ def _inputs(model: _Model, hz, f_ref, t, amplitudes=None):
     n_in = len(model.u_static)
     u = np.broadcast_to(model.u_static, (len(t), n_in)).copy()
     ud = np.zeros_like(u)
-    for h, U in model.amplitudes(f_ref) if amplitudes is None else amplitudes:
-        f = np.array([hz.get(c, 0.0) for c in model.components]) * h
+    amplitudes = model.amplitudes(f_ref) if amplitudes is None else amplitudes
+    if model.cycles > 1:  # hunting lines: the series over the hunting cycle at once
+        amplitudes = _hunting_inputs(model, hz, f_ref, t, amplitudes, u, ud)
+    for h, U in amplitudes:
+        f = np.array([hz.get(c, 0.0) for c in model.components]) * float(h)
         silent = f == 0
         if np.any(np.abs(U[silent]) > 0):
             j = int(np.flatnonzero(silent & (np.abs(U) > 0))[0])
@@ -1362,6 +1452,49 @@ def _inputs(model: _Model, hz, f_ref, t, amplitudes=None):
             u[:, cols] += np.real(U[cols] * ph)
             ud[:, cols] += np.real(2j * np.pi * f[cols] * U[cols] * ph)
     return u, ud
+
+
+def _hunting_inputs(model: _Model, hz, f_ref, t, amplitudes, u, ud) -> list:
+    """Add the hunting lines (Fraction harmonics) of the inputs to ``u, u'`` on the
+    run's grid ``t = k dt`` (``dt = 1 / (f_ref N)``) by one inverse FFT per input
+    frequency over the inputs' period (``M = L b N`` samples for a mesh at ``a / b``
+    of ``f_ref``): line ``h`` at mesh frequency ``f`` is ``exp(2 pi i m k / M)``, ``m =
+    h (a / b) L b`` whole, the same sum as term by term, at the cost of one FFT.
+
+    Returns the lines left to :func:`_inputs`' term-by-term sum (all of them off the
+    grid, or for a mesh whose frequency is no simple fraction of ``f_ref``)."""
+    if len(t) < 2 or t[0] != 0:
+        return amplitudes
+    dt = t[1] - t[0]
+    N = int(round(1.0 / (f_ref * dt)))
+    if abs(N * f_ref * dt - 1) > 1e-9 or not np.allclose(np.diff(t), dt, rtol=1e-9, atol=0):
+        return amplitudes
+    D = model.cycles
+    freqs = np.array([hz.get(c, 0.0) for c in model.components])
+    hunt = [(h, U) for h, U in amplitudes if isinstance(h, Fraction) and h.denominator > 1]
+    rest = [(h, U) for h, U in amplitudes if not (isinstance(h, Fraction) and h.denominator > 1)]
+    live = np.zeros(len(freqs), bool)
+    for _, U in hunt:
+        live |= U != 0
+    left = []
+    for fj in np.unique(freqs[live]).tolist():
+        ratio = Fraction(fj / f_ref).limit_denominator(64)
+        cols = np.flatnonzero(live & (freqs == fj))
+        if fj == 0 or abs(float(ratio) * f_ref - fj) > 1e-12 * fj:
+            left += [(h, np.where(freqs == fj, U, 0)) for h, U in hunt]
+            continue
+        a, b = ratio.numerator, ratio.denominator
+        M = D * b * N
+        S = np.zeros((M, len(cols)), complex)
+        Sd = np.zeros((M, len(cols)), complex)
+        for h, U in hunt:
+            m = int(h * D) * a % M
+            S[m] += U[cols]
+            Sd[m] += 2j * np.pi * float(h) * fj * U[cols]
+        k = np.arange(len(t)) % M
+        u[:, cols] += (np.fft.ifft(S, axis=0) * M).real[k]
+        ud[:, cols] += (np.fft.ifft(Sd, axis=0) * M).real[k]
+    return rest + left
 
 
 def _input_label(model, j) -> str:
@@ -1385,7 +1518,7 @@ def _steady(model: _Model, hz, f_ref) -> tuple[np.ndarray, np.ndarray]:
     n = model.n
     q, v = np.zeros(n), np.zeros(n)
     for h, U in model.amplitudes(f_ref):
-        f = np.array([hz.get(c, 0.0) for c in model.components]) * h
+        f = np.array([hz.get(c, 0.0) for c in model.components]) * float(h)
         for fj in np.unique(f[(f > 0) & (np.abs(U) > 0)]):
             cols = f == fj
             w = 2 * np.pi * fj
@@ -1473,7 +1606,7 @@ def _integrate(model: _Model, hz, t, u, ud, initial, offset=None):
     f_top = max(hz.values())
     amps = model.amplitudes(f_top)  # the inputs at a contact change inside a step
     freqs = np.array([hz.get(c, 0.0) for c in model.components])
-    at_change = [(freqs * hm, U) for hm, U in amps]
+    at_change = [(freqs * float(hm), U) for hm, U in amps]
 
     def inputs_at(tm):
         """``u, u'`` at one time (a located contact change), as :func:`_inputs` forms
