@@ -217,14 +217,34 @@ def _parse_damping(text: str):
         ) from None
 
 
-def _parse_orders(text: str):
-    """``1,2,3`` of ``--orders``."""
-    try:
-        return tuple(int(k) for k in text.split(","))
-    except ValueError:
-        raise GearTrainError(
-            f"--orders must be whole numbers separated by commas (e.g. 1,2,3), got {text!r}"
-        ) from None
+def _parse_orders(text: str, fractions: bool = False):
+    """``1,2,3`` of ``--orders``; with ``fractions`` also hunting orders ``q/L``
+    (``1/50,3/50,1,2``: Fractions, as the Python API takes them)."""
+    if not fractions:
+        try:
+            return tuple(int(k) for k in text.split(","))
+        except ValueError:
+            raise GearTrainError(
+                f"--orders must be whole numbers separated by commas (e.g. 1,2,3), got {text!r}"
+            ) from None
+    from fractions import Fraction
+
+    out = []
+    for part in text.split(","):
+        num, _, den = part.strip().partition("/")
+        try:  # digits only: "1e3", "0x10", "1.5" are no orders
+            if not num.isdigit() or (den and not den.isdigit()):
+                raise ValueError
+            k = Fraction(int(num), int(den) if den else 1)
+        except (ValueError, ZeroDivisionError):
+            raise GearTrainError(
+                f"--orders: part {part!r} of {text!r} is no mesh order: give whole numbers or "
+                "hunting orders q/L (positive whole q and L), e.g. 1/50,3/50,1,2"
+            ) from None
+        if k <= 0:
+            raise GearTrainError(f"--orders: part {part!r} of {text!r} must be > 0")
+        out.append(int(k) if k.denominator == 1 else k)
+    return tuple(out)
 
 
 def _parse_load(text: str):
@@ -276,7 +296,7 @@ def _cmd_runup(args) -> int:
 
     train = resolve_train(args.train)
     rpm = _parse_rpm(args.rpm)
-    orders = None if args.orders is None else _parse_orders(args.orders)
+    orders = None if args.orders is None else _parse_orders(args.orders, fractions=True)
     load = None if args.load is None else _parse_load(args.load)
     if args.torque is not None:
         if load is not None:
@@ -411,7 +431,7 @@ def _cmd_campbell(args) -> int:
 
     train = resolve_train(args.train)
     rpm = _parse_rpm(args.rpm)
-    orders = _parse_orders(args.orders)
+    orders = _parse_orders(args.orders, fractions=True)
     if args.top < 0:
         raise GearTrainError(f"--top must be >= 0 (0: every crossing), got {args.top}")
     _refuse_plot_target(args)
@@ -732,7 +752,8 @@ def build_parser() -> argparse.ArgumentParser:
     cb.add_argument(
         "--orders",
         default="1,2,3",
-        help="mesh orders k of the k x f_mesh lines, comma-separated (default %(default)s)",
+        help="mesh orders k of the k x f_mesh lines, comma-separated (default %(default)s); "
+        "a hunting order as q/L (1/50,3/50,1,2)",
     )
     cb.add_argument(
         "--no-parametric",
@@ -779,7 +800,7 @@ def build_parser() -> argparse.ArgumentParser:
         default=None,
         help="mesh orders k, each excited at k x f_mesh, comma-separated (default 1,2,3, "
         "or 1..N for the longest ste_orders series N); runouts and torque_orders are "
-        "excited at their shaft orders as well",
+        "excited at their shaft orders as well; a hunting order as q/L (1/50,3/50,1,2)",
     )
     ru.add_argument(
         "--damping",

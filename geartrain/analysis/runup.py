@@ -302,7 +302,8 @@ class RunupResult(Result):
                 {
                     "name": c.name,
                     "kind": c.kind,
-                    "order": c.order,
+                    # a hunting order as the orders name it ("1/50": JSON has no fractions)
+                    "order": str(c.order) if isinstance(c.order, Fraction) else c.order,
                     "meshes": list(c.meshes),
                     "frequency_hz": c.frequency_hz.tolist(),
                 }

@@ -1,0 +1,65 @@
+"""CLI ``--orders`` of runup and campbell take hunting orders ``q/L`` (issue 24, item 2
+of "hunting"), named in JSON as the Python API names them (``"1/25"``); a bad part
+exits 2 naming the part."""
+
+import json
+from fractions import Fraction
+
+import numpy as np
+import pytest
+from test_contact_hunting import TRAIN
+
+import geartrain as gt
+from geartrain.cli import main
+
+PITCH = ", ".join(["4e-6", "-4e-6"] + ["0.0"] * 23)
+
+
+@pytest.fixture(scope="module")
+def path(tmp_path_factory):
+    src = TRAIN.replace(
+        'flank = { tip_relief = "8 um", tip_relief_diameter = "77 mm" }',
+        f"flank = {{ pitch_deviations = [{PITCH}] }}",
+    ).replace(
+        'ste = { model = "contact", torque = "150 N m" }',
+        'ste = { model = "contact", torque = "150 N m", positions = 32, orders = 4 }',
+    )
+    p = tmp_path_factory.mktemp("hunt") / "hunt.toml"
+    p.write_text(src.replace('variation = { model = "contact" }\n', ""))
+    return p
+
+
+def test_runup_orders_take_fractions_as_the_python_api(path, capsys):
+    argv = ["runup", str(path), "--input", "motor", "--rpm", "600:2400:4", "--damping", "0.03"]
+    assert main([*argv, "--orders", "2/50,3/50,1,2", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    orders = (Fraction(1, 25), Fraction(3, 50), 1, 2)  # 2/50 is the order 1/25
+    r = gt.runup(gt.load(path), input="motor", rpm=np.linspace(600, 2400, 4), orders=orders,
+                 damping=0.03)  # fmt: skip
+    want = json.loads(json.dumps(r.to_dict()))  # the Python API's own JSON names
+    assert d["orders"] == want["orders"] == ["1/25", "3/50", 1, 2]
+    assert [c["order"] for c in d["components"]] == ["1/25", "3/50", 1, 2]
+    got = d["mesh_force"]["pinion-wheel"]
+    np.testing.assert_allclose(got["1/25"], want["mesh_force"]["pinion-wheel"]["1/25"], rtol=1e-12)
+    assert max(got["1/25"]) > 0
+
+
+def test_campbell_orders_take_fractions(path, capsys):
+    assert main(["campbell", str(path), "--input", "motor", "--orders", "1/25,1", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    line = next(ln for ln in d["lines"] if ln["name"] == "1/25x mesh pinion-wheel")
+    mesh = next(ln for ln in d["lines"] if ln["name"] == "1x mesh pinion-wheel")
+    assert line["order"] == pytest.approx(mesh["order"] / 25, rel=1e-12)
+
+
+@pytest.mark.parametrize("bad", ["1,x", "1/0", "0", "-1/2", "1.5", "1/50/2", "1,,2", "1e3"])
+@pytest.mark.parametrize("command", ["runup", "campbell"])
+def test_a_bad_part_exits_2_naming_it(path, capsys, command, bad):
+    argv = [command, str(path), "--input", "motor", "--orders", bad]
+    if command == "runup":
+        argv += ["--rpm", "600:2400:4"]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("geartrain: error: --orders: part ")
+    part = {"1,x": "'x'", "1,,2": "''"}.get(bad, repr(bad))
+    assert f"part {part}" in err and "Traceback" not in err
