@@ -238,11 +238,11 @@ def _parse_orders(text: str, fractions: bool = False):
             k = Fraction(int(num), int(den) if den else 1)
         except (ValueError, ZeroDivisionError):
             raise GearTrainError(
-                f"--orders: part {part!r} of {text!r} is no mesh order: give whole numbers or "
-                "hunting orders q/L (positive whole q and L), e.g. 1/50,3/50,1,2"
+                "--orders must be whole numbers or hunting orders q/L (whole q and L), "
+                f"separated by commas (e.g. 1/50,3/50,1,2): part {part!r} of {text!r} is neither"
             ) from None
         if k <= 0:
-            raise GearTrainError(f"--orders: part {part!r} of {text!r} must be > 0")
+            raise GearTrainError(f"--orders: part {part!r} of {text!r}: orders must be > 0")
         out.append(int(k) if k.denominator == 1 else k)
     return tuple(out)
 

@@ -60,6 +60,6 @@ def test_a_bad_part_exits_2_naming_it(path, capsys, command, bad):
         argv += ["--rpm", "600:2400:4"]
     assert main(argv) == 2
     err = capsys.readouterr().err
-    assert err.startswith("geartrain: error: --orders: part ")
+    assert err.startswith("geartrain: error: --orders")
     part = {"1,x": "'x'", "1,,2": "''"}.get(bad, repr(bad))
     assert f"part {part}" in err and "Traceback" not in err
