@@ -1143,7 +1143,10 @@ def periodic(
         several mesh orders (each mesh's inputs at ``order`` times its own frequency,
         planet phases at that order). A mesh with an STE series (``ste_orders``,
         typed or computed by ``ste = { model = "contact" }``) has its term ``h`` at
-        order ``h``; by default then every order of the longest series acts.
+        order ``h``; by default then every order of the longest series acts. A key
+        ``Fraction(q, L)`` is a hunting order (a contact STE with pitch deviations,
+        ``docs/contact.md``): its line ``(q / L) f_m`` is balanced with its class ``q
+        mod L``; by default every hunting line above rounding acts beside the orders.
     torque : mapping, optional
         ``{node: {shaft order: amplitude}}``: torque ripples at ``order`` times the
         input body's rotation frequency (any order > 0; complex amplitudes carry a

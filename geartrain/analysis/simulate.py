@@ -1036,7 +1036,10 @@ def simulate(
         harmonic of the highest mesh frequency. No harmonic torque. A mesh with an
         STE series (``ste_orders``, typed or from ``ste = { model = "contact" }``) has
         its term ``h`` at harmonic ``h``; by default then every order of the longest
-        series acts.
+        series acts, and with pitch deviations every hunting line ``q / L`` above
+        rounding too (the STE's full series over the hunting cycle; a ``harmonic =
+        Fraction(q, L)`` runs one). The spectra then span whole hunting cycles
+        (:attr:`Simulation.cycles`); a run too short for one warns.
     damping : float or damping model
         As for :func:`geartrain.frf`; a bare number is a modal ratio of the mean system.
         Default :data:`~geartrain.analysis.damping.SPEED_DAMPING` (0.02).
