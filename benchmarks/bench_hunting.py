@@ -150,7 +150,7 @@ def main():
     t_p = statistics.median(t for t, _ in runs)
     r = runs[-1][1]
     print(
-        f"periodic  default tol: {t_p:.2f} s, H = {r.harmonics}, truncation error "
+        f"23:61 periodic  default tol: {t_p:.2f} s, H = {r.harmonics}, truncation error "
         f"{r.truncation_error:.1e}, {len(r.frequency_hz)} lines"
     )
 
@@ -172,7 +172,7 @@ def main():
     agree = float(np.abs(u - w).max() / np.abs(u).max())
     mf, ms = statistics.median(fast), statistics.median(slow)
     print(
-        f"inputs    {len(t)} samples: FFT {mf:.3f} s, term by term {ms:.3f} s, ratio "
+        f"23:61 inputs    {len(t)} samples: FFT {mf:.3f} s, term by term {ms:.3f} s, ratio "
         f"{ms / mf:.1f}x; agreement {agree:.1e} of the largest input"
     )
 
@@ -181,7 +181,7 @@ def main():
     duration = 2 * model.cycles / f_ref
     t_s, s = cpu(lambda: gt.simulate(train, duration, input="motor", rpm=RPM, damping=0.03))
     print(
-        f"simulate  {duration:.3g} s (two hunting cycles): {t_s:.1f} s, runs {s.runs}, "
+        f"23:61 simulate  {duration:.3g} s (two hunting cycles): {t_s:.1f} s, runs {s.runs}, "
         f"accuracy {s.accuracy:.1e}, window {s.window.stop - s.window.start} samples"
     )
 

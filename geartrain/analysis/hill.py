@@ -30,7 +30,10 @@ ranks), not ``n (2 H + 1)``.
 **Inputs.** The load is ``F = G u + G_rate u'`` (:mod:`geartrain.numeric.channels`); the
 elastic load ``G_V`` of a varying element's inputs (its STE) scales with ``rho_e``, so
 an STE at mesh harmonic ``h`` loads every harmonic ``h + l p_e``. Friction (applied
-work) and the element's own damping load do not scale.
+work) and the element's own damping load do not scale. A hunting line (a contact STE
+with pitch deviations, ``Fraction(q, L)`` of the mesh frequency) is an input off the
+harmonics: its class ``q mod L`` is a group of its own, shifted by ``(q mod L) / L``
+(``docs/contact.md``, *Hunting orders in the dynamics*).
 
 **Outputs.** ``y = Cq q + Cv q' + D u + D_rate u'``; the elastic part ``Cq q + D u`` of a
 varying element's force rows (its mesh force ``rho k (delta - epsilon)``) is multiplied
