@@ -146,3 +146,14 @@ def test_time_domain_stages_refuse_an_unbalance_they_would_leave_out():
         gt.periodic(t, input="p", rpm=3000, excitation=exc)
     with pytest.raises(ParameterError, match=r"unbalance \(p\)"):
         gt.simulate(t, 0.01, input="p", rpm=3000, excitation=exc)
+
+
+def test_time_domain_stages_refuse_a_dof_force_they_would_leave_out():
+    # Excitation(force=) on a DOF was dropped unseen by both (the periodic state of Model C
+    # with 1e3 N m on driver.theta equalled the one without it, to the last bit)
+    t = gt.load("examples/model_c_teeth.toml")
+    exc = Excitation(force={"driver.theta": 1e3})
+    with pytest.raises(ParameterError, match=r"force on 'driver.theta'"):
+        gt.periodic(t, input="driver", rpm=1500, excitation=exc)
+    with pytest.raises(ParameterError, match=r"force on 'driver.theta'"):
+        gt.simulate(t, 0.01, input="driver", rpm=1500, excitation=exc)

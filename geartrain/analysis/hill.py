@@ -200,6 +200,11 @@ def _check_orders_of(excitation) -> dict[int, Excitation]:
                 "periodic: a torque in an Excitation has no frequency of its own here; give "
                 "torque ripples as torque={node: {shaft order: amplitude}}"
             )
+        if exc.force:  # (it would be left out unseen)
+            raise ParameterError(
+                f"periodic: the Excitation's force on {', '.join(map(repr, exc.force))} is "
+                "not modelled in the periodic state (gt.frf takes it)"
+            )
         if exc.unbalance is not None:  # (it would be left out unseen)
             raise ParameterError(
                 f"periodic: the Excitation's unbalance ({', '.join(exc.unbalance)}) acts at "

@@ -265,6 +265,12 @@ class _Model:
                 f"{_where(train)}: excitation.torque has no frequency in the time domain; "
                 "give a constant torque as load={body: torque}"
             )
+        if excitation.force:  # (it would be left out unseen)
+            raise ParameterError(
+                f"{_where(train)}: the Excitation's force on "
+                f"{', '.join(map(repr, excitation.force))} is not modelled in the time domain "
+                "(gt.frf takes it)"
+            )
         if excitation.unbalance is not None:  # (it would be left out unseen)
             raise ParameterError(
                 f"{_where(train)}: the Excitation's unbalance ({', '.join(excitation.unbalance)}) "
