@@ -119,6 +119,29 @@ def test_a_dask_cluster_gives_the_numbers_of_one_process_bit_for_bit():
         assert np.array_equal(getattr(one.reduced, a), getattr(ex.reduced, a)), a
 
 
+def test_a_local_cluster_leaves_port_8787_alone():
+    """local_cluster() starts no dashboard: its scheduler's HTTP routes take a port the
+    system picks, so a cluster already on 8787 (another user's) draws no "Port 8787 is
+    already in use" warning."""
+    import socket
+    import warnings
+
+    distributed = pytest.importorskip("distributed")
+    with socket.socket() as busy:
+        try:
+            busy.bind(("127.0.0.1", 8787))
+            busy.listen()
+        except OSError:
+            pass  # another program has it already: the case this test is about
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            with study_module.local_cluster(1) as cluster, distributed.Client(cluster) as client:
+                port = cluster.scheduler.http_server.port
+                assert client.submit(sum, [1, 2]).result() == 3
+    assert port not in (0, 8787)
+    assert not [w for w in caught if "8787" in str(w.message)], [str(w.message) for w in caught]
+
+
 @pytest.mark.parametrize(
     "stream, fragment",
     [
@@ -201,3 +224,38 @@ def test_on_a_process_pool_the_workers_normalise_a_stream_and_their_warnings_arr
                 GRID, reduce=PEAKS, executor=pool
             )
     assert two.names == one.names and np.array_equal(two.reduced, one.reduced)
+
+
+def test_a_raw_chunk_travels_as_one_pickle_with_its_first_and_last_names():
+    """A stream's chunk shipped to workers holds its pairs as one bytes object (dask
+    keeps recent messages whole: as bytes they are a sixth of the Python objects) and,
+    once pickled, only its first and last names (for messages); the pairs come back
+    equal."""
+    import pickle
+
+    pairs = list(cases(7))
+    raw = study_module._Raw(pairs)
+    assert raw.names == [n for n, _ in pairs] and len(raw) == 7
+    shipped = pickle.loads(pickle.dumps(raw))
+    assert shipped.names == ["v0", "v6"] and len(shipped) == 7
+    assert shipped.pairs == pairs
+    assert [type(v) for v in vars(shipped).values()] == [bytes, list, int]
+
+
+def test_a_uniform_chunk_is_read_as_a_table_with_the_case_by_case_numbers(monkeypatch):
+    """Cases of the same keys and plain numbers are read into one table: the same
+    columns, damping ratios and masks as the case-by-case path, and its messages."""
+    base = gt.models.model_c()
+    pairs = [(n, c | {"zeta": 0.01 + 1e-4 * i}) for i, (n, c) in enumerate(cases(9))]
+    fast = study_module._Cases(base, 0.01).block(pairs)
+    assert study_module._Cases(base, 0.01)._uniform(pairs) is not None  # the table's path
+    monkeypatch.setattr(study_module._Cases, "_uniform", lambda self, items: None)
+    slow = study_module._Cases(base, 0.01).block(pairs)
+    assert fast.names == slow.names and np.array_equal(fast.zeta, slow.zeta)
+    assert list(fast.cols) == list(slow.cols) and len(fast.cols) == 2
+    for k in slow.cols:
+        assert np.array_equal(fast.cols[k], slow.cols[k]) and fast.touched[k].all()
+    monkeypatch.undo()
+    bad = pairs[:4] + [(pairs[4][0], pairs[4][1] | {"zeta": -0.5})] + pairs[5:]
+    with pytest.raises(gt.ParameterError, match="study case 'v4'.*zeta"):
+        study_module._Cases(base, 0.01).block(bad)

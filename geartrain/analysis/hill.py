@@ -30,7 +30,10 @@ ranks), not ``n (2 H + 1)``.
 **Inputs.** The load is ``F = G u + G_rate u'`` (:mod:`geartrain.numeric.channels`); the
 elastic load ``G_V`` of a varying element's inputs (its STE) scales with ``rho_e``, so
 an STE at mesh harmonic ``h`` loads every harmonic ``h + l p_e``. Friction (applied
-work) and the element's own damping load do not scale.
+work) and the element's own damping load do not scale. A hunting line (a contact STE
+with pitch deviations, ``Fraction(q, L)`` of the mesh frequency) is an input off the
+harmonics: its class ``q mod L`` is a group of its own, shifted by ``(q mod L) / L``
+(``docs/contact.md``, *Hunting orders in the dynamics*).
 
 **Outputs.** ``y = Cq q + Cv q' + D u + D_rate u'``; the elastic part ``Cq q + D u`` of a
 varying element's force rows (its mesh force ``rho k (delta - epsilon)``) is multiplied
@@ -59,7 +62,7 @@ from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.floquet import warn_if_unstable
 from geartrain.analysis.harmonic import _requested_kinds, _select
 from geartrain.analysis.modes import RIGID_TOL, check_rigid_tol, eigensolution
-from geartrain.analysis.orders import input_series, refuse_hunting, series_orders
+from geartrain.analysis.orders import hunting_lines, hunting_series, input_series, series_orders
 from geartrain.analysis.response import Response
 from geartrain.analysis.results import Result, peaks, table
 from geartrain.components import input_role
@@ -180,8 +183,14 @@ def _check_orders_of(excitation) -> dict[int, Excitation]:
         )
     out = {}
     for h, exc in excitation.items():
-        if isinstance(h, bool) or not isinstance(h, numbers.Integral) or h < 1:
-            raise ParameterError(f"periodic: mesh orders are whole numbers >= 1, got {h!r}")
+        if isinstance(h, Fraction) and h.denominator == 1:
+            h = int(h)
+        hunting = isinstance(h, Fraction) and h > 0  # a hunting order q / L
+        if not hunting and (isinstance(h, bool) or not isinstance(h, numbers.Integral) or h < 1):
+            raise ParameterError(
+                "periodic: mesh orders are whole numbers >= 1 or hunting orders "
+                f"Fraction(q, L) > 0, got {h!r}"
+            )
         if not isinstance(exc, Excitation):
             raise ParameterError(
                 f"periodic: the excitation of mesh order {h} must be an Excitation, got {exc!r}"
@@ -191,7 +200,19 @@ def _check_orders_of(excitation) -> dict[int, Excitation]:
                 "periodic: a torque in an Excitation has no frequency of its own here; give "
                 "torque ripples as torque={node: {shaft order: amplitude}}"
             )
-        out[int(h)] = dataclasses.replace(exc, harmonic=int(h))
+        if exc.force:  # (it would be left out unseen)
+            raise ParameterError(
+                f"periodic: the Excitation's force on {', '.join(map(repr, exc.force))} is "
+                "not modelled in the periodic state (gt.frf takes it)"
+            )
+        if exc.unbalance is not None:  # (it would be left out unseen)
+            raise ParameterError(
+                f"periodic: the Excitation's unbalance ({', '.join(exc.unbalance)}) acts at "
+                "its body's own 1x, not at a mesh order: not modelled in the periodic state "
+                "(gt.runup or gt.frf take it)"
+            )
+        h = h if hunting else int(h)
+        out[h] = dataclasses.replace(exc, harmonic=h)
     return out
 
 
@@ -464,7 +485,9 @@ class HillSystem:
         # own term a_h exp(-i phi_h) is that input's amplitude at mesh harmonic h, as
         # gt.frf reads it (docs/contact.md, *The STE in the time domain*)
         self.series = input_series(train, P.channels.inputs)
-        refuse_hunting(train, P.channels.inputs, "periodic")
+        # and their hunting lines (pitch deviations): Fraction(q, L) orders, each a line
+        # (q / L) f_m, which the balance takes as a shifted group (input_lines)
+        self.hunting = hunting_series(train, P.channels.inputs)
         ch = P.channels
         sel = _select(ch.outputs, outputs)
         self.outputs = [ch.outputs[i] for i in sel]
@@ -559,11 +582,14 @@ class HillSystem:
         groups: dict[float, dict[int, np.ndarray]] = {}
         n_in = len(self.inputs)
         comps = [c for _, c, _ in self.inputs]
+        shifts: dict[Fraction, float] = {}  # a hunting line's shift (fundamentals) -> Hz
         for h, exc in orders.items():
             mult = {m: h * p[m] for m in p}
             fs = sorted({mult[m] for m in mult})
-            f_hz = np.array(fs, dtype=float) * f0 * rpm
-            u_all = exc.amplitudes(self.inputs, self.defaults, f_hz, self.phases, self.series)
+            f_hz = np.array([float(f) for f in fs]) * f0 * rpm
+            u_all = exc.amplitudes(
+                self.inputs, self.defaults, f_hz, self.phases, self.series, self.hunting
+            )
             for j in range(n_in):
                 col = u_all[:, j]
                 if not np.any(col):
@@ -575,7 +601,14 @@ class HillSystem:
                         "mesh frequency (give its gears `teeth`, or set it to 0)"
                     )
                 m = mult[comps[j]]
-                u = groups.setdefault(0.0, {}).setdefault(m, np.zeros(n_in, complex))
+                key, idx = 0.0, m
+                if isinstance(m, Fraction) and m.denominator != 1:
+                    # a hunting line (q / L) f_m = (shift + idx) f_0: the lines of one
+                    # class q mod L couple through a mesh-periodic stiffness only among
+                    # themselves, a balance of their own (docs/contact.md)
+                    idx = math.floor(m)
+                    key = shifts.setdefault(m - idx, float(m - idx) * f0 * rpm)
+                u = groups.setdefault(key, {}).setdefault(int(idx), np.zeros(n_in, complex))
                 u[j] += col[fs.index(m)]
         for node, lines in torque.items():
             j = self.inputs.index(
@@ -627,9 +660,14 @@ class HillSystem:
                 f"periodic: an input at harmonic {top} of the fundamental lies beyond the "
                 f"truncation H = {H}: give more harmonics"
             )
-        c = self._coefficients(p, 2 * H + top)
+        # the same for every group of one balance (many with hunting lines): once
+        key = (tuple(sorted(p.items())), 2 * H + top, N)
+        cache = getattr(self, "_conv", {})
+        if key not in cache:
+            c = self._coefficients(p, 2 * H + top)
+            self._conv = cache = {key: (c, _Toeplitz(c, N))}  # keep one balance's only
+        c, conv = cache[key]
         Lc = (c.shape[1] - 1) // 2
-        conv = _Toeplitz(c, N)
         F = np.zeros((N, n), dtype=complex)
         Uk = np.zeros((N, len(self.inputs)), dtype=complex)
         for m, u in U.items():
@@ -879,15 +917,18 @@ def _check_harmonics(harmonics, tol, orders):
         raise ParameterError(f"periodic: orders must be a whole number >= 1, got {orders!r}")
 
 
-def _waveform_change(fa, Ya, fb, Yb, f0_hz: float, outputs: list, varying=()) -> float:
+def _waveform_change(fa, Ya, fb, Yb, f0_hz: float, outputs: list, jumps=()) -> float:
     """The largest change of an output's waveform from lines ``(fa, Ya)`` to lines
     ``(fb, Yb)`` (a line missing from one is zero there), against the output's range:
     the RMS of the change over a period, the range the waveform's over one
     fundamental period (by FFT where every line is a multiple of the fundamental, else
     bounded by twice the sum of its amplitudes). Outputs at rounding level of
-    their kind and part are skipped as :func:`_change` does, and so are the forces of
-    the ``varying`` meshes: a piecewise-constant stiffness makes them jump, and their
-    lines fall as ``1 / k`` (the DTE that carries them converges)."""
+    their kind and part are skipped as :func:`_change` does, and so are the outputs
+    ``jumps`` (indices): the force rows of the varying meshes, which the balance
+    scales with ``rho(t)`` (:attr:`HillSystem.force_rows`: the mesh force, and a 3-D
+    helical mesh's axial force ``F tan beta_b``): a piecewise-constant stiffness makes
+    them jump, and their lines fall as ``1 / k`` (the DTE that carries them
+    converges)."""
     keys_b = {int(round(f / f0_hz * 1e6)): i for i, f in enumerate(fb)}
     D = Yb.copy()
     for i, f in enumerate(fa):
@@ -919,13 +960,20 @@ def _waveform_change(fa, Ya, fb, Yb, f0_hz: float, outputs: list, varying=()) ->
     for i, (kind, _, part) in enumerate(outputs):
         top[(kind, part)] = max(top.get((kind, part), 0.0), big[i])
     err = 0.0
-    for i, (kind, comp, part) in enumerate(outputs):
+    for i, (kind, _comp, part) in enumerate(outputs):
         if big[i] <= 1e-10 * top[(kind, part)] or big[i] == 0 or rng[i] == 0:
             continue
-        if kind == "mesh_force" and comp in varying:
+        if i in jumps:
             continue
         err = max(err, float(change[i] / rng[i]))
     return err
+
+
+def _jumps(system) -> set[int]:
+    """The outputs that jump with a piecewise-constant stiffness: every varying
+    element's force rows (those the balance multiplies by ``rho(t)``), whatever their
+    output kind (a 3-D mesh's ``axial_force`` as its ``mesh_force``)."""
+    return {int(i) for rows in system.force_rows for i in rows}
 
 
 def _every_line(system, input, rpm, f0, p, per_rpm, groups, top, harmonics, tol, start):
@@ -937,7 +985,7 @@ def _every_line(system, input, rpm, f0, p, per_rpm, groups, top, harmonics, tol,
         H = harmonics
         lo = system.lines(rpm, f0, p, groups, max(H // 2, 1), max(H // 2, 1))
         freq, Y = system.lines(rpm, f0, p, groups, H, H)
-        err = _waveform_change(*lo, freq, Y, f0_hz, system.outputs, system.varying)
+        err = _waveform_change(*lo, freq, Y, f0_hz, system.outputs, _jumps(system))
         used_tol = None
     else:
         H = max(4, 2 * (top + max(p.values())), int(start or 0))
@@ -948,7 +996,7 @@ def _every_line(system, input, rpm, f0, p, per_rpm, groups, top, harmonics, tol,
             H,
             "waveform",
             solve=lambda h: system.lines(rpm, f0, p, groups, h, h),
-            change=lambda lo, hi: _waveform_change(*lo, *hi, f0_hz, system.outputs, system.varying),
+            change=lambda lo, hi: _waveform_change(*lo, *hi, f0_hz, system.outputs, _jumps(system)),
         )
         used_tol = float(tol)
     return _result(system, input, rpm, f0, per_rpm, freq, Y, H, err, used_tol)
@@ -1025,15 +1073,22 @@ def steady_state(
     first truncation the doubling tries (a sweep passes one below its last speed's)."""
     rpm = _check_rpm(rpm)
     _check_harmonics(harmonics, tol, orders)
-    if excitation is None and system.series:  # every order of the meshes' STE series
-        excitation = {h: Excitation() for h in series_orders(system.series)}
+    if excitation is None and (system.series or system.hunting):
+        # every order of the meshes' STE series, and every hunting line beside them
+        own = series_orders(system.series) + hunting_lines(system.hunting)
+        excitation = {h: Excitation() for h in own}
     by_order = _check_orders_of(excitation)
     bodies = [c for k, c, inp in system.inputs if input_role(k, inp) == "torque"]
     torque = _check_torque(torque, bodies)
     excited = []  # the meshes whose inputs act (a function of frequency: every mesh)
     for exc in by_order.values():
         u = exc.amplitudes(
-            system.inputs, system.defaults, np.ones(1), system.phases, system.series
+            system.inputs,
+            system.defaults,
+            np.ones(1),
+            system.phases,
+            system.series,
+            system.hunting,
         )[0]
         live = np.ones(len(u), bool) if not exc.is_constant() else u != 0
         excited += [
@@ -1112,7 +1167,10 @@ def periodic(
         several mesh orders (each mesh's inputs at ``order`` times its own frequency,
         planet phases at that order). A mesh with an STE series (``ste_orders``,
         typed or computed by ``ste = { model = "contact" }``) has its term ``h`` at
-        order ``h``; by default then every order of the longest series acts.
+        order ``h``; by default then every order of the longest series acts. A key
+        ``Fraction(q, L)`` is a hunting order (a contact STE with pitch deviations,
+        ``docs/contact.md``): its line ``(q / L) f_m`` is balanced with its class ``q
+        mod L``; by default every hunting line above rounding acts beside the orders.
     torque : mapping, optional
         ``{node: {shaft order: amplitude}}``: torque ripples at ``order`` times the
         input body's rotation frequency (any order > 0; complex amplitudes carry a
@@ -1164,6 +1222,6 @@ def periodic(
         orders=orders,
     )
 
-    if system.G_spin is None:  # (the check has no gyroscopic terms)
-        warn_if_unstable(train, system.P, input, rpm, damping, "periodic")
+    # (the check has the spinning rotors' gyroscopic terms, as the solve)
+    warn_if_unstable(train, system.P, input, rpm, damping, "periodic")
     return result

@@ -11,12 +11,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from fractions import Fraction
 
 import numpy as np
 
 from geartrain.components import describe
 from geartrain.components import kind as kind_of
-from geartrain.errors import ParameterError
+from geartrain.errors import ParameterError, TopologyError
 from geartrain.numeric.assembly import element_groups
 from geartrain.quantities import values as quantities
 from geartrain.quantities.order_tables import complex_terms
@@ -133,37 +134,34 @@ def hunting_term(cycles: int, series: np.ndarray, h) -> complex:
     return term(series, int(round(q)))
 
 
-def refuse_hunting(train, inputs, analysis: str) -> None:
-    """Refuse a train whose meshes have hunting orders in an analysis on one mesh
-    period (the periodic state, the simulation): its base period would be the
-    hunting cycle.
+#: A hunting line below this fraction of its series' largest is not driven by default
+#: (the FFT's rounding of the contact STE, some 1e-16 of it, is not a line).
+HUNTING_NOISE = 1e-12
+
+
+def hunting_lines(hunting: Mapping[int, tuple[int, np.ndarray]]) -> tuple:
+    """The hunting orders a train's own hunting series excite beside its mesh orders:
+    ``Fraction(q, L)`` for every nonzero term ``q`` that is no multiple of ``L`` (those
+    are the mesh orders, :func:`series_orders`), ascending. The time-domain analyses
+    drive these by default with the mesh orders.
 
     Parameters
     ----------
-    train : GearTrain
-    inputs : list of (kind, component, input)
-    analysis : str
-        Its name, for the message.
+    hunting : mapping
+        ``{column: (L, terms)}`` (:func:`hunting_series`).
 
     Returns
     -------
-    None
-
-    Raises
-    ------
-    ParameterError
-        Naming the meshes and their hunting cycles.
+    tuple of Fraction
     """
-    found = hunting_series(train, inputs)
-    if found:
-        names = {inputs[j][1]: L for j, (L, _) in found.items()}
-        listed = ", ".join(f"{m!r} (hunting cycle {L} mesh cycles)" for m, L in names.items())
-        raise ParameterError(
-            f"{analysis}: the contact STE of mesh {listed} has hunting orders (its gears' "
-            "pitch deviations), which need the hunting cycle as the base period; not "
-            "carried yet: give those gears no pitch deviations, or ste orders = 0, "
-            "or use gt.frf / gt.runup with the hunting orders (docs/contact.md)"
-        )
+    out = set()
+    for cycles, terms in hunting.values():
+        a = np.abs(np.asarray(terms))
+        # a line at rounding level of the series' largest is the contact solve's noise
+        # (a pinion's pitch deviations alone give lines at multiples of 1 / z_1 only)
+        q = np.flatnonzero(a > HUNTING_NOISE * a.max(initial=0.0)) + 1
+        out.update(Fraction(int(k), int(cycles)) for k in q if k % cycles)
+    return tuple(sorted(out))
 
 
 def runout_ste(train, body: str, table: Mapping, sense: int, groups=None) -> dict:
@@ -268,6 +266,70 @@ def unbalance_force(train, body: str, sense: int, who: str = "runup") -> dict:
         )
     fx = me * np.exp(1j * sense * math.radians(float(d.get("unbalance_phase", 0.0))))
     return {f"{body}.x": complex(fx), f"{body}.y": complex(-1j * sense * fx)}
+
+
+def spun_force(c: complex):
+    """``f -> c (2 pi f)^2``: an unbalance's force at its own shaft frequency ``f`` (Hz),
+    ``c`` a term of :func:`unbalance_force`.
+
+    Parameters
+    ----------
+    c : complex
+        The force per unit squared spin (mass times length).
+
+    Returns
+    -------
+    callable
+        ``f_hz -> ndarray`` of complex forces.
+    """
+    return lambda f_hz: c * (2 * np.pi * np.asarray(f_hz, dtype=float)) ** 2
+
+
+def unbalance_excitation_forces(train, excitation, who: str = "frf") -> dict:
+    """The DOF forces of an :class:`~geartrain.analysis.excitation.Excitation`'s
+    ``unbalance`` (its bodies' 1x forces at the frequency axis, :func:`spun_force`)
+    added to its own ``force``.
+
+    Parameters
+    ----------
+    train : GearTrain or prepared system
+    excitation : Excitation
+    who : str
+        The analysis, for the messages.
+
+    Returns
+    -------
+    dict
+        ``{dof: amplitude}``: ``excitation.force`` and the unbalance forces.
+
+    Raises
+    ------
+    TopologyError
+        A body the train does not have.
+    ParameterError
+        A body without an ``unbalance`` (or 0), or whose ``x``, ``y`` are held; a force
+        given on the same DOF.
+    """
+    out = dict(excitation.force)
+    for b in excitation.unbalance or ():
+        if b not in train.bodies:
+            raise TopologyError(
+                f"{who}: excitation: unbalance of unknown body {b!r} (bodies: "
+                f"{list(train.bodies)})"
+            )
+        if not float(train.body(b).get("unbalance", 0.0) or 0.0) > 0:
+            raise ParameterError(
+                f"{who}: excitation: unbalance of {describe(train.body(b)['kind'], b)}, "
+                "which has none (its field unbalance is 0: give it, e.g. '5 g mm')"
+            )
+        for dof, c in unbalance_force(train, b, excitation.unbalance_sense, who=who).items():
+            if dof in out:
+                raise ParameterError(
+                    f"{who}: excitation: a force on {dof!r} beside the unbalance of {b!r} "
+                    "(give one of them)"
+                )
+            out[dof] = spun_force(c)
+    return out
 
 
 def series_orders(series: Mapping[int, np.ndarray]) -> tuple[int, ...]:

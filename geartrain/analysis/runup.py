@@ -47,8 +47,17 @@ sign of its speed). Its component is named ``"1x unbalance <body>"``, and it joi
 the other shaft-order sources at its frequency like any of them. A train with shaft
 orders only (an unbalanced rotor without teeth) has no mesh orders (``orders`` empty
 by default). Refused: an unbalance on a body that does not turn, on one whose ``x``,
-``y`` are held, and on a member of a planetary set whose carrier turns (its turning
-frame is not modelled for it yet).
+``y`` are held, and on a body that turns with the frame of its planetary set (a
+turning carrier itself: the force stands still in that frame).
+
+**Unbalance in a turning carrier's frame.** A member of a planetary set whose carrier
+turns at ``Omega_c`` has its ``x``, ``y`` along the carrier's axes, which have turned by
+``Omega_c t``. The force ``m e Omega_b^2 (cos(phi + Omega_b t), sin(phi + Omega_b t))``
+(``Omega_b`` the body's absolute speed) has, along those axes, the components ``m e
+Omega_b^2 (cos(phi + (Omega_b - Omega_c) t), sin(...))``: seen from the carrier it
+turns at the relative speed ``Omega_b - Omega_c`` (its sense that of the difference)
+with the size of the absolute spin. Its frequency is ``|n_b - n_c| / 60``, as the mesh
+orders of the set are, and its forces are the carrier frame's (docs/three_d.md).
 
 **3-D trains.** Every speed's response carries the spinning rotors' gyroscopic terms
 ``Omega G`` (:mod:`geartrain.numeric.spin`, the same terms as the modes at speed and
@@ -101,7 +110,7 @@ from geartrain.analysis.campbell import (
 from geartrain.analysis.damping import SPEED_DAMPING
 from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.harmonic import HarmonicAnalysis
-from geartrain.analysis.orders import hunting_term, runout_ste, unbalance_force
+from geartrain.analysis.orders import hunting_term, runout_ste, spun_force, unbalance_force
 from geartrain.analysis.periodic_runup import periodic_components
 from geartrain.analysis.results import Result
 from geartrain.analysis.simulate import static_mesh_forces
@@ -146,6 +155,10 @@ class RunupComponent:
     #: global ``x``, ``y`` at each speed (0 where nothing is excited), for the noise
     #: analysis (:mod:`geartrain.analysis.noise`), which adds paths coherently
     bearing_phasors: dict[str, np.ndarray] = field(default_factory=dict)
+    #: A 3-D train's: ``{bearing: {"z": array, "mx": array, "my": array}}``, complex
+    #: (n_speeds,): the axial force and the moments about x and y (peak), beside
+    #: ``bearing_phasors``, for the noise analysis's out-of-plane paths (empty planar)
+    bearing_phasors_3d: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
 
     @property
     def key(self):
@@ -302,7 +315,8 @@ class RunupResult(Result):
                 {
                     "name": c.name,
                     "kind": c.kind,
-                    "order": c.order,
+                    # a hunting order as the orders name it ("1/50": JSON has no fractions)
+                    "order": str(c.order) if isinstance(c.order, Fraction) else c.order,
                     "meshes": list(c.meshes),
                     "frequency_hz": c.frequency_hz.tolist(),
                 }
@@ -380,6 +394,10 @@ class RunupResult(Result):
                     bearing_force=forces(c.bearing_force),
                     bearing_parts=table(c.bearing_parts),
                     bearing_phasors=forces(c.bearing_phasors),
+                    bearing_phasors_3d={
+                        b: {p: v * (f if p == "z" else ft) for p, v in per.items()}
+                        for b, per in c.bearing_phasors_3d.items()
+                    },
                 )
                 for c in self.components
             ],
@@ -513,10 +531,15 @@ def shaft_sources(train: GearTrain, unit, meshes: list[str], sense: int = 1) -> 
                 if c != 0:
                     found.append((k * r / 60.0, f"{k}x torque {b}", k, {}, {b: complex(c)}, {}))
         if d.get("unbalance", 0.0) > 0:
-            ratio = _unbalanced_spin(train, unit, b)
-            spin = sense * (1 if ratio > 0 else -1)
+            ratio, frame = _unbalanced_spin(train, unit, b)
+            # in a turning carrier's frame the force turns at the body's speed relative
+            # to the carrier, its size that of the body's own spin (module docstring)
+            rel = ratio - frame
+            spin = sense * (1 if rel > 0 else -1)
             force = unbalance_force(train, b, spin)
-            found.append((abs(ratio) / 60.0, f"1x unbalance {b}", 1, {}, {}, force))
+            if frame:
+                force = {dof: c * (ratio / rel) ** 2 for dof, c in force.items()}
+            found.append((abs(rel) / 60.0, f"1x unbalance {b}", 1, {}, {}, force))
     joined: list[list] = []
     for slope, name, order, ste, torque, force in found:
         for j in joined:
@@ -546,15 +569,16 @@ def shaft_sources(train: GearTrain, unit, meshes: list[str], sense: int = 1) -> 
     return out
 
 
-def _spun(c: complex):
-    """``f -> c (2 pi f)^2``: an unbalance's force at its own shaft frequency ``f``."""
-    return lambda f_hz: c * (2 * np.pi * np.asarray(f_hz, dtype=float)) ** 2
+#: ``f -> c (2 pi f)^2`` (gt.frf's unbalance excitation uses the same)
+_spun = spun_force
 
 
-def _unbalanced_spin(train, unit, body: str) -> float:
-    """The speed per input rpm of a body with an unbalance (signed), or an error naming
-    the body and the field: a body that does not turn has no unbalance force, and one in
-    a turning carrier's frame (whose x, y turn with the carrier) is not modelled."""
+def _unbalanced_spin(train, unit, body: str) -> tuple[float, float]:
+    """``(speed, frame speed)`` per input rpm of a body with an unbalance (signed): its
+    own, and that of the carrier whose turning frame its ``x``, ``y`` are measured in (0
+    outside a turning set); or an error naming the body and the field: a body that
+    does not turn has no unbalance force, and a turning carrier's own unbalance is a
+    steady force in its own frame (no vibration there to sweep)."""
     ratio = float(unit.ratios.get(body, 0.0))
     where = f"runup: {describe(train.body(body)['kind'], body)}: unbalance"
     if abs(ratio) <= SAME_SPEED:
@@ -563,13 +587,19 @@ def _unbalanced_spin(train, unit, body: str) -> float:
             f"(its speed is 0 for input {unit.input!r}): no unbalance force; remove it"
         )
     for s in find_sets(train):
-        if body in s.bodies and abs(float(unit.ratios.get(s.carrier, 0.0))) > SAME_SPEED:
-            raise ParameterError(
-                f"{where}: body {body!r} is a member of the planetary set "
-                f"of carrier {s.carrier!r}, which turns: an unbalance in the carrier's "
-                "turning frame is not modelled yet"
-            )
-    return ratio
+        frame = float(unit.ratios.get(s.carrier, 0.0))
+        if body in s.bodies and abs(frame) > SAME_SPEED:
+            if abs(ratio - frame) <= SAME_SPEED * abs(ratio):
+                # its set is analysed in the frame turning with it: there the force
+                # stands still (a static load turning with the carrier), not a 1x order
+                raise ParameterError(
+                    f"{where}: {body!r} turns with the frame of its planetary set (carrier "
+                    f"{s.carrier!r}), in which the set is analysed: there its unbalance is "
+                    "a steady force, not a vibration the run-up sweeps; remove it (the "
+                    "modes at speed and the static load are the carrier frame's)"
+                )
+            return ratio, frame
+    return ratio, 0.0
 
 
 def runup(
@@ -672,9 +702,10 @@ def runup(
             f"runup: train {train.name!r} has no mesh with teeth and no shaft-order source "
             "(runout, torque_orders, unbalance): nothing to excite (give the gears teeth = N)"
         )
-    analysis = HarmonicAnalysis(
-        train, damping=damping, outputs=["mesh_force", "bearing_force"], input=input
-    )
+    # a 3-D train's bearing moments too: the noise paths from them (bearing_phasors_3d)
+    wanted = ["mesh_force", "bearing_force"]
+    wanted += ["bearing_moment"] if dimension_of(train) == "3d" else []
+    analysis = HarmonicAnalysis(train, damping=damping, outputs=wanted, input=input)
     inputs = analysis.channels.inputs
     meshes = [name for k, name, inp in inputs if input_role(k, inp) == "ste"]
     series = {inputs[j][1]: c for j, c in analysis.series.items()
@@ -765,6 +796,7 @@ def runup(
             bf = {b: np.zeros(n) for b in bearings}
             bp = {b: {} for b in bearings}
             ph = {b: np.zeros((n, 2), dtype=complex) for b in bearings}
+            ph3 = _phasors_3d(analysis, bearings, n)
             # nothing to solve: no STE on the group's meshes at this order
             silent = all(_zero(own[m], flat[m], series.get(m), k, hunting.get(m)) for m in ms)
             if np.any(on) and not silent:
@@ -775,7 +807,7 @@ def runup(
                     float(count) * len(analysis.system.dofs) ** 2,
                 )
                 r = analysis.response(f[on], exc, rpm=spun[on])  # at its own speed
-                _collect(r, on, mesh_names, bearings, mf, bf, bp, ph)
+                _collect(r, on, mesh_names, bearings, mf, bf, bp, ph, ph3)
             components.append(
                 RunupComponent(
                     f"{k}x {mesh_name(ms)}",
@@ -786,6 +818,7 @@ def runup(
                     bf,
                     bearing_parts=bp,
                     bearing_phasors=ph,
+                    bearing_phasors_3d=ph3,
                 )
             )
     for name, order, slope, exc, loaded in shaft_sources(train, unit, meshes, sense):
@@ -795,13 +828,15 @@ def runup(
         bf = {b: np.zeros(n) for b in bearings}
         bp = {b: {} for b in bearings}
         ph = {b: np.zeros((n, 2), dtype=complex) for b in bearings}
+        ph3 = _phasors_3d(analysis, bearings, n)
         if np.any(on):
             r = analysis.response(f[on], exc, rpm=spun[on])
-            _collect(r, on, mesh_names, bearings, mf, bf, bp, ph)
+            _collect(r, on, mesh_names, bearings, mf, bf, bp, ph, ph3)
         components.append(
             RunupComponent(
-                name, order, loaded, f, mf, bf, kind="shaft", bearing_parts=bp, bearing_phasors=ph
-            )
+                name, order, loaded, f, mf, bf, kind="shaft", bearing_parts=bp, bearing_phasors=ph,
+                bearing_phasors_3d=ph3,
+            )  # fmt: skip
         )
 
     def superpose(attr, names):
@@ -857,9 +892,26 @@ def runup(
     )
 
 
-def _collect(r, on, mesh_names, bearings, mf, bf, bp, ph) -> None:
+#: A 3-D bearing's out-of-plane loads: ``(name in bearing_phasors_3d, output kind, part)``.
+_OUT_OF_PLANE = (("z", "bearing_force", "z"), ("mx", "bearing_moment", "x"),
+                 ("my", "bearing_moment", "y"))  # fmt: skip
+
+
+def _phasors_3d(analysis, bearings, n) -> dict:
+    """Zero out-of-plane phasors ``{bearing: {"z", "mx", "my": (n,)}}`` of the bearings
+    whose outputs carry them (none on a planar train)."""
+    have = set(analysis.outputs)
+    return {
+        b: {q: np.zeros(n, dtype=complex) for q, k, p in _OUT_OF_PLANE if (k, b, p) in have}
+        for b in bearings
+        if any((k, b, p) in have for _, k, p in _OUT_OF_PLANE)
+    }
+
+
+def _collect(r, on, mesh_names, bearings, mf, bf, bp, ph, ph3=None) -> None:
     """One excitation's response ``r`` at the speeds ``on`` into the component's
-    arrays: mesh force moduli, bearing force magnitudes, parts and phasors."""
+    arrays: mesh force moduli, bearing force magnitudes, parts and phasors (and a 3-D
+    train's out-of-plane phasors ``ph3``)."""
     for m in mesh_names:
         mf[m][on] = np.abs(r.mesh_force(m))
     column = {o: i for i, o in enumerate(r.outputs)}
@@ -872,6 +924,9 @@ def _collect(r, on, mesh_names, bearings, mf, bf, bp, ph) -> None:
             bp[b].setdefault("z", np.zeros(len(on)))[on] = np.abs(r.values[:, axial])
         ph[b][on, 0] = r.bearing_force(b, "x")
         ph[b][on, 1] = r.bearing_force(b, "y")
+        for q, k, p in _OUT_OF_PLANE:
+            if ph3 is not None and q in ph3.get(b, {}):
+                ph3[b][q][on] = r.values[:, column[(k, b, p)]]
 
 
 def _power_sum(amplitudes: list) -> np.ndarray:

@@ -363,16 +363,31 @@ class _Block:
         )
 
 
-@dataclass
 class _Raw:
     """A stream's chunk as read, for a worker to normalise (:class:`_Cases`) and check:
-    so that the client of a cluster only reads the stream and ships it."""
+    so that the client of a cluster only reads the stream and ships it.
 
-    names: list[str]
-    pairs: list
+    Its pairs are pickled once, here, into one bytes object, and only that and the first
+    and last names travel: dask keeps its recent messages (up to
+    ``distributed.admin.low-level-log-length`` of them, each holding a task's arguments)
+    in the client, the scheduler and the workers, which as Python objects made a chunk of
+    1,024 cases of Model C 0.67 MB wherever it was kept, and as bytes 0.1 MB. ``names``
+    is every name here (the study may keep them), the first and last after a pickle."""
+
+    def __init__(self, pairs: list):
+        self.data = pickle.dumps(pairs, protocol=pickle.HIGHEST_PROTOCOL)
+        self.names = [str(n) for n, _ in pairs]
+        self.n = len(pairs)
 
     def __len__(self) -> int:
-        return len(self.names)
+        return self.n
+
+    @property
+    def pairs(self) -> list:
+        return pickle.loads(self.data)
+
+    def __getstate__(self) -> dict:
+        return {"data": self.data, "names": self.names[:1] + self.names[-1:], "n": self.n}
 
 
 #: The plain numbers a study applies as arrays: anything else (a unit, a string, a
@@ -413,6 +428,9 @@ class _Cases:
         return out
 
     def block(self, items: list) -> _Block:
+        uniform = self._uniform(items)
+        if uniform is not None:
+            return uniform
         n = len(items)
         names = [str(name) for name, _ in items]
         zeta = np.full(n, float(self.damping))
@@ -472,6 +490,51 @@ class _Cases:
         if bad:
             self._reference(items[: min(bad) + 1])
         return _Block(names, zeta, cols, touched)
+
+    def _uniform(self, items: list) -> _Block | None:
+        """:meth:`block` for the usual chunk, every case a dict of the same keys, each a
+        field applied as an array (or ``"zeta"``), every value a plain number: its
+        values read a case at a time into one table, then checked column by column (a
+        tenth of the work of the case-by-case path, whose numbers it gives); None for any
+        other chunk."""
+        if not items or type(items[0][1]) is not dict:
+            return None
+        keys = tuple(items[0][1])
+        slots = [None if k == "zeta" else self._slot(k) for k in keys]
+        fields = [x for x in slots if x is not None]
+        if len(fields) + keys.count("zeta") != len(keys) or keys.count("zeta") > 1:
+            return None
+        if len({slot for slot, _ in fields}) < len(fields):  # two keys, one field
+            return None
+        rows = []
+        for _, changes in items:
+            if type(changes) is not dict or tuple(changes) != keys:
+                return None
+            rows.append(tuple(changes.values()))
+        if not set(map(type, itertools.chain.from_iterable(rows))) <= set(_PLAIN):
+            return None
+        n = len(items)
+        try:
+            table = np.array(rows, dtype=float).reshape(n, len(keys))
+        except (OverflowError, ValueError):  # an integer beyond a double: named the slow way
+            return None
+        zeta = np.full(n, float(self.damping))
+        cols, touched, plain, rules = {}, {}, {}, {}
+        for j, x in enumerate(slots):
+            if x is None:
+                zeta = np.ascontiguousarray(table[:, j])
+                bad = ~(zeta >= 0.0) | ~np.isfinite(zeta)
+                if bad.any():
+                    self._reference(items[: int(np.argmax(bad)) + 1])
+                continue
+            slot, f = x
+            cols[slot] = np.ascontiguousarray(table[:, j])
+            touched[slot] = plain[slot] = np.ones(n, bool)
+            rules[slot] = f
+        bad = [int(np.argmax(m)) for m in self._bad(cols, plain, rules) if m.any()]
+        if bad:
+            self._reference(items[: min(bad) + 1])
+        return _Block([str(name) for name, _ in items], zeta, cols, touched)
 
     @staticmethod
     def _bad(cols, plain, rules):
@@ -642,6 +705,12 @@ DASK_CONFIG = {
     "distributed.admin.system-monitor.interval": "5s",
     "distributed.admin.tick.interval": "200ms",
     "distributed.worker.memory.monitor-interval": "1s",
+    # every comm keeps its last messages, the scheduler its last transitions and events
+    # and a worker its last stimuli, this many of each (default 1,000), for debugging:
+    # each a task with its arguments, a chunk of cases, so that a stream's memory grew
+    # with its count up to 1,000 chunks (python benchmarks/bench_study.py --stream). The
+    # client's own comm takes the setting when the Client is made in it.
+    "distributed.admin.low-level-log-length": 50,
 }
 
 
@@ -672,8 +741,16 @@ def local_cluster(workers: int = 2, **kwargs):
             "a dask cluster needs dask.distributed: pip install 'geartrain[parallel]'"
         ) from None
     opts = dict(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+    opts |= kwargs
+    if opts["dashboard_address"] is None:
+        # no dashboard, but dask's scheduler still serves its HTTP routes (health,
+        # metrics) on dashboard_address, or on port 8787 when that is None: with another
+        # cluster on this machine it then warns "Port 8787 is already in use". A port the
+        # system picks, on this machine only, is what "no dashboard" means here.
+        http = {"dashboard": False, "dashboard_address": "127.0.0.1:0"}
+        opts["scheduler_kwargs"] = http | (opts.get("scheduler_kwargs") or {})
     with dask.config.set(DASK_CONFIG):
-        return LocalCluster(**(opts | kwargs))
+        return LocalCluster(**opts)
 
 
 def _run_chunk(payload) -> tuple:
@@ -1036,7 +1113,7 @@ class Study:
         workers to normalise and check."""
         seen: set = set()
         for piece in _chunks(stream, chunk):
-            b = _Raw([str(n) for n, _ in piece], piece) if raw else self._normaliser.block(piece)
+            b = _Raw(piece) if raw else self._normaliser.block(piece)
             if keep_names:
                 for n in b.names:
                     if n in seen:
