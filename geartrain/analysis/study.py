@@ -500,7 +500,10 @@ class _Cases:
         if not items or type(items[0][1]) is not dict:
             return None
         keys = tuple(items[0][1])
-        slots = [None if k == "zeta" else self._slot(k) for k in keys]
+        try:
+            slots = [None if k == "zeta" else self._slot(k) for k in keys]
+        except (ParameterError, TopologyError):  # refused by the path that names the case
+            return None
         fields = [x for x in slots if x is not None]
         if len(fields) + keys.count("zeta") != len(keys) or keys.count("zeta") > 1:
             return None
