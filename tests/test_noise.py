@@ -256,6 +256,44 @@ def test_uff58_needs_pyuff_or_skips(tmp_path):
     assert np.allclose(H[0, 0, 1], 5e-4, rtol=1e-5)
 
 
+def test_uff58_negative_directions_negate_the_data(tmp_path, monkeypatch):
+    """A UFF direction -1..-5 is the axis pointing the other way: the record is the
+    positive component's function times -1 per negated end (the sign convention of
+    UFF 58), so x-read through -x must give back the same numbers. pyuff stands in as
+    a module returning hand-written records, so this runs without the extra."""
+    import sys
+    import types
+
+    from geartrain.quantities.transfer_files import _uff_direction, read_uff58
+
+    f = np.linspace(10.0, 1000.0, 5)
+    h = (1e-3 + 2e-4j) * np.exp(-1j * f / 300)
+
+    def rec(ref, rsp, data):
+        return {"type": 58, "x": f, "data": data, "ref_ent_name": "p1", "ref_node": 1,
+                "ref_dir": ref, "rsp_ent_name": "q", "rsp_node": 2, "rsp_dir": rsp}  # fmt: skip
+
+    records = [rec(-1, 2, -h), rec(2, -5, -2 * h), rec(-3, -4, 3 * h), rec(1, 1, h)]
+
+    class UFF:
+        def __init__(self, name):
+            pass
+
+        def read_sets(self):
+            return records
+
+    monkeypatch.setitem(sys.modules, "pyuff", types.SimpleNamespace(UFF=UFF))
+    t = read_uff58(tmp_path / "tf.unv")
+    assert np.allclose(t.paths[("p1:x", "q:y")], h)
+    assert np.allclose(t.paths[("p1:y", "q:my")], 2 * h)
+    assert np.allclose(t.paths[("p1:z", "q:mx")], 3 * h)  # two negated ends cancel
+    assert np.allclose(t.paths[("p1:x", "q:x")], h)
+    assert [_uff_direction(c) for c in (-1, -2, -3, -4, -5)] == [
+        ("x", -1), ("y", -1), ("z", -1), ("mx", -1), ("my", -1)]  # fmt: skip
+    assert [_uff_direction(c)[1] for c in (1, 2, 3, 4, 5)] == [1] * 5
+    assert _uff_direction(0) == ("0", 1) and _uff_direction(7) == ("7", 1)
+
+
 def test_cli_noise_json_keys_and_errors(train, tmp_path, capsys):
     from geartrain.cli import main
 

@@ -585,14 +585,43 @@ def _entity(record: dict, end: str) -> str:
     return name if name and name.upper() != "NONE" else str(record[f"{end}_node"])
 
 
+# UFF direction codes 1-5: X, Y, Z, RX, RY (a 3-D train's z and moments mx, my)
+_UFF_DIRECTIONS = {1: "x", 2: "y", 3: "z", 4: "mx", 5: "my"}
+
+
+def _uff_direction(code) -> tuple[str, int]:
+    """The component and sign of a UFF direction code.
+
+    Parameters
+    ----------
+    code : int
+        The record's ``ref_dir`` or ``rsp_dir``: 1-5 for X, Y, Z, RX, RY, -1..-5 for the
+        same axes negative, 0 for a scalar (a pressure).
+
+    Returns
+    -------
+    component : str
+        ``x``, ``y``, ``z``, ``mx`` or ``my``; an unknown code (0 included) as its
+        number, so a file naming it is reported rather than raising a KeyError.
+    sign : int
+        -1 for a negative code (the data along it are the component's negated), else 1.
+    """
+    code = int(code)
+    name = _UFF_DIRECTIONS.get(abs(code))
+    if name is None:
+        return str(code), 1
+    return name, -1 if code < 0 else 1
+
+
 def read_uff58(path, what: str = "transfer file") -> Table:
     """Read the function records (dataset 58) of a universal file through ``pyuff``
     (the optional ``uff`` extra) as a :class:`Table`: a record's reference (the force)
     is the source, its response the target, each named by its entity name
     (``ref_ent_name``, ``rsp_ent_name``: the bearing, point or receiver) or, without
     one, its node number; directions 1 and 2 are ``x`` and ``y`` (3, 4, 5: ``z``,
-    ``mx``, ``my``, a 3-D train's axial force and moments), and a response of
-    direction 0 (a scalar: a pressure) is the receiver itself.
+    ``mx``, ``my``, a 3-D train's axial force and moments; -1 to -5 the same
+    components with the data negated), and a response of direction 0 (a scalar: a
+    pressure) is the receiver itself.
 
     Parameters
     ----------
@@ -625,16 +654,17 @@ def read_uff58(path, what: str = "transfer file") -> Table:
         raise TransferFileError(f"{path}: no dataset 58 (function) records")
     f = np.asarray(records[0]["x"], dtype=float)
     paths, columns = {}, {}
-    # UFF direction codes 1-5: X, Y, Z, RX, RY (a 3-D train's z and moments mx, my)
-    names = {1: "x", 2: "y", 3: "z", 4: "mx", 5: "my"}
-    direction = {**names, **{-k: v for k, v in names.items()}}
     for k, r in enumerate(records):
         if not np.array_equal(np.asarray(r["x"], dtype=float), f):
             raise TransferFileError(f"{path}, record {k + 1}: its frequency lines differ")
-        src = f"{_entity(r, 'ref')}:{direction.get(int(r['ref_dir']), r['ref_dir'])}"
+        ref, ref_sign = _uff_direction(r["ref_dir"])
         rd = int(r["rsp_dir"])
-        dst = _entity(r, "rsp") if rd == 0 else f"{_entity(r, 'rsp')}:{direction.get(rd, rd)}"
-        paths[(src, dst)] = np.asarray(r["data"], dtype=complex)
+        rsp, rsp_sign = _uff_direction(rd)
+        src = f"{_entity(r, 'ref')}:{ref}"
+        dst = _entity(r, "rsp") if rd == 0 else f"{_entity(r, 'rsp')}:{rsp}"
+        # a record along a negative axis is the positive component's function negated
+        # (once per negated end: -x force to -y response is the +x to +y function)
+        paths[(src, dst)] = ref_sign * rsp_sign * np.asarray(r["data"], dtype=complex)
         columns[(src, dst)] = (k + 1, f"record {k + 1}")
     columns[FREQUENCY] = (0, FREQUENCY)
     return Table(str(path), f, paths, columns, list(range(1, len(f) + 1)), 0)
