@@ -77,14 +77,26 @@ def _cmd_frf(args) -> int:
     from geartrain.analysis.harmonic import frf
     from geartrain.quantities.files import check_targets
 
+    # --unbalance's companions are None unless given, so a flag the run would ignore
+    # is refused rather than silently dropped
+    if args.unbalance is not None and not args.unbalance.strip():
+        raise GearTrainError("frf: --unbalance needs a body's name, got an empty one")
+    if args.unbalance is None and args.unbalance_sense is not None:
+        raise GearTrainError("frf: --unbalance-sense is read only with --unbalance BODY")
+    if args.unbalance is not None and args.harmonic is not None:
+        raise GearTrainError(
+            "frf: --harmonic has no meaning with --unbalance (the unbalance drives its "
+            "body's own 1x, no mesh harmonic): give one of them"
+        )
     train = resolve_train(args.train)
     # every output refused before any numerics, --force for all of them together
     check_targets((args.csv, args.plot), overwrite=args.force)
     from geartrain.analysis.excitation import Excitation
 
-    excitation = Excitation(harmonic=args.harmonic)
-    if args.unbalance:  # a body's unbalance alone, against its own 1x frequency
-        excitation = Excitation.unbalance_only(args.unbalance, args.unbalance_sense)
+    excitation = Excitation(harmonic=1 if args.harmonic is None else args.harmonic)
+    if args.unbalance is not None:  # a body's unbalance alone, against its own 1x frequency
+        sense = 1 if args.unbalance_sense is None else args.unbalance_sense
+        excitation = Excitation.unbalance_only(args.unbalance, sense)
     r = frf(train, (args.fmin, args.fmax, args.points), excitation=excitation, damping=args.damping)
     if args.units:
         r = r.to_units(args.units)
@@ -701,9 +713,9 @@ def build_parser() -> argparse.ArgumentParser:
     fr.add_argument(
         "--harmonic",
         type=int,
-        default=1,
+        default=None,
         help="mesh harmonic h the STE is at: a mesh with a phase gamma (planet meshes) "
-        "lags by exp(-2 pi i h gamma) (default %(default)d)",
+        "lags by exp(-2 pi i h gamma) (default 1; not with --unbalance)",
     )
     fr.add_argument(
         "--unbalance",
@@ -715,9 +727,9 @@ def build_parser() -> argparse.ArgumentParser:
         "--unbalance-sense",
         type=int,
         choices=(1, -1),
-        default=1,
+        default=None,
         help="with --unbalance: the body's sense of rotation, +1 counter-clockwise seen "
-        "from +z (default %(default)d)",
+        "from +z (default 1)",
     )
     out = fr.add_mutually_exclusive_group()
     out.add_argument(

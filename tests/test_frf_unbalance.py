@@ -134,6 +134,35 @@ def test_cli_frf_takes_an_unbalance(tmp_path):
     assert bad.returncode == 2 and "geartrain: error:" in bad.stderr and "motor" in bad.stderr
 
 
+def test_cli_frf_refuses_unbalance_flags_it_would_ignore(tmp_path, capsys):
+    # an empty --unbalance was falsy and ran the STE response instead; --unbalance-sense
+    # without --unbalance, and --harmonic beside it (the body's own 1x, no mesh order),
+    # were dropped unseen
+    from geartrain.cli import main
+
+    t = disk_train("2d")
+    path = tmp_path / "disk.toml"
+    gt.save(t, path)
+    run = ["frf", str(path), "--fmin", "5", "--fmax", "200", "--points", "7", "--json"]
+    for extra, flag in [
+        (["--unbalance", ""], "--unbalance"),
+        (["--unbalance", "  "], "--unbalance"),
+        (["--unbalance-sense", "-1"], "--unbalance-sense"),
+        (["--unbalance", "d", "--harmonic", "2"], "--harmonic"),
+    ]:
+        assert main([*run, *extra]) == 2, extra
+        err = capsys.readouterr().err
+        assert err.startswith("geartrain: error: frf:") and flag in err, (extra, err)
+    # the sense still reaches the response when --unbalance is given: F_y = -i s F_x,
+    # so y leads x by 90 degrees turning clockwise (s = -1), a phase the magnitudes hide
+    csv = tmp_path / "out.csv"
+    assert main([*run[:-1], "--unbalance", "d", "--unbalance-sense", "-1", "--csv", str(csv)]) == 0
+    capsys.readouterr()
+    rows = np.genfromtxt(csv, delimiter=",", names=True)
+    lead = rows["bearing_forcedyphase_deg"] - rows["bearing_forcedxphase_deg"]
+    np.testing.assert_allclose((lead + 180.0) % 360.0 - 180.0, 90.0, atol=1e-9)
+
+
 def test_time_domain_stages_refuse_an_unbalance_they_would_leave_out():
     t = gt.GearTrain("pair")
     t.add_gear("p", mass=1.0, inertia=1e-3, base_radius=0.03, teeth=20,
