@@ -114,6 +114,15 @@ def test_unbalance_adds_to_the_ste_and_bad_requests_are_refused():
         Excitation(unbalance="d", unbalance_sense=2)
     with pytest.raises(ParameterError, match="unbalance must be"):
         Excitation(unbalance=3)
+    # an array sense raised numpy's ambiguous-truth ValueError, not naming the field
+    for bad in (np.array([1, 1]), np.array([1]), "1", None):
+        with pytest.raises(ParameterError, match="unbalance_sense"):
+            Excitation(unbalance="d", unbalance_sense=bad)
+    assert Excitation(unbalance="d", unbalance_sense=np.int64(-1)).unbalance_sense == -1
+    # a repeated body was refused only at solve time, as a force 'beside' its own unbalance
+    for bodies in (("d", "d"), ["d", "motor", "d"]):
+        with pytest.raises(ParameterError, match=r"unbalance names body 'd' more than once"):
+            Excitation(unbalance=bodies)
     with pytest.raises(ParameterError, match="beside the unbalance"):
         gt.frf(t, f, excitation=Excitation(unbalance="d", force={"d.x": 1.0}))
 

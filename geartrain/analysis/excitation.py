@@ -244,9 +244,21 @@ class Excitation:
                     f"{where}: unbalance must be a body's name or a list of them, got "
                     f"{self.unbalance!r}"
                 )
+            repeated = sorted({b for b in bodies if bodies.count(b) > 1})
+            if repeated:
+                # refused here, not later as a force 'beside the unbalance' of itself
+                raise ParameterError(
+                    f"{where}: unbalance names body {repeated[0]!r} more than once (each "
+                    "body's unbalance m e is its whole 1x source: give it once)"
+                )
             self.unbalance = tuple(bodies)
         sense = self.unbalance_sense
-        if isinstance(sense, (bool, np.bool_)) or sense not in (1, -1):
+        # a scalar first: `in` on an array raises numpy's ambiguous-truth ValueError
+        if (
+            isinstance(sense, (bool, np.bool_))
+            or not isinstance(sense, numbers.Real)
+            or sense not in (1, -1)
+        ):
             raise ParameterError(
                 f"{where}: unbalance_sense must be +1 or -1 (the body's sense of rotation), "
                 f"got {self.unbalance_sense!r}"
