@@ -149,3 +149,26 @@ def test_a_disk_may_not_take_a_node_name():
 def test_a_beam_table_must_be_a_table():
     with pytest.raises(TrainFileError, match="beam 'b'"):
         parse_beam("b", [1, 2])
+
+
+@pytest.mark.parametrize("units", ["SI", "mm-N-s", "in-lbf-s"])
+def test_damping_at_hz_reads_a_frequency(units):
+    # docs call at_hz a frequency, but "100 Hz" was refused as a dimensioned value of a
+    # dimensionless field (and a train's table kept it as text for float() to fail on)
+    import geartrain as gt
+
+    doc = copy.deepcopy(DOC["beams"]["s"])
+    eta = 0.004
+    beta = eta / (2 * np.pi * 100.0)  # the viscous beta whose ratio is eta / 2 at 100 Hz
+    for at in (100.0, "100 Hz", "0.1 kHz", "6000 1/min"):
+        doc["damping"] = {"loss_factor": eta, "at_hz": at}
+        assert parse_beam("s", doc, units).damping == pytest.approx(beta, rel=1e-14), at
+    t = gt.GearTrain("b", dimension="3d", units=units)
+    sec = [{"length": "0.5 m", "outer_diameter": "50 mm"}] * 2
+    mat = DOC["beams"]["s"]["material"]
+    t.add_beam("s", material=mat, sections=sec, damping={"loss_factor": eta, "at_hz": "100 Hz"})
+    assert "damping = { loss_factor = 0.004, at_hz = 100.0 }" in gt.dumps(t)
+    for bad in ("3 m", "100", "-5 Hz"):
+        doc["damping"] = {"loss_factor": eta, "at_hz": bad}
+        with pytest.raises(ParameterError, match=r"beam 's': damping: at_hz"):
+            parse_beam("s", doc, units)

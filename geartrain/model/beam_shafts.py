@@ -24,6 +24,7 @@ from geartrain.quantities.beams import (
     NODE_TOL,
     STATION_GAP,
     beam_damping,
+    loss_factor_numbers,
     parse_beam,
     resolve,
     station,
@@ -169,7 +170,8 @@ def _damping_numbers(damping, units: str) -> dict:
     """A beam's ``damping`` table in numbers: ``beta`` in seconds, as read."""
     if "beta" in damping:
         return {"beta": beam_damping("beam", damping, units)}
-    return {k: float(damping[k]) for k in ("loss_factor", "at_hz")}
+    eta, f0 = loss_factor_numbers("beam", damping, units)  # "100 Hz" is a number here
+    return {"loss_factor": eta, "at_hz": f0}
 
 
 def _split(train, name: str, position: float, what: str) -> str:

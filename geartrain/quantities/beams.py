@@ -309,9 +309,34 @@ def beam_damping(where: str, value: Any, units: str = "SI") -> float:
             f"{w}: expected {{beta = ...}} (s) or {{loss_factor = ..., at_hz = ...}}, "
             f"got keys {sorted(table)}"
         )
-    eta = _value(w, "loss_factor", table, "", units, strict=False)
-    f0 = _value(w, "at_hz", table, "", units)
+    eta, f0 = loss_factor_numbers(where, table, units)
     return float(eta / (2 * np.pi * f0))
+
+
+def loss_factor_numbers(where: str, table: Mapping, units: str = "SI") -> tuple[float, float]:
+    """The loss factor and its frequency of a beam's ``{loss_factor, at_hz}`` damping.
+
+    Parameters
+    ----------
+    where : str
+        The beam, for messages.
+    table : mapping
+        The damping table: ``loss_factor`` (dimensionless) and ``at_hz`` (a frequency:
+        a bare number in Hz or ``"100 Hz"``, ``"6 kHz"``).
+    units : str
+        The train's unit system.
+
+    Returns
+    -------
+    eta : float
+        The loss factor (``>= 0``).
+    f0 : float
+        The frequency it is matched at, Hz (``> 0``).
+    """
+    w = f"{where}: damping"
+    eta = _value(w, "loss_factor", table, "", units, strict=False)
+    f0 = _value(w, "at_hz", table, "frequency", units)
+    return float(eta), float(f0)
 
 
 def _station(where: str, value: Any, ends: np.ndarray, taken: list, prefix: str, units: str):

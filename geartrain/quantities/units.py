@@ -73,6 +73,8 @@ DIMENSIONS = {
     "density": "{M}/{L}^3",
     # a body's unbalance: mass times eccentricity ("5 g mm")
     "mass*length": "{M} {L}",
+    # a frequency matched by a field (a beam's damping at_hz): Hz in every preset
+    "frequency": "Hz",
 }
 
 
