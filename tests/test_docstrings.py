@@ -304,3 +304,22 @@ def test_the_check_finds_what_it_should():
         "unreturned: returns a value but has no Returns section"
     ]
     assert problems("stale", stale) == ["stale: has a Returns section but returns nothing"]
+
+
+def test_the_transfer_file_classes_pass_the_same_check():
+    # not exported (gt.noise and the coupled housing take them from their files), so
+    # the collector above does not reach them: their public surface, checked alike
+    from geartrain.quantities import transfer_files as tf
+
+    out = []
+    for cls in (tf.Table, tf.Transfers, tf.Receptance, tf.Receiver):
+        for attr, member in vars(cls).items():
+            if attr.startswith("_"):
+                continue
+            name = f"{cls.__name__}.{attr}"
+            if isinstance(member, property | functools.cached_property):
+                if not (member.__doc__ or "").strip():
+                    out.append(f"{name}: no docstring")
+            elif inspect.isfunction(member):
+                out += problems(name, member)
+    assert out == []

@@ -77,13 +77,37 @@ class Table:
     header_line: int = 1
 
     def where(self, key: tuple[str, str]) -> str:
-        """``FILE, line L, column C 're(...)'`` of a path's header."""
+        """Where a path's header is in the file, for messages.
+
+        Parameters
+        ----------
+        key : (str, str)
+            The path, ``(source, target)``.
+
+        Returns
+        -------
+        str
+            ``FILE, line L, column C 're(...)'``.
+        """
         col, head = self.columns[key]
         return f"{self.path}, line {self.header_line}, column {col} {head!r}"
 
     def check_band(self, f, what: str = "the analysis") -> None:
         """Refuse frequencies ``f`` (Hz) outside the table's band, naming the file, the
-        lines of its first and last frequency and the column."""
+        lines of its first and last frequency and the column.
+
+        Parameters
+        ----------
+        f : array_like
+            The frequencies an analysis needs, Hz.
+        what : str
+            The analysis, for the message.
+
+        Raises
+        ------
+        TransferFileError
+            Some of ``f`` outside the band (beyond a relative 1e-12 of its top).
+        """
         f = np.asarray(f, dtype=float)
         lo, hi = self.frequency_hz[0], self.frequency_hz[-1]
         tol = 1e-12 * hi
@@ -320,6 +344,7 @@ class Transfers:
 
     @property
     def path(self) -> str:
+        """The file the paths were read from."""
         return self.table.path
 
     @property
@@ -340,6 +365,11 @@ class Transfers:
         available : mapping of str to collection of str
             ``{bearing: components}`` the train's bearings carry
             (:data:`TRANSFER_COMPONENTS` names).
+
+        Raises
+        ------
+        TransferFileError
+            A path from a component its bearing does not carry.
         """
         for key in self.table.paths:
             b, _, c = key[0].rpartition(":")
@@ -353,7 +383,18 @@ class Transfers:
 
     def check_bearings(self, bearings) -> None:
         """Refuse a path whose bearing is not one of ``bearings``, naming the file, line
-        and column."""
+        and column.
+
+        Parameters
+        ----------
+        bearings : iterable of str
+            The train's bearings.
+
+        Raises
+        ------
+        TransferFileError
+            A path from a bearing not among them.
+        """
         known = list(bearings)
         for key in self.table.paths:
             b = key[0].rpartition(":")[0]
@@ -479,11 +520,23 @@ class Receptance:
 
     @property
     def coords(self) -> list[str]:
+        """The coordinates ``point:direction`` of ``Y``'s rows and columns, in order."""
         return [f"{p}:{c}" for p in self.points for c in COMPONENTS]
 
     def at(self, f) -> np.ndarray:
         """``Y`` at the frequencies ``f`` (Hz), interpolated (:func:`interpolate`);
-        refused outside the band, naming the file."""
+        refused outside the band, naming the file.
+
+        Parameters
+        ----------
+        f : array_like
+            Frequencies, Hz.
+
+        Returns
+        -------
+        ndarray, complex, shape (n_f, 2 P, 2 P)
+            The receptance at each frequency, m/N, in :attr:`coords` order.
+        """
         f = np.asarray(f, dtype=float)
         if self.table is not None:
             self.table.check_band(f, "the coupled response")
