@@ -200,7 +200,7 @@ def test_summary_names_the_spinning_rotors(tmp_path, capsys):
     assert "gyroscopic" not in capsys.readouterr().out
 
 
-def friswell_with_a_gear() -> gt.GearTrain:
+def friswell_with_a_gear(damping=None) -> gt.GearTrain:
     """Friswell's rotor (examples/friswell_rotor.toml: a Timoshenko beam shaft, two
     disks) with a pinion on node 3 meshing with a wheel on its own bearings, the mesh
     stiffness constant: every beam element, disk and gear spins (beam elements by their
@@ -218,6 +218,8 @@ def friswell_with_a_gear() -> gt.GearTrain:
               "base_radius": 0.0675, "bearing": bearing},
     }  # fmt: skip
     doc["meshes"] = [{"driver": "p", "driven": "g", "stiffness": 2e7, "variation": CONSTANT}]
+    if damping is not None:
+        doc["beams"]["s"]["damping"] = damping
     return from_dict(doc)
 
 
@@ -235,3 +237,24 @@ def test_beam_rotor_multipliers_are_the_modes_at_speed(rpm):
     mu = s.multipliers[0]
     assert len(mu) == 2 * len(w)
     assert matched(np.concatenate([np.exp(1j * w * T), np.exp(-1j * w * T)]), mu) <= 1e-8
+
+
+def test_time_varying_stages_refuse_a_spinning_beams_material_damping():
+    """Element damping of a spinning beam adds circulatory terms Omega C_i a train does not
+    model: the forced response at speed refused it, stability, its chart, the periodic
+    state and the simulation returned numbers without them (stability printed |mu| = 1
+    for Friswell's rotor with beta = 2e-4 s). Each refuses now; modal damping and rest
+    stay accepted."""
+    t = friswell_with_a_gear(damping={"beta": "2e-4 s"})
+    msg = "material damping and spin"
+    with pytest.raises(gt.errors.ParameterError, match=msg):
+        gt.stability(t, input="s", rpm=[3000.0], damping="element")
+    with pytest.raises(gt.errors.ParameterError, match=msg):
+        gt.stability_chart(t, input="s", rpm=[1000.0, 3000.0], damping="element",
+                           vary=("g", "mass", [4.0, 5.0]))  # fmt: skip
+    with pytest.raises(gt.errors.ParameterError, match=msg):
+        gt.periodic(t, input="s", rpm=3000.0, damping="element")
+    with pytest.raises(gt.errors.ParameterError, match=msg):
+        gt.simulate(t, 0.005, input="s", rpm=3000.0, damping="element", steps_per_period=20)
+    s = gt.stability(t, input="s", rpm=[3000.0], damping=0.01)  # modal damping: accepted
+    assert np.all(np.abs(s.multipliers[0]) < 1.0)

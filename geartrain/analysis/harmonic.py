@@ -30,12 +30,11 @@ from geartrain.analysis.orders import hunting_series, input_series, unbalance_ex
 from geartrain.analysis.response import VECTOR, Response, deferred_response, frequency_grid
 from geartrain.components import input_role
 from geartrain.errors import GearTrainError, ParameterError, TopologyError, warn
-from geartrain.model.beam_shafts import damped_spinning
 from geartrain.numeric import kernels
 from geartrain.numeric.assembly import System, element_groups, prepare, require_dense
 from geartrain.numeric.channels import build_channels, lines_of_action, output_kinds
 from geartrain.numeric.gyroscopic import RAD_PER_RPM
-from geartrain.numeric.spin import speed_frame
+from geartrain.numeric.spin import refuse_rotating_damping, speed_frame
 from geartrain.quantities.memory import require
 from geartrain.quantities.progress import stage
 from geartrain.quantities.speeds import check_rpm
@@ -548,7 +547,8 @@ class HarmonicAnalysis:
         self._turning_members = {b: c for c, ms in frame.members.items() for b in ms}
         if not frame.turning or not (np.any(frame.G) or np.any(frame.K_Omega)):
             return  # (a 3-D train whose tilts are all held spins on no coordinate)
-        _refuse_rotating_damping(self.train, self.damping, frame)
+        element = getattr(self.damping, "element", False)
+        refuse_rotating_damping(self.train, input, element, getattr(frame, "spinning", {}))
         if rpm is None:  # speeds given per response (a run-up)
             self.frame = frame
             return
@@ -1194,25 +1194,6 @@ def frf(
         float(len(f)) * n * max(len(analysis.outputs), n if method == "direct" else 1),
     )
     return analysis.response(f, excitation, method=method, chunk=chunk)
-
-
-def _refuse_rotating_damping(train, damping, frame) -> None:
-    """Element damping of spinning beams (issue 27): their material damping turns with
-    them, and at speed it adds the circulatory stiffness ``-Omega C_i E`` that
-    destabilises above the first critical; a train does not model that term yet, so the
-    response at speed is refused rather than computed as if the damping stood still."""
-    if not getattr(damping, "element", False):
-        return
-    names = damped_spinning(train, getattr(frame, "spinning", {}))
-    if names:
-        shown = ", ".join(map(repr, names[:4])) + (" ..." if len(names) > 4 else "")
-        raise ParameterError(
-            f"train {train.name!r}: beam elements {shown} carry material damping and spin: "
-            "at speed their rotating (internal) damping adds circulatory terms Omega C_i "
-            "that a train does not model yet; use modal or Rayleigh damping at speed, or "
-            "the stand-alone rotor (geartrain.numeric.rotor, internal damping) "
-            "(docs/three_d.md, Beam material damping)"
-        )
 
 
 def _check_speed(train, input, rpm):

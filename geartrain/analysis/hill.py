@@ -67,10 +67,11 @@ from geartrain.analysis.response import Response
 from geartrain.analysis.results import Result, peaks, table
 from geartrain.components import input_role
 from geartrain.errors import ParameterError, TopologyError
+from geartrain.model.beam_shafts import input_body
 from geartrain.model.train import GearTrain
 from geartrain.numeric.assembly import assemble, frozen
 from geartrain.numeric.parametric import parametric
-from geartrain.numeric.spin import spinning_gyroscopic
+from geartrain.numeric.spin import refuse_rotating_damping, spinning_gyroscopic
 from geartrain.quantities.memory import require
 from geartrain.quantities.progress import stage
 from geartrain.quantities.speeds import check_rpm
@@ -1097,6 +1098,7 @@ def steady_state(
     excited = list(dict.fromkeys(excited))
     f0, p, per_rpm = system.frequencies(input, excited)
     system.G_spin, _ = spinning_gyroscopic(system.train, input, system.P.T)
+    refuse_rotating_damping(system.train, input, system.damping.element and rpm > 0)
     groups = system.input_lines(rpm, f0, p, per_rpm, by_order, torque)
     if not groups:
         raise ParameterError(
@@ -1210,6 +1212,7 @@ def periodic(
     """
 
     train = frozen(train)  # read once: a prepared system or a snapshot
+    input = input_body(train, input)  # a beam shaft by its name: its first node
     system = HillSystem(train, damping=damping, outputs=outputs)
     result = steady_state(
         system,

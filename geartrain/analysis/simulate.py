@@ -96,11 +96,12 @@ from geartrain.analysis.results import Result, table
 from geartrain.components import input_role
 from geartrain.components import kind as kind_of
 from geartrain.errors import ParameterError, ResourceError, TopologyError, warn
+from geartrain.model.beam_shafts import input_body
 from geartrain.numeric import stepping
 from geartrain.numeric.assembly import element_groups, frozen
 from geartrain.numeric.kinematics import speeds
 from geartrain.numeric.parametric import VARIATION, parametric
-from geartrain.numeric.spin import spinning_gyroscopic
+from geartrain.numeric.spin import refuse_rotating_damping, spinning_gyroscopic
 from geartrain.quantities import values as quantities
 from geartrain.quantities.memory import require
 from geartrain.quantities.progress import stage
@@ -1179,6 +1180,7 @@ def _prepare(train, duration, transient, method, *, input, **kw):
             )
     if method not in METHODS:
         raise ParameterError(f"{_where(train)}: method must be one of {METHODS}, got {method!r}")
+    input = input_body(train, input)  # a beam shaft by its name: its first node
     if not isinstance(input, str) or input not in train.bodies:
         raise TopologyError(
             f"{_where(train)}: unknown input body {input!r} (bodies: {list(train.bodies)})"
@@ -1196,6 +1198,7 @@ def _run(
 ):
     """One fixed-step run (``steps_per_period`` given), or the runs that reach ``rtol``
     (:func:`_converge`)."""
+    refuse_rotating_damping(model.train, model.input, model.damping.element and rpm > 0)
     hz, f_ref = model.frequencies(rpm)
     if model.G_spin is not None:  # the rotors' gyroscopic terms at this speed
         model.C = model.C_rest + (2 * math.pi * rpm / 60.0) * model.G_spin

@@ -53,7 +53,7 @@ from geartrain.errors import ParameterError
 from geartrain.model.beam_shafts import input_body
 from geartrain.numeric.assembly import frozen
 from geartrain.numeric.parametric import VARIATION, cycles_per_revolution, parametric
-from geartrain.numeric.spin import spinning_gyroscopic
+from geartrain.numeric.spin import refuse_rotating_damping, spinning_gyroscopic
 from geartrain.quantities.speeds import check_rpm
 from geartrain.quantities.validation import check_number, shown
 from geartrain.quantities.variation import parse_variation, variation_of
@@ -539,6 +539,7 @@ def stability(
     P = _varying(train)
     cpr, period = _period(train, P, input, max_cycles)
     G, spinning = spinning_gyroscopic(train, input, P.T)
+    refuse_rotating_damping(train, input, Z is None and bool(np.any(n > 0)))
     ms = modal_system(P, Z, G)
     F = _floquet([ms], [P], period, n, tol, Z, rpm)
     top = F.max_modulus[0]
@@ -741,6 +742,8 @@ def stability_chart(
     max_cycles = _whole("max_cycles", max_cycles, 1, MAX_CYCLES)
     tol = _tol(tol)
     parameter, values, variants = _parse_vary(train, vary)
+    element = Z is None and parameter != "damping"  # (a damping sweep sets modal damping)
+    refuse_rotating_damping(train, input, element and bool(np.any(n > 0)))
     P0 = _varying(train)
     _, period = _period(train, P0, input, max_cycles)
     P_list, systems = variants(P0, Z, period, input, max_cycles)

@@ -25,6 +25,7 @@ import numpy as np
 
 from geartrain.components import Kind, Symbols
 from geartrain.errors import DimensionError, KindError, ParameterError
+from geartrain.model.beam_shafts import damped_spinning
 from geartrain.model.sets import find_sets
 from geartrain.numeric import codecache
 from geartrain.numeric.assembly import assemble
@@ -290,3 +291,49 @@ def spinning_gyroscopic(train: GearTrain, input: str, T=None):
     owners = [b for b in frame.spinning if {f"{b}.theta_x", f"{b}.theta_y"} <= dofs]
     return G, owners
 
+
+def refuse_rotating_damping(train: GearTrain, input: str, element: bool, spinning=None) -> None:
+    """Refuse element damping of spinning beams (issue 27) in an analysis at speed: their
+    material damping turns with them, and at speed it adds the circulatory stiffness
+    ``-Omega C_i E`` that destabilises above the first critical; a train does not model
+    that term yet, so every analysis at speed (forced response, run-up, stability,
+    periodic state, simulation) refuses rather than computing as if the damping stood
+    still.
+
+    Parameters
+    ----------
+    train : GearTrain
+        Frozen (the analysis's snapshot).
+    input : str
+        The body whose speed is given.
+    element : bool
+        Whether the analysis takes the elements' own damping (``damping="element"``).
+    spinning : mapping of str to float, optional
+        Each spinning body's speed per input speed, where the caller has it (its speed
+        frame's); default None: from :func:`spin_frame`.
+
+    Returns
+    -------
+    None
+
+    Raises
+    ------
+    ParameterError
+        Naming the damped spinning beam elements and the ways out.
+    """
+    if not element or dimension_of(train) != "3d":
+        return
+    if not damped_spinning(train, dict.fromkeys(train.bodies, 1.0)):
+        return  # (no damped beam at all: no speed frame to look up)
+    if spinning is None:
+        spinning = spin_frame(train, assemble(train), input, check=False).spinning
+    names = damped_spinning(train, spinning)
+    if names:
+        shown = ", ".join(map(repr, names[:4])) + (" ..." if len(names) > 4 else "")
+        raise ParameterError(
+            f"train {train.name!r}: beam elements {shown} carry material damping and spin: "
+            "at speed their rotating (internal) damping adds circulatory terms Omega C_i "
+            "that a train does not model yet; use modal or Rayleigh damping at speed, or "
+            "the stand-alone rotor (geartrain.numeric.rotor, internal damping) "
+            "(docs/three_d.md, Beam material damping)"
+        )
