@@ -86,6 +86,15 @@ turning frame with that speed's gyroscopic and centripetal terms
 (:mod:`geartrain.numeric.gyroscopic`; ``HarmonicAnalysis.response(..., rpm=...)``), as the
 Campbell diagram's natural frequencies are; trains without one are solved as at rest.
 
+**Beam outputs** (``outputs``). ``outputs=["beam_moment"]`` (or ``"beam_moment:s.e2"``,
+any of ``beam_shear``, ``beam_moment``, ``beam_axial``, ``beam_torque``; a 3-D train
+with beam shafts, ``docs/three_d.md``, *Beam outputs*) adds each element's stress
+resultants to every excitation, read from the same response as the forces (so each
+equals ``gt.frf`` at that speed and frequency): per component the complex phasors
+(``beam_phasors``) and the amplitude (``beam_output``: the magnitude ``sqrt(|x|^2 +
+|y|^2)`` of shear and moment, ``|N|``, ``|T|``), superposed in power as the forces are
+(:attr:`RunupResult.beam_outputs`, the parts' totals in ``beam_parts``).
+
 This module is a view of the forced response and the kinematics, beside
 :mod:`geartrain.analysis.campbell`.
 """
@@ -109,12 +118,13 @@ from geartrain.analysis.campbell import (
 )
 from geartrain.analysis.damping import SPEED_DAMPING
 from geartrain.analysis.excitation import Excitation
-from geartrain.analysis.harmonic import HarmonicAnalysis
+from geartrain.analysis.harmonic import HarmonicAnalysis, output_channels
 from geartrain.analysis.orders import hunting_term, runout_ste, spun_force, unbalance_force
 from geartrain.analysis.periodic_runup import periodic_components
 from geartrain.analysis.results import Result
 from geartrain.analysis.simulate import static_mesh_forces
-from geartrain.components import describe, input_role
+from geartrain.components import describe, input_role, output_dimension
+from geartrain.components.beam import BEAM_REPORTS
 from geartrain.errors import ParameterError, TopologyError
 from geartrain.model.beam_shafts import input_body
 from geartrain.model.sets import find_sets
@@ -159,6 +169,12 @@ class RunupComponent:
     #: (n_speeds,): the axial force and the moments about x and y (peak), beside
     #: ``bearing_phasors``, for the noise analysis's out-of-plane paths (empty planar)
     bearing_phasors_3d: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
+    #: With beam ``outputs``: ``{(kind, element): |value| array (n_speeds,)}``, the
+    #: amplitude of each beam output (a shear's or moment's magnitude over ``x``, ``y``)
+    beam_output: dict[tuple[str, str], np.ndarray] = field(default_factory=dict)
+    #: With beam ``outputs``: ``{(kind, element, part): complex array (n_speeds,)}``,
+    #: the phasors (peak) of each beam output part, 0 where nothing is excited
+    beam_phasors: dict[tuple, np.ndarray] = field(default_factory=dict)
 
     @property
     def key(self):
@@ -206,6 +222,14 @@ class RunupResult(Result):
         action, in total (power sum over all components) against speed;
         ``x^2 + y^2 = loa^2 + oloa^2`` is the total magnitude squared (the radial
         force: a 3-D train's bearings add the axial part ``z``, not in the magnitude).
+    beam_outputs : dict
+        With beam ``outputs``: ``{kind: {element: {order: array, ..., shaft component
+        name: array, "total": array}}}``, the amplitude of each beam output (shear and
+        moment: the magnitude over ``x``, ``y``) per order and in total, as
+        ``mesh_force``; empty without.
+    beam_parts : dict
+        ``{kind: {element: {part: array}}}``: the totals of the ``x``, ``y`` parts of
+        the shear and moment (power sums over all components).
 
     Every force here is a real amplitude (a magnitude), not a complex value.
     ``print()`` shows the table of ``geartrain runup`` (:meth:`summary`), and
@@ -227,6 +251,8 @@ class RunupResult(Result):
     bearing_parts: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
     torque: dict[str, float] | None = None
     reaction: dict[str, float] = field(default_factory=dict)
+    beam_outputs: dict[str, dict[str, dict]] = field(default_factory=dict)
+    beam_parts: dict[str, dict[str, dict[str, np.ndarray]]] = field(default_factory=dict)
 
     drawer: ClassVar[str] = "runup"
     arrays: ClassVar[tuple[str, ...]] = ("speeds_rpm", "components", "mesh_force", "bearing_force")
@@ -287,7 +313,10 @@ class RunupResult(Result):
         ``y`` and ``magnitude`` (= ``total``), and ``loa``, ``oloa`` where the gear's
         meshes share a line of action), ``k_v`` (``{mesh: [...]}``, only with a load),
         ``load``, ``components`` (``name``, ``order``, ``meshes``, ``frequency_hz``),
-        ``units``, and ``train``, ``input``, ``untoothed``.
+        ``units``, and ``train``, ``input``, ``untoothed``. With beam ``outputs``, each
+        kind asked for (``"beam_moment"``, ...) is a key ``{element: {"1": [...], ...,
+        "total": [...]}}`` as ``mesh_force``, shear and moment with the totals of
+        their parts ``x``, ``y`` and ``magnitude``.
 
         Returns
         -------
@@ -333,6 +362,22 @@ class RunupResult(Result):
                 "k_v": "1 (1 + F_dyn / F_static)",
             },
         }
+        for kind, per in self.beam_outputs.items():  # beam outputs asked for, by kind
+            parts = self.beam_parts.get(kind, {})
+            out[kind] = {
+                e: {
+                    **t,
+                    **{p: np.asarray(v).tolist() for p, v in parts.get(e, {}).items()},
+                    **({"magnitude": t["total"]} if parts.get(e) else {}),
+                }
+                for e, t in table(per).items()
+            }
+            unit = unit_of(output_dimension(kind), self.units)
+            what = "magnitude over x, y" if kind in _BEAM_VECTOR else "modulus"
+            out["units"][kind] = (
+                f"{output_dimension(kind)} [{unit}], amplitude ({what}) at the element's "
+                "end b; totals add orders in power"
+            )
         if self.k_v is not None:
             out["k_v"] = {m: v.tolist() for m, v in self.k_v.items()}
             out["load"] = dict(self.load)
@@ -385,6 +430,9 @@ class RunupResult(Result):
         def forces(d):
             return {c: np.asarray(v) * f for c, v in d.items()}
 
+        def beam_scale(kind):  # a shear or axial force, or a moment or torque
+            return ft if output_dimension(kind) == "torque" else f
+
         return replace(
             self,
             components=[
@@ -398,6 +446,8 @@ class RunupResult(Result):
                         b: {p: v * (f if p == "z" else ft) for p, v in per.items()}
                         for b, per in c.bearing_phasors_3d.items()
                     },
+                    beam_output={o: v * beam_scale(o[0]) for o, v in c.beam_output.items()},
+                    beam_phasors={o: v * beam_scale(o[0]) for o, v in c.beam_phasors.items()},
                 )
                 for c in self.components
             ],
@@ -407,6 +457,20 @@ class RunupResult(Result):
             load=None if self.load is None else {m: v * f for m, v in self.load.items()},
             torque=None if self.torque is None else {b: v * ft for b, v in self.torque.items()},
             reaction={b: v * ft for b, v in self.reaction.items()},
+            beam_outputs={
+                kind: {
+                    e: {k: np.asarray(v) * beam_scale(kind) for k, v in per.items()}
+                    for e, per in d.items()
+                }
+                for kind, d in self.beam_outputs.items()
+            },
+            beam_parts={
+                kind: {
+                    e: {p: np.asarray(v) * beam_scale(kind) for p, v in per.items()}
+                    for e, per in d.items()
+                }
+                for kind, d in self.beam_parts.items()
+            },
             units=units,
         )
 
@@ -614,6 +678,7 @@ def runup(
     sense: int = 1,
     time_varying: bool = False,
     reaction: str | None = None,
+    outputs=None,
 ) -> RunupResult:
     """The run-up response of ``train`` driven at ``input`` (module docstring).
 
@@ -658,6 +723,11 @@ def runup(
         Include the meshes' time-varying stiffness (their ``variation``): the periodic
         steady state at every speed (:mod:`geartrain.analysis.periodic_runup`) instead of
         the constant-stiffness frequency response.
+    outputs : str or sequence of str, optional
+        Beam outputs to add to the forces (module docstring): ``"beam_shear"``,
+        ``"beam_moment"``, ``"beam_axial"``, ``"beam_torque"``, each for every beam
+        element or for one (``"beam_moment:s.e2"``); a 3-D train with beam shafts.
+        The mesh and bearing forces are always given.
 
     Returns
     -------
@@ -666,10 +736,11 @@ def runup(
     Raises
     ------
     ParameterError
-        A bad ``rpm``, ``orders``, ``ste`` or ``load``.
+        A bad ``rpm``, ``orders``, ``ste`` or ``load``; ``outputs`` naming another
+        kind than a beam output, or on a train without beams (a planar one).
     TopologyError
         An unknown input body or mesh, ratios that cannot be found, or no mesh with
-        teeth (no mesh frequency).
+        teeth (no mesh frequency); ``outputs`` naming an unknown element.
 
     Examples
     --------
@@ -689,6 +760,7 @@ def runup(
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     input = input_body(train, input)  # a beam shaft by its name: its first node
+    beam_requests = _check_beam_outputs(train, outputs, time_varying)
 
     if isinstance(sense, bool) or sense not in (1, -1):
         raise ParameterError(f"runup: sense must be +1 or -1 (the input's rotation), got {sense!r}")
@@ -705,6 +777,7 @@ def runup(
     # a 3-D train's bearing moments too: the noise paths from them (bearing_phasors_3d)
     wanted = ["mesh_force", "bearing_force"]
     wanted += ["bearing_moment"] if dimension_of(train) == "3d" else []
+    wanted += beam_requests
     analysis = HarmonicAnalysis(train, damping=damping, outputs=wanted, input=input)
     inputs = analysis.channels.inputs
     meshes = [name for k, name, inp in inputs if input_role(k, inp) == "ste"]
@@ -741,6 +814,8 @@ def runup(
     components: list[RunupComponent] = []
     mesh_names = list(dict.fromkeys(c for k, c, _ in analysis.outputs if k == "mesh_force"))
     bearings = list(dict.fromkeys(c for k, c, _ in analysis.outputs if k == "bearing_force"))
+    beam_outs = [o for o in analysis.outputs if o[0] in BEAM_REPORTS]
+    beam_keys = list(dict.fromkeys((k, c) for k, c, _ in beam_outs))
     if not isinstance(time_varying, (bool, np.bool_)):
         raise ParameterError(f"runup: time_varying must be True or False, got {time_varying!r}")
 
@@ -797,6 +872,7 @@ def runup(
             bp = {b: {} for b in bearings}
             ph = {b: np.zeros((n, 2), dtype=complex) for b in bearings}
             ph3 = _phasors_3d(analysis, bearings, n)
+            bo = {o: np.zeros(n, dtype=complex) for o in beam_outs}
             # nothing to solve: no STE on the group's meshes at this order
             silent = all(_zero(own[m], flat[m], series.get(m), k, hunting.get(m)) for m in ms)
             if np.any(on) and not silent:
@@ -807,7 +883,7 @@ def runup(
                     float(count) * len(analysis.system.dofs) ** 2,
                 )
                 r = analysis.response(f[on], exc, rpm=spun[on])  # at its own speed
-                _collect(r, on, mesh_names, bearings, mf, bf, bp, ph, ph3)
+                _collect(r, on, mesh_names, bearings, mf, bf, bp, ph, ph3, bo)
             components.append(
                 RunupComponent(
                     f"{k}x {mesh_name(ms)}",
@@ -819,6 +895,8 @@ def runup(
                     bearing_parts=bp,
                     bearing_phasors=ph,
                     bearing_phasors_3d=ph3,
+                    beam_output=_beam_amplitudes(bo, beam_keys),
+                    beam_phasors=bo,
                 )
             )
     for name, order, slope, exc, loaded in shaft_sources(train, unit, meshes, sense):
@@ -829,13 +907,15 @@ def runup(
         bp = {b: {} for b in bearings}
         ph = {b: np.zeros((n, 2), dtype=complex) for b in bearings}
         ph3 = _phasors_3d(analysis, bearings, n)
+        bo = {o: np.zeros(n, dtype=complex) for o in beam_outs}
         if np.any(on):
             r = analysis.response(f[on], exc, rpm=spun[on])
-            _collect(r, on, mesh_names, bearings, mf, bf, bp, ph, ph3)
+            _collect(r, on, mesh_names, bearings, mf, bf, bp, ph, ph3, bo)
         components.append(
             RunupComponent(
                 name, order, loaded, f, mf, bf, kind="shaft", bearing_parts=bp, bearing_phasors=ph,
-                bearing_phasors_3d=ph3,
+                bearing_phasors_3d=ph3, beam_output=_beam_amplitudes(bo, beam_keys),
+                beam_phasors=bo,
             )  # fmt: skip
         )
 
@@ -857,6 +937,15 @@ def runup(
 
     mesh_force = superpose("mesh_force", mesh_names)
     bearing_force = superpose("bearing_force", bearings)
+    beam_outputs, beam_parts = {}, {}
+    for (kind, e), per in superpose("beam_output", beam_keys).items():
+        beam_outputs.setdefault(kind, {})[e] = per
+        if kind in _BEAM_VECTOR:  # each part's total, as a bearing's
+            beam_parts.setdefault(kind, {})[e] = {
+                o[2]: _power_sum([np.abs(c.beam_phasors[o]) for c in components])
+                for o in beam_outs
+                if o[:2] == (kind, e)
+            }
     parts = {}
     for b in bearings:  # each part's total: the power sum over every component
         names = list(dict.fromkeys(p for c in components for p in c.bearing_parts.get(b, {})))
@@ -889,6 +978,8 @@ def runup(
         bearing_parts=parts,
         torque=torque,
         reaction=supplied,
+        beam_outputs=beam_outputs,
+        beam_parts=beam_parts,
     )
 
 
@@ -908,10 +999,10 @@ def _phasors_3d(analysis, bearings, n) -> dict:
     }
 
 
-def _collect(r, on, mesh_names, bearings, mf, bf, bp, ph, ph3=None) -> None:
+def _collect(r, on, mesh_names, bearings, mf, bf, bp, ph, ph3=None, beam=None) -> None:
     """One excitation's response ``r`` at the speeds ``on`` into the component's
     arrays: mesh force moduli, bearing force magnitudes, parts and phasors (and a 3-D
-    train's out-of-plane phasors ``ph3``)."""
+    train's out-of-plane phasors ``ph3``, the beam outputs' phasors ``beam``)."""
     for m in mesh_names:
         mf[m][on] = np.abs(r.mesh_force(m))
     column = {o: i for i, o in enumerate(r.outputs)}
@@ -927,6 +1018,61 @@ def _collect(r, on, mesh_names, bearings, mf, bf, bp, ph, ph3=None) -> None:
         for q, k, p in _OUT_OF_PLANE:
             if ph3 is not None and q in ph3.get(b, {}):
                 ph3[b][q][on] = r.values[:, column[(k, b, p)]]
+    for o, v in (beam or {}).items():
+        v[on] = r.values[:, column[o]]
+
+
+#: The beam output kinds with parts ``x``, ``y`` (a vector in the cross-section).
+_BEAM_VECTOR = tuple(k for k, parts in BEAM_REPORTS.items() if None not in parts)
+
+
+def _beam_amplitudes(phasors: dict, keys: list) -> dict:
+    """``{(kind, element): amplitude}`` from the phasors ``{(kind, element, part):
+    complex}``: the modulus, or the magnitude ``sqrt(|x|^2 + |y|^2)`` of a vector."""
+    return {
+        key: np.sqrt(sum(np.abs(v) ** 2 for o, v in phasors.items() if o[:2] == key))
+        for key in keys
+    }
+
+
+def _check_beam_outputs(train, outputs, time_varying) -> list[str]:
+    """The beam output requests of ``runup(outputs=)``, checked before any numerics:
+    only beam output kinds, on a train with beam elements, every element named known
+    (:func:`~geartrain.analysis.harmonic.output_channels` names an unknown one)."""
+    if outputs is None:
+        return []
+    request = [outputs] if isinstance(outputs, str) else outputs
+    try:
+        request = list(request)
+    except TypeError:
+        raise ParameterError(
+            f"runup: outputs must be a string or a list of strings, got {outputs!r}"
+        ) from None
+    for item in request:
+        if not isinstance(item, str):
+            raise ParameterError(f"runup: outputs: each entry must be a string, got {item!r}")
+        kind = item.partition(":")[0]
+        if kind not in BEAM_REPORTS:
+            raise ParameterError(
+                f"runup: outputs {item!r}: the run-up adds beam outputs "
+                f"({', '.join(BEAM_REPORTS)}) to its mesh and bearing forces, not {kind!r}"
+            )
+    if not request:
+        return []
+    if time_varying:
+        raise ParameterError(
+            f"runup: outputs {request[0]!r}: the periodic run-up (time_varying=True) gives "
+            "mesh and bearing forces only; use the constant-stiffness run-up"
+        )
+    planar = dimension_of(train) != "3d"
+    # an unknown element is refused here, named (a planar train has no beam channels)
+    if planar or not output_channels(train, request):
+        plane = "planar" if planar else "3-D without beam shafts"
+        raise ParameterError(
+            f"runup: outputs {request[0]!r}: train {train.name!r} is {plane}; beam outputs "
+            'need beam shafts in a 3-D train (dimension = "3d", [beams])'
+        )
+    return request
 
 
 def _power_sum(amplitudes: list) -> np.ndarray:
