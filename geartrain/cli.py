@@ -325,6 +325,8 @@ def _cmd_runup(args) -> int:
         sense=args.sense,
         time_varying=args.time_varying,
         reaction=args.reaction,
+        # issue 27: beam outputs beside the forces
+        outputs=None if args.outputs is None else [o.strip() for o in args.outputs.split(",")],
     )
     if args.units:
         r = r.to_units(args.units)
@@ -865,6 +867,13 @@ def build_parser() -> argparse.ArgumentParser:
     ru.add_argument(
         "--reaction",
         help="the body whose torque balances --torque (default: the output, with one torque)",
+    )
+    # issue 27: a beam shaft's stress resultants per order against speed
+    ru.add_argument(
+        "--outputs",
+        help="beam outputs beside the forces, comma-separated: beam_shear, beam_moment, "
+        "beam_axial, beam_torque, each or KIND:ELEMENT (beam_moment:s.e2); a 3-D train "
+        "with beams; in --json as keys of their own",
     )
     ru.set_defaults(func=_cmd_runup)
     # issue 25: from bearing force to sound
