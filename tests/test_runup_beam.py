@@ -188,3 +188,34 @@ def test_cli_outputs(train, tmp_path, capsys):
     bad = ["runup", str(planar), "--input", "driver", "--rpm", "1000", "--outputs", "beam_shear"]
     assert main(bad) == 2
     assert "geartrain: error: runup: outputs 'beam_shear'" in capsys.readouterr().err
+
+
+def test_unbalance_source_beam_moment_equals_the_frf():
+    """A shaft-order component (Friswell's rotor, an unbalance on disk d1): its beam
+    moments at every speed = gt.frf of the same source at that speed."""
+    from geartrain.analysis.campbell import mesh_line_groups
+    from geartrain.analysis.runup import shaft_sources
+    from geartrain.numeric.assembly import frozen
+
+    t = gt.load(EXAMPLES / "friswell_rotor.toml")
+    t.set("d1", "unbalance", "20 g mm")
+    rpm = np.array([500.0, 1500.0, 3500.0])
+    r = gt.runup(t, input="s", rpm=rpm, damping=ZETA, outputs=["beam_moment", "beam_shear"])
+    (comp,) = r.components
+    assert comp.name == "1x unbalance d1" and comp.kind == "shaft"
+    unit = mesh_line_groups(frozen(t), r.input, who="test")[0]
+    ((name, _, slope, exc, _),) = shaft_sources(frozen(t), unit, [], 1)
+    assert name == comp.name
+    for i, n in enumerate(rpm):
+        assert comp.frequency_hz[i] == pytest.approx(slope * n, rel=1e-12)
+        one = gt.frf(t, [slope * n], damping=ZETA, excitation=exc, input=r.input, rpm=n,
+                     outputs=["beam_moment", "beam_shear"])  # fmt: skip
+        for kind in ("beam_moment", "beam_shear"):
+            ref = {o: one.values[0, j] for j, o in enumerate(one.outputs) if o[0] == kind}
+            top = max(abs(v) for v in ref.values())
+            assert top > 0
+            for o, v in ref.items():
+                assert abs(comp.beam_phasors[o][i] - v) <= 1e-12 * top, (n, o)
+    # one source: its curve is the total
+    m = r.beam_outputs["beam_moment"]["s.e2"]
+    np.testing.assert_allclose(m["1x unbalance d1"], m["total"], rtol=1e-14)
