@@ -212,3 +212,16 @@ def test_fft_inputs_equal_the_term_by_term_sum(steady):
     assert np.abs(u).max() > 0
     np.testing.assert_allclose(u, w, rtol=0, atol=1e-11 * np.abs(u).max())
     np.testing.assert_allclose(ud, wd, rtol=0, atol=1e-11 * np.abs(ud).max())
+
+
+def test_a_hunting_order_of_no_mesh_is_refused(steady):
+    # Fraction(1, 3) is no line of the 50-cycle series: it ran with nothing excited
+    # (a flat mesh force, cycles = 3); Fraction(1, 1000003) allocated 4 GiB first
+    for h in (Fraction(1, 3), Fraction(1, 1000003)):
+        exc = gt.Excitation(harmonic=h)
+        with pytest.raises(gt.errors.ParameterError, match=r"hunting order of no mesh.*50 mesh"):
+            gt.simulate(steady, 2 / FM, input="motor", rpm=RPM, excitation=exc)
+    plain = gt.load("examples/model_c_teeth.toml")
+    with pytest.raises(gt.errors.ParameterError, match="no mesh's STE has hunting lines"):
+        gt.simulate(plain, 0.01, input="driver", rpm=1500,
+                    excitation=gt.Excitation(harmonic=Fraction(1, 3)))  # fmt: skip

@@ -189,6 +189,28 @@ def _check_backlash(train, value, candidates: list[str]) -> dict[str, float]:
 MASS_SPAN = 1e30
 
 
+def _check_hunting_order(train, harmonic, hunting, inputs) -> None:
+    """Refuse a hunting order ``q / L`` that is a line of no mesh's hunting series: it
+    would run with nothing excited, over a period (and an allocation) sized by ``L``."""
+    d = Fraction(harmonic).denominator
+    if d == 1:
+        return
+    cycles = {inputs[j][1]: L for j, (L, _) in hunting.items()}
+    if any(L % d == 0 for L in cycles.values()):
+        return
+    have = (
+        "its meshes' hunting cycles are "
+        + ", ".join(f"{m!r}: {L} mesh cycles" for m, L in cycles.items())
+        + " (orders q / L)"
+        if cycles
+        else "no mesh's STE has hunting lines (a contact STE with pitch deviations)"
+    )
+    raise ParameterError(
+        f"{_where(train)}: excitation.harmonic = {harmonic} is a hunting order of no mesh: "
+        f"{have}"
+    )
+
+
 def _check_mass_span(train, P) -> None:
     """Refuse, before any stepping, inertias so far apart that double precision cannot
     step them together, naming the heaviest and the lightest coordinate."""
@@ -318,6 +340,7 @@ class _Model:
         self.harmonics = (excitation.harmonic,)
         if own and (self.series or self.hunting):
             self.harmonics = series_orders(self.series) + hunting_lines(self.hunting)
+        _check_hunting_order(train, excitation.harmonic, self.hunting, ch.inputs)
         # the inputs' period in mesh periods: the hunting cycle with hunting lines
         self.cycles = math.lcm(1, *(Fraction(h).denominator for h in self.harmonics))
         self._amplitudes: dict = {}
