@@ -95,8 +95,13 @@ def test_unbalance_frf_equals_the_runups_1x_component_at_each_speed(sense):
         for j, part in enumerate("xy"):
             F = c.bearing_phasors["d"][i, j]
             assert abs(r.bearing_force("d", part)[0] - F) <= 1e-12 * abs(F)
-        axial = r.values[0, r.outputs.index(("bearing_force", "d", "z"))]
-        assert abs(axial - c.bearing_phasors_3d["d"]["z"][i]) <= 1e-12 * max(abs(F), 1e-300)
+        # the bearing's moments (the tilt the cantilever couples to x, y) agree too
+        for q, part in (("mx", "x"), ("my", "y")):
+            M = r.values[0, r.outputs.index(("bearing_moment", "d", part))]
+            assert abs(M) > 1e-6 * abs(F)  # (coupled: the comparison can fail)
+            assert abs(M - c.bearing_phasors_3d["d"][q][i]) <= 1e-12 * abs(M)
+        # an in-plane unbalance on a spur disk loads no axial coordinate (symmetry)
+        assert r.values[0, r.outputs.index(("bearing_force", "d", "z"))] == 0
 
 
 def test_unbalance_adds_to_the_ste_and_bad_requests_are_refused():
@@ -106,6 +111,17 @@ def test_unbalance_adds_to_the_ste_and_bad_requests_are_refused():
     # a disk without teeth: the default excitation adds nothing beside the unbalance
     both = gt.frf(t, f, excitation=Excitation(unbalance="d", friction=False))
     np.testing.assert_array_equal(both.bearing_force("d", "x"), alone.bearing_force("d", "x"))
+    # with teeth: the unbalance adds to the STE's response (superposition, complex)
+    c = gt.load("examples/model_c_teeth.toml")
+    c.set("p1", "unbalance", "5 g mm")
+    fc = np.geomspace(50.0, 8000.0, 40)
+    sum_ = gt.frf(c, fc, excitation=Excitation(unbalance="p1"))
+    ste = gt.frf(c, fc, excitation=Excitation())
+    unb = gt.frf(c, fc, excitation=Excitation.unbalance_only("p1"))
+    assert np.abs(unb.values).max() > 1e-3 * np.abs(ste.values).max()  # both matter
+    scale = np.maximum(np.abs(ste.values).max(axis=0), np.abs(unb.values).max(axis=0))
+    # (1e-10: the free driver's rotation near the rigid-body mode cancels to 6.8e-12)
+    assert np.all(np.abs(sum_.values - ste.values - unb.values) <= 1e-10 * scale)
     with pytest.raises(TopologyError, match="'nope'"):
         gt.frf(t, f, excitation=Excitation.unbalance_only("nope"))
     with pytest.raises(ParameterError, match=r"'motor'.*unbalance"):
