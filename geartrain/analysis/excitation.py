@@ -511,3 +511,38 @@ class Excitation:
                 "excitation: friction_load='normal' needs normal_load (W per mesh)"
             )
         return _amplitude(f"excitation: normal_load of mesh {mesh!r}", w, f_hz, nonneg=True)
+
+
+def refuse_unmodelled(excitation: Excitation, where: str, stage: str) -> None:
+    """Refuse what an Excitation asks that the time-domain stages (the periodic state,
+    the simulation) do not model, rather than leave it out unseen: a force on a DOF
+    and an unbalance (each at a frequency of its own, not at a mesh order).
+
+    Parameters
+    ----------
+    excitation : Excitation
+    where : str
+        The message's prefix (``"periodic"``, ``"simulate: train 'x'"``).
+    stage : str
+        The stage, for the message (``"the periodic state"``, ``"the time domain"``).
+
+    Returns
+    -------
+    None
+
+    Raises
+    ------
+    ParameterError
+        Naming the DOFs or the bodies and the stages that take them.
+    """
+    if excitation.force:
+        raise ParameterError(
+            f"{where}: the Excitation's force on {', '.join(map(repr, excitation.force))} "
+            f"is not modelled in {stage} (gt.frf takes it)"
+        )
+    if excitation.unbalance is not None:
+        raise ParameterError(
+            f"{where}: the Excitation's unbalance ({', '.join(excitation.unbalance)}) acts at "
+            f"its body's own 1x, not at a mesh order: not modelled in {stage} (gt.runup or "
+            "gt.frf take it)"
+        )

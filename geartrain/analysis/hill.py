@@ -58,7 +58,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from geartrain.analysis.damping import damping_matrix, resolve
-from geartrain.analysis.excitation import Excitation
+from geartrain.analysis.excitation import Excitation, refuse_unmodelled
 from geartrain.analysis.floquet import warn_if_unstable
 from geartrain.analysis.harmonic import _requested_kinds, _select
 from geartrain.analysis.modes import RIGID_TOL, check_rigid_tol, eigensolution
@@ -201,17 +201,7 @@ def _check_orders_of(excitation) -> dict[int, Excitation]:
                 "periodic: a torque in an Excitation has no frequency of its own here; give "
                 "torque ripples as torque={node: {shaft order: amplitude}}"
             )
-        if exc.force:  # (it would be left out unseen)
-            raise ParameterError(
-                f"periodic: the Excitation's force on {', '.join(map(repr, exc.force))} is "
-                "not modelled in the periodic state (gt.frf takes it)"
-            )
-        if exc.unbalance is not None:  # (it would be left out unseen)
-            raise ParameterError(
-                f"periodic: the Excitation's unbalance ({', '.join(exc.unbalance)}) acts at "
-                "its body's own 1x, not at a mesh order: not modelled in the periodic state "
-                "(gt.runup or gt.frf take it)"
-            )
+        refuse_unmodelled(exc, "periodic", "the periodic state")
         h = h if hunting else int(h)
         out[h] = dataclasses.replace(exc, harmonic=h)
     return out

@@ -82,7 +82,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from geartrain.analysis.damping import SPEED_DAMPING, damping_matrix, resolve
-from geartrain.analysis.excitation import Excitation
+from geartrain.analysis.excitation import Excitation, refuse_unmodelled
 from geartrain.analysis.floquet import warn_if_unstable
 from geartrain.analysis.harmonic import _requested_kinds, _select
 from geartrain.analysis.orders import (
@@ -288,17 +288,7 @@ class _Model:
                 f"{_where(train)}: excitation.torque has no frequency in the time domain; "
                 "give a constant torque as load={body: torque}"
             )
-        if excitation.force:  # (it would be left out unseen)
-            raise ParameterError(
-                f"{_where(train)}: the Excitation's force on "
-                f"{', '.join(map(repr, excitation.force))} is not modelled in the time domain "
-                "(gt.frf takes it)"
-            )
-        if excitation.unbalance is not None:  # (it would be left out unseen)
-            raise ParameterError(
-                f"{_where(train)}: the Excitation's unbalance ({', '.join(excitation.unbalance)}) "
-                "is not modelled in the time domain (gt.runup or gt.frf take it)"
-            )
+        refuse_unmodelled(excitation, _where(train), "the time domain")
         self.damping = resolve(damping)
         kinds = _requested_kinds(outputs)
         P = parametric(train, None, split=set(self.backlash))
