@@ -1300,9 +1300,11 @@ def _cycles(model: _Model, hz, f_ref) -> int:
     if out > 1:
         for j in model.hunting:
             f = hz.get(model.components[j], 0.0)
-            if f > 0:
-                b = Fraction(f / f_ref).limit_denominator(64).denominator
-                out = math.lcm(out, model.cycles * b)
+            ratio = Fraction(f / f_ref).limit_denominator(64) if f > 0 else None
+            # (a ratio that is no simple fraction leaves the window at the hunting cycle,
+            # as the inputs then take the term-by-term sum: _hunting_inputs)
+            if ratio is not None and abs(float(ratio) * f_ref - f) <= 1e-12 * f:
+                out = math.lcm(out, model.cycles * ratio.denominator)
     return out
 
 
