@@ -203,12 +203,7 @@ def modal_system(P, damping: float | None = None, G=None) -> ModalSystem:
     if G is not None:
         return _gyroscopic_system(P, damping, G)
 
-    lam, shapes, rigid = solve_modes(P.M, P.K)
-    flex = np.flatnonzero(~rigid)
-    Phi = shapes[:, flex]
-    R = shapes[:, rigid]
-    W0 = Phi.T @ P.K0 @ Phi
-    We = np.array([Phi.T @ e.K @ Phi for e in P.elements]).reshape(-1, len(flex), len(flex))
+    lam, flex, Phi, R, W0, We = _modal_basis(P)
     if damping is not None:
         Cw = np.diag(2 * damping * np.sqrt(lam[flex]))
         Rc = R[:, :0]
@@ -229,6 +224,18 @@ def modal_system(P, damping: float | None = None, G=None) -> ModalSystem:
     return ModalSystem(lam, flex, Phi, W0, We, Cw, Rc.shape[1], mu)
 
 
+def _modal_basis(P):
+    """``(lam, flex, Phi, R, W0, We)``: the mean system's modes, the flexible ones'
+    indices and shapes, the rigid shapes, and the mean and elements' stiffness in the
+    flexible modes (the Floquet state's basis, with or without gyroscopic terms)."""
+    lam, shapes, rigid = solve_modes(P.M, P.K)
+    flex = np.flatnonzero(~rigid)
+    Phi = shapes[:, flex]
+    W0 = Phi.T @ P.K0 @ Phi
+    We = np.array([Phi.T @ e.K @ Phi for e in P.elements]).reshape(-1, len(flex), len(flex))
+    return lam, flex, Phi, shapes[:, rigid], W0, We
+
+
 def _acting(R: np.ndarray, X: np.ndarray, ref: float) -> np.ndarray:
     """An orthonormal basis (in the rigid modes' coordinates) of the rigid-body motions
     ``R`` on which ``X`` acts (``X R u != 0``), to round-off relative to ``ref``."""
@@ -247,12 +254,7 @@ def _gyroscopic_system(P, damping, G) -> ModalSystem:
     constant, uncoupled velocity, as without ``G``); ``Cw`` and ``Gw`` are their
     projections on ``Psi = [R_c, Phi]``.
     """
-    lam, shapes, rigid = solve_modes(P.M, P.K)
-    flex = np.flatnonzero(~rigid)
-    Phi = shapes[:, flex]
-    R = shapes[:, rigid]
-    W0 = Phi.T @ P.K0 @ Phi
-    We = np.array([Phi.T @ e.K @ Phi for e in P.elements]).reshape(-1, len(flex), len(flex))
+    lam, flex, Phi, R, W0, We = _modal_basis(P)
     G = np.asarray(G, dtype=float)
     C = None if damping is not None else P.C
     parts = [_acting(R, G, float(np.abs(Phi.T @ G @ Phi).max(initial=0.0)))]
