@@ -134,6 +134,7 @@ from geartrain.quantities.memory import require
 from geartrain.quantities.order_tables import RUNOUT, TORQUE_ORDERS, complex_terms
 from geartrain.quantities.progress import stage
 from geartrain.quantities.speeds import Sweep, check_rpm
+from geartrain.quantities.transfer_files import OUTPUT_OF
 from geartrain.quantities.units import unit_of
 from geartrain.quantities.values import check_system, convert, rescale
 
@@ -984,8 +985,8 @@ def runup(
 
 
 #: A 3-D bearing's out-of-plane loads: ``(name in bearing_phasors_3d, output kind, part)``.
-_OUT_OF_PLANE = (("z", "bearing_force", "z"), ("mx", "bearing_moment", "x"),
-                 ("my", "bearing_moment", "y"))  # fmt: skip
+# a 3-D bearing's components beyond x, y, as a transfer path names them
+_OUT_OF_PLANE = tuple((q, k, p) for q, (k, p) in OUTPUT_OF.items() if q not in ("x", "y"))
 
 
 def _phasors_3d(analysis, bearings, n) -> dict:
