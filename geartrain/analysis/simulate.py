@@ -82,7 +82,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from geartrain.analysis.damping import SPEED_DAMPING, damping_matrix, resolve
-from geartrain.analysis.excitation import Excitation
+from geartrain.analysis.excitation import Excitation, refuse_unmodelled
 from geartrain.analysis.floquet import warn_if_unstable
 from geartrain.analysis.harmonic import _requested_kinds, _select
 from geartrain.analysis.orders import (
@@ -189,6 +189,28 @@ def _check_backlash(train, value, candidates: list[str]) -> dict[str, float]:
 MASS_SPAN = 1e30
 
 
+def _check_hunting_order(train, harmonic, hunting, inputs) -> None:
+    """Refuse a hunting order ``q / L`` that is a line of no mesh's hunting series: it
+    would run with nothing excited, over a period (and an allocation) sized by ``L``."""
+    d = Fraction(harmonic).denominator
+    if d == 1:
+        return
+    cycles = {inputs[j][1]: L for j, (L, _) in hunting.items()}
+    if any(L % d == 0 for L in cycles.values()):
+        return
+    have = (
+        "its meshes' hunting cycles are "
+        + ", ".join(f"{m!r}: {L} mesh cycles" for m, L in cycles.items())
+        + " (orders q / L)"
+        if cycles
+        else "no mesh's STE has hunting lines (a contact STE with pitch deviations)"
+    )
+    raise ParameterError(
+        f"{_where(train)}: excitation.harmonic = {harmonic} is a hunting order of no mesh: "
+        f"{have}"
+    )
+
+
 def _check_mass_span(train, P) -> None:
     """Refuse, before any stepping, inertias so far apart that double precision cannot
     step them together, naming the heaviest and the lightest coordinate."""
@@ -266,17 +288,7 @@ class _Model:
                 f"{_where(train)}: excitation.torque has no frequency in the time domain; "
                 "give a constant torque as load={body: torque}"
             )
-        if excitation.force:  # (it would be left out unseen)
-            raise ParameterError(
-                f"{_where(train)}: the Excitation's force on "
-                f"{', '.join(map(repr, excitation.force))} is not modelled in the time domain "
-                "(gt.frf takes it)"
-            )
-        if excitation.unbalance is not None:  # (it would be left out unseen)
-            raise ParameterError(
-                f"{_where(train)}: the Excitation's unbalance ({', '.join(excitation.unbalance)}) "
-                "is not modelled in the time domain (gt.runup or gt.frf take it)"
-            )
+        refuse_unmodelled(excitation, _where(train), "the time domain")
         self.damping = resolve(damping)
         kinds = _requested_kinds(outputs)
         P = parametric(train, None, split=set(self.backlash))
@@ -318,6 +330,7 @@ class _Model:
         self.harmonics = (excitation.harmonic,)
         if own and (self.series or self.hunting):
             self.harmonics = series_orders(self.series) + hunting_lines(self.hunting)
+        _check_hunting_order(train, excitation.harmonic, self.hunting, ch.inputs)
         # the inputs' period in mesh periods: the hunting cycle with hunting lines
         self.cycles = math.lcm(1, *(Fraction(h).denominator for h in self.harmonics))
         self._amplitudes: dict = {}
@@ -1287,9 +1300,11 @@ def _cycles(model: _Model, hz, f_ref) -> int:
     if out > 1:
         for j in model.hunting:
             f = hz.get(model.components[j], 0.0)
-            if f > 0:
-                b = Fraction(f / f_ref).limit_denominator(64).denominator
-                out = math.lcm(out, model.cycles * b)
+            ratio = Fraction(f / f_ref).limit_denominator(64) if f > 0 else None
+            # (a ratio that is no simple fraction leaves the window at the hunting cycle,
+            # as the inputs then take the term-by-term sum: _hunting_inputs)
+            if ratio is not None and abs(float(ratio) * f_ref - f) <= 1e-12 * f:
+                out = math.lcm(out, model.cycles * ratio.denominator)
     return out
 
 
