@@ -168,6 +168,10 @@ def test_damping_at_hz_reads_a_frequency(units):
     mat = DOC["beams"]["s"]["material"]
     t.add_beam("s", material=mat, sections=sec, damping={"loss_factor": eta, "at_hz": "100 Hz"})
     assert "damping = { loss_factor = 0.004, at_hz = 100.0 }" in gt.dumps(t)
+    for bad in ("6000 rpm", "628 rad/s"):  # angular speeds (radians count as no unit)
+        doc["damping"] = {"loss_factor": eta, "at_hz": bad}
+        with pytest.raises(ParameterError, match=r"at_hz = .* is an angular speed"):
+            parse_beam("s", doc, units)
     for bad in ("3 m", "100", "-5 Hz"):
         doc["damping"] = {"loss_factor": eta, "at_hz": bad}
         with pytest.raises(ParameterError, match=r"beam 's': damping: at_hz"):

@@ -184,7 +184,24 @@ def convert(component: str, key: str, value: Any, dim: str, units: str | None) -
             f"{component}: {key} = {value!r}: a value with a unit needs the train's unit "
             "system (set it through the train: add_*, set, a train file)"
         )
+    if dim == "frequency":
+        _refuse_angular(component, key, value)
     return to_unit(component, key, value, unit_of(dim, units or DEFAULT_SYSTEM))
+
+
+def _refuse_angular(component: str, key: str, value) -> None:
+    """Refuse an angular speed for a frequency: pint counts radians as no unit, so
+    ``"6000 rpm"`` would read as 628 Hz, not 100 Hz (a cycle is 2 pi radians)."""
+    try:
+        q = value if hasattr(value, "units") else registry().Quantity(str(value))
+        root = str(q.to_root_units().units)
+    except Exception:  # unparsable: to_unit names it
+        return
+    if "radian" in root:
+        raise ParameterError(
+            f"{component}: {key} = {value!r} is an angular speed; give a frequency in Hz "
+            "(cycles per second: 6000 rpm is '100 Hz')"
+        )
 
 
 @functools.cache
