@@ -136,6 +136,7 @@ class ModalSystem:
         Parameters
         ----------
         omega : float
+            The input body's speed, rad/s (``G`` is per unit input speed).
 
         Returns
         -------
