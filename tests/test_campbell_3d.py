@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from planar_limit import held_3d
 
 import geartrain as gt
 from geartrain.numeric import rotor
@@ -26,20 +27,6 @@ EXAMPLES = Path(__file__).parents[1] / "examples"
 FRISWELL = EXAMPLES / "friswell_rotor.toml"
 #: Friswell et al. (2010) Example 5.9.1 at 4000 rpm, rad/s (ROSS's test_examples.py).
 BOOK_4000 = [85.39, 87.80, 251.78, 294.71, 600.18, 827.08]
-OUT_OF_PLANE = ("z", "theta_x", "theta_y")
-
-
-def held_3d(train):
-    """``train`` again with ``dimension = "3d"`` and every body's z, theta_x, theta_y
-    held: the planar limit (as tests/test_three_d.py builds it)."""
-    from geartrain.model.trainfile import from_dict
-
-    doc = tomllib.loads(gt.dumps(train))
-    doc["dimension"] = "3d"
-    for section in ("gears", "rings", "carriers"):
-        for table in doc.get(section, {}).values():
-            table["fixed"] = list(dict.fromkeys(list(table.get("fixed", [])) + list(OUT_OF_PLANE)))
-    return from_dict(doc)
 
 
 PLANAR = [("model_c", "driver"), ("star.toml", "motor"), ("two_stage_design.toml", None)]

@@ -401,13 +401,13 @@ def _end_and_side(fig):
 
 
 def test_a_planar_train_built_in_3d_draws_the_planar_end_view():
-    from test_three_d import three_d_held
+    from planar_limit import held_3d
 
     from geartrain.views.drawing import plot_topology
 
     for name in ("two_stage_design.toml", "planetary_3.toml"):
         planar = gt.load(EXAMPLES / name)
-        held = three_d_held(planar)
+        held = held_3d(planar)
         assert held.dimension == "3d"
         a, b = plot_topology(planar), plot_topology(held)
         try:

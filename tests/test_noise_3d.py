@@ -6,10 +6,10 @@ whose out-of-plane coordinates are held), the level computed here by hand from
 gt.frf's axial bearing force at the excitation's frequency and speed, and the
 contract's refusals."""
 
-import tomllib
 
 import numpy as np
 import pytest
+from planar_limit import held_3d
 
 import geartrain as gt
 from geartrain.analysis.damping import SPEED_DAMPING
@@ -20,21 +20,7 @@ from geartrain.quantities import acoustics as ac
 from geartrain.quantities.transfer_files import read_transfers, write_table
 
 F = np.geomspace(1.0, 60000.0, 300)
-OUT_OF_PLANE = ("z", "theta_x", "theta_y")
 SUPPORT = {"kx": 1e8, "ky": 1e8, "kz": 1e8, "ktx": 1e6, "kty": 1e6}
-
-
-def held_3d(train):
-    """``train`` again with ``dimension = "3d"`` and every body's z, theta_x, theta_y
-    held: the planar limit (as tests/test_three_d.py builds it)."""
-    from geartrain.model.trainfile import from_dict
-
-    doc = tomllib.loads(gt.dumps(train))
-    doc["dimension"] = "3d"
-    for section in ("gears", "rings", "carriers"):
-        for table in doc.get(section, {}).values():
-            table["fixed"] = list(dict.fromkeys(list(table.get("fixed", [])) + list(OUT_OF_PLANE)))
-    return from_dict(doc)
 
 
 def _file(tmp_path, paths, name="tf.csv"):

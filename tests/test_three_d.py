@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from planar_limit import OUT_OF_PLANE, held_3d
 
 import geartrain as gt
 from geartrain.components import KINDS, in_dimension
@@ -22,7 +23,6 @@ from geartrain.numeric.derive import numeric
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = sorted((ROOT / "examples").glob("*.toml"))
-OUT_OF_PLANE = ("z", "theta_x", "theta_y")
 SUPPORT = {"kx": 1e8, "ky": 1e8, "kz": 1e8, "ktx": 1e6, "kty": 1e6}
 
 
@@ -265,21 +265,6 @@ def test_planar_only_stages_refuse_a_3d_train():
     # terms): tests/test_beam_train.py, tests/test_campbell_3d.py
 
 
-def three_d_held(train):
-    """``train`` built again with ``dimension = "3d"`` and every body's z, theta_x,
-    theta_y held (``fixed``): the planar limit."""
-    doc = tomllib.loads(gt.dumps(train))
-    doc["dimension"] = "3d"
-    for section in ("gears", "rings", "carriers"):
-        for table in doc.get(section, {}).values():
-            table["fixed"] = list(dict.fromkeys(list(table.get("fixed", [])) + list(OUT_OF_PLANE)))
-    return gt.from_dict(doc) if hasattr(gt, "from_dict") else _from_dict(doc)
-
-
-def _from_dict(doc):
-    from geartrain.model.trainfile import from_dict
-
-    return from_dict(doc)
 
 
 PLANAR = [
@@ -290,7 +275,7 @@ PLANAR = [
 @pytest.mark.parametrize("name, source", PLANAR, ids=[n for n, _ in PLANAR])
 def test_planar_limit_reproduces_every_example_and_thesis_train(name, source):
     planar = gt.load(source) if isinstance(source, Path) else getattr(gt.models, source)()
-    held = three_d_held(planar)
+    held = held_3d(planar)
     assert held.dimension == "3d"
     f2, f3 = planar.modes().frequencies_hz, held.modes().frequencies_hz
     np.testing.assert_allclose(f3, f2, rtol=1e-9, atol=1e-9 * f2.max())
