@@ -159,12 +159,9 @@ def test_a_reduced_run_sweeps_its_chunk_in_slices_with_the_same_numbers(monkeypa
     )
 
 
-def test_a_batched_response_gives_its_magnitudes_without_forming_its_values():
-    """A batch's response computes its outputs when first read; until then its
-    bearing-force magnitudes come straight from the modal data (a reduce that reads
-    only them never forms the complex outputs), with the bits the outputs give."""
-    import pickle
-
+def _batched_model_c():
+    """Model C batched over five bearing stiffnesses of p1 (2 % damping) and the
+    default excitation's inputs at 10 Hz: ``(base, kx, analysis, inputs)``."""
     from geartrain.analysis.harmonic import HarmonicAnalysis
     from geartrain.numeric.assembly import assemble, element_groups
 
@@ -175,6 +172,16 @@ def test_a_batched_response_gives_its_magnitudes_without_forming_its_values():
         base, assemble(base, groups, validate=False), zeta=np.full(5, 0.02)
     )
     u = np.broadcast_to(a.amplitudes(gt.Excitation(), np.array([10.0]))[..., 0, :], (5, 12))
+    return base, kx, a, u
+
+
+def test_a_batched_response_gives_its_magnitudes_without_forming_its_values():
+    """A batch's response computes its outputs when first read; until then its
+    bearing-force magnitudes come straight from the modal data (a reduce that reads
+    only them never forms the complex outputs), with the bits the outputs give."""
+    import pickle
+
+    base, kx, a, u = _batched_model_c()
     lazy, read = a.response(GRID, inputs=u), a.response(GRID, inputs=u)
     want = (read.values, read.bearing_force_sum(), read.bearing_force("g1"))
     total, g1 = lazy.bearing_force_sum(), lazy.bearing_force("g1")
@@ -210,16 +217,7 @@ def _total(r):
 
 
 def test_a_slice_of_a_batched_analysis_answers_as_the_batch():
-    from geartrain.analysis.harmonic import HarmonicAnalysis
-    from geartrain.numeric.assembly import assemble, element_groups
-
-    base = gt.models.model_c()
-    kx = np.linspace(7e5, 9e5, 5)
-    groups = element_groups(base, {("element", "p1", "kx"): kx})
-    a = HarmonicAnalysis.from_system(
-        base, assemble(base, groups, validate=False), zeta=np.full(5, 0.02)
-    )
-    u = np.broadcast_to(a.amplitudes(gt.Excitation(), np.array([10.0]))[..., 0, :], (5, 12))
+    base, kx, a, u = _batched_model_c()
     whole = a.response(GRID, inputs=u)
     part = a._cases(slice(1, 4)).response(GRID, inputs=u[1:4])
     assert part.values.shape[0] == 3
