@@ -1299,13 +1299,22 @@ def _cycles(model: _Model, hz, f_ref) -> int:
     out = model.cycles
     if out > 1:
         for j in model.hunting:
-            f = hz.get(model.components[j], 0.0)
-            ratio = Fraction(f / f_ref).limit_denominator(64) if f > 0 else None
+            ratio = _simple_ratio(hz.get(model.components[j], 0.0), f_ref)
             # (a ratio that is no simple fraction leaves the window at the hunting cycle,
             # as the inputs then take the term-by-term sum: _hunting_inputs)
-            if ratio is not None and abs(float(ratio) * f_ref - f) <= 1e-12 * f:
+            if ratio is not None:
                 out = math.lcm(out, model.cycles * ratio.denominator)
     return out
+
+
+def _simple_ratio(f: float, f_ref: float) -> Fraction | None:
+    """``f / f_ref`` as a fraction of denominator at most 64, to 1e-12 of ``f``; None
+    where it is no such fraction (or ``f`` is 0): the hunting inputs of a mesh at that
+    frequency are then summed term by term, off the run's grid."""
+    ratio = Fraction(f / f_ref).limit_denominator(64) if f > 0 else None
+    if ratio is None or abs(float(ratio) * f_ref - f) > 1e-12 * f:
+        return None
+    return ratio
 
 
 #: The most steps a simulation takes where the highest mode, not the caller, sets the
@@ -1513,9 +1522,9 @@ def _hunting_inputs(model: _Model, hz, f_ref, t, amplitudes, u, ud) -> list:
         live |= U != 0
     left = []
     for fj in np.unique(freqs[live]).tolist():
-        ratio = Fraction(fj / f_ref).limit_denominator(64)
+        ratio = _simple_ratio(fj, f_ref)
         cols = np.flatnonzero(live & (freqs == fj))
-        if fj == 0 or abs(float(ratio) * f_ref - fj) > 1e-12 * fj:
+        if ratio is None:
             left += [(h, np.where(freqs == fj, U, 0)) for h, U in hunt]
             continue
         a, b = ratio.numerator, ratio.denominator
