@@ -20,13 +20,15 @@ a 2-worker local dask cluster (:func:`~geartrain.analysis.study.local_cluster`, 
 CPU of the workers and of this process, which also runs the scheduler and the nannies),
 the peak memory of this process and of each worker and the memory of any other child
 process, summed against 1 GB; with ``--check M`` (one of those counts) the same M
-variants also run in one process and the statistics are compared bit for bit.
+variants then run ``--repeat`` times in one process and on the cluster, interleaved in
+pairs, the median wall times compared and every run's statistics compared bit for bit
+with the streamed run's.
 
 Every timing is printed with the machine load beside it: on this shared machine the
 wall time of a run measures its share of the cores as much as its work.
 
 Run: python benchmarks/bench_study.py [--variants N] [--repeat R] [--no-dask]
-     python benchmarks/bench_study.py --stream 1000000 [--check 100000]
+     python benchmarks/bench_study.py --stream 1000000 [--check 100000] [--repeat R]
 """
 
 from __future__ import annotations
@@ -244,7 +246,7 @@ def streamed(a):
     if a.check and a.check not in sizes:
         raise SystemExit(f"--check {a.check}: one of {sizes}")
     cluster = None if a.scheduler else local_cluster(2)
-    rows, folds = [], {}
+    rows, folds, pairs = [], {}, []
     print(f"machine load (1, 5, 15 min) at the start: {_load()}", flush=True)
     with _client(a.scheduler or cluster) as client:
         client.run(_warm, 0)
@@ -267,6 +269,22 @@ def streamed(a):
                 f"({'within' if total <= 2**30 else 'ABOVE'} 1 GB); load {_load()}",
                 flush=True,
             )
+        # one process against the cluster on the same M variants, in interleaved pairs
+        # (the load of this shared machine falls on both alike), every fold compared
+        for _ in range(a.repeat if a.check else 0):
+            w1, c1, one = clock(lambda: run(a.check))
+            w2, _, clus = clock(lambda: run(a.check, client))
+            same = all(
+                np.array_equal(getattr(x.reduced, k), getattr(folds[a.check], k))
+                for x in (one, clus)
+                for k in ("n", "mean", "m2", "min", "max")
+            )
+            pairs.append((w1, c1, w2, same))
+            print(
+                f"  pair: one process {w1:.1f} s wall (cpu {c1:.1f} s), cluster {w2:.1f} s; "
+                f"load {_load()}",
+                flush=True,
+            )
     if cluster is not None:
         cluster.close()
     (n1, w1), (n2, w2) = rows[0], rows[-1]
@@ -277,15 +295,13 @@ def streamed(a):
             f"  {name:10s} mean {m.mean[i]:.6g}  std {m.std[i]:.4g}  min {m.min[i]:.6g}  "
             f"max {m.max[i]:.6g}"
         )
-    if a.check:
-        w, c, one = clock(lambda: run(a.check))
-        same = all(
-            np.array_equal(getattr(one.reduced, k), getattr(folds[a.check], k))
-            for k in ("n", "mean", "m2", "min", "max")
-        )
+    if pairs:
+        w1, c1, w2 = np.median([p[:3] for p in pairs], axis=0)
         print(
-            f"  one process, the same {a.check} variants: {w:.1f} s wall, cpu {c:.1f} s; "
-            f"statistics identical to the cluster's bit for bit: {same}"
+            f"  the same {a.check} variants, medians of {len(pairs)} interleaved pairs: one "
+            f"process {w1:.1f} s wall (cpu {c1:.1f} s), the 2-worker cluster {w2:.1f} s: one "
+            f"process / cluster = {w1 / w2:.2f}x wall; statistics identical to the cluster's "
+            f"streamed run bit for bit, every run: {all(p[3] for p in pairs)}"
         )
 
 
