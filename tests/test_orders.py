@@ -10,6 +10,7 @@ planet phasing rule of Parker & Lin (2004), and linearity (superposition)."""
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 import pytest
@@ -360,3 +361,31 @@ def test_train_file_errors_name_the_table():
     text = gt.dumps(pair(ste_orders={"amplitude": [1e-6]})).replace("1e-06", "-1e-06")
     with pytest.raises(GearTrainError, match=r"meshes.*ste_orders\.amplitude\[0\]"):
         gt.loads(text)
+
+
+def test_an_asked_order_no_ste_reaches_is_warned_of_and_is_zero():
+    """An order the user asks for at which no mesh's STE acts (past its series, or a
+    hunting order of a mesh without pitch deviations) gives zero components, and says so
+    once, naming those orders; the orders the series has are the closed form there. A
+    train without any STE, run for its shaft sources, is not warned of its mesh orders."""
+    from fractions import Fraction
+
+    t = pair(ste_orders={"amplitude": [1e-6, 0.0, 3e-7]})
+    rpm = gt.Sweep(300, 3000, 4)
+    with pytest.warns(GearTrainWarning, match=r"order\(s\) 2, 1/3, 5 .* are zero") as got:
+        r = gt.runup(t, input="p", rpm=rpm, orders=(1, 2, Fraction(1, 3), 3, 5), damping=ZETA)
+    assert len(got) == 1
+    for comp in r.components:
+        force = comp.mesh_force["p-g"]
+        if comp.order in (2, Fraction(1, 3), 5):
+            assert np.all(force == 0.0)
+        else:
+            eps = 1e-6 if comp.order == 1 else 3e-7
+            ref = np.abs(ste_force(comp.frequency_hz, eps))
+            np.testing.assert_allclose(force, ref, rtol=1e-9)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        gt.runup(t, input="p", rpm=rpm, damping=ZETA)  # the default orders: the series'
+        q = pair()
+        q.set("p", "torque_orders", {"order": [1], "amplitude": [1.0]})
+        gt.runup(q, input="p", rpm=rpm, orders=(1,), damping=ZETA)

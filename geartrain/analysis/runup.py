@@ -125,7 +125,7 @@ from geartrain.analysis.results import Result
 from geartrain.analysis.simulate import static_mesh_forces
 from geartrain.components import describe, input_role, output_dimension
 from geartrain.components.beam import BEAM_REPORTS
-from geartrain.errors import ParameterError, TopologyError
+from geartrain.errors import ParameterError, TopologyError, warn
 from geartrain.model.beam_shafts import input_body
 from geartrain.model.sets import find_sets
 from geartrain.numeric.assembly import element_groups, frozen
@@ -788,6 +788,11 @@ def runup(
             if input_role(k, inp) == "ste"}  # fmt: skip
     hunting = {inputs[j][1]: c for j, c in analysis.hunting.items()
                if input_role(inputs[j][0], inputs[j][2]) == "ste"}  # fmt: skip
+    # an asked-for order no mesh's STE reaches, in a train whose meshes have STE, is said
+    # (a train without any, run for its shaft sources, is not warned of its mesh orders)
+    asked = orders is not None and any(
+        flat.get(m, 0) != 0 or m in series or m in hunting for m in meshes
+    )
     if orders is None:
         orders = tuple(range(1, max((len(c) for c in series.values()), default=3) + 1))
         orders = orders if toothed else ()  # no mesh with teeth: shaft orders only
@@ -854,8 +859,10 @@ def runup(
             lines=analysis.lines,
         )
         components = [RunupComponent(*f[:6], bearing_parts=f[6]) for f in fields]
+    quiet = []  # asked-for orders no mesh's STE reaches: their components are zeros
     for k in () if time_varying else orders:
         given = amplitudes.get(k, True)
+        excited = False
         for ms in groups:
             f = float(k) * toothed[ms[0]] * speeds
             on = f > 0
@@ -876,6 +883,7 @@ def runup(
             bo = {o: np.zeros(n, dtype=complex) for o in beam_outs}
             # nothing to solve: no STE on the group's meshes at this order
             silent = all(_zero(own[m], flat[m], series.get(m), k, hunting.get(m)) for m in ms)
+            excited = excited or not silent
             if np.any(on) and not silent:
                 count = int(np.count_nonzero(on))
                 stage(
@@ -900,6 +908,13 @@ def runup(
                     beam_phasors=bo,
                 )
             )
+        if asked and groups and not excited:
+            quiet.append(k)
+    if quiet:
+        warn(
+            f"runup: no mesh's STE acts at order(s) {', '.join(str(k) for k in quiet)} (no "
+            "series term, hunting line or given amplitude there): their components are zero"
+        )
     for name, order, slope, exc, loaded in shaft_sources(train, unit, meshes, sense):
         f = slope * speeds
         on = f > 0
