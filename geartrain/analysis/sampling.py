@@ -107,14 +107,20 @@ class Dist:
         u = np.asarray(u, dtype=float)
         if self.kind == "uniform":
             return self.a + u * (self.b - self.a)
-        from scipy.special import ndtr, ndtri  # not scipy.stats: seconds to import
+        from scipy.special import ndtri  # not scipy.stats: seconds to import
 
         if math.isinf(self.low) and math.isinf(self.high):
             return self.a + self.b * ndtri(u)
-        # truncated: the normal's quantile at the probability u spans within the bounds
-        lo, hi = ndtr((self.low - self.a) / self.b), ndtr((self.high - self.a) / self.b)
-        x = self.a + self.b * ndtri(lo + u * (hi - lo))
-        return np.clip(x, self.low, self.high)
+        alpha, beta = (self.low - self.a) / self.b, (self.high - self.a) / self.b
+        # truncated: the quantile through the log of the tail the interval lies in (a
+        # bound far above the mean has Phi = 1 to rounding; its survival function is
+        # tiny but exact), mirrored for an interval above the mean, as
+        # scipy.stats.truncnorm does
+        if alpha < 0:
+            z = _lower_ppf(alpha, beta, u)
+        else:
+            z = -_lower_ppf(-beta, -alpha, 1.0 - u)
+        return np.clip(self.a + self.b * z, self.low, self.high)
 
     def mean(self) -> float:
         """The distribution's mean.
@@ -125,18 +131,46 @@ class Dist:
         """
         if self.kind == "uniform":
             return 0.5 * (self.a + self.b)
-        from scipy.special import ndtr
-
-        # a truncated normal's mean: mu + sigma (phi(alpha) - phi(beta)) / (Phi(beta) - Phi(alpha))
-        lo, hi = (self.low - self.a) / self.b, (self.high - self.a) / self.b
-        phi = lambda z: 0.0 if math.isinf(z) else math.exp(-0.5 * z * z) / math.sqrt(2 * math.pi)  # noqa: E731
-        return self.a + self.b * (phi(lo) - phi(hi)) / float(ndtr(hi) - ndtr(lo))
+        if math.isinf(self.low) and math.isinf(self.high):
+            return self.a
+        alpha, beta = (self.low - self.a) / self.b, (self.high - self.a) / self.b
+        # mu + sigma (phi(alpha) - phi(beta)) / (Phi(beta) - Phi(alpha)), in logs of the
+        # tail the interval lies in (mirrored above the mean), so that a far tail's mass
+        # neither rounds to 0 nor cancels
+        if alpha < 0:
+            return self.a + self.b * _lower_mean(alpha, beta)
+        return self.a - self.b * _lower_mean(-beta, -alpha)
 
     def __str__(self) -> str:
         if self.kind == "uniform":
             return f"uniform({self.a:g}, {self.b:g})"
         cut = "" if self.bounds == (-math.inf, math.inf) else f", {self.low:g}, {self.high:g}"
         return f"normal({self.a:g}, {self.b:g}{cut})"
+
+
+def _log_mass(alpha: float, beta: float) -> float:
+    """``log(Phi(beta) - Phi(alpha))`` for ``alpha < beta``, exact in the lower tail."""
+    from scipy.special import log_ndtr
+
+    la, lb = float(log_ndtr(alpha)), float(log_ndtr(beta))
+    return lb + math.log1p(-math.exp(la - lb)) if la > -math.inf else lb
+
+
+def _lower_ppf(alpha: float, beta: float, u) -> np.ndarray:
+    """The standard normal truncated to ``[alpha, beta]`` (``alpha < 0``) at ``u``:
+    ``Phi(z) = Phi(alpha) + u (Phi(beta) - Phi(alpha))`` solved in logs."""
+    from scipy.special import log_ndtr, ndtri_exp
+
+    la, lm = float(log_ndtr(alpha)), _log_mass(alpha, beta)
+    with np.errstate(divide="ignore"):  # u = 0 is log 0 = -inf: z = alpha
+        return ndtri_exp(np.logaddexp(la, np.log(u) + lm))
+
+
+def _lower_mean(alpha: float, beta: float) -> float:
+    """The mean of the standard normal truncated to ``[alpha, beta]`` (``alpha < 0``)."""
+    lm = _log_mass(alpha, beta)
+    log_phi = lambda z: -math.inf if math.isinf(z) else -0.5 * z * z - 0.5 * math.log(2 * math.pi)  # noqa: E731
+    return math.exp(log_phi(alpha) - lm) - math.exp(log_phi(beta) - lm)
 
 
 _DIST = re.compile(r"^\s*(normal|uniform)\s*\((.*)\)\s*$", re.IGNORECASE)
@@ -221,6 +255,10 @@ def field_key(train: GearTrain, text: str):
     ``("p1", "bearing.kx")`` (component, then field), ``"p1-g1.stiffness"`` a mesh's;
     a word with no dot (``"bearing_scale"``, ``"ste"``, ``"zeta"``) stays as it is.
 
+    A component's name may itself hold dots (a beam's elements ``s.e1``) or ``=`` (a
+    shaft ``driver=p1``): the component is the one known name the text starts with
+    (then a dot) whose kind has the rest as a field; two such readings are refused.
+
     Parameters
     ----------
     train : GearTrain
@@ -229,10 +267,32 @@ def field_key(train: GearTrain, text: str):
     Returns
     -------
     str or tuple of (str, str)
+
+    Raises
+    ------
+    TopologyError
+        Naming the component and its fields, or both readings of an ambiguous text.
     """
-    component, dot, rest = text.partition(".")
-    if not dot:
+    if "." not in text:
         return text
+    names = set(train.bodies) | {e.name for e in train.elements()}
+    found, first_error = [], None
+    for i, c in enumerate(text):
+        if c != "." or text[:i] not in names:
+            continue
+        try:
+            train.resolve(text[:i], text[i + 1 :])
+            found.append((text[:i], text[i + 1 :]))
+        except TopologyError as err:
+            first_error = first_error or err
+    if len(found) > 1:
+        readings = " or ".join(f"component {c!r} field {f!r}" for c, f in found)
+        raise TopologyError(f"{text!r} is ambiguous: {readings}; rename a component")
+    if found:
+        return found[0]
+    if first_error is not None:
+        raise first_error
+    component, _, rest = text.partition(".")
     train.resolve(component, rest)  # raises naming the component and its fields
     return (component, rest)
 
@@ -302,10 +362,13 @@ class Sampler:
             raise ParameterError(f"sampler: n must be a positive integer, got {n!r}")
         if method not in ("lhs", "mc"):
             raise ParameterError(f"sampler: method must be 'lhs' or 'mc', got {method!r}")
+        _check_seed(seed, "sampler")
         self.keys, self.dists = [], []
         for key, dist in fields.items():
             if isinstance(key, str) and "." in key:
                 key = field_key(train, key)
+            if key in self.keys:  # "p1.bearing.kx" and ("p1", "bearing.kx"): one field
+                raise ParameterError(f"sampler: {_label(key)} is given twice; give one")
             if isinstance(dist, str):
                 dist = parse_dist(
                     dist, where=f"{_label(key)}", dim=_dim_of(train, key), units=train.units
@@ -363,6 +426,12 @@ class Sampler:
             for row in block.tolist():
                 yield f"s{i}", dict(zip(keys, row))
                 i += 1
+
+
+def _check_seed(seed, where: str, flag: str = "seed") -> None:
+    """A generator's seed: a non-negative integer (numpy's rule), refused by name."""
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ParameterError(f"{where}: {flag} must be a non-negative integer, got {seed!r}")
 
 
 def _label(key) -> str:
@@ -689,6 +758,8 @@ def sobol_indices(
 
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 2 or n & (n - 1):
         raise ParameterError(f"sobol: n must be a power of 2 (Sobol' sequences), got {n!r}")
+    _check_bootstrap(confidence, resamples)
+    _check_seed(seed, "sobol")
     d = len(dists)
     # Saltelli's scheme: two independent matrices A and B from one scrambled Sobol'
     # sequence in 2d dimensions, and for each field i the matrix A with column i of B
@@ -728,10 +799,37 @@ def sobol_indices(
 def _saltelli_jansen(f_A, f_B, f_AB) -> tuple[np.ndarray, np.ndarray]:
     """First-order (Saltelli 2010) and total (Jansen 1999) estimators, as
     :func:`scipy.stats.sobol_indices` computes them: ``(outputs, fields)`` each."""
+    # centred on the mean of f_A and f_B first (Sobol' and Levitan 1999; scipy does
+    # too): the first-order estimator mean(f_B (f_AB - f_A)) carries mean(f) times the
+    # sampling noise of mean(f_AB - f_A), which swamps the index for an output whose
+    # mean is large beside its spread (a natural frequency, a force)
+    mean = np.mean(np.concatenate([f_A, f_B], axis=-1), axis=-1, keepdims=True)
+    f_A, f_B, f_AB = f_A - mean, f_B - mean, f_AB - mean
     var = np.var(np.concatenate([f_A, f_B], axis=-1), axis=-1)  # (outputs,)
-    first = np.mean(f_B * (f_AB - f_A), axis=-1) / var  # (d, outputs)
-    total = 0.5 * np.mean((f_A - f_AB) ** 2, axis=-1) / var
+    with np.errstate(divide="ignore", invalid="ignore"):
+        first = np.mean(f_B * (f_AB - f_A), axis=-1) / var  # (d, outputs)
+        total = 0.5 * np.mean((f_A - f_AB) ** 2, axis=-1) / var
+    # a constant output has no variance to apportion: its indices are 0, as scipy's
+    first[~np.isfinite(first)] = 0.0
+    total[~np.isfinite(total)] = 0.0
     return first.T, total.T
+
+
+def _check_bootstrap(confidence, resamples) -> None:
+    """The bootstrap's settings, refused by name before any sampling."""
+    if (
+        isinstance(confidence, bool)
+        or not isinstance(confidence, (int, float, np.integer, np.floating))
+        or not 0 < confidence < 1
+    ):
+        raise ParameterError(
+            f"sobol: confidence must be a number in (0, 1) (0.95 for 95 % intervals), "
+            f"got {confidence!r}"
+        )
+    if isinstance(resamples, bool) or not isinstance(resamples, (int, np.integer)) or resamples < 1:
+        raise ParameterError(
+            f"sobol: resamples must be a positive integer (bootstrap resamples), got {resamples!r}"
+        )
 
 
 def sobol(
@@ -768,6 +866,7 @@ def sobol(
     -------
     Sensitivity
     """
+    _check_bootstrap(confidence, resamples)
     sampler = Sampler(train, fields, 1, seed=seed)
     out = Outputs(tuple(outputs))
 
@@ -996,8 +1095,16 @@ def study_command(train: GearTrain, args) -> Tolerance:
     if not args.vary:
         raise ParameterError("--vary: give at least one FIELD=DIST")
     fields: dict = {}
+    given: dict = {}
     for item in args.vary:
-        name, eq, dist = item.partition("=")
+        if not isinstance(item, str):
+            raise ParameterError(f"--vary {item!r}: expected FIELD=DIST")
+        # the split is at the '=' before the distribution: a component's name may hold
+        # '=' (Model C's shafts 'driver=p1'), a distribution never does
+        m = _VARY_SPLIT.search(item)
+        name, eq, dist = (
+            (item[: m.start()], "=", item[m.start() + 1 :]) if m else item.rpartition("=")
+        )
         if not eq or not name.strip():
             raise ParameterError(
                 f"--vary {item!r}: expected FIELD=DIST, e.g. p1.bearing.kx=normal(82e4, 5%)"
@@ -1010,6 +1117,11 @@ def study_command(train: GearTrain, args) -> Tolerance:
                     f"unknown field {key!r}: COMPONENT.FIELD (p1.bearing.kx), a field of "
                     "every element (ste, friction) or a scale (bearing_scale)"
                 )
+            if key in given:
+                raise ParameterError(
+                    f"--vary {name}: given twice ({given[key]!r} and {item!r}); give one"
+                )
+            given[key] = item
             fields[key] = parse_dist(
                 dist, where=f"--vary {name}", dim=_dim_of(train, key), units=train.units
             )
@@ -1050,6 +1162,10 @@ def study_command(train: GearTrain, args) -> Tolerance:
         with process_pool(args.workers) as pool:
             return tolerance(train, fields, args.samples, names, executor=pool, **run)
     return tolerance(train, fields, args.samples, names, **run)
+
+
+#: The '=' that starts a --vary item's distribution.
+_VARY_SPLIT = re.compile(r"=\s*(?:normal|uniform)\s*\(", re.IGNORECASE)
 
 
 def _known_word(train: GearTrain, key: str) -> bool:

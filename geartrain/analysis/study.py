@@ -113,6 +113,8 @@ def _normalise_case(train: GearTrain, name: str, changes: Mapping, cache: dict) 
         raise ParameterError(f"study case {name!r}: changes must be a mapping, got {changes!r}")
     out: dict[Any, Any] = {}
     where = f"study case {name!r}"
+    by: dict[Any, Any] = {}  # which key set each slot: two keys for one field are refused
+    factors = []  # scales apply after every explicit value, so the order does not matter
     for key, value in changes.items():
         if isinstance(key, tuple) and len(key) == 2:
             # first and lean: a study may hold many thousands of these
@@ -121,7 +123,10 @@ def _normalise_case(train: GearTrain, name: str, changes: Mapping, cache: dict) 
                 if slot is None:
                     slot = cache[key] = train.resolve(*key)
                     _check_variable(train, slot)
+                if slot in out:  # named with the case below
+                    raise ParameterError(_overlap(slot, by[slot], key))
                 out[slot] = _number(train.check(*key, value), key)
+                by[slot] = key
             except (ParameterError, TopologyError) as err:  # only now naming the case
                 raise type(err)(f"{where}: {err}") from None
             continue
@@ -132,12 +137,7 @@ def _normalise_case(train: GearTrain, name: str, changes: Mapping, cache: dict) 
         if scales is None:  # once per study, not once per case
             scales = cache["_scales"] = _scale_keys()
         if key in scales:
-            factor = check_number(where, key, value)
-            for e in train.elements():
-                for kname, f in scales[key]:
-                    if e.kind == kname and not isinstance(e.attrs[f], str):  # not "rigid"
-                        slot = ("element", e.name, f)
-                        out[slot] = out.get(slot, e.attrs[f]) * factor
+            factors.append((key, check_number(where, key, value)))
             continue
         holders = {}
         if isinstance(key, str):
@@ -156,12 +156,31 @@ def _normalise_case(train: GearTrain, name: str, changes: Mapping, cache: dict) 
                 raise TopologyError(
                     f"{where}: {key} for unknown {label} {m!r} ({label}: {list(holders)})"
                 )
+            slot = ("element", m, key)
+            if slot in out:
+                raise ParameterError(f"{where}: {_overlap(slot, by[slot], key)}")
             try:
-                _check_variable(train, ("element", m, key))
-                out[("element", m, key)] = _number(train.check(m, key, v), (m, key))
+                _check_variable(train, slot)
+                out[slot] = _number(train.check(m, key, v), (m, key))
+                by[slot] = key
             except (ParameterError, TopologyError) as err:
                 raise type(err)(f"{where}: {key}: {err}") from None
+    # a scale multiplies the field's value in this case: the explicit one if the case
+    # sets it, else the train's (docs/studies.md)
+    for key, factor in factors:
+        for e in train.elements():
+            for kname, f in scales[key]:
+                if e.kind == kname and not isinstance(e.attrs[f], str):  # not "rigid"
+                    slot = ("element", e.name, f)
+                    out[slot] = out.get(slot, e.attrs[f]) * factor
     return out
+
+
+def _overlap(slot: tuple, first, second) -> str:
+    """The message refusing two changes of one case that set the same field, naming
+    both (which one won would depend on the order of the mapping)."""
+    name = lambda k: ".".join(k) if isinstance(k, tuple) else str(k)  # noqa: E731
+    return f"{name(first)} and {name(second)} both set {slot[1]}.{slot[2]}; give one"
 
 
 @dataclass(repr=False)
@@ -461,6 +480,8 @@ class _Cases:
                         touched[slot] = np.zeros(n, bool)
                         plain[slot] = np.zeros(n, bool)
                         rules[slot] = f
+                    elif touched[slot][c]:  # two keys, one field: refused, named below
+                        raise ParameterError
                     col[c] = value
                     touched[slot][c] = plain[slot][c] = True
                 if rest:  # the reference path, for the whole case (order matters)
