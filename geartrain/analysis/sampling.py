@@ -39,8 +39,10 @@ from geartrain.analysis.response import frequency_grid
 from geartrain.analysis.results import Result, table
 from geartrain.analysis.study import Study, _scale_keys, process_pool
 from geartrain.components import KINDS
-from geartrain.errors import ParameterError, TopologyError
+from geartrain.components.base import RULES
+from geartrain.errors import ParameterError, ResourceError, TopologyError
 from geartrain.model.train import GearTrain
+from geartrain.quantities.memory import require
 from geartrain.quantities.units import unit_of
 from geartrain.quantities.values import convert
 
@@ -363,6 +365,14 @@ class Sampler:
         if method not in ("lhs", "mc"):
             raise ParameterError(f"sampler: method must be 'lhs' or 'mc', got {method!r}")
         _check_seed(seed, "sampler")
+        if method == "lhs":
+            # scipy draws the hypercube whole: its uniforms, its permutations (int64),
+            # their difference and the result, n x fields each
+            require(
+                32.0 * n * len(fields),
+                f"a Latin hypercube of {n} samples of {len(fields)} field(s)",
+                "Monte Carlo (method 'mc', --method mc) streams its samples; or ask fewer",
+            )
         self.keys, self.dists = [], []
         for key, dist in fields.items():
             if isinstance(key, str) and "." in key:
@@ -409,8 +419,10 @@ class Sampler:
         -------
         iterator of ndarray, shape (block, fields)
         """
-        for u in self.unit_samples():
-            yield np.column_stack([dist.ppf(u[:, j]) for j, dist in enumerate(self.dists)])
+        for whole in self.unit_samples():
+            for start in range(0, len(whole), self.BLOCK):  # a hypercube's, in blocks
+                u = whole[start : start + self.BLOCK]
+                yield np.column_stack([dist.ppf(u[:, j]) for j, dist in enumerate(self.dists)])
 
     def cases(self) -> Iterator[tuple[str, dict]]:
         """The samples as study cases, one at a time.
@@ -1125,16 +1137,43 @@ def study_command(train: GearTrain, args) -> Tolerance:
             fields[key] = parse_dist(
                 dist, where=f"--vary {name}", dim=_dim_of(train, key), units=train.units
             )
+            if key in _scale_keys() and not _scaled(train, key):
+                raise ParameterError(
+                    f"{key} scales {sorted({k for k, _ in _scale_keys()[key]})} elements; "
+                    "the train has none that is compliant"
+                )
         except (ParameterError, TopologyError) as err:
             msg = str(err)
             raise type(err)(msg if msg.startswith("--vary") else f"--vary {name}: {msg}") from None
+    for key, dist in fields.items():
+        _check_support(train, key, dist, f"--vary {given[key]}")
     if args.samples is None or args.samples < 1:
         raise ParameterError(f"--samples must be a positive integer, got {args.samples!r}")
-    names = tuple(o.strip() for o in args.outputs.split(",") if o.strip())
+    if isinstance(args.seed, bool) or not isinstance(args.seed, int) or args.seed < 0:
+        raise ParameterError(f"--seed must be a non-negative integer, got {args.seed!r}")
+    names = tuple(o.strip() for o in str(args.outputs).split(","))
+    if not any(names):
+        raise ParameterError(
+            f"--outputs: give at least one of peak_force, peak_force_hz, modeK_hz, "
+            f"comma-separated, got {args.outputs!r}"
+        )
+    if "" in names:
+        raise ParameterError(f"--outputs {args.outputs!r}: an empty name between commas")
+    twice = sorted({n for n in names if names.count(n) > 1})
+    if twice:
+        raise ParameterError(f"--outputs: {', '.join(twice)} given twice; give each once")
     try:
         Outputs(names)
-    except ParameterError as err:
-        raise ParameterError(f"--outputs: {err}") from None
+        if any(n.startswith("mode") for n in names):
+            # the base train's flexible modes (cases change values, not the DOFs)
+            fr = np.asarray(train.modes().frequencies_hz, dtype=float)[None]
+            Outputs(names).of_frequencies(fr)
+    except (ParameterError, TopologyError) as err:
+        raise type(err)(f"--outputs: {err}") from None
+    try:
+        Sampler(train, fields, args.samples, method=args.method, seed=args.seed)
+    except ResourceError as err:
+        raise ResourceError(f"--samples {args.samples} --method {args.method}: {err}") from None
     if args.workers is not None and args.workers < 1:
         raise ParameterError(f"--workers must be a positive integer, got {args.workers!r}")
     if args.workers is not None and args.scheduler:
@@ -1164,8 +1203,61 @@ def study_command(train: GearTrain, args) -> Tolerance:
     return tolerance(train, fields, args.samples, names, **run)
 
 
+def _check_support(train: GearTrain, key, dist: Dist, where: str) -> None:
+    """A distribution's draws must be values its field takes: refused before sampling.
+
+    A finite end of the support (a uniform's, a truncation bound) is checked exactly; an
+    untruncated normal's tail 6 sd out (a draw beyond it: about 1e-9 per sample)."""
+    bound = _lower_bound(train, key)
+    if bound is None:
+        return
+    minimum, strict = bound
+    low = dist.bounds[0]
+    if math.isinf(low):
+        low, how = dist.a - 6.0 * dist.b, "6 sd below its mean"
+        remedy = f"; truncate it: normal({dist.a:g}, {dist.b:g}, LOW, HIGH)"
+    else:
+        how, remedy = "its lower end", ""
+    if low < minimum or strict and low == minimum:
+        rel = ">" if strict else ">="
+        raise ParameterError(
+            f"{where}: the field must be {rel} {minimum:g}, but {dist} reaches {low:g} "
+            f"({how}){remedy}"
+        )
+
+
+def _lower_bound(train: GearTrain, key) -> tuple[float, bool] | None:
+    """``(minimum, strict)`` of a change key's values, or None if it declares none."""
+    if key == "zeta":
+        return 0.0, False
+    if key in _scale_keys():
+        return 0.0, True
+    if isinstance(key, tuple):
+        role, name, fname = train.resolve(*key)
+        f = KINDS[train.attrs_of(role, name)["kind"]].field(fname)
+    else:
+        kinds = [KINDS[e.kind] for e in train.elements() if key in KINDS[e.kind].field_names]
+        if not kinds:
+            return None
+        f = kinds[0].field(key)
+    minimum, strict = RULES[f.rule]
+    return None if minimum is None else (float(minimum), bool(strict))
+
+
 #: The '=' that starts a --vary item's distribution.
 _VARY_SPLIT = re.compile(r"=\s*(?:normal|uniform)\s*\(", re.IGNORECASE)
+
+
+def _scaled(train: GearTrain, key: str) -> bool:
+    """Whether the scale ``key`` acts on some element of ``train`` (as the study
+    applies it: an element of a scaled kind whose field is not ``"rigid"``)."""
+    pairs = _scale_keys()[key]
+    return any(
+        e.kind == k and not isinstance(e.attrs[f], str)
+        for e in train.elements()
+        for k, f in pairs
+        if f in e.attrs
+    )
 
 
 def _known_word(train: GearTrain, key: str) -> bool:
