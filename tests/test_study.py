@@ -222,3 +222,28 @@ def test_a_slice_of_a_batched_analysis_answers_as_the_batch():
     part = a._cases(slice(1, 4)).response(GRID, inputs=u[1:4])
     assert part.values.shape[0] == 3
     assert np.array_equal(part.values, whole.values[1:4])
+
+
+def test_a_study_refuses_to_vary_an_ste_a_series_overrules():
+    """A mesh whose STE is a series (``ste_orders``, or computed from the teeth) takes its
+    amplitudes from the series, so a study's ``ste`` column would change nothing: every
+    case would give the base train's answer. The study refuses it naming the mesh and
+    why, by every way of naming the field; a plain ``ste`` varies as one train would."""
+    from test_contact_chain import TRAIN
+
+    contact = gt.loads(TRAIN)
+    (mesh,) = contact.meshes
+    series = gt.models.model_c()
+    series.set("p1-g1", "ste", 0.0)
+    series.set("p1-g1", "ste_orders", {"amplitude": [1e-4, 2e-5]})
+    for train, m, why in ((contact, mesh, "computed from the teeth"),
+                          (series, "p1-g1", "per order by ste_orders")):  # fmt: skip
+        for changes in ({"ste": 1e-6}, {(m, "ste"): 1e-6}, {"ste": {m: 1e-6}}):
+            with pytest.raises(gt.ParameterError, match=f"'{m}': a study cannot vary ste: .*{why}"):
+                gt.Study(train, {"a": changes}).run(GRID)
+    # the mesh without a series is varied as before: the case = the train set alone
+    r = gt.Study(series, {"a": {("p2-g2", "ste"): 3e-5}}).run(GRID)
+    alone = series.copy()
+    alone.set("p2-g2", "ste", 3e-5)
+    ref = gt.frf(alone, GRID, damping=0.01)
+    np.testing.assert_allclose(r.case("a").bearing_force("p1"), ref.bearing_force("p1"), rtol=1e-12)

@@ -93,10 +93,27 @@ def _holders(train: GearTrain, fieldname: str) -> dict[str, str]:
 def _check_variable(train: GearTrain, slot: tuple) -> None:
     """A rigid element's fields are fixed: a study varies compliant ones (a rigid
     connection changes the equations, not a parameter of them)."""
-    role, name, _ = slot
+    role, name, field = slot
     d = train.attrs_of(role, name)
     if role == "element" and KINDS[d["kind"]].is_rigid(d):
         raise ParameterError(f"{d['kind']} {name!r} is rigid: a study cannot vary its fields")
+    # a field a series replaces (a mesh's ste beside ste_orders, or computed from the
+    # teeth: ste = {model = "contact"}) would be a column the series overrules: the
+    # study's cases would all give the base train's answer
+    kind = KINDS.get(d.get("kind"))
+    for t in kind.tables if kind is not None else ():
+        if t.series_of != field:
+            continue
+        if d.get(t.name) is not None:
+            why = f"its {field} is given per order by {t.name}"
+        elif (d.get("geometry") or {}).get(t.name) is not None:
+            why = f"its {field} is computed from the teeth ({field} = {{ model = ... }})"
+        else:
+            continue
+        raise ParameterError(
+            f"{d['kind']} {name!r}: a study cannot vary {field}: {why} (a series a study "
+            f"holds fixed); to vary it, give {field} as a number in the base train"
+        )
 
 
 def _number(value, key) -> float:
