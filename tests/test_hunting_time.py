@@ -225,3 +225,25 @@ def test_a_hunting_order_of_no_mesh_is_refused(steady):
     with pytest.raises(gt.errors.ParameterError, match="no mesh's STE has hunting lines"):
         gt.simulate(plain, 0.01, input="driver", rpm=1500,
                     excitation=gt.Excitation(harmonic=Fraction(1, 3)))  # fmt: skip
+
+
+def test_a_time_varying_runup_of_hunting_orders_alone_is_the_periodic_state(varying):
+    """``runup(time_varying=True)`` with hunting orders only (the highest order a
+    fraction) was refused by an internal name; its mesh force at each speed is the
+    periodic state's line there (gt.periodic, the same excitation), and the same
+    component of a run with a mesh order beside it (its lines lie in other classes)."""
+    q = Fraction(1, PERIOD)
+    rpm = [1500.0, 1560.0]
+    alone = gt.runup(varying, input="motor", rpm=rpm, orders=(q,), damping=0.03, time_varying=True)
+    both = gt.runup(
+        varying, input="motor", rpm=rpm, orders=(q, 1), damping=0.03, time_varying=True
+    )
+    (c,) = alone.components
+    (c2,) = [x for x in both.components if x.order == q]
+    for i, n in enumerate(rpm):
+        p = gt.periodic(varying, "motor", n, damping=0.03, excitation={q: gt.Excitation()})
+        j = int(np.argmin(np.abs(p.frequency_hz - q * n / 60 * 25)))
+        ref = abs(p.mesh_force(MESH)[j])
+        assert ref > 0
+        assert c.mesh_force[MESH][i] == pytest.approx(ref, rel=1e-8)  # two truncations
+        assert c2.mesh_force[MESH][i] == pytest.approx(c.mesh_force[MESH][i], rel=1e-8)

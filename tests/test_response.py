@@ -382,3 +382,19 @@ def test_unknown_output_messages_say_what_is_unknown():
         r.bearing_force("zz")
     assert "'zz'" in str(err.value) and "part" not in str(err.value)
     assert repr(r).splitlines()[0].endswith("modal>")
+
+
+def test_a_train_without_bearings_sums_no_bearing_force():
+    """A torsional train (no body on a bearing) has no bearing-force outputs: their sum is
+    the empty sum, 0 at every frequency (it raised a reshape error), for a single train
+    and a batch."""
+    from pathlib import Path
+
+    t = gt.load(Path(__file__).resolve().parent.parent / "examples/marine_double_reduction.toml")
+    r = gt.frf(t, (10, 1000, 20), outputs=["bearing_force"])
+    assert r.components("bearing_force") == []
+    np.testing.assert_array_equal(r.bearing_force_sum(), np.zeros(20))
+    batch = gt.Study(t, {"a": {"zeta": 0.01}, "b": {"zeta": 0.03}}).run(
+        (10, 1000, 20), outputs=["bearing_force"]
+    )
+    np.testing.assert_array_equal(batch.response.bearing_force_sum(), np.zeros((2, 20)))

@@ -13,6 +13,7 @@ different frequencies) are not run-up orders and are left out of the totals.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from typing import Any
 
@@ -100,9 +101,10 @@ def periodic_components(
     for i, rpm in enumerate(speeds):
         if rpm <= 0:
             continue  # nothing turns: nothing is excited
-        r = steady_state(
-            system, input, float(rpm), excitation=by_order, orders=max(orders), start=start
-        )
+        # the whole orders reported: up to the highest asked for (a hunting order 1/25
+        # is reported with the first)
+        top = max(1, math.ceil(max(orders)))
+        r = steady_state(system, input, float(rpm), excitation=by_order, orders=top, start=start)
         start = r.harmonics // 4  # the doubling compares H / 2 with H: start one below
         spectrum = r.spectrum
         if lines:  # read along the lines of action too

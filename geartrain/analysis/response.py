@@ -455,6 +455,9 @@ class Response(Result):
 
         xs = np.array([self._index[(kind, g, "x")] for g in names], np.intp)
         ys = np.array([self._index[(kind, g, "y")] for g in names], np.intp)
+        if not names:  # a train without one (no bearing at all): the empty sum, 0
+            shape = self.values.shape[:-1]
+            return np.zeros(shape + (0,)), np.zeros(shape)
         fused = self._fused_magnitudes(xs, ys, each)
         if fused is not None:
             return fused
