@@ -355,7 +355,7 @@ def _cmd_noise(args) -> int:
 
     train = resolve_train(args.train)
     rpm = _parse_rpm(args.rpm)
-    orders = None if args.orders is None else _parse_orders(args.orders)
+    orders = None if args.orders is None else _parse_orders(args.orders, fractions=True)
     _refuse_plot_target(args)
     r = noise(
         train,

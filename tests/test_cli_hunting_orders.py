@@ -63,3 +63,25 @@ def test_a_bad_part_exits_2_naming_it(path, capsys, command, bad):
     assert err.startswith("geartrain: error: --orders")
     part = {"1,x": "'x'", "1,,2": "''"}.get(bad, repr(bad))
     assert f"part {part}" in err and "Traceback" not in err
+
+
+def test_noise_orders_take_fractions_and_its_json_names_them(path, tmp_path, capsys):
+    """``geartrain noise --orders`` takes hunting orders as runup does (it refused them),
+    its JSON and the Python result's ``to_json`` name them ``"1/25"`` (a Fraction is not
+    JSON), and the CLI's levels are the Python API's."""
+    rows = ["frequency_hz," + ",".join(f"re({b}:{d}->mic),im({b}:{d}->mic)"
+                                       for b in ("pinion", "wheel") for d in "xy")]  # fmt: skip
+    rows += [f"{f:g}," + ",".join(["1e-3,0"] * 4) for f in np.geomspace(1, 40000, 60)]
+    transfer = tmp_path / "flat.csv"
+    transfer.write_text("\n".join(rows) + "\n")
+    argv = ["noise", str(path), "--transfer", str(transfer), "--input", "motor",
+            "--rpm", "600:2400:4", "--orders", "1/25,1", "--json"]  # fmt: skip
+    assert main(argv) == 0
+    d = json.loads(capsys.readouterr().out)
+    r = gt.noise(gt.load(path), transfer, input="motor", rpm=np.linspace(600, 2400, 4),
+                 orders=(Fraction(1, 25), 1))  # fmt: skip
+    want = json.loads(r.to_json())
+    assert d["orders"] == want["orders"] == ["1/25", 1]
+    np.testing.assert_allclose(d["level_db"]["mic"]["1/25"], want["level_db"]["mic"]["1/25"],
+                               rtol=1e-12)  # fmt: skip
+    assert max(want["level_db"]["mic"]["1/25"]) > -999  # a line, not silence

@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import csv
 from dataclasses import dataclass, field, replace
+from fractions import Fraction
 from pathlib import Path
 from typing import Any, ClassVar
 
@@ -232,7 +233,8 @@ class NoiseResult(Result):
             "level_db": {r: lists(self.level_db[r]) for r in self.receivers},
             "weighting": self.weighting,
             "reference": {r: self.reference(r) for r in self.receivers},
-            "orders": list(self.orders),
+            # a hunting order as the run-up's JSON names it ("1/25": JSON has no fractions)
+            "orders": [str(k) if isinstance(k, Fraction) else k for k in self.orders],
             "paths": {r: lists(self.paths[r]) for r in self.receivers},
             "sources": {r: lists(self.sources[r]) for r in self.receivers},
             "frequency_hz": lists(self.frequency_hz),
