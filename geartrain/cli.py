@@ -63,11 +63,13 @@ def _cmd_modes_at_speed(args, train) -> int:
 
 def _cmd_modes(args) -> int:
     train = resolve_train(args.train)
+    if args.beam_forces and (not args.json or args.input is not None or args.rpm is not None):
+        raise GearTrainError("modes: --beam-forces is read only with --json, at rest")
     if args.input is not None or args.rpm is not None:
         return _cmd_modes_at_speed(args, train)
     modes = train.modes()
     if args.json:
-        print(_strict_json(modes.to_dict(), indent=2))
+        print(_strict_json(modes.to_dict(beam_forces=args.beam_forces), indent=2))
         return 0
     print(modes.summary())
     return 0
@@ -691,6 +693,13 @@ def build_parser() -> argparse.ArgumentParser:
         "carrier's set in its turning frame, gyroscopic)",
     )
     m.add_argument("--rpm", type=float, help="with --input: its speed, rpm")
+    # modebeam: each mode's beam internal forces in the JSON (docs/three_d.md)
+    m.add_argument(
+        "--beam-forces",
+        action="store_true",
+        help="with --json: add 'beam_forces', each mode's shear, bending moment, axial "
+        "force and torque at both faces of every beam element (a 3-D train with beams)",
+    )
     m.set_defaults(func=_cmd_modes)
     fr = sub.add_parser("frf", help="forced response to STE and friction excitation")
     fr.add_argument("train", help=train_help)

@@ -21,6 +21,8 @@ from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
+from geartrain.analysis.mode_beam import NORMALISATION
+from geartrain.analysis.mode_beam import beam_forces as _beam_forces
 from geartrain.analysis.results import Result
 from geartrain.errors import GearTrainError, ParameterError, warn
 from geartrain.model.services import provide, use
@@ -209,6 +211,8 @@ class Modes(Result):
     arrays: ClassVar[tuple[str, ...]] = ("frequencies_hz", "omega2", "rigid", "shapes", "M", "K")
     #: The train the modes are of (its frozen snapshot, for the labels), when known.
     _source = None
+    #: The assembled system the modes are of, when known (a mode's beam forces read it).
+    _system = None
 
     @property
     def omega(self) -> np.ndarray:
@@ -278,8 +282,41 @@ class Modes(Result):
         (modes of an assembled system)."""
         return self._described.get("labels")
 
-    def to_dict(self) -> dict:
+    def beam_forces(self, mode: int, shaft: str | None = None, inertia: bool = True) -> dict:
+        """A mode's internal forces at both faces of every beam element (a 3-D train
+        with beam shafts; ``docs/three_d.md``, *Beam outputs*, *Of a mode shape*).
+
+        The shape is the result's mass-normalised one (``Phi^T M Phi = I``): the forces
+        are per unit modal coordinate, and their overall sign is the eigensolver's.
+
+        Parameters
+        ----------
+        mode : int
+            0-based mode index (ascending frequency).
+        shaft : str, optional
+            Only this beam shaft's elements; default every beam element.
+        inertia : bool, optional
+            Include each element's consistent inertia ``-omega^2 M_e u_e`` (default:
+            the forces through its faces); False: ``K_e u_e`` alone.
+
+        Returns
+        -------
+        dict
+            :func:`geartrain.analysis.mode_beam.beam_forces`: ``elements`` ``{element:
+            {"beam_shaft", "z", "a": {...}, "b": {...}}}`` with ``shear_x``, ``shear_y``,
+            ``moment_x``, ``moment_y``, ``axial``, ``torque`` at the near (``a``) and far
+            (``b``) face, the ``peak`` bending moment, ``units``.
+        """
+        return _beam_forces(self, mode, shaft, inertia)
+
+    def to_dict(self, beam_forces: bool = False) -> dict:
         """Plain data (JSON-ready), what ``geartrain modes --json`` prints.
+
+        Parameters
+        ----------
+        beam_forces : bool, optional
+            Add ``beam_forces``: each mode's :meth:`beam_forces` (``geartrain modes
+            --json --beam-forces``; a 3-D train with beam shafts). Default False.
 
         Returns
         -------
@@ -287,6 +324,7 @@ class Modes(Result):
             ``train``, ``dofs``, ``frequencies_hz`` (Hz), ``rigid_body``,
             ``dominant_dofs`` (``[dof, kinetic-energy fraction]`` per mode), and for the
             modes of a train ``labels``, ``planetary``, ``planetary_sets``; ``units``.
+            With ``beam_forces``, that key: per mode ``{"elements", "peak"}``.
         """
         out = {
             "train": self.train,
@@ -304,6 +342,11 @@ class Modes(Result):
             "dominant_dofs": "fraction of the mode's kinetic energy",
             "angles_deg": "degrees",
         }
+        if beam_forces:  # per mode, its elements' face forces (mode_beam.beam_forces)
+            per = [self.beam_forces(i) for i in range(len(self))]
+            out["beam_forces"] = [{k: f[k] for k in ("elements", "peak")} for f in per]
+            parts = ", ".join(f"{k} [{u}]" for k, u in per[0]["units"].items()) if per else ""
+            out["units"]["beam_forces"] = f"{parts}; {NORMALISATION}"
         return out
 
     def _title(self) -> str:
@@ -515,6 +558,7 @@ def modes_of_system(system: System, rigid_tol: float = RIGID_TOL) -> Modes:
     """Modal analysis of an assembled (unbatched) system."""
     lam, shapes, rigid = eigensolution(system, rigid_tol)
     modes = Modes(list(system.dofs), lam, shapes, rigid, system.M, system.K, train=system.name)
+    modes._system = system  # its element groups: a mode's beam forces read them
     return modes if system.train is None else of_train(modes, system.train)
 
 

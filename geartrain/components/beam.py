@@ -369,6 +369,15 @@ BEAM_REPORTS = {
     "beam_torque": {None: Report("theta", dim="torque")},
 }
 
+#: The two faces of an element whose resultants a mode's beam forces give
+#: (``docs/three_d.md``, *Beam outputs*, *Of a mode shape*), ``{face: (end, sign)}``:
+#: each is the resultant on the face of outward normal ``+z`` (what the shaft beyond
+#: exerts on the shaft before, as :data:`BEAM_REPORTS`), just inside the element. At end
+#: ``b`` it is the element's nodal force there; at end ``a`` the element is the shaft
+#: beyond, so it is minus the element's nodal force at ``a``. A part's row at an end is
+#: its :class:`Report` coordinate there (the deflections are end b's coordinates).
+BEAM_FACES = {"a": (0, -1.0), "b": (1, 1.0)}
+
 
 BEAM = Kind(
     name="beam",
