@@ -246,3 +246,49 @@ def test_cli_modes_json_beam_forces(capsys):
     assert "beam_forces" in d["units"]
     assert main(["modes", "examples/friswell_rotor.toml", "--beam-forces"]) == 2
     assert "--beam-forces is read only with --json" in capsys.readouterr().err
+
+
+def test_friswell_rotor_faces_at_bearings_and_disks():
+    """Friswell et al. (2010) Example 5.9.1 (examples/friswell_rotor.toml), its first 12
+    modes: the near face at ``s.n0`` carries the bearing's force there (the bearing
+    kind's own output channel applied to the shape; no moment: the bearings have no
+    moment stiffness), the far face at ``s.n6`` minus the other's; across each disk's
+    node the faces jump by the disk's inertia ``omega^2 (m x, m y, m z, I_d theta_x, I_d
+    theta_y, J theta)`` with the masses and inertias read from the file (1e-9)."""
+    import tomllib
+
+    path = "examples/friswell_rotor.toml"
+    with open(path, "rb") as fh:
+        disks = tomllib.load(fh)["disks"]
+    t = gt.load(path)
+    m = t.modes()
+    sysm = prepare(t)
+    ch = build_channels(sysm.groups, sysm.dofs, {"bearing_force"})
+    for r in range(12):
+        f = m.beam_forces(r)["elements"]
+        w2 = m.omega2[r]
+        y = dict(zip(ch.outputs, ch.Cq @ m.shapes[:, r]))
+        x = {d: m.shapes[i, r] for i, d in enumerate(m.dofs)}
+        top = max(abs(v) for e in f.values() for face in "ab" for v in e[face].values())
+        tol = 1e-9 * max(top, 1e-300)
+        first, last = f["s.e0"]["a"], f["s.e5"]["b"]
+        for part, c in (("shear_x", "x"), ("shear_y", "y"), ("axial", "z")):
+            assert first[part] == pytest.approx(y[("bearing_force", "b0", c)], abs=tol)
+        for part, c in (("shear_x", "x"), ("shear_y", "y")):
+            assert last[part] == pytest.approx(-y[("bearing_force", "b6", c)], abs=tol)
+        for face in (first, last):
+            assert abs(face["moment_x"]) < tol and abs(face["moment_y"]) < tol
+        for name, d in disks.items():
+            k = int(d["at"].removeprefix("s.n"))
+            before, after = f[f"s.e{k - 1}"]["b"], f[f"s.e{k}"]["a"]
+            mass, j, i_d = d["mass"], d["inertia"], d["diametral_inertia"]
+            expected = {
+                "shear_x": mass * x[f"{name}.x"],
+                "shear_y": mass * x[f"{name}.y"],
+                "axial": mass * x[f"{name}.z"],
+                "moment_x": i_d * x[f"{name}.theta_x"],
+                "moment_y": i_d * x[f"{name}.theta_y"],
+                "torque": j * x[f"{name}.theta"],
+            }
+            for part, v in expected.items():
+                assert before[part] - after[part] == pytest.approx(w2 * v, abs=tol), (r, part)

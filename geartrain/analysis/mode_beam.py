@@ -135,7 +135,8 @@ def beam_forces(modes, mode, shaft=None, inertia=True) -> dict:
         ``{element: {"beam_shaft", "z": [z_a, z_b], "a": {part: value}, "b": {part:
         value}}}`` along each shaft
         (parts :data:`PARTS`: ``shear_x``, ``shear_y``, ``moment_x``, ``moment_y``,
-        ``axial``, ``torque``; signs of ``docs/three_d.md``, *Beam outputs*), ``peak``
+        ``axial``, ``torque``; signs of ``docs/three_d.md``, *Beam outputs*; 0 for a
+        rigid-body mode), ``peak``
         (the face of largest bending moment ``sqrt(M_x^2 + M_y^2)``: ``element``,
         ``face``, ``z``, ``moment``) and ``units``.
 
@@ -162,7 +163,8 @@ def beam_forces(modes, mode, shaft=None, inertia=True) -> dict:
             f"train {modes.train!r}: beam forces: shaft {shaft!r} is not a beam shaft of "
             f"the train (beams: {', '.join(known) or 'none'})"
         )
-    phi = modes.shapes[:, r]
+    # a rigid-body mode (0 Hz) strains nothing: its K u is only the shape's rounding
+    phi = np.zeros(len(modes.dofs)) if bool(modes.rigid[r]) else modes.shapes[:, r]
     w2 = float(modes.omega2[r]) if inertia else 0.0
     elements = {}
     for grp in groups:
