@@ -10,6 +10,7 @@ stand-alone element of ``geartrain.numeric.beam`` (a second derivation); the cha
 output rows that ``gt.frf`` reports (the far face's elastic part)."""
 
 import json
+import pickle
 
 import numpy as np
 import pytest
@@ -220,6 +221,9 @@ def test_shaft_filter_and_json():
     assert len(full["beam_forces"]) == len(m)
     assert full["beam_forces"][2]["elements"]["q.e0"] == f["elements"]["q.e0"]
     json.dumps(full, allow_nan=False)
+    # the modes still pickle (a study's workers send them), and give the same forces
+    again = pickle.loads(pickle.dumps(m))
+    assert again.beam_forces(2, shaft="q") == f
 
 
 def test_planar_train_and_bad_indices_are_refused():

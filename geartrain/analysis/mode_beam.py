@@ -49,17 +49,14 @@ def beam_groups(system) -> list:
 
 
 def _system(modes):
-    """The assembled system the modes are of (kept by :func:`modes_of_system`, else
-    prepared again from the train's frozen snapshot, which caches it)."""
-    system = getattr(modes, "_system", None)
-    if system is None and modes._source is not None:
-        system = prepare(modes._source)
-    if system is None:
+    """The assembled system the modes are of: prepared from the train's frozen
+    snapshot, which caches it (the modes keep no system: its kinds do not pickle)."""
+    if modes._source is None:
         raise ParameterError(
-            f"modes of {modes.train!r}: beam forces need the train or system the modes "
-            "were solved for (these modes carry neither)"
+            f"modes of {modes.train!r}: beam forces need the train the modes were solved "
+            "for (these are the modes of an assembled system without one)"
         )
-    return system
+    return prepare(modes._source)
 
 
 def check_mode(modes, mode) -> int:

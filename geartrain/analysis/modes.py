@@ -211,8 +211,6 @@ class Modes(Result):
     arrays: ClassVar[tuple[str, ...]] = ("frequencies_hz", "omega2", "rigid", "shapes", "M", "K")
     #: The train the modes are of (its frozen snapshot, for the labels), when known.
     _source = None
-    #: The assembled system the modes are of, when known (a mode's beam forces read it).
-    _system = None
 
     @property
     def omega(self) -> np.ndarray:
@@ -558,7 +556,6 @@ def modes_of_system(system: System, rigid_tol: float = RIGID_TOL) -> Modes:
     """Modal analysis of an assembled (unbatched) system."""
     lam, shapes, rigid = eigensolution(system, rigid_tol)
     modes = Modes(list(system.dofs), lam, shapes, rigid, system.M, system.K, train=system.name)
-    modes._system = system  # its element groups: a mode's beam forces read them
     return modes if system.train is None else of_train(modes, system.train)
 
 
