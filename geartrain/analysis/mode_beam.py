@@ -13,8 +13,8 @@ matrices come from the kind's energies through its element group.
 
 The consistent inertia belongs in a mode's face forces: without it (``inertia=False``,
 ``K_e u_e`` alone) the moment at a free end is not zero but the error of the cubic
-interpolation (2.8 % of the largest moment with 8 elements, 0.2 % with 32 on a
-free-free beam's first bending mode), and two elements meeting at an unloaded node
+interpolation (2.8 % of the largest moment with 8 elements, 0.2 % with 32 on a slender
+(L/D = 200) free-free beam's first bending mode), and two elements meeting at an unloaded node
 disagree by the node's consistent inertia; with it, a free end carries 0 to rounding
 and adjoining faces agree.
 """
