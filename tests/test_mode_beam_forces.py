@@ -296,3 +296,12 @@ def test_friswell_rotor_faces_at_bearings_and_disks():
             }
             for part, v in expected.items():
                 assert before[part] - after[part] == pytest.approx(w2 * v, abs=tol), (r, part)
+
+
+def test_cli_refuses_beam_forces_of_a_planar_train_and_at_speed(capsys):
+    assert main(["modes", "model-a", "--json", "--beam-forces"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("geartrain: error: train 'Model A'") and "3-D" in err
+    argv = ["modes", "examples/friswell_rotor.toml", "--json", "--beam-forces"]
+    assert main(argv + ["--input", "s.n0", "--rpm", "1000"]) == 2
+    assert "at rest" in capsys.readouterr().err
