@@ -417,3 +417,28 @@ def test_helical_pair_modes_match_a_hand_assembly():
     np.testing.assert_allclose(
         np.sort(t.modes().frequencies_hz), np.sort(expected), rtol=1e-9, atol=1e-3
     )
+
+
+def test_a_beam_shafts_twist_is_labelled_torsional_not_bending():
+    """A beam element's strain energy counts by deflection: its twist for a torsional
+    mode, its bending for a support's (the twist was labelled "bending of s.n3,
+    theta"). On Friswell's rotor every mode labelled torsional has its kinetic energy
+    in the twist coordinates, and no mode labelled bending has; the torsional modes are
+    there (one with the two disks against each other, and the shaft's own)."""
+    from pathlib import Path
+
+    t = gt.load(Path(__file__).resolve().parent.parent / "examples/friswell_rotor.toml")
+    labels = _labels(t)
+    s = gt.prepare(t)
+    modes = t.modes()
+    twist = [i for i, d in enumerate(s.dofs) if d.endswith(".theta")]
+    torsional = 0
+    for r, lab in enumerate(labels):
+        share = float(modes.participation[twist, r].sum())
+        if lab.family == "torsional":
+            torsional += 1
+            assert share >= 0.99, (r, lab.text, share)
+            assert lab.text.startswith("torsional, beam s.e")
+        elif lab.family == "bending":
+            assert share <= 0.01, (r, lab.text, share)
+    assert torsional >= 3

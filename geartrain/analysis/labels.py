@@ -126,7 +126,7 @@ def mode_energies(train, modes: Modes | None = None) -> tuple[Modes, ModeEnergie
             for j, d in enumerate(springs):
                 key = f"{kname} {name}" + (f" {d}" if len(springs) > 1 else "")
                 strain[key] = energy[i, j]
-                family[key] = grp.kind.family
+                family[key] = grp.kind.label_family(d)
                 where[key] = (kname, name, d, grp.ends[i], _axis(grp.kind, Cd[i, j]))
     total = sum(strain.values())
     total = np.where(total > 0, total, 1.0)

@@ -345,7 +345,9 @@ def check_kind(kind: Kind, others: list[Kind]) -> None:
         for part, rep in parts.items():
             if not isinstance(rep, Report) or rep.quantity not in QUANTITIES:
                 bad(f"output {okind!r} part {part!r}: a Report with quantity in {QUANTITIES}")
-    for what, word in (("family", kind.family), ("planetary", kind.planetary)):
+    words = [("family", kind.family), ("planetary", kind.planetary)]
+    words += [(f"deflection_families[{d!r}]", f) for d, f in kind.deflection_families.items()]
+    for what, word in words:
         # open vocabularies: the stages that read them read what the kinds declare
         if word is not None and (not isinstance(word, str) or not word.isidentifier()):
             bad(f"{what} {word!r} must be None or a name (letters, digits, '_')")
@@ -444,7 +446,8 @@ def label_families() -> tuple[str, ...]:
         In registry order of each family's first kind: the built-in ``bending``,
         ``mesh``, ``torsional``, then the families of kinds from outside.
     """
-    return tuple(dict.fromkeys(k.family for k in KINDS.values() if k.family is not None))
+    every = (f for k in KINDS.values() for f in (k.family, *k.deflection_families.values()))
+    return tuple(dict.fromkeys(f for f in every if f is not None))
 
 
 def is_inline(kind: Kind, name: str, ends: tuple) -> bool:

@@ -396,6 +396,10 @@ class Kind:
         (named by the rotor or the element), or any other name, a family of the kind's
         own: a mode where it holds the largest share is labelled ``"<family>, <kind>
         <element>"``. None: no strain energy (a body).
+    deflection_families : dict
+        ``{deflection: family}``: the label family of a deflection's strain energy where
+        it is not :attr:`family` (a beam's twist is torsional, its stretch axial, its
+        bending a support's); only mode labels read it (:meth:`label_family`).
     unique_pair : bool
         At most one element of all the kinds so marked may join a pair of bodies (two
         gears mesh once; a shaft joins coaxial bodies, which do not mesh).
@@ -479,6 +483,7 @@ class Kind:
     energies: Callable[[Any], tuple] | None = None
     reports: Mapping[str, Mapping[str | None, Report]] = field(default_factory=dict)
     family: str | None = None
+    deflection_families: Mapping[str, str] = field(default_factory=dict)
     unique_pair: bool = False
     line_of_action: str | None = None
     planetary: str | None = None
@@ -497,6 +502,21 @@ class Kind:
     reports_3d: Mapping[str, Mapping[str | None, Report]] = field(default_factory=dict)
     spin: Callable[[Any], Any] | None = None
     partly_rigid: bool = False
+
+    def label_family(self, deflection: str) -> str | None:
+        """The label family of one deflection's strain energy.
+
+        Parameters
+        ----------
+        deflection : str
+            One of the kind's deflections.
+
+        Returns
+        -------
+        str or None
+            Its :attr:`deflection_families` entry, else :attr:`family`.
+        """
+        return self.deflection_families.get(deflection, self.family)
 
     @property
     def is_body(self) -> bool:

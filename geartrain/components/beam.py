@@ -416,6 +416,8 @@ BEAM = Kind(
     # the deformations with end a held, so f_b = K_bb delta = (K_e u_e) at end b
     reports_3d=BEAM_REPORTS,
     family="bending",
+    # in labels its twist is a shaft's torsion and its stretch axial, not a support's
+    deflection_families={"theta": "torsional", "z": "axial"},
     plural="beam elements",
     description="2-node Timoshenko shaft element (3-D: bending in two planes with shear "
     "and rotary inertia, axial, torsion; planar: its twist)",
