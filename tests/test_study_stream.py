@@ -259,3 +259,25 @@ def test_a_uniform_chunk_is_read_as_a_table_with_the_case_by_case_numbers(monkey
     bad = pairs[:4] + [(pairs[4][0], pairs[4][1] | {"zeta": -0.5})] + pairs[5:]
     with pytest.raises(gt.ParameterError, match="study case 'v4'.*zeta"):
         study_module._Cases(base, 0.01).block(bad)
+
+
+def test_a_folded_result_is_json_ready_and_counts_its_cases():
+    """A fold keeps no case: its summary said "0 cases" and ``to_dict`` held the
+    Moments object (not JSON). Now the count is the cases run and ``reduced`` is the
+    fold's fields, equal to Moments of the per-case values (a second run)."""
+    import json
+
+    base = gt.models.model_c()
+    fold = gt.Study(base, cases(30)).run(GRID, reduce=MOMENTS, combine=Moments.combine, chunk=7)
+    d = json.loads(json.dumps(fold.to_dict()))
+    assert d["cases"] == 30 and d["names"] == []
+    per_case = gt.Study(base, cases(30)).run(GRID, reduce=PEAKS, chunk=30).reduced
+    whole = Moments.of(per_case)
+    assert d["reduced"]["n"] == 30
+    np.testing.assert_allclose(d["reduced"]["mean"], whole.mean, rtol=1e-13)
+    np.testing.assert_array_equal(d["reduced"]["max"], per_case.max(0))
+    assert "study of 30 cases, folded" in fold.summary()
+    # a fold to a value without to_dict or fields is refused by name, not half-written
+    odd = gt.Study(base, cases(4)).run(GRID, reduce=lambda r: object(), combine=lambda a, b: a)
+    with pytest.raises(gt.ParameterError, match="has no to_dict"):
+        odd.to_dict()

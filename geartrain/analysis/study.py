@@ -250,6 +250,9 @@ class StudyResult(Result):
                 row += [f"{total[i, j]:.5g}", f"{r.frequency_hz[j]:.6g}"]
             rows.append(row)
         unit = f"; bearing forces in {r.unit('bearing_force')}" if forces else ""
+        if not self.names and self.reduced is not None:  # a fold: no case kept
+            count = self.info.get("cases", 0)
+            return f"{self.info.get('train', '')}: study of {count} cases, folded: {self.reduced}"
         head = f"{self.info.get('train', '')}: study of {len(self.names)} cases{unit}"
         return head + "\n" + table(heads, rows)
 
@@ -261,7 +264,9 @@ class StudyResult(Result):
         dict
             ``train``, ``names``, ``frequencies_hz`` (cases x modes), ``response`` (its
             :meth:`Response.to_dict`, one list per case, or None), ``reduced`` (or
-            None) and ``units``.
+            None; a fold's result as its own ``to_dict`` or its fields, e.g.
+            :class:`~geartrain.analysis.sampling.Moments`' ``n``, ``mean``, ``m2``,
+            ``min``, ``max``), ``cases`` (how many ran) and ``units``.
         """
         response = None if self.response is None else self.response.to_dict()
         return {
@@ -269,7 +274,8 @@ class StudyResult(Result):
             "names": [str(n) for n in self.names],
             "frequencies_hz": np.asarray(self.frequencies_hz).tolist(),
             "response": response,
-            "reduced": None if self.reduced is None else np.asarray(self.reduced).tolist(),
+            "reduced": _plain(self.reduced),
+            "cases": self.info.get("cases", len(self.names)),
             "units": {"system": self.units, "frequencies_hz": "Hz"}
             | ({} if response is None else {"response": response["units"]}),
         }
@@ -343,6 +349,26 @@ class StudyResult(Result):
         return draw(
             "spectra", curves, ylabel=ylabel, title=title, ax=ax, path=path, overwrite=overwrite
         )
+
+
+def _plain(value):
+    """A study's ``reduced`` as JSON data: arrays and numbers as lists and floats, a fold's
+    result by its own ``to_dict`` or, a dataclass, its fields."""
+    import dataclasses
+
+    if value is None:
+        return None
+    if hasattr(value, "to_dict"):
+        return value.to_dict()
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return {f.name: _plain(getattr(value, f.name)) for f in dataclasses.fields(value)}
+    out = np.asarray(value)
+    if out.dtype == object:
+        raise ParameterError(
+            f"study: the reduced result {type(value).__name__} has no to_dict: give it one "
+            "for JSON"
+        )
+    return out.tolist()
 
 
 def _overrides(base: GearTrain, block: _Block, excitation: Excitation) -> dict:
