@@ -68,3 +68,27 @@ def test_bad_avoidance_input():
     with pytest.raises(gt.ParameterError, match="give fields"):
         avoid_resonances(t, input="driver", rpm=RPM)
     assert np.isfinite(mesh_margin(t, input="driver", rpm=(100.0, 200.0)))
+
+
+@pytest.mark.parametrize(
+    "orders, fragment",
+    [((float("nan"),), "whole numbers"), ((0,), "> 0"), ((-1,), "> 0"), ("abc", "non-empty"),
+     ((), "non-empty"), ((1.5,), "whole numbers"), ((True,), "whole numbers")],
+)  # fmt: skip
+def test_bad_orders_are_refused_before_any_numerics(orders, fragment, monkeypatch):
+    """A NaN order gave the margin inf ("no loaded mode"), 0 and -1 a margin, a string a
+    raw TypeError, and avoid_resonances refused them only after its whole optimisation:
+    now both refuse by name before any eigen-solution (which is made to fail here)."""
+    from geartrain.analysis import avoidance
+
+    t = model_c_with_teeth()
+
+    def never(*a, **k):
+        raise AssertionError("numerics ran before the orders were checked")
+
+    monkeypatch.setattr(avoidance, "eigensolution", never)
+    for call in (lambda: mesh_margin(t, input="driver", rpm=RPM, orders=orders),
+                 lambda: avoid_resonances(t, input="driver", rpm=RPM, orders=orders,
+                                          vary={"p1-g1.stiffness": (2e6, 3e6)})):  # fmt: skip
+        with pytest.raises(gt.ParameterError, match=f"resonance avoidance: .*{fragment}"):
+            call()

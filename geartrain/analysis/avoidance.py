@@ -35,7 +35,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from geartrain.analysis.campbell import campbell, mesh_line_groups, mesh_name
+from geartrain.analysis.campbell import campbell, check_orders, mesh_line_groups, mesh_name
 from geartrain.analysis.modes import eigensolution
 from geartrain.analysis.results import Result, table
 from geartrain.analysis.sampling import field_key
@@ -140,7 +140,17 @@ def mesh_margin(
         meshes load).
     """
     rpm = _check_rpm(rpm)
+    orders = _check_orders(orders)
     return float(_margins(train.snapshot(), None, _lines(train, input, rpm, orders))[0])
+
+
+def _check_orders(orders) -> tuple:
+    """The mesh orders (whole, or hunting orders ``Fraction(q, L)``), refused by name
+    before any numerics (a NaN order gave the margin inf, a 0 a margin at all)."""
+    try:
+        return check_orders(orders, hunting=True)
+    except ParameterError as err:
+        raise ParameterError(f"resonance avoidance: {err}") from None
 
 
 def _check_rpm(rpm) -> tuple[float, float]:
@@ -297,6 +307,7 @@ def avoid_resonances(
 
     base = train.snapshot()
     rpm = _check_rpm(rpm)
+    orders = _check_orders(orders)
     vary, teeth = dict(vary or {}), dict(teeth or {})
     if not vary and not teeth:
         raise ParameterError("resonance avoidance: give fields (vary=) or teeth (teeth=)")
