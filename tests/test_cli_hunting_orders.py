@@ -34,8 +34,9 @@ def test_runup_orders_take_fractions_as_the_python_api(path, capsys):
     assert main([*argv, "--orders", "2/50,3/50,1,2", "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
     orders = (Fraction(1, 25), Fraction(3, 50), 1, 2)  # 2/50 is the order 1/25
-    r = gt.runup(gt.load(path), input="motor", rpm=np.linspace(600, 2400, 4), orders=orders,
-                 damping=0.03)  # fmt: skip
+    with pytest.warns(gt.GearTrainWarning, match=r"order\(s\) 3/50 "):  # no line: 25 cycles
+        r = gt.runup(gt.load(path), input="motor", rpm=np.linspace(600, 2400, 4), orders=orders,
+                     damping=0.03)  # fmt: skip
     want = json.loads(json.dumps(r.to_dict()))  # the Python API's own JSON names
     assert d["orders"] == want["orders"] == ["1/25", "3/50", 1, 2]
     assert [c["order"] for c in d["components"]] == ["1/25", "3/50", 1, 2]
@@ -85,3 +86,23 @@ def test_noise_orders_take_fractions_and_its_json_names_them(path, tmp_path, cap
     np.testing.assert_allclose(d["level_db"]["mic"]["1/25"], want["level_db"]["mic"]["1/25"],
                                rtol=1e-12)  # fmt: skip
     assert max(want["level_db"]["mic"]["1/25"]) > -999  # a line, not silence
+
+
+def test_a_hunting_order_at_the_contact_ffts_rounding_is_no_line(path):
+    """One displaced pinion tooth repeats every 25 mesh cycles: order 1/50 (and 101/50)
+    is no line, though the contact FFT leaves some 1e-17 of the largest there. The
+    run-up treats it as none, as the periodic state's default lines do (HUNTING_NOISE):
+    zero components and the warning, where it reported 2e-17 N; 1/25 is a line."""
+    from geartrain.errors import GearTrainWarning
+
+    t = gt.load(path)
+    rpm = np.linspace(600, 2400, 4)
+    with pytest.warns(GearTrainWarning, match=r"order\(s\) 1/50, 101/50 "):
+        r = gt.runup(t, input="motor", rpm=rpm, orders=(Fraction(1, 50), Fraction(101, 50),
+                                                         Fraction(1, 25)))  # fmt: skip
+    force = {c.order: c.mesh_force["pinion-wheel"] for c in r.components}
+    assert np.all(force[Fraction(1, 50)] == 0) and np.all(force[Fraction(101, 50)] == 0)
+    ref = gt.frf(t, [float(Fraction(1, 25)) * 25 * 2400 / 60], damping=0.02,
+                 excitation=gt.Excitation(harmonic=Fraction(1, 25)))  # fmt: skip
+    assert force[Fraction(1, 25)][-1] == pytest.approx(abs(ref.mesh_force("pinion-wheel")[0]),
+                                                      rel=1e-10)  # fmt: skip

@@ -82,12 +82,14 @@ def test_frf_at_a_hunting_order_is_the_ste_line_there(train):
 
 
 def test_runup_at_a_hunting_order_is_the_frf_at_that_frequency(train):
-    orders = (Fraction(1, L), Fraction(3, L), 1)
+    # one displaced pinion tooth repeats every 25 mesh cycles: the lines q/50 of odd q
+    # are the contact FFT's rounding, no line (tests/test_cli_hunting_orders.py)
+    orders = (Fraction(2, L), Fraction(6, L), 1)
     rpm = np.array([600.0, 1500.0, 2400.0])
     r = gt.runup(train, input="motor", rpm=rpm, orders=orders, damping=0.03)
     fm = rpm / 60 * 25  # the pinion turns with the motor
     names = {c.name for c in r.components}
-    assert {"1/50x mesh pinion-wheel", "3/50x mesh pinion-wheel", "1x mesh pinion-wheel"} <= names
+    assert {"1/25x mesh pinion-wheel", "3/25x mesh pinion-wheel", "1x mesh pinion-wheel"} <= names
     for k in orders:
         comp = next(c for c in r.components if c.order == k)
         np.testing.assert_allclose(comp.frequency_hz, float(k) * fm, rtol=1e-12)
@@ -95,7 +97,7 @@ def test_runup_at_a_hunting_order_is_the_frf_at_that_frequency(train):
         np.testing.assert_allclose(comp.mesh_force[MESH], np.abs(want.mesh_force(MESH)), rtol=1e-10)
         assert comp.mesh_force[MESH].max() > 0
     d = r.to_dict()  # plain data: a hunting order is named "q/L"
-    assert d["orders"] == ["1/50", "3/50", 1] and "1/50" in d["mesh_force"][MESH]
+    assert d["orders"] == ["1/25", "3/25", 1] and "1/25" in d["mesh_force"][MESH]
 
 
 def test_orders_zero_keeps_no_hunting_lines():

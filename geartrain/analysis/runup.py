@@ -119,7 +119,13 @@ from geartrain.analysis.campbell import (
 from geartrain.analysis.damping import SPEED_DAMPING
 from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.harmonic import HarmonicAnalysis, output_channels
-from geartrain.analysis.orders import hunting_term, runout_ste, spun_force, unbalance_force
+from geartrain.analysis.orders import (
+    HUNTING_NOISE,
+    hunting_term,
+    runout_ste,
+    spun_force,
+    unbalance_force,
+)
 from geartrain.analysis.periodic_runup import periodic_components
 from geartrain.analysis.results import Result
 from geartrain.analysis.simulate import static_mesh_forces
@@ -532,10 +538,14 @@ def _check_ste(ste, orders, meshes: list[str]) -> dict[int, Any]:
 def _zero(own, field: float, terms, k: int, hunting=None) -> bool:
     """Whether a mesh's order-``k`` amplitude is 0: given as 0, or its own (``True``)
     and its series has no order ``k`` (without a series: its ``ste`` field is 0); at a
-    hunting order (a Fraction) its own is its hunting series' term there, if any."""
+    hunting order (a Fraction) its own is its hunting series' term there, if any and above
+    :data:`~geartrain.analysis.orders.HUNTING_NOISE` of the series' largest."""
     if own is True:
-        if isinstance(k, Fraction):
-            return hunting is None or hunting_term(*hunting, k) == 0
+        if isinstance(k, Fraction):  # a line at the contact FFT's rounding is none
+            if hunting is None:
+                return True
+            top = float(np.abs(hunting[1]).max(initial=0.0))
+            return abs(hunting_term(*hunting, k)) <= HUNTING_NOISE * top
         if terms is None:
             return field == 0
         return k > len(terms) or terms[k - 1] == 0
