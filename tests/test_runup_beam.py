@@ -145,8 +145,7 @@ def test_bad_beam_requests_are_refused_naming_them(train):
         gt.runup(train, input="a", rpm=[1000.0], outputs=["bearing_moment"])
     with pytest.raises(gt.ParameterError, match="string"):
         gt.runup(train, input="a", rpm=[1000.0], outputs=[3])
-    with pytest.raises(gt.ParameterError, match="time_varying"):
-        gt.runup(train, input="a", rpm=[1000.0], outputs=["beam_shear"], time_varying=True)
+    # time_varying=True gives them too now (tests/test_runup_tv_beam.py)
 
 
 def test_cli_outputs(train, tmp_path, capsys):

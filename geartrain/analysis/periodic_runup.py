@@ -4,7 +4,9 @@ At every speed the periodic steady state of the time-varying train
 (:mod:`geartrain.analysis.hill`) is solved once, with every mesh's STE at every order of
 the run-up acting together (coherently: they are phase-locked by the teeth), and each
 run-up component (order ``k``, mesh line group) takes the lines at ``k f_group``: the
-mesh forces' moduli and the bearing forces' magnitudes there. Mesh line groups that
+mesh forces' moduli and the bearing forces' magnitudes there (and, with beam
+``outputs``, each beam element's stress resultants: the same lines of its outputs
+``(K_e u_e)_b``, read from the DOF harmonics as gt.periodic reads them). Mesh line groups that
 share their frequency at every speed (Model C's two meshes) are one component, since
 the periodic state has one line at that frequency. Lines at other frequencies (the
 higher harmonics the stiffness variation creates, combination tones of meshes at
@@ -38,6 +40,8 @@ def periodic_components(
     mesh_names: list[str],
     bearings: list[str],
     lines: Mapping | None = None,
+    beam_requests: tuple[str, ...] | list[str] = (),
+    beam_outs: tuple | list = (),
 ) -> list:
     """The run-up components from the periodic state at every speed, as the fields of
     :class:`geartrain.analysis.runup.RunupComponent`.
@@ -61,15 +65,23 @@ def periodic_components(
     lines : mapping, optional
         The bodies' lines of action (:attr:`Response.lines`), for the bearing forces'
         ``loa`` and ``oloa`` parts.
+    beam_requests : list of str, optional
+        The run-up's checked beam output requests (``"beam_moment"``,
+        ``"beam_shear:s.e2"``), added to the periodic state's outputs.
+    beam_outs : list of tuple, optional
+        Their ``(kind, element, part)`` labels, the keys of the phasors returned.
 
     Returns
     -------
     list of tuple
         ``(name, order, meshes, frequency_hz, mesh_force, bearing_force,
-        bearing_parts)`` each.
+        bearing_parts, beam_phasors)`` each; ``beam_phasors`` is ``{label: complex
+        array (n_speeds,)}``, the line of each beam output (empty without).
     """
 
-    system = HillSystem(train, damping=damping, outputs=["mesh_force", "bearing_force"])
+    wanted = ["mesh_force", "bearing_force", *beam_requests]
+    system = HillSystem(train, damping=damping, outputs=wanted)
+    column = {o: c for c, o in enumerate(system.outputs)}
 
     warn_if_unstable(train, system.P, input, speeds, damping, "runup (time_varying)")
     meshes = [c for k, c, inp in system.inputs if input_role(k, inp) == "ste"]
@@ -92,6 +104,7 @@ def periodic_components(
             {m: np.zeros(n) for m in mesh_names},
             {b: np.zeros(n) for b in bearings},
             {b: {} for b in bearings},
+            {o: np.zeros(n, dtype=complex) for o in beam_outs},
         )
         for k in orders
         for f in merged
@@ -109,7 +122,7 @@ def periodic_components(
             spectrum = Response(
                 spectrum.frequency_hz, spectrum.outputs, spectrum.values, lines=lines
             )
-        for (k, f), (mf, bf, bp) in out.items():
+        for (k, f), (mf, bf, bp, bo) in out.items():
             j = r.line(k * f * rpm)
             for m in mesh_names:
                 mf[m][i] = abs(r.mesh_force(m)[j])
@@ -117,7 +130,9 @@ def periodic_components(
                 bf[b][i] = r.bearing_force(b)[j]
                 for p, v in spectrum.bearing_force_parts(b).items():
                     bp[b].setdefault(p, np.zeros(n))[i] = v[j]
+            for o, v in bo.items():  # the line's complex value, as the mesh force's
+                v[i] = r.spectrum.values[j, column[o]]
     return [
-        (f"{k}x {mesh_name(merged[f])}", k, tuple(merged[f]), k * f * speeds, mf, bf, bp)
-        for (k, f), (mf, bf, bp) in out.items()
+        (f"{k}x {mesh_name(merged[f])}", k, tuple(merged[f]), k * f * speeds, mf, bf, bp, bo)
+        for (k, f), (mf, bf, bp, bo) in out.items()
     ]

@@ -93,7 +93,9 @@ resultants to every excitation, read from the same response as the forces (so ea
 equals ``gt.frf`` at that speed and frequency): per component the complex phasors
 (``beam_phasors``) and the amplitude (``beam_output``: the magnitude ``sqrt(|x|^2 +
 |y|^2)`` of shear and moment, ``|N|``, ``|T|``), superposed in power as the forces are
-(:attr:`RunupResult.beam_outputs`, the parts' totals in ``beam_parts``).
+(:attr:`RunupResult.beam_outputs`, the parts' totals in ``beam_parts``). With
+``time_varying=True`` they are the periodic state's lines at each component's
+frequency, read as its mesh forces are (:mod:`geartrain.analysis.periodic_runup`).
 
 This module is a view of the forced response and the kinematics, beside
 :mod:`geartrain.analysis.campbell`.
@@ -761,7 +763,7 @@ def runup(
 
     train = frozen(train)  # read once: a prepared system or a snapshot
     input = input_body(train, input)  # a beam shaft by its name: its first node
-    beam_requests = _check_beam_outputs(train, outputs, time_varying)
+    beam_requests = _check_beam_outputs(train, outputs)
 
     if isinstance(sense, bool) or sense not in (1, -1):
         raise ParameterError(f"runup: sense must be +1 or -1 (the input's rotation), got {sense!r}")
@@ -833,10 +835,18 @@ def runup(
         "ask for fewer speeds (rpm points) or fewer orders",
     )
     if time_varying:  # the periodic state of the time-varying train at every speed
-        if analysis.frame is not None and analysis.frame.turning:
+        # a 3-D train's spinning rotors alone (no carrier turns) the periodic state
+        # carries itself (Omega G, hill.steady_state), at the input's +1 sense
+        if analysis.frame is not None and analysis.frame.carriers:
             raise ParameterError(
                 "runup: time_varying=True does not model a turning carrier's gyroscopic "
                 "terms: use the constant-stiffness run-up at speed"
+            )
+        if analysis.frame is not None and sense != 1:
+            raise ParameterError(
+                f"runup: time_varying=True with sense = {sense}: the periodic state takes "
+                f"the spinning rotors' gyroscopic terms of train {train.name!r} at the "
+                "input's sense +1 only; use sense = +1 or the constant-stiffness run-up"
             )
         if analysis.coupling is not None:
             raise ParameterError(
@@ -857,8 +867,14 @@ def runup(
             mesh_names,
             bearings,
             lines=analysis.lines,
+            beam_requests=beam_requests,
+            beam_outs=beam_outs,
         )
-        components = [RunupComponent(*f[:6], bearing_parts=f[6]) for f in fields]
+        components = [
+            RunupComponent(*f[:6], bearing_parts=f[6], beam_phasors=f[7],
+                           beam_output=_beam_amplitudes(f[7], beam_keys))
+            for f in fields
+        ]  # fmt: skip
     quiet = []  # asked-for orders no mesh's STE reaches: their components are zeros
     for k in () if time_varying else orders:
         given = amplitudes.get(k, True)
@@ -1051,7 +1067,7 @@ def _beam_amplitudes(phasors: dict, keys: list) -> dict:
     }
 
 
-def _check_beam_outputs(train, outputs, time_varying) -> list[str]:
+def _check_beam_outputs(train, outputs) -> list[str]:
     """The beam output requests of ``runup(outputs=)``, checked before any numerics:
     only beam output kinds, on a train with beam elements, every element named known
     (:func:`~geartrain.analysis.harmonic.output_channels` names an unknown one)."""
@@ -1075,11 +1091,6 @@ def _check_beam_outputs(train, outputs, time_varying) -> list[str]:
             )
     if not request:
         return []
-    if time_varying:
-        raise ParameterError(
-            f"runup: outputs {request[0]!r}: the periodic run-up (time_varying=True) gives "
-            "mesh and bearing forces only; use the constant-stiffness run-up"
-        )
     planar = dimension_of(train) != "3d"
     # an unknown element is refused here, named (a planar train has no beam channels)
     if planar or not output_channels(train, request):
