@@ -27,20 +27,21 @@ SPANS = {"a": (0.30, 0.045), "b": (0.36, 0.055)}  # length, outer diameter (m)
 VARIATION = {"model": "rectangular", "contact_ratio": 1.6, "ratio": 1.5}
 
 
-def helical_pair(variation=None) -> gt.GearTrain:
+def helical_pair(variation=None, elements: int = 2) -> gt.GearTrain:
     """A helical pair (15 degrees, 21 / 67 teeth) at mid-span of two beam shafts of
-    two elements each, between ball-bearing-like supports at their ends (50 DOFs),
-    driven by a motor through a torsional coupling: the mesh frequency is one line."""
+    ``elements`` (even) elements each, between ball-bearing-like supports at their ends
+    (50 DOFs with 2), driven by a motor through a torsional coupling: the mesh
+    frequency is one line."""
     t = gt.GearTrain("helical pair on beam shafts", dimension="3d")
     steel = {"youngs_modulus": E, "shear_modulus": G, "density": RHO}
     for name, (length, dia) in SPANS.items():
-        sec = {"length": length / 2, "outer_diameter": dia}
-        t.add_beam(name, material=steel, sections=[sec] * 2)
+        sec = {"length": length / elements, "outer_diameter": dia}
+        t.add_beam(name, material=steel, sections=[sec] * elements)
     beta = np.radians(15.0)
     centre = 3e-3 * (21 + 67) / (2 * np.cos(beta))
     for g, z, helix, pos, node in (
-        ("p", 21, 15.0, [0.0, 0.0], "a.n1"),
-        ("w", 67, -15.0, [centre, 0.0], "b.n1"),
+        ("p", 21, 15.0, [0.0, 0.0], f"a.n{elements // 2}"),
+        ("w", 67, -15.0, [centre, 0.0], f"b.n{elements // 2}"),
     ):
         t.add_gear(g, teeth=z, module=3e-3, helix_angle=helix, face_width=0.04, bore=0.04,
                    position=pos)  # fmt: skip
@@ -49,12 +50,12 @@ def helical_pair(variation=None) -> gt.GearTrain:
     t.add_mesh("p", "w", stiffness="iso6336", ste=2e-6, damping=0.0, **more)
     support = {"kx": 4e8, "ky": 4e8, "kz": 2e8, "ktx": 1e5, "kty": 1e5}
     for s in SPANS:
-        for end in (0, 2):
+        for end in (0, elements):
             t.add_bearing(f"{s}.n{end}", name=f"{s}{end}", **support)
     t.add_inertia("motor", inertia=0.05)
     t.add_inertia("load", inertia=4.0)
     t.add_shaft("motor", "a.n0", stiffness=2.0e4)
-    t.add_shaft("b.n2", "load", stiffness=3.0e5)
+    t.add_shaft(f"b.n{elements}", "load", stiffness=3.0e5)
     return t
 
 

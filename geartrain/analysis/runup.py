@@ -725,7 +725,8 @@ def runup(
     time_varying : bool
         Include the meshes' time-varying stiffness (their ``variation``): the periodic
         steady state at every speed (:mod:`geartrain.analysis.periodic_runup`) instead of
-        the constant-stiffness frequency response.
+        the constant-stiffness frequency response. Beam ``outputs`` are read from it too; refused
+        with a turning carrier, housings, and ``sense = -1`` where rotors spin.
     outputs : str or sequence of str, optional
         Beam outputs to add to the forces (module docstring): ``"beam_shear"``,
         ``"beam_moment"``, ``"beam_axial"``, ``"beam_torque"``, each for every beam
