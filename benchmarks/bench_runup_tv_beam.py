@@ -5,9 +5,12 @@ tests/test_runup_tv_beam.py (``--elements`` per shaft).
 
 Both runs solve the same periodic states; the beam outputs add rows to the recovery.
 The mesh and bearing forces of the two runs are the same answer: their largest
-difference is printed beside the ratio. Times are CPU times (``time.process_time``),
-medians of ``--repeat`` interleaved pairs after one warm-up pair. BLAS runs on one
-thread unless ``OPENBLAS_NUM_THREADS`` / ``OMP_NUM_THREADS`` are set.
+difference, relative to each curve's largest value, is printed beside the ratio (the
+periodic state chooses its truncation over all its outputs, so with beam outputs it
+may take more harmonics: a difference within its tolerance). Times are CPU times
+(``time.process_time``), medians of ``--repeat`` interleaved pairs after one warm-up
+pair. BLAS runs on one thread unless ``OPENBLAS_NUM_THREADS`` / ``OMP_NUM_THREADS``
+are set.
 
 Run: python benchmarks/bench_runup_tv_beam.py [--repeat R] [--speeds N] [--elements E]
 """
@@ -60,18 +63,17 @@ def main() -> None:
             b, rb = run(tv, True)
             plain.append(a)
             beams.append(b)
-        diff = max(
-            float(np.max(np.abs(ra.mesh_force[m]["total"] - rb.mesh_force[m]["total"])))
-            for m in ra.mesh_force
-        )
-        diff = max(diff, *(
-            float(np.max(np.abs(ra.bearing_force[b]["total"] - rb.bearing_force[b]["total"])))
-            for b in ra.bearing_force
-        ))  # fmt: skip
+        # relative to each curve's largest value: the periodic state's truncation is
+        # chosen over all its outputs, so the beam outputs may move H (within its tol)
+        curves = [(ra.mesh_force[m]["total"], rb.mesh_force[m]["total"]) for m in ra.mesh_force]
+        curves += [
+            (ra.bearing_force[g]["total"], rb.bearing_force[g]["total"]) for g in ra.bearing_force
+        ]
+        diff = max(float(np.max(np.abs(x - y)) / np.max(np.abs(x))) for x, y in curves)
         a, b = statistics.median(plain), statistics.median(beams)
         label = "time-varying" if tv else "constant    "
         print(f"{label}: without {a:.3f} s, with beam outputs {b:.3f} s, ratio {b / a:.2f} "
-              f"(forces agree to {diff:.1e})")  # fmt: skip
+              f"(forces agree to {diff:.1e} relative)")  # fmt: skip
 
 
 if __name__ == "__main__":
