@@ -470,3 +470,32 @@ def test_the_side_view_puts_the_beam_nodes_at_their_stations():
         assert readable(fig) == {}
     finally:
         plt.close(fig)
+
+
+def test_a_hunting_orders_line_has_dashes_of_its_own():
+    """A hunting order's line (1/25x) was drawn with the 1x line's dashes (its order
+    rounded to 0, then to 1), against the legend's "dashes: order"; it now has dashes
+    no whole order and no parametric line has."""
+    from fractions import Fraction
+
+    from test_cli_hunting_orders import PITCH
+    from test_contact_hunting import TRAIN
+
+    src = TRAIN.replace(
+        'flank = { tip_relief = "8 um", tip_relief_diameter = "77 mm" }',
+        f"flank = {{ pitch_deviations = [{PITCH}] }}",
+    ).replace('variation = { model = "contact" }\n', "")
+    from geartrain.views.campbell import line_style
+
+    c = gt.campbell(gt.loads(src), input="motor", orders=(Fraction(1, 25), 1, 2, 3))
+    # (matplotlib reports every custom dash pattern as "--": read the styles given)
+    style = {ln.name: str(line_style(ln, 0, 0, 1, 50, ["k"])["linestyle"]) for ln in c.lines}
+    whole = {style[f"{k}x mesh pinion-wheel"] for k in (1, 2, 3)}
+    others = {s for name, s in style.items() if name.startswith("parametric")}
+    hunting = style["1/25x mesh pinion-wheel"]
+    assert len(whole) == 3 and hunting not in whole | others
+    ax = c.plot()  # and it draws
+    try:
+        assert "1/25x mesh pinion-wheel" in [ln.get_label() for ln in ax.lines]
+    finally:
+        plt.close(ax.figure)

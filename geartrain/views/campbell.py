@@ -14,6 +14,9 @@ MIN_MARKER = 6.0
 #: colour and differs in its dashes. Parametric and combination lines are thinner and
 #: fainter, shaft lines grey.
 ORDER_DASHES = ("-", "--", "-.", (0, (5, 1, 1, 1, 1, 1)), (0, (8, 2)))
+#: A hunting order's line (q/L x mesh, not a whole order): dash-dot-dot, like none of
+#: the whole orders' nor the parametric lines' dots.
+HUNTING_DASH = (0, (6, 2, 1, 2, 1, 2))
 WIDTH = {"shaft": 0.9, "mesh": 1.5, "parametric": 1.0, "combination": 0.7}
 ALPHA = {"shaft": 1.0, "mesh": 1.0, "parametric": 0.6, "combination": 0.45}
 #: Crossing shares shown in the marker-size key.
@@ -46,6 +49,8 @@ def line_style(line, group: int, index: int, count: int, points: int, colours) -
     order = max(int(round(line.order)), 1) if line.kind in ("mesh", "shaft") else 0
     dash = ":" if line.kind in ("parametric", "combination") else ORDER_DASHES[
         (order - 1) % len(ORDER_DASHES)]  # fmt: skip
+    if line.kind == "mesh" and abs(line.order - round(line.order)) > 1e-9:
+        dash = HUNTING_DASH  # 1/25 rounds to the 1x line's dashes otherwise
     colour = "0.45" if line.kind == "shaft" else colours[group % len(colours)]
     marker = MARKERS[1 + group % (len(MARKERS) - 1)]
     step = max(1, points // 10)
