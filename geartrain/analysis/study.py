@@ -93,10 +93,27 @@ def _holders(train: GearTrain, fieldname: str) -> dict[str, str]:
 def _check_variable(train: GearTrain, slot: tuple) -> None:
     """A rigid element's fields are fixed: a study varies compliant ones (a rigid
     connection changes the equations, not a parameter of them)."""
-    role, name, _ = slot
+    role, name, field = slot
     d = train.attrs_of(role, name)
     if role == "element" and KINDS[d["kind"]].is_rigid(d):
         raise ParameterError(f"{d['kind']} {name!r} is rigid: a study cannot vary its fields")
+    # a field a series replaces (a mesh's ste beside ste_orders, or computed from the
+    # teeth: ste = {model = "contact"}) would be a column the series overrules: the
+    # study's cases would all give the base train's answer
+    kind = KINDS.get(d.get("kind"))
+    for t in kind.tables if kind is not None else ():
+        if t.series_of != field:
+            continue
+        if d.get(t.name) is not None:
+            why = f"its {field} is given per order by {t.name}"
+        elif (d.get("geometry") or {}).get(t.name) is not None:
+            why = f"its {field} is computed from the teeth ({field} = {{ model = ... }})"
+        else:
+            continue
+        raise ParameterError(
+            f"{d['kind']} {name!r}: a study cannot vary {field}: {why} (a series a study "
+            f"holds fixed); to vary it, give {field} as a number in the base train"
+        )
 
 
 def _number(value, key) -> float:
@@ -252,6 +269,9 @@ class StudyResult(Result):
                 row += [f"{total[i, j]:.5g}", f"{r.frequency_hz[j]:.6g}"]
             rows.append(row)
         unit = f"; bearing forces in {r.unit('bearing_force')}" if forces else ""
+        if not self.names and self.reduced is not None:  # a fold: no case kept
+            count = self.info.get("cases", 0)
+            return f"{self.info.get('train', '')}: study of {count} cases, folded: {self.reduced}"
         head = f"{self.info.get('train', '')}: study of {len(self.names)} cases{unit}"
         return head + "\n" + table(heads, rows)
 
@@ -263,7 +283,9 @@ class StudyResult(Result):
         dict
             ``train``, ``names``, ``frequencies_hz`` (cases x modes), ``response`` (its
             :meth:`Response.to_dict`, one list per case, or None), ``reduced`` (or
-            None) and ``units``.
+            None; a fold's result as its own ``to_dict`` or its fields, e.g.
+            :class:`~geartrain.analysis.sampling.Moments`' ``n``, ``mean``, ``m2``,
+            ``min``, ``max``), ``cases`` (how many ran) and ``units``.
         """
         response = None if self.response is None else self.response.to_dict()
         return {
@@ -271,7 +293,8 @@ class StudyResult(Result):
             "names": [str(n) for n in self.names],
             "frequencies_hz": np.asarray(self.frequencies_hz).tolist(),
             "response": response,
-            "reduced": None if self.reduced is None else np.asarray(self.reduced).tolist(),
+            "reduced": _plain(self.reduced),
+            "cases": self.info.get("cases", len(self.names)),
             "units": {"system": self.units, "frequencies_hz": "Hz"}
             | ({} if response is None else {"response": response["units"]}),
         }
@@ -345,6 +368,26 @@ class StudyResult(Result):
         return draw(
             "spectra", curves, ylabel=ylabel, title=title, ax=ax, path=path, overwrite=overwrite
         )
+
+
+def _plain(value):
+    """A study's ``reduced`` as JSON data: arrays and numbers as lists and floats, a fold's
+    result by its own ``to_dict`` or, a dataclass, its fields."""
+    import dataclasses
+
+    if value is None:
+        return None
+    if hasattr(value, "to_dict"):
+        return value.to_dict()
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return {f.name: _plain(getattr(value, f.name)) for f in dataclasses.fields(value)}
+    out = np.asarray(value)
+    if out.dtype == object:
+        raise ParameterError(
+            f"study: the reduced result {type(value).__name__} has no to_dict: give it one "
+            "for JSON"
+        )
+    return out.tolist()
 
 
 def _overrides(base: GearTrain, block: _Block, excitation: Excitation) -> dict:
