@@ -63,3 +63,23 @@ def test_study_flags_are_checked_by_name(capsys, extra, fragment):
     assert main(["study", "model-c", *extra]) == 2
     err = capsys.readouterr().err
     assert err.startswith("geartrain: error: ") and fragment in err, err
+
+
+def test_a_peak_force_of_a_train_without_bearings_is_refused(capsys):
+    """A train with no body on a bearing has no bearing force: its peak_force would be a
+    table of zeros (it was a reshape traceback, exit 1). The command refuses it by name
+    before sampling; its modes are studied as asked."""
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parent.parent / "examples/marine_double_reduction.toml"
+    argv = ["study", str(path), "--vary", "zeta=uniform(0.01,0.03)", "--samples", "4",
+            "--points", "50"]  # fmt: skip
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert "geartrain: error: --outputs peak_force,mode1_hz:" in err and "no bearing forces" in err
+    assert main([*argv, "--outputs", "mode1_hz", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    f1 = gt.load(path).modes().frequencies_hz
+    mode1 = min(f for f in f1 if f > 0)
+    # damping moves no natural frequency: every sample's is the train's own
+    assert d["statistics"]["mode1_hz"]["mean"] == pytest.approx(mode1, rel=1e-12)

@@ -1162,6 +1162,14 @@ def study_command(train: GearTrain, args) -> Tolerance:
     twice = sorted({n for n in names if names.count(n) > 1})
     if twice:
         raise ParameterError(f"--outputs: {', '.join(twice)} given twice; give each once")
+    if any(n.startswith("peak_force") for n in names) and not any(
+        "bearing_force" in KINDS[e.kind].reports or "bearing_force" in KINDS[e.kind].reports_3d
+        for e in train.elements()
+    ):  # the peak of an empty sum would be a table of zeros
+        raise TopologyError(
+            f"--outputs {args.outputs}: train {train.name!r} has no bearing forces (no body "
+            "on a bearing), so no peak_force: ask for modeK_hz"
+        )
     try:
         Outputs(names)
         if any(n.startswith("mode") for n in names):
