@@ -360,3 +360,18 @@ def test_source_detail_splits_ste_and_friction_linearly(train, tmp_path):
     assert np.allclose(10 ** (q.source_detail["mic"]["STE p1-g1"] / 10), e, rtol=1e-10)
     with pytest.raises(ParameterError, match="sources"):
         noise(train, tf, sources="all", **kw)
+
+
+def test_a_spreadsheets_byte_order_mark_is_not_part_of_the_header(tmp_path):
+    """A spreadsheet's "CSV UTF-8" starts with a byte-order mark: the file reads as the
+    same file without it (it was refused: no 'frequency_hz' column)."""
+    h = {("p1:x", "mic"): np.full(F.size, 1e-3 + 2e-4j), ("p1:y", "mic"): np.full(F.size, 5e-4)}
+    plain = _file(tmp_path, h)
+    marked = tmp_path / "bom.csv"
+    marked.write_bytes(b"\xef\xbb\xbf" + plain.read_bytes())
+    a, b = read_transfers(plain), read_transfers(marked)
+    assert a.bearings == b.bearings == ("p1",) and list(a.receivers) == list(b.receivers)
+    np.testing.assert_array_equal(a.table.frequency_hz, b.table.frequency_hz)
+    assert a.table.paths.keys() == b.table.paths.keys()
+    for k in a.table.paths:
+        np.testing.assert_array_equal(a.table.paths[k], b.table.paths[k])

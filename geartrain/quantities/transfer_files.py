@@ -145,7 +145,9 @@ def read_table(path, what: str = "transfer file") -> Table:
     if p.suffix.lower() in UFF_SUFFIXES:
         return read_uff58(path, what)
     try:
-        text = p.read_text(encoding="utf-8")
+        # utf-8-sig: a spreadsheet's "CSV UTF-8" starts with a byte-order mark, which
+        # is not part of the header's first name
+        text = p.read_text(encoding="utf-8-sig")
     except FileNotFoundError:
         raise TransferFileError(f"{name}: {what} not found") from None
     except OSError as err:
