@@ -389,3 +389,36 @@ def test_an_asked_order_no_ste_reaches_is_warned_of_and_is_zero():
         q = pair()
         q.set("p", "torque_orders", {"order": [1], "amplitude": [1.0]})
         gt.runup(q, input="p", rpm=rpm, orders=(1,), damping=ZETA)
+
+
+def test_the_time_varying_runup_reads_only_lines_the_periodic_state_has():
+    """The time-varying run-up read an order's force at the periodic state's NEAREST
+    line: order 12/23 (no line: no class of it was solved) reported the 1x line's force
+    and the total counted it twice. Now such an order is zeros with the warning, and the
+    total is the 1x run's alone. A whole order without STE (past a one-term series) is
+    the parametric line other orders drive there: gt.periodic's, and not warned of."""
+    from fractions import Fraction
+    from pathlib import Path
+
+    t = gt.load(Path(__file__).resolve().parent.parent / "examples/spur_pair_whine.toml")
+    kw = dict(input="p", rpm=[500.0, 1750.0], damping=0.02, time_varying=True)
+    one = gt.runup(t, orders=(1,), **kw)
+    with pytest.warns(GearTrainWarning, match=r"order\(s\) 12/23 .* are zero"):
+        both = gt.runup(t, orders=(Fraction(12, 23), 1), **kw)
+    by = {c.order: c.mesh_force["p-g"] for c in both.components}
+    assert np.all(by[Fraction(12, 23)] == 0)
+    np.testing.assert_array_equal(by[1], one.components[0].mesh_force["p-g"])
+    np.testing.assert_array_equal(both.mesh_force["p-g"]["total"], one.mesh_force["p-g"]["total"])
+
+    t.set("p-g", "ste", 0.0)
+    t.set("p-g", "ste_orders", {"amplitude": [1e-6]})
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        r = gt.runup(t, orders=(1, 2), **kw)
+    second = next(c for c in r.components if c.order == 2).mesh_force["p-g"]
+    for i, n in enumerate(kw["rpm"]):
+        p = gt.periodic(t, "p", n, damping=0.02)
+        j = int(np.argmin(np.abs(p.frequency_hz - 2 * 23 * n / 60)))
+        lines = np.abs(p.mesh_force("p-g"))  # two truncations, each within 1e-6 of the largest
+        assert second[i] == pytest.approx(lines[j], abs=1e-6 * lines.max())
+        assert second[i] > 1e-3 * next(c for c in r.components if c.order == 1).mesh_force["p-g"][i]

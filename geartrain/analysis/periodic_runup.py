@@ -43,6 +43,7 @@ def periodic_components(
     lines: Mapping | None = None,
     beam_requests: tuple[str, ...] | list[str] = (),
     beam_outs: tuple | list = (),
+    silent: tuple | list = (),
 ) -> list:
     """The run-up components from the periodic state at every speed, as the fields of
     :class:`geartrain.analysis.runup.RunupComponent`.
@@ -71,6 +72,9 @@ def periodic_components(
         ``"beam_shear:s.e2"``), added to the periodic state's outputs.
     beam_outs : list of tuple, optional
         Their ``(kind, element, part)`` labels, the keys of the phasors returned.
+    silent : list, optional
+        Orders at which no mesh's STE acts: not excited; their components are the lines
+        other orders drive there (a whole order's parametric response), else zeros.
 
     Returns
     -------
@@ -88,6 +92,8 @@ def periodic_components(
     meshes = [c for k, c, inp in system.inputs if input_role(k, inp) == "ste"]
     by_order = {}
     for k in orders:
+        if k in silent:  # no STE there: only the lines other orders drive (a whole order's)
+            continue
         given = amplitudes.get(k, True)
         if isinstance(given, Mapping):
             ste = {m: given.get(m, True) for m in meshes}
@@ -112,8 +118,8 @@ def periodic_components(
     }
     start = None  # each speed's doubling starts from the last one's converged H / 2
     for i, rpm in enumerate(speeds):
-        if rpm <= 0:
-            continue  # nothing turns: nothing is excited
+        if rpm <= 0 or not by_order:
+            continue  # nothing turns (or no order has an STE): nothing is excited
         # the whole orders reported: up to the highest asked for (a hunting order 1/25
         # is reported with the first)
         top = max(1, math.ceil(max(orders)))
@@ -125,7 +131,10 @@ def periodic_components(
                 spectrum.frequency_hz, spectrum.outputs, spectrum.values, lines=lines
             )
         for (k, f), (mf, bf, bp, bo) in out.items():
-            j = r.line(k * f * rpm)
+            want = float(k * f * rpm)
+            j = r.line(want)
+            if abs(r.frequency_hz[j] - want) > 1e-9 * want:
+                continue  # no line there (a fraction of no class solved): zeros, not a neighbour's
             for m in mesh_names:
                 mf[m][i] = abs(r.mesh_force(m)[j])
             for b in bearings:

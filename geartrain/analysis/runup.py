@@ -845,6 +845,18 @@ def runup(
         f"runup: {n} speeds x {len(orders)} orders x {n_out} outputs",
         "ask for fewer speeds (rpm points) or fewer orders",
     )
+    def own_of(k, ms):
+        """The STE amplitudes of order ``k`` acting on the meshes ``ms`` alone."""
+        given = amplitudes.get(k, True)
+        pick = given.get if isinstance(given, Mapping) else (lambda m, d: given)
+        return {m: pick(m, True) if m in ms else 0.0 for m in meshes}
+
+    def silent(k, ms) -> bool:
+        own = own_of(k, ms)
+        return all(_zero(own[m], flat[m], series.get(m), k, hunting.get(m)) for m in ms)
+
+    # asked-for orders no mesh's STE reaches: their components are zeros, and said
+    quiet = [k for k in orders if asked and groups and all(silent(k, ms) for ms in groups)]
     if time_varying:  # the periodic state of the time-varying train at every speed
         # a 3-D train's spinning rotors alone (no carrier turns) the periodic state
         # carries itself (Omega G, hill.steady_state), at the input's +1 sense
@@ -880,27 +892,18 @@ def runup(
             lines=analysis.lines,
             beam_requests=beam_requests,
             beam_outs=beam_outs,
+            silent=quiet,
         )
         components = [
             RunupComponent(*f[:6], bearing_parts=f[6], beam_phasors=f[7],
                            beam_output=_beam_amplitudes(f[7], beam_keys))
             for f in fields
         ]  # fmt: skip
-    quiet = []  # asked-for orders no mesh's STE reaches: their components are zeros
     for k in () if time_varying else orders:
-        given = amplitudes.get(k, True)
-        excited = False
         for ms in groups:
             f = float(k) * toothed[ms[0]] * speeds
             on = f > 0
-            own = {}
-            for m in meshes:
-                if m not in ms:
-                    own[m] = 0.0
-                elif isinstance(given, Mapping):
-                    own[m] = given.get(m, True)
-                else:
-                    own[m] = given
+            own = own_of(k, ms)
             exc = Excitation(ste=own, harmonic=k)
             mf = {m: np.zeros(n) for m in mesh_names}
             bf = {b: np.zeros(n) for b in bearings}
@@ -909,9 +912,7 @@ def runup(
             ph3 = _phasors_3d(analysis, bearings, n)
             bo = {o: np.zeros(n, dtype=complex) for o in beam_outs}
             # nothing to solve: no STE on the group's meshes at this order
-            silent = all(_zero(own[m], flat[m], series.get(m), k, hunting.get(m)) for m in ms)
-            excited = excited or not silent
-            if np.any(on) and not silent:
+            if np.any(on) and not silent(k, ms):
                 count = int(np.count_nonzero(on))
                 stage(
                     "runup",
@@ -935,8 +936,10 @@ def runup(
                     beam_phasors=bo,
                 )
             )
-        if asked and groups and not excited:
-            quiet.append(k)
+    # (the time-varying train answers at a whole order from the others' lines)
+    quiet = [k for k in quiet if not any(
+        np.any(v) for c in components if c.kind == "mesh" and c.order == k
+        for v in (*c.mesh_force.values(), *c.bearing_force.values()))]  # fmt: skip
     if quiet:
         warn(
             f"runup: no mesh's STE acts at order(s) {', '.join(str(k) for k in quiet)} (no "
