@@ -277,7 +277,21 @@ def test_a_folded_result_is_json_ready_and_counts_its_cases():
     np.testing.assert_allclose(d["reduced"]["mean"], whole.mean, rtol=1e-13)
     np.testing.assert_array_equal(d["reduced"]["max"], per_case.max(0))
     assert "study of 30 cases, folded" in fold.summary()
+    assert "reduced Moments" in repr(fold)  # the short repr, not a TypeError
     # a fold to a value without to_dict or fields is refused by name, not half-written
     odd = gt.Study(base, cases(4)).run(GRID, reduce=lambda r: object(), combine=lambda a, b: a)
     with pytest.raises(gt.ParameterError, match="has no to_dict"):
         odd.to_dict()
+
+
+@pytest.mark.parametrize(
+    "reduce", [MOMENTS, lambda r: {"a": 1.0}, lambda r: 3.0, lambda r: np.zeros((2, 1)),
+               lambda r: np.zeros(r.values.shape[0], complex)],
+)  # fmt: skip
+def test_a_reduce_without_combine_gives_a_row_per_case_or_is_refused(reduce):
+    """Without combine= a reduce's chunk result fills one row per case: a fold's object,
+    a dict, a scalar, the wrong count of rows or complex values were a raw TypeError
+    (or silently broadcast); they are refused by name."""
+    base = gt.models.model_c()
+    with pytest.raises(gt.ParameterError, match="reduce= gave .* one row per case"):
+        gt.Study(base, cases(10)).run(GRID, reduce=reduce, chunk=5)

@@ -97,6 +97,8 @@ def shape(x) -> str:
     """
     s = getattr(x, "shape", None)
     if s is None:
+        if not hasattr(x, "__len__"):  # an object (a study's fold): its type, not a size
+            return type(x).__name__
         s = (len(x),)
     return "(" + ", ".join(str(n) for n in s) + ("," if len(s) == 1 else "") + ")"
 

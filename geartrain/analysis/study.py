@@ -41,7 +41,7 @@ import numpy as np
 from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.harmonic import HarmonicAnalysis, _vector_lines, output_channels
 from geartrain.analysis.response import Response, frequency_grid
-from geartrain.analysis.results import Result, draw, table
+from geartrain.analysis.results import Result, draw, shape, table
 from geartrain.components import KINDS
 from geartrain.components.base import RULES
 from geartrain.errors import (
@@ -887,7 +887,15 @@ def _solve_chunk(p: _Prepared, block: _Block) -> tuple:
                 part = reduce(r)
                 reduced = part if reduced is None else p.combine(reduced, part)
                 continue
-            part = np.asarray(reduce(r))
+            value = reduce(r)
+            part = np.asarray(value)
+            count = len(idx[s : s + step])
+            if part.dtype.kind not in "biuf" or part.ndim == 0 or len(part) != count:
+                raise ParameterError(
+                    f"study: reduce= gave {type(value).__name__} {shape(value)} for {count} "
+                    "cases: without combine= it must give real numbers, one row per case "
+                    "(give combine= to fold chunk results of any other kind)"
+                )
             reduced = np.empty((n,) + part.shape[1:]) if reduced is None else reduced
             reduced[idx[s : s + step]] = part
     return freq, values, reduced, outs
