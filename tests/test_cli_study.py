@@ -76,7 +76,7 @@ def test_a_peak_force_of_a_train_without_bearings_is_refused(capsys):
             "--points", "50"]  # fmt: skip
     assert main(argv) == 2
     err = capsys.readouterr().err
-    assert "geartrain: error: --outputs peak_force,mode1_hz:" in err and "no bearing forces" in err
+    assert "geartrain: error: --outputs: train" in err and "no bearing forces" in err
     assert main([*argv, "--outputs", "mode1_hz", "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
     f1 = gt.load(path).modes().frequencies_hz

@@ -310,3 +310,29 @@ def test_fuzzed_vary_strings_fail_only_by_name():
         else:
             raise AssertionError(f"{item!r}: samples=0 was not refused")
     assert failures == 400
+
+
+@pytest.mark.parametrize(
+    "outputs, error, fragment",
+    [(("mode99_hz",), "TopologyError", "fewer flexible modes"),
+     ((), "ParameterError", "give a list"), ("mode1_hz", "ParameterError", "give a list"),
+     (("nope",), "ParameterError", "nope")],
+)  # fmt: skip
+def test_sobol_and_tolerance_check_their_outputs_before_sampling(outputs, error, fragment,
+                                                                 monkeypatch):  # fmt: skip
+    """sobol() checked its outputs only after the whole Saltelli evaluation (a mode past
+    the train's, an empty list that gave an empty result); both Python entry points now
+    check them first, as the study command does (the study is made to fail here)."""
+    import geartrain.analysis.sampling as sampling
+
+    def never(*a, **k):
+        raise AssertionError("a study ran before the outputs were checked")
+
+    monkeypatch.setattr(sampling, "Study", never)
+    t = gt.models.model_c()
+    fields = {"p1.bearing.kx": "normal(82e4, 5%)"}
+    calls = ((lambda: sampling.sobol(t, fields, outputs, n=64), "sobol: outputs"),
+             (lambda: sampling.tolerance(t, fields, 8, outputs), "tolerance: outputs"))  # fmt: skip
+    for call, where in calls:
+        with pytest.raises(getattr(gt, error), match=f"{where}: .*{fragment}"):
+            call()

@@ -844,6 +844,51 @@ def _check_bootstrap(confidence, resamples) -> None:
         )
 
 
+def check_outputs(train: GearTrain, names, where: str = "outputs") -> Outputs:
+    """Study outputs checked against the base train before any sampling: names known,
+    a ``modeK_hz`` within its flexible modes (cases change values, not the DOFs), a
+    ``peak_force`` only where some body sits on a bearing (else a table of zeros).
+
+    Parameters
+    ----------
+    train : GearTrain
+    names : sequence of str
+        :class:`Outputs` names.
+    where : str
+        How the caller names them, for the errors (``"--outputs a,b"``).
+
+    Returns
+    -------
+    Outputs
+
+    Raises
+    ------
+    ParameterError, TopologyError
+        Naming ``where``.
+    """
+    if isinstance(names, str) or not len(names):
+        raise ParameterError(
+            f"{where}: give a list of outputs (peak_force, peak_force_hz, modeK_hz), got "
+            f"{names!r}"
+        )
+    try:
+        out = Outputs(tuple(names))
+        if any(n.startswith("peak_force") for n in out.names) and not any(
+            "bearing_force" in KINDS[e.kind].reports or "bearing_force" in KINDS[e.kind].reports_3d
+            for e in train.elements()
+        ):
+            raise TopologyError(
+                f"train {train.name!r} has no bearing forces (no body on a bearing), so no "
+                "peak_force: ask for modeK_hz"
+            )
+        if any(n.startswith("mode") for n in out.names):
+            fr = np.asarray(train.modes().frequencies_hz, dtype=float)[None]
+            out.of_frequencies(fr)
+    except (ParameterError, TopologyError) as err:
+        raise type(err)(f"{where}: {err}") from None
+    return out
+
+
 def sobol(
     train: GearTrain,
     fields: Mapping,
@@ -880,7 +925,7 @@ def sobol(
     """
     _check_bootstrap(confidence, resamples)
     sampler = Sampler(train, fields, 1, seed=seed)
-    out = Outputs(tuple(outputs))
+    out = check_outputs(train, outputs, "sobol: outputs")
 
     def func(x):
         study = Study(train, cases_of(sampler.keys, x.T))
@@ -1065,6 +1110,7 @@ def tolerance(
     -------
     Tolerance
     """
+    check_outputs(train, outputs, "tolerance: outputs")
     sampler = Sampler(train, fields, samples, method=method, seed=seed)
     out = Outputs(tuple(outputs), moments=True)
     study = Study(train, sampler.cases())
@@ -1162,22 +1208,7 @@ def study_command(train: GearTrain, args) -> Tolerance:
     twice = sorted({n for n in names if names.count(n) > 1})
     if twice:
         raise ParameterError(f"--outputs: {', '.join(twice)} given twice; give each once")
-    if any(n.startswith("peak_force") for n in names) and not any(
-        "bearing_force" in KINDS[e.kind].reports or "bearing_force" in KINDS[e.kind].reports_3d
-        for e in train.elements()
-    ):  # the peak of an empty sum would be a table of zeros
-        raise TopologyError(
-            f"--outputs {args.outputs}: train {train.name!r} has no bearing forces (no body "
-            "on a bearing), so no peak_force: ask for modeK_hz"
-        )
-    try:
-        Outputs(names)
-        if any(n.startswith("mode") for n in names):
-            # the base train's flexible modes (cases change values, not the DOFs)
-            fr = np.asarray(train.modes().frequencies_hz, dtype=float)[None]
-            Outputs(names).of_frequencies(fr)
-    except (ParameterError, TopologyError) as err:
-        raise type(err)(f"--outputs: {err}") from None
+    check_outputs(train, names, "--outputs")
     try:
         Sampler(train, fields, args.samples, method=args.method, seed=args.seed)
     except ResourceError as err:
