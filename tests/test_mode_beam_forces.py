@@ -240,6 +240,9 @@ def test_planar_train_and_bad_indices_are_refused():
             mb.beam_forces(bad)
     with pytest.raises(ParameterError, match="shaft 'x' is not a beam shaft"):
         mb.beam_forces(0, shaft="x")
+    for bad in ("no", 0, None):  # a string was taken as True
+        with pytest.raises(ParameterError, match="inertia must be True or False"):
+            mb.beam_forces(0, inertia=bad)
 
 
 def test_cli_modes_json_beam_forces(capsys):
@@ -305,3 +308,27 @@ def test_cli_refuses_beam_forces_of_a_planar_train_and_at_speed(capsys):
     argv = ["modes", "examples/friswell_rotor.toml", "--json", "--beam-forces"]
     assert main(argv + ["--input", "s.n0", "--rpm", "1000"]) == 2
     assert "at rest" in capsys.readouterr().err
+
+
+def test_positions_follow_each_shaft_where_other_beam_elements_branch_off():
+    """Two elements leaving one node (a shaft's and a standalone beam element's) made
+    the walk along the ends keep one successor: a shaft's z went NaN or ran on through
+    another shaft. Each shaft's z is now its own cumulative section lengths from 0; an
+    element on its own starts at 0."""
+    mat = {"youngs_modulus": 2e11, "shear_modulus": 8e10, "density": 7800.0}
+    t = gt.GearTrain("branch", dimension="3d")
+    for name in ("s", "u"):
+        t.add_beam(name, material=mat, sections=[{"length": 0.1, "outer_diameter": 0.02}] * 2)
+    e = next(e for e in t.elements() if e.kind == "beam")
+    attrs = {k: v for k, v in e.attrs.items() if k not in ("kind", "name", "of_beam")}
+    t.add_element("beam", "s.n1", "u.n0", name="j1", **attrs)
+    t.add_element("beam", "s.n1", "u.n2", name="j2", **attrs)
+    t.add_bearing("s.n0", kx=1e7, ky=1e7, kz=1e7, ktx=1e3, kty=1e3)
+    t.add_element("torsion", "s.n0", stiffness=1e4)
+    f = t.modes().beam_forces(3)["elements"]
+    for shaft in ("s", "u"):
+        np.testing.assert_allclose(f[f"{shaft}.e0"]["z"], [0.0, 0.1], rtol=1e-12)
+        np.testing.assert_allclose(f[f"{shaft}.e1"]["z"], [0.1, 0.2], rtol=1e-12)
+    for j in ("j1", "j2"):
+        assert f[j]["beam_shaft"] is None
+        np.testing.assert_allclose(f[j]["z"], [0.0, 0.1], rtol=1e-12)

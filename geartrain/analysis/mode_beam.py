@@ -78,21 +78,28 @@ def _shafts(system) -> dict[str, str | None]:
     return {e: d.get(OF_BEAM) for _, _, e, d in graph.edges(keys=True, data=True)}
 
 
-def _positions(grp) -> np.ndarray:
+def _positions(grp, shafts: dict) -> np.ndarray:
     """``z`` of each element's end ``a`` along its shaft (0 at the shaft's first node),
-    chained through the elements' ends."""
+    chained through the ends of that shaft's elements alone; an element on its own (no
+    shaft, or not reached from the shaft's first node) starts at 0."""
     L = np.asarray(grp.params["L"], dtype=float).reshape(-1)
-    z_of: dict[str, float] = {}
-    za = np.full(len(grp.names), np.nan)
-    after = {ends[0]: i for i, ends in enumerate(grp.ends)}
-    firsts = set(after) - {ends[1] for ends in grp.ends}
-    for node in firsts:  # walk each chain from the node no element ends at
-        z, n = 0.0, node
-        while n in after and n not in z_of:
-            z_of[n] = z
-            i = after[n]
-            za[i] = z
-            z, n = z + L[i], grp.ends[i][1]
+    za = np.zeros(len(grp.names))
+    by_shaft: dict = {}
+    for i, name in enumerate(grp.names):
+        by_shaft.setdefault(shafts.get(name), []).append(i)
+    for shaft, members in by_shaft.items():
+        if shaft is None:
+            continue  # each on its own: from 0
+        after = {grp.ends[i][0]: i for i in members}
+        firsts = set(after) - {grp.ends[i][1] for i in members}
+        seen: set = set()
+        for node in sorted(firsts):  # walk the chain from the node no element ends at
+            z, n = 0.0, node
+            while n in after and n not in seen:
+                seen.add(n)
+                i = after[n]
+                za[i] = z
+                z, n = z + L[i], grp.ends[i][1]
     return za
 
 
@@ -153,6 +160,11 @@ def beam_forces(modes, mode, shaft=None, inertia=True) -> dict:
             + (" (it is planar)" if getattr(system.train, "dimension", "3d") != "3d" else "")
         )
     r = check_mode(modes, mode)
+    if not isinstance(inertia, (bool, np.bool_)):
+        raise ParameterError(
+            f"modes of train {modes.train!r}: beam forces: inertia must be True or False, "
+            f"got {inertia!r}"
+        )
     shafts = _shafts(system)
     known = sorted({s for s in shafts.values() if s is not None})
     if shaft is not None and shaft not in known:
@@ -172,7 +184,7 @@ def beam_forces(modes, mode, shaft=None, inertia=True) -> dict:
         declared = np.einsum("eoj,ej->eo", grp.outputs("Cq"), u)
         out_index = {o: i for i, o in enumerate(grp.numeric.outputs)}
         cols = _columns(grp.kind)
-        za = _positions(grp)
+        za = _positions(grp, shafts)
         L = np.asarray(grp.params["L"], dtype=float).reshape(-1)
         for i, name in enumerate(grp.names):
             if shaft is not None and shafts.get(name) != shaft:
