@@ -336,3 +336,16 @@ def test_sobol_and_tolerance_check_their_outputs_before_sampling(outputs, error,
     for call, where in calls:
         with pytest.raises(getattr(gt, error), match=f"{where}: .*{fragment}"):
             call()
+
+
+@pytest.mark.parametrize("low, high", [(-0.5, math.inf), (-3.0, 50.0), (1.0, math.inf),
+                                       (-math.inf, 0.5), (-50.0, 3.0), (8.0, 9.0)])  # fmt: skip
+def test_a_truncated_normals_quantile_reaches_its_bounds(low, high):
+    """At u = 1 (and 0) the quantile is the bound: it was NaN for (-0.5, inf) and 8.93
+    for (-3, 50), where scipy.stats.truncnorm gives inf and 50; inside, scipy's."""
+    from scipy.stats import truncnorm
+
+    d = Dist("normal", 0.0, 1.0, low, high)
+    assert d.ppf(0.0) == low and d.ppf(1.0) == high
+    u = np.array([1e-12, 1e-6, 0.3, 0.5, 0.9, 1 - 1e-6])
+    np.testing.assert_allclose(d.ppf(u), truncnorm(low, high).ppf(u), rtol=1e-10, atol=1e-12)

@@ -165,7 +165,10 @@ def _lower_ppf(alpha: float, beta: float, u) -> np.ndarray:
 
     la, lm = float(log_ndtr(alpha)), _log_mass(alpha, beta)
     with np.errstate(divide="ignore"):  # u = 0 is log 0 = -inf: z = alpha
-        return ndtri_exp(np.logaddexp(la, np.log(u) + lm))
+        # at most log Phi(beta): rounding above it is past the bound (a log above 0,
+        # whose quantile is NaN); u = 1 is the bound itself, which the logs round off
+        z = ndtri_exp(np.minimum(np.logaddexp(la, np.log(u) + lm), float(log_ndtr(beta))))
+    return np.where(np.asarray(u) >= 1.0, beta, z)
 
 
 def _lower_mean(alpha: float, beta: float) -> float:
