@@ -176,3 +176,30 @@ def test_damping_at_hz_reads_a_frequency(units):
         doc["damping"] = {"loss_factor": eta, "at_hz": bad}
         with pytest.raises(ParameterError, match=r"beam 's': damping: at_hz"):
             parse_beam("s", doc, units)
+
+
+def test_a_beam_element_outside_a_shaft_is_refused_on_writing_not_dropped(tmp_path):
+    """A beam element added on its own (add_element("beam", ...)) has no file form: the
+    file was written without it and loaded as another train (nothing is lost: refused
+    by name, nothing written); the shafts alone round-trip to the same modes."""
+    import geartrain as gt
+    from geartrain.model import trainfile
+
+    mat = {"youngs_modulus": 2e11, "shear_modulus": 8e10, "density": 7800.0}
+    t = gt.GearTrain("branch", dimension="3d")
+    for name in ("s", "u"):
+        t.add_beam(name, material=mat, sections=[{"length": 0.1, "outer_diameter": 0.02}] * 2)
+    t.add_bearing("s.n0", kx=1e7, ky=1e7, kz=1e7, ktx=1e3, kty=1e3)
+    t.add_bearing("u.n0", kx=1e7, ky=1e7, kz=1e7, ktx=1e3, kty=1e3)
+    t.add_element("torsion", "s.n0", stiffness=1e4)
+    t.add_joint("s.n2", "u.n0")  # one train, joined as a file can say it
+    again = trainfile.loads(trainfile.dumps(t))
+    np.testing.assert_allclose(again.modes().frequencies_hz, t.modes().frequencies_hz, rtol=1e-12)
+    e = next(e for e in t.elements() if e.kind == "beam")
+    attrs = {k: v for k, v in e.attrs.items() if k not in ("kind", "name", "of_beam")}
+    t.add_element("beam", "s.n1", "u.n1", name="j1", **attrs)
+    with pytest.raises(TrainFileError, match="beam 'j1' is not part of a beam shaft"):
+        trainfile.dumps(t)
+    with pytest.raises(TrainFileError, match="'j1'"):
+        trainfile.save(t, tmp_path / "t.toml")
+    assert not (tmp_path / "t.toml").exists()

@@ -83,7 +83,7 @@ from os import PathLike
 from pathlib import Path
 from typing import Any
 
-from geartrain.components import GROUND, KINDS, Kind, in_dimension, is_inline
+from geartrain.components import GROUND, KINDS, Kind, describe, in_dimension, is_inline
 from geartrain.errors import GearTrainError, TrainFileError
 from geartrain.model import beam_shafts
 from geartrain.model.housings import housing_from_file
@@ -492,6 +492,16 @@ def dumps(train: GearTrain) -> str:
             )
     attached = train.housing_bearings  # written as [[bearings]] with to = "h.p"
     g = train.graph
+    # a kind without a file form is written only as part of a beam shaft: one added on
+    # its own would be dropped, and the file would load as another train
+    parts = [*g.nodes(data=True), *((e, d) for _, _, e, d in g.edges(keys=True, data=True))]
+    for name, d in parts:
+        k = KINDS.get(d.get("kind"))
+        if k is not None and k.file is None and not d.get(beam_shafts.OF_BEAM):
+            raise TrainFileError(
+                f"train {train.name!r}: {describe(k.name, name)} is not part of a beam shaft: "
+                f"a train file holds it only in [{beam_shafts.BEAMS_KEY}] (add_beam)"
+            )
     lines = [f"name = {_value(train.name)}", f"units = {_value(train.units)}"]
     if train.dimension != "2d":
         lines.append(f"dimension = {_value(train.dimension)}")
