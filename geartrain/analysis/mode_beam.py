@@ -27,7 +27,7 @@ import numpy as np
 
 from geartrain.components.beam import BEAM_FACES, BEAM_REPORTS
 from geartrain.errors import DimensionError, ParameterError
-from geartrain.model.beam_shafts import OF_BEAM
+from geartrain.model.beam_shafts import OF_BEAM, parsed
 from geartrain.numeric.assembly import prepare
 from geartrain.quantities.units import unit_of
 
@@ -78,29 +78,20 @@ def _shafts(system) -> dict[str, str | None]:
     return {e: d.get(OF_BEAM) for _, _, e, d in graph.edges(keys=True, data=True)}
 
 
-def _positions(grp, shafts: dict) -> np.ndarray:
-    """``z`` of each element's end ``a`` along its shaft (0 at the shaft's first node),
-    chained through the ends of that shaft's elements alone; an element on its own (no
-    shaft, or not reached from the shaft's first node) starts at 0."""
+def _positions(system, grp, shafts: dict) -> np.ndarray:
+    """``[z_a, z_b]`` of each element's ends along its shaft: the beam's own node
+    positions (0 at its first node); an element on its own (no shaft) spans 0 to its
+    length."""
+    train = system.train
+    z_of = {} if train is None else {
+        n: float(z) for b in parsed(train).values() for n, z in zip(b.nodes, b.z)
+    }  # fmt: skip
     L = np.asarray(grp.params["L"], dtype=float).reshape(-1)
-    za = np.zeros(len(grp.names))
-    by_shaft: dict = {}
-    for i, name in enumerate(grp.names):
-        by_shaft.setdefault(shafts.get(name), []).append(i)
-    for shaft, members in by_shaft.items():
-        if shaft is None:
-            continue  # each on its own: from 0
-        after = {grp.ends[i][0]: i for i in members}
-        firsts = set(after) - {grp.ends[i][1] for i in members}
-        seen: set = set()
-        for node in sorted(firsts):  # walk the chain from the node no element ends at
-            z, n = 0.0, node
-            while n in after and n not in seen:
-                seen.add(n)
-                i = after[n]
-                za[i] = z
-                z, n = z + L[i], grp.ends[i][1]
-    return za
+    out = np.empty((len(grp.names), 2))
+    for i, (name, (a, b)) in enumerate(zip(grp.names, grp.ends)):
+        on_shaft = shafts.get(name) is not None and a in z_of and b in z_of
+        out[i] = (z_of[a], z_of[b]) if on_shaft else (0.0, L[i])
+    return out
 
 
 def _columns(kind) -> dict[str, dict[str, int]]:
@@ -184,8 +175,7 @@ def beam_forces(modes, mode, shaft=None, inertia=True) -> dict:
         declared = np.einsum("eoj,ej->eo", grp.outputs("Cq"), u)
         out_index = {o: i for i, o in enumerate(grp.numeric.outputs)}
         cols = _columns(grp.kind)
-        za = _positions(grp, shafts)
-        L = np.asarray(grp.params["L"], dtype=float).reshape(-1)
+        z = _positions(system, grp, shafts)
         for i, name in enumerate(grp.names):
             if shaft is not None and shafts.get(name) != shaft:
                 continue
@@ -199,7 +189,7 @@ def beam_forces(modes, mode, shaft=None, inertia=True) -> dict:
                 faces[face] = values
             elements[name] = {
                 "beam_shaft": shafts.get(name),
-                "z": [float(za[i]), float(za[i] + L[i])],
+                "z": [float(z[i, 0]), float(z[i, 1])],
                 **faces,
             }
     order = sorted(elements, key=lambda e: (str(elements[e]["beam_shaft"]), elements[e]["z"][0]))
