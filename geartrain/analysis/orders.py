@@ -139,6 +139,25 @@ def hunting_term(cycles: int, series: np.ndarray, h) -> complex:
 HUNTING_NOISE = 1e-12
 
 
+def noise_floor(amplitudes, axis=None):
+    """:data:`HUNTING_NOISE` of the largest amplitude (along ``axis``): a line at or
+    below it is the contact solve's rounding, not a line.
+
+    Parameters
+    ----------
+    amplitudes : array_like
+        Complex or real amplitudes of one series (or of several, along ``axis``).
+    axis : int, optional
+        The axis of the lines; default the whole array.
+
+    Returns
+    -------
+    float or ndarray
+        The floor (of each series along ``axis``); 0 for no line.
+    """
+    return HUNTING_NOISE * np.max(np.abs(np.asarray(amplitudes)), axis=axis, initial=0.0)
+
+
 def hunting_lines(hunting: Mapping[int, tuple[int, np.ndarray]]) -> tuple:
     """The hunting orders a train's own hunting series excite beside its mesh orders:
     ``Fraction(q, L)`` for every nonzero term ``q`` that is no multiple of ``L`` (those
@@ -159,7 +178,7 @@ def hunting_lines(hunting: Mapping[int, tuple[int, np.ndarray]]) -> tuple:
         a = np.abs(np.asarray(terms))
         # a line at rounding level of the series' largest is the contact solve's noise
         # (a pinion's pitch deviations alone give lines at multiples of 1 / z_1 only)
-        q = np.flatnonzero(a > HUNTING_NOISE * a.max(initial=0.0)) + 1
+        q = np.flatnonzero(a > noise_floor(a)) + 1
         out.update(Fraction(int(k), int(cycles)) for k in q if k % cycles)
     return tuple(sorted(out))
 

@@ -122,8 +122,8 @@ from geartrain.analysis.damping import SPEED_DAMPING
 from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.harmonic import HarmonicAnalysis, output_channels
 from geartrain.analysis.orders import (
-    HUNTING_NOISE,
     hunting_term,
+    noise_floor,
     runout_ste,
     spun_force,
     unbalance_force,
@@ -541,13 +541,10 @@ def _zero(own, field: float, terms, k: int, hunting=None) -> bool:
     """Whether a mesh's order-``k`` amplitude is 0: given as 0, or its own (``True``)
     and its series has no order ``k`` (without a series: its ``ste`` field is 0); at a
     hunting order (a Fraction) its own is its hunting series' term there, if any and above
-    :data:`~geartrain.analysis.orders.HUNTING_NOISE` of the series' largest."""
+    its :func:`~geartrain.analysis.orders.noise_floor`."""
     if own is True:
         if isinstance(k, Fraction):  # a line at the contact FFT's rounding is none
-            if hunting is None:
-                return True
-            top = float(np.abs(hunting[1]).max(initial=0.0))
-            return abs(hunting_term(*hunting, k)) <= HUNTING_NOISE * top
+            return hunting is None or abs(hunting_term(*hunting, k)) <= noise_floor(hunting[1])
         if terms is None:
             return field == 0
         return k > len(terms) or terms[k - 1] == 0

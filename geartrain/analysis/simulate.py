@@ -86,10 +86,10 @@ from geartrain.analysis.excitation import Excitation, refuse_unmodelled
 from geartrain.analysis.floquet import warn_if_unstable
 from geartrain.analysis.harmonic import _requested_kinds, _select
 from geartrain.analysis.orders import (
-    HUNTING_NOISE,
     hunting_lines,
     hunting_series,
     input_series,
+    noise_floor,
     series_orders,
 )
 from geartrain.analysis.results import Result, table
@@ -538,7 +538,7 @@ class _Model:
             return 0.0
         freqs = np.array([hz.get(c, 0.0) for c in self.components]) / f_ref
         A = np.abs(np.array([U for _, U in amps]))  # (lines, inputs)
-        big = A > HUNTING_NOISE * A.max(axis=0, initial=0.0)[None, :]
+        big = A > noise_floor(A, axis=0)[None, :]
         orders = np.array([float(h) for h, _ in amps])[:, None] * freqs[None, :]
         return float(np.max(np.where(big, orders, 0.0), initial=0.0))
 
