@@ -67,14 +67,12 @@ def input_series(train, inputs) -> dict[int, np.ndarray]:
             continue
         attrs = train.body(name) if k.is_body else train.element(name).attrs
         for t in tables:
-            table = attrs.get(t.name)
-            if table is None:  # a series the component derived (ste = {model = "contact"})
-                table = (attrs.get("geometry") or {}).get(t.name)
-                if table is not None:  # geometry is SI; the channels are in the train's
-                    f = quantities.from_si(1.0, k.field(fname).dim, train.units)
-                    table = {**table, "amplitude": [a * f for a in table["amplitude"]]}
+            table, derived = series_table(attrs, t.name)
             if table is None:
                 continue
+            if derived:  # geometry is SI; the channels are in the train's
+                f = quantities.from_si(1.0, k.field(fname).dim, train.units)
+                table = {**table, "amplitude": [a * f for a in table["amplitude"]]}
             if attrs.get(fname):
                 raise ParameterError(
                     f"{describe(kname, name)}: {fname} = {attrs[fname]:g} together with "
@@ -82,6 +80,29 @@ def input_series(train, inputs) -> dict[int, np.ndarray]:
                 )
             out[j] = complex_terms(table)
     return out
+
+
+def series_table(attrs: Mapping, name: str) -> tuple[Mapping | None, bool]:
+    """A component's series table ``name``, given or derived.
+
+    Parameters
+    ----------
+    attrs : mapping
+        The component's fields.
+    name : str
+        The table (:attr:`~geartrain.components.Table.name`, ``"ste_orders"``).
+
+    Returns
+    -------
+    (table or None, bool)
+        The table as given, or else the one its geometry derived (``ste = { model =
+        "contact" }``, in SI units: ``True``); ``(None, False)`` without either.
+    """
+    table = attrs.get(name)
+    if table is not None:
+        return table, False
+    table = (attrs.get("geometry") or {}).get(name)
+    return table, table is not None
 
 
 def term(series: np.ndarray, h: int) -> complex:

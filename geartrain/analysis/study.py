@@ -40,6 +40,7 @@ import numpy as np
 
 from geartrain.analysis.excitation import Excitation
 from geartrain.analysis.harmonic import HarmonicAnalysis, _vector_lines, output_channels
+from geartrain.analysis.orders import series_table
 from geartrain.analysis.response import Response, frequency_grid
 from geartrain.analysis.results import Result, draw, shape, table
 from geartrain.components import KINDS
@@ -102,14 +103,14 @@ def _check_variable(train: GearTrain, slot: tuple) -> None:
     # study's cases would all give the base train's answer
     kind = KINDS.get(d.get("kind"))
     for t in kind.tables if kind is not None else ():
-        if t.series_of != field:
+        table, derived = series_table(d, t.name) if t.series_of == field else (None, False)
+        if table is None:
             continue
-        if d.get(t.name) is not None:
-            why = f"its {field} is given per order by {t.name}"
-        elif (d.get("geometry") or {}).get(t.name) is not None:
-            why = f"its {field} is computed from the teeth ({field} = {{ model = ... }})"
-        else:
-            continue
+        why = (
+            f"its {field} is computed from the teeth ({field} = {{ model = ... }})"
+            if derived
+            else f"its {field} is given per order by {t.name}"
+        )
         raise ParameterError(
             f"{d['kind']} {name!r}: a study cannot vary {field}: {why} (a series a study "
             f"holds fixed); to vary it, give {field} as a number in the base train"
