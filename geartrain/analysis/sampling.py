@@ -37,7 +37,7 @@ import numpy as np
 
 from geartrain.analysis.response import frequency_grid
 from geartrain.analysis.results import Result, table
-from geartrain.analysis.study import Study, _scale_keys, process_pool
+from geartrain.analysis.study import Study, _scale_keys, process_pool, scaled_fields
 from geartrain.components import KINDS
 from geartrain.components.base import RULES
 from geartrain.errors import ParameterError, ResourceError, TopologyError
@@ -443,10 +443,12 @@ class Sampler:
                 i += 1
 
 
-def _check_seed(seed, where: str, flag: str = "seed") -> None:
-    """A generator's seed: a non-negative integer (numpy's rule), refused by name."""
+def _check_seed(seed, where: str = "", flag: str = "seed") -> None:
+    """A generator's seed: a non-negative integer (numpy's rule), refused by name
+    (``where: flag``, or the flag alone)."""
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise ParameterError(f"{where}: {flag} must be a non-negative integer, got {seed!r}")
+        prefix = f"{where}: " if where else ""
+        raise ParameterError(f"{prefix}{flag} must be a non-negative integer, got {seed!r}")
 
 
 def _label(key) -> str:
@@ -1186,7 +1188,7 @@ def study_command(train: GearTrain, args) -> Tolerance:
             fields[key] = parse_dist(
                 dist, where=f"--vary {name}", dim=_dim_of(train, key), units=train.units
             )
-            if key in _scale_keys() and not _scaled(train, key):
+            if key in _scale_keys() and not scaled_fields(train, _scale_keys()[key]):
                 raise ParameterError(
                     f"{key} scales {sorted({k for k, _ in _scale_keys()[key]})} elements; "
                     "the train has none that is compliant"
@@ -1198,8 +1200,7 @@ def study_command(train: GearTrain, args) -> Tolerance:
         _check_support(train, key, dist, f"--vary {given[key]}")
     if args.samples is None or args.samples < 1:
         raise ParameterError(f"--samples must be a positive integer, got {args.samples!r}")
-    if isinstance(args.seed, bool) or not isinstance(args.seed, int) or args.seed < 0:
-        raise ParameterError(f"--seed must be a non-negative integer, got {args.seed!r}")
+    _check_seed(args.seed, flag="--seed")
     names = tuple(o.strip() for o in str(args.outputs).split(","))
     if not any(names):
         raise ParameterError(
@@ -1288,18 +1289,6 @@ def _lower_bound(train: GearTrain, key) -> tuple[float, bool] | None:
 
 #: The '=' that starts a --vary item's distribution.
 _VARY_SPLIT = re.compile(r"=\s*(?:normal|uniform)\s*\(", re.IGNORECASE)
-
-
-def _scaled(train: GearTrain, key: str) -> bool:
-    """Whether the scale ``key`` acts on some element of ``train`` (as the study
-    applies it: an element of a scaled kind whose field is not ``"rigid"``)."""
-    pairs = _scale_keys()[key]
-    return any(
-        e.kind == k and not isinstance(e.attrs[f], str)
-        for e in train.elements()
-        for k, f in pairs
-        if f in e.attrs
-    )
 
 
 def _known_word(train: GearTrain, key: str) -> bool:

@@ -81,6 +81,17 @@ def _scale_keys() -> dict[str, list[tuple[str, str]]]:
     return out
 
 
+def scaled_fields(train: GearTrain, pairs) -> list[tuple[str, str]]:
+    """``(element, field)`` of every element a scale acts on: of a kind in ``pairs``
+    (``[(kind, field), ...]``, :func:`_scale_keys`), the field not ``"rigid"``."""
+    return [
+        (e.name, f)
+        for e in train.elements()
+        for kname, f in pairs
+        if e.kind == kname and f in e.attrs and not isinstance(e.attrs[f], str)
+    ]
+
+
 def _holders(train: GearTrain, fieldname: str) -> dict[str, str]:
     """Every compliant element whose kind has ``fieldname``: ``{name: kind}`` (a rigid
     one has no field to vary)."""
@@ -186,11 +197,9 @@ def _normalise_case(train: GearTrain, name: str, changes: Mapping, cache: dict) 
     # a scale multiplies the field's value in this case: the explicit one if the case
     # sets it, else the train's (docs/studies.md)
     for key, factor in factors:
-        for e in train.elements():
-            for kname, f in scales[key]:
-                if e.kind == kname and not isinstance(e.attrs[f], str):  # not "rigid"
-                    slot = ("element", e.name, f)
-                    out[slot] = out.get(slot, e.attrs[f]) * factor
+        for name, f in scaled_fields(train, scales[key]):
+            slot = ("element", name, f)
+            out[slot] = out.get(slot, train.element(name).attrs[f]) * factor
     return out
 
 
