@@ -35,6 +35,7 @@ from typing import ClassVar
 
 import numpy as np
 
+from geartrain.analysis.harmonic import output_channels
 from geartrain.analysis.response import frequency_grid
 from geartrain.analysis.results import Result, table
 from geartrain.analysis.study import Study, _scale_keys, process_pool, scaled_fields
@@ -878,9 +879,8 @@ def check_outputs(train: GearTrain, names, where: str = "outputs") -> Outputs:
         )
     try:
         out = Outputs(tuple(names))
-        if any(n.startswith("peak_force") for n in out.names) and not any(
-            "bearing_force" in KINDS[e.kind].reports or "bearing_force" in KINDS[e.kind].reports_3d
-            for e in train.elements()
+        if any(n.startswith("peak_force") for n in out.names) and not output_channels(
+            train, ["bearing_force"]
         ):
             raise TopologyError(
                 f"train {train.name!r} has no bearing forces (no body on a bearing), so no "
