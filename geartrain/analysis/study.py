@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import collections
 import contextlib
+import dataclasses
 import functools
 import itertools
 import os
@@ -263,6 +264,9 @@ class StudyResult(Result):
         -------
         str
         """
+        if not self.names and self.reduced is not None:  # a fold: no case kept
+            count = self.info.get("cases", 0)
+            return f"{self.info.get('train', '')}: study of {count} cases, folded: {self.reduced}"
         r = self.response
         forces = r is not None and bool(r.components("bearing_force"))
         heads = ["case", "lowest flexible (Hz)"]
@@ -279,9 +283,6 @@ class StudyResult(Result):
                 row += [f"{total[i, j]:.5g}", f"{r.frequency_hz[j]:.6g}"]
             rows.append(row)
         unit = f"; bearing forces in {r.unit('bearing_force')}" if forces else ""
-        if not self.names and self.reduced is not None:  # a fold: no case kept
-            count = self.info.get("cases", 0)
-            return f"{self.info.get('train', '')}: study of {count} cases, folded: {self.reduced}"
         head = f"{self.info.get('train', '')}: study of {len(self.names)} cases{unit}"
         return head + "\n" + table(heads, rows)
 
@@ -383,8 +384,6 @@ class StudyResult(Result):
 def _plain(value):
     """A study's ``reduced`` as JSON data: arrays and numbers as lists and floats, a fold's
     result by its own ``to_dict`` or, a dataclass, its fields."""
-    import dataclasses
-
     if value is None:
         return None
     if hasattr(value, "to_dict"):
