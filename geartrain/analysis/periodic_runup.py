@@ -117,12 +117,12 @@ def periodic_components(
         for f in merged
     }
     start = None  # each speed's doubling starts from the last one's converged H / 2
+    # the whole orders reported: up to the highest asked for (a hunting order 1/25 is
+    # reported with the first)
+    top = max(1, math.ceil(max(orders)))
     for i, rpm in enumerate(speeds):
         if rpm <= 0 or not by_order:
             continue  # nothing turns (or no order has an STE): nothing is excited
-        # the whole orders reported: up to the highest asked for (a hunting order 1/25
-        # is reported with the first)
-        top = max(1, math.ceil(max(orders)))
         r = steady_state(system, input, float(rpm), excitation=by_order, orders=top, start=start)
         start = r.harmonics // 4  # the doubling compares H / 2 with H: start one below
         spectrum = r.spectrum
